@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because Debian's VTK CMake config references its MPI target, which needs it.
+project(rotlab VERSION 0.1.0 DESCRIPTION "Learn and teach 3D rotations" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ROTLAB_BUILD_GUI "Build the Qt6/VTK explorer (ui/ and rotlab-gui)" ON)
+option(ROTLAB_BUILD_TESTS "Build the tests" ON)
+option(ROTLAB_BUILD_BENCH "Build the benchmarks (tests/bench)" ON)
+option(ROTLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+# Warnings for project code only (applied per target through this interface library).
+add_library(rotlab_warnings INTERFACE)
+target_compile_options(rotlab_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+
+if(ROTLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+
+add_subdirectory(lib)
+if(ROTLAB_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+if(ROTLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,20 @@
+# The rotation library: standard C++ and GLM only. It links nothing else, so a stray Qt or
+# VTK include fails to build.
+add_library(rotlab_core
+  src/angle.cpp
+  src/quaternion.cpp
+  src/matrix.cpp
+  src/euler.cpp
+  src/presets.cpp
+  src/axis_angle.cpp
+  src/align.cpp
+  src/interpolation.cpp
+  src/random.cpp
+  src/rotation.cpp
+  src/text_form.cpp
+)
+add_library(rotlab::core ALIAS rotlab_core)
+target_include_directories(rotlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rotlab_core PUBLIC glm::glm PRIVATE rotlab_warnings)
+# GLM: radians everywhere, no deprecated implicit conversions.
+target_compile_definitions(rotlab_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_CTOR_INIT)

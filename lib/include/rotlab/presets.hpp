@@ -1,0 +1,42 @@
+#pragma once
+// The lecture's named angle conventions, built on the general Euler code.
+//
+// Camera head/pitch/roll (lecture, "General Rotations", eq. 7-10): head h about y, pitch p
+// about x, roll r about z, applied in that order about the fixed axes:
+//     E(h, p, r) = R_z(r) R_x(p) R_y(h)      = extrinsic "yxz" with angles (h, p, r)
+// which is eq. (7) term by term. Its extraction (8)-(10) uses p = arcsin(R32), which only
+// recovers p in [-pi/2, pi/2]; the other branch (h + pi, pi - p, r + pi) is offered too.
+//
+// Aircraft yaw/pitch/roll (figure 3): yaw psi about z, then pitch theta about the new y, then
+// roll phi about the newest x: R = R_z(yaw) R_y(pitch) R_x(roll) = intrinsic "ZYX".
+
+#include <rotlab/euler.hpp>
+
+namespace rotlab {
+
+EulerSequence cameraHeadPitchRollSequence();  // extrinsic yxz
+EulerSequence aircraftYawPitchRollSequence();  // intrinsic ZYX
+
+struct HeadPitchRollRad {
+  double head_rad;
+  double pitch_rad;
+  double roll_rad;
+};
+
+/// E(h, p, r) of eq. (7), written out entry by entry exactly as printed in the lecture.
+Mat3 cameraMatrixEq7(const HeadPitchRollRad& hpr);
+/// Eq. (8)-(10) literally (with the arcsin argument clamped to [-1, 1] so rounding can never
+/// give NaN). Meaningless at gimbal lock (cos p = 0), as the lecture says.
+HeadPitchRollRad cameraAnglesEq8to10(const Mat3& r);
+/// The robust general extraction for the camera convention (both branches, gimbal lock).
+EulerSolution cameraAngles(const Mat3& r, double gimbal_tolerance_rad = kGimbalToleranceRad);
+
+struct YawPitchRollRad {
+  double yaw_rad;
+  double pitch_rad;
+  double roll_rad;
+};
+Mat3 aircraftMatrix(const YawPitchRollRad& ypr);
+EulerSolution aircraftAngles(const Mat3& r, double gimbal_tolerance_rad = kGimbalToleranceRad);
+
+}  // namespace rotlab

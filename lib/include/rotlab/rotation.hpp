@@ -1,0 +1,59 @@
+#pragma once
+// rotlab::Rotation - one rotation of SO(3), the value every part of rotlab passes around.
+//
+// It holds a canonical unit quaternion (w >= 0) and converts to and from every
+// representation of the lecture. Factories validate their input and throw InputError with a
+// message naming the problem; a Rotation object is therefore always a valid rotation.
+
+#include <rotlab/axis_angle.hpp>
+#include <rotlab/euler.hpp>
+#include <rotlab/matrix.hpp>
+#include <rotlab/quaternion.hpp>
+#include <rotlab/types.hpp>
+
+namespace rotlab {
+
+/// Default tolerance for accepting a matrix as a rotation (orthogonality error and |det - 1|).
+inline constexpr double kMatrixTolerance = 1e-6;
+
+class Rotation {
+ public:
+  Rotation() = default;  // the identity
+
+  static Rotation identity() { return {}; }
+  /// Any non-zero finite quaternion; normalized here.
+  static Rotation fromQuaternion(const Quaternion& q);
+  /// Refused (InputError, with the orthogonality error and det) unless a rotation within
+  /// `tolerance`; the accepted matrix is then projected exactly onto SO(3).
+  static Rotation fromMatrix(const Mat3& m, double tolerance = kMatrixTolerance);
+  /// The nearest rotation to any finite matrix (see nearestRotation()).
+  static Rotation fromMatrixOrthonormalized(const Mat3& m);
+  static Rotation fromAxisAngle(const Vec3& axis, double angle_rad);
+  static Rotation fromEuler(const EulerSequence& seq, const EulerAnglesRad& angles_rad);
+  static Rotation fromRotationVector(const Vec3& rotvec_rad);
+  static Rotation fromBasic(Axis axis, double angle_rad);
+
+  const Quaternion& quaternion() const { return q_; }  // canonical, unit
+  Mat3 matrix() const;
+  AxisAngle axisAngle() const;
+  Vec3 rotationVector() const;
+  EulerSolution euler(const EulerSequence& seq, double gimbal_tolerance_rad = kGimbalToleranceRad) const;
+
+  Vec3 apply(const Vec3& v) const { return q_.rotate(v); }
+  Rotation inverse() const;
+  /// "first *this, then next" = next * this (eq. 38).
+  Rotation then(const Rotation& next) const;
+  /// The angle of this rotation, in [0, pi].
+  double angleRad() const;
+
+  bool isApprox(const Rotation& other, double tolerance = 1e-12) const;
+
+ private:
+  explicit Rotation(const Quaternion& canonical_unit) : q_(canonical_unit) {}
+  Quaternion q_ = Quaternion::identity();
+};
+
+/// Composition in the library's sense: a * b is "first b, then a" (matrix order).
+Rotation operator*(const Rotation& a, const Rotation& b);
+
+}  // namespace rotlab

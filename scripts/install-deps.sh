@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package rotlab needs to build, test and run.
+# Idempotent: when everything is present it only checks and returns (a second or so).
+set -euo pipefail
+
+packages=(
+  # build
+  cmake ninja-build g++ pkg-config
+  # lib/ and the CLI
+  libglm-dev libcli11-dev nlohmann-json3-dev
+  # tests and benchmarks (Eigen is used by the tests only, as an independent cross-check)
+  libgtest-dev libbenchmark-dev libeigen3-dev
+  # ui/: Qt6 widgets and Debian's VTK 9.1 (its Qt5 module is never linked)
+  qt6-base-dev libqt6opengl6-dev libvtk9-dev
+  # headless GUI runs and tests
+  xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install-deps: done"

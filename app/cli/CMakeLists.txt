@@ -1,0 +1,1 @@
+# rotlab CLI

@@ -1,0 +1,1 @@
+# rotlab-gui: see ui/. (filled in by the GUI work)

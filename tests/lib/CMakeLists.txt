@@ -1,0 +1,1 @@
+# Library tests (label lib)

@@ -1,0 +1,186 @@
+#include <rotlab/matrix.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+namespace rotlab {
+
+Mat3 rotationX(double angle_rad) {  // eq. (3)
+  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+  return matrixFromRows({1, 0, 0, 0, c, -s, 0, s, c});
+}
+Mat3 rotationY(double angle_rad) {  // eq. (4)
+  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+  return matrixFromRows({c, 0, s, 0, 1, 0, -s, 0, c});
+}
+Mat3 rotationZ(double angle_rad) {  // eq. (5)
+  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+  return matrixFromRows({c, -s, 0, s, c, 0, 0, 0, 1});
+}
+Mat3 basicRotation(Axis axis, double angle_rad) {
+  switch (axis) {
+    case Axis::X: return rotationX(angle_rad);
+    case Axis::Y: return rotationY(angle_rad);
+    case Axis::Z: break;
+  }
+  return rotationZ(angle_rad);
+}
+
+double orthogonalityError(const Mat3& m) {
+  double sum = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double rtr = 0.0;  // (R^T R)_ij = column i . column j
+      for (int k = 0; k < 3; ++k) rtr += at(m, k, i) * at(m, k, j);
+      const double d = rtr - (i == j ? 1.0 : 0.0);
+      sum += d * d;
+    }
+  return std::sqrt(sum);
+}
+
+double determinant(const Mat3& m) { return glm::determinant(m); }
+
+double maxAbsDifference(const Mat3& a, const Mat3& b) {
+  double d = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) d = std::max(d, std::abs(at(a, i, j) - at(b, i, j)));
+  return d;
+}
+
+namespace {
+bool allFinite(const Mat3& m) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (!std::isfinite(at(m, i, j))) return false;
+  return true;
+}
+}  // namespace
+
+bool isOrthogonal(const Mat3& m, double tolerance) {
+  return allFinite(m) && orthogonalityError(m) <= tolerance;
+}
+
+bool isRotation(const Mat3& m, double tolerance) {
+  return isOrthogonal(m, tolerance) && std::abs(determinant(m) - 1.0) <= tolerance;
+}
+
+namespace {
+
+// Cyclic Jacobi eigen-decomposition of a symmetric 4x4 matrix; returns the eigenvector of the
+// largest eigenvalue. Jacobi is slow-ish but unconditionally stable and accurate to rounding.
+std::array<double, 4> dominantEigenvector(std::array<std::array<double, 4>, 4> a) {
+  std::array<std::array<double, 4>, 4> v{};
+  for (int i = 0; i < 4; ++i) v[i][i] = 1.0;
+  for (int sweep = 0; sweep < 50; ++sweep) {
+    double off = 0.0, diag = 0.0;
+    for (int p = 0; p < 4; ++p) {
+      diag += a[p][p] * a[p][p];
+      for (int q = p + 1; q < 4; ++q) off += a[p][q] * a[p][q];
+    }
+    if (off <= 1e-34 * diag || off == 0.0) break;
+    for (int p = 0; p < 3; ++p)
+      for (int q = p + 1; q < 4; ++q) {
+        if (a[p][q] == 0.0) continue;
+        // Rotation angle that annihilates a[p][q] (Golub & Van Loan, sym.schur2).
+        const double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+        const double t = std::copysign(1.0, theta) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+        const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
+        for (int k = 0; k < 4; ++k) {  // A <- A J
+          const double akp = a[k][p], akq = a[k][q];
+          a[k][p] = c * akp - s * akq;
+          a[k][q] = s * akp + c * akq;
+        }
+        for (int k = 0; k < 4; ++k) {  // A <- J^T A
+          const double apk = a[p][k], aqk = a[q][k];
+          a[p][k] = c * apk - s * aqk;
+          a[q][k] = s * apk + c * aqk;
+        }
+        for (int k = 0; k < 4; ++k) {  // V <- V J
+          const double vkp = v[k][p], vkq = v[k][q];
+          v[k][p] = c * vkp - s * vkq;
+          v[k][q] = s * vkp + c * vkq;
+        }
+      }
+  }
+  int best = 0;
+  for (int i = 1; i < 4; ++i)
+    if (a[i][i] > a[best][best]) best = i;
+  return {v[0][best], v[1][best], v[2][best], v[3][best]};
+}
+
+}  // namespace
+
+NearestRotation nearestRotation(const Mat3& m) {
+  if (!allFinite(m)) throw InputError("matrix has a NaN or infinite entry");
+  // tr(R(q)^T M) = q^T K q for the active rotation matrix R(q) of a unit quaternion, so the
+  // rotation nearest to M in the Frobenius norm (maximal tr(R^T M)) is the dominant
+  // eigenvector of K (Horn 1987, Bar-Itzhack 2000). Order (w, x, y, z).
+  const auto e = [&](int i, int j) { return at(m, i, j); };
+  const std::array<std::array<double, 4>, 4> k = {{
+      {e(0, 0) + e(1, 1) + e(2, 2), e(2, 1) - e(1, 2), e(0, 2) - e(2, 0), e(1, 0) - e(0, 1)},
+      {e(2, 1) - e(1, 2), e(0, 0) - e(1, 1) - e(2, 2), e(0, 1) + e(1, 0), e(0, 2) + e(2, 0)},
+      {e(0, 2) - e(2, 0), e(0, 1) + e(1, 0), -e(0, 0) + e(1, 1) - e(2, 2), e(1, 2) + e(2, 1)},
+      {e(1, 0) - e(0, 1), e(0, 2) + e(2, 0), e(1, 2) + e(2, 1), -e(0, 0) - e(1, 1) + e(2, 2)},
+  }};
+  const auto v = dominantEigenvector(k);
+  Quaternion q = Quaternion::fromWxyz(v[0], v[1], v[2], v[3]);
+  if (!(q.squaredNorm() > 0.0)) q = Quaternion::identity();  // the zero matrix: every R is nearest
+  q = q.normalized().canonical();
+  NearestRotation result;
+  result.quaternion = q;
+  result.rotation = quaternionToMatrix(q);
+  double d2 = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double d = e(i, j) - at(result.rotation, i, j);
+      d2 += d * d;
+    }
+  result.distance_frobenius = std::sqrt(d2);
+  result.input_orthogonality_error = orthogonalityError(m);
+  result.input_determinant = determinant(m);
+  return result;
+}
+
+Mat3 quaternionToMatrix(const Quaternion& q) {
+  if (!q.isFinite()) throw InputError("quaternion has a NaN or infinite component");
+  const double n2 = q.squaredNorm();
+  if (!(n2 > 0.0)) throw InputError("the zero quaternion is not a rotation");
+  // s = 2 / n(q)^2 makes the formula exact for non-unit quaternions too.
+  const double s = 2.0 / n2;
+  const double w = q.w, x = q.x, y = q.y, z = q.z;
+  return matrixFromRows({1.0 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y),
+                         s * (x * y + w * z), 1.0 - s * (x * x + z * z), s * (y * z - w * x),
+                         s * (x * z - w * y), s * (y * z + w * x), 1.0 - s * (x * x + y * y)});
+}
+
+Quaternion matrixToQuaternion(const Mat3& r) {
+  // Shepperd (1978): take the largest of 4w^2 = 1 + tr, 4x^2 = 1 + R11 - R22 - R33, ... with
+  // a square root (never of a small, cancellation-prone number) and the rest by division.
+  const double r00 = at(r, 0, 0), r11 = at(r, 1, 1), r22 = at(r, 2, 2);
+  const double trace = r00 + r11 + r22;
+  Quaternion q;
+  if (trace >= r00 && trace >= r11 && trace >= r22) {
+    const double w = 0.5 * std::sqrt(std::max(0.0, 1.0 + trace));
+    const double f = 0.25 / w;
+    q = {w, (at(r, 2, 1) - at(r, 1, 2)) * f, (at(r, 0, 2) - at(r, 2, 0)) * f, (at(r, 1, 0) - at(r, 0, 1)) * f};
+  } else if (r00 >= r11 && r00 >= r22) {
+    const double x = 0.5 * std::sqrt(std::max(0.0, 1.0 + r00 - r11 - r22));
+    const double f = 0.25 / x;
+    q = {(at(r, 2, 1) - at(r, 1, 2)) * f, x, (at(r, 0, 1) + at(r, 1, 0)) * f, (at(r, 0, 2) + at(r, 2, 0)) * f};
+  } else if (r11 >= r22) {
+    const double y = 0.5 * std::sqrt(std::max(0.0, 1.0 - r00 + r11 - r22));
+    const double f = 0.25 / y;
+    q = {(at(r, 0, 2) - at(r, 2, 0)) * f, (at(r, 0, 1) + at(r, 1, 0)) * f, y, (at(r, 1, 2) + at(r, 2, 1)) * f};
+  } else {
+    const double z = 0.5 * std::sqrt(std::max(0.0, 1.0 - r00 - r11 + r22));
+    const double f = 0.25 / z;
+    q = {(at(r, 1, 0) - at(r, 0, 1)) * f, (at(r, 0, 2) + at(r, 2, 0)) * f, (at(r, 1, 2) + at(r, 2, 1)) * f, z};
+  }
+  const double n = q.norm();
+  if (n > 0.0 && std::isfinite(n)) q = q * (1.0 / n);
+  return q.canonical();
+}
+
+}  // namespace rotlab

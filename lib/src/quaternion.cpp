@@ -1,0 +1,157 @@
+#include <rotlab/quaternion.hpp>
+#include <rotlab/angle.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace rotlab {
+
+namespace {
+
+bool finite(double v) { return std::isfinite(v); }
+
+std::string describe(const Quaternion& q) {
+  std::ostringstream s;
+  s << "(" << q.w << ", " << q.x << ", " << q.y << ", " << q.z << ")";
+  return s.str();
+}
+
+}  // namespace
+
+Quaternion Quaternion::fromPolar(double phi_rad, const Vec3& unit_u) {
+  const double s = std::sin(phi_rad);
+  return {std::cos(phi_rad), s * unit_u.x, s * unit_u.y, s * unit_u.z};
+}
+
+Quaternion Quaternion::fromAxisAngle(const Vec3& axis, double angle_rad) {
+  if (!finite(axis.x) || !finite(axis.y) || !finite(axis.z))
+    throw InputError("rotation axis has a NaN or infinite component");
+  if (!finite(angle_rad)) throw InputError("rotation angle is NaN or infinite");
+  const double length = std::hypot(axis.x, axis.y, axis.z);
+  if (!(length > 0.0)) throw InputError("rotation axis is the zero vector; expected a non-zero axis");
+  const Vec3 r = axis / length;
+  // eq. (34): the half angle.
+  const double half = 0.5 * angle_rad;
+  const double s = std::sin(half);
+  return {std::cos(half), s * r.x, s * r.y, s * r.z};
+}
+
+bool Quaternion::isReal(double tolerance) const {
+  return std::abs(x) <= tolerance && std::abs(y) <= tolerance && std::abs(z) <= tolerance;
+}
+
+bool Quaternion::isPureImaginary(double tolerance) const { return std::abs(w) <= tolerance; }
+
+bool Quaternion::isFinite() const { return finite(w) && finite(x) && finite(y) && finite(z); }
+
+double Quaternion::norm() const {
+  // sqrt(q q*) of eq. (30); hypot-style scaling avoids overflow for huge components.
+  const double m = std::max({std::abs(w), std::abs(x), std::abs(y), std::abs(z)});
+  if (m == 0.0 || !std::isfinite(m)) return m;
+  const double a = w / m, b = x / m, c = y / m, d = z / m;
+  return m * std::sqrt(a * a + b * b + c * c + d * d);
+}
+
+Quaternion Quaternion::inverse() const {
+  if (!isFinite()) throw InputError("quaternion " + describe(*this) + " has a NaN or infinite component");
+  const double n2 = squaredNorm();
+  if (!(n2 > 0.0)) throw InputError("the zero quaternion has no inverse");
+  return conjugate() * (1.0 / n2);  // eq. (31)
+}
+
+Quaternion Quaternion::normalized() const {
+  if (!isFinite()) throw InputError("quaternion " + describe(*this) + " has a NaN or infinite component");
+  const double n = norm();
+  if (!(n > 0.0)) throw InputError("the zero quaternion is not a rotation; expected a non-zero quaternion");
+  return {w / n, x / n, y / n, z / n};
+}
+
+Quaternion Quaternion::canonical() const {
+  const double c[4] = {w, x, y, z};
+  for (double v : c) {
+    if (v > 0.0) return *this;
+    if (v < 0.0) return -*this;
+  }
+  return *this;  // zero (or signed zeros)
+}
+
+Quaternion::Polar Quaternion::polar() const {
+  const double n = std::hypot(x, y, z);
+  if (n == 0.0) return {w >= 0.0 ? 0.0 : kPi, Vec3(1.0, 0.0, 0.0)};
+  // atan2 rather than acos(w): accurate for phi near 0 and pi.
+  return {std::atan2(n, w), Vec3(x / n, y / n, z / n)};
+}
+
+Quaternion Quaternion::pow(double t) const {
+  const Polar p = polar();
+  const double n = norm();
+  const double scale = std::pow(n, t);  // 1 for unit quaternions
+  return scale * fromPolar(p.phi_rad * t, p.unit_u);
+}
+
+Vec3 Quaternion::rotate(const Vec3& v) const {
+  const Vec3 u(x, y, z);
+  const Vec3 c = glm::cross(u, v);
+  return v + 2.0 * (w * c + glm::cross(u, c));
+}
+
+Vec3 Quaternion::rotateBySandwich(const Vec3& v) const {
+  const Quaternion r = (*this) * pure(v) * conjugate();  // eq. (36)-(37)
+  return {r.x, r.y, r.z};
+}
+
+Quaternion operator+(const Quaternion& q, const Quaternion& p) {
+  return {q.w + p.w, q.x + p.x, q.y + p.y, q.z + p.z};
+}
+Quaternion operator-(const Quaternion& q, const Quaternion& p) {
+  return {q.w - p.w, q.x - p.x, q.y - p.y, q.z - p.z};
+}
+Quaternion operator-(const Quaternion& q) { return {-q.w, -q.x, -q.y, -q.z}; }
+Quaternion operator*(double lambda, const Quaternion& q) {
+  return {lambda * q.w, lambda * q.x, lambda * q.y, lambda * q.z};
+}
+Quaternion operator*(const Quaternion& q, double lambda) { return lambda * q; }
+
+Quaternion operator*(const Quaternion& q, const Quaternion& p) {
+  // eq. (23)-(26), term by term.
+  return {q.w * p.w - q.x * p.x - q.y * p.y - q.z * p.z,
+          q.y * p.z - q.z * p.y + p.w * q.x + q.w * p.x,
+          q.z * p.x - q.x * p.z + p.w * q.y + q.w * p.y,
+          q.x * p.y - q.y * p.x + p.w * q.z + q.w * p.z};
+}
+
+bool operator==(const Quaternion& q, const Quaternion& p) {
+  return q.w == p.w && q.x == p.x && q.y == p.y && q.z == p.z;
+}
+
+double dot(const Quaternion& q, const Quaternion& p) { return q.w * p.w + q.x * p.x + q.y * p.y + q.z * p.z; }
+
+double maxAbsDifference(const Quaternion& q, const Quaternion& p) {
+  return std::max({std::abs(q.w - p.w), std::abs(q.x - p.x), std::abs(q.y - p.y), std::abs(q.z - p.z)});
+}
+
+bool sameRotation(const Quaternion& q, const Quaternion& p, double tolerance) {
+  return std::min(maxAbsDifference(q, p), maxAbsDifference(q, -p)) <= tolerance;
+}
+
+Quaternion exp(const Quaternion& q) {
+  const double n = std::hypot(q.x, q.y, q.z);
+  const double ew = std::exp(q.w);
+  // sin(n)/n by its series below 1e-4, where the quotient would lose digits.
+  const double sinc = n < 1e-4 ? 1.0 - n * n / 6.0 : std::sin(n) / n;
+  return {ew * std::cos(n), ew * sinc * q.x, ew * sinc * q.y, ew * sinc * q.z};
+}
+
+Quaternion log(const Quaternion& unit_q) {
+  const double n = std::hypot(unit_q.x, unit_q.y, unit_q.z);
+  const double qn = unit_q.norm();
+  // A real quaternion: log(+r) = (ln r, 0); log(-r) = (ln r, pi u) for any unit u - rotlab
+  // takes u = (1, 0, 0), as polar() does.
+  if (n == 0.0) return {std::log(qn), unit_q.w >= 0.0 ? 0.0 : kPi, 0.0, 0.0};
+  const double phi = std::atan2(n, unit_q.w);
+  const double f = phi / n;
+  return {std::log(qn), f * unit_q.x, f * unit_q.y, f * unit_q.z};
+}
+
+}  // namespace rotlab

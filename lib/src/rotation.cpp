@@ -1,0 +1,63 @@
+#include <rotlab/interpolation.hpp>
+#include <rotlab/rotation.hpp>
+
+#include <cmath>
+#include <sstream>
+
+namespace rotlab {
+
+Rotation Rotation::fromQuaternion(const Quaternion& q) { return Rotation(q.normalized().canonical()); }
+
+Rotation Rotation::fromMatrix(const Mat3& m, double tolerance) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (!std::isfinite(at(m, i, j))) throw InputError("matrix has a NaN or infinite entry");
+  const double err = orthogonalityError(m), det = determinant(m);
+  if (!(err <= tolerance && std::abs(det - 1.0) <= tolerance)) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "matrix is not a rotation: ||R^T R - I|| = " << err << ", det = " << det << " (needs both within "
+      << tolerance << " of a rotation";
+    if (det < 0.0) s << "; det < 0 means it includes a reflection, it is in O(3) but not SO(3)";
+    s << ")";
+    throw InputError(s.str());
+  }
+  return Rotation(nearestRotation(m).quaternion);
+}
+
+Rotation Rotation::fromMatrixOrthonormalized(const Mat3& m) { return Rotation(nearestRotation(m).quaternion); }
+
+Rotation Rotation::fromAxisAngle(const Vec3& axis, double angle_rad) {
+  return Rotation(Quaternion::fromAxisAngle(axis, angle_rad).normalized().canonical());
+}
+
+Rotation Rotation::fromEuler(const EulerSequence& seq, const EulerAnglesRad& angles_rad) {
+  return Rotation(eulerToQuaternion(seq, angles_rad).normalized().canonical());
+}
+
+Rotation Rotation::fromRotationVector(const Vec3& rotvec_rad) {
+  return Rotation(rotationVectorToQuaternion(rotvec_rad).normalized().canonical());
+}
+
+Rotation Rotation::fromBasic(Axis axis, double angle_rad) { return fromAxisAngle(axisVector(axis), angle_rad); }
+
+Mat3 Rotation::matrix() const { return quaternionToMatrix(q_); }
+AxisAngle Rotation::axisAngle() const { return quaternionToAxisAngle(q_); }
+Vec3 Rotation::rotationVector() const { return quaternionToRotationVector(q_); }
+EulerSolution Rotation::euler(const EulerSequence& seq, double gimbal_tolerance_rad) const {
+  return quaternionToEuler(q_, seq, gimbal_tolerance_rad);
+}
+
+Rotation Rotation::inverse() const { return Rotation(q_.conjugate().canonical()); }
+Rotation Rotation::then(const Rotation& next) const { return next * *this; }
+double Rotation::angleRad() const { return 2.0 * std::atan2(std::hypot(q_.x, q_.y, q_.z), q_.w); }
+
+bool Rotation::isApprox(const Rotation& other, double tolerance) const {
+  return sameRotation(q_, other.q_, tolerance);
+}
+
+Rotation operator*(const Rotation& a, const Rotation& b) {
+  return Rotation::fromQuaternion(a.quaternion() * b.quaternion());  // eq. (38)
+}
+
+}  // namespace rotlab

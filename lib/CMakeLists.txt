@@ -18,3 +18,8 @@ target_include_directories(rotlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(rotlab_core PUBLIC glm::glm PRIVATE rotlab_warnings)
 # GLM: radians everywhere, no deprecated implicit conversions.
 target_compile_definitions(rotlab_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_CTOR_INIT)
+
+# The exercise engine (issue 4): its own targets, built on rotlab::core.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exercise/CMakeLists.txt)
+  add_subdirectory(exercise)
+endif()

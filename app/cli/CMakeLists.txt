@@ -1,1 +1,23 @@
-# rotlab CLI
+# rotlab: the command line. Links the rotation library only (no Qt, no VTK); it does argument
+# handling and formatting, every piece of rotation math comes from rotlab::core.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_executable(rotlab
+  main.cpp
+  app.cpp
+  input.cpp
+  output.cpp
+  convert.cpp
+  batch.cpp
+  slerp.cpp
+  align.cpp
+  compose.cpp
+  random.cpp
+  handover.cpp
+)
+target_link_libraries(rotlab PRIVATE rotlab::core CLI11::CLI11 nlohmann_json::nlohmann_json rotlab_warnings)
+target_compile_definitions(rotlab PRIVATE ROTLAB_VERSION="${PROJECT_VERSION}")
+# rotlab-gui is placed in the same folder: `rotlab gui` / `rotlab render` look for it there.
+set_target_properties(rotlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+install(TARGETS rotlab RUNTIME DESTINATION bin)

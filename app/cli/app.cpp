@@ -1,0 +1,103 @@
+// The rotlab command: the subcommands, the top-level help, and CLI11's errors as UsageError.
+#include "cli.hpp"
+#include "commands.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <utility>
+
+namespace rotlab::cli {
+namespace {
+
+constexpr const char* kFooter = R"(Conventions: right-handed axes, column vectors, active rotations v' = R v; "first A, then B"
+is B A. Quaternions are written scalar first (w, x, y, z) and printed with w >= 0. Angles are
+degrees unless --rad. Euler sequences are named as in SciPy: uppercase intrinsic (ZXZ =
+"Z-X'-Z''", about the moving axes), lowercase extrinsic (zxz, about the fixed axes).
+
+The text form of a rotation (ROT, --text, --batch lines), degrees unless it ends in "rad":
+  axis-angle 1,1,1 80 | quat 0.766,0.371,0.371,0.371 | euler ZXZ 70.85,63.31,-19.15
+  matrix r11,r12,...,r33 (row-major) | rotvec x,y,z | identity
+
+Examples:
+  rotlab convert --axis-angle 1,1,1,80 --to euler:all
+      the lecture's exercise: the Euler angles of 80 deg about (1,1,1)/sqrt(3), all 24 conventions
+  rotlab convert --euler ZXZ,70,63,-19 --json
+  rotlab convert --batch rotations.txt --to quat > out.jsonl
+  rotlab slerp --from "axis-angle 0,0,1 0" --to "axis-angle 0,0,1 90" --t 0,0.5,1
+  rotlab align --from-vector 1,0,0 --to-vector 0,1,0
+  rotlab compose "axis-angle 1,0,0 90" "axis-angle 0,1,0 90"
+  rotlab random --seed 7 --count 5
+  rotlab gui                    rotlab render --help
+
+Run `rotlab SUBCOMMAND --help` for each subcommand's options and examples.
+Exit status: 0 success, 2 bad input (a message on stderr names the problem), 1 internal error.)";
+
+bool looksLikeNegativeNumber(const std::string& arg) {
+  return arg.size() > 1 && arg[0] == '-' && (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.');
+}
+
+// CLI11 takes "-1,0,0,30" for a short option, so "--axis-angle -1,0,0,30" would fail; rotlab
+// has no short options, so a negative number after a long option is joined to it with "=".
+std::vector<std::string> joinNegativeNumbers(const std::vector<std::string>& args) {
+  std::vector<std::string> joined;
+  for (const auto& arg : args) {
+    if (!joined.empty() && looksLikeNegativeNumber(arg) && joined.back().rfind("--", 0) == 0 &&
+        joined.back().find('=') == std::string::npos && joined.back().size() > 2) {
+      joined.back() += "=" + arg;
+    } else {
+      joined.push_back(arg);
+    }
+  }
+  return joined;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && (args[0] == "gui" || args[0] == "render")) return handOverToGui(args);
+
+  CLI::App app{"rotlab " ROTLAB_VERSION
+               " - learn and teach 3D rotations (lecture \"Rotations in Computer Graphics\")",
+               "rotlab"};
+  app.set_version_flag("--version", "rotlab " ROTLAB_VERSION);
+  app.require_subcommand(1);
+  app.footer(kFooter);
+  std::vector<std::pair<CLI::App*, Runner>> commands;
+  const auto add = [&](const char* name, const char* description, Runner (*declare)(CLI::App&)) {
+    CLI::App* sub = app.add_subcommand(name, description);
+    commands.emplace_back(sub, declare(*sub));
+  };
+  add("convert", "Convert one rotation (or a file of them) into matrix, quaternion, axis-angle, "
+                 "rotation vector and Euler angles", addConvert);
+  add("slerp", "Interpolate between two rotations (the lecture's eq. 40 or the usual slerp)", addSlerp);
+  add("align", "The minimal rotation taking one vector onto another", addAlign);
+  add("compose", "Apply rotations one after another (left to right)", addCompose);
+  add("random", "Uniform random rotations from a seed", addRandom);
+  // Handed over to rotlab-gui before parsing (see above); declared here for the help.
+  app.add_subcommand("gui", "Open the interactive explorer (runs rotlab-gui ARGS...)");
+  app.add_subcommand("render", "Render pictures without a window (runs rotlab-gui --render ARGS...)");
+
+  if (args.empty()) {
+    std::fputs(app.help().c_str(), stderr);
+    return kExitBadInput;
+  }
+  std::vector<std::string> reversed = joinNegativeNumbers(args);
+  std::reverse(reversed.begin(), reversed.end());  // CLI11 parses a reversed vector
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::string where = "rotlab";
+    for (const auto& [sub, runner] : commands)
+      if (sub->parsed()) where += " " + sub->get_name();
+    throw UsageError(std::string(e.what()) + " (see `" + where + " --help`)");
+  }
+  for (const auto& [sub, runner] : commands)
+    if (sub->parsed()) return runner();
+  throw UsageError("no subcommand given (see `rotlab --help`)");
+}
+
+}  // namespace rotlab::cli

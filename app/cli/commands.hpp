@@ -1,0 +1,40 @@
+#pragma once
+// The subcommands. Each add* function declares its options on a CLI11 subcommand and returns
+// the function that runs it once parsed (returning the exit status).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace rotlab::cli {
+
+using Runner = std::function<int()>;
+
+Runner addConvert(CLI::App& convert);  // convert.cpp (its --batch mode: batch.cpp)
+Runner addSlerp(CLI::App& slerp);      // slerp.cpp
+Runner addAlign(CLI::App& align);      // align.cpp
+Runner addCompose(CLI::App& compose);  // compose.cpp
+Runner addRandom(CLI::App& random);    // random.cpp
+
+/// `rotlab gui ARGS...` and `rotlab render ARGS...`: replaces this process by rotlab-gui from
+/// the folder of this executable (render passes "--render" first). Returns only on failure,
+/// with kExitBadInput after a message on stderr.
+int handOverToGui(const std::vector<std::string>& args_after_rotlab);  // handover.cpp
+
+/// Options of `rotlab convert`, shared with its --batch mode.
+struct ConvertOptions {
+  std::string axis_angle, quat, matrix, euler, rotvec, text, batch;
+  std::vector<std::string> to;
+  bool radians = false;
+  bool json = false;
+  bool orthonormalize = false;
+  int precision = 6;
+  std::vector<std::string> given_inputs;  // the input options present, e.g. {"--quat"}
+};
+int runBatch(const ConvertOptions& options);  // batch.cpp
+
+}  // namespace rotlab::cli

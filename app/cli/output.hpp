@@ -1,0 +1,88 @@
+#pragma once
+// Output of rotations: which representations (--to), the readable text and the JSON object.
+//
+// JSON numbers are written at full precision: the shortest text that reads back as the same
+// double (std::to_chars), -0 as 0. A non-finite number is never printed: JsonWriter throws
+// instead (it would be a bug; the library only produces finite values for valid rotations).
+
+#include "input.hpp"
+
+#include <rotlab/euler.hpp>
+#include <rotlab/rotation.hpp>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rotlab::cli {
+
+/// The representations asked for with --to.
+struct Selection {
+  bool matrix = false;
+  bool quaternion = false;
+  bool axis_angle = false;
+  bool rotvec = false;
+  std::vector<EulerSequence> euler;  // in the order asked for, without repeats
+
+  static Selection everything();
+};
+
+/// Reads the --to values: all, matrix, quat, axis-angle, rotvec, euler:SEQ[,SEQ...], euler:all.
+/// No values: `fallback`. Throws UsageError naming an unknown value or sequence.
+Selection parseSelection(const std::vector<std::string>& to_values, const Selection& fallback);
+
+/// The --help text for --to.
+inline constexpr const char* kToHelp =
+    "Representations to print (repeatable): all (default: every representation with all 24 Euler "
+    "conventions), matrix, quat, axis-angle, rotvec, euler:SEQ[,SEQ...] (e.g. euler:ZXZ,xyz), euler:all";
+
+struct ReadableOptions {
+  bool radians = false;  // angles in radians instead of degrees
+  int decimals = 6;
+};
+
+/// The readable block for one rotation: aligned matrix, quaternion (w first), axis-angle,
+/// rotation vector and a table of Euler angles with both branches and gimbal-lock notes.
+void appendReadable(std::string& out, const Rotation& rotation, const Selection& selection,
+                    const ReadableOptions& options);
+/// "Input  axis-angle 1,1,1 80" plus notes on normalization or orthonormalization.
+void appendInputHeader(std::string& out, const InputRotation& input, const ReadableOptions& options);
+
+/// A minimal streaming JSON writer appending compact JSON to a string (reused across lines
+/// in --batch, so no allocation per value).
+class JsonWriter {
+ public:
+  explicit JsonWriter(std::string& out) : out_(out) {}
+  JsonWriter& beginObject();
+  JsonWriter& endObject();
+  JsonWriter& beginArray();
+  JsonWriter& endArray();
+  /// An object key; `key` must need no escaping (the writer's own ASCII names).
+  JsonWriter& key(std::string_view key);
+  JsonWriter& number(double value);
+  JsonWriter& integer(long long value);
+  JsonWriter& boolean(bool value);
+  JsonWriter& null();
+  /// Any text, escaped (invalid UTF-8 is replaced, so input lines can be echoed safely).
+  JsonWriter& string(std::string_view text);
+  JsonWriter& numbers(const double* values, std::size_t count);
+
+ private:
+  void separate();
+  std::string& out_;
+  bool need_comma_ = false;
+};
+
+/// Writes the selected representations as keys of the object being written:
+/// "matrix", "quaternion", "axis_angle", "rotvec", "euler" (angles in degrees unless `radians`).
+void writeRepresentations(JsonWriter& json, const Rotation& rotation, const Selection& selection, bool radians);
+/// "orthonormalized": {"distance_frobenius", "input_orthogonality_error", "input_determinant"}.
+void writeOrthonormalized(JsonWriter& json, const NearestRotation& report);
+
+/// Writes all of `text` to stdout.
+void writeStdout(std::string_view text);
+
+/// The free combination at gimbal lock, e.g. "alpha + gamma = 42 deg".
+std::string freeCombination(const EulerSolution& solution, bool radians, int decimals);
+
+}  // namespace rotlab::cli

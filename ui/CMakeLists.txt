@@ -1,6 +1,7 @@
 # ui/: the Qt6 widgets and the VTK scenes of the explorer. VTK appears only in .cpp files and
 # private headers under src/. Debian's VTK Qt module is built for Qt5 and is never linked:
 # src/ carries its own Qt6 bridge widget (QOpenGLWidget + vtkGenericOpenGLRenderWindow).
+find_package(nlohmann_json REQUIRED)  # keyframe files
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonTransforms CommonColor
@@ -20,5 +21,5 @@ set_target_properties(rotlab_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(rotlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rotlab_ui
   PUBLIC rotlab::core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets ${VTK_LIBRARIES}
-  PRIVATE rotlab_warnings)
+  PRIVATE rotlab_warnings nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS rotlab_ui MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,44 @@
+#include "editor_support.hpp"
+
+#include <QSignalBlocker>
+
+namespace rotlab::ui {
+
+void markInvalid(QWidget* field, const QString& message, const QString& normal_tooltip) {
+  if (message.isEmpty()) {
+    field->setStyleSheet(QString());
+    field->setToolTip(normal_tooltip);
+    field->setProperty("invalid", false);
+  } else {
+    field->setStyleSheet(QStringLiteral("background-color: #ffc8c8;"));
+    field->setToolTip(message);
+    field->setProperty("invalid", true);
+  }
+}
+
+QDoubleSpinBox* makeDegreeSpinBox(double min_deg, double max_deg, QWidget* parent) {
+  auto* box = new QDoubleSpinBox(parent);
+  box->setRange(min_deg, max_deg);
+  box->setDecimals(3);
+  box->setSingleStep(1.0);
+  box->setSuffix(QStringLiteral("\u00b0"));
+  box->setKeyboardTracking(false);  // commit on Enter / focus out / arrows, not on each digit
+  box->setAccelerated(true);
+  return box;
+}
+
+QDoubleSpinBox* makeComponentSpinBox(double min, double max, int decimals, QWidget* parent) {
+  auto* box = new QDoubleSpinBox(parent);
+  box->setRange(min, max);
+  box->setDecimals(decimals);
+  box->setSingleStep(0.05);
+  box->setKeyboardTracking(false);
+  return box;
+}
+
+void setSilently(QDoubleSpinBox* box, double value) {
+  const QSignalBlocker blocker(box);
+  box->setValue(value);
+}
+
+}  // namespace rotlab::ui

@@ -1,0 +1,364 @@
+#include "rotation_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rotlab::ui {
+
+namespace {
+
+// The GUI's "near gimbal lock" band around the singular middle angle. Far wider than the
+// library's 1e-9 rad: a student should see the warning while approaching the singularity.
+constexpr double kDefaultGimbalBandRad = degToRad(10.0);
+constexpr int kTickIntervalMs = 16;  // ~60 Hz
+
+void requireFinite(double value, const char* what) {
+  if (!std::isfinite(value)) throw InputError(std::string(what) + " must be a finite number");
+}
+
+void requireIndex(int index, std::size_t size, const char* what) {
+  if (index < 0 || static_cast<std::size_t>(index) >= size)
+    throw InputError(std::string(what) + " " + std::to_string(index) + " does not exist (there are " +
+                     std::to_string(size) + ")");
+}
+
+}  // namespace
+
+std::string presetName(Preset preset) {
+  switch (preset) {
+    case Preset::Identity: return "Identity";
+    case Preset::Eighty_deg_about_111: return "80\u00b0 about (1, 1, 1)";
+    case Preset::GimbalLock: return "Gimbal lock (middle angle singular)";
+    case Preset::CameraHeadPitchRoll: return "Camera head/pitch/roll (extrinsic y-x-z, eq. 7)";
+    case Preset::AircraftYawPitchRoll: return "Aircraft yaw/pitch/roll (intrinsic Z-Y'-X'')";
+  }
+  return {};
+}
+
+RotationModel::RotationModel(QObject* parent) : QObject(parent), gimbal_band_rad_(kDefaultGimbalBandRad) {
+  timer_.setInterval(kTickIntervalMs);
+  timer_.setTimerType(Qt::PreciseTimer);
+  connect(&timer_, &QTimer::timeout, this, &RotationModel::onTick);
+}
+
+RotationModel::~RotationModel() = default;
+
+EulerSolution RotationModel::eulerSolution() const { return rotation_.euler(sequence_); }
+
+bool RotationModel::gimbalNearLock() const {
+  // Distance of the middle angle (as shown on the slider) from its singular values.
+  const double middle_rad = euler_rad_[1];
+  double distance_rad = kPi;
+  for (double singular_rad : sequence_.singularMiddleAnglesRad())
+    distance_rad = std::min(distance_rad, std::abs(wrapToPi(middle_rad - singular_rad)));
+  return distance_rad <= gimbal_band_rad_;
+}
+
+void RotationModel::setRotationInternal(const Rotation& rotation) {
+  rotation_ = rotation;
+  euler_rad_ = rotation_.euler(sequence_).angles_rad;
+}
+
+void RotationModel::setRotation(const Rotation& rotation) {
+  setRotationInternal(rotation);
+  emit changed();
+}
+
+void RotationModel::setEulerAnglesRad(const EulerAnglesRad& angles_rad) {
+  for (double a : angles_rad) requireFinite(a, "an Euler angle");
+  rotation_ = Rotation::fromEuler(sequence_, angles_rad);
+  euler_rad_ = angles_rad;
+  emit changed();
+}
+
+void RotationModel::setEulerAngleRad(int index, double angle_rad) {
+  requireIndex(index, 3, "Euler angle");
+  EulerAnglesRad angles = euler_rad_;
+  angles[static_cast<std::size_t>(index)] = angle_rad;
+  setEulerAnglesRad(angles);
+}
+
+void RotationModel::setSequence(const EulerSequence& sequence) {
+  if (sequence == sequence_) return;
+  sequence_ = sequence;
+  euler_rad_ = rotation_.euler(sequence_).angles_rad;
+  rebuildPath();  // Euler-angle lerp depends on the sequence
+  if (!keys_.empty() && method_ == InterpolationMethod::EulerLerp && playing_) showPlayhead();
+  emit changed();
+}
+
+void RotationModel::setQuaternion(const Quaternion& q) {
+  setRotation(Rotation::fromQuaternion(q));  // validates: zero / non-finite throw
+}
+
+void RotationModel::setAxisAngle(const Vec3& axis, double angle_rad) {
+  requireFinite(angle_rad, "the angle");
+  setRotation(Rotation::fromAxisAngle(axis, angle_rad));
+}
+
+std::optional<std::string> RotationModel::setFromText(const std::string& text) {
+  try {
+    const ParsedRotation parsed = parseRotation(text);
+    if (parsed.form == RotationForm::Euler && parsed.sequence && parsed.values.size() == 3) {
+      // Keep the angles exactly as typed (and switch to the typed sequence).
+      EulerAnglesRad angles_rad{};
+      for (std::size_t i = 0; i < 3; ++i)
+        angles_rad[i] = parsed.radians ? parsed.values[i] : degToRad(parsed.values[i]);
+      for (double a : angles_rad) requireFinite(a, "an Euler angle");
+      const bool sequence_changed = !(*parsed.sequence == sequence_);
+      sequence_ = *parsed.sequence;
+      if (sequence_changed) rebuildPath();
+      rotation_ = parsed.rotation;
+      euler_rad_ = angles_rad;
+      emit changed();
+    } else {
+      setRotation(parsed.rotation);
+    }
+    return std::nullopt;
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+}
+
+void RotationModel::applyPreset(Preset preset) {
+  switch (preset) {
+    case Preset::Identity: setRotation(Rotation::identity()); return;
+    case Preset::Eighty_deg_about_111: setRotation(Rotation::fromAxisAngle(Vec3(1.0, 1.0, 1.0), degToRad(80.0))); return;
+    case Preset::GimbalLock: {
+      const auto singular = sequence_.singularMiddleAnglesRad();
+      const double middle_rad = std::max(singular[0], singular[1]);  // +90 deg or 180 deg
+      setEulerAnglesRad({degToRad(30.0), middle_rad, degToRad(20.0)});
+      return;
+    }
+    case Preset::CameraHeadPitchRoll: {
+      const EulerSequence seq = cameraHeadPitchRollSequence();
+      if (!(seq == sequence_)) {
+        sequence_ = seq;
+        rebuildPath();
+      }
+      setEulerAnglesRad({degToRad(30.0), degToRad(20.0), degToRad(10.0)});  // head, pitch, roll
+      return;
+    }
+    case Preset::AircraftYawPitchRoll: {
+      const EulerSequence seq = aircraftYawPitchRollSequence();
+      if (!(seq == sequence_)) {
+        sequence_ = seq;
+        rebuildPath();
+      }
+      setEulerAnglesRad({degToRad(45.0), degToRad(20.0), degToRad(30.0)});  // yaw, pitch, roll
+      return;
+    }
+  }
+}
+
+void RotationModel::setGimbalWarningBandRad(double band_rad) {
+  requireFinite(band_rad, "the gimbal warning band");
+  if (band_rad < 0.0) throw InputError("the gimbal warning band must not be negative");
+  gimbal_band_rad_ = band_rad;
+  emit changed();
+}
+
+void RotationModel::setShowStartGhost(bool show) {
+  if (show == show_ghost_) return;
+  show_ghost_ = show;
+  emit changed();
+}
+
+void RotationModel::setTracedBodyAxis(Axis axis) {
+  if (axis == traced_axis_) return;
+  traced_axis_ = axis;
+  emit changed();
+}
+
+// --- keyframes ---------------------------------------------------------------------------
+
+void RotationModel::rebuildPath() {
+  if (keys_.empty()) {
+    path_.reset();
+  } else {
+    path_ = std::make_unique<KeyframePath>(keys_, sequence_);
+  }
+  u_ = std::clamp(u_, 0.0, lastU());
+  if (keys_.size() < 2 && playing_) {
+    playing_ = false;
+    timer_.stop();
+  }
+}
+
+void RotationModel::addKeyframe() {
+  keys_.push_back(rotation_);
+  rebuildPath();
+  u_ = lastU();  // the playhead sits on the key just added
+  emit changed();
+}
+
+void RotationModel::insertKeyframe(int index, const Rotation& rotation) {
+  if (index < 0 || static_cast<std::size_t>(index) > keys_.size())
+    throw InputError("cannot insert a keyframe at position " + std::to_string(index));
+  keys_.insert(keys_.begin() + index, rotation);
+  rebuildPath();
+  emit changed();
+}
+
+void RotationModel::replaceKeyframe(int index, const Rotation& rotation) {
+  requireIndex(index, keys_.size(), "keyframe");
+  keys_[static_cast<std::size_t>(index)] = rotation;
+  rebuildPath();
+  emit changed();
+}
+
+void RotationModel::removeKeyframe(int index) {
+  requireIndex(index, keys_.size(), "keyframe");
+  keys_.erase(keys_.begin() + index);
+  rebuildPath();
+  emit changed();
+}
+
+void RotationModel::moveKeyframe(int from, int to) {
+  requireIndex(from, keys_.size(), "keyframe");
+  requireIndex(to, keys_.size(), "keyframe");
+  if (from == to) return;
+  const Rotation moved = keys_[static_cast<std::size_t>(from)];
+  keys_.erase(keys_.begin() + from);
+  keys_.insert(keys_.begin() + to, moved);
+  rebuildPath();
+  emit changed();
+}
+
+void RotationModel::setKeyframes(std::vector<Rotation> keys) {
+  keys_ = std::move(keys);
+  u_ = 0.0;
+  rebuildPath();
+  if (!keys_.empty()) showPlayhead();
+  emit changed();
+}
+
+void RotationModel::clearKeyframes() { setKeyframes({}); }
+
+void RotationModel::goToKeyframe(int index) {
+  requireIndex(index, keys_.size(), "keyframe");
+  u_ = static_cast<double>(index);
+  setRotationInternal(keys_[static_cast<std::size_t>(index)]);
+  emit changed();
+}
+
+// --- animation ---------------------------------------------------------------------------
+
+void RotationModel::setMethod(InterpolationMethod method) {
+  if (method == method_) return;
+  method_ = method;
+  if (path_) showPlayhead();
+  emit changed();
+}
+
+void RotationModel::setCompareAll(bool compare_all) {
+  if (compare_all == compare_all_) return;
+  compare_all_ = compare_all;
+  emit changed();
+}
+
+double RotationModel::lastU() const { return keys_.empty() ? 0.0 : static_cast<double>(keys_.size() - 1); }
+
+void RotationModel::play() {
+  if (keys_.size() < 2 || playing_) return;
+  if (u_ >= lastU()) u_ = 0.0;
+  playing_ = true;
+  clock_.start();
+  timer_.start();
+  showPlayhead();
+  emit changed();
+}
+
+void RotationModel::pause() {
+  if (!playing_) return;
+  playing_ = false;
+  timer_.stop();
+  emit changed();
+}
+
+void RotationModel::togglePlay() {
+  if (playing_) {
+    pause();
+  } else {
+    play();
+  }
+}
+
+void RotationModel::setLooping(bool loop) {
+  if (loop == looping_) return;
+  looping_ = loop;
+  emit changed();
+}
+
+void RotationModel::setSpeedSegmentsPerSecond(double speed) {
+  requireFinite(speed, "the animation speed");
+  if (!(speed > 0.0)) throw InputError("the animation speed must be positive, got " + std::to_string(speed));
+  speed_ = speed;
+  emit changed();
+}
+
+void RotationModel::setPlayheadU(double u) {
+  requireFinite(u, "the playhead position");
+  if (!path_) return;
+  u_ = std::clamp(u, 0.0, lastU());
+  showPlayhead();
+  emit changed();
+}
+
+void RotationModel::showPlayhead() {
+  if (!path_) return;
+  rotation_ = path_->evaluate(method_, u_);
+  // Euler-angle lerp moves the angles themselves; show them so the sliders glide.
+  euler_rad_ = method_ == InterpolationMethod::EulerLerp ? path_->eulerAnglesAt(u_) : rotation_.euler(sequence_).angles_rad;
+}
+
+void RotationModel::advanceSeconds(double dt_s) {
+  if (!path_ || keys_.size() < 2 || !std::isfinite(dt_s) || dt_s <= 0.0) return;
+  const double last = lastU();
+  double u = u_ + dt_s * speed_;
+  if (u >= last) {
+    if (looping_) {
+      u = std::fmod(u, last);
+    } else {
+      u = last;
+      playing_ = false;
+      timer_.stop();
+    }
+  }
+  u_ = u;
+  showPlayhead();
+  emit changed();
+}
+
+void RotationModel::onTick() {
+  const double dt_s = static_cast<double>(clock_.restart()) / 1000.0;
+  advanceSeconds(dt_s);
+}
+
+Rotation RotationModel::rotationAt(InterpolationMethod method, double u) const {
+  if (!path_) return Rotation::identity();
+  return path_->evaluate(method, u);
+}
+
+ViewState RotationModel::viewState() const {
+  ViewState s;
+  s.rotation = rotation_;
+  s.sequence = sequence_;
+  s.euler_angles_rad = euler_rad_;
+  s.gimbal_near_lock = gimbalNearLock();
+  s.gimbal_warning_band_rad = gimbal_band_rad_;
+  s.show_start_ghost = show_ghost_;
+  s.start_rotation = keys_.empty() ? Rotation::identity() : keys_.front();
+  s.keyframes = keys_;
+  s.animation_u = u_;
+  s.method = method_;
+  if (compare_all_) {
+    s.compared_methods.assign(std::begin(kAllInterpolationMethods), std::end(kAllInterpolationMethods));
+  } else {
+    s.compared_methods = {method_};
+  }
+  s.traced_body_axis = traced_axis_;
+  return s;
+}
+
+}  // namespace rotlab::ui

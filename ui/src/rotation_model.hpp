@@ -1,0 +1,143 @@
+#pragma once
+// RotationModel: the single source of truth of the explorer. Every editor and pane observes it
+// through its one changed() signal and edits it only through its setters. Each setter
+// validates its input: a refused value throws rotlab::InputError (or returns the message, for
+// text) and leaves the model untouched, so no NaN ever gets in. All angles in this interface
+// are radians (names say so); the widgets convert to degrees for people.
+
+#include "keyframe_interpolation.hpp"
+#include "scenes/view_state.hpp"
+
+#include <rotlab/rotlab.hpp>
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rotlab::ui {
+
+/// The presets of the "Presets" menu (issue 3, Controls).
+enum class Preset {
+  Identity,
+  Eighty_deg_about_111,   // 80 deg about (1,1,1), the lecture's exercise
+  GimbalLock,             // middle angle of the chosen sequence at its singular value
+  CameraHeadPitchRoll,    // switches to extrinsic yxz, eq. (7)
+  AircraftYawPitchRoll,   // switches to intrinsic ZYX, figure 3
+};
+std::string presetName(Preset preset);
+inline constexpr Preset kAllPresets[] = {Preset::Identity, Preset::Eighty_deg_about_111, Preset::GimbalLock,
+                                         Preset::CameraHeadPitchRoll, Preset::AircraftYawPitchRoll};
+
+class RotationModel : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit RotationModel(QObject* parent = nullptr);
+  ~RotationModel() override;
+
+  // --- the current rotation -------------------------------------------------------------
+  const Rotation& rotation() const { return rotation_; }
+  const EulerSequence& sequence() const { return sequence_; }
+  /// The angles of the chosen sequence as last edited (or extracted), radians.
+  const EulerAnglesRad& eulerAnglesRad() const { return euler_rad_; }
+  /// The full extraction of the current rotation in the chosen sequence (branches, lock).
+  EulerSolution eulerSolution() const;
+  bool gimbalNearLock() const;
+  double gimbalWarningBandRad() const { return gimbal_band_rad_; }
+
+  /// Sets the rotation from anywhere but the Euler sliders; the Euler angles are re-extracted.
+  void setRotation(const Rotation& rotation);
+  /// From the Euler editor: the angles are kept exactly as given (no jump between branches).
+  /// Throws InputError for a non-finite angle.
+  void setEulerAnglesRad(const EulerAnglesRad& angles_rad);
+  void setEulerAngleRad(int index, double angle_rad);
+  /// Changes the sequence; the angles are re-extracted for the same rotation.
+  void setSequence(const EulerSequence& sequence);
+  /// Throws InputError for a zero or non-finite quaternion (normalized otherwise).
+  void setQuaternion(const Quaternion& q);
+  /// Throws InputError for a zero or non-finite axis or a non-finite angle.
+  void setAxisAngle(const Vec3& axis, double angle_rad);
+  /// The library's text form; returns the InputError message on refusal (model unchanged).
+  std::optional<std::string> setFromText(const std::string& text);
+  void applyPreset(Preset preset);
+  /// Throws InputError for a negative or non-finite band.
+  void setGimbalWarningBandRad(double band_rad);
+
+  // --- display options ------------------------------------------------------------------
+  bool showStartGhost() const { return show_ghost_; }
+  void setShowStartGhost(bool show);
+  Axis tracedBodyAxis() const { return traced_axis_; }
+  void setTracedBodyAxis(Axis axis);
+
+  // --- keyframes --------------------------------------------------------------------------
+  const std::vector<Rotation>& keyframes() const { return keys_; }
+  void addKeyframe();                           // appends the current rotation
+  void insertKeyframe(int index, const Rotation& rotation);
+  void replaceKeyframe(int index, const Rotation& rotation);  // throws InputError for a bad index
+  void removeKeyframe(int index);
+  void moveKeyframe(int from, int to);
+  void setKeyframes(std::vector<Rotation> keys);
+  void clearKeyframes();
+  /// Makes key `index` the current rotation (and puts the playhead on it).
+  void goToKeyframe(int index);
+
+  // --- animation --------------------------------------------------------------------------
+  InterpolationMethod method() const { return method_; }
+  void setMethod(InterpolationMethod method);
+  bool compareAll() const { return compare_all_; }
+  void setCompareAll(bool compare_all);
+  bool isPlaying() const { return playing_; }
+  void play();   // needs at least two keys; from the start if the playhead is at the end
+  void pause();
+  void togglePlay();
+  bool looping() const { return looping_; }
+  void setLooping(bool loop);
+  /// Playback speed in keyframe segments per second (1 = one key to the next per second).
+  double speedSegmentsPerSecond() const { return speed_; }
+  void setSpeedSegmentsPerSecond(double speed);  // throws InputError unless finite and > 0
+  double playheadU() const { return u_; }
+  double lastU() const;  // keys - 1 (0 without keys)
+  /// Scrubbing: moves the playhead (clamped to [0, lastU()]) and shows that rotation.
+  void setPlayheadU(double u);
+  /// Advances the animation by a time step, as the timer does (for tests and exports).
+  void advanceSeconds(double dt_s);
+  /// The rotation at playhead u for a method (current keys and sequence); identity if none.
+  Rotation rotationAt(InterpolationMethod method, double u) const;
+
+  ViewState viewState() const;
+
+ signals:
+  /// Anything changed. Observers re-read what they show.
+  void changed();
+
+ private:
+  void rebuildPath();
+  void showPlayhead();  // sets rotation and angles from the playhead
+  void setRotationInternal(const Rotation& rotation);
+  void onTick();
+
+  Rotation rotation_;
+  EulerSequence sequence_ = EulerSequence::parse("ZXZ");
+  EulerAnglesRad euler_rad_{0.0, 0.0, 0.0};
+  double gimbal_band_rad_;
+  bool show_ghost_ = true;
+  Axis traced_axis_ = Axis::X;
+
+  std::vector<Rotation> keys_;
+  std::unique_ptr<KeyframePath> path_;
+  InterpolationMethod method_ = InterpolationMethod::Slerp;
+  bool compare_all_ = false;
+  bool playing_ = false;
+  bool looping_ = true;
+  double speed_ = 0.5;
+  double u_ = 0.0;
+  QTimer timer_;
+  QElapsedTimer clock_;
+};
+
+}  // namespace rotlab::ui

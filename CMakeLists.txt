@@ -17,7 +17,9 @@ option(ROTLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
 # Warnings for project code only (applied per target through this interface library).
 add_library(rotlab_warnings INTERFACE)
-target_compile_options(rotlab_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+target_compile_options(rotlab_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+  # GCC 12 at -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329).
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 if(ROTLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -1,0 +1,10 @@
+# Scene tests (label gui): each VTK scene rendered offscreen in a plain vtkRenderWindow and
+# checked by pixel statistics. Needs an X display: CTest runs it under xvfb-run. Set
+# ROTLAB_SCENE_PNG_DIR=<dir> to keep the rendered images for a look.
+find_package(VTK REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 IOImage)
+add_executable(test_gui_scenes scenes_test.cpp)
+target_link_libraries(test_gui_scenes PRIVATE rotlab::ui GTest::gtest GTest::gtest_main rotlab_warnings)
+vtk_module_autoinit(TARGETS test_gui_scenes MODULES ${VTK_LIBRARIES})
+add_test(NAME gui_scenes
+  COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_gui_scenes>)
+set_tests_properties(gui_scenes PROPERTIES LABELS gui TIMEOUT 300)

@@ -1,0 +1,245 @@
+// The Euler gimbal pane: three nested rings, one per angle of the chosen sequence, read
+// intrinsically (R = R_A(a) R_B(b) R_C(c)): the outer ring turns by a about the fixed axis A,
+// the middle ring sits in it and turns by b about its axis B, the inner ring turns by c about
+// C and carries the aircraft. Each ring lies in the plane of its own axis and its child's
+// pivot axis, as in a physical gimbal. At the singular middle angle the outer axis A and the
+// inner axis C coincide (gimbal lock): those two rings are highlighted.
+
+#include "scenes/aircraft_model.hpp"
+#include "scenes/scene.hpp"
+#include "scenes/scene_factories.hpp"
+#include "scenes/vtk_util.hpp"
+
+#include <vtkActor.h>
+#include <vtkAssembly.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <array>
+#include <cmath>
+
+namespace rotlab::ui::detail {
+namespace {
+
+constexpr std::array<double, 3> kRingRadius = {1.0, 0.86, 0.72};
+constexpr double kAircraftScale = 0.84;
+
+// A ring of elliptical cross-section (radial half-thickness a, half-width b along the
+// normal) around the local z axis, with analytic normals. Built once per ring.
+vtkSmartPointer<vtkPolyData> ringMesh(double radius, double a, double b) {
+  const int nu = 120, nv = 14;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto normals = vtkSmartPointer<vtkFloatArray>::New();
+  normals->SetNumberOfComponents(3);
+  normals->SetName("Normals");
+  for (int i = 0; i < nu; ++i) {
+    const double u = 2.0 * kPi * i / nu;
+    for (int j = 0; j < nv; ++j) {
+      const double v = 2.0 * kPi * j / nv;
+      points->InsertNextPoint((radius + a * std::cos(v)) * std::cos(u),
+                              (radius + a * std::cos(v)) * std::sin(u), b * std::sin(v));
+      Vec3 n(std::cos(v) / a * std::cos(u), std::cos(v) / a * std::sin(u), std::sin(v) / b);
+      n = glm::normalize(n);
+      normals->InsertNextTuple3(n.x, n.y, n.z);
+    }
+  }
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const vtkIdType p00 = i * nv + j, p01 = i * nv + (j + 1) % nv;
+      const vtkIdType p10 = ((i + 1) % nu) * nv + j, p11 = ((i + 1) % nu) * nv + (j + 1) % nv;
+      const vtkIdType t1[3] = {p00, p10, p11};
+      const vtkIdType t2[3] = {p00, p11, p01};
+      polys->InsertNextCell(3, t1);
+      polys->InsertNextCell(3, t2);
+    }
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(points);
+  data->SetPolys(polys);
+  data->GetPointData()->SetNormals(normals);
+  return data;
+}
+
+vtkSmartPointer<vtkPolyData> sphereMesh(double radius) {
+  auto s = vtkSmartPointer<vtkSphereSource>::New();
+  s->SetRadius(radius);
+  s->SetThetaResolution(16);
+  s->SetPhiResolution(12);
+  s->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(s->GetOutput());
+  return out;
+}
+
+// The rotation taking local x, y, z to the axes p, q and n = p x q (all coordinate axes).
+Mat3 planeFrame(Axis p, Axis q) {
+  const Vec3 x = axisVector(p), y = axisVector(q), z = glm::cross(x, y);
+  Mat3 m(1.0);
+  for (int row = 0; row < 3; ++row) {
+    set(m, row, 0, x[row]);
+    set(m, row, 1, y[row]);
+    set(m, row, 2, z[row]);
+  }
+  return m;
+}
+
+Axis otherAxis(Axis a, Axis b) { return static_cast<Axis>(3 - static_cast<int>(a) - static_cast<int>(b)); }
+
+// Muted versions of the axis colours: the rings must not compete with the highlight.
+Rgb ringRgb(Axis a) {
+  switch (a) {
+    case Axis::X: return {0.80, 0.32, 0.32};
+    case Axis::Y: return {0.34, 0.72, 0.38};
+    case Axis::Z: return {0.36, 0.50, 0.88};
+  }
+  return {0.7, 0.7, 0.7};
+}
+
+class GimbalScene final : public Scene {
+ public:
+  GimbalScene() {
+    styleRenderer(renderer_);
+    renderer_->AddActor(aircraft_.prop());
+    auto pivot = sphereMesh(0.035);
+    for (std::size_t k = 0; k < 3; ++k) {
+      rings_[k] = makeActor(ringMesh(kRingRadius[k], 0.022, 0.045), {0.7, 0.7, 0.7}, 1.0, 0.4);
+      rings_[k]->SetUserMatrix(vtkSmartPointer<vtkMatrix4x4>::New());
+      renderer_->AddActor(rings_[k]);
+      axles_[k] = makePolylineData();
+      axle_actors_[k] = makeActor(axles_[k], {0.7, 0.7, 0.7}, 1.0, 0.0);
+      axle_actors_[k]->GetProperty()->SetLineWidth(3.0);
+      axle_actors_[k]->GetProperty()->SetLighting(false);
+      renderer_->AddActor(axle_actors_[k]);
+      for (std::size_t e = 0; e < 2; ++e) {
+        pivots_[k][e] = makeActor(pivot, {0.75, 0.75, 0.78}, 1.0, 0.5);
+        pivots_[k][e]->SetUserMatrix(vtkSmartPointer<vtkMatrix4x4>::New());
+        renderer_->AddActor(pivots_[k][e]);
+      }
+      labels_[k] = makeLabel("", kTextRgb, 13, true);
+      renderer_->AddActor(labels_[k]);
+    }
+    renderer_->AddViewProp(caption_);
+    notice_->GetTextProperty()->SetJustificationToCentered();
+    notice_->GetPositionCoordinate()->SetValue(0.5, 0.03);
+    renderer_->AddViewProp(notice_);
+    resetCamera();
+    update(ViewState{});
+  }
+
+  vtkRenderer* renderer() const override { return renderer_; }
+  std::string title() const override { return "Euler gimbals"; }
+
+  void resetCamera() override {
+    auto* camera = renderer_->GetActiveCamera();
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetPosition(3.1, -3.3, 2.1);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetViewAngle(30.0);
+    renderer_->ResetCameraClippingRange(-1.5, 1.5, -1.5, 1.5, -1.5, 1.5);
+  }
+
+  void update(const ViewState& state) override {
+    // The angles as edited, unless they do not describe the current rotation (then the
+    // library's extraction, primary branch).
+    EulerAnglesRad angles = state.euler_angles_rad;
+    const bool finite = std::isfinite(angles[0]) && std::isfinite(angles[1]) && std::isfinite(angles[2]);
+    if (!finite || !Rotation::fromEuler(state.sequence, angles).isApprox(state.rotation, 1e-6))
+      angles = state.rotation.euler(state.sequence).angles_rad;
+
+    // An extrinsic sequence abc is drawn as its intrinsic equivalent CBA with the angles
+    // reversed (euler.hpp): a gimbal is a chain of moving axes.
+    const EulerSequence seq = state.sequence.isIntrinsic() ? state.sequence : state.sequence.reversedKind();
+    const EulerAnglesRad a = state.sequence.isIntrinsic() ? angles : EulerAnglesRad{angles[2], angles[1], angles[0]};
+    const std::array<Axis, 3> axis = {seq.axis(0), seq.axis(1), seq.axis(2)};
+
+    // Frames: the fixed frame, then each ring's frame after its own rotation.
+    std::array<Mat3, 4> frame;
+    frame[0] = Mat3(1.0);
+    for (std::size_t k = 0; k < 3; ++k) frame[k + 1] = frame[k] * basicRotation(axis[k], a[k]);
+
+    const bool lock = state.gimbal_near_lock;
+    // Ring planes: outer (A, B), middle (B, C), inner (C, the axis other than B and C).
+    const std::array<Axis, 3> partner = {axis[1], axis[2], otherAxis(axis[1], axis[2])};
+    const std::array<const char*, 3> order = {"1st", "2nd", "3rd"};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const bool highlighted = lock && k != 1;  // outer and inner axes coincide
+      const Rgb color = highlighted ? kGimbalLockHighlightRgb : ringRgb(axis[k]);
+      rings_[k]->GetProperty()->SetColor(color[0], color[1], color[2]);
+      setMatrix(rings_[k]->GetUserMatrix(), frame[k + 1] * planeFrame(axis[k], partner[k]));
+      rings_[k]->GetUserMatrix()->Modified();
+
+      // The axle: ring k turns about axis[k] of its parent's frame, pivoting on the parent
+      // ring (or, for the outer ring, on the fixed stand just outside it).
+      const Vec3 dir = frame[k] * axisVector(axis[k]);
+      const double reach = k == 0 ? 1.16 : kRingRadius[k - 1];
+      setPolylines(axles_[k], {{-reach * dir, reach * dir}});
+      const Rgb axle_color = highlighted ? kGimbalLockHighlightRgb : worldAxisRgb(axis[k]);
+      axle_actors_[k]->GetProperty()->SetColor(axle_color[0], axle_color[1], axle_color[2]);
+      for (std::size_t e = 0; e < 2; ++e) {
+        const double sign = e == 0 ? 1.0 : -1.0;
+        setMatrix(pivots_[k][e]->GetUserMatrix(), Mat3(1.0), Vec3(1.0), sign * kRingRadius[k] * dir);
+        pivots_[k][e]->GetUserMatrix()->Modified();
+      }
+      // Label on the ring, a quarter of the way between its axis and its partner.
+      const Vec3 local = std::cos(kPi / 5.0) * axisVector(axis[k]) + std::sin(kPi / 5.0) * axisVector(partner[k]);
+      setLabelPosition(labels_[k], (kRingRadius[k] + 0.09) * (frame[k + 1] * local));
+      std::string text = order[k];
+      text += ' ';
+      text += axisLetter(axis[k]);
+      text += ": ";
+      text += formatDeg(a[k]);
+      labels_[k]->SetInput(text.c_str());
+      labels_[k]->GetTextProperty()->SetColor(highlighted ? kGimbalLockHighlightRgb[0] : kTextRgb[0],
+                                              highlighted ? kGimbalLockHighlightRgb[1] : kTextRgb[1],
+                                              highlighted ? kGimbalLockHighlightRgb[2] : kTextRgb[2]);
+    }
+    aircraft_.setPose(frame[3], kAircraftScale);
+
+    std::string text = concat({"Euler gimbals: ", seq.description(), "\nangles ", formatDeg(a[0]), ", ",
+                               formatDeg(a[1]), ", ", formatDeg(a[2])});
+    if (state.sequence.isExtrinsic())
+      text += concat({"\n= ", state.sequence.description(), "\n   ", formatDeg(angles[0]), ", ",
+                      formatDeg(angles[1]), ", ", formatDeg(angles[2]),
+                      " (the intrinsic equivalent,\n   angles reversed)"});
+    text += "\nouter ring: 1st rotation; inner: the aircraft";
+    caption_->SetInput(text.c_str());
+
+    notice_->SetVisibility(lock);
+    if (lock) {
+      const auto singular = seq.singularMiddleAnglesRad();
+      const double nearest = std::abs(a[1] - singular[0]) < std::abs(a[1] - singular[1]) ? singular[0] : singular[1];
+      const std::string n =
+          concat({"GIMBAL LOCK: middle angle ", formatDeg(a[1]), " (near ", formatDeg(nearest, 0), ")\nouter ",
+                  std::string(1, axisLetter(axis[0])), " and inner ", std::string(1, axisLetter(axis[2])),
+                  " rings turn about one axis:\na degree of freedom is lost"});
+      notice_->SetInput(n.c_str());
+    }
+  }
+
+ private:
+  vtkSmartPointer<vtkRenderer> renderer_ = vtkSmartPointer<vtkRenderer>::New();
+  AircraftProp aircraft_;
+  std::array<vtkSmartPointer<vtkActor>, 3> rings_;
+  std::array<vtkSmartPointer<vtkPolyData>, 3> axles_;
+  std::array<vtkSmartPointer<vtkActor>, 3> axle_actors_;
+  std::array<std::array<vtkSmartPointer<vtkActor>, 2>, 3> pivots_;
+  std::array<vtkSmartPointer<vtkTextActor>, 3> labels_;
+  vtkSmartPointer<vtkTextActor> caption_ = makeCaption(Corner::TopLeft, kTextRgb, 13);
+  vtkSmartPointer<vtkTextActor> notice_ = makeCaption(Corner::BottomLeft, kGimbalLockHighlightRgb, 14, true);
+};
+
+}  // namespace
+
+std::unique_ptr<Scene> makeGimbalScene() { return std::make_unique<GimbalScene>(); }
+
+}  // namespace rotlab::ui::detail

@@ -1,0 +1,55 @@
+#include "scenes/scene.hpp"
+
+#include "scenes/scene_factories.hpp"
+
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+
+namespace rotlab::ui {
+
+Scene::~Scene() = default;
+
+std::unique_ptr<Scene> makeScene(PaneKind kind) {
+  switch (kind) {
+    case PaneKind::Aircraft: return std::make_unique<AircraftScene>();
+    case PaneKind::Gimbal: return detail::makeGimbalScene();
+    case PaneKind::Axis: return detail::makeAxisScene();
+    case PaneKind::Sphere: return detail::makeSphereScene();
+  }
+  return std::make_unique<AircraftScene>();
+}
+
+void addSceneToWindow(Scene& scene, vtkRenderWindow* window) {
+  window->AddRenderer(scene.renderer());
+  for (vtkRenderer* inset : scene.insetRenderers()) window->AddRenderer(inset);
+}
+
+void removeSceneFromWindow(Scene& scene, vtkRenderWindow* window) {
+  for (vtkRenderer* inset : scene.insetRenderers()) window->RemoveRenderer(inset);
+  window->RemoveRenderer(scene.renderer());
+}
+
+Rgb methodColor(InterpolationMethod method) {
+  // Five hues far apart (and none the gimbal highlight's orange nor the axis' magenta).
+  switch (method) {
+    case InterpolationMethod::Slerp: return {0.95, 0.15, 0.15};       // red
+    case InterpolationMethod::Nlerp: return {0.15, 0.85, 0.95};       // cyan
+    case InterpolationMethod::EulerLerp: return {0.25, 0.85, 0.20};   // green
+    case InterpolationMethod::MatrixLerp: return {0.98, 0.85, 0.10};  // yellow
+    case InterpolationMethod::Squad: return {0.60, 0.35, 1.00};       // violet
+  }
+  return {1.0, 1.0, 1.0};
+}
+
+std::string methodName(InterpolationMethod method) {
+  switch (method) {
+    case InterpolationMethod::Slerp: return "slerp";
+    case InterpolationMethod::Nlerp: return "nlerp";
+    case InterpolationMethod::EulerLerp: return "Euler-angle lerp";
+    case InterpolationMethod::MatrixLerp: return "matrix lerp";
+    case InterpolationMethod::Squad: return "SQUAD";
+  }
+  return "?";
+}
+
+}  // namespace rotlab::ui

@@ -1,0 +1,445 @@
+// The sphere pane: where the traced body axis (the nose by default) points during the
+// keyframe animation, for each compared interpolation method, on the unit sphere; with marks
+// at equal time steps (their spacing shows the speed) and, in an inset, the quaternion path
+// itself inside S^3 drawn as the ball of vector parts.
+//
+// Method by method (lecture eq. 39-42 and the spline remark):
+//  - slerp: the great arc of figure 7 at constant speed;
+//  - nlerp: the same arc, faster in the middle of each segment;
+//  - Euler-angle lerp: each key's angles in the ViewState's sequence (primary branch), lerped
+//    component-wise, rebuilt into a rotation;
+//  - matrix lerp: (1 - t) R0 + t R1 is not a rotation (eq. 39); the trace on the sphere is its
+//    nearest rotation (nearestRotation) applied to the axis, and the faint chord inside the
+//    sphere is the raw lerped matrix applied to the axis;
+//  - SQUAD: the C1 spline (QuaternionSpline), drawn when there are more than two keys.
+// Keys are sign-aligned along the animation (q_{i+1} . q_i >= 0) so every quaternion path is
+// continuous in S^3; the inset shows the hemisphere w >= 0 solid and w < 0 dashed.
+
+#include "scenes/scene.hpp"
+#include "scenes/scene_factories.hpp"
+#include "scenes/vtk_util.hpp"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkTubeFilter.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+
+namespace rotlab::ui::detail {
+namespace {
+
+constexpr int kSamplesPerSegment = 48;
+constexpr int kMarksPerSegment = 8;  // marks at t = 0, 1/8, ..., 1 of every segment
+constexpr Rgb kGreyAxisRgb = {0.72, 0.74, 0.78};
+constexpr std::size_t kMethodCount = std::size(kAllInterpolationMethods);
+
+vtkSmartPointer<vtkSphereSource> sphereSource(double radius, int resolution) {
+  auto s = vtkSmartPointer<vtkSphereSource>::New();
+  s->SetRadius(radius);
+  s->SetThetaResolution(resolution);
+  s->SetPhiResolution(resolution);
+  return s;
+}
+
+struct Tube {
+  vtkSmartPointer<vtkPolyData> line = makePolylineData();
+  vtkSmartPointer<vtkTubeFilter> tube = vtkSmartPointer<vtkTubeFilter>::New();
+  vtkSmartPointer<vtkActor> actor;
+  Tube(double radius, const Rgb& color, double opacity = 1.0) {
+    tube->SetInputData(line);
+    tube->SetRadius(radius);
+    tube->SetNumberOfSides(8);
+    actor = makeActor(line, color, opacity, 0.3);
+    actor->GetMapper()->SetInputConnection(tube->GetOutputPort());
+  }
+  void set(const std::vector<std::vector<Vec3>>& lines) { setPolylines(line, lines); }
+};
+
+// Spheres at points: one glyph mapper, so a new set of points costs almost nothing.
+struct Dots {
+  vtkSmartPointer<vtkPolyData> points = vtkSmartPointer<vtkPolyData>::New();
+  vtkSmartPointer<vtkActor> actor = vtkSmartPointer<vtkActor>::New();
+  Dots(double radius, const Rgb& color) {
+    points->SetPoints(vtkSmartPointer<vtkPoints>::New());
+    auto mapper = vtkSmartPointer<vtkGlyph3DMapper>::New();
+    mapper->SetInputData(points);
+    mapper->SetSourceConnection(sphereSource(radius, 12)->GetOutputPort());
+    mapper->ScalingOff();
+    mapper->OrientOff();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+    actor->GetProperty()->SetSpecular(0.3);
+  }
+  void set(const std::vector<Vec3>& where) {
+    auto p = vtkSmartPointer<vtkPoints>::New();
+    for (const Vec3& v : where) p->InsertNextPoint(v.x, v.y, v.z);
+    points->SetPoints(p);
+    points->Modified();
+  }
+};
+
+// One method's path sampled along the whole animation.
+struct Path {
+  std::vector<Quaternion> q;       // sign-continuous
+  std::vector<Vec3> raw_chord;     // matrix lerp only: the raw lerped matrix times the axis
+};
+
+struct Keys {
+  std::vector<Quaternion> aligned;  // q_{i+1} . q_i >= 0
+  std::vector<Mat3> matrices;
+  std::vector<EulerAnglesRad> euler_rad;
+};
+
+Keys prepareKeys(const std::vector<Rotation>& rotations, const EulerSequence& seq) {
+  Keys k;
+  for (const Rotation& r : rotations) {
+    Quaternion q = r.quaternion();
+    if (!k.aligned.empty() && dot(k.aligned.back(), q) < 0.0) q = -q;
+    k.aligned.push_back(q);
+    k.matrices.push_back(r.matrix());
+    k.euler_rad.push_back(r.euler(seq).angles_rad);
+  }
+  return k;
+}
+
+// The method's quaternion at parameter u in [0, n-1] (and the raw matrix for matrix lerp).
+Quaternion evaluate(InterpolationMethod method, const Keys& keys, const EulerSequence& seq,
+                    const std::optional<QuaternionSpline>& spline, double u, Mat3* raw_matrix) {
+  const auto last = static_cast<double>(keys.aligned.size() - 1);
+  u = std::clamp(u, 0.0, last);
+  const auto i = static_cast<std::size_t>(std::min(std::floor(u), last - 1.0));
+  const double t = u - static_cast<double>(i);
+  switch (method) {
+    case InterpolationMethod::Slerp: return slerp(keys.aligned[i], keys.aligned[i + 1], t);
+    case InterpolationMethod::Nlerp: return nlerp(keys.aligned[i], keys.aligned[i + 1], t);
+    case InterpolationMethod::EulerLerp:
+      return eulerToQuaternion(seq, lerpEulerAngles(keys.euler_rad[i], keys.euler_rad[i + 1], t));
+    case InterpolationMethod::MatrixLerp: {
+      const LerpedMatrix m = lerpMatrices(keys.matrices[i], keys.matrices[i + 1], t);
+      if (raw_matrix != nullptr) *raw_matrix = m.matrix;
+      return nearestRotation(m.matrix).quaternion;
+    }
+    case InterpolationMethod::Squad:
+      if (spline) return spline->evaluate(u);
+      return slerp(keys.aligned[i], keys.aligned[i + 1], t);
+  }
+  return Quaternion::identity();
+}
+
+std::size_t methodIndex(InterpolationMethod m) { return static_cast<std::size_t>(m); }
+
+class SphereScene final : public Scene {
+ public:
+  SphereScene() {
+    styleRenderer(renderer_);
+    auto sphere = makeActor(nullptr, {0.55, 0.62, 0.75}, 0.16, 0.1);
+    sphere->GetMapper()->SetInputConnection(sphereSource(1.0, 64)->GetOutputPort());
+    renderer_->AddActor(sphere);
+    // Lat/long grid every 30 deg (the equator brighter).
+    std::vector<std::vector<Vec3>> grid, equator;
+    for (int lon = 0; lon < 12; ++lon) {
+      std::vector<Vec3> line;
+      const double a = degToRad(30.0 * lon);
+      for (int j = 0; j <= 60; ++j) {
+        const double lat = degToRad(-90.0 + 3.0 * j);
+        line.emplace_back(std::cos(lat) * std::cos(a), std::cos(lat) * std::sin(a), std::sin(lat));
+      }
+      grid.push_back(line);
+    }
+    for (int lat_deg = -60; lat_deg <= 60; lat_deg += 30) {
+      std::vector<Vec3> line;
+      const double lat = degToRad(lat_deg);
+      for (int j = 0; j <= 120; ++j) {
+        const double a = 2.0 * kPi * j / 120;
+        line.emplace_back(std::cos(lat) * std::cos(a), std::cos(lat) * std::sin(a), std::sin(lat));
+      }
+      (lat_deg == 0 ? equator : grid).push_back(line);
+    }
+    for (const auto& [lines, opacity] : {std::pair{grid, 0.30}, std::pair{equator, 0.6}}) {
+      auto data = makePolylineData();
+      setPolylines(data, lines);
+      auto actor = makeActor(data, {0.80, 0.84, 0.90}, opacity, 0.0);
+      actor->GetProperty()->SetLighting(false);
+      renderer_->AddActor(actor);
+    }
+    // World axes in grey: the saturated colours belong to the methods here.
+    auto world_arrow = makeArrowData(0.006, 0.02, 0.07);
+    for (int i = 0; i < 3; ++i) {
+      const Axis a = static_cast<Axis>(i);
+      auto arrow = makeActor(world_arrow, kGreyAxisRgb, 0.8, 0.0);
+      setArrow(arrow, Vec3(0.0), 1.3 * axisVector(a));
+      renderer_->AddActor(arrow);
+      auto label = makeLabel(std::string(1, axisLetter(a)), kTextRgb, 14, true);
+      setLabelPosition(label, 1.4 * axisVector(a));
+      renderer_->AddActor(label);
+    }
+
+    for (std::size_t m = 0; m < kMethodCount; ++m) {
+      const Rgb c = methodColor(kAllInterpolationMethods[m]);
+      // Coinciding paths (slerp and nlerp share their arcs) stay visible: each method gets a
+      // slightly larger radius and a thinner tube than the one before it.
+      traces_.emplace_back(0.017 - 0.0022 * static_cast<double>(m), c);
+      marks_.emplace_back(0.022, c);
+      beads_.emplace_back(0.042, c);
+      chords_.emplace_back(0.005, c, 0.45);
+      s3_solid_.emplace_back(0.012, c);
+      s3_dashed_.emplace_back(0.008, c);
+      legend_.push_back(makeCaption(Corner::TopRight, c, 12, true));
+    }
+    for (std::size_t m = 0; m < kMethodCount; ++m) {
+      for (auto* a : {traces_[m].actor.Get(), marks_[m].actor.Get(), beads_[m].actor.Get(), chords_[m].actor.Get()})
+        renderer_->AddActor(a);
+      renderer_->AddViewProp(legend_[m]);
+    }
+    renderer_->AddActor(keys_.actor);
+    renderer_->AddActor(current_.actor);
+    current_label_ = makeLabel("", kTextRgb, 14, true);
+    renderer_->AddActor(current_label_);
+    renderer_->AddViewProp(caption_);
+
+    // The S^3 inset (bottom right), sharing the main camera.
+    inset_->SetViewport(0.64, 0.0, 1.0, 0.40);
+    inset_->SetBackground(0.07, 0.08, 0.11);
+    inset_->SetActiveCamera(renderer_->GetActiveCamera());
+    inset_->SetUseFXAA(true);
+    auto ball = makeActor(nullptr, {0.6, 0.65, 0.8}, 0.12, 0.0);
+    ball->GetMapper()->SetInputConnection(sphereSource(1.0, 40)->GetOutputPort());
+    inset_->AddActor(ball);
+    auto ball_rim = makePolylineData();
+    std::vector<std::vector<Vec3>> rims(3);
+    for (int j = 0; j <= 120; ++j) {
+      const double a = 2.0 * kPi * j / 120;
+      rims[0].emplace_back(std::cos(a), std::sin(a), 0.0);
+      rims[1].emplace_back(std::cos(a), 0.0, std::sin(a));
+      rims[2].emplace_back(0.0, std::cos(a), std::sin(a));
+    }
+    setPolylines(ball_rim, rims);
+    auto rim_actor = makeActor(ball_rim, {0.7, 0.74, 0.82}, 0.45, 0.0);
+    rim_actor->GetProperty()->SetLighting(false);
+    inset_->AddActor(rim_actor);
+    for (int i = 0; i < 3; ++i) {
+      const Axis a = static_cast<Axis>(i);
+      auto label = makeLabel(std::string(1, axisLetter(a)), kTextRgb, 12);
+      setLabelPosition(label, 1.12 * axisVector(a));
+      inset_->AddActor(label);
+    }
+    for (std::size_t m = 0; m < kMethodCount; ++m) {
+      inset_->AddActor(s3_solid_[m].actor);
+      inset_->AddActor(s3_dashed_[m].actor);
+    }
+    q_dot_.actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
+    minus_q_dot_.actor->GetProperty()->SetRepresentationToWireframe();
+    inset_->AddActor(q_dot_.actor);
+    inset_->AddActor(minus_q_dot_.actor);
+    q_label_ = makeLabel("q", kTextRgb, 13, true);
+    minus_q_label_ = makeLabel("-q", kTextRgb, 13, true);
+    inset_->AddActor(q_label_);
+    inset_->AddActor(minus_q_label_);
+    inset_caption_->SetInput(
+        "S\xC2\xB3: vector part of q in the ball\n"
+        "solid w \xE2\x89\xA5 0, dashed w < 0");
+    inset_->AddViewProp(inset_caption_);
+    resetCamera();
+    update(ViewState{});
+  }
+
+  vtkRenderer* renderer() const override { return renderer_; }
+  std::vector<vtkRenderer*> insetRenderers() const override { return {inset_.Get()}; }
+  std::string title() const override { return "Sphere"; }
+
+  void resetCamera() override {
+    auto* camera = renderer_->GetActiveCamera();
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetPosition(2.75, -3.5, 2.15);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetViewAngle(30.0);
+    renderer_->ResetCameraClippingRange(-1.5, 1.5, -1.5, 1.5, -1.5, 1.5);
+  }
+
+  void update(const ViewState& state) override {
+    const bool animated = state.keyframes.size() >= 2;
+    std::vector<Rotation> keys = animated ? state.keyframes
+                                          : std::vector<Rotation>{state.start_rotation, state.rotation};
+    std::vector<InterpolationMethod> methods = state.compared_methods;
+    if (methods.empty()) methods.push_back(state.method);
+    const Vec3 body_axis = axisVector(state.traced_body_axis);
+
+    if (!cached_ || !sameInputs(keys, methods, state)) {
+      rebuildPaths(keys, methods, state.sequence, body_axis);
+      cached_keys_ = keys;
+      cached_methods_ = methods;
+      cached_sequence_ = state.sequence;
+      cached_axis_ = state.traced_body_axis;
+      cached_ = true;
+    }
+
+    // Beads: where each method is at the playhead (only meaningful while animating).
+    const double u = animated ? std::clamp(state.animation_u, 0.0, static_cast<double>(keys.size() - 1)) : 1.0;
+    const Keys k = prepareKeys(keys, state.sequence);
+    std::optional<QuaternionSpline> spline;
+    if (keys.size() > 2) spline.emplace(k.aligned);
+    for (std::size_t m = 0; m < kMethodCount; ++m) beads_[m].actor->SetVisibility(false);
+    if (animated) {
+      for (InterpolationMethod method : methods) {
+        if (method == InterpolationMethod::Squad && !spline) continue;
+        const std::size_t m = methodIndex(method);
+        const Quaternion q = evaluate(method, k, state.sequence, spline, u, nullptr);
+        beads_[m].set({radiusOf(method, methods) * q.rotate(body_axis)});
+        beads_[m].actor->SetVisibility(true);
+      }
+    }
+    const Vec3 now = state.rotation.apply(body_axis);
+    current_.set({now});
+    setLabelPosition(current_label_, 1.16 * now);
+    const char* axis_names[] = {"nose", "body y", "body z"};
+    current_label_->SetInput(axis_names[static_cast<int>(state.traced_body_axis)]);
+
+    const Quaternion q = state.rotation.quaternion();
+    q_dot_.set({q.vector()});
+    minus_q_dot_.set({-q.vector()});
+    setLabelPosition(q_label_, q.vector() + Vec3(0.0, 0.0, 0.13));
+    setLabelPosition(minus_q_label_, -q.vector() + Vec3(0.0, 0.0, 0.13));
+
+    const char* traced_names[] = {"nose (body x)", "body y axis", "body z axis"};
+    std::string text = concat({"Sphere: the ", traced_names[static_cast<int>(state.traced_body_axis)]});
+    text += animated ? concat({"\nalong ", std::to_string(keys.size()), " keyframes"})
+                     : std::string("\nfrom the start to now (no keyframes)");
+    text += "\nmarks at equal time steps";
+    caption_->SetInput(text.c_str());
+  }
+
+ private:
+  bool sameInputs(const std::vector<Rotation>& keys, const std::vector<InterpolationMethod>& methods,
+                  const ViewState& state) const {
+    if (keys.size() != cached_keys_.size() || methods != cached_methods_ ||
+        !(state.sequence == cached_sequence_) || state.traced_body_axis != cached_axis_)
+      return false;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (!(keys[i].quaternion() == cached_keys_[i].quaternion())) return false;
+    return true;
+  }
+
+  double radiusOf(InterpolationMethod method, const std::vector<InterpolationMethod>&) const {
+    return 1.0 + 0.014 * static_cast<double>(methodIndex(method));
+  }
+
+  void rebuildPaths(const std::vector<Rotation>& keys, const std::vector<InterpolationMethod>& methods,
+                    const EulerSequence& seq, const Vec3& body_axis) {
+    const Keys k = prepareKeys(keys, seq);
+    std::optional<QuaternionSpline> spline;
+    if (keys.size() > 2) spline.emplace(k.aligned);
+    const int segments = static_cast<int>(keys.size()) - 1;
+
+    std::vector<Vec3> key_points;
+    for (const Rotation& r : keys) key_points.push_back(r.apply(body_axis));
+    keys_.set(key_points);
+
+    for (std::size_t m = 0; m < kMethodCount; ++m) {
+      for (vtkProp* a : std::initializer_list<vtkProp*>{traces_[m].actor, marks_[m].actor, chords_[m].actor,
+                                                          s3_solid_[m].actor, s3_dashed_[m].actor, legend_[m]})
+        a->SetVisibility(false);
+    }
+    int legend_row = 0;
+    for (InterpolationMethod method : methods) {
+      const std::size_t m = methodIndex(method);
+      std::string entry = "-- " + methodName(method);
+      if (method == InterpolationMethod::Squad && !spline) {
+        entry += " (3+ keys)";
+      } else {
+        const double radius = radiusOf(method, methods);
+        std::vector<Vec3> trace, chord, marks;
+        std::vector<Quaternion> qs;
+        for (int j = 0; j <= segments * kSamplesPerSegment; ++j) {
+          const double u = static_cast<double>(j) / kSamplesPerSegment;
+          Mat3 raw(1.0);
+          Quaternion q = evaluate(method, k, seq, spline, u, &raw);
+          if (!qs.empty() && dot(qs.back(), q) < 0.0) q = -q;  // continuous in S^3
+          qs.push_back(q);
+          trace.push_back(radius * q.rotate(body_axis));
+          if (method == InterpolationMethod::MatrixLerp) chord.push_back(raw * body_axis);
+          if (j % (kSamplesPerSegment / kMarksPerSegment) == 0) marks.push_back(trace.back());
+        }
+        traces_[m].set({trace});
+        marks_[m].set(marks);
+        traces_[m].actor->SetVisibility(true);
+        marks_[m].actor->SetVisibility(true);
+        if (method == InterpolationMethod::MatrixLerp) {
+          chords_[m].set({chord});
+          chords_[m].actor->SetVisibility(true);
+          entry += "\n(projected; chord: raw)";
+        }
+        if (method == InterpolationMethod::EulerLerp) entry += " (" + seq.name() + ")";
+        setS3Path(m, qs);
+      }
+      legend_[m]->SetInput(entry.c_str());
+      legend_[m]->GetPositionCoordinate()->SetValue(0.985, 0.975 - 0.045 * legend_row);
+      legend_[m]->SetVisibility(true);
+      legend_row += method == InterpolationMethod::MatrixLerp ? 2 : 1;
+    }
+  }
+
+  // Solid where w >= 0, dashes where w < 0 (the other hemisphere of S^3).
+  void setS3Path(std::size_t m, const std::vector<Quaternion>& qs) {
+    std::vector<std::vector<Vec3>> solid, dashed;
+    std::vector<Vec3> run;
+    bool run_positive = true;
+    for (std::size_t j = 0; j < qs.size(); ++j) {
+      const bool positive = qs[j].w >= 0.0;
+      if (!run.empty() && positive != run_positive) {
+        run.push_back(qs[j].vector());  // close the gap at the crossing
+        (run_positive ? solid : dashed).push_back(run);
+        run.clear();
+      }
+      run_positive = positive;
+      run.push_back(qs[j].vector());
+    }
+    if (!run.empty()) (run_positive ? solid : dashed).push_back(run);
+    std::vector<std::vector<Vec3>> dashes;
+    for (const auto& line : dashed)
+      for (std::size_t j = 0; j + 1 < line.size(); j += 4)
+        dashes.push_back({line.begin() + static_cast<std::ptrdiff_t>(j),
+                          line.begin() + static_cast<std::ptrdiff_t>(std::min(j + 3, line.size()))});
+    s3_solid_[m].set(solid);
+    s3_dashed_[m].set(dashes);
+    s3_solid_[m].actor->SetVisibility(!solid.empty());
+    s3_dashed_[m].actor->SetVisibility(!dashes.empty());
+  }
+
+  vtkSmartPointer<vtkRenderer> renderer_ = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkRenderer> inset_ = vtkSmartPointer<vtkRenderer>::New();
+  std::vector<Tube> traces_, chords_, s3_solid_, s3_dashed_;
+  std::vector<Dots> marks_, beads_;
+  Dots keys_{0.038, {1.0, 1.0, 1.0}};
+  Dots current_{0.05, {1.0, 1.0, 1.0}};
+  Dots q_dot_{0.05, {1.0, 1.0, 1.0}};
+  Dots minus_q_dot_{0.05, {0.8, 0.8, 0.8}};
+  std::vector<vtkSmartPointer<vtkTextActor>> legend_;
+  vtkSmartPointer<vtkTextActor> current_label_, q_label_, minus_q_label_;
+  vtkSmartPointer<vtkTextActor> caption_ = makeCaption(Corner::TopLeft, kTextRgb, 13);
+  vtkSmartPointer<vtkTextActor> inset_caption_ = makeCaption(Corner::TopLeft, kTextRgb, 10);
+
+  bool cached_ = false;
+  std::vector<Rotation> cached_keys_;
+  std::vector<InterpolationMethod> cached_methods_;
+  EulerSequence cached_sequence_ = EulerSequence::parse("ZXZ");
+  Axis cached_axis_ = Axis::X;
+};
+
+}  // namespace
+
+std::unique_ptr<Scene> makeSphereScene() { return std::make_unique<SphereScene>(); }
+
+}  // namespace rotlab::ui::detail

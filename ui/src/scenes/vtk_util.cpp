@@ -1,0 +1,186 @@
+#include "scenes/vtk_util.hpp"
+
+#include <vtkActor.h>
+#include <vtkArrowSource.h>
+#include <vtkCellArray.h>
+#include <vtkLight.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+
+#include <cmath>
+
+namespace rotlab::ui::detail {
+
+void setMatrix(vtkMatrix4x4* out, const Mat3& r, const Vec3& scale, const Vec3& translation) {
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) out->SetElement(row, col, at(r, row, col) * scale[col]);
+    out->SetElement(row, 3, translation[row]);
+    out->SetElement(3, row, 0.0);
+  }
+  out->SetElement(3, 3, 1.0);
+}
+
+vtkSmartPointer<vtkMatrix4x4> toVtkMatrix(const Mat3& r, const Vec3& scale, const Vec3& translation) {
+  auto m = vtkSmartPointer<vtkMatrix4x4>::New();
+  setMatrix(m, r, scale, translation);
+  return m;
+}
+
+Mat3 frameWithFirstAxis(const Vec3& direction) {
+  const OrthonormalBasis b = completeToBasis(direction);
+  const Vec3 t = glm::cross(b.r, b.s);  // right-handed whatever completeToBasis's t sign is
+  Mat3 m(1.0);
+  for (int row = 0; row < 3; ++row) {
+    set(m, row, 0, b.r[row]);
+    set(m, row, 1, b.s[row]);
+    set(m, row, 2, t[row]);
+  }
+  return m;
+}
+
+vtkSmartPointer<vtkActor> makeActor(vtkPolyData* data, const Rgb& color, double opacity,
+                                    double specular) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(data);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+  actor->GetProperty()->SetOpacity(opacity);
+  actor->GetProperty()->SetSpecular(specular);
+  actor->GetProperty()->SetSpecularPower(30.0);
+  actor->GetProperty()->SetAmbient(0.15);
+  actor->GetProperty()->SetDiffuse(0.85);
+  return actor;
+}
+
+vtkSmartPointer<vtkPolyData> makeArrowData(double shaft_radius, double tip_radius, double tip_length) {
+  auto arrow = vtkSmartPointer<vtkArrowSource>::New();
+  arrow->SetShaftRadius(shaft_radius);
+  arrow->SetTipRadius(tip_radius);
+  arrow->SetTipLength(tip_length);
+  arrow->SetShaftResolution(16);
+  arrow->SetTipResolution(24);
+  arrow->Update();
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->DeepCopy(arrow->GetOutput());
+  return data;
+}
+
+void setArrow(vtkActor* arrow, const Vec3& origin, const Vec3& direction) {
+  const double length = glm::length(direction);
+  if (!(length > 1e-12)) {
+    arrow->SetVisibility(false);
+    return;
+  }
+  arrow->SetVisibility(true);
+  auto m = arrow->GetUserMatrix();
+  if (m == nullptr) {
+    arrow->SetUserMatrix(vtkSmartPointer<vtkMatrix4x4>::New());
+    m = arrow->GetUserMatrix();
+  }
+  setMatrix(m, frameWithFirstAxis(direction / length), Vec3(length, 1.0, 1.0), origin);
+  m->Modified();
+}
+
+vtkSmartPointer<vtkTextActor> makeLabel(const std::string& text, const Rgb& color, int font_size, bool bold) {
+  // A 2D text placed at a projected world point: drawn over the geometry, so rings or
+  // arrows in front never cut a label.
+  auto label = vtkSmartPointer<vtkTextActor>::New();
+  label->SetInput(text.c_str());
+  auto* p = label->GetTextProperty();
+  p->SetColor(color[0], color[1], color[2]);
+  p->SetFontSize(font_size);
+  p->SetBold(bold);
+  p->SetJustificationToCentered();
+  p->SetVerticalJustificationToCentered();
+  p->SetShadow(true);
+  p->SetShadowOffset(1, -1);
+  label->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+  return label;
+}
+
+void setLabelPosition(vtkTextActor* label, const Vec3& position) {
+  label->GetPositionCoordinate()->SetValue(position.x, position.y, position.z);
+}
+
+vtkSmartPointer<vtkTextActor> makeCaption(Corner corner, const Rgb& color, int font_size, bool bold) {
+  auto caption = vtkSmartPointer<vtkTextActor>::New();
+  auto* p = caption->GetTextProperty();
+  p->SetColor(color[0], color[1], color[2]);
+  p->SetFontSize(font_size);
+  p->SetBold(bold);
+  p->SetShadow(true);
+  p->SetShadowOffset(1, -1);
+  caption->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  const bool left = corner == Corner::TopLeft || corner == Corner::BottomLeft;
+  const bool top = corner == Corner::TopLeft || corner == Corner::TopRight;
+  caption->GetPositionCoordinate()->SetValue(left ? 0.015 : 0.985, top ? 0.975 : 0.02);
+  if (left) p->SetJustificationToLeft(); else p->SetJustificationToRight();
+  if (top) p->SetVerticalJustificationToTop(); else p->SetVerticalJustificationToBottom();
+  return caption;
+}
+
+vtkSmartPointer<vtkPolyData> makePolylineData() {
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(vtkSmartPointer<vtkPoints>::New());
+  data->SetLines(vtkSmartPointer<vtkCellArray>::New());
+  return data;
+}
+
+void setPolylines(vtkPolyData* data, const std::vector<std::vector<Vec3>>& lines) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  for (const auto& line : lines) {
+    if (line.size() < 2) continue;
+    cells->InsertNextCell(static_cast<vtkIdType>(line.size()));
+    for (const Vec3& p : line) cells->InsertCellPoint(points->InsertNextPoint(p.x, p.y, p.z));
+  }
+  data->SetPoints(points);
+  data->SetLines(cells);
+  data->Modified();
+}
+
+void styleRenderer(vtkRenderer* renderer) {
+  renderer->GradientBackgroundOn();
+  renderer->SetBackground(0.30, 0.34, 0.42);   // bottom
+  renderer->SetBackground2(0.12, 0.14, 0.20);  // top
+  renderer->SetUseFXAA(true);
+}
+
+Rgb worldAxisRgb(Axis a) {
+  switch (a) {
+    case Axis::X: return kWorldXRgb;
+    case Axis::Y: return kWorldYRgb;
+    case Axis::Z: return kWorldZRgb;
+  }
+  return kWorldXRgb;
+}
+
+Rgb bodyAxisRgb(Axis a) {
+  switch (a) {
+    case Axis::X: return kBodyXRgb;
+    case Axis::Y: return kBodyYRgb;
+    case Axis::Z: return kBodyZRgb;
+  }
+  return kBodyXRgb;
+}
+
+std::string concat(std::initializer_list<std::string_view> parts) {
+  std::string out;
+  for (std::string_view p : parts) out += p;
+  return out;
+}
+
+std::string formatDeg(double angle_rad, int decimals) {
+  return formatNumberFixed(radToDeg(angle_rad), decimals) + "\xC2\xB0";  // UTF-8 degree sign
+}
+
+}  // namespace rotlab::ui::detail

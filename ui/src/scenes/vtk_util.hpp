@@ -1,0 +1,84 @@
+#pragma once
+// Private helpers shared by the scenes: the one conversion from rotlab matrices to VTK, and
+// small builders for arrows, labels, captions and polylines. VTK only; no Qt.
+
+#include "scenes/scene.hpp"
+
+#include <rotlab/rotlab.hpp>
+
+#include <vtkSmartPointer.h>
+
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <vector>
+
+class vtkActor;
+class vtkMatrix4x4;
+class vtkPolyData;
+class vtkRenderer;
+class vtkTextActor;
+
+namespace rotlab::ui::detail {
+
+/// Writes the affine map p -> r * diag(scale) * p + translation into `out`.
+/// rotlab::Mat3 is indexed at(m, row, col) (GLM stores columns); VTK's Element[row][col]
+/// speaks rows first, so entry (row, col) goes to Element[row][col]. Both use column vectors.
+void setMatrix(vtkMatrix4x4* out, const Mat3& r, const Vec3& scale = Vec3(1.0),
+               const Vec3& translation = Vec3(0.0));
+vtkSmartPointer<vtkMatrix4x4> toVtkMatrix(const Mat3& r, const Vec3& scale = Vec3(1.0),
+                                          const Vec3& translation = Vec3(0.0));
+
+/// A rotation whose first column is the unit vector `direction` (columns r, s, t of
+/// eq. 13-15 via completeToBasis, with t = r x s so that det = +1).
+Mat3 frameWithFirstAxis(const Vec3& direction);
+
+/// An actor for `data` with a flat colour and Phong-ish material.
+vtkSmartPointer<vtkActor> makeActor(vtkPolyData* data, const Rgb& color, double opacity = 1.0,
+                                    double specular = 0.2);
+
+/// An arrow along +x from 0 to 1 with absolute shaft and tip radii (for length 1). Scale
+/// only the x axis (setArrow) so thickness stays when the length changes.
+vtkSmartPointer<vtkPolyData> makeArrowData(double shaft_radius, double tip_radius,
+                                           double tip_length);
+/// Points an arrow actor made from makeArrowData along `direction` (any length > 0) from
+/// `origin`, its length |direction|.
+void setArrow(vtkActor* arrow, const Vec3& origin, const Vec3& direction);
+
+/// A label at a 3D point, drawn in 2D over the scene at a constant pixel size.
+vtkSmartPointer<vtkTextActor> makeLabel(const std::string& text, const Rgb& color,
+                                                   int font_size, bool bold = false);
+void setLabelPosition(vtkTextActor* label, const Vec3& position);
+
+/// A 2D caption anchored at a corner of the viewport in normalized coordinates; justification
+/// follows the anchor (left/right, top/bottom).
+enum class Corner { TopLeft, TopRight, BottomLeft, BottomRight };
+vtkSmartPointer<vtkTextActor> makeCaption(Corner corner, const Rgb& color, int font_size,
+                                          bool bold = false);
+
+/// Replaces the points of `data` by one open polyline through `points` (or several, one per
+/// inner vector).
+void setPolylines(vtkPolyData* data, const std::vector<std::vector<Vec3>>& lines);
+vtkSmartPointer<vtkPolyData> makePolylineData();
+
+/// Gradient background and lighting shared by every pane.
+void styleRenderer(vtkRenderer* renderer);
+
+/// Scene colours used by more than one pane.
+inline constexpr Rgb kTextRgb = {0.95, 0.95, 0.97};
+inline constexpr Rgb kWorldXRgb = {1.0, 0.25, 0.25};
+inline constexpr Rgb kWorldYRgb = {0.25, 0.9, 0.3};
+inline constexpr Rgb kWorldZRgb = {0.3, 0.5, 1.0};
+inline constexpr Rgb kBodyXRgb = {0.75, 0.08, 0.08};
+inline constexpr Rgb kBodyYRgb = {0.05, 0.55, 0.12};
+inline constexpr Rgb kBodyZRgb = {0.08, 0.2, 0.75};
+Rgb worldAxisRgb(Axis a);
+Rgb bodyAxisRgb(Axis a);
+
+/// Joins text pieces (GCC 12 reports false -Wrestrict errors on "literal" + std::string chains).
+std::string concat(std::initializer_list<std::string_view> parts);
+
+/// Degrees with one decimal, never "-0.0".
+std::string formatDeg(double angle_rad, int decimals = 1);
+
+}  // namespace rotlab::ui::detail

@@ -176,7 +176,7 @@ TEST(AircraftScene, AircraftPixelsAreThereAndFollowTheRotation) {
   const Centroid ca = centroid(a, hullLike, kBox0, kBox0, kBox1, kBox1);
   const Centroid cb = centroid(b, hullLike, kBox0, kBox0, kBox1, kBox1);
   const Centroid cc = centroid(c, hullLike, kBox0, kBox0, kBox1, kBox1);
-  for (const Centroid& k : {ca, cb, cc}) EXPECT_GT(k.n, 1500) << "too few aircraft-coloured pixels";
+  for (const Centroid& k : {ca, cb, cc}) EXPECT_GT(k.n, 600) << "too few aircraft-coloured pixels";
   EXPECT_GT(std::hypot(ca.x - cb.x, ca.y - cb.y), 8.0) << "yaw 90 deg did not move the aircraft";
   EXPECT_GT(std::hypot(ca.x - cc.x, ca.y - cc.y), 8.0) << "pitch -60 deg did not move the aircraft";
 
@@ -378,6 +378,39 @@ TEST(Scenes, EveryKindRendersAndHasATitle) {
     EXPECT_FALSE(scene->title().empty());
     scene->resetCamera();
   }
+}
+
+}  // namespace
+}  // namespace rotlab::ui
+
+namespace rotlab::ui {
+namespace {
+
+// Not a check: renders the typical states a student sees, for a look (ROTLAB_SCENE_PNG_DIR).
+TEST(ScenesGallery, TypicalStates) {
+  if (std::getenv("ROTLAB_SCENE_PNG_DIR") == nullptr) GTEST_SKIP() << "set ROTLAB_SCENE_PNG_DIR to write the gallery";
+  const Rotation preset = Rotation::fromAxisAngle({1.0, 1.0, 1.0}, degToRad(80.0));
+  ViewState s;
+  s.rotation = preset;
+  s.sequence = EulerSequence::parse("ZYX");
+  s.euler_angles_rad = preset.euler(s.sequence).angles_rad;
+  s.compared_methods = {InterpolationMethod::Slerp, InterpolationMethod::Nlerp, InterpolationMethod::EulerLerp,
+                        InterpolationMethod::MatrixLerp, InterpolationMethod::Squad};
+  for (PaneKind k : {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere}) {
+    auto scene = makeScene(k);
+    Renderer renderer(*scene);
+    renderer.render(s, "gallery_" + scene->title() + "_80_about_111");
+  }
+  ViewState anim = s;
+  anim.keyframes = {Rotation(), Rotation::fromEuler(s.sequence, {degToRad(90.0), degToRad(30.0), 0.0}),
+                    Rotation::fromEuler(s.sequence, {degToRad(170.0), degToRad(-20.0), degToRad(60.0)}),
+                    Rotation::fromAxisAngle({0.0, 1.0, 0.0}, degToRad(-120.0))};
+  anim.animation_u = 1.4;
+  anim.rotation = Rotation::fromQuaternion(slerp(anim.keyframes[1].quaternion(), anim.keyframes[2].quaternion(), 0.4));
+  anim.start_rotation = anim.keyframes[0];
+  auto sphere = makeScene(PaneKind::Sphere);
+  Renderer r(*sphere);
+  r.render(anim, "gallery_sphere_4_keys");
 }
 
 }  // namespace

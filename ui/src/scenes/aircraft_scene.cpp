@@ -79,8 +79,10 @@ struct AircraftScene::Impl {
 
   void resetCamera() {
     auto* camera = renderer->GetActiveCamera();
-    camera->SetFocalPoint(0.0, 0.0, -0.05);
-    camera->SetPosition(1.85, -2.45, 1.3);
+    // From front-left-above (the nose to the right, the left wing away from the viewer),
+    // framing the world axes' labels and the ground grid.
+    camera->SetFocalPoint(0.1, 0.0, 0.2);
+    camera->SetPosition(2.55, -3.1, 1.75);
     camera->SetViewUp(0.0, 0.0, 1.0);
     camera->SetViewAngle(30.0);
     renderer->ResetCameraClippingRange(-2.0, 2.0, -2.0, 2.0, -2.0, 2.0);

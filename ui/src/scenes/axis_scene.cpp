@@ -163,7 +163,7 @@ class AxisScene final : public Scene {
     setArrow(t_, Vec3(0.0), t);
     setLabelPosition(r_label_, (kAxisHalfLength + 0.12) * r);
     setLabelPosition(s_label_, 1.17 * s);
-    setLabelPosition(t_label_, 1.1 * t);
+    setLabelPosition(t_label_, 1.12 * t - 0.1 * r);
     setMatrix(plane_->GetUserMatrix(), frameWithFirstAxis(r) * kDiskToR);
     plane_->GetUserMatrix()->Modified();
 
@@ -180,7 +180,7 @@ class AxisScene final : public Scene {
     setMatrix(end_->GetUserMatrix(), Mat3(1.0), Vec3(1.0), p_end);
     start_->GetUserMatrix()->Modified();
     end_->GetUserMatrix()->Modified();
-    setLabelPosition(end_label_, 1.14 * p_end + 0.1 * r);
+    setLabelPosition(end_label_, 1.25 * p_end + 0.12 * r);
     const double mid = 0.5 * aa.angle_rad;
     setLabelPosition(alpha_label_, (kArcRadius + 0.16) * (std::cos(mid) * s + std::sin(mid) * t));
     alpha_label_->SetInput(concat({"alpha ", formatDeg(aa.angle_rad)}).c_str());

@@ -141,8 +141,8 @@ class GimbalScene final : public Scene {
 
   void resetCamera() override {
     auto* camera = renderer_->GetActiveCamera();
-    camera->SetFocalPoint(0.0, 0.0, 0.0);
-    camera->SetPosition(3.1, -3.3, 2.1);
+    camera->SetFocalPoint(0.0, 0.0, 0.1);  // leaves room for the caption
+    camera->SetPosition(3.45, -3.65, 2.45);
     camera->SetViewUp(0.0, 0.0, 1.0);
     camera->SetViewAngle(30.0);
     renderer_->ResetCameraClippingRange(-1.5, 1.5, -1.5, 1.5, -1.5, 1.5);

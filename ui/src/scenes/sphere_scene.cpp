@@ -20,6 +20,7 @@
 #include "scenes/vtk_util.hpp"
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkMatrix4x4.h>
@@ -43,6 +44,7 @@ namespace {
 
 constexpr int kSamplesPerSegment = 48;
 constexpr int kMarksPerSegment = 8;  // marks at t = 0, 1/8, ..., 1 of every segment
+constexpr std::array<double, 4> kInsetViewport = {0.64, 0.0, 1.0, 0.5};  // xmin ymin xmax ymax
 constexpr Rgb kGreyAxisRgb = {0.72, 0.74, 0.78};
 constexpr std::size_t kMethodCount = std::size(kAllInterpolationMethods);
 
@@ -195,8 +197,8 @@ class SphereScene final : public Scene {
       marks_.emplace_back(0.022, c);
       beads_.emplace_back(0.042, c);
       chords_.emplace_back(0.005, c, 0.45);
-      s3_solid_.emplace_back(0.012, c);
-      s3_dashed_.emplace_back(0.008, c);
+      s3_solid_.emplace_back(0.022, c);
+      s3_dashed_.emplace_back(0.016, c);
       legend_.push_back(makeCaption(Corner::TopRight, c, 12, true));
     }
     for (std::size_t m = 0; m < kMethodCount; ++m) {
@@ -211,9 +213,16 @@ class SphereScene final : public Scene {
     renderer_->AddViewProp(caption_);
 
     // The S^3 inset (bottom right), sharing the main camera.
-    inset_->SetViewport(0.64, 0.0, 1.0, 0.40);
+    inset_->SetViewport(kInsetViewport[0], kInsetViewport[1], kInsetViewport[2], kInsetViewport[3]);
     inset_->SetBackground(0.07, 0.08, 0.11);
-    inset_->SetActiveCamera(renderer_->GetActiveCamera());
+    // The inset looks from the main camera's direction (copied whenever the main camera
+    // moves) but keeps the ball centred in its own viewport.
+    auto sync = vtkSmartPointer<vtkCallbackCommand>::New();
+    sync->SetClientData(this);
+    sync->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+      static_cast<SphereScene*>(self)->syncInsetCamera();
+    });
+    sync_tag_ = renderer_->GetActiveCamera()->AddObserver(vtkCommand::ModifiedEvent, sync);
     inset_->SetUseFXAA(true);
     auto ball = makeActor(nullptr, {0.6, 0.65, 0.8}, 0.12, 0.0);
     ball->GetMapper()->SetInputConnection(sphereSource(1.0, 40)->GetOutputPort());
@@ -256,6 +265,8 @@ class SphereScene final : public Scene {
     update(ViewState{});
   }
 
+  ~SphereScene() override { renderer_->GetActiveCamera()->RemoveObserver(sync_tag_); }
+
   vtkRenderer* renderer() const override { return renderer_; }
   std::vector<vtkRenderer*> insetRenderers() const override { return {inset_.Get()}; }
   std::string title() const override { return "Sphere"; }
@@ -263,10 +274,16 @@ class SphereScene final : public Scene {
   void resetCamera() override {
     auto* camera = renderer_->GetActiveCamera();
     camera->SetFocalPoint(0.0, 0.0, 0.0);
-    camera->SetPosition(2.75, -3.5, 2.15);
+    // +x (the nose at the identity) towards the viewer, a little right of the centre. The
+    // picture is shifted left (window centre) so that the S^3 inset on the right leaves
+    // the sphere free.
+    const Vec3 position = glm::normalize(Vec3(4.0, -1.6, 2.2)) * 6.4;
+    camera->SetPosition(position.x, position.y, position.z);
     camera->SetViewUp(0.0, 0.0, 1.0);
     camera->SetViewAngle(30.0);
+    camera->SetWindowCenter(0.38, 0.0);
     renderer_->ResetCameraClippingRange(-1.5, 1.5, -1.5, 1.5, -1.5, 1.5);
+    syncInsetCamera();
   }
 
   void update(const ViewState& state) override {
@@ -418,6 +435,21 @@ class SphereScene final : public Scene {
     s3_dashed_[m].actor->SetVisibility(!dashes.empty());
   }
 
+  void syncInsetCamera() {
+    vtkCamera* main = renderer_->GetActiveCamera();
+    vtkCamera* inset = inset_->GetActiveCamera();
+    double position[3], focal[3], up[3];
+    main->GetPosition(position);
+    main->GetFocalPoint(focal);
+    main->GetViewUp(up);
+    const Vec3 direction = glm::normalize(Vec3(position[0] - focal[0], position[1] - focal[1], position[2] - focal[2]));
+    inset->SetFocalPoint(0.0, 0.0, 0.0);
+    inset->SetPosition(4.9 * direction.x, 4.9 * direction.y, 4.9 * direction.z);  // the ball fills the inset
+    inset->SetViewUp(up);
+    inset->SetViewAngle(30.0);
+    inset_->ResetCameraClippingRange(-1.3, 1.3, -1.3, 1.3, -1.3, 1.3);
+  }
+
   vtkSmartPointer<vtkRenderer> renderer_ = vtkSmartPointer<vtkRenderer>::New();
   vtkSmartPointer<vtkRenderer> inset_ = vtkSmartPointer<vtkRenderer>::New();
   std::vector<Tube> traces_, chords_, s3_solid_, s3_dashed_;
@@ -431,6 +463,7 @@ class SphereScene final : public Scene {
   vtkSmartPointer<vtkTextActor> caption_ = makeCaption(Corner::TopLeft, kTextRgb, 13);
   vtkSmartPointer<vtkTextActor> inset_caption_ = makeCaption(Corner::TopLeft, kTextRgb, 10);
 
+  unsigned long sync_tag_ = 0;
   bool cached_ = false;
   std::vector<Rotation> cached_keys_;
   std::vector<InterpolationMethod> cached_methods_;

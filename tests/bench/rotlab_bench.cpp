@@ -1,0 +1,608 @@
+// rotlab_bench: rotlab's conversions side by side with GLM's and Eigen's nearest equivalents,
+// all on the same pre-generated seeded inputs, then a summary of the ratios.
+//
+//   rotlab_bench [--markdown] [--rotlab-cli=PATH] [--batch-lines=N] [Google Benchmark flags]
+//
+// Each micro benchmark converts the whole input array (kCount items) per iteration into an
+// output array; the input pointer escapes before and the outputs after (DoNotOptimize +
+// ClobberMemory), so nothing is hoisted out of the timing loop or thrown away. Times are CPU
+// time per item; without flags each benchmark is repeated 5 times and the median is used.
+// GLM and Eigen are header-only and inline into the loop; rotlab is called out of line from
+// its library, exactly as a user of each gets it.
+#include "bench_support.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+using namespace rotlab;
+using bench::Inputs;
+
+constexpr std::size_t kCount = 1024;  // items per iteration (all arrays stay in L2)
+constexpr std::uint64_t kSeed = 20240607;
+std::size_t g_batch_lines = 100000;
+std::string g_cli_path = ROTLAB_CLI_PATH;
+
+const Inputs& inputs() {
+  static const Inputs in = bench::makeInputs(kCount, kSeed);
+  return in;
+}
+
+using Angles = std::array<double, 3>;
+
+// One timing loop for every library: out[i] = f(i) over the whole array per iteration.
+template <typename Out, typename F>
+void convertAll(benchmark::State& state, F f) {
+  const Inputs& in = inputs();
+  std::vector<Out> out(kCount);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(in);  // the inputs may change: no hoisting across iterations
+    for (std::size_t i = 0; i < kCount; ++i) out[i] = f(in, i);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();  // the stores to out must happen
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(kCount));
+}
+
+const EulerSequence& seqZYX() {
+  static const EulerSequence s = EulerSequence::parse("ZYX");  // intrinsic, as GLM's and Eigen's
+  return s;
+}
+const EulerSequence& seqZXZ() {
+  static const EulerSequence s = EulerSequence::parse("ZXZ");
+  return s;
+}
+
+Angles anglesOf(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
+
+// ---------------------------------------------------------------------------------------------
+// matrix -> quaternion
+
+void m2q_rotlab(benchmark::State& s) {
+  convertAll<Quaternion>(s, [](const Inputs& in, std::size_t i) { return matrixToQuaternion(in.m[i]); });
+}
+void m2q_glm(benchmark::State& s) {
+  convertAll<glm::dquat>(s, [](const Inputs& in, std::size_t i) { return glm::quat_cast(in.m[i]); });
+}
+void m2q_eigen(benchmark::State& s) {
+  convertAll<Eigen::Quaterniond>(s, [](const Inputs& in, std::size_t i) { return Eigen::Quaterniond(in.em[i]); });
+}
+
+// quaternion -> matrix
+void q2m_rotlab(benchmark::State& s) {
+  convertAll<Mat3>(s, [](const Inputs& in, std::size_t i) { return quaternionToMatrix(in.q[i]); });
+}
+void q2m_glm(benchmark::State& s) {
+  convertAll<glm::dmat3>(s, [](const Inputs& in, std::size_t i) { return glm::mat3_cast(in.gq[i]); });
+}
+void q2m_eigen(benchmark::State& s) {
+  convertAll<Eigen::Matrix3d>(s, [](const Inputs& in, std::size_t i) { return in.eq[i].toRotationMatrix(); });
+}
+
+// quaternion -> Euler. GLM: eulerAngles(q) is its only direct one (ZYX); "glm_mat" goes
+// through mat4_cast and extractEulerAngle*, as a GLM user would for any other sequence.
+// Eigen has no quaternion -> Euler: toRotationMatrix().eulerAngles().
+void q2e_ZYX_rotlab(benchmark::State& s) {
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return quaternionToEuler(in.q[i], seqZYX()).angles_rad; });
+}
+void q2e_ZYX_glm(benchmark::State& s) {
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) {
+    const glm::dvec3 pyr = glm::eulerAngles(in.gq[i]);  // (x, y, z): R = Rz(z) Ry(y) Rx(x)
+    return Angles{pyr.z, pyr.y, pyr.x};
+  });
+}
+void q2e_ZYX_glm_mat(benchmark::State& s) {
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) {
+    Angles a{};
+    glm::extractEulerAngleZYX(glm::mat4_cast(in.gq[i]), a[0], a[1], a[2]);
+    return a;
+  });
+}
+void q2e_ZYX_eigen(benchmark::State& s) {
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return anglesOf(in.eq[i].toRotationMatrix().eulerAngles(2, 1, 0)); });
+}
+void q2e_ZXZ_rotlab(benchmark::State& s) {
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return quaternionToEuler(in.q[i], seqZXZ()).angles_rad; });
+}
+void q2e_ZXZ_glm(benchmark::State& s) {
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) {
+    Angles a{};
+    glm::extractEulerAngleZXZ(glm::mat4_cast(in.gq[i]), a[0], a[1], a[2]);
+    return a;
+  });
+}
+void q2e_ZXZ_eigen(benchmark::State& s) {
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return anglesOf(in.eq[i].toRotationMatrix().eulerAngles(2, 0, 2)); });
+}
+
+// matrix -> Euler. GLM's extraction takes a mat4 only: it gets the same matrices as dmat4.
+void m2e_ZYX_rotlab(benchmark::State& s) {
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return matrixToEuler(in.m[i], seqZYX()).angles_rad; });
+}
+void m2e_ZYX_glm(benchmark::State& s) {
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) {
+    Angles a{};
+    glm::extractEulerAngleZYX(in.m4[i], a[0], a[1], a[2]);
+    return a;
+  });
+}
+void m2e_ZYX_eigen(benchmark::State& s) {
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return anglesOf(in.em[i].eulerAngles(2, 1, 0)); });
+}
+void m2e_ZXZ_rotlab(benchmark::State& s) {
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return matrixToEuler(in.m[i], seqZXZ()).angles_rad; });
+}
+void m2e_ZXZ_glm(benchmark::State& s) {
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) {
+    Angles a{};
+    glm::extractEulerAngleZXZ(in.m4[i], a[0], a[1], a[2]);
+    return a;
+  });
+}
+void m2e_ZXZ_eigen(benchmark::State& s) {
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return anglesOf(in.em[i].eulerAngles(2, 0, 2)); });
+}
+
+// slerp (all three take the shorter arc)
+void slerp_rotlab(benchmark::State& s) {
+  convertAll<Quaternion>(s, [](const Inputs& in, std::size_t i) { return slerp(in.q[i], in.q_next[i], in.t[i]); });
+}
+void slerp_glm(benchmark::State& s) {
+  convertAll<glm::dquat>(s, [](const Inputs& in, std::size_t i) { return glm::slerp(in.gq[i], in.gq_next[i], in.t[i]); });
+}
+void slerp_eigen(benchmark::State& s) {
+  convertAll<Eigen::Quaterniond>(s, [](const Inputs& in, std::size_t i) { return in.eq[i].slerp(in.t[i], in.eq_next[i]); });
+}
+
+// rotating a vector
+void rotate_rotlab(benchmark::State& s) {
+  convertAll<Vec3>(s, [](const Inputs& in, std::size_t i) { return in.q[i].rotate(in.v[i]); });
+}
+void rotate_glm(benchmark::State& s) {
+  convertAll<glm::dvec3>(s, [](const Inputs& in, std::size_t i) { return in.gq[i] * in.v[i]; });
+}
+void rotate_eigen(benchmark::State& s) {
+  convertAll<Eigen::Vector3d>(s, [](const Inputs& in, std::size_t i) { return Eigen::Vector3d(in.eq[i] * in.ev[i]); });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Batch: 10^5 lines of text-form rotations in mixed forms.
+
+struct BatchFile {
+  std::vector<std::string> lines;
+  std::filesystem::path path;
+  ~BatchFile() {
+    std::error_code ignored;
+    if (!path.empty()) std::filesystem::remove(path, ignored);
+  }
+};
+
+const BatchFile& batchFile() {
+  static const BatchFile file = [] {
+    BatchFile f;
+    RandomRotations random(kSeed + 1);
+    const RotationForm forms[] = {RotationForm::AxisAngle, RotationForm::Quaternion, RotationForm::Euler,
+                                  RotationForm::Matrix, RotationForm::RotationVector};
+    const auto& sequences = EulerSequence::all();
+    for (std::size_t i = 0; i < g_batch_lines; ++i) {
+      const Rotation r = Rotation::fromQuaternion(random.next());
+      const RotationForm form = forms[i % 5];
+      FormatOptions options;
+      options.radians = (i / 5) % 2 == 1;  // degrees and radians alternate per round of forms
+      const std::optional<EulerSequence> seq =
+          form == RotationForm::Euler ? std::optional<EulerSequence>(sequences[(i / 5) % sequences.size()]) : std::nullopt;
+      f.lines.push_back(formatRotation(r, form, seq, options));
+    }
+    // Written whole to a temporary name, then renamed.
+    const std::filesystem::path dir = std::filesystem::temp_directory_path();
+    const std::string stem = "rotlab_bench_batch_" + std::to_string(::getpid());
+    const std::filesystem::path tmp = dir / (stem + ".tmp");
+    {
+      std::ofstream out(tmp);
+      for (const std::string& line : f.lines) out << line << '\n';
+      if (!out) throw std::runtime_error("cannot write the batch file " + tmp.string());
+    }
+    f.path = dir / (stem + ".txt");
+    std::filesystem::rename(tmp, f.path);
+    return f;
+  }();
+  return file;
+}
+
+// In-process: parseRotation and every conversion of `rotlab convert` (matrix, quaternion,
+// axis-angle, rotation vector, all 24 Euler conventions), per line, without JSON or I/O.
+void batch_inprocess_rotlab(benchmark::State& state) {
+  const BatchFile& f = batchFile();
+  const auto& sequences = EulerSequence::all();
+  for (auto _ : state) {
+    for (const std::string& line : f.lines) {
+      const ParsedRotation p = parseRotation(line);
+      const Rotation& r = p.rotation;
+      Mat3 m = r.matrix();
+      Quaternion q = r.quaternion();
+      AxisAngle aa = r.axisAngle();
+      Vec3 rv = r.rotationVector();
+      benchmark::DoNotOptimize(m);
+      benchmark::DoNotOptimize(q);
+      benchmark::DoNotOptimize(aa);
+      benchmark::DoNotOptimize(rv);
+      for (const EulerSequence& seq : sequences) {
+        EulerSolution e = r.euler(seq);
+        benchmark::DoNotOptimize(e);
+      }
+    }
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(f.lines.size()));
+}
+
+struct SpawnResult {
+  int exit_code = -1;  // -1: did not start or was killed
+  double seconds = 0.0;
+  std::string problem;
+};
+
+// Runs the CLI with stdout and stderr sent to files (or /dev/null), timing the whole process.
+SpawnResult runCli(const std::vector<std::string>& args, const std::string& stdout_path, const std::string& stderr_path) {
+  SpawnResult result;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const auto start = std::chrono::steady_clock::now();
+  const int rc = posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) {
+    result.problem = "cannot start " + args[0] + ": " + std::strerror(rc);
+    return result;
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  else result.problem = args[0] + " was killed by signal " + std::to_string(WTERMSIG(status));
+  return result;
+}
+
+std::string readHead(const std::string& path, std::size_t max_chars) {
+  std::ifstream in(path);
+  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return s.substr(0, max_chars);
+}
+
+// Checks once that the CLI converts every line (a process that fails at once would time
+// nothing); returns an empty string when fine, else what went wrong.
+std::string checkCliOnce(const BatchFile& f) {
+  const std::filesystem::path out = f.path.string() + ".out", err = f.path.string() + ".err";
+  const SpawnResult r = runCli({g_cli_path, "convert", "--batch", f.path.string()}, out.string(), err.string());
+  std::string problem = r.problem;
+  if (problem.empty()) {
+    std::ifstream in(out);
+    std::string line;
+    std::size_t count = 0, errors = 0;
+    std::string first_error;
+    while (std::getline(in, line)) {
+      ++count;
+      if (line.find("\"error\"") != std::string::npos && errors++ == 0) first_error = line;
+    }
+    if (r.exit_code != 0 || count != f.lines.size() || errors > 0) {
+      std::ostringstream s;
+      s << "rotlab convert --batch exited " << r.exit_code << " with " << count << " output lines for "
+        << f.lines.size() << " input lines, " << errors << " errors";
+      if (!first_error.empty()) s << "; first: " << first_error.substr(0, 300);
+      const std::string stderr_head = readHead(err.string(), 300);
+      if (!stderr_head.empty()) s << "; stderr: " << stderr_head;
+      problem = s.str();
+    }
+  }
+  std::error_code ignored;
+  std::filesystem::remove(out, ignored);
+  std::filesystem::remove(err, ignored);
+  return problem;
+}
+
+// The whole `rotlab convert --batch FILE > /dev/null` process, wall-clock (manual time).
+void batch_cli_rotlab(benchmark::State& state) {
+  if (::access(g_cli_path.c_str(), X_OK) != 0) {
+    state.SkipWithError(("skipped: no rotlab CLI at " + g_cli_path + " (build target rotlab, or pass --rotlab-cli=PATH)").c_str());
+    for (auto _ : state) {
+    }
+    return;
+  }
+  const BatchFile& f = batchFile();
+  static const std::string problem = checkCliOnce(f);
+  if (!problem.empty()) {
+    state.SkipWithError(("skipped: " + problem).c_str());
+    for (auto _ : state) {
+    }
+    return;
+  }
+  for (auto _ : state) {
+    const SpawnResult r = runCli({g_cli_path, "convert", "--batch", f.path.string()}, "/dev/null", "/dev/null");
+    if (r.exit_code != 0) {
+      state.SkipWithError(("rotlab convert --batch failed: " + (r.problem.empty() ? "exit " + std::to_string(r.exit_code) : r.problem)).c_str());
+      break;
+    }
+    state.SetIterationTime(r.seconds);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(f.lines.size()));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Registration: names are GROUP/LIBRARY; the summary pairs rotlab with the others by GROUP.
+
+struct Group {
+  const char* name;
+  const char* what;
+};
+const Group kGroups[] = {
+    {"m2q", "matrix -> quaternion"},
+    {"q2m", "quaternion -> matrix"},
+    {"q2e_ZYX", "quaternion -> Euler ZYX"},
+    {"q2e_ZXZ", "quaternion -> Euler ZXZ"},
+    {"m2e_ZYX", "matrix -> Euler ZYX"},
+    {"m2e_ZXZ", "matrix -> Euler ZXZ"},
+    {"slerp", "slerp"},
+    {"rotate", "rotate a vector"},
+    {"batch_inprocess", "parse + all conversions, per line"},
+    {"batch_cli", "`rotlab convert --batch`, per line"},
+};
+
+void registerAll() {
+  using Fn = void (*)(benchmark::State&);
+  const std::pair<const char*, Fn> micro[] = {
+      {"m2q/rotlab", m2q_rotlab},         {"m2q/glm", m2q_glm},           {"m2q/eigen", m2q_eigen},
+      {"q2m/rotlab", q2m_rotlab},         {"q2m/glm", q2m_glm},           {"q2m/eigen", q2m_eigen},
+      {"q2e_ZYX/rotlab", q2e_ZYX_rotlab}, {"q2e_ZYX/glm", q2e_ZYX_glm},   {"q2e_ZYX/glm_mat", q2e_ZYX_glm_mat},
+      {"q2e_ZYX/eigen", q2e_ZYX_eigen},   {"q2e_ZXZ/rotlab", q2e_ZXZ_rotlab}, {"q2e_ZXZ/glm", q2e_ZXZ_glm},
+      {"q2e_ZXZ/eigen", q2e_ZXZ_eigen},   {"m2e_ZYX/rotlab", m2e_ZYX_rotlab}, {"m2e_ZYX/glm", m2e_ZYX_glm},
+      {"m2e_ZYX/eigen", m2e_ZYX_eigen},   {"m2e_ZXZ/rotlab", m2e_ZXZ_rotlab}, {"m2e_ZXZ/glm", m2e_ZXZ_glm},
+      {"m2e_ZXZ/eigen", m2e_ZXZ_eigen},   {"slerp/rotlab", slerp_rotlab}, {"slerp/glm", slerp_glm},
+      {"slerp/eigen", slerp_eigen},       {"rotate/rotlab", rotate_rotlab}, {"rotate/glm", rotate_glm},
+      {"rotate/eigen", rotate_eigen},
+  };
+  for (const auto& [name, fn] : micro) benchmark::RegisterBenchmark(name, fn)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("batch_inprocess/rotlab", batch_inprocess_rotlab)->Unit(benchmark::kMillisecond);
+  // A few whole-process runs; repetitions come from the command line like the others.
+  benchmark::RegisterBenchmark("batch_cli/rotlab", batch_cli_rotlab)
+      ->UseManualTime()
+      ->Iterations(1)
+      ->Unit(benchmark::kMillisecond);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Agreement check: the three libraries must compute the same rotations from the same inputs,
+// or the comparison would be of unlike things (e.g. a convention mix-up).
+
+bool checkAgreement() {
+  const Inputs& in = inputs();
+  double m2q = 0, q2m = 0, e_rot = 0, sl = 0, rot = 0;
+  const auto rebuilt = [](const EulerSequence& seq, const Angles& a) { return eulerToQuaternion(seq, a); };
+  const auto dist = [](const Quaternion& a, const Quaternion& b) { return angularDistance(a, b); };
+  for (std::size_t i = 0; i < kCount; ++i) {
+    const Quaternion q = in.q[i];
+    m2q = std::max({m2q, dist(q, matrixToQuaternion(in.m[i])), dist(q, Quaternion::fromGlm(glm::quat_cast(in.m[i]))),
+                    dist(q, bench::fromEigen(Eigen::Quaterniond(in.em[i])))});
+    const Eigen::Matrix3d em = in.eq[i].toRotationMatrix();
+    const glm::dmat3 gm = glm::mat3_cast(in.gq[i]);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        q2m = std::max({q2m, std::abs(at(gm, r, c) - at(in.m[i], r, c)), std::abs(em(r, c) - at(in.m[i], r, c))});
+    const glm::dvec3 pyr = glm::eulerAngles(in.gq[i]);
+    for (const auto& [seq, a] : std::initializer_list<std::pair<EulerSequence, Angles>>{
+             {seqZYX(), quaternionToEuler(q, seqZYX()).angles_rad},
+             {seqZYX(), matrixToEuler(in.m[i], seqZYX()).angles_rad},
+             {seqZYX(), Angles{pyr.z, pyr.y, pyr.x}},
+             {seqZYX(), anglesOf(in.em[i].eulerAngles(2, 1, 0))},
+             {seqZXZ(), quaternionToEuler(q, seqZXZ()).angles_rad},
+             {seqZXZ(), matrixToEuler(in.m[i], seqZXZ()).angles_rad},
+             {seqZXZ(), anglesOf(in.em[i].eulerAngles(2, 0, 2))}})
+      e_rot = std::max(e_rot, dist(q, rebuilt(seq, a)));
+    Angles g{};
+    glm::extractEulerAngleZYX(in.m4[i], g[0], g[1], g[2]);
+    e_rot = std::max(e_rot, dist(q, rebuilt(seqZYX(), g)));
+    glm::extractEulerAngleZXZ(in.m4[i], g[0], g[1], g[2]);
+    e_rot = std::max(e_rot, dist(q, rebuilt(seqZXZ(), g)));
+    const Quaternion s = slerp(in.q[i], in.q_next[i], in.t[i]);
+    sl = std::max({sl, dist(s, Quaternion::fromGlm(glm::slerp(in.gq[i], in.gq_next[i], in.t[i]))),
+                   dist(s, bench::fromEigen(in.eq[i].slerp(in.t[i], in.eq_next[i])))});
+    const Vec3 v = q.rotate(in.v[i]);
+    const glm::dvec3 gv = in.gq[i] * in.v[i];
+    const Eigen::Vector3d ev = in.eq[i] * in.ev[i];
+    rot = std::max({rot, glm::length(v - gv), (bench::toEigen(v) - ev).norm()});
+  }
+  // Random rotations are far from every singularity: all must agree to near rounding.
+  const double tol = 1e-9;
+  const bool ok = m2q < tol && q2m < tol && e_rot < tol && sl < tol && rot < tol;
+  std::fprintf(ok ? stdout : stderr,
+               "%s: rotlab, GLM and Eigen agree on %zu inputs (largest differences: m2q %.1e rad, q2m %.1e, "
+               "Euler rebuilt %.1e rad, slerp %.1e rad, rotate %.1e)\n",
+               ok ? "check" : "CHECK FAILED", kCount, m2q, q2m, e_rot, sl, rot);
+  return ok;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reporter: the usual console output (only the aggregates when repeated), plus the per-item
+// times collected for the summary.
+
+class CollectingReporter : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, std::vector<double>> ns_per_item;  // one value per repetition
+  std::map<std::string, std::string> errors;
+  std::size_t runs = 0;
+
+  void ReportRuns(const std::vector<Run>& reports) override {
+    std::vector<Run> shown;
+    bool has_aggregates = false;
+    for (const Run& r : reports) has_aggregates = has_aggregates || r.run_type == Run::RT_Aggregate;
+    for (const Run& r : reports) {
+      if (!has_aggregates || r.run_type == Run::RT_Aggregate || r.error_occurred) shown.push_back(r);
+      if (r.run_type != Run::RT_Iteration) continue;
+      const std::string name = r.benchmark_name();
+      if (r.error_occurred) {
+        errors[name] = r.error_message;
+        continue;
+      }
+      ++runs;
+      const auto items = r.counters.find("items_per_second");
+      // items_per_second is computed from the time the benchmark is judged by (CPU time, or
+      // the manual wall time for the CLI), so 1e9 / rate is that time per item.
+      if (items != r.counters.end() && items->second.value > 0) ns_per_item[name].push_back(1e9 / items->second.value);
+    }
+    if (!shown.empty()) ConsoleReporter::ReportRuns(shown);
+  }
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string formatTime(double ns) {
+  char buf[32];
+  if (ns >= 1e5) std::snprintf(buf, sizeof buf, "%.0f", ns);
+  else if (ns >= 100) std::snprintf(buf, sizeof buf, "%.0f", ns);
+  else std::snprintf(buf, sizeof buf, "%.1f", ns);
+  return buf;
+}
+
+void printSummary(const CollectingReporter& rep, bool markdown) {
+  const auto get = [&](const std::string& name) -> std::optional<double> {
+    const auto it = rep.ns_per_item.find(name);
+    if (it == rep.ns_per_item.end() || it->second.empty()) return std::nullopt;
+    return median(it->second);
+  };
+  const auto cell = [&](std::optional<double> v) { return v ? formatTime(*v) : std::string("-"); };
+  const auto ratio = [&](std::optional<double> a, std::optional<double> b) {
+    if (!a || !b) return std::string("-");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", *a / *b);
+    return std::string(buf);
+  };
+  struct Row {
+    std::string what, rotlab, glm, eigen, r_glm, r_eigen;
+  };
+  std::vector<Row> rows;
+  for (const Group& g : kGroups) {
+    const std::string base = g.name;
+    const auto r = get(base + "/rotlab");
+    if (!r) continue;
+    const auto gl = get(base + "/glm");
+    const auto glm_mat = get(base + "/glm_mat");
+    const auto e = get(base + "/eigen");
+    std::string glm_cell = cell(gl);
+    std::string r_glm = ratio(r, gl);
+    if (glm_mat) {  // the direct eulerAngles(q) and the route through mat4_cast
+      glm_cell += " / " + cell(glm_mat) + " (mat)";
+      r_glm += " / " + ratio(r, glm_mat);
+    }
+    rows.push_back({g.what, cell(r), glm_cell, cell(e), r_glm, ratio(r, e)});
+  }
+  if (rows.empty()) return;
+  const char* head[] = {"operation", "rotlab ns/item", "GLM ns/item", "Eigen ns/item", "rotlab/GLM", "rotlab/Eigen"};
+  std::printf("\n");
+  if (markdown) {
+    std::printf("| %s | %s | %s | %s | %s | %s |\n", head[0], head[1], head[2], head[3], head[4], head[5]);
+    std::printf("|---|---:|---:|---:|---:|---:|\n");
+    for (const Row& r : rows)
+      std::printf("| %s | %s | %s | %s | %s | %s |\n", r.what.c_str(), r.rotlab.c_str(), r.glm.c_str(), r.eigen.c_str(),
+                  r.r_glm.c_str(), r.r_eigen.c_str());
+  } else {
+    std::printf("Summary (median over repetitions; CPU time per item, wall time for the CLI):\n");
+    std::printf("%-36s %14s %22s %14s %14s %13s\n", head[0], head[1], head[2], head[3], head[4], head[5]);
+    for (const Row& r : rows)
+      std::printf("%-36s %14s %22s %14s %14s %13s\n", r.what.c_str(), r.rotlab.c_str(), r.glm.c_str(), r.eigen.c_str(),
+                  r.r_glm.c_str(), r.r_eigen.c_str());
+  }
+  for (const auto& [name, message] : rep.errors) std::printf("%s: %s\n", name.c_str(), message.c_str());
+}
+
+bool hasFlag(const std::vector<char*>& args, const char* prefix) {
+  for (char* a : args)
+    if (std::strncmp(a, prefix, std::strlen(prefix)) == 0) return true;
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool markdown = false;
+  if (const char* env = std::getenv("ROTLAB_CLI")) g_cli_path = env;
+  std::vector<char*> args{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--markdown") {
+      markdown = true;
+    } else if (a.rfind("--rotlab-cli=", 0) == 0) {
+      g_cli_path = a.substr(13);
+    } else if (a.rfind("--batch-lines=", 0) == 0) {
+      char* end = nullptr;
+      const long n = std::strtol(a.c_str() + 14, &end, 10);
+      if (*end != '\0' || n < 1 || n > 10'000'000) {
+        std::fprintf(stderr, "rotlab_bench: --batch-lines needs a whole number from 1 to 10000000, got '%s'\n", a.c_str() + 14);
+        return 2;
+      }
+      g_batch_lines = static_cast<std::size_t>(n);
+    } else if (a == "--help" || a == "-h") {
+      std::printf(
+          "rotlab_bench [--markdown] [--rotlab-cli=PATH] [--batch-lines=N] [Google Benchmark flags]\n"
+          "  --markdown         print the summary of ratios as a Markdown table\n"
+          "  --rotlab-cli=PATH  the CLI timed by batch_cli (default %s, or $ROTLAB_CLI)\n"
+          "  --batch-lines=N    lines in the batch file (default 100000)\n"
+          "Defaults: --benchmark_repetitions=5 --benchmark_min_time=0.1 unless given.\n",
+          ROTLAB_CLI_PATH);
+      return 0;
+    } else {
+      args.push_back(argv[i]);
+    }
+  }
+  // Defaults: 5 repetitions (the summary takes the median, robust on a shared machine).
+  static char reps[] = "--benchmark_repetitions=5";
+  static char min_time[] = "--benchmark_min_time=0.1";
+  if (!hasFlag(args, "--benchmark_repetitions")) args.push_back(reps);
+  if (!hasFlag(args, "--benchmark_min_time")) args.push_back(min_time);
+  int n = static_cast<int>(args.size());
+  args.push_back(nullptr);
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 2;
+
+  if (!checkAgreement()) return 1;
+  registerAll();
+  CollectingReporter reporter;
+  const std::size_t ran = benchmark::RunSpecifiedBenchmarks(&reporter);
+  printSummary(reporter, markdown);
+  benchmark::Shutdown();
+  if (ran == 0 || reporter.runs == 0) {
+    std::fprintf(stderr, "rotlab_bench: no benchmark ran (check --benchmark_filter)\n");
+    return 1;
+  }
+  return 0;
+}

@@ -1,1 +1,24 @@
-# Library tests (label lib)
+# Library tests (label lib): an independent check of the rotation library against the
+# lecture's equations, properties, and Eigen as a second implementation (tests only).
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+add_executable(rotlab_lib_tests
+  test_basic_rotations.cpp
+  test_camera_presets.cpp
+  test_axis_angle.cpp
+  test_quaternion.cpp
+  test_euler.cpp
+  test_round_trips.cpp
+  test_eigen_crosscheck.cpp
+  test_align.cpp
+  test_interpolation.cpp
+  test_random.cpp
+  test_text_form.cpp
+  test_exercise.cpp
+)
+target_link_libraries(rotlab_lib_tests PRIVATE rotlab::core GTest::gtest_main Eigen3::Eigen rotlab_warnings)
+
+# PRE_TEST discovery: a broken library makes tests fail, not the build.
+gtest_discover_tests(rotlab_lib_tests
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS lib TIMEOUT 120)

@@ -1,0 +1,237 @@
+// The one text form for rotations (text_form.hpp): parsing, printing, round trips, errors.
+
+#include "test_support.hpp"
+
+#include <cstdlib>
+
+namespace {
+
+using namespace rotlab_test;
+using rotlab::EulerSequence;
+using rotlab::ParsedRotation;
+using rotlab::RotationForm;
+
+double deg(double d) { return d * kPi / 180.0; }
+
+// Parsing each form gives the rotation built here independently (Eigen), 1e-14 on entries.
+TEST(TextForm, ParsesEachForm) {
+  {
+    const ParsedRotation p = rotlab::parseRotation("axis-angle 1,1,1 80");
+    EXPECT_EQ(p.form, RotationForm::AxisAngle);
+    EXPECT_FALSE(p.radians);
+    EXPECT_EQ(p.values, (std::vector<double>{1, 1, 1, 80}));
+    EXPECT_LT(maxAbsDiff(p.rotation.matrix(), Eigen::AngleAxisd(deg(80), Eigen::Vector3d(1, 1, 1).normalized()).toRotationMatrix()),
+              1e-14);
+  }
+  {
+    const ParsedRotation p = rotlab::parseRotation("quat 0.766,0.371,0.371,0.371");
+    EXPECT_EQ(p.form, RotationForm::Quaternion);
+    const Eigen::Quaterniond e = Eigen::Quaterniond(0.766, 0.371, 0.371, 0.371).normalized();  // w first
+    EXPECT_LT(maxAbsDiffUpToSign(p.rotation.quaternion(), fromEigen(e)), 1e-15);
+  }
+  {
+    const ParsedRotation p = rotlab::parseRotation("euler ZXZ 70.85,63.31,-19.15");
+    EXPECT_EQ(p.form, RotationForm::Euler);
+    ASSERT_TRUE(p.sequence.has_value());
+    EXPECT_EQ(p.sequence->name(), "ZXZ");
+    EXPECT_LT(maxAbsDiff(p.rotation.matrix(), eulerReference(EulerSequence::parse("ZXZ"), {deg(70.85), deg(63.31), deg(-19.15)})),
+              1e-14);
+  }
+  {
+    const ParsedRotation p = rotlab::parseRotation("euler xyz 10 20 30");  // extrinsic, spaces
+    EXPECT_EQ(p.sequence->name(), "xyz");
+    EXPECT_LT(maxAbsDiff(p.rotation.matrix(), eulerReference(EulerSequence::parse("xyz"), {deg(10), deg(20), deg(30)})), 1e-14);
+  }
+  {
+    // 90 deg about z, written as a row-major matrix: rows (0,-1,0), (1,0,0), (0,0,1).
+    const ParsedRotation p = rotlab::parseRotation("matrix 0,-1,0,1,0,0,0,0,1");
+    EXPECT_EQ(p.form, RotationForm::Matrix);
+    EXPECT_LT(maxAbsDiff(p.rotation.apply({1, 0, 0}), Vec3(0, 1, 0)), 1e-15);
+    EXPECT_EQ(p.values.size(), 9u);
+  }
+  {
+    const ParsedRotation p = rotlab::parseRotation("rotvec 0,0,90");  // degrees: 90 deg about z
+    EXPECT_EQ(p.form, RotationForm::RotationVector);
+    EXPECT_LT(maxAbsDiff(p.rotation.apply({1, 0, 0}), Vec3(0, 1, 0)), 1e-15);
+  }
+  {
+    const ParsedRotation p = rotlab::parseRotation("rotvec 0.1,0.2,0.3 rad");
+    EXPECT_TRUE(p.radians);
+    const Eigen::Vector3d v(0.1, 0.2, 0.3);
+    EXPECT_LT(maxAbsDiff(p.rotation.matrix(), Eigen::AngleAxisd(v.norm(), v.normalized()).toRotationMatrix()), 1e-15);
+  }
+  {
+    const ParsedRotation p = rotlab::parseRotation("axis-angle 0,0,1 1.5707963267948966 rad");
+    EXPECT_TRUE(p.radians);
+    EXPECT_LT(maxAbsDiff(p.rotation.apply({1, 0, 0}), Vec3(0, 1, 0)), 1e-15);
+    const ParsedRotation d = rotlab::parseRotation("axis-angle 0,0,1 90 deg");
+    EXPECT_FALSE(d.radians);
+    EXPECT_TRUE(d.rotation.isApprox(p.rotation, 1e-15));
+    const ParsedRotation e = rotlab::parseRotation("euler ZYX 1,0.5,-0.25 rad");
+    EXPECT_LT(maxAbsDiff(e.rotation.matrix(), eulerReference(EulerSequence::parse("ZYX"), {1, 0.5, -0.25})), 1e-15);
+  }
+  {
+    const ParsedRotation p = rotlab::parseRotation("identity");
+    EXPECT_EQ(p.form, RotationForm::Identity);
+    EXPECT_TRUE(p.rotation.isApprox(rotlab::Rotation::identity()));
+  }
+  // separators: commas and/or spaces, surrounding whitespace
+  EXPECT_TRUE(rotlab::parseRotation("  quat 1, 0, 0, 0  ").rotation.isApprox(rotlab::Rotation::identity()));
+  EXPECT_TRUE(rotlab::parseRotation("quat 1 0 0 0").rotation.isApprox(rotlab::Rotation::identity()));
+}
+
+TEST(TextForm, FormKeywords) {
+  EXPECT_EQ(rotlab::formKeyword(RotationForm::AxisAngle), "axis-angle");
+  EXPECT_EQ(rotlab::formKeyword(RotationForm::Quaternion), "quat");
+  EXPECT_EQ(rotlab::formKeyword(RotationForm::Euler), "euler");
+  EXPECT_EQ(rotlab::formKeyword(RotationForm::Matrix), "matrix");
+  EXPECT_EQ(rotlab::formKeyword(RotationForm::RotationVector), "rotvec");
+  EXPECT_EQ(rotlab::formKeyword(RotationForm::Identity), "identity");
+}
+
+// formatRotation -> parseRotation gives the rotation back. The 17-digit numbers read back as
+// the very same doubles: exactly the quaternion / matrix entries / radian rotation vector
+// that was printed. The rotation itself passes through a conversion (normalization,
+// projection, deg<->rad), so it comes back to 1e-15 on quaternion components.
+TEST(TextForm, FormatParseRoundTrip) {
+  TestRng rng(77);
+  const std::vector<EulerSequence> seqs = {EulerSequence::parse("ZXZ"), EulerSequence::parse("xyz"),
+                                           EulerSequence::parse("YXZ"), EulerSequence::parse("zyz")};
+  for (int n = 0; n < 500; ++n) {
+    const rotlab::Rotation r = rotlab::Rotation::fromQuaternion(rng.unitQuaternion());
+    for (bool radians : {false, true}) {
+      const rotlab::FormatOptions opt{radians, 17};
+      for (RotationForm form : {RotationForm::AxisAngle, RotationForm::Quaternion, RotationForm::Matrix,
+                                RotationForm::RotationVector}) {
+        const std::string text = rotlab::formatRotation(r, form, std::nullopt, opt);
+        const ParsedRotation p = rotlab::parseRotation(text);
+        EXPECT_EQ(p.form, form) << text;
+        // quat and matrix carry no angles, so no "rad" for them
+        const bool has_angles = form == RotationForm::AxisAngle || form == RotationForm::RotationVector;
+        EXPECT_EQ(p.radians, radians && has_angles) << text;
+        EXPECT_LT(maxAbsDiffUpToSign(p.rotation.quaternion(), r.quaternion()), 1e-15) << text;
+        if (form == RotationForm::Quaternion) {
+          const Quaternion q = r.quaternion();
+          EXPECT_EQ(p.values, (std::vector<double>{q.w, q.x, q.y, q.z})) << text;
+        }
+        if (form == RotationForm::Matrix) {
+          const auto rows = rotlab::matrixRows(r.matrix());
+          EXPECT_EQ(p.values, std::vector<double>(rows.begin(), rows.end())) << text;
+        }
+        if (form == RotationForm::RotationVector && radians) {
+          const Vec3 w = r.rotationVector();
+          EXPECT_EQ(p.values, (std::vector<double>{w.x, w.y, w.z})) << text;
+        }
+      }
+      for (const EulerSequence& seq : seqs) {
+        const std::string text = rotlab::formatRotation(r, RotationForm::Euler, seq, opt);
+        const ParsedRotation p = rotlab::parseRotation(text);
+        EXPECT_EQ(p.form, RotationForm::Euler) << text;
+        ASSERT_TRUE(p.sequence.has_value()) << text;
+        EXPECT_EQ(*p.sequence, seq) << text;
+        EXPECT_LT(maxAbsDiffUpToSign(p.rotation.quaternion(), r.quaternion()), 1e-14) << text;
+        if (radians) {
+          const auto a = r.euler(seq).angles_rad;
+          EXPECT_EQ(p.values, (std::vector<double>{a[0], a[1], a[2]})) << text;
+        }
+      }
+    }
+  }
+  const std::string id = rotlab::formatRotation(rotlab::Rotation::identity(), RotationForm::Identity);
+  EXPECT_TRUE(rotlab::parseRotation(id).rotation.isApprox(rotlab::Rotation::identity())) << id;
+}
+
+TEST(TextForm, NumberFormatting) {
+  TestRng rng(78);
+  for (int n = 0; n < 2000; ++n) {
+    const double x = std::ldexp(rng.uniform(-1, 1), static_cast<int>(rng.uniform(-60, 60)));
+    const std::string s = rotlab::formatNumberExact(x);
+    EXPECT_EQ(std::strtod(s.c_str(), nullptr), x) << s;
+    EXPECT_EQ(rotlab::parseNumber(s, "test"), x) << s;
+  }
+  EXPECT_EQ(rotlab::formatNumberExact(0.1), "0.1");  // shortest, not 0.10000000000000001
+  EXPECT_EQ(rotlab::formatNumberExact(-0.0), "0");
+  EXPECT_EQ(rotlab::formatNumberExact(80.0), "80");
+  EXPECT_EQ(rotlab::formatNumberFixed(1.23456, 2), "1.23");
+  EXPECT_EQ(rotlab::formatNumberFixed(-1.5, 1), "-1.5");
+  for (double tiny : {-1e-9, -0.0, -0.0004}) {
+    const std::string s = rotlab::formatNumberFixed(tiny, 3);
+    EXPECT_NE(s.front(), '-') << s;  // never -0
+    EXPECT_EQ(std::strtod(s.c_str(), nullptr), 0.0) << s;
+  }
+  EXPECT_EQ(rotlab::parseNumberList("1, 2 ,3", 3, "three numbers"), (std::vector<double>{1, 2, 3}));
+}
+
+/// Asserts that `text` is refused with an InputError whose message contains every one of
+/// `needles` (case-insensitive).
+void expectRejected(const std::string& text, const std::vector<std::string>& needles) {
+  try {
+    const ParsedRotation p = rotlab::parseRotation(text);
+    ADD_FAILURE() << "accepted '" << text << "' as " << str(p.rotation.quaternion());
+  } catch (const rotlab::InputError& e) {
+    std::string what = e.what();
+    std::string lower = what;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (std::string needle : needles) {
+      for (char& c : needle) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      EXPECT_NE(lower.find(needle), std::string::npos) << "'" << text << "': message \"" << what << "\" lacks \"" << needle << "\"";
+    }
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "'" << text << "' threw a non-InputError: " << e.what();
+  }
+}
+
+// Every bad input throws InputError naming the bad token (or, for a wrong count, the form and
+// the expected count).
+TEST(TextForm, BadInputNamesTheToken) {
+  expectRejected("axis-angel 1,1,1 80", {"axis-angel"});
+  expectRejected("rotate 1,2,3", {"rotate"});
+  expectRejected("", {});
+  expectRejected("   ", {});
+  expectRejected("axis-angle 1,1,1", {"axis-angle", "4"});            // too few
+  expectRejected("axis-angle 1,1,1,80,5", {"axis-angle", "4"});       // too many
+  expectRejected("quat 1,0,0", {"quat", "4"});
+  expectRejected("quat 1,0,0,0,0", {"quat", "4"});
+  expectRejected("quat", {"quat"});
+  expectRejected("euler ZXZ 1,2", {"3"});
+  expectRejected("euler ZXZ 1,2,3,4", {"3"});
+  expectRejected("matrix 1,0,0,0,1,0,0,0", {"matrix", "9"});
+  expectRejected("rotvec 1,2", {"rotvec", "3"});
+  expectRejected("quat 1,abc,0,0", {"abc"});
+  expectRejected("axis-angle 1,1,1 eighty", {"eighty"});
+  expectRejected("quat 1,0x,0,0", {"0x"});
+  expectRejected("quat 1,1.5.2,0,0", {"1.5.2"});
+  expectRejected("quat nan,0,0,0", {"nan"});
+  expectRejected("quat 1,0,0,inf", {"inf"});
+  expectRejected("axis-angle 1,1,1 -inf", {"-inf"});
+  expectRejected("quat 1,1e999,0,0", {"1e999"});  // overflows to inf
+  expectRejected("axis-angle 0,0,0 80", {"zero"});
+  expectRejected("quat 0,0,0,0", {"zero"});
+  expectRejected("euler ZZX 1,2,3", {"ZZX"});
+  expectRejected("euler ABC 1,2,3", {"ABC"});
+  expectRejected("euler 1,2,3", {});
+  expectRejected("matrix 1,0,0,0,1,0,0,0,2", {"rotation"});   // scaled
+  expectRejected("matrix 1,0,0,0,1,0,0,0,-1", {"rotation"});  // a reflection: det -1
+  expectRejected("matrix 1,2,3,4,5,6,7,8,9", {"rotation"});
+  expectRejected("identity 1", {"1"});
+  expectRejected("axis-angle 1,1,1 80 rad rad", {"rad"});
+  expectRejected("axis-angle 1,1,1 80 furlongs", {"furlongs"});
+}
+
+TEST(TextForm, ParseNumberErrors) {
+  for (const char* bad : {"abc", "nan", "inf", "-inf", "1e999", "", "1,5", "--1"}) {
+    try {
+      (void)rotlab::parseNumber(bad, "the angle");
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const rotlab::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("the angle"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(rotlab::parseNumberList("1,2", 3, "X,Y,Z"), rotlab::InputError);
+  EXPECT_THROW(rotlab::parseNumberList("1,2,3,4", 3, "X,Y,Z"), rotlab::InputError);
+  EXPECT_EQ(rotlab::parseNumber("-2.5e-3", "x"), -2.5e-3);
+  EXPECT_EQ(rotlab::parseNumber("+7", "x"), 7.0);
+}
+
+}  // namespace

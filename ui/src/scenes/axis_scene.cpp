@@ -36,33 +36,6 @@ constexpr double kIdentityAngleRad = 1e-9;
 // The disk lies in its local x-y plane: this takes its normal z to x (then onto r), x to y, y to z.
 const Mat3 kDiskToR = matrixFromRows({0, 0, 1, 1, 0, 0, 0, 1, 0});
 
-vtkSmartPointer<vtkPolyData> sphereMesh(double radius) {
-  auto s = vtkSmartPointer<vtkSphereSource>::New();
-  s->SetRadius(radius);
-  s->SetThetaResolution(20);
-  s->SetPhiResolution(14);
-  s->Update();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->DeepCopy(s->GetOutput());
-  return out;
-}
-
-// A thick polyline (tube) whose points are replaced on update.
-struct Tube {
-  vtkSmartPointer<vtkPolyData> line = makePolylineData();
-  vtkSmartPointer<vtkTubeFilter> tube = vtkSmartPointer<vtkTubeFilter>::New();
-  vtkSmartPointer<vtkActor> actor;
-  Tube(double radius, const Rgb& color, double opacity = 1.0) {
-    tube->SetInputData(line);
-    tube->SetRadius(radius);
-    tube->SetNumberOfSides(10);
-    tube->CappingOn();
-    actor = makeActor(line, color, opacity, 0.2);
-    actor->GetMapper()->SetInputConnection(tube->GetOutputPort());
-  }
-  void set(const std::vector<Vec3>& points) { setPolylines(line, {points}); }
-};
-
 std::vector<Vec3> arc(const Vec3& centre, const Vec3& u, const Vec3& v, double radius,
                       double angle_rad, int segments) {
   std::vector<Vec3> out;
@@ -111,7 +84,7 @@ class AxisScene final : public Scene {
     renderer_->AddActor(plane_);
 
     for (auto* t : {&circle_, &traced_, &angle_arc_, &start_spoke_, &end_spoke_}) renderer_->AddActor(t->actor);
-    auto dot = sphereMesh(0.045);
+    auto dot = makeSphereData(0.045);
     start_ = makeActor(dot, {0.85, 0.85, 0.85}, 1.0, 0.5);
     end_ = makeActor(dot, kRotationAxisRgb, 1.0, 0.5);
     for (auto* a : {start_.Get(), end_.Get()}) {
@@ -163,7 +136,7 @@ class AxisScene final : public Scene {
     setArrow(t_, Vec3(0.0), t);
     setLabelPosition(r_label_, (kAxisHalfLength + 0.12) * r);
     setLabelPosition(s_label_, 1.17 * s);
-    setLabelPosition(t_label_, 1.12 * t - 0.1 * r);
+    setLabelPosition(t_label_, 1.12 * t - 0.2 * r);
     setMatrix(plane_->GetUserMatrix(), frameWithFirstAxis(r) * kDiskToR);
     plane_->GetUserMatrix()->Modified();
 
@@ -171,16 +144,16 @@ class AxisScene final : public Scene {
     // Its end is drawn where the library's rotation puts it, so a sign error would show.
     const Vec3 p = s;
     const Vec3 p_end = state.rotation.apply(p);
-    circle_.set(arc(Vec3(0.0), s, t, 1.0, 2.0 * kPi, 120));
-    traced_.set(arc(Vec3(0.0), s, t, 1.0, aa.angle_rad, 90));
-    angle_arc_.set(arc(Vec3(0.0), s, t, kArcRadius, aa.angle_rad, 60));
-    start_spoke_.set({Vec3(0.0), p});
-    end_spoke_.set({Vec3(0.0), p_end});
+    circle_.set({arc(Vec3(0.0), s, t, 1.0, 2.0 * kPi, 120)});
+    traced_.set({arc(Vec3(0.0), s, t, 1.0, aa.angle_rad, 90)});
+    angle_arc_.set({arc(Vec3(0.0), s, t, kArcRadius, aa.angle_rad, 60)});
+    start_spoke_.set({{Vec3(0.0), p}});
+    end_spoke_.set({{Vec3(0.0), p_end}});
     setMatrix(start_->GetUserMatrix(), Mat3(1.0), Vec3(1.0), p);
     setMatrix(end_->GetUserMatrix(), Mat3(1.0), Vec3(1.0), p_end);
     start_->GetUserMatrix()->Modified();
     end_->GetUserMatrix()->Modified();
-    setLabelPosition(end_label_, 1.25 * p_end + 0.12 * r);
+    setLabelPosition(end_label_, 1.22 * p_end + 0.2 * r);
     const double mid = 0.5 * aa.angle_rad;
     setLabelPosition(alpha_label_, (kArcRadius + 0.16) * (std::cos(mid) * s + std::sin(mid) * t));
     alpha_label_->SetInput(concat({"alpha ", formatDeg(aa.angle_rad)}).c_str());
@@ -198,11 +171,11 @@ class AxisScene final : public Scene {
   vtkSmartPointer<vtkRenderer> renderer_ = vtkSmartPointer<vtkRenderer>::New();
   vtkSmartPointer<vtkActor> axis_, s_, t_, plane_, start_, end_;
   vtkSmartPointer<vtkTextActor> r_label_, s_label_, t_label_, alpha_label_, end_label_;
-  Tube circle_{0.006, {0.75, 0.75, 0.78}, 0.6};
-  Tube traced_{0.016, kPathRgb};
-  Tube angle_arc_{0.012, kPathRgb};
-  Tube start_spoke_{0.005, {0.85, 0.85, 0.85}, 0.8};
-  Tube end_spoke_{0.005, kRotationAxisRgb, 0.8};
+  TubeLine circle_{0.006, {0.75, 0.75, 0.78}, 0.6};
+  TubeLine traced_{0.016, kPathRgb};
+  TubeLine angle_arc_{0.012, kPathRgb};
+  TubeLine start_spoke_{0.005, {0.85, 0.85, 0.85}, 0.8};
+  TubeLine end_spoke_{0.005, kRotationAxisRgb, 0.8};
   vtkSmartPointer<vtkTextActor> caption_ = makeCaption(Corner::TopLeft, kTextRgb, 13);
   vtkSmartPointer<vtkTextActor> notice_ = makeCaption(Corner::TopLeft, kTextRgb, 18, true);
 };

@@ -70,17 +70,6 @@ vtkSmartPointer<vtkPolyData> ringMesh(double radius, double a, double b) {
   return data;
 }
 
-vtkSmartPointer<vtkPolyData> sphereMesh(double radius) {
-  auto s = vtkSmartPointer<vtkSphereSource>::New();
-  s->SetRadius(radius);
-  s->SetThetaResolution(16);
-  s->SetPhiResolution(12);
-  s->Update();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->DeepCopy(s->GetOutput());
-  return out;
-}
-
 // The rotation taking local x, y, z to the axes p, q and n = p x q (all coordinate axes).
 Mat3 planeFrame(Axis p, Axis q) {
   const Vec3 x = axisVector(p), y = axisVector(q), z = glm::cross(x, y);
@@ -110,7 +99,7 @@ class GimbalScene final : public Scene {
   GimbalScene() {
     styleRenderer(renderer_);
     renderer_->AddActor(aircraft_.prop());
-    auto pivot = sphereMesh(0.035);
+    auto pivot = makeSphereData(0.035, 16, 12);
     for (std::size_t k = 0; k < 3; ++k) {
       rings_[k] = makeActor(ringMesh(kRingRadius[k], 0.022, 0.045), {0.7, 0.7, 0.7}, 1.0, 0.4);
       rings_[k]->SetUserMatrix(vtkSmartPointer<vtkMatrix4x4>::New());

@@ -12,9 +12,11 @@
 //    nearest rotation (nearestRotation) applied to the axis, and the faint chord inside the
 //    sphere is the raw lerped matrix applied to the axis;
 //  - SQUAD: the C1 spline (QuaternionSpline), drawn when there are more than two keys.
-// Keys are sign-aligned along the animation (q_{i+1} . q_i >= 0) so every quaternion path is
-// continuous in S^3; the inset shows the hemisphere w >= 0 solid and w < 0 dashed.
+// The paths are evaluated by KeyframePath, the same code that drives the animation. Each
+// sampled quaternion path is sign-aligned (q_{j+1} . q_j >= 0) so it is continuous in S^3;
+// the inset shows the hemisphere w >= 0 solid and w < 0 dashed.
 
+#include "keyframe_interpolation.hpp"
 #include "scenes/scene.hpp"
 #include "scenes/scene_factories.hpp"
 #include "scenes/vtk_util.hpp"
@@ -56,20 +58,6 @@ vtkSmartPointer<vtkSphereSource> sphereSource(double radius, int resolution) {
   return s;
 }
 
-struct Tube {
-  vtkSmartPointer<vtkPolyData> line = makePolylineData();
-  vtkSmartPointer<vtkTubeFilter> tube = vtkSmartPointer<vtkTubeFilter>::New();
-  vtkSmartPointer<vtkActor> actor;
-  Tube(double radius, const Rgb& color, double opacity = 1.0) {
-    tube->SetInputData(line);
-    tube->SetRadius(radius);
-    tube->SetNumberOfSides(8);
-    actor = makeActor(line, color, opacity, 0.3);
-    actor->GetMapper()->SetInputConnection(tube->GetOutputPort());
-  }
-  void set(const std::vector<std::vector<Vec3>>& lines) { setPolylines(line, lines); }
-};
-
 // Spheres at points: one glyph mapper, so a new set of points costs almost nothing.
 struct Dots {
   vtkSmartPointer<vtkPolyData> points = vtkSmartPointer<vtkPolyData>::New();
@@ -93,52 +81,13 @@ struct Dots {
   }
 };
 
-// One method's path sampled along the whole animation.
-struct Path {
-  std::vector<Quaternion> q;       // sign-continuous
-  std::vector<Vec3> raw_chord;     // matrix lerp only: the raw lerped matrix times the axis
-};
-
-struct Keys {
-  std::vector<Quaternion> aligned;  // q_{i+1} . q_i >= 0
-  std::vector<Mat3> matrices;
-  std::vector<EulerAnglesRad> euler_rad;
-};
-
-Keys prepareKeys(const std::vector<Rotation>& rotations, const EulerSequence& seq) {
-  Keys k;
-  for (const Rotation& r : rotations) {
-    Quaternion q = r.quaternion();
-    if (!k.aligned.empty() && dot(k.aligned.back(), q) < 0.0) q = -q;
-    k.aligned.push_back(q);
-    k.matrices.push_back(r.matrix());
-    k.euler_rad.push_back(r.euler(seq).angles_rad);
-  }
-  return k;
-}
-
-// The method's quaternion at parameter u in [0, n-1] (and the raw matrix for matrix lerp).
-Quaternion evaluate(InterpolationMethod method, const Keys& keys, const EulerSequence& seq,
-                    const std::optional<QuaternionSpline>& spline, double u, Mat3* raw_matrix) {
-  const auto last = static_cast<double>(keys.aligned.size() - 1);
+// The raw lerped matrix (1 - t) R_i + t R_{i+1} of eq. (39) at playhead u, before it is
+// projected back onto SO(3): applied to the axis it runs along a chord inside the sphere.
+Mat3 rawLerpedMatrix(const std::vector<Rotation>& keys, double u) {
+  const double last = static_cast<double>(keys.size() - 1);
   u = std::clamp(u, 0.0, last);
   const auto i = static_cast<std::size_t>(std::min(std::floor(u), last - 1.0));
-  const double t = u - static_cast<double>(i);
-  switch (method) {
-    case InterpolationMethod::Slerp: return slerp(keys.aligned[i], keys.aligned[i + 1], t);
-    case InterpolationMethod::Nlerp: return nlerp(keys.aligned[i], keys.aligned[i + 1], t);
-    case InterpolationMethod::EulerLerp:
-      return eulerToQuaternion(seq, lerpEulerAngles(keys.euler_rad[i], keys.euler_rad[i + 1], t));
-    case InterpolationMethod::MatrixLerp: {
-      const LerpedMatrix m = lerpMatrices(keys.matrices[i], keys.matrices[i + 1], t);
-      if (raw_matrix != nullptr) *raw_matrix = m.matrix;
-      return nearestRotation(m.matrix).quaternion;
-    }
-    case InterpolationMethod::Squad:
-      if (spline) return spline->evaluate(u);
-      return slerp(keys.aligned[i], keys.aligned[i + 1], t);
-  }
-  return Quaternion::identity();
+  return lerpMatrices(keys[i].matrix(), keys[i + 1].matrix(), u - static_cast<double>(i)).matrix;
 }
 
 std::size_t methodIndex(InterpolationMethod m) { return static_cast<std::size_t>(m); }
@@ -305,15 +254,15 @@ class SphereScene final : public Scene {
 
     // Beads: where each method is at the playhead (only meaningful while animating).
     const double u = animated ? std::clamp(state.animation_u, 0.0, static_cast<double>(keys.size() - 1)) : 1.0;
-    const Keys k = prepareKeys(keys, state.sequence);
-    std::optional<QuaternionSpline> spline;
-    if (keys.size() > 2) spline.emplace(k.aligned);
+    // The model animates with KeyframePath too, so the beads sit exactly on the animated pose.
+    const KeyframePath path(keys, state.sequence);
+    const bool spline = keys.size() > 2;
     for (std::size_t m = 0; m < kMethodCount; ++m) beads_[m].actor->SetVisibility(false);
     if (animated) {
       for (InterpolationMethod method : methods) {
         if (method == InterpolationMethod::Squad && !spline) continue;
         const std::size_t m = methodIndex(method);
-        const Quaternion q = evaluate(method, k, state.sequence, spline, u, nullptr);
+        const Quaternion q = path.evaluate(method, u).quaternion();
         beads_[m].set({radiusOf(method, methods) * q.rotate(body_axis)});
         beads_[m].actor->SetVisibility(true);
       }
@@ -355,9 +304,8 @@ class SphereScene final : public Scene {
 
   void rebuildPaths(const std::vector<Rotation>& keys, const std::vector<InterpolationMethod>& methods,
                     const EulerSequence& seq, const Vec3& body_axis) {
-    const Keys k = prepareKeys(keys, seq);
-    std::optional<QuaternionSpline> spline;
-    if (keys.size() > 2) spline.emplace(k.aligned);
+    const KeyframePath path(keys, seq);
+    const bool spline = keys.size() > 2;  // with two keys SQUAD is just slerp
     const int segments = static_cast<int>(keys.size()) - 1;
 
     std::vector<Vec3> key_points;
@@ -381,12 +329,11 @@ class SphereScene final : public Scene {
         std::vector<Quaternion> qs;
         for (int j = 0; j <= segments * kSamplesPerSegment; ++j) {
           const double u = static_cast<double>(j) / kSamplesPerSegment;
-          Mat3 raw(1.0);
-          Quaternion q = evaluate(method, k, seq, spline, u, &raw);
+          Quaternion q = path.evaluate(method, u).quaternion();
           if (!qs.empty() && dot(qs.back(), q) < 0.0) q = -q;  // continuous in S^3
           qs.push_back(q);
           trace.push_back(radius * q.rotate(body_axis));
-          if (method == InterpolationMethod::MatrixLerp) chord.push_back(raw * body_axis);
+          if (method == InterpolationMethod::MatrixLerp) chord.push_back(rawLerpedMatrix(keys, u) * body_axis);
           if (j % (kSamplesPerSegment / kMarksPerSegment) == 0) marks.push_back(trace.back());
         }
         traces_[m].set({trace});
@@ -452,7 +399,7 @@ class SphereScene final : public Scene {
 
   vtkSmartPointer<vtkRenderer> renderer_ = vtkSmartPointer<vtkRenderer>::New();
   vtkSmartPointer<vtkRenderer> inset_ = vtkSmartPointer<vtkRenderer>::New();
-  std::vector<Tube> traces_, chords_, s3_solid_, s3_dashed_;
+  std::vector<TubeLine> traces_, chords_, s3_solid_, s3_dashed_;
   std::vector<Dots> marks_, beads_;
   Dots keys_{0.038, {1.0, 1.0, 1.0}};
   Dots current_{0.05, {1.0, 1.0, 1.0}};

@@ -9,6 +9,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkSphereSource.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -146,6 +147,27 @@ void setPolylines(vtkPolyData* data, const std::vector<std::vector<Vec3>>& lines
   data->SetPoints(points);
   data->SetLines(cells);
   data->Modified();
+}
+
+vtkSmartPointer<vtkPolyData> makeSphereData(double radius, int theta_resolution, int phi_resolution) {
+  auto s = vtkSmartPointer<vtkSphereSource>::New();
+  s->SetRadius(radius);
+  s->SetThetaResolution(theta_resolution);
+  s->SetPhiResolution(phi_resolution);
+  s->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(s->GetOutput());
+  return out;
+}
+
+TubeLine::TubeLine(double radius, const Rgb& color, double opacity)
+    : line(makePolylineData()), tube(vtkSmartPointer<vtkTubeFilter>::New()) {
+  tube->SetInputData(line);
+  tube->SetRadius(radius);
+  tube->SetNumberOfSides(10);
+  tube->CappingOn();
+  actor = makeActor(line, color, opacity, 0.3);
+  actor->GetMapper()->SetInputConnection(tube->GetOutputPort());
 }
 
 void styleRenderer(vtkRenderer* renderer) {

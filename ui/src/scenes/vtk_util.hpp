@@ -6,16 +6,17 @@
 
 #include <rotlab/rotlab.hpp>
 
+#include <vtkActor.h>
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkTubeFilter.h>
 
 #include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
 
-class vtkActor;
 class vtkMatrix4x4;
-class vtkPolyData;
 class vtkRenderer;
 class vtkTextActor;
 
@@ -60,6 +61,18 @@ vtkSmartPointer<vtkTextActor> makeCaption(Corner corner, const Rgb& color, int f
 /// inner vector).
 void setPolylines(vtkPolyData* data, const std::vector<std::vector<Vec3>>& lines);
 vtkSmartPointer<vtkPolyData> makePolylineData();
+
+/// A sphere mesh (glyph source, dots), built once.
+vtkSmartPointer<vtkPolyData> makeSphereData(double radius, int theta_resolution = 20, int phi_resolution = 14);
+
+/// A polyline drawn as a tube whose points are replaced on update (small data only).
+struct TubeLine {
+  vtkSmartPointer<vtkPolyData> line;
+  vtkSmartPointer<vtkTubeFilter> tube;
+  vtkSmartPointer<vtkActor> actor;
+  TubeLine(double radius, const Rgb& color, double opacity = 1.0);
+  void set(const std::vector<std::vector<Vec3>>& lines) { setPolylines(line, lines); }
+};
 
 /// Gradient background and lighting shared by every pane.
 void styleRenderer(vtkRenderer* renderer);

@@ -84,6 +84,14 @@ int run(int argc, char** argv) {
     std::fputs(app.help().c_str(), stderr);
     return kExitBadInput;
   }
+  if (args[0].empty() || args[0][0] != '-') {
+    const bool known = std::any_of(commands.begin(), commands.end(),
+                                   [&](const auto& command) { return command.first->get_name() == args[0]; });
+    if (!known) {
+      throw UsageError("unknown subcommand '" + args[0] +
+                       "' (expected convert, slerp, align, compose, random, gui or render; see `rotlab --help`)");
+    }
+  }
   std::vector<std::string> reversed = joinNegativeNumbers(args);
   std::reverse(reversed.begin(), reversed.end());  // CLI11 parses a reversed vector
   try {

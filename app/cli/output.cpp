@@ -43,7 +43,7 @@ std::string brief(double value) {
   return buffer;
 }
 
-constexpr std::size_t kLabelWidth = 25;
+constexpr std::size_t kLabelWidth = 28;
 std::string label(const char* text) { return padRight(std::string("  ") + text, kLabelWidth); }
 
 void appendEulerTable(std::string& out, const Rotation& rotation, const std::vector<EulerSequence>& sequences,
@@ -51,12 +51,12 @@ void appendEulerTable(std::string& out, const Rotation& rotation, const std::vec
   const bool rad = options.radians;
   out += "Euler angles (";
   out += unitWord(rad);
-  out += "): a, b, c in the order the sequence is written\n";
-  out += "  intrinsic ABC (uppercase): R = R_A(a) R_B(b) R_C(c), each turn about the moving axes\n";
-  out += "  extrinsic abc (lowercase): R = R_c(c) R_b(b) R_a(a), first a about the fixed axis, then b, then c\n";
-  out += rad ? "  ranges: a, c in (-pi, pi]; b in [0, pi] (proper Euler) or [-pi/2, pi/2] (Tait-Bryan)\n"
-             : "  ranges: a, c in (-180, 180]; b in [0, 180] (proper Euler) or [-90, 90] (Tait-Bryan)\n";
-  out += "  the other branch gives the same rotation; at gimbal lock c is set to 0 and only a combination is fixed\n\n";
+  out += "): alpha, beta, gamma in the order the sequence is written\n";
+  out += "  intrinsic ABC (uppercase): R = R_A(alpha) R_B(beta) R_C(gamma), each turn about the moving axes\n";
+  out += "  extrinsic abc (lowercase): R = R_c(gamma) R_b(beta) R_a(alpha): alpha about the fixed axis a first, then beta, gamma\n";
+  out += rad ? "  ranges: alpha, gamma in (-pi, pi]; beta in [0, pi] (proper Euler) or [-pi/2, pi/2] (Tait-Bryan)\n"
+             : "  ranges: alpha, gamma in (-180, 180]; beta in [0, 180] (proper Euler) or [-90, 90] (Tait-Bryan)\n";
+  out += "  the other branch is the second solution; at gimbal lock gamma is set to 0 and only a combination is fixed\n\n";
 
   struct Row {
     std::string name, description;
@@ -84,14 +84,14 @@ void appendEulerTable(std::string& out, const Rotation& rotation, const std::vec
       }
     }
     if (solution.gimbal_lock) {
-      row.note = "gimbal lock: " + freeCombination(solution, rad, options.decimals) + " (c set to 0)";
+      row.note = "gimbal lock: " + freeCombination(solution, rad, options.decimals) + " (gamma set to 0)";
     }
     description_width = std::max(description_width, row.description.size());
     rows.push_back(std::move(row));
   }
   const std::size_t w = number_width + 2;
-  out += "  " + padRight("seq", 5) + padRight("convention", description_width) + padLeft("a", w) +
-         padLeft("b", w) + padLeft("c", w) + "   |  other branch (a, b, c)\n";
+  out += "  " + padRight("seq", 5) + padRight("convention", description_width) + padLeft("alpha", w) +
+         padLeft("beta", w) + padLeft("gamma", w) + "   |  other branch (alpha, beta, gamma)\n";
   for (const auto& row : rows) {
     std::string line = "  " + padRight(row.name, 5) + padRight(row.description, description_width);
     for (const auto& a : row.angles) line += padLeft(a, w);

@@ -1,1 +1,18 @@
-# CLI tests (label cli)
+# CLI tests (label cli): the built rotlab executable is run through a small GoogleTest harness
+# (posix_spawn), and its output checked against computations made inside the tests.
+find_package(nlohmann_json REQUIRED)
+
+add_executable(rotlab_cli_tests
+  run_rotlab.cpp
+  convert_test.cpp
+  batch_test.cpp
+  commands_test.cpp
+)
+target_link_libraries(rotlab_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json rotlab_warnings)
+target_compile_definitions(rotlab_cli_tests PRIVATE
+  ROTLAB_EXE="$<TARGET_FILE:rotlab>"
+  ROTLAB_VERSION="${PROJECT_VERSION}")
+add_dependencies(rotlab_cli_tests rotlab)
+gtest_discover_tests(rotlab_cli_tests
+  PROPERTIES LABELS cli TIMEOUT 120
+  DISCOVERY_TIMEOUT 60)

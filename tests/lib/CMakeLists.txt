@@ -3,6 +3,7 @@
 find_package(Eigen3 REQUIRED NO_MODULE)
 
 add_executable(rotlab_lib_tests
+  test_angle.cpp
   test_basic_rotations.cpp
   test_camera_presets.cpp
   test_axis_angle.cpp

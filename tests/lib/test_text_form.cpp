@@ -75,6 +75,13 @@ TEST(TextForm, ParsesEachForm) {
     EXPECT_EQ(p.form, RotationForm::Identity);
     EXPECT_TRUE(p.rotation.isApprox(rotlab::Rotation::identity()));
   }
+  // every one of the 24 sequence names
+  for (const EulerSequence& seq : EulerSequence::all()) {
+    const ParsedRotation p = rotlab::parseRotation("euler " + seq.name() + " 10,-20,30");
+    ASSERT_TRUE(p.sequence.has_value());
+    EXPECT_EQ(*p.sequence, seq);
+    EXPECT_LT(maxAbsDiff(p.rotation.matrix(), eulerReference(seq, {deg(10), deg(-20), deg(30)})), 1e-14) << seq.name();
+  }
   // separators: commas and/or spaces, surrounding whitespace
   EXPECT_TRUE(rotlab::parseRotation("  quat 1, 0, 0, 0  ").rotation.isApprox(rotlab::Rotation::identity()));
   EXPECT_TRUE(rotlab::parseRotation("quat 1 0 0 0").rotation.isApprox(rotlab::Rotation::identity()));

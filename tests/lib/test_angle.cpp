@@ -1,0 +1,79 @@
+// Angle units and wrapping (angle.hpp), and the Rotation value type's small helpers.
+
+#include "test_support.hpp"
+
+namespace {
+
+using namespace rotlab_test;
+
+TEST(Angles, DegreesRadians) {
+  EXPECT_EQ(rotlab::degToRad(180.0), kPi);
+  EXPECT_EQ(rotlab::radToDeg(kPi), 180.0);
+  EXPECT_NEAR(rotlab::degToRad(80.0), 1.3962634015954636, 1e-16);
+  EXPECT_EQ(rotlab::kPi, kPi);
+}
+
+// wrapToPi: into (-pi, pi], exact for values already in range; -pi maps to +pi.
+TEST(Angles, WrapToPi) {
+  TestRng rng(90);
+  for (int n = 0; n < 10000; ++n) {
+    const double a = rng.uniform(-kPi, kPi);
+    if (a == -kPi) continue;
+    EXPECT_EQ(rotlab::wrapToPi(a), a);
+    const double big = rng.uniform(-100, 100);
+    const double w = rotlab::wrapToPi(big);
+    EXPECT_GT(w, -kPi);
+    EXPECT_LE(w, kPi);
+    EXPECT_NEAR(std::remainder(w - big, 2 * kPi), 0.0, 1e-13);
+  }
+  EXPECT_EQ(rotlab::wrapToPi(-kPi), kPi);
+  EXPECT_EQ(rotlab::wrapToPi(kPi), kPi);
+  EXPECT_EQ(rotlab::wrapToPi(0.0), 0.0);
+  EXPECT_NEAR(rotlab::wrapToPi(3 * kPi), kPi, 1e-15);
+  EXPECT_NEAR(rotlab::wrapToPi(2 * kPi + 0.5), 0.5, 1e-15);
+}
+
+// wrapTo180: exact remainder in degrees (540 -> 180 exactly, -180 -> 180).
+TEST(Angles, WrapTo180) {
+  EXPECT_EQ(rotlab::wrapTo180(540.0), 180.0);
+  EXPECT_EQ(rotlab::wrapTo180(-180.0), 180.0);
+  EXPECT_EQ(rotlab::wrapTo180(180.0), 180.0);
+  EXPECT_EQ(rotlab::wrapTo180(-540.0), 180.0);
+  EXPECT_EQ(rotlab::wrapTo180(360.0), 0.0);
+  EXPECT_EQ(rotlab::wrapTo180(190.0), -170.0);
+  EXPECT_EQ(rotlab::wrapTo180(-190.0), 170.0);
+  EXPECT_EQ(rotlab::wrapTo180(70.85), 70.85);
+  EXPECT_EQ(rotlab::wrapTo180(720.25), 0.25);  // 720.25 - 720 is exact in binary
+  TestRng rng(91);
+  for (int n = 0; n < 10000; ++n) {
+    const double d = rng.uniform(-2000, 2000);
+    const double w = rotlab::wrapTo180(d);
+    EXPECT_GT(w, -180.0);
+    EXPECT_LE(w, 180.0);
+    EXPECT_EQ(std::remainder(w - d, 360.0), 0.0) << d;  // an exact multiple of 360 apart
+  }
+}
+
+TEST(RotationType, FactoriesAndHelpers) {
+  TestRng rng(92);
+  for (int n = 0; n < 500; ++n) {
+    const double phi = rng.uniform(-kPi, kPi);
+    for (rotlab::Axis a : {rotlab::Axis::X, rotlab::Axis::Y, rotlab::Axis::Z}) {
+      const rotlab::Rotation r = rotlab::Rotation::fromBasic(a, phi);
+      EXPECT_LT(maxAbsDiff(r.matrix(), Eigen::AngleAxisd(phi, unitAxis(a)).toRotationMatrix()), 2e-15);
+      EXPECT_NEAR(r.angleRad(), std::abs(phi), 1e-14);
+      EXPECT_GE(r.quaternion().w, 0.0);
+    }
+    const Quaternion q = rng.unitQuaternion();
+    const rotlab::Rotation r = rotlab::Rotation::fromQuaternion(q);
+    EXPECT_TRUE(r.isApprox(rotlab::Rotation::fromQuaternion(-q)));
+    EXPECT_FALSE(r.isApprox(rotlab::Rotation::fromQuaternion(Quaternion::fromAxisAngle({0, 1, 0}, 1e-6) * q)));
+    EXPECT_TRUE(r.then(r.inverse()).isApprox(rotlab::Rotation::identity(), 1e-14));
+    const rotlab::AxisAngle aa = r.axisAngle();
+    EXPECT_LT(maxAbsDiff(r.rotationVector(), aa.axis * aa.angle_rad), 1e-14);
+  }
+  EXPECT_EQ(rotlab::axisLetter(rotlab::Axis::Y), 'y');
+  EXPECT_EQ(rotlab::axisVector(rotlab::Axis::Z), Vec3(0, 0, 1));
+}
+
+}  // namespace

@@ -1,0 +1,341 @@
+// rotlab exercise new|solve|sheet, rotlab check, rotlab grade: the exercise engine's commands.
+// Argument handling and printing only; everything else is rotlab::exercise.
+#include "exercise_commands.hpp"
+
+#include <rotlab/angle.hpp>
+#include <rotlab/exercise/check.hpp>
+#include <rotlab/exercise/exercise.hpp>
+#include <rotlab/exercise/grade.hpp>
+#include <rotlab/exercise/io.hpp>
+#include <rotlab/exercise/solution.hpp>
+#include <rotlab/text_form.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <random>
+#include <regex>
+
+namespace rotlab::cli {
+namespace {
+
+using namespace rotlab::exercise;
+namespace fs = std::filesystem;
+
+void print(const std::string& s) { std::fwrite(s.data(), 1, s.size(), stdout); }
+
+/// At most two decimals, trailing zeros dropped: points and means.
+std::string numText(double v) {
+  std::string s = formatNumberFixed(v, 2);
+  while (s.find('.') != std::string::npos && (s.back() == '0' || s.back() == '.')) {
+    const bool dot = s.back() == '.';
+    s.pop_back();
+    if (dot) break;
+  }
+  return s;
+}
+
+std::string lowerExtension(const fs::path& p) {
+  std::string ext = p.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+/// An exercise named on the command line: FILE, FILE:ID, or a text such as
+/// "80 deg about (1,1,1)" / "axis-angle 1,1,1 80" (the lecture's exercise in `sequence`).
+std::vector<Exercise> resolveExercises(const std::string& spec, const std::string& sequence, bool all_if_many) {
+  std::error_code ec;
+  const auto colon = spec.rfind(':');
+  const bool is_file = fs::is_regular_file(spec, ec) ||
+                       (colon != std::string::npos && colon > 0 && fs::is_regular_file(spec.substr(0, colon), ec));
+  if (is_file) {
+    if (all_if_many && fs::is_regular_file(spec, ec)) return loadExerciseFile(spec).exercises;
+    return {loadExercise(spec)};
+  }
+  // "80 deg about (1,1,1)", "80° around 1,1,1", "1.396 rad about (1, 1, 1)"
+  static const std::regex phrase(
+      R"(^\s*([-+]?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(deg|degrees|°|rad|radians)?\s+(?:about|around)\s+(?:the\s+axis\s+)?\(?\s*([-+0-9.eE]+)\s*[, ]\s*([-+0-9.eE]+)\s*[, ]\s*([-+0-9.eE]+)\s*\)?\s*(?:/\s*sqrt\s*\(?\s*[0-9.]+\s*\)?)?\s*$)",
+      std::regex::icase);
+  Exercise e;
+  e.kind = Kind::AxisAngleToEuler;
+  e.id = "text";
+  e.sequence = EulerSequence::parse(sequence);
+  std::smatch m;
+  if (std::regex_match(spec, m, phrase)) {
+    const bool rad = m[2].matched && (m[2].str()[0] == 'r' || m[2].str()[0] == 'R');
+    const double value = parseNumber(m[1].str(), "the angle");
+    e.axis = Vec3(parseNumber(m[3].str(), "the axis x"), parseNumber(m[4].str(), "the axis y"), parseNumber(m[5].str(), "the axis z"));
+    e.angle_rad = rad ? value : degToRad(value);
+    e.radians = rad;
+  } else {
+    ParsedRotation p;
+    try {
+      p = parseRotation(spec);
+    } catch (const InputError& err) {
+      throw InputError("'" + spec + "' is neither an exercise file (FILE or FILE:ID) nor a rotation: " + err.what() +
+                       "; or write e.g. \"80 deg about (1,1,1)\"");
+    }
+    if (p.form == RotationForm::AxisAngle) {
+      e.axis = Vec3(p.values[0], p.values[1], p.values[2]);
+      e.angle_rad = p.radians ? p.values[3] : degToRad(p.values[3]);
+      e.radians = p.radians;
+    } else {
+      const AxisAngle aa = p.rotation.axisAngle();
+      e.axis = aa.axis;
+      e.angle_rad = aa.angle_rad;
+    }
+  }
+  validate(e);
+  return {e};
+}
+
+std::string statementText(const Exercise& e) {
+  const Statement st = statement(e);
+  std::string s = st.title + "  [" + kindName(e.kind) + ", id " + e.id + "]\n" + st.text + "\n";
+  if (!st.matrix.empty()) {
+    std::size_t w = 0;
+    for (const auto& r : st.matrix)
+      for (const auto& c : r) w = std::max(w, c.size());
+    for (const auto& r : st.matrix) {
+      s += "    ";
+      for (const auto& c : r) s += " " + std::string(w - c.size(), ' ') + c;
+      s += "\n";
+    }
+  }
+  s += "Answer: " + st.answer_format + "\n";
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+struct NewOptions {
+  std::string kind;
+  std::optional<std::uint64_t> seed;
+  std::string id;
+  bool json = false;
+  bool radians = false;
+};
+
+int runNew(const NewOptions& o) {
+  const Kind kind = parseKind(o.kind);
+  const std::uint64_t seed = o.seed.value_or(std::random_device{}() ^ static_cast<std::uint64_t>(
+                                                 std::chrono::steady_clock::now().time_since_epoch().count()));
+  Exercise e = generate(kind, seed, o.id);
+  if (o.radians) {
+    if (kind != Kind::AxisAngleToEuler && kind != Kind::EulerToMatrix && kind != Kind::MatrixToHeadPitchRoll &&
+        kind != Kind::BasicRotation && kind != Kind::AxisAngleToQuaternion)
+      throw InputError("--radians applies to the kinds 1-5 only (they give or ask for angles)");
+    e.radians = true;
+  }
+  if (o.json) {
+    print(exerciseFileJson({"", {e}}));
+  } else {
+    print(statementText(e));
+    print("(seed " + std::to_string(seed) + "; `--json` prints it as an exercise file)\n");
+  }
+  return 0;
+}
+
+struct SolveOptions {
+  std::string target;
+  std::string sequence = "ZXZ";
+};
+
+int runSolve(const SolveOptions& o) {
+  const auto exercises = resolveExercises(o.target, o.sequence, true);
+  for (std::size_t i = 0; i < exercises.size(); ++i) {
+    if (i) print("\n" + std::string(72, '-') + "\n\n");
+    print(formatSolution(solveStepByStep(exercises[i])));
+  }
+  return 0;
+}
+
+struct SheetOptions {
+  int count = 10;
+  std::vector<std::string> kinds;
+  std::uint64_t seed = 1;
+  std::string exercises, out, key, save_exercises, title;
+  bool solutions = false;
+};
+
+int runSheet(const SheetOptions& o) {
+  ExerciseFile file;
+  if (!o.exercises.empty()) {
+    file = loadExerciseFile(o.exercises);
+  } else {
+    std::vector<Kind> kinds;
+    for (const auto& k : o.kinds) kinds.push_back(parseKind(k));
+    file.exercises = generateSheet(kinds, o.count, o.seed);
+    file.title = "Rotations: exercise sheet (seed " + std::to_string(o.seed) + ")";
+  }
+  if (!o.title.empty()) file.title = o.title;
+  std::vector<fs::path> outputs = {o.out};
+  if (!o.key.empty()) outputs.emplace_back(o.key);
+  if (!o.save_exercises.empty()) outputs.emplace_back(o.save_exercises);
+  std::error_code ec;
+  if (!o.exercises.empty())
+    for (const auto& p : outputs)
+      if (fs::exists(p, ec) && fs::equivalent(p, o.exercises, ec))
+        throw InputError("'" + p.string() + "' is the input exercise file; inputs are never overwritten");
+  const std::string ext = lowerExtension(o.out);
+  std::string sheet;
+  if (ext == ".md" || ext == ".markdown") sheet = sheetMarkdown(file, o.solutions);
+  else if (ext == ".html" || ext == ".htm") sheet = sheetHtml(file, o.solutions);
+  else throw InputError("--out '" + o.out + "': the sheet is written as .md or .html, by the extension");
+  // Everything is generated before anything is written.
+  const std::string key = o.key.empty() ? "" : keyJson(file);
+  const std::string exercises = o.save_exercises.empty() ? "" : exerciseFileJson(file);
+  writeFileAtomically(o.out, sheet);
+  std::string report = "wrote " + o.out + " (" + std::to_string(file.exercises.size()) + " exercises)\n";
+  if (!o.key.empty()) {
+    writeFileAtomically(o.key, key);
+    report += "wrote " + o.key + " (the key; it is also an exercise file: rotlab grade --exercises " + o.key + " ...)\n";
+  }
+  if (!o.save_exercises.empty()) {
+    writeFileAtomically(o.save_exercises, exercises);
+    report += "wrote " + o.save_exercises + " (the exercise file)\n";
+  }
+  print(report);
+  return 0;
+}
+
+struct CheckOptions {
+  std::string exercise, answer, sequence = "ZXZ";
+  bool json = false;
+};
+
+int runCheck(const CheckOptions& o) {
+  const Exercise e = resolveExercises(o.exercise, o.sequence, false).front();
+  const Key key = solve(e);
+  const Verdict v = check(e, key, o.answer);  // AnswerError (bad input) propagates: exit 2
+  std::string s;
+  s += (v.correct ? "correct" : "wrong") + std::string(" (") + numText(v.points) + " of " + numText(e.points) + " points)\n";
+  for (const auto& n : v.notes) s += "  note: " + n + "\n";
+  if (v.diagnosis)
+    s += "  mistake: " + std::string(info(v.diagnosis->mistake).title) + "\n  why: " + v.diagnosis->explanation + "\n  lecture: " +
+         v.diagnosis->equation + "\n";
+  if (!v.correct && !v.error_text.empty()) s += "  how far: " + v.error_text + "\n";
+  if (!v.hint.empty()) s += "  hint: " + v.hint + "\n";
+  print(s);
+  return v.correct ? 0 : kExitWrongAnswer;
+}
+
+struct GradeOptions {
+  std::string exercises, answers;
+  std::vector<std::string> out;
+};
+
+int runGrade(const GradeOptions& o) {
+  const ExerciseFile file = loadExerciseFile(o.exercises);
+  const std::string csv = readTextFile(o.answers);
+  std::error_code ec;
+  for (const auto& out : o.out) {
+    const std::string ext = lowerExtension(out);
+    if (ext != ".html" && ext != ".htm" && ext != ".csv" && ext != ".json")
+      throw InputError("--out '" + out + "': a report is .html, .csv or .json, by the extension");
+    for (const auto& in : {o.exercises, o.answers})
+      if (fs::exists(out, ec) && fs::equivalent(out, in, ec))
+        throw InputError("--out '" + out + "' is an input file; inputs are never overwritten");
+  }
+  const ClassReport report = grade(file.exercises, parseAnswersCsv(csv));
+  std::vector<std::pair<std::string, std::string>> contents;
+  for (const auto& out : o.out) {
+    const std::string ext = lowerExtension(out);
+    contents.emplace_back(out, ext == ".json" ? reportJson(report, file) : ext == ".csv" ? reportCsv(report, file) : reportHtml(report, file));
+  }
+  for (const auto& [path, text] : contents) writeFileAtomically(path, text);
+
+  std::string s = std::to_string(report.students.size()) + " students, " + std::to_string(file.exercises.size()) + " exercises, " +
+                  std::to_string(report.answers.size()) + " answers graded";
+  if (!report.students.empty()) {
+    double total = 0;
+    for (const auto& st : report.students) total += st.points;
+    s += "; mean " + numText(total / static_cast<double>(report.students.size())) + " of " + numText(report.max_points) + " points";
+  }
+  s += "\n";
+  if (!report.common_mistakes.empty()) {
+    s += "most common mistakes:\n";
+    for (std::size_t i = 0; i < report.common_mistakes.size() && i < 5; ++i)
+      s += "  " + std::to_string(report.common_mistakes[i].count) + " x " + info(report.common_mistakes[i].mistake).title + " (" +
+           info(report.common_mistakes[i].mistake).equation + ")\n";
+  }
+  for (const auto& [path, text] : contents) s += "wrote " + path + "\n";
+  print(s);
+  for (const auto& p : report.problems)
+    std::fprintf(stderr, "rotlab grade: %s:%zu: %s (row not graded)\n", o.answers.c_str(), p.line, p.message.c_str());
+  return 0;
+}
+
+}  // namespace
+
+std::vector<std::pair<CLI::App*, std::function<int()>>> addExerciseCommands(CLI::App& app) {
+  std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
+
+  CLI::App* exercise = app.add_subcommand("exercise", "Exercises: make one (new), solve one step by step (solve), make a sheet (sheet)");
+  exercise->require_subcommand(1);
+
+  auto new_options = std::make_shared<NewOptions>();
+  CLI::App* make = exercise->add_subcommand("new", "Print a new random exercise of a kind");
+  make->add_option("--kind", new_options->kind, "Kind: 1-12 or " + kindNameList())->required()->type_name("K");
+  make->add_option("--seed", new_options->seed, "Seed (unsigned 64-bit); without it a random one, printed")->type_name("N");
+  make->add_option("--id", new_options->id, "The exercise id (default KIND-SEED)")->type_name("ID");
+  make->add_flag("--json", new_options->json, "Print it as an exercise file (JSON)");
+  make->add_flag("--radians", new_options->radians, "Angles in radians (kinds 1-5)");
+  make->footer("Example:\n  rotlab exercise new --kind axis-angle-to-euler --seed 7\n  rotlab exercise new --kind 3 --seed 2 --json > hpr.json");
+
+  auto solve_options = std::make_shared<SolveOptions>();
+  CLI::App* solve_cmd = exercise->add_subcommand("solve", "Print the worked solution, step by step");
+  solve_cmd->add_option("exercise", solve_options->target,
+                        "An exercise file (all its exercises), FILE:ID, or a rotation text such as \"80 deg about (1,1,1)\" "
+                        "or \"axis-angle 1,1,1 80\" (its Euler angles are asked for)")
+      ->required()->type_name("FILE|TEXT");
+  solve_cmd->add_option("--sequence", solve_options->sequence, "For a TEXT: the Euler sequence (default ZXZ)")->type_name("SEQ");
+  solve_cmd->footer("Example:\n  rotlab exercise solve \"80 deg about (1,1,1)\"\n  rotlab exercise solve lecture.json:euler-80-xyz");
+
+  auto sheet_options = std::make_shared<SheetOptions>();
+  CLI::App* sheet = exercise->add_subcommand("sheet", "Write an exercise sheet (Markdown or HTML) and its key (JSON)");
+  sheet->add_option("--count", sheet_options->count, "How many exercises (default 10)")->type_name("N");
+  sheet->add_option("--kinds", sheet_options->kinds, "Kinds, cycled (default all twelve)")->delimiter(',')->type_name("K,...");
+  sheet->add_option("--seed", sheet_options->seed, "Seed (default 1)")->type_name("S");
+  sheet->add_option("--exercises", sheet_options->exercises, "Use this exercise file instead of generating")->type_name("FILE");
+  sheet->add_option("--out", sheet_options->out, "The sheet: .md or .html")->required()->type_name("FILE");
+  sheet->add_option("--key", sheet_options->key, "Also write the key (JSON; it is also an exercise file for grading)")->type_name("FILE");
+  sheet->add_option("--save-exercises", sheet_options->save_exercises, "Also write the exercise file (JSON, without key)")->type_name("FILE");
+  sheet->add_option("--title", sheet_options->title, "The sheet's title")->type_name("TEXT");
+  sheet->add_flag("--solutions", sheet_options->solutions, "Include the key and the worked solutions in the sheet");
+  sheet->footer("Example:\n  rotlab exercise sheet --count 6 --kinds 1,3,5 --seed 42 --out sheet.md --key key.json");
+
+  commands.emplace_back(exercise, [=]() -> int {
+    if (make->parsed()) return runNew(*new_options);
+    if (solve_cmd->parsed()) return runSolve(*solve_options);
+    if (sheet->parsed()) return runSheet(*sheet_options);
+    throw InputError("rotlab exercise needs new, solve or sheet (see `rotlab exercise --help`)");
+  });
+
+  auto check_options = std::make_shared<CheckOptions>();
+  CLI::App* check_cmd = app.add_subcommand("check", "Check an answer: the verdict and the diagnosis (exit 0 correct, 1 wrong, 2 bad input)");
+  check_cmd->add_option("--exercise", check_options->exercise, "FILE[:ID], or a rotation text (its Euler angles are asked for)")
+      ->required()->type_name("FILE[:ID]|TEXT");
+  check_cmd->add_option("--answer", check_options->answer, "The answer, e.g. \"70.85, 63.31, -19.15\" or \"quat 0.77,0.37,0.37,0.37\"")
+      ->required()->type_name("TEXT");
+  check_cmd->add_option("--sequence", check_options->sequence, "For a TEXT exercise: the Euler sequence (default ZXZ)")->type_name("SEQ");
+  check_cmd->footer("Angles are degrees unless the exercise says radians; end the answer with \"rad\" (or \"deg\") to say.\n"
+                    "Example:\n  rotlab check --exercise \"80 deg about (1,1,1)\" --answer \"70.85, 63.31, -19.15\"");
+  commands.emplace_back(check_cmd, [=] { return runCheck(*check_options); });
+
+  auto grade_options = std::make_shared<GradeOptions>();
+  CLI::App* grade_cmd = app.add_subcommand("grade", "Grade a class: answers CSV against an exercise file; reports per student and exercise");
+  grade_cmd->add_option("--exercises", grade_options->exercises, "The exercise file (or a key file)")->required()->type_name("FILE");
+  grade_cmd->add_option("--answers", grade_options->answers, "CSV rows: student, exercise id, answer")->required()->type_name("FILE");
+  grade_cmd->add_option("--out", grade_options->out, "Report(s): .html, .csv or .json (repeatable)")->required()->type_name("FILE");
+  grade_cmd->footer("Malformed rows are reported with their line number on stderr and left out; the rest is graded.\n"
+                    "Reports are written whole or not at all; inputs are never modified.\n"
+                    "Example:\n  rotlab grade --exercises key.json --answers class.csv --out report.html --out report.csv");
+  commands.emplace_back(grade_cmd, [=] { return runGrade(*grade_options); });
+  return commands;
+}
+
+}  // namespace rotlab::cli

@@ -1,0 +1,287 @@
+// Sheets (Markdown, HTML) and class reports (HTML, CSV, JSON).
+#include "format.hpp"
+
+#include <rotlab/exercise/io.hpp>
+#include <rotlab/exercise/solution.hpp>
+
+#include <nlohmann/json.hpp>
+
+namespace rotlab::exercise {
+
+using json = nlohmann::ordered_json;
+using namespace detail;
+
+namespace {
+
+std::string html(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+/// Formulas in HTML without MathJax: R_z(α) -> R<sub>z</sub>(α), R32 stays, ² etc. are Unicode.
+std::string htmlFormula(std::string_view s) {
+  std::string escaped = html(s), out;
+  for (std::size_t i = 0; i < escaped.size(); ++i) {
+    if (escaped[i] == '_' && i > 0 && i + 1 < escaped.size() && std::isalpha(static_cast<unsigned char>(escaped[i - 1]))) {
+      std::size_t j = i + 1;
+      while (j < escaped.size() && std::isalnum(static_cast<unsigned char>(escaped[j]))) ++j;
+      if (j > i + 1) {
+        out += "<sub>" + escaped.substr(i + 1, j - i - 1) + "</sub>";
+        i = j - 1;
+        continue;
+      }
+    }
+    out += escaped[i];
+  }
+  return out;
+}
+
+std::string mdEscape(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '*' || c == '_' || c == '`' || c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+std::string pointsText(double p) { return num(p, 2) + (p == 1.0 ? " point" : " points"); }
+
+constexpr const char* kCss = R"(body{font-family:system-ui,-apple-system,"Segoe UI",sans-serif;max-width:52em;margin:2em auto;padding:0 1em;line-height:1.5;color:#222}
+h1{font-size:1.6em}h2{font-size:1.15em;margin-top:1.8em;border-bottom:1px solid #ddd}
+table.matrix{border-left:2px solid #444;border-right:2px solid #444;border-collapse:separate;border-spacing:.8em .1em;margin:.6em 0;font-family:ui-monospace,monospace}
+table.matrix td{text-align:right}
+table.data{border-collapse:collapse;margin:.8em 0}table.data th,table.data td{border:1px solid #ccc;padding:.2em .6em;text-align:left}
+.answer{color:#555;font-style:italic}.key{background:#f4f8f4;border-left:4px solid #4a4;padding:.4em .8em;margin:.6em 0}
+pre{background:#f6f6f6;padding:.6em;overflow-x:auto}.ok{color:#186a1d}.bad{color:#a01818}.small{color:#666;font-size:.9em})";
+
+std::string htmlMatrix(const std::vector<std::vector<std::string>>& rows) {
+  std::string s = "<table class=\"matrix\">";
+  for (const auto& row : rows) {
+    s += "<tr>";
+    for (const auto& c : row) s += "<td>" + html(c) + "</td>";
+    s += "</tr>";
+  }
+  return s + "</table>\n";
+}
+
+std::string mdMatrix(const std::vector<std::vector<std::string>>& rows) {
+  std::size_t w = 0;
+  for (const auto& r : rows)
+    for (const auto& c : r) w = std::max(w, c.size());
+  std::string s = "```\n";
+  const char* left[3] = {"⎡", "⎢", "⎣"};
+  const char* right[3] = {"⎤", "⎥", "⎦"};
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    s += left[i % 3];
+    for (const auto& c : rows[i]) s += " " + std::string(w - c.size(), ' ') + c;
+    s += std::string(" ") + right[i % 3] + "\n";
+  }
+  return s + "```\n";
+}
+
+std::string fileTitle(const ExerciseFile& f) { return f.title.empty() ? "Rotations: exercises" : f.title; }
+
+std::string keyLine(const Exercise& e, const Key& key) {
+  std::string s = key.text;
+  if (key.alternative) s += "   (other branch: " + join(*key.alternative, 4) + ")";
+  if (key.gimbal_lock) s += "   (" + key.gimbal_note + ")";
+  (void)e;
+  return s;
+}
+
+}  // namespace
+
+std::string sheetMarkdown(const ExerciseFile& file, bool with_solutions) {
+  std::string s = "# " + mdEscape(fileTitle(file)) + "\n\n";
+  s += "Angles are in degrees unless an exercise says otherwise. Quaternions are written scalar first, (w, x, y, z). "
+       "Euler sequences: UPPERCASE intrinsic (about the moving axes), lowercase extrinsic (about the fixed axes).\n";
+  int n = 0;
+  for (const auto& e : file.exercises) {
+    const Statement st = statement(e);
+    s += "\n## " + std::to_string(++n) + ". " + mdEscape(st.title) + "\n\n";
+    s += "*Exercise `" + e.id + "`, " + pointsText(e.points) + "*\n\n";
+    s += mdEscape(st.text) + "\n";
+    if (!st.matrix.empty()) s += "\n" + mdMatrix(st.matrix);
+    s += "\n*Answer:* " + mdEscape(st.answer_format) + "\n";
+    if (with_solutions) {
+      const Key key = solve(e);
+      s += "\n**Key:** `" + keyLine(e, key) + "`\n\n```\n" + formatSolution(solveStepByStep(e)) + "```\n";
+    }
+  }
+  return s;
+}
+
+std::string sheetHtml(const ExerciseFile& file, bool with_solutions) {
+  std::string s = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + html(fileTitle(file)) +
+                  "</title>\n<style>" + kCss + "</style></head><body>\n<h1>" + html(fileTitle(file)) + "</h1>\n";
+  s += "<p class=\"small\">Angles are in degrees unless an exercise says otherwise. Quaternions are written scalar first, "
+       "(w, x, y, z). Euler sequences: UPPERCASE intrinsic (about the moving axes), lowercase extrinsic (about the fixed axes).</p>\n";
+  int n = 0;
+  for (const auto& e : file.exercises) {
+    const Statement st = statement(e);
+    s += "<h2>" + std::to_string(++n) + ". " + html(st.title) + "</h2>\n<p class=\"small\">Exercise <code>" + html(e.id) +
+         "</code>, " + pointsText(e.points) + "</p>\n<p>" + htmlFormula(st.text) + "</p>\n";
+    if (!st.matrix.empty()) s += htmlMatrix(st.matrix);
+    s += "<p class=\"answer\">Answer: " + htmlFormula(st.answer_format) + "</p>\n";
+    if (with_solutions) {
+      const Key key = solve(e);
+      s += "<div class=\"key\"><b>Key:</b> <code>" + html(keyLine(e, key)) + "</code></div>\n<pre>" +
+           html(formatSolution(solveStepByStep(e))) + "</pre>\n";
+    }
+  }
+  return s + "</body></html>\n";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reports
+
+namespace {
+
+json verdictJson(const Verdict& v) {
+  json j;
+  j["correct"] = v.correct;
+  j["points"] = v.points;
+  if (v.diagnosis) {
+    j["mistake"] = info(v.diagnosis->mistake).id;
+    j["mistake_title"] = info(v.diagnosis->mistake).title;
+    j["explanation"] = v.diagnosis->explanation;
+    j["equation"] = v.diagnosis->equation;
+  }
+  if (v.error) j["error"] = *v.error;
+  if (!v.error_text.empty()) j["error_text"] = v.error_text;
+  if (!v.hint.empty()) j["hint"] = v.hint;
+  if (!v.notes.empty()) j["notes"] = v.notes;
+  return j;
+}
+
+json countsJson(const std::vector<MistakeCount>& counts) {
+  json a = json::array();
+  for (const auto& c : counts)
+    a.push_back({{"mistake", info(c.mistake).id}, {"title", info(c.mistake).title}, {"equation", info(c.mistake).equation}, {"count", c.count}});
+  return a;
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string verdictWord(const GradedAnswer& g) { return !g.readable ? "unreadable" : g.verdict.correct ? "correct" : "wrong"; }
+
+std::string detailText(const GradedAnswer& g) {
+  const Verdict& v = g.verdict;
+  std::string s;
+  if (v.diagnosis) s = v.diagnosis->explanation + " (" + v.diagnosis->equation + ")";
+  if (!g.readable) s = g.read_error;
+  const auto add = [&](const std::string& x) {
+    if (!x.empty()) s += (s.empty() ? "" : "; ") + x;
+  };
+  if (g.readable) add(v.error_text);
+  add(v.hint);
+  for (const auto& n : v.notes) add(n);
+  return s;
+}
+
+}  // namespace
+
+std::string reportJson(const ClassReport& r, const ExerciseFile& file) {
+  json root;
+  root["title"] = fileTitle(file);
+  root["max_points"] = r.max_points;
+  root["students"] = json::array();
+  for (const auto& s : r.students) {
+    json js{{"student", s.student}, {"points", s.points}, {"max_points", s.max_points}, {"answered", s.answered}, {"correct", s.correct}};
+    js["answers"] = json::array();
+    for (std::size_t i : s.answers) {
+      const GradedAnswer& g = r.answers[i];
+      json a{{"exercise", g.row.exercise_id}, {"line", g.row.line}, {"answer", g.row.answer}, {"verdict", verdictWord(g)}};
+      a.update(verdictJson(g.verdict));
+      if (!g.readable) a["read_error"] = g.read_error;
+      js["answers"].push_back(a);
+    }
+    root["students"].push_back(js);
+  }
+  root["exercises"] = json::array();
+  for (const auto& e : r.exercises)
+    root["exercises"].push_back({{"id", e.id}, {"kind", kindName(e.kind)}, {"points", e.points}, {"answered", e.answered},
+                                 {"correct", e.correct}, {"unreadable", e.unreadable}, {"mistakes", countsJson(e.mistakes)}});
+  root["common_mistakes"] = countsJson(r.common_mistakes);
+  root["problems"] = json::array();
+  for (const auto& p : r.problems) root["problems"].push_back({{"line", p.line}, {"message", p.message}});
+  return root.dump(2) + "\n";
+}
+
+std::string reportCsv(const ClassReport& r, const ExerciseFile&) {
+  std::string s = "line,student,exercise,answer,verdict,points,max_points,mistake,detail\n";
+  for (const auto& st : r.students)
+    for (std::size_t i : st.answers) {
+      const GradedAnswer& g = r.answers[i];
+      const double max_points = r.exercises[g.exercise_index].points;
+      s += std::to_string(g.row.line) + "," + csvField(g.row.student) + "," + csvField(g.row.exercise_id) + "," + csvField(g.row.answer) +
+           "," + verdictWord(g) + "," + num(g.verdict.points, 4) + "," + num(max_points, 4) + "," +
+           (g.verdict.diagnosis ? info(g.verdict.diagnosis->mistake).id : "") + "," + csvField(detailText(g)) + "\n";
+    }
+  for (const auto& p : r.problems) s += std::to_string(p.line) + ",,,,malformed,,,," + csvField(p.message) + "\n";
+  return s;
+}
+
+std::string reportHtml(const ClassReport& r, const ExerciseFile& file) {
+  std::string s = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Report: " + html(fileTitle(file)) +
+                  "</title>\n<style>" + kCss + "</style></head><body>\n<h1>Report: " + html(fileTitle(file)) + "</h1>\n";
+  s += "<p>" + std::to_string(r.students.size()) + " students, " + std::to_string(r.exercises.size()) + " exercises, " +
+       std::to_string(r.answers.size()) + " answers graded, " + std::to_string(r.problems.size()) + " malformed rows.</p>\n";
+  s += "<h2>The most common mistakes</h2>\n";
+  if (r.common_mistakes.empty()) s += "<p>No diagnosed mistakes.</p>\n";
+  else {
+    s += "<table class=\"data\"><tr><th>Mistake</th><th>Lecture</th><th>Answers</th></tr>\n";
+    for (const auto& c : r.common_mistakes)
+      s += "<tr><td>" + html(info(c.mistake).title) + "</td><td>" + html(info(c.mistake).equation) + "</td><td>" + std::to_string(c.count) + "</td></tr>\n";
+    s += "</table>\n";
+  }
+  s += "<h2>Per exercise</h2>\n<table class=\"data\"><tr><th>Exercise</th><th>Kind</th><th>Points</th><th>Answered</th><th>Correct</th><th>Most common mistake</th></tr>\n";
+  for (const auto& e : r.exercises) {
+    s += "<tr><td>" + html(e.id) + "</td><td>" + html(kindTitle(e.kind)) + "</td><td>" + num(e.points, 2) + "</td><td>" +
+         std::to_string(e.answered) + "</td><td>" + std::to_string(e.correct) +
+         (e.answered ? " (" + num(100.0 * e.correct / e.answered, 0) + " %)" : "") + "</td><td>" +
+         (e.mistakes.empty() ? "" : html(info(e.mistakes.front().mistake).title) + " (" + std::to_string(e.mistakes.front().count) + ")") + "</td></tr>\n";
+  }
+  s += "</table>\n<h2>Per student</h2>\n<table class=\"data\"><tr><th>Student</th><th>Points</th><th>Correct</th><th>Answered</th></tr>\n";
+  for (const auto& st : r.students)
+    s += "<tr><td>" + html(st.student) + "</td><td>" + num(st.points, 2) + " / " + num(st.max_points, 2) + "</td><td>" +
+         std::to_string(st.correct) + "</td><td>" + std::to_string(st.answered) + " of " + std::to_string(r.exercises.size()) + "</td></tr>\n";
+  s += "</table>\n";
+  if (!r.problems.empty()) {
+    s += "<h2>Malformed rows (not graded)</h2>\n<ul>\n";
+    for (const auto& p : r.problems) s += "<li>line " + std::to_string(p.line) + ": " + html(p.message) + "</li>\n";
+    s += "</ul>\n";
+  }
+  s += "<h2>Answers</h2>\n";
+  for (const auto& st : r.students) {
+    s += "<h3>" + html(st.student) + "</h3>\n<table class=\"data\"><tr><th>Exercise</th><th>Answer</th><th>Verdict</th><th>Details</th></tr>\n";
+    for (std::size_t i : st.answers) {
+      const GradedAnswer& g = r.answers[i];
+      s += "<tr><td>" + html(g.row.exercise_id) + "</td><td><code>" + html(g.row.answer) + "</code></td><td class=\"" +
+           (g.verdict.correct ? "ok" : "bad") + "\">" + verdictWord(g) +
+           (g.verdict.diagnosis ? ": " + html(info(g.verdict.diagnosis->mistake).title) : "") + "</td><td>" + htmlFormula(detailText(g)) + "</td></tr>\n";
+    }
+    s += "</table>\n";
+  }
+  return s + "</body></html>\n";
+}
+
+}  // namespace rotlab::exercise

@@ -1,0 +1,241 @@
+// Grading a class: the answers CSV and the statistics.
+#include <rotlab/exercise/grade.hpp>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+namespace rotlab::exercise {
+
+namespace {
+
+std::string trim(std::string_view s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && (s[b] == ' ' || s[b] == '\t' || s[b] == '\r')) ++b;
+  while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r')) --e;
+  return std::string(s.substr(b, e - b));
+}
+
+struct Fields {
+  std::vector<std::string> values;
+  bool any_quoted = false;
+};
+
+/// Splits one record (RFC 4180): fields separated by commas, "..." quoting with "" for a quote.
+/// Quoted fields may span lines; `pos` advances past the record's line end. Returns false with
+/// `error` set for an unterminated quote.
+bool readRecord(std::string_view text, std::size_t& pos, std::size_t& line, Fields& out, std::string& error) {
+  out = {};
+  std::string field;
+  bool quoted_field = false;
+  for (;;) {
+    if (pos >= text.size() || text[pos] == '\n') {
+      out.values.push_back(quoted_field ? field : trim(field));
+      if (pos < text.size()) ++pos;
+      return true;
+    }
+    const char c = text[pos];
+    if (c == '"' && trim(field).empty() && !quoted_field) {
+      field.clear();
+      quoted_field = true;
+      out.any_quoted = true;
+      ++pos;
+      for (;;) {
+        if (pos >= text.size()) {
+          error = "unterminated quote";
+          return false;
+        }
+        if (text[pos] == '"') {
+          if (pos + 1 < text.size() && text[pos + 1] == '"') {
+            field += '"';
+            pos += 2;
+            continue;
+          }
+          ++pos;
+          break;
+        }
+        if (text[pos] == '\n') ++line;
+        field += text[pos++];
+      }
+      // Only spaces may follow a closing quote before the comma.
+      while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\t' || text[pos] == '\r')) ++pos;
+      if (pos < text.size() && text[pos] != ',' && text[pos] != '\n') {
+        error = "text after a closing quote";
+        while (pos < text.size() && text[pos] != '\n') ++pos;
+        if (pos < text.size()) ++pos;
+        return false;
+      }
+      continue;
+    }
+    if (c == ',') {
+      out.values.push_back(quoted_field ? field : trim(field));
+      field.clear();
+      quoted_field = false;
+      ++pos;
+      continue;
+    }
+    field += c;
+    ++pos;
+  }
+}
+
+std::string lowerAscii(std::string s) {
+  for (char& c : s)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return s;
+}
+
+void sortCounts(std::vector<MistakeCount>& counts) {
+  std::stable_sort(counts.begin(), counts.end(), [](const MistakeCount& a, const MistakeCount& b) {
+    return a.count != b.count ? a.count > b.count : static_cast<int>(a.mistake) < static_cast<int>(b.mistake);
+  });
+}
+
+std::vector<MistakeCount> toCounts(const std::map<Mistake, int>& m) {
+  std::vector<MistakeCount> v;
+  for (const auto& [mistake, count] : m) v.push_back({mistake, count});
+  sortCounts(v);
+  return v;
+}
+
+}  // namespace
+
+AnswerSheet parseAnswersCsv(std::string_view text) {
+  AnswerSheet sheet;
+  std::size_t pos = 0, line = 1;
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") pos = 3;  // a UTF-8 byte order mark from spreadsheets
+  bool first_record = true;
+  while (pos < text.size()) {
+    const std::size_t record_line = line;
+    // Blank lines and '#' comments.
+    std::size_t end = text.find('\n', pos);
+    const std::string whole = trim(text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos));
+    if (whole.empty() || whole[0] == '#') {
+      pos = end == std::string_view::npos ? text.size() : end + 1;
+      ++line;
+      continue;
+    }
+    Fields f;
+    std::string error;
+    const bool ok = readRecord(text, pos, line, f, error);
+    ++line;
+    if (!ok) {
+      sheet.problems.push_back({record_line, "malformed row: " + error});
+      if (error == "unterminated quote") break;
+      continue;
+    }
+    if (first_record) {
+      first_record = false;
+      if (f.values.size() >= 2 && lowerAscii(f.values[0]) == "student" &&
+          (lowerAscii(f.values[1]) == "exercise" || lowerAscii(f.values[1]) == "exercise_id" || lowerAscii(f.values[1]) == "id"))
+        continue;  // the header
+    }
+    if (f.values.size() < 3) {
+      sheet.problems.push_back({record_line, "expected student, exercise id, answer; got " + std::to_string(f.values.size()) +
+                                                 " field" + (f.values.size() == 1 ? "" : "s")});
+      continue;
+    }
+    AnswerRow row;
+    row.line = record_line;
+    row.student = f.values[0];
+    row.exercise_id = f.values[1];
+    // An unquoted answer may contain commas: everything after the second comma.
+    for (std::size_t i = 2; i < f.values.size(); ++i) row.answer += (i > 2 ? "," : "") + f.values[i];
+    if (row.student.empty()) {
+      sheet.problems.push_back({record_line, "the student name is empty"});
+      continue;
+    }
+    if (row.exercise_id.empty()) {
+      sheet.problems.push_back({record_line, "the exercise id is empty"});
+      continue;
+    }
+    sheet.rows.push_back(std::move(row));
+  }
+  return sheet;
+}
+
+ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& sheet) {
+  ClassReport report;
+  report.problems = sheet.problems;
+  std::unordered_map<std::string, std::size_t> index;
+  std::vector<Key> keys;
+  keys.reserve(exercises.size());
+  for (std::size_t i = 0; i < exercises.size(); ++i) {
+    index.emplace(exercises[i].id, i);
+    keys.push_back(solve(exercises[i]));
+    report.max_points += exercises[i].points;
+    ExerciseResult r;
+    r.id = exercises[i].id;
+    r.kind = exercises[i].kind;
+    r.points = exercises[i].points;
+    report.exercises.push_back(r);
+  }
+  std::map<std::string, std::size_t> student_index;  // sorted by name
+  std::set<std::pair<std::string, std::string>> seen;
+  std::vector<std::map<Mistake, int>> per_exercise(exercises.size());
+  std::map<Mistake, int> overall;
+  for (const AnswerRow& row : sheet.rows) {
+    const auto it = index.find(row.exercise_id);
+    if (it == index.end()) {
+      report.problems.push_back({row.line, "unknown exercise id '" + row.exercise_id + "'"});
+      continue;
+    }
+    if (!seen.insert({row.student, row.exercise_id}).second) {
+      report.problems.push_back({row.line, "a second answer of '" + row.student + "' to exercise '" + row.exercise_id +
+                                               "' (the first one is graded)"});
+      continue;
+    }
+    GradedAnswer g;
+    g.row = row;
+    g.exercise_index = it->second;
+    const Exercise& e = exercises[it->second];
+    try {
+      g.verdict = check(e, keys[it->second], row.answer);
+    } catch (const InputError& err) {
+      g.readable = false;
+      g.read_error = err.what();
+      g.verdict = Verdict{};
+      g.verdict.error_text = std::string("unreadable answer: ") + err.what();
+    }
+    ExerciseResult& er = report.exercises[it->second];
+    ++er.answered;
+    if (g.verdict.correct) ++er.correct;
+    if (!g.readable) ++er.unreadable;
+    if (g.verdict.diagnosis) {
+      ++per_exercise[it->second][g.verdict.diagnosis->mistake];
+      ++overall[g.verdict.diagnosis->mistake];
+    }
+    auto [sit, inserted] = student_index.emplace(row.student, 0);
+    (void)sit;
+    (void)inserted;
+    report.answers.push_back(std::move(g));
+  }
+  // Students, sorted by name, with their answers in exercise order.
+  for (auto& [name, idx] : student_index) {
+    idx = report.students.size();
+    StudentResult s;
+    s.student = name;
+    s.max_points = report.max_points;
+    report.students.push_back(s);
+  }
+  for (std::size_t i = 0; i < report.answers.size(); ++i) {
+    const GradedAnswer& g = report.answers[i];
+    StudentResult& s = report.students[student_index[g.row.student]];
+    s.answers.push_back(i);
+    ++s.answered;
+    if (g.verdict.correct) ++s.correct;
+    s.points += g.verdict.points;
+  }
+  for (StudentResult& s : report.students)
+    std::stable_sort(s.answers.begin(), s.answers.end(), [&](std::size_t a, std::size_t b) {
+      return report.answers[a].exercise_index < report.answers[b].exercise_index;
+    });
+  for (std::size_t i = 0; i < exercises.size(); ++i) report.exercises[i].mistakes = toCounts(per_exercise[i]);
+  report.common_mistakes = toCounts(overall);
+  std::stable_sort(report.problems.begin(), report.problems.end(),
+                   [](const RowProblem& a, const RowProblem& b) { return a.line < b.line; });
+  return report;
+}
+
+}  // namespace rotlab::exercise

@@ -1,0 +1,492 @@
+// Exercise files and keys (JSON), reading and atomic writing of files.
+#include "format.hpp"
+
+#include <rotlab/angle.hpp>
+#include <rotlab/exercise/check.hpp>
+#include <rotlab/exercise/io.hpp>
+#include <rotlab/matrix.hpp>
+#include <rotlab/text_form.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+namespace rotlab::exercise {
+
+using json = nlohmann::ordered_json;
+using namespace detail;
+
+namespace {
+
+std::string typeName(const json& j) { return j.type_name(); }
+
+/// Reads one JSON object, remembering which keys were used so that unknown keys (typos) are
+/// reported instead of ignored.
+class ObjectReader {
+ public:
+  ObjectReader(const json& object, std::string where) : object_(object), where_(std::move(where)) {
+    if (!object_.is_object()) throw InputError(where_ + ": expected a JSON object {...}, got " + typeName(object_));
+  }
+  bool has(const std::string& key) const { return object_.contains(key); }
+  const json* find(const std::string& key) {
+    used_.insert(key);
+    const auto it = object_.find(key);
+    return it == object_.end() ? nullptr : &*it;
+  }
+  const json& require(const std::string& key, const std::string& what) {
+    const json* j = find(key);
+    if (!j) fail("missing \"" + key + "\" (" + what + ")");
+    return *j;
+  }
+  void ignore(const std::string& key) { used_.insert(key); }
+  [[noreturn]] void fail(const std::string& message) const { throw InputError(where_ + ": " + message); }
+
+  double valueOf(const json& j, const std::string& key) const {
+    if (!j.is_number()) fail("\"" + key + "\" must be a number, got " + typeName(j) + " " + j.dump());
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail("\"" + key + "\" is not finite");
+    return v;
+  }
+  double number(const std::string& key, const std::string& what) { return valueOf(require(key, what), key); }
+  std::optional<double> optionalNumber(const std::string& key) {
+    const json* j = find(key);
+    if (!j) return std::nullopt;
+    return valueOf(*j, key);
+  }
+  std::vector<double> numbers(const json& j, const std::string& key, std::size_t count) const {
+    std::vector<double> out;
+    if (j.is_array() && count == 9 && j.size() == 3 && j[0].is_array()) {  // [[r11, r12, r13], ...]
+      for (const auto& row : j) {
+        if (!row.is_array() || row.size() != 3) fail("\"" + key + "\" must be 9 numbers or 3 rows of 3 numbers");
+        for (const auto& x : row) out.push_back(valueOf(x, key));
+      }
+      return out;
+    }
+    if (!j.is_array() || j.size() != count)
+      fail("\"" + key + "\" must be an array of " + std::to_string(count) + " numbers, got " + j.dump());
+    for (const auto& x : j) out.push_back(valueOf(x, key));
+    return out;
+  }
+  Vec3 vector(const std::string& key, const std::string& what) {
+    const auto v = numbers(require(key, what), key, 3);
+    return {v[0], v[1], v[2]};
+  }
+  std::string string(const std::string& key, const std::string& what) {
+    const json& j = require(key, what);
+    if (!j.is_string()) fail("\"" + key + "\" must be a string (" + what + "), got " + j.dump());
+    return j.get<std::string>();
+  }
+  bool boolean(const std::string& key, bool fallback) {
+    const json* j = find(key);
+    if (!j) return fallback;
+    if (!j->is_boolean()) fail("\"" + key + "\" must be true or false, got " + j->dump());
+    return j->get<bool>();
+  }
+  /// An angle given as KEY_deg or KEY_rad (exactly one of them), in radians.
+  double angle(const std::string& base) {
+    const json* deg = find(base + "_deg");
+    const json* rad = find(base + "_rad");
+    if (deg && rad) fail("give either \"" + base + "_deg\" or \"" + base + "_rad\", not both");
+    if (!deg && !rad) fail("missing \"" + base + "_deg\" (or \"" + base + "_rad\")");
+    return deg ? degToRad(valueOf(*deg, base + "_deg")) : valueOf(*rad, base + "_rad");
+  }
+  std::array<double, 3> angles(const std::string& base) {
+    const json* deg = find(base + "_deg");
+    const json* rad = find(base + "_rad");
+    if (deg && rad) fail("give either \"" + base + "_deg\" or \"" + base + "_rad\", not both");
+    if (!deg && !rad) fail("missing \"" + base + "_deg\" (or \"" + base + "_rad\"), three angles");
+    const auto v = numbers(deg ? *deg : *rad, deg ? base + "_deg" : base + "_rad", 3);
+    if (deg) return {degToRad(v[0]), degToRad(v[1]), degToRad(v[2])};
+    return {v[0], v[1], v[2]};
+  }
+  /// A quaternion [w, x, y, z] or a rotation in the text form.
+  Quaternion quaternion(const std::string& key, const std::string& what) {
+    const json& j = require(key, what);
+    if (j.is_string()) {
+      try {
+        return parseRotation(j.get<std::string>()).rotation.quaternion();
+      } catch (const InputError& e) {
+        fail("\"" + key + "\": " + e.what());
+      }
+    }
+    const auto v = numbers(j, key, 4);
+    return Quaternion::fromWxyz(v[0], v[1], v[2], v[3]);
+  }
+  /// Unknown keys are errors.
+  void finish() const {
+    for (auto it = object_.begin(); it != object_.end(); ++it)
+      if (!used_.count(it.key())) {
+        std::string known;
+        for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
+        fail("unknown key \"" + it.key() + "\" (known here: " + known + ")");
+      }
+  }
+
+ private:
+  const json& object_;
+  std::string where_;
+  std::set<std::string> used_;
+};
+
+Exercise readExercise(const json& j, std::size_t position, const std::string& source, const Exercise& defaults) {
+  std::string where = source + ": exercise " + std::to_string(position + 1);
+  if (j.is_object() && j.contains("id") && j["id"].is_string()) where += " (id \"" + j["id"].get<std::string>() + "\")";
+  else if (j.is_object() && j.contains("id") && j["id"].is_number_integer()) where += " (id " + j["id"].dump() + ")";
+  ObjectReader r(j, where);
+  Exercise e = defaults;
+  if (const json* id = r.find("id")) {
+    if (id->is_string()) e.id = id->get<std::string>();
+    else if (id->is_number_integer()) e.id = id->dump();
+    else r.fail("\"id\" must be a string or an integer");
+    if (e.id.empty()) r.fail("\"id\" is empty");
+    if (e.id.find_first_of(",\"\n") != std::string::npos) r.fail("\"id\" must not contain commas, quotes or line breaks (the CSV refers to it)");
+  } else {
+    e.id = std::to_string(position + 1);
+  }
+  try {
+    e.kind = parseKind(r.string("kind", "one of " + kindNameList()));
+  } catch (const InputError& err) {
+    if (std::string(err.what()).rfind(where, 0) == 0) throw;
+    r.fail(err.what());
+  }
+  if (auto v = r.optionalNumber("points")) e.points = *v;
+  if (auto v = r.optionalNumber("tolerance_deg")) e.tolerance.angle_deg = *v;
+  if (auto v = r.optionalNumber("tolerance")) e.tolerance.component = *v;
+  e.radians = r.boolean("radians", false);
+  r.ignore("key");        // written by keyJson(); the key is always derived again
+  r.ignore("statement");  // likewise
+  r.ignore("title");      // an optional title of the exercise, for people
+  const auto sequence = [&] {
+    try {
+      return EulerSequence::parse(r.string("sequence", "an Euler sequence such as ZXZ or xyz"));
+    } catch (const InputError& err) {
+      if (std::string(err.what()).rfind(where, 0) == 0) throw;
+      r.fail(err.what());
+    }
+  };
+  const auto matrixOrRotation = [&](bool allow_rotation) {
+    if (allow_rotation && r.has("rotation")) {
+      try {
+        return parseRotation(r.string("rotation", "a rotation in the text form")).rotation.matrix();
+      } catch (const InputError& err) {
+        if (std::string(err.what()).rfind(where, 0) == 0) throw;
+        r.fail(std::string("\"rotation\": ") + err.what());
+      }
+    }
+    const auto v = r.numbers(r.require("matrix", "nine entries, row by row"), "matrix", 9);
+    return matrixFromRows({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]});
+  };
+  switch (e.kind) {
+    case Kind::AxisAngleToEuler:
+      e.axis = r.vector("axis", "the rotation axis [x, y, z]");
+      e.angle_rad = r.angle("angle");
+      e.sequence = sequence();
+      break;
+    case Kind::EulerToMatrix:
+      e.sequence = sequence();
+      e.angles_rad = r.angles("angles");
+      break;
+    case Kind::MatrixToHeadPitchRoll: e.matrix = matrixOrRotation(true); break;
+    case Kind::BasicRotation: {
+      const std::string a = lower(r.string("axis", "\"x\", \"y\" or \"z\""));
+      if (a != "x" && a != "y" && a != "z") r.fail("\"axis\" must be \"x\", \"y\" or \"z\", got \"" + a + "\"");
+      e.basic_axis = static_cast<Axis>(a[0] - 'x');
+      e.angle_rad = r.angle("angle");
+      break;
+    }
+    case Kind::AxisAngleToQuaternion:
+      e.axis = r.vector("axis", "the rotation axis [x, y, z]");
+      e.angle_rad = r.angle("angle");
+      break;
+    case Kind::QuaternionAlgebra:
+      try {
+        e.operation = parseOperation(r.string("operation", "product, conjugate, norm or inverse"));
+      } catch (const InputError& err) {
+        if (std::string(err.what()).rfind(where, 0) == 0) throw;
+        r.fail(err.what());
+      }
+      {
+        const auto q = r.numbers(r.require("q", "[w, x, y, z]"), "q", 4);
+        e.q = Quaternion::fromWxyz(q[0], q[1], q[2], q[3]);
+      }
+      if (e.operation == QuaternionOperation::Product) {
+        const auto p = r.numbers(r.require("p", "[w, x, y, z], the right factor of q p"), "p", 4);
+        e.p = Quaternion::fromWxyz(p[0], p[1], p[2], p[3]);
+      }
+      break;
+    case Kind::RotateVector:
+      e.q = r.has("rotation") ? r.quaternion("rotation", "a rotation in the text form") : r.quaternion("q", "the unit quaternion [w, x, y, z]");
+      e.vector = r.vector("vector", "the vector [x, y, z] to rotate");
+      break;
+    case Kind::Compose:
+      e.first_text = r.string("first", "the first rotation, text form, e.g. \"axis-angle 1,0,0 90\"");
+      e.second_text = r.string("then", "the second rotation, text form");
+      break;
+    case Kind::VectorOntoVector:
+      e.vector = r.vector("from", "the direction a");
+      e.vector_to = r.vector("to", "the direction b");
+      break;
+    case Kind::Slerp:
+      e.q = r.quaternion("from", "q0 as [w, x, y, z] or a text form");
+      e.p = r.quaternion("to", "q1 as [w, x, y, z] or a text form");
+      e.t = r.number("t", "the parameter in [0, 1]");
+      e.shortest = r.boolean("shortest", true);
+      break;
+    case Kind::IsRotation: e.matrix = matrixOrRotation(false); break;
+    case Kind::CompleteBasis: e.vector = r.vector("axis", "the direction r"); break;
+  }
+  r.finish();
+  try {
+    validate(e);
+  } catch (const InputError& err) {
+    throw InputError(source + ": " + err.what());
+  }
+  return e;
+}
+
+/// Values written back: a degree value like 80.00000000000001 (80 deg through radians) is
+/// written as 80, since it came from there; exact otherwise.
+double clean(double x) {
+  const double r = std::round(x * 1e9) / 1e9;
+  return std::abs(r - x) <= 1e-12 * std::max(1.0, std::abs(x)) ? r : x;
+}
+
+json cleanArray(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(clean(x));
+  return a;
+}
+
+json angleValue(double angle_rad, bool radians) { return clean(radians ? angle_rad : radToDeg(angle_rad)); }
+
+void putAngle(json& j, const std::string& base, double angle_rad, bool radians) {
+  j[base + (radians ? "_rad" : "_deg")] = angleValue(angle_rad, radians);
+}
+
+json exerciseJson(const Exercise& e) {
+  json j;
+  j["id"] = e.id;
+  j["kind"] = kindName(e.kind);
+  const auto vec3 = [](const Vec3& v) { return cleanArray({v.x, v.y, v.z}); };
+  const auto q4 = [](const Quaternion& q) { return cleanArray({q.w, q.x, q.y, q.z}); };
+  const auto m9 = [](const Mat3& m) {
+    const auto r = matrixRows(m);
+    return cleanArray({r.begin(), r.end()});
+  };
+  switch (e.kind) {
+    case Kind::AxisAngleToEuler:
+      j["axis"] = vec3(e.axis);
+      putAngle(j, "angle", e.angle_rad, e.radians);
+      j["sequence"] = e.sequence.name();
+      break;
+    case Kind::EulerToMatrix:
+      j["sequence"] = e.sequence.name();
+      j[e.radians ? "angles_rad" : "angles_deg"] = json::array({angleValue(e.angles_rad[0], e.radians), angleValue(e.angles_rad[1], e.radians),
+                                                                angleValue(e.angles_rad[2], e.radians)});
+      break;
+    case Kind::MatrixToHeadPitchRoll:
+    case Kind::IsRotation: j["matrix"] = m9(e.matrix); break;
+    case Kind::BasicRotation:
+      j["axis"] = std::string(1, axisLetter(e.basic_axis));
+      putAngle(j, "angle", e.angle_rad, e.radians);
+      break;
+    case Kind::AxisAngleToQuaternion:
+      j["axis"] = vec3(e.axis);
+      putAngle(j, "angle", e.angle_rad, e.radians);
+      break;
+    case Kind::QuaternionAlgebra:
+      j["operation"] = operationName(e.operation);
+      j["q"] = q4(e.q);
+      if (e.operation == QuaternionOperation::Product) j["p"] = q4(e.p);
+      break;
+    case Kind::RotateVector:
+      j["q"] = q4(e.q);
+      j["vector"] = vec3(e.vector);
+      break;
+    case Kind::Compose:
+      j["first"] = e.first_text;
+      j["then"] = e.second_text;
+      break;
+    case Kind::VectorOntoVector:
+      j["from"] = vec3(e.vector);
+      j["to"] = vec3(e.vector_to);
+      break;
+    case Kind::Slerp:
+      j["from"] = q4(e.q);
+      j["to"] = q4(e.p);
+      j["t"] = e.t;
+      j["shortest"] = e.shortest;
+      break;
+    case Kind::CompleteBasis: j["axis"] = vec3(e.vector); break;
+  }
+  if (e.radians) j["radians"] = true;
+  const Exercise defaults;
+  if (e.points != defaults.points) j["points"] = e.points;
+  if (e.tolerance.angle_deg != defaults.tolerance.angle_deg) j["tolerance_deg"] = e.tolerance.angle_deg;
+  if (e.tolerance.component != defaults.tolerance.component) j["tolerance"] = e.tolerance.component;
+  return j;
+}
+
+std::string lineColumn(std::string_view text, std::size_t byte) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(col);
+}
+
+}  // namespace
+
+ExerciseFile parseExerciseFile(std::string_view text, const std::string& source) {
+  json root;
+  try {
+    root = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
+    const auto colon = what.find(": ");
+    throw InputError(source + ": not valid JSON at " + lineColumn(text, e.byte) + ": " +
+                     (colon == std::string::npos ? what : what.substr(colon + 2)));
+  }
+  ObjectReader top(root, source);
+  ExerciseFile file;
+  if (const json* t = top.find("title")) {
+    if (!t->is_string()) top.fail("\"title\" must be a string");
+    file.title = t->get<std::string>();
+  }
+  top.ignore("generated_by");
+  Exercise defaults;
+  if (const json* d = top.find("defaults")) {
+    ObjectReader dr(*d, source + ": \"defaults\"");
+    if (auto v = dr.optionalNumber("points")) defaults.points = *v;
+    if (auto v = dr.optionalNumber("tolerance_deg")) defaults.tolerance.angle_deg = *v;
+    if (auto v = dr.optionalNumber("tolerance")) defaults.tolerance.component = *v;
+    defaults.radians = dr.boolean("radians", false);
+    dr.finish();
+  }
+  const json& list = top.require("exercises", "the list of exercises");
+  if (!list.is_array()) top.fail("\"exercises\" must be an array [...]");
+  if (list.empty()) top.fail("\"exercises\" is empty");
+  top.finish();
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Exercise e = readExercise(list[i], i, source, defaults);
+    if (!ids.insert(e.id).second)
+      throw InputError(source + ": exercise " + std::to_string(i + 1) + ": the id \"" + e.id + "\" is used twice; ids must be unique");
+    file.exercises.push_back(std::move(e));
+  }
+  return file;
+}
+
+std::string readTextFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError("'" + path.string() + "' is a folder, expected a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot read '" + path.string() + "': no such file or not readable");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError("error while reading '" + path.string() + "'");
+  return ss.str();
+}
+
+ExerciseFile loadExerciseFile(const std::filesystem::path& path) {
+  return parseExerciseFile(readTextFile(path), path.filename().string());
+}
+
+Exercise loadExercise(const std::string& file_and_id) {
+  std::string file = file_and_id, id;
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) {
+    const auto colon = file_and_id.rfind(':');
+    if (colon != std::string::npos && colon > 0) {
+      file = file_and_id.substr(0, colon);
+      id = file_and_id.substr(colon + 1);
+    }
+  }
+  const ExerciseFile f = loadExerciseFile(file);
+  if (id.empty()) {
+    if (f.exercises.size() == 1) return f.exercises.front();
+    std::string ids;
+    for (const auto& e : f.exercises) ids += (ids.empty() ? "" : ", ") + e.id;
+    throw InputError(file + " holds " + std::to_string(f.exercises.size()) + " exercises; choose one with " + file +
+                     ":ID (ids: " + ids + ")");
+  }
+  for (const auto& e : f.exercises)
+    if (e.id == id) return e;
+  std::string ids;
+  for (const auto& e : f.exercises) ids += (ids.empty() ? "" : ", ") + e.id;
+  throw InputError(file + " has no exercise with the id '" + id + "' (ids: " + ids + ")");
+}
+
+std::string exerciseFileJson(const ExerciseFile& file) {
+  json root;
+  if (!file.title.empty()) root["title"] = file.title;
+  root["exercises"] = json::array();
+  for (const auto& e : file.exercises) root["exercises"].push_back(exerciseJson(e));
+  return root.dump(2) + "\n";
+}
+
+std::string keyJson(const ExerciseFile& file) {
+  json root;
+  if (!file.title.empty()) root["title"] = file.title;
+  root["generated_by"] = "rotlab: the key is derived from the parameters (and derived again when this file is read)";
+  root["exercises"] = json::array();
+  for (const auto& e : file.exercises) {
+    json j = exerciseJson(e);
+    const Statement st = statement(e);
+    j["statement"] = st.text;
+    const Key key = solve(e);
+    json k;
+    k["answer"] = key.text;
+    if (!key.values.empty()) k["values"] = cleanArray(key.values);
+    if (key.alternative) k["other_branch"] = cleanArray(*key.alternative);
+    if (key.sequence) k["sequence"] = key.sequence->name();
+    if (key.gimbal_lock) k["gimbal_lock"] = key.gimbal_note;
+    if (key.shape == AnswerShape::Angles) k["unit"] = e.radians ? "rad" : "deg";
+    k["answer_format"] = st.answer_format;
+    k["points"] = e.points;
+    k["tolerance_deg"] = e.tolerance.angle_deg;
+    k["tolerance"] = e.tolerance.component;
+    j["key"] = k;
+    root["exercises"].push_back(j);
+  }
+  return root.dump(2) + "\n";
+}
+
+void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
+  static std::atomic<unsigned> counter{0};
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) throw InputError("cannot write '" + path.string() + "': the folder '" + dir.string() + "' does not exist");
+  if (std::filesystem::is_directory(path, ec)) throw InputError("cannot write '" + path.string() + "': it is a folder");
+  const std::filesystem::path tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError("cannot write '" + path.string() + "': cannot create a file in '" + dir.string() + "'");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::filesystem::remove(tmp, ec);
+      throw InputError("cannot write '" + path.string() + "': writing failed (disk full?)");
+    }
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw InputError("cannot write '" + path.string() + "': " + ec.message());
+  }
+}
+
+}  // namespace rotlab::exercise

@@ -1,0 +1,44 @@
+# Tests of the exercise engine (issue 4).
+#  - rotlab_exercise_tests          engine tests (label lib): solvers against independent
+#                                   computations, every correct form accepted, every diagnosis
+#                                   triggered by a real wrong answer, files, grading.
+#  - rotlab_exercise_cli_tests      command tests (label cli), run against
+#                                   rotlab_exercise_cli_test_driver: a private `rotlab` with only
+#                                   the exercise commands, calling the same addExerciseCommands().
+#  - rotlab_exercise_bench          Google Benchmark of grading a class (not a CTest test).
+set(ROTLAB_EXERCISE_CLI_DIR ${PROJECT_SOURCE_DIR}/app/cli/exercise)
+if(NOT EXISTS ${ROTLAB_EXERCISE_CLI_DIR})
+  set(ROTLAB_EXERCISE_CLI_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../app/cli/exercise)
+endif()
+set(ROTLAB_EXERCISE_EXAMPLES ${CMAKE_CURRENT_SOURCE_DIR}/../../examples/exercises)
+
+add_executable(rotlab_exercise_tests
+  test_solvers.cpp
+  test_checker.cpp
+  test_files.cpp
+)
+target_link_libraries(rotlab_exercise_tests PRIVATE rotlab::exercise_io GTest::gtest_main rotlab_warnings)
+target_compile_definitions(rotlab_exercise_tests PRIVATE ROTLAB_EXERCISE_EXAMPLES="${ROTLAB_EXERCISE_EXAMPLES}")
+gtest_discover_tests(rotlab_exercise_tests PROPERTIES LABELS lib TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+find_package(CLI11 REQUIRED)
+add_executable(rotlab_exercise_cli_test_driver
+  cli_test_driver.cpp
+  ${ROTLAB_EXERCISE_CLI_DIR}/exercise_commands.cpp
+)
+target_include_directories(rotlab_exercise_cli_test_driver PRIVATE ${ROTLAB_EXERCISE_CLI_DIR})
+target_link_libraries(rotlab_exercise_cli_test_driver PRIVATE rotlab::exercise_io CLI11::CLI11 rotlab_warnings)
+
+add_executable(rotlab_exercise_cli_tests test_cli.cpp)
+target_link_libraries(rotlab_exercise_cli_tests PRIVATE rotlab::exercise_io GTest::gtest_main rotlab_warnings)
+target_compile_definitions(rotlab_exercise_cli_tests PRIVATE
+  ROTLAB_EXERCISE_CLI="$<TARGET_FILE:rotlab_exercise_cli_test_driver>"
+  ROTLAB_EXERCISE_EXAMPLES="${ROTLAB_EXERCISE_EXAMPLES}")
+add_dependencies(rotlab_exercise_cli_tests rotlab_exercise_cli_test_driver)
+gtest_discover_tests(rotlab_exercise_cli_tests PROPERTIES LABELS cli TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+if(ROTLAB_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(rotlab_exercise_bench bench_grading.cpp)
+  target_link_libraries(rotlab_exercise_bench PRIVATE rotlab::exercise benchmark::benchmark rotlab_warnings)
+endif()

@@ -15,6 +15,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -260,7 +261,8 @@ void batch_inprocess_rotlab(benchmark::State& state) {
 
 struct SpawnResult {
   int exit_code = -1;  // -1: did not start or was killed
-  double seconds = 0.0;
+  double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;  // the child's user + system time
   std::string problem;
 };
 
@@ -283,9 +285,12 @@ SpawnResult runCli(const std::vector<std::string>& args, const std::string& stdo
     return result;
   }
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  struct rusage usage {};
+  while (::wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
   }
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  result.cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   else result.problem = args[0] + " was killed by signal " + std::to_string(WTERMSIG(status));
   return result;
@@ -328,7 +333,9 @@ std::string checkCliOnce(const BatchFile& f) {
   return problem;
 }
 
-// The whole `rotlab convert --batch FILE > /dev/null` process, wall-clock (manual time).
+// The whole `rotlab convert --batch FILE > /dev/null` process. The time it is judged by
+// (manual time) is the child's CPU time, user + system, like the CPU time of the other rows
+// and robust on a shared machine; the wall-clock time is reported as the counter wall_s.
 void batch_cli_rotlab(benchmark::State& state) {
   if (::access(g_cli_path.c_str(), X_OK) != 0) {
     state.SkipWithError(("skipped: no rotlab CLI at " + g_cli_path + " (build target rotlab, or pass --rotlab-cli=PATH)").c_str());
@@ -344,14 +351,17 @@ void batch_cli_rotlab(benchmark::State& state) {
     }
     return;
   }
+  double wall_seconds = 0.0;
   for (auto _ : state) {
     const SpawnResult r = runCli({g_cli_path, "convert", "--batch", f.path.string()}, "/dev/null", "/dev/null");
     if (r.exit_code != 0) {
       state.SkipWithError(("rotlab convert --batch failed: " + (r.problem.empty() ? "exit " + std::to_string(r.exit_code) : r.problem)).c_str());
       break;
     }
-    state.SetIterationTime(r.seconds);
+    state.SetIterationTime(r.cpu_seconds);
+    wall_seconds += r.wall_seconds;
   }
+  state.counters["wall_s"] = benchmark::Counter(wall_seconds, benchmark::Counter::kAvgIterations);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(f.lines.size()));
 }
 
@@ -449,34 +459,37 @@ bool checkAgreement() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Reporter: the usual console output (only the aggregates when repeated), plus the per-item
-// times collected for the summary.
+// Reporter: the usual console output, plus the per-item times collected for the summary: the
+// "median" aggregate when repeated, else the single run.
 
 class CollectingReporter : public benchmark::ConsoleReporter {
  public:
-  std::map<std::string, std::vector<double>> ns_per_item;  // one value per repetition
+  explicit CollectingReporter(OutputOptions options) : ConsoleReporter(options) {}
+  std::map<std::string, std::vector<double>> ns_per_item;  // single runs
+  std::map<std::string, double> median_ns_per_item;        // from the median aggregate
   std::map<std::string, std::string> errors;
   std::size_t runs = 0;
 
   void ReportRuns(const std::vector<Run>& reports) override {
-    std::vector<Run> shown;
-    bool has_aggregates = false;
-    for (const Run& r : reports) has_aggregates = has_aggregates || r.run_type == Run::RT_Aggregate;
+    ConsoleReporter::ReportRuns(reports);
     for (const Run& r : reports) {
-      if (!has_aggregates || r.run_type == Run::RT_Aggregate || r.error_occurred) shown.push_back(r);
-      if (r.run_type != Run::RT_Iteration) continue;
-      const std::string name = r.benchmark_name();
+      const std::string name = r.run_name.function_name;  // GROUP/LIBRARY, without /manual_time etc.
       if (r.error_occurred) {
         errors[name] = r.error_message;
         continue;
       }
-      ++runs;
-      const auto items = r.counters.find("items_per_second");
       // items_per_second is computed from the time the benchmark is judged by (CPU time, or
-      // the manual wall time for the CLI), so 1e9 / rate is that time per item.
-      if (items != r.counters.end() && items->second.value > 0) ns_per_item[name].push_back(1e9 / items->second.value);
+      // the manual time for the CLI), so 1e9 / rate is that time per item.
+      const auto items = r.counters.find("items_per_second");
+      if (items == r.counters.end() || !(items->second.value > 0)) continue;
+      const double ns = 1e9 / items->second.value;
+      ++runs;
+      if (r.run_type == Run::RT_Iteration) {
+        ns_per_item[name].push_back(ns);
+      } else if (r.aggregate_name == "median") {
+        median_ns_per_item[name] = ns;
+      }
     }
-    if (!shown.empty()) ConsoleReporter::ReportRuns(shown);
   }
 };
 
@@ -496,6 +509,7 @@ std::string formatTime(double ns) {
 
 void printSummary(const CollectingReporter& rep, bool markdown) {
   const auto get = [&](const std::string& name) -> std::optional<double> {
+    if (const auto m = rep.median_ns_per_item.find(name); m != rep.median_ns_per_item.end()) return m->second;
     const auto it = rep.ns_per_item.find(name);
     if (it == rep.ns_per_item.end() || it->second.empty()) return std::nullopt;
     return median(it->second);
@@ -536,7 +550,7 @@ void printSummary(const CollectingReporter& rep, bool markdown) {
       std::printf("| %s | %s | %s | %s | %s | %s |\n", r.what.c_str(), r.rotlab.c_str(), r.glm.c_str(), r.eigen.c_str(),
                   r.r_glm.c_str(), r.r_eigen.c_str());
   } else {
-    std::printf("Summary (median over repetitions; CPU time per item, wall time for the CLI):\n");
+    std::printf("Summary (median over repetitions; CPU time per item, the child's CPU time for the CLI):\n");
     std::printf("%-36s %14s %22s %14s %14s %13s\n", head[0], head[1], head[2], head[3], head[4], head[5]);
     for (const Row& r : rows)
       std::printf("%-36s %14s %22s %14s %14s %13s\n", r.what.c_str(), r.rotlab.c_str(), r.glm.c_str(), r.eigen.c_str(),
@@ -577,7 +591,8 @@ int main(int argc, char** argv) {
           "  --markdown         print the summary of ratios as a Markdown table\n"
           "  --rotlab-cli=PATH  the CLI timed by batch_cli (default %s, or $ROTLAB_CLI)\n"
           "  --batch-lines=N    lines in the batch file (default 100000)\n"
-          "Defaults: --benchmark_repetitions=5 --benchmark_min_time=0.1 unless given.\n",
+          "Defaults: --benchmark_repetitions=5 --benchmark_min_time=0.1\n"
+          "          --benchmark_display_aggregates_only=true unless given.\n",
           ROTLAB_CLI_PATH);
       return 0;
     } else {
@@ -588,7 +603,16 @@ int main(int argc, char** argv) {
   static char reps[] = "--benchmark_repetitions=5";
   static char min_time[] = "--benchmark_min_time=0.1";
   if (!hasFlag(args, "--benchmark_repetitions")) args.push_back(reps);
+  static char aggregates_only[] = "--benchmark_display_aggregates_only=true";
   if (!hasFlag(args, "--benchmark_min_time")) args.push_back(min_time);
+  if (!hasFlag(args, "--benchmark_display_aggregates_only") && !hasFlag(args, "--benchmark_report_aggregates_only"))
+    args.push_back(aggregates_only);
+  // A reporter of one's own ignores --benchmark_color: colour only on a terminal, unless off.
+  bool color = ::isatty(STDOUT_FILENO) != 0;
+  for (char* a : args)
+    if (a && (std::strcmp(a, "--benchmark_color=false") == 0 || std::strcmp(a, "--benchmark_color=no") == 0 ||
+              std::strcmp(a, "--benchmark_color=0") == 0))
+      color = false;
   int n = static_cast<int>(args.size());
   args.push_back(nullptr);
   benchmark::Initialize(&n, args.data());
@@ -596,7 +620,7 @@ int main(int argc, char** argv) {
 
   if (!checkAgreement()) return 1;
   registerAll();
-  CollectingReporter reporter;
+  CollectingReporter reporter(color ? benchmark::ConsoleReporter::OO_ColorTabular : benchmark::ConsoleReporter::OO_Tabular);
   const std::size_t ran = benchmark::RunSpecifiedBenchmarks(&reporter);
   printSummary(reporter, markdown);
   benchmark::Shutdown();

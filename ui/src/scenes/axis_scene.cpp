@@ -124,7 +124,7 @@ class AxisScene final : public Scene {
     notice_->SetVisibility(identity);
     if (identity) {
       notice_->SetInput("identity: no unique axis\n(every axis works with angle 0)");
-      caption_->SetInput("Euler's rotation theorem: every rotation turns about one axis r by one angle");
+      caption_->SetInput("Euler's rotation theorem:\nevery rotation turns about one axis r by one angle");
       return;
     }
 

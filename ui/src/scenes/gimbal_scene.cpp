@@ -130,7 +130,7 @@ class GimbalScene final : public Scene {
 
   void resetCamera() override {
     auto* camera = renderer_->GetActiveCamera();
-    camera->SetFocalPoint(0.0, 0.0, 0.1);  // leaves room for the caption
+    camera->SetFocalPoint(0.0, 0.0, 0.2);  // leaves room for the caption
     camera->SetPosition(3.45, -3.65, 2.45);
     camera->SetViewUp(0.0, 0.0, 1.0);
     camera->SetViewAngle(30.0);
@@ -194,12 +194,15 @@ class GimbalScene final : public Scene {
     }
     aircraft_.setPose(frame[3], kAircraftScale);
 
-    std::string text = concat({"Euler gimbals: ", seq.description(), "\nangles ", formatDeg(a[0]), ", ",
-                               formatDeg(a[1]), ", ", formatDeg(a[2])});
-    if (state.sequence.isExtrinsic())
-      text += concat({"\n= ", state.sequence.description(), "\n   ", formatDeg(angles[0]), ", ",
-                      formatDeg(angles[1]), ", ", formatDeg(angles[2]),
-                      " (the intrinsic equivalent,\n   angles reversed)"});
+    const std::string intrinsic_angles = concat({formatDeg(a[0]), ", ", formatDeg(a[1]), ", ", formatDeg(a[2])});
+    std::string text;
+    if (state.sequence.isIntrinsic()) {
+      text = concat({"Euler gimbals: ", seq.description(), "\nangles ", intrinsic_angles});
+    } else {
+      text = concat({"Euler gimbals: ", state.sequence.description(), "\n", formatDeg(angles[0]), ", ",
+                     formatDeg(angles[1]), ", ", formatDeg(angles[2]), ", drawn as its equivalent\n",
+                     seq.description(), " ", intrinsic_angles, " (angles reversed)"});
+    }
     text += "\nouter ring: 1st rotation; inner: the aircraft";
     caption_->SetInput(text.c_str());
 

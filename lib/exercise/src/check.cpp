@@ -173,7 +173,7 @@ void requireKeyword(const ParsedAnswer& a, std::initializer_list<const char*> al
   if (a.keyword.empty()) return;
   for (const char* k : allowed)
     if (a.keyword == k) return;
-  throw AnswerError("the answer starts with '" + a.keyword + "', but " + what + " is asked for");
+  throw AnswerError("the answer starts with '" + a.keyword + "', but the exercise asks for " + what);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -259,18 +259,23 @@ Verdict checkAngles(const Exercise& e, const Key& key, const ParsedAnswer& a) {
   const Rotation given = Rotation::fromEuler(seq, ang);
   const double distance = rotationDistanceDeg(given, target);
   if (a.sequence && !(*a.sequence == seq)) {
-    if (gives(*a.sequence, ang, target)) {
+    // The numbers are meant for the sequence the student wrote: judge them there only.
+    const double theirs = rotationDistanceDeg(Rotation::fromEuler(*a.sequence, ang), target);
+    v.error = theirs;
+    if (theirs <= tol) {
       v.diagnosis = Diagnosis{Mistake::WrongSequence,
                               "your angles describe the right rotation in " + a.sequence->name() + " (" +
                                   a.sequence->description() + "), but the exercise asks for " + seq.name() + " (" +
                                   seq.description() + ")",
                               info(Mistake::WrongSequence).equation};
-      v.error = rotationDistanceDeg(Rotation::fromEuler(*a.sequence, ang), target);
-      v.error_text = "the numbers read in " + seq.name() + " are off by " + degText(distance);
-      v.hint = "extract the angles of " + seq.name() + " itself";
-      finish(v, e);
-      return v;
+      v.error_text = "the right rotation, in the wrong sequence";
+    } else {
+      v.error_text = "your angles in " + a.sequence->name() + " are off by " + degText(theirs) + " (and " + a.sequence->name() +
+                     " is not the sequence asked for)";
     }
+    v.hint = "give the angles of " + seq.name() + " (" + seq.description() + "), R = " + sequenceFormula(seq);
+    finish(v, e);
+    return v;
   }
   if (distance <= tol) {
     v.correct = true;
@@ -290,6 +295,9 @@ Verdict checkAngles(const Exercise& e, const Key& key, const ParsedAnswer& a) {
     } else if (!sameAngles(key.values)) {
       v.notes.push_back("an equivalent form of the key " + join(key.values, 4) + " (angles differ by multiples of 360°)");
     }
+    const double range = radToDeg(kPi) + tol;
+    if (std::any_of(ang.begin(), ang.end(), [&](double x) { return std::abs(radToDeg(x)) > range; }))
+      v.notes.push_back("angles wrapped by 360° (the key gives them in (−180°, 180°])");
     if (a.unit == Unit::Radians && !e.radians) v.notes.push_back("read as radians, as your answer says");
     if (a.unit == Unit::Degrees && e.radians) v.notes.push_back("read as degrees, as your answer says");
     finish(v, e);

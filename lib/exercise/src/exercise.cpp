@@ -214,6 +214,8 @@ void validate(const Exercise& e) {
       requireQuaternion(e, e.q, "from");
       requireQuaternion(e, e.p, "to");
       if (!std::isfinite(e.t) || e.t < 0.0 || e.t > 1.0) fail(e, "t must be in [0, 1]");
+      if (!e.shortest && dot(e.q.normalized(), e.p.normalized()) < -1.0 + 1e-12)
+        fail(e, "from and to are q and −q: without the shorter-arc choice there is no unique great circle between them");
       break;
     case Kind::IsRotation:
       for (double v : matrixRows(e.matrix))
@@ -452,8 +454,10 @@ Exercise generate(Kind kind, std::uint64_t seed, std::string id) {
       } while (glm::length(glm::cross(glm::normalize(e.vector), glm::normalize(e.vector_to))) < 0.1);
       break;
     case Kind::Slerp: {
-      e.q = Quaternion::fromAxisAngle(dice.integerVector(1), degToRad(dice.multiple(10, 170, 10)));
-      e.p = Quaternion::fromAxisAngle(dice.integerVector(1), degToRad(dice.multiple(10, 170, 10)));
+      do {  // two clearly different orientations
+        e.q = Quaternion::fromAxisAngle(dice.integerVector(1), degToRad(dice.multiple(10, 170, 10)));
+        e.p = Quaternion::fromAxisAngle(dice.integerVector(1), degToRad(dice.multiple(10, 170, 10)));
+      } while (angularDistance(e.q, e.p) < degToRad(20.0));
       if (dice.integer(0, 2) == 0) e.p = -e.p;  // sometimes the longer arc is the obvious one
       const double ts[] = {0.25, 0.5, 0.75};
       e.t = ts[dice.integer(0, 2)];

@@ -5,6 +5,12 @@ find_package(VTK REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 IOImage)
 add_executable(test_gui_scenes scenes_test.cpp)
 target_link_libraries(test_gui_scenes PRIVATE rotlab::ui GTest::gtest GTest::gtest_main rotlab_warnings)
 vtk_module_autoinit(TARGETS test_gui_scenes MODULES ${VTK_LIBRARIES})
-add_test(NAME gui_scenes
-  COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_gui_scenes>)
+# The launcher of tests/gui (xvfb-run when configured without a display); xvfb-run when this
+# directory is built on its own.
+if(DEFINED ROTLAB_GUI_TEST_LAUNCHER)
+  set(scenes_launcher ${ROTLAB_GUI_TEST_LAUNCHER})
+else()
+  set(scenes_launcher xvfb-run -a -s "-screen 0 1280x1024x24")
+endif()
+add_test(NAME gui_scenes COMMAND ${scenes_launcher} $<TARGET_FILE:test_gui_scenes>)
 set_tests_properties(gui_scenes PROPERTIES LABELS gui TIMEOUT 300)

@@ -251,10 +251,16 @@ TEST(EulerGimbalLock, NearLockAllSequences) {
           const double a = rng.uniform(-3, 3), c = rng.uniform(-3, 3);
           const EulerAnglesRad in{a, middle, c};
           const Eigen::Matrix3d ref = eulerReference(seq, in);
-          for (int path = 0; path < 2; ++path) {
-            const char* how = path == 0 ? "matrixToEuler" : "quaternionToEuler";
-            const EulerSolution s = path == 0 ? rotlab::matrixToEuler(fromEigen(ref), seq)
-                                              : rotlab::quaternionToEuler(fromEigen(eulerReferenceQuat(seq, in)), seq);
+          // three inputs: the matrix composed of basic rotations (entries with relative
+          // rounding errors), the matrix of the quaternion (absolute rounding errors, which an
+          // ill-conditioned split of the outer angles amplifies by 1/distance), the quaternion
+          const Eigen::Quaterniond qref = eulerReferenceQuat(seq, in);
+          for (int path = 0; path < 3; ++path) {
+            const char* how = path == 0 ? "matrixToEuler(composed)"
+                                        : (path == 1 ? "matrixToEuler(of quaternion)" : "quaternionToEuler");
+            const EulerSolution s = path == 0   ? rotlab::matrixToEuler(fromEigen(ref), seq)
+                                    : path == 1 ? rotlab::matrixToEuler(fromEigen(qref.toRotationMatrix()), seq)
+                                                : rotlab::quaternionToEuler(fromEigen(qref), seq);
             const std::string where = std::string(how) + " " + seq.name() + " delta " + std::to_string(delta) +
                                       " in " + str(in) + " got " + str(s.angles_rad);
             ASSERT_TRUE(std::isfinite(s.angles_rad[0]) && std::isfinite(s.angles_rad[1]) &&

@@ -6,6 +6,7 @@
 namespace rotlab {
 
 namespace {
+
 Vec3 unitVector(const Vec3& v, const char* which) {
   if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
     throw InputError(std::string(which) + " vector has a NaN or infinite component");
@@ -13,22 +14,41 @@ Vec3 unitVector(const Vec3& v, const char* which) {
   if (!(n > 0.0)) throw InputError(std::string(which) + " vector is the zero vector; expected a direction");
   return v / n;
 }
+
+// a*b - c*d to within one rounding (Kahan's compensated difference of products): the cross
+// product of nearly (anti)parallel vectors is such a cancelling difference.
+double differenceOfProducts(double a, double b, double c, double d) {
+  const double cd = c * d;
+  const double error = std::fma(-c, d, cd);
+  return std::fma(a, b, -cd) + error;
+}
+
+Vec3 accurateCross(const Vec3& a, const Vec3& b) {
+  return {differenceOfProducts(a.y, b.z, a.z, b.y), differenceOfProducts(a.z, b.x, a.x, b.z),
+          differenceOfProducts(a.x, b.y, a.y, b.x)};
+}
+
 }  // namespace
+
+constexpr double kParallelSinThreshold = 4.0 * 2.220446049250313e-16;  // 4 eps
 
 Quaternion rotationBetween(const Vec3& from, const Vec3& to) {
   const Vec3 a = unitVector(from, "from"), b = unitVector(to, "to");
-  const Vec3 sum = a + b;
-  const double sum_length = std::hypot(sum.x, sum.y, sum.z);
-  if (sum_length <= 1e-12) {
+  const Vec3 c = accurateCross(a, b);
+  const double sin_angle = std::hypot(c.x, c.y, c.z);
+  const double cos_angle = glm::dot(a, b);
+  // Below a few ulps the cross product of the normalized vectors is rounding noise (a and -3a
+  // normalize to directions one ulp apart), so its direction means nothing: treat the inputs
+  // as exactly parallel or antiparallel. The rotation then errs by at most that angle.
+  if (sin_angle <= kParallelSinThreshold) {
+    if (cos_angle > 0.0) return Quaternion::identity();  // parallel
     // Antiparallel: any axis perpendicular to a works; take s of eq. (13)-(14).
-    const Vec3 axis = completeToBasis(a).s;
-    return Quaternion::pure(axis).canonical();  // 180 deg: (0, axis)
+    return Quaternion::pure(completeToBasis(a).s).canonical();  // 180 deg: (0, axis)
   }
-  // h halves the angle between a and b; the rotation by 2*angle(a,h) about a x h takes a to b,
-  // and its quaternion is (cos, sin * axis) = (a.h, a x h) exactly (eq. 34).
-  const Vec3 h = sum / sum_length;
-  const Vec3 c = glm::cross(a, h);
-  return Quaternion::fromScalarVector(glm::dot(a, h), c).normalized().canonical();
+  // The angle from atan2 (accurate at both ends, unlike acos of the dot product) about the
+  // unit normal of the plane of a and b; eq. (34) with the half angle.
+  const double angle = std::atan2(sin_angle, cos_angle);
+  return Quaternion::fromAxisAngle(c / sin_angle, angle).canonical();
 }
 
 }  // namespace rotlab

@@ -17,7 +17,8 @@ add_executable(rotlab_exercise_tests
   test_checker.cpp
   test_files.cpp
 )
-target_link_libraries(rotlab_exercise_tests PRIVATE rotlab::exercise_io GTest::gtest_main rotlab_warnings)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(rotlab_exercise_tests PRIVATE rotlab::exercise_io nlohmann_json::nlohmann_json GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_exercise_tests PRIVATE ROTLAB_EXERCISE_EXAMPLES="${ROTLAB_EXERCISE_EXAMPLES}")
 gtest_discover_tests(rotlab_exercise_tests PROPERTIES LABELS lib TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 

@@ -72,6 +72,20 @@ TEST(RotationType, FactoriesAndHelpers) {
     const rotlab::AxisAngle aa = r.axisAngle();
     EXPECT_LT(maxAbsDiff(r.rotationVector(), aa.axis * aa.angle_rad), 1e-14);
   }
+  // factories validate: NaN / inf anywhere is an InputError, never a NaN rotation
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  Mat3 bad(1.0);
+  rotlab::set(bad, 1, 2, nan);
+  EXPECT_THROW(rotlab::Rotation::fromMatrix(bad), rotlab::InputError);
+  EXPECT_THROW(rotlab::Rotation::fromMatrixOrthonormalized(bad), rotlab::InputError);
+  rotlab::set(bad, 1, 2, inf);
+  EXPECT_THROW(rotlab::Rotation::fromMatrixOrthonormalized(bad), rotlab::InputError);
+  EXPECT_THROW(rotlab::Rotation::fromEuler(rotlab::EulerSequence::parse("ZXZ"), {0.1, nan, 0.2}), rotlab::InputError);
+  EXPECT_THROW(rotlab::Rotation::fromEuler(rotlab::EulerSequence::parse("xyz"), {inf, 0, 0}), rotlab::InputError);
+  EXPECT_THROW(rotlab::Rotation::fromRotationVector({0, nan, 0}), rotlab::InputError);
+  EXPECT_THROW(rotlab::Rotation::fromBasic(rotlab::Axis::X, nan), rotlab::InputError);
+  EXPECT_THROW(rotlab::Rotation::fromAxisAngle({1, 0, 0}, inf), rotlab::InputError);
   EXPECT_EQ(rotlab::axisLetter(rotlab::Axis::Y), 'y');
   EXPECT_EQ(rotlab::axisVector(rotlab::Axis::Z), Vec3(0, 0, 1));
 }

@@ -306,6 +306,27 @@ TEST(EulerGimbalLock, ToleranceParameter) {
   }
 }
 
+// quaternionToEuler normalizes a non-unit quaternion first (and the sign does not matter);
+// non-finite input is refused.
+TEST(EulerExtract, NonUnitQuaternionAndNonFiniteInput) {
+  TestRng rng(30);
+  for (const EulerSequence& seq : all24()) {
+    for (int n = 0; n < 50; ++n) {
+      const Quaternion q = rng.unitQuaternion();
+      const EulerSolution s1 = rotlab::quaternionToEuler(q, seq);
+      const EulerSolution s2 = rotlab::quaternionToEuler(-3.5 * q, seq);
+      EXPECT_LT(maxAngleDiff(s1.angles_rad, s2.angles_rad), 1e-12) << seq.name();
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(rotlab::quaternionToEuler(Quaternion::fromWxyz(nan, 0, 0, 1), seq), rotlab::InputError);
+    EXPECT_THROW(rotlab::quaternionToEuler(Quaternion::fromWxyz(0, 0, 0, 0), seq), rotlab::InputError);
+    Mat3 m(1.0);
+    rotlab::set(m, 0, 0, nan);
+    EXPECT_THROW(rotlab::matrixToEuler(m, seq), rotlab::InputError);
+    EXPECT_THROW(rotlab::eulerToMatrix(seq, {0, nan, 0}), rotlab::InputError);
+  }
+}
+
 // A matrix whose entries rounding pushed past 1 (entry 1 + 4e-16): no NaN anywhere.
 TEST(EulerGimbalLock, EntryPastOneNoNaN) {
   for (const EulerSequence& seq : all24()) {

@@ -29,7 +29,8 @@ Examples:
   rotlab align --from-vector 1,0,0 --to-vector 0,1,0
   rotlab compose "axis-angle 1,0,0 90" "axis-angle 0,1,0 90"
   rotlab random --seed 7 --count 5
-  rotlab gui                    rotlab render --help
+  rotlab gui                     (the explorer; `rotlab gui --help` lists its options)
+  rotlab render --help          (pictures without a window)
 
 Run `rotlab SUBCOMMAND --help` for each subcommand's options and examples.
 Exit status: 0 success, 2 bad input (a message on stderr names the problem), 1 internal error.)";

@@ -67,7 +67,7 @@ int runConvert(const ConvertOptions& options) {
                         : which == "--matrix"   ? readMatrixOption(options.matrix, options.orthonormalize)
                         : which == "--euler"    ? readEulerOption(options.euler, options.radians)
                         : which == "--rotvec"   ? readRotationVectorOption(options.rotvec, options.radians)
-                                                : readRotationText(options.text, options.orthonormalize);
+                                                : readRotationTextOption("--text", options.text, options.orthonormalize);
   std::string out;
   if (options.json) {
     JsonWriter json(out);
@@ -91,15 +91,15 @@ Runner addConvert(CLI::App& convert) {
   auto options = std::make_shared<ConvertOptions>();
   convert.footer(kConvertFooter);
   std::vector<std::pair<std::string, CLI::Option*>> inputs;
-  const auto input = [&](const char* name, std::string& target, const char* help) {
-    inputs.emplace_back(name, convert.add_option(name, target, help)->type_name("LIST"));
+  const auto input = [&](const char* name, std::string& target, const char* type, const char* help) {
+    inputs.emplace_back(name, convert.add_option(name, target, help)->type_name(type));
   };
-  input("--axis-angle", options->axis_angle, "Axis and angle X,Y,Z,ANGLE");
-  input("--quat", options->quat, "Quaternion W,X,Y,Z (scalar first)");
-  input("--matrix", options->matrix, "Rotation matrix R11,R12,...,R33 (row-major)");
-  input("--euler", options->euler, "Euler angles SEQ,A,B,C (SEQ e.g. ZXZ intrinsic, zxz extrinsic)");
-  input("--rotvec", options->rotvec, "Rotation vector X,Y,Z (axis * angle)");
-  input("--text", options->text, "A rotation in the text form, e.g. \"axis-angle 1,1,1 80\"");
+  input("--axis-angle", options->axis_angle, "X,Y,Z,ANGLE", "Axis and angle");
+  input("--quat", options->quat, "W,X,Y,Z", "Quaternion (scalar first)");
+  input("--matrix", options->matrix, "R11,...,R33", "Rotation matrix (row-major)");
+  input("--euler", options->euler, "SEQ,A,B,C", "Euler angles (SEQ e.g. ZXZ intrinsic, zxz extrinsic)");
+  input("--rotvec", options->rotvec, "X,Y,Z", "Rotation vector (axis * angle)");
+  input("--text", options->text, "TEXT", "A rotation in the text form, e.g. \"axis-angle 1,1,1 80\"");
   inputs.emplace_back("--batch", convert.add_option("--batch", options->batch,
                                                     "Convert every line of FILE (- for stdin); see below")
                                      ->type_name("FILE"));

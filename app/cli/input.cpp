@@ -115,14 +115,21 @@ InputRotation readRotationText(std::string_view text, bool orthonormalize) {
   const std::string_view t = trim(text);
   constexpr std::string_view kMatrixWord = "matrix";
   const bool is_matrix = t.substr(0, kMatrixWord.size()) == kMatrixWord &&
-                         (t.size() == kMatrixWord.size() || kSpace.find(t[kMatrixWord.size()]) != std::string_view::npos);
+                         (t.size() == kMatrixWord.size() || t[kMatrixWord.size()] == ',' ||
+                          kSpace.find(t[kMatrixWord.size()]) != std::string_view::npos);
   if (orthonormalize && is_matrix) {
-    InputRotation in = readMatrixNumbers(t.substr(kMatrixWord.size()), true);
+    std::string_view numbers = t.substr(kMatrixWord.size());
+    if (!numbers.empty() && numbers.front() == ',') numbers.remove_prefix(1);
+    InputRotation in = readMatrixNumbers(numbers, true);
     in.echo = std::string(t);
     return in;
   }
   ParsedRotation parsed = parseRotation(t);
   return InputRotation{parsed.rotation, std::string(t), {}, {}};
+}
+
+InputRotation readRotationTextOption(std::string_view option, std::string_view text, bool orthonormalize) {
+  return namingOption(option, [&] { return readRotationText(text, orthonormalize); });
 }
 
 Vec3 readVector(std::string_view value, std::string_view what) {

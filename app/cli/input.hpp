@@ -34,6 +34,9 @@ InputRotation readRotationVectorOption(std::string_view value, bool radians);
 /// being refused when it is not a rotation within 1e-6.
 InputRotation readRotationText(std::string_view text, bool orthonormalize = false);
 
+/// The same for the value of `option` (e.g. "--from"), which messages then name.
+InputRotation readRotationTextOption(std::string_view option, std::string_view text, bool orthonormalize = false);
+
 /// Three finite numbers X,Y,Z; `what` names them in messages.
 Vec3 readVector(std::string_view value, std::string_view what);
 /// One or more finite numbers separated by commas and/or spaces.

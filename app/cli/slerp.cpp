@@ -49,8 +49,8 @@ std::string tupleText(std::initializer_list<double> values, int decimals) {
 
 int runSlerp(const SlerpOptions& options) {
   const bool lecture = options.form == "lecture";
-  const InputRotation from = readRotationText(options.from);
-  const InputRotation to = readRotationText(options.to);
+  const InputRotation from = readRotationTextOption("--from", options.from);
+  const InputRotation to = readRotationTextOption("--to", options.to);
   const std::vector<double> ts = readNumberSequence(options.t, "--t");
   const Quaternion& q_from = from.rotation.quaternion();
   const Quaternion& q_to = to.rotation.quaternion();
@@ -103,7 +103,7 @@ int runSlerp(const SlerpOptions& options) {
 
   constexpr std::size_t kColumns = 5;
   using Cells = std::array<std::string, kColumns>;
-  const Cells header{"t", "path quaternion (w, x, y, z)", "axis", "angle (" + unit + ")", "from --from (" + unit + ")"};
+  const Cells header{"t", "path quaternion (w, x, y, z)", "axis", "angle (" + unit + ")", "distance to --from (" + unit + ")"};
   std::array<std::size_t, kColumns> width{};
   for (std::size_t i = 0; i < kColumns; ++i) width[i] = header[i].size();
   std::vector<Cells> rows;

@@ -146,6 +146,10 @@ TEST(Slerp, BadInput) {
     EXPECT_EQ(run.err.rfind("rotlab: error: ", 0), 0u) << run.err;
     EXPECT_TRUE(run.out.empty()) << run.out;
   }
+  const auto bad_from = runRotlab({"slerp", "--from", "quat 0,0,0,0", "--to", "identity", "--t", "0.5"});
+  EXPECT_NE(bad_from.err.find("--from"), std::string::npos) << bad_from.err;
+  const auto bad_t = runRotlab({"slerp", "--from", "identity", "--to", "identity", "--t", "0.5,x"});
+  EXPECT_NE(bad_t.err.find("'x'"), std::string::npos) << bad_t.err;
 }
 
 // ---- align ------------------------------------------------------------------------------------

@@ -22,4 +22,5 @@ target_include_directories(rotlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rotlab_ui
   PUBLIC rotlab::core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets ${VTK_LIBRARIES}
   PRIVATE rotlab_warnings nlohmann_json::nlohmann_json)
+target_compile_definitions(rotlab_ui PRIVATE ROTLAB_GUI_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS rotlab_ui MODULES ${VTK_LIBRARIES})

@@ -1,1 +1,58 @@
-# GUI tests (label gui)
+# GUI tests (label gui). They need an X display: when none is set at configure time (CI, a
+# headless machine) each test runs under its own `xvfb-run -a`. Total time is kept well under
+# three minutes on two cores with Mesa's software renderer.
+find_program(XVFB_RUN xvfb-run)
+set(ROTLAB_GUI_TEST_LAUNCHER "")
+if("$ENV{DISPLAY}" STREQUAL "" AND XVFB_RUN)
+  set(ROTLAB_GUI_TEST_LAUNCHER ${XVFB_RUN} -a -s "-screen 0 1600x1200x24")
+endif()
+
+# --- widget, model and export tests (one executable, run in groups) ------------------------
+add_executable(test_gui_app
+  gui_test_main.cpp
+  model_test.cpp
+  keyframe_file_test.cpp
+  editors_test.cpp
+  window_test.cpp
+  export_test.cpp
+  command_line_test.cpp)
+target_link_libraries(test_gui_app PRIVATE rotlab::ui GTest::gtest rotlab_warnings)
+target_compile_definitions(test_gui_app PRIVATE
+  ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
+  ROTLAB_GUI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(test_gui_app rotlab-gui)
+
+function(rotlab_gui_test name filter timeout_s)
+  add_test(NAME ${name} COMMAND ${ROTLAB_GUI_TEST_LAUNCHER} $<TARGET_FILE:test_gui_app> --gtest_filter=${filter})
+  set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
+endfunction()
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
+rotlab_gui_test(gui_model "Model*:KeyframeFile*" 60)
+rotlab_gui_test(gui_editors "Editors*" 60)
+rotlab_gui_test(gui_window "Window*" 120)
+rotlab_gui_test(gui_export "Export*" 120)
+rotlab_gui_test(gui_command_line "CommandLine*" 120)
+
+# --- `rotlab-gui --render` against reviewed reference images -------------------------------
+# Each test renders one pane and compares it with tests/gui/references/<name>.png: at most 1 %
+# of the pixels may differ by more than 40 (of 255) in a channel (see ui/src/image_compare.hpp).
+# A missing reference is written from the render and the test fails: look at the new image,
+# and commit it if it is right (as F3D does).
+function(rotlab_render_test name)
+  add_test(NAME gui_render_${name}
+    COMMAND ${ROTLAB_GUI_TEST_LAUNCHER} $<TARGET_FILE:rotlab-gui> --render ${ARGN} --size 480x360
+            --out ${CMAKE_CURRENT_BINARY_DIR}/render_${name}.png
+            --reference ${CMAKE_CURRENT_SOURCE_DIR}/references/${name}.png)
+  set_tests_properties(gui_render_${name} PROPERTIES LABELS gui TIMEOUT 60)
+endfunction()
+rotlab_render_test(aircraft --pane aircraft --rotation "euler ZYX 30,20,10")
+rotlab_render_test(gimbal_lock --pane gimbal --rotation "euler ZYX 30,90,20")
+rotlab_render_test(gimbal_free --pane gimbal --rotation "euler ZXZ 40,50,30")
+rotlab_render_test(axis --pane axis --rotation "axis-angle 1,1,1 80")
+rotlab_render_test(sphere --pane sphere --keyframes ${CMAKE_CURRENT_SOURCE_DIR}/data/demo_keyframes.json --u 1.5)
+rotlab_render_test(all --pane all --rotation "axis-angle 1,2,3 60")
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/CMakeLists.txt)
+  add_subdirectory(scenes)
+endif()

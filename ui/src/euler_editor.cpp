@@ -123,12 +123,17 @@ void EulerEditor::onSequenceChosen(int index) {
 
 void EulerEditor::onSliderMoved(int index, int value_tenth_deg) {
   const double angle_deg = static_cast<double>(value_tenth_deg) / kSliderStepsPerDeg;
-  model_->setEulerAngleRad(index, degToRad(angle_deg));
+  model_->setEulerAngleRad(index, degToRad(angle_deg));  // always finite: an int slider
 }
 
 void EulerEditor::onSpinChanged(int index, double value_deg) {
-  // QDoubleSpinBox only ever yields finite numbers in its range; the model checks again.
-  model_->setEulerAngleRad(index, degToRad(value_deg));
+  // The model refuses non-finite angles; never let its exception cross Qt's signal machinery.
+  try {
+    model_->setEulerAngleRad(index, degToRad(value_deg));
+    markInvalid(spins_[static_cast<std::size_t>(index)], {});
+  } catch (const InputError& e) {
+    markInvalid(spins_[static_cast<std::size_t>(index)], QString::fromStdString(e.what()));
+  }
 }
 
 }  // namespace rotlab::ui

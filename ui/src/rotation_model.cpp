@@ -22,6 +22,15 @@ void requireIndex(int index, std::size_t size, const char* what) {
                      std::to_string(size) + ")");
 }
 
+// Whether the middle angle is within the band of one of its singular values (0/180 deg for
+// proper Euler, +-90 deg for Tait-Bryan), measured on the circle.
+bool middleAngleNearLock(const EulerSequence& seq, double middle_rad, double band_rad) {
+  double distance_rad = kPi;
+  for (double singular_rad : seq.singularMiddleAnglesRad())
+    distance_rad = std::min(distance_rad, std::abs(wrapToPi(middle_rad - singular_rad)));
+  return distance_rad <= band_rad;
+}
+
 }  // namespace
 
 std::string presetName(Preset preset) {
@@ -46,12 +55,8 @@ RotationModel::~RotationModel() = default;
 EulerSolution RotationModel::eulerSolution() const { return rotation_.euler(sequence_); }
 
 bool RotationModel::gimbalNearLock() const {
-  // Distance of the middle angle (as shown on the slider) from its singular values.
-  const double middle_rad = euler_rad_[1];
-  double distance_rad = kPi;
-  for (double singular_rad : sequence_.singularMiddleAnglesRad())
-    distance_rad = std::min(distance_rad, std::abs(wrapToPi(middle_rad - singular_rad)));
-  return distance_rad <= gimbal_band_rad_;
+  // The middle angle as shown on the slider.
+  return middleAngleNearLock(sequence_, euler_rad_[1], gimbal_band_rad_);
 }
 
 void RotationModel::setRotationInternal(const Rotation& rotation) {
@@ -358,6 +363,17 @@ ViewState RotationModel::viewState() const {
     s.compared_methods = {method_};
   }
   s.traced_body_axis = traced_axis_;
+  return s;
+}
+
+ViewState RotationModel::viewStateAt(double u) const {
+  ViewState s = viewState();
+  if (!path_ || !std::isfinite(u)) return s;
+  s.animation_u = std::clamp(u, 0.0, lastU());
+  s.rotation = path_->evaluate(method_, s.animation_u);
+  s.euler_angles_rad = method_ == InterpolationMethod::EulerLerp ? path_->eulerAnglesAt(s.animation_u)
+                                                                 : s.rotation.euler(sequence_).angles_rad;
+  s.gimbal_near_lock = middleAngleNearLock(sequence_, s.euler_angles_rad[1], gimbal_band_rad_);
   return s;
 }
 

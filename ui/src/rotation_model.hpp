@@ -110,6 +110,8 @@ class RotationModel : public QObject {
   Rotation rotationAt(InterpolationMethod method, double u) const;
 
   ViewState viewState() const;
+  /// What viewState() would be with the playhead at u (nothing changes): for exports.
+  ViewState viewStateAt(double u) const;
 
  signals:
   /// Anything changed. Observers re-read what they show.

@@ -1,0 +1,121 @@
+// rotlab-gui-bench: how smooth the explorer is on this machine (for example under Xvfb with
+// Mesa's software renderer). Measures the time from program start to the first frame of every
+// pane, then the frames per second of each pane alone and of the whole window while the demo
+// animation plays (all interpolation methods traced on the sphere). Not a test: it prints
+// figures and always exits 0 unless the window cannot be shown.
+//
+//   xvfb-run -a -s "-screen 0 1920x1200x24" rotlab-gui-bench [--seconds S] [--size WxH]
+
+#include "keyframe_panel.hpp"
+#include "main_window.hpp"
+#include "pane_widget.hpp"
+#include "rotation_model.hpp"
+#include "vtk_opengl_widget.hpp"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QThread>
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace {
+
+using namespace rotlab::ui;
+
+constexpr double kAnimationStepS = 1.0 / 60.0;  // the model advances as at 60 Hz per frame
+
+struct Figures {
+  long long frames = 0;
+  double seconds = 0.0;
+  double fps() const { return seconds > 0.0 ? static_cast<double>(frames) / seconds : 0.0; }
+};
+
+// Repaints `target` synchronously after each animation step for `duration_s`.
+template <typename Repaint>
+Figures measure(RotationModel& model, double duration_s, VtkOpenGLWidget* counted, Repaint repaint) {
+  Figures f;
+  const long long before = counted->framesRendered();
+  QElapsedTimer clock;
+  clock.start();
+  while (static_cast<double>(clock.nsecsElapsed()) * 1e-9 < duration_s) {
+    model.advanceSeconds(kAnimationStepS);
+    repaint();
+    QCoreApplication::processEvents();
+  }
+  f.seconds = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+  f.frames = counted->framesRendered() - before;
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QElapsedTimer since_start;
+  since_start.start();
+  double seconds = 3.0;
+  int width = 1600, height = 1000;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--seconds") == 0 && i + 1 < argc) {
+      seconds = std::atof(argv[++i]);
+    } else if (std::strcmp(argv[i], "--size") == 0 && i + 1 < argc) {
+      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2) {
+        std::fprintf(stderr, "rotlab-gui-bench: error: --size needs WxH\n");
+        return 2;
+      }
+    } else {
+      std::fprintf(stderr, "usage: rotlab-gui-bench [--seconds S] [--size WxH]\n");
+      return 2;
+    }
+  }
+  if (!(seconds > 0.0 && seconds < 600.0)) {
+    std::fprintf(stderr, "rotlab-gui-bench: error: --seconds must be in (0, 600)\n");
+    return 2;
+  }
+
+  VtkOpenGLWidget::installDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  RotationModel model;
+  MainWindow window(&model, /*remember_layout=*/false);
+  window.resize(width, height);
+  window.show();
+
+  // Time to first frame: until every pane has drawn once.
+  auto all_drawn = [&] {
+    for (PaneWidget* p : window.panes())
+      if (p->view()->framesRendered() == 0) return false;
+    return true;
+  };
+  QElapsedTimer wait;
+  wait.start();
+  while (!all_drawn() && wait.elapsed() < 30000) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+    QThread::msleep(1);
+  }
+  if (!all_drawn()) {
+    std::fprintf(stderr, "rotlab-gui-bench: error: the panes did not draw within 30 s\n");
+    return 1;
+  }
+  const double first_frame_ms = static_cast<double>(since_start.nsecsElapsed()) * 1e-6;
+
+  window.keyframePanel()->loadDemo();
+  model.setCompareAll(true);
+  model.setLooping(true);
+
+  std::printf("rotlab-gui-bench: window %dx%d, %.1f s per measurement, demo animation (4 keys, all methods)\n",
+              window.width(), window.height(), seconds);
+  std::printf("time from start to the first frame of every pane: %.0f ms\n", first_frame_ms);
+  std::printf("%-10s %10s %8s %8s\n", "pane", "size", "frames", "fps");
+  for (PaneWidget* p : window.panes()) {
+    VtkOpenGLWidget* view = p->view();
+    const Figures f = measure(model, seconds, view, [view] { view->repaint(); });
+    std::printf("%-10s %5dx%-4d %8lld %8.1f\n", paneKeyword(p->kind()).toLocal8Bit().constData(), view->width(),
+                view->height(), f.frames, f.fps());
+  }
+  // The whole window: every pane and every editor follow each animation step.
+  VtkOpenGLWidget* first = window.panes().front()->view();
+  const Figures whole = measure(model, seconds, first, [&window] { window.repaint(); });
+  std::printf("%-10s %5dx%-4d %8lld %8.1f\n", "window", window.width(), window.height(), whole.frames, whole.fps());
+  return 0;
+}

@@ -1,0 +1,123 @@
+#include "gui_options.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <set>
+
+namespace rotlab::gui {
+
+namespace {
+
+double parseDouble(const std::string& text, const std::string& option) {
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || !std::isfinite(value))
+    throw UsageError(option + " needs a number, got '" + text + "'");
+  return value;
+}
+
+int parseInt(const std::string& text, const std::string& option) {
+  int value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end) throw UsageError(option + " needs a whole number, got '" + text + "'");
+  return value;
+}
+
+void parseSize(const std::string& text, GuiOptions& o) {
+  const auto x = text.find_first_of("xX");
+  if (x == std::string::npos) throw UsageError("--size needs WIDTHxHEIGHT such as 800x600, got '" + text + "'");
+  o.width_px = parseInt(text.substr(0, x), "--size (width)");
+  o.height_px = parseInt(text.substr(x + 1), "--size (height)");
+  if (o.width_px < 16 || o.width_px > 8192 || o.height_px < 16 || o.height_px > 8192)
+    throw UsageError("--size " + text + " is out of range: each side 16 to 8192 pixels");
+}
+
+}  // namespace
+
+std::string guiUsage() {
+  return "usage: rotlab-gui [--rotation TEXT] [--sequence SEQ] [--keyframes FILE]\n"
+         "       rotlab-gui --render --out FILE.png [--pane aircraft|gimbal|axis|sphere|all]\n"
+         "                  [--rotation TEXT] [--keyframes FILE] [--sequence SEQ] [--size WxH]\n"
+         "                  [--scale 1|2|4] [--method slerp|nlerp|euler-lerp|matrix-lerp|squad|all]\n"
+         "                  [--u U] [--transparent] [--reference REF.png [--threshold FRACTION]]\n"
+         "\n"
+         "Without --render: opens the explorer window.\n"
+         "--render draws one pane (or all four in a grid) into a PNG without showing a window.\n"
+         "It still needs an X display: on a headless machine run it under `xvfb-run -a`.\n"
+         "  --rotation TEXT   the rotation in the library's text form, e.g. \"axis-angle 1,1,1 80\",\n"
+         "                    \"euler ZXZ 70,60,-20\", \"quat 0.766,0.371,0.371,0.371\" (degrees)\n"
+         "  --sequence SEQ    Euler sequence of the gimbal pane, e.g. ZYX (intrinsic) or zyx\n"
+         "  --keyframes FILE  keyframe set (JSON) for the animation traces on the sphere\n"
+         "  --method M        interpolation shown (default: the file's, and all on the sphere)\n"
+         "  --u U             playhead position in [0, keys-1]; the rotation is then the animated one\n"
+         "  --size WxH        picture size in pixels (default 800x600); --scale multiplies it\n"
+         "  --transparent     transparent background\n"
+         "  --reference REF   compare with REF (missing: REF is written and the run fails);\n"
+         "                    --threshold is the allowed fraction of different pixels (0.01)\n";
+}
+
+GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
+  GuiOptions o;
+  static const std::set<std::string> kPanes = {"aircraft", "gimbal", "axis", "sphere", "all"};
+  static const std::set<std::string> kRenderOnly = {"--pane", "--size", "--scale", "--out", "--method",
+                                                    "--u", "--transparent", "--reference", "--threshold"};
+  std::vector<std::string> render_only_seen;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (kRenderOnly.count(a) != 0) render_only_seen.push_back(a);
+    if (a == "--help" || a == "-h") {
+      o.help = true;
+    } else if (a == "--version") {
+      o.version = true;
+    } else if (a == "--render") {
+      o.render = true;
+    } else if (a == "--pane") {
+      o.pane = value();
+      if (kPanes.count(o.pane) == 0)
+        throw UsageError("--pane '" + o.pane + "' is not one of aircraft, gimbal, axis, sphere, all");
+    } else if (a == "--rotation") {
+      o.rotation_text = value();
+    } else if (a == "--sequence") {
+      o.sequence = value();
+    } else if (a == "--keyframes") {
+      o.keyframes_path = value();
+    } else if (a == "--method") {
+      o.method = value();
+    } else if (a == "--u") {
+      o.playhead_u = parseDouble(value(), "--u");
+    } else if (a == "--size") {
+      parseSize(value(), o);
+    } else if (a == "--scale") {
+      o.scale = parseInt(value(), "--scale");
+      if (o.scale != 1 && o.scale != 2 && o.scale != 4) throw UsageError("--scale must be 1, 2 or 4, got " + args[i]);
+    } else if (a == "--transparent") {
+      o.transparent = true;
+    } else if (a == "--out") {
+      o.out_path = value();
+    } else if (a == "--reference") {
+      o.reference_path = value();
+    } else if (a == "--threshold") {
+      o.threshold = parseDouble(value(), "--threshold");
+      if (o.threshold < 0.0 || o.threshold > 1.0) throw UsageError("--threshold must be a fraction in [0, 1]");
+    } else {
+      throw UsageError("unknown argument '" + a + "' (see rotlab-gui --help)");
+    }
+  }
+  if (o.help || o.version) return o;
+  if (!o.render && !render_only_seen.empty())
+    throw UsageError(render_only_seen.front() + " is only for --render (see rotlab-gui --help)");
+  if (o.render) {
+    if (o.out_path.empty()) throw UsageError("--render needs --out FILE.png");
+    if (!o.rotation_text && !o.keyframes_path) throw UsageError("--render needs --rotation TEXT or --keyframes FILE");
+    if (o.threshold >= 0.0 && !o.reference_path) throw UsageError("--threshold needs --reference");
+  }
+  return o;
+}
+
+}  // namespace rotlab::gui

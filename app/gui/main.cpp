@@ -1,0 +1,61 @@
+// rotlab-gui: the explorer window, or `--render` for pictures without a window.
+#include "gui_options.hpp"
+#include "keyframe_file.hpp"
+#include "main_window.hpp"
+#include "render_mode.hpp"
+#include "rotation_model.hpp"
+#include "vtk_opengl_widget.hpp"
+
+#include <QApplication>
+#include <QMessageBox>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+int main(int argc, char** argv) {
+  using namespace rotlab;
+  gui::GuiOptions options;
+  try {
+    options = gui::parseGuiOptions(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const gui::UsageError& e) {
+    std::fprintf(stderr, "rotlab-gui: error: %s\n", e.what());
+    return 2;
+  }
+  if (options.help) {
+    std::fputs(gui::guiUsage().c_str(), stdout);
+    return 0;
+  }
+  if (options.version) {
+    std::printf("rotlab-gui %s\n", ROTLAB_VERSION);
+    return 0;
+  }
+  if (options.render) return gui::runRender(options);
+
+  // The window. The surface format must be set before the QApplication exists.
+  ui::VtkOpenGLWidget::installDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("rotlab"));
+  QApplication::setApplicationName(QStringLiteral("rotlab-gui"));
+  QApplication::setApplicationVersion(QStringLiteral(ROTLAB_VERSION));
+
+  ui::RotationModel model;
+  try {
+    if (options.keyframes_path) {
+      const ui::KeyframeSet set = ui::loadKeyframeFile(QString::fromStdString(*options.keyframes_path));
+      if (set.sequence) model.setSequence(*set.sequence);
+      if (set.method) model.setMethod(*set.method);
+      model.setKeyframes(set.keys);
+    }
+    if (options.rotation_text) {
+      if (auto error = model.setFromText(*options.rotation_text)) throw InputError("--rotation: " + *error);
+    }
+    if (options.sequence) model.setSequence(EulerSequence::parse(*options.sequence));
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "rotlab-gui: error: %s\n", e.what());
+    return 2;
+  }
+  ui::MainWindow window(&model);
+  window.show();
+  return QApplication::exec();
+}

@@ -1,0 +1,83 @@
+// rotlab-gui's command line, run as a separate process: bad arguments give a message naming
+// the problem and exit code 2; --render writes a PNG of the requested size.
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QImage>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct Run {
+  int exit_code;
+  QString err;
+};
+
+Run runGui(const QStringList& args) {
+  QProcess p;
+  p.start(QStringLiteral(ROTLAB_GUI_EXE), args);
+  EXPECT_TRUE(p.waitForFinished(60000));
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromLocal8Bit(p.readAllStandardError())};
+}
+
+TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
+  const struct {
+    QStringList args;
+    QString must_mention;
+  } cases[] = {
+      {{"--bogus"}, "--bogus"},
+      {{"--render", "--pane", "wing", "--rotation", "identity", "--out", "x.png"}, "wing"},
+      {{"--render", "--rotation", "identity"}, "--out"},
+      {{"--render", "--out", "x.png"}, "--rotation"},
+      {{"--render", "--rotation", "axis-angle 0,0,0 10", "--out", "x.png"}, "--rotation"},
+      {{"--render", "--rotation", "identity", "--size", "800", "--out", "x.png"}, "WIDTHxHEIGHT"},
+      {{"--render", "--rotation", "identity", "--size", "5x5", "--out", "x.png"}, "5x5"},
+      {{"--render", "--rotation", "identity", "--scale", "3", "--out", "x.png"}, "--scale"},
+      {{"--render", "--rotation", "identity", "--sequence", "ABC", "--out", "x.png"}, "ABC"},
+      {{"--render", "--keyframes", "/nonexistent/keys.json", "--out", "x.png"}, "keys.json"},
+      {{"--render", "--rotation", "identity", "--u", "1", "--out", "x.png"}, "--u"},
+      {{"--render", "--rotation", "identity", "--method", "cubic", "--out", "x.png"}, "cubic"},
+      {{"--render", "--rotation", "identity", "--out", "/nonexistent/dir/x.png"}, "/nonexistent/dir"},
+      {{"--pane", "axis"}, "--render"},
+  };
+  for (const auto& c : cases) {
+    const Run r = runGui(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(c.must_mention)) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
+    EXPECT_FALSE(r.err.contains("nan", Qt::CaseInsensitive)) << r.err.toStdString();
+  }
+}
+
+TEST(CommandLine, RenderWritesAPngOfTheRequestedSize) {
+  QTemporaryDir dir;
+  const QString out = dir.filePath("axis.png");
+  const Run r = runGui({"--render", "--pane", "axis", "--rotation", "axis-angle 1,1,1 80", "--size", "300x200",
+                        "--scale", "2", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+  EXPECT_EQ(QImage(out).size(), QSize(600, 400));
+  const Run keys = runGui({"--render", "--pane", "sphere", "--keyframes",
+                           QStringLiteral(ROTLAB_GUI_TEST_DATA "/demo_keyframes.json"), "--size", "200x150", "--out",
+                           dir.filePath("sphere.png")});
+  ASSERT_EQ(keys.exit_code, 0) << keys.err.toStdString();
+  EXPECT_EQ(QImage(dir.filePath("sphere.png")).size(), QSize(200, 150));
+}
+
+TEST(CommandLine, MissingReferenceIsWrittenAndFails) {
+  QTemporaryDir dir;
+  const QString ref = dir.filePath("ref.png");
+  const QStringList args{"--render", "--pane", "gimbal", "--rotation", "euler ZYX 10,20,30", "--size", "160x120",
+                         "--out", dir.filePath("out.png"), "--reference", ref};
+  const Run first = runGui(args);
+  EXPECT_EQ(first.exit_code, 1);
+  EXPECT_TRUE(first.err.contains("missing"));
+  EXPECT_EQ(QImage(ref).size(), QSize(160, 120));
+  EXPECT_EQ(runGui(args).exit_code, 0);  // now it matches itself
+  // A different rotation does not match.
+  QStringList other = args;
+  other[4] = QStringLiteral("euler ZYX 100,60,-30");
+  const Run differs = runGui(other);
+  EXPECT_EQ(differs.exit_code, 1);
+  EXPECT_TRUE(differs.err.contains("differs"));
+}
+
+}  // namespace

@@ -1,0 +1,177 @@
+// Editors: editing one updates the model and every other editor; invalid input is marked and
+// refused. Expected values are worked out by hand for simple rotations.
+#include "axis_angle_editor.hpp"
+#include "euler_editor.hpp"
+#include "keyframe_panel.hpp"
+#include "matrix_view.hpp"
+#include "quaternion_editor.hpp"
+#include "rotation_model.hpp"
+#include "text_input.hpp"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSlider>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+namespace rotlab::ui {
+namespace {
+
+struct Editors {
+  RotationModel model;
+  EulerEditor euler{&model};
+  AxisAngleEditor axis_angle{&model};
+  QuaternionEditor quaternion{&model};
+  MatrixView matrix{&model};
+  TextInput text{&model};
+  KeyframePanel keys{&model};
+};
+
+double entry(const MatrixView& m, int row, int col) { return m.entryLabel(row, col)->text().toDouble(); }
+
+TEST(Editors, QuaternionEditUpdatesEveryOtherEditor) {
+  Editors e;
+  e.model.setSequence(EulerSequence::parse("ZYX"));
+  // 90 deg about z: q = (cos 45, 0, 0, sin 45).
+  const double c = std::cos(kPi / 4);
+  e.quaternion.componentBox(0)->setValue(c);
+  e.quaternion.componentBox(3)->setValue(c);
+  EXPECT_NEAR(e.model.rotation().angleRad(), kPi / 2, 1e-4);
+  // Euler ZYX: yaw 90, pitch 0, roll 0.
+  EXPECT_NEAR(e.euler.spinBox(0)->value(), 90.0, 1e-2);
+  EXPECT_NEAR(e.euler.spinBox(1)->value(), 0.0, 1e-2);
+  EXPECT_NEAR(e.euler.spinBox(2)->value(), 0.0, 1e-2);
+  EXPECT_EQ(e.euler.slider(0)->value(), 900);
+  // Axis-angle: (0, 0, 1), 90 deg.
+  EXPECT_NEAR(e.axis_angle.axisBox(2)->value(), 1.0, 1e-4);
+  EXPECT_NEAR(e.axis_angle.angleBox()->value(), 90.0, 1e-2);
+  // Matrix Rz(90): rows (0 -1 0), (1 0 0), (0 0 1).
+  EXPECT_NEAR(entry(e.matrix, 0, 1), -1.0, 1e-4);
+  EXPECT_NEAR(entry(e.matrix, 1, 0), 1.0, 1e-4);
+  EXPECT_NEAR(entry(e.matrix, 2, 2), 1.0, 1e-4);
+  EXPECT_TRUE(e.matrix.determinantLabel()->text().contains("1.0000000000"));
+}
+
+TEST(Editors, EulerSliderUpdatesQuaternionAndAxisAngle) {
+  Editors e;
+  e.model.setSequence(EulerSequence::parse("ZXZ"));
+  e.euler.slider(1)->setValue(300);  // the middle angle (about x') to 30.0 deg
+  EXPECT_NEAR(e.model.eulerAnglesRad()[1], degToRad(30.0), 1e-12);
+  // (0, 30, 0) in ZXZ is 30 deg about x: q = (cos 15, sin 15, 0, 0).
+  EXPECT_NEAR(e.quaternion.componentBox(0)->value(), std::cos(degToRad(15.0)), 1e-5);
+  EXPECT_NEAR(e.quaternion.componentBox(1)->value(), std::sin(degToRad(15.0)), 1e-5);
+  EXPECT_NEAR(e.axis_angle.axisBox(0)->value(), 1.0, 1e-4);
+  EXPECT_NEAR(e.axis_angle.angleBox()->value(), 30.0, 1e-3);
+  EXPECT_NEAR(e.euler.spinBox(1)->value(), 30.0, 1e-9);
+}
+
+TEST(Editors, SequenceSelectorOffersAll24AndSwitches) {
+  Editors e;
+  EXPECT_EQ(e.euler.sequenceBox()->count(), 24);
+  e.model.setAxisAngle(Vec3(0, 0, 1), degToRad(40.0));
+  const int index = e.euler.sequenceBox()->findData(QStringLiteral("xyz"));
+  ASSERT_GE(index, 0);
+  e.euler.sequenceBox()->setCurrentIndex(index);
+  EXPECT_EQ(e.model.sequence().name(), "xyz");
+  // About z only: extrinsic xyz angles (0, 0, 40).
+  EXPECT_NEAR(e.euler.spinBox(2)->value(), 40.0, 1e-6);
+}
+
+TEST(Editors, AxisAngleEditUpdatesTheOthers) {
+  Editors e;
+  e.axis_angle.axisBox(0)->setValue(0.0);
+  e.axis_angle.axisBox(1)->setValue(2.0);  // not unit: normalized by the model
+  e.axis_angle.axisBox(2)->setValue(0.0);
+  e.axis_angle.angleBox()->setValue(180.0);
+  EXPECT_NEAR(e.model.rotation().angleRad(), kPi, 1e-9);
+  // 180 deg about y: q = (0, 0, 1, 0), R = diag(-1, 1, -1).
+  EXPECT_NEAR(std::abs(e.quaternion.componentBox(2)->value()), 1.0, 1e-5);
+  EXPECT_NEAR(entry(e.matrix, 0, 0), -1.0, 1e-4);
+  EXPECT_NEAR(entry(e.matrix, 2, 2), -1.0, 1e-4);
+  // The editor keeps what was typed (2.0), not the normalized 1.0, while it is being edited.
+  EXPECT_DOUBLE_EQ(e.axis_angle.axisBox(1)->value(), 2.0);
+}
+
+TEST(Editors, ZeroAxisAndZeroQuaternionAreMarkedAndRefused) {
+  Editors e;
+  e.model.setAxisAngle(Vec3(1, 0, 0), 0.5);
+  const Quaternion before = e.model.rotation().quaternion();
+  e.axis_angle.axisBox(0)->setValue(0.0);  // axis (0, 0, 0) now
+  EXPECT_EQ(e.model.rotation().quaternion(), before);
+  EXPECT_TRUE(e.axis_angle.axisBox(0)->property("invalid").toBool());
+  EXPECT_FALSE(e.axis_angle.messageLabel()->text().isEmpty());
+
+  e.model.setAxisAngle(Vec3(1, 0, 0), 0.5);  // editors show the model again
+  EXPECT_FALSE(e.axis_angle.axisBox(0)->property("invalid").toBool());
+  for (int i = 0; i < 4; ++i) e.quaternion.componentBox(i)->setValue(0.0);
+  EXPECT_EQ(e.model.rotation().quaternion(), before);
+  EXPECT_TRUE(e.quaternion.componentBox(0)->property("invalid").toBool());
+  EXPECT_TRUE(e.quaternion.componentBox(0)->toolTip().contains("Refused"));
+}
+
+TEST(Editors, SpinBoxesCannotPutNaNIntoTheModel) {
+  Editors e;
+  e.euler.spinBox(0)->setValue(std::numeric_limits<double>::quiet_NaN());
+  e.quaternion.componentBox(1)->setValue(std::numeric_limits<double>::quiet_NaN());
+  e.axis_angle.angleBox()->setValue(std::numeric_limits<double>::infinity());
+  const Quaternion& q = e.model.rotation().quaternion();
+  EXPECT_TRUE(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z));
+  for (double a : e.model.eulerAnglesRad()) EXPECT_TRUE(std::isfinite(a));
+}
+
+TEST(Editors, TextInputAppliesValidAndMarksInvalidText) {
+  Editors e;
+  e.text.lineEdit()->setText(QStringLiteral("axis-angle 1,1,1 120"));
+  ASSERT_TRUE(e.text.apply());
+  // 120 deg about (1,1,1) permutes the axes: x -> y -> z -> x.
+  const Vec3 v = e.model.rotation().apply(Vec3(1, 0, 0));
+  EXPECT_NEAR(v.y, 1.0, 1e-12);
+  EXPECT_NEAR(e.axis_angle.angleBox()->value(), 120.0, 1e-3);
+
+  const Quaternion before = e.model.rotation().quaternion();
+  e.text.lineEdit()->setText(QStringLiteral("axis-angle 1,1,banana 30"));
+  EXPECT_FALSE(e.text.apply());
+  EXPECT_EQ(e.model.rotation().quaternion(), before);
+  EXPECT_TRUE(e.text.lineEdit()->property("invalid").toBool());
+  EXPECT_TRUE(e.text.lineEdit()->toolTip().contains("banana"));  // the library names the token
+  EXPECT_EQ(e.text.lineEdit()->text(), QStringLiteral("axis-angle 1,1,banana 30"));  // left for fixing
+  e.text.lineEdit()->setText(QStringLiteral("identity"));
+  EXPECT_TRUE(e.text.apply());
+  EXPECT_FALSE(e.text.lineEdit()->property("invalid").toBool());
+}
+
+TEST(Editors, GimbalLockNoticeFollowsTheMiddleAngle) {
+  Editors e;
+  e.model.setSequence(EulerSequence::parse("ZYX"));
+  e.euler.spinBox(1)->setValue(30.0);
+  EXPECT_FALSE(e.euler.lockLabel()->text().contains("Near gimbal lock"));
+  e.euler.spinBox(1)->setValue(89.0);
+  EXPECT_TRUE(e.euler.lockLabel()->text().contains("Near gimbal lock"));
+}
+
+TEST(Editors, KeyframePanelAddsReordersAndScrubs) {
+  Editors e;
+  e.model.setAxisAngle(Vec3(0, 0, 1), 0.0);
+  e.model.addKeyframe();
+  e.model.setAxisAngle(Vec3(0, 0, 1), kPi / 2);
+  e.model.addKeyframe();
+  EXPECT_EQ(e.keys.list()->count(), 2);
+  EXPECT_TRUE(e.keys.playButton()->isEnabled());
+  e.keys.timeline()->setValue(500);  // half way: 45 deg about z with slerp
+  EXPECT_NEAR(e.model.playheadU(), 0.5, 1e-12);
+  EXPECT_NEAR(e.model.rotation().angleRad(), kPi / 4, 1e-12);
+  EXPECT_NEAR(e.euler.spinBox(0)->value(), 45.0, 1e-3);  // ZXZ: all about z lands on the first angle
+  e.keys.methodBox()->setCurrentIndex(e.keys.methodBox()->findData(static_cast<int>(InterpolationMethod::Nlerp)));
+  EXPECT_EQ(e.model.method(), InterpolationMethod::Nlerp);
+}
+
+}  // namespace
+}  // namespace rotlab::ui

@@ -1,0 +1,147 @@
+// File > Export without the dialog: PNGs of the requested size (and scale), a transparent
+// background, the whole window, SVG/PDF through GL2PS, a PNG frame sequence and an Ogg Theora
+// video; every file complete and nothing left behind in the folder.
+#include "gui_test_support.hpp"
+
+#include "exporter.hpp"
+#include "keyframe_panel.hpp"
+#include "main_window.hpp"
+#include "rotation_model.hpp"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+namespace rotlab::ui {
+namespace {
+
+class ExportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(dir_.isValid());
+    window_ = std::make_unique<MainWindow>(&model_, false);
+    window_->resize(1200, 800);
+    window_->show();
+    ASSERT_TRUE(test::waitUntil([this] { return window_->panes().front()->view()->framesRendered() > 0; }));
+    model_.applyPreset(Preset::Eighty_deg_about_111);
+  }
+  Exporter exporter() { return Exporter(&model_, window_->panes(), window_.get()); }
+  QByteArray head(const QString& path, int n) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.read(n) : QByteArray();
+  }
+  QStringList filesInDir() { return QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden, QDir::Name); }
+
+  QTemporaryDir dir_;
+  RotationModel model_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+TEST_F(ExportTest, PanePngHasTheRequestedSizeAtEachScale) {
+  for (int scale : {1, 2}) {
+    ExportRequest r;
+    r.pane = PaneKind::Aircraft;
+    r.render.width_px = 320;
+    r.render.height_px = 200;
+    r.render.scale = scale;
+    r.path = dir_.filePath(QStringLiteral("aircraft_%1x.png").arg(scale));
+    EXPECT_EQ(exporter().run(r), QStringList{r.path});
+    const QImage image(r.path);
+    ASSERT_FALSE(image.isNull()) << "not a readable PNG";
+    EXPECT_EQ(image.size(), QSize(320 * scale, 200 * scale));
+    EXPECT_EQ(head(r.path, 8), QByteArray("\x89PNG\r\n\x1a\n", 8));
+    EXPECT_GT(test::distinctColours(image), 100u);
+  }
+  EXPECT_EQ(filesInDir(), (QStringList{"aircraft_1x.png", "aircraft_2x.png"}));
+}
+
+TEST_F(ExportTest, TransparentBackground) {
+  ExportRequest r;
+  r.pane = PaneKind::Axis;
+  r.render = {300, 240, 1, true};
+  r.path = dir_.filePath("axis.png");
+  exporter().run(r);
+  const QImage image = QImage(r.path).convertToFormat(QImage::Format_ARGB32);
+  ASSERT_EQ(image.size(), QSize(300, 240));
+  EXPECT_EQ(qAlpha(image.pixel(2, 2)), 0);  // a corner is background
+  long long opaque = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) opaque += qAlpha(image.pixel(x, y)) == 255 ? 1 : 0;
+  EXPECT_GT(opaque, 1000);  // the geometry is there
+}
+
+TEST_F(ExportTest, AllPanesGridAndWholeWindow) {
+  ExportRequest grid;
+  grid.render = {640, 480, 1, false};
+  grid.path = dir_.filePath("all.png");
+  exporter().run(grid);
+  EXPECT_EQ(QImage(grid.path).size(), QSize(640, 480));
+
+  ExportRequest win;
+  win.whole_window = true;
+  win.render.scale = 2;
+  win.path = dir_.filePath("window.png");
+  exporter().run(win);
+  EXPECT_EQ(QImage(win.path).size(), window_->size() * 2);
+}
+
+TEST_F(ExportTest, VectorFormats) {
+  ExportRequest r;
+  r.pane = PaneKind::Axis;
+  r.render = {400, 300, 1, false};
+  r.format = ExportFormat::Svg;
+  r.path = dir_.filePath("axis.svg");
+  exporter().run(r);
+  const QByteArray svg = head(r.path, 4000);
+  EXPECT_TRUE(svg.contains("<svg")) << svg.left(200).toStdString();
+  r.format = ExportFormat::Pdf;
+  r.path = dir_.filePath("axis.pdf");
+  exporter().run(r);
+  EXPECT_EQ(head(r.path, 5), QByteArray("%PDF-"));
+  EXPECT_EQ(filesInDir(), (QStringList{"axis.pdf", "axis.svg"}));  // no temporary left over
+}
+
+TEST_F(ExportTest, AnimationAsFramesAndVideo) {
+  ExportRequest r;
+  r.pane = PaneKind::Sphere;
+  r.render = {160, 120, 1, false};
+  r.format = ExportFormat::PngSequence;
+  r.frame_count = 4;
+  r.path = dir_.filePath("frames.png");
+  EXPECT_THROW(exporter().run(r), std::invalid_argument);  // no keyframes yet
+  window_->keyframePanel()->loadDemo();
+  const QStringList frames = exporter().run(r);
+  ASSERT_EQ(frames.size(), 4);
+  EXPECT_TRUE(frames.front().endsWith("frames_0000.png"));
+  EXPECT_EQ(QImage(frames.back()).size(), QSize(160, 120));
+  // The frames differ: the animation moves.
+  EXPECT_GT(test::changedFraction(QImage(frames.front()), QImage(frames.back())), 0.002);
+
+  r.format = ExportFormat::OggTheora;
+  r.frame_count = 6;
+  r.path = dir_.filePath("movie.ogv");
+  exporter().run(r);
+  EXPECT_EQ(head(r.path, 4), QByteArray("OggS"));
+  EXPECT_GT(QFile(r.path).size(), 1000);
+}
+
+TEST_F(ExportTest, BadRequestsAreRefused) {
+  ExportRequest r;
+  r.pane = PaneKind::Aircraft;
+  r.render = {8, 8, 1, false};
+  r.path = dir_.filePath("tiny.png");
+  EXPECT_THROW(exporter().run(r), std::invalid_argument);
+  r.render = {100, 100, 3, false};
+  EXPECT_THROW(exporter().run(r), std::invalid_argument);
+  r.render = {100, 100, 1, false};
+  r.path = dir_.filePath("no/such/dir/x.png");
+  EXPECT_THROW(exporter().run(r), std::runtime_error);
+  EXPECT_TRUE(filesInDir().isEmpty());
+}
+
+}  // namespace
+}  // namespace rotlab::ui

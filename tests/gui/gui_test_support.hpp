@@ -1,0 +1,91 @@
+#pragma once
+// Helpers for the GUI tests: waiting for panes to draw, and pixel statistics.
+
+#include "pane_widget.hpp"
+#include "vtk_opengl_widget.hpp"
+
+#include <QColor>
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QThread>
+
+#include <array>
+#include <cmath>
+#include <set>
+
+namespace rotlab::ui::test {
+
+/// Processes events until `done()` or the timeout; returns done().
+template <typename Done>
+bool waitUntil(Done done, int timeout_ms = 10000) {
+  QElapsedTimer clock;
+  clock.start();
+  while (!done() && clock.elapsed() < timeout_ms) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    QThread::msleep(5);
+  }
+  return done();
+}
+
+/// Lets every pending repaint happen (at least one more frame of `view`).
+inline bool waitForFrame(VtkOpenGLWidget* view, int timeout_ms = 10000) {
+  const long long before = view->framesRendered();
+  view->update();
+  return waitUntil([&] { return view->framesRendered() > before; }, timeout_ms);
+}
+
+/// Pixels whose hue is within `hue_tolerance_deg` of `rgb`'s hue with saturation and value
+/// at least `min_saturation`, `min_value` (lit surfaces vary in brightness, not in hue).
+inline long long countHue(const QImage& image, const std::array<double, 3>& rgb, double hue_tolerance_deg = 10.0,
+                          double min_saturation = 0.5, double min_value = 0.25) {
+  const QColor target = QColor::fromRgbF(static_cast<float>(rgb[0]), static_cast<float>(rgb[1]), static_cast<float>(rgb[2]));
+  const double target_hue = target.hsvHueF() * 360.0;
+  long long n = 0;
+  const QImage img = image.convertToFormat(QImage::Format_RGB32);
+  for (int y = 0; y < img.height(); ++y) {
+    const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+    for (int x = 0; x < img.width(); ++x) {
+      const QColor c(line[x]);
+      if (c.hsvSaturationF() < min_saturation || c.valueF() < min_value) continue;
+      double d = std::abs(c.hsvHueF() * 360.0 - target_hue);
+      d = std::min(d, 360.0 - d);
+      if (d <= hue_tolerance_deg) ++n;
+    }
+  }
+  return n;
+}
+
+/// Distinct colours after quantizing each channel to 4 bits: a flat or gradient background
+/// gives a few dozen at most; a scene with shaded geometry, lines and text gives hundreds.
+inline std::size_t distinctColours(const QImage& image) {
+  std::set<unsigned> colours;
+  const QImage img = image.convertToFormat(QImage::Format_RGB32);
+  for (int y = 0; y < img.height(); ++y) {
+    const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+    for (int x = 0; x < img.width(); ++x)
+      colours.insert((static_cast<unsigned>(qRed(line[x])) >> 4) << 8 | (static_cast<unsigned>(qGreen(line[x])) >> 4) << 4 |
+                     (static_cast<unsigned>(qBlue(line[x])) >> 4));
+  }
+  return colours.size();
+}
+
+/// Fraction of pixels whose largest channel difference exceeds `tolerance`.
+inline double changedFraction(const QImage& a, const QImage& b, int tolerance = 40) {
+  if (a.size() != b.size() || a.isNull()) return 1.0;
+  const QImage x = a.convertToFormat(QImage::Format_RGB32);
+  const QImage y = b.convertToFormat(QImage::Format_RGB32);
+  long long changed = 0;
+  for (int r = 0; r < x.height(); ++r) {
+    const auto* lx = reinterpret_cast<const QRgb*>(x.constScanLine(r));
+    const auto* ly = reinterpret_cast<const QRgb*>(y.constScanLine(r));
+    for (int c = 0; c < x.width(); ++c) {
+      const int d = std::max({std::abs(qRed(lx[c]) - qRed(ly[c])), std::abs(qGreen(lx[c]) - qGreen(ly[c])),
+                              std::abs(qBlue(lx[c]) - qBlue(ly[c]))});
+      if (d > tolerance) ++changed;
+    }
+  }
+  return static_cast<double>(changed) / (static_cast<double>(x.width()) * x.height());
+}
+
+}  // namespace rotlab::ui::test

@@ -1,0 +1,243 @@
+// RotationModel: the single source of truth. Expectations come from hand-derived formulas
+// (basic rotations applied to basis vectors), never from the model's own output.
+#include "rotation_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace rotlab::ui {
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void expectVecNear(const Vec3& a, const Vec3& b, double tol = 1e-12) {
+  EXPECT_NEAR(a.x, b.x, tol);
+  EXPECT_NEAR(a.y, b.y, tol);
+  EXPECT_NEAR(a.z, b.z, tol);
+}
+
+bool allFinite(const RotationModel& m) {
+  const Quaternion& q = m.rotation().quaternion();
+  bool ok = std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+  for (double a : m.eulerAnglesRad()) ok = ok && std::isfinite(a);
+  return ok && std::isfinite(m.playheadU()) && std::isfinite(m.speedSegmentsPerSecond());
+}
+
+TEST(Model, EulerEditKeepsAnglesAsEdited) {
+  RotationModel m;
+  m.setSequence(EulerSequence::parse("ZYX"));
+  // Middle angle 100 deg is outside the extraction range [-90, 90]: re-extraction would jump
+  // to the other branch; the model must keep what the user set.
+  const EulerAnglesRad edited{degToRad(10.0), degToRad(100.0), degToRad(0.0)};
+  m.setEulerAnglesRad(edited);
+  EXPECT_EQ(m.eulerAnglesRad(), edited);
+  // Intrinsic ZYX (a, b, c): R = Rz(a) Ry(b) Rx(c), so R e_x = (cos a cos b, sin a cos b, -sin b).
+  const double a = edited[0], b = edited[1];
+  expectVecNear(m.rotation().apply(Vec3(1, 0, 0)), Vec3(std::cos(a) * std::cos(b), std::sin(a) * std::cos(b), -std::sin(b)));
+  // One slider moving keeps the other two.
+  m.setEulerAngleRad(2, degToRad(25.0));
+  EXPECT_DOUBLE_EQ(m.eulerAnglesRad()[0], edited[0]);
+  EXPECT_DOUBLE_EQ(m.eulerAnglesRad()[1], edited[1]);
+  EXPECT_DOUBLE_EQ(m.eulerAnglesRad()[2], degToRad(25.0));
+}
+
+TEST(Model, OtherEditsReExtractTheAngles) {
+  RotationModel m;
+  m.setSequence(EulerSequence::parse("ZYX"));
+  m.setEulerAnglesRad({degToRad(10.0), degToRad(100.0), 0.0});
+  m.setRotation(m.rotation());  // any non-Euler edit: angles come back in the primary range
+  EXPECT_LE(std::abs(m.eulerAnglesRad()[1]), kPi / 2 + 1e-12);
+  // A pure rotation about z by 90 deg in ZYX is yaw 90, pitch 0, roll 0.
+  m.setAxisAngle(Vec3(0, 0, 2), degToRad(90.0));
+  EXPECT_NEAR(m.eulerAnglesRad()[0], kPi / 2, 1e-12);
+  EXPECT_NEAR(m.eulerAnglesRad()[1], 0.0, 1e-12);
+  EXPECT_NEAR(m.eulerAnglesRad()[2], 0.0, 1e-12);
+}
+
+TEST(Model, SequenceChangeKeepsTheRotation) {
+  RotationModel m;
+  m.setAxisAngle(Vec3(1, 2, 3), 1.0);
+  const Vec3 before = m.rotation().apply(Vec3(0.3, -0.2, 0.9));
+  for (const EulerSequence& seq : EulerSequence::all()) {
+    m.setSequence(seq);
+    EXPECT_EQ(m.sequence(), seq);
+    expectVecNear(m.rotation().apply(Vec3(0.3, -0.2, 0.9)), before, 1e-12);
+  }
+}
+
+TEST(Model, InvalidInputIsRefusedAndNothingChanges) {
+  RotationModel m;
+  m.setAxisAngle(Vec3(0, 1, 0), 0.5);
+  const Quaternion q0 = m.rotation().quaternion();
+  int signals_seen = 0;
+  QObject::connect(&m, &RotationModel::changed, [&signals_seen] { ++signals_seen; });
+  EXPECT_THROW(m.setEulerAngleRad(1, kNan), InputError);
+  EXPECT_THROW(m.setEulerAnglesRad({0.0, kInf, 0.0}), InputError);
+  EXPECT_THROW(m.setEulerAngleRad(3, 0.1), InputError);
+  EXPECT_THROW(m.setQuaternion(Quaternion::fromWxyz(0, 0, 0, 0)), InputError);
+  EXPECT_THROW(m.setQuaternion(Quaternion::fromWxyz(kNan, 0, 0, 0)), InputError);
+  EXPECT_THROW(m.setAxisAngle(Vec3(0, 0, 0), 1.0), InputError);
+  EXPECT_THROW(m.setAxisAngle(Vec3(1, 0, 0), kNan), InputError);
+  EXPECT_THROW(m.setSpeedSegmentsPerSecond(-1.0), InputError);
+  EXPECT_THROW(m.setSpeedSegmentsPerSecond(kNan), InputError);
+  EXPECT_THROW(m.setGimbalWarningBandRad(kNan), InputError);
+  EXPECT_THROW(m.setPlayheadU(kNan), InputError);
+  EXPECT_THROW(m.removeKeyframe(0), InputError);
+  EXPECT_TRUE(m.setFromText("quat nan,0,0,0").has_value());
+  EXPECT_TRUE(m.setFromText("axis-angle 0,0,0 30").has_value());
+  EXPECT_TRUE(m.setFromText("euler ZXZ 1,2").has_value());
+  EXPECT_TRUE(m.setFromText("banana").has_value());
+  EXPECT_EQ(signals_seen, 0);
+  EXPECT_EQ(m.rotation().quaternion(), q0);
+  EXPECT_TRUE(allFinite(m));
+}
+
+TEST(Model, TextFormSetsRotationAndKeepsTypedEulerAngles) {
+  RotationModel m;
+  ASSERT_FALSE(m.setFromText("axis-angle 0,0,1 90").has_value());
+  expectVecNear(m.rotation().apply(Vec3(1, 0, 0)), Vec3(0, 1, 0));
+  ASSERT_FALSE(m.setFromText("euler zyx 10,20,200").has_value());
+  EXPECT_EQ(m.sequence().name(), "zyx");
+  EXPECT_DOUBLE_EQ(m.eulerAnglesRad()[2], degToRad(200.0));  // as typed, not wrapped
+}
+
+TEST(Model, PresetsAreTheLecturesRotations) {
+  RotationModel m;
+  m.applyPreset(Preset::Eighty_deg_about_111);
+  EXPECT_NEAR(m.rotation().angleRad(), degToRad(80.0), 1e-12);
+  expectVecNear(m.rotation().apply(Vec3(1, 1, 1)), Vec3(1, 1, 1), 1e-12);  // the axis stays
+  m.applyPreset(Preset::CameraHeadPitchRoll);
+  EXPECT_EQ(m.sequence().name(), "yxz");  // extrinsic y-x-z, eq. (7)
+  m.applyPreset(Preset::AircraftYawPitchRoll);
+  EXPECT_EQ(m.sequence().name(), "ZYX");
+  m.applyPreset(Preset::Identity);
+  EXPECT_NEAR(m.rotation().angleRad(), 0.0, 1e-15);
+}
+
+TEST(Model, GimbalWarningBand) {
+  RotationModel m;
+  m.setSequence(EulerSequence::parse("ZYX"));
+  m.setEulerAnglesRad({0.3, degToRad(30.0), 0.2});
+  EXPECT_FALSE(m.gimbalNearLock());
+  EXPECT_FALSE(m.viewState().gimbal_near_lock);
+  m.setEulerAnglesRad({0.3, degToRad(-85.0), 0.2});  // within the default 10 deg band of -90
+  EXPECT_TRUE(m.gimbalNearLock());
+  m.applyPreset(Preset::GimbalLock);
+  EXPECT_NEAR(m.eulerAnglesRad()[1], kPi / 2, 1e-15);
+  EXPECT_TRUE(m.viewState().gimbal_near_lock);
+  // Proper Euler: singular at 0 and 180 deg.
+  m.setSequence(EulerSequence::parse("ZXZ"));
+  m.setEulerAnglesRad({0.3, degToRad(175.0), 0.2});
+  EXPECT_TRUE(m.gimbalNearLock());
+  m.setEulerAnglesRad({0.3, degToRad(90.0), 0.2});
+  EXPECT_FALSE(m.gimbalNearLock());
+  m.setGimbalWarningBandRad(0.0);
+  m.setEulerAnglesRad({0.3, degToRad(179.0), 0.2});
+  EXPECT_FALSE(m.gimbalNearLock());
+}
+
+TEST(Model, KeyframeEditing) {
+  RotationModel m;
+  m.setAxisAngle(Vec3(1, 0, 0), 0.1);
+  m.addKeyframe();
+  m.setAxisAngle(Vec3(0, 1, 0), 0.2);
+  m.addKeyframe();
+  m.setAxisAngle(Vec3(0, 0, 1), 0.3);
+  m.addKeyframe();
+  ASSERT_EQ(m.keyframes().size(), 3u);
+  EXPECT_NEAR(m.keyframes()[1].angleRad(), 0.2, 1e-15);
+  m.moveKeyframe(2, 0);  // z, x, y
+  expectVecNear(m.keyframes()[0].axisAngle().axis, Vec3(0, 0, 1));
+  m.replaceKeyframe(1, Rotation::fromAxisAngle(Vec3(0, 1, 1), 0.4));
+  EXPECT_NEAR(m.keyframes()[1].angleRad(), 0.4, 1e-15);
+  m.removeKeyframe(0);
+  ASSERT_EQ(m.keyframes().size(), 2u);
+  m.goToKeyframe(1);
+  expectVecNear(m.rotation().axisAngle().axis, Vec3(0, 1, 0));
+  EXPECT_DOUBLE_EQ(m.playheadU(), 1.0);
+  EXPECT_THROW(m.moveKeyframe(0, 5), InputError);
+  EXPECT_THROW(m.replaceKeyframe(-1, Rotation::identity()), InputError);
+}
+
+TEST(Model, AnimationPlaysLoopsAndStops) {
+  RotationModel m;
+  m.setKeyframes({Rotation::identity(), Rotation::fromAxisAngle(Vec3(0, 0, 1), kPi / 2)});
+  m.setMethod(InterpolationMethod::Slerp);
+  m.setSpeedSegmentsPerSecond(1.0);
+  m.setPlayheadU(0.5);
+  // Slerp half way from identity to 90 deg about z is 45 deg about z.
+  expectVecNear(m.rotation().apply(Vec3(1, 0, 0)), Vec3(std::cos(kPi / 4), std::sin(kPi / 4), 0.0));
+  m.setLooping(false);
+  m.play();
+  EXPECT_TRUE(m.isPlaying());
+  m.advanceSeconds(0.25);
+  EXPECT_NEAR(m.playheadU(), 0.75, 1e-12);
+  m.advanceSeconds(1.0);  // past the end: stops on the last key
+  EXPECT_DOUBLE_EQ(m.playheadU(), 1.0);
+  EXPECT_FALSE(m.isPlaying());
+  expectVecNear(m.rotation().apply(Vec3(1, 0, 0)), Vec3(0, 1, 0));
+  m.setLooping(true);
+  m.play();  // from the start again, since the playhead was at the end
+  EXPECT_DOUBLE_EQ(m.playheadU(), 0.0);
+  m.advanceSeconds(1.25);
+  EXPECT_NEAR(m.playheadU(), 0.25, 1e-12);
+  EXPECT_TRUE(m.isPlaying());
+  m.togglePlay();
+  EXPECT_FALSE(m.isPlaying());
+}
+
+TEST(Model, EveryMethodStaysFiniteEvenThroughAHalfTurn) {
+  RotationModel m;
+  // Identity to 180 deg about z: the lerped matrix at t = 1/2 is diag(0, 0, 1), singular.
+  m.setKeyframes({Rotation::identity(), Rotation::fromAxisAngle(Vec3(0, 0, 1), kPi),
+                  Rotation::fromAxisAngle(Vec3(1, 0, 0), kPi)});
+  for (InterpolationMethod method : kAllInterpolationMethods) {
+    m.setMethod(method);
+    for (double u = 0.0; u <= 2.0; u += 0.125) {
+      m.setPlayheadU(u);
+      ASSERT_TRUE(allFinite(m)) << "method " << static_cast<int>(method) << " u " << u;
+    }
+    // Keys are hit exactly by every method.
+    m.setPlayheadU(1.0);
+    EXPECT_TRUE(m.rotation().isApprox(m.keyframes()[1], 1e-9)) << static_cast<int>(method);
+  }
+}
+
+TEST(Model, EulerLerpMovesTheAnglesLinearly) {
+  RotationModel m;
+  m.setSequence(EulerSequence::parse("ZYX"));
+  m.setKeyframes({Rotation::fromEuler(m.sequence(), {0.0, 0.0, 0.0}),
+                  Rotation::fromEuler(m.sequence(), {degToRad(80.0), degToRad(40.0), degToRad(20.0)})});
+  m.setMethod(InterpolationMethod::EulerLerp);
+  m.setPlayheadU(0.25);
+  EXPECT_NEAR(m.eulerAnglesRad()[0], degToRad(20.0), 1e-12);
+  EXPECT_NEAR(m.eulerAnglesRad()[1], degToRad(10.0), 1e-12);
+  EXPECT_NEAR(m.eulerAnglesRad()[2], degToRad(5.0), 1e-12);
+}
+
+TEST(Model, ViewStateCarriesEverythingAndViewStateAtChangesNothing) {
+  RotationModel m;
+  m.setKeyframes({Rotation::fromAxisAngle(Vec3(1, 0, 0), 0.3), Rotation::fromAxisAngle(Vec3(0, 1, 0), 0.6)});
+  m.setCompareAll(true);
+  m.setTracedBodyAxis(Axis::Z);
+  m.setShowStartGhost(false);
+  const ViewState s = m.viewState();
+  EXPECT_EQ(s.keyframes.size(), 2u);
+  EXPECT_EQ(s.compared_methods.size(), std::size(kAllInterpolationMethods));
+  EXPECT_EQ(s.traced_body_axis, Axis::Z);
+  EXPECT_FALSE(s.show_start_ghost);
+  EXPECT_TRUE(s.start_rotation.isApprox(m.keyframes()[0]));
+  const Quaternion before = m.rotation().quaternion();
+  const ViewState later = m.viewStateAt(1.0);
+  EXPECT_TRUE(later.rotation.isApprox(m.keyframes()[1], 1e-12));
+  EXPECT_DOUBLE_EQ(later.animation_u, 1.0);
+  EXPECT_EQ(m.rotation().quaternion(), before);
+  m.setCompareAll(false);
+  EXPECT_EQ(m.viewState().compared_methods.size(), 1u);
+}
+
+}  // namespace
+}  // namespace rotlab::ui

@@ -1,0 +1,153 @@
+// The whole window: it opens, every pane draws real content, the aircraft moves with the
+// rotation, the gimbal-lock highlight appears only near the singularity, the sphere shows one
+// trace colour per compared method, and a pane matches its off-screen render (what
+// `rotlab-gui --render` produces) within the reference-image threshold.
+#include "gui_test_support.hpp"
+
+#include "image_compare.hpp"
+#include "keyframe_panel.hpp"
+#include "main_window.hpp"
+#include "pane_widget.hpp"
+#include "rotation_model.hpp"
+#include "scene_render.hpp"
+
+#include <QDir>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+namespace rotlab::ui {
+namespace {
+
+using test::changedFraction;
+using test::countHue;
+using test::distinctColours;
+using test::waitForFrame;
+using test::waitUntil;
+
+// Set ROTLAB_GUI_PNG_DIR to keep the grabbed pictures for a look.
+void keep(const QImage& image, const QString& name) {
+  const QString dir = qEnvironmentVariable("ROTLAB_GUI_PNG_DIR");
+  if (!dir.isEmpty()) image.save(QDir(dir).filePath(name + ".png"));
+}
+
+class WindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window_ = std::make_unique<MainWindow>(&model_, /*remember_layout=*/false);
+    window_->resize(1400, 900);
+    window_->show();
+    ASSERT_TRUE(waitUntil([this] {
+      for (PaneWidget* p : window_->panes())
+        if (p->view()->framesRendered() == 0) return false;
+      return true;
+    })) << "not every pane drew a frame";
+  }
+
+  QImage grab(PaneKind kind) {
+    PaneWidget* pane = window_->pane(kind);
+    EXPECT_TRUE(waitForFrame(pane->view()));
+    return pane->grabImage();
+  }
+
+  RotationModel model_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+TEST_F(WindowTest, EveryPaneRendersRealContent) {
+  model_.applyPreset(Preset::Eighty_deg_about_111);
+  ASSERT_EQ(window_->panes().size(), 4u);
+  for (PaneWidget* pane : window_->panes()) {
+    const QImage image = grab(pane->kind());
+    keep(image, "window_" + paneKeyword(pane->kind()));
+    ASSERT_GE(image.width(), 150);
+    ASSERT_GE(image.height(), 120);
+    // A background (flat or gradient) gives a few dozen colours; shaded geometry, coloured
+    // axes and text give hundreds.
+    EXPECT_GT(distinctColours(image), 150u) << paneKeyword(pane->kind()).toStdString();
+  }
+  // The axis pane draws the rotation axis in its magenta.
+  EXPECT_GT(countHue(grab(PaneKind::Axis), kRotationAxisRgb, 8.0), 100);
+}
+
+TEST_F(WindowTest, AircraftMovesWhenTheRotationChanges) {
+  model_.applyPreset(Preset::Identity);
+  const QImage before = grab(PaneKind::Aircraft);
+  model_.setAxisAngle(Vec3(0, 0, 1), degToRad(90.0));
+  const QImage after = grab(PaneKind::Aircraft);
+  keep(before, "aircraft_identity");
+  keep(after, "aircraft_z90");
+  EXPECT_GT(changedFraction(before, after), 0.01);
+  // And back: the same picture again (the panes show the state, nothing accumulates).
+  model_.applyPreset(Preset::Identity);
+  EXPECT_LT(changedFraction(before, grab(PaneKind::Aircraft)), 0.001);
+}
+
+TEST_F(WindowTest, GimbalLockHighlightOnlyNearTheSingularity) {
+  model_.setSequence(EulerSequence::parse("ZYX"));
+  model_.setEulerAnglesRad({degToRad(30.0), degToRad(30.0), degToRad(20.0)});
+  const long long free_px = countHue(grab(PaneKind::Gimbal), kGimbalLockHighlightRgb, 6.0, 0.7);
+  model_.setEulerAnglesRad({degToRad(30.0), degToRad(90.0), degToRad(20.0)});
+  const QImage locked = grab(PaneKind::Gimbal);
+  keep(locked, "gimbal_locked");
+  const long long locked_px = countHue(locked, kGimbalLockHighlightRgb, 6.0, 0.7);
+  model_.setEulerAnglesRad({degToRad(30.0), degToRad(-90.0), degToRad(20.0)});
+  const long long locked_minus_px = countHue(grab(PaneKind::Gimbal), kGimbalLockHighlightRgb, 6.0, 0.7);
+  EXPECT_LT(free_px, 20);
+  EXPECT_GT(locked_px, 300);
+  EXPECT_GT(locked_minus_px, 300);
+}
+
+TEST_F(WindowTest, SphereShowsOneTraceColourPerComparedMethod) {
+  window_->keyframePanel()->loadDemo();
+  model_.setPlayheadU(2.5);
+  model_.setMethod(InterpolationMethod::Slerp);
+  model_.setCompareAll(false);
+  const QImage one = grab(PaneKind::Sphere);
+  model_.setCompareAll(true);
+  const QImage all = grab(PaneKind::Sphere);
+  keep(one, "sphere_slerp");
+  keep(all, "sphere_all");
+  for (InterpolationMethod m : kAllInterpolationMethods) {
+    const long long with_all = countHue(all, methodColor(m), 8.0, 0.45);
+    const long long with_one = countHue(one, methodColor(m), 8.0, 0.45);
+    EXPECT_GT(with_all, 40) << methodName(m);
+    if (m != InterpolationMethod::Slerp) {
+      EXPECT_GT(with_all, 2 * with_one + 20) << methodName(m);
+    }
+  }
+}
+
+TEST_F(WindowTest, PaneMatchesItsOffscreenRender) {
+  model_.setFromText("euler ZYX 30,20,10");
+  for (PaneWidget* pane : window_->panes()) {
+    const QImage shown = grab(pane->kind());
+    std::unique_ptr<Scene> scene = makeScene(pane->kind());
+    scene->update(model_.viewState());
+    copyCamera(pane->scene(), *scene);
+    RenderOptions options;
+    options.width_px = shown.width();
+    options.height_px = shown.height();
+    const QImage rendered = renderScenes({scene.get()}, options);
+    keep(rendered, "offscreen_" + paneKeyword(pane->kind()));
+    const ImageDifference diff = compareImages(shown, rendered);
+    EXPECT_TRUE(diff.same_size);
+    EXPECT_LE(diff.different_fraction, kDefaultMaxDifferentFraction) << paneKeyword(pane->kind()).toStdString();
+  }
+}
+
+TEST_F(WindowTest, SpaceShortcutPlaysAndPauses) {
+  window_->keyframePanel()->loadDemo();
+  ASSERT_TRUE(window_->playAction()->isEnabled());
+  window_->playAction()->trigger();
+  EXPECT_TRUE(model_.isPlaying());
+  const double u0 = model_.playheadU();
+  EXPECT_TRUE(waitUntil([&] { return model_.playheadU() > u0 + 0.05; }, 5000));  // the timer runs
+  window_->playAction()->trigger();
+  EXPECT_FALSE(model_.isPlaying());
+  EXPECT_EQ(window_->playAction()->shortcut(), QKeySequence(Qt::Key_Space));
+}
+
+}  // namespace
+}  // namespace rotlab::ui

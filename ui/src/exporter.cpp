@@ -1,0 +1,100 @@
+#include "exporter.hpp"
+
+#include "pane_widget.hpp"
+#include "rotation_model.hpp"
+
+#include <QPainter>
+#include <QWidget>
+
+#include <memory>
+#include <stdexcept>
+
+namespace rotlab::ui {
+
+namespace {
+
+// A fresh copy of a pane's scene showing `state` through the pane's camera (and, for the
+// aircraft, the same model file).
+std::unique_ptr<Scene> cloneScene(const PaneWidget& pane, const ViewState& state) {
+  std::unique_ptr<Scene> scene;
+  if (const auto* aircraft = dynamic_cast<const AircraftScene*>(&pane.scene());
+      aircraft != nullptr && !aircraft->modelPath().empty()) {
+    auto copy = std::make_unique<AircraftScene>();
+    copy->loadModel(aircraft->modelPath());
+    scene = std::move(copy);
+  } else {
+    scene = makeScene(pane.kind());
+  }
+  scene->update(state);
+  copyCamera(pane.scene(), *scene);
+  return scene;
+}
+
+}  // namespace
+
+Exporter::Exporter(RotationModel* model, std::vector<PaneWidget*> panes, QWidget* window)
+    : model_(model), panes_(std::move(panes)), window_(window) {}
+
+QStringList Exporter::run(const ExportRequest& request) const {
+  if (request.path.isEmpty()) throw std::invalid_argument("no output file given");
+
+  if (request.whole_window) {
+    if (request.format != ExportFormat::Png) throw std::invalid_argument("the whole window exports as PNG only");
+    validateRenderOptions({std::max(16, window_->width()), std::max(16, window_->height()), request.render.scale, false});
+    const int s = request.render.scale;
+    QImage image(window_->size() * s, QImage::Format_ARGB32_Premultiplied);
+    image.setDevicePixelRatio(s);
+    image.fill(Qt::white);
+    {
+      QPainter painter(&image);
+      window_->render(&painter);
+    }
+    image.setDevicePixelRatio(1.0);
+    writePngAtomically(image, request.path);
+    return {request.path};
+  }
+
+  // The panes to draw: one, or all four in a grid.
+  std::vector<const PaneWidget*> chosen;
+  for (const PaneWidget* pane : panes_)
+    if (!request.pane || pane->kind() == *request.pane) chosen.push_back(pane);
+  if (chosen.empty()) throw std::invalid_argument("that pane does not exist");
+
+  const ViewState state = model_->viewState();
+  std::vector<std::unique_ptr<Scene>> scenes;
+  std::vector<Scene*> raw;
+  for (const PaneWidget* pane : chosen) {
+    scenes.push_back(cloneScene(*pane, state));
+    raw.push_back(scenes.back().get());
+  }
+
+  switch (request.format) {
+    case ExportFormat::Png:
+      writePngAtomically(renderScenes(raw, request.render), request.path);
+      return {request.path};
+    case ExportFormat::Svg:
+    case ExportFormat::Pdf:
+      exportVector(raw, request.render, request.format == ExportFormat::Svg ? VectorFormat::Svg : VectorFormat::Pdf,
+                   request.path);
+      return {request.path};
+    case ExportFormat::PngSequence:
+    case ExportFormat::OggTheora: {
+      if (model_->keyframes().size() < 2)
+        throw std::invalid_argument("an animation export needs at least two keyframes");
+      const int frames = request.frame_count;
+      const double last_u = model_->lastU();
+      auto prepare = [&](int i) {
+        const double u = frames > 1 ? last_u * static_cast<double>(i) / (frames - 1) : 0.0;
+        const ViewState frame_state = model_->viewStateAt(u);
+        for (Scene* scene : raw) scene->update(frame_state);
+      };
+      return exportAnimation(raw, request.render, frames, request.fps, prepare,
+                             request.format == ExportFormat::PngSequence ? AnimationFormat::PngSequence
+                                                                         : AnimationFormat::OggTheora,
+                             request.path);
+    }
+  }
+  return {};
+}
+
+}  // namespace rotlab::ui

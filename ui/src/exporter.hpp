@@ -1,0 +1,47 @@
+#pragma once
+// Exporter: File > Export without the dialog - what to export, in which format, at which
+// scale, where. Panes are re-rendered off-screen from the model's state with the pane's own
+// camera (so a 4x export is sharp, not an upscaled screenshot); the whole window is grabbed
+// with QWidget::render (its VTK panes at screen resolution, scaled).
+
+#include "scene_render.hpp"
+
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+#include <vector>
+
+class QWidget;
+
+namespace rotlab::ui {
+
+class PaneWidget;
+class RotationModel;
+
+enum class ExportFormat { Png, Svg, Pdf, PngSequence, OggTheora };
+
+struct ExportRequest {
+  /// The pane to export, or none for the whole window (PNG) / all four panes in a grid.
+  std::optional<PaneKind> pane;
+  bool whole_window = false;  // PNG only: the window as it looks, menus and editors included
+  ExportFormat format = ExportFormat::Png;
+  RenderOptions render;       // size at scale 1, scale, transparency
+  int frame_count = 60;       // animations
+  double fps = 30.0;
+  QString path;
+};
+
+class Exporter {
+ public:
+  Exporter(RotationModel* model, std::vector<PaneWidget*> panes, QWidget* window);
+  /// Runs the export; returns the files written. Throws std::exception with a message.
+  QStringList run(const ExportRequest& request) const;
+
+ private:
+  RotationModel* model_;
+  std::vector<PaneWidget*> panes_;
+  QWidget* window_;
+};
+
+}  // namespace rotlab::ui

@@ -1,0 +1,383 @@
+#include "main_window.hpp"
+
+#include "axis_angle_editor.hpp"
+#include "euler_editor.hpp"
+#include "export_dialog.hpp"
+#include "exporter.hpp"
+#include "keyframe_panel.hpp"
+#include "matrix_view.hpp"
+#include "pane_widget.hpp"
+#include "presets_panel.hpp"
+#include "quaternion_editor.hpp"
+#include "rotation_model.hpp"
+#include "text_input.hpp"
+#include "vtk_opengl_widget.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+
+namespace rotlab::ui {
+
+namespace {
+constexpr int kStatusTimeoutMs = 8000;
+}
+
+MainWindow::MainWindow(RotationModel* model, bool remember_layout, QWidget* parent)
+    : QMainWindow(parent), model_(model), remember_layout_(remember_layout) {
+  setWindowTitle(tr("rotlab \u2014 3D rotations explorer"));
+  setObjectName(QStringLiteral("rotlabMainWindow"));
+  setDockNestingEnabled(true);
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks | QMainWindow::AllowTabbedDocks);
+  // No central widget: every pane is a dock, so any of them can be moved, tabbed or floated.
+  setCentralWidget(nullptr);
+
+  createPanes();
+  createEditors();
+  createActions();
+  arrangeDefaultLayout();
+  default_state_ = saveState();
+
+  rotation_label_ = new QLabel(this);
+  lock_label_ = new QLabel(this);
+  statusBar()->addPermanentWidget(lock_label_);
+  statusBar()->addPermanentWidget(rotation_label_);
+  connect(model_, &RotationModel::changed, this, &MainWindow::refreshStatus);
+  refreshStatus();
+  showStatus(tr("Drag the Euler sliders or type a rotation; Animation > Demo shows keyframing."));
+
+  if (remember_layout_) readSettings();
+}
+
+MainWindow::~MainWindow() = default;
+
+PaneWidget* MainWindow::pane(PaneKind kind) const {
+  for (PaneWidget* p : panes_)
+    if (p->kind() == kind) return p;
+  return nullptr;
+}
+
+QDockWidget* MainWindow::addDock(const QString& title, const QString& object_name, QWidget* content) {
+  auto* dock = new QDockWidget(title, this);
+  dock->setObjectName(object_name);  // the key under which saveState() remembers it
+  dock->setWidget(content);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                    QDockWidget::DockWidgetClosable);
+  return dock;
+}
+
+void MainWindow::createPanes() {
+  const PaneKind kinds[] = {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere};
+  for (PaneKind kind : kinds) {
+    std::unique_ptr<Scene> scene;
+    if (kind == PaneKind::Aircraft) {
+      auto aircraft = std::make_unique<AircraftScene>();
+      aircraft_scene_ = aircraft.get();
+      scene = std::move(aircraft);
+    } else {
+      scene = makeScene(kind);
+    }
+    auto* pane = new PaneWidget(kind, std::move(scene), model_, this);
+    pane->setMinimumSize(200, 160);
+    panes_.push_back(pane);
+    pane_docks_.push_back(addDock(pane->title(), QStringLiteral("pane_") + paneKeyword(kind), pane));
+  }
+}
+
+void MainWindow::createEditors() {
+  auto scrolled = [this](QWidget* w) {
+    auto* area = new QScrollArea(this);
+    area->setWidget(w);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    return area;
+  };
+  euler_ = new EulerEditor(model_, this);
+  axis_angle_ = new AxisAngleEditor(model_, this);
+  quaternion_ = new QuaternionEditor(model_, this);
+  matrix_ = new MatrixView(model_, this);
+  text_ = new TextInput(model_, this);
+  keyframes_ = new KeyframePanel(model_, this);
+  auto* presets = new PresetsPanel(model_, this);
+  editor_docks_ = {
+      addDock(tr("Euler angles"), QStringLiteral("editor_euler"), scrolled(euler_)),
+      addDock(tr("Text input"), QStringLiteral("editor_text"), scrolled(text_)),
+      addDock(tr("Axis-angle"), QStringLiteral("editor_axis_angle"), scrolled(axis_angle_)),
+      addDock(tr("Quaternion"), QStringLiteral("editor_quaternion"), scrolled(quaternion_)),
+      addDock(tr("Matrix"), QStringLiteral("editor_matrix"), scrolled(matrix_)),
+      addDock(tr("Presets"), QStringLiteral("editor_presets"), scrolled(presets)),
+      addDock(tr("Keyframes"), QStringLiteral("editor_keyframes"), scrolled(keyframes_)),
+  };
+  connect(axis_angle_, &AxisAngleEditor::statusMessage, this, &MainWindow::showStatus);
+  connect(quaternion_, &QuaternionEditor::statusMessage, this, &MainWindow::showStatus);
+  connect(text_, &TextInput::statusMessage, this, &MainWindow::showStatus);
+  connect(keyframes_, &KeyframePanel::statusMessage, this, &MainWindow::showStatus);
+}
+
+void MainWindow::arrangeDefaultLayout() {
+  // Panes 2 x 2 on the left; editors stacked on the right.
+  QDockWidget* aircraft = pane_docks_[0];
+  QDockWidget* gimbal = pane_docks_[1];
+  QDockWidget* axis = pane_docks_[2];
+  QDockWidget* sphere = pane_docks_[3];
+  addDockWidget(Qt::LeftDockWidgetArea, aircraft);
+  splitDockWidget(aircraft, gimbal, Qt::Horizontal);
+  splitDockWidget(aircraft, axis, Qt::Vertical);
+  splitDockWidget(gimbal, sphere, Qt::Vertical);
+
+  QDockWidget* euler = editor_docks_[0];
+  QDockWidget* text = editor_docks_[1];
+  QDockWidget* axis_angle = editor_docks_[2];
+  QDockWidget* quaternion = editor_docks_[3];
+  QDockWidget* matrix = editor_docks_[4];
+  QDockWidget* presets = editor_docks_[5];
+  QDockWidget* keys = editor_docks_[6];
+  addDockWidget(Qt::RightDockWidgetArea, euler);
+  splitDockWidget(euler, text, Qt::Vertical);
+  splitDockWidget(text, keys, Qt::Vertical);
+  splitDockWidget(text, axis_angle, Qt::Vertical);  // between the text input and the keyframes
+  tabifyDockWidget(axis_angle, quaternion);
+  tabifyDockWidget(quaternion, matrix);
+  tabifyDockWidget(matrix, presets);
+  axis_angle->raise();
+  resizeDocks({euler, text, axis_angle, keys}, {190, 150, 170, 330}, Qt::Vertical);
+  resizeDocks({aircraft, gimbal, euler}, {480, 480, 440}, Qt::Horizontal);
+  resizeDocks({aircraft, axis}, {420, 420}, Qt::Vertical);
+}
+
+void MainWindow::createActions() {
+  // --- File ---
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  auto* load_keys = file->addAction(tr("&Open keyframes\u2026"), keyframes_, &KeyframePanel::loadWithDialog);
+  load_keys->setShortcut(QKeySequence::Open);
+  load_keys->setStatusTip(tr("Load a keyframe set (JSON)"));
+  auto* save_keys = file->addAction(tr("&Save keyframes\u2026"), keyframes_, &KeyframePanel::saveWithDialog);
+  save_keys->setShortcut(QKeySequence::Save);
+  save_keys->setStatusTip(tr("Save the keyframes as JSON"));
+  file->addSeparator();
+  auto* load_model = file->addAction(tr("Load aircraft &model\u2026"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load a model"), QString(),
+                                                      tr("Models (*.obj *.stl *.ply);;All files (*)"));
+    if (!path.isEmpty()) loadAircraftModel(path);
+  });
+  load_model->setStatusTip(tr("Show your own OBJ, STL or PLY model instead of the built-in aircraft "
+                              "(nose +x, left wing +y, up +z)"));
+  auto* builtin = file->addAction(tr("&Built-in aircraft"), this, [this] {
+    aircraft_scene_->useBuiltInModel();
+    pane(PaneKind::Aircraft)->view()->update();
+    showStatus(tr("Showing the built-in aircraft"));
+  });
+  builtin->setStatusTip(tr("Back to the built-in aircraft"));
+  file->addSeparator();
+  auto* export_action = file->addAction(tr("&Export\u2026"), this, &MainWindow::showExportDialog);
+  export_action->setShortcut(QKeySequence(tr("Ctrl+E")));
+  export_action->setStatusTip(tr("Export a pane or the window as PNG/SVG/PDF, or the animation as frames/video"));
+  export_action->setIcon(style()->standardIcon(QStyle::SP_DialogSaveButton));
+  file->addSeparator();
+  auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  // --- Rotation (presets) ---
+  QMenu* rotation = menuBar()->addMenu(tr("&Rotation"));
+  for (Preset preset : kAllPresets) {
+    auto* a = rotation->addAction(QString::fromStdString(presetName(preset)), model_,
+                                  [this, preset] { model_->applyPreset(preset); });
+    a->setStatusTip(tr("Preset: %1").arg(QString::fromStdString(presetName(preset))));
+  }
+
+  // --- Animation ---
+  QMenu* animation = menuBar()->addMenu(tr("&Animation"));
+  play_action_ = animation->addAction(tr("&Play / pause"), model_, &RotationModel::togglePlay);
+  play_action_->setShortcut(QKeySequence(Qt::Key_Space));
+  play_action_->setShortcutContext(Qt::ApplicationShortcut);
+  play_action_->setStatusTip(tr("Play or pause the keyframe animation (Space)"));
+  play_action_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+  loop_action_ = animation->addAction(tr("&Loop"));
+  loop_action_->setCheckable(true);
+  loop_action_->setChecked(model_->looping());
+  connect(loop_action_, &QAction::toggled, model_, &RotationModel::setLooping);
+  auto* add_key = animation->addAction(tr("&Add keyframe"), model_, &RotationModel::addKeyframe);
+  add_key->setShortcut(QKeySequence(tr("Ctrl+K")));
+  add_key->setStatusTip(tr("Append the current rotation as a keyframe (Ctrl+K)"));
+  add_key->setIcon(style()->standardIcon(QStyle::SP_FileDialogNewFolder));
+  auto* demo = animation->addAction(tr("&Demo animation"), keyframes_, &KeyframePanel::loadDemo);
+  demo->setStatusTip(tr("Four keyframes to play with"));
+  auto* rewind = animation->addAction(tr("&Rewind"), model_, [this] { model_->setPlayheadU(0.0); });
+  rewind->setShortcut(QKeySequence(Qt::Key_Home));
+  rewind->setIcon(style()->standardIcon(QStyle::SP_MediaSkipBackward));
+
+  // --- View ---
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  QMenu* panes_menu = view->addMenu(tr("&Panes"));
+  for (QDockWidget* dock : pane_docks_) panes_menu->addAction(dock->toggleViewAction());
+  QMenu* editors_menu = view->addMenu(tr("&Editors"));
+  for (QDockWidget* dock : editor_docks_) editors_menu->addAction(dock->toggleViewAction());
+  ghost_action_ = view->addAction(tr("Show start &ghost"));
+  ghost_action_->setCheckable(true);
+  ghost_action_->setChecked(model_->showStartGhost());
+  ghost_action_->setStatusTip(tr("A translucent aircraft in the start orientation (first keyframe or identity)"));
+  connect(ghost_action_, &QAction::toggled, model_, &RotationModel::setShowStartGhost);
+  auto* reset_views = view->addAction(tr("&Reset views"), this, [this] {
+    for (PaneWidget* p : panes_) p->resetCamera();
+  });
+  reset_views->setStatusTip(tr("Every pane back to its default camera"));
+  reset_views->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
+  auto* reset_layout = view->addAction(tr("Default &layout"), this, [this] {
+    restoreState(default_state_);
+    for (QDockWidget* d : pane_docks_) d->show();
+    for (QDockWidget* d : editor_docks_) d->show();
+  });
+  reset_layout->setStatusTip(tr("Put the panes and editors back where they started"));
+  view->addSeparator();
+  auto* full_screen = view->addAction(tr("&Full screen"));
+  full_screen->setShortcut(QKeySequence(Qt::Key_F11));
+  full_screen->setCheckable(true);
+  full_screen->setStatusTip(tr("Full screen for the lecture hall (F11)"));
+  connect(full_screen, &QAction::toggled, this, [this](bool on) {
+    if (on) {
+      showFullScreen();
+    } else {
+      showNormal();
+    }
+  });
+
+  // --- Help ---
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  auto* quick = help->addAction(tr("&Quick help"), this, &MainWindow::showQuickHelp);
+  quick->setShortcut(QKeySequence::HelpContents);
+  help->addAction(tr("&About rotlab"), this, &MainWindow::showAbout);
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+
+  // --- Toolbar ---
+  QToolBar* tools = addToolBar(tr("Main"));
+  tools->setObjectName(QStringLiteral("toolbar_main"));
+  tools->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  tools->addAction(play_action_);
+  tools->addAction(rewind);
+  tools->addAction(add_key);
+  tools->addSeparator();
+  tools->addAction(reset_views);
+  tools->addAction(export_action);
+  tools->addSeparator();
+  auto* identity = tools->addAction(tr("Identity"), model_, [this] { model_->applyPreset(Preset::Identity); });
+  identity->setStatusTip(tr("Back to the identity rotation"));
+  auto* lock = tools->addAction(tr("Gimbal lock"), model_, [this] { model_->applyPreset(Preset::GimbalLock); });
+  lock->setStatusTip(tr("Put the middle Euler angle at its singular value"));
+}
+
+void MainWindow::refreshStatus() {
+  const AxisAngle aa = model_->rotation().axisAngle();
+  rotation_label_->setText(tr("%1\u00b0 about (%2, %3, %4)")
+                               .arg(radToDeg(aa.angle_rad), 0, 'f', 2)
+                               .arg(aa.axis.x, 0, 'f', 3)
+                               .arg(aa.axis.y, 0, 'f', 3)
+                               .arg(aa.axis.z, 0, 'f', 3));
+  lock_label_->setText(model_->gimbalNearLock()
+                           ? tr("<b style='color:#e07000'>near gimbal lock (%1)</b>")
+                                 .arg(QString::fromStdString(model_->sequence().name()))
+                           : QString::fromStdString(model_->sequence().name()));
+  play_action_->setIcon(style()->standardIcon(model_->isPlaying() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+  play_action_->setText(model_->isPlaying() ? tr("Pause") : tr("Play"));
+  play_action_->setEnabled(model_->keyframes().size() >= 2);
+  if (loop_action_->isChecked() != model_->looping()) loop_action_->setChecked(model_->looping());
+  if (ghost_action_->isChecked() != model_->showStartGhost()) ghost_action_->setChecked(model_->showStartGhost());
+}
+
+void MainWindow::showStatus(const QString& message) { statusBar()->showMessage(message, kStatusTimeoutMs); }
+
+bool MainWindow::loadAircraftModel(const QString& path) {
+  try {
+    aircraft_scene_->loadModel(path.toStdString());
+    aircraft_scene_->update(model_->viewState());
+    pane(PaneKind::Aircraft)->view()->update();
+    showStatus(tr("Model loaded: %1").arg(path));
+    return true;
+  } catch (const std::exception& e) {
+    showStatus(tr("Model not loaded: %1").arg(QString::fromStdString(e.what())));
+    QMessageBox::warning(this, tr("Model not loaded"), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::showExportDialog() {
+  std::vector<std::pair<PaneKind, QSize>> sizes;
+  for (PaneWidget* p : panes_) sizes.emplace_back(p->kind(), p->view()->size());
+  ExportDialog dialog(size(), sizes, model_->keyframes().size() >= 2, this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  const ExportRequest request = dialog.request();
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  try {
+    const QStringList written = Exporter(model_, panes_, this).run(request);
+    QApplication::restoreOverrideCursor();
+    showStatus(written.size() == 1 ? tr("Exported %1").arg(written.front())
+                                   : tr("Exported %1 files: %2 \u2026 %3").arg(written.size()).arg(written.front(), written.back()));
+  } catch (const std::exception& e) {
+    QApplication::restoreOverrideCursor();
+    showStatus(tr("Export failed: %1").arg(QString::fromStdString(e.what())));
+    QMessageBox::warning(this, tr("Export failed"), QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::showQuickHelp() {
+  QMessageBox::information(
+      this, tr("Quick help"),
+      tr("<p><b>One rotation, four pictures.</b> Every editor on the right changes the same rotation; every "
+         "pane shows it.</p>"
+         "<ul><li><b>Aircraft</b>: body axes x' (nose), y' (left wing), z' (up) and the world axes "
+         "(x red, y green, z blue).</li>"
+         "<li><b>Euler gimbals</b>: one ring per angle, outermost = first rotation. Near the singular middle "
+         "angle two rings align and turn the aircraft about the same axis: gimbal lock.</li>"
+         "<li><b>Rotation axis</b>: Euler's rotation theorem - every rotation turns about one axis "
+         "(eq. 11-15).</li>"
+         "<li><b>Sphere</b>: where the traced body axis goes during the animation, for each interpolation "
+         "method; marks at equal time steps show the speed.</li></ul>"
+         "<p>Mouse in a pane: drag to turn the view, wheel to zoom, middle-drag to pan, 'r' to fit. "
+         "Space plays the animation, Ctrl+K adds a keyframe, Ctrl+E exports, F11 full screen.</p>"));
+}
+
+void MainWindow::showAbout() {
+  QMessageBox::about(this, tr("About rotlab"),
+                     tr("<h3>rotlab %1</h3><p>Learn and teach 3D rotations: rotation matrices, Euler angles "
+                        "(all 24 conventions), axis-angle, quaternions and their interpolation, after the "
+                        "lecture \"Rotations in Computer Graphics\".</p>"
+                        "<p>Conventions: right-handed, column vectors, active rotations v' = R v; "
+                        "quaternions scalar first (w, x, y, z); angles in degrees.</p>"
+                        "<p>Built with Qt %2 and VTK.</p>")
+                         .arg(QStringLiteral(ROTLAB_GUI_VERSION), QString::fromLatin1(qVersion())));
+}
+
+void MainWindow::readSettings() {
+  QSettings settings;
+  const QByteArray geometry = settings.value(QStringLiteral("window/geometry")).toByteArray();
+  if (geometry.isEmpty()) {
+    resize(1400, 900);
+  } else {
+    restoreGeometry(geometry);
+  }
+  const QByteArray state = settings.value(QStringLiteral("window/state")).toByteArray();
+  if (!state.isEmpty()) restoreState(state);
+}
+
+void MainWindow::writeSettings() {
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (remember_layout_) writeSettings();
+  model_->pause();
+  event->accept();
+}
+
+}  // namespace rotlab::ui

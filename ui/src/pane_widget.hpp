@@ -1,0 +1,46 @@
+#pragma once
+// PaneWidget: one VTK pane of the explorer - a VtkOpenGLWidget showing one Scene, observing
+// the model. It owns its scene; on every model change it hands the scene a fresh ViewState
+// and schedules a repaint (Qt coalesces repaints, so dragging a slider stays smooth).
+
+#include "scenes/scene.hpp"
+
+#include <QWidget>
+
+#include <memory>
+
+namespace rotlab::ui {
+
+class RotationModel;
+class VtkOpenGLWidget;
+
+class PaneWidget : public QWidget {
+  Q_OBJECT
+
+ public:
+  PaneWidget(PaneKind kind, std::unique_ptr<Scene> scene, RotationModel* model, QWidget* parent = nullptr);
+  ~PaneWidget() override;
+
+  PaneKind kind() const { return kind_; }
+  Scene& scene() const { return *scene_; }
+  VtkOpenGLWidget* view() const { return view_; }
+  QString title() const;
+
+  /// The pane as shown (the widget's framebuffer), e.g. for tests and window exports.
+  QImage grabImage();
+  /// Back to the scene's default camera.
+  void resetCamera();
+
+ private:
+  void refresh();
+
+  PaneKind kind_;
+  std::unique_ptr<Scene> scene_;
+  RotationModel* model_;
+  VtkOpenGLWidget* view_;
+};
+
+/// "aircraft", "gimbal", "axis", "sphere" (the words of `--pane`).
+QString paneKeyword(PaneKind kind);
+
+}  // namespace rotlab::ui

@@ -200,35 +200,37 @@ struct BatchFile {
   }
 };
 
+void fillBatchFile(BatchFile& f) {
+  RandomRotations random(kSeed + 1);
+  const RotationForm forms[] = {RotationForm::AxisAngle, RotationForm::Quaternion, RotationForm::Euler,
+                                RotationForm::Matrix, RotationForm::RotationVector};
+  const auto& sequences = EulerSequence::all();
+  for (std::size_t i = 0; i < g_batch_lines; ++i) {
+    const Rotation r = Rotation::fromQuaternion(random.next());
+    const RotationForm form = forms[i % 5];
+    FormatOptions options;
+    options.radians = (i / 5) % 2 == 1;  // degrees and radians alternate per round of forms
+    const std::optional<EulerSequence> seq =
+        form == RotationForm::Euler ? std::optional<EulerSequence>(sequences[(i / 5) % sequences.size()]) : std::nullopt;
+    f.lines.push_back(formatRotation(r, form, seq, options));
+  }
+  // Written whole to a temporary name, then renamed.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const std::string stem = "rotlab_bench_batch_" + std::to_string(::getpid());
+  const std::filesystem::path tmp = dir / (stem + ".tmp");
+  {
+    std::ofstream out(tmp);
+    for (const std::string& line : f.lines) out << line << '\n';
+    if (!out) throw std::runtime_error("cannot write the batch file " + tmp.string());
+  }
+  f.path = dir / (stem + ".txt");
+  std::filesystem::rename(tmp, f.path);
+}
+
+// Made on first use (the micro benchmarks do not need it); removed at exit.
 const BatchFile& batchFile() {
-  static const BatchFile file = [] {
-    BatchFile f;
-    RandomRotations random(kSeed + 1);
-    const RotationForm forms[] = {RotationForm::AxisAngle, RotationForm::Quaternion, RotationForm::Euler,
-                                  RotationForm::Matrix, RotationForm::RotationVector};
-    const auto& sequences = EulerSequence::all();
-    for (std::size_t i = 0; i < g_batch_lines; ++i) {
-      const Rotation r = Rotation::fromQuaternion(random.next());
-      const RotationForm form = forms[i % 5];
-      FormatOptions options;
-      options.radians = (i / 5) % 2 == 1;  // degrees and radians alternate per round of forms
-      const std::optional<EulerSequence> seq =
-          form == RotationForm::Euler ? std::optional<EulerSequence>(sequences[(i / 5) % sequences.size()]) : std::nullopt;
-      f.lines.push_back(formatRotation(r, form, seq, options));
-    }
-    // Written whole to a temporary name, then renamed.
-    const std::filesystem::path dir = std::filesystem::temp_directory_path();
-    const std::string stem = "rotlab_bench_batch_" + std::to_string(::getpid());
-    const std::filesystem::path tmp = dir / (stem + ".tmp");
-    {
-      std::ofstream out(tmp);
-      for (const std::string& line : f.lines) out << line << '\n';
-      if (!out) throw std::runtime_error("cannot write the batch file " + tmp.string());
-    }
-    f.path = dir / (stem + ".txt");
-    std::filesystem::rename(tmp, f.path);
-    return f;
-  }();
+  static BatchFile file;
+  if (file.path.empty()) fillBatchFile(file);
   return file;
 }
 

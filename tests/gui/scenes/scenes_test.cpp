@@ -20,6 +20,8 @@
 #include <vtkPointData.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -411,6 +413,42 @@ TEST(ScenesGallery, TypicalStates) {
   auto sphere = makeScene(PaneKind::Sphere);
   Renderer r(*sphere);
   r.render(anim, "gallery_sphere_4_keys");
+  ViewState turn = anim;  // 360 deg about a tilted axis in three keys: q runs into w < 0
+  const Vec3 tilted(0.3, -0.4, 1.0);
+  turn.keyframes = {Rotation(), Rotation::fromAxisAngle(tilted, degToRad(120.0)), Rotation::fromAxisAngle(tilted, degToRad(240.0)),
+                    Rotation::fromAxisAngle(tilted, degToRad(359.0))};
+  turn.compared_methods = {InterpolationMethod::Slerp, InterpolationMethod::EulerLerp};
+  turn.animation_u = 2.5;
+  turn.rotation = Rotation::fromAxisAngle(tilted, degToRad(300.0));
+  r.render(turn, "gallery_sphere_full_turn");
+
+  // For the report, not a check: the cost of update() plus a 400 x 400 offscreen render
+  // while the playhead moves (what a slider drag or the animation does).
+  for (PaneKind k : {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere}) {
+    auto scene = makeScene(k);
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetSize(kSize, kSize);
+    addSceneToWindow(*scene, window);
+    window->Render();
+    constexpr int kUpdates = 60;
+    double update_ms = 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < kUpdates; ++i) {
+      ViewState step = anim;
+      step.animation_u = 3.0 * i / kUpdates;
+      step.rotation = Rotation::fromAxisAngle({1.0, 2.0, 3.0}, degToRad(1.7 * i));
+      step.euler_angles_rad = step.rotation.euler(step.sequence).angles_rad;
+      const auto u0 = std::chrono::steady_clock::now();
+      scene->update(step);
+      update_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - u0).count();
+      window->Render();
+    }
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    removeSceneFromWindow(*scene, window);
+    std::printf("%s: update() %.3f ms, update + render %.1f ms (%.0f frames/s)\n", scene->title().c_str(),
+                update_ms / kUpdates, ms / kUpdates, 1000.0 * kUpdates / ms);
+  }
 }
 
 }  // namespace

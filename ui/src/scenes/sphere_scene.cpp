@@ -24,7 +24,7 @@
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
-#include <vtkGlyph3DMapper.h>
+#include <vtkGlyph3D.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPoints.h>
@@ -58,17 +58,20 @@ vtkSmartPointer<vtkSphereSource> sphereSource(double radius, int resolution) {
   return s;
 }
 
-// Spheres at points: one glyph mapper, so a new set of points costs almost nothing.
+// Spheres at points, merged into one mesh by vtkGlyph3D (one draw call; Mesa's software
+// renderer is much slower with the per-glyph draws of vtkGlyph3DMapper).
 struct Dots {
   vtkSmartPointer<vtkPolyData> points = vtkSmartPointer<vtkPolyData>::New();
   vtkSmartPointer<vtkActor> actor = vtkSmartPointer<vtkActor>::New();
   Dots(double radius, const Rgb& color) {
     points->SetPoints(vtkSmartPointer<vtkPoints>::New());
-    auto mapper = vtkSmartPointer<vtkGlyph3DMapper>::New();
-    mapper->SetInputData(points);
-    mapper->SetSourceConnection(sphereSource(radius, 12)->GetOutputPort());
-    mapper->ScalingOff();
-    mapper->OrientOff();
+    auto glyphs = vtkSmartPointer<vtkGlyph3D>::New();
+    glyphs->SetInputData(points);
+    glyphs->SetSourceConnection(sphereSource(radius, 10)->GetOutputPort());
+    glyphs->ScalingOff();
+    glyphs->OrientOff();
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputConnection(glyphs->GetOutputPort());
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(color[0], color[1], color[2]);
     actor->GetProperty()->SetSpecular(0.3);
@@ -97,7 +100,7 @@ class SphereScene final : public Scene {
   SphereScene() {
     styleRenderer(renderer_);
     auto sphere = makeActor(nullptr, {0.55, 0.62, 0.75}, 0.16, 0.1);
-    sphere->GetMapper()->SetInputConnection(sphereSource(1.0, 64)->GetOutputPort());
+    sphere->GetMapper()->SetInputConnection(sphereSource(1.0, 48)->GetOutputPort());
     renderer_->AddActor(sphere);
     // Lat/long grid every 30 deg (the equator brighter).
     std::vector<std::vector<Vec3>> grid, equator;
@@ -130,7 +133,7 @@ class SphereScene final : public Scene {
     auto world_arrow = makeArrowData(0.006, 0.02, 0.07);
     for (int i = 0; i < 3; ++i) {
       const Axis a = static_cast<Axis>(i);
-      auto arrow = makeActor(world_arrow, kGreyAxisRgb, 0.8, 0.0);
+      auto arrow = makeActor(world_arrow, kGreyAxisRgb, 1.0, 0.0);
       setArrow(arrow, Vec3(0.0), 1.3 * axisVector(a));
       renderer_->AddActor(arrow);
       auto label = makeLabel(std::string(1, axisLetter(a)), kTextRgb, 14, true);
@@ -207,7 +210,7 @@ class SphereScene final : public Scene {
     inset_->AddActor(q_label_);
     inset_->AddActor(minus_q_label_);
     inset_caption_->SetInput(
-        "S\xC2\xB3: vector part of q in the ball\n"
+        "S\xC2\xB3: vector part of q\n"
         "solid w \xE2\x89\xA5 0, dashed w < 0");
     inset_->AddViewProp(inset_caption_);
     resetCamera();

@@ -8,12 +8,12 @@
 
 namespace {
 
-struct Run {
+struct GuiRun {
   int exit_code;
   QString err;
 };
 
-Run runGui(const QStringList& args) {
+GuiRun runGui(const QStringList& args) {
   QProcess p;
   p.start(QStringLiteral(ROTLAB_GUI_EXE), args);
   EXPECT_TRUE(p.waitForFinished(60000));
@@ -41,7 +41,7 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
       {{"--pane", "axis"}, "--render"},
   };
   for (const auto& c : cases) {
-    const Run r = runGui(c.args);
+    const GuiRun r = runGui(c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
     EXPECT_TRUE(r.err.contains(c.must_mention)) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
     EXPECT_FALSE(r.err.contains("nan", Qt::CaseInsensitive)) << r.err.toStdString();
@@ -51,11 +51,11 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
 TEST(CommandLine, RenderWritesAPngOfTheRequestedSize) {
   QTemporaryDir dir;
   const QString out = dir.filePath("axis.png");
-  const Run r = runGui({"--render", "--pane", "axis", "--rotation", "axis-angle 1,1,1 80", "--size", "300x200",
+  const GuiRun r = runGui({"--render", "--pane", "axis", "--rotation", "axis-angle 1,1,1 80", "--size", "300x200",
                         "--scale", "2", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   EXPECT_EQ(QImage(out).size(), QSize(600, 400));
-  const Run keys = runGui({"--render", "--pane", "sphere", "--keyframes",
+  const GuiRun keys = runGui({"--render", "--pane", "sphere", "--keyframes",
                            QStringLiteral(ROTLAB_GUI_TEST_DATA "/demo_keyframes.json"), "--size", "200x150", "--out",
                            dir.filePath("sphere.png")});
   ASSERT_EQ(keys.exit_code, 0) << keys.err.toStdString();
@@ -67,7 +67,7 @@ TEST(CommandLine, MissingReferenceIsWrittenAndFails) {
   const QString ref = dir.filePath("ref.png");
   const QStringList args{"--render", "--pane", "gimbal", "--rotation", "euler ZYX 10,20,30", "--size", "160x120",
                          "--out", dir.filePath("out.png"), "--reference", ref};
-  const Run first = runGui(args);
+  const GuiRun first = runGui(args);
   EXPECT_EQ(first.exit_code, 1);
   EXPECT_TRUE(first.err.contains("missing"));
   EXPECT_EQ(QImage(ref).size(), QSize(160, 120));
@@ -75,7 +75,7 @@ TEST(CommandLine, MissingReferenceIsWrittenAndFails) {
   // A different rotation does not match.
   QStringList other = args;
   other[4] = QStringLiteral("euler ZYX 100,60,-30");
-  const Run differs = runGui(other);
+  const GuiRun differs = runGui(other);
   EXPECT_EQ(differs.exit_code, 1);
   EXPECT_TRUE(differs.err.contains("differs"));
 }

@@ -111,8 +111,13 @@ TEST(Editors, ZeroAxisAndZeroQuaternionAreMarkedAndRefused) {
 
   e.model.setAxisAngle(Vec3(1, 0, 0), 0.5);  // editors show the model again
   EXPECT_FALSE(e.axis_angle.axisBox(0)->property("invalid").toBool());
-  for (int i = 0; i < 4; ++i) e.quaternion.componentBox(i)->setValue(0.0);
-  EXPECT_EQ(e.model.rotation().quaternion(), before);
+  // The editor shows (cos 0.25, sin 0.25, 0, 0). w = 0 is still a rotation (180 deg about x);
+  // x = 0 then makes the quaternion zero, which is refused.
+  e.quaternion.componentBox(0)->setValue(0.0);
+  const Quaternion half_turn = e.model.rotation().quaternion();
+  EXPECT_NEAR(e.model.rotation().angleRad(), kPi, 1e-12);
+  e.quaternion.componentBox(1)->setValue(0.0);
+  EXPECT_EQ(e.model.rotation().quaternion(), half_turn);
   EXPECT_TRUE(e.quaternion.componentBox(0)->property("invalid").toBool());
   EXPECT_TRUE(e.quaternion.componentBox(0)->toolTip().contains("Refused"));
 }

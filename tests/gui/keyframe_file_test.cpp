@@ -28,7 +28,9 @@ TEST(KeyframeFile, RoundTripIsExact) {
   set.method = InterpolationMethod::Squad;
   const KeyframeSet back = parseKeyframeJson(keyframeJson(set));
   ASSERT_EQ(back.keys.size(), 3u);
-  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(back.keys[i].quaternion(), set.keys[i].quaternion());
+  // 17 significant digits print each component exactly; normalizing again on reading may move
+  // the last bit, nothing more.
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_LE(maxAbsDifference(back.keys[i].quaternion(), set.keys[i].quaternion()), 4e-16);
   EXPECT_EQ(back.sequence, set.sequence);
   EXPECT_EQ(back.method, set.method);
 }
@@ -67,7 +69,7 @@ TEST(KeyframeFile, SaveIsAtomicAndLoadNamesTheFile) {
   KeyframeSet set;
   set.keys = {Rotation::fromAxisAngle(Vec3(0, 1, 0), 1.0)};
   saveKeyframeFile(path, set);
-  EXPECT_EQ(loadKeyframeFile(path).keys.front().quaternion(), set.keys.front().quaternion());
+  EXPECT_LE(maxAbsDifference(loadKeyframeFile(path).keys.front().quaternion(), set.keys.front().quaternion()), 4e-16);
   // Only the target is left in the folder (no temporary files).
   EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 1);
   // Unwritable target: refused, with the path in the message.

@@ -300,6 +300,21 @@ TEST(GimbalScene, LockHighlightAppearsAtNinetyDegreesOnly) {
   }
 }
 
+TEST(GimbalScene, EverySequenceHighlightsAtItsSingularityOnly) {
+  auto scene = makeScene(PaneKind::Gimbal);
+  Renderer renderer(*scene);
+  for (const EulerSequence& seq : EulerSequence::all()) {
+    const double singular_deg = radToDeg(seq.singularMiddleAnglesRad()[1]);  // 90 or 180
+    const double free_deg = seq.isTaitBryan() ? 35.0 : 70.0;
+    const ViewState locked = gimbalState(seq.name(), {25.0, singular_deg, -40.0});
+    const ViewState free = gimbalState(seq.name(), {25.0, free_deg, -40.0});
+    ASSERT_TRUE(locked.gimbal_near_lock) << seq.name();
+    ASSERT_FALSE(free.gimbal_near_lock) << seq.name();
+    EXPECT_GT(highlightPixels(renderer.render(locked, "gimbal_all_" + seq.name() + "_locked")), 1500) << seq.name();
+    EXPECT_LT(highlightPixels(renderer.render(free, "gimbal_all_" + seq.name() + "_free")), 40) << seq.name();
+  }
+}
+
 TEST(GimbalScene, InnerRingCarriesTheAircraft) {
   // The aircraft in the innermost ring follows the rotation: its hull pixels move with yaw.
   auto scene = makeScene(PaneKind::Gimbal);
@@ -310,6 +325,16 @@ TEST(GimbalScene, InnerRingCarriesTheAircraft) {
   const Centroid cb = centroid(b, hullLike, kBox0, kBox0, kBox1, kBox1);
   EXPECT_GT(ca.n, 300);
   EXPECT_GT(std::hypot(ca.x - cb.x, ca.y - cb.y), 5.0);
+  // The fuselage is where the whole rotation R = R_A(a) R_B(b) R_C(c) (the library's
+  // Euler composition) puts the body point (0.3, 0, 0) of the aircraft (scaled 0.84).
+  for (const auto& [name, angles] : {std::pair{"ZYX", EulerAnglesRad{0.0, 20.0, 0.0}},
+                                     std::pair{"ZYX", EulerAnglesRad{90.0, 20.0, 0.0}},
+                                     std::pair{"ZXZ", EulerAnglesRad{40.0, 50.0, 30.0}},
+                                     std::pair{"xzy", EulerAnglesRad{-30.0, 40.0, 60.0}}}) {
+    const ViewState s = gimbalState(name, angles);
+    const Image im = renderer.render(s, std::string("gimbal_nose_") + name);
+    EXPECT_TRUE(near(im, renderer.project(s.rotation.apply(Vec3(0.84 * 0.3, 0.0, 0.0))), 2, hullLike)) << name;
+  }
 }
 
 TEST(AxisScene, DrawsTheAxisArrowWhereTheRotationsAxisIs) {
@@ -325,6 +350,15 @@ TEST(AxisScene, DrawsTheAxisArrowWhereTheRotationsAxisIs) {
     const Vec3 r = s.rotation.axisAngle().axis;
     EXPECT_TRUE(near(im, renderer.project(1.0 * r), 3, magenta)) << axis.x << axis.y << axis.z;
     EXPECT_TRUE(near(im, renderer.project(-0.8 * r), 3, magenta)) << axis.x << axis.y << axis.z;
+    // The traced arc of p = s runs the way the library rotates: its middle is where the
+    // half rotation puts s (white), and the point the half rotation the other way reaches
+    // is not on it.
+    const Vec3 p = completeToBasis(r).s;
+    const auto white = [](const Hsv& h) { return h.s < 0.15 && h.v > 0.8; };
+    const Vec3 middle = Rotation::fromAxisAngle(r, degToRad(40.0)).apply(p);
+    const Vec3 wrong_way = Rotation::fromAxisAngle(r, degToRad(-40.0)).apply(p);
+    EXPECT_TRUE(near(im, renderer.project(middle), 2, white));
+    EXPECT_FALSE(near(im, renderer.project(wrong_way), 1, white));
   }
   // Identity: no axis is drawn at all.
   const Image id = renderer.render(ViewState{}, "axis_identity");

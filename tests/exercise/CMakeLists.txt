@@ -2,7 +2,8 @@
 #  - rotlab_exercise_tests          engine tests (label lib): solvers against independent
 #                                   computations, every correct form accepted, every diagnosis
 #                                   triggered by a real wrong answer, files, grading.
-#  - rotlab_exercise_cli_tests      command tests (label cli), run against
+#  - rotlab_exercise_cli_tests      command tests (label cli), run against `rotlab` once app/cli
+#                                   wires the commands, until then against
 #                                   rotlab_exercise_cli_test_driver: a private `rotlab` with only
 #                                   the exercise commands, calling the same addExerciseCommands().
 #  - rotlab_exercise_bench          Google Benchmark of grading a class (not a CTest test).
@@ -30,12 +31,21 @@ add_executable(rotlab_exercise_cli_test_driver
 target_include_directories(rotlab_exercise_cli_test_driver PRIVATE ${ROTLAB_EXERCISE_CLI_DIR})
 target_link_libraries(rotlab_exercise_cli_test_driver PRIVATE rotlab::exercise_io CLI11::CLI11 rotlab_warnings)
 
+# Once app/cli wires the exercise commands into `rotlab`, the CLI tests run the real program.
+set(ROTLAB_EXERCISE_CLI_TARGET rotlab_exercise_cli_test_driver)
+if(TARGET rotlab AND EXISTS ${PROJECT_SOURCE_DIR}/app/cli/CMakeLists.txt)
+  file(READ ${PROJECT_SOURCE_DIR}/app/cli/CMakeLists.txt ROTLAB_CLI_CMAKE)
+  string(FIND "${ROTLAB_CLI_CMAKE}" "exercise_commands.cpp" ROTLAB_EXERCISE_WIRED)
+  if(NOT ROTLAB_EXERCISE_WIRED EQUAL -1)
+    set(ROTLAB_EXERCISE_CLI_TARGET rotlab)
+  endif()
+endif()
 add_executable(rotlab_exercise_cli_tests test_cli.cpp)
 target_link_libraries(rotlab_exercise_cli_tests PRIVATE rotlab::exercise_io GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_exercise_cli_tests PRIVATE
-  ROTLAB_EXERCISE_CLI="$<TARGET_FILE:rotlab_exercise_cli_test_driver>"
+  ROTLAB_EXERCISE_CLI="$<TARGET_FILE:${ROTLAB_EXERCISE_CLI_TARGET}>"
   ROTLAB_EXERCISE_EXAMPLES="${ROTLAB_EXERCISE_EXAMPLES}")
-add_dependencies(rotlab_exercise_cli_tests rotlab_exercise_cli_test_driver)
+add_dependencies(rotlab_exercise_cli_tests ${ROTLAB_EXERCISE_CLI_TARGET})
 gtest_discover_tests(rotlab_exercise_cli_tests PROPERTIES LABELS cli TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
 if(ROTLAB_BUILD_BENCH)

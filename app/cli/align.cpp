@@ -83,11 +83,7 @@ Runner addAlign(CLI::App& app) {
   app.add_option("--from-vector", options->from_vector, "The vector to turn, X,Y,Z")->required()->type_name("X,Y,Z");
   app.add_option("--to-vector", options->to_vector, "Its target direction, X,Y,Z")->required()->type_name("X,Y,Z");
   app.add_option("--to", options->to, kToHelp)->type_name("WHAT");
-  app.add_flag("--json", options->json, "Print one JSON object");
-  app.add_flag("--rad", options->radians, "Output angles in radians");
-  app.add_option("--precision", options->precision, "Decimals in the readable output (default 6)")
-      ->check(CLI::Range(0, 17))
-      ->type_name("N");
+  addOutputOptions(app, options->json, options->radians, options->precision);
   return [options] { return runAlign(*options); };
 }
 

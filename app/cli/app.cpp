@@ -56,6 +56,14 @@ std::vector<std::string> joinNegativeNumbers(const std::vector<std::string>& arg
 
 }  // namespace
 
+void addOutputOptions(CLI::App& app, bool& json, bool& radians, int& precision, const char* rad_help) {
+  app.add_flag("--json", json, "Print JSON instead of the readable text");
+  app.add_flag("--rad", radians, rad_help);
+  app.add_option("--precision", precision, "Decimals in the readable output (default 6)")
+      ->check(CLI::Range(0, 17))
+      ->type_name("N");
+}
+
 int run(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && (args[0] == "gui" || args[0] == "render")) return handOverToGui(args);

@@ -20,6 +20,11 @@ Runner addAlign(CLI::App& align);      // align.cpp
 Runner addCompose(CLI::App& compose);  // compose.cpp
 Runner addRandom(CLI::App& random);    // random.cpp
 
+/// The output options most subcommands share: --json, --rad (described by `rad_help`) and
+/// --precision N (decimals of the readable output, 0..17).
+void addOutputOptions(CLI::App& app, bool& json, bool& radians, int& precision,
+                      const char* rad_help = "Output angles in radians");  // app.cpp
+
 /// `rotlab gui ARGS...` and `rotlab render ARGS...`: replaces this process by rotlab-gui from
 /// the folder of this executable (render passes "--render" first). Returns only on failure,
 /// with kExitBadInput after a message on stderr.

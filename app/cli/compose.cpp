@@ -76,12 +76,8 @@ Runner addCompose(CLI::App& app) {
   app.footer(kComposeFooter);
   app.add_option("ROT", options->rotations, "Rotations in the text form, applied left to right")->required();
   app.add_option("--to", options->to, kToHelp)->type_name("WHAT");
-  app.add_flag("--json", options->json, "Print one JSON object");
-  app.add_flag("--rad", options->radians, "Output angles in radians");
   app.add_flag("--orthonormalize", options->orthonormalize, "Accept matrices that are nearly rotations");
-  app.add_option("--precision", options->precision, "Decimals in the readable output (default 6)")
-      ->check(CLI::Range(0, 17))
-      ->type_name("N");
+  addOutputOptions(app, options->json, options->radians, options->precision);
   return [options] { return runCompose(*options); };
 }
 

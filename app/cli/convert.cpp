@@ -104,13 +104,10 @@ Runner addConvert(CLI::App& convert) {
                                                     "Convert every line of FILE (- for stdin); see below")
                                      ->type_name("FILE"));
   convert.add_option("--to", options->to, kToHelp)->type_name("WHAT")->take_all();
-  convert.add_flag("--rad", options->radians, "Angles in radians (input options and all output)");
-  convert.add_flag("--json", options->json, "Print one JSON object instead of the readable text");
   convert.add_flag("--orthonormalize", options->orthonormalize,
                    "Accept any matrix and use the nearest rotation, reporting how far it moved");
-  convert.add_option("--precision", options->precision, "Decimals in the readable output (default 6)")
-      ->check(CLI::Range(0, 17))
-      ->type_name("N");
+  addOutputOptions(convert, options->json, options->radians, options->precision,
+                   "Angles in radians (input options and all output)");
   return [options, inputs] {
     options->given_inputs.clear();
     for (const auto& [name, option] : inputs)

@@ -148,11 +148,7 @@ Runner addSlerp(CLI::App& app) {
   auto* no_shortest =
       app.add_flag("--no-shortest", options->no_shortest_flag, "Take the quaternions literally (default for --form lecture)");
   shortest->excludes(no_shortest);
-  app.add_flag("--json", options->json, "Print one JSON object");
-  app.add_flag("--rad", options->radians, "Output angles in radians");
-  app.add_option("--precision", options->precision, "Decimals in the readable output (default 6)")
-      ->check(CLI::Range(0, 17))
-      ->type_name("N");
+  addOutputOptions(app, options->json, options->radians, options->precision);
   return [options] {
     if (options->shortest_flag) options->shortest = true;
     if (options->no_shortest_flag) options->shortest = false;

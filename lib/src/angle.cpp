@@ -6,6 +6,15 @@ namespace rotlab {
 
 double wrapToPi(double angle_rad) {
   if (angle_rad > -kPi && angle_rad <= kPi) return angle_rad;  // exact for in-range values
+  // One period off (the common case after adding pi or subtracting two angles): for |a| in
+  // [pi, 4 pi] the subtraction is exact (Sterbenz), so this is what remainder() returns.
+  if (angle_rad > kPi && angle_rad <= 4.0 * kPi) {
+    const double r = angle_rad - 2.0 * kPi;
+    if (r <= kPi) return r;
+  } else if (angle_rad <= -kPi && angle_rad >= -4.0 * kPi) {
+    const double r = angle_rad + 2.0 * kPi;
+    if (r > -kPi) return r;
+  }
   double wrapped = std::remainder(angle_rad, 2.0 * kPi);          // in [-pi, pi]
   if (wrapped <= -kPi) wrapped += 2.0 * kPi;
   return wrapped;

@@ -219,9 +219,10 @@ EulerSolution matrixToEuler(const Mat3& r, const EulerSequence& seq, double gimb
     // Exact sum and difference of the outer angles (no small factor near the lock):
     // R'32 + R'21 = (1 + sin b) sin(a + c),  R'22 - R'31 = (1 + sin b) cos(a + c),
     // R'32 - R'21 = (1 - sin b) sin(a - c),  R'22 + R'31 = (1 - sin b) cos(a - c).
-    const double sum = std::atan2(e(2, 1) + e(1, 0), e(1, 1) - e(2, 0));
-    const double diff = std::atan2(e(2, 1) - e(1, 0), e(1, 1) + e(2, 0));
-    const bool upper = beta >= 0.0;  // which of the two is well conditioned
+    // Only the well-conditioned one of the two is evaluated.
+    const bool upper = beta >= 0.0;
+    const double sum = upper ? std::atan2(e(2, 1) + e(1, 0), e(1, 1) - e(2, 0)) : 0.0;
+    const double diff = upper ? 0.0 : std::atan2(e(2, 1) - e(1, 0), e(1, 1) + e(2, 0));
     lock = distance <= gimbal_tolerance_rad;
     if (lock) {
       if (zero_alpha_at_lock) gamma = upper ? sum : -diff;
@@ -238,9 +239,9 @@ EulerSolution matrixToEuler(const Mat3& r, const EulerSequence& seq, double gimb
     distance = std::min(beta, kPi - beta);
     // R'32 - R'23 = (1 + cos b) sin(a + c),  R'22 + R'33 = (1 + cos b) cos(a + c),
     // R'32 + R'23 = (1 - cos b) sin(a - c),  R'22 - R'33 = (1 - cos b) cos(a - c).
-    const double sum = std::atan2(e(2, 1) - e(1, 2), e(1, 1) + e(2, 2));
-    const double diff = std::atan2(e(2, 1) + e(1, 2), e(1, 1) - e(2, 2));
-    const bool near_zero = beta < kPi / 2.0;
+    const bool near_zero = beta < kPi / 2.0;  // which of the two is well conditioned
+    const double sum = near_zero ? std::atan2(e(2, 1) - e(1, 2), e(1, 1) + e(2, 2)) : 0.0;
+    const double diff = near_zero ? 0.0 : std::atan2(e(2, 1) + e(1, 2), e(1, 1) - e(2, 2));
     lock = distance <= gimbal_tolerance_rad;
     // An odd relabelling negates beta: take the branch with beta' = eps * beta in the
     // relabelled frame (the sign eps enters alpha' below), so that the final beta = beta
@@ -285,7 +286,8 @@ EulerSolution quaternionToEuler(const Quaternion& q_in, const EulerSequence& seq
     d = v[k] * sign - v[i];
   }
   // Middle angle of the proper form, in [0, pi], from atan2 of two norms (never acos).
-  double t2 = 2.0 * std::atan2(std::hypot(c, d), std::hypot(a, b));
+  // (a, b, c, d come from a unit quaternion, |.| <= 2: plain sqrt cannot overflow.)
+  double t2 = 2.0 * std::atan2(std::sqrt(c * c + d * d), std::sqrt(a * a + b * b));
   const double half_sum = std::atan2(b, a);   // (t1 + t3) / 2
   const double half_diff = std::atan2(d, c);  // (t3 - t1) / 2
   const double distance = std::min(t2, kPi - t2);

@@ -46,7 +46,10 @@ bool Quaternion::isPureImaginary(double tolerance) const { return std::abs(w) <=
 bool Quaternion::isFinite() const { return finite(w) && finite(x) && finite(y) && finite(z); }
 
 double Quaternion::norm() const {
-  // sqrt(q q*) of eq. (30); hypot-style scaling avoids overflow for huge components.
+  // sqrt(q q*) of eq. (30). Directly where the squares can neither overflow nor underflow;
+  // otherwise scaled by the largest component first.
+  const double n2 = w * w + x * x + y * y + z * z;
+  if (n2 > 0x1p-900 && n2 < 0x1p900) return std::sqrt(n2);
   const double m = std::max({std::abs(w), std::abs(x), std::abs(y), std::abs(z)});
   if (m == 0.0 || !std::isfinite(m)) return m;
   const double a = w / m, b = x / m, c = y / m, d = z / m;
@@ -64,7 +67,8 @@ Quaternion Quaternion::normalized() const {
   if (!isFinite()) throw InputError("quaternion " + describe(*this) + " has a NaN or infinite component");
   const double n = norm();
   if (!(n > 0.0)) throw InputError("the zero quaternion is not a rotation; expected a non-zero quaternion");
-  return {w / n, x / n, y / n, z / n};
+  const double inv = 1.0 / n;
+  return {w * inv, x * inv, y * inv, z * inv};
 }
 
 Quaternion Quaternion::canonical() const {

@@ -81,9 +81,9 @@ std::function<bool(const Hsv&)> hueLike(const Rgb& rgb, double tolerance_deg = 1
 // Renders the scene in its own offscreen window; keeps a PNG when ROTLAB_SCENE_PNG_DIR is set.
 class Renderer {
  public:
-  explicit Renderer(Scene& scene) : scene_(scene) {
+  explicit Renderer(Scene& scene, int width = kSize, int height = kSize) : scene_(scene) {
     window_->SetOffScreenRendering(1);
-    window_->SetSize(kSize, kSize);
+    window_->SetSize(width, height);
     window_->SetMultiSamples(0);
     addSceneToWindow(scene_, window_);
   }
@@ -436,6 +436,13 @@ TEST(ScenesGallery, TypicalStates) {
     auto scene = makeScene(k);
     Renderer renderer(*scene);
     renderer.render(s, "gallery_" + scene->title() + "_80_about_111");
+  }
+  for (PaneKind k : {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere}) {
+    auto scene = makeScene(k);
+    Renderer small(*scene, 320, 240);  // a pane in a crowded window
+    small.render(s, "gallery_small_" + scene->title());
+    Renderer large(*scene, 900, 640);  // a pane on a projector
+    large.render(s, "gallery_large_" + scene->title());
   }
   ViewState anim = s;
   anim.keyframes = {Rotation(), Rotation::fromEuler(s.sequence, {degToRad(90.0), degToRad(30.0), 0.0}),

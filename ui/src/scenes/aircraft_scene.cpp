@@ -34,6 +34,7 @@ struct AircraftScene::Impl {
   vtkSmartPointer<vtkTextActor> caption = makeCaption(Corner::TopLeft, kTextRgb, 13);
   vtkSmartPointer<vtkTextActor> angles = makeCaption(Corner::BottomLeft, kTextRgb, 13);
   std::string model_path;
+  FontScaler fonts{renderer};
 
   Impl() {
     styleRenderer(renderer);
@@ -74,6 +75,7 @@ struct AircraftScene::Impl {
     caption->SetInput("Aircraft\nworld axes x y z (bright), body axes x' y' z' (dark)");
     renderer->AddViewProp(caption);
     renderer->AddViewProp(angles);
+    fonts.addAll();
     resetCamera();
   }
 

@@ -98,6 +98,7 @@ class AxisScene final : public Scene {
     notice_->GetTextProperty()->SetJustificationToCentered();
     notice_->GetTextProperty()->SetVerticalJustificationToCentered();
     notice_->GetPositionCoordinate()->SetValue(0.5, 0.5);
+    fonts_.addAll();
     resetCamera();
     update(ViewState{});
   }
@@ -178,6 +179,7 @@ class AxisScene final : public Scene {
   TubeLine end_spoke_{0.005, kRotationAxisRgb, 0.8};
   vtkSmartPointer<vtkTextActor> caption_ = makeCaption(Corner::TopLeft, kTextRgb, 13);
   vtkSmartPointer<vtkTextActor> notice_ = makeCaption(Corner::TopLeft, kTextRgb, 18, true);
+  FontScaler fonts_{renderer_};
 };
 
 }  // namespace

@@ -121,6 +121,7 @@ class GimbalScene final : public Scene {
     notice_->GetTextProperty()->SetJustificationToCentered();
     notice_->GetPositionCoordinate()->SetValue(0.5, 0.03);
     renderer_->AddViewProp(notice_);
+    fonts_.addAll();
     resetCamera();
     update(ViewState{});
   }
@@ -228,6 +229,7 @@ class GimbalScene final : public Scene {
   std::array<vtkSmartPointer<vtkTextActor>, 3> labels_;
   vtkSmartPointer<vtkTextActor> caption_ = makeCaption(Corner::TopLeft, kTextRgb, 13);
   vtkSmartPointer<vtkTextActor> notice_ = makeCaption(Corner::BottomLeft, kGimbalLockHighlightRgb, 14, true);
+  FontScaler fonts_{renderer_};
 };
 
 }  // namespace

@@ -213,6 +213,8 @@ class SphereScene final : public Scene {
         "S\xC2\xB3: vector part of q\n"
         "solid w \xE2\x89\xA5 0, dashed w < 0");
     inset_->AddViewProp(inset_caption_);
+    fonts_.addAll();
+    inset_fonts_.addAll();
     resetCamera();
     update(ViewState{});
   }
@@ -411,8 +413,10 @@ class SphereScene final : public Scene {
   std::vector<vtkSmartPointer<vtkTextActor>> legend_;
   vtkSmartPointer<vtkTextActor> current_label_, q_label_, minus_q_label_;
   vtkSmartPointer<vtkTextActor> caption_ = makeCaption(Corner::TopLeft, kTextRgb, 13);
-  vtkSmartPointer<vtkTextActor> inset_caption_ = makeCaption(Corner::TopLeft, kTextRgb, 10);
+  vtkSmartPointer<vtkTextActor> inset_caption_ = makeCaption(Corner::BottomLeft, kTextRgb, 11);
 
+  FontScaler fonts_{renderer_};
+  FontScaler inset_fonts_{inset_, renderer_};
   unsigned long sync_tag_ = 0;
   bool cached_ = false;
   std::vector<Rotation> cached_keys_;

@@ -2,6 +2,9 @@
 
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
+#include <vtkCallbackCommand.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderWindow.h>
 #include <vtkCellArray.h>
 #include <vtkLight.h>
 #include <vtkMatrix4x4.h>
@@ -16,6 +19,7 @@
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rotlab::ui::detail {
@@ -168,6 +172,35 @@ TubeLine::TubeLine(double radius, const Rgb& color, double opacity)
   tube->CappingOn();
   actor = makeActor(line, color, opacity, 0.3);
   actor->GetMapper()->SetInputConnection(tube->GetOutputPort());
+}
+
+FontScaler::FontScaler(vtkRenderer* renderer, vtkRenderer* measured)
+    : renderer_(renderer), measured_(measured != nullptr ? measured : renderer) {
+  auto callback = vtkSmartPointer<vtkCallbackCommand>::New();
+  callback->SetClientData(this);
+  callback->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<FontScaler*>(self)->apply(); });
+  tag_ = renderer_->AddObserver(vtkCommand::StartEvent, callback);
+}
+
+FontScaler::~FontScaler() { renderer_->RemoveObserver(tag_); }
+
+void FontScaler::addAll() {
+  vtkPropCollection* props = renderer_->GetViewProps();
+  props->InitTraversal();
+  for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp())
+    if (auto* text = vtkTextActor::SafeDownCast(p)) texts_.emplace_back(text, text->GetTextProperty()->GetFontSize());
+}
+
+void FontScaler::apply() {
+  const int* size = measured_->GetSize();
+  vtkRenderWindow* window = renderer_->GetRenderWindow();
+  const double dpi = window != nullptr && window->GetDPI() > 0 ? window->GetDPI() : 72.0;
+  const double logical_height = size[1] * 72.0 / dpi;
+  const double factor = std::clamp(logical_height / 420.0, 0.6, 1.3);
+  if (std::abs(factor - factor_) < 0.02) return;
+  factor_ = factor;
+  for (auto& [text, base] : texts_)
+    text->GetTextProperty()->SetFontSize(std::max(6, static_cast<int>(std::lround(base * factor))));
 }
 
 void styleRenderer(vtkRenderer* renderer) {

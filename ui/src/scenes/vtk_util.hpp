@@ -9,16 +9,17 @@
 #include <vtkActor.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
 #include <vtkTubeFilter.h>
 
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 class vtkMatrix4x4;
 class vtkRenderer;
-class vtkTextActor;
 
 namespace rotlab::ui::detail {
 
@@ -72,6 +73,29 @@ struct TubeLine {
   vtkSmartPointer<vtkActor> actor;
   TubeLine(double radius, const Rgb& color, double opacity = 1.0);
   void set(const std::vector<std::vector<Vec3>>& lines) { setPolylines(line, lines); }
+};
+
+/// Scales every text of a renderer with its viewport: the font sizes given at construction
+/// are for a viewport 420 logical pixels tall (pixels * 72 / window DPI, so a 2x export with
+/// doubled DPI keeps the layout); smaller panes get smaller text, down to 60 %, larger up to
+/// 130 %. Applied when a render starts (vtkCommand::StartEvent), only when the factor changes.
+class FontScaler {
+ public:
+  /// Texts of `renderer`, sized by the viewport of `measured` (default: the same renderer).
+  explicit FontScaler(vtkRenderer* renderer, vtkRenderer* measured = nullptr);
+  ~FontScaler();
+  FontScaler(const FontScaler&) = delete;
+  FontScaler& operator=(const FontScaler&) = delete;
+  /// Registers every vtkTextActor now in the renderer, with its current size as base.
+  void addAll();
+
+ private:
+  void apply();
+  vtkRenderer* renderer_;
+  vtkRenderer* measured_;
+  unsigned long tag_ = 0;
+  std::vector<std::pair<vtkSmartPointer<vtkTextActor>, int>> texts_;
+  double factor_ = 1.0;
 };
 
 /// Gradient background and lighting shared by every pane.

@@ -10,6 +10,8 @@
 #include <rotlab/presets.hpp>
 #include <rotlab/text_form.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace rotlab::exercise {
@@ -44,7 +46,7 @@ struct Extraction {
   EulerAnglesRad angles_rad{};
 };
 
-Extraction extractWithFormulas(const Mat3& R, const EulerSequence& seq, bool radians) {
+Extraction extractWithFormulas(const Mat3& R, const EulerSequence& seq, bool radians, bool locked) {
   Extraction out;
   const bool intr = seq.isIntrinsic();
   const int i = static_cast<int>(seq.axis(intr ? 0 : 2)), j = static_cast<int>(seq.axis(1));
@@ -54,6 +56,8 @@ Extraction extractWithFormulas(const Mat3& R, const EulerSequence& seq, bool rad
   const std::string sneg = s > 0 ? "−" : "", spos = s > 0 ? "" : "−";
   const auto v = [&](int r, int c) { return at(R, r, c); };
   const auto value = [&](double a_rad) { return angle(a_rad, radians); };
+  // At gimbal lock both arguments of the outer atan2 are 0 up to rounding: no value to print.
+  const auto outer = [&](double a_rad) { return locked ? std::string("undefined (gimbal lock)") : value(a_rad); };
   double a_first, b, a_last;
   if (!intr)
     out.lines.push_back("extrinsic " + seq.name() + " with (α, β, γ) is R = " + sequenceFormula(seq) +
@@ -66,9 +70,9 @@ Extraction extractWithFormulas(const Mat3& R, const EulerSequence& seq, bool rad
                         squared(v(i, j)) + " + " + squared(v(i, k)) + "), " + num(v(i, i)) + ") = " + value(b) +
                         "   (that is arccos(" + entry(i, i) + "), in [0°, 180°])");
     out.lines.push_back(first + " = atan2(" + entry(j, i) + ", " + sneg + entry(k, i) + ") = atan2(" + num(v(j, i)) + ", " +
-                        num(-s * v(k, i)) + ") = " + value(a_first));
+                        num(-s * v(k, i)) + ") = " + outer(a_first));
     out.lines.push_back(last + " = atan2(" + entry(i, j) + ", " + spos + entry(i, k) + ") = atan2(" + num(v(i, j)) + ", " +
-                        num(s * v(i, k)) + ") = " + value(a_last));
+                        num(s * v(i, k)) + ") = " + outer(a_last));
   } else {
     b = std::atan2(s * v(i, k), std::hypot(v(j, k), v(k, k)));
     a_first = std::atan2(-s * v(j, k), v(k, k));
@@ -76,9 +80,9 @@ Extraction extractWithFormulas(const Mat3& R, const EulerSequence& seq, bool rad
     out.lines.push_back("β = arcsin(" + spos + entry(i, k) + ") = arcsin(" + num(s * v(i, k)) + ") = " + value(b) +
                         "   (in [−90°, 90°])");
     out.lines.push_back(first + " = atan2(" + sneg + entry(j, k) + ", " + entry(k, k) + ") = atan2(" + num(-s * v(j, k)) +
-                        ", " + num(v(k, k)) + ") = " + value(a_first));
+                        ", " + num(v(k, k)) + ") = " + outer(a_first));
     out.lines.push_back(last + " = atan2(" + sneg + entry(i, j) + ", " + entry(i, i) + ") = atan2(" + num(-s * v(i, j)) +
-                        ", " + num(v(i, i)) + ") = " + value(a_last));
+                        ", " + num(v(i, i)) + ") = " + outer(a_last));
   }
   out.angles_rad = intr ? EulerAnglesRad{a_first, b, a_last} : EulerAnglesRad{a_last, b, a_first};
   return out;
@@ -123,17 +127,18 @@ void eulerFromMatrix(Solution& sol, const Mat3& R, const EulerSequence& seq, boo
   if (camera) {
     const HeadPitchRollRad hpr = cameraAnglesEq8to10(R);
     extract.lines.push_back("E(h, p, r) = R_z(r) R_x(p) R_y(h) of eq. (7) has R32 = sin p, R31 = −cos p sin h, R33 = cos p cos h, R12 = −sin r cos p, R22 = cos r cos p, so");
-    extract.lines.push_back("h = atan2(−R31, R33) = atan2(" + num(-at(R, 2, 0)) + ", " + num(at(R, 2, 2)) + ") = " + angle(hpr.head_rad, radians) + "   (8)");
+    const auto outer = [&](double a_rad) { return lib.gimbal_lock ? std::string("undefined (gimbal lock)") : angle(a_rad, radians); };
+    extract.lines.push_back("h = atan2(−R31, R33) = atan2(" + num(-at(R, 2, 0)) + ", " + num(at(R, 2, 2)) + ") = " + outer(hpr.head_rad) + "   (8)");
     extract.lines.push_back("p = arcsin(R32) = arcsin(" + num(at(R, 2, 1)) + ") = " + angle(hpr.pitch_rad, radians) + "   (9)");
-    extract.lines.push_back("r = atan2(−R12, R22) = atan2(" + num(-at(R, 0, 1)) + ", " + num(at(R, 1, 1)) + ") = " + angle(hpr.roll_rad, radians) + "   (10)");
+    extract.lines.push_back("r = atan2(−R12, R22) = atan2(" + num(-at(R, 0, 1)) + ", " + num(at(R, 1, 1)) + ") = " + outer(hpr.roll_rad) + "   (10)");
   } else {
-    const Extraction ex = extractWithFormulas(R, seq, radians);
+    const Extraction ex = extractWithFormulas(R, seq, radians, lib.gimbal_lock);
     extract.lines = ex.lines;
   }
   if (lib.gimbal_lock) {
     extract.lines.push_back("gimbal lock: the middle angle is " + angle(lib.angles_rad[1], radians) +
                             ", so the first and third rotations turn about the same axis and only their " +
-                            (lib.free_combination_sign > 0 ? "sum" : "difference") + " is determined (the atan2 above have 0/0 arguments)");
+                            (lib.free_combination_sign > 0 ? "sum" : "difference") + " is determined");
     extract.lines.push_back(std::string("choose ") + names[2] + " = 0; then " + names[0] + (lib.free_combination_sign > 0 ? " + " : " − ") + names[2] +
                             " = " + angle(lib.angles_rad[0], radians) + ", and every other split is just as correct");
   }
@@ -283,6 +288,8 @@ Solution solveStepByStep(const Exercise& e) {
       SolutionStep s{"Eq. (38): first A, then B is q_B q_A (and B A for matrices)",
                      {"q_A = " + quat(A.quaternion()), "q_B = " + quat(B.quaternion()), "q_B q_A = " + quat(B.quaternion() * A.quaternion()) +
                       "   (the order matters: q_A q_B = " + quat(A.quaternion() * B.quaternion()) + ")"}};
+      if ((B.quaternion() * A.quaternion()).w < 0)
+        s.lines.push_back("−(q_B q_A) = " + quat((B * A).quaternion()) + " is the same rotation (w ≥ 0 by convention)");
       addMatrix(s, "B A", (B * A).matrix());
       const AxisAngle aa = (B * A).axisAngle();
       s.lines.push_back("as axis-angle: " + angle(aa.angle_rad, false) + " about " + vec(aa.axis));
@@ -345,8 +352,9 @@ Solution solveStepByStep(const Exercise& e) {
       SolutionStep s{"Eq. (13)-(15)", {"r = " + direction(e.vector) + " = " + vec(r)}};
       s.lines.push_back(std::string("the smallest |component| is r_") + names[b.zeroed_component] +
                         ": zero it, swap the other two and negate the first of them (eq. 13)");
-      const double ax = std::abs(r.x), ay = std::abs(r.y), az = std::abs(r.z);
-      if (ax == ay || ay == az || ax == az)
+      std::array<double, 3> sorted{std::abs(r.x), std::abs(r.y), std::abs(r.z)};
+      std::sort(sorted.begin(), sorted.end());
+      if (sorted[0] == sorted[1])
         s.lines.push_back("(a tie: eq. (13) uses strict inequalities; any tied component works, rotlab takes the first)");
       Vec3 st(0.0);
       if (b.zeroed_component == 0) st = Vec3(0, -r.z, r.y);

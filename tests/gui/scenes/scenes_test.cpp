@@ -211,6 +211,10 @@ const char* kTinyStl =
     " facet normal -1 0 0\n  outer loop\n   vertex 0 0 0\n   vertex 0 0 1\n   vertex 0 1 0\n  endloop\n endfacet\n"
     " facet normal 1 1 1\n  outer loop\n   vertex 1 0 0\n   vertex 0 1 0\n   vertex 0 0 1\n  endloop\n endfacet\n"
     "endsolid tetra\n";
+const char* kTinyPly =
+    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+    "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
+    "0 0 0\n3 0 0\n0 3 0\n0 0 3\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 const char* kTinyObj =
     "v 0 0 0\nv 2 0 0\nv 0 2 0\nv 0 0 2\n"
     "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
@@ -245,7 +249,7 @@ TEST(AircraftScene, LoadModelReadsTinyStlAndObj) {
   AircraftScene scene;
   Renderer renderer(scene);
   const Image builtin = renderer.render(stateFor(Rotation()), "aircraft_builtin");
-  for (const auto& [name, content] : {std::pair{"tetra.stl", kTinyStl}, std::pair{"tetra.OBJ", kTinyObj}}) {
+  for (const auto& [name, content] : {std::pair{"tetra.stl", kTinyStl}, std::pair{"tetra.OBJ", kTinyObj}, std::pair{"tetra.ply", kTinyPly}}) {
     const std::string path = writeTemp(name, content).string();
     ASSERT_NO_THROW(scene.loadModel(path)) << path;
     EXPECT_EQ(scene.modelPath(), path);
@@ -384,6 +388,14 @@ TEST(SphereScene, ShowsOneColouredTracePerComparedMethod) {
   const Image im = renderer.render(sphereState(all), "sphere_all");
   for (InterpolationMethod m : all)
     EXPECT_GT(im.count(hueLike(methodColor(m), 8.0, 0.55)), 150) << methodName(m);
+  // The S^3 inset (its own viewport) draws the quaternion paths too.
+  double vp[4];
+  scene->insetRenderers()[0]->GetViewport(vp);
+  const int x0 = static_cast<int>(vp[0] * kSize) + 2, y0 = static_cast<int>(vp[1] * kSize) + 2;
+  const int x1 = static_cast<int>(vp[2] * kSize) - 2, y1 = static_cast<int>(vp[3] * kSize) - 2;
+  EXPECT_GT(im.count(hueLike(methodColor(InterpolationMethod::Slerp), 8.0, 0.55), x0, y0, x1, y1) +
+                im.count(hueLike(methodColor(InterpolationMethod::Squad), 8.0, 0.55), x0, y0, x1, y1),
+            40);
 
   const std::vector<InterpolationMethod> two = {InterpolationMethod::Slerp, InterpolationMethod::EulerLerp};
   const Image im2 = renderer.render(sphereState(two), "sphere_two");

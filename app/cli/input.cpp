@@ -44,7 +44,14 @@ InputRotation readMatrixNumbers(std::string_view value, bool orthonormalize) {
   InputRotation in{Rotation::identity(), "matrix " + joinNumbers(v.data(), 9), {}, {}};
   if (orthonormalize) {
     in.orthonormalized = nearestRotation(m);
-    in.rotation = Rotation::fromQuaternion(in.orthonormalized->quaternion);
+    const NearestRotation& n = *in.orthonormalized;
+    // Entries near the double range overflow inside the projection (seen with 1e308).
+    if (!n.quaternion.isFinite() || !std::isfinite(n.distance_frobenius) || !std::isfinite(n.input_orthogonality_error) ||
+        !std::isfinite(n.input_determinant)) {
+      throw InputError("matrix '" + joinNumbers(v.data(), 9) +
+                       "' is too large to orthonormalize; expected entries of a nearly orthogonal matrix");
+    }
+    in.rotation = Rotation::fromQuaternion(n.quaternion);
   } else {
     in.rotation = Rotation::fromMatrix(m);
   }

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <memory>
 #include <optional>
@@ -41,6 +42,8 @@ Examples:
   rotlab slerp --from "quat 0.6,0.8,0,0" --to "quat 0.6,-0.8,0,0" --t 0.5 --form lecture
   rotlab slerp --from "euler ZXZ 10,20,30" --to "euler ZXZ 50,60,70" --t 0.5 --json)";
 
+constexpr double kMaxAbsT = 1000.0;
+
 std::string tupleText(std::initializer_list<double> values, int decimals) {
   std::string text;
   for (const double v : values) text += (text.empty() ? "" : ", ") + formatNumberFixed(v, decimals);
@@ -52,6 +55,13 @@ int runSlerp(const SlerpOptions& options) {
   const InputRotation from = readRotationTextOption("--from", options.from);
   const InputRotation to = readRotationTextOption("--to", options.to);
   const std::vector<double> ts = readNumberSequence(options.t, "--t");
+  for (const double t : ts) {
+    // Extrapolating far beyond [0, 1] only winds round the same arc, and sin(t W) loses digits.
+    if (std::abs(t) > kMaxAbsT) {
+      throw UsageError("--t value " + formatNumberExact(t) + " is out of range; expected -1000 <= t <= 1000 "
+                       "(0 gives --from, 1 gives --to)");
+    }
+  }
   const Quaternion& q_from = from.rotation.quaternion();
   const Quaternion& q_to = to.rotation.quaternion();
   const bool is_shortest = options.shortest.value_or(!lecture);

@@ -136,6 +136,7 @@ TEST(Slerp, BadInput) {
   for (const auto& args : std::vector<std::vector<std::string>>{
            {"slerp", "--from", "identity", "--to", "identity", "--t", "0.5,x"},
            {"slerp", "--from", "identity", "--to", "identity", "--t", "nan"},
+           {"slerp", "--from", "identity", "--to", "identity", "--t", "0,1e308"},
            {"slerp", "--from", "identity", "--to", "identity", "--t", ""},
            {"slerp", "--from", "identity", "--to", "identity", "--t", "0.5", "--form", "fast"},
            {"slerp", "--from", "identity", "--to", "identity", "--t", "0.5", "--shortest", "--no-shortest"},

@@ -322,6 +322,13 @@ TEST(ConvertOrthonormalize, AReflectionMovesFar) {
   EXPECT_GT(json["orthonormalized"]["distance_frobenius"].get<double>(), 1.0);
 }
 
+TEST(ConvertOrthonormalize, HugeEntriesAreBadInputNotACrash) {
+  const Outcome run = runRotlab({"convert", "--matrix", "1e308,0,0,0,1,0,0,0,1", "--orthonormalize", "--json"});
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  EXPECT_NE(run.err.find("1e+308"), std::string::npos) << run.err;
+}
+
 TEST(ConvertSelection, OnlyTheKeysAskedFor) {
   const Outcome run = runRotlab({"convert", "--quat", "1,0,0,0", "--to", "quat", "--to", "euler:xyz,ZXZ,xyz", "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;

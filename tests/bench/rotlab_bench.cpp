@@ -542,6 +542,7 @@ void printSummary(const CollectingReporter& rep, bool markdown) {
     }
     rows.push_back({g.what, cell(r), glm_cell, cell(e), r_glm, ratio(r, e)});
   }
+  for (const auto& [name, message] : rep.errors) std::printf("%s: %s\n", name.c_str(), message.c_str());
   if (rows.empty()) return;
   const char* head[] = {"operation", "rotlab ns/item", "GLM ns/item", "Eigen ns/item", "rotlab/GLM", "rotlab/Eigen"};
   std::printf("\n");
@@ -558,7 +559,6 @@ void printSummary(const CollectingReporter& rep, bool markdown) {
       std::printf("%-36s %14s %22s %14s %14s %13s\n", r.what.c_str(), r.rotlab.c_str(), r.glm.c_str(), r.eigen.c_str(),
                   r.r_glm.c_str(), r.r_eigen.c_str());
   }
-  for (const auto& [name, message] : rep.errors) std::printf("%s: %s\n", name.c_str(), message.c_str());
 }
 
 bool hasFlag(const std::vector<char*>& args, const char* prefix) {
@@ -627,7 +627,7 @@ int main(int argc, char** argv) {
   printSummary(reporter, markdown);
   benchmark::Shutdown();
   if (ran == 0 || reporter.runs == 0) {
-    std::fprintf(stderr, "rotlab_bench: no benchmark ran (check --benchmark_filter)\n");
+    std::fprintf(stderr, "rotlab_bench: no benchmark produced a result (the filter matched nothing, or all were skipped)\n");
     return 1;
   }
   return 0;

@@ -145,7 +145,6 @@ vtkSmartPointer<vtkPolyData> fuselage() {
     }
     rings.push_back(ring);
   }
-  std::reverse(rings.begin(), rings.end());  // tail first: irrelevant, normals auto-orient
   return loft(rings);
 }
 

@@ -39,7 +39,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <optional>
 
 namespace rotlab::ui::detail {
 namespace {
@@ -268,7 +267,7 @@ class SphereScene final : public Scene {
         if (method == InterpolationMethod::Squad && !spline) continue;
         const std::size_t m = methodIndex(method);
         const Quaternion q = path.evaluate(method, u).quaternion();
-        beads_[m].set({radiusOf(method, methods) * q.rotate(body_axis)});
+        beads_[m].set({radiusOf(method) * q.rotate(body_axis)});
         beads_[m].actor->SetVisibility(true);
       }
     }
@@ -303,7 +302,8 @@ class SphereScene final : public Scene {
     return true;
   }
 
-  double radiusOf(InterpolationMethod method, const std::vector<InterpolationMethod>&) const {
+  // Each method's trace sits slightly outside the previous one's (see the tube radii).
+  static double radiusOf(InterpolationMethod method) {
     return 1.0 + 0.014 * static_cast<double>(methodIndex(method));
   }
 
@@ -329,7 +329,7 @@ class SphereScene final : public Scene {
       if (method == InterpolationMethod::Squad && !spline) {
         entry += " (3+ keys)";
       } else {
-        const double radius = radiusOf(method, methods);
+        const double radius = radiusOf(method);
         std::vector<Vec3> trace, chord, marks;
         std::vector<Quaternion> qs;
         for (int j = 0; j <= segments * kSamplesPerSegment; ++j) {

@@ -210,9 +210,15 @@ class GimbalScene final : public Scene {
     notice_->SetVisibility(lock);
     if (lock) {
       const auto singular = seq.singularMiddleAnglesRad();
-      const double nearest = std::abs(a[1] - singular[0]) < std::abs(a[1] - singular[1]) ? singular[0] : singular[1];
+      // The nearest singular value, comparing angles modulo 360 deg (an edited 270 is -90).
+      const double nearest = std::abs(wrapToPi(a[1] - singular[0])) < std::abs(wrapToPi(a[1] - singular[1]))
+                                 ? singular[0]
+                                 : singular[1];
+      const std::string within = state.gimbal_warning_band_rad > 0.0
+                                     ? concat({"within ", formatDeg(state.gimbal_warning_band_rad), " of "})
+                                     : std::string("near ");
       const std::string n =
-          concat({"GIMBAL LOCK: middle angle ", formatDeg(a[1]), " (near ", formatDeg(nearest, 0), ")\nouter ",
+          concat({"GIMBAL LOCK: middle angle ", formatDeg(a[1]), " (", within, formatDeg(nearest, 0), ")\nouter ",
                   std::string(1, axisLetter(axis[0])), " and inner ", std::string(1, axisLetter(axis[2])),
                   " rings turn about one axis:\na degree of freedom is lost"});
       notice_->SetInput(n.c_str());

@@ -41,6 +41,17 @@ inline Eigen::Matrix3d toEigen(const Mat3& m) {
 }
 inline Eigen::Vector3d toEigen(const Vec3& v) { return {v.x, v.y, v.z}; }
 
+/// GLM's Euler extraction (out-parameters) as a value; a template parameter, so it inlines.
+using GlmExtract = void (*)(const glm::dmat4&, double&, double&, double&);
+template <GlmExtract extract>
+std::array<double, 3> glmEuler(const glm::dmat4& m) {
+  std::array<double, 3> a{};
+  extract(m, a[0], a[1], a[2]);
+  return a;
+}
+inline constexpr GlmExtract kGlmZYX = &glm::extractEulerAngleZYX<double>;
+inline constexpr GlmExtract kGlmZXZ = &glm::extractEulerAngleZXZ<double>;
+
 /// The seeded inputs every benchmark uses: the same rotations in each library's own type.
 struct Inputs {
   std::vector<Quaternion> q;            // canonical unit quaternions (RandomRotations)

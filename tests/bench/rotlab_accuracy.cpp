@@ -147,10 +147,8 @@ std::vector<Method> methods() {
     m.push_back({"rotlab matrixToEuler, lock tolerance 0", s, true,
                  [seq](const Input& in) { return matrixToEuler(in.m, seq, 0.0).angles_rad; }});
     m.push_back({"GLM extractEulerAngle" + sq, s, true, [is_zyx](const Input& in) {
-                   Angles a{};
-                   if (is_zyx) glm::extractEulerAngleZYX(glm::dmat4(in.m), a[0], a[1], a[2]);
-                   else glm::extractEulerAngleZXZ(glm::dmat4(in.m), a[0], a[1], a[2]);
-                   return a;
+                   const glm::dmat4 g(in.m);
+                   return is_zyx ? bench::glmEuler<bench::kGlmZYX>(g) : bench::glmEuler<bench::kGlmZXZ>(g);
                  }});
     m.push_back({std::string("Eigen eulerAngles") + (is_zyx ? "(2,1,0)" : "(2,0,2)"), s, true, [is_zyx](const Input& in) {
                    const Eigen::Matrix3d e = bench::toEigen(in.m);
@@ -167,11 +165,8 @@ std::vector<Method> methods() {
                      return Angles{pyr.z, pyr.y, pyr.x};
                    }});
     m.push_back({"GLM extractEulerAngle" + sq + "(mat4_cast(q))", s, false, [is_zyx](const Input& in) {
-                   Angles a{};
                    const glm::dmat4 g = glm::mat4_cast(bench::toGlm(in.q));
-                   if (is_zyx) glm::extractEulerAngleZYX(g, a[0], a[1], a[2]);
-                   else glm::extractEulerAngleZXZ(g, a[0], a[1], a[2]);
-                   return a;
+                   return is_zyx ? bench::glmEuler<bench::kGlmZYX>(g) : bench::glmEuler<bench::kGlmZXZ>(g);
                  }});
     m.push_back({std::string("Eigen q.toRotationMatrix().eulerAngles") + (is_zyx ? "(2,1,0)" : "(2,0,2)"), s, false,
                  [is_zyx](const Input& in) {

@@ -115,11 +115,7 @@ void q2e_ZYX_glm(benchmark::State& s) {
   });
 }
 void q2e_ZYX_glm_mat(benchmark::State& s) {
-  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) {
-    Angles a{};
-    glm::extractEulerAngleZYX(glm::mat4_cast(in.gq[i]), a[0], a[1], a[2]);
-    return a;
-  });
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return bench::glmEuler<bench::kGlmZYX>(glm::mat4_cast(in.gq[i])); });
 }
 void q2e_ZYX_eigen(benchmark::State& s) {
   convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return anglesOf(in.eq[i].toRotationMatrix().eulerAngles(2, 1, 0)); });
@@ -128,11 +124,7 @@ void q2e_ZXZ_rotlab(benchmark::State& s) {
   convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return quaternionToEuler(in.q[i], seqZXZ()).angles_rad; });
 }
 void q2e_ZXZ_glm(benchmark::State& s) {
-  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) {
-    Angles a{};
-    glm::extractEulerAngleZXZ(glm::mat4_cast(in.gq[i]), a[0], a[1], a[2]);
-    return a;
-  });
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return bench::glmEuler<bench::kGlmZXZ>(glm::mat4_cast(in.gq[i])); });
 }
 void q2e_ZXZ_eigen(benchmark::State& s) {
   convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return anglesOf(in.eq[i].toRotationMatrix().eulerAngles(2, 0, 2)); });
@@ -143,11 +135,7 @@ void m2e_ZYX_rotlab(benchmark::State& s) {
   convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return matrixToEuler(in.m[i], seqZYX()).angles_rad; });
 }
 void m2e_ZYX_glm(benchmark::State& s) {
-  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) {
-    Angles a{};
-    glm::extractEulerAngleZYX(in.m4[i], a[0], a[1], a[2]);
-    return a;
-  });
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return bench::glmEuler<bench::kGlmZYX>(in.m4[i]); });
 }
 void m2e_ZYX_eigen(benchmark::State& s) {
   convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return anglesOf(in.em[i].eulerAngles(2, 1, 0)); });
@@ -156,11 +144,7 @@ void m2e_ZXZ_rotlab(benchmark::State& s) {
   convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return matrixToEuler(in.m[i], seqZXZ()).angles_rad; });
 }
 void m2e_ZXZ_glm(benchmark::State& s) {
-  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) {
-    Angles a{};
-    glm::extractEulerAngleZXZ(in.m4[i], a[0], a[1], a[2]);
-    return a;
-  });
+  convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return bench::glmEuler<bench::kGlmZXZ>(in.m4[i]); });
 }
 void m2e_ZXZ_eigen(benchmark::State& s) {
   convertAll<Angles>(s, [](const Inputs& in, std::size_t i) { return anglesOf(in.em[i].eulerAngles(2, 0, 2)); });
@@ -437,11 +421,8 @@ bool checkAgreement() {
              {seqZXZ(), matrixToEuler(in.m[i], seqZXZ()).angles_rad},
              {seqZXZ(), anglesOf(in.em[i].eulerAngles(2, 0, 2))}})
       e_rot = std::max(e_rot, dist(q, rebuilt(seq, a)));
-    Angles g{};
-    glm::extractEulerAngleZYX(in.m4[i], g[0], g[1], g[2]);
-    e_rot = std::max(e_rot, dist(q, rebuilt(seqZYX(), g)));
-    glm::extractEulerAngleZXZ(in.m4[i], g[0], g[1], g[2]);
-    e_rot = std::max(e_rot, dist(q, rebuilt(seqZXZ(), g)));
+    e_rot = std::max({e_rot, dist(q, rebuilt(seqZYX(), bench::glmEuler<bench::kGlmZYX>(in.m4[i]))),
+                      dist(q, rebuilt(seqZXZ(), bench::glmEuler<bench::kGlmZXZ>(in.m4[i])))});
     const Quaternion s = slerp(in.q[i], in.q_next[i], in.t[i]);
     sl = std::max({sl, dist(s, Quaternion::fromGlm(glm::slerp(in.gq[i], in.gq_next[i], in.t[i]))),
                    dist(s, bench::fromEigen(in.eq[i].slerp(in.t[i], in.eq_next[i])))});

@@ -49,6 +49,17 @@ Figures measure(RotationModel& model, double duration_s, VtkOpenGLWidget* counte
   return f;
 }
 
+void waitForFirstFrame(VtkOpenGLWidget* view) {
+  const long long before = view->framesRendered();
+  view->update();
+  QElapsedTimer wait;
+  wait.start();
+  while (view->framesRendered() == before && wait.elapsed() < 30000) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+    QThread::msleep(1);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -99,6 +110,9 @@ int main(int argc, char** argv) {
   }
   const double first_frame_ms = static_cast<double>(since_start.nsecsElapsed()) * 1e-6;
 
+  // The per-pane measurements use the size the panes have in the window.
+  const int pane_width = window.panes().front()->view()->width();
+  const int pane_height = window.panes().front()->view()->height();
   window.keyframePanel()->loadDemo();
   model.setCompareAll(true);
   model.setLooping(true);
@@ -106,16 +120,36 @@ int main(int argc, char** argv) {
   std::printf("rotlab-gui-bench: window %dx%d, %.1f s per measurement, demo animation (4 keys, all methods)\n",
               window.width(), window.height(), seconds);
   std::printf("time from start to the first frame of every pane: %.0f ms\n", first_frame_ms);
+  // Cost of one animation step without drawing: the model, every editor and every scene's update().
+  {
+    QElapsedTimer step;
+    step.start();
+    constexpr int kSteps = 20;
+    for (int i = 0; i < kSteps; ++i) model.advanceSeconds(kAnimationStepS);
+    std::printf("one animation step (model, editors, scene updates, no drawing): %.1f ms\n",
+                static_cast<double>(step.nsecsElapsed()) * 1e-6 / kSteps);
+  }
   std::printf("%-10s %10s %8s %8s\n", "pane", "size", "frames", "fps");
-  for (PaneWidget* p : window.panes()) {
-    VtkOpenGLWidget* view = p->view();
+  // Each pane alone, in its own window of the same size (the main window hidden, so nothing
+  // else draws), then the whole window.
+  window.hide();
+  QCoreApplication::processEvents();
+  for (PaneKind kind : {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere}) {
+    PaneWidget pane(kind, makeScene(kind), &model);
+    pane.resize(pane_width, pane_height);
+    pane.show();
+    VtkOpenGLWidget* view = pane.view();
+    waitForFirstFrame(view);
     const Figures f = measure(model, seconds, view, [view] { view->repaint(); });
-    std::printf("%-10s %5dx%-4d %8lld %8.1f\n", paneKeyword(p->kind()).toLocal8Bit().constData(), view->width(),
+    std::printf("%-10s %5dx%-4d %8lld %8.1f\n", paneKeyword(kind).toLocal8Bit().constData(), view->width(),
                 view->height(), f.frames, f.fps());
   }
+  window.show();
   // The whole window: every pane and every editor follow each animation step.
   VtkOpenGLWidget* first = window.panes().front()->view();
+  waitForFirstFrame(first);
   const Figures whole = measure(model, seconds, first, [&window] { window.repaint(); });
-  std::printf("%-10s %5dx%-4d %8lld %8.1f\n", "window", window.width(), window.height(), whole.frames, whole.fps());
+  std::printf("%-10s %5dx%-4d %8lld %8.1f   (all four panes drawn per frame)\n", "window", window.width(),
+              window.height(), whole.frames, whole.fps());
   return 0;
 }

@@ -98,11 +98,18 @@ TEST_F(ExportTest, VectorFormats) {
   exporter().run(r);
   const QByteArray svg = head(r.path, 4000);
   EXPECT_TRUE(svg.contains("<svg")) << svg.left(200).toStdString();
+  const QByteArray whole = head(r.path, 10000000);
+  EXPECT_TRUE(whole.contains("<text"));                          // labels as vectors
+  EXPECT_TRUE(whole.contains("xlink:href=\"data:image/png;base64,"));  // and the 3D geometry
   r.format = ExportFormat::Pdf;
   r.path = dir_.filePath("axis.pdf");
   exporter().run(r);
   EXPECT_EQ(head(r.path, 5), QByteArray("%PDF-"));
   EXPECT_EQ(filesInDir(), (QStringList{"axis.pdf", "axis.svg"}));  // no temporary left over
+  if (const QString keep = qEnvironmentVariable("ROTLAB_GUI_PNG_DIR"); !keep.isEmpty()) {
+    QFile::copy(dir_.filePath("axis.svg"), QDir(keep).filePath("export_axis.svg"));
+    QFile::copy(dir_.filePath("axis.pdf"), QDir(keep).filePath("export_axis.pdf"));
+  }
 }
 
 TEST_F(ExportTest, AnimationAsFramesAndVideo) {

@@ -103,11 +103,10 @@ void EulerEditor::refresh() {
   if (model_->gimbalNearLock()) {
     const EulerSolution solution = model_->eulerSolution();
     lock_label_->setText(
-        tr("<b style='color:#e07000'>Near gimbal lock</b>: the middle angle is within %1\u00b0 of its singular "
-           "value, so the 1st and 3rd rotations turn about (almost) the same axis and only their sum or "
-           "difference matters.%2")
+        tr("<b style='color:#e07000'>Near gimbal lock</b>: middle angle within %1\u00b0 of singular; "
+           "the 1st and 3rd turns share (almost) one axis.%2")
             .arg(radToDeg(model_->gimbalWarningBandRad()), 0, 'g', 3)
-            .arg(solution.gimbal_lock ? QStringLiteral(" Exactly locked: ") +
+            .arg(solution.gimbal_lock ? QStringLiteral(" Locked: ") +
                                             QString::fromStdString(solution.freeCombinationText(2)) + "."
                                       : QString()));
   } else {

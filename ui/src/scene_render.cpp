@@ -1,12 +1,18 @@
 #include "scene_render.hpp"
 
+#include <QBuffer>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <QSaveFile>
 #include <QTemporaryDir>
 
+#include <vtkActor2D.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
+#include <vtkPropCollection.h>
+#include <vtkTextActor3D.h>
 #include <vtkGL2PSExporter.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -139,6 +145,74 @@ QImage grab(OffscreenWindow& off, bool transparent) {
 
 std::string str(const QString& s) { return s.toStdString(); }
 
+// The 3D geometry alone (text and 2D overlays hidden), for the SVG's raster layer.
+QImage grabGeometryOnly(OffscreenWindow& off, const std::vector<Scene*>& scenes) {
+  std::vector<vtkProp*> hidden;
+  for (Scene* scene : scenes) {
+    std::vector<vtkRenderer*> renderers{scene->renderer()};
+    for (vtkRenderer* inset : scene->insetRenderers()) renderers.push_back(inset);
+    for (vtkRenderer* r : renderers) {
+      vtkPropCollection* props = r->GetViewProps();
+      props->InitTraversal();
+      for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp()) {
+        const bool is_text = vtkActor2D::SafeDownCast(p) != nullptr || vtkBillboardTextActor3D::SafeDownCast(p) != nullptr ||
+                             vtkTextActor3D::SafeDownCast(p) != nullptr;
+        if (is_text && p->GetVisibility() != 0) {
+          p->VisibilityOff();
+          hidden.push_back(p);
+        }
+      }
+    }
+  }
+  QImage image = grab(off, false);
+  for (vtkProp* p : hidden) p->VisibilityOn();
+  return image;
+}
+
+// GL2PS writes a multi-line caption as one <text> with raw newlines, which SVG shows on one
+// line: give each line its own <tspan> one line height lower.
+QByteArray splitTextLines(const QByteArray& svg) {
+  static const QRegularExpression text_element(QStringLiteral("(<text [^>]*x=\"([^\"]*)\"[^>]*>)([^<]*\n[^<]*)</text>"));
+  QString s = QString::fromUtf8(svg);
+  QString out;
+  qsizetype last = 0;
+  for (auto it = text_element.globalMatch(s); it.hasNext();) {
+    const QRegularExpressionMatch m = it.next();
+    out += s.mid(last, m.capturedStart() - last);
+    const QStringList lines = m.captured(3).split(QLatin1Char('\n'));
+    out += m.captured(1);
+    for (qsizetype i = 0; i < lines.size(); ++i)  // the first line keeps the <text>'s own dy
+      out += (i == 0 ? QStringLiteral("<tspan x=\"%1\">%2</tspan>")
+                     : QStringLiteral("<tspan x=\"%1\" dy=\"1.2em\">%2</tspan>"))
+                 .arg(m.captured(2), lines[i]);
+    out += QStringLiteral("</text>");
+    last = m.capturedEnd();
+  }
+  out += s.mid(last);
+  return out.toUtf8();
+}
+
+// VTK's OpenGL2 GL2PS exporter writes text as vectors but rasterizes all 3D geometry, and
+// Debian's GL2PS cannot embed that raster in SVG (no PNG support): the SVG would hold the text
+// only. So the geometry is rendered here and embedded as a PNG image under the vector text.
+QByteArray withRasterLayer(const QByteArray& svg, const QImage& geometry) {
+  QByteArray png;
+  {
+    QBuffer buffer(&png);
+    buffer.open(QIODevice::WriteOnly);
+    geometry.save(&buffer, "PNG");
+  }
+  const QByteArray image = QByteArrayLiteral("<image x=\"0\" y=\"0\" width=\"") + QByteArray::number(geometry.width()) +
+                           QByteArrayLiteral("\" height=\"") + QByteArray::number(geometry.height()) +
+                           QByteArrayLiteral("\" preserveAspectRatio=\"none\" xlink:href=\"data:image/png;base64,") +
+                           png.toBase64() + QByteArrayLiteral("\"/>\n");
+  const qsizetype at = svg.indexOf("<g>");
+  if (at < 0) return svg;
+  QByteArray out = svg;
+  out.insert(at, image);
+  return splitTextLines(out);
+}
+
 }  // namespace
 
 void validateRenderOptions(const RenderOptions& options) {
@@ -194,6 +268,15 @@ void exportVector(const std::vector<Scene*>& scenes, const RenderOptions& option
     exporter->Write3DPropsAsRasterImageOff();
     exporter->SetSortToBSP();
     exporter->Write();
+    if (format == VectorFormat::Svg) {
+      const QImage geometry = grabGeometryOnly(off, scenes);
+      QFile svg(written);
+      if (!svg.open(QIODevice::ReadOnly)) throw std::runtime_error("the vector exporter wrote nothing for '" + str(path) + "'");
+      const QByteArray text = withRasterLayer(svg.readAll(), geometry);
+      svg.close();
+      if (!svg.open(QIODevice::WriteOnly | QIODevice::Truncate) || svg.write(text) != text.size())
+        throw std::runtime_error("cannot write '" + str(path) + "'");
+    }
   }
   if (!QFileInfo::exists(written) || QFileInfo(written).size() == 0)
     throw std::runtime_error("the vector exporter wrote nothing for '" + str(path) + "'");

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 
 namespace {
 
@@ -54,7 +55,7 @@ bool expectDiagnosis(const Exercise& e, const std::string& answer, Mistake mista
                                                                           << "': " << v.diagnosis->explanation;
   EXPECT_FALSE(v.diagnosis->explanation.empty());
   EXPECT_EQ(v.diagnosis->explanation.find('\n'), std::string::npos) << "one line";
-  EXPECT_NE(v.diagnosis->equation.find("eq"), std::string::npos) << info(mistake).id << " cites no equation";
+  EXPECT_NE(v.diagnosis->equation.find("eq. ("), std::string::npos) << info(mistake).id << " cites no equation";
   return v.diagnosis->mistake == mistake;
 }
 
@@ -97,6 +98,7 @@ TEST(ExerciseChecker, EulerAnswersInEveryCorrectForm) {
       const auto& a = key.values;
       ASSERT_LT(own::maxDiff(eulerDeg(seq, a), R), 1e-9);
       expectCorrect(e, text(a, 2));  // rounded to two decimals
+      if (!key.gimbal_lock) expectCorrect(e, text(a, 1));  // one decimal: each angle within 0.05 deg
       expectCorrect(e, "euler " + seq.name() + " " + text(a, 4));
       // Wrapped by 360 degrees.
       expectCorrect(e, text({a[0] + 360, a[1] - 360, a[2] - 720}, 6));
@@ -533,9 +535,16 @@ TEST(ExerciseDiagnoses, SlerpMistakes) {
   }, 3);
 }
 
-TEST(ExerciseDiagnoses, EveryMistakeIsCoveredByATest) {
-  // The list above triggers each of these; this guards against a new mistake without a test.
+TEST(ExerciseDiagnoses, EveryMistakeIsCoveredByATestAndCitesTheLecture) {
+  // The tests above trigger each of these; this guards against a new mistake without a test.
   EXPECT_EQ(allMistakes().size(), 19u);
+  std::set<std::string> ids;
+  for (Mistake m : allMistakes()) {
+    EXPECT_NE(std::string(info(m).equation).find("eq. ("), std::string::npos) << info(m).id;
+    EXPECT_EQ(parseMistake(info(m).id), m);
+    ids.insert(info(m).id);
+  }
+  EXPECT_EQ(ids.size(), allMistakes().size());
 }
 
 TEST(ExerciseDiagnoses, AnArbitraryWrongAnswerGetsADistanceAndAHint) {

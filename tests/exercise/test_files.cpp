@@ -50,6 +50,8 @@ TEST(ExerciseFiles, TheLectureExampleLoads) {
   // "rotation" as a text form for the gimbal-lock exercise.
   const Exercise& lock = f.exercises[5];
   EXPECT_EQ(lock.id, "hpr-gimbal-lock");
+  EXPECT_EQ(lock.title, "At gimbal lock: only h + r is determined");
+  EXPECT_EQ(statement(lock).title, lock.title) << "the teacher's title is shown";
   EXPECT_TRUE(solve(lock).gimbal_lock);
   std::set<Kind> kinds;
   for (const auto& e : f.exercises) kinds.insert(e.kind);
@@ -62,6 +64,7 @@ TEST(ExerciseFiles, WrittenFilesReadBackToTheSameExercises) {
   f.exercises = generateSheet({}, 48, 2024);
   f.exercises[3].points = 2.5;
   f.exercises[0].radians = true;
+  f.exercises[1].title = "a title";
   for (const std::string& text : {exerciseFileJson(f), keyJson(f)}) {
     const ExerciseFile back = parseExerciseFile(text, "round-trip.json");
     ASSERT_EQ(back.exercises.size(), f.exercises.size());
@@ -71,6 +74,7 @@ TEST(ExerciseFiles, WrittenFilesReadBackToTheSameExercises) {
       EXPECT_EQ(back.exercises[i].kind, f.exercises[i].kind);
       EXPECT_EQ(back.exercises[i].points, f.exercises[i].points);
       EXPECT_EQ(back.exercises[i].radians, f.exercises[i].radians);
+      EXPECT_EQ(back.exercises[i].title, f.exercises[i].title);
       const Key a = solve(f.exercises[i]), b = solve(back.exercises[i]);
       ASSERT_EQ(a.values.size(), b.values.size());
       for (std::size_t j = 0; j < a.values.size(); ++j) EXPECT_NEAR(a.values[j], b.values[j], 1e-9) << kindName(f.exercises[i].kind);

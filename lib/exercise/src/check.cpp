@@ -40,7 +40,7 @@ constexpr MistakeInfo kMistakes[] = {
     {"other-arcsin-branch", "the other arcsin branch without adjusting the other angles", "eq. (9): p = arcsin(R32)"},
     {"composition-order", "composition in the wrong order", "eq. (38): first q1, then q2 is q2 q1"},
     {"axis-not-normalized", "an axis or direction not normalized", "eq. (14), (34): r must be a unit vector"},
-    {"wrong-sequence", "a correct rotation, but in another Euler sequence", "Euler and Tait-Bryan sequences"},
+    {"wrong-sequence", "a correct rotation, but in another Euler sequence", "eq. (3)-(5) multiplied in the order the sequence names"},
     {"square-root-forgotten", "n(q)² given instead of n(q)", "eq. (30): n(q) = √(q q*)"},
     {"norm-division-forgotten", "the conjugate not divided by n(q)²", "eq. (31): q⁻¹ = q* / n(q)²"},
     {"interpolation-direction", "interpolated from the wrong end", "eq. (40)-(42)"},
@@ -145,8 +145,9 @@ ParsedAnswer readAnswer(std::string_view raw) {
       continue;
     }
     if (!a.keyword.empty() || !a.numbers.empty())
-      throw AnswerError("unexpected word '" + tokens[i] + "' in the answer; write only numbers after " +
-                        (a.keyword.empty() ? std::string("the first number") : "'" + a.keyword + "'"));
+      throw AnswerError("cannot read the word '" + tokens[i] + "' in the answer '" + std::string(raw) +
+                        "': expected numbers, with at most one leading word (quat, matrix, euler SEQ, axis-angle, rotvec) "
+                        "and \"rad\" or \"deg\" at the end");
     if (t == "q" || t == "quaternion") t = "quat";
     if (t == "r" || t == "m") t = "matrix";
     if (t == "axisangle" || t == "axis_angle") t = "axis-angle";
@@ -277,7 +278,16 @@ Verdict checkAngles(const Exercise& e, const Key& key, const ParsedAnswer& a) {
     finish(v, e);
     return v;
   }
-  if (distance <= tol) {
+  // Correct when the rotation is within the tolerance, or (away from gimbal lock, where single
+  // angles are well defined) when each angle is within it of the key's angles on either branch:
+  // three angles rounded to 0.05° each may be a little more than 0.1° off as a rotation.
+  const auto eachAngleWithin = [&](const std::vector<double>& key_values) {
+    for (std::size_t i = 0; i < 3; ++i)
+      if (std::abs(wrapTo180(radToDeg(ang[i] - fromShown(key_values[i], e.radians)))) > tol) return false;
+    return true;
+  };
+  const bool per_angle = !key.gimbal_lock && (eachAngleWithin(key.values) || (key.alternative && eachAngleWithin(*key.alternative)));
+  if (distance <= tol || per_angle) {
     v.correct = true;
     // Which of the equivalent forms was given (all are correct).
     const auto sameAngles = [&](const std::vector<double>& key_values) {
@@ -734,10 +744,9 @@ Verdict checkRotation(const Exercise& e, const Key& key, const ParsedAnswer& a) 
   bool correct = s.rotation && acceptable(*s.rotation);
   // A quaternion or matrix rounded to a few decimals may be a little more than tol_deg off as a
   // rotation while every component is within the component tolerance: also correct.
-  if (!correct && e.kind == Kind::Compose && s.quaternion)
-    correct = quaternionErrorUpToSign(wxyz(*s.quaternion), wxyz(target.quaternion())) <= tol;
-  if (!correct && e.kind == Kind::Compose && s.matrix_rows)
-    correct = componentError(*s.matrix_rows, rowsOf(target.matrix())) <= tol;
+  // (For kind 9 this compares with the minimal rotation, the one students usually give.)
+  if (!correct && s.quaternion) correct = quaternionErrorUpToSign(wxyz(*s.quaternion), wxyz(target.quaternion())) <= tol;
+  if (!correct && s.matrix_rows) correct = componentError(*s.matrix_rows, rowsOf(target.matrix())) <= tol;
   if (correct) {
     v.correct = true;
     if (e.kind == Kind::VectorOntoVector && s.rotation && rotationDistanceDeg(*s.rotation, target) > tol_deg)

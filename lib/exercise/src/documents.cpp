@@ -89,6 +89,18 @@ std::string mdMatrix(const std::vector<std::vector<std::string>>& rows) {
   return s + "```\n";
 }
 
+/// What the checker accepts, so that students know how precisely to answer.
+std::string toleranceText(const Exercise& e) {
+  const Key key = solve(e);
+  switch (key.shape) {
+    case AnswerShape::Angles: return "accepted within " + num(e.tolerance.angle_deg) + "° per angle (or as a rotation)";
+    case AnswerShape::Rotation:
+      return "accepted within " + num(e.tolerance.angle_deg) + "° as a rotation, or " + num(e.tolerance.component) + " per component";
+    case AnswerShape::Classification: return "";
+    default: return "accepted within " + num(e.tolerance.component) + " per number";
+  }
+}
+
 std::string fileTitle(const ExerciseFile& f) { return f.title.empty() ? "Rotations: exercises" : f.title; }
 
 std::string keyLine(const Exercise& e, const Key& key) {
@@ -112,7 +124,8 @@ std::string sheetMarkdown(const ExerciseFile& file, bool with_solutions) {
     s += "*Exercise `" + e.id + "`, " + pointsText(e.points) + "*\n\n";
     s += mdEscape(st.text) + "\n";
     if (!st.matrix.empty()) s += "\n" + mdMatrix(st.matrix);
-    s += "\n*Answer:* " + mdEscape(st.answer_format) + "\n";
+    const std::string tolerance = toleranceText(e);
+    s += "\n*Answer:* " + mdEscape(st.answer_format) + (tolerance.empty() ? "" : "; " + tolerance) + "\n";
     if (with_solutions) {
       const Key key = solve(e);
       s += "\n**Key:** `" + keyLine(e, key) + "`\n\n```\n" + formatSolution(solveStepByStep(e)) + "```\n";
@@ -132,7 +145,8 @@ std::string sheetHtml(const ExerciseFile& file, bool with_solutions) {
     s += "<h2>" + std::to_string(++n) + ". " + html(st.title) + "</h2>\n<p class=\"small\">Exercise <code>" + html(e.id) +
          "</code>, " + pointsText(e.points) + "</p>\n<p>" + htmlFormula(st.text) + "</p>\n";
     if (!st.matrix.empty()) s += htmlMatrix(st.matrix);
-    s += "<p class=\"answer\">Answer: " + htmlFormula(st.answer_format) + "</p>\n";
+    const std::string tolerance = toleranceText(e);
+    s += "<p class=\"answer\">Answer: " + htmlFormula(st.answer_format) + (tolerance.empty() ? "" : "; " + html(tolerance)) + "</p>\n";
     if (with_solutions) {
       const Key key = solve(e);
       s += "<div class=\"key\"><b>Key:</b> <code>" + html(keyLine(e, key)) + "</code></div>\n<pre>" +

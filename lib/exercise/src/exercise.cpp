@@ -525,7 +525,7 @@ std::string rotationTextForPeople(const std::string& text) {
 
 Statement statement(const Exercise& e) {
   Statement s;
-  s.title = kindTitle(e.kind);
+  s.title = e.title.empty() ? kindTitle(e.kind) : e.title;
   const bool rad = e.radians;
   const std::string unit = rad ? "radians" : "degrees";
   switch (e.kind) {

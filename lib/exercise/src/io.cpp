@@ -160,7 +160,10 @@ Exercise readExercise(const json& j, std::size_t position, const std::string& so
   e.radians = r.boolean("radians", false);
   r.ignore("key");        // written by keyJson(); the key is always derived again
   r.ignore("statement");  // likewise
-  r.ignore("title");      // an optional title of the exercise, for people
+  if (const json* t = r.find("title")) {
+    if (!t->is_string()) r.fail("\"title\" must be a string");
+    e.title = t->get<std::string>();
+  }
   const auto sequence = [&] {
     try {
       return EulerSequence::parse(r.string("sequence", "an Euler sequence such as ZXZ or xyz"));
@@ -272,6 +275,7 @@ json exerciseJson(const Exercise& e) {
   json j;
   j["id"] = e.id;
   j["kind"] = kindName(e.kind);
+  if (!e.title.empty()) j["title"] = e.title;
   const auto vec3 = [](const Vec3& v) { return cleanArray({v.x, v.y, v.z}); };
   const auto q4 = [](const Quaternion& q) { return cleanArray({q.w, q.x, q.y, q.z}); };
   const auto m9 = [](const Mat3& m) {

@@ -62,6 +62,7 @@ struct Tolerances {
 /// One exercise. Only the parameters of its kind are used; the others keep their defaults.
 struct Exercise {
   std::string id;    // unique within a file: the CSV refers to it
+  std::string title; // optional, for people (the sheet shows it instead of the kind's title)
   Kind kind = Kind::AxisAngleToEuler;
   double points = 1.0;
   Tolerances tolerance;

@@ -48,7 +48,8 @@ std::string htmlFormula(std::string_view s) {
 std::string mdEscape(std::string_view s) {
   std::string out;
   for (char c : s) {
-    if (c == '*' || c == '_' || c == '`' || c == '|') out += '\\';
+    // Not '_': CommonMark never opens emphasis inside a word like R_z(α).
+    if (c == '*' || c == '`' || c == '|') out += '\\';
     out += c;
   }
   return out;

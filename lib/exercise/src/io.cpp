@@ -253,10 +253,11 @@ Exercise readExercise(const json& j, std::size_t position, const std::string& so
 }
 
 /// Values written back: a degree value like 80.00000000000001 (80 deg through radians) is
-/// written as 80, since it came from there; exact otherwise.
+/// written as 80, since it came from there: a value within a few ulps of a number with at most
+/// six decimals is written as that number; every other value exactly.
 double clean(double x) {
-  const double r = std::round(x * 1e9) / 1e9;
-  return std::abs(r - x) <= 1e-12 * std::max(1.0, std::abs(x)) ? r : x;
+  const double r = std::round(x * 1e6) / 1e6;
+  return std::abs(r - x) <= 1e-13 * std::max(1.0, std::abs(x)) ? r : x;
 }
 
 json cleanArray(const std::vector<double>& v) {

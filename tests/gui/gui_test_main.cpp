@@ -12,5 +12,7 @@ int main(int argc, char** argv) {
   rotlab::ui::VtkOpenGLWidget::installDefaultSurfaceFormat();
   QStandardPaths::setTestModeEnabled(true);  // never touch the user's settings
   QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("rotlab-tests"));
+  QApplication::setApplicationName(QStringLiteral("rotlab-gui-tests"));
   return RUN_ALL_TESTS();
 }

@@ -12,6 +12,8 @@
 #include "scene_render.hpp"
 
 #include <QDir>
+#include <QDockWidget>
+#include <QSettings>
 
 #include <gtest/gtest.h>
 
@@ -147,6 +149,28 @@ TEST_F(WindowTest, SpaceShortcutPlaysAndPauses) {
   window_->playAction()->trigger();
   EXPECT_FALSE(model_.isPlaying());
   EXPECT_EQ(window_->playAction()->shortcut(), QKeySequence(Qt::Key_Space));
+}
+
+TEST(WindowLayout, IsRememberedAcrossSessions) {
+  QSettings().clear();
+  RotationModel model;
+  {
+    MainWindow first(&model, /*remember_layout=*/true);
+    first.show();
+    auto* sphere = first.findChild<QDockWidget*>(QStringLiteral("pane_sphere"));
+    ASSERT_NE(sphere, nullptr);
+    sphere->hide();
+    first.resize(1111, 777);
+    ASSERT_TRUE(waitUntil([&] { return first.width() == 1111; }));
+    first.close();  // writes the settings
+  }
+  MainWindow second(&model, true);
+  second.show();
+  QCoreApplication::processEvents();
+  EXPECT_FALSE(second.findChild<QDockWidget*>(QStringLiteral("pane_sphere"))->isVisible());
+  EXPECT_TRUE(second.findChild<QDockWidget*>(QStringLiteral("pane_aircraft"))->isVisible());
+  EXPECT_EQ(second.width(), 1111);
+  QSettings().clear();
 }
 
 }  // namespace

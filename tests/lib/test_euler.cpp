@@ -83,6 +83,7 @@ TEST(EulerCompose, AllSequencesMatchIndependentEigenReference) {
       const EulerAnglesRad a{rng.uniform(-7, 7), rng.uniform(-7, 7), rng.uniform(-7, 7)};
       const Mat3 m = rotlab::eulerToMatrix(seq, a);
       EXPECT_LT(maxAbsDiff(m, eulerReference(seq, a)), 2e-15) << seq.name() << " " << str(a);
+      EXPECT_LT(maxAbsDiff(eulerReferenceFast(seq, a), eulerReference(seq, a)), 2e-15) << "the two references";
       const Quaternion q = rotlab::eulerToQuaternion(seq, a);
       EXPECT_NEAR(quatNorm(q), 1.0, 1e-15);
       EXPECT_LT(maxAbsDiffUpToSign(q, fromEigen(eulerReferenceQuat(seq, a))), 2e-15) << seq.name() << " " << str(a);

@@ -71,20 +71,23 @@ void checkAllRoundTrips(const Quaternion& q_in, const std::string& label) {
   for (const EulerSequence& seq : EulerSequence::all()) {
     for (int path = 0; path < 2; ++path) {
       const EulerSolution s = path == 0 ? rotlab::matrixToEuler(m, seq) : rotlab::quaternionToEuler(q, seq);
-      const std::string where = std::string(path == 0 ? "matrixToEuler " : "quaternionToEuler ") + seq.name() +
-                                " got " + str(s.angles_rad);
-      ASSERT_TRUE(inPrimaryRange(seq, s.angles_rad)) << where;
+      // built only when a check fails (gtest evaluates the streamed message lazily)
+      const auto where = [&] {
+        return std::string(path == 0 ? "matrixToEuler " : "quaternionToEuler ") + seq.name() + " got " +
+               str(s.angles_rad);
+      };
+      ASSERT_TRUE(inPrimaryRange(seq, s.angles_rad)) << where();
       const double allowed = kEuler + (s.gimbal_lock ? 2 * s.distance_from_singularity_rad : 0.0);
-      EXPECT_LT(maxAbsDiff(ref, eulerReference(seq, s.angles_rad)), allowed) << where;
-      EXPECT_LT(maxAbsDiffUpToSign(rotlab::eulerToQuaternion(seq, s.angles_rad), q), allowed) << where;
-      EXPECT_EQ(s.gimbal_lock, s.distance_from_singularity_rad <= rotlab::kGimbalToleranceRad) << where;
+      EXPECT_LT(maxAbsDiff(ref, eulerReferenceFast(seq, s.angles_rad)), allowed) << where();
+      EXPECT_LT(maxAbsDiffUpToSign(rotlab::eulerToQuaternion(seq, s.angles_rad), q), allowed) << where();
+      EXPECT_EQ(s.gimbal_lock, s.distance_from_singularity_rad <= rotlab::kGimbalToleranceRad) << where();
       if (s.gimbal_lock) {
-        EXPECT_EQ(s.angles_rad[2], 0.0) << where;
-        EXPECT_FALSE(s.alternative_rad.has_value()) << where;
+        EXPECT_EQ(s.angles_rad[2], 0.0) << where();
+        EXPECT_FALSE(s.alternative_rad.has_value()) << where();
       } else {
-        ASSERT_TRUE(s.alternative_rad.has_value()) << where;
-        EXPECT_LT(maxAbsDiff(ref, eulerReference(seq, *s.alternative_rad)), kEuler)
-            << where << " alternative " << str(*s.alternative_rad);
+        ASSERT_TRUE(s.alternative_rad.has_value()) << where();
+        EXPECT_LT(maxAbsDiff(ref, eulerReferenceFast(seq, *s.alternative_rad)), kEuler)
+            << where() << " alternative " << str(*s.alternative_rad);
       }
     }
     // matrix and quaternion paths agree where the angles are well conditioned

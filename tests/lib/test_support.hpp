@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -110,6 +111,36 @@ inline Eigen::Quaterniond eulerReferenceQuat(const rotlab::EulerSequence& seq, c
   const Eigen::Quaterniond q1(Eigen::AngleAxisd(ang[1], unitAxis(seq.axis(1))));
   const Eigen::Quaterniond q2(Eigen::AngleAxisd(ang[2], unitAxis(seq.axis(2))));
   return seq.isIntrinsic() ? Eigen::Quaterniond(q0 * q1 * q2) : Eigen::Quaterniond(q2 * q1 * q0);
+}
+
+/// The same reference written with plain arrays (eq. 3-5 by hand, no Eigen), for the big
+/// loops: Eigen in a Debug + sanitizer build is ~50x slower. Checked against eulerReference
+/// in test_euler.cpp.
+inline Eigen::Matrix3d eulerReferenceFast(const rotlab::EulerSequence& seq, const rotlab::EulerAnglesRad& ang) {
+  using M = std::array<std::array<double, 3>, 3>;
+  const auto basic = [](int axis, double t) {
+    const double c = std::cos(t), s = std::sin(t);
+    M m{};
+    const int i = (axis + 1) % 3, j = (axis + 2) % 3;  // the plane of rotation, cyclic order
+    m[static_cast<std::size_t>(axis)][static_cast<std::size_t>(axis)] = 1.0;
+    m[static_cast<std::size_t>(i)][static_cast<std::size_t>(i)] = c;
+    m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = -s;
+    m[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] = s;
+    m[static_cast<std::size_t>(j)][static_cast<std::size_t>(j)] = c;
+    return m;
+  };
+  const auto mul = [](const M& a, const M& b) {
+    M r{};
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+    return r;
+  };
+  const M r0 = basic(idx(seq.axis(0)), ang[0]), r1 = basic(idx(seq.axis(1)), ang[1]), r2 = basic(idx(seq.axis(2)), ang[2]);
+  const M r = seq.isIntrinsic() ? mul(mul(r0, r1), r2) : mul(mul(r2, r1), r0);
+  Eigen::Matrix3d e;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) e(i, j) = r[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+  return e;
 }
 
 /// Parity of the permutation (i, j, k) of (0, 1, 2): +1 cyclic (xyz, yzx, zxy), -1 otherwise.

@@ -177,7 +177,8 @@ std::string lowerExtension(const std::string& path) {
 std::vector<AircraftPart> buildAircraftParts() {
   const Rgb hull = {0.90, 0.91, 0.93};
   const Rgb surfaces = {0.62, 0.67, 0.74};
-  const Rgb fin = {0.85, 0.30, 0.12};  // a coloured tail: easy to tell up from down
+  // A coloured tail tells up from down; deep red, far in hue from the gimbal-lock orange.
+  const Rgb fin = {0.72, 0.10, 0.16};
   std::vector<AircraftPart> parts;
   parts.push_back({"fuselage", fuselage(), hull, 0.35});
   // Low wing with sweep, taper and 5 deg dihedral; span 0.96.

@@ -50,6 +50,23 @@ TEST(EigenCrossCheck, MatrixToQuaternion) {
   }
 }
 
+// Shepperd's method is stable at every angle: near 180 deg (where w -> 0 and a trace-based
+// formula divides by a tiny w) and near 0 the quaternion comes back to 2e-15 (a few ulps;
+// the conditioning of matrix -> quaternion is 1 everywhere).
+TEST(EigenCrossCheck, MatrixToQuaternionNear180AndNear0) {
+  TestRng rng(1006);
+  for (double off : {0.0, 1e-12, 1e-9, 1e-6, 1e-3}) {
+    for (double angle : {kPi - off, off, -(kPi - off)}) {
+      for (int n = 0; n < 200; ++n) {
+        const Quaternion q = Quaternion::fromAxisAngle(rng.direction(), angle);
+        const Eigen::Matrix3d m = toEigen(q).toRotationMatrix();
+        const Quaternion got = rotlab::matrixToQuaternion(fromEigen(m));
+        EXPECT_LT(maxAbsDiffUpToSign(got, q), 2e-15) << "angle " << angle << " " << str(q) << " got " << str(got);
+      }
+    }
+  }
+}
+
 // The Hamilton product against Eigen's operator*, non-unit quaternions: relative 1e-15.
 TEST(EigenCrossCheck, HamiltonProduct) {
   TestRng rng(1003);

@@ -42,7 +42,7 @@ Examples:
       the lecture's exercise: Euler angles of 80 deg about (1,1,1)/sqrt(3), all 24 conventions
   rotlab convert --axis-angle 1,1,1,80 --to euler:ZXZ,zyx --to quat
   rotlab convert --quat 0.766,0.371,0.371,0.371 --to matrix --to axis-angle
-  rotlab convert --euler ZYX,30,90,10 --to euler:ZYX        (a gimbal lock: yaw - roll is free)
+  rotlab convert --euler ZYX,30,90,10 --to euler:ZYX    (gimbal lock: only yaw - roll is fixed)
   rotlab convert --matrix 1,0,0,0,0,-1,0,1,0 --json
   rotlab convert --text "rotvec 0,0,1.5708 rad" --rad
   rotlab random --seed 1 --count 1000 | rotlab convert --batch - --to quat --to euler:ZXZ

@@ -180,6 +180,14 @@ TEST(ConvertGimbalLock, LockedSequenceReportsTheFreeCombination) {
   EXPECT_LT(maxAbsDiff(fromAnglesDeg("ZYX", zyx["angles"]), expected), 1e-12L);
   EXPECT_FALSE(json["euler"]["ZXZ"]["gimbal_lock"].get<bool>());
 
+  // In radians the free combination speaks radians too.
+  const Outcome rad = runRotlab({"convert", "--euler", "ZYX,0.5,1.5707963267948966,0.25", "--rad", "--to", "euler:ZYX", "--json"});
+  ASSERT_EQ(rad.exit_code, 0) << rad.err;
+  const auto rad_json = parseJson(rad.out)["euler"]["ZYX"];
+  EXPECT_TRUE(rad_json["gimbal_lock"].get<bool>());
+  EXPECT_NE(rad_json["free_combination"].get<std::string>().find("rad"), std::string::npos) << rad.out;
+  EXPECT_NEAR(rad_json["angles"][0].get<double>(), 0.25, 1e-9) << "yaw - roll = 0.5 - 0.25";
+
   const Outcome readable = runRotlab({"convert", "--euler", "ZYX,30,90,10", "--to", "euler:ZYX"});
   ASSERT_EQ(readable.exit_code, 0);
   EXPECT_NE(readable.out.find("gimbal lock"), std::string::npos) << readable.out;

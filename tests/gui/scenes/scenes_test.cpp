@@ -242,6 +242,9 @@ TEST(AircraftScene, LoadModelRefusesBadFilesClearlyAndKeepsTheModel) {
   expectLoadError(scene, writeTemp("empty.obj", "").string(), "empty");
   expectLoadError(scene, writeTemp("model.xyz", "1 2 3\n").string(), "unsupported");
   expectLoadError(scene, writeTemp("nofaces.obj", "# only a comment\nv 0 0 0\n").string(), "no surface");
+  expectLoadError(scene, writeTemp("garbage.stl", "this is not an STL file\n").string(), "no surface");
+  expectLoadError(scene, writeTemp("garbage.ply", "ply\nnonsense\n").string(), "no surface");
+  expectLoadError(scene, std::filesystem::temp_directory_path().string(), "not a regular file");
   EXPECT_EQ(scene.modelPath(), "");
 }
 

@@ -2,7 +2,11 @@
 
 #include "scenes/vtk_util.hpp"
 
+#include <vtkAbstractPolyDataReader.h>
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
 #include <vtkAssembly.h>
 #include <vtkCellArray.h>
 #include <vtkMatrix4x4.h>
@@ -219,28 +223,38 @@ vtkSmartPointer<vtkPolyData> readModelFile(const std::string& path) {
   if (!std::ifstream(path).good()) throw std::runtime_error("model file '" + path + "' cannot be read");
 
   const std::string ext = lowerExtension(path);
-  vtkSmartPointer<vtkPolyData> raw;
-  if (ext == ".obj") {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    r->Update();
-    raw = r->GetOutput();
-  } else if (ext == ".stl") {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    r->Update();
-    raw = r->GetOutput();
-  } else if (ext == ".ply") {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    r->Update();
-    raw = r->GetOutput();
-  } else {
+  vtkSmartPointer<vtkAbstractPolyDataReader> reader;
+  if (ext == ".obj") reader = vtkSmartPointer<vtkOBJReader>::New();
+  else if (ext == ".stl") reader = vtkSmartPointer<vtkSTLReader>::New();
+  else if (ext == ".ply") reader = vtkSmartPointer<vtkPLYReader>::New();
+  else
     throw std::runtime_error("model file '" + path + "' has an unsupported type '" + ext +
                              "' (expected .obj, .stl or .ply)");
+  reader->SetFileName(path.c_str());
+  // The reader's own complaint goes into our message instead of VTK's log on stderr.
+  std::string reader_message;
+  auto catcher = vtkSmartPointer<vtkCallbackCommand>::New();
+  catcher->SetClientData(&reader_message);
+  catcher->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
+    auto* text = static_cast<std::string*>(client);
+    if (text->empty() && call != nullptr) *text = static_cast<const char*>(call);
+  });
+  for (vtkObject* o : std::initializer_list<vtkObject*>{reader, reader->GetExecutive()}) {
+    o->AddObserver(vtkCommand::ErrorEvent, catcher);
+    o->AddObserver(vtkCommand::WarningEvent, catcher);
   }
-  if (raw == nullptr || raw->GetNumberOfPoints() == 0 || raw->GetNumberOfPolys() == 0)
-    throw std::runtime_error("model file '" + path + "' contains no surface (no points or faces could be read)");
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> raw = reader->GetOutput();
+  if (raw == nullptr || raw->GetNumberOfPoints() == 0 || raw->GetNumberOfPolys() == 0) {
+    // VTK's text is "ERROR: In <file>, line <n>\nvtkSTLReader (0x...): <what>\n": keep <what>.
+    std::string detail;
+    if (const auto colon = reader_message.find("): "); colon != std::string::npos) {
+      detail = reader_message.substr(colon + 3);
+      detail = detail.substr(0, detail.find('\n'));
+    }
+    throw std::runtime_error("model file '" + path + "' contains no surface (no points or faces could be read" +
+                             (detail.empty() ? std::string(")") : "; the reader said: " + detail + ")"));
+  }
 
   double b[6];
   raw->GetBounds(b);

@@ -141,21 +141,22 @@ class GimbalScene final : public Scene {
   void update(const ViewState& state) override {
     // The angles as edited, unless they do not describe the current rotation (then the
     // library's extraction, primary branch).
-    EulerAnglesRad angles = state.euler_angles_rad;
-    const bool finite = std::isfinite(angles[0]) && std::isfinite(angles[1]) && std::isfinite(angles[2]);
-    if (!finite || !Rotation::fromEuler(state.sequence, angles).isApprox(state.rotation, 1e-6))
-      angles = state.rotation.euler(state.sequence).angles_rad;
+    EulerAnglesRad edited_rad = state.euler_angles_rad;
+    const bool finite = std::isfinite(edited_rad[0]) && std::isfinite(edited_rad[1]) && std::isfinite(edited_rad[2]);
+    if (!finite || !Rotation::fromEuler(state.sequence, edited_rad).isApprox(state.rotation, 1e-6))
+      edited_rad = state.rotation.euler(state.sequence).angles_rad;
 
     // An extrinsic sequence abc is drawn as its intrinsic equivalent CBA with the angles
     // reversed (euler.hpp): a gimbal is a chain of moving axes.
     const EulerSequence seq = state.sequence.isIntrinsic() ? state.sequence : state.sequence.reversedKind();
-    const EulerAnglesRad a = state.sequence.isIntrinsic() ? angles : EulerAnglesRad{angles[2], angles[1], angles[0]};
+    const EulerAnglesRad intrinsic_rad =
+        state.sequence.isIntrinsic() ? edited_rad : EulerAnglesRad{edited_rad[2], edited_rad[1], edited_rad[0]};
     const std::array<Axis, 3> axis = {seq.axis(0), seq.axis(1), seq.axis(2)};
 
     // Frames: the fixed frame, then each ring's frame after its own rotation.
     std::array<Mat3, 4> frame;
     frame[0] = Mat3(1.0);
-    for (std::size_t k = 0; k < 3; ++k) frame[k + 1] = frame[k] * basicRotation(axis[k], a[k]);
+    for (std::size_t k = 0; k < 3; ++k) frame[k + 1] = frame[k] * basicRotation(axis[k], intrinsic_rad[k]);
 
     const bool lock = state.gimbal_near_lock;
     // Ring planes: outer (A, B), middle (B, C), inner (C, the axis other than B and C).
@@ -187,7 +188,7 @@ class GimbalScene final : public Scene {
       text += ' ';
       text += axisLetter(axis[k]);
       text += ": ";
-      text += formatDeg(a[k]);
+      text += formatDeg(intrinsic_rad[k]);
       labels_[k]->SetInput(text.c_str());
       labels_[k]->GetTextProperty()->SetColor(highlighted ? kGimbalLockHighlightRgb[0] : kTextRgb[0],
                                               highlighted ? kGimbalLockHighlightRgb[1] : kTextRgb[1],
@@ -195,13 +196,14 @@ class GimbalScene final : public Scene {
     }
     aircraft_.setPose(frame[3], kAircraftScale);
 
-    const std::string intrinsic_angles = concat({formatDeg(a[0]), ", ", formatDeg(a[1]), ", ", formatDeg(a[2])});
+    const std::string intrinsic_angles =
+        concat({formatDeg(intrinsic_rad[0]), ", ", formatDeg(intrinsic_rad[1]), ", ", formatDeg(intrinsic_rad[2])});
     std::string text;
     if (state.sequence.isIntrinsic()) {
       text = concat({"Euler gimbals: ", seq.description(), "\nangles ", intrinsic_angles});
     } else {
-      text = concat({"Euler gimbals: ", state.sequence.description(), "\n", formatDeg(angles[0]), ", ",
-                     formatDeg(angles[1]), ", ", formatDeg(angles[2]), ", drawn as its equivalent\n",
+      text = concat({"Euler gimbals: ", state.sequence.description(), "\n", formatDeg(edited_rad[0]), ", ",
+                     formatDeg(edited_rad[1]), ", ", formatDeg(edited_rad[2]), ", drawn as its equivalent\n",
                      seq.description(), " ", intrinsic_angles, " (angles reversed)"});
     }
     text += "\nouter ring: 1st rotation; inner: the aircraft";
@@ -211,14 +213,15 @@ class GimbalScene final : public Scene {
     if (lock) {
       const auto singular = seq.singularMiddleAnglesRad();
       // The nearest singular value, comparing angles modulo 360 deg (an edited 270 is -90).
-      const double nearest = std::abs(wrapToPi(a[1] - singular[0])) < std::abs(wrapToPi(a[1] - singular[1]))
+      const double middle_rad = intrinsic_rad[1];
+      const double nearest = std::abs(wrapToPi(middle_rad - singular[0])) < std::abs(wrapToPi(middle_rad - singular[1]))
                                  ? singular[0]
                                  : singular[1];
       const std::string within = state.gimbal_warning_band_rad > 0.0
                                      ? concat({"within ", formatDeg(state.gimbal_warning_band_rad), " of "})
                                      : std::string("near ");
       const std::string n =
-          concat({"GIMBAL LOCK: middle angle ", formatDeg(a[1]), " (", within, formatDeg(nearest, 0), ")\nouter ",
+          concat({"GIMBAL LOCK: middle angle ", formatDeg(middle_rad), " (", within, formatDeg(nearest, 0), ")\nouter ",
                   std::string(1, axisLetter(axis[0])), " and inner ", std::string(1, axisLetter(axis[2])),
                   " rings turn about one axis:\na degree of freedom is lost"});
       notice_->SetInput(n.c_str());

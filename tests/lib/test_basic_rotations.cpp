@@ -212,6 +212,18 @@ TEST(NearestRotation, ArbitraryMatricesMatchSvdWithDetFix) {
   EXPECT_GT(negative_det, 50);  // the loop did exercise the det fix
 }
 
+// "Works for any finite matrix": a rotation scaled by 1e300 (or 1e-300) has the rotation as
+// its orthogonal polar factor; the result must be that rotation, finite, not an overflowed
+// 4x4 eigenproblem.
+TEST(NearestRotation, HugeAndTinyFiniteMatrices) {
+  const Mat3 r = rotlab::rotationZ(0.3) * rotlab::rotationX(-1.2);
+  for (double scale : {1e300, 1e-300}) {
+    const rotlab::NearestRotation nr = rotlab::nearestRotation(scale * r);
+    EXPECT_TRUE(nr.quaternion.isFinite()) << scale;
+    EXPECT_LT(maxAbsDiff(nr.rotation, r), 1e-14) << scale;
+  }
+}
+
 TEST(NearestRotation, ExactRotationIsAFixedPoint) {
   const Mat3 r = rotlab::rotationZ(1.0) * rotlab::rotationY(-0.5);
   const rotlab::NearestRotation nr = rotlab::nearestRotation(r);

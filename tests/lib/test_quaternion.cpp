@@ -147,6 +147,34 @@ TEST(QuaternionBasics, Eq29to31_ConjugateNormInverse) {
   EXPECT_THROW(Quaternion::fromWxyz(std::numeric_limits<double>::quiet_NaN(), 0, 0, 0).normalized(), rotlab::InputError);
 }
 
+// n(q), q / n(q) and q^-1 for components near the ends of the double range: the quaternion
+// is finite and non-zero, so it has a direction and an inverse (eq. 30-31; quaternion.hpp
+// refuses only zero or non-finite input), and where n(q) and q^-1 are representable they must
+// come out right. A naive sqrt(w^2 + ...) or a multiplication by 1/n overflows to inf or
+// underflows to 0 there. Relative 1e-15, or 1e-13 for subnormal inputs (about 44 bits).
+TEST(QuaternionBasics, Eq30to31_NoOverflowOrUnderflow) {
+  for (double scale : {1e308, 1e300, 1e200, 1e-200, 1e-300, 1e-310}) {
+    const double rel = scale < 1e-307 ? 1e-13 : 1e-15;
+    const Quaternion q = Quaternion::fromWxyz(scale, -scale, scale, scale);
+    if (scale < 1e308) {  // 2e308 is not a double
+      EXPECT_NEAR(q.norm() / scale, 2.0, 2 * rel) << scale;
+    }
+    const Quaternion u = q.normalized();
+    EXPECT_LT(maxAbsDiffSigned(u, Quaternion::fromWxyz(0.5, -0.5, 0.5, 0.5)), rel) << scale << " " << str(u);
+    const rotlab::Rotation r = rotlab::Rotation::fromQuaternion(Quaternion::fromWxyz(0, 0, -scale, 0));
+    EXPECT_LT(maxAbsDiffSigned(r.quaternion(), Quaternion::fromWxyz(0, 0, 1, 0)), rel) << scale << " " << str(r.quaternion());
+    if (scale <= 1e200 && scale >= 1e-200) {  // q^-1 = q* / n^2 = (1, 1, -1, -1) / (4 scale)
+      try {
+        const Quaternion inv = q.inverse();
+        const double e = 0.25 / scale;
+        EXPECT_LT(maxAbsDiffSigned(inv, Quaternion::fromWxyz(e, e, -e, -e)), rel * e) << scale << " " << str(inv);
+      } catch (const rotlab::InputError& err) {
+        ADD_FAILURE() << "inverse of " << str(q) << " threw: " << err.what();
+      }
+    }
+  }
+}
+
 // ---- the "Quaternions - Rules" slide, one test per rule ----
 
 TEST(QuaternionRules, ConjugateOfConjugate) {  // (q*)* = q

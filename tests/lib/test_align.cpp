@@ -109,6 +109,16 @@ TEST(RotationBetween, NearlyAntiparallelAndNearlyParallelAccurate) {
   }
 }
 
+// Lengths are ignored, even at the ends of the double range: 90 deg about z.
+TEST(RotationBetween, ExtremeLengths) {
+  const Quaternion expected = Quaternion::fromAxisAngle({0, 0, 1}, kPi / 2);
+  for (double s : {1e-310, 1e-200, 1e200, 1e308}) {
+    EXPECT_LT(maxAbsDiffUpToSign(rotlab::rotationBetween({s, 0, 0}, {0, 1, 0}), expected), 1e-15) << s;
+    EXPECT_LT(maxAbsDiffUpToSign(rotlab::rotationBetween({1, 0, 0}, {0, s, 0}), expected), 1e-15) << s;
+    EXPECT_LT(maxAbsDiffUpToSign(rotlab::rotationBetween({s, 0, 0}, {0, s, 0}), expected), 1e-15) << s;
+  }
+}
+
 TEST(RotationBetween, ZeroOrNonFiniteThrows) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(rotlab::rotationBetween({0, 0, 0}, {1, 0, 0}), rotlab::InputError);

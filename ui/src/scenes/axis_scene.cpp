@@ -175,8 +175,8 @@ class AxisScene final : public Scene {
   TubeLine circle_{0.006, {0.75, 0.75, 0.78}, 0.6};
   TubeLine traced_{0.016, kPathRgb};
   TubeLine angle_arc_{0.012, kPathRgb};
-  TubeLine start_spoke_{0.005, {0.85, 0.85, 0.85}, 0.8};
-  TubeLine end_spoke_{0.005, kRotationAxisRgb, 0.8};
+  TubeLine start_spoke_{0.005, {0.85, 0.85, 0.85}};
+  TubeLine end_spoke_{0.005, kRotationAxisRgb};
   vtkSmartPointer<vtkTextActor> caption_ = makeCaption(Corner::TopLeft, kTextRgb, 13);
   vtkSmartPointer<vtkTextActor> notice_ = makeCaption(Corner::TopLeft, kTextRgb, 18, true);
   FontScaler fonts_{renderer_};

@@ -175,6 +175,7 @@ class SphereScene final : public Scene {
     });
     sync_tag_ = renderer_->GetActiveCamera()->AddObserver(vtkCommand::ModifiedEvent, sync);
     inset_->SetUseFXAA(true);
+    inset_->InteractiveOff();  // mouse drags over the inset turn the main view (and so both)
     auto ball = makeActor(nullptr, {0.6, 0.65, 0.8}, 0.12, 0.0);
     ball->GetMapper()->SetInputConnection(sphereSource(1.0, 40)->GetOutputPort());
     inset_->AddActor(ball);

@@ -67,8 +67,8 @@ TEST(Exercise, CyclicSymmetryOfTheAxis) {
   }
 }
 
-// The issue quotes "euler ZXZ 70.85,63.31,-19.15" as the exercise's kind of answer; our own
-// extraction of the exercise matrix agrees to the two decimals shown... if it is the answer.
+// The issue's example "euler ZXZ 70.85,63.31,-19.15" is the exercise's ZXZ answer rounded to
+// two decimals: our own extraction gives (70.848, 63.314, -19.152) deg, and so does the library.
 TEST(Exercise, IssueExampleValuesMatchOwnExtraction) {
   const EulerAnglesRad own = ownExtraction(exerciseMatrix(), EulerSequence::parse("ZXZ"));
   const double a = own[0] * 180 / kPi, b = own[1] * 180 / kPi, c = own[2] * 180 / kPi;

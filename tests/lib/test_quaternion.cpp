@@ -198,8 +198,8 @@ TEST(QuaternionRules, ConjugateOfProduct) {  // (qp)* = p* q*
   for (int n = 0; n < kSamples; ++n) {
     const Quaternion q = rng.anyQuaternion(), p = rng.anyQuaternion();
     EXPECT_LT(maxAbsDiffSigned((q * p).conjugate(), p.conjugate() * q.conjugate()), tol(quatNorm(q) * quatNorm(p)));
-    // and NOT q* p* in general (the order matters)
   }
+  // and not q* p* in general: the order matters
   const Quaternion i = Quaternion::fromWxyz(0, 1, 0, 0), j = Quaternion::fromWxyz(0, 0, 1, 0);
   EXPECT_FALSE((i * j).conjugate() == i.conjugate() * j.conjugate());
 }

@@ -51,8 +51,8 @@ TEST(RandomRotations, UniformitySanity) {
   EXPECT_NEAR(sum[0] / kN, 4 / (3 * kPi), 5 * sd_absw * se);
   for (int i = 1; i < 4; ++i) EXPECT_NEAR(sum[i] / kN, 0.0, 5 * sd_c * se) << "component " << i;
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(sum2[i] / kN, 0.25, 5 * sd_c2 * se) << "component " << i;
-  // E[theta] and sd from the Haar density (1 - cos t)/pi on [0, pi]:
-  // E[theta] = pi/2 + 2/pi; E[theta^2] = pi^2/3 + 4/pi*... integrated numerically here.
+  // Mean and sd of theta from the Haar density (1 - cos t)/pi on [0, pi], by midpoint
+  // quadrature; the mean is checked against its closed form pi/2 + 2/pi.
   double m1 = 0, m2 = 0;
   const int kSteps = 100000;
   for (int k = 0; k < kSteps; ++k) {

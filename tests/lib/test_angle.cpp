@@ -33,6 +33,24 @@ TEST(Angles, WrapToPi) {
   EXPECT_NEAR(rotlab::wrapToPi(2 * kPi + 0.5), 0.5, 1e-15);
 }
 
+// Around every k pi (k = -6..6), a few ulps either side: the result is in (-pi, pi] and
+// differs from the input by a multiple of 2 pi: exactly the remainder modulo the double 2 pi
+// (std::remainder is exact), with -pi mapped to +pi.
+TEST(Angles, WrapToPiAtPeriodBoundaries) {
+  for (int k = -6; k <= 6; ++k) {
+    double a = k * kPi;
+    for (int step = 0; step < 4; ++step) a = std::nextafter(a, -1e9);
+    for (int step = 0; step < 9; ++step, a = std::nextafter(a, 1e9)) {
+      const double w = rotlab::wrapToPi(a);
+      EXPECT_GT(w, -kPi) << k << " " << a;
+      EXPECT_LE(w, kPi) << k << " " << a;
+      double r = std::remainder(a, 2 * kPi);
+      if (r <= -kPi) r += 2 * kPi;
+      EXPECT_EQ(w, r) << "k=" << k << " a=" << a;
+    }
+  }
+}
+
 // wrapTo180: exact remainder in degrees (540 -> 180 exactly, -180 -> 180).
 TEST(Angles, WrapTo180) {
   EXPECT_EQ(rotlab::wrapTo180(540.0), 180.0);

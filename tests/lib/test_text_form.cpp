@@ -87,6 +87,22 @@ TEST(TextForm, ParsesEachForm) {
   EXPECT_TRUE(rotlab::parseRotation("quat 1 0 0 0").rotation.isApprox(rotlab::Rotation::identity()));
 }
 
+// A subnormal but non-zero quaternion is a valid input (any non-zero finite quaternion,
+// rotation.hpp): the identity, not a NaN rotation.
+TEST(TextForm, TinyQuaternionIsIdentityNotNaN) {
+  for (const char* text : {"quat 1e-320,0,0,0", "quat -1e-320,0,0,0", "quat 1e-310,1e-310,1e-310,1e-310"}) {
+    try {
+      const Quaternion q = rotlab::parseRotation(text).rotation.quaternion();
+      EXPECT_TRUE(q.isFinite()) << text << " gave " << str(q);
+      EXPECT_NEAR(quatNorm(q), 1.0, 1e-12) << text << " gave " << str(q);
+    } catch (const rotlab::InputError& e) {
+      ADD_FAILURE() << text << " refused: " << e.what();
+    }
+  }
+  const Quaternion q = rotlab::parseRotation("quat 1e-320,0,0,0").rotation.quaternion();
+  EXPECT_LT(maxAbsDiffUpToSign(q, Quaternion::identity()), 1e-15) << str(q);
+}
+
 TEST(TextForm, FormKeywords) {
   EXPECT_EQ(rotlab::formKeyword(RotationForm::AxisAngle), "axis-angle");
   EXPECT_EQ(rotlab::formKeyword(RotationForm::Quaternion), "quat");
@@ -223,6 +239,50 @@ TEST(TextForm, BadInputNamesTheToken) {
   expectRejected("identity 1", {"1"});
   expectRejected("axis-angle 1,1,1 80 rad rad", {"rad"});
   expectRejected("axis-angle 1,1,1 80 furlongs", {"furlongs"});
+}
+
+// Random texts from a vocabulary of keywords, sequences, numbers good and bad, units and
+// separators: each either parses to a finite unit quaternion or throws InputError with a
+// non-empty message; nothing else (no other exception, no NaN rotation).
+TEST(TextForm, RandomTextsParseOrThrowInputError) {
+  const std::vector<std::string> vocab = {"axis-angle", "quat", "euler", "matrix", "rotvec", "identity", "ZXZ", "xyz",
+                                          "ZZX", "rad", "deg", "0", "1", "-1", "0.5", "80", "1e-320", "1e308", "-0",
+                                          "nan", "inf", "abc", ",", " ", ",,", "1e999", "+", "-", ".", "3.", "1,1,1"};
+  TestRng rng(79);
+  int parsed = 0;
+  for (int n = 0; n < 20000; ++n) {
+    std::string text;
+    if (n % 2 == 0) {  // well-formed shape: keyword, the right count of numbers from a mixed bag
+      const std::vector<std::string> numbers = {"0", "1", "-1", "0.5", "80", "-0", "1e-320", "1e-200", "1e308", "3."};
+      const char* kw[] = {"axis-angle", "quat", "euler ZXZ", "euler yxz", "matrix", "rotvec"};
+      const int counts[] = {4, 4, 3, 3, 9, 3};
+      const int f = static_cast<int>(rng.uniform(0, 6)) % 6;
+      text = kw[f];
+      for (int i = 0; i < counts[f]; ++i)
+        text += (i == 0 ? " " : ",") + numbers[static_cast<std::size_t>(rng.uniform(0, 10)) % numbers.size()];
+      if (rng.unit() < 0.3) text += " rad";
+    }
+    const int words = n % 2 == 0 ? 0 : 1 + static_cast<int>(rng.uniform(0, 12));
+    for (int w = 0; w < words; ++w) {
+      // start with a keyword most of the time, so that the forms themselves get exercised
+      const std::size_t pick = (w == 0 && rng.unit() < 0.8) ? static_cast<std::size_t>(rng.uniform(0, 6))
+                                                            : static_cast<std::size_t>(rng.uniform(0, vocab.size()));
+      text += vocab[std::min(pick, vocab.size() - 1)];
+      text += rng.unit() < 0.5 ? " " : ",";
+    }
+    try {
+      const ParsedRotation p = rotlab::parseRotation(text);
+      const Quaternion q = p.rotation.quaternion();
+      ASSERT_TRUE(q.isFinite()) << "'" << text << "' gave " << str(q);
+      ASSERT_NEAR(quatNorm(q), 1.0, 1e-12) << "'" << text << "'";
+      ++parsed;
+    } catch (const rotlab::InputError& e) {
+      ASSERT_GT(std::string(e.what()).size(), 10u) << "'" << text << "'";
+    } catch (const std::exception& e) {
+      FAIL() << "'" << text << "' threw a non-InputError: " << e.what();
+    }
+  }
+  EXPECT_GT(parsed, 100);  // the vocabulary does produce valid texts too
 }
 
 TEST(TextForm, ParseNumberErrors) {

@@ -10,10 +10,14 @@
 #include "pane_widget.hpp"
 #include "rotation_model.hpp"
 #include "scene_render.hpp"
+#include "text_input.hpp"
 
+#include <QApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QLineEdit>
 #include <QSettings>
+#include <QKeyEvent>
 
 #include <gtest/gtest.h>
 
@@ -149,6 +153,19 @@ TEST_F(WindowTest, SpaceShortcutPlaysAndPauses) {
   window_->playAction()->trigger();
   EXPECT_FALSE(model_.isPlaying());
   EXPECT_EQ(window_->playAction()->shortcut(), QKeySequence(Qt::Key_Space));
+
+  // Qt fires a shortcut unless the focus widget claims the key through a ShortcutOverride
+  // event. (Real key presses cannot be tested here: without a window manager, Xvfb never
+  // activates the window.) The text line must claim Space, so typing "axis-angle 1,1,1 80"
+  // works; a pane must not, so Space plays while the mouse is in a pane.
+  QKeyEvent override_in_line(QEvent::ShortcutOverride, Qt::Key_Space, Qt::NoModifier, QStringLiteral(" "));
+  override_in_line.ignore();
+  QApplication::sendEvent(window_->textInput()->lineEdit(), &override_in_line);
+  EXPECT_TRUE(override_in_line.isAccepted());
+  QKeyEvent override_in_pane(QEvent::ShortcutOverride, Qt::Key_Space, Qt::NoModifier, QStringLiteral(" "));
+  override_in_pane.ignore();
+  QApplication::sendEvent(window_->pane(PaneKind::Aircraft)->view(), &override_in_pane);
+  EXPECT_FALSE(override_in_pane.isAccepted());
 }
 
 TEST(WindowLayout, IsRememberedAcrossSessions) {

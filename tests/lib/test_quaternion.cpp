@@ -175,6 +175,44 @@ TEST(QuaternionBasics, Eq30to31_NoOverflowOrUnderflow) {
   }
 }
 
+// Every function documented to normalize a non-unit quaternion first gives the same answer
+// for s q as for q, also for s near the ends of the double range (s q finite and non-zero).
+TEST(QuaternionBasics, NormalizingFunctionsAtExtremeScales) {
+  TestRng rng(31);
+  for (double scale : {1e308, 1e-310}) {
+    for (int n = 0; n < 20; ++n) {
+      const Quaternion q = rng.unitQuaternion(), p = rng.unitQuaternion();
+      const Quaternion sq = scale * q;
+      ASSERT_TRUE(sq.isFinite());
+      const double rel = scale < 1e-307 ? 1e-12 : 1e-14;  // subnormal inputs carry ~44 bits
+      // each check on its own, so that a throw in one does not hide the others
+      const auto guard = [&](const char* what, const auto& check) {
+        try {
+          check();
+        } catch (const rotlab::InputError& e) {
+          ADD_FAILURE() << what << " at scale " << scale << " threw: " << e.what();
+        }
+      };
+      guard("quaternionToMatrix", [&] {
+        EXPECT_LT(maxAbsDiff(rotlab::quaternionToMatrix(sq), rotlab::quaternionToMatrix(q)), rel) << scale;
+      });
+      guard("quaternionToEuler", [&] {
+        const rotlab::EulerSequence seq = rotlab::EulerSequence::parse("ZYX");
+        const auto a = rotlab::quaternionToEuler(sq, seq).angles_rad, b = rotlab::quaternionToEuler(q, seq).angles_rad;
+        EXPECT_LT(std::max({std::abs(angleDiff(a[0], b[0])), std::abs(a[1] - b[1]), std::abs(angleDiff(a[2], b[2]))}), 1e-9)
+            << scale << " " << str(a);
+      });
+      guard("slerp", [&] { EXPECT_LT(maxAbsDiffUpToSign(rotlab::slerp(sq, p, 0.3), rotlab::slerp(q, p, 0.3)), rel) << scale; });
+      guard("slerpLecture", [&] {
+        EXPECT_LT(maxAbsDiffUpToSign(rotlab::slerpLecture(sq, p, 0.3), rotlab::slerpLecture(q, p, 0.3)), rel) << scale;
+      });
+      guard("Rotation::fromQuaternion", [&] {
+        EXPECT_LT(maxAbsDiffUpToSign(rotlab::Rotation::fromQuaternion(sq).quaternion(), q), rel) << scale;
+      });
+    }
+  }
+}
+
 // ---- the "Quaternions - Rules" slide, one test per rule ----
 
 TEST(QuaternionRules, ConjugateOfConjugate) {  // (q*)* = q

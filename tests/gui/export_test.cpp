@@ -3,12 +3,15 @@
 // video; every file complete and nothing left behind in the folder.
 #include "gui_test_support.hpp"
 
+#include "export_dialog.hpp"
 #include "exporter.hpp"
 #include "keyframe_panel.hpp"
 #include "main_window.hpp"
 #include "rotation_model.hpp"
 
+#include <QComboBox>
 #include <QDir>
+#include <QLineEdit>
 #include <QFile>
 #include <QTemporaryDir>
 
@@ -148,6 +151,36 @@ TEST_F(ExportTest, BadRequestsAreRefused) {
   r.path = dir_.filePath("no/such/dir/x.png");
   EXPECT_THROW(exporter().run(r), std::runtime_error);
   EXPECT_TRUE(filesInDir().isEmpty());
+}
+
+TEST_F(ExportTest, DialogDefaultsToThePaneSizeAndKeepsTheExtensionInStep) {
+  std::vector<std::pair<PaneKind, QSize>> sizes{{PaneKind::Aircraft, QSize(500, 400)}, {PaneKind::Sphere, QSize(300, 200)}};
+  ExportDialog dialog(QSize(1200, 800), sizes, /*has_animation=*/true, window_.get());
+  ExportRequest r = dialog.request();
+  ASSERT_TRUE(r.pane.has_value());
+  EXPECT_EQ(*r.pane, PaneKind::Aircraft);
+  EXPECT_EQ(r.render.width_px, 500);
+  EXPECT_EQ(r.render.height_px, 400);
+  EXPECT_EQ(r.format, ExportFormat::Png);
+  EXPECT_TRUE(r.path.endsWith(".png"));
+  auto* format = dialog.findChildren<QComboBox*>().at(1);
+  format->setCurrentIndex(format->findData(static_cast<int>(ExportFormat::OggTheora)));
+  r = dialog.request();
+  EXPECT_EQ(r.format, ExportFormat::OggTheora);
+  EXPECT_TRUE(r.path.endsWith(".ogv"));
+  auto* target = dialog.findChildren<QComboBox*>().at(0);
+  target->setCurrentIndex(1);  // the sphere pane
+  EXPECT_EQ(dialog.request().render.width_px, 300);
+  target->setCurrentIndex(target->count() - 1);  // the whole window: PNG only
+  r = dialog.request();
+  EXPECT_TRUE(r.whole_window);
+  EXPECT_EQ(r.format, ExportFormat::Png);
+  if (const QString keep = qEnvironmentVariable("ROTLAB_GUI_PNG_DIR"); !keep.isEmpty()) {
+    target->setCurrentIndex(0);
+    dialog.show();
+    QCoreApplication::processEvents();
+    dialog.grab().save(QDir(keep).filePath("export_dialog.png"));
+  }
 }
 
 }  // namespace

@@ -18,6 +18,13 @@ add_executable(rotlab
 )
 target_link_libraries(rotlab PRIVATE rotlab::core CLI11::CLI11 nlohmann_json::nlohmann_json rotlab_warnings)
 target_compile_definitions(rotlab PRIVATE ROTLAB_VERSION="${PROJECT_VERSION}")
+# The exercise commands of issue 4 (exercise new|solve|sheet, check, grade), written by the
+# exercise engine's side on top of rotlab::exercise_io.
+if(TARGET rotlab::exercise_io)
+  target_sources(rotlab PRIVATE exercise/exercise_commands.cpp)
+  target_link_libraries(rotlab PRIVATE rotlab::exercise_io)
+  target_compile_definitions(rotlab PRIVATE ROTLAB_WITH_EXERCISES=1)
+endif()
 # rotlab-gui is placed in the same folder: `rotlab gui` / `rotlab render` look for it there.
 set_target_properties(rotlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 install(TARGETS rotlab RUNTIME DESTINATION bin)

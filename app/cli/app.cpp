@@ -1,6 +1,9 @@
 // The rotlab command: the subcommands, the top-level help, and CLI11's errors as UsageError.
 #include "cli.hpp"
 #include "commands.hpp"
+#ifdef ROTLAB_WITH_EXERCISES
+#include "exercise/exercise_commands.hpp"
+#endif
 
 #include <CLI/CLI.hpp>
 
@@ -33,7 +36,8 @@ Examples:
   rotlab render --help          (pictures without a window)
 
 Run `rotlab SUBCOMMAND --help` for each subcommand's options and examples.
-Exit status: 0 success, 2 bad input (a message on stderr names the problem), 1 internal error.)";
+Exit status: 0 success, 2 bad input (a message on stderr names the problem), 1 internal error
+(except `rotlab check`: 1 = a wrong answer).)";
 
 bool looksLikeNegativeNumber(const std::string& arg) {
   return arg.size() > 1 && arg[0] == '-' && (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.');
@@ -73,7 +77,6 @@ int run(int argc, char** argv) {
                "rotlab"};
   app.set_version_flag("--version", "rotlab " ROTLAB_VERSION);
   app.require_subcommand(1);
-  app.footer(kFooter);
   std::vector<std::pair<CLI::App*, Runner>> commands;
   const auto add = [&](const char* name, const char* description, Runner (*declare)(CLI::App&)) {
     CLI::App* sub = app.add_subcommand(name, description);
@@ -85,9 +88,13 @@ int run(int argc, char** argv) {
   add("align", "The minimal rotation taking one vector onto another", addAlign);
   add("compose", "Apply rotations one after another (left to right)", addCompose);
   add("random", "Uniform random rotations from a seed", addRandom);
+#ifdef ROTLAB_WITH_EXERCISES
+  for (auto& command : addExerciseCommands(app)) commands.push_back(std::move(command));
+#endif
   // Handed over to rotlab-gui before parsing (see above); declared here for the help.
   app.add_subcommand("gui", "Open the interactive explorer (runs rotlab-gui ARGS...)");
   app.add_subcommand("render", "Render pictures without a window (runs rotlab-gui --render ARGS...)");
+  app.footer(kFooter);  // after the subcommands, which would otherwise inherit it
 
   if (args.empty()) {
     std::fputs(app.help().c_str(), stderr);
@@ -97,8 +104,9 @@ int run(int argc, char** argv) {
     const bool known = std::any_of(commands.begin(), commands.end(),
                                    [&](const auto& command) { return command.first->get_name() == args[0]; });
     if (!known) {
-      throw UsageError("unknown subcommand '" + args[0] +
-                       "' (expected convert, slerp, align, compose, random, gui or render; see `rotlab --help`)");
+      std::string names;
+      for (const auto& command : commands) names += command.first->get_name() + ", ";
+      throw UsageError("unknown subcommand '" + args[0] + "' (expected " + names + "gui or render; see `rotlab --help`)");
     }
   }
   std::vector<std::string> reversed = joinNegativeNumbers(args);

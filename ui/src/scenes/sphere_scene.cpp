@@ -235,7 +235,7 @@ class SphereScene final : public Scene {
     camera->SetPosition(position.x, position.y, position.z);
     camera->SetViewUp(0.0, 0.0, 1.0);
     camera->SetViewAngle(30.0);
-    camera->SetWindowCenter(0.38, 0.0);
+    camera->SetWindowCenter(0.38, 0.08);  // also a little down, clear of the caption
     renderer_->ResetCameraClippingRange(-1.5, 1.5, -1.5, 1.5, -1.5, 1.5);
     syncInsetCamera();
   }
@@ -282,12 +282,14 @@ class SphereScene final : public Scene {
     q_dot_.set({q.vector()});
     minus_q_dot_.set({-q.vector()});
     setLabelPosition(q_label_, q.vector() + Vec3(0.0, 0.0, 0.13));
-    setLabelPosition(minus_q_label_, -q.vector() + Vec3(0.0, 0.0, 0.13));
+    // Below its dot: at w = +-1 (the identity) q and -q both sit at the centre.
+    setLabelPosition(minus_q_label_, -q.vector() - Vec3(0.0, 0.0, 0.13));
 
     const char* traced_names[] = {"nose (body x)", "body y axis", "body z axis"};
     std::string text = concat({"Sphere: the ", traced_names[static_cast<int>(state.traced_body_axis)]});
-    text += animated ? concat({"\nalong ", std::to_string(keys.size()), " keyframes"})
-                     : std::string("\nfrom the start to now (no keyframes)");
+    if (animated) text += concat({"\nalong ", std::to_string(keys.size()), " keyframes"});
+    else if (state.keyframes.empty()) text += "\nfrom the start to now (no keyframes)";
+    else text += "\nfrom the keyframe to now (add one more to animate)";
     text += "\nmarks at equal time steps";
     caption_->SetInput(text.c_str());
   }

@@ -2,10 +2,16 @@
 # headless machine) each test runs under its own `xvfb-run -a`. Total time is kept well under
 # three minutes on two cores with Mesa's software renderer.
 find_program(XVFB_RUN xvfb-run)
-set(ROTLAB_GUI_TEST_LAUNCHER "")
-if("$ENV{DISPLAY}" STREQUAL "" AND XVFB_RUN)
-  set(ROTLAB_GUI_TEST_LAUNCHER ${XVFB_RUN} -a -s "-screen 0 1600x1200x24")
-endif()
+# `xvfb-run -a` takes the first free display from its start number on; tests that start at the
+# same moment (ctest -j) could race for one number, so each test starts from its own (-n).
+set(ROTLAB_GUI_DISPLAY 120)
+macro(rotlab_next_launcher)
+  set(ROTLAB_GUI_TEST_LAUNCHER "")
+  if("$ENV{DISPLAY}" STREQUAL "" AND XVFB_RUN)
+    set(ROTLAB_GUI_TEST_LAUNCHER ${XVFB_RUN} -a -n ${ROTLAB_GUI_DISPLAY} -s "-screen 0 1600x1200x24")
+  endif()
+  math(EXPR ROTLAB_GUI_DISPLAY "${ROTLAB_GUI_DISPLAY} + 3")
+endmacro()
 
 # --- widget, model and export tests (one executable, run in groups) ------------------------
 add_executable(test_gui_app
@@ -22,11 +28,12 @@ target_compile_definitions(test_gui_app PRIVATE
   ROTLAB_GUI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(test_gui_app rotlab-gui)
 
-function(rotlab_gui_test name filter timeout_s)
+macro(rotlab_gui_test name filter timeout_s)
+  rotlab_next_launcher()
   add_test(NAME ${name} COMMAND ${ROTLAB_GUI_TEST_LAUNCHER} $<TARGET_FILE:test_gui_app> --gtest_filter=${filter})
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
-endfunction()
+endmacro()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
 rotlab_gui_test(gui_model "Model*:KeyframeFile*" 60)
 rotlab_gui_test(gui_editors "Editors*" 60)
@@ -39,13 +46,14 @@ rotlab_gui_test(gui_command_line "CommandLine*" 120)
 # of the pixels may differ by more than 40 (of 255) in a channel (see ui/src/image_compare.hpp).
 # A missing reference is written from the render and the test fails: look at the new image,
 # and commit it if it is right (as F3D does).
-function(rotlab_render_test name)
+macro(rotlab_render_test name)
+  rotlab_next_launcher()
   add_test(NAME gui_render_${name}
     COMMAND ${ROTLAB_GUI_TEST_LAUNCHER} $<TARGET_FILE:rotlab-gui> --render ${ARGN} --size 480x360
             --out ${CMAKE_CURRENT_BINARY_DIR}/render_${name}.png
             --reference ${CMAKE_CURRENT_SOURCE_DIR}/references/${name}.png)
   set_tests_properties(gui_render_${name} PROPERTIES LABELS gui TIMEOUT 60)
-endfunction()
+endmacro()
 rotlab_render_test(aircraft --pane aircraft --rotation "euler ZYX 30,20,10")
 rotlab_render_test(gimbal_lock --pane gimbal --rotation "euler ZYX 30,90,20")
 rotlab_render_test(gimbal_free --pane gimbal --rotation "euler ZXZ 40,50,30")

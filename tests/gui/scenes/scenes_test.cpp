@@ -9,7 +9,14 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkAssembly.h>
 #include <vtkCamera.h>
+#include <vtkMapper.h>
+#include <vtkPolyData.h>
+#include <vtkTubeFilter.h>
+#include <vtkProp3DCollection.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
@@ -27,6 +34,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <stdexcept>
 
 namespace rotlab::ui {
@@ -420,6 +428,52 @@ TEST(SphereScene, WithoutKeyframesTracesFromStartToCurrent) {
   EXPECT_GT(im.count(red), 100);
   // Halfway along slerp the nose points at 45 deg in the x-y plane (the radius 1.0 trace).
   EXPECT_TRUE(near(im, renderer.project(Vec3(std::sqrt(0.5), std::sqrt(0.5), 0.0)), 3, red));
+}
+
+// Every mesh of more than `min_points` points the renderer draws, with its modification time.
+void collectMeshes(vtkProp3D* prop, vtkIdType min_points, std::map<vtkDataSet*, vtkMTimeType>& out) {
+  if (auto* assembly = vtkAssembly::SafeDownCast(prop)) {
+    vtkProp3DCollection* parts = assembly->GetParts();
+    parts->InitTraversal();
+    for (vtkProp3D* p = parts->GetNextProp3D(); p != nullptr; p = parts->GetNextProp3D()) collectMeshes(p, min_points, out);
+  } else if (auto* actor = vtkActor::SafeDownCast(prop); actor != nullptr && actor->GetMapper() != nullptr) {
+    // Tubes around polylines are the small, per-update geometry the scenes may rebuild.
+    if (vtkTubeFilter::SafeDownCast(actor->GetMapper()->GetInputAlgorithm()) != nullptr) return;
+    if (auto* data = actor->GetMapper()->GetInput(); data != nullptr && data->GetNumberOfPoints() > min_points)
+      out[data] = data->GetMTime();
+  }
+}
+
+std::map<vtkDataSet*, vtkMTimeType> bigMeshes(Scene& scene) {
+  std::map<vtkDataSet*, vtkMTimeType> out;
+  std::vector<vtkRenderer*> renderers = scene.insetRenderers();
+  renderers.push_back(scene.renderer());
+  for (vtkRenderer* r : renderers) {
+    vtkPropCollection* props = r->GetViewProps();
+    props->InitTraversal();
+    for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp())
+      if (auto* p3 = vtkProp3D::SafeDownCast(p)) collectMeshes(p3, 100, out);
+  }
+  return out;
+}
+
+TEST(Scenes, UpdatesNeverRebuildTheBigMeshes) {
+  // update() runs on every slider move: it may change matrices and small polylines only.
+  for (PaneKind k : {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere}) {
+    auto scene = makeScene(k);
+    Renderer renderer(*scene);
+    ViewState s = sphereState({InterpolationMethod::Slerp, InterpolationMethod::Squad});
+    renderer.render(s, "meshes_before");
+    const auto before = bigMeshes(*scene);
+    EXPECT_FALSE(before.empty()) << scene->title();
+    for (int i = 1; i <= 5; ++i) {
+      s.rotation = Rotation::fromAxisAngle({1.0, -1.0, 2.0}, degToRad(30.0 * i));
+      s.euler_angles_rad = s.rotation.euler(s.sequence).angles_rad;
+      s.animation_u = 0.3 * i;
+      renderer.render(s, "meshes_after");
+    }
+    EXPECT_EQ(bigMeshes(*scene), before) << scene->title();
+  }
 }
 
 TEST(Scenes, EveryKindRendersAndHasATitle) {

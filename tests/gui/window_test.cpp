@@ -17,7 +17,10 @@
 #include <QDockWidget>
 #include <QLineEdit>
 #include <QSettings>
+#include <QFile>
 #include <QKeyEvent>
+#include <QMessageBox>
+#include <QTemporaryDir>
 
 #include <gtest/gtest.h>
 
@@ -166,6 +169,29 @@ TEST_F(WindowTest, SpaceShortcutPlaysAndPauses) {
   override_in_pane.ignore();
   QApplication::sendEvent(window_->pane(PaneKind::Aircraft)->view(), &override_in_pane);
   EXPECT_FALSE(override_in_pane.isAccepted());
+}
+
+TEST_F(WindowTest, UserModelLoadsAndBadFilesAreRefused) {
+  QTemporaryDir dir;
+  // A tetrahedron-ish wedge, nose +x: clearly not the built-in aircraft.
+  const QString obj = dir.filePath("wedge.obj");
+  {
+    QFile f(obj);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("v 1 0 0\nv -1 0.8 0\nv -1 -0.8 0\nv -1 0 0.6\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n");
+  }
+  const QImage builtin = grab(PaneKind::Aircraft);
+  EXPECT_TRUE(window_->loadAircraftModel(obj));
+  const QImage wedge = grab(PaneKind::Aircraft);
+  keep(wedge, "aircraft_user_model");
+  EXPECT_GT(changedFraction(builtin, wedge), 0.005);
+  // A missing file: refused with a message, the wedge stays, nothing crashes.
+  EXPECT_FALSE(window_->loadAircraftModel(dir.filePath("missing.stl")));
+  EXPECT_LT(changedFraction(wedge, grab(PaneKind::Aircraft)), 0.001);
+  auto* box = window_->findChild<QMessageBox*>(QStringLiteral("warningBox"));
+  ASSERT_NE(box, nullptr);
+  EXPECT_TRUE(box->text().contains("missing.stl"));
+  box->close();
 }
 
 TEST(WindowLayout, IsRememberedAcrossSessions) {

@@ -295,6 +295,15 @@ void MainWindow::refreshStatus() {
 
 void MainWindow::showStatus(const QString& message) { statusBar()->showMessage(message, kStatusTimeoutMs); }
 
+void MainWindow::warn(const QString& title, const QString& message) {
+  showStatus(title + QStringLiteral(": ") + message);
+  // Window-modal but not blocking: the caller returns at once (and tests are not stopped).
+  auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setObjectName(QStringLiteral("warningBox"));
+  box->open();
+}
+
 bool MainWindow::loadAircraftModel(const QString& path) {
   try {
     aircraft_scene_->loadModel(path.toStdString());
@@ -303,8 +312,7 @@ bool MainWindow::loadAircraftModel(const QString& path) {
     showStatus(tr("Model loaded: %1").arg(path));
     return true;
   } catch (const std::exception& e) {
-    showStatus(tr("Model not loaded: %1").arg(QString::fromStdString(e.what())));
-    QMessageBox::warning(this, tr("Model not loaded"), QString::fromStdString(e.what()));
+    warn(tr("Model not loaded"), QString::fromStdString(e.what()));
     return false;
   }
 }
@@ -323,8 +331,7 @@ void MainWindow::showExportDialog() {
                                    : tr("Exported %1 files: %2 \u2026 %3").arg(written.size()).arg(written.front(), written.back()));
   } catch (const std::exception& e) {
     QApplication::restoreOverrideCursor();
-    showStatus(tr("Export failed: %1").arg(QString::fromStdString(e.what())));
-    QMessageBox::warning(this, tr("Export failed"), QString::fromStdString(e.what()));
+    warn(tr("Export failed"), QString::fromStdString(e.what()));
   }
 }
 

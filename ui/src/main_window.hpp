@@ -64,6 +64,7 @@ class MainWindow : public QMainWindow {
   void showQuickHelp();
   void refreshStatus();
   void showStatus(const QString& message);
+  void warn(const QString& title, const QString& message);
 
   RotationModel* model_;
   bool remember_layout_;

@@ -291,6 +291,23 @@ TEST(EulerGimbalLock, NearLockAllSequences) {
   }
 }
 
+// The free-combination text: "alpha + gamma = 42 deg" style, the number the first angle in
+// degrees with the requested decimals.
+TEST(EulerGimbalLock, FreeCombinationText) {
+  const EulerSolution s = rotlab::matrixToEuler(fromEigen(eulerReference(EulerSequence::parse("ZXZ"), {0.5, 0.0, 0.233})),
+                                                EulerSequence::parse("ZXZ"));
+  ASSERT_TRUE(s.gimbal_lock);
+  const std::string text = s.freeCombinationText(6);
+  const std::size_t eq = text.find('=');
+  ASSERT_NE(eq, std::string::npos) << text;
+  EXPECT_NE(text.find("alpha + gamma"), std::string::npos) << text;
+  const double value_deg = std::strtod(text.c_str() + eq + 1, nullptr);
+  EXPECT_NEAR(value_deg, 0.733 * 180 / kPi, 1e-6) << text;  // 0.5 + 0.233 rad = 41.998 deg
+  EXPECT_NE(text.find("deg"), std::string::npos) << text;
+  const std::string two = s.freeCombinationText(2);
+  EXPECT_NE(two.find("42.00"), std::string::npos) << two;
+}
+
 // A caller-chosen tolerance: 1e-6 rad from lock is locked with tolerance 1e-5, not with 1e-7.
 TEST(EulerGimbalLock, ToleranceParameter) {
   for (const EulerSequence& seq : all24()) {

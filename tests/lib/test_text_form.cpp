@@ -301,4 +301,17 @@ TEST(TextForm, ParseNumberErrors) {
   EXPECT_EQ(rotlab::parseNumber("+7", "x"), 7.0);
 }
 
+// A matrix typed with 7 decimals is a rotation within 1e-6 (accepted, then projected onto
+// SO(3)); with 3 decimals it is not (refused, the message says why).
+TEST(TextForm, MatrixToleranceAsTyped) {
+  const double c = std::cos(deg(30)), s = std::sin(deg(30));
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "matrix %.7f,%.7f,0,%.7f,%.7f,0,0,0,1", c, -s, s, c);
+  const ParsedRotation p = rotlab::parseRotation(buf);
+  EXPECT_LT(rotlab::orthogonalityError(p.rotation.matrix()), 1e-15) << buf;
+  EXPECT_LT(maxAbsDiff(p.rotation.matrix(), Eigen::AngleAxisd(deg(30), Eigen::Vector3d::UnitZ()).toRotationMatrix()), 1e-7);
+  std::snprintf(buf, sizeof buf, "matrix %.3f,%.3f,0,%.3f,%.3f,0,0,0,1", c, -s, s, c);
+  expectRejected(buf, {"rotation"});
+}
+
 }  // namespace

@@ -217,10 +217,12 @@ TEST(ExerciseChecker, ClassificationWords) {
     if (orthogonal && own::det(m) > 0) {
       expectCorrect(e, "yes");
       expectCorrect(e, "Rotation");
+      expectCorrect(e, "SO(3)");
       expectDiagnosis(e, "no", Mistake::RotationRejected);
     } else if (orthogonal) {
       expectCorrect(e, "no");
       expectCorrect(e, "reflection");
+      expectCorrect(e, "O(3)");
       expectDiagnosis(e, "yes", Mistake::ReflectionTakenForRotation);
     } else {
       expectCorrect(e, "no");

@@ -94,6 +94,13 @@ std::string normalizeUnicode(std::string_view text) {
   };
   replaceAll("\xE2\x88\x92", "-");     // − MINUS SIGN
   replaceAll("\xC2\xB0", " deg ");     // ° DEGREE SIGN
+  // "SO(3)" and "O(3)" as one word (parentheses separate numbers otherwise).
+  for (const char* group : {"SO(3)", "so(3)", "O(3)", "o(3)"}) {
+    std::string word(group);
+    word.erase(std::remove(word.begin(), word.end(), '('), word.end());
+    word.erase(std::remove(word.begin(), word.end(), ')'), word.end());
+    replaceAll(group, word);
+  }
   return s;
 }
 
@@ -430,9 +437,13 @@ Verdict checkMatrix(const Exercise& e, const Key& key, const ParsedAnswer& a) {
   std::vector<Candidate> c;
   // A calculator in the other mode reads the angle's number in the other unit.
   const double other_unit = e.radians ? kPi / 180.0 : 180.0 / kPi;
+  // The candidates run after the branches below: everything their lambdas use by reference
+  // lives at function scope.
+  const EulerSequence seq = e.sequence;
+  const EulerAnglesRad ang = e.angles_rad;
+  const Axis axis = e.basic_axis;
+  const double angle_rad = e.angle_rad;
   if (e.kind == Kind::EulerToMatrix) {
-    const EulerSequence seq = e.sequence;
-    const EulerAnglesRad ang = e.angles_rad;
     const EulerSequence swapped = otherKind(seq);
     c.push_back({Mistake::IntrinsicExtrinsicSwapped,
                  "you multiplied " + sequenceFormula(swapped) + " (" + swapped.description() + "); " + seq.name() +
@@ -469,8 +480,6 @@ Verdict checkMatrix(const Exercise& e, const Key& key, const ParsedAnswer& a) {
                  [&, mixed] { return matches(eulerToMatrix(seq, mixed)); }});
     c.push_back(signMagnitudes(x, key.values, tol, "check each −sin against eq. (3)-(5)"));
   } else {
-    const Axis axis = e.basic_axis;
-    const double angle_rad = e.angle_rad;
     const std::string where = axis == Axis::Y ? "in R_y the −sin φ is in row 3, column 1 (eq. (4))"
                                               : std::string("in R_") + axisLetter(axis) + " the −sin φ is in row " +
                                                     (axis == Axis::X ? "2, column 3 (eq. (3))" : "1, column 2 (eq. (5))");
@@ -543,19 +552,19 @@ Verdict checkRotationQuaternion(const Exercise& e, const Key& key, const ParsedA
                  e.radians ? "φ is in radians but your calculator was in degree mode"
                            : "φ is in degrees but your calculator was in radian mode",
                  [&, n, mixed] { return matches(Quaternion::fromAxisAngle(n, mixed)); }});
-  } else {  // slerp
+  } else {  // slerp (the lambdas take what they need by value: they run after this block)
     const Quaternion q0 = e.q.normalized(), q1 = e.p.normalized();
     const ShortestPath asked = e.shortest ? ShortestPath::Yes : ShortestPath::No;
     c.push_back({Mistake::InterpolationDirection,
                  "you interpolated from q₁ at t = 0 (the lecture's s(q1, q2, t) of eq. (40) starts at q2): this is the value at 1 − t",
-                 [&, q0, q1] { return matches(slerp(q0, q1, 1.0 - e.t, asked)); }});
+                 [&, q0, q1, asked] { return matches(slerp(q0, q1, 1.0 - e.t, asked)); }});
     c.push_back({Mistake::LongArc,
                  e.shortest ? "q₀ · q₁ < 0: negate q₁ first, otherwise slerp takes the longer arc"
                             : "the exercise asks for the arc from q₀ to q₁ exactly as given, without negating q₁",
                  [&, q0, q1] { return dot(q0, q1) < 0 && matches(slerp(q0, q1, e.t, e.shortest ? ShortestPath::No : ShortestPath::Yes)); }});
     c.push_back({Mistake::NlerpInsteadOfSlerp,
                  "you interpolated linearly and normalized (nlerp): slerp moves at constant angular speed, (sin((1−t)Ω) q₀ + sin(tΩ) q₁)/sin Ω",
-                 [&, q0, q1] { return matches(nlerp(q0, q1, e.t, asked)); }});
+                 [&, q0, q1, asked] { return matches(nlerp(q0, q1, e.t, asked)); }});
   }
   c.push_back(signMagnitudes(x, key.values, tol, "check the signs of the vector part"));
   v.diagnosis = firstMatch(c);
@@ -815,8 +824,8 @@ Verdict checkClassification(const Exercise& e, const Key& key, const ParsedAnswe
     throw AnswerError("expected one word: rotation, reflection, not-orthogonal (or yes / no)");
   const std::string& w = a.keyword;
   enum class Claim { Rotation, Reflection, NotRotation, NotOrthogonal } claim;
-  if (w == "yes" || w == "rotation" || w == "so3" || w == "so(3)" || w == "proper") claim = Claim::Rotation;
-  else if (w == "reflection" || w == "o3" || w == "o(3)" || w == "improper") claim = Claim::Reflection;
+  if (w == "yes" || w == "rotation" || w == "so3" || w == "proper") claim = Claim::Rotation;
+  else if (w == "reflection" || w == "o3" || w == "improper") claim = Claim::Reflection;
   else if (w == "no") claim = Claim::NotRotation;
   else if (w == "not-orthogonal" || w == "non-orthogonal" || w == "notorthogonal" || w == "neither" || w == "none") claim = Claim::NotOrthogonal;
   else throw AnswerError("unknown word '" + w + "'; expected rotation, reflection, not-orthogonal, yes or no");

@@ -98,6 +98,20 @@ void fillEuler(Key& key, const EulerSolution& sol, bool radians, const char* fir
   key.text = "euler " + sol.sequence.name() + " " + join(key.values, 6, ",") + (radians ? " rad" : "");
 }
 
+void setMatrix(Key& key, const Mat3& m, const Rotation& r) {
+  key.shape = AnswerShape::Matrix;
+  key.values = rowsOf(m);
+  key.rotation = r;
+  key.text = "matrix " + join(key.values, 6, ",");
+}
+
+void setQuaternion(Key& key, const Quaternion& q, AnswerShape shape) {
+  key.shape = shape;
+  key.values = wxyz(q);
+  key.rotation = Rotation::fromQuaternion(q);  // a rotation: q and -q alike
+  key.text = quatKeyText(q);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -239,10 +253,7 @@ Key solve(const Exercise& e) {
       break;
     }
     case Kind::EulerToMatrix: {
-      key.shape = AnswerShape::Matrix;
-      key.values = rowsOf(eulerToMatrix(e.sequence, e.angles_rad));
-      key.rotation = Rotation::fromEuler(e.sequence, e.angles_rad);
-      key.text = "matrix " + join(key.values, 6, ",");
+      setMatrix(key, eulerToMatrix(e.sequence, e.angles_rad), Rotation::fromEuler(e.sequence, e.angles_rad));
       break;
     }
     case Kind::MatrixToHeadPitchRoll: {
@@ -252,20 +263,13 @@ Key solve(const Exercise& e) {
       break;
     }
     case Kind::BasicRotation: {
-      key.shape = AnswerShape::Matrix;
-      key.values = rowsOf(basicRotation(e.basic_axis, e.angle_rad));
-      key.rotation = Rotation::fromBasic(e.basic_axis, e.angle_rad);
-      key.text = "matrix " + join(key.values, 6, ",");
+      setMatrix(key, basicRotation(e.basic_axis, e.angle_rad), Rotation::fromBasic(e.basic_axis, e.angle_rad));
       break;
     }
     case Kind::AxisAngleToQuaternion: {
       // Eq. (34) as written: (cos(φ/2), sin(φ/2) r); for φ > 180° that has w < 0, which is as
       // correct as its negative (both are accepted).
-      const Quaternion q = Quaternion::fromAxisAngle(e.axis, e.angle_rad);
-      key.shape = AnswerShape::Quaternion;
-      key.values = wxyz(q);
-      key.rotation = Rotation::fromQuaternion(q);
-      key.text = quatKeyText(q);
+      setQuaternion(key, Quaternion::fromAxisAngle(e.axis, e.angle_rad), AnswerShape::Quaternion);
       break;
     }
     case Kind::QuaternionAlgebra: {
@@ -281,7 +285,7 @@ Key solve(const Exercise& e) {
           key.text = num(e.q.norm(), 6);
           return key;
       }
-      key.values = wxyz(result);
+      key.values = wxyz(result);  // algebra, not a rotation: no key.rotation
       key.text = quatKeyText(result);
       break;
     }
@@ -295,27 +299,16 @@ Key solve(const Exercise& e) {
     case Kind::Compose: {
       const Rotation a = parseRotation(e.first_text).rotation;
       const Rotation b = parseRotation(e.second_text).rotation;
-      const Rotation r = b * a;  // first A, then B = B A (eq. 38)
-      key.shape = AnswerShape::Rotation;
-      key.rotation = r;
-      key.values = wxyz(r.quaternion());
-      key.text = quatKeyText(r.quaternion());
+      setQuaternion(key, (b * a).quaternion(), AnswerShape::Rotation);  // first A, then B = B A (eq. 38)
       break;
     }
     case Kind::VectorOntoVector: {
-      const Rotation r = Rotation::fromQuaternion(rotationBetween(e.vector, e.vector_to));
-      key.shape = AnswerShape::Rotation;
-      key.rotation = r;
-      key.values = wxyz(r.quaternion());
-      key.text = quatKeyText(r.quaternion());
+      setQuaternion(key, Rotation::fromQuaternion(rotationBetween(e.vector, e.vector_to)).quaternion(), AnswerShape::Rotation);
       break;
     }
     case Kind::Slerp: {
-      const Quaternion q = slerp(e.q.normalized(), e.p.normalized(), e.t, e.shortest ? ShortestPath::Yes : ShortestPath::No);
-      key.shape = AnswerShape::Quaternion;
-      key.values = wxyz(q);
-      key.rotation = Rotation::fromQuaternion(q);
-      key.text = quatKeyText(q);
+      setQuaternion(key, slerp(e.q.normalized(), e.p.normalized(), e.t, e.shortest ? ShortestPath::Yes : ShortestPath::No),
+                    AnswerShape::Quaternion);
       break;
     }
     case Kind::IsRotation: {

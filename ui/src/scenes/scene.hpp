@@ -9,8 +9,9 @@
 //
 // Hosting a scene: add renderer() to a vtkRenderWindow, then every insetRenderers() entry
 // (each has its own viewport, drawn over the main one in the order given), e.g. with
-// addSceneToWindow(). All renderers of one scene share one camera, so mouse interaction in
-// any of them turns the whole picture.
+// addSceneToWindow(). Insets follow the main camera's direction (an observer copies it) and
+// are not interactive, so mouse interaction anywhere in the pane turns the main view. Texts
+// scale with the pane's logical height (pixels * 72 / window DPI).
 
 #include "scenes/view_state.hpp"
 
@@ -48,8 +49,10 @@ class Scene {
   virtual ~Scene();
   /// The main renderer (full viewport). The scene keeps ownership.
   virtual vtkRenderer* renderer() const = 0;
-  /// Extra renderers with their own small viewports (the sphere scene's S^3 inset); empty
-  /// for most scenes. Add them to the same window after renderer().
+  /// Extra renderers with their own small viewports (the sphere scene's S^3 inset, bottom
+  /// right, viewport (0.64, 0) - (1, 0.5)); empty for most scenes. Add them to the same
+  /// window after renderer(); a caller tiling several scenes maps these viewports into the
+  /// scene's cell.
   virtual std::vector<vtkRenderer*> insetRenderers() const { return {}; }
   /// Shows the state: called on every change, cheap (matrices and small polylines only).
   virtual void update(const ViewState& state) = 0;

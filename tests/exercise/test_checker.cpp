@@ -112,6 +112,8 @@ TEST(ExerciseChecker, EulerAnswersInEveryCorrectForm) {
         unicode += std::string(i ? ", " : "") + (a[i] < 0 ? "\xE2\x88\x92" : "") + buf + "\xC2\xB0";
       }
       expectCorrect(e, unicode);
+      // Labelled values.
+      expectCorrect(e, "a = " + text({a[0]}, 4) + ", b = " + text({a[1]}, 4) + ", c = " + text({a[2]}, 4));
       if (!key.gimbal_lock) {
         // The other branch, computed here: proper Euler (a+180, -b, c+180), Tait-Bryan (a+180, 180-b, c+180).
         const std::vector<double> other{a[0] + 180, seq.isProperEuler() ? -a[1] : 180 - a[1], a[2] - 180};
@@ -204,6 +206,7 @@ TEST(ExerciseChecker, AnyRightHandedOrthonormalCompletionIsCorrect) {
     const own::V3 s = own::rotate(own::fromAxisAngle(r, own::rad(33.0)), s0);  // another s perpendicular to r
     const own::V3 t = own::cross(r, s);
     expectCorrect(e, text(s, 6) + "; " + text(t, 6));
+    expectCorrect(e, "s = (" + text(s, 6) + "), t = (" + text(t, 6) + ")");
   }
 }
 

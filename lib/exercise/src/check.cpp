@@ -112,10 +112,15 @@ ParsedAnswer readAnswer(std::string_view raw) {
     return std::isspace(static_cast<unsigned char>(c)) || c == ',' || c == ';' || c == '(' || c == ')' || c == '[' ||
            c == ']' || c == '{' || c == '}' || c == '=';
   };
+  // A word written before '=' is a label ("h = 40, p = 25, r = -15", "s = (...), t = (...)"):
+  // dropped, so that only the values remain.
   for (char c : text) {
     if (separator(c)) {
       if (!current.empty()) tokens.push_back(current);
       current.clear();
+      if (c == '=' && !tokens.empty() &&
+          !(std::isdigit(static_cast<unsigned char>(tokens.back()[0])) || tokens.back()[0] == '-' || tokens.back()[0] == '.'))
+        tokens.pop_back();
     } else {
       current += c;
     }

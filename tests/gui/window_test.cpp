@@ -20,6 +20,8 @@
 #include <QFile>
 #include <QKeyEvent>
 #include <QMessageBox>
+#include <QMouseEvent>
+#include <QWheelEvent>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -192,6 +194,33 @@ TEST_F(WindowTest, UserModelLoadsAndBadFilesAreRefused) {
   ASSERT_NE(box, nullptr);
   EXPECT_TRUE(box->text().contains("missing.stl"));
   box->close();
+}
+
+TEST_F(WindowTest, MouseTurnsAndZoomsTheViewAndResetRestoresIt) {
+  model_.applyPreset(Preset::Eighty_deg_about_111);  // an axis, an arc, a circle to look at
+  PaneWidget* pane = window_->pane(PaneKind::Axis);
+  VtkOpenGLWidget* view = pane->view();
+  const QImage start = grab(PaneKind::Axis);
+  const QPointF centre(view->width() / 2.0, view->height() / 2.0);
+  auto send_mouse = [&](QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons) {
+    QMouseEvent event(type, at, view->mapToGlobal(at), button, buttons, Qt::NoModifier);
+    QApplication::sendEvent(view, &event);
+  };
+  // A left drag: the trackball turns the camera.
+  send_mouse(QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 1; i <= 10; ++i)
+    send_mouse(QEvent::MouseMove, centre + QPointF(8.0 * i, 3.0 * i), Qt::NoButton, Qt::LeftButton);
+  send_mouse(QEvent::MouseButtonRelease, centre + QPointF(80, 30), Qt::LeftButton, Qt::NoButton);
+  const QImage turned = grab(PaneKind::Axis);
+  EXPECT_GT(changedFraction(start, turned), 0.01);
+  // The wheel zooms.
+  QWheelEvent wheel(centre, view->mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                    Qt::NoScrollPhase, false);
+  QApplication::sendEvent(view, &wheel);
+  EXPECT_GT(changedFraction(turned, grab(PaneKind::Axis)), 0.01);
+  // Reset view: the scene's default camera again.
+  pane->resetCamera();
+  EXPECT_LT(changedFraction(start, grab(PaneKind::Axis)), 0.002);
 }
 
 TEST(WindowLayout, IsRememberedAcrossSessions) {

@@ -117,7 +117,11 @@ NearestRotation nearestRotation(const Mat3& m) {
   // tr(R(q)^T M) = q^T K q for the active rotation matrix R(q) of a unit quaternion, so the
   // rotation nearest to M in the Frobenius norm (maximal tr(R^T M)) is the dominant
   // eigenvector of K (Horn 1987, Bar-Itzhack 2000). Order (w, x, y, z).
-  const auto e = [&](int i, int j) { return at(m, i, j); };
+  // The polar factor is scale invariant: work on m / max|m_ij| so K cannot overflow.
+  double scale = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) scale = std::max(scale, std::abs(at(m, i, j)));
+  const auto e = [&](int i, int j) { return scale > 0.0 ? at(m, i, j) / scale : 0.0; };
   const std::array<std::array<double, 4>, 4> k = {{
       {e(0, 0) + e(1, 1) + e(2, 2), e(2, 1) - e(1, 2), e(0, 2) - e(2, 0), e(1, 0) - e(0, 1)},
       {e(2, 1) - e(1, 2), e(0, 0) - e(1, 1) - e(2, 2), e(0, 1) + e(1, 0), e(0, 2) + e(2, 0)},
@@ -131,13 +135,15 @@ NearestRotation nearestRotation(const Mat3& m) {
   NearestRotation result;
   result.quaternion = q;
   result.rotation = quaternionToMatrix(q);
+  // ||m - R||_F, scaled like the hypotenuse so that huge entries do not overflow early.
+  const double dscale = std::max(scale, 1.0);
   double d2 = 0.0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      const double d = e(i, j) - at(result.rotation, i, j);
+      const double d = (at(m, i, j) - at(result.rotation, i, j)) / dscale;
       d2 += d * d;
     }
-  result.distance_frobenius = std::sqrt(d2);
+  result.distance_frobenius = dscale * std::sqrt(d2);
   result.input_orthogonality_error = orthogonalityError(m);
   result.input_determinant = determinant(m);
   return result;
@@ -145,11 +151,13 @@ NearestRotation nearestRotation(const Mat3& m) {
 
 Mat3 quaternionToMatrix(const Quaternion& q) {
   if (!q.isFinite()) throw InputError("quaternion has a NaN or infinite component");
+  // s = 2 / n(q)^2 makes the formula right for non-unit quaternions too; at the ends of the
+  // double range (where n^2 over- or underflows) normalize robustly first.
   const double n2 = q.squaredNorm();
-  if (!(n2 > 0.0)) throw InputError("the zero quaternion is not a rotation");
-  // s = 2 / n(q)^2 makes the formula exact for non-unit quaternions too.
-  const double s = 2.0 / n2;
-  const double w = q.w, x = q.x, y = q.y, z = q.z;
+  const bool in_range = n2 > 0x1p-900 && n2 < 0x1p900;
+  const Quaternion u = in_range ? q : q.normalized();  // throws for the zero quaternion
+  const double s = in_range ? 2.0 / n2 : 2.0;
+  const double w = u.w, x = u.x, y = u.y, z = u.z;
   return matrixFromRows({1.0 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y),
                          s * (x * y + w * z), 1.0 - s * (x * x + z * z), s * (y * z - w * x),
                          s * (x * z - w * y), s * (y * z + w * x), 1.0 - s * (x * x + y * y)});

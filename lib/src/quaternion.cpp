@@ -56,19 +56,41 @@ double Quaternion::norm() const {
   return m * std::sqrt(a * a + b * b + c * c + d * d);
 }
 
+namespace {
+// Squared norms in this range can be formed directly: no overflow, no underflow.
+bool squaresSafe(double n2) { return n2 > 0x1p-900 && n2 < 0x1p900; }
+double largestMagnitude(const Quaternion& q) {
+  return std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+}
+}  // namespace
+
 Quaternion Quaternion::inverse() const {
   if (!isFinite()) throw InputError("quaternion " + describe(*this) + " has a NaN or infinite component");
   const double n2 = squaredNorm();
-  if (!(n2 > 0.0)) throw InputError("the zero quaternion has no inverse");
-  return conjugate() * (1.0 / n2);  // eq. (31)
+  if (squaresSafe(n2)) return conjugate() * (1.0 / n2);  // eq. (31)
+  // At the ends of the double range: q^-1 = (q/m)* / (m n(q/m)^2), every step in range.
+  const double m = largestMagnitude(*this);
+  if (!(m > 0.0)) throw InputError("the zero quaternion has no inverse");
+  const Quaternion scaled = (*this) * (1.0 / m);
+  const Quaternion c = scaled.conjugate();
+  const double d = m * scaled.squaredNorm();
+  return {c.w / d, c.x / d, c.y / d, c.z / d};
 }
 
 Quaternion Quaternion::normalized() const {
   if (!isFinite()) throw InputError("quaternion " + describe(*this) + " has a NaN or infinite component");
-  const double n = norm();
-  if (!(n > 0.0)) throw InputError("the zero quaternion is not a rotation; expected a non-zero quaternion");
-  const double inv = 1.0 / n;
-  return {w * inv, x * inv, y * inv, z * inv};
+  const double n2 = squaredNorm();
+  if (squaresSafe(n2)) {
+    const double inv = 1.0 / std::sqrt(n2);
+    return {w * inv, x * inv, y * inv, z * inv};
+  }
+  // Huge or subnormal components: divide by the largest magnitude first (exact enough and
+  // in range), then by the norm of the result, which lies in [1, 2].
+  const double m = largestMagnitude(*this);
+  if (!(m > 0.0)) throw InputError("the zero quaternion is not a rotation; expected a non-zero quaternion");
+  const Quaternion scaled{w / m, x / m, y / m, z / m};
+  const double n = std::sqrt(scaled.squaredNorm());
+  return {scaled.w / n, scaled.x / n, scaled.y / n, scaled.z / n};
 }
 
 Quaternion Quaternion::canonical() const {

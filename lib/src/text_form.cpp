@@ -11,17 +11,33 @@ namespace rotlab {
 
 namespace {
 
+// Splits at spaces and commas. Spaces may repeat; a comma separates exactly two fields, so
+// "1,,2" or a leading or trailing comma is an empty field - a missing number - and refused.
 std::vector<std::string_view> tokenize(std::string_view text) {
   std::vector<std::string_view> tokens;
+  const auto space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  bool after_comma = false;  // a comma seen since the last token
   std::size_t i = 0;
-  const auto separator = [](char c) { return c == ',' || std::isspace(static_cast<unsigned char>(c)); };
   while (i < text.size()) {
-    while (i < text.size() && separator(text[i])) ++i;
+    if (space(text[i])) {
+      ++i;
+      continue;
+    }
+    if (text[i] == ',') {
+      if (after_comma || tokens.empty())
+        throw InputError("empty field (a missing number) at position " + std::to_string(i + 1) + " of '" +
+                         std::string(text) + "'");
+      after_comma = true;
+      ++i;
+      continue;
+    }
     std::size_t j = i;
-    while (j < text.size() && !separator(text[j])) ++j;
-    if (j > i) tokens.push_back(text.substr(i, j - i));
+    while (j < text.size() && !space(text[j]) && text[j] != ',') ++j;
+    tokens.push_back(text.substr(i, j - i));
+    after_comma = false;
     i = j;
   }
+  if (after_comma) throw InputError("'" + std::string(text) + "' ends with a comma: a number is missing");
   return tokens;
 }
 

@@ -7,6 +7,7 @@
 #include "exporter.hpp"
 #include "keyframe_panel.hpp"
 #include "main_window.hpp"
+#include "pane_widget.hpp"
 #include "rotation_model.hpp"
 
 #include <QComboBox>
@@ -89,7 +90,20 @@ TEST_F(ExportTest, AllPanesGridAndWholeWindow) {
   win.render.scale = 2;
   win.path = dir_.filePath("window.png");
   exporter().run(win);
-  EXPECT_EQ(QImage(win.path).size(), window_->size() * 2);
+  const QImage window_png(win.path);
+  EXPECT_EQ(window_png.size(), window_->size() * 2);
+  if (const QString keep = qEnvironmentVariable("ROTLAB_GUI_PNG_DIR"); !keep.isEmpty())
+    window_png.save(QDir(keep).filePath("export_window_2x.png"));
+  // The panes are re-rendered at 2x: the aircraft pane's region matches a 2x render of it.
+  PaneWidget* aircraft = window_->pane(PaneKind::Aircraft);
+  const QPoint at = aircraft->view()->mapTo(window_.get(), QPoint(0, 0)) * 2;
+  const QImage region = window_png.copy(QRect(at, aircraft->view()->size() * 2));
+  ExportRequest pane;
+  pane.pane = PaneKind::Aircraft;
+  pane.render = {aircraft->view()->width(), aircraft->view()->height(), 2, false};
+  pane.path = dir_.filePath("aircraft2x.png");
+  exporter().run(pane);
+  EXPECT_LT(test::changedFraction(region, QImage(pane.path)), 0.01);
 }
 
 TEST_F(ExportTest, VectorFormats) {

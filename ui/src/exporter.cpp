@@ -2,6 +2,7 @@
 
 #include "pane_widget.hpp"
 #include "rotation_model.hpp"
+#include "vtk_opengl_widget.hpp"
 
 #include <QPainter>
 #include <QWidget>
@@ -50,6 +51,20 @@ QStringList Exporter::run(const ExportRequest& request) const {
       window_->render(&painter);
     }
     image.setDevicePixelRatio(1.0);
+    if (s > 1) {
+      // QWidget::render draws the VTK panes at screen resolution, scaled up; draw each visible
+      // pane again, rendered off-screen at the full scale, so the picture is sharp.
+      const ViewState state = model_->viewState();
+      QPainter painter(&image);
+      for (const PaneWidget* pane : panes_) {
+        const QWidget* view = pane->view();
+        // Floating panes are windows of their own: QWidget::render did not draw them either.
+        if (!view->isVisible() || view->window() != window_ || view->width() < 16 || view->height() < 16) continue;
+        const std::unique_ptr<Scene> scene = cloneScene(*pane, state);
+        const QImage sharp = renderScenes({scene.get()}, {view->width(), view->height(), s, false});
+        painter.drawImage(view->mapTo(window_, QPoint(0, 0)) * s, sharp);
+      }
+    }
     writePngAtomically(image, request.path);
     return {request.path};
   }

@@ -34,8 +34,11 @@ PaneWidget::PaneWidget(PaneKind kind, std::unique_ptr<Scene> scene, RotationMode
 }
 
 PaneWidget::~PaneWidget() {
-  // The window holds references to the scene's renderers; let go before the scene dies.
+  // The window holds references to the scene's renderers; let go before the scene dies, with
+  // the pane's GL context current, since the renderers free their GL resources then.
+  view_->makeCurrent();
   removeSceneFromWindow(*scene_, view_->renderWindow());
+  view_->doneCurrent();
 }
 
 QString PaneWidget::title() const { return QString::fromStdString(scene_->title()); }

@@ -104,11 +104,10 @@ std::string toleranceText(const Exercise& e) {
 
 std::string fileTitle(const ExerciseFile& f) { return f.title.empty() ? "Rotations: exercises" : f.title; }
 
-std::string keyLine(const Exercise& e, const Key& key) {
+std::string keyLine(const Key& key) {
   std::string s = key.text;
   if (key.alternative) s += "   (other branch: " + join(*key.alternative, 4) + ")";
   if (key.gimbal_lock) s += "   (" + key.gimbal_note + ")";
-  (void)e;
   return s;
 }
 
@@ -129,7 +128,7 @@ std::string sheetMarkdown(const ExerciseFile& file, bool with_solutions) {
     s += "\n*Answer:* " + mdEscape(st.answer_format) + (tolerance.empty() ? "" : "; " + tolerance) + "\n";
     if (with_solutions) {
       const Key key = solve(e);
-      s += "\n**Key:** `" + keyLine(e, key) + "`\n\n```\n" + formatSolution(solveStepByStep(e)) + "```\n";
+      s += "\n**Key:** `" + keyLine(key) + "`\n\n```\n" + formatSolution(solveStepByStep(e)) + "```\n";
     }
   }
   return s;
@@ -150,7 +149,7 @@ std::string sheetHtml(const ExerciseFile& file, bool with_solutions) {
     s += "<p class=\"answer\">Answer: " + htmlFormula(st.answer_format) + (tolerance.empty() ? "" : "; " + html(tolerance)) + "</p>\n";
     if (with_solutions) {
       const Key key = solve(e);
-      s += "<div class=\"key\"><b>Key:</b> <code>" + html(keyLine(e, key)) + "</code></div>\n<pre>" +
+      s += "<div class=\"key\"><b>Key:</b> <code>" + html(keyLine(key)) + "</code></div>\n<pre>" +
            html(formatSolution(solveStepByStep(e))) + "</pre>\n";
     }
   }

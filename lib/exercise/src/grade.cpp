@@ -206,9 +206,7 @@ ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& she
       ++per_exercise[it->second][g.verdict.diagnosis->mistake];
       ++overall[g.verdict.diagnosis->mistake];
     }
-    auto [sit, inserted] = student_index.emplace(row.student, 0);
-    (void)sit;
-    (void)inserted;
+    student_index.emplace(row.student, 0);
     report.answers.push_back(std::move(g));
   }
   // Students, sorted by name, with their answers in exercise order.

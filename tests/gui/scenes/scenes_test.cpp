@@ -37,6 +37,8 @@
 #include <map>
 #include <stdexcept>
 
+#include <unistd.h>
+
 namespace rotlab::ui {
 namespace {
 
@@ -227,11 +229,22 @@ const char* kTinyObj =
     "v 0 0 0\nv 2 0 0\nv 0 2 0\nv 0 0 2\n"
     "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
 
-std::filesystem::path writeTemp(const std::string& name, const std::string& content) {
-  const auto path = std::filesystem::temp_directory_path() / ("rotlab_scenes_test_" + name);
-  std::ofstream(path) << content;
-  return path;
-}
+// A file in the temp folder, unique per process (two builds' test runs at the same time
+// must not share files), removed at the end of its scope.
+struct TempFile {
+  std::filesystem::path path;
+  TempFile(const std::string& name, const std::string& content)
+      : path(std::filesystem::temp_directory_path() /
+             ("rotlab_scenes_test_" + std::to_string(::getpid()) + "_" + name)) {
+    std::ofstream(path) << content;
+  }
+  ~TempFile() {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+};
 
 void expectLoadError(AircraftScene& scene, const std::string& path, const std::string& words) {
   try {
@@ -247,11 +260,11 @@ void expectLoadError(AircraftScene& scene, const std::string& path, const std::s
 TEST(AircraftScene, LoadModelRefusesBadFilesClearlyAndKeepsTheModel) {
   AircraftScene scene;
   expectLoadError(scene, "/nonexistent/dir/plane.stl", "does not exist");
-  expectLoadError(scene, writeTemp("empty.obj", "").string(), "empty");
-  expectLoadError(scene, writeTemp("model.xyz", "1 2 3\n").string(), "unsupported");
-  expectLoadError(scene, writeTemp("nofaces.obj", "# only a comment\nv 0 0 0\n").string(), "no surface");
-  expectLoadError(scene, writeTemp("garbage.stl", "this is not an STL file\n").string(), "no surface");
-  expectLoadError(scene, writeTemp("garbage.ply", "ply\nnonsense\n").string(), "no surface");
+  expectLoadError(scene, TempFile("empty.obj", "").path.string(), "empty");
+  expectLoadError(scene, TempFile("model.xyz", "1 2 3\n").path.string(), "unsupported");
+  expectLoadError(scene, TempFile("nofaces.obj", "# only a comment\nv 0 0 0\n").path.string(), "no surface");
+  expectLoadError(scene, TempFile("garbage.stl", "this is not an STL file\n").path.string(), "no surface");
+  expectLoadError(scene, TempFile("garbage.ply", "ply\nnonsense\n").path.string(), "no surface");
   expectLoadError(scene, std::filesystem::temp_directory_path().string(), "not a regular file");
   EXPECT_EQ(scene.modelPath(), "");
 }
@@ -261,7 +274,8 @@ TEST(AircraftScene, LoadModelReadsTinyStlAndObj) {
   Renderer renderer(scene);
   const Image builtin = renderer.render(stateFor(Rotation()), "aircraft_builtin");
   for (const auto& [name, content] : {std::pair{"tetra.stl", kTinyStl}, std::pair{"tetra.OBJ", kTinyObj}, std::pair{"tetra.ply", kTinyPly}}) {
-    const std::string path = writeTemp(name, content).string();
+    const TempFile file(name, content);
+    const std::string path = file.path.string();
     ASSERT_NO_THROW(scene.loadModel(path)) << path;
     EXPECT_EQ(scene.modelPath(), path);
     const Image loaded = renderer.render(stateFor(Rotation()), std::string("aircraft_loaded_") + name);

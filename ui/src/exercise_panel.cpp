@@ -1,0 +1,516 @@
+#include "exercise_panel.hpp"
+
+#include "rotation_model.hpp"
+
+#include <rotlab/exercise/io.hpp>
+#include <rotlab/interpolation.hpp>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QFrame>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QRandomGenerator>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rotlab::ui {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+constexpr int kAnimationTickMs = 30;
+constexpr int kRandomKindIndex = 0;  // first entry of the kind box
+constexpr const char* kGreen = "#1b7a1b";
+constexpr const char* kRed = "#b00020";
+
+QString html(const std::string& text) {
+  return QString::fromStdString(text).toHtmlEscaped().replace(QLatin1Char('\n'), QStringLiteral("<br>"));
+}
+
+QString statementHtml(const exercise::Statement& st) {
+  QString out = QStringLiteral("<p><b>%1</b></p><p>%2</p>").arg(html(st.title), html(st.text));
+  if (!st.matrix.empty()) {
+    // The matrix as a grid between brackets (kinds 3 and 11).
+    out += QStringLiteral("<table cellspacing='0' cellpadding='3' style='margin-left:16px;"
+                          "border-left:2px solid palette(text);border-right:2px solid palette(text)'>");
+    for (const auto& row : st.matrix) {
+      out += QStringLiteral("<tr>");
+      for (const auto& entry : row)
+        out += QStringLiteral("<td align='right' style='font-family:monospace;padding:2px 8px'>%1</td>")
+                   .arg(html(entry));
+      out += QStringLiteral("</tr>");
+    }
+    out += QStringLiteral("</table>");
+  }
+  return out;
+}
+
+void setColoredText(QLabel* label, const QString& text, const char* color, bool bold) {
+  label->setText(text);
+  label->setStyleSheet(QStringLiteral("color:%1;%2").arg(QLatin1String(color),
+                                                        bold ? QStringLiteral("font-weight:bold;") : QString()));
+}
+
+bool isEulerKind(exercise::Kind kind) {
+  return kind == exercise::Kind::AxisAngleToEuler || kind == exercise::Kind::EulerToMatrix ||
+         kind == exercise::Kind::MatrixToHeadPitchRoll;
+}
+
+}  // namespace
+
+ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(parent), model_(model) {
+  auto* layout = new QVBoxLayout(this);
+
+  // --- pick or generate -------------------------------------------------------------------
+  auto* pick = new QGridLayout;
+  kind_ = new QComboBox(this);
+  kind_->addItem(tr("Random kind"));
+  for (exercise::Kind k : exercise::allKinds())
+    kind_->addItem(QStringLiteral("%1. %2").arg(static_cast<int>(k)).arg(QString::fromStdString(exercise::kindTitle(k))),
+                   static_cast<int>(k));
+  kind_->setCurrentIndex(1);
+  kind_->setToolTip(tr("The kind of exercise New (and practice mode) generates; \"Random kind\" picks one of "
+                       "the twelve from the seed"));
+  auto* new_button = new QPushButton(tr("New"), this);
+  new_button->setToolTip(tr("Generate a new exercise of the chosen kind with the seed on the right"));
+  seed_ = new QSpinBox(this);
+  seed_->setRange(0, std::numeric_limits<int>::max());
+  seed_->setValue(static_cast<int>(QRandomGenerator::global()->bounded(1, 100000)));
+  seed_->setPrefix(tr("seed "));
+  seed_->setToolTip(tr("Seed of the next generated exercise: the same kind and seed give the same exercise "
+                       "(tell a classmate the seed). Advances by one after each New."));
+  pick->addWidget(kind_, 0, 0, 1, 2);
+  pick->addWidget(new_button, 0, 2);
+  pick->addWidget(seed_, 0, 3);
+
+  auto* lecture_button = new QPushButton(tr("Lecture exercise"), this);
+  lecture_button->setToolTip(tr("The lecture's question: the Euler angles of a rotation of 80° about "
+                                "(1,1,1)/√3, in the sequence on the right"));
+  sequence_ = new QComboBox(this);
+  for (const EulerSequence& seq : EulerSequence::all()) sequence_->addItem(QString::fromStdString(seq.name()));
+  sequence_->setCurrentText(QStringLiteral("ZXZ"));
+  sequence_->setToolTip(tr("Euler sequence of the lecture exercise: UPPERCASE intrinsic (moving axes, "
+                           "Z-X'-Z''), lowercase extrinsic (fixed axes)"));
+  pick->addWidget(lecture_button, 1, 0, 1, 2);
+  pick->addWidget(sequence_, 1, 2, 1, 2);
+
+  auto* open_button = new QPushButton(tr("Open exercise file..."), this);
+  open_button->setToolTip(tr("Load a teacher's exercise file (JSON) and pick one of its exercises"));
+  file_exercises_ = new QComboBox(this);
+  file_exercises_->setEnabled(false);
+  file_exercises_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  file_exercises_->setMinimumContentsLength(12);
+  file_exercises_->setToolTip(tr("The exercises of the opened file"));
+  pick->addWidget(open_button, 2, 0, 1, 2);
+  pick->addWidget(file_exercises_, 2, 2, 1, 2);
+  pick->setColumnStretch(0, 1);
+  pick->setColumnStretch(1, 1);
+  layout->addLayout(pick);
+
+  origin_ = new QLabel(tr("No exercise yet: press New, Lecture exercise or open a file."), this);
+  origin_->setWordWrap(true);
+  origin_->setStyleSheet(QStringLiteral("color:gray;"));
+  origin_->setToolTip(tr("Where the current exercise came from (kind and seed, or file and id)"));
+  layout->addWidget(origin_);
+
+  // --- the question -----------------------------------------------------------------------
+  statement_ = new QLabel(this);
+  statement_->setTextFormat(Qt::RichText);
+  statement_->setWordWrap(true);
+  statement_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  statement_->setFrameShape(QFrame::StyledPanel);
+  statement_->setMargin(6);
+  statement_->setMinimumHeight(60);
+  statement_->setToolTip(tr("The question"));
+  layout->addWidget(statement_);
+
+  // --- the answer -------------------------------------------------------------------------
+  auto* answer_row = new QHBoxLayout;
+  answer_ = new QLineEdit(this);
+  answer_->setClearButtonEnabled(true);
+  answer_->setToolTip(tr("Type your answer as the grey text says: plain numbers separated by commas; "
+                         "angles in degrees unless the exercise says radians (or write 'rad'). Enter checks."));
+  check_button_ = new QPushButton(tr("Check"), this);
+  check_button_->setToolTip(tr("Check the answer (Enter): verdict, and what went wrong if it is wrong"));
+  check_button_->setDefault(true);
+  answer_row->addWidget(answer_, 1);
+  answer_row->addWidget(check_button_);
+  layout->addLayout(answer_row);
+  answer_error_ = new QLabel(this);
+  answer_error_->setWordWrap(true);
+  answer_error_->setStyleSheet(QStringLiteral("color:%1;").arg(QLatin1String(kRed)));
+  answer_error_->setToolTip(tr("Why the answer could not be read (not counted as an attempt)"));
+  answer_error_->hide();
+  layout->addWidget(answer_error_);
+
+  verdict_label_ = new QLabel(this);
+  verdict_label_->setWordWrap(true);
+  verdict_label_->setToolTip(tr("The verdict on the last answer checked"));
+  layout->addWidget(verdict_label_);
+  details_ = new QLabel(this);
+  details_->setTextFormat(Qt::RichText);
+  details_->setWordWrap(true);
+  details_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  details_->setToolTip(tr("Remarks, the typical mistake that explains a wrong answer (with the lecture's "
+                          "equation), how far off it is, and a hint"));
+  layout->addWidget(details_);
+
+  // --- solution and practice --------------------------------------------------------------
+  auto* actions = new QHBoxLayout;
+  solution_button_ = new QPushButton(tr("Show solution"), this);
+  solution_button_->setToolTip(tr("The worked solution step by step, animated in the panes (Euler angles: the "
+                                  "three rotations one after the other on the gimbal). Press again to replay."));
+  skip_button_ = new QPushButton(tr("Skip"), this);
+  skip_button_->setToolTip(tr("Practice mode: give up on this one (counts as not solved) and get the next"));
+  practice_ = new QCheckBox(tr("Practice mode"), this);
+  practice_->setToolTip(tr("After each correct answer (or Skip) a new random exercise of the chosen kind is "
+                           "served, and the score is kept"));
+  actions->addWidget(solution_button_);
+  actions->addWidget(skip_button_);
+  actions->addWidget(practice_);
+  actions->addStretch(1);
+  layout->addLayout(actions);
+  score_ = new QLabel(this);
+  score_->setToolTip(tr("Exercises solved at the first try without looking at the solution, of those done"));
+  layout->addWidget(score_);
+
+  stage_label_ = new QLabel(this);
+  stage_label_->setToolTip(tr("The rotation the panes are showing now"));
+  layout->addWidget(stage_label_);
+  solution_text_ = new QPlainTextEdit(this);
+  solution_text_->setReadOnly(true);
+  solution_text_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  solution_text_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  solution_text_->setPlaceholderText(tr("Show solution writes the worked steps here."));
+  solution_text_->setToolTip(tr("The worked solution, with the lecture's equations"));
+  solution_text_->setMinimumHeight(120);
+  layout->addWidget(solution_text_, 1);
+
+  connect(new_button, &QPushButton::clicked, this, &ExercisePanel::newExercise);
+  connect(lecture_button, &QPushButton::clicked, this, &ExercisePanel::lectureExercise);
+  connect(open_button, &QPushButton::clicked, this, &ExercisePanel::openExerciseFileDialog);
+  connect(file_exercises_, &QComboBox::activated, this, &ExercisePanel::pickFileExercise);
+  connect(answer_, &QLineEdit::returnPressed, this, &ExercisePanel::checkAnswer);
+  connect(answer_, &QLineEdit::textEdited, this, [this] { answer_error_->hide(); });
+  connect(check_button_, &QPushButton::clicked, this, &ExercisePanel::checkAnswer);
+  connect(solution_button_, &QPushButton::clicked, this, &ExercisePanel::showSolution);
+  connect(skip_button_, &QPushButton::clicked, this, &ExercisePanel::skip);
+  connect(practice_, &QCheckBox::toggled, this, &ExercisePanel::refreshScore);
+
+  anim_timer_.setInterval(kAnimationTickMs);
+  connect(&anim_timer_, &QTimer::timeout, this, &ExercisePanel::onAnimationTick);
+
+  check_button_->setEnabled(false);
+  solution_button_->setEnabled(false);
+  refreshScore();
+}
+
+ExercisePanel::~ExercisePanel() = default;
+
+// --- pick or generate ----------------------------------------------------------------------
+
+std::uint64_t ExercisePanel::takeSeed() {
+  const auto seed = static_cast<std::uint64_t>(seed_->value());
+  seed_->setValue(seed_->value() < seed_->maximum() ? seed_->value() + 1 : 0);
+  return seed;
+}
+
+exercise::Kind ExercisePanel::selectedKindFor(std::uint64_t seed) const {
+  if (kind_->currentIndex() == kRandomKindIndex) {
+    // Derived from the seed, so "random kind, seed N" is reproducible too.
+    const auto& kinds = exercise::allKinds();
+    return kinds[static_cast<std::size_t>((seed * 2654435761ULL) % kinds.size())];
+  }
+  return static_cast<exercise::Kind>(kind_->currentData().toInt());
+}
+
+void ExercisePanel::newExercise() {
+  const std::uint64_t seed = takeSeed();
+  const exercise::Kind kind = selectedKindFor(seed);
+  try {
+    setExercise(exercise::generate(kind, seed, std::to_string(seed)),
+                tr("Generated: %1, seed %2").arg(QString::fromStdString(exercise::kindTitle(kind))).arg(seed));
+  } catch (const std::exception& e) {
+    // Not expected (generators pose valid exercises), but never let it escape a slot.
+    emit statusMessage(tr("Could not generate an exercise: %1").arg(QString::fromUtf8(e.what())));
+  }
+}
+
+void ExercisePanel::lectureExercise() {
+  const std::string name = sequence_->currentText().toStdString();
+  const EulerSequence seq = EulerSequence::parse(name);
+  setExercise(exercise::lectureEulerExercise(seq),
+              tr("The lecture's exercise, sequence %1").arg(QString::fromStdString(name)));
+}
+
+std::optional<QString> ExercisePanel::openExerciseFile(const QString& path) {
+  std::vector<exercise::Exercise> list;
+  try {
+    list = exercise::loadExerciseFile(path.toStdString()).exercises;
+    for (const auto& e : list) exercise::validate(e);
+  } catch (const std::exception& e) {
+    return QString::fromUtf8(e.what());
+  }
+  if (list.empty()) return tr("%1 holds no exercises").arg(path);
+  file_list_ = std::move(list);
+  file_name_ = QFileInfo(path).fileName();
+  file_exercises_->clear();
+  for (const auto& e : file_list_) {
+    const std::string title = e.title.empty() ? exercise::kindTitle(e.kind) : e.title;
+    file_exercises_->addItem(QStringLiteral("%1 \u2014 %2").arg(QString::fromStdString(e.id), QString::fromStdString(title)));
+    file_exercises_->setItemData(file_exercises_->count() - 1, QString::fromStdString(title), Qt::ToolTipRole);
+  }
+  file_exercises_->setEnabled(true);
+  file_exercises_->setCurrentIndex(0);
+  pickFileExercise(0);
+  emit statusMessage(tr("%1: %2 exercises").arg(file_name_).arg(file_list_.size()));
+  return std::nullopt;
+}
+
+void ExercisePanel::openExerciseFileDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open exercise file"), QString(),
+                                                    tr("Exercise files (*.json);;All files (*)"));
+  if (path.isEmpty()) return;
+  if (auto error = openExerciseFile(path)) {
+    QMessageBox::warning(this, tr("Cannot open exercise file"), *error);
+    emit statusMessage(*error);
+  }
+}
+
+void ExercisePanel::pickFileExercise(int index) {
+  if (index < 0 || index >= static_cast<int>(file_list_.size())) return;
+  const auto& e = file_list_[static_cast<std::size_t>(index)];
+  setExercise(e, tr("%1, exercise %2").arg(file_name_, QString::fromStdString(e.id)));
+}
+
+void ExercisePanel::setExercise(const exercise::Exercise& e, const QString& origin) {
+  exercise::Key key;
+  try {
+    key = exercise::solve(e);
+  } catch (const std::exception& error) {
+    // solve() validates: an exercise that cannot be posed is refused, the current one stays.
+    emit statusMessage(tr("Cannot pose this exercise: %1").arg(QString::fromUtf8(error.what())));
+    return;
+  }
+  stopAnimation();
+  exercise_ = e;
+  key_ = std::move(key);
+  verdict_.reset();
+  attempted_ = first_try_correct_ = solution_seen_ = counted_ = false;
+  ++posed_count_;
+
+  const exercise::Statement st = exercise::statement(e);
+  origin_->setText(origin);
+  statement_->setText(statementHtml(st));
+  answer_->clear();
+  answer_->setPlaceholderText(QString::fromStdString(st.answer_format));
+  answer_->setToolTip(tr("Answer: %1. Enter checks.").arg(QString::fromStdString(st.answer_format)));
+  clearFeedback();
+  solution_text_->clear();
+  stage_label_->clear();
+  check_button_->setEnabled(true);
+  solution_button_->setEnabled(true);
+  answer_->setFocus();
+}
+
+void ExercisePanel::clearFeedback() {
+  answer_error_->hide();
+  answer_error_->clear();
+  verdict_label_->clear();
+  details_->clear();
+}
+
+// --- check ---------------------------------------------------------------------------------
+
+bool ExercisePanel::checkAnswer() {
+  if (!exercise_) return false;
+  const std::string text = answer_->text().trimmed().toStdString();
+  if (text.empty()) {
+    answer_error_->setText(tr("Type an answer first: %1").arg(answer_->placeholderText()));
+    answer_error_->show();
+    return false;
+  }
+  exercise::Verdict v;
+  try {
+    v = exercise::check(*exercise_, *key_, text);
+  } catch (const std::exception& e) {
+    // AnswerError (unreadable numbers, wrong count, unknown word): not an attempt.
+    answer_error_->setText(QString::fromUtf8(e.what()));
+    answer_error_->show();
+    return false;
+  }
+  answer_error_->hide();
+  verdict_ = v;
+  if (!attempted_) {
+    attempted_ = true;
+    first_try_correct_ = v.correct && !solution_seen_;
+  }
+
+  QString line = QString::fromStdString(exercise::verdictLine(v));
+  if (!line.isEmpty()) line[0] = line[0].toUpper();
+  setColoredText(verdict_label_, (v.correct ? QStringLiteral("\u2714 ") : QStringLiteral("\u2718 ")) + line,
+                 v.correct ? kGreen : kRed, true);
+
+  QStringList parts;
+  for (const auto& note : v.notes)
+    parts << QStringLiteral("<span style='color:%1'>%2</span>").arg(QLatin1String(kGreen), html(note));
+  if (v.diagnosis) {
+    const auto& d = *v.diagnosis;
+    parts << QStringLiteral("<b>%1</b>: %2<br><i>%3</i>")
+                 .arg(html(exercise::info(d.mistake).title), html(d.explanation), html(d.equation));
+  }
+  if (!v.correct && !v.error_text.empty()) parts << html(v.error_text);
+  if (!v.correct && !v.hint.empty()) parts << QStringLiteral("Hint: %1").arg(html(v.hint));
+  details_->setText(parts.join(QStringLiteral("<br>")));
+
+  if (v.correct && !counted_) {
+    counted_ = true;
+    ++done_count_;
+    if (first_try_correct_) ++correct_count_;
+  }
+  refreshScore();
+  emit statusMessage(line);
+
+  if (v.correct && practice_->isChecked()) {
+    // Serve the next one; the verdict on this one stays visible above the new question.
+    const QString previous = verdict_label_->text();
+    const QString previous_details = details_->text();
+    newExercise();
+    setColoredText(verdict_label_, tr("%1 \u2014 here is the next one.").arg(previous), kGreen, true);
+    details_->setText(previous_details);
+  }
+  return true;
+}
+
+void ExercisePanel::skip() {
+  if (exercise_ && !counted_) {
+    counted_ = true;
+    ++done_count_;
+  }
+  refreshScore();
+  newExercise();
+}
+
+void ExercisePanel::refreshScore() {
+  skip_button_->setVisible(practice_->isChecked());
+  if (done_count_ == 0) {
+    score_->setText(practice_->isChecked() ? tr("Score: nothing done yet") : QString());
+    return;
+  }
+  score_->setText(tr("Score: %1 of %2 correct at the first try").arg(correct_count_).arg(done_count_));
+}
+
+// --- solution and its animation ------------------------------------------------------------
+
+void ExercisePanel::showSolution() {
+  if (!exercise_) return;
+  exercise::Solution s;
+  try {
+    s = exercise::solveStepByStep(*exercise_);
+  } catch (const std::exception& e) {
+    emit statusMessage(tr("No solution: %1").arg(QString::fromUtf8(e.what())));
+    return;
+  }
+  solution_seen_ = true;
+  solution_text_->setPlainText(QString::fromStdString(exercise::formatSolution(s)));
+
+  stopAnimation();
+  anim_from_.clear();
+  anim_to_.clear();
+  anim_labels_ = s.stage_labels;
+  anim_sequence_.reset();
+  anim_angles_from_.clear();
+  anim_angles_to_.clear();
+  if (s.stages.empty()) {
+    stage_label_->setText(tr("Nothing to animate for this kind of exercise."));
+    return;
+  }
+  Rotation from = Rotation::identity();
+  for (const Rotation& to : s.stages) {
+    anim_from_.push_back(from);
+    anim_to_.push_back(to);
+    from = to;
+  }
+  anim_labels_.resize(anim_to_.size());
+
+  model_.pause();  // a running keyframe animation would fight this one
+  if (isEulerKind(exercise_->kind) && key_->sequence && key_->values.size() == 3 && s.stages.size() == 3) {
+    // The three rotations one after the other: the gimbal of the exercise's sequence turns
+    // one ring at a time. Stage k has the first k angles of the key (eq. 6: R = R3 R2 R1 for
+    // the moving axes); used only when these agree with the engine's stages.
+    const double to_rad = exercise_->radians ? 1.0 : kDegToRad;
+    const EulerAnglesRad key_rad{key_->values[0] * to_rad, key_->values[1] * to_rad, key_->values[2] * to_rad};
+    EulerAnglesRad a{0.0, 0.0, 0.0};
+    bool agrees = true;
+    for (int k = 0; k < 3; ++k) {
+      anim_angles_from_.push_back(a);
+      a[static_cast<std::size_t>(k)] = key_rad[static_cast<std::size_t>(k)];
+      anim_angles_to_.push_back(a);
+      const Rotation r = Rotation::fromEuler(*key_->sequence, a);
+      agrees = agrees && angularDistance(r.quaternion(), s.stages[static_cast<std::size_t>(k)].quaternion()) < 1e-7;
+    }
+    if (agrees) {
+      anim_sequence_ = *key_->sequence;
+      model_.setSequence(*key_->sequence);
+    } else {
+      anim_angles_from_.clear();
+      anim_angles_to_.clear();
+    }
+  }
+  anim_t_s_ = 0.0;
+  applyAnimationAt(0.0);
+  anim_clock_.start();
+  anim_timer_.start();
+}
+
+void ExercisePanel::stopAnimation() { anim_timer_.stop(); }
+
+void ExercisePanel::onAnimationTick() {
+  const double dt_s = static_cast<double>(anim_clock_.restart()) / 1000.0;
+  advanceAnimation(dt_s);
+}
+
+void ExercisePanel::advanceAnimation(double dt_s) {
+  if (anim_to_.empty() || !(dt_s >= 0.0) || !std::isfinite(dt_s)) return;
+  anim_t_s_ = std::min(anim_t_s_ + dt_s, kStageSeconds * static_cast<double>(anim_to_.size()));
+  applyAnimationAt(anim_t_s_);
+  if (anim_t_s_ >= kStageSeconds * static_cast<double>(anim_to_.size())) stopAnimation();
+}
+
+void ExercisePanel::applyAnimationAt(double t_s) {
+  const int n = static_cast<int>(anim_to_.size());
+  const int stage = std::min(static_cast<int>(t_s / kStageSeconds), n - 1);
+  const double u = std::clamp(t_s / kStageSeconds - stage, 0.0, 1.0);
+  const auto i = static_cast<std::size_t>(stage);
+  const bool last = stage == n - 1 && u >= 1.0;
+  if (anim_sequence_) {
+    EulerAnglesRad a = anim_angles_from_[i];
+    for (std::size_t k = 0; k < 3; ++k) a[k] += u * (anim_angles_to_[i][k] - anim_angles_from_[i][k]);
+    model_.setEulerAnglesRad(a);
+  } else if (last) {
+    model_.setRotation(anim_to_[i]);  // exactly the result, not slerp's rounding
+  } else {
+    model_.setRotation(Rotation::fromQuaternion(slerp(anim_from_[i].quaternion(), anim_to_[i].quaternion(), u)));
+  }
+  stage_label_->setText(tr("Step %1 of %2: %3%4")
+                            .arg(stage + 1)
+                            .arg(n)
+                            .arg(QString::fromStdString(anim_labels_[i]))
+                            .arg(last ? tr(" (done)") : QString()));
+}
+
+}  // namespace rotlab::ui

@@ -1,0 +1,156 @@
+#pragma once
+// ExercisePanel (issue 4, GUI): pick or generate an exercise, type the answer, Check -> verdict
+// and diagnosis in the lecture's words; "Show solution" prints the worked steps and animates
+// the solution's stages in the panes (Euler exercises: the three rotations one after the other,
+// with the model's sequence set to the exercise's so the gimbal shows them); a practice mode
+// serves a new random exercise after each correct answer (or Skip) and keeps a score.
+// Plain Qt widgets on the model and lib/exercise; no VTK.
+
+#include <rotlab/exercise/check.hpp>
+#include <rotlab/exercise/exercise.hpp>
+#include <rotlab/exercise/solution.hpp>
+
+#include <QElapsedTimer>
+#include <QTimer>
+#include <QWidget>
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QPlainTextEdit;
+class QPushButton;
+class QSpinBox;
+
+namespace rotlab::ui {
+
+class RotationModel;
+
+class ExercisePanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ExercisePanel(RotationModel& model, QWidget* parent = nullptr);
+  ~ExercisePanel() override;
+
+  /// Seconds each stage of the solution animation takes.
+  static constexpr double kStageSeconds = 1.0;
+
+  // --- actions (the buttons call these; tests too) --------------------------------------
+  /// Generates an exercise of the selected kind (or a random kind) with the seed in the seed
+  /// box, then advances the seed box by one.
+  void newExercise();
+  /// The lecture's "80 deg about (1,1,1)/sqrt(3)" in the selected sequence.
+  void lectureExercise();
+  /// Loads an exercise file and shows its first exercise; the error message (naming the file
+  /// and line) when it cannot, with nothing changed.
+  std::optional<QString> openExerciseFile(const QString& path);
+  /// Poses the exercise (solving it once); `origin` says where it came from.
+  void setExercise(const exercise::Exercise& exercise, const QString& origin);
+  /// Checks the answer line. False when there is no exercise or the answer is unreadable (then
+  /// the message is shown next to the field and no attempt is counted).
+  bool checkAnswer();
+  /// Shows the worked solution and starts the animation of its stages.
+  void showSolution();
+  /// Practice mode: counts the exercise as not solved and serves the next one.
+  void skip();
+
+  // --- state, for tests -----------------------------------------------------------------
+  bool hasExercise() const { return exercise_.has_value(); }
+  const exercise::Exercise& currentExercise() const { return *exercise_; }
+  const exercise::Key& currentKey() const { return *key_; }
+  const std::optional<exercise::Verdict>& lastVerdict() const { return verdict_; }
+  bool isAnimating() const { return anim_timer_.isActive(); }
+  /// Advances the solution animation by dt_s seconds (the timer calls it; tests too).
+  void advanceAnimation(double dt_s);
+  int exercisesDone() const { return done_count_; }
+  int exercisesCorrect() const { return correct_count_; }
+  /// How many exercises this panel has posed (each New, file pick, practice step).
+  int exercisesPosed() const { return posed_count_; }
+
+  QComboBox* kindCombo() const { return kind_; }
+  QSpinBox* seedBox() const { return seed_; }
+  QComboBox* sequenceCombo() const { return sequence_; }
+  QComboBox* fileExercisesCombo() const { return file_exercises_; }
+  QLabel* originLabel() const { return origin_; }
+  QLabel* statementLabel() const { return statement_; }
+  QLineEdit* answerLine() const { return answer_; }
+  QLabel* answerErrorLabel() const { return answer_error_; }
+  QLabel* verdictLabel() const { return verdict_label_; }
+  QLabel* detailsLabel() const { return details_; }
+  QLabel* scoreLabel() const { return score_; }
+  QLabel* stageLabel() const { return stage_label_; }
+  QPlainTextEdit* solutionText() const { return solution_text_; }
+  QPushButton* checkButton() const { return check_button_; }
+  QPushButton* solutionButton() const { return solution_button_; }
+  QPushButton* skipButton() const { return skip_button_; }
+  QCheckBox* practiceBox() const { return practice_; }
+
+ signals:
+  void statusMessage(const QString& message);
+
+ private:
+  void openExerciseFileDialog();
+  void pickFileExercise(int index);
+  void refreshScore();
+  void clearFeedback();
+  void stopAnimation();
+  void onAnimationTick();
+  void applyAnimationAt(double t_s);
+  std::uint64_t takeSeed();
+  exercise::Kind selectedKindFor(std::uint64_t seed) const;
+
+  RotationModel& model_;
+  std::optional<exercise::Exercise> exercise_;
+  std::optional<exercise::Key> key_;
+  std::optional<exercise::Verdict> verdict_;
+  std::vector<exercise::Exercise> file_list_;
+  QString file_name_;
+
+  // Score: an exercise counts once done (answered correctly or skipped); it counts as correct
+  // when its first readable answer was right and the solution was not looked at before.
+  bool attempted_ = false;
+  bool first_try_correct_ = false;
+  bool solution_seen_ = false;
+  bool counted_ = false;
+  int done_count_ = 0;
+  int correct_count_ = 0;
+  int posed_count_ = 0;
+
+  // The solution animation: stage i runs from start_[i] to stages_[i] in kStageSeconds.
+  std::vector<Rotation> anim_from_;
+  std::vector<Rotation> anim_to_;
+  std::vector<std::string> anim_labels_;
+  // Euler exercises: the angles of each stage, so the gimbal turns one ring at a time exactly
+  // (the angle path of a stage is the slerp between its ends: one rotation about one axis).
+  std::optional<EulerSequence> anim_sequence_;
+  std::vector<EulerAnglesRad> anim_angles_from_;
+  std::vector<EulerAnglesRad> anim_angles_to_;
+  double anim_t_s_ = 0.0;
+  QTimer anim_timer_;
+  QElapsedTimer anim_clock_;
+
+  QComboBox* kind_;
+  QSpinBox* seed_;
+  QComboBox* sequence_;
+  QComboBox* file_exercises_;
+  QLabel* origin_;
+  QLabel* statement_;
+  QLineEdit* answer_;
+  QLabel* answer_error_;
+  QLabel* verdict_label_;
+  QLabel* details_;
+  QLabel* score_;
+  QLabel* stage_label_;
+  QPlainTextEdit* solution_text_;
+  QPushButton* check_button_;
+  QPushButton* solution_button_;
+  QPushButton* skip_button_;
+  QCheckBox* practice_;
+};
+
+}  // namespace rotlab::ui

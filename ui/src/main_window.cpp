@@ -150,7 +150,7 @@ void MainWindow::arrangeDefaultLayout() {
   tabifyDockWidget(quaternion, matrix);
   tabifyDockWidget(matrix, presets);
   axis_angle->raise();
-  resizeDocks({euler, text, axis_angle, keys}, {190, 150, 170, 330}, Qt::Vertical);
+  resizeDocks({euler, text, axis_angle, keys}, {235, 125, 150, 330}, Qt::Vertical);
   resizeDocks({aircraft, gimbal, euler}, {480, 480, 440}, Qt::Horizontal);
   resizeDocks({aircraft, axis}, {420, 420}, Qt::Vertical);
 }

@@ -148,8 +148,10 @@ int main(int argc, char** argv) {
   // The whole window: every pane and every editor follow each animation step.
   VtkOpenGLWidget* first = window.panes().front()->view();
   waitForFirstFrame(first);
-  const Figures whole = measure(model, seconds, first, [&window] { window.repaint(); });
-  std::printf("%-10s %5dx%-4d %8lld %8.1f   (all four panes drawn per frame)\n", "window", window.width(),
+  // As in use: the step marks the panes and editors dirty, and Qt's own repaint (posted
+  // UpdateRequest, handled by processEvents) draws them all in one frame.
+  const Figures whole = measure(model, seconds, first, [] {});
+  std::printf("%-10s %5dx%-4d %8lld %8.1f   (all four panes and the editors per frame)\n", "window", window.width(),
               window.height(), whole.frames, whole.fps());
   return 0;
 }

@@ -1,0 +1,17 @@
+# Exercise panel tests (label gui): the panel on a RotationModel, without panes (no VTK
+# drawing), so they are quick. Run under xvfb-run when there is no display, as tests/gui does.
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(test_gui_exercise exercise_panel_test.cpp)
+target_link_libraries(test_gui_exercise PRIVATE rotlab::ui rotlab::exercise_io Qt6::Test GTest::gtest rotlab_warnings)
+target_compile_definitions(test_gui_exercise PRIVATE ROTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/exercises")
+if(COMMAND rotlab_next_launcher)
+  rotlab_next_launcher()
+  set(exercise_launcher ${ROTLAB_GUI_TEST_LAUNCHER})
+else()
+  set(exercise_launcher xvfb-run -a -s "-screen 0 1280x1024x24")
+endif()
+add_test(NAME gui_exercise COMMAND ${exercise_launcher} $<TARGET_FILE:test_gui_exercise>)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
+file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+set_tests_properties(gui_exercise PROPERTIES LABELS gui TIMEOUT 120
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")

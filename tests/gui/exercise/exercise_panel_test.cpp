@@ -1,0 +1,350 @@
+// Exercise panel (issue 4, GUI): generating, checking (right, wrong with a diagnosis, unreadable),
+// the animated solution and practice mode, driven through the panel's widgets on a real
+// RotationModel. Expected rotations are computed independently from the exercise's own
+// parameters (axis and angle), not taken from the panel.
+#include "exercise_panel.hpp"
+#include "rotation_model.hpp"
+
+#include <rotlab/exercise/io.hpp>
+#include <rotlab/rotlab.hpp>
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using namespace rotlab;
+using namespace rotlab::exercise;
+using rotlab::ui::ExercisePanel;
+using rotlab::ui::RotationModel;
+
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+/// The key as a student would type it: plain numbers separated by ", " (or the class word).
+std::string typedAnswer(const Key& key) {
+  if (key.shape == AnswerShape::Classification) return matrixClassName(key.matrix_class);
+  std::string out;
+  for (double v : key.values) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    if (!out.empty()) out += ", ";
+    out += buf;
+  }
+  return out;
+}
+
+void typeAndPressEnter(ExercisePanel& panel, const std::string& answer) {
+  panel.answerLine()->clear();
+  QTest::keyClicks(panel.answerLine(), QString::fromStdString(answer));
+  QTest::keyClick(panel.answerLine(), Qt::Key_Return);
+}
+
+bool mentionsNan(const QString& s) {
+  return s.contains(QStringLiteral("nan"), Qt::CaseInsensitive) && !s.contains(QStringLiteral("nanc"), Qt::CaseInsensitive);
+}
+
+bool anyLabelMentionsNan(const ExercisePanel& panel) {
+  for (const QLabel* l : {panel.statementLabel(), panel.verdictLabel(),
+                          panel.detailsLabel(), panel.scoreLabel(), panel.stageLabel()})
+    if (mentionsNan(l->text())) return true;
+  return false;
+}
+
+double distanceRad(const Rotation& a, const Rotation& b) { return angularDistance(a.quaternion(), b.quaternion()); }
+
+int kindIndex(const ExercisePanel& panel, Kind kind) {
+  return panel.kindCombo()->findData(static_cast<int>(kind));
+}
+
+}  // namespace
+
+TEST(ExercisePanel, GeneratesAnExerciseWithTheSeedShown) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  EXPECT_EQ(panel.kindCombo()->count(), kKindCount + 1);  // "Random kind" and the twelve
+  panel.kindCombo()->setCurrentIndex(kindIndex(panel, Kind::AxisAngleToEuler));
+  panel.seedBox()->setValue(42);
+  EXPECT_FALSE(panel.checkButton()->isEnabled());
+  panel.newExercise();
+  ASSERT_TRUE(panel.hasExercise());
+  EXPECT_EQ(panel.currentExercise().kind, Kind::AxisAngleToEuler);
+  EXPECT_TRUE(panel.originLabel()->text().contains(QStringLiteral("seed 42")));
+  EXPECT_EQ(panel.seedBox()->value(), 43);
+  EXPECT_TRUE(panel.checkButton()->isEnabled());
+  const Statement st = statement(generate(Kind::AxisAngleToEuler, 42));
+  EXPECT_EQ(panel.answerLine()->placeholderText().toStdString(), st.answer_format);
+  EXPECT_FALSE(panel.statementLabel()->text().isEmpty());
+  // Reproducible: the same seed poses the same exercise.
+  EXPECT_EQ(solve(panel.currentExercise()).text, solve(generate(Kind::AxisAngleToEuler, 42)).text);
+}
+
+TEST(ExercisePanel, MatrixIsShownAsAGrid) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  panel.setExercise(generate(Kind::IsRotation, 3), QStringLiteral("test"));
+  const Statement st = statement(panel.currentExercise());
+  ASSERT_FALSE(st.matrix.empty());
+  const QString text = panel.statementLabel()->text();
+  EXPECT_EQ(text.count(QStringLiteral("<tr>")), static_cast<int>(st.matrix.size()));
+  EXPECT_TRUE(text.contains(QString::fromStdString(st.matrix[0][0]).toHtmlEscaped()));
+}
+
+TEST(ExercisePanel, TheKeyTypedAsPlainNumbersIsCorrectForEveryKind) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  for (Kind kind : allKinds()) {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      const Exercise e = generate(kind, seed);
+      panel.setExercise(e, QStringLiteral("test"));
+      const Rotation before = model.rotation();
+      const std::string answer = typedAnswer(solve(e));
+      typeAndPressEnter(panel, answer);
+      ASSERT_TRUE(panel.lastVerdict().has_value()) << kindName(kind) << " seed " << seed << ": " << answer << " -> "
+                                                   << panel.answerErrorLabel()->text().toStdString();
+      EXPECT_TRUE(panel.lastVerdict()->correct) << kindName(kind) << " seed " << seed << ": " << answer;
+      EXPECT_TRUE(panel.verdictLabel()->text().startsWith(QStringLiteral("\u2714"))) << kindName(kind);
+      EXPECT_TRUE(panel.verdictLabel()->styleSheet().contains(QStringLiteral("#1b7a1b")));
+      EXPECT_FALSE(panel.answerErrorLabel()->isVisible());
+      EXPECT_EQ(distanceRad(model.rotation(), before), 0.0);  // checking never moves the model
+      EXPECT_FALSE(anyLabelMentionsNan(panel));
+    }
+  }
+}
+
+TEST(ExercisePanel, LectureExerciseAnsweredExtrinsicallyIsDiagnosed) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  panel.sequenceCombo()->setCurrentText(QStringLiteral("ZXZ"));
+  panel.lectureExercise();
+  ASSERT_TRUE(panel.hasExercise());
+  // The rounded intrinsic answer, checked independently: R_z(70.85) R_x(63.31) R_z(-19.15)
+  // (moving axes) is 80 deg about (1,1,1)/sqrt(3) to within the rounding.
+  const Rotation expected = Rotation::fromAxisAngle(Vec3{1.0, 1.0, 1.0}, 80.0 * kDegToRad);
+  const Rotation intrinsic =
+      Rotation::fromBasic(Axis::Z, 70.85 * kDegToRad) * Rotation::fromBasic(Axis::X, 63.31 * kDegToRad) *
+      Rotation::fromBasic(Axis::Z, -19.15 * kDegToRad);
+  ASSERT_LT(distanceRad(intrinsic, expected), 0.05 * kDegToRad);
+
+  typeAndPressEnter(panel, "-19.15, 63.31, 70.85");  // the angles of extrinsic zxz
+  ASSERT_TRUE(panel.lastVerdict().has_value());
+  EXPECT_FALSE(panel.lastVerdict()->correct);
+  ASSERT_TRUE(panel.lastVerdict()->diagnosis.has_value());
+  EXPECT_EQ(panel.lastVerdict()->diagnosis->mistake, Mistake::IntrinsicExtrinsicSwapped);
+  EXPECT_TRUE(panel.verdictLabel()->text().startsWith(QStringLiteral("\u2718")));
+  EXPECT_TRUE(panel.verdictLabel()->styleSheet().contains(QStringLiteral("#b00020")));
+  const QString details = panel.detailsLabel()->text();
+  EXPECT_TRUE(details.contains(QString::fromUtf8(info(Mistake::IntrinsicExtrinsicSwapped).title).toHtmlEscaped()))
+      << details.toStdString();
+  EXPECT_TRUE(details.contains(QStringLiteral("eq. ("))) << details.toStdString();
+  EXPECT_FALSE(anyLabelMentionsNan(panel));
+
+  typeAndPressEnter(panel, "70.85, 63.31, -19.15");
+  ASSERT_TRUE(panel.lastVerdict().has_value());
+  EXPECT_TRUE(panel.lastVerdict()->correct);
+  // Wrong first, right second: done, but not correct at the first try.
+  EXPECT_EQ(panel.exercisesDone(), 1);
+  EXPECT_EQ(panel.exercisesCorrect(), 0);
+}
+
+TEST(ExercisePanel, UnreadableAnswerIsRefusedWithoutAnAttempt) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  panel.show();
+  panel.lectureExercise();
+  model.setRotation(Rotation::fromAxisAngle(Vec3{0.0, 1.0, 0.0}, 0.3));
+  const Rotation before = model.rotation();
+  for (const char* bad : {"seventy, 63, 12", "70.85, 63.31", "nan, 1, 2", "1e999, 0, 0", ",,,"}) {
+    typeAndPressEnter(panel, bad);
+    EXPECT_FALSE(panel.lastVerdict().has_value()) << bad;
+    EXPECT_TRUE(panel.answerErrorLabel()->isVisible()) << bad;
+    EXPECT_FALSE(panel.answerErrorLabel()->text().isEmpty()) << bad;
+    EXPECT_TRUE(panel.answerErrorLabel()->styleSheet().contains(QStringLiteral("#b00020")));
+    EXPECT_FALSE(anyLabelMentionsNan(panel)) << bad << ": " << panel.answerErrorLabel()->text().toStdString();
+    // The message may quote the offending token ('nan'), never a computed NaN.
+    QString message = panel.answerErrorLabel()->text();
+    message.replace(QStringLiteral("'nan'"), QString());
+    EXPECT_FALSE(mentionsNan(message)) << bad << ": " << message.toStdString();
+    EXPECT_EQ(distanceRad(model.rotation(), before), 0.0) << bad;
+    EXPECT_TRUE(std::isfinite(model.rotation().quaternion().w));
+  }
+  EXPECT_EQ(panel.exercisesDone(), 0);
+  // An unreadable answer is not an attempt: the right one after it still counts as first try.
+  typeAndPressEnter(panel, "70.85, 63.31, -19.15");
+  ASSERT_TRUE(panel.lastVerdict().has_value());
+  EXPECT_TRUE(panel.lastVerdict()->correct);
+  EXPECT_EQ(panel.exercisesCorrect(), 1);
+  // Typing again hides the message.
+  typeAndPressEnter(panel, "x");
+  EXPECT_TRUE(panel.answerErrorLabel()->isVisible());
+  QTest::keyClicks(panel.answerLine(), QStringLiteral("1"));
+  EXPECT_FALSE(panel.answerErrorLabel()->isVisible());
+}
+
+TEST(ExercisePanel, ShowSolutionTurnsTheGimbalOneRingAtATime) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  panel.sequenceCombo()->setCurrentText(QStringLiteral("ZXZ"));
+  panel.lectureExercise();
+  model.setSequence(EulerSequence::parse("xyz"));
+  model.setRotation(Rotation::identity());
+  panel.showSolution();
+  EXPECT_TRUE(panel.isAnimating());
+  EXPECT_EQ(model.sequence().name(), "ZXZ");  // the gimbal shows the exercise's sequence
+  EXPECT_FALSE(panel.solutionText()->toPlainText().isEmpty());
+  EXPECT_LT(distanceRad(model.rotation(), Rotation::identity()), 1e-12);  // starts at the identity
+
+  const double alpha_rad = panel.currentKey().values[0] * kDegToRad;
+  const double beta_rad = panel.currentKey().values[1] * kDegToRad;
+  const double gamma_rad = panel.currentKey().values[2] * kDegToRad;
+  // Halfway through the first stage: half the first rotation, about z.
+  panel.advanceAnimation(0.5);
+  EXPECT_LT(distanceRad(model.rotation(), Rotation::fromBasic(Axis::Z, 0.5 * alpha_rad)), 1e-9);
+  panel.advanceAnimation(0.5);
+  EXPECT_LT(distanceRad(model.rotation(), Rotation::fromBasic(Axis::Z, alpha_rad)), 1e-9);
+  // Second stage: about the moving x axis (intrinsic: multiplied on the right).
+  panel.advanceAnimation(0.5);
+  EXPECT_LT(distanceRad(model.rotation(),
+                        Rotation::fromBasic(Axis::Z, alpha_rad) * Rotation::fromBasic(Axis::X, 0.5 * beta_rad)),
+            1e-9);
+  EXPECT_TRUE(panel.stageLabel()->text().contains(QStringLiteral("2 of 3")));
+  panel.advanceAnimation(1.25);
+  EXPECT_LT(distanceRad(model.rotation(), Rotation::fromBasic(Axis::Z, alpha_rad) *
+                                              Rotation::fromBasic(Axis::X, beta_rad) *
+                                              Rotation::fromBasic(Axis::Z, 0.75 * gamma_rad)),
+            1e-9);
+  EXPECT_TRUE(panel.isAnimating());
+  panel.advanceAnimation(5.0);
+  EXPECT_FALSE(panel.isAnimating());
+  const Rotation expected = Rotation::fromAxisAngle(Vec3{1.0, 1.0, 1.0}, 80.0 * kDegToRad);
+  EXPECT_LT(distanceRad(model.rotation(), expected), 1e-9);
+}
+
+TEST(ExercisePanel, ShowSolutionAnimatesInRealTimeAndEndsAtTheExercisesRotation) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  for (Kind kind : {Kind::AxisAngleToEuler, Kind::AxisAngleToQuaternion}) {
+    const Exercise e = generate(kind, 11);
+    panel.setExercise(e, QStringLiteral("test"));
+    model.setRotation(Rotation::identity());
+    int changes = 0;
+    double max_step_rad = 0.0;
+    Rotation last = model.rotation();
+    auto conn = QObject::connect(&model, &RotationModel::changed, [&] {
+      ++changes;
+      max_step_rad = std::max(max_step_rad, distanceRad(model.rotation(), last));
+      last = model.rotation();
+    });
+    panel.showSolution();
+    QElapsedTimer clock;
+    clock.start();
+    while (panel.isAnimating() && clock.elapsed() < 10000) QTest::qWait(20);
+    QObject::disconnect(conn);
+    EXPECT_FALSE(panel.isAnimating()) << kindName(kind);
+    EXPECT_GE(changes, 10) << kindName(kind);   // moved over time, not in one jump
+    EXPECT_LT(max_step_rad, 0.5) << kindName(kind);
+    const Rotation expected = Rotation::fromAxisAngle(e.axis, e.angle_rad);
+    EXPECT_LT(distanceRad(model.rotation(), expected), 1e-9) << kindName(kind);
+  }
+}
+
+TEST(ExercisePanel, PracticeModeServesTheNextExerciseAfterACorrectAnswer) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  panel.show();
+  panel.practiceBox()->setChecked(true);
+  EXPECT_TRUE(panel.skipButton()->isVisible());
+  panel.kindCombo()->setCurrentIndex(kindIndex(panel, Kind::AxisAngleToQuaternion));
+  panel.seedBox()->setValue(100);
+  panel.newExercise();
+  ASSERT_EQ(panel.exercisesPosed(), 1);
+  const Exercise first = panel.currentExercise();
+
+  // A wrong answer keeps the exercise.
+  typeAndPressEnter(panel, "1, 0, 0, 0");
+  ASSERT_TRUE(panel.lastVerdict().has_value());
+  ASSERT_FALSE(panel.lastVerdict()->correct);
+  EXPECT_EQ(panel.exercisesPosed(), 1);
+
+  typeAndPressEnter(panel, typedAnswer(solve(first)));
+  EXPECT_EQ(panel.exercisesPosed(), 2);  // served the next one
+  EXPECT_EQ(panel.currentExercise().kind, Kind::AxisAngleToQuaternion);
+  EXPECT_EQ(solve(panel.currentExercise()).text, solve(generate(Kind::AxisAngleToQuaternion, 101)).text);
+  EXPECT_TRUE(panel.answerLine()->text().isEmpty());
+  EXPECT_TRUE(panel.verdictLabel()->text().contains(QStringLiteral("next")));
+  EXPECT_EQ(panel.scoreLabel()->text(), QStringLiteral("Score: 0 of 1 correct at the first try"));
+
+  typeAndPressEnter(panel, typedAnswer(solve(panel.currentExercise())));
+  EXPECT_EQ(panel.exercisesPosed(), 3);
+  EXPECT_EQ(panel.scoreLabel()->text(), QStringLiteral("Score: 1 of 2 correct at the first try"));
+
+  panel.skip();
+  EXPECT_EQ(panel.exercisesPosed(), 4);
+  EXPECT_EQ(panel.scoreLabel()->text(), QStringLiteral("Score: 1 of 3 correct at the first try"));
+
+  // Random kind: the kinds come from the seeds and every exercise can be answered.
+  panel.kindCombo()->setCurrentIndex(0);
+  for (int i = 0; i < 6; ++i) {
+    const int posed = panel.exercisesPosed();
+    typeAndPressEnter(panel, typedAnswer(solve(panel.currentExercise())));
+    EXPECT_EQ(panel.exercisesPosed(), posed + 1);
+  }
+
+  // Outside practice mode a correct answer keeps the exercise on screen.
+  panel.practiceBox()->setChecked(false);
+  const int posed = panel.exercisesPosed();
+  typeAndPressEnter(panel, typedAnswer(solve(panel.currentExercise())));
+  EXPECT_TRUE(panel.lastVerdict()->correct);
+  EXPECT_EQ(panel.exercisesPosed(), posed);
+}
+
+TEST(ExercisePanel, OpensAnExerciseFileAndReportsBadOnes) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  const QString lecture = QStringLiteral(ROTLAB_EXAMPLES_DIR "/lecture.json");
+  ASSERT_FALSE(panel.openExerciseFile(lecture).has_value());
+  const auto file = loadExerciseFile(lecture.toStdString());
+  EXPECT_EQ(panel.fileExercisesCombo()->count(), static_cast<int>(file.exercises.size()));
+  ASSERT_TRUE(panel.hasExercise());
+  EXPECT_EQ(panel.currentExercise().id, file.exercises.front().id);
+  EXPECT_TRUE(panel.originLabel()->text().contains(QStringLiteral("lecture.json")));
+
+  QTemporaryDir dir;
+  const QString bad = dir.filePath(QStringLiteral("broken.json"));
+  QFile out(bad);
+  ASSERT_TRUE(out.open(QIODevice::WriteOnly));
+  out.write("{\n  \"exercises\": [\n    {\"id\": \"a\", \"kind\": \"axis-angle-to-euler\",, }\n  ]\n}\n");
+  out.close();
+  const auto error = panel.openExerciseFile(bad);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_TRUE(error->contains(QStringLiteral("broken.json"))) << error->toStdString();
+  EXPECT_TRUE(error->contains(QStringLiteral("line 3"))) << error->toStdString();
+  // Nothing changed: still the lecture file's exercise and list.
+  EXPECT_EQ(panel.currentExercise().id, file.exercises.front().id);
+  EXPECT_EQ(panel.fileExercisesCombo()->count(), static_cast<int>(file.exercises.size()));
+  EXPECT_TRUE(panel.openExerciseFile(dir.filePath(QStringLiteral("missing.json"))).has_value());
+}
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  QStandardPaths::setTestModeEnabled(true);
+  QApplication app(argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -223,6 +223,23 @@ TEST_F(WindowTest, MouseTurnsAndZoomsTheViewAndResetRestoresIt) {
   EXPECT_LT(changedFraction(start, grab(PaneKind::Axis)), 0.002);
 }
 
+TEST_F(WindowTest, AClosedPaneCatchesUpWhenShownAgain) {
+  auto* dock = window_->findChild<QDockWidget*>(QStringLiteral("pane_axis"));
+  ASSERT_NE(dock, nullptr);
+  const QImage before = grab(PaneKind::Axis);
+  dock->hide();
+  QCoreApplication::processEvents();
+  model_.setAxisAngle(Vec3(0, 1, 0), degToRad(130.0));  // while hidden
+  dock->show();
+  const QImage shown = grab(PaneKind::Axis);
+  EXPECT_GT(changedFraction(before, shown), 0.01);
+  std::unique_ptr<Scene> scene = makeScene(PaneKind::Axis);
+  scene->update(model_.viewState());
+  copyCamera(window_->pane(PaneKind::Axis)->scene(), *scene);
+  const QImage expected = renderScenes({scene.get()}, {shown.width(), shown.height(), 1, false});
+  EXPECT_LE(compareImages(shown, expected).different_fraction, kDefaultMaxDifferentFraction);
+}
+
 TEST(WindowLayout, IsRememberedAcrossSessions) {
   QSettings().clear();
   RotationModel model;

@@ -30,7 +30,7 @@ PaneWidget::PaneWidget(PaneKind kind, std::unique_ptr<Scene> scene, RotationMode
                         .arg(title()));
 
   connect(model_, &RotationModel::changed, this, &PaneWidget::refresh);
-  refresh();
+  scene_->update(model_->viewState());  // also while still hidden: exports may use the scene
 }
 
 PaneWidget::~PaneWidget() {
@@ -44,8 +44,19 @@ PaneWidget::~PaneWidget() {
 QString PaneWidget::title() const { return QString::fromStdString(scene_->title()); }
 
 void PaneWidget::refresh() {
+  // A closed or tabbed-away pane skips the work; showEvent() catches up.
+  if (!isVisible()) {
+    stale_ = true;
+    return;
+  }
+  stale_ = false;
   scene_->update(model_->viewState());
   view_->update();
+}
+
+void PaneWidget::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (stale_) refresh();
 }
 
 void PaneWidget::resetCamera() {

@@ -31,6 +31,9 @@ class PaneWidget : public QWidget {
   /// Back to the scene's default camera.
   void resetCamera();
 
+ protected:
+  void showEvent(QShowEvent* event) override;
+
  private:
   void refresh();
 
@@ -38,6 +41,7 @@ class PaneWidget : public QWidget {
   std::unique_ptr<Scene> scene_;
   RotationModel* model_;
   VtkOpenGLWidget* view_;
+  bool stale_ = false;  // the model changed while the pane was hidden
 };
 
 /// "aircraft", "gimbal", "axis", "sphere" (the words of `--pane`).

@@ -2,6 +2,7 @@
 
 #include "axis_angle_editor.hpp"
 #include "euler_editor.hpp"
+#include "exercise_panel.hpp"
 #include "export_dialog.hpp"
 #include "exporter.hpp"
 #include "keyframe_panel.hpp"
@@ -109,6 +110,7 @@ void MainWindow::createEditors() {
   text_ = new TextInput(model_, this);
   keyframes_ = new KeyframePanel(model_, this);
   auto* presets = new PresetsPanel(model_, this);
+  auto* exercise = new ExercisePanel(*model_, this);  // issue 4: tabbed with the keyframes
   editor_docks_ = {
       addDock(tr("Euler angles"), QStringLiteral("editor_euler"), scrolled(euler_)),
       addDock(tr("Text input"), QStringLiteral("editor_text"), scrolled(text_)),
@@ -117,7 +119,9 @@ void MainWindow::createEditors() {
       addDock(tr("Matrix"), QStringLiteral("editor_matrix"), scrolled(matrix_)),
       addDock(tr("Presets"), QStringLiteral("editor_presets"), scrolled(presets)),
       addDock(tr("Keyframes"), QStringLiteral("editor_keyframes"), scrolled(keyframes_)),
+      addDock(tr("Exercise"), QStringLiteral("editor_exercise"), scrolled(exercise)),
   };
+  connect(exercise, &ExercisePanel::statusMessage, this, &MainWindow::showStatus);
   connect(axis_angle_, &AxisAngleEditor::statusMessage, this, &MainWindow::showStatus);
   connect(quaternion_, &QuaternionEditor::statusMessage, this, &MainWindow::showStatus);
   connect(text_, &TextInput::statusMessage, this, &MainWindow::showStatus);
@@ -150,6 +154,8 @@ void MainWindow::arrangeDefaultLayout() {
   tabifyDockWidget(quaternion, matrix);
   tabifyDockWidget(matrix, presets);
   axis_angle->raise();
+  tabifyDockWidget(keys, editor_docks_[7]);  // the Exercise panel, behind the Keyframes tab
+  keys->raise();
   resizeDocks({euler, text, axis_angle, keys}, {235, 125, 150, 330}, Qt::Vertical);
   resizeDocks({aircraft, gimbal, euler}, {480, 480, 440}, Qt::Horizontal);
   resizeDocks({aircraft, axis}, {420, 420}, Qt::Vertical);

@@ -44,15 +44,21 @@ QString html(const std::string& text) {
 QString statementHtml(const exercise::Statement& st) {
   QString out = QStringLiteral("<p><b>%1</b></p><p>%2</p>").arg(html(st.title), html(st.text));
   if (!st.matrix.empty()) {
-    // The matrix as a grid between brackets (kinds 3 and 11).
-    out += QStringLiteral("<table cellspacing='0' cellpadding='3' style='margin-left:16px;"
-                          "border-left:2px solid palette(text);border-right:2px solid palette(text)'>");
-    for (const auto& row : st.matrix) {
-      out += QStringLiteral("<tr>");
-      for (const auto& entry : row)
-        out += QStringLiteral("<td align='right' style='font-family:monospace;padding:2px 8px'>%1</td>")
+    // The matrix as a grid between brackets drawn with ⎡ ⎢ ⎣ (kinds 3 and 11).
+    const auto rows = static_cast<int>(st.matrix.size());
+    auto bracket = [rows](int r, bool left) {
+      if (rows == 1) return left ? QStringLiteral("[") : QStringLiteral("]");
+      if (r == 0) return left ? QStringLiteral("⎡") : QStringLiteral("⎤");
+      if (r == rows - 1) return left ? QStringLiteral("⎣") : QStringLiteral("⎦");
+      return left ? QStringLiteral("⎢") : QStringLiteral("⎥");
+    };
+    out += QStringLiteral("<table cellspacing='0' cellpadding='1' style='margin-left:16px'>");
+    for (int r = 0; r < rows; ++r) {
+      out += QStringLiteral("<tr><td style='font-family:monospace'>%1</td>").arg(bracket(r, true));
+      for (const auto& entry : st.matrix[static_cast<std::size_t>(r)])
+        out += QStringLiteral("<td align='right' style='font-family:monospace;padding:0px 6px'>%1</td>")
                    .arg(html(entry));
-      out += QStringLiteral("</tr>");
+      out += QStringLiteral("<td style='font-family:monospace'>%1</td></tr>").arg(bracket(r, false));
     }
     out += QStringLiteral("</table>");
   }
@@ -105,20 +111,20 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   sequence_->setCurrentText(QStringLiteral("ZXZ"));
   sequence_->setToolTip(tr("Euler sequence of the lecture exercise: UPPERCASE intrinsic (moving axes, "
                            "Z-X'-Z''), lowercase extrinsic (fixed axes)"));
-  pick->addWidget(lecture_button, 1, 0, 1, 2);
-  pick->addWidget(sequence_, 1, 2, 1, 2);
+  pick->addWidget(lecture_button, 1, 0);
+  pick->addWidget(sequence_, 1, 1);
 
-  auto* open_button = new QPushButton(tr("Open exercise file..."), this);
+  auto* open_button = new QPushButton(tr("Open file..."), this);
   open_button->setToolTip(tr("Load a teacher's exercise file (JSON) and pick one of its exercises"));
   file_exercises_ = new QComboBox(this);
   file_exercises_->setEnabled(false);
   file_exercises_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-  file_exercises_->setMinimumContentsLength(12);
+  file_exercises_->setMinimumContentsLength(8);
   file_exercises_->setToolTip(tr("The exercises of the opened file"));
-  pick->addWidget(open_button, 2, 0, 1, 2);
-  pick->addWidget(file_exercises_, 2, 2, 1, 2);
+  pick->addWidget(open_button, 1, 2);
+  pick->addWidget(file_exercises_, 1, 3);
   pick->setColumnStretch(0, 1);
-  pick->setColumnStretch(1, 1);
+  pick->setColumnStretch(3, 1);
   layout->addLayout(pick);
 
   origin_ = new QLabel(tr("No exercise yet: press New, Lecture exercise or open a file."), this);
@@ -186,10 +192,12 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   layout->addLayout(actions);
   score_ = new QLabel(this);
   score_->setToolTip(tr("Exercises solved at the first try without looking at the solution, of those done"));
+  score_->hide();
   layout->addWidget(score_);
 
   stage_label_ = new QLabel(this);
   stage_label_->setToolTip(tr("The rotation the panes are showing now"));
+  stage_label_->hide();
   layout->addWidget(stage_label_);
   solution_text_ = new QPlainTextEdit(this);
   solution_text_->setReadOnly(true);
@@ -197,8 +205,10 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   solution_text_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   solution_text_->setPlaceholderText(tr("Show solution writes the worked steps here."));
   solution_text_->setToolTip(tr("The worked solution, with the lecture's equations"));
-  solution_text_->setMinimumHeight(120);
-  layout->addWidget(solution_text_, 1);
+  solution_text_->setMinimumHeight(160);
+  solution_text_->hide();  // until Show solution: keeps the panel short in a small dock
+  layout->addWidget(solution_text_, 10);
+  layout->addStretch(1);  // extra height below the last line, not between the lines
 
   connect(new_button, &QPushButton::clicked, this, &ExercisePanel::newExercise);
   connect(lecture_button, &QPushButton::clicked, this, &ExercisePanel::lectureExercise);
@@ -321,7 +331,9 @@ void ExercisePanel::setExercise(const exercise::Exercise& e, const QString& orig
   answer_->setToolTip(tr("Answer: %1. Enter checks.").arg(QString::fromStdString(st.answer_format)));
   clearFeedback();
   solution_text_->clear();
+  solution_text_->hide();
   stage_label_->clear();
+  stage_label_->hide();
   check_button_->setEnabled(true);
   solution_button_->setEnabled(true);
   answer_->setFocus();
@@ -370,8 +382,13 @@ bool ExercisePanel::checkAnswer() {
     parts << QStringLiteral("<span style='color:%1'>%2</span>").arg(QLatin1String(kGreen), html(note));
   if (v.diagnosis) {
     const auto& d = *v.diagnosis;
-    parts << QStringLiteral("<b>%1</b>: %2<br><i>%3</i>")
-                 .arg(html(exercise::info(d.mistake).title), html(d.explanation), html(d.equation));
+    // The verdict line above already names the mistake; repeat the title only if it does not.
+    const QString title = QString::fromUtf8(exercise::info(d.mistake).title);
+    const QString lead = line.contains(title, Qt::CaseInsensitive) ? QString()
+                                                                   : QStringLiteral("<b>%1</b>: ").arg(title.toHtmlEscaped());
+    QString explanation = html(d.explanation);
+    if (!explanation.isEmpty()) explanation[0] = explanation[0].toUpper();
+    parts << QStringLiteral("%1%2<br><i>%3</i>").arg(lead, explanation, html(d.equation));
   }
   if (!v.correct && !v.error_text.empty()) parts << html(v.error_text);
   if (!v.correct && !v.hint.empty()) parts << QStringLiteral("Hint: %1").arg(html(v.hint));
@@ -407,8 +424,9 @@ void ExercisePanel::skip() {
 
 void ExercisePanel::refreshScore() {
   skip_button_->setVisible(practice_->isChecked());
+  score_->setVisible(practice_->isChecked() || done_count_ > 0);
   if (done_count_ == 0) {
-    score_->setText(practice_->isChecked() ? tr("Score: nothing done yet") : QString());
+    score_->setText(tr("Score: nothing done yet"));
     return;
   }
   score_->setText(tr("Score: %1 of %2 correct at the first try").arg(correct_count_).arg(done_count_));
@@ -427,6 +445,8 @@ void ExercisePanel::showSolution() {
   }
   solution_seen_ = true;
   solution_text_->setPlainText(QString::fromStdString(exercise::formatSolution(s)));
+  solution_text_->show();
+  stage_label_->show();
 
   stopAnimation();
   anim_from_.clear();

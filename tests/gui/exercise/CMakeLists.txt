@@ -15,3 +15,8 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
 file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 set_tests_properties(gui_exercise PROPERTIES LABELS gui TIMEOUT 120
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
+
+# A look at the panel in the whole window (not a test):
+#   xvfb-run -a -s "-screen 0 1600x1000x24" tests/gui/exercise/exercise_screenshot out.png
+add_executable(exercise_screenshot screenshot_main.cpp)
+target_link_libraries(exercise_screenshot PRIVATE rotlab::ui Qt6::Test rotlab_warnings)

@@ -150,9 +150,12 @@ TEST(ExercisePanel, LectureExerciseAnsweredExtrinsicallyIsDiagnosed) {
   EXPECT_EQ(panel.lastVerdict()->diagnosis->mistake, Mistake::IntrinsicExtrinsicSwapped);
   EXPECT_TRUE(panel.verdictLabel()->text().startsWith(QStringLiteral("\u2718")));
   EXPECT_TRUE(panel.verdictLabel()->styleSheet().contains(QStringLiteral("#b00020")));
+  // Title (in the verdict line or the details), explanation and the lecture's equation.
   const QString details = panel.detailsLabel()->text();
-  EXPECT_TRUE(details.contains(QString::fromUtf8(info(Mistake::IntrinsicExtrinsicSwapped).title).toHtmlEscaped()))
+  const QString title = QString::fromUtf8(info(Mistake::IntrinsicExtrinsicSwapped).title);
+  EXPECT_TRUE(panel.verdictLabel()->text().contains(title) || details.contains(title.toHtmlEscaped()))
       << details.toStdString();
+  EXPECT_TRUE(details.contains(QString::fromStdString(panel.lastVerdict()->diagnosis->explanation).mid(1).toHtmlEscaped()));
   EXPECT_TRUE(details.contains(QStringLiteral("eq. ("))) << details.toStdString();
   EXPECT_FALSE(anyLabelMentionsNan(panel));
 

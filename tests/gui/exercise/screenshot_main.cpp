@@ -1,0 +1,54 @@
+// exercise_screenshot OUT.png [STATE]: the explorer with the Exercise panel in front, after a
+// wrong answer to the lecture's exercise and halfway through its animated solution, saved as
+// a screenshot of the whole screen (run under xvfb-run). A tool for looking, not a test.
+#include "exercise_panel.hpp"
+#include "main_window.hpp"
+#include "rotation_model.hpp"
+#include "vtk_opengl_widget.hpp"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QDockWidget>
+#include <QLineEdit>
+#include <QScreen>
+#include <QStandardPaths>
+#include <QTest>
+#include <QTimer>
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: exercise_screenshot OUT.png [wrong|matrix|practice [DOCK_HEIGHT_PX]]\n");
+    return 2;
+  }
+  rotlab::ui::VtkOpenGLWidget::installDefaultSurfaceFormat();
+  QStandardPaths::setTestModeEnabled(true);
+  QApplication app(argc, argv);
+  const QString out = QString::fromLocal8Bit(argv[1]);
+  const QString state = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QStringLiteral("wrong");
+  rotlab::ui::RotationModel model;
+  rotlab::ui::MainWindow window(&model, /*remember_layout=*/false);
+  window.resize(1600, 1000);
+  window.show();
+  auto* dock = window.findChild<QDockWidget*>(QStringLiteral("editor_exercise"));
+  auto* panel = window.findChild<rotlab::ui::ExercisePanel*>();
+  if (!dock || !panel) return 1;
+  dock->raise();
+  if (argc > 3) window.resizeDocks({dock}, {QString::fromLocal8Bit(argv[3]).toInt()}, Qt::Vertical);
+  if (state == QStringLiteral("matrix")) {
+    panel->setExercise(rotlab::exercise::generate(rotlab::exercise::Kind::MatrixToHeadPitchRoll, 4), "seed 4");
+    QTest::keyClicks(panel->answerLine(), QStringLiteral("10, 20, 30"));
+    panel->checkAnswer();
+  } else {
+    panel->lectureExercise();
+    QTest::keyClicks(panel->answerLine(), QStringLiteral("-19.15, 63.31, 70.85"));
+    panel->checkAnswer();
+    if (state == QStringLiteral("practice")) panel->practiceBox()->setChecked(true);
+    panel->showSolution();
+  }
+  QTest::qWait(1700);  // into the second stage of the animation
+  QScreen* screen = QGuiApplication::primaryScreen();
+  const bool ok = screen->grabWindow(0).save(out);
+  return ok ? 0 : 1;
+}

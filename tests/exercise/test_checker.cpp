@@ -197,6 +197,31 @@ TEST(ExerciseChecker, AnyRotationTakingAOntoBIsCorrect) {
   }
 }
 
+// Parallel and antiparallel a, b (the lecture's open question at its ends): a × b = 0. A wrong
+// answer is a verdict, not an error (found in review: it threw "rotation axis has a NaN").
+TEST(ExerciseChecker, VectorOntoVectorWithParallelAndAntiparallelDirections) {
+  for (const own::V3& to : {own::V3{-1, 0, 0}, own::V3{2, 0, 0}}) {
+    Exercise e;
+    e.kind = Kind::VectorOntoVector;
+    e.id = "ends";
+    e.vector = Vec3(1, 0, 0);
+    e.vector_to = Vec3(to[0], to[1], to[2]);
+    const bool antiparallel = to[0] < 0;
+    // Every half turn about an axis perpendicular to a takes a onto -a; the identity takes a onto 2a/|2a|.
+    const own::Q4 right = antiparallel ? own::fromAxisAngle(own::unit({0, 1, 1}), own::pi) : own::Q4{1, 0, 0, 0};
+    const own::V3 image = own::rotate(right, {1, 0, 0});
+    ASSERT_LT(std::abs(own::dot(image, own::unit(to)) - 1.0), 1e-12);  // the test's own arithmetic agrees
+    expectCorrect(e, "quat " + text(right, 9));
+    // A quarter turn about z takes a to (0, 1, 0): 90 degrees from b either way.
+    const own::Q4 wrong = own::fromAxisAngle({0, 0, 1}, own::rad(90));
+    Verdict v;
+    ASSERT_NO_THROW(v = check(e, "quat " + text(wrong, 9))) << (antiparallel ? "antiparallel" : "parallel");
+    EXPECT_FALSE(v.correct);
+    ASSERT_TRUE(v.error.has_value());
+    EXPECT_NEAR(*v.error, 90.0, 1e-6);
+  }
+}
+
 TEST(ExerciseChecker, AnyRightHandedOrthonormalCompletionIsCorrect) {
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const Exercise e = generate(Kind::CompleteBasis, static_cast<std::uint64_t>(seed));

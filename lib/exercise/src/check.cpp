@@ -793,13 +793,19 @@ Verdict checkRotation(const Exercise& e, const Key& key, const ParsedAnswer& a) 
     c.push_back({Mistake::TransposedMatrix, "your rotation is the inverse (B A)⁻¹ = Aᵀ Bᵀ of the answer",
                  [&] { return rotationIs(target.inverse()); }});
   } else {
-    const Vec3 n = glm::normalize(glm::cross(from, to));
+    const Vec3 a_cross_b = glm::cross(from, to);
     const double theta = std::acos(std::clamp(glm::dot(from, to), -1.0, 1.0));
     c.push_back({Mistake::SignOrHandedness, "your rotation turns b onto a: use the axis a × b (not b × a) with the angle +θ",
                  [&] { return s.rotation && radToDeg(std::acos(std::clamp(glm::dot(s.rotation->apply(to), from), -1.0, 1.0))) <= tol_deg; }});
-    c.push_back({Mistake::HalfAngleForgotten,
-                 "your quaternion (cos θ, sin θ n) rotates by 2θ; use the half angle, (cos θ/2, sin θ/2 n) with cos θ = a · b",
-                 [&, n, theta] { return rotationIs(Rotation::fromAxisAngle(n, 2 * theta)); }});
+    // For (anti)parallel a and b, a × b = 0 has no direction (normalizing it gives NaN, which
+    // the library refuses as an axis): there is no "2θ about n" to compare with.
+    const double cross_length = glm::length(a_cross_b);
+    if (cross_length > 1e-12) {
+      const Vec3 n = a_cross_b / cross_length;
+      c.push_back({Mistake::HalfAngleForgotten,
+                   "your quaternion (cos θ, sin θ n) rotates by 2θ; use the half angle, (cos θ/2, sin θ/2 n) with cos θ = a · b",
+                   [&, n, theta] { return rotationIs(Rotation::fromAxisAngle(n, 2 * theta)); }});
+    }
     if (s.quaternion) {
       const Vec3 raw = glm::cross(e.vector, e.vector_to), unit_vectors = glm::cross(from, to);
       c.push_back({Mistake::AxisNotNormalized,

@@ -82,7 +82,11 @@ InputRotation readQuaternionOption(std::string_view value) {
     const auto v = parseNumberList(value, 4, "quat needs 4 numbers W,X,Y,Z (scalar first)");
     const auto q = Quaternion::fromWxyz(v[0], v[1], v[2], v[3]);
     InputRotation in{Rotation::fromQuaternion(q), "quat " + joinNumbers(v.data(), 4), {}, {}};
-    in.quaternion_norm = q.norm();
+    // In long double (x86-64: 15-bit exponent) the sum of squares neither overflows nor
+    // underflows for any finite doubles, so |q| is shown as it is, never inf or 0.
+    long double squared = 0.0L;
+    for (const double c : v) squared += static_cast<long double>(c) * static_cast<long double>(c);
+    in.quaternion_norm = std::sqrt(squared);
     return in;
   });
 }

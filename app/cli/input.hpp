@@ -18,8 +18,9 @@ struct InputRotation {
   std::string echo;  // the input restated in the text form, e.g. "axis-angle 1,1,1 80"
   /// Set when a matrix was projected onto SO(3) (--orthonormalize): how far it moved.
   std::optional<NearestRotation> orthonormalized;
-  /// |q| of a --quat input, which is normalized (reported when it was not 1).
-  std::optional<double> quaternion_norm;
+  /// |q| of a --quat input, which is normalized (reported when it was not 1). long double:
+  /// |q| of four finite doubles may exceed the double range (1e308 each) or underflow its square.
+  std::optional<long double> quaternion_norm;
 };
 
 /// The input options of `convert`. `radians`: the option's angles are radians.

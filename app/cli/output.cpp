@@ -165,9 +165,11 @@ std::string freeCombination(const EulerSolution& solution, bool radians, int dec
 
 void appendInputHeader(std::string& out, const InputRotation& input, const ReadableOptions& options) {
   out += "Input  " + input.echo + "\n";
-  if (input.quaternion_norm && std::abs(*input.quaternion_norm - 1.0) > 1e-12) {
-    out += "       (|q| = " + formatNumberFixed(*input.quaternion_norm, options.decimals) +
-           ", normalized to a unit quaternion)\n";
+  if (input.quaternion_norm && std::abs(*input.quaternion_norm - 1.0L) > 1e-12L) {
+    // Significant digits, not fixed decimals: |q| = 1e-320 is not "0.000000" and 4e+307 not 308 digits.
+    char norm_text[48];
+    std::snprintf(norm_text, sizeof norm_text, "%.*Lg", std::max(options.decimals, 1), *input.quaternion_norm);
+    out += std::string("       (|q| = ") + norm_text + ", normalized to a unit quaternion)\n";
   }
   if (input.orthonormalized) {
     const auto& o = *input.orthonormalized;

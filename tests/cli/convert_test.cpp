@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <set>
 
 namespace rotlab_cli_test {
@@ -347,6 +348,33 @@ TEST(ConvertSelection, OnlyTheKeysAskedFor) {
   EXPECT_EQ(json["euler"].size(), 2u);
   EXPECT_TRUE(json["euler"].contains("xyz"));
   EXPECT_TRUE(json["euler"].contains("ZXZ"));
+}
+
+// The header's "|q| = ..." note for a non-unit --quat (found in review: 1e308 each printed
+// "|q| = inf", 1e-320 printed "|q| = 0.000000"). The shown |q| is compared with the norm
+// computed here in long double from the same four numbers.
+TEST(ConvertEdgeCases, QuaternionNormNoteAtTheEndsOfTheDoubleRange) {
+  struct Case {
+    std::string quat;
+    std::array<long double, 4> q;
+  };
+  const std::vector<Case> cases = {{"1e308,1e308,1e308,1e308", {1e308L, 1e308L, 1e308L, 1e308L}},
+                                   {"1e-320,0,0,0", {1e-320L, 0, 0, 0}},
+                                   {"3,0,4,0", {3, 0, 4, 0}}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.quat);
+    const Outcome run = runRotlab({"convert", "--quat", c.quat, "--to", "quat"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_FALSE(mentionsNonFinite(run.out)) << run.out;
+    const auto at = run.out.find("|q| = ");
+    ASSERT_NE(at, std::string::npos) << run.out;
+    const long double shown = std::strtold(run.out.c_str() + at + 6, nullptr);
+    // The double nearest to each decimal input, squared and summed in long double.
+    long double squared = 0;
+    for (const long double x : c.q) squared += static_cast<long double>(static_cast<double>(x)) * static_cast<double>(x);
+    const long double expected = std::sqrt(squared);
+    EXPECT_LT(std::abs(shown - expected), 1e-5L * expected) << run.out;
+  }
 }
 
 }  // namespace

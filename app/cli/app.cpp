@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cstdint>
 #include <utility>
 
 namespace rotlab::cli {
@@ -66,6 +68,17 @@ void addOutputOptions(CLI::App& app, bool& json, bool& radians, int& precision, 
   app.add_option("--precision", precision, "Decimals in the readable output (default 6)")
       ->check(CLI::Range(0, 17))
       ->type_name("N");
+}
+
+std::string seedProblem(const std::string& text) {
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  const bool digits_only = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits_only) return "'" + text + "' is not a seed; expected an unsigned integer 0 ... 18446744073709551615";
+  if (ec == std::errc::result_out_of_range || ptr != end)
+    return "'" + text + "' is too large for a seed; expected at most 18446744073709551615 (2^64 - 1)";
+  return {};
 }
 
 int run(int argc, char** argv) {

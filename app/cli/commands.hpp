@@ -25,6 +25,11 @@ Runner addRandom(CLI::App& random);    // random.cpp
 void addOutputOptions(CLI::App& app, bool& json, bool& radians, int& precision,
                       const char* rad_help = "Output angles in radians");  // app.cpp
 
+/// Checks the text of a --seed value: decimal digits of an unsigned 64-bit integer. Returns ""
+/// when it is one, else the message. (CLI11 alone takes "-1" as 2^64 - 1 and 2^64 or more as
+/// 2^64 - 1, so two different typos would silently give the same rotations.) For Option::check.
+std::string seedProblem(const std::string& text);  // app.cpp
+
 /// `rotlab gui ARGS...` and `rotlab render ARGS...`: replaces this process by rotlab-gui from
 /// the folder of this executable (render passes "--render" first). Returns only on failure,
 /// with kExitBadInput after a message on stderr.

@@ -72,7 +72,10 @@ int runRandom(const RandomOptions& options) {
 Runner addRandom(CLI::App& app) {
   auto options = std::make_shared<RandomOptions>();
   app.footer(kRandomFooter);
-  app.add_option("--seed", options->seed, "Seed (an unsigned 64-bit integer)")->required()->type_name("N");
+  app.add_option("--seed", options->seed, "Seed (an unsigned 64-bit integer)")
+      ->required()
+      ->type_name("N")
+      ->check([](const std::string& text) { return seedProblem(text); });
   app.add_option("--count", options->count, "How many rotations")->required()->type_name("K");
   app.add_option("--to", options->to, "With --json: the representations, as for convert --to (default quat)")
       ->type_name("WHAT");

@@ -261,6 +261,23 @@ TEST(Random, JsonLines) {
   }
 }
 
+// Found in review: CLI11 alone read "--seed -1" as 2^64 - 1 and saturated 2^64 to it, so two
+// typos silently gave the same rotations as the largest seed. Both are bad input now; the
+// largest seed itself is fine. The same check guards `exercise new` and `exercise sheet`.
+TEST(Random, SeedOutsideTheUnsigned64BitRangeIsRefused) {
+  const std::string largest = "18446744073709551615";  // 2^64 - 1
+  const Outcome ok = runRotlab({"random", "--seed", largest, "--count", "1"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  for (const std::string seed : {"-1", "18446744073709551616", "99999999999999999999999", "+5", "1e3", ""}) {
+    SCOPED_TRACE("--seed '" + seed + "'");
+    const Outcome run = runRotlab({"random", "--seed", seed, "--count", "1"});
+    EXPECT_EQ(run.exit_code, 2) << run.out;
+    EXPECT_TRUE(run.out.empty()) << run.out;
+    EXPECT_NE(run.err.find("seed"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("18446744073709551615"), std::string::npos) << "names the range: " << run.err;
+  }
+}
+
 // ---- gui / render hand-over -----------------------------------------------------------------
 
 TEST(HandOver, MissingGuiIsAClearError) {

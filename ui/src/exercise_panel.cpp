@@ -468,24 +468,31 @@ void ExercisePanel::showSolution() {
   anim_labels_.resize(anim_to_.size());
 
   model_.pause();  // a running keyframe animation would fight this one
-  if (isEulerKind(exercise_->kind) && key_->sequence && key_->values.size() == 3 && s.stages.size() == 3) {
-    // The three rotations one after the other: the gimbal of the exercise's sequence turns
-    // one ring at a time. Stage k has the first k angles of the key (eq. 6: R = R3 R2 R1 for
-    // the moving axes); used only when these agree with the engine's stages.
+  // Euler exercises: the three rotations one after the other, so the gimbal of the exercise's
+  // sequence turns one ring at a time. Stage k has the first k angles (eq. 6: for the moving
+  // axes R = R1 R2 R3); used only when these agree with the engine's stages.
+  std::optional<EulerSequence> seq;
+  EulerAnglesRad angles_rad{0.0, 0.0, 0.0};
+  if (exercise_->kind == exercise::Kind::EulerToMatrix) {
+    seq = exercise_->sequence;
+    angles_rad = exercise_->angles_rad;
+  } else if (isEulerKind(exercise_->kind) && key_->sequence && key_->values.size() == 3) {
     const double to_rad = exercise_->radians ? 1.0 : kDegToRad;
-    const EulerAnglesRad key_rad{key_->values[0] * to_rad, key_->values[1] * to_rad, key_->values[2] * to_rad};
+    seq = *key_->sequence;
+    angles_rad = {key_->values[0] * to_rad, key_->values[1] * to_rad, key_->values[2] * to_rad};
+  }
+  if (seq && s.stages.size() == 3) {
     EulerAnglesRad a{0.0, 0.0, 0.0};
     bool agrees = true;
-    for (int k = 0; k < 3; ++k) {
+    for (std::size_t k = 0; k < 3; ++k) {
       anim_angles_from_.push_back(a);
-      a[static_cast<std::size_t>(k)] = key_rad[static_cast<std::size_t>(k)];
+      a[k] = angles_rad[k];
       anim_angles_to_.push_back(a);
-      const Rotation r = Rotation::fromEuler(*key_->sequence, a);
-      agrees = agrees && angularDistance(r.quaternion(), s.stages[static_cast<std::size_t>(k)].quaternion()) < 1e-7;
+      agrees = agrees && angularDistance(Rotation::fromEuler(*seq, a).quaternion(), s.stages[k].quaternion()) < 1e-7;
     }
     if (agrees) {
-      anim_sequence_ = *key_->sequence;
-      model_.setSequence(*key_->sequence);
+      anim_sequence_ = *seq;
+      model_.setSequence(*seq);
     } else {
       anim_angles_from_.clear();
       anim_angles_to_.clear();
@@ -520,6 +527,7 @@ void ExercisePanel::applyAnimationAt(double t_s) {
   if (anim_sequence_) {
     EulerAnglesRad a = anim_angles_from_[i];
     for (std::size_t k = 0; k < 3; ++k) a[k] += u * (anim_angles_to_[i][k] - anim_angles_from_[i][k]);
+    if (model_.sequence().name() != anim_sequence_->name()) model_.setSequence(*anim_sequence_);
     model_.setEulerAnglesRad(a);
   } else if (last) {
     model_.setRotation(anim_to_[i]);  // exactly the result, not slerp's rounding

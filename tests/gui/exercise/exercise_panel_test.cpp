@@ -240,6 +240,44 @@ TEST(ExercisePanel, ShowSolutionTurnsTheGimbalOneRingAtATime) {
   EXPECT_LT(distanceRad(model.rotation(), expected), 1e-9);
 }
 
+TEST(ExercisePanel, EveryAnimationPassesThroughTheStagesAndEndsAtTheKey) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  for (Kind kind : allKinds()) {
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      const Exercise e = generate(kind, seed);
+      const Solution s = solveStepByStep(e);
+      panel.setExercise(e, QStringLiteral("test"));
+      model.setRotation(Rotation::identity());
+      panel.showSolution();
+      if (s.stages.empty()) {
+        EXPECT_FALSE(panel.isAnimating()) << kindName(kind);
+        continue;
+      }
+      EXPECT_TRUE(panel.isAnimating()) << kindName(kind);
+      for (std::size_t k = 0; k < s.stages.size(); ++k) {
+        panel.advanceAnimation(ExercisePanel::kStageSeconds);
+        EXPECT_LT(distanceRad(model.rotation(), s.stages[k]), 1e-9) << kindName(kind) << " seed " << seed << " stage " << k;
+        EXPECT_TRUE(std::isfinite(model.eulerAnglesRad()[0]) && std::isfinite(model.eulerAnglesRad()[1]) &&
+                    std::isfinite(model.eulerAnglesRad()[2]));
+      }
+      EXPECT_FALSE(panel.isAnimating());
+      const Key key = solve(e);
+      if (key.rotation) {
+        EXPECT_LT(distanceRad(model.rotation(), *key.rotation), 1e-9) << kindName(kind) << " seed " << seed;
+      }
+      if (kind == Kind::EulerToMatrix) {
+        // Independent: the rotation of the given angles in the given sequence.
+        EXPECT_LT(distanceRad(model.rotation(), Rotation::fromEuler(e.sequence, e.angles_rad)), 1e-9);
+        EXPECT_EQ(model.sequence().name(), e.sequence.name());  // the gimbal shows the three rotations
+      }
+      if (key.sequence) {
+        EXPECT_EQ(model.sequence().name(), key.sequence->name()) << kindName(kind);
+      }
+    }
+  }
+}
+
 TEST(ExercisePanel, ShowSolutionAnimatesInRealTimeAndEndsAtTheExercisesRotation) {
   RotationModel model;
   ExercisePanel panel(model);

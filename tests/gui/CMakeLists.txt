@@ -61,9 +61,12 @@ rotlab_render_test(axis --pane axis --rotation "axis-angle 1,1,1 80")
 rotlab_render_test(sphere --pane sphere --keyframes ${CMAKE_CURRENT_SOURCE_DIR}/data/demo_keyframes.json --u 1.5)
 rotlab_render_test(all --pane all --rotation "axis-angle 1,2,3 60")
 
+# The subdirectories use ROTLAB_GUI_TEST_LAUNCHER too: each gets its own display start number.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/CMakeLists.txt)
+  rotlab_next_launcher()
   add_subdirectory(scenes)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exercise/CMakeLists.txt)
+  rotlab_next_launcher()
   add_subdirectory(exercise)
 endif()

@@ -174,6 +174,8 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   details_->setToolTip(tr("Remarks, the typical mistake that explains a wrong answer (with the lecture's "
                           "equation), how far off it is, and a hint"));
   layout->addWidget(details_);
+  verdict_label_->hide();  // shown once there is a verdict
+  details_->hide();
 
   // --- solution and practice --------------------------------------------------------------
   auto* actions = new QHBoxLayout;
@@ -343,7 +345,9 @@ void ExercisePanel::clearFeedback() {
   answer_error_->hide();
   answer_error_->clear();
   verdict_label_->clear();
+  verdict_label_->hide();
   details_->clear();
+  details_->hide();
 }
 
 // --- check ---------------------------------------------------------------------------------
@@ -393,6 +397,8 @@ bool ExercisePanel::checkAnswer() {
   if (!v.correct && !v.error_text.empty()) parts << html(v.error_text);
   if (!v.correct && !v.hint.empty()) parts << QStringLiteral("Hint: %1").arg(html(v.hint));
   details_->setText(parts.join(QStringLiteral("<br>")));
+  details_->setVisible(!parts.isEmpty());
+  verdict_label_->show();
 
   if (v.correct && !counted_) {
     counted_ = true;
@@ -409,6 +415,8 @@ bool ExercisePanel::checkAnswer() {
     newExercise();
     setColoredText(verdict_label_, tr("%1 \u2014 here is the next one.").arg(previous), kGreen, true);
     details_->setText(previous_details);
+    details_->setVisible(!previous_details.isEmpty());
+    verdict_label_->show();
   }
   return true;
 }

@@ -40,11 +40,15 @@ int main(int argc, char** argv) {
     panel->setExercise(rotlab::exercise::generate(rotlab::exercise::Kind::MatrixToHeadPitchRoll, 4), "seed 4");
     QTest::keyClicks(panel->answerLine(), QStringLiteral("10, 20, 30"));
     panel->checkAnswer();
+  } else if (state == QStringLiteral("practice")) {
+    panel->practiceBox()->setChecked(true);
+    panel->lectureExercise();
+    QTest::keyClicks(panel->answerLine(), QStringLiteral("70.85, 63.31, -19.15"));
+    panel->checkAnswer();  // correct: the next exercise is served
   } else {
     panel->lectureExercise();
     QTest::keyClicks(panel->answerLine(), QStringLiteral("-19.15, 63.31, 70.85"));
     panel->checkAnswer();
-    if (state == QStringLiteral("practice")) panel->practiceBox()->setChecked(true);
     panel->showSolution();
   }
   QTest::qWait(1700);  // into the second stage of the animation

@@ -120,6 +120,8 @@ TEST(ExerciseFiles, MalformedFilesGiveClearErrors) {
       {"{\"exercises\": [{\"kind\": \"rotate-vector\", \"q\": [2, 0, 0, 0], \"vector\": [1, 0, 0]}]}", "unit quaternion"},
       {"{\"exercises\": [{\"kind\": \"basic-rotation\", \"axis\": \"x\", \"angle_deg\": \"30\"}]}", "must be a number"},
       {"[1, 2]", "expected a JSON object"},
+      // Found in review: nlohmann's out_of_range escaped as an internal error (exit 1).
+      {"{\"exercises\": [{\"kind\": \"basic-rotation\", \"axis\": \"x\", \"angle_deg\": 1e400}]}", "1e400"},
   };
   for (const auto& c : cases) {
     const std::string m = messageOf(c.json);
@@ -308,6 +310,24 @@ TEST(AtomicWrite, ReplacesWholeOrFailsWithoutLeftovers) {
   int files = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++files;
   EXPECT_EQ(files, 1) << "no temporary file left behind";
+  fs::remove_all(dir);
+}
+
+// Found in review: `exercise sheet --out sheet.md --key /missing/key.json` wrote the sheet and
+// then failed on the key. Several files go together or not at all.
+TEST(AtomicWrite, SeveralFilesAllOrNothing) {
+  const fs::path dir = tempDir("atomic-many");
+  writeFileAtomically(dir / "b.json", "old b\n");
+  EXPECT_THROW(writeFilesAtomically({{dir / "a.md", "new a\n"}, {dir / "b.json", "new b\n"}, {dir / "missing" / "c.csv", "c"}}),
+               InputError);
+  EXPECT_FALSE(fs::exists(dir / "a.md")) << "nothing written when one of them fails";
+  EXPECT_EQ(readTextFile(dir / "b.json"), "old b\n") << "an existing file is left as it was";
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1) << "no temporary file left behind";
+  writeFilesAtomically({{dir / "a.md", "new a\n"}, {dir / "b.json", "new b\n"}});
+  EXPECT_EQ(readTextFile(dir / "a.md"), "new a\n");
+  EXPECT_EQ(readTextFile(dir / "b.json"), "new b\n");
   fs::remove_all(dir);
 }
 

@@ -190,16 +190,18 @@ int runSheet(const SheetOptions& o) {
   // Everything is generated before anything is written.
   const std::string key = o.key.empty() ? "" : keyJson(file);
   const std::string exercises = o.save_exercises.empty() ? "" : exerciseFileJson(file);
-  writeFileAtomically(o.out, sheet);
+  // All or nothing: a key that cannot be written leaves no sheet without its key behind.
+  std::vector<std::pair<fs::path, std::string>> files = {{o.out, sheet}};
   std::string report = "wrote " + o.out + " (" + std::to_string(file.exercises.size()) + " exercises)\n";
   if (!o.key.empty()) {
-    writeFileAtomically(o.key, key);
+    files.emplace_back(o.key, key);
     report += "wrote " + o.key + " (the key; it is also an exercise file: rotlab grade --exercises " + o.key + " ...)\n";
   }
   if (!o.save_exercises.empty()) {
-    writeFileAtomically(o.save_exercises, exercises);
+    files.emplace_back(o.save_exercises, exercises);
     report += "wrote " + o.save_exercises + " (the exercise file)\n";
   }
+  writeFilesAtomically(files);
   print(report);
   return 0;
 }
@@ -243,12 +245,12 @@ int runGrade(const GradeOptions& o) {
         throw InputError("--out '" + out + "' is an input file; inputs are never overwritten");
   }
   const ClassReport report = grade(file.exercises, parseAnswersCsv(csv));
-  std::vector<std::pair<std::string, std::string>> contents;
+  std::vector<std::pair<fs::path, std::string>> contents;
   for (const auto& out : o.out) {
     const std::string ext = lowerExtension(out);
     contents.emplace_back(out, ext == ".json" ? reportJson(report, file) : ext == ".csv" ? reportCsv(report, file) : reportHtml(report, file));
   }
-  for (const auto& [path, text] : contents) writeFileAtomically(path, text);
+  writeFilesAtomically(contents);  // all reports or none
 
   std::string s = std::to_string(report.students.size()) + " students, " + std::to_string(file.exercises.size()) + " exercises, " +
                   std::to_string(report.answers.size()) + " answers graded";
@@ -264,7 +266,7 @@ int runGrade(const GradeOptions& o) {
       s += "  " + std::to_string(report.common_mistakes[i].count) + " x " + info(report.common_mistakes[i].mistake).title + " (" +
            info(report.common_mistakes[i].mistake).equation + ")\n";
   }
-  for (const auto& [path, text] : contents) s += "wrote " + path + "\n";
+  for (const auto& [path, text] : contents) s += "wrote " + path.string() + "\n";
   print(s);
   for (const auto& p : report.problems)
     std::fprintf(stderr, "rotlab grade: %s:%zu: %s (row not graded)\n", o.answers.c_str(), p.line, p.message.c_str());

@@ -362,6 +362,13 @@ ExerciseFile parseExerciseFile(std::string_view text, const std::string& source)
     const auto colon = what.find(": ");
     throw InputError(source + ": not valid JSON at " + lineColumn(text, e.byte) + ": " +
                      (colon == std::string::npos ? what : what.substr(colon + 2)));
+  } catch (const json::out_of_range& e) {
+    // A number such as 1e400: nlohmann's message "[json.exception.out_of_range.406] number
+    // overflow parsing '1e400'" names the token but no position.
+    std::string what = e.what();
+    const auto bracket = what.find("] ");
+    throw InputError(source + ": " + (bracket == std::string::npos ? what : what.substr(bracket + 2)) +
+                     "; expected numbers within the double range (about ±1.8e308)");
   }
   ObjectReader top(root, source);
   ExerciseFile file;
@@ -468,29 +475,52 @@ std::string keyJson(const ExerciseFile& file) {
   return root.dump(2) + "\n";
 }
 
-void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
+namespace {
+
+/// Writes `content` to a new temporary file next to `path` and returns its name.
+std::filesystem::path writeTemporary(const std::filesystem::path& path, std::string_view content) {
   static std::atomic<unsigned> counter{0};
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) throw InputError("cannot write '" + path.string() + "': the folder '" + dir.string() + "' does not exist");
   if (std::filesystem::is_directory(path, ec)) throw InputError("cannot write '" + path.string() + "': it is a folder");
   const std::filesystem::path tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot write '" + path.string() + "': cannot create a file in '" + dir.string() + "'");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::filesystem::remove(tmp, ec);
-      throw InputError("cannot write '" + path.string() + "': writing failed (disk full?)");
-    }
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError("cannot write '" + path.string() + "': cannot create a file in '" + dir.string() + "'");
+  out.write(content.data(), static_cast<std::streamsize>(content.size()));
+  out.close();  // close() flushes; its failure (a full disk) sets failbit
+  if (!out) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError("cannot write '" + path.string() + "': writing failed (disk full?)");
   }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
+  return tmp;
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
+  writeFilesAtomically({{path, std::string(content)}});
+}
+
+void writeFilesAtomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
+  std::vector<std::filesystem::path> temporaries;
+  const auto removeTemporaries = [&](std::size_t from) {
     std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw InputError("cannot write '" + path.string() + "': " + ec.message());
+    for (std::size_t i = from; i < temporaries.size(); ++i) std::filesystem::remove(temporaries[i], ignored);
+  };
+  try {
+    for (const auto& [path, content] : files) temporaries.push_back(writeTemporary(path, content));
+  } catch (...) {
+    removeTemporaries(0);
+    throw;
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    std::filesystem::rename(temporaries[i], files[i].first, ec);
+    if (ec) {
+      removeTemporaries(i);
+      throw InputError("cannot write '" + files[i].first.string() + "': " + ec.message());
+    }
   }
 }
 

@@ -36,6 +36,7 @@
 #include <rotlab/exercise/grade.hpp>
 
 #include <filesystem>
+#include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -78,5 +79,9 @@ std::string readTextFile(const std::filesystem::path& path);
 /// Writes `content` to a temporary file in the same folder and renames it over `path`, so the
 /// file is complete or untouched. Throws InputError on failure (the temporary is removed).
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
+/// Several files written together (a sheet and its key, the reports of one grading): every
+/// temporary is written first and only then are they renamed, so a failure on any one of them
+/// (a missing folder, a full disk) leaves every path untouched. Throws InputError.
+void writeFilesAtomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 }  // namespace rotlab::exercise

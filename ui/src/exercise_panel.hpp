@@ -65,6 +65,8 @@ class ExercisePanel : public QWidget {
   const exercise::Key& currentKey() const { return *key_; }
   const std::optional<exercise::Verdict>& lastVerdict() const { return verdict_; }
   bool isAnimating() const { return anim_timer_.isActive(); }
+  /// The running (or last) solution animation turns the Euler angles one at a time (kinds 1-3).
+  bool animatesRingByRing() const { return anim_sequence_.has_value(); }
   /// Advances the solution animation by dt_s seconds (the timer calls it; tests too).
   void advanceAnimation(double dt_s);
   int exercisesDone() const { return done_count_; }

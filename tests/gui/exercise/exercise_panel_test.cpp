@@ -167,6 +167,48 @@ TEST(ExercisePanel, LectureExerciseAnsweredExtrinsicallyIsDiagnosed) {
   EXPECT_EQ(panel.exercisesCorrect(), 0);
 }
 
+TEST(ExercisePanel, ExtrinsicLectureExerciseTakesTheReversedAngles) {
+  // Intrinsic ABC = extrinsic cba with the angles reversed (conventions.md): the answer that
+  // is wrong for ZXZ is right for zxz, and the animation ends at the same rotation.
+  RotationModel model;
+  ExercisePanel panel(model);
+  panel.sequenceCombo()->setCurrentText(QStringLiteral("zxz"));
+  ASSERT_EQ(panel.sequenceCombo()->currentText(), QStringLiteral("zxz"));
+  panel.lectureExercise();
+  typeAndPressEnter(panel, "-19.15, 63.31, 70.85");
+  ASSERT_TRUE(panel.lastVerdict().has_value());
+  EXPECT_TRUE(panel.lastVerdict()->correct);
+  panel.showSolution();
+  EXPECT_EQ(model.sequence().name(), "zxz");
+  // First stage of extrinsic zxz: about the fixed z by the first angle (-19.15 deg).
+  panel.advanceAnimation(1.0);
+  EXPECT_LT(distanceRad(model.rotation(), Rotation::fromBasic(Axis::Z, panel.currentKey().values[0] * kDegToRad)), 1e-9);
+  EXPECT_NEAR(panel.currentKey().values[0], -19.15, 0.01);
+  panel.advanceAnimation(10.0);
+  EXPECT_LT(distanceRad(model.rotation(), Rotation::fromAxisAngle(Vec3{1.0, 1.0, 1.0}, 80.0 * kDegToRad)), 1e-9);
+}
+
+TEST(ExercisePanel, RadianExercisesAnimateTheRightAngles) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  for (Kind kind : {Kind::AxisAngleToEuler, Kind::MatrixToHeadPitchRoll}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      Exercise e = generate(kind, seed);
+      e.radians = true;
+      panel.setExercise(e, QStringLiteral("test"));
+      typeAndPressEnter(panel, typedAnswer(solve(e)));  // the key in radians
+      ASSERT_TRUE(panel.lastVerdict().has_value()) << panel.answerErrorLabel()->text().toStdString();
+      EXPECT_TRUE(panel.lastVerdict()->correct);
+      panel.showSolution();
+      EXPECT_TRUE(panel.animatesRingByRing()) << kindName(kind) << " seed " << seed;
+      panel.advanceAnimation(10.0);
+      const Rotation expected = kind == Kind::AxisAngleToEuler ? Rotation::fromAxisAngle(e.axis, e.angle_rad)
+                                                               : Rotation::fromMatrix(e.matrix);
+      EXPECT_LT(distanceRad(model.rotation(), expected), 1e-9) << kindName(kind) << " seed " << seed;
+    }
+  }
+}
+
 TEST(ExercisePanel, UnreadableAnswerIsRefusedWithoutAnAttempt) {
   RotationModel model;
   ExercisePanel panel(model);
@@ -255,6 +297,9 @@ TEST(ExercisePanel, EveryAnimationPassesThroughTheStagesAndEndsAtTheKey) {
         continue;
       }
       EXPECT_TRUE(panel.isAnimating()) << kindName(kind);
+      const bool euler_kind = kind == Kind::AxisAngleToEuler || kind == Kind::EulerToMatrix ||
+                              kind == Kind::MatrixToHeadPitchRoll;
+      EXPECT_EQ(panel.animatesRingByRing(), euler_kind) << kindName(kind) << " seed " << seed;
       for (std::size_t k = 0; k < s.stages.size(); ++k) {
         panel.advanceAnimation(ExercisePanel::kStageSeconds);
         EXPECT_LT(distanceRad(model.rotation(), s.stages[k]), 1e-9) << kindName(kind) << " seed " << seed << " stage " << k;

@@ -245,7 +245,12 @@ exercise::Kind ExercisePanel::selectedKindFor(std::uint64_t seed) const {
   if (kind_->currentIndex() == kRandomKindIndex) {
     // Derived from the seed, so "random kind, seed N" is reproducible too.
     const auto& kinds = exercise::allKinds();
-    return kinds[static_cast<std::size_t>((seed * 2654435761ULL) % kinds.size())];
+    // A splitmix64 step mixes the bits: consecutive seeds (practice) give unrelated kinds.
+    std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    return kinds[static_cast<std::size_t>(z % kinds.size())];
   }
   return static_cast<exercise::Kind>(kind_->currentData().toInt());
 }

@@ -27,6 +27,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <string>
 
 using namespace rotlab;
@@ -387,11 +388,14 @@ TEST(ExercisePanel, PracticeModeServesTheNextExerciseAfterACorrectAnswer) {
 
   // Random kind: the kinds come from the seeds and every exercise can be answered.
   panel.kindCombo()->setCurrentIndex(0);
-  for (int i = 0; i < 6; ++i) {
+  std::set<Kind> kinds_seen;
+  for (int i = 0; i < 12; ++i) {
     const int posed = panel.exercisesPosed();
     typeAndPressEnter(panel, typedAnswer(solve(panel.currentExercise())));
     EXPECT_EQ(panel.exercisesPosed(), posed + 1);
+    kinds_seen.insert(panel.currentExercise().kind);
   }
+  EXPECT_GE(kinds_seen.size(), 4u);  // not stuck on one kind
 
   // Outside practice mode a correct answer keeps the exercise on screen.
   panel.practiceBox()->setChecked(false);

@@ -8,6 +8,8 @@
 #include <rotlab/exercise/io.hpp>
 #include <rotlab/rotlab.hpp>
 
+#include <QAbstractButton>
+#include <QAbstractSpinBox>
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
@@ -95,6 +97,22 @@ TEST(ExercisePanel, GeneratesAnExerciseWithTheSeedShown) {
   EXPECT_FALSE(panel.statementLabel()->text().isEmpty());
   // Reproducible: the same seed poses the same exercise.
   EXPECT_EQ(solve(panel.currentExercise()).text, solve(generate(Kind::AxisAngleToEuler, 42)).text);
+}
+
+TEST(ExercisePanel, EveryControlHasATooltip) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  int controls = 0;
+  for (QWidget* w : panel.findChildren<QWidget*>()) {
+    if (!qobject_cast<QAbstractButton*>(w) && !qobject_cast<QComboBox*>(w) && !qobject_cast<QLineEdit*>(w) &&
+        !qobject_cast<QAbstractSpinBox*>(w) && !qobject_cast<QPlainTextEdit*>(w))
+      continue;
+    // Qt's own parts: the line inside a spin box, the clear button inside a line edit.
+    if (qobject_cast<QAbstractSpinBox*>(w->parentWidget()) || qobject_cast<QLineEdit*>(w->parentWidget())) continue;
+    ++controls;
+    EXPECT_FALSE(w->toolTip().isEmpty()) << w->metaObject()->className() << " " << w->objectName().toStdString();
+  }
+  EXPECT_GE(controls, 11);
 }
 
 TEST(ExercisePanel, MatrixIsShownAsAGrid) {

@@ -13,6 +13,8 @@ Rotation Rotation::fromMatrix(const Mat3& m, double tolerance) {
     for (int j = 0; j < 3; ++j)
       if (!std::isfinite(at(m, i, j))) throw InputError("matrix has a NaN or infinite entry");
   const double err = orthogonalityError(m), det = determinant(m);
+  if (!std::isfinite(err) || !std::isfinite(det))
+    throw InputError("matrix is not a rotation: its entries are far too large (a rotation's entries lie in [-1, 1])");
   if (!(err <= tolerance && std::abs(det - 1.0) <= tolerance)) {
     std::ostringstream s;
     s.precision(3);

@@ -16,6 +16,8 @@
 #include <QElapsedTimer>
 #include <QThread>
 
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -26,10 +28,21 @@ using namespace rotlab::ui;
 
 constexpr double kAnimationStepS = 1.0 / 60.0;  // the model advances as at 60 Hz per frame
 
+// CPU time of the whole process (every thread, so also Mesa's rasterizer threads), in s.
+double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return s(usage.ru_utime) + s(usage.ru_stime);
+}
+
 struct Figures {
   long long frames = 0;
   double seconds = 0.0;
+  double cpu_seconds = 0.0;
   double fps() const { return seconds > 0.0 ? static_cast<double>(frames) / seconds : 0.0; }
+  // Less sensitive than fps to other programs sharing the cores.
+  double cpuMsPerFrame() const { return frames > 0 ? 1e3 * cpu_seconds / static_cast<double>(frames) : 0.0; }
 };
 
 // Repaints `target` synchronously after each animation step for `duration_s`.
@@ -37,6 +50,7 @@ template <typename Repaint>
 Figures measure(RotationModel& model, double duration_s, VtkOpenGLWidget* counted, Repaint repaint) {
   Figures f;
   const long long before = counted->framesRendered();
+  const double cpu_before = processCpuSeconds();
   QElapsedTimer clock;
   clock.start();
   while (static_cast<double>(clock.nsecsElapsed()) * 1e-9 < duration_s) {
@@ -46,6 +60,7 @@ Figures measure(RotationModel& model, double duration_s, VtkOpenGLWidget* counte
   }
   f.seconds = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
   f.frames = counted->framesRendered() - before;
+  f.cpu_seconds = processCpuSeconds() - cpu_before;
   return f;
 }
 
@@ -129,7 +144,7 @@ int main(int argc, char** argv) {
     std::printf("one animation step (model, editors, scene updates, no drawing): %.1f ms\n",
                 static_cast<double>(step.nsecsElapsed()) * 1e-6 / kSteps);
   }
-  std::printf("%-10s %10s %8s %8s\n", "pane", "size", "frames", "fps");
+  std::printf("%-10s %10s %8s %8s %12s\n", "pane", "size", "frames", "fps", "cpu ms/frame");
   // Each pane alone, in its own window of the same size (the main window hidden, so nothing
   // else draws), then the whole window.
   window.hide();
@@ -141,8 +156,8 @@ int main(int argc, char** argv) {
     VtkOpenGLWidget* view = pane.view();
     waitForFirstFrame(view);
     const Figures f = measure(model, seconds, view, [view] { view->repaint(); });
-    std::printf("%-10s %5dx%-4d %8lld %8.1f\n", paneKeyword(kind).toLocal8Bit().constData(), view->width(),
-                view->height(), f.frames, f.fps());
+    std::printf("%-10s %5dx%-4d %8lld %8.1f %12.1f\n", paneKeyword(kind).toLocal8Bit().constData(), view->width(),
+                view->height(), f.frames, f.fps(), f.cpuMsPerFrame());
   }
   window.show();
   // The whole window: every pane and every editor follow each animation step.
@@ -151,7 +166,7 @@ int main(int argc, char** argv) {
   // As in use: the step marks the panes and editors dirty, and Qt's own repaint (posted
   // UpdateRequest, handled by processEvents) draws them all in one frame.
   const Figures whole = measure(model, seconds, first, [] {});
-  std::printf("%-10s %5dx%-4d %8lld %8.1f   (all four panes and the editors per frame)\n", "window", window.width(),
-              window.height(), whole.frames, whole.fps());
+  std::printf("%-10s %5dx%-4d %8lld %8.1f %12.1f   (all four panes and the editors per frame)\n", "window",
+              window.width(), window.height(), whole.frames, whole.fps(), whole.cpuMsPerFrame());
   return 0;
 }

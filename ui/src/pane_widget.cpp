@@ -64,6 +64,6 @@ void PaneWidget::resetCamera() {
   view_->update();
 }
 
-QImage PaneWidget::grabImage() { return view_->grabFramebuffer(); }
+QImage PaneWidget::grabImage() { return view_->grabStillFramebuffer(); }
 
 }  // namespace rotlab::ui

@@ -1,10 +1,12 @@
 #include "vtk_opengl_widget.hpp"
 
+#include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QWheelEvent>
 
 #include <vtkCallbackCommand.h>
@@ -17,6 +19,8 @@
 #include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
 
+#include <vector>
+
 namespace rotlab::ui {
 
 struct VtkOpenGLWidget::Impl {
@@ -26,6 +30,9 @@ struct VtkOpenGLWidget::Impl {
   vtkNew<vtkCallbackCommand> render_request;
   long long frames = 0;
   bool gl_initialized = false;
+  QElapsedTimer since_last_frame;
+  QTimer still_timer;       // fires once the motion has stopped: one full-quality frame
+  bool force_still = false;
 };
 
 void VtkOpenGLWidget::installDefaultSurfaceFormat() {
@@ -66,6 +73,13 @@ VtkOpenGLWidget::VtkOpenGLWidget(QWidget* parent) : QOpenGLWidget(parent), impl_
     static_cast<VtkOpenGLWidget*>(client)->update();
   });
   impl_->interactor->AddObserver(vtkCommand::RenderEvent, impl_->render_request);
+
+  impl_->still_timer.setSingleShot(true);
+  impl_->still_timer.setInterval(kMotionFrameMs);
+  connect(&impl_->still_timer, &QTimer::timeout, this, [this] {
+    impl_->force_still = true;
+    update();
+  });
 }
 
 VtkOpenGLWidget::~VtkOpenGLWidget() {
@@ -112,12 +126,38 @@ void VtkOpenGLWidget::resizeGL(int width_px, int height_px) {
   impl_->interactor->UpdateSize(w, h);
 }
 
+QImage VtkOpenGLWidget::grabStillFramebuffer() {
+  impl_->force_still = true;
+  return grabFramebuffer();
+}
+
 void VtkOpenGLWidget::paintGL() {
   auto& w = *impl_->window;
+  // With Mesa's software renderer FXAA's full-pane pass costs about a third of a frame. While
+  // frames follow each other quickly (playing, dragging) the eye does not see the jaggies, so
+  // those frames skip it; the still picture after the motion is drawn with it again.
+  const bool motion = kMotionFrameMs > 0 && !impl_->force_still && impl_->since_last_frame.isValid() &&
+                      impl_->since_last_frame.elapsed() < kMotionFrameMs;
+  impl_->force_still = false;
+  std::vector<vtkRenderer*> fxaa_skipped;
+  if (motion) {
+    vtkRendererCollection* renderers = w.GetRenderers();
+    renderers->InitTraversal();
+    for (vtkRenderer* r = renderers->GetNextItem(); r != nullptr; r = renderers->GetNextItem()) {
+      if (r->GetUseFXAA()) {
+        r->UseFXAAOff();
+        fxaa_skipped.push_back(r);
+      }
+    }
+  }
   w.SetReadyForRendering(true);
   w.SetIsCurrent(true);
   w.Render();
   w.SetReadyForRendering(false);
+  for (vtkRenderer* r : fxaa_skipped) r->UseFXAAOn();  // the scenes' own setting stays authoritative
+  impl_->since_last_frame.start();
+  if (motion) impl_->still_timer.start();
+  else impl_->still_timer.stop();
   // VTK clears with the renderers' background alpha (0 by default); Qt would composite that
   // as transparent (and grab() would show it). The pane is opaque: force alpha to 1.
   QOpenGLFunctions* gl = context()->functions();

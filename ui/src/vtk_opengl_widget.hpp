@@ -40,6 +40,14 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   /// Number of frames drawn so far (paintGL calls that rendered); for benchmarks and tests.
   long long framesRendered() const;
 
+  /// Draws a full-quality frame now and returns it (an export never gets a motion frame).
+  QImage grabStillFramebuffer();
+
+  /// A frame drawn less than this after the previous one counts as motion (animation, slider
+  /// drag, camera drag): it skips the FXAA pass, and a full-quality frame follows once the
+  /// motion stops. Zero turns motion frames off.
+  static constexpr int kMotionFrameMs = 150;
+
  protected:
   void initializeGL() override;
   void paintGL() override;

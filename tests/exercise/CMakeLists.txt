@@ -2,15 +2,8 @@
 #  - rotlab_exercise_tests          engine tests (label lib): solvers against independent
 #                                   computations, every correct form accepted, every diagnosis
 #                                   triggered by a real wrong answer, files, grading.
-#  - rotlab_exercise_cli_tests      command tests (label cli), run against `rotlab` once app/cli
-#                                   wires the commands, until then against
-#                                   rotlab_exercise_cli_test_driver: a private `rotlab` with only
-#                                   the exercise commands, calling the same addExerciseCommands().
+#  - rotlab_exercise_cli_tests      command tests (label cli), run against the real `rotlab`.
 #  - rotlab_exercise_bench          Google Benchmark of grading a class (not a CTest test).
-set(ROTLAB_EXERCISE_CLI_DIR ${PROJECT_SOURCE_DIR}/app/cli/exercise)
-if(NOT EXISTS ${ROTLAB_EXERCISE_CLI_DIR})
-  set(ROTLAB_EXERCISE_CLI_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../app/cli/exercise)
-endif()
 set(ROTLAB_EXERCISE_EXAMPLES ${CMAKE_CURRENT_SOURCE_DIR}/../../examples/exercises)
 
 add_executable(rotlab_exercise_tests
@@ -23,23 +16,8 @@ target_link_libraries(rotlab_exercise_tests PRIVATE rotlab::exercise_io nlohmann
 target_compile_definitions(rotlab_exercise_tests PRIVATE ROTLAB_EXERCISE_EXAMPLES="${ROTLAB_EXERCISE_EXAMPLES}")
 gtest_discover_tests(rotlab_exercise_tests PROPERTIES LABELS lib TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
-find_package(CLI11 REQUIRED)
-add_executable(rotlab_exercise_cli_test_driver
-  cli_test_driver.cpp
-  ${ROTLAB_EXERCISE_CLI_DIR}/exercise_commands.cpp
-)
-target_include_directories(rotlab_exercise_cli_test_driver PRIVATE ${ROTLAB_EXERCISE_CLI_DIR})
-target_link_libraries(rotlab_exercise_cli_test_driver PRIVATE rotlab::exercise_io CLI11::CLI11 rotlab_warnings)
-
-# Once app/cli wires the exercise commands into `rotlab`, the CLI tests run the real program.
-set(ROTLAB_EXERCISE_CLI_TARGET rotlab_exercise_cli_test_driver)
-if(TARGET rotlab AND EXISTS ${PROJECT_SOURCE_DIR}/app/cli/CMakeLists.txt)
-  file(READ ${PROJECT_SOURCE_DIR}/app/cli/CMakeLists.txt ROTLAB_CLI_CMAKE)
-  string(FIND "${ROTLAB_CLI_CMAKE}" "exercise_commands.cpp" ROTLAB_EXERCISE_WIRED)
-  if(NOT ROTLAB_EXERCISE_WIRED EQUAL -1)
-    set(ROTLAB_EXERCISE_CLI_TARGET rotlab)
-  endif()
-endif()
+# The CLI tests run the real `rotlab` (app/cli wires the exercise commands into it).
+set(ROTLAB_EXERCISE_CLI_TARGET rotlab)
 add_executable(rotlab_exercise_cli_tests test_cli.cpp)
 target_link_libraries(rotlab_exercise_cli_tests PRIVATE rotlab::exercise_io GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_exercise_cli_tests PRIVATE

@@ -1,5 +1,4 @@
-// The commands, run as a process: rotlab_exercise_cli_test_driver holds exactly the exercise
-// commands of `rotlab` (the same addExerciseCommands()). Exit codes, outputs checked against
+// The exercise commands of `rotlab`, run as a process. Exit codes, outputs checked against
 // independent numbers or properties, files written and inputs left alone.
 #include "own_math.hpp"
 

@@ -38,6 +38,7 @@ struct AircraftScene::Impl {
 
   Impl() {
     styleRenderer(renderer);
+    useBlendedTranslucency(renderer);
     ghost.setGhost({0.8, 0.9, 1.0}, 0.22);
     renderer->AddActor(aircraft.prop());
     renderer->AddActor(ghost.prop());

@@ -50,6 +50,7 @@ class AxisScene final : public Scene {
  public:
   AxisScene() {
     styleRenderer(renderer_);
+    useBlendedTranslucency(renderer_);
     // Faint world axes for orientation.
     auto world_arrow = makeArrowData(0.006, 0.02, 0.08);
     for (int i = 0; i < 3; ++i) {

@@ -98,6 +98,7 @@ class GimbalScene final : public Scene {
  public:
   GimbalScene() {
     styleRenderer(renderer_);
+    useBlendedTranslucency(renderer_);
     renderer_->AddActor(aircraft_.prop());
     auto pivot = makeSphereData(0.035, 16, 12);
     for (std::size_t k = 0; k < 3; ++k) {

@@ -97,6 +97,8 @@ std::size_t methodIndex(InterpolationMethod m) { return static_cast<std::size_t>
 class SphereScene final : public Scene {
  public:
   SphereScene() {
+    // The main view keeps VTK's order-independent translucency: the back of the grid seen
+    // through the faint sphere reads best with it.
     styleRenderer(renderer_);
     auto sphere = makeActor(nullptr, {0.55, 0.62, 0.75}, 0.16, 0.1);
     sphere->GetMapper()->SetInputConnection(sphereSource(1.0, 48)->GetOutputPort());
@@ -175,6 +177,7 @@ class SphereScene final : public Scene {
     });
     sync_tag_ = renderer_->GetActiveCamera()->AddObserver(vtkCommand::ModifiedEvent, sync);
     inset_->SetUseFXAA(true);
+    useBlendedTranslucency(inset_);
     inset_->InteractiveOff();  // mouse drags over the inset turn the main view (and so both)
     auto ball = makeActor(nullptr, {0.6, 0.65, 0.8}, 0.12, 0.0);
     ball->GetMapper()->SetInputConnection(sphereSource(1.0, 40)->GetOutputPort());

@@ -4,6 +4,7 @@
 #include <vtkArrowSource.h>
 #include <vtkCallbackCommand.h>
 #include <vtkPropCollection.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkCellArray.h>
 #include <vtkLight.h>
@@ -208,6 +209,14 @@ void styleRenderer(vtkRenderer* renderer) {
   renderer->SetBackground(0.30, 0.34, 0.42);   // bottom
   renderer->SetBackground2(0.12, 0.14, 0.20);  // top
   renderer->SetUseFXAA(true);
+}
+
+void useBlendedTranslucency(vtkRenderer* renderer) {
+  // VTK 9.1 draws translucent actors with its order-independent pass unless told otherwise:
+  // extra float render targets and a full-pane composite, about a third of a frame in Mesa's
+  // software renderer. The default steps pass blends them in plain alpha order instead; the
+  // translucent surfaces here are few and faint, so the order does not show.
+  renderer->SetPass(vtkSmartPointer<vtkRenderStepsPass>::New());
 }
 
 Rgb worldAxisRgb(Axis a) {

@@ -100,6 +100,8 @@ class FontScaler {
 
 /// Gradient background and lighting shared by every pane.
 void styleRenderer(vtkRenderer* renderer);
+/// Plain alpha blending for translucent actors instead of VTK's order-independent pass.
+void useBlendedTranslucency(vtkRenderer* renderer);
 
 /// Scene colours used by more than one pane.
 inline constexpr Rgb kTextRgb = {0.95, 0.95, 0.97};

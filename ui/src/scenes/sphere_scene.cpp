@@ -66,7 +66,8 @@ struct Dots {
     points->SetPoints(vtkSmartPointer<vtkPoints>::New());
     auto glyphs = vtkSmartPointer<vtkGlyph3D>::New();
     glyphs->SetInputData(points);
-    glyphs->SetSourceConnection(sphereSource(radius, 10)->GetOutputPort());
+    // The marks are a few pixels wide: 6 facets look round there and cost a third of 10.
+    glyphs->SetSourceConnection(sphereSource(radius, radius < 0.03 ? 6 : 10)->GetOutputPort());
     glyphs->ScalingOff();
     glyphs->OrientOff();
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -153,6 +154,10 @@ class SphereScene final : public Scene {
       s3_solid_.emplace_back(0.022, c);
       s3_dashed_.emplace_back(0.016, c);
       legend_.push_back(makeCaption(Corner::TopRight, c, 12, true));
+      // Tubes 2-4 px thick at pane size: 6 sides are indistinguishable from 10 and Mesa's
+      // software rasterizer pays per triangle.
+      for (TubeLine* t : {&traces_.back(), &chords_.back(), &s3_solid_.back(), &s3_dashed_.back()})
+        t->tube->SetNumberOfSides(6);
     }
     for (std::size_t m = 0; m < kMethodCount; ++m) {
       for (auto* a : {traces_[m].actor.Get(), marks_[m].actor.Get(), beads_[m].actor.Get(), chords_[m].actor.Get()})

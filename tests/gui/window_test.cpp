@@ -11,9 +11,11 @@
 #include "rotation_model.hpp"
 #include "scene_render.hpp"
 #include "text_input.hpp"
+#include "vtk_opengl_widget.hpp"
 
 #include <QApplication>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QDockWidget>
 #include <QLineEdit>
 #include <QSettings>
@@ -260,6 +262,29 @@ TEST(WindowLayout, IsRememberedAcrossSessions) {
   EXPECT_TRUE(second.findChild<QDockWidget*>(QStringLiteral("pane_aircraft"))->isVisible());
   EXPECT_EQ(second.width(), 1111);
   QSettings().clear();
+}
+
+// Frames that follow each other quickly (playing, dragging) skip FXAA to stay smooth in
+// software GL; once the motion stops a full-quality frame must come by itself, and an
+// export must never be such a motion frame.
+TEST_F(WindowTest, AfterMotionTheStillFrameComesByItselfAndExportsAreStill) {
+  model_.applyPreset(Preset::Eighty_deg_about_111);
+  PaneWidget* pane = window_->pane(PaneKind::Sphere);
+  VtkOpenGLWidget* view = pane->view();
+  ASSERT_TRUE(waitForFrame(view));
+  QElapsedTimer pause;  // long enough that the next frame is not a motion frame
+  pause.start();
+  while (pause.elapsed() < 2 * VtkOpenGLWidget::kMotionFrameMs) QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+  const QImage still = pane->grabImage();
+  view->repaint();
+  const QImage motion = view->grabFramebuffer();  // right after another frame: a motion frame
+  EXPECT_GT(changedFraction(still, motion, 8), 0.0005) << "the motion frame should skip FXAA";
+  const long long after_motion = view->framesRendered();
+  EXPECT_TRUE(waitUntil([&] { return view->framesRendered() > after_motion; },
+                        20 * VtkOpenGLWidget::kStillDelayMs))
+      << "no full-quality frame followed the motion";
+  view->repaint();
+  EXPECT_LT(changedFraction(still, pane->grabImage(), 8), 0.0005) << "an export got a motion frame";
 }
 
 }  // namespace

@@ -75,7 +75,7 @@ VtkOpenGLWidget::VtkOpenGLWidget(QWidget* parent) : QOpenGLWidget(parent), impl_
   impl_->interactor->AddObserver(vtkCommand::RenderEvent, impl_->render_request);
 
   impl_->still_timer.setSingleShot(true);
-  impl_->still_timer.setInterval(kMotionFrameMs);
+  impl_->still_timer.setInterval(kStillDelayMs);
   connect(&impl_->still_timer, &QTimer::timeout, this, [this] {
     impl_->force_still = true;
     update();
@@ -139,6 +139,7 @@ void VtkOpenGLWidget::paintGL() {
   const bool motion = kMotionFrameMs > 0 && !impl_->force_still && impl_->since_last_frame.isValid() &&
                       impl_->since_last_frame.elapsed() < kMotionFrameMs;
   impl_->force_still = false;
+  impl_->since_last_frame.start();
   std::vector<vtkRenderer*> fxaa_skipped;
   if (motion) {
     vtkRendererCollection* renderers = w.GetRenderers();
@@ -155,7 +156,6 @@ void VtkOpenGLWidget::paintGL() {
   w.Render();
   w.SetReadyForRendering(false);
   for (vtkRenderer* r : fxaa_skipped) r->UseFXAAOn();  // the scenes' own setting stays authoritative
-  impl_->since_last_frame.start();
   if (motion) impl_->still_timer.start();
   else impl_->still_timer.stop();
   // VTK clears with the renderers' background alpha (0 by default); Qt would composite that

@@ -43,10 +43,12 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   /// Draws a full-quality frame now and returns it (an export never gets a motion frame).
   QImage grabStillFramebuffer();
 
-  /// A frame drawn less than this after the previous one counts as motion (animation, slider
-  /// drag, camera drag): it skips the FXAA pass, and a full-quality frame follows once the
-  /// motion stops. Zero turns motion frames off.
-  static constexpr int kMotionFrameMs = 150;
+  /// A frame started less than this after the previous one started counts as motion
+  /// (animation, slider drag, camera drag; also when the whole window only manages a few
+  /// frames per second): it skips the FXAA pass. Zero turns motion frames off.
+  static constexpr int kMotionFrameMs = 300;
+  /// The full-quality frame follows this long after the last motion frame.
+  static constexpr int kStillDelayMs = 150;
 
  protected:
   void initializeGL() override;

@@ -302,19 +302,11 @@ Verdict checkAngles(const Exercise& e, const Key& key, const ParsedAnswer& a) {
   if (distance <= tol || per_angle) {
     v.correct = true;
     // Which of the equivalent forms was given (all are correct).
-    const auto sameAngles = [&](const std::vector<double>& key_values) {
-      for (int i = 0; i < 3; ++i) {
-        const double d = std::abs(wrapTo180(radToDeg(ang[static_cast<std::size_t>(i)] -
-                                                     fromShown(key_values[static_cast<std::size_t>(i)], e.radians))));
-        if (d > tol) return false;
-      }
-      return true;
-    };
     if (key.gimbal_lock) {
       v.notes.push_back(key.gimbal_note);
-    } else if (!sameAngles(key.values) && key.alternative && sameAngles(*key.alternative)) {
+    } else if (!eachAngleWithin(key.values) && key.alternative && eachAngleWithin(*key.alternative)) {
       v.notes.push_back("you gave the other branch of the angles (" + join(*key.alternative, 4) + "); both are correct");
-    } else if (!sameAngles(key.values)) {
+    } else if (!eachAngleWithin(key.values)) {
       v.notes.push_back("an equivalent form of the key " + join(key.values, 4) + " (angles differ by multiples of 360°)");
     }
     const double range = radToDeg(kPi) + tol;

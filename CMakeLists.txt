@@ -27,6 +27,7 @@ if(ROTLAB_SANITIZE)
 endif()
 
 find_package(glm REQUIRED)
+include(GNUInstallDirs)  # the install layout: cmake/RotlabInstall.cmake, at the end
 
 add_subdirectory(lib)
 if(ROTLAB_BUILD_GUI)
@@ -37,3 +38,6 @@ if(ROTLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Install rules and the Debian package (CPack).
+include(cmake/RotlabInstall.cmake)

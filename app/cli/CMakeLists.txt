@@ -27,4 +27,4 @@ if(TARGET rotlab::exercise_io)
 endif()
 # rotlab-gui is placed in the same folder: `rotlab gui` / `rotlab render` look for it there.
 set_target_properties(rotlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-install(TARGETS rotlab RUNTIME DESTINATION bin)
+install(TARGETS rotlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

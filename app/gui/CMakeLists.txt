@@ -4,7 +4,7 @@ target_link_libraries(rotlab-gui PRIVATE rotlab::ui rotlab_warnings)
 target_compile_definitions(rotlab-gui PRIVATE ROTLAB_VERSION="${PROJECT_VERSION}")
 # Beside `rotlab`, which hands `rotlab gui` / `rotlab render` over to it.
 set_target_properties(rotlab-gui PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-install(TARGETS rotlab-gui RUNTIME DESTINATION bin)
+install(TARGETS rotlab-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # rotlab-gui-bench: frames per second of each pane and of the whole window while the animation
 # plays, and the time to the first frame. Not a test; see its --help.

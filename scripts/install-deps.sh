@@ -14,6 +14,8 @@ packages=(
   qt6-base-dev libqt6opengl6-dev libvtk9-dev
   # headless GUI runs and tests
   xvfb xauth
+  # install and package (tests/install): dpkg-shlibdeps for the .deb's Depends, desktop-file-validate
+  dpkg-dev desktop-file-utils
 )
 
 missing=()

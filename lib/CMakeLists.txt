@@ -23,3 +23,8 @@ target_compile_definitions(rotlab_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_CTOR_I
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exercise/CMakeLists.txt)
   add_subdirectory(exercise)
 endif()
+
+# Lessons (issue 5): rotlab::lesson, on the library and the exercise engine.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lesson/CMakeLists.txt AND TARGET rotlab_exercise_io)
+  add_subdirectory(lesson)
+endif()

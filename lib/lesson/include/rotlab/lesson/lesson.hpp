@@ -14,12 +14,14 @@
 //   ---
 //   Markdown text of the step, with formulas in $...$ (inline) or $$...$$ (display).
 //
-// A header block is a line that is exactly `---`, then `key: value` lines, then `---`.
+// A header block is a line that is exactly `---`, then `key: value` lines, then `---`. The
+// step's text runs to the next `---` line (so a step's text cannot contain a `---` line).
 // The keys (each at most once per step):
 //   title:      the step's title (required)
-//   rotation:   the current rotation, in the library's text form (parseRotation)
+//   rotation:   the current rotation, in the library's text form (parseRotation), or
+//               `basic x|y|z ANGLE` (degrees; `ANGLE rad` for radians), eq. (3)-(5)
 //   sequence:   the Euler sequence of the Euler editor and gimbal pane (SciPy name, e.g. zyx, ZXZ)
-//   keyframes:  rotations in text form separated by ";"  (at least two for an animation)
+//   keyframes:  rotations as for `rotation:`, separated by ";"  (at least two)
 //   method:     slerp | nlerp | euler-lerp | matrix-lerp | squad | all  (all: compare on the sphere)
 //   play:       yes | no      (start the keyframe animation when the step opens; needs keyframes)
 //   playhead:   u in [0, keys-1]  (where the animation stands when the step opens)
@@ -88,7 +90,8 @@ struct Step {
   std::vector<Editor> editors;         // empty: leave the editors as they are
   std::optional<StudiedMatrix> matrix;
   std::optional<exercise::Exercise> exercise;
-  std::string try_text;                // "" if none
+  std::string try_text;                // "" if none (plain text, as written)
+  std::string try_html;                // try_text typeset (inline Markdown and $math$, no <p>)
   std::string notes;                   // speaker notes, "" if none
 };
 

@@ -1,0 +1,36 @@
+#pragma once
+// Private to rotlab_lesson: the TeX and Markdown subsets of lesson.hpp, with errors that carry
+// a line number so the parser can name the file's line.
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace rotlab::lesson::detail {
+
+/// Limits that keep every input cheap (the parser is fuzzed): nesting depth of math groups,
+/// fractions, roots, scripts and matrices.
+inline constexpr int kMaxMathDepth = 24;
+
+/// A problem in a step's text; `line` is 1-based, relative to the start of the text.
+class MarkupError : public std::runtime_error {
+ public:
+  MarkupError(int line, const std::string& message) : std::runtime_error(message), line_(line) {}
+  int line() const { return line_; }
+
+ private:
+  int line_;
+};
+
+/// The TeX subset as HTML; throws InputError (no line: the caller knows it).
+std::string texToHtml(std::string_view tex, bool display);
+/// Body text as HTML; throws MarkupError.
+std::string markdownBodyToHtml(std::string_view markdown);
+/// One line of inline Markdown (bold, italic, code, $math$) as HTML without <p>; throws
+/// MarkupError with line 1.
+std::string inlineMarkdownToHtml(std::string_view text);
+
+/// HTML-escapes <, >, & and ".
+std::string escapeHtml(std::string_view text);
+
+}  // namespace rotlab::lesson::detail

@@ -14,6 +14,7 @@ option(ROTLAB_BUILD_GUI "Build the Qt6/VTK explorer (ui/ and rotlab-gui)" ON)
 option(ROTLAB_BUILD_TESTS "Build the tests" ON)
 option(ROTLAB_BUILD_BENCH "Build the benchmarks (tests/bench)" ON)
 option(ROTLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(ROTLAB_BUILD_FUZZ "Build the libFuzzer targets (tests/fuzz; needs clang and ROTLAB_SANITIZE)" OFF)
 
 # Warnings for project code only (applied per target through this interface library).
 add_library(rotlab_warnings INTERFACE)
@@ -24,6 +25,16 @@ target_compile_options(rotlab_warnings INTERFACE -Wall -Wextra -Wpedantic -Werro
 if(ROTLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Bounds checks in std::vector/array/string_view operator[] (libstdc++): an out-of-range
+  # index aborts with a message instead of reading a neighbour that ASan may not see.
+  add_compile_definitions(_GLIBCXX_ASSERTIONS)
+endif()
+if(ROTLAB_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT ROTLAB_SANITIZE)
+    message(FATAL_ERROR "ROTLAB_BUILD_FUZZ needs clang++ and ROTLAB_SANITIZE=ON (cmake --preset debug-asan)")
+  endif()
+  # Coverage feedback for libFuzzer in every project object; the fuzz targets link -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(glm REQUIRED)

@@ -189,7 +189,9 @@ std::string formatNumberExact(double value) {
 }
 
 std::string formatNumberFixed(double value, int decimals) {
-  char buf[64];
+  // Fixed notation of a double has up to 309 integer digits (1e308), a sign, a point and the
+  // decimals (at most 30): a smaller buffer would cut large values off to a wrong number.
+  char buf[400];
   std::snprintf(buf, sizeof buf, "%.*f", std::clamp(decimals, 0, 30), value);
   std::string s(buf);
   if (s.front() == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);

@@ -183,6 +183,13 @@ TEST(TextForm, NumberFormatting) {
     EXPECT_EQ(std::strtod(s.c_str(), nullptr), 0.0) << s;
   }
   EXPECT_EQ(rotlab::parseNumberList("1, 2 ,3", 3, "three numbers"), (std::vector<double>{1, 2, 3}));
+  // Large values print whole, not cut off at a buffer's end (found by fuzz_number_list).
+  for (double big : {1e308, -1.7976931348623157e308, 1e100}) {
+    for (int decimals : {0, 4, 30}) {
+      const std::string s = rotlab::formatNumberFixed(big, decimals);
+      EXPECT_EQ(std::strtod(s.c_str(), nullptr), big) << s;
+    }
+  }
 }
 
 /// Asserts that `text` is refused with an InputError whose message contains every one of

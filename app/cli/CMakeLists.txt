@@ -25,6 +25,12 @@ if(TARGET rotlab::exercise_io)
   target_link_libraries(rotlab PRIVATE rotlab::exercise_io)
   target_compile_definitions(rotlab PRIVATE ROTLAB_WITH_EXERCISES=1)
 endif()
+# The lesson commands of issue 5 (lesson check|list|export), on rotlab::lesson.
+if(TARGET rotlab::lesson)
+  target_sources(rotlab PRIVATE lesson_commands.cpp)
+  target_link_libraries(rotlab PRIVATE rotlab::lesson)
+  target_compile_definitions(rotlab PRIVATE ROTLAB_WITH_LESSONS=1)
+endif()
 # rotlab-gui is placed in the same folder: `rotlab gui` / `rotlab render` look for it there.
 set_target_properties(rotlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 install(TARGETS rotlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,6 +4,9 @@
 #ifdef ROTLAB_WITH_EXERCISES
 #include "exercise/exercise_commands.hpp"
 #endif
+#ifdef ROTLAB_WITH_LESSONS
+#include "lesson_commands.hpp"
+#endif
 
 #include <CLI/CLI.hpp>
 
@@ -103,6 +106,9 @@ int run(int argc, char** argv) {
   add("random", "Uniform random rotations from a seed", addRandom);
 #ifdef ROTLAB_WITH_EXERCISES
   for (auto& command : addExerciseCommands(app)) commands.push_back(std::move(command));
+#endif
+#ifdef ROTLAB_WITH_LESSONS
+  for (auto& command : addLessonCommands(app)) commands.push_back(std::move(command));
 #endif
   // Handed over to rotlab-gui before parsing (see above); declared here for the help.
   app.add_subcommand("gui", "Open the interactive explorer (runs rotlab-gui ARGS...)");

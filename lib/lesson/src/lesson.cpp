@@ -248,7 +248,9 @@ void setKey(const Context& ctx, Step& step, int line, const std::string& key, st
                                       "); each key at most once per step");
   seen.push_back(key);
   seen_lines.push_back(line);
-  const std::string v(trim(value));
+  std::string v(trim(value));
+  // A value may be quoted ("Exercise: 80°"), as in YAML; the quotes are not part of it.
+  if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = std::string(trim(std::string_view(v).substr(1, v.size() - 2)));
   if (v.empty() && key != "notes" && key != "try")
     failAt(ctx, &step, line, key, "has no value");
   try {
@@ -380,6 +382,8 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
       const std::string_view t = trim(lines[k]);
       if (t.substr(0, 6) == "title:") {
         step.title = std::string(trim(t.substr(6)));
+        if (step.title.size() >= 2 && step.title.front() == '"' && step.title.back() == '"')
+          step.title = step.title.substr(1, step.title.size() - 2);
         break;
       }
     }

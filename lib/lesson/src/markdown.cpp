@@ -226,11 +226,12 @@ std::size_t itemStart(std::string_view t, bool& numbered) {
 
 bool isTableRow(std::string_view t) { return !t.empty() && t[0] == '|'; }
 bool isDisplayStart(std::string_view t) { return t.size() >= 2 && t[0] == '$' && t[1] == '$'; }
+bool isQuote(std::string_view t) { return !t.empty() && t[0] == '>'; }
 
 bool startsBlock(std::string_view t) {
   bool numbered = false;
   return headingLevel(t) > 0 || itemStart(t, numbered) != std::string_view::npos || isTableRow(t) ||
-         isDisplayStart(t);
+         isDisplayStart(t) || isQuote(t);
 }
 
 /// Splits a table row into cells at `|` outside `code`, $math$ and \| escapes.
@@ -301,6 +302,8 @@ class BlockRenderer {
         i = list(i);
       } else if (isTableRow(t)) {
         i = table(i);
+      } else if (isQuote(t)) {
+        i = quote(i);
       } else {
         i = paragraph(i);
       }
@@ -328,6 +331,19 @@ class BlockRenderer {
     ++i;
     text = joinContinuation(i, std::move(text));
     out_ += "<p>" + inlineHtml(text, first) + "</p>\n";
+    return i;
+  }
+
+  /// > quoted lines, as one paragraph.
+  std::size_t quote(std::size_t i) {
+    const int first = lines_[i].number;
+    std::string text;
+    while (i < lines_.size() && isQuote(trim(lines_[i].text))) {
+      if (!text.empty()) text += '\n';
+      text += trim(trim(lines_[i].text).substr(1));
+      ++i;
+    }
+    out_ += "<blockquote>" + inlineHtml(text, first) + "</blockquote>\n";
     return i;
   }
 

@@ -34,10 +34,11 @@
 //   try:        one line for the audience, shown boxed under the text ("Drag the pitch slider
 //               to 90 deg and watch two rings line up")
 //   notes:      speaker notes, shown to the presenter only (not in exports)
+// A value may be put in double quotes ("Exercise: 80°"); they are removed.
 // Unknown keys, a repeated key and bad values are errors naming the step (number and title),
 // the key and the line.
 //
-// The text: paragraphs, `### heading`, `- ` bullet lists, `1. ` numbered lists, **bold**,
+// The text: paragraphs, `### heading`, `- ` bullet lists, `1. ` numbered lists, `> ` quotes, **bold**,
 // *italic*, `code`, tables of `| a | b |` rows, and math. Math is a small TeX subset typeset
 // as rich-text HTML (never shown as TeX source): Greek letters (\alpha ... \Omega), \cdot,
 // \times, \pm, \le, \ge, \ne, \approx, \to, \infty, \circ, \sqrt{...}, \frac{a}{b}, \|,

@@ -1,0 +1,151 @@
+// rotlab lesson check|list|export: argument handling and printing; the lesson itself is
+// rotlab::lesson, the pictures are rotlab-gui's (--export-lesson).
+#include "lesson_commands.hpp"
+
+#include "cli.hpp"
+#include "commands.hpp"
+
+#include <rotlab/lesson/lesson.hpp>
+#include <rotlab/exercise/exercise.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace rotlab::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+void print(const std::string& s) { std::fwrite(s.data(), 1, s.size(), stdout); }
+
+fs::path executableDir() {
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  return error ? fs::path() : self.parent_path();
+}
+
+/// What a step sets, in a few words: "keyframes 3 (slerp, plays), exercise euler-80".
+std::string stepSummary(const lesson::Step& step) {
+  std::string s;
+  const auto add = [&](const std::string& part) { s += (s.empty() ? "" : ", ") + part; };
+  if (step.rotation) add("rotation");
+  if (step.sequence) add("sequence " + step.sequence->name());
+  if (!step.keyframes.empty()) {
+    std::string k = "keyframes " + std::to_string(step.keyframes.size());
+    if (step.method) k += " (" + *step.method + (step.play ? ", plays" : "") + ")";
+    else if (step.play) k += " (plays)";
+    add(k);
+  }
+  if (step.matrix) add(step.matrix->is_rotation ? "matrix (a rotation)" : "matrix (not a rotation)");
+  if (step.exercise) add("exercise " + step.exercise->id);
+  if (!step.panes.empty()) {
+    std::string p = "panes ";
+    for (std::size_t i = 0; i < step.panes.size(); ++i) p += (i ? "," : "") + lesson::paneName(step.panes[i]);
+    add(p);
+  }
+  if (!step.try_text.empty()) add("try");
+  return s;
+}
+
+std::string lessonListing(const lesson::Lesson& lesson, const std::string& name) {
+  std::string out = name + ": ";
+  if (!lesson.title.empty()) out += "\"" + lesson.title + "\", ";
+  out += std::to_string(lesson.steps.size()) + (lesson.steps.size() == 1 ? " step\n" : " steps\n");
+  for (const auto& step : lesson.steps) {
+    char number[16];
+    std::snprintf(number, sizeof number, "%3d  ", step.number);
+    out += number + step.title + "\n";
+    const std::string summary = stepSummary(step);
+    if (!summary.empty()) out += "       " + summary + "\n";
+  }
+  return out;
+}
+
+/// "1920x1080" -> "" when fine, else the problem (for Option::check).
+std::string sizeProblem(const std::string& text) {
+  const std::size_t x = text.find('x');
+  int w = 0, h = 0;
+  const auto number = [](std::string_view s, int& value) {
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    return !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
+  };
+  if (x == std::string::npos || !number(std::string_view(text).substr(0, x), w) ||
+      !number(std::string_view(text).substr(x + 1), h))
+    return "'" + text + "' is not a size; expected WIDTHxHEIGHT in pixels, e.g. 1920x1080";
+  if (w < 160 || h < 120 || w > 8192 || h > 8192)
+    return "'" + text + "' is outside 160x120 ... 8192x8192 pixels";
+  return {};
+}
+
+struct ExportOptions {
+  std::string file, out, size;
+};
+
+}  // namespace
+
+std::vector<std::pair<CLI::App*, std::function<int()>>> addLessonCommands(CLI::App& app) {
+  std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
+  CLI::App* lesson_cmd = app.add_subcommand(
+      "lesson", "Lessons for classroom mode: check a lesson file (check), the shipped lecture (list), pictures of every step (export)");
+  lesson_cmd->require_subcommand(1);
+
+  auto check_file = std::make_shared<std::string>();
+  CLI::App* check = lesson_cmd->add_subcommand("check", "Check a lesson file and print its steps (exit 2 with the step, key and line of a problem)");
+  check->add_option("file", *check_file, "The lesson file (Markdown with a header per step)")->required()->type_name("FILE");
+  check->footer("Example:\n  rotlab lesson check lessons/lecture.md\n  rotlab gui --lesson lessons/lecture.md --step 5");
+  const auto run_check = [check_file] {
+    const lesson::Lesson lesson = lesson::loadLesson(*check_file);
+    print(lessonListing(lesson, *check_file));
+    print("ok: " + std::to_string(lesson.steps.size()) + " steps, no problem found\n");
+    return kExitOk;
+  };
+
+  CLI::App* list = lesson_cmd->add_subcommand("list", "Print where the shipped lesson (the lecture, in its order) is, and its steps");
+  const auto run_list = [] {
+    const fs::path path = lesson::shippedLessonPath(executableDir());
+    if (path.empty())
+      throw InputError("the shipped lesson lecture.md is neither in ../share/rotlab/lessons beside rotlab nor in the source tree");
+    print(lessonListing(lesson::loadLesson(path), path.string()));
+    return kExitOk;
+  };
+
+  auto export_options = std::make_shared<ExportOptions>();
+  CLI::App* export_cmd = lesson_cmd->add_subcommand("export", "Render every step of a lesson to PNG (runs rotlab-gui --export-lesson)");
+  export_cmd->add_option("file", export_options->file, "The lesson file")->required()->type_name("FILE");
+  export_cmd->add_option("--out", export_options->out, "The folder for step-01.png, step-02.png, ...")->required()->type_name("DIR");
+  export_cmd->add_option("--size", export_options->size, "Picture size in pixels (default: rotlab-gui's)")
+      ->type_name("WxH")
+      ->check([](const std::string& text) { return sizeProblem(text); });
+  export_cmd->footer("Example:\n  rotlab lesson export lessons/lecture.md --out web/lecture --size 1920x1080");
+  const auto run_export = [export_options] {
+    // Every problem of the file is found here, before any window or GPU is touched.
+    lesson::loadLesson(export_options->file);
+    const fs::path dir = executableDir();
+    if (dir.empty() || ::access((dir / "rotlab-gui").c_str(), X_OK) != 0)
+      throw InputError("`rotlab lesson export` draws with the GUI program rotlab-gui, which is not beside rotlab" +
+                       (dir.empty() ? std::string() : " in " + dir.string()) +
+                       " (build rotlab with -DROTLAB_BUILD_GUI=ON)");
+    std::vector<std::string> args{"gui", "--export-lesson", export_options->file, "--out", export_options->out};
+    if (!export_options->size.empty()) {
+      args.emplace_back("--size");
+      args.push_back(export_options->size);
+    }
+    return handOverToGui(args);
+  };
+  commands.emplace_back(lesson_cmd, [=]() -> int {
+    if (check->parsed()) return run_check();
+    if (list->parsed()) return run_list();
+    if (export_cmd->parsed()) return run_export();
+    throw UsageError("`rotlab lesson` needs check, list or export (see `rotlab lesson --help`)");
+  });
+  return commands;
+}
+
+}  // namespace rotlab::cli

@@ -376,8 +376,6 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
     // Find the title first, so every message about this step can name it.
     std::size_t close = i + 1;
     while (close < lines.size() && !isHeaderRule(lines[close])) ++close;
-    if (close >= lines.size())
-      failAt(ctx, &step, step.line, "", "the header opened by `---` is not closed by a `---` line");
     for (std::size_t k = i + 1; k < close; ++k) {
       const std::string_view t = trim(lines[k]);
       if (t.substr(0, 6) == "title:") {
@@ -387,6 +385,8 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
         break;
       }
     }
+    if (close >= lines.size())
+      failAt(ctx, &step, step.line, "", "the header opened by `---` is not closed by a `---` line");
     int play_line = 0, playhead_line = 0;
     for (std::size_t k = i + 1; k < close; ++k) {
       const int line = static_cast<int>(k) + 1;

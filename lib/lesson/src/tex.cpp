@@ -136,10 +136,11 @@ const std::unordered_map<std::string_view, Symbol>& symbols() {
       {"emptyset", {"∅", AtomKind::Ordinary}}, {"angle", {"∠", AtomKind::Ordinary}},
       {"top", {"⊤", AtomKind::Ordinary}}, {"degree", {"°", AtomKind::Degree}},
       // Spaces (TeX ignores the spaces typed in math; these are the explicit ones).
-      {",", {"&#8201;", AtomKind::Punct}}, {":", {"&#8197;", AtomKind::Punct}},
-      {";", {"&#8197;", AtomKind::Punct}}, {"!", {"", AtomKind::Punct}},
-      {" ", {" ", AtomKind::Punct}}, {"quad", {"&#8195;", AtomKind::Punct}},
-      {"qquad", {"&#8195;&#8195;", AtomKind::Punct}},
+      // No-break spaces: QTextDocument drops other spaces at the edges of a table cell.
+      {",", {"&#8239;", AtomKind::Punct}}, {":", {"&#160;", AtomKind::Punct}},
+      {";", {"&#160;", AtomKind::Punct}}, {"!", {"", AtomKind::Punct}},
+      {" ", {"&#160;", AtomKind::Punct}}, {"quad", {"&#160;&#160;&#160;&#160;", AtomKind::Punct}},
+      {"qquad", {"&#160;&#160;&#160;&#160;&#160;&#160;&#160;&#160;", AtomKind::Punct}},
   };
   return table;
 }
@@ -618,8 +619,13 @@ std::string renderSeqInline(const std::vector<Node>& children, const Style& styl
       continue;
     }
     if (c.kind == NodeKind::Atom && c.atom == AtomKind::Function) {
-      out += c.html + "&#8201;";
-      after_operand = false;
+      // cos φ, det A, but atan2(y, x) and det = 1 without the gap.
+      const bool next_is_bracket = i + 1 < children.size() && children[i + 1].kind == NodeKind::Atom &&
+                                   (children[i + 1].html == "(" || children[i + 1].atom == AtomKind::Operator ||
+                                    children[i + 1].atom == AtomKind::Punct);
+      if (after_operand) out += "&#8201;";  // p sin h: a gap before the name too
+      out += next_is_bracket ? c.html : c.html + "&#8201;";
+      after_operand = true;
       continue;
     }
     out += renderInline(c, style);
@@ -751,10 +757,10 @@ std::string renderBlock(const Node& n, const Style& style) {
       if (*left != '\0') out += std::string("<td valign=\"middle\">") + left + "</td>";
       const auto& cells = n.children[r].children;
       for (std::size_t c = 0; c < cells.size(); ++c) {
-        out += n.env == "cases" ? "<td align=\"left\" valign=\"middle\">&#8194;"
-                                : "<td align=\"center\" valign=\"middle\">&#8194;";
+        out += n.env == "cases" ? "<td align=\"left\" valign=\"middle\">&#160;"
+                                : "<td align=\"center\" valign=\"middle\">&#160;&#160;";
         out += renderCell(cells[c], style);
-        out += n.env == "cases" ? "&#8195;</td>" : "&#8194;</td>";
+        out += n.env == "cases" ? "&#160;&#160;&#160;&#160;</td>" : "&#160;&#160;</td>";
       }
       if (*right != '\0') out += std::string("<td valign=\"middle\">") + right + "</td>";
       out += "</tr>";
@@ -768,6 +774,7 @@ std::string renderBlock(const Node& n, const Style& style) {
     if (n.has_sup) out += "<sup>" + renderInline(n.children[2], style) + "</sup>";
     return out + "</td></tr></table>";
   }
+  if (n.kind == NodeKind::Seq && n.children.size() == 1) return renderBlock(n.children[0], style);
   if (n.kind == NodeKind::Seq && isBlockish(n)) {
     std::string out = kRowTable;
     std::vector<Node> run;

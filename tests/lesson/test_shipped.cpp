@@ -1,0 +1,222 @@
+// The shipped lesson (lessons/lecture.md): it loads, follows the lecture in its order, every
+// step's text is typeset without TeX, every exercise it names resolves and solves, and the
+// numbers it shows for eq. (39) are what rotlab computes.
+#include "html_check.hpp"
+
+#include <rotlab/lesson/lesson.hpp>
+
+#include <rotlab/angle.hpp>
+#include <rotlab/exercise/io.hpp>
+#include <rotlab/interpolation.hpp>
+#include <rotlab/matrix.hpp>
+#include <rotlab/text_form.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+namespace {
+
+using namespace rotlab;
+using namespace rotlab::lesson;
+namespace fs = std::filesystem;
+
+const fs::path kSourceDir = ROTLAB_LESSON_SOURCE_DIR;
+
+const Lesson& shipped() {
+  static const Lesson lesson = loadLesson(kSourceDir / "lessons" / "lecture.md");
+  return lesson;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return s;
+}
+
+/// The first step at or after `from` whose title contains `word` (case-insensitive), or -1.
+int findStep(const std::string& word, int from) {
+  const auto& steps = shipped().steps;
+  for (int i = from; i < static_cast<int>(steps.size()); ++i)
+    if (lower(steps[static_cast<std::size_t>(i)].title).find(lower(word)) != std::string::npos) return i;
+  return -1;
+}
+
+const Step& stepTitled(const std::string& word) {
+  const int i = findStep(word, 0);
+  if (i < 0) throw std::runtime_error("no step titled " + word);
+  return shipped().steps[static_cast<std::size_t>(i)];
+}
+
+TEST(ShippedLesson, FoundBesideTheExecutableOrInTheSourceTree) {
+  // No installed copy beside a made-up folder: the source tree's.
+  const fs::path found = shippedLessonPath("/nonexistent/bin");
+  EXPECT_EQ(fs::weakly_canonical(found), fs::weakly_canonical(kSourceDir / "lessons" / "lecture.md"));
+}
+
+TEST(ShippedLesson, WorksInTheInstalledLayout) {
+  // <prefix>/share/rotlab/lessons/lecture.md and <prefix>/share/rotlab/examples/exercises/: the
+  // lesson's ../examples/exercises/... paths must resolve there too.
+  const fs::path prefix = fs::temp_directory_path() / ("rotlab-lesson-prefix-" + std::to_string(::getpid()));
+  fs::create_directories(prefix / "bin");
+  fs::create_directories(prefix / "share" / "rotlab" / "lessons");
+  fs::create_directories(prefix / "share" / "rotlab" / "examples" / "exercises");
+  fs::copy_file(kSourceDir / "lessons" / "lecture.md", prefix / "share" / "rotlab" / "lessons" / "lecture.md");
+  fs::copy_file(kSourceDir / "examples" / "exercises" / "lecture.json",
+                prefix / "share" / "rotlab" / "examples" / "exercises" / "lecture.json");
+  const fs::path found = shippedLessonPath(prefix / "bin");
+  EXPECT_EQ(found, (prefix / "share" / "rotlab" / "lessons" / "lecture.md").lexically_normal());
+  const Lesson installed = loadLesson(found);
+  EXPECT_EQ(installed.steps.size(), shipped().steps.size());
+  fs::remove_all(prefix);
+}
+
+TEST(ShippedLesson, HasTheLecturesTopicsInItsOrder) {
+  ASSERT_GE(shipped().steps.size(), 13u);
+  EXPECT_EQ(shipped().title, "Rotations in Computer Graphics");
+  // The topics of issue 5, in the lecture's order.
+  const std::vector<std::string> topics = {
+      "keyframing",        "SO(n)",          "basic rotations", "Tait-Bryan",   "80°",
+      "head, pitch",       "extraction",     "gimbal lock",     "arbitrary axis", "rotation theorem",
+      "quaternions",       "Hamilton",       "q and −q",        "one vector onto another",
+      "lerping matrices",  "slerp",          "geodesics"};
+  int at = 0;
+  for (const auto& topic : topics) {
+    const int found = findStep(topic, at);
+    ASSERT_GE(found, 0) << "no step about \"" << topic << "\" after step " << at;
+    at = found + 1;
+  }
+}
+
+TEST(ShippedLesson, EveryStepTypesetWithoutTex) {
+  for (const Step& step : shipped().steps) {
+    SCOPED_TRACE("step " + std::to_string(step.number) + " " + step.title);
+    EXPECT_FALSE(step.text_html.empty());
+    EXPECT_FALSE(lesson_test::hasRawTex(step.text_html)) << step.text_html;
+    EXPECT_FALSE(lesson_test::hasRawTex(step.try_html)) << step.try_html;
+    EXPECT_EQ(lesson_test::htmlProblem(step.text_html), "");
+    EXPECT_EQ(lesson_test::htmlProblem(step.try_html), "");
+    // Something to try or watch in every step.
+    EXPECT_TRUE(!step.try_text.empty() || step.play || step.exercise.has_value());
+    // Short enough for a lecture hall.
+    EXPECT_LT(step.text_markdown.size(), 1200u);
+  }
+}
+
+TEST(ShippedLesson, EveryExerciseResolvesAndSolves) {
+  const auto file = exercise::loadExerciseFile(kSourceDir / "examples" / "exercises" / "lecture.json");
+  int exercises = 0;
+  for (const Step& step : shipped().steps) {
+    if (!step.exercise) continue;
+    ++exercises;
+    SCOPED_TRACE(step.title);
+    const auto it = std::find_if(file.exercises.begin(), file.exercises.end(),
+                                 [&](const auto& e) { return e.id == step.exercise->id; });
+    ASSERT_NE(it, file.exercises.end()) << step.exercise->id;
+    EXPECT_EQ(it->kind, step.exercise->kind);
+    const exercise::Key key = exercise::solve(*step.exercise);
+    EXPECT_FALSE(key.text.empty());
+  }
+  EXPECT_GE(exercises, 8);
+  // The lecture's exercise: 80 deg about (1,1,1).
+  const Step& ex = stepTitled("80°");
+  ASSERT_TRUE(ex.exercise.has_value());
+  EXPECT_EQ(ex.exercise->kind, exercise::Kind::AxisAngleToEuler);
+  EXPECT_NEAR(radToDeg(ex.exercise->angle_rad), 80.0, 1e-12);
+  EXPECT_EQ(ex.exercise->axis, Vec3(1, 1, 1));
+  ASSERT_TRUE(ex.rotation.has_value());
+  EXPECT_TRUE(ex.rotation->isApprox(Rotation::fromAxisAngle({1, 1, 1}, degToRad(80)), 1e-12));
+}
+
+TEST(ShippedLesson, ReflectionBesideARotation) {
+  const Step& step = stepTitled("SO(n)");
+  ASSERT_TRUE(step.matrix.has_value());
+  EXPECT_NEAR(step.matrix->determinant, -1.0, 1e-15);
+  EXPECT_LT(step.matrix->orthogonality_error, 1e-15);
+  EXPECT_TRUE(isOrthogonal(step.matrix->matrix));
+  EXPECT_FALSE(step.matrix->is_rotation);
+  ASSERT_TRUE(step.rotation.has_value());
+  EXPECT_TRUE(isRotation(step.rotation->matrix()));
+}
+
+TEST(ShippedLesson, GimbalLockStepIsAtLock) {
+  const Step& step = stepTitled("gimbal lock");
+  ASSERT_TRUE(step.rotation && step.sequence);
+  EXPECT_TRUE(step.rotation->euler(*step.sequence).gimbal_lock);
+  EXPECT_EQ(step.sequence->name(), "yxz");  // the camera's head/pitch/roll (eq. 7)
+  ASSERT_TRUE(step.playhead_u.has_value());
+  const Rotation at_playhead = step.keyframes.at(static_cast<std::size_t>(*step.playhead_u));
+  EXPECT_TRUE(at_playhead.isApprox(*step.rotation, 1e-12));
+}
+
+TEST(ShippedLesson, KeyframingStepComparesAllMethods) {
+  const Step& first = shipped().steps.front();
+  EXPECT_EQ(first.method.value_or(""), "all");
+  EXPECT_GE(first.keyframes.size(), 2u);
+  EXPECT_TRUE(first.play);
+  const Step& geodesics = stepTitled("geodesics");
+  EXPECT_EQ(geodesics.method.value_or(""), "slerp");
+  EXPECT_NE(std::find(geodesics.panes.begin(), geodesics.panes.end(), Pane::Sphere), geodesics.panes.end());
+}
+
+TEST(ShippedLesson, EulerLerpOfTheFirstStepReallyTakesADetour) {
+  // The claim of step 1: lerping the Euler angles leaves the great arc that slerp follows.
+  const Step& first = shipped().steps.front();
+  ASSERT_TRUE(first.sequence.has_value());
+  const Quaternion q0 = first.keyframes[0].quaternion(), q1 = first.keyframes[1].quaternion();
+  const EulerAnglesRad a0 = first.keyframes[0].euler(*first.sequence).angles_rad;
+  const EulerAnglesRad a1 = first.keyframes[1].euler(*first.sequence).angles_rad;
+  const Quaternion mid = Rotation::fromEuler(*first.sequence, lerpEulerAngles(a0, a1, 0.5)).quaternion();
+  double nearest_rad = 10.0;  // distance of the Euler-lerp midpoint from the slerp arc
+  for (int k = 0; k <= 2000; ++k) nearest_rad = std::min(nearest_rad, angularDistance(mid, slerp(q0, q1, k / 2000.0)));
+  EXPECT_GT(radToDeg(nearest_rad), 5.0);
+}
+
+TEST(ShippedLesson, LerpedMatrixOfEq39IsWhatRotlabComputes) {
+  const Step& step = stepTitled("lerping matrices");
+  EXPECT_EQ(step.method.value_or(""), "matrix-lerp");
+  ASSERT_EQ(step.keyframes.size(), 2u);
+  ASSERT_TRUE(step.playhead_u.has_value() && step.matrix.has_value());
+  // The step's matrix is the library's lerp of its own two keyframes at its playhead.
+  const LerpedMatrix lerped =
+      lerpMatrices(step.keyframes[0].matrix(), step.keyframes[1].matrix(), *step.playhead_u);
+  EXPECT_LT(maxAbsDifference(step.matrix->matrix, lerped.matrix), 1e-15);
+  EXPECT_NEAR(step.matrix->determinant, lerped.determinant, 1e-15);
+  // Not a rotation: det away from 1, orthogonality error well above rounding.
+  EXPECT_GT(std::abs(step.matrix->determinant - 1.0), 0.01);
+  EXPECT_GT(step.matrix->orthogonality_error, 0.01);
+  EXPECT_FALSE(step.matrix->is_rotation);
+  // The numbers the text states are these, to the digits it prints.
+  const std::string det_text = "\\det M = " + formatNumberFixed(step.matrix->determinant, 2);
+  const std::string err_text = "\\max |M^T M - I| = " + formatNumberFixed(step.matrix->orthogonality_error, 2);
+  EXPECT_NE(step.text_markdown.find(det_text), std::string::npos) << det_text;
+  EXPECT_NE(step.text_markdown.find(err_text), std::string::npos) << err_text;
+  // And the matrix typeset in the text shows the entries to three decimals.
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      std::string entry = formatNumberFixed(at(step.matrix->matrix, r, c), 3);
+      while (entry.find('.') != std::string::npos && (entry.back() == '0' || entry.back() == '.')) {
+        const bool dot = entry.back() == '.';
+        entry.pop_back();
+        if (dot) break;
+      }
+      EXPECT_NE(step.text_markdown.find(entry), std::string::npos) << entry;
+    }
+}
+
+TEST(ShippedLesson, RotationOntoVectorIsTheMinimalOne) {
+  // s = (1,0,0) onto t = (0,1,1)/sqrt(2): the step's rotation takes s to t.
+  const Step& step = stepTitled("one vector onto another");
+  ASSERT_TRUE(step.rotation.has_value());
+  const Vec3 image = step.rotation->apply({1, 0, 0});
+  const double r = 1.0 / std::sqrt(2.0);
+  EXPECT_NEAR(image.x, 0.0, 1e-12);
+  EXPECT_NEAR(image.y, r, 1e-12);
+  EXPECT_NEAR(image.z, r, 1e-12);
+  EXPECT_NEAR(radToDeg(step.rotation->angleRad()), 90.0, 1e-9);  // arccos(s . t) = 90 deg
+}
+
+}  // namespace

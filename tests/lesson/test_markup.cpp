@@ -259,6 +259,9 @@ TEST(Markdown, ErrorsNameTheLine) {
   EXPECT_HAS(markdownError("x\n- item $\\nope$"), "line 2: math: unknown TeX command \\nope");
   EXPECT_HAS(markdownError("| a |\n| $\\bad$ |"), "line 2:");
   EXPECT_HAS(markdownError("$ $"), "empty formula");
+  std::string wide = "| a |\n|";
+  for (int i = 0; i < 65; ++i) wide += " x |";
+  EXPECT_HAS(markdownError(wide), "line 2: a table row with more than 64 cells");
 }
 
 TEST(Markdown, HostileInputCostsLinearTime) {

@@ -224,6 +224,8 @@ std::size_t itemStart(std::string_view t, bool& numbered) {
   return std::string_view::npos;
 }
 
+constexpr std::size_t kMaxTableColumns = 64;
+
 bool isTableRow(std::string_view t) { return !t.empty() && t[0] == '|'; }
 bool isDisplayStart(std::string_view t) { return t.size() >= 2 && t[0] == '$' && t[1] == '$'; }
 bool isQuote(std::string_view t) { return !t.empty() && t[0] == '>'; }
@@ -373,6 +375,9 @@ class BlockRenderer {
     std::vector<Row> rows;
     while (i < lines_.size() && isTableRow(trim(lines_[i].text))) {
       rows.push_back({splitRow(trim(lines_[i].text)), lines_[i].number});
+      // Short rows are padded to the widest, so the width is capped (no rows x columns blowup).
+      if (rows.back().cells.size() > kMaxTableColumns)
+        throw MarkupError(lines_[i].number, "a table row with more than " + std::to_string(kMaxTableColumns) + " cells");
       ++i;
     }
     std::vector<std::string> align;

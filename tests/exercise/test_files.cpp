@@ -122,6 +122,10 @@ TEST(ExerciseFiles, MalformedFilesGiveClearErrors) {
       {"[1, 2]", "expected a JSON object"},
       // Found in review: nlohmann's out_of_range escaped as an internal error (exit 1).
       {"{\"exercises\": [{\"kind\": \"basic-rotation\", \"axis\": \"x\", \"angle_deg\": 1e400}]}", "1e400"},
+      // Found by fuzzing: n(q)^2 overflowed (the solution printed "n(q)² = ?") or underflowed.
+      {"{\"exercises\": [{\"kind\": \"quaternion-algebra\", \"operation\": \"norm\", \"q\": [1e300, 1e300, 0, 0]}]}", "too large"},
+      {"{\"exercises\": [{\"kind\": \"quaternion-algebra\", \"operation\": \"product\", \"q\": [1e200, 0, 0, 0], \"p\": [1e200, 0, 0, 0]}]}", "too large"},
+      {"{\"exercises\": [{\"kind\": \"quaternion-algebra\", \"operation\": \"inverse\", \"q\": [1e-200, 0, 0, 0]}]}", "too small"},
   };
   for (const auto& c : cases) {
     const std::string m = messageOf(c.json);

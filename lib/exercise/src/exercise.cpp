@@ -206,8 +206,14 @@ void validate(const Exercise& e) {
       break;
     case Kind::QuaternionAlgebra:
       if (!e.q.isFinite() || !e.p.isFinite()) fail(e, "q or p has a non-finite component");
+      // The solution shows n(q)^2 and the product: components near 1e308 leave the double range.
+      if (!std::isfinite(e.q.squaredNorm()) || !std::isfinite(e.p.squaredNorm()) ||
+          (e.operation == QuaternionOperation::Product && !(e.q * e.p).isFinite()))
+        fail(e, "q or p is too large: n(q)^2 or the product q p exceeds the double range; expected components below 1e150");
       if (e.operation == QuaternionOperation::Inverse && e.q.squaredNorm() == 0.0)
-        fail(e, "the zero quaternion has no inverse (eq. 31 divides by n(q)^2)");
+        fail(e, e.q == Quaternion::fromWxyz(0.0, 0.0, 0.0, 0.0)
+                    ? "the zero quaternion has no inverse (eq. 31 divides by n(q)^2)"
+                    : "q is too small: n(q)^2 underflows to 0, so eq. 31 cannot divide by it; expected components above 1e-150");
       break;
     case Kind::RotateVector:
       requireQuaternion(e, e.q, "q");

@@ -292,3 +292,54 @@ TEST(Markdown, HostileInputCostsLinearTime) {
 }
 
 }  // namespace
+
+namespace {
+
+// A soup of the subset's own tokens, shuffled: whatever comes out is either a clear InputError
+// or well-formed HTML of the allowed tags (the fuzz target does this at scale).
+TEST(Robustness, TokenSoupGivesAnErrorOrWellFormedHtml) {
+  const std::vector<std::string> tokens = {
+      "\\frac", "{", "}", "\\begin{pmatrix}", "\\end{pmatrix}", "\\begin{cases}", "\\end{cases}", "&", "\\\\",
+      "$", "$$", "*", "**", "`", "|", "\n", "\n\n", "^", "_", "\\sqrt", "[", "]", "\\left", "(", "\\right", ")",
+      "\\text{", "a", "1", " ", "\\alpha", "<", ">", "#", "- ", "1. ", "> ", "\\", "\\hat", "\\mathbb{R}",
+      "\\mathbf", "é", "\\,", "\\quad", "---", "title:", "\\|", "\\circ", "=", "-", "\\cdot", "\"", "'"};
+  std::uint64_t state = 20261213;
+  const auto next = [&] {  // splitmix64: the same soup on every platform
+    state += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  int html_outputs = 0, errors = 0;
+  for (int round = 0; round < 4000; ++round) {
+    std::string text;
+    const int length = 1 + static_cast<int>(next() % 40);
+    for (int k = 0; k < length; ++k) text += tokens[next() % tokens.size()];
+    for (const bool display : {false, true}) {
+      try {
+        EXPECT_EQ(htmlProblem(mathToHtml(text, display)), "") << text;
+        ++html_outputs;
+      } catch (const InputError&) {
+        ++errors;
+      }
+    }
+    try {
+      EXPECT_EQ(htmlProblem(markdownToHtml(text)), "") << text;
+      ++html_outputs;
+    } catch (const InputError&) {
+      ++errors;
+    }
+    try {
+      const Lesson lesson = parseLesson("---\ntitle: soup\n---\n" + text, "soup.md");
+      for (const auto& step : lesson.steps) EXPECT_EQ(htmlProblem(step.text_html), "") << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("soup.md: "), std::string::npos) << e.what();
+    }
+  }
+  // Both outcomes occur, so the soup exercises the renderer and the error paths.
+  EXPECT_GT(html_outputs, 500);
+  EXPECT_GT(errors, 500);
+}
+
+}  // namespace

@@ -16,3 +16,11 @@ add_dependencies(rotlab_cli_tests rotlab)
 gtest_discover_tests(rotlab_cli_tests
   PROPERTIES LABELS cli TIMEOUT 120
   DISCOVERY_TIMEOUT 60)
+
+# Writes that fail (file size limit, full or read-only tmpfs, missing folder): see the file.
+add_executable(rotlab_write_failure_tests run_rotlab.cpp write_failure_test.cpp)
+target_link_libraries(rotlab_write_failure_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json rotlab_warnings)
+target_compile_definitions(rotlab_write_failure_tests PRIVATE
+  ROTLAB_EXE="$<TARGET_FILE:rotlab>" ROTLAB_VERSION="${PROJECT_VERSION}" ROTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(rotlab_write_failure_tests rotlab)
+gtest_discover_tests(rotlab_write_failure_tests PROPERTIES LABELS cli TIMEOUT 120 DISCOVERY_TIMEOUT 60)

@@ -14,6 +14,9 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace rotlab::exercise {
@@ -477,7 +480,9 @@ std::string keyJson(const ExerciseFile& file) {
 
 namespace {
 
-/// Writes `content` to a new temporary file next to `path` and returns its name.
+/// Writes `content` to a new temporary file next to `path`, flushed to the disk (fsync), and
+/// returns its name. POSIX calls, so the message says the system's reason (a full disk, a
+/// read-only folder, a file size limit) and nothing half written is left behind.
 std::filesystem::path writeTemporary(const std::filesystem::path& path, std::string_view content) {
   static std::atomic<unsigned> counter{0};
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
@@ -485,13 +490,30 @@ std::filesystem::path writeTemporary(const std::filesystem::path& path, std::str
   if (!std::filesystem::is_directory(dir, ec)) throw InputError("cannot write '" + path.string() + "': the folder '" + dir.string() + "' does not exist");
   if (std::filesystem::is_directory(path, ec)) throw InputError("cannot write '" + path.string() + "': it is a folder");
   const std::filesystem::path tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError("cannot write '" + path.string() + "': cannot create a file in '" + dir.string() + "'");
-  out.write(content.data(), static_cast<std::streamsize>(content.size()));
-  out.close();  // close() flushes; its failure (a full disk) sets failbit
-  if (!out) {
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0)
+    throw InputError("cannot write '" + path.string() + "': cannot create a file in '" + dir.string() + "': " + std::strerror(errno));
+  const auto fail = [&](const char* what) {
+    const int err = errno;
+    ::close(fd);
     std::filesystem::remove(tmp, ec);
-    throw InputError("cannot write '" + path.string() + "': writing failed (disk full?)");
+    throw InputError("cannot write '" + path.string() + "': " + what + ": " + std::strerror(err));
+  };
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = ENOSPC;
+      fail("writing failed");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) fail("flushing to the disk failed");
+  if (::close(fd) != 0) {
+    const int err = errno;
+    std::filesystem::remove(tmp, ec);
+    throw InputError("cannot write '" + path.string() + "': closing failed: " + std::strerror(err));
   }
   return tmp;
 }

@@ -30,7 +30,9 @@ Quaternion Quaternion::fromAxisAngle(const Vec3& axis, double angle_rad) {
   if (!finite(angle_rad)) throw InputError("rotation angle is NaN or infinite");
   const double length = std::hypot(axis.x, axis.y, axis.z);
   if (!(length > 0.0)) throw InputError("rotation axis is the zero vector; expected a non-zero axis");
-  const Vec3 r = axis / length;
+  // |axis| overflows for components near the top of the range: its direction does not.
+  const double largest = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
+  const Vec3 r = std::isfinite(length) ? axis / length : glm::normalize(axis / largest);
   // eq. (34): the half angle.
   const double half = 0.5 * angle_rad;
   const double s = std::sin(half);
@@ -68,13 +70,18 @@ Quaternion Quaternion::inverse() const {
   if (!isFinite()) throw InputError("quaternion " + describe(*this) + " has a NaN or infinite component");
   const double n2 = squaredNorm();
   if (squaresSafe(n2)) return conjugate() * (1.0 / n2);  // eq. (31)
-  // At the ends of the double range: q^-1 = (q/m)* / (m n(q/m)^2), every step in range.
+  // At the ends of the double range: q^-1 = (q/m)* / (m n(q/m)^2) with n(q/m)^2 in [1, 4].
+  // q/m by division (1/m overflows for a subnormal m); a huge m is divided out first, so that
+  // m n^2 cannot overflow and flush a representable inverse to zero.
   const double m = largestMagnitude(*this);
   if (!(m > 0.0)) throw InputError("the zero quaternion has no inverse");
-  const Quaternion scaled = (*this) * (1.0 / m);
-  const Quaternion c = scaled.conjugate();
-  const double d = m * scaled.squaredNorm();
-  return {c.w / d, c.x / d, c.y / d, c.z / d};
+  const Quaternion c = Quaternion{w / m, x / m, y / m, z / m}.conjugate();
+  const double n2_scaled = c.squaredNorm();
+  const auto divide = [&](double v) { return m >= 1.0 ? v / m / n2_scaled : v / (m * n2_scaled); };
+  const Quaternion inv{divide(c.w), divide(c.x), divide(c.y), divide(c.z)};
+  if (!inv.isFinite())
+    throw InputError("quaternion " + describe(*this) + " is so small that its inverse q*/n(q)^2 is beyond the double range");
+  return inv;
 }
 
 Quaternion Quaternion::normalized() const {
@@ -110,6 +117,8 @@ Quaternion::Polar Quaternion::polar() const {
 }
 
 Quaternion Quaternion::pow(double t) const {
+  if (!finite(t)) throw InputError("exponent t of q^t is NaN or infinite");
+  if (!isFinite()) throw InputError("quaternion " + describe(*this) + " has a NaN or infinite component");
   const Polar p = polar();
   const double n = norm();
   const double scale = std::pow(n, t);  // 1 for unit quaternions

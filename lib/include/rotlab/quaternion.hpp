@@ -50,7 +50,8 @@ struct Quaternion {
   Quaternion conjugate() const { return {w, -x, -y, -z}; }  // eq. (29)
   double norm() const;                                       // n(q), eq. (30)
   double squaredNorm() const { return w * w + x * x + y * y + z * z; }
-  /// q^-1 = q* / n(q)^2, eq. (31). Throws InputError for the zero quaternion.
+  /// q^-1 = q* / n(q)^2, eq. (31). Throws InputError for the zero quaternion, a NaN or
+  /// infinite component, and a quaternion so small (|q| < ~1e-308) that its inverse overflows.
   Quaternion inverse() const;
   /// q / n(q). Throws InputError for a zero or non-finite quaternion.
   Quaternion normalized() const;
@@ -65,6 +66,7 @@ struct Quaternion {
   };
   Polar polar() const;
   /// q^t = (cos(phi t), sin(phi t) u) for a unit quaternion (lecture, slide on slerp).
+  /// Throws InputError for a NaN or infinite t or component.
   Quaternion pow(double t) const;
 
   /// Rotates v by the unit quaternion: x -> q (0, x) q* (eq. 35-37), evaluated in the

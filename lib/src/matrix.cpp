@@ -7,15 +7,25 @@
 
 namespace rotlab {
 
+namespace {
+// A NaN or infinite angle would give a matrix of NaNs (sin and cos of inf are NaN).
+void checkAngle(double angle_rad) {
+  if (!std::isfinite(angle_rad)) throw InputError("rotation angle is NaN or infinite");
+}
+}  // namespace
+
 Mat3 rotationX(double angle_rad) {  // eq. (3)
+  checkAngle(angle_rad);
   const double c = std::cos(angle_rad), s = std::sin(angle_rad);
   return matrixFromRows({1, 0, 0, 0, c, -s, 0, s, c});
 }
 Mat3 rotationY(double angle_rad) {  // eq. (4)
+  checkAngle(angle_rad);
   const double c = std::cos(angle_rad), s = std::sin(angle_rad);
   return matrixFromRows({c, 0, s, 0, 1, 0, -s, 0, c});
 }
 Mat3 rotationZ(double angle_rad) {  // eq. (5)
+  checkAngle(angle_rad);
   const double c = std::cos(angle_rad), s = std::sin(angle_rad);
   return matrixFromRows({c, -s, 0, s, c, 0, 0, 0, 1});
 }
@@ -163,7 +173,14 @@ Mat3 quaternionToMatrix(const Quaternion& q) {
                          s * (x * z - w * y), s * (y * z + w * x), 1.0 - s * (x * x + y * y)});
 }
 
-Quaternion matrixToQuaternion(const Mat3& r) {
+Quaternion matrixToQuaternion(const Mat3& r_in) {
+  if (!allFinite(r_in)) throw InputError("matrix has a NaN or infinite entry");
+  // Entries far beyond a rotation's [-1, 1] make the sums below overflow (inf - inf = NaN).
+  // The result means nothing for such a matrix, but it must be a number: scale it down.
+  double largest = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) largest = std::max(largest, std::abs(at(r_in, i, j)));
+  const Mat3 r = largest > 0x1p500 ? r_in * (1.0 / largest) : r_in;
   // Shepperd (1978): take the largest of 4w^2 = 1 + tr, 4x^2 = 1 + R11 - R22 - R33, ... with
   // a square root (never of a small, cancellation-prone number) and the rest by division.
   const double r00 = at(r, 0, 0), r11 = at(r, 1, 1), r22 = at(r, 2, 2);

@@ -7,6 +7,7 @@
 
 namespace rotlab {
 
+/// Basic rotations; throw InputError for a NaN or infinite angle.
 Mat3 rotationX(double angle_rad);  // eq. (3)
 Mat3 rotationY(double angle_rad);  // eq. (4)
 Mat3 rotationZ(double angle_rad);  // eq. (5)
@@ -41,7 +42,8 @@ NearestRotation nearestRotation(const Mat3& m);
 Mat3 quaternionToMatrix(const Quaternion& q);
 /// Rotation matrix -> canonical unit quaternion by Shepperd's method (the largest of the
 /// four squared components is taken with a square root, the others by division): stable at
-/// every angle including 180 deg. The input should be a rotation; nothing is checked.
+/// every angle including 180 deg. The input should be a rotation; that is not checked, but a
+/// NaN or infinite entry throws InputError and any finite matrix gives a finite unit quaternion.
 Quaternion matrixToQuaternion(const Mat3& r);
 
 }  // namespace rotlab

@@ -10,6 +10,8 @@ EulerSequence cameraHeadPitchRollSequence() { return EulerSequence::extrinsic(Ax
 EulerSequence aircraftYawPitchRollSequence() { return EulerSequence::intrinsic(Axis::Z, Axis::Y, Axis::X); }
 
 Mat3 cameraMatrixEq7(const HeadPitchRollRad& hpr) {
+  for (double angle_rad : {hpr.head_rad, hpr.pitch_rad, hpr.roll_rad})
+    if (!std::isfinite(angle_rad)) throw InputError("camera angle (head, pitch or roll) is NaN or infinite");
   const double ch = std::cos(hpr.head_rad), sh = std::sin(hpr.head_rad);
   const double cp = std::cos(hpr.pitch_rad), sp = std::sin(hpr.pitch_rad);
   const double cr = std::cos(hpr.roll_rad), sr = std::sin(hpr.roll_rad);

@@ -24,6 +24,7 @@ struct HeadPitchRollRad {
 };
 
 /// E(h, p, r) of eq. (7), written out entry by entry exactly as printed in the lecture.
+/// Throws InputError for a NaN or infinite angle.
 Mat3 cameraMatrixEq7(const HeadPitchRollRad& hpr);
 /// Eq. (8)-(10) literally (with the arcsin argument clamped to [-1, 1] so rounding can never
 /// give NaN). Meaningless at gimbal lock (cos p = 0), as the lecture says.

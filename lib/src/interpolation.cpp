@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace rotlab {
 
@@ -41,6 +42,11 @@ Quaternion slerp(const Quaternion& q0_in, const Quaternion& q1_in, double t, Sho
     // Nearly identical: fall back to nlerp, which agrees to rounding for small omega.
     return ((1.0 - t) * q0 + t * q1).normalized();
   }
+  if (t < 0.0 || t > 1.0) {
+    // Extrapolation: for large |t| the rounded angles (1 - t) W and t W no longer add up to W
+    // and the formula below leaves the unit sphere; q0 (q0* q1)^t stays on it for every t.
+    return q0 * (q0.conjugate() * q1).normalized().pow(t);
+  }
   return (std::sin((1.0 - t) * omega) / s) * q0 + (std::sin(t * omega) / s) * q1;
 }
 
@@ -56,12 +62,19 @@ Quaternion nlerp(const Quaternion& q0_in, const Quaternion& q1_in, double t, Sho
 
 EulerAnglesRad lerpEulerAngles(const EulerAnglesRad& a0_rad, const EulerAnglesRad& a1_rad, double t) {
   checkT(t);
+  for (const EulerAnglesRad* a : {&a0_rad, &a1_rad})
+    for (double v : *a)
+      if (!std::isfinite(v)) throw InputError("Euler angle is NaN or infinite");
   return {(1.0 - t) * a0_rad[0] + t * a1_rad[0], (1.0 - t) * a0_rad[1] + t * a1_rad[1],
           (1.0 - t) * a0_rad[2] + t * a1_rad[2]};
 }
 
 LerpedMatrix lerpMatrices(const Mat3& r0, const Mat3& r1, double t) {
   checkT(t);
+  for (const Mat3* m : {&r0, &r1})
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (!std::isfinite(at(*m, i, j))) throw InputError("matrix has a NaN or infinite entry");
   // eq. (39): alpha R1 + (1 - alpha) R2 is in general not in SO(3).
   const Mat3 m = (1.0 - t) * r0 + t * r1;
   return {m, orthogonalityError(m), determinant(m)};
@@ -80,7 +93,12 @@ Vec3 angularVelocity(const Quaternion& q_prev, const Quaternion& q_next, double 
   if (!(std::abs(dt) > 0.0) || !std::isfinite(dt)) throw InputError("angular velocity needs a non-zero finite time step");
   Quaternion d = (q_next.normalized() * q_prev.normalized().conjugate()).canonical();
   const Quaternion l = log(d);  // (0, phi u), rotation by 2 phi
-  return Vec3(l.x, l.y, l.z) * (2.0 / dt);
+  // 2 phi / dt component by component: 2/dt alone overflows for a subnormal dt (and 0 * inf
+  // is NaN); a velocity beyond the double range is refused.
+  const Vec3 omega(2.0 * l.x / dt, 2.0 * l.y / dt, 2.0 * l.z / dt);
+  if (!std::isfinite(omega.x) || !std::isfinite(omega.y) || !std::isfinite(omega.z))
+    throw InputError("time step " + std::to_string(dt) + " is too small: the angular velocity is beyond the double range");
+  return omega;
 }
 
 QuaternionSpline::QuaternionSpline(std::vector<Quaternion> keys) : keys_(std::move(keys)) {

@@ -18,7 +18,8 @@ Quaternion slerpLecture(const Quaternion& q1, const Quaternion& q2, double t,
                         ShortestPath shortest = ShortestPath::No);
 
 /// The usual slerp(q0, q1, t) from q0 (t = 0) to q1 (t = 1) along the great arc, evaluated
-/// as (sin((1-t)W) q0 + sin(tW) q1)/sin W with a linear fallback when W is tiny.
+/// as (sin((1-t)W) q0 + sin(tW) q1)/sin W with a linear fallback when W is tiny; outside
+/// [0, 1] (extrapolation) as q0 (q0* q1)^t, which stays a unit quaternion for any finite t.
 Quaternion slerp(const Quaternion& q0, const Quaternion& q1, double t,
                  ShortestPath shortest = ShortestPath::Yes);
 
@@ -27,6 +28,7 @@ Quaternion nlerp(const Quaternion& q0, const Quaternion& q1, double t,
                  ShortestPath shortest = ShortestPath::Yes);
 
 /// Linear interpolation of Euler angles (component-wise, no wrapping), for comparison.
+/// Throws InputError for a NaN or infinite angle or t (lerpMatrices: entry or t).
 EulerAnglesRad lerpEulerAngles(const EulerAnglesRad& a0_rad, const EulerAnglesRad& a1_rad, double t);
 
 /// (1 - t) R0 + t R1 and how far it leaves SO(3) (eq. 39).
@@ -43,7 +45,8 @@ double angularDistance(const Mat3& a, const Mat3& b);
 
 /// Angular velocity (world frame, radians per unit of the path parameter) between two samples
 /// of a path dt apart: log(q_next q_prev*) * 2 / dt, i.e. the constant velocity that takes
-/// q_prev to q_next in time dt.
+/// q_prev to q_next in time dt. Throws InputError for dt zero, non-finite, or so small that the
+/// velocity overflows.
 Vec3 angularVelocity(const Quaternion& q_prev, const Quaternion& q_next, double dt);
 
 /// A C1-continuous spline through keyframe quaternions (SQUAD, Shoemake 1987): between q_i and

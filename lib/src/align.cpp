@@ -1,6 +1,7 @@
 #include <rotlab/align.hpp>
 #include <rotlab/axis_angle.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rotlab {
@@ -12,6 +13,8 @@ Vec3 unitVector(const Vec3& v, const char* which) {
     throw InputError(std::string(which) + " vector has a NaN or infinite component");
   const double n = std::hypot(v.x, v.y, v.z);
   if (!(n > 0.0)) throw InputError(std::string(which) + " vector is the zero vector; expected a direction");
+  // |v| overflows for components near the top of the range: its direction does not.
+  if (!std::isfinite(n)) return glm::normalize(v / std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}));
   return v / n;
 }
 

@@ -2,6 +2,7 @@
 #include <rotlab/axis_angle.hpp>
 #include <rotlab/matrix.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rotlab {
@@ -13,6 +14,8 @@ Vec3 unitAxis(const Vec3& axis) {
     throw InputError("rotation axis has a NaN or infinite component");
   const double n = std::hypot(axis.x, axis.y, axis.z);
   if (!(n > 0.0)) throw InputError("rotation axis is the zero vector; expected a non-zero axis");
+  // |axis| overflows for components near the top of the range: its direction does not.
+  if (!std::isfinite(n)) return glm::normalize(axis / std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)}));
   return axis / n;
 }
 
@@ -77,6 +80,8 @@ Quaternion rotationVectorToQuaternion(const Vec3& rotvec_rad) {
   if (!std::isfinite(rotvec_rad.x) || !std::isfinite(rotvec_rad.y) || !std::isfinite(rotvec_rad.z))
     throw InputError("rotation vector has a NaN or infinite component");
   const double angle = std::hypot(rotvec_rad.x, rotvec_rad.y, rotvec_rad.z);
+  if (!std::isfinite(angle))
+    throw InputError("rotation vector is too long: its length (the angle) is beyond the double range");
   const double half = 0.5 * angle;
   // sin(angle/2)/angle; below 1e-4 rad its Taylor series 1/2 - angle^2/48 (+ angle^4/3840) is
   // exact to rounding while the quotient would lose digits (and be 0/0 at the identity).

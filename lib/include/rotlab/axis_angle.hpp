@@ -39,7 +39,8 @@ AxisAngle matrixToAxisAngle(const Mat3& r);
 
 /// Rotation vectors omega = angle * axis.
 /// exp: omega -> unit quaternion (cos(|w|/2), sin(|w|/2) w/|w|), with a Taylor series for
-/// small |omega| where sin(x)/x would lose digits. Throws InputError for non-finite input.
+/// small |omega| where sin(x)/x would lose digits. Throws InputError for non-finite input and
+/// for a vector whose length (the angle) overflows.
 Quaternion rotationVectorToQuaternion(const Vec3& rotvec_rad);
 /// log: unit quaternion -> rotation vector with |omega| in [0, pi] (canonical sign of q; at
 /// exactly pi the sign of omega follows the canonical quaternion).

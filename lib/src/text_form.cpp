@@ -153,7 +153,12 @@ ParsedRotation parseRotation(std::string_view text) {
   }
   const std::string what = std::string(spec->keyword) + " " + spec->layout;
   for (std::size_t i = first_number; i < end; ++i) out.values.push_back(parseNumber(tokens[i], what));
-  const auto angle = [&](double v) { return out.radians ? v : degToRad(v); };
+  // Angles in degrees are reduced exactly (wrapTo180) before the conversion: 1e12 deg is then
+  // exactly -80 deg, where 1e12 * pi/180 rad would carry the rounding of a 1.7e10 rad number
+  // (and 1e20 deg would be any angle at all). A rotation vector's components are not angles
+  // on their own (its length is), so they are only converted.
+  const auto angle = [&](double v) { return out.radians ? v : degToRad(wrapTo180(v)); };
+  const auto component = [&](double v) { return out.radians ? v : degToRad(v); };
   const auto& v = out.values;
   switch (spec->form) {
     case RotationForm::AxisAngle:
@@ -172,7 +177,7 @@ ParsedRotation parseRotation(std::string_view text) {
       break;
     }
     case RotationForm::RotationVector:
-      out.rotation = Rotation::fromRotationVector(Vec3(angle(v[0]), angle(v[1]), angle(v[2])));
+      out.rotation = Rotation::fromRotationVector(Vec3(component(v[0]), component(v[1]), component(v[2])));
       break;
     case RotationForm::Identity:
       break;

@@ -9,7 +9,9 @@
 //   rotvec X,Y,Z                  rotation vector, its length the angle
 //   identity
 //
-// Angles are degrees unless the word "rad" ends the text ("deg" may be written too).
+// Angles are degrees unless the word "rad" ends the text ("deg" may be written too). Angles in
+// degrees are reduced modulo 360 exactly before they become radians, so "axis-angle 0,0,1 1e12"
+// is exactly -80 deg; a rotvec's components are converted, not reduced (its length is the angle).
 // Errors (InputError) name the bad token and what was expected.
 
 #include <rotlab/euler.hpp>

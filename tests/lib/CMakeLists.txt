@@ -15,6 +15,7 @@ add_executable(rotlab_lib_tests
   test_interpolation.cpp
   test_random.cpp
   test_text_form.cpp
+  test_edges.cpp
   test_exercise.cpp
 )
 target_link_libraries(rotlab_lib_tests PRIVATE rotlab::core GTest::gtest_main Eigen3::Eigen rotlab_warnings)

@@ -20,7 +20,7 @@ add_library(rotlab::ui ALIAS rotlab_ui)
 set_target_properties(rotlab_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(rotlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rotlab_ui
-  PUBLIC rotlab::core rotlab::exercise_io Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets ${VTK_LIBRARIES}
+  PUBLIC rotlab::core rotlab::exercise_io rotlab::lesson Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets ${VTK_LIBRARIES}
   PRIVATE rotlab_warnings nlohmann_json::nlohmann_json)
 target_compile_definitions(rotlab_ui PRIVATE ROTLAB_GUI_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS rotlab_ui MODULES ${VTK_LIBRARIES})

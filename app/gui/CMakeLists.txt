@@ -1,5 +1,5 @@
 # rotlab-gui: the Qt6/VTK explorer (see ui/), and `--render` for pictures without a window.
-add_executable(rotlab-gui main.cpp gui_options.cpp render_mode.cpp)
+add_executable(rotlab-gui main.cpp gui_options.cpp render_mode.cpp lesson_mode.cpp)
 target_link_libraries(rotlab-gui PRIVATE rotlab::ui rotlab_warnings)
 target_compile_definitions(rotlab-gui PRIVATE ROTLAB_VERSION="${PROJECT_VERSION}")
 # Beside `rotlab`, which hands `rotlab gui` / `rotlab render` over to it.

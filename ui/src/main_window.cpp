@@ -6,6 +6,12 @@
 #include "export_dialog.hpp"
 #include "exporter.hpp"
 #include "keyframe_panel.hpp"
+#include "lesson/lesson_controller.hpp"
+#include "lesson/lesson_export.hpp"
+#include "lesson/lesson_keys.hpp"
+#include "lesson/lesson_theme.hpp"
+#include "lesson/lesson_view.hpp"
+#include "lesson/studied_matrix_scene.hpp"
 #include "matrix_view.hpp"
 #include "pane_widget.hpp"
 #include "presets_panel.hpp"
@@ -22,11 +28,17 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QResizeEvent>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
 
 namespace rotlab::ui {
 
@@ -46,6 +58,7 @@ MainWindow::MainWindow(RotationModel* model, bool remember_layout, QWidget* pare
   createPanes();
   createEditors();
   createActions();
+  createLessonActions();
   arrangeDefaultLayout();
   default_state_ = saveState();
 
@@ -111,6 +124,7 @@ void MainWindow::createEditors() {
   keyframes_ = new KeyframePanel(model_, this);
   auto* presets = new PresetsPanel(model_, this);
   auto* exercise = new ExercisePanel(*model_, this);  // issue 4: tabbed with the keyframes
+  exercise_ = exercise;  // lessons pose their exercises in it
   editor_docks_ = {
       addDock(tr("Euler angles"), QStringLiteral("editor_euler"), scrolled(euler_)),
       addDock(tr("Text input"), QStringLiteral("editor_text"), scrolled(text_)),
@@ -221,6 +235,7 @@ void MainWindow::createActions() {
   auto* rewind = animation->addAction(tr("&Rewind"), model_, [this] { model_->setPlayheadU(0.0); });
   rewind->setShortcut(QKeySequence(Qt::Key_Home));
   rewind->setIcon(style()->standardIcon(QStyle::SP_MediaSkipBackward));
+  rewind_action_ = rewind;
 
   // --- View ---
   QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -249,6 +264,7 @@ void MainWindow::createActions() {
   full_screen->setShortcut(QKeySequence(Qt::Key_F11));
   full_screen->setCheckable(true);
   full_screen->setStatusTip(tr("Full screen for the lecture hall (F11)"));
+  full_screen_action_ = full_screen;
   connect(full_screen, &QAction::toggled, this, [this](bool on) {
     if (on) {
       showFullScreen();
@@ -267,6 +283,7 @@ void MainWindow::createActions() {
   // --- Toolbar ---
   QToolBar* tools = addToolBar(tr("Main"));
   tools->setObjectName(QStringLiteral("toolbar_main"));
+  main_toolbar_ = tools;
   tools->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   tools->addAction(play_action_);
   tools->addAction(rewind);
@@ -388,9 +405,247 @@ void MainWindow::writeSettings() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  leaveLesson();  // the explorer's layout is what gets remembered, not the lesson's
   if (remember_layout_) writeSettings();
   model_->pause();
   event->accept();
+}
+
+// --- classroom mode (issue 5) ------------------------------------------------------------
+
+namespace {
+// The editor docks by lesson word (indices into editor_docks_, see createEditors()).
+int editorDockIndex(lesson::Editor editor) {
+  switch (editor) {
+    case lesson::Editor::Euler: return 0;
+    case lesson::Editor::Text: return 1;
+    case lesson::Editor::AxisAngle: return 2;
+    case lesson::Editor::Quaternion: return 3;
+    case lesson::Editor::Matrix: return 4;
+    case lesson::Editor::Keyframes: return 6;
+    case lesson::Editor::Exercise: return 7;
+  }
+  return 0;
+}
+}  // namespace
+
+void MainWindow::createLessonActions() {
+  lesson_ = new LessonController(*model_, this);
+  lesson_->setExercisePanel(exercise_);
+  connect(lesson_, &LessonController::stepChanged, this, &MainWindow::showLessonStep);
+
+  QMenu* menu = new QMenu(tr("&Lesson"), this);
+  // Before Help (the last menu).
+  menuBar()->insertMenu(menuBar()->actions().isEmpty() ? nullptr : menuBar()->actions().last(), menu);
+  auto* open = menu->addAction(tr("&Open lesson\u2026"), this, &MainWindow::openLessonWithDialog);
+  open->setShortcut(QKeySequence(tr("Ctrl+L")));
+  open->setStatusTip(tr("Present a lesson file (Markdown steps, see lessons/lecture.md)"));
+  auto* shipped = menu->addAction(tr("Start the shipped &lecture"), this, &MainWindow::startShippedLesson);
+  shipped->setShortcut(QKeySequence(tr("Ctrl+Shift+L")));
+  shipped->setStatusTip(tr("The lecture \"Rotations in Computer Graphics\" step by step, full screen"));
+  export_lesson_action_ = menu->addAction(tr("&Export lesson as images\u2026"), this, &MainWindow::exportLessonWithDialog);
+  export_lesson_action_->setStatusTip(tr("Every step of the current lesson as a 1920x1080 PNG (step-01.png, ...)"));
+  export_lesson_action_->setEnabled(false);
+  menu->addSeparator();
+  auto* next = menu->addAction(tr("&Next step\t(PgDn, \u2192, Space)"), lesson_, &LessonController::next);
+  auto* previous = menu->addAction(tr("&Previous step\t(PgUp, \u2190, Backspace)"), lesson_, &LessonController::previous);
+  notes_action_ = menu->addAction(tr("Speaker &notes\t(N)"));
+  notes_action_->setCheckable(true);
+  notes_action_->setStatusTip(tr("Show the step's speaker notes under the text (for the presenter's screen)"));
+  connect(notes_action_, &QAction::toggled, this, &MainWindow::setSpeakerNotesVisible);
+  leave_lesson_action_ = menu->addAction(tr("&Leave lesson\t(Esc)"), this, &MainWindow::leaveLesson);
+  leave_lesson_action_->setStatusTip(tr("Back to free exploration; the rotation stays as it is"));
+  for (QAction* a : {next, previous, notes_action_, leave_lesson_action_}) a->setEnabled(false);
+  connect(menu, &QMenu::aboutToShow, this, [this, next, previous] {
+    next->setEnabled(lesson_active_ && lesson_->stepNumber() < lesson_->stepCount());
+    previous->setEnabled(lesson_active_ && lesson_->stepNumber() > 1);
+    notes_action_->setEnabled(lesson_active_);
+    leave_lesson_action_->setEnabled(lesson_active_);
+    export_lesson_action_->setEnabled(lesson_->hasLesson());
+  });
+}
+
+void MainWindow::ensureLessonWidgets() {
+  if (lesson_dock_ != nullptr) return;
+  lesson_view_ = new LessonView(LessonView::Audience::Presenter, this);
+  lesson_view_->setFocusPolicy(Qt::StrongFocus);  // the keys' home while presenting
+  lesson_dock_ = addDock(tr("Lesson"), QStringLiteral("lesson_text"), lesson_view_);
+  lesson_dock_->setFeatures(QDockWidget::NoDockWidgetFeatures);
+  lesson_dock_->setTitleBarWidget(new QWidget(lesson_dock_));  // a slide, not a tool window
+  auto scene = std::make_unique<StudiedMatrixScene>();
+  matrix_scene_ = scene.get();
+  matrix_pane_ = new PaneWidget(PaneKind::Aircraft, std::move(scene), model_, this);
+  matrix_pane_->setMinimumSize(200, 160);
+  matrix_dock_ = addDock(matrix_pane_->title(), QStringLiteral("lesson_matrix"), matrix_pane_);
+  lesson_keys_ = new LessonKeyFilter(this, lesson_view_, this);
+  connect(lesson_keys_, &LessonKeyFilter::next, lesson_, &LessonController::next);
+  connect(lesson_keys_, &LessonKeyFilter::previous, lesson_, &LessonController::previous);
+  connect(lesson_keys_, &LessonKeyFilter::first, lesson_, &LessonController::first);
+  connect(lesson_keys_, &LessonKeyFilter::last, lesson_, &LessonController::last);
+  connect(lesson_keys_, &LessonKeyFilter::leave, this, &MainWindow::leaveLesson);
+  connect(lesson_keys_, &LessonKeyFilter::toggleNotes, notes_action_, &QAction::toggle);
+}
+
+void MainWindow::arrangeLessonLayout() {
+  // Left: the lesson text with the step's editors under it. Right: the panes 2 x 2 (the
+  // matrix under study beside the aircraft); the step hides what it does not need.
+  for (QDockWidget* d : pane_docks_) d->setFloating(false);
+  for (QDockWidget* d : editor_docks_) d->setFloating(false);
+  addDockWidget(Qt::LeftDockWidgetArea, lesson_dock_);
+  QDockWidget* above = lesson_dock_;
+  for (int i : {0, 1, 2, 3, 4, 6, 7}) {
+    splitDockWidget(above, editor_docks_[static_cast<std::size_t>(i)], Qt::Vertical);
+    above = editor_docks_[static_cast<std::size_t>(i)];
+  }
+  editor_docks_[5]->hide();  // presets: not part of a lesson
+  QDockWidget* aircraft = pane_docks_[0];
+  QDockWidget* gimbal = pane_docks_[1];
+  QDockWidget* axis = pane_docks_[2];
+  QDockWidget* sphere = pane_docks_[3];
+  addDockWidget(Qt::RightDockWidgetArea, aircraft);
+  splitDockWidget(aircraft, gimbal, Qt::Horizontal);
+  splitDockWidget(aircraft, axis, Qt::Vertical);
+  splitDockWidget(gimbal, sphere, Qt::Vertical);
+  splitDockWidget(aircraft, matrix_dock_, Qt::Horizontal);
+  lesson_dock_->show();
+  const int text_w = static_cast<int>(width() * kLessonTextWidthFraction);
+  resizeDocks({lesson_dock_, aircraft}, {text_w, width() - text_w}, Qt::Horizontal);
+}
+
+void MainWindow::startLesson(lesson::Lesson lesson, int step_number, bool full_screen) {
+  const int count = static_cast<int>(lesson.steps.size());
+  if (count == 0) throw InputError("the lesson has no steps");
+  if (step_number < 1 || step_number > count)
+    throw InputError("--step " + std::to_string(step_number) + " is out of range: the lesson has steps 1 to " +
+                     std::to_string(count));
+  ensureLessonWidgets();
+  if (!lesson_active_) {
+    pre_lesson_state_ = saveState();
+    explorer_title_ = windowTitle();
+    lesson_active_ = true;
+    model_->pause();
+    main_toolbar_->hide();
+    statusBar()->hide();
+    // In a lesson Space and Home are lesson keys (LessonKeyFilter), not play and rewind.
+    play_action_->setShortcut(QKeySequence());
+    rewind_action_->setShortcut(QKeySequence());
+    qApp->installEventFilter(lesson_keys_);
+    arrangeLessonLayout();
+    lesson_scale_ = 0.0;
+    applyLessonScale();
+    lesson_made_full_screen_ = full_screen && !isFullScreen();
+    if (lesson_made_full_screen_) full_screen_action_->setChecked(true);
+  }
+  lesson_->setLesson(std::move(lesson), step_number);  // emits stepChanged -> showLessonStep
+  export_lesson_action_->setEnabled(true);
+}
+
+std::optional<QString> MainWindow::openLesson(const QString& path, bool full_screen) {
+  try {
+    startLesson(lesson::loadLesson(path.toStdString()), 1, full_screen);
+  } catch (const std::exception& e) {
+    return QString::fromStdString(e.what());
+  }
+  return std::nullopt;
+}
+
+void MainWindow::leaveLesson() {
+  if (!lesson_active_) return;
+  lesson_active_ = false;
+  qApp->removeEventFilter(lesson_keys_);
+  play_action_->setShortcut(QKeySequence(Qt::Key_Space));
+  rewind_action_->setShortcut(QKeySequence(Qt::Key_Home));
+  setStyleSheet(QString());
+  restoreState(pre_lesson_state_);
+  lesson_dock_->hide();
+  matrix_dock_->hide();
+  main_toolbar_->show();
+  statusBar()->show();
+  if (lesson_made_full_screen_) full_screen_action_->setChecked(false);
+  lesson_made_full_screen_ = false;
+  setWindowTitle(explorer_title_);
+  refreshStatus();
+  showStatus(tr("Left the lesson at step %1 of %2; the rotation and keyframes stay as they are")
+                 .arg(lesson_->stepNumber())
+                 .arg(lesson_->stepCount()));
+}
+
+void MainWindow::showLessonStep(int step_number) {
+  if (!lesson_active_) return;
+  const lesson::Step& step = lesson_->step();
+  lesson_view_->showStep(lesson_->lesson(), step_number);
+  const std::vector<PaneKind> shown = lesson_->visiblePanes();
+  for (std::size_t i = 0; i < panes_.size(); ++i)
+    pane_docks_[i]->setVisible(std::find(shown.begin(), shown.end(), panes_[i]->kind()) != shown.end());
+  if (step.matrix) {
+    matrix_scene_->setMatrix(step.matrix->matrix);
+    matrix_scene_->update(model_->viewState());
+    matrix_pane_->view()->update();
+  }
+  matrix_dock_->setVisible(step.matrix.has_value());
+  std::vector<bool> editor_shown(editor_docks_.size(), false);
+  for (lesson::Editor e : lesson_->visibleEditors()) editor_shown[static_cast<std::size_t>(editorDockIndex(e))] = true;
+  for (std::size_t i = 0; i < editor_docks_.size(); ++i) editor_docks_[i]->setVisible(editor_shown[i]);
+  lesson_view_->setFocus(Qt::OtherFocusReason);  // not the exercise's answer field: keys move on
+  const QString lesson_title = QString::fromStdString(lesson_->lesson().title);
+  setWindowTitle(tr("rotlab \u2014 %1 \u2014 step %2 / %3")
+                     .arg(lesson_title.isEmpty() ? tr("lesson") : lesson_title)
+                     .arg(step_number)
+                     .arg(lesson_->stepCount()));
+}
+
+void MainWindow::applyLessonScale() {
+  if (!lesson_active_) return;
+  // Type sizes follow the window height (1.0 at 1080 px): full screen on any projector.
+  const double scale = std::clamp(height() / 1080.0, 0.6, 3.0);
+  if (lesson_scale_ > 0.0 && std::abs(scale - lesson_scale_) < 0.03) return;
+  lesson_scale_ = scale;
+  lesson_view_->setScale(scale);
+  setStyleSheet(lesson_theme::windowStyleSheet(scale));
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  applyLessonScale();
+}
+
+void MainWindow::setSpeakerNotesVisible(bool visible) {
+  if (notes_action_->isChecked() != visible) notes_action_->setChecked(visible);  // re-enters once
+  if (lesson_view_ != nullptr) lesson_view_->setNotesVisible(visible);
+}
+
+void MainWindow::openLessonWithDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open a lesson"), QString(),
+                                                    tr("Lessons (*.md *.txt);;All files (*)"));
+  if (path.isEmpty()) return;
+  if (auto error = openLesson(path)) warn(tr("Lesson not opened"), *error);
+}
+
+void MainWindow::startShippedLesson() {
+  const std::filesystem::path path =
+      lesson::shippedLessonPath(QCoreApplication::applicationDirPath().toStdString());
+  if (path.empty()) {
+    warn(tr("Lecture not found"),
+         tr("The shipped lecture (lessons/lecture.md) is neither in ../share/rotlab/lessons beside the program "
+            "nor in the source tree."));
+    return;
+  }
+  if (auto error = openLesson(QString::fromStdString(path.string()))) warn(tr("Lesson not opened"), *error);
+}
+
+void MainWindow::exportLessonWithDialog() {
+  if (!lesson_->hasLesson()) return;
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Export every step into a folder"));
+  if (dir.isEmpty()) return;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  try {
+    const QStringList files = exportLesson(lesson_->lesson(), dir, QSize(1920, 1080));
+    QApplication::restoreOverrideCursor();
+    showStatus(tr("Exported %1 steps to %2").arg(files.size()).arg(dir));
+  } catch (const std::exception& e) {
+    QApplication::restoreOverrideCursor();
+    warn(tr("Lesson export failed"), QString::fromStdString(e.what()));
+  }
 }
 
 }  // namespace rotlab::ui

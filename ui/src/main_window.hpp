@@ -3,6 +3,12 @@
 // dock widgets (rearrangeable; layout and geometry remembered with QSettings), plus menus,
 // a toolbar, shortcuts (Space play/pause, Ctrl+E export, F11 full screen), a status bar and an
 // About box. All state lives in the RotationModel.
+//
+// Classroom mode (issue 5, Lesson menu): startLesson() shows a lesson's text beside the
+// panes (the lesson layout and the lecture-hall theme, full screen by default), each step
+// puts its state into the model (LessonController); the presenter's keys move through the
+// steps (LessonKeyFilter); leaveLesson() (Escape) puts the explorer's layout back and keeps
+// the current rotation, keyframes and all.
 
 #include "scenes/scene.hpp"
 
@@ -10,9 +16,14 @@
 
 #include <vector>
 
+#include <rotlab/lesson/lesson.hpp>
+
+#include <optional>
+
 class QAction;
 class QDockWidget;
 class QLabel;
+class QToolBar;
 
 namespace rotlab::ui {
 
@@ -25,6 +36,11 @@ class AxisAngleEditor;
 class QuaternionEditor;
 class MatrixView;
 class TextInput;
+class ExercisePanel;
+class LessonController;
+class LessonKeyFilter;
+class LessonView;
+class StudiedMatrixScene;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -48,8 +64,27 @@ class MainWindow : public QMainWindow {
   /// Loads an aircraft model file into the aircraft pane; false (message on the status bar).
   bool loadAircraftModel(const QString& path);
 
+  // --- classroom mode (issue 5) -----------------------------------------------------------
+  ExercisePanel* exercisePanel() const { return exercise_; }
+  LessonController* lessonController() const { return lesson_; }
+  LessonView* lessonView() const { return lesson_view_; }
+  /// The "Matrix under study" pane (created with the first lesson; null before).
+  PaneWidget* studiedMatrixPane() const { return matrix_pane_; }
+  bool isLessonActive() const { return lesson_active_; }
+  /// Starts `lesson` at `step_number` (1-based): lesson layout and theme, the step's state.
+  /// Throws InputError naming the step number and the range when it is out of range
+  /// (nothing changes then). `full_screen`: as for a lecture (off in tests).
+  void startLesson(lesson::Lesson lesson, int step_number = 1, bool full_screen = true);
+  /// Loads and starts a lesson file; the parser's message on failure (nothing changes).
+  std::optional<QString> openLesson(const QString& path, bool full_screen = true);
+  /// Back to free exploration: the explorer's layout and look, the model as it is now.
+  void leaveLesson();
+  /// Speaker notes in the lesson view (presenter only; never in exports).
+  void setSpeakerNotesVisible(bool visible);
+
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   QDockWidget* addDock(const QString& title, const QString& object_name, QWidget* content);
@@ -65,6 +100,14 @@ class MainWindow : public QMainWindow {
   void refreshStatus();
   void showStatus(const QString& message);
   void warn(const QString& title, const QString& message);
+  void createLessonActions();
+  void ensureLessonWidgets();
+  void arrangeLessonLayout();
+  void showLessonStep(int step_number);
+  void applyLessonScale();
+  void openLessonWithDialog();
+  void startShippedLesson();
+  void exportLessonWithDialog();
 
   RotationModel* model_;
   bool remember_layout_;
@@ -84,6 +127,27 @@ class MainWindow : public QMainWindow {
   QLabel* rotation_label_ = nullptr;
   QLabel* lock_label_ = nullptr;
   QByteArray default_state_;
+
+  // classroom mode
+  ExercisePanel* exercise_ = nullptr;
+  QToolBar* main_toolbar_ = nullptr;
+  QAction* rewind_action_ = nullptr;
+  QAction* full_screen_action_ = nullptr;
+  QAction* leave_lesson_action_ = nullptr;
+  QAction* notes_action_ = nullptr;
+  QAction* export_lesson_action_ = nullptr;
+  LessonController* lesson_ = nullptr;
+  LessonKeyFilter* lesson_keys_ = nullptr;
+  LessonView* lesson_view_ = nullptr;
+  QDockWidget* lesson_dock_ = nullptr;
+  PaneWidget* matrix_pane_ = nullptr;
+  StudiedMatrixScene* matrix_scene_ = nullptr;
+  QDockWidget* matrix_dock_ = nullptr;
+  bool lesson_active_ = false;
+  bool lesson_made_full_screen_ = false;
+  double lesson_scale_ = 0.0;
+  QByteArray pre_lesson_state_;
+  QString explorer_title_;
 };
 
 }  // namespace rotlab::ui

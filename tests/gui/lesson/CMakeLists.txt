@@ -1,0 +1,36 @@
+# Classroom mode tests (issue 5, label gui): the lesson in the window (state, keys, Escape,
+# every step of the shipped lecture renders) and rotlab-gui's --lesson / --export-lesson
+# command line. Each group runs under its own `xvfb-run -a` when there is no display.
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(test_gui_lesson
+  ../gui_test_main.cpp
+  lesson_window_test.cpp
+  lesson_command_line_test.cpp)
+target_include_directories(test_gui_lesson PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(test_gui_lesson PRIVATE rotlab::ui rotlab::lesson Qt6::Test GTest::gtest rotlab_warnings)
+target_compile_definitions(test_gui_lesson PRIVATE
+  ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
+  ROTLAB_LESSON_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ROTLAB_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_gui_lesson rotlab-gui)
+if(TARGET rotlab)
+  target_compile_definitions(test_gui_lesson PRIVATE ROTLAB_CLI_EXE="$<TARGET_FILE:rotlab>")
+  add_dependencies(test_gui_lesson rotlab)
+endif()
+
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
+file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+macro(rotlab_lesson_test name filter timeout_s)
+  if(COMMAND rotlab_next_launcher)
+    rotlab_next_launcher()
+    set(lesson_launcher ${ROTLAB_GUI_TEST_LAUNCHER})
+  else()
+    set(lesson_launcher xvfb-run -a -s "-screen 0 1600x1200x24")
+  endif()
+  add_test(NAME ${name} COMMAND ${lesson_launcher} $<TARGET_FILE:test_gui_lesson> --gtest_filter=${filter})
+  set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
+endmacro()
+rotlab_lesson_test(gui_lesson_window "LessonWindowTest.*:-LessonWindowTest.EveryStepOfTheShippedLectureRenders" 120)
+rotlab_lesson_test(gui_lesson_render "LessonWindowTest.EveryStepOfTheShippedLectureRenders" 180)
+rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*" 300)

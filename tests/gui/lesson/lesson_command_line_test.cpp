@@ -1,0 +1,144 @@
+// rotlab-gui's classroom command line, run as a separate process: --export-lesson writes
+// exactly one PNG per step at the requested size; a malformed lesson or a wrong --step exits
+// with 2 and a message naming the step and key (or --step), before any window.
+#include "gui_test_support.hpp"
+
+#include <rotlab/lesson/lesson.hpp>
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct ProcessRun {
+  int exit_code;
+  QString out;
+  QString err;
+};
+
+ProcessRun run(const QString& program, const QStringList& args, int timeout_ms = 240000) {
+  QProcess p;
+  p.start(program, args);
+  EXPECT_TRUE(p.waitForFinished(timeout_ms)) << program.toStdString() << " " << args.join(' ').toStdString();
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromLocal8Bit(p.readAllStandardOutput()),
+          QString::fromLocal8Bit(p.readAllStandardError())};
+}
+
+ProcessRun gui(const QStringList& args) { return run(QStringLiteral(ROTLAB_GUI_EXE), args); }
+
+QString data(const char* name) { return QStringLiteral(ROTLAB_LESSON_TEST_DATA "/") + QString::fromLatin1(name); }
+
+QString shippedLesson() {
+  std::filesystem::path p = rotlab::lesson::shippedLessonPath(QCoreApplication::applicationDirPath().toStdString());
+  if (p.empty()) p = std::filesystem::path(ROTLAB_TEST_SOURCE_DIR) / "lessons" / "lecture.md";
+  return QString::fromStdString(p.string());
+}
+
+// Checks DIR holds exactly step-01.png ... step-NN.png, each of `size` with real content.
+void expectOnePngPerStep(const QString& dir, int steps, const QSize& size) {
+  const QStringList files = QDir(dir).entryList({QStringLiteral("*")}, QDir::Files | QDir::Hidden, QDir::Name);
+  QStringList expected;
+  for (int n = 1; n <= steps; ++n) expected << QStringLiteral("step-%1.png").arg(n, 2, 10, QLatin1Char('0'));
+  EXPECT_EQ(files, expected);  // nothing else: no temporary files left behind
+  for (const QString& f : expected) {
+    const QImage image(QDir(dir).filePath(f));
+    ASSERT_FALSE(image.isNull()) << f.toStdString();
+    EXPECT_EQ(image.size(), size) << f.toStdString();
+    EXPECT_GT(rotlab::ui::test::distinctColours(image), 100u) << f.toStdString() << " looks blank";
+  }
+}
+
+TEST(LessonCommandLine, ExportWritesOnePngPerStepOfTheRequestedSize) {
+  QTemporaryDir tmp;
+  const QString out = tmp.filePath(QStringLiteral("web/steps"));  // created by the export
+  const ProcessRun r = gui({"--export-lesson", data("small.md"), "--out", out, "--size", "640x360"});
+  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+  const int steps = static_cast<int>(rotlab::lesson::loadLesson(data("small.md").toStdString()).steps.size());
+  expectOnePngPerStep(out, steps, QSize(640, 360));
+  EXPECT_EQ(r.out.count(QStringLiteral("wrote ")), steps);
+  // The steps differ from each other (each has its own text and panes).
+  for (int n = 2; n <= steps; ++n) {
+    const QImage a(QDir(out).filePath(QStringLiteral("step-%1.png").arg(n - 1, 2, 10, QLatin1Char('0'))));
+    const QImage b(QDir(out).filePath(QStringLiteral("step-%1.png").arg(n, 2, 10, QLatin1Char('0'))));
+    EXPECT_GT(rotlab::ui::test::changedFraction(a, b), 0.01) << "steps " << n - 1 << " and " << n;
+  }
+}
+
+TEST(LessonCommandLine, TheShippedLectureExportsEveryStep) {
+  const QString lecture = shippedLesson();
+  ASSERT_TRUE(QFile::exists(lecture)) << lecture.toStdString();
+  QTemporaryDir tmp;
+  const ProcessRun r = gui({"--export-lesson", lecture, "--out", tmp.path(), "--size", "960x540"});
+  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+  const int steps = static_cast<int>(rotlab::lesson::loadLesson(lecture.toStdString()).steps.size());
+  expectOnePngPerStep(tmp.path(), steps, QSize(960, 540));
+}
+
+TEST(LessonCommandLine, AMalformedLessonExitsWith2NamingTheStepAndKey) {
+  QTemporaryDir tmp;
+  const struct {
+    QStringList args;
+    QStringList must_mention;
+  } cases[] = {
+      {{"--lesson", data("malformed.md")}, {"malformed.md", "step 2", "colour"}},
+      {{"--lesson", data("step_two_bad_rotation.md")}, {"step 2", "rotation"}},
+      {{"--lesson", data("small.md"), "--step", "9"}, {"--step", "9", "1 to 5"}},
+      {{"--lesson", data("small.md"), "--step", "0"}, {"--step"}},
+      {{"--lesson", data("small.md"), "--step", "two"}, {"--step", "two"}},
+      {{"--step", "2"}, {"--step", "--lesson"}},
+      {{"--lesson", "/nonexistent/lesson.md"}, {"/nonexistent/lesson.md"}},
+      {{"--export-lesson", data("malformed.md"), "--out", tmp.filePath("x")}, {"step 2", "colour"}},
+      {{"--export-lesson", data("small.md")}, {"--out"}},
+      {{"--export-lesson", data("small.md"), "--out", tmp.filePath("y"), "--pane", "axis"}, {"--pane"}},
+      {{"--export-lesson", data("small.md"), "--out", tmp.filePath("z"), "--size", "10x10"}, {"10x10"}},
+  };
+  for (const auto& c : cases) {
+    const ProcessRun r = gui(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
+    for (const QString& word : c.must_mention)
+      EXPECT_TRUE(r.err.contains(word)) << c.args.join(' ').toStdString() << "\nmissing '" << word.toStdString()
+                                        << "' in: " << r.err.toStdString();
+    EXPECT_FALSE(r.err.contains(QStringLiteral("nan"), Qt::CaseInsensitive)) << r.err.toStdString();
+  }
+  EXPECT_FALSE(QFile::exists(tmp.filePath("x/step-01.png")));  // nothing rendered for a bad lesson
+}
+
+TEST(LessonCommandLine, AnUnwritableFolderIsACleanError) {
+  QTemporaryDir tmp;
+  const QString file = tmp.filePath("not-a-folder");
+  {
+    QFile f(file);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+  }
+  const ProcessRun r = gui({"--export-lesson", data("small.md"), "--out", file + "/steps"});
+  EXPECT_EQ(r.exit_code, 2) << r.err.toStdString();
+  EXPECT_TRUE(r.err.contains(file)) << r.err.toStdString();
+  const QString read_only = tmp.filePath("read-only");
+  ASSERT_TRUE(QDir().mkpath(read_only));
+  QFile::setPermissions(read_only, QFile::ReadOwner | QFile::ExeOwner);
+  if (QFile probe(read_only + "/probe"); probe.open(QIODevice::WriteOnly)) {
+    GTEST_SKIP() << "running as a user who may write anywhere (root)";
+  }
+  const ProcessRun ro = gui({"--export-lesson", data("small.md"), "--out", read_only});
+  EXPECT_EQ(ro.exit_code, 2) << ro.err.toStdString();
+  EXPECT_TRUE(ro.err.contains(read_only)) << ro.err.toStdString();
+  EXPECT_TRUE(QDir(read_only).entryList(QDir::Files).isEmpty());
+}
+
+#ifdef ROTLAB_CLI_EXE
+// `rotlab gui --lesson ...` hands its arguments to rotlab-gui unchanged.
+TEST(LessonCommandLine, RotlabGuiHandsTheLessonOver) {
+  const ProcessRun r = run(QStringLiteral(ROTLAB_CLI_EXE), {"gui", "--lesson", data("malformed.md")});
+  EXPECT_EQ(r.exit_code, 2) << r.err.toStdString();
+  EXPECT_TRUE(r.err.contains(QStringLiteral("step 2"))) << r.err.toStdString();
+  EXPECT_TRUE(r.err.contains(QStringLiteral("colour"))) << r.err.toStdString();
+}
+#endif
+
+}  // namespace

@@ -1,0 +1,393 @@
+// Classroom mode in the window (issue 5): every step puts its state into the model (checked
+// against the parsed Step values, not against what the window shows), the presenter's keys
+// move through the steps wherever the focus is, Escape leaves with the state kept, and every
+// step of the shipped lecture renders.
+#include "gui_test_support.hpp"
+
+#include "euler_editor.hpp"
+#include "exercise_panel.hpp"
+#include "keyframe_panel.hpp"
+#include "lesson/lesson_controller.hpp"
+#include "lesson/lesson_view.hpp"
+#include "main_window.hpp"
+#include "pane_widget.hpp"
+#include "rotation_model.hpp"
+
+#include <rotlab/lesson/lesson.hpp>
+
+#include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
+#include <QLineEdit>
+#include <QScrollBar>
+#include <QSlider>
+#include <QTest>
+#include <QTextBrowser>
+#include <QToolBar>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+namespace rotlab::ui {
+namespace {
+
+using test::changedFraction;
+using test::distinctColours;
+using test::waitForFrame;
+using test::waitUntil;
+
+std::filesystem::path smallLesson() { return std::filesystem::path(ROTLAB_LESSON_TEST_DATA) / "small.md"; }
+
+std::filesystem::path shippedLesson() {
+  std::filesystem::path p = lesson::shippedLessonPath(QCoreApplication::applicationDirPath().toStdString());
+  if (p.empty()) p = std::filesystem::path(ROTLAB_TEST_SOURCE_DIR) / "lessons" / "lecture.md";
+  return p;
+}
+
+void keep(const QImage& image, const QString& name) {
+  const QString dir = qEnvironmentVariable("ROTLAB_GUI_PNG_DIR");
+  if (!dir.isEmpty()) image.save(QDir(dir).filePath(name + ".png"));
+}
+
+// The lesson's words for methods, independently of the GUI's keyword parser.
+InterpolationMethod methodOf(const std::string& word) {
+  if (word == "slerp") return InterpolationMethod::Slerp;
+  if (word == "nlerp") return InterpolationMethod::Nlerp;
+  if (word == "euler-lerp") return InterpolationMethod::EulerLerp;
+  if (word == "matrix-lerp") return InterpolationMethod::MatrixLerp;
+  if (word == "squad") return InterpolationMethod::Squad;
+  ADD_FAILURE() << "unexpected method word " << word;
+  return InterpolationMethod::Slerp;
+}
+
+double det3(const Mat3& m) {
+  auto a = [&](int r, int c) { return at(m, r, c); };
+  return a(0, 0) * (a(1, 1) * a(2, 2) - a(1, 2) * a(2, 1)) - a(0, 1) * (a(1, 0) * a(2, 2) - a(1, 2) * a(2, 0)) +
+         a(0, 2) * (a(1, 0) * a(2, 1) - a(1, 1) * a(2, 0));
+}
+
+class LessonWindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window_ = std::make_unique<MainWindow>(&model_, /*remember_layout=*/false);
+    window_->resize(1600, 900);
+    window_->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    window_->activateWindow();
+    ASSERT_TRUE(waitUntil([this] {
+      for (PaneWidget* p : window_->panes())
+        if (p->view()->framesRendered() == 0) return false;
+      return true;
+    }));
+  }
+
+  void start(const std::filesystem::path& path, int step = 1) {
+    lesson_ = lesson::loadLesson(path);  // the test's own copy of the parsed values
+    window_->startLesson(lesson::loadLesson(path), step, /*full_screen=*/false);
+    QCoreApplication::processEvents();
+  }
+
+  LessonController& controller() { return *window_->lessonController(); }
+  const lesson::Step& step(int n) { return lesson_.steps.at(static_cast<std::size_t>(n - 1)); }
+
+  // The step's expected state: each key from the latest step up to n that sets it.
+  void expectStepState(int n) {
+    SCOPED_TRACE("step " + std::to_string(n) + " \"" + step(n).title + "\"");
+    const lesson::Step& s = step(n);
+    EXPECT_EQ(controller().stepNumber(), n);
+    if (s.rotation && !s.play) {  // a playing step shows its animation instead
+      EXPECT_TRUE(model_.rotation().isApprox(*s.rotation, 1e-9));
+    }
+
+    std::string sequence = "ZXZ";
+    std::vector<Rotation> keys;
+    std::optional<std::string> method;
+    for (int i = n; i >= 1; --i) {
+      if (step(i).sequence) {
+        sequence = step(i).sequence->name();
+        break;
+      }
+    }
+    for (int i = n; i >= 1; --i) {
+      if (!step(i).keyframes.empty()) {
+        keys = step(i).keyframes;
+        break;
+      }
+    }
+    for (int i = n; i >= 1 && !method; --i) method = step(i).method;
+    EXPECT_EQ(model_.sequence().name(), sequence);
+    ASSERT_EQ(model_.keyframes().size(), keys.size());
+    for (std::size_t k = 0; k < keys.size(); ++k) EXPECT_TRUE(model_.keyframes()[k].isApprox(keys[k], 1e-9)) << k;
+    if (!method || *method == "all") {
+      EXPECT_EQ(model_.compareAll(), method.has_value());
+      if (!method) {
+        EXPECT_EQ(model_.method(), InterpolationMethod::Slerp);
+      }
+    } else {
+      EXPECT_FALSE(model_.compareAll());
+      EXPECT_EQ(model_.method(), methodOf(*method));
+    }
+    EXPECT_EQ(model_.isPlaying(), s.play);
+    if (s.playhead_u && !s.play) {
+      EXPECT_NEAR(model_.playheadU(), *s.playhead_u, 1e-12);
+    }
+
+    // Panes: those the step names (all four when none).
+    for (PaneWidget* pane : window_->panes()) {
+      bool expected = s.panes.empty();
+      for (lesson::Pane p : s.panes) expected = expected || paneKindOf(p) == pane->kind();
+      EXPECT_EQ(pane->isVisible(), expected) << paneKeyword(pane->kind()).toStdString();
+    }
+    // Editors: the latest step's list up to n, plus the exercise panel for an exercise.
+    std::vector<lesson::Editor> editors;
+    for (int i = n; i >= 1 && editors.empty(); --i) editors = step(i).editors;
+    auto listed = [&](lesson::Editor e) {
+      return std::find(editors.begin(), editors.end(), e) != editors.end() ||
+             (e == lesson::Editor::Exercise && s.exercise.has_value());
+    };
+    EXPECT_EQ(window_->eulerEditor()->isVisible(), listed(lesson::Editor::Euler));
+    EXPECT_EQ(window_->keyframePanel()->isVisible(), listed(lesson::Editor::Keyframes));
+    EXPECT_EQ(window_->exercisePanel()->isVisible(), listed(lesson::Editor::Exercise));
+    if (s.exercise) {
+      ASSERT_TRUE(window_->exercisePanel()->hasExercise());
+      EXPECT_EQ(window_->exercisePanel()->currentExercise().id, s.exercise->id);
+    }
+    // The matrix under study: its pane, and the view shows the determinant computed here.
+    ASSERT_NE(window_->studiedMatrixPane(), nullptr);
+    EXPECT_EQ(window_->studiedMatrixPane()->isVisible(), s.matrix.has_value());
+    EXPECT_EQ(window_->lessonView()->matrixLabel()->isVisible(), s.matrix.has_value());
+    if (s.matrix) {
+      const double det = det3(s.matrix->matrix);
+      const QString shown = QString::number(std::abs(det) < 5e-4 ? 0.0 : det, 'f', 3).replace('-', QChar(0x2212));
+      EXPECT_TRUE(window_->lessonView()->matrixLabel()->text().contains(shown))
+          << shown.toStdString() << " in " << window_->lessonView()->matrixLabel()->text().toStdString();
+    }
+    EXPECT_EQ(window_->lessonView()->counterLabel()->text(),
+              QStringLiteral("Step %1 / %2").arg(n).arg(lesson_.steps.size()));
+    EXPECT_EQ(window_->lessonView()->titleLabel()->text().toStdString(), s.title);
+    EXPECT_EQ(window_->lessonView()->tryLabel()->isVisible(), !s.try_text.empty());
+  }
+
+  // Sends a key as the keyboard would: to the focus widget (the window when none has focus).
+  void press(int key, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+    QWidget* target = QApplication::focusWidget();
+    QTest::keyClick(target != nullptr ? target : window_.get(), static_cast<Qt::Key>(key), modifiers);
+    QCoreApplication::processEvents();
+  }
+
+  QSlider* eulerSlider() {
+    const auto sliders = window_->eulerEditor()->findChildren<QSlider*>();
+    return sliders.isEmpty() ? nullptr : sliders.front();
+  }
+
+  RotationModel model_;
+  std::unique_ptr<MainWindow> window_;
+  lesson::Lesson lesson_;
+};
+
+TEST_F(LessonWindowTest, TheModelTakesEachStepsStateInAnyOrder) {
+  start(smallLesson());
+  ASSERT_TRUE(window_->isLessonActive());
+  const int count = static_cast<int>(lesson_.steps.size());
+  for (int n = 1; n <= count; ++n) {
+    controller().goTo(n);
+    QCoreApplication::processEvents();
+    expectStepState(n);
+  }
+  for (int n = count; n >= 1; --n) {  // backwards: nothing of a later step lingers
+    controller().goTo(n);
+    QCoreApplication::processEvents();
+    expectStepState(n);
+  }
+  controller().goTo(1);
+  for (int n = 2; n <= count; ++n) {  // walking with next() gives the same states
+    controller().next();
+    QCoreApplication::processEvents();
+    expectStepState(n);
+  }
+}
+
+TEST_F(LessonWindowTest, TheShippedLectureTakesEachStepsState) {
+  const auto path = shippedLesson();
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  start(path);
+  for (int n = 1; n <= static_cast<int>(lesson_.steps.size()); ++n) {
+    controller().goTo(n);
+    QCoreApplication::processEvents();
+    expectStepState(n);
+    model_.pause();  // a playing step would otherwise move on under the next check
+  }
+}
+
+TEST_F(LessonWindowTest, NextKeepsWhatTheLecturerChangedPreviousShowsTheStepAsPrepared) {
+  start(smallLesson());
+  model_.setEulerAngleRad(0, 0.5);  // the lecturer drags a slider on step 1
+  const Rotation dragged = model_.rotation();
+  ASSERT_FALSE(dragged.isApprox(*step(1).rotation, 1e-6));
+  controller().next();  // step 2 sets only the sequence
+  EXPECT_TRUE(model_.rotation().isApprox(dragged, 1e-9));
+  EXPECT_EQ(model_.sequence().name(), step(2).sequence->name());
+  controller().previous();
+  EXPECT_TRUE(model_.rotation().isApprox(*step(1).rotation, 1e-9));
+}
+
+TEST_F(LessonWindowTest, NavigationKeysMoveEvenWhenASliderHasFocus) {
+  start(smallLesson());
+  const int count = static_cast<int>(lesson_.steps.size());
+  const struct {
+    int key;
+    Qt::KeyboardModifiers modifiers;
+    int expected_step;
+  } presses[] = {
+      {Qt::Key_PageDown, Qt::NoModifier, 2}, {Qt::Key_PageUp, Qt::NoModifier, 1},
+      {Qt::Key_Right, Qt::NoModifier, 2},    {Qt::Key_Left, Qt::NoModifier, 1},
+      {Qt::Key_Down, Qt::NoModifier, 2},     {Qt::Key_Up, Qt::NoModifier, 1},
+      {Qt::Key_Space, Qt::NoModifier, 2},    {Qt::Key_Backspace, Qt::NoModifier, 1},
+      {Qt::Key_End, Qt::NoModifier, count},  {Qt::Key_Home, Qt::NoModifier, 1},
+      {Qt::Key_Space, Qt::NoModifier, 2},    {Qt::Key_Space, Qt::ShiftModifier, 1},
+      {Qt::Key_PageUp, Qt::NoModifier, 1},  // at the first step: stays
+  };
+  for (const auto& p : presses) {
+    QSlider* slider = eulerSlider();
+    ASSERT_NE(slider, nullptr);
+    ASSERT_TRUE(slider->isVisible());
+    slider->setFocus(Qt::OtherFocusReason);
+    ASSERT_TRUE(waitUntil([&] { return slider->hasFocus(); }, 2000)) << "the slider did not take the focus";
+    press(p.key, p.modifiers);
+    EXPECT_EQ(controller().stepNumber(), p.expected_step) << "key " << QKeySequence(p.key).toString().toStdString();
+  }
+  // End from any step, then PageDown at the last step stays.
+  press(Qt::Key_End);
+  press(Qt::Key_PageDown);
+  EXPECT_EQ(controller().stepNumber(), count);
+}
+
+TEST_F(LessonWindowTest, SpaceIsNextStepNotPlay) {
+  start(smallLesson(), 4);  // keyframes, not playing
+  ASSERT_GE(model_.keyframes().size(), 2u);
+  ASSERT_FALSE(model_.isPlaying());
+  eulerSlider()->setFocus(Qt::OtherFocusReason);
+  press(Qt::Key_Space);
+  EXPECT_EQ(controller().stepNumber(), 5);
+  EXPECT_FALSE(model_.isPlaying());
+  // After leaving, Space is play/pause again.
+  window_->leaveLesson();
+  EXPECT_EQ(window_->playAction()->shortcut(), QKeySequence(Qt::Key_Space));
+}
+
+TEST_F(LessonWindowTest, ATextFieldKeepsItsTypingKeysButPageKeysStillMove) {
+  start(smallLesson(), 5);  // the exercise step: the answer field is there
+  QLineEdit* answer = window_->exercisePanel()->answerLine();
+  ASSERT_TRUE(answer->isVisible());
+  answer->setFocus(Qt::OtherFocusReason);
+  ASSERT_TRUE(waitUntil([&] { return answer->hasFocus(); }, 2000));
+  QTest::keyClicks(answer, QStringLiteral("80 0"));
+  press(Qt::Key_Space);
+  press(Qt::Key_Left);
+  press(Qt::Key_Backspace);
+  EXPECT_EQ(controller().stepNumber(), 5);
+  EXPECT_EQ(answer->text(), QStringLiteral("80  "));  // "80 0 ", cursor left, backspace: the "0" goes
+  press(Qt::Key_Escape);  // first Escape: the focus back to the lesson, still presenting
+  EXPECT_TRUE(window_->isLessonActive());
+  EXPECT_FALSE(answer->hasFocus());
+  answer->setFocus(Qt::OtherFocusReason);
+  ASSERT_TRUE(waitUntil([&] { return answer->hasFocus(); }, 2000));
+  press(Qt::Key_PageUp);
+  EXPECT_EQ(controller().stepNumber(), 4);
+}
+
+TEST_F(LessonWindowTest, EscapeLeavesTheLessonKeepingTheRotation) {
+  start(smallLesson(), 3);
+  const Rotation chosen = Rotation::fromAxisAngle(Vec3(0.2, -0.5, 0.8), 1.1);
+  model_.setRotation(chosen);
+  eulerSlider()->setFocus(Qt::OtherFocusReason);
+  press(Qt::Key_Escape);
+  EXPECT_FALSE(window_->isLessonActive());
+  EXPECT_TRUE(model_.rotation().isApprox(chosen, 1e-12));
+  QCoreApplication::processEvents();
+  // The explorer as it was: all four panes, the toolbar, no lesson text, the explorer's look.
+  for (PaneWidget* pane : window_->panes()) EXPECT_TRUE(pane->isVisible()) << paneKeyword(pane->kind()).toStdString();
+  EXPECT_FALSE(window_->lessonView()->isVisible());
+  EXPECT_FALSE(window_->studiedMatrixPane()->isVisible());
+  EXPECT_TRUE(window_->styleSheet().isEmpty());
+  const auto toolbars = window_->findChildren<QToolBar*>();
+  ASSERT_FALSE(toolbars.isEmpty());
+  EXPECT_TRUE(toolbars.front()->isVisible());
+  // Keys are the explorer's again: PageDown does not move any lesson.
+  press(Qt::Key_PageDown);
+  EXPECT_EQ(controller().stepNumber(), 3);
+}
+
+TEST_F(LessonWindowTest, StartingOutOfRangeNamesTheStepAndChangesNothing) {
+  const Rotation before = Rotation::fromAxisAngle(Vec3(1.0, 0.0, 0.0), 0.3);
+  model_.setRotation(before);
+  try {
+    window_->startLesson(lesson::loadLesson(smallLesson()), 6, false);
+    FAIL() << "step 6 of 5 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--step 6"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1 to 5"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(window_->isLessonActive());
+  EXPECT_TRUE(model_.rotation().isApprox(before, 1e-12));
+}
+
+TEST_F(LessonWindowTest, SpeakerNotesOnlyWhenAskedFor) {
+  start(smallLesson());
+  ASSERT_FALSE(step(1).notes.empty());
+  EXPECT_FALSE(window_->lessonView()->notesLabel()->isVisible());
+  press(Qt::Key_N);
+  EXPECT_TRUE(window_->lessonView()->notesLabel()->isVisible());
+  EXPECT_TRUE(window_->lessonView()->notesLabel()->text().contains(QString::fromStdString(step(1).notes)));
+  press(Qt::Key_N);
+  EXPECT_FALSE(window_->lessonView()->notesLabel()->isVisible());
+}
+
+// Every step of the shipped lecture renders: real content, different from its neighbour; the
+// aircraft pane changes where the rotation does; the text fits without scrolling.
+TEST_F(LessonWindowTest, EveryStepOfTheShippedLectureRenders) {
+  const auto path = shippedLesson();
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  start(path);
+  QImage previous_window, previous_aircraft;
+  std::optional<Rotation> previous_rotation;
+  for (int n = 1; n <= static_cast<int>(lesson_.steps.size()); ++n) {
+    SCOPED_TRACE("step " + std::to_string(n) + " \"" + step(n).title + "\"");
+    controller().goTo(n);
+    model_.pause();  // a still picture of the step as it opens
+    QCoreApplication::processEvents();
+    for (PaneWidget* p : window_->panes()) {
+      if (p->isVisible()) {
+        ASSERT_TRUE(waitForFrame(p->view()));
+      }
+    }
+    const QImage shot = window_->grab().toImage();
+    keep(shot, QStringLiteral("lesson_step_%1").arg(n, 2, 10, QLatin1Char('0')));
+    EXPECT_GT(distinctColours(shot), 150u);
+    EXPECT_EQ(window_->lessonView()->body()->verticalScrollBar()->maximum(), 0)
+        << "the text does not fit even at the smallest size";
+    if (!previous_window.isNull()) {
+      EXPECT_GT(changedFraction(shot, previous_window), 0.002);
+    }
+
+    PaneWidget* aircraft = window_->pane(PaneKind::Aircraft);
+    QImage aircraft_image;
+    if (aircraft->isVisible()) aircraft_image = aircraft->grabImage();
+    if (!aircraft_image.isNull() && !previous_aircraft.isNull() && previous_rotation &&
+        aircraft_image.size() == previous_aircraft.size() &&
+        (previous_rotation->inverse() * model_.rotation()).angleRad() > 5.0 * kPi / 180.0) {
+      EXPECT_GT(changedFraction(aircraft_image, previous_aircraft), 0.002) << "the aircraft did not move";
+    }
+    previous_window = shot;
+    previous_aircraft = aircraft_image;
+    previous_rotation = model_.rotation();
+  }
+}
+
+}  // namespace
+}  // namespace rotlab::ui

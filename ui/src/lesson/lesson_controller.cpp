@@ -1,0 +1,124 @@
+#include "lesson/lesson_controller.hpp"
+
+#include "exercise_panel.hpp"
+#include "keyframe_file.hpp"
+
+#include <QString>
+
+#include <algorithm>
+#include <string>
+
+namespace rotlab::ui {
+
+PaneKind paneKindOf(lesson::Pane pane) {
+  switch (pane) {
+    case lesson::Pane::Aircraft: return PaneKind::Aircraft;
+    case lesson::Pane::Gimbal: return PaneKind::Gimbal;
+    case lesson::Pane::Axis: return PaneKind::Axis;
+    case lesson::Pane::Sphere: return PaneKind::Sphere;
+  }
+  return PaneKind::Aircraft;
+}
+
+LessonController::LessonController(RotationModel& model, QObject* parent) : QObject(parent), model_(model) {}
+
+void LessonController::setLesson(lesson::Lesson lesson, int step_number) {
+  const int count = static_cast<int>(lesson.steps.size());
+  if (count == 0) throw InputError("the lesson has no steps");
+  if (step_number < 1 || step_number > count)
+    throw InputError("--step " + std::to_string(step_number) + " is out of range: the lesson has steps 1 to " +
+                     std::to_string(count));
+  lesson_ = std::move(lesson);
+  index_ = -1;
+  goTo(step_number);
+}
+
+std::vector<PaneKind> LessonController::visiblePanes() const {
+  if (!lesson_ || step().panes.empty())
+    return {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere};
+  std::vector<PaneKind> kinds;
+  for (lesson::Pane p : step().panes) kinds.push_back(paneKindOf(p));
+  return kinds;
+}
+
+std::vector<lesson::Editor> LessonController::visibleEditors() const {
+  std::vector<lesson::Editor> editors;
+  if (!lesson_) return editors;
+  for (int i = index_; i >= 0; --i) {
+    const auto& e = lesson_->steps[static_cast<std::size_t>(i)].editors;
+    if (!e.empty()) {
+      editors = e;
+      break;
+    }
+  }
+  if (step().exercise && std::find(editors.begin(), editors.end(), lesson::Editor::Exercise) == editors.end())
+    editors.push_back(lesson::Editor::Exercise);
+  return editors;
+}
+
+void LessonController::applyStepKeys(RotationModel& model, const lesson::Step& step) {
+  // The order matters: the sequence before the rotation (so the Euler angles are extracted in
+  // the step's sequence), the keyframes before the playhead, an explicit rotation last.
+  if (step.sequence) model.setSequence(*step.sequence);
+  if (!step.keyframes.empty()) model.setKeyframes(step.keyframes);
+  if (step.method) {
+    if (*step.method == "all") {
+      model.setCompareAll(true);
+    } else {
+      model.setMethod(parseMethodKeyword(*step.method));
+      model.setCompareAll(false);
+    }
+  }
+  if (step.playhead_u) model.setPlayheadU(*step.playhead_u);
+  if (step.rotation) model.setRotation(*step.rotation);
+}
+
+void LessonController::applyStepState(RotationModel& model, const lesson::Lesson& lesson, int step_number) {
+  model.pause();
+  // A fresh model's state (the lesson starts from it).
+  model.clearKeyframes();
+  model.setCompareAll(false);
+  model.setMethod(InterpolationMethod::Slerp);
+  model.setSequence(EulerSequence::parse("ZXZ"));
+  model.setRotation(Rotation::identity());
+  const int last = std::clamp(step_number, 1, static_cast<int>(lesson.steps.size()));
+  for (int i = 0; i < last; ++i) applyStepKeys(model, lesson.steps[static_cast<std::size_t>(i)]);
+}
+
+void LessonController::goTo(int step_number) {
+  if (!lesson_) return;
+  index_ = std::clamp(step_number, 1, stepCount()) - 1;
+  applyStepState(model_, *lesson_, index_ + 1);
+  finishStep();
+}
+
+void LessonController::next() {
+  if (!lesson_ || index_ + 1 >= stepCount()) return;
+  ++index_;
+  model_.pause();
+  applyStepKeys(model_, step());
+  finishStep();
+}
+
+void LessonController::previous() {
+  if (!lesson_ || index_ <= 0) return;
+  goTo(index_);  // index_ is the previous step's 1-based number
+}
+
+void LessonController::first() {
+  if (lesson_ && index_ != 0) goTo(1);
+}
+
+void LessonController::last() {
+  if (lesson_ && index_ != stepCount() - 1) goTo(stepCount());
+}
+
+void LessonController::finishStep() {
+  const lesson::Step& s = step();
+  if (s.play && model_.keyframes().size() >= 2) model_.play();
+  if (s.exercise && exercise_panel_ != nullptr)
+    exercise_panel_->setExercise(*s.exercise, tr("Lesson step %1: %2").arg(s.number).arg(QString::fromStdString(s.title)));
+  emit stepChanged(index_ + 1);
+}
+
+}  // namespace rotlab::ui

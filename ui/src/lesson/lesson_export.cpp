@@ -1,0 +1,129 @@
+#include "lesson/lesson_export.hpp"
+
+#include "lesson/lesson_controller.hpp"
+#include "lesson/lesson_theme.hpp"
+#include "lesson/lesson_view.hpp"
+#include "lesson/studied_matrix_scene.hpp"
+#include "rotation_model.hpp"
+#include "scene_render.hpp"
+
+#include <QApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QPainter>
+#include <QTemporaryFile>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+namespace rotlab::ui {
+
+std::vector<QRect> lessonPaneCells(int count, const QRect& area) {
+  const int x = area.x(), y = area.y(), w = area.width(), h = area.height();
+  auto grid = [&](int cols, int rows, int n) {
+    std::vector<QRect> cells;
+    for (int i = 0; i < n; ++i) {
+      const int c = i % cols, r = i / cols;
+      const int x0 = x + w * c / cols, x1 = x + w * (c + 1) / cols;
+      const int y0 = y + h * r / rows, y1 = y + h * (r + 1) / rows;
+      cells.emplace_back(x0, y0, x1 - x0, y1 - y0);
+    }
+    return cells;
+  };
+  switch (count) {
+    case 0: return {};
+    case 1: return {area};
+    case 2: return grid(1, 2, 2);
+    case 3: {
+      std::vector<QRect> cells{QRect(x, y, w, h / 2)};
+      cells.emplace_back(x, y + h / 2, w / 2, h - h / 2);
+      cells.emplace_back(x + w / 2, y + h / 2, w - w / 2, h - h / 2);
+      return cells;
+    }
+    case 4: return grid(2, 2, 4);
+    default: return grid(3, 2, std::min(count, 6));
+  }
+}
+
+QString lessonStepFileName(int step_number, int step_count) {
+  const int digits = std::max(2, static_cast<int>(QString::number(step_count).size()));
+  return QStringLiteral("step-%1.png").arg(step_number, digits, 10, QLatin1Char('0'));
+}
+
+QImage renderLessonStep(const RotationModel& model, const lesson::Lesson& lesson, int step_number, const QSize& size) {
+  validateRenderOptions({size.width(), size.height(), 1, false});
+  const lesson::Step& step = lesson.steps.at(static_cast<std::size_t>(step_number - 1));
+  const int text_w = static_cast<int>(std::lround(size.width() * kLessonTextWidthFraction));
+  const double scale = size.height() / 1080.0;
+
+  QImage slide(size, QImage::Format_ARGB32_Premultiplied);
+  slide.fill(lesson_theme::kBackground);
+  QPainter painter(&slide);
+
+  // The text column: a lesson view shown off screen (so its layout and text fitting run).
+  {
+    LessonView view(LessonView::Audience::Export);
+    view.setAttribute(Qt::WA_DontShowOnScreen, true);
+    view.setScale(scale);
+    view.resize(text_w, size.height());
+    view.showStep(lesson, step_number);
+    view.show();
+    QCoreApplication::processEvents();
+    painter.drawImage(QPoint(0, 0), view.grab().toImage());
+  }
+
+  // The panes the step shows, each rendered at its cell's size, plus the matrix under study.
+  std::vector<PaneKind> kinds;
+  if (step.panes.empty()) {
+    kinds = {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere};
+  } else {
+    for (lesson::Pane p : step.panes) kinds.push_back(paneKindOf(p));
+  }
+  const ViewState state = model.viewState();
+  std::vector<std::unique_ptr<Scene>> scenes;
+  if (step.matrix) {
+    auto matrix_scene = std::make_unique<StudiedMatrixScene>();
+    matrix_scene->setMatrix(step.matrix->matrix);
+    scenes.push_back(std::move(matrix_scene));
+  }
+  for (PaneKind kind : kinds) scenes.push_back(makeScene(kind));
+  const QRect area(text_w, 0, size.width() - text_w, size.height());
+  const std::vector<QRect> cells = lessonPaneCells(static_cast<int>(scenes.size()), area);
+  constexpr int kGapPx = 4;  // a thin dark line between panes
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    scenes[i]->update(state);
+    const QRect cell = cells[i].adjusted(kGapPx / 2, kGapPx / 2, -kGapPx / 2, -kGapPx / 2);
+    const QImage pane = renderScenes({scenes[i].get()}, {cell.width(), cell.height(), 1, false});
+    painter.drawImage(cell.topLeft(), pane);
+  }
+  painter.end();
+  return slide.convertToFormat(QImage::Format_RGB32);
+}
+
+QStringList exportLesson(const lesson::Lesson& lesson, const QString& dir, const QSize& size,
+                         const std::function<void(const QString&)>& written) {
+  validateRenderOptions({size.width(), size.height(), 1, false});
+  if (!QDir().mkpath(dir)) throw std::invalid_argument("cannot create the folder '" + dir.toStdString() + "'");
+  {
+    // Can we write there at all? (A read-only folder should fail before any rendering.)
+    QTemporaryFile probe(QDir(dir).filePath(QStringLiteral(".rotlab-write-test-XXXXXX")));
+    if (!probe.open())
+      throw std::invalid_argument("cannot write to the folder '" + dir.toStdString() + "': " +
+                                  probe.errorString().toStdString());
+  }
+  RotationModel model;
+  const int count = static_cast<int>(lesson.steps.size());
+  QStringList files;
+  for (int n = 1; n <= count; ++n) {
+    LessonController::applyStepState(model, lesson, n);
+    const QImage image = renderLessonStep(model, lesson, n, size);
+    const QString path = QDir(dir).filePath(lessonStepFileName(n, count));
+    writePngAtomically(image, path);
+    files << path;
+    if (written) written(path);
+  }
+  return files;
+}
+
+}  // namespace rotlab::ui

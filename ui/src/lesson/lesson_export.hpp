@@ -1,0 +1,44 @@
+#pragma once
+// Lesson export (issue 5): every step of a lesson as one PNG, as the lesson view shows it -
+// the step's text on the left (without speaker notes or key hints), the step's panes on the
+// right, rendered off-screen from the step's state - for the course web page
+// (`rotlab-gui --export-lesson FILE --out DIR`, `rotlab lesson export`). Needs a QApplication
+// and an X display (the panes are VTK renders; run under xvfb-run on a headless machine); no
+// window is shown.
+
+#include <rotlab/lesson/lesson.hpp>
+
+#include <QImage>
+#include <QRect>
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include <functional>
+#include <vector>
+
+namespace rotlab::ui {
+
+class RotationModel;
+
+/// Share of the width the text column takes.
+inline constexpr double kLessonTextWidthFraction = 0.40;
+
+/// Cells for `count` panes in `area`: 1 fills it; 2 are stacked; 3: one on top, two below;
+/// 4: 2 x 2; 5-6: 3 x 2.
+std::vector<QRect> lessonPaneCells(int count, const QRect& area);
+
+/// The picture of step `step_number` (1-based) at `size`, for a model already in that step's
+/// state (LessonController::applyStepState). Throws std::exception with a message.
+QImage renderLessonStep(const RotationModel& model, const lesson::Lesson& lesson, int step_number, const QSize& size);
+
+/// "step-01.png" ... (two digits, more when the lesson has 100 steps or more).
+QString lessonStepFileName(int step_number, int step_count);
+
+/// Writes DIR/step-NN.png for every step (each written to a temporary file and renamed);
+/// creates DIR. `written` is called after each file. Throws std::invalid_argument when DIR
+/// cannot be created or written to (naming it), std::runtime_error when rendering fails.
+QStringList exportLesson(const lesson::Lesson& lesson, const QString& dir, const QSize& size,
+                         const std::function<void(const QString&)>& written = {});
+
+}  // namespace rotlab::ui

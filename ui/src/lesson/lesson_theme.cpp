@@ -1,0 +1,33 @@
+#include "lesson/lesson_theme.hpp"
+
+#include <cmath>
+
+namespace rotlab::ui::lesson_theme {
+
+QString css(const QColor& color) { return color.name(QColor::HexRgb); }
+
+QString windowStyleSheet(double scale) {
+  auto px = [scale](int size) { return QString::number(static_cast<int>(std::lround(size * scale))); };
+  return QStringLiteral(
+             "QMainWindow, QDockWidget, QScrollArea, QScrollArea > QWidget > QWidget { background: %1; color: %2; }"
+             "QDockWidget { font-size: %4px; }"
+             "QDockWidget::title { background: #1b2430; color: %3; padding: 6px; font-weight: bold; }"
+             "QLabel, QCheckBox, QRadioButton, QGroupBox { color: %2; font-size: %4px; }"
+             "QLineEdit, QSpinBox, QDoubleSpinBox, QComboBox, QPlainTextEdit, QTextEdit {"
+             "  background: #1b2430; color: %2; border: 2px solid #5a6878; font-size: %4px; padding: 4px; }"
+             "QPushButton, QToolButton { background: #263140; color: %2; border: 2px solid #5a6878;"
+             "  font-size: %4px; padding: 6px 12px; }"
+             "QPushButton:focus, QLineEdit:focus, QSpinBox:focus, QDoubleSpinBox:focus { border-color: %3; }"
+             "QSlider::groove:horizontal { height: %5px; background: #3a4656; border-radius: 3px; }"
+             "QSlider::handle:horizontal { width: %6px; margin: -%7px 0; background: %3; border-radius: 4px; }"
+             "QTabBar::tab { background: #1b2430; color: %2; font-size: %4px; padding: 6px 14px; }"
+             "QTabBar::tab:selected { background: #324052; color: %3; }"
+             "QMenuBar { background: #1b2430; color: %2; }"
+             "QMenuBar::item:selected { background: #324052; }"
+             "QMenu { background: #1b2430; color: %2; }"
+             "QMenu::item:selected { background: #324052; }"
+             "QToolTip { background: #1b2430; color: %2; border: 1px solid %3; }")
+      .arg(css(kBackground), css(kText), css(kTitle), px(kEditorPx), px(8), px(22), px(8));
+}
+
+}  // namespace rotlab::ui::lesson_theme

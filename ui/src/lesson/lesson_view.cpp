@@ -1,0 +1,312 @@
+#include "lesson/lesson_view.hpp"
+
+#include "lesson/lesson_theme.hpp"
+
+#include <rotlab/exercise/exercise.hpp>
+
+#include <QEvent>
+#include <QLabel>
+#include <QPainter>
+#include <QTextBrowser>
+#include <QTextDocument>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rotlab::ui {
+
+namespace theme = lesson_theme;
+
+namespace {
+
+QString esc(const std::string& text) { return QString::fromStdString(text).toHtmlEscaped(); }
+
+// Numbers as people read them on a slide: three decimals, no "-0.000".
+QString number(double value, int decimals = 3) {
+  if (std::abs(value) < 0.5 * std::pow(10.0, -decimals)) value = 0.0;
+  return QString::number(value, 'f', decimals).replace(QLatin1Char('-'), QChar(0x2212));
+}
+
+}  // namespace
+
+// --- ProgressDots ---------------------------------------------------------------------------
+
+ProgressDots::ProgressDots(QWidget* parent) : QWidget(parent) {
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+}
+
+void ProgressDots::setProgress(int step_number, int step_count) {
+  current_ = step_number;
+  count_ = step_count;
+  update();
+}
+
+void ProgressDots::setScale(double scale) {
+  scale_ = scale;
+  updateGeometry();
+  update();
+}
+
+QSize ProgressDots::sizeHint() const { return {200, static_cast<int>(std::lround(26 * scale_))}; }
+
+void ProgressDots::paintEvent(QPaintEvent*) {
+  if (count_ <= 0) return;
+  QPainter p(this);
+  p.setRenderHint(QPainter::Antialiasing);
+  const double h = height();
+  const double w = width();
+  constexpr int kMaxDots = 40;
+  const double spacing = std::min(h * 1.2, w / count_);
+  if (count_ > kMaxDots || spacing < 8.0) {
+    // A bar: the done part in the accent colour.
+    const double bar_h = std::max(4.0, h * 0.35);
+    const QRectF all(0, (h - bar_h) / 2, w, bar_h);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(0x3a, 0x46, 0x56));
+    p.drawRoundedRect(all, bar_h / 2, bar_h / 2);
+    p.setBrush(theme::kTitle);
+    p.drawRoundedRect(QRectF(all.left(), all.top(), w * current_ / count_, bar_h), bar_h / 2, bar_h / 2);
+    return;
+  }
+  const double r = std::min(spacing * 0.32, h * 0.3);
+  for (int i = 1; i <= count_; ++i) {
+    const QPointF c(spacing * (i - 0.5), h / 2);
+    if (i == current_) {
+      p.setPen(Qt::NoPen);
+      p.setBrush(theme::kTitle);
+      p.drawEllipse(c, r * 1.45, r * 1.45);
+    } else if (i < current_) {
+      p.setPen(Qt::NoPen);
+      p.setBrush(theme::kDim);
+      p.drawEllipse(c, r, r);
+    } else {
+      p.setPen(QPen(theme::kDim, std::max(1.5, r * 0.35)));
+      p.setBrush(Qt::NoBrush);
+      p.drawEllipse(c, r * 0.85, r * 0.85);
+    }
+  }
+}
+
+// --- LessonView -----------------------------------------------------------------------------
+
+LessonView::LessonView(Audience audience, QWidget* parent) : QWidget(parent), audience_(audience) {
+  setObjectName(QStringLiteral("lessonView"));
+  setAttribute(Qt::WA_StyledBackground, true);
+  auto make_label = [this](const char* name) {
+    auto* label = new QLabel(this);
+    label->setObjectName(QString::fromLatin1(name));
+    label->setWordWrap(true);
+    label->setTextFormat(Qt::RichText);
+    label->setTextInteractionFlags(Qt::NoTextInteraction);
+    return label;
+  };
+  counter_ = make_label("lessonCounter");
+  counter_->setTextFormat(Qt::PlainText);
+  counter_->setWordWrap(false);
+  lesson_title_ = make_label("lessonTitle");
+  lesson_title_->setTextFormat(Qt::PlainText);
+  lesson_title_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  dots_ = new ProgressDots(this);
+  title_ = make_label("stepTitle");
+  title_->setTextFormat(Qt::PlainText);
+  body_ = new QTextBrowser(this);
+  body_->setObjectName(QStringLiteral("stepBody"));
+  body_->setFrameShape(QFrame::NoFrame);
+  body_->setOpenExternalLinks(false);
+  body_->setFocusPolicy(Qt::NoFocus);  // the keys belong to the lesson
+  body_->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+  body_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  body_->viewport()->installEventFilter(this);  // fit the text once the layout gives it its size
+  matrix_ = make_label("stepMatrix");
+  exercise_ = make_label("stepExercise");
+  try_ = make_label("stepTry");
+  notes_ = make_label("stepNotes");
+  keys_hint_ = make_label("lessonKeys");
+  keys_hint_->setTextFormat(Qt::PlainText);
+  keys_hint_->setText(tr("PgDn \u2192 Space: next    PgUp \u2190 Backspace: back    Home/End    N: notes    Esc: leave"));
+
+  auto* header = new QHBoxLayout;
+  header->addWidget(counter_);
+  header->addStretch(1);
+  header->addWidget(lesson_title_, 3);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(header);
+  layout->addWidget(dots_);
+  layout->addWidget(title_);
+  layout->addWidget(body_, 1);
+  layout->addWidget(matrix_);
+  layout->addWidget(exercise_);
+  layout->addWidget(try_);
+  layout->addWidget(notes_);
+  layout->addWidget(keys_hint_);
+  matrix_->hide();
+  exercise_->hide();
+  try_->hide();
+  notes_->hide();
+  keys_hint_->setVisible(audience_ == Audience::Presenter);
+  applyStyle();
+}
+
+LessonView::~LessonView() = default;
+
+QString LessonView::matrixHtml(const lesson::StudiedMatrix& m) {
+  QString rows;
+  for (int r = 0; r < 3; ++r) {
+    rows += QStringLiteral("<tr>");
+    for (int c = 0; c < 3; ++c)
+      rows += QStringLiteral("<td align='right' style='padding:0px 10px'>%1</td>").arg(number(at(m.matrix, r, c)));
+    rows += QStringLiteral("</tr>");
+  }
+  QString verdict;
+  if (m.is_rotation) {
+    verdict = QStringLiteral("<span style='color:%1'>%2</span>")
+                  .arg(theme::css(theme::kGood), tr("a rotation: orthogonal, det +1 (in SO(3))"));
+  } else if (m.orthogonality_error < 1e-6 && m.determinant < 0.0) {
+    verdict = QStringLiteral("<span style='color:%1'>%2</span>")
+                  .arg(theme::css(theme::kBad), tr("orthogonal but det \u22121: a reflection, in O(3) but not SO(3)"));
+  } else {
+    verdict = QStringLiteral("<span style='color:%1'>%2</span>")
+                  .arg(theme::css(theme::kBad), tr("not orthogonal: not a rotation"));
+  }
+  // The matrix between tall brackets (a bordered table cell each side reads as [ ]), the
+  // figures of eq. (1)-(2) under it, each on one line.
+  return QStringLiteral(
+             "<table cellspacing='0' cellpadding='0'><tr>"
+             "<td style='vertical-align:middle; padding-right:14px'><b>M</b> =</td>"
+             "<td style='border-left:3px solid; border-right:3px solid; padding:2px 4px'>"
+             "<table cellspacing='0' cellpadding='2' style='font-family:monospace'>%1</table></td>"
+             "</tr></table>"
+             "<div>det M = <b>%2</b><br>max |(M<sup>T</sup>M \u2212 I)<sub>ij</sub>| = <b>%3</b></div>"
+             "<div>%4</div>")
+      .arg(rows, number(m.determinant), number(m.orthogonality_error), verdict);
+}
+
+void LessonView::showStep(const lesson::Lesson& lesson, int step_number) {
+  const int count = static_cast<int>(lesson.steps.size());
+  step_number = std::clamp(step_number, 1, count);
+  const lesson::Step& step = lesson.steps[static_cast<std::size_t>(step_number - 1)];
+  counter_->setText(tr("Step %1 / %2").arg(step_number).arg(count));
+  lesson_title_->setText(QString::fromStdString(lesson.title));
+  dots_->setProgress(step_number, count);
+  title_->setText(QString::fromStdString(step.title));
+  body_->setHtml(QString::fromStdString(step.text_html));
+
+  matrix_->setVisible(step.matrix.has_value());
+  if (step.matrix) matrix_->setText(matrixHtml(*step.matrix));
+
+  // The presenter's window shows the exercise in the Exercise panel (with the answer field);
+  // an export has no panel, so the question goes on the slide.
+  exercise_->setVisible(step.exercise.has_value() && audience_ == Audience::Export);
+  if (step.exercise) {
+    const exercise::Statement st = exercise::statement(*step.exercise);
+    QString html = QStringLiteral("<b style='color:%1'>%2</b> %3").arg(theme::css(theme::kTitle), tr("Question:"),
+                                                                      esc(st.text));
+    if (!st.matrix.empty()) {
+      html += QStringLiteral("<table cellspacing='0' cellpadding='2' style='font-family:monospace; margin-left:20px'>");
+      for (const auto& row : st.matrix) {
+        html += QStringLiteral("<tr>");
+        for (const auto& entry : row) html += QStringLiteral("<td align='right' style='padding:0px 8px'>%1</td>").arg(esc(entry));
+        html += QStringLiteral("</tr>");
+      }
+      html += QStringLiteral("</table>");
+    }
+    html += QStringLiteral("<br><span style='color:%1'>%2: %3</span>")
+                .arg(theme::css(theme::kDim), tr("Answer"), esc(st.answer_format));
+    exercise_->setText(html);
+  }
+
+  try_->setVisible(!step.try_text.empty());
+  try_->setText(QStringLiteral("<b style='color:%1'>%2</b>&nbsp;&nbsp;%3")
+                    .arg(theme::css(theme::kTry), tr("Try:"),
+                         step.try_html.empty() ? esc(step.try_text) : QString::fromStdString(step.try_html)));
+
+  has_notes_ = !step.notes.empty();
+  notes_->setText(QStringLiteral("<b>%1</b> %2").arg(tr("Notes:"), esc(step.notes)));
+  notes_->setVisible(audience_ == Audience::Presenter && notes_visible_ && has_notes_);
+  fitBody();
+}
+
+void LessonView::setScale(double scale) {
+  scale_ = std::clamp(scale, 0.4, 4.0);
+  dots_->setScale(scale_);
+  applyStyle();
+  fitBody();
+}
+
+void LessonView::setNotesVisible(bool visible) {
+  notes_visible_ = visible;
+  notes_->setVisible(audience_ == Audience::Presenter && notes_visible_ && has_notes_);
+  fitBody();
+}
+
+void LessonView::applyStyle() {
+  auto px = [this](int size) { return QString::number(static_cast<int>(std::lround(size * scale_))); };
+  const int margin = static_cast<int>(std::lround(28 * scale_));
+  layout()->setContentsMargins(margin, margin * 2 / 3, margin, margin * 2 / 3);
+  layout()->setSpacing(static_cast<int>(std::lround(14 * scale_)));
+  setStyleSheet(QStringLiteral(
+                    "#lessonView { background: %1; }"
+                    "#lessonView QLabel { color: %2; background: transparent; }"
+                    "#lessonCounter { font-size: %5px; font-weight: bold; color: %3; }"
+                    "#lessonTitle { font-size: %5px; color: %3; }"
+                    "#stepTitle { font-size: %6px; font-weight: bold; color: %4; }"
+                    "#stepBody { background: %1; color: %2; }"
+                    "#stepMatrix, #stepExercise { font-size: %7px; background: #161d26; padding: %9px;"
+                    "  border-radius: 6px; }"
+                    "#stepTry { font-size: %7px; border: 3px solid %10; border-radius: 8px; padding: %9px; }"
+                    "#stepNotes { font-size: %8px; color: %3; border-top: 2px dashed #5a6878; padding-top: %9px; }"
+                    "#lessonKeys { font-size: %11px; color: #8a949e; }")
+                    .arg(theme::css(theme::kBackground), theme::css(theme::kText), theme::css(theme::kDim),
+                         theme::css(theme::kTitle), px(theme::kCounterPx), px(theme::kTitlePx), px(theme::kBoxPx),
+                         px(theme::kNotesPx), px(12))
+                    .arg(theme::css(theme::kTry), px(18)));
+  // The body's document: headings, code and tables in the theme (the lib's HTML carries
+  // structure, the look is ours).
+  body_->document()->setDefaultStyleSheet(
+      QStringLiteral("h1, h2, h3 { color: %1; } code { color: #ffe8a3; } table { border-color: #5a6878; }"
+                     "td, th { padding: 4px 10px; } a { color: %2; }")
+          .arg(theme::css(theme::kTitle), theme::css(theme::kTry)));
+}
+
+void LessonView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  fitBody();
+}
+
+bool LessonView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == body_->viewport() && event->type() == QEvent::Resize && !fitting_) fitBody();
+  return QWidget::eventFilter(watched, event);
+}
+
+void LessonView::fitBody() {
+  // The largest body size (from kBodyPx down to kMinBodyPx, scaled) at which the text fits
+  // the space it has without scrolling; long steps get smaller type instead of being cut off.
+  fitting_ = true;  // setFont() may resize the viewport (scroll bar) and call back
+  const int largest = static_cast<int>(std::lround(theme::kBodyPx * scale_));
+  const int smallest = static_cast<int>(std::lround(theme::kMinBodyPx * scale_));
+  const int width = body_->viewport()->width();
+  const int height = body_->viewport()->height();
+  QTextDocument* doc = body_->document();
+  // The widget's font (QTextEdit hands it to its document on every font change).
+  auto use = [this](int px) {
+    QFont font = body_->font();
+    font.setPixelSize(px);
+    body_->setFont(font);
+  };
+  int size = largest;
+  for (; size >= smallest; size -= 2) {
+    use(size);
+    if (width <= 0 || height <= 0) break;  // not laid out yet: the resize event fits again
+    doc->setTextWidth(width);
+    if (doc->size().height() <= height) break;
+  }
+  if (size < smallest) {
+    size = smallest;
+    use(size);
+  }
+  body_px_ = size;
+  fitting_ = false;
+}
+
+}  // namespace rotlab::ui

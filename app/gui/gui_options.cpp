@@ -30,6 +30,7 @@ void parseSize(const std::string& text, GuiOptions& o) {
   if (x == std::string::npos) throw UsageError("--size needs WIDTHxHEIGHT such as 800x600, got '" + text + "'");
   o.width_px = parseInt(text.substr(0, x), "--size (width)");
   o.height_px = parseInt(text.substr(x + 1), "--size (height)");
+  o.size_given = true;
   if (o.width_px < 16 || o.width_px > 8192 || o.height_px < 16 || o.height_px > 8192)
     throw UsageError("--size " + text + " is out of range: each side 16 to 8192 pixels");
 }
@@ -42,6 +43,8 @@ std::string guiUsage() {
          "                  [--rotation TEXT] [--keyframes FILE] [--sequence SEQ] [--size WxH]\n"
          "                  [--scale 1|2|4] [--method slerp|nlerp|euler-lerp|matrix-lerp|squad|all]\n"
          "                  [--u U] [--transparent] [--reference REF.png [--threshold FRACTION]]\n"
+         "       rotlab-gui --lesson FILE [--step N]\n"
+         "       rotlab-gui --export-lesson FILE --out DIR [--size WxH]\n"
          "\n"
          "Without --render: opens the explorer window.\n"
          "--render draws one pane (or all four in a grid) into a PNG without showing a window.\n"
@@ -55,7 +58,16 @@ std::string guiUsage() {
          "  --size WxH        picture size in pixels (default 800x600); --scale multiplies it\n"
          "  --transparent     transparent background\n"
          "  --reference REF   compare with REF (missing: REF is written and the run fails);\n"
-         "                    --threshold is the allowed fraction of different pixels (0.01)\n";
+         "                    --threshold is the allowed fraction of different pixels (0.01)\n"
+         "Classroom mode:\n"
+         "  --lesson FILE     open the window full screen presenting the lesson FILE (Markdown\n"
+         "                    steps, e.g. lessons/lecture.md); keys: PgDn/Right/Down/Space next,\n"
+         "                    PgUp/Left/Up/Backspace previous, Home/End, N notes, Esc leaves\n"
+         "  --step N          start at step N (1-based)\n"
+         "  --export-lesson FILE --out DIR\n"
+         "                    render every step (text and panes, no speaker notes) to\n"
+         "                    DIR/step-01.png, step-02.png, ... without a window (needs an X\n"
+         "                    display like --render); --size WxH, default 1920x1080\n";
 }
 
 GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
@@ -98,6 +110,12 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
       if (o.scale != 1 && o.scale != 2 && o.scale != 4) throw UsageError("--scale must be 1, 2 or 4, got " + args[i]);
     } else if (a == "--transparent") {
       o.transparent = true;
+    } else if (a == "--lesson") {
+      o.lesson_path = value();
+    } else if (a == "--step") {
+      o.lesson_step = parseInt(value(), "--step");
+    } else if (a == "--export-lesson") {
+      o.export_lesson_path = value();
     } else if (a == "--out") {
       o.out_path = value();
     } else if (a == "--reference") {
@@ -110,6 +128,27 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
     }
   }
   if (o.help || o.version) return o;
+  if (o.export_lesson_path) {
+    if (o.render || o.lesson_path) throw UsageError("--export-lesson cannot be combined with --render or --lesson");
+    for (const std::string& flag : render_only_seen)
+      if (flag != "--out" && flag != "--size") throw UsageError(flag + " is not for --export-lesson (only --out and --size)");
+    if (o.rotation_text || o.sequence || o.keyframes_path || o.lesson_step)
+      throw UsageError("--export-lesson takes only --out DIR and --size WxH (the lesson sets every step's state)");
+    if (o.out_path.empty()) throw UsageError("--export-lesson needs --out DIR (the folder for step-01.png, ...)");
+    if (!o.size_given) {
+      o.width_px = kLessonExportWidthPx;
+      o.height_px = kLessonExportHeightPx;
+    }
+    return o;
+  }
+  if (o.lesson_step && !o.lesson_path) throw UsageError("--step needs --lesson FILE");
+  if (o.lesson_path) {
+    if (o.render) throw UsageError("--lesson opens the window; it cannot be combined with --render");
+    if (o.rotation_text || o.sequence || o.keyframes_path)
+      throw UsageError("--lesson sets the rotation, sequence and keyframes itself; drop --rotation, --sequence, --keyframes");
+    if (o.lesson_step && *o.lesson_step < 1)
+      throw UsageError("--step " + std::to_string(*o.lesson_step) + " is out of range: steps are numbered from 1");
+  }
   if (!o.render && !render_only_seen.empty())
     throw UsageError(render_only_seen.front() + " is only for --render (see rotlab-gui --help)");
   if (o.render) {

@@ -6,6 +6,8 @@
 //              [--rotation TEXT] [--keyframes FILE] [--sequence SEQ] [--size WxH] [--scale 1|2|4]
 //              [--method slerp|nlerp|euler-lerp|matrix-lerp|squad|all] [--u U] [--transparent]
 //              [--reference REF.png [--threshold FRACTION]]
+//   rotlab-gui --lesson FILE [--step N]                                  the window, presenting
+//   rotlab-gui --export-lesson FILE --out DIR [--size WxH]               every step as a PNG
 //
 // Bad arguments throw UsageError naming the argument; main() prints it and exits with 2.
 
@@ -33,12 +35,22 @@ struct GuiOptions {
   std::optional<double> playhead_u;
   int width_px = 800;
   int height_px = 600;
+  bool size_given = false;                    // --size was on the command line
   int scale = 1;
   bool transparent = false;
   std::string out_path;
   std::optional<std::string> reference_path;
   double threshold = -1.0;  // < 0: the default of image_compare.hpp
+
+  // classroom mode (issue 5)
+  std::optional<std::string> lesson_path;         // --lesson FILE: start presenting it
+  std::optional<int> lesson_step;                 // --step N (1-based; checked against the lesson later)
+  std::optional<std::string> export_lesson_path;  // --export-lesson FILE: every step to --out DIR
 };
+
+/// The picture size of --export-lesson when --size is not given.
+inline constexpr int kLessonExportWidthPx = 1920;
+inline constexpr int kLessonExportHeightPx = 1080;
 
 GuiOptions parseGuiOptions(const std::vector<std::string>& args);
 std::string guiUsage();

@@ -1,6 +1,7 @@
 // rotlab-gui: the explorer window, or `--render` for pictures without a window.
 #include "gui_options.hpp"
 #include "keyframe_file.hpp"
+#include "lesson_mode.hpp"
 #include "main_window.hpp"
 #include "render_mode.hpp"
 #include "rotation_model.hpp"
@@ -31,6 +32,15 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (options.render) return gui::runRender(options);
+  if (options.export_lesson_path) return gui::runLessonExport(options, argc, argv);
+  // --lesson: a malformed lesson or a wrong --step stops here, before any window.
+  lesson::Lesson lesson;
+  if (options.lesson_path) {
+    if (auto error = gui::loadLessonFor(*options.lesson_path, options.lesson_step, lesson)) {
+      std::fprintf(stderr, "rotlab-gui: error: %s\n", error->c_str());
+      return 2;
+    }
+  }
 
   // The window. The surface format must be set before the QApplication exists.
   ui::VtkOpenGLWidget::installDefaultSurfaceFormat();
@@ -57,5 +67,6 @@ int main(int argc, char** argv) {
   }
   ui::MainWindow window(&model);
   window.show();
+  if (options.lesson_path) window.startLesson(std::move(lesson), options.lesson_step.value_or(1));  // full screen
   return QApplication::exec();
 }

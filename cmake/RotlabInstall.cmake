@@ -47,17 +47,16 @@ set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # rotlab_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION education)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
-# The long description: one line per paragraph line, indented by one space (deb-control(5)).
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "${PROJECT_DESCRIPTION}
- rotlab follows the lecture \"Rotations in Computer Graphics\": basic rotations,
- Euler and Tait-Bryan angles in all 24 conventions with gimbal lock, rotation
- about an arbitrary axis, quaternions, rotating one vector onto another, slerp
- and splines.
- .
- The rotlab command converts between every representation, composes,
- interpolates and aligns rotations, and generates, solves, checks and grades
- exercises. rotlab-gui is a Qt6/VTK explorer with synchronized aircraft,
- gimbal, axis and sphere views, animation and export.")
+# The long description; CPack puts the summary first and formats the lines for deb-control(5).
+set(CPACK_PACKAGE_DESCRIPTION "rotlab follows the lecture Rotations in Computer Graphics: basic rotations,
+Euler and Tait-Bryan angles in all 24 conventions with gimbal lock, rotation
+about an arbitrary axis, quaternions, rotating one vector onto another, slerp
+and splines.
+
+The rotlab command converts between every representation, composes,
+interpolates and aligns rotations, and generates, solves, checks and grades
+exercises. rotlab-gui is a Qt6/VTK explorer with synchronized aircraft,
+gimbal, axis and sphere views, animation and export.")
 # Depends: whatever dpkg-shlibdeps finds for the installed binaries (libc, libstdc++, and with
 # the GUI Qt6, VTK 9.1, OpenGL, ...), from the Debian packages of the build machine.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)

@@ -90,7 +90,7 @@ TEST(Math, FractionsInlineAndDisplayed) {
   EXPECT_EQ(mathToHtml("\\frac12"), "1/2");
   const std::string display = mathToHtml("\\frac{1}{\\sqrt{3}}", true);
   EXPECT_EQ(count(display, "<table"), 2u) << display;  // the centring table and the fraction
-  EXPECT_HAS(display, "border-bottom");
+  EXPECT_HAS(display, "border-bottom: ");
   EXPECT_HAS(display, "√");
   EXPECT_EQ(htmlProblem(display), "");
 }
@@ -106,12 +106,23 @@ TEST(Math, MatricesAreTablesWithBracketColumns) {
   EXPECT_EQ(htmlProblem(p), "");
   EXPECT_EQ(count(p, "<tr>"), 1u + 3u);  // the centring row and three matrix rows
   EXPECT_EQ(count(p, "<td align=\"center\""), 6u);
-  for (const char* piece : {"⎛", "⎜", "⎝", "⎞", "⎟", "⎠"}) EXPECT_HAS(p, piece);
+  // Brackets are cell borders: a rule on every row, ticks on the first and last row.
+  EXPECT_EQ(count(p, "border-left: 2px solid"), 3u);
+  EXPECT_EQ(count(p, "border-right: 2px solid"), 3u);
+  EXPECT_EQ(count(p, "border-top: "), 2u);
+  EXPECT_EQ(count(p, "border-bottom: "), 2u);
   const std::string b = mathToHtml("\\begin{bmatrix} 1 & 0 \\\\ 0 & 1 \\end{bmatrix}", true);
-  for (const char* piece : {"⎡", "⎣", "⎤", "⎦"}) EXPECT_HAS(b, piece);
+  EXPECT_EQ(count(b, "border-top: "), 2u);
+  EXPECT_EQ(count(b, "border-left: "), 2u);
   const std::string v = mathToHtml("\\begin{vmatrix} 1 & 0 \\\\ 0 & 1 \\end{vmatrix}", true);
-  EXPECT_EQ(count(v, "⎪"), 4u);
-  EXPECT_HAS(mathToHtml("\\begin{pmatrix} 1 & 2 \\end{pmatrix}", true), ">(</td>");
+  EXPECT_EQ(count(v, "border-left: "), 2u);  // a plain rule: no ticks
+  EXPECT_EQ(count(v, "border-top: "), 0u);
+  const std::string one = mathToHtml("\\begin{pmatrix} 1 & 2 \\end{pmatrix}", true);
+  EXPECT_EQ(count(one, "border-top: "), 2u);
+  EXPECT_EQ(count(one, "border-bottom: "), 2u);
+  const std::string cases = mathToHtml("\\begin{cases} 1 & x > 0 \\\\ 0 & x = 0 \\\\ -1 & x < 0 \\end{cases}", true);
+  for (const char* piece : {"⎧", "⎨", "⎩"}) EXPECT_HAS(cases, piece);
+  EXPECT_EQ(htmlProblem(cases), "");
   // Inline there are no tables: rows separated by semicolons.
   const std::string inline_m = mathToHtml("\\begin{pmatrix} 1 & 0 \\\\ 0 & 1 \\end{pmatrix}");
   EXPECT_EQ(inline_m.find("<table"), std::string::npos);

@@ -737,32 +737,53 @@ constexpr const char* kRowTable = "<table cellspacing=\"0\" cellpadding=\"0\"><t
 std::string renderBlock(const Node& n, const Style& style) {
   if (n.kind == NodeKind::Frac) {
     return std::string("<table cellspacing=\"0\" cellpadding=\"1\">") +
-           "<tr><td align=\"center\" style=\"border-bottom: 1px solid; border-bottom-style: solid;\">&#8201;" +
-           renderCell(n.children[0], style) + "&#8201;</td></tr><tr><td align=\"center\">&#8201;" +
+           "<tr><td align=\"center\" style=\"border-bottom: 1px solid; border-bottom-style: solid; white-space: nowrap;\">&#8201;" +
+           renderCell(n.children[0], style) + "&#8201;</td></tr><tr><td align=\"center\" style=\"white-space: nowrap;\">&#8201;" +
            renderCell(n.children[1], style) + "&#8201;</td></tr></table>";
   }
   if (n.kind == NodeKind::Matrix) {
+    // Brackets of pmatrix/bmatrix/vmatrix are cell borders (a narrow column with a vertical
+    // rule, and ticks at the top and bottom for brackets): they join across rows whatever the
+    // font and line spacing. Braces (cases, Bmatrix) are stacked glyph pieces.
+    const bool ruled = n.env == "pmatrix" || n.env == "bmatrix" || n.env == "vmatrix" || n.env == "Vmatrix";
+    const bool ticks = n.env == "pmatrix" || n.env == "bmatrix";
+    const char* rule = n.env == "Vmatrix" ? "3px double" : "2px solid";
     const Delimiters d = delimiters(n.env);
     const std::size_t rows = n.children.size();
+    const auto bracketCell = [&](bool left, std::size_t r) {
+      const std::string side = left ? "left" : "right";
+      std::string style = "border-" + side + ": " + rule + "; border-" + side + "-style: " +
+                          (n.env == "Vmatrix" ? "double" : "solid") + ";";
+      if (ticks && r == 0) style += " border-top: 2px solid; border-top-style: solid;";
+      if (ticks && r + 1 == rows) style += " border-bottom: 2px solid; border-bottom-style: solid;";
+      return "<td width=\"6\" style=\"" + style + "\">&#8202;</td>";
+    };
     std::string out = "<table cellspacing=\"0\" cellpadding=\"0\">";
     for (std::size_t r = 0; r < rows; ++r) {
-      // Bracket glyph pieces stacked row by row: top, extension(s), bottom.
-      std::size_t piece = r == 0 ? 0 : (r + 1 == rows ? 2 : 1);
-      if (n.env == "cases" || n.env == "Bmatrix") {
-        if (rows > 2 && rows % 2 == 1 && r == rows / 2) piece = 3;
-      }
-      const char* left = rows == 1 ? d.left_one : d.left[piece];
-      const char* right = rows == 1 ? d.right_one : d.right[piece];
       out += "<tr>";
-      if (*left != '\0') out += std::string("<td valign=\"middle\">") + left + "</td>";
+      if (ruled) {
+        out += bracketCell(true, r);
+      } else {
+        std::size_t piece = r == 0 ? 0 : (r + 1 == rows ? 2 : 1);
+        if (rows > 2 && rows % 2 == 1 && r == rows / 2) piece = 3;
+        const char* left = rows == 1 ? d.left_one : d.left[piece];
+        if (*left != '\0') out += std::string("<td valign=\"middle\">") + left + "</td>";
+      }
       const auto& cells = n.children[r].children;
       for (std::size_t c = 0; c < cells.size(); ++c) {
-        out += n.env == "cases" ? "<td align=\"left\" valign=\"middle\">&#160;"
-                                : "<td align=\"center\" valign=\"middle\">&#160;&#160;";
+        out += n.env == "cases" ? "<td align=\"left\" valign=\"middle\" style=\"white-space: nowrap;\">&#160;"
+                                : "<td align=\"center\" valign=\"middle\" style=\"white-space: nowrap;\">&#160;&#160;";
         out += renderCell(cells[c], style);
         out += n.env == "cases" ? "&#160;&#160;&#160;&#160;</td>" : "&#160;&#160;</td>";
       }
-      if (*right != '\0') out += std::string("<td valign=\"middle\">") + right + "</td>";
+      if (ruled) {
+        out += bracketCell(false, r);
+      } else {
+        std::size_t piece = r == 0 ? 0 : (r + 1 == rows ? 2 : 1);
+        if (rows > 2 && rows % 2 == 1 && r == rows / 2) piece = 3;
+        const char* right = rows == 1 ? d.right_one : d.right[piece];
+        if (*right != '\0') out += std::string("<td valign=\"middle\">") + right + "</td>";
+      }
       out += "</tr>";
     }
     return out + "</table>";
@@ -782,7 +803,7 @@ std::string renderBlock(const Node& n, const Style& style) {
     const auto flush = [&] {
       if (run.empty()) return;
       std::string html = renderSeqInline(run, style, after_block);
-      out += "<td valign=\"middle\">" + html + "</td>";
+      out += "<td valign=\"middle\" style=\"white-space: nowrap;\">" + html + "</td>";
       run.clear();
     };
     for (const Node& c : n.children) {
@@ -810,7 +831,9 @@ std::string texToHtml(std::string_view tex, bool display) {
   if (isBlockish(tree)) {
     std::string html = renderBlock(tree, style);
     // The outer table centred on its own line.
-    return "<table align=\"center\" cellspacing=\"0\" cellpadding=\"0\"><tr><td>" + html + "</td></tr></table>";
+    // Margins keep two displayed matrices in a row from reading as one bracket.
+    return "<table align=\"center\" cellspacing=\"0\" cellpadding=\"0\" style=\"margin-top: 8px; margin-bottom: 8px;\">"
+           "<tr><td>" + html + "</td></tr></table>";
   }
   return "<p align=\"center\">" + renderInline(tree, style) + "</p>";
 }

@@ -12,6 +12,7 @@
 #include <rotlab/text_form.hpp>
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 
 namespace rotlab::exercise {
@@ -356,9 +357,20 @@ class Dice {
   }
   Vec3 integerVector(int range) {
     for (;;) {
-      const Vec3 v(integer(-range, range), integer(-range, range), integer(-range, range));
+      // One draw per statement: the order in which function arguments are evaluated is
+      // unspecified (g++ goes right to left, clang left to right), and a seed must give the
+      // same exercise with every compiler. This is the order g++ builds always used.
+      const double z = integer(-range, range);
+      const double y = integer(-range, range);
+      const double x = integer(-range, range);
+      const Vec3 v(x, y, z);
       if (!zero(v)) return v;
     }
+  }
+  /// A random axis-angle pair; the angle is drawn first (the g++ order, see integerVector).
+  std::pair<Vec3, double> axisAndAngleDeg(int axis_range, int lo, int hi, int step) {
+    const double angle_deg = multiple(lo, hi, step);
+    return {integerVector(axis_range), angle_deg};
   }
   Quaternion rotation() { return random_.next(); }
 
@@ -429,14 +441,20 @@ Exercise generate(Kind kind, std::uint64_t seed, std::string id) {
       e.p = small();
       break;
     }
-    case Kind::RotateVector:
-      e.q = Quaternion::fromAxisAngle(dice.integerVector(1), degToRad(dice.multiple(15, 345, 15)));
+    case Kind::RotateVector: {
+      const auto [axis, angle_deg] = dice.axisAndAngleDeg(1, 15, 345, 15);
+      e.q = Quaternion::fromAxisAngle(axis, degToRad(angle_deg));
       e.vector = dice.integerVector(3);
       break;
+    }
     case Kind::Compose: {
       const auto one = [&] {
-        return dice.integer(0, 1) ? axisAngleText(axisVector(static_cast<Axis>(dice.integer(0, 2))), dice.multiple(30, 180, 30))
-                                  : axisAngleText(dice.integerVector(1), dice.multiple(30, 180, 30));
+        if (dice.integer(0, 1)) {
+          const double angle_deg = dice.multiple(30, 180, 30);  // first: the g++ order (integerVector)
+          return axisAngleText(axisVector(static_cast<Axis>(dice.integer(0, 2))), angle_deg);
+        }
+        const auto [axis, angle_deg] = dice.axisAndAngleDeg(1, 30, 180, 30);
+        return axisAngleText(axis, angle_deg);
       };
       do {
         e.first_text = one();
@@ -454,8 +472,10 @@ Exercise generate(Kind kind, std::uint64_t seed, std::string id) {
       break;
     case Kind::Slerp: {
       do {  // two clearly different orientations
-        e.q = Quaternion::fromAxisAngle(dice.integerVector(1), degToRad(dice.multiple(10, 170, 10)));
-        e.p = Quaternion::fromAxisAngle(dice.integerVector(1), degToRad(dice.multiple(10, 170, 10)));
+        const auto [axis_q, angle_q_deg] = dice.axisAndAngleDeg(1, 10, 170, 10);
+        e.q = Quaternion::fromAxisAngle(axis_q, degToRad(angle_q_deg));
+        const auto [axis_p, angle_p_deg] = dice.axisAndAngleDeg(1, 10, 170, 10);
+        e.p = Quaternion::fromAxisAngle(axis_p, degToRad(angle_p_deg));
       } while (angularDistance(e.q, e.p) < degToRad(20.0));
       if (dice.integer(0, 2) == 0) e.p = -e.p;  // sometimes the longer arc is the obvious one
       const double ts[] = {0.25, 0.5, 0.75};

@@ -593,6 +593,15 @@ TEST(ExerciseDiagnoses, AnArbitraryWrongAnswerGetsADistanceAndAHint) {
   }
 }
 
+TEST(ExerciseDiagnoses, HugeVectorAnswersGetFiniteLengths) {
+  // Found by fuzzing: |(1e308, 1e308, 1e308)| overflowed, and the hint said "length ?".
+  const Exercise e = generate(Kind::RotateVector, 1);
+  const Verdict v = check(e, "1e308, 1e308, 1e308");
+  EXPECT_FALSE(v.correct);
+  EXPECT_EQ(v.error_text.find('?'), std::string::npos) << v.error_text;
+  EXPECT_NE(v.error_text.find("direction off by"), std::string::npos) << v.error_text;
+}
+
 TEST(ExerciseChecker, UnreadableAnswersAreErrorsNamingTheProblem) {
   const Exercise e = lectureEulerExercise();
   for (const char* bad : {"", "   ", "70, 63", "70, 63, x", "abc", "70 63 -19 5", "quat 1,0,0,0", "euler ZQZ 1,2,3", "nan, 1, 2",

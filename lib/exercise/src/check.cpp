@@ -661,10 +661,14 @@ Verdict checkVector(const Exercise& e, const Key& key, const ParsedAnswer& a) {
   const Vec3 given(x[0], x[1], x[2]), expected(key.values[0], key.values[1], key.values[2]);
   v.error = componentError(x, key.values);
   v.error_text = "largest component difference " + num(*v.error, 4);
-  if (glm::length(given) > 0) {
-    const double c = std::clamp(glm::dot(given, expected) / (glm::length(given) * glm::length(expected) + 1e-300), -1.0, 1.0);
-    v.error_text += ", direction off by " + degText(radToDeg(std::acos(c))) + ", length " + num(glm::length(given)) +
-                    " instead of " + num(glm::length(expected));
+  // hypot, not glm::length: an answer near 1e308 would overflow the squares to inf ("?").
+  const double given_length = std::hypot(given.x, given.y, given.z);
+  const double expected_length = std::hypot(expected.x, expected.y, expected.z);
+  if (given_length > 0) {
+    const Vec3 expected_unit = expected_length > 0 ? expected / expected_length : Vec3(0.0);
+    const double c = std::clamp(glm::dot(given / given_length, expected_unit), -1.0, 1.0);
+    v.error_text += ", direction off by " + degText(radToDeg(std::acos(c))) + ", length " + num(given_length) +
+                    " instead of " + num(expected_length);
   }
   const Quaternion q = e.q.normalized();
   std::vector<Candidate> c;

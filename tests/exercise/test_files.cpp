@@ -272,6 +272,18 @@ TEST(Grading, TheExampleClassHasItsKnownResults) {
   }
 }
 
+TEST(Grading, ReportsOfACsvThatIsNotUtf8) {
+  // Found by fuzzing: a Latin-1 name made reportJson throw nlohmann's type_error (exit 1).
+  const std::vector<Exercise> ex = {lectureEulerExercise()};
+  const ClassReport r = grade(ex, parseAnswersCsv("M\xfcller,lecture-euler,70.85,63.31,-19.15\n"));
+  ASSERT_EQ(r.answers.size(), 1u);
+  const ExerciseFile f{"t", ex};
+  std::string report;
+  ASSERT_NO_THROW(report = reportJson(r, f));
+  EXPECT_NE(report.find("M\xef\xbf\xbdller"), std::string::npos) << report;  // U+FFFD
+  EXPECT_NE(reportCsv(r, f).find("M\xfcller"), std::string::npos);
+}
+
 TEST(Grading, DuplicateAnswersKeepTheFirst) {
   const std::vector<Exercise> ex = {lectureEulerExercise()};
   const ClassReport r = grade(ex, parseAnswersCsv("a,lecture-euler,1,2,3\na,lecture-euler,70.85,63.31,-19.15\n"));

@@ -237,7 +237,9 @@ std::string reportJson(const ClassReport& r, const ExerciseFile& file) {
   root["common_mistakes"] = countsJson(r.common_mistakes);
   root["problems"] = json::array();
   for (const auto& p : r.problems) root["problems"].push_back({{"line", p.line}, {"message", p.message}});
-  return root.dump(2) + "\n";
+  // Names and answers come from the CSV as bytes: a spreadsheet saved as Latin-1 ("M\xfcller")
+  // is not UTF-8, and dump() would throw; such bytes become U+FFFD instead.
+  return root.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 std::string reportCsv(const ClassReport& r, const ExerciseFile&) {

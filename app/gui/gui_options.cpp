@@ -38,7 +38,7 @@ void parseSize(const std::string& text, GuiOptions& o) {
 }  // namespace
 
 std::string guiUsage() {
-  return "usage: rotlab-gui [--rotation TEXT] [--sequence SEQ] [--keyframes FILE]\n"
+  return "usage: rotlab-gui [--rotation TEXT] [--sequence SEQ] [--keyframes FILE] [--fresh]\n"
          "       rotlab-gui --render --out FILE.png [--pane aircraft|gimbal|axis|sphere|all]\n"
          "                  [--rotation TEXT] [--keyframes FILE] [--sequence SEQ] [--size WxH]\n"
          "                  [--scale 1|2|4] [--method slerp|nlerp|euler-lerp|matrix-lerp|squad|all]\n"
@@ -46,7 +46,9 @@ std::string guiUsage() {
          "       rotlab-gui --lesson FILE [--step N]\n"
          "       rotlab-gui --export-lesson FILE --out DIR [--size WxH]\n"
          "\n"
-         "Without --render: opens the explorer window.\n"
+         "Without --render: opens the explorer window. It restores the last session (rotation,\n"
+         "keyframes, sequence, method, layout; autosaved every few seconds) unless --fresh is given\n"
+         "or ROTLAB_NO_RESTORE=1; the arguments override what is restored.\n"
          "--render draws one pane (or all four in a grid) into a PNG without showing a window.\n"
          "It still needs an X display: on a headless machine run it under `xvfb-run -a`.\n"
          "  --rotation TEXT   the rotation in the library's text form, e.g. \"axis-angle 1,1,1 80\",\n"
@@ -75,7 +77,9 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   static const std::set<std::string> kPanes = {"aircraft", "gimbal", "axis", "sphere", "all"};
   static const std::set<std::string> kRenderOnly = {"--pane", "--size", "--scale", "--out", "--method",
                                                     "--u", "--transparent", "--reference", "--threshold"};
+  static const std::set<std::string> kWindowOnly = {"--fresh"};
   std::vector<std::string> render_only_seen;
+  std::vector<std::string> window_only_seen;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -83,10 +87,13 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
       return args[++i];
     };
     if (kRenderOnly.count(a) != 0) render_only_seen.push_back(a);
+    if (kWindowOnly.count(a) != 0) window_only_seen.push_back(a);
     if (a == "--help" || a == "-h") {
       o.help = true;
     } else if (a == "--version") {
       o.version = true;
+    } else if (a == "--fresh") {
+      o.fresh = true;
     } else if (a == "--render") {
       o.render = true;
     } else if (a == "--pane") {
@@ -151,6 +158,8 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   }
   if (!o.render && !render_only_seen.empty())
     throw UsageError(render_only_seen.front() + " is only for --render (see rotlab-gui --help)");
+  if (o.render && !window_only_seen.empty())
+    throw UsageError(window_only_seen.front() + " is only for the window, not for --render (see rotlab-gui --help)");
   if (o.render) {
     if (o.out_path.empty()) throw UsageError("--render needs --out FILE.png");
     if (!o.rotation_text && !o.keyframes_path) throw UsageError("--render needs --rotation TEXT or --keyframes FILE");

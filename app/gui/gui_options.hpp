@@ -1,7 +1,7 @@
 #pragma once
 // The command line of rotlab-gui (also reached as `rotlab gui ...` and `rotlab render ...`).
 //
-//   rotlab-gui [--rotation TEXT] [--sequence SEQ] [--keyframes FILE]      the window
+//   rotlab-gui [--rotation TEXT] [--sequence SEQ] [--keyframes FILE] [--fresh]   the window
 //   rotlab-gui --render --out FILE.png [--pane aircraft|gimbal|axis|sphere|all]
 //              [--rotation TEXT] [--keyframes FILE] [--sequence SEQ] [--size WxH] [--scale 1|2|4]
 //              [--method slerp|nlerp|euler-lerp|matrix-lerp|squad|all] [--u U] [--transparent]
@@ -27,6 +27,7 @@ struct GuiOptions {
   bool help = false;
   bool version = false;
   bool render = false;
+  bool fresh = false;                         // the window: do not restore the last session
   std::string pane = "all";                   // aircraft | gimbal | axis | sphere | all
   std::optional<std::string> rotation_text;   // the library's text form
   std::optional<std::string> sequence;        // Euler sequence name

@@ -5,9 +5,11 @@
 #include "main_window.hpp"
 #include "render_mode.hpp"
 #include "rotation_model.hpp"
+#include "session/session_keeper.hpp"
 #include "vtk_opengl_widget.hpp"
 
 #include <QApplication>
+#include <QFileInfo>
 #include <QMessageBox>
 
 #include <cstdio>
@@ -50,12 +52,16 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(QStringLiteral(ROTLAB_VERSION));
 
   ui::RotationModel model;
+  // No lost work (issue 6): the last session first, then the arguments override it.
+  ui::session::SessionKeeper session(&model);
+  if (!options.fresh && !ui::session::SessionKeeper::restoreDisabledByEnvironment()) session.restoreModel();
   try {
     if (options.keyframes_path) {
       const ui::KeyframeSet set = ui::loadKeyframeFile(QString::fromStdString(*options.keyframes_path));
       if (set.sequence) model.setSequence(*set.sequence);
       if (set.method) model.setMethod(*set.method);
       model.setKeyframes(set.keys);
+      model.markKeyframesSaved(QFileInfo(QString::fromStdString(*options.keyframes_path)).absoluteFilePath().toStdString());
     }
     if (options.rotation_text) {
       if (auto error = model.setFromText(*options.rotation_text)) throw InputError("--rotation: " + *error);
@@ -66,6 +72,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   ui::MainWindow window(&model);
+  session.attach(&window);  // layout, status message, unsaved-keyframes prompt on close
+  session.startAutosave(ui::session::SessionKeeper::autosaveIntervalFromEnvironment());
+  session.handleTerminationSignals();  // kill / logout / Ctrl+C: save, then quit
+  // Test hook (tests/gui/session): the animation plays, so the state changes while autosaving.
+  if (qEnvironmentVariableIsSet("ROTLAB_TEST_PLAY")) model.play();
   window.show();
   if (options.lesson_path) window.startLesson(std::move(lesson), options.lesson_step.value_or(1));  // full screen
   return QApplication::exec();

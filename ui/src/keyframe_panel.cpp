@@ -8,11 +8,13 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -51,6 +53,12 @@ QString keyText(int index, const Rotation& key) {
 
 KeyframePanel::KeyframePanel(RotationModel* model, QWidget* parent) : QWidget(parent), model_(model) {
   auto* layout = new QVBoxLayout(this);
+
+  file_label_ = new QLabel(this);
+  file_label_->setObjectName(QStringLiteral("keyframeFileLabel"));
+  file_label_->setToolTip(tr("The file these keyframes were loaded from or saved to"));
+  file_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(file_label_);
 
   list_ = new QListWidget(this);
   list_->setToolTip(tr("Keyframes in order. Click: go to the key. Double-click: edit it as text."));
@@ -123,8 +131,12 @@ KeyframePanel::KeyframePanel(RotationModel* model, QWidget* parent) : QWidget(pa
   save->setToolTip(tr("Save the keyframes as a JSON file"));
   auto* load = new QPushButton(tr("Load\u2026"), this);
   load->setToolTip(tr("Load keyframes from a JSON file"));
+  auto* clear = new QPushButton(tr("Clear"), this);
+  clear->setObjectName(QStringLiteral("clearKeyframesButton"));
+  clear->setToolTip(tr("Remove every keyframe (asks first when they are not saved)"));
   file_row->addWidget(save);
   file_row->addWidget(load);
+  file_row->addWidget(clear);
   layout->addLayout(file_row);
 
   connect(add_, &QPushButton::clicked, this, [this] {
@@ -173,6 +185,7 @@ KeyframePanel::KeyframePanel(RotationModel* model, QWidget* parent) : QWidget(pa
   });
   connect(save, &QPushButton::clicked, this, &KeyframePanel::saveWithDialog);
   connect(load, &QPushButton::clicked, this, &KeyframePanel::loadWithDialog);
+  connect(clear, &QPushButton::clicked, this, &KeyframePanel::clearWithPrompt);
   connect(model_, &RotationModel::changed, this, &KeyframePanel::refresh);
   refresh();
 }
@@ -209,6 +222,11 @@ void KeyframePanel::refresh() {
   play_->setEnabled(keys.size() >= 2);
   play_->setText(model_->isPlaying() ? tr("Pause") : tr("Play"));
   time_label_->setText(tr("u = %1 / %2").arg(model_->playheadU(), 0, 'f', 2).arg(model_->lastU(), 0, 'f', 0));
+
+  const QString file = QString::fromStdString(model_->keyframeFilePath());
+  const QString name = file.isEmpty() ? tr("not saved to a file") : QFileInfo(file).fileName();
+  file_label_->setText(model_->keyframesModified() ? tr("Keys: %1 (modified)").arg(name) : tr("Keys: %1").arg(name));
+  file_label_->setToolTip(file.isEmpty() ? tr("These keyframes are in no file yet (the session keeps them)") : file);
 }
 
 void KeyframePanel::editKey(int row) {
@@ -231,11 +249,54 @@ void KeyframePanel::editKey(int row) {
 }
 
 void KeyframePanel::loadDemo() {
+  if (!confirmUnsavedKeyframes()) return;
   model_->pause();
   model_->setKeyframes({Rotation::identity(), Rotation::fromAxisAngle(Vec3(0, 0, 1), degToRad(90.0)),
                         Rotation::fromAxisAngle(Vec3(1, 1, 0), degToRad(120.0)),
                         Rotation::fromEuler(EulerSequence::parse("ZYX"), {degToRad(-60.0), degToRad(30.0), degToRad(150.0)})});
+  model_->markKeyframesSaved("");  // built in: nothing to save, it can be loaded again
   emit statusMessage(tr("Demo animation loaded: 4 keyframes. Press Space to play."));
+}
+
+void KeyframePanel::clearWithPrompt() {
+  if (!confirmUnsavedKeyframes()) return;
+  model_->pause();
+  model_->clearKeyframes();
+  model_->markKeyframesSaved("");  // a new, empty set: a later save asks for a file
+  emit statusMessage(tr("Keyframes cleared"));
+}
+
+bool KeyframePanel::confirmUnsavedKeyframes() {
+  if (!model_->keyframesModified()) return true;
+  const QString file = QString::fromStdString(model_->keyframeFilePath());
+  const QString detail = file.isEmpty() ? tr("The %1 keyframes have not been saved to a file.").arg(model_->keyframes().size())
+                                        : tr("The keyframes differ from %1.").arg(file);
+  UnsavedChoice choice = UnsavedChoice::Cancel;
+  if (prompt_) {
+    choice = prompt_(detail);
+  } else {
+    QMessageBox box(QMessageBox::Question, tr("Unsaved keyframes"), tr("Save changes to the keyframes?"),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    box.setObjectName(QStringLiteral("unsavedKeyframesBox"));
+    box.setInformativeText(detail);
+    box.setDefaultButton(QMessageBox::Save);
+    box.setEscapeButton(QMessageBox::Cancel);
+    const int answer = box.exec();
+    choice = answer == QMessageBox::Save      ? UnsavedChoice::Save
+             : answer == QMessageBox::Discard ? UnsavedChoice::Discard
+                                              : UnsavedChoice::Cancel;
+  }
+  switch (choice) {
+    case UnsavedChoice::Save: return file.isEmpty() ? saveWithDialog() : saveTo(file);
+    case UnsavedChoice::Discard:
+      model_->pause();
+      model_->revertKeyframes();
+      emit statusMessage(file.isEmpty() ? tr("Unsaved keyframes discarded")
+                                        : tr("Keyframe changes discarded: back to %1").arg(file));
+      return true;
+    case UnsavedChoice::Cancel: return false;
+  }
+  return false;
 }
 
 bool KeyframePanel::saveTo(const QString& path) {
@@ -245,6 +306,7 @@ bool KeyframePanel::saveTo(const QString& path) {
     set.sequence = model_->sequence();
     set.method = model_->method();
     saveKeyframeFile(path, set);
+    model_->markKeyframesSaved(QFileInfo(path).absoluteFilePath().toStdString());
     emit statusMessage(tr("Saved %1 keyframes to %2").arg(set.keys.size()).arg(path));
     return true;
   } catch (const std::exception& e) {
@@ -260,6 +322,7 @@ bool KeyframePanel::loadFrom(const QString& path) {
     if (set.sequence) model_->setSequence(*set.sequence);
     if (set.method) model_->setMethod(*set.method);
     model_->setKeyframes(set.keys);
+    model_->markKeyframesSaved(QFileInfo(path).absoluteFilePath().toStdString());
     emit statusMessage(tr("Loaded %1 keyframes from %2").arg(set.keys.size()).arg(path));
     return true;
   } catch (const std::exception& e) {
@@ -268,15 +331,18 @@ bool KeyframePanel::loadFrom(const QString& path) {
   }
 }
 
-void KeyframePanel::saveWithDialog() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save keyframes"), QStringLiteral("keyframes.json"),
+bool KeyframePanel::saveWithDialog() {
+  const QString current = QString::fromStdString(model_->keyframeFilePath());
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save keyframes"),
+                                                    current.isEmpty() ? QStringLiteral("keyframes.json") : current,
                                                     tr("Keyframes (*.json)"));
-  if (!path.isEmpty()) saveTo(path);
+  return !path.isEmpty() && saveTo(path);
 }
 
-void KeyframePanel::loadWithDialog() {
+bool KeyframePanel::loadWithDialog() {
+  if (!confirmUnsavedKeyframes()) return false;
   const QString path = QFileDialog::getOpenFileName(this, tr("Load keyframes"), QString(), tr("Keyframes (*.json)"));
-  if (!path.isEmpty()) loadFrom(path);
+  return !path.isEmpty() && loadFrom(path);
 }
 
 }  // namespace rotlab::ui

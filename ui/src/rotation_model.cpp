@@ -240,6 +240,94 @@ void RotationModel::setKeyframes(std::vector<Rotation> keys) {
 
 void RotationModel::clearKeyframes() { setKeyframes({}); }
 
+namespace {
+bool sameKeys(const std::vector<Rotation>& a, const std::vector<Rotation>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Quaternion& p = a[i].quaternion();
+    const Quaternion& q = b[i].quaternion();
+    if (p.w != q.w || p.x != q.x || p.y != q.y || p.z != q.z) return false;  // exact: any edit counts
+  }
+  return true;
+}
+}  // namespace
+
+bool RotationModel::keyframesModified() const { return !keys_.empty() && !sameKeys(keys_, saved_keys_); }
+
+void RotationModel::markKeyframesSaved(const std::string& path) {
+  saved_keys_ = keys_;
+  key_file_path_ = path;
+  emit changed();
+}
+
+void RotationModel::revertKeyframes() {
+  // Unlike setKeyframes, the current rotation stays where it is.
+  keys_ = saved_keys_;
+  rebuildPath();
+  emit changed();
+}
+
+RotationModel::Snapshot RotationModel::snapshot() const {
+  Snapshot s;
+  s.rotation = rotation_;
+  s.sequence = sequence_;
+  s.euler_angles_rad = euler_rad_;
+  s.keyframes = keys_;
+  s.method = method_;
+  s.compare_all = compare_all_;
+  s.looping = looping_;
+  s.speed_segments_per_s = speed_;
+  s.playhead_u = u_;
+  s.traced_body_axis = traced_axis_;
+  s.show_start_ghost = show_ghost_;
+  s.gimbal_warning_band_rad = gimbal_band_rad_;
+  s.keyframe_file_path = key_file_path_;
+  s.saved_keyframes = saved_keys_;
+  return s;
+}
+
+void RotationModel::restore(const Snapshot& s) {
+  // Everything is checked before anything changes.
+  for (double a : s.euler_angles_rad) requireFinite(a, "an Euler angle");
+  // The angles must describe the rotation (they are kept as given, so a mismatch would show
+  // sliders that disagree with the panes).
+  if (!Rotation::fromEuler(s.sequence, s.euler_angles_rad).isApprox(s.rotation, 1e-9))
+    throw InputError("the Euler angles do not describe the rotation");
+  requireFinite(s.speed_segments_per_s, "the animation speed");
+  if (!(s.speed_segments_per_s > 0.0)) throw InputError("the animation speed must be positive");
+  requireFinite(s.gimbal_warning_band_rad, "the gimbal warning band");
+  if (s.gimbal_warning_band_rad < 0.0) throw InputError("the gimbal warning band must not be negative");
+  requireFinite(s.playhead_u, "the playhead position");
+  const double last_u = s.keyframes.empty() ? 0.0 : static_cast<double>(s.keyframes.size() - 1);
+  if (s.playhead_u < 0.0 || s.playhead_u > last_u)
+    throw InputError("the playhead position " + std::to_string(s.playhead_u) + " is outside [0, " +
+                     std::to_string(last_u) + "]");
+  if (s.traced_body_axis != Axis::X && s.traced_body_axis != Axis::Y && s.traced_body_axis != Axis::Z)
+    throw InputError("the traced body axis must be x, y or z");
+  bool known_method = false;
+  for (InterpolationMethod m : kAllInterpolationMethods) known_method = known_method || m == s.method;
+  if (!known_method) throw InputError("unknown interpolation method");
+
+  playing_ = false;
+  timer_.stop();
+  rotation_ = s.rotation;
+  sequence_ = s.sequence;
+  euler_rad_ = s.euler_angles_rad;
+  keys_ = s.keyframes;
+  method_ = s.method;
+  compare_all_ = s.compare_all;
+  looping_ = s.looping;
+  speed_ = s.speed_segments_per_s;
+  traced_axis_ = s.traced_body_axis;
+  show_ghost_ = s.show_start_ghost;
+  gimbal_band_rad_ = s.gimbal_warning_band_rad;
+  key_file_path_ = s.keyframe_file_path;
+  saved_keys_ = s.saved_keyframes;
+  u_ = s.playhead_u;
+  rebuildPath();
+  emit changed();
+}
+
 void RotationModel::goToKeyframe(int index) {
   requireIndex(index, keys_.size(), "keyframe");
   u_ = static_cast<double>(index);

@@ -86,6 +86,43 @@ class RotationModel : public QObject {
   /// Makes key `index` the current rotation (and puts the playhead on it).
   void goToKeyframe(int index);
 
+  // --- the keyframes' file (no lost work) -------------------------------------------------
+  /// The file the keyframes were last loaded from or saved to; empty for none.
+  const std::string& keyframeFilePath() const { return key_file_path_; }
+  /// The keyframes as that file holds them (the demo set when it was loaded; else empty).
+  const std::vector<Rotation>& savedKeyframes() const { return saved_keys_; }
+  /// Whether the keyframes differ (exactly) from savedKeyframes(). An empty set is never
+  /// "modified": there is nothing to lose.
+  bool keyframesModified() const;
+  /// The current keyframes are what `path` holds now (after a load or save); an empty path
+  /// for a built-in set such as the demo (nothing to save, it can be loaded again).
+  void markKeyframesSaved(const std::string& path);
+  /// Back to savedKeyframes() (the user discarded the changes).
+  void revertKeyframes();
+
+  // --- the whole state at once (the session file) -----------------------------------------
+  struct Snapshot {
+    Rotation rotation;
+    EulerSequence sequence = EulerSequence::parse("ZXZ");
+    EulerAnglesRad euler_angles_rad{0.0, 0.0, 0.0};
+    std::vector<Rotation> keyframes;
+    InterpolationMethod method = InterpolationMethod::Slerp;
+    bool compare_all = false;
+    bool looping = true;
+    double speed_segments_per_s = 0.5;
+    double playhead_u = 0.0;
+    Axis traced_body_axis = Axis::X;
+    bool show_start_ghost = true;
+    double gimbal_warning_band_rad = 0.0;
+    std::string keyframe_file_path;
+    std::vector<Rotation> saved_keyframes;
+  };
+  /// Everything a session restores (never the playing state: a restored window is paused).
+  Snapshot snapshot() const;
+  /// Takes a snapshot over exactly (the angles as given, not re-extracted). Checks everything
+  /// first and throws InputError naming the bad value; the model is then unchanged.
+  void restore(const Snapshot& snapshot);
+
   // --- animation --------------------------------------------------------------------------
   InterpolationMethod method() const { return method_; }
   void setMethod(InterpolationMethod method);
@@ -131,6 +168,8 @@ class RotationModel : public QObject {
   Axis traced_axis_ = Axis::X;
 
   std::vector<Rotation> keys_;
+  std::vector<Rotation> saved_keys_;  // what key_file_path_ holds (the baseline)
+  std::string key_file_path_;
   std::unique_ptr<KeyframePath> path_;
   InterpolationMethod method_ = InterpolationMethod::Slerp;
   bool compare_all_ = false;

@@ -1,0 +1,33 @@
+# No lost work (issue 6, label gui): the session file, autosave, the unsaved-keyframes prompt,
+# a kill -9 loop against the real rotlab-gui, and failing writes (file size limit, a full or
+# read-only tmpfs). Run under xvfb-run when there is no display, as tests/gui does.
+find_package(nlohmann_json REQUIRED)
+add_executable(test_gui_session session_test.cpp kill_test.cpp session_test_main.cpp)
+target_link_libraries(test_gui_session PRIVATE rotlab::ui GTest::gtest nlohmann_json::nlohmann_json rotlab_warnings)
+target_compile_definitions(test_gui_session PRIVATE
+  ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
+  ROTLAB_GUI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/gui/data")
+add_dependencies(test_gui_session rotlab-gui)
+
+if(COMMAND rotlab_next_launcher)
+  rotlab_next_launcher()
+  set(session_launcher ${ROTLAB_GUI_TEST_LAUNCHER})
+else()
+  set(session_launcher xvfb-run -a -s "-screen 0 1600x1200x24")
+endif()
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
+file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+macro(rotlab_session_test name filter timeout_s)
+  add_test(NAME ${name} COMMAND ${session_launcher} $<TARGET_FILE:test_gui_session> --gtest_filter=${filter})
+  set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
+endmacro()
+rotlab_session_test(gui_session "SessionFile*:Session.*:UnsavedKeyframes*" 120)
+rotlab_session_test(gui_session_write_failure "GuiWriteFailure*" 120)
+# Separate display numbers: the kill loop runs rotlab-gui 30 times.
+rotlab_next_launcher()
+set(session_launcher ${ROTLAB_GUI_TEST_LAUNCHER})
+if(NOT session_launcher AND NOT COMMAND rotlab_next_launcher)
+  set(session_launcher xvfb-run -a -s "-screen 0 1600x1200x24")
+endif()
+rotlab_session_test(gui_session_kill "KillDuringAutosave*" 300)

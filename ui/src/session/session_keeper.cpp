@@ -1,0 +1,248 @@
+#include "session/session_keeper.hpp"
+
+#include "keyframe_panel.hpp"
+#include "main_window.hpp"
+#include "rotation_model.hpp"
+
+#include <QCloseEvent>
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QFileInfo>
+#include <QPointer>
+#include <QStandardPaths>
+#include <QStatusBar>
+
+#include <QSocketNotifier>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace rotlab::ui::session {
+
+namespace {
+
+constexpr int kStatusTimeoutMs = 15000;
+constexpr int kMinAutosaveMs = 10;
+constexpr int kMaxAutosaveMs = 3600000;
+constexpr int kReportEveryNthFailure = 12;  // a lasting failure (full disk) is repeated, not spammed
+
+QString localTime(const QString& iso_utc) {
+  const QDateTime t = QDateTime::fromString(iso_utc, Qt::ISODateWithMs);
+  return t.isValid() ? t.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")) : iso_utc;
+}
+
+// The state as written, but without what changes on every write (time stamp, exit flag):
+// equal strings mean nothing needs writing.
+std::string stateOnly(SessionData d) {
+  d.saved_at_utc.clear();
+  d.clean_exit = false;
+  return sessionJson(d);
+}
+
+// The self-pipe: a signal handler may only write(); the event loop reads and acts.
+int g_signal_pipe[2] = {-1, -1};
+
+extern "C" void onSignal(int signal_number) {
+  const int saved_errno = errno;
+  const char byte = static_cast<char>(signal_number);
+  [[maybe_unused]] const ssize_t n = ::write(g_signal_pipe[1], &byte, 1);
+  errno = saved_errno;
+}
+
+}  // namespace
+
+SessionKeeper::SessionKeeper(RotationModel* model, QString path, QObject* parent)
+    : QObject(parent), model_(model), path_(std::move(path)) {
+  connect(&timer_, &QTimer::timeout, this, [this] { autosaveIfChanged(); });
+}
+
+SessionKeeper::~SessionKeeper() = default;
+
+QString SessionKeeper::defaultPath() {
+  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/session.json");
+}
+
+bool SessionKeeper::restoreDisabledByEnvironment() {
+  const QByteArray v = qgetenv("ROTLAB_NO_RESTORE");
+  return !v.isEmpty() && v != "0";
+}
+
+int SessionKeeper::autosaveIntervalFromEnvironment() {
+  bool ok = false;
+  const int ms = qEnvironmentVariableIntValue("ROTLAB_AUTOSAVE_MS", &ok);
+  if (!ok) return kDefaultAutosaveMs;
+  if (ms < kMinAutosaveMs || ms > kMaxAutosaveMs) {
+    std::fprintf(stderr, "rotlab-gui: ROTLAB_AUTOSAVE_MS=%d is outside [%d, %d]; autosaving every %d ms\n", ms,
+                 kMinAutosaveMs, kMaxAutosaveMs, kDefaultAutosaveMs);
+    return kDefaultAutosaveMs;
+  }
+  return ms;
+}
+
+QString SessionKeeper::restoreModel() {
+  restored_.reset();
+  restore_message_.clear();
+  const QFileInfo info(path_);
+  if (!info.exists() && !info.isSymLink()) return {};  // the first start
+  try {
+    SessionData data = readSessionFile(path_);
+    model_->restore(data.model);
+    last_written_state_ = stateOnly(data);
+    restore_message_ = data.clean_exit
+                           ? tr("Restored your last session (%1).").arg(localTime(data.saved_at_utc))
+                           : tr("Restored the autosave of %1: rotlab did not close normally last time "
+                                "(at most the last few seconds are lost).")
+                                 .arg(localTime(data.saved_at_utc));
+    restored_ = std::move(data);
+  } catch (const std::exception& e) {
+    restore_message_ = setAside(QString::fromStdString(e.what()));
+  }
+  return restore_message_;
+}
+
+QString SessionKeeper::setAside(const QString& reason) {
+  const QString stamp = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss"));
+  QString target = path_ + QStringLiteral(".corrupt-") + stamp;
+  for (int n = 2; QFileInfo::exists(target) || QFileInfo(target).isSymLink(); ++n)
+    target = path_ + QStringLiteral(".corrupt-") + stamp + QLatin1Char('-') + QString::number(n);
+  QString message;
+  if (QDir().rename(path_, target)) {
+    message = tr("The session could not be restored (%1); it was set aside as %2. Starting fresh.").arg(reason, target);
+  } else {
+    message = tr("The session could not be restored (%1), nor set aside as %2. Starting fresh.").arg(reason, target);
+  }
+  std::fprintf(stderr, "rotlab-gui: %s\n", message.toLocal8Bit().constData());
+  return message;
+}
+
+void SessionKeeper::attach(MainWindow* window) {
+  window_ = window;
+  if (restored_) {
+    if (!restored_->window_geometry.isEmpty()) window->restoreGeometry(restored_->window_geometry);
+    if (!restored_->window_state.isEmpty()) window->restoreState(restored_->window_state);
+  }
+  connect(this, &SessionKeeper::statusMessage, window,
+          [window](const QString& message) { window->statusBar()->showMessage(message, kStatusTimeoutMs); });
+  window->installEventFilter(this);
+  if (!restore_message_.isEmpty()) window->statusBar()->showMessage(restore_message_, kStatusTimeoutMs);
+  // A quit that closes no window (the session manager logging out) still saves.
+  connect(QCoreApplication::instance(), &QCoreApplication::aboutToQuit, this, [this] {
+    if (timer_.isActive() || window_ != nullptr) saveNow(true);
+  });
+}
+
+void SessionKeeper::startAutosave(int interval_ms) {
+  if (interval_ms <= 0) {
+    timer_.stop();
+    return;
+  }
+  timer_.start(interval_ms);
+}
+
+void SessionKeeper::handleTerminationSignals() {
+  if (g_signal_pipe[0] >= 0) return;
+  if (::pipe2(g_signal_pipe, O_CLOEXEC | O_NONBLOCK) != 0) {
+    std::fprintf(stderr, "rotlab-gui: no signal handling (pipe: %s)\n", std::strerror(errno));
+    return;
+  }
+  auto* notifier = new QSocketNotifier(g_signal_pipe[0], QSocketNotifier::Read, this);
+  connect(notifier, &QSocketNotifier::activated, this, &SessionKeeper::onTerminationSignal);
+  struct sigaction action {};
+  action.sa_handler = onSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  for (int s : {SIGTERM, SIGINT, SIGHUP}) sigaction(s, &action, nullptr);
+}
+
+void SessionKeeper::onTerminationSignal() {
+  char bytes[16];
+  while (::read(g_signal_pipe[0], bytes, sizeof bytes) > 0) {
+  }
+  timer_.stop();
+  if (!saveNow(true))
+    std::fprintf(stderr, "rotlab-gui: the session was not saved: %s\n", last_error_.toLocal8Bit().constData());
+  window_ = nullptr;  // saved: neither the close nor aboutToQuit saves again
+  QCoreApplication::quit();
+}
+
+SessionData SessionKeeper::collect(bool clean_exit) const {
+  SessionData d;
+  d.model = model_->snapshot();
+  if (window_ != nullptr) {
+    d.window_geometry = window_->saveGeometry();
+    d.window_state = window_->saveState();
+  } else if (restored_) {
+    // No window (yet): keep the layout read at the start rather than forgetting it.
+    d.window_geometry = restored_->window_geometry;
+    d.window_state = restored_->window_state;
+  }
+  d.clean_exit = clean_exit;
+  d.saved_at_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
+  return d;
+}
+
+void SessionKeeper::reportStatus(const QString& message) {
+  std::fprintf(stderr, "rotlab-gui: %s\n", message.toLocal8Bit().constData());
+  emit statusMessage(message);
+}
+
+bool SessionKeeper::saveNow(bool clean_exit) {
+  const SessionData data = collect(clean_exit);
+  try {
+    const QString dir = QFileInfo(path_).absolutePath();
+    if (!QDir().mkpath(dir)) throw std::runtime_error("cannot create the folder '" + dir.toStdString() + "'");
+    writeTextFileAtomically(path_, sessionJson(data));
+  } catch (const std::exception& e) {
+    last_error_ = QString::fromStdString(e.what());
+    if (!failing_) failures_ = 0;
+    if (failures_++ % kReportEveryNthFailure == 0)
+      reportStatus(tr("Autosave failed: %1. The previous session file is kept.").arg(last_error_));
+    failing_ = true;
+    return false;
+  }
+  ++writes_;
+  last_written_state_ = stateOnly(data);
+  last_error_.clear();
+  if (failing_) {
+    failing_ = false;
+    reportStatus(tr("The session is saved again (%1).").arg(path_));
+  }
+  return true;
+}
+
+bool SessionKeeper::autosaveIfChanged() {
+  if (stateOnly(collect(false)) == last_written_state_) return true;
+  return saveNow(false);
+}
+
+bool SessionKeeper::eventFilter(QObject* watched, QEvent* event) {
+  if (window_ != nullptr && watched == window_ && event->type() == QEvent::Close) {
+    if (!window_->keyframePanel()->confirmUnsavedKeyframes()) {
+      event->ignore();  // Cancel: the window stays open
+      return true;
+    }
+    timer_.stop();
+    if (!saveNow(true))
+      std::fprintf(stderr, "rotlab-gui: the session was not saved: %s\n", last_error_.toLocal8Bit().constData());
+    QPointer<MainWindow> window = window_;
+    window_ = nullptr;  // saved; aboutToQuit need not save again
+    // Should the window refuse the close after all (its own closeEvent), keep autosaving.
+    const int interval = timer_.interval();
+    QTimer::singleShot(0, this, [this, window, interval] {
+      if (window != nullptr && window->isVisible()) {
+        window_ = window;
+        timer_.start(interval);
+      }
+    });
+  }
+  return QObject::eventFilter(watched, event);
+}
+
+}  // namespace rotlab::ui::session

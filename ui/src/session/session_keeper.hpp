@@ -1,0 +1,105 @@
+#pragma once
+// SessionKeeper: no lost work in the explorer (issue 6). It restores the last session on start
+// (the model before the command-line arguments override it, then the window's layout),
+// autosaves every few seconds while something changed, asks about unsaved keyframes when the
+// window closes and then writes the session one last time. Every write is atomic
+// (session_file.hpp): a crash or kill -9 at any moment leaves the previous complete file.
+//
+// The session file is <AppDataLocation>/session.json, e.g.
+// ~/.local/share/rotlab/rotlab-gui/session.json. A file that cannot be read or parsed is
+// renamed to session.json.corrupt-<UTC time> and the start goes on without it.
+//
+// Environment: ROTLAB_NO_RESTORE=1 starts without restoring (as --fresh does; the session is
+// still saved); ROTLAB_AUTOSAVE_MS sets the autosave interval (default 5000 ms).
+
+#include "main_window.hpp"
+#include "session/session_file.hpp"
+
+#include <QObject>
+#include <QPointer>
+#include <QString>
+#include <QTimer>
+
+#include <optional>
+#include <string>
+
+namespace rotlab::ui {
+
+class MainWindow;
+class RotationModel;
+
+namespace session {
+
+class SessionKeeper : public QObject {
+  Q_OBJECT
+
+ public:
+  static constexpr int kDefaultAutosaveMs = 5000;
+
+  explicit SessionKeeper(RotationModel* model, QString path = defaultPath(), QObject* parent = nullptr);
+  ~SessionKeeper() override;
+
+  /// <AppDataLocation>/session.json (needs the application's name set first).
+  static QString defaultPath();
+  /// ROTLAB_NO_RESTORE set to anything but "" or "0".
+  static bool restoreDisabledByEnvironment();
+  /// ROTLAB_AUTOSAVE_MS when it is a whole number in [10, 3600000], else kDefaultAutosaveMs.
+  static int autosaveIntervalFromEnvironment();
+
+  const QString& path() const { return path_; }
+
+  /// Phase 1, before the window exists and before the command-line arguments are applied:
+  /// reads the session file and restores the model from it. Never throws and never stops the
+  /// start: a bad file is set aside. Returns the message for the status bar ("" for none).
+  QString restoreModel();
+  /// Phase 2: restores the window's layout from what restoreModel() read, shows its message
+  /// on the window's status bar, and watches the window's close (unsaved-keyframes prompt,
+  /// Cancel keeps it open; then the final save).
+  void attach(MainWindow* window);
+  /// Autosave every `interval_ms` while something changed (0 stops it).
+  void startAutosave(int interval_ms);
+  /// SIGTERM, SIGINT and SIGHUP (logging out, Ctrl+C, `kill`) save the session and quit,
+  /// without the unsaved-keyframes question: the session keeps them, still marked unsaved.
+  /// For one keeper per process (rotlab-gui's).
+  void handleTerminationSignals();
+
+  /// Writes the session now. False on failure: the old file is kept, lastError() says why
+  /// (naming the path) and statusMessage() reported it.
+  bool saveNow(bool clean_exit = false);
+  /// What the autosave timer does: writes only when the state differs from the last write.
+  /// True when nothing needed writing or the write succeeded.
+  bool autosaveIfChanged();
+
+  const QString& lastError() const { return last_error_; }
+  int writeCount() const { return writes_; }
+  /// The message of the last restoreModel() ("" for none).
+  const QString& restoreMessage() const { return restore_message_; }
+
+ signals:
+  void statusMessage(const QString& message);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  SessionData collect(bool clean_exit) const;
+  QString setAside(const QString& reason);
+  void reportStatus(const QString& message);
+
+  void onTerminationSignal();
+
+  RotationModel* model_;
+  QPointer<MainWindow> window_;
+  QString path_;
+  QTimer timer_;
+  std::optional<SessionData> restored_;
+  std::string last_written_state_;  // the JSON without its time stamp and exit flag
+  QString last_error_;
+  QString restore_message_;
+  bool failing_ = false;
+  int failures_ = 0;
+  int writes_ = 0;
+};
+
+}  // namespace session
+}  // namespace rotlab::ui

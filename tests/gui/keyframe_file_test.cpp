@@ -60,6 +60,10 @@ TEST(KeyframeFile, MalformedFilesAreRefusedWithAReason) {
   EXPECT_NE(messageOf(R"({"keyframes": [], "sequence": "ABC"})"), "(accepted)");
   EXPECT_NE(messageOf(R"({"format": "other", "keyframes": []})").find("format"), std::string::npos);
   EXPECT_NE(messageOf(R"({"version": 7, "keyframes": []})").find("version"), std::string::npos);
+  // Found by fuzzing: a number beyond the double range escaped as nlohmann's out_of_range
+  // (std::terminate), and 2^32 + 1 wrapped to version 1.
+  EXPECT_NE(messageOf(R"({"keyframes": [{"quat": [1, 0, 0, 1e400]}]})").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(messageOf(R"({"version": 4294967297, "keyframes": []})").find("version"), std::string::npos);
 }
 
 TEST(KeyframeFile, SaveIsAtomicAndLoadNamesTheFile) {

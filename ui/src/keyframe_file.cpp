@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace rotlab::ui {
@@ -74,13 +75,14 @@ KeyframeSet parseKeyframeJson(const std::string& text) {
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond the double range (1e400).
     throw InputError(std::string("not valid JSON: ") + e.what());
   }
   if (!doc.is_object()) throw InputError("expected a JSON object with a \"keyframes\" array");
   if (doc.contains("format") && doc["format"] != kFormatName)
     throw InputError(std::string("\"format\" must be \"") + kFormatName + "\"");
-  if (doc.contains("version") && (!doc["version"].is_number_integer() || doc["version"].get<int>() != kFormatVersion))
+  if (doc.contains("version") && (!doc["version"].is_number_integer() || doc["version"].get<std::int64_t>() != kFormatVersion))
     throw InputError("unsupported \"version\" (this program reads version 1)");
   if (!doc.contains("keyframes") || !doc["keyframes"].is_array())
     throw InputError("missing \"keyframes\" array");

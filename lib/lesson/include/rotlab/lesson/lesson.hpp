@@ -44,6 +44,12 @@
 // \times, \pm, \le, \ge, \ne, \approx, \to, \infty, \circ, \sqrt{...}, \frac{a}{b}, \|,
 // \langle \rangle, sub/superscripts (x_1, e^{i\theta}, R^T), \mathbf{...}, \text{...},
 // \hat{...} and matrices \begin{pmatrix} a & b \\ c & d \end{pmatrix} (also bmatrix, vmatrix).
+// Also: \mathrm \mathit \mathbb{R} (R N Z Q C H P) \operatorname{atan2} \textbf \textit, the
+// functions \sin \cos \tan \arcsin \arccos \arctan \det \exp \log \ln \min \max ..., accents
+// \bar \vec \tilde \dot \overline, \sqrt[n]{...}, \left( \right) (and \big...: sizes are
+// ignored), spaces \, \; \quad \qquad, relations \in \notin \subset \mid \mapsto \Rightarrow
+// \equiv \sim \perp ..., \{ \} \% \& \#, and the environments cases, matrix, Vmatrix, Bmatrix.
+// Inline, \frac is a/b and a matrix (a b; c d); in $$display$$ math they are small tables.
 // An unknown command is an error naming the step, the line and the command.
 
 #include <rotlab/rotation.hpp>

@@ -1,4 +1,4 @@
-# Tests: labels lib, cli, gui. Benchmarks live in tests/bench (not run by CTest).
+# Tests: labels lib, cli, gui, fuzz. Benchmarks live in tests/bench (not run by CTest).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -7,9 +7,17 @@ add_subdirectory(cli)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exercise/CMakeLists.txt)
   add_subdirectory(exercise)
 endif()
+# Issue 5/6 suites, picked up once their owners commit them.
+foreach(suite lesson install)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
+    add_subdirectory(${suite})
+  endif()
+endforeach()
 if(ROTLAB_BUILD_GUI)
   add_subdirectory(gui)
 endif()
+# Fuzz targets: libFuzzer with ROTLAB_BUILD_FUZZ (clang), else a replay of their corpus.
+add_subdirectory(fuzz)
 if(ROTLAB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

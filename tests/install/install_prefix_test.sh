@@ -82,6 +82,12 @@ check_programs() {  # $1 = prefix to run from, $2 = what to call it in messages
     else
       fail "$where: rotlab lesson check $lesson failed: $out"
     fi
+    # The shipped lesson is found beside the program (../share/rotlab), not in the source tree.
+    out=$("$rotlab" lesson list 2>&1 | head -1) || true
+    case "$out" in
+      "$lesson:"*) pass "$where: rotlab lesson list finds $lesson" ;;
+      *) fail "$where: rotlab lesson list should name $lesson first, printed: $out" ;;
+    esac
   else
     echo "note: rotlab has no lesson command yet; lesson check skipped"
   fi

@@ -49,7 +49,8 @@ for p in $names; do
 done
 
 contents=$(dpkg-deb -c "$deb" | awk '{ print $6 }')
-expect=(./usr/bin/rotlab ./usr/share/rotlab/examples/exercises/lecture.json ./usr/share/doc/rotlab/README.md
+expect=(./usr/bin/rotlab ./usr/share/rotlab/examples/exercises/lecture.json ./usr/share/rotlab/lessons/lecture.md
+        ./usr/share/doc/rotlab/README.md
         ./usr/share/man/man1/rotlab.1)
 [ "$with_gui" = ON ] && expect+=(./usr/bin/rotlab-gui ./usr/share/applications/rotlab.desktop
                                  ./usr/share/icons/hicolor/scalable/apps/rotlab.svg

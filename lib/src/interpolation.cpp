@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
+#include <sstream>
 
 namespace rotlab {
 
@@ -96,8 +96,11 @@ Vec3 angularVelocity(const Quaternion& q_prev, const Quaternion& q_next, double 
   // 2 phi / dt component by component: 2/dt alone overflows for a subnormal dt (and 0 * inf
   // is NaN); a velocity beyond the double range is refused.
   const Vec3 omega(2.0 * l.x / dt, 2.0 * l.y / dt, 2.0 * l.z / dt);
-  if (!std::isfinite(omega.x) || !std::isfinite(omega.y) || !std::isfinite(omega.z))
-    throw InputError("time step " + std::to_string(dt) + " is too small: the angular velocity is beyond the double range");
+  if (!std::isfinite(omega.x) || !std::isfinite(omega.y) || !std::isfinite(omega.z)) {
+    std::ostringstream message;  // default precision: 1e-310, not to_string's 0.000000
+    message << "time step " << dt << " is too small: the angular velocity is beyond the double range";
+    throw InputError(message.str());
+  }
   return omega;
 }
 

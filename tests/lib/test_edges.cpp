@@ -569,7 +569,7 @@ TEST(Edges, InterpolationParameterNonFiniteIsRefused) {
   try {
     EXPECT_TRUE(finite(rotlab::angularVelocity(a, b, kSubnormal)));
   } catch (const InputError& e) {
-    EXPECT_NE(lower(e.what()).find("time step"), std::string::npos) << e.what();
+    EXPECT_NE(lower(e.what()).find("time step 1e-310"), std::string::npos) << e.what();
   }
 }
 

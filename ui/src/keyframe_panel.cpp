@@ -3,6 +3,7 @@
 #include "editor_support.hpp"
 #include "keyframe_file.hpp"
 #include "rotation_model.hpp"
+#include "session/atomic_file.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -305,7 +306,8 @@ bool KeyframePanel::saveTo(const QString& path) {
     set.keys = model_->keyframes();
     set.sequence = model_->sequence();
     set.method = model_->method();
-    saveKeyframeFile(path, set);
+    // Not saveKeyframeFile (QSaveFile): it can take a short write for a success.
+    writeFileAtomically(path, QByteArray::fromStdString(keyframeJson(set)));
     model_->markKeyframesSaved(QFileInfo(path).absoluteFilePath().toStdString());
     emit statusMessage(tr("Saved %1 keyframes to %2").arg(set.keys.size()).arg(path));
     return true;

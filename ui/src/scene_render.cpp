@@ -1,11 +1,12 @@
 #include "scene_render.hpp"
 
+#include "session/atomic_file.hpp"
+
 #include <QBuffer>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QSaveFile>
 #include <QTemporaryDir>
 
 #include <vtkActor2D.h>
@@ -25,6 +26,8 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <array>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -145,6 +148,18 @@ QImage grab(OffscreenWindow& off, bool transparent) {
 
 std::string str(const QString& s) { return s.toStdString(); }
 
+// Fails early, naming the path, when the target's folder is missing (before any rendering).
+void requireWritableFolder(const QString& path) {
+  const QFileInfo dir(QFileInfo(path).absolutePath());
+  if (!dir.isDir()) throw std::runtime_error("cannot write '" + str(path) + "': the folder '" + str(dir.filePath()) + "' does not exist");
+}
+
+// rename(2) replaces the target atomically (QFile::rename would refuse an existing one).
+void renameOver(const QString& from, const QString& to) {
+  if (std::rename(QFile::encodeName(from).constData(), QFile::encodeName(to).constData()) != 0)
+    throw std::runtime_error("cannot write '" + str(to) + "': " + std::strerror(errno));
+}
+
 // The 3D geometry alone (text and 2D overlays hidden), for the SVG's raster layer.
 QImage grabGeometryOnly(OffscreenWindow& off, const std::vector<Scene*>& scenes) {
   std::vector<vtkProp*> hidden;
@@ -234,20 +249,29 @@ QImage renderScenes(const std::vector<Scene*>& scenes, const RenderOptions& opti
   return grab(off, options.transparent);
 }
 
+namespace {
+// Every byte checked, temp + fsync + rename (QSaveFile takes a short write for a success).
+void writeBytesAtomically(const QByteArray& bytes, const QString& path) { writeFileAtomically(path, bytes); }
+}  // namespace
+
 void writePngAtomically(const QImage& image, const QString& path) {
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly))
-    throw std::runtime_error("cannot write '" + str(path) + "': " + str(file.errorString()));
-  if (!image.save(&file, "PNG")) throw std::runtime_error("cannot encode a PNG for '" + str(path) + "'");
-  if (!file.commit()) throw std::runtime_error("cannot write '" + str(path) + "': " + str(file.errorString()));
+  // Encoded in memory first, so a write error is reported as one (not as an encoder failure).
+  QByteArray png;
+  {
+    QBuffer buffer(&png);
+    buffer.open(QIODevice::WriteOnly);
+    if (!image.save(&buffer, "PNG")) throw std::runtime_error("cannot encode a PNG for '" + str(path) + "'");
+  }
+  writeBytesAtomically(png, path);
 }
 
 void exportVector(const std::vector<Scene*>& scenes, const RenderOptions& options, VectorFormat format,
                   const QString& path) {
-  const QFileInfo target(path);
-  // GL2PS appends the extension to a prefix: write "<dir>/.<name>.tmpXXXX.<ext>", then rename.
-  QTemporaryDir tmp_dir(target.absolutePath() + QStringLiteral("/.rotlab-export-XXXXXX"));
-  if (!tmp_dir.isValid()) throw std::runtime_error("cannot write into the folder of '" + str(path) + "'");
+  requireWritableFolder(path);
+  // GL2PS appends the extension to a prefix and reports no write errors: it writes into a
+  // private temporary folder, the result is checked whole, then written atomically to `path`.
+  QTemporaryDir tmp_dir(QDir::tempPath() + QStringLiteral("/rotlab-export-XXXXXX"));
+  if (!tmp_dir.isValid()) throw std::runtime_error("cannot create a temporary folder for '" + str(path) + "'");
   const QString prefix = tmp_dir.filePath(QStringLiteral("export"));
   const QString written = prefix + (format == VectorFormat::Svg ? QStringLiteral(".svg") : QStringLiteral(".pdf"));
   {
@@ -268,20 +292,16 @@ void exportVector(const std::vector<Scene*>& scenes, const RenderOptions& option
     exporter->Write3DPropsAsRasterImageOff();
     exporter->SetSortToBSP();
     exporter->Write();
-    if (format == VectorFormat::Svg) {
-      const QImage geometry = grabGeometryOnly(off, scenes);
-      QFile svg(written);
-      if (!svg.open(QIODevice::ReadOnly)) throw std::runtime_error("the vector exporter wrote nothing for '" + str(path) + "'");
-      const QByteArray text = withRasterLayer(svg.readAll(), geometry);
-      svg.close();
-      if (!svg.open(QIODevice::WriteOnly | QIODevice::Truncate) || svg.write(text) != text.size())
-        throw std::runtime_error("cannot write '" + str(path) + "'");
-    }
+    QFile result(written);
+    if (!result.open(QIODevice::ReadOnly)) throw std::runtime_error("the vector exporter wrote nothing for '" + str(path) + "'");
+    QByteArray bytes = result.readAll();
+    result.close();
+    // A whole document ends with its trailer; a short write (full temporary disk) does not.
+    const bool whole = format == VectorFormat::Svg ? bytes.contains("</svg>") : bytes.trimmed().endsWith("%%EOF");
+    if (!whole) throw std::runtime_error("the vector exporter wrote an incomplete file for '" + str(path) + "'");
+    if (format == VectorFormat::Svg) bytes = withRasterLayer(bytes, grabGeometryOnly(off, scenes));
+    writeBytesAtomically(bytes, path);
   }
-  if (!QFileInfo::exists(written) || QFileInfo(written).size() == 0)
-    throw std::runtime_error("the vector exporter wrote nothing for '" + str(path) + "'");
-  QFile::remove(path);
-  if (!QFile::rename(written, path)) throw std::runtime_error("cannot move the export to '" + str(path) + "'");
 }
 
 QStringList exportAnimation(const std::vector<Scene*>& scenes, const RenderOptions& options, int frame_count,
@@ -291,24 +311,35 @@ QStringList exportAnimation(const std::vector<Scene*>& scenes, const RenderOptio
     throw std::invalid_argument("frame count " + std::to_string(frame_count) + " is out of range (1 to 100000)");
   if (!(fps > 0.0 && fps <= 240.0)) throw std::invalid_argument("frame rate must be in (0, 240] frames per second");
   QStringList written;
+  requireWritableFolder(path);
   if (format == AnimationFormat::PngSequence) {
+    // All frames or none: they are written into a temporary folder beside the target (same
+    // file system) and only then renamed into place.
     OffscreenWindow off(scenes, options);
     const QFileInfo info(path);
+    QTemporaryDir staging(info.absolutePath() + QStringLiteral("/.rotlab-frames-XXXXXX"));
+    if (!staging.isValid()) throw std::runtime_error("cannot write into the folder of '" + str(path) + "'");
     const QString base = info.absolutePath() + QLatin1Char('/') + info.completeBaseName();
+    QStringList staged;
     for (int i = 0; i < frame_count; ++i) {
       prepare_frame(i);
-      const QString name = QStringLiteral("%1_%2.png").arg(base).arg(i, 4, 10, QLatin1Char('0'));
-      writePngAtomically(grab(off, options.transparent), name);
-      written << name;
+      const QString suffix = QStringLiteral("_%1.png").arg(i, 4, 10, QLatin1Char('0'));
+      staged << staging.filePath(info.completeBaseName() + suffix);
+      writePngAtomically(grab(off, options.transparent), staged.back());
+      written << base + suffix;
     }
+    for (qsizetype i = 0; i < staged.size(); ++i) renameOver(staged[i], written[i]);
     return written;
   }
   RenderOptions even = options;
   even.transparent = false;
   even.width_px -= even.width_px % 2;
   even.height_px -= even.height_px % 2;
-  const QFileInfo target(path);
-  const QString tmp = target.absolutePath() + QStringLiteral("/.") + target.fileName() + QStringLiteral(".part");
+  // The Theora writer reports no write errors: it writes into a private temporary folder,
+  // then the whole video is written atomically to `path`.
+  QTemporaryDir tmp_dir(QDir::tempPath() + QStringLiteral("/rotlab-video-XXXXXX"));
+  if (!tmp_dir.isValid()) throw std::runtime_error("cannot create a temporary folder for '" + str(path) + "'");
+  const QString tmp = tmp_dir.filePath(QStringLiteral("video.ogv"));
   {
     OffscreenWindow off(scenes, even);
     vtkNew<vtkWindowToImageFilter> filter;
@@ -341,10 +372,10 @@ QStringList exportAnimation(const std::vector<Scene*>& scenes, const RenderOptio
     }
     writer->End();
   }
-  if (!QFileInfo::exists(tmp) || QFileInfo(tmp).size() == 0)
+  QFile video(tmp);
+  if (!video.open(QIODevice::ReadOnly) || video.size() == 0)
     throw std::runtime_error("the Ogg Theora writer wrote nothing for '" + str(path) + "'");
-  QFile::remove(path);
-  if (!QFile::rename(tmp, path)) throw std::runtime_error("cannot move the video to '" + str(path) + "'");
+  writeBytesAtomically(video.readAll(), path);
   written << path;
   return written;
 }

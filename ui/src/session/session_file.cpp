@@ -1,9 +1,9 @@
 #include "session/session_file.hpp"
 
 #include "keyframe_file.hpp"
+#include "session/atomic_file.hpp"
 
 #include <QFile>
-#include <QSaveFile>
 
 #include <nlohmann/json.hpp>
 
@@ -203,19 +203,7 @@ SessionData readSessionFile(const QString& path) {
 }
 
 void writeTextFileAtomically(const QString& path, const std::string& content) {
-  QSaveFile file(path);
-  // QSaveFile writes a temporary file next to `path`, fsyncs it and renames it over `path` in
-  // commit(); a failed write or commit removes the temporary and leaves `path` as it was.
-  if (!file.open(QIODevice::WriteOnly))
-    throw std::runtime_error("cannot write '" + path.toStdString() + "': " + file.errorString().toStdString());
-  const qint64 size = static_cast<qint64>(content.size());
-  if (file.write(content.data(), size) != size) {
-    const std::string reason = file.errorString().toStdString();
-    file.cancelWriting();
-    throw std::runtime_error("cannot write '" + path.toStdString() + "': " + reason);
-  }
-  if (!file.commit())
-    throw std::runtime_error("cannot write '" + path.toStdString() + "': " + file.errorString().toStdString());
+  writeFileAtomically(path, QByteArray::fromStdString(content));
 }
 
 }  // namespace rotlab::ui::session

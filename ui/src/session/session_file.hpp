@@ -46,9 +46,9 @@ SessionData parseSessionJson(const std::string& text);
 
 /// Reads a file; throws InputError naming the file and the problem.
 SessionData readSessionFile(const QString& path);
-/// Writes atomically (QSaveFile: a temporary file in the same folder, flushed to disk, then
-/// renamed over `path`); on failure the old file is untouched and std::runtime_error names
-/// the path and the system's reason.
+/// Writes atomically (writeFileAtomically of atomic_file.hpp: a temporary file in the same
+/// folder, fsynced, renamed over `path`); on failure the old file is untouched and
+/// std::runtime_error names the path and the system's reason.
 void writeTextFileAtomically(const QString& path, const std::string& text);
 
 /// A Rotation holding exactly the unit quaternion q (w, x, y, z): Rotation::fromQuaternion

@@ -3,6 +3,7 @@
 #include "keyframe_panel.hpp"
 #include "main_window.hpp"
 #include "rotation_model.hpp"
+#include "session/atomic_file.hpp"
 
 #include <QCloseEvent>
 #include <QCoreApplication>
@@ -90,6 +91,10 @@ QString SessionKeeper::restoreModel() {
   restored_.reset();
   restore_message_.clear();
   const QFileInfo info(path_);
+  // A kill between naming a finished temporary and its rename leaves one behind: drop it.
+  const QDir folder = info.absoluteDir();
+  for (const QString& stale : folder.entryList({atomicTemporaryPattern(info.fileName())}, QDir::Files | QDir::Hidden))
+    QFile::remove(folder.filePath(stale));
   if (!info.exists() && !info.isSymLink()) return {};  // the first start
   try {
     SessionData data = readSessionFile(path_);

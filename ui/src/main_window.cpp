@@ -33,6 +33,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTimer>
 #include <QToolBar>
 
 #include <algorithm>
@@ -487,17 +488,14 @@ void MainWindow::ensureLessonWidgets() {
 }
 
 void MainWindow::arrangeLessonLayout() {
-  // Left: the lesson text with the step's editors under it. Right: the panes 2 x 2 (the
-  // matrix under study beside the aircraft); the step hides what it does not need.
+  // Left, full height: the lesson text. Right: the panes 2 x 2 (the matrix under study beside
+  // the aircraft), the step's editors in a row under them; the step hides what it does not
+  // need.
   for (QDockWidget* d : pane_docks_) d->setFloating(false);
   for (QDockWidget* d : editor_docks_) d->setFloating(false);
+  setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   addDockWidget(Qt::LeftDockWidgetArea, lesson_dock_);
-  QDockWidget* above = lesson_dock_;
-  for (int i : {0, 1, 2, 3, 4, 6, 7}) {
-    splitDockWidget(above, editor_docks_[static_cast<std::size_t>(i)], Qt::Vertical);
-    above = editor_docks_[static_cast<std::size_t>(i)];
-  }
-  editor_docks_[5]->hide();  // presets: not part of a lesson
   QDockWidget* aircraft = pane_docks_[0];
   QDockWidget* gimbal = pane_docks_[1];
   QDockWidget* axis = pane_docks_[2];
@@ -507,9 +505,27 @@ void MainWindow::arrangeLessonLayout() {
   splitDockWidget(aircraft, axis, Qt::Vertical);
   splitDockWidget(gimbal, sphere, Qt::Vertical);
   splitDockWidget(aircraft, matrix_dock_, Qt::Horizontal);
+  // The editors as tabs (side by side they would need more width than the panes have).
+  QDockWidget* first = nullptr;
+  for (int i : {0, 1, 2, 3, 4, 6, 7}) {
+    QDockWidget* editor = editor_docks_[static_cast<std::size_t>(i)];
+    if (first == nullptr) {
+      addDockWidget(Qt::BottomDockWidgetArea, editor);
+      first = editor;
+    } else {
+      tabifyDockWidget(first, editor);
+    }
+  }
+  editor_docks_[5]->hide();  // presets: not part of a lesson
   lesson_dock_->show();
-  const int text_w = static_cast<int>(width() * kLessonTextWidthFraction);
-  resizeDocks({lesson_dock_, aircraft}, {text_w, width() - text_w}, Qt::Horizontal);
+  resizeLessonColumn();
+}
+
+void MainWindow::resizeLessonColumn() {
+  if (!lesson_active_) return;
+  // A fixed width (resizeDocks() is not reliable right after docks moved): the slide's
+  // proportions, as in the export (kLessonTextWidthFraction).
+  lesson_view_->setFixedWidth(static_cast<int>(width() * kLessonTextWidthFraction));
 }
 
 void MainWindow::startLesson(lesson::Lesson lesson, int step_number, bool full_screen) {
@@ -521,6 +537,8 @@ void MainWindow::startLesson(lesson::Lesson lesson, int step_number, bool full_s
   ensureLessonWidgets();
   if (!lesson_active_) {
     pre_lesson_state_ = saveState();
+    for (Qt::Corner c : {Qt::TopLeftCorner, Qt::TopRightCorner, Qt::BottomLeftCorner, Qt::BottomRightCorner})
+      pre_lesson_corners_.push_back(corner(c));
     explorer_title_ = windowTitle();
     lesson_active_ = true;
     model_->pause();
@@ -556,6 +574,9 @@ void MainWindow::leaveLesson() {
   play_action_->setShortcut(QKeySequence(Qt::Key_Space));
   rewind_action_->setShortcut(QKeySequence(Qt::Key_Home));
   setStyleSheet(QString());
+  const Qt::Corner corners[] = {Qt::TopLeftCorner, Qt::TopRightCorner, Qt::BottomLeftCorner, Qt::BottomRightCorner};
+  for (std::size_t i = 0; i < pre_lesson_corners_.size() && i < 4; ++i) setCorner(corners[i], pre_lesson_corners_[i]);
+  pre_lesson_corners_.clear();
   restoreState(pre_lesson_state_);
   lesson_dock_->hide();
   matrix_dock_->hide();
@@ -586,6 +607,26 @@ void MainWindow::showLessonStep(int step_number) {
   std::vector<bool> editor_shown(editor_docks_.size(), false);
   for (lesson::Editor e : lesson_->visibleEditors()) editor_shown[static_cast<std::size_t>(editorDockIndex(e))] = true;
   for (std::size_t i = 0; i < editor_docks_.size(); ++i) editor_docks_[i]->setVisible(editor_shown[i]);
+  // The tab in front: the exercise when the step poses one, else the first editor it names.
+  const std::vector<lesson::Editor> editors = lesson_->visibleEditors();
+  if (step.exercise) {
+    editor_docks_[7]->raise();
+  } else if (!editors.empty()) {
+    editor_docks_[static_cast<std::size_t>(editorDockIndex(editors.front()))]->raise();
+  }
+  // Panes of a row share its width equally (a narrow pane would crop its scene).
+  QTimer::singleShot(0, this, [this] {
+    if (!lesson_active_) return;
+    const int right_w = width() - lesson_dock_->width();
+    for (const std::vector<QDockWidget*>& row : {std::vector<QDockWidget*>{pane_docks_[0], matrix_dock_, pane_docks_[1]},
+                                                 std::vector<QDockWidget*>{pane_docks_[2], pane_docks_[3]}}) {
+      QList<QDockWidget*> shown;
+      for (QDockWidget* d : row)
+        if (d->isVisible()) shown << d;
+      if (shown.size() < 2) continue;
+      resizeDocks(shown, QList<int>(shown.size(), right_w / static_cast<int>(shown.size())), Qt::Horizontal);
+    }
+  });
   lesson_view_->setFocus(Qt::OtherFocusReason);  // not the exercise's answer field: keys move on
   const QString lesson_title = QString::fromStdString(lesson_->lesson().title);
   setWindowTitle(tr("rotlab \u2014 %1 \u2014 step %2 / %3")
@@ -607,6 +648,7 @@ void MainWindow::applyLessonScale() {
 void MainWindow::resizeEvent(QResizeEvent* event) {
   QMainWindow::resizeEvent(event);
   applyLessonScale();
+  if (lesson_active_ && event->oldSize().width() != event->size().width()) resizeLessonColumn();
 }
 
 void MainWindow::setSpeakerNotesVisible(bool visible) {

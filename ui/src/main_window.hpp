@@ -103,6 +103,7 @@ class MainWindow : public QMainWindow {
   void createLessonActions();
   void ensureLessonWidgets();
   void arrangeLessonLayout();
+  void resizeLessonColumn();
   void showLessonStep(int step_number);
   void applyLessonScale();
   void openLessonWithDialog();
@@ -147,6 +148,7 @@ class MainWindow : public QMainWindow {
   bool lesson_made_full_screen_ = false;
   double lesson_scale_ = 0.0;
   QByteArray pre_lesson_state_;
+  std::vector<Qt::DockWidgetArea> pre_lesson_corners_;
   QString explorer_title_;
 };
 

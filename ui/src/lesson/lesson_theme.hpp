@@ -27,9 +27,9 @@ inline constexpr int kBoxPx = 30;
 inline constexpr int kNotesPx = 24;
 inline constexpr int kEditorPx = 20;
 
-/// The smallest body size the lesson view shrinks long text to, at scale 1 (still legible from
-/// the back of the hall on a 1080p projector: about 2.2 % of the screen height).
-inline constexpr int kMinBodyPx = 24;
+/// The smallest body size the lesson view shrinks a long step to, at scale 1 (2 % of the
+/// screen height: still legible from the back of a hall, but a step that needs it is too long).
+inline constexpr int kMinBodyPx = 21;
 
 /// The main window's style in lesson mode: dark docks and editors with larger type, thick
 /// slider handles, dock titles in the accent colour. Applied to the window, undone on leave.

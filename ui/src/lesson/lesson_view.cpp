@@ -240,8 +240,10 @@ void LessonView::setNotesVisible(bool visible) {
   fitBody();
 }
 
-void LessonView::applyStyle() {
+void LessonView::applyStyle(double fit) {
   auto px = [this](int size) { return QString::number(static_cast<int>(std::lround(size * scale_))); };
+  // Title, boxes and notes shrink with the text when a step is long (fitBody()).
+  auto fpx = [this, fit](int size) { return QString::number(static_cast<int>(std::lround(size * scale_ * fit))); };
   const int margin = static_cast<int>(std::lround(28 * scale_));
   layout()->setContentsMargins(margin, margin * 2 / 3, margin, margin * 2 / 3);
   layout()->setSpacing(static_cast<int>(std::lround(14 * scale_)));
@@ -251,16 +253,16 @@ void LessonView::applyStyle() {
                     "#lessonCounter { font-size: %5px; font-weight: bold; color: %3; }"
                     "#lessonTitle { font-size: %5px; color: %3; }"
                     "#stepTitle { font-size: %6px; font-weight: bold; color: %4; }"
-                    "#stepBody { background: %1; color: %2; }"
+                    "#stepBody { background: %1; color: %2; border: none; padding: 0px; font-size: %12px; }"
                     "#stepMatrix, #stepExercise { font-size: %7px; background: #161d26; padding: %9px;"
                     "  border-radius: 6px; }"
                     "#stepTry { font-size: %7px; border: 3px solid %10; border-radius: 8px; padding: %9px; }"
                     "#stepNotes { font-size: %8px; color: %3; border-top: 2px dashed #5a6878; padding-top: %9px; }"
                     "#lessonKeys { font-size: %11px; color: #8a949e; }")
                     .arg(theme::css(theme::kBackground), theme::css(theme::kText), theme::css(theme::kDim),
-                         theme::css(theme::kTitle), px(theme::kCounterPx), px(theme::kTitlePx), px(theme::kBoxPx),
-                         px(theme::kNotesPx), px(12))
-                    .arg(theme::css(theme::kTry), px(18)));
+                         theme::css(theme::kTitle), px(theme::kCounterPx), fpx(theme::kTitlePx), fpx(theme::kBoxPx),
+                         fpx(theme::kNotesPx), fpx(12))
+                    .arg(theme::css(theme::kTry), px(18), fpx(theme::kBodyPx)));
   // The body's document: headings, code and tables in the theme (the lib's HTML carries
   // structure, the look is ours).
   body_->document()->setDefaultStyleSheet(
@@ -280,33 +282,37 @@ bool LessonView::eventFilter(QObject* watched, QEvent* event) {
 }
 
 void LessonView::fitBody() {
-  // The largest body size (from kBodyPx down to kMinBodyPx, scaled) at which the text fits
-  // the space it has without scrolling; long steps get smaller type instead of being cut off.
-  fitting_ = true;  // setFont() may resize the viewport (scroll bar) and call back
-  const int largest = static_cast<int>(std::lround(theme::kBodyPx * scale_));
-  const int smallest = static_cast<int>(std::lround(theme::kMinBodyPx * scale_));
-  const int width = body_->viewport()->width();
-  const int height = body_->viewport()->height();
-  QTextDocument* doc = body_->document();
-  // The widget's font (QTextEdit hands it to its document on every font change).
-  auto use = [this](int px) {
-    QFont font = body_->font();
-    font.setPixelSize(px);
-    body_->setFont(font);
-  };
-  int size = largest;
-  for (; size >= smallest; size -= 2) {
-    use(size);
-    if (width <= 0 || height <= 0) break;  // not laid out yet: the resize event fits again
-    doc->setTextWidth(width);
-    if (doc->size().height() <= height) break;
+  // The largest type (from 100 % down to kMinBodyPx / kBodyPx) at which everything fits the
+  // view without scrolling or cutting: the body's text in its space, each box at its full
+  // height. Long steps get smaller type instead of being cut off.
+  if (fitting_) return;
+  fitting_ = true;
+  const double smallest = static_cast<double>(theme::kMinBodyPx) / theme::kBodyPx;
+  double fit = 1.0;
+  for (;; fit -= 0.05) {
+    if (fit < smallest) fit = smallest;
+    applyFit(fit);
+    if (fit <= smallest || fits()) break;
   }
-  if (size < smallest) {
-    size = smallest;
-    use(size);
-  }
-  body_px_ = size;
+  fit_ = fit;
   fitting_ = false;
+}
+
+void LessonView::applyFit(double fit) {
+  // The body's size is in the style sheet (a style sheet's font-size beats setFont(), and the
+  // lesson window's own sheet sizes every QTextEdit); QTextEdit hands it to its document.
+  applyStyle(fit);
+  body_px_ = static_cast<int>(std::lround(theme::kBodyPx * scale_ * fit));
+  layout()->activate();
+  body_->document()->setTextWidth(body_->viewport()->width());
+}
+
+bool LessonView::fits() const {
+  if (width() <= 0 || height() <= 0 || body_->viewport()->height() <= 0) return true;  // not laid out yet
+  if (body_->document()->size().height() > body_->viewport()->height()) return false;
+  for (const QLabel* label : {title_, matrix_, exercise_, try_, notes_})
+    if (!label->isHidden() && label->height() < label->heightForWidth(label->width())) return false;
+  return true;
 }
 
 }  // namespace rotlab::ui

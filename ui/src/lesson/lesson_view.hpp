@@ -44,6 +44,8 @@ class LessonView : public QWidget {
   QLabel* notesLabel() const { return notes_; }
   /// The body's font size after fitting the text, in pixels.
   int bodyPixelSize() const { return body_px_; }
+  /// The type size after fitting, as a fraction of the full size (1 when nothing had to shrink).
+  double fitFraction() const { return fit_; }
 
   /// The matrix box's HTML for a studied matrix (entries, det, max |(M^T M - I)_ij|, verdict).
   static QString matrixHtml(const lesson::StudiedMatrix& m);
@@ -53,8 +55,10 @@ class LessonView : public QWidget {
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
-  void applyStyle();
+  void applyStyle(double fit = 1.0);
   void fitBody();
+  void applyFit(double fit);
+  bool fits() const;
 
   Audience audience_;
   double scale_ = 1.0;
@@ -62,6 +66,7 @@ class LessonView : public QWidget {
   bool has_notes_ = false;
   int body_px_ = 0;
   bool fitting_ = false;
+  double fit_ = 1.0;
   QLabel* counter_;
   QLabel* lesson_title_;
   ProgressDots* dots_;

@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   try {
     if (options.keyframes_path) {
       const ui::KeyframeSet set = ui::loadKeyframeFile(QString::fromStdString(*options.keyframes_path));
+      session.keepUnsavedKeyframesBeforeOverride();  // restored keys in no file: a copy, not lost
       if (set.sequence) model.setSequence(*set.sequence);
       if (set.method) model.setMethod(*set.method);
       model.setKeyframes(set.keys);

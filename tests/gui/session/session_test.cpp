@@ -259,6 +259,34 @@ TEST_F(Session, AfterACrashTheAutosaveIsRestoredWithItsUnsavedKeys) {
   EXPECT_EQ(second.model.keyframeFilePath(), "");
 }
 
+TEST_F(Session, UnsavedRestoredKeysReplacedByTheCommandLineAreKeptInACopy) {
+  const std::vector<Rotation> keys = randomRotations(3, 12);
+  {
+    RotationModel model;
+    SessionKeeper keeper(&model, sessionPath());
+    model.setKeyframes(keys);  // in no file
+    ASSERT_TRUE(keeper.saveNow());
+  }
+  RotationModel model;
+  SessionKeeper keeper(&model, sessionPath());
+  keeper.restoreModel();
+  keeper.keepUnsavedKeyframesBeforeOverride();  // what rotlab-gui --keyframes FILE does first
+  const QString folder = QFileInfo(sessionPath()).absolutePath();
+  const QStringList copies = QDir(folder).entryList({QStringLiteral("session.json.unsaved-*")}, QDir::Files);
+  ASSERT_EQ(copies.size(), 1) << entriesOf(folder).join(' ').toStdString();
+  EXPECT_TRUE(keeper.restoreMessage().contains(copies.front())) << keeper.restoreMessage().toStdString();
+  EXPECT_TRUE(sameBits(readSessionFile(QDir(folder).filePath(copies.front())).model.keyframes, keys));
+  // Keys equal to their file need no copy.
+  QFile::remove(QDir(folder).filePath(copies.front()));
+  model.markKeyframesSaved(file(QStringLiteral("k.json")).toStdString());
+  ASSERT_TRUE(keeper.saveNow());
+  RotationModel again;
+  SessionKeeper keeper_again(&again, sessionPath());
+  keeper_again.restoreModel();
+  keeper_again.keepUnsavedKeyframesBeforeOverride();
+  EXPECT_EQ(entriesOf(folder), QStringList{QStringLiteral("session.json")});
+}
+
 TEST_F(Session, AutosaveWritesWhenSomethingChangedAndOnlyThen) {
   App app(sessionPath());
   app.keeper.restoreModel();

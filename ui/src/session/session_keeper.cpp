@@ -112,6 +112,18 @@ QString SessionKeeper::restoreModel() {
   return restore_message_;
 }
 
+void SessionKeeper::keepUnsavedKeyframesBeforeOverride() {
+  if (!restored_ || !model_->keyframesModified()) return;
+  const QString stamp = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss"));
+  const QString copy = path_ + QStringLiteral(".unsaved-") + stamp;
+  try {
+    writeFileAtomically(copy, QByteArray::fromStdString(sessionJson(*restored_)));
+    restore_message_ += tr(" The unsaved keyframes of the last session are kept in %1.").arg(copy);
+  } catch (const std::exception& e) {
+    restore_message_ += tr(" The unsaved keyframes of the last session could not be kept: %1.").arg(QString::fromStdString(e.what()));
+  }
+}
+
 QString SessionKeeper::setAside(const QString& reason) {
   const QString stamp = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss"));
   QString target = path_ + QStringLiteral(".corrupt-") + stamp;

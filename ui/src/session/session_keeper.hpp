@@ -52,6 +52,10 @@ class SessionKeeper : public QObject {
   /// reads the session file and restores the model from it. Never throws and never stops the
   /// start: a bad file is set aside. Returns the message for the status bar ("" for none).
   QString restoreModel();
+  /// Before a command-line argument replaces restored keyframes that were never saved to a
+  /// file: copies the session file to session.json.unsaved-<UTC time> (so nothing is lost) and
+  /// adds where to the start's status message. Does nothing when they are saved.
+  void keepUnsavedKeyframesBeforeOverride();
   /// Phase 2: restores the window's layout from what restoreModel() read, shows its message
   /// on the window's status bar, and watches the window's close (unsaved-keyframes prompt,
   /// Cancel keeps it open; then the final save).

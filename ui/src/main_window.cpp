@@ -29,6 +29,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QResizeEvent>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
@@ -488,9 +489,9 @@ void MainWindow::ensureLessonWidgets() {
 }
 
 void MainWindow::arrangeLessonLayout() {
-  // Left, full height: the lesson text. Right: the panes 2 x 2 (the matrix under study beside
-  // the aircraft), the step's editors in a row under them; the step hides what it does not
-  // need.
+  // Left, full height: the lesson text. Right: the panes in two columns (aircraft, the matrix
+  // under study, axis | gimbal, sphere), the step's editors as tabs under them; the step hides
+  // what it does not need.
   for (QDockWidget* d : pane_docks_) d->setFloating(false);
   for (QDockWidget* d : editor_docks_) d->setFloating(false);
   setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
@@ -504,7 +505,7 @@ void MainWindow::arrangeLessonLayout() {
   splitDockWidget(aircraft, gimbal, Qt::Horizontal);
   splitDockWidget(aircraft, axis, Qt::Vertical);
   splitDockWidget(gimbal, sphere, Qt::Vertical);
-  splitDockWidget(aircraft, matrix_dock_, Qt::Horizontal);
+  splitDockWidget(aircraft, matrix_dock_, Qt::Vertical);  // under the aircraft it mirrors
   // The editors as tabs (side by side they would need more width than the panes have).
   QDockWidget* first = nullptr;
   for (int i : {0, 1, 2, 3, 4, 6, 7}) {
@@ -552,7 +553,12 @@ void MainWindow::startLesson(lesson::Lesson lesson, int step_number, bool full_s
     lesson_scale_ = 0.0;
     applyLessonScale();
     lesson_made_full_screen_ = full_screen && !isFullScreen();
-    if (lesson_made_full_screen_) full_screen_action_->setChecked(true);
+    if (lesson_made_full_screen_) {
+      pre_lesson_geometry_ = geometry();
+      // Without a window manager (a bare X server, a kiosk) full screen alone does not resize.
+      if (screen() != nullptr) setGeometry(screen()->geometry());
+      full_screen_action_->setChecked(true);
+    }
   }
   lesson_->setLesson(std::move(lesson), step_number);  // emits stepChanged -> showLessonStep
   export_lesson_action_->setEnabled(true);
@@ -582,7 +588,10 @@ void MainWindow::leaveLesson() {
   matrix_dock_->hide();
   main_toolbar_->show();
   statusBar()->show();
-  if (lesson_made_full_screen_) full_screen_action_->setChecked(false);
+  if (lesson_made_full_screen_) {
+    full_screen_action_->setChecked(false);
+    setGeometry(pre_lesson_geometry_);
+  }
   lesson_made_full_screen_ = false;
   setWindowTitle(explorer_title_);
   refreshStatus();
@@ -614,18 +623,18 @@ void MainWindow::showLessonStep(int step_number) {
   } else if (!editors.empty()) {
     editor_docks_[static_cast<std::size_t>(editorDockIndex(editors.front()))]->raise();
   }
-  // Panes of a row share its width equally (a narrow pane would crop its scene).
+  // The two pane columns share the width equally (a narrow pane would crop its scene).
   QTimer::singleShot(0, this, [this] {
     if (!lesson_active_) return;
+    auto first_shown = [](std::initializer_list<QDockWidget*> column) -> QDockWidget* {
+      for (QDockWidget* d : column)
+        if (d->isVisible()) return d;
+      return nullptr;
+    };
+    QDockWidget* left = first_shown({pane_docks_[0], matrix_dock_, pane_docks_[2]});
+    QDockWidget* right = first_shown({pane_docks_[1], pane_docks_[3]});
     const int right_w = width() - lesson_dock_->width();
-    for (const std::vector<QDockWidget*>& row : {std::vector<QDockWidget*>{pane_docks_[0], matrix_dock_, pane_docks_[1]},
-                                                 std::vector<QDockWidget*>{pane_docks_[2], pane_docks_[3]}}) {
-      QList<QDockWidget*> shown;
-      for (QDockWidget* d : row)
-        if (d->isVisible()) shown << d;
-      if (shown.size() < 2) continue;
-      resizeDocks(shown, QList<int>(shown.size(), right_w / static_cast<int>(shown.size())), Qt::Horizontal);
-    }
+    if (left != nullptr && right != nullptr) resizeDocks({left, right}, {right_w / 2, right_w / 2}, Qt::Horizontal);
   });
   lesson_view_->setFocus(Qt::OtherFocusReason);  // not the exercise's answer field: keys move on
   const QString lesson_title = QString::fromStdString(lesson_->lesson().title);

@@ -148,6 +148,7 @@ class MainWindow : public QMainWindow {
   bool lesson_made_full_screen_ = false;
   double lesson_scale_ = 0.0;
   QByteArray pre_lesson_state_;
+  QRect pre_lesson_geometry_;
   std::vector<Qt::DockWidgetArea> pre_lesson_corners_;
   QString explorer_title_;
 };

@@ -6,7 +6,8 @@ add_executable(test_gui_session session_test.cpp kill_test.cpp write_failure_gui
 target_link_libraries(test_gui_session PRIVATE rotlab::ui GTest::gtest nlohmann_json::nlohmann_json rotlab_warnings)
 target_compile_definitions(test_gui_session PRIVATE
   ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
-  ROTLAB_GUI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/gui/data")
+  ROTLAB_GUI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/gui/data"
+  ROTLAB_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
 add_dependencies(test_gui_session rotlab-gui)
 
 if(COMMAND rotlab_next_launcher)

@@ -287,6 +287,25 @@ TEST_F(Session, UnsavedRestoredKeysReplacedByTheCommandLineAreKeptInACopy) {
   EXPECT_EQ(entriesOf(folder), QStringList{QStringLiteral("session.json")});
 }
 
+TEST_F(Session, DuringALessonTheExplorersLayoutIsWhatIsSaved) {
+  App app(sessionPath());
+  app.keeper.restoreModel();
+  app.open();
+  ASSERT_TRUE(waitFor([&] { return app.window->isVisible(); }));
+  const QByteArray explorer = app.window->saveState();
+  ASSERT_TRUE(app.keeper.saveNow());
+  const auto error = app.window->openLesson(QStringLiteral(ROTLAB_LESSONS_DIR "/lecture.md"), /*full_screen=*/false);
+  ASSERT_FALSE(error) << error->toStdString();
+  ASSERT_TRUE(app.window->isLessonActive());
+  ASSERT_NE(app.window->saveState(), explorer) << "the lesson has its own layout";
+  app.model.setRotation(Rotation::fromAxisAngle(Vec3(0, 1, 0), 0.25));
+  ASSERT_TRUE(app.keeper.saveNow());
+  const SessionData saved = readSessionFile(sessionPath());
+  EXPECT_EQ(saved.window_state, explorer);
+  EXPECT_TRUE(saved.model.rotation.isApprox(Rotation::fromAxisAngle(Vec3(0, 1, 0), 0.25), 1e-15));
+  app.window->leaveLesson();
+}
+
 TEST_F(Session, AutosaveWritesWhenSomethingChangedAndOnlyThen) {
   App app(sessionPath());
   app.keeper.restoreModel();

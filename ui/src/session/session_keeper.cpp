@@ -100,6 +100,8 @@ QString SessionKeeper::restoreModel() {
     SessionData data = readSessionFile(path_);
     model_->restore(data.model);
     last_written_state_ = stateOnly(data);
+    layout_geometry_ = data.window_geometry;
+    layout_state_ = data.window_state;
     restore_message_ = data.clean_exit
                            ? tr("Restored your last session (%1).").arg(localTime(data.saved_at_utc))
                            : tr("Restored the autosave of %1: rotlab did not close normally last time "
@@ -144,6 +146,10 @@ void SessionKeeper::attach(MainWindow* window) {
   if (restored_) {
     if (!restored_->window_geometry.isEmpty()) window->restoreGeometry(restored_->window_geometry);
     if (!restored_->window_state.isEmpty()) window->restoreState(restored_->window_state);
+  }
+  if (!window->isLessonActive()) {
+    layout_geometry_ = window->saveGeometry();
+    layout_state_ = window->saveState();
   }
   connect(this, &SessionKeeper::statusMessage, window,
           [window](const QString& message) { window->statusBar()->showMessage(message, kStatusTimeoutMs); });
@@ -192,14 +198,14 @@ void SessionKeeper::onTerminationSignal() {
 SessionData SessionKeeper::collect(bool clean_exit) const {
   SessionData d;
   d.model = model_->snapshot();
-  if (window_ != nullptr) {
-    d.window_geometry = window_->saveGeometry();
-    d.window_state = window_->saveState();
-  } else if (restored_) {
-    // No window (yet): keep the layout read at the start rather than forgetting it.
-    d.window_geometry = restored_->window_geometry;
-    d.window_state = restored_->window_state;
+  if (window_ != nullptr && !window_->isLessonActive()) {
+    layout_geometry_ = window_->saveGeometry();
+    layout_state_ = window_->saveState();
   }
+  // During a lesson (its slide layout, full screen) and without a window, the explorer's last
+  // layout is kept rather than forgotten.
+  d.window_geometry = layout_geometry_;
+  d.window_state = layout_state_;
   d.clean_exit = clean_exit;
   d.saved_at_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
   return d;

@@ -97,6 +97,9 @@ class SessionKeeper : public QObject {
   QString path_;
   QTimer timer_;
   std::optional<SessionData> restored_;
+  // The explorer's layout as last seen outside a lesson (mutable: collect() refreshes it).
+  mutable QByteArray layout_geometry_;
+  mutable QByteArray layout_state_;
   std::string last_written_state_;  // the JSON without its time stamp and exit flag
   QString last_error_;
   QString restore_message_;

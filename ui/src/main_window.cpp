@@ -20,6 +20,8 @@
 #include "text_input.hpp"
 #include "vtk_opengl_widget.hpp"
 
+#include <vtkGenericOpenGLRenderWindow.h>
+
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -489,23 +491,15 @@ void MainWindow::ensureLessonWidgets() {
 }
 
 void MainWindow::arrangeLessonLayout() {
-  // Left, full height: the lesson text. Right: the panes in two columns (aircraft, the matrix
-  // under study, axis | gimbal, sphere), the step's editors as tabs under them; the step hides
-  // what it does not need.
+  // Left, full height: the lesson text. Right: the step's panes (arrangeLessonPanes()), the
+  // step's editors as tabs under them.
   for (QDockWidget* d : pane_docks_) d->setFloating(false);
   for (QDockWidget* d : editor_docks_) d->setFloating(false);
   setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   addDockWidget(Qt::LeftDockWidgetArea, lesson_dock_);
-  QDockWidget* aircraft = pane_docks_[0];
-  QDockWidget* gimbal = pane_docks_[1];
-  QDockWidget* axis = pane_docks_[2];
-  QDockWidget* sphere = pane_docks_[3];
-  addDockWidget(Qt::RightDockWidgetArea, aircraft);
-  splitDockWidget(aircraft, gimbal, Qt::Horizontal);
-  splitDockWidget(aircraft, axis, Qt::Vertical);
-  splitDockWidget(gimbal, sphere, Qt::Vertical);
-  splitDockWidget(aircraft, matrix_dock_, Qt::Vertical);  // under the aircraft it mirrors
+  for (QDockWidget* d : pane_docks_) addDockWidget(Qt::RightDockWidgetArea, d);  // placed per step
+  addDockWidget(Qt::RightDockWidgetArea, matrix_dock_);
   // The editors as tabs (side by side they would need more width than the panes have).
   QDockWidget* first = nullptr;
   for (int i : {0, 1, 2, 3, 4, 6, 7}) {
@@ -520,6 +514,61 @@ void MainWindow::arrangeLessonLayout() {
   editor_docks_[5]->hide();  // presets: not part of a lesson
   lesson_dock_->show();
   resizeLessonColumn();
+}
+
+void MainWindow::arrangeLessonPanes() {
+  // The step's panes (the matrix under study first) in the grid the export uses
+  // (lessonPaneCells): 1 fills the area, 2 stacked, 3 one on top and two below, 4 as 2 x 2,
+  // 5 as 3 + 2.
+  std::vector<QDockWidget*> shown;
+  if (lesson_->step().matrix) shown.push_back(matrix_dock_);
+  for (PaneKind kind : lesson_->visiblePanes())
+    for (std::size_t i = 0; i < panes_.size(); ++i)
+      if (panes_[i]->kind() == kind) shown.push_back(pane_docks_[i]);
+  for (QDockWidget* d : pane_docks_)
+    if (std::find(shown.begin(), shown.end(), d) == shown.end()) d->hide();
+  if (std::find(shown.begin(), shown.end(), matrix_dock_) == shown.end()) matrix_dock_->hide();
+  if (shown.empty()) return;
+  const std::size_t n = shown.size();
+  addDockWidget(Qt::RightDockWidgetArea, shown[0]);
+  std::vector<QDockWidget*> top{shown[0]}, bottom;
+  if (n == 2) {
+    splitDockWidget(shown[0], shown[1], Qt::Vertical);
+    bottom = {shown[1]};
+  } else if (n == 3) {
+    splitDockWidget(shown[0], shown[1], Qt::Vertical);
+    splitDockWidget(shown[1], shown[2], Qt::Horizontal);
+    bottom = {shown[1], shown[2]};
+  } else if (n >= 4) {
+    const std::size_t cols = n == 4 ? 2 : 3;
+    for (std::size_t c = 1; c < cols && c < n; ++c) {
+      splitDockWidget(top.back(), shown[c], Qt::Horizontal);
+      top.push_back(shown[c]);
+    }
+    for (std::size_t c = 0; cols + c < n; ++c) {
+      splitDockWidget(top[c], shown[cols + c], Qt::Vertical);
+      bottom.push_back(shown[cols + c]);
+    }
+  }
+  for (QDockWidget* d : shown) d->show();
+  // Equal cells once the docks have their geometry (a narrow pane would crop its scene), and
+  // the editors under the panes at most a third of the height.
+  QTimer::singleShot(0, this, [this, top, bottom] {
+    if (!lesson_active_) return;
+    const int right_w = width() - lesson_dock_->width();
+    for (const std::vector<QDockWidget*>& row : {top, bottom}) {
+      if (row.size() < 2) continue;
+      const QList<QDockWidget*> docks(row.begin(), row.end());
+      resizeDocks(docks, QList<int>(docks.size(), right_w / static_cast<int>(docks.size())), Qt::Horizontal);
+    }
+    if (!bottom.empty()) resizeDocks({top.front(), bottom.front()}, {height() / 3, height() / 3}, Qt::Vertical);
+    for (QDockWidget* e : editor_docks_) {
+      if (e->isVisible()) {
+        resizeDocks({e}, {height() * 3 / 10}, Qt::Vertical);
+        break;
+      }
+    }
+  });
 }
 
 void MainWindow::resizeLessonColumn() {
@@ -549,6 +598,7 @@ void MainWindow::startLesson(lesson::Lesson lesson, int step_number, bool full_s
     play_action_->setShortcut(QKeySequence());
     rewind_action_->setShortcut(QKeySequence());
     qApp->installEventFilter(lesson_keys_);
+    setPaneTextZoom(true);
     arrangeLessonLayout();
     lesson_scale_ = 0.0;
     applyLessonScale();
@@ -577,6 +627,7 @@ void MainWindow::leaveLesson() {
   if (!lesson_active_) return;
   lesson_active_ = false;
   qApp->removeEventFilter(lesson_keys_);
+  setPaneTextZoom(false);
   play_action_->setShortcut(QKeySequence(Qt::Key_Space));
   rewind_action_->setShortcut(QKeySequence(Qt::Key_Home));
   setStyleSheet(QString());
@@ -604,15 +655,12 @@ void MainWindow::showLessonStep(int step_number) {
   if (!lesson_active_) return;
   const lesson::Step& step = lesson_->step();
   lesson_view_->showStep(lesson_->lesson(), step_number);
-  const std::vector<PaneKind> shown = lesson_->visiblePanes();
-  for (std::size_t i = 0; i < panes_.size(); ++i)
-    pane_docks_[i]->setVisible(std::find(shown.begin(), shown.end(), panes_[i]->kind()) != shown.end());
   if (step.matrix) {
     matrix_scene_->setMatrix(step.matrix->matrix);
     matrix_scene_->update(model_->viewState());
     matrix_pane_->view()->update();
   }
-  matrix_dock_->setVisible(step.matrix.has_value());
+  arrangeLessonPanes();
   std::vector<bool> editor_shown(editor_docks_.size(), false);
   for (lesson::Editor e : lesson_->visibleEditors()) editor_shown[static_cast<std::size_t>(editorDockIndex(e))] = true;
   for (std::size_t i = 0; i < editor_docks_.size(); ++i) editor_docks_[i]->setVisible(editor_shown[i]);
@@ -623,25 +671,25 @@ void MainWindow::showLessonStep(int step_number) {
   } else if (!editors.empty()) {
     editor_docks_[static_cast<std::size_t>(editorDockIndex(editors.front()))]->raise();
   }
-  // The two pane columns share the width equally (a narrow pane would crop its scene).
-  QTimer::singleShot(0, this, [this] {
-    if (!lesson_active_) return;
-    auto first_shown = [](std::initializer_list<QDockWidget*> column) -> QDockWidget* {
-      for (QDockWidget* d : column)
-        if (d->isVisible()) return d;
-      return nullptr;
-    };
-    QDockWidget* left = first_shown({pane_docks_[0], matrix_dock_, pane_docks_[2]});
-    QDockWidget* right = first_shown({pane_docks_[1], pane_docks_[3]});
-    const int right_w = width() - lesson_dock_->width();
-    if (left != nullptr && right != nullptr) resizeDocks({left, right}, {right_w / 2, right_w / 2}, Qt::Horizontal);
-  });
   lesson_view_->setFocus(Qt::OtherFocusReason);  // not the exercise's answer field: keys move on
   const QString lesson_title = QString::fromStdString(lesson_->lesson().title);
   setWindowTitle(tr("rotlab \u2014 %1 \u2014 step %2 / %3")
                      .arg(lesson_title.isEmpty() ? tr("lesson") : lesson_title)
                      .arg(step_number)
                      .arg(lesson_->stepCount()));
+}
+
+void MainWindow::setPaneTextZoom(bool lecture) {
+  // The scenes size their texts by the pane's logical height (pixels * 72 / DPI), from 60 % of
+  // the base size in small panes to 130 % in tall ones. For the hall the window's DPI is raised
+  // so that even a small pane's captions reach the 130 % (lesson_theme::kPaneTextDpi), and
+  // tall panes grow from there.
+  std::vector<PaneWidget*> all = panes_;
+  if (matrix_pane_ != nullptr) all.push_back(matrix_pane_);
+  for (PaneWidget* pane : all) {
+    pane->view()->renderWindow()->SetDPI(lecture ? lesson_theme::kPaneTextDpi : 72);
+    pane->view()->update();
+  }
 }
 
 void MainWindow::applyLessonScale() {

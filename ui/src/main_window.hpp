@@ -104,8 +104,10 @@ class MainWindow : public QMainWindow {
   void ensureLessonWidgets();
   void arrangeLessonLayout();
   void resizeLessonColumn();
+  void arrangeLessonPanes();
   void showLessonStep(int step_number);
   void applyLessonScale();
+  void setPaneTextZoom(bool lecture);
   void openLessonWithDialog();
   void startShippedLesson();
   void exportLessonWithDialog();

@@ -31,6 +31,10 @@ inline constexpr int kEditorPx = 20;
 /// screen height: still legible from the back of a hall, but a step that needs it is too long).
 inline constexpr int kMinBodyPx = 21;
 
+/// The panes' render-window DPI in lesson mode: 72 * 1.3 / 0.6, so that a scene's smallest
+/// text factor (60 % of its size) comes out at 130 % of the explorer's size in pixels.
+inline constexpr int kPaneTextDpi = 156;
+
 /// The main window's style in lesson mode: dark docks and editors with larger type, thick
 /// slider handles, dock titles in the accent colour. Applied to the window, undone on leave.
 QString windowStyleSheet(double scale);

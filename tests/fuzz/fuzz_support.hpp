@@ -56,7 +56,8 @@ inline bool printsUnknownNumber(std::string_view text) {
 /// For texts made from an input: a NaN or infinity, or an unknown number, that the input did
 /// not itself contain (a student's answer "nan" is quoted back in its message, rightly).
 inline bool printsBadNumber(std::string_view output, std::string_view input) {
-  if (printsUnknownNumber(output) && !printsUnknownNumber(input)) return true;
+  // Any '?' in the input may be quoted back after a separator (a student named "?x").
+  if (printsUnknownNumber(output) && input.find('?') == std::string_view::npos) return true;
   return printsNonFinite(output) && !printsNonFinite(input);
 }
 

@@ -70,7 +70,9 @@ std::string_view trim(std::string_view text) {
 InputRotation readAxisAngleOption(std::string_view value, bool radians) {
   return namingOption("--axis-angle", [&] {
     const auto v = parseNumberList(value, 4, "axis-angle needs 4 numbers X,Y,Z,ANGLE");
-    const double angle_rad = radians ? v[3] : degToRad(v[3]);
+    // Degrees are reduced exactly before they become radians, as in the text form: 1e12 deg
+    // is exactly -80 deg, not 4e-7 off it.
+    const double angle_rad = radians ? v[3] : degToRad(wrapTo180(v[3]));
     InputRotation in{Rotation::fromAxisAngle(Vec3(v[0], v[1], v[2]), angle_rad), {}, {}, {}};
     in.echo = "axis-angle " + joinNumbers(v.data(), 3) + " " + formatNumberExact(v[3]) + unitSuffix(radians);
     return in;
@@ -104,7 +106,7 @@ InputRotation readEulerOption(std::string_view value, bool radians) {
     const std::string_view rest = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
     const auto v = parseNumberList(rest, 3, "euler needs a sequence and 3 angles SEQ,A,B,C");
     EulerAnglesRad angles_rad{};
-    for (std::size_t i = 0; i < 3; ++i) angles_rad[i] = radians ? v[i] : degToRad(v[i]);
+    for (std::size_t i = 0; i < 3; ++i) angles_rad[i] = radians ? v[i] : degToRad(wrapTo180(v[i]));
     return InputRotation{Rotation::fromEuler(sequence, angles_rad),
                          "euler " + sequence.name() + " " + joinNumbers(v.data(), 3) + unitSuffix(radians),
                          {},

@@ -166,6 +166,26 @@ TEST(ConvertInputs, EveryInputFormGivesTheSameRotation) {
   }
 }
 
+TEST(ConvertInputs, HugeDegreeAnglesAreReducedExactly) {
+  // 10^n = 280 (mod 360) for n >= 3 (10^3 = 1000 = 2*360 + 280, and 280*10 = 2800 = 7*360 + 280),
+  // so 1e20 deg is exactly -80 deg. Converting 1e20 deg to radians first would give any angle.
+  const M3 expected_y = basic('y', degToRadL(-80));
+  const M3 expected_zxz = mul(mul(basic('z', degToRadL(-80)), basic('x', degToRadL(-80))), basic('z', degToRadL(-80)));
+  const std::vector<std::pair<std::vector<std::string>, M3>> cases = {
+      {{"--axis-angle", "0,1,0,1e20"}, expected_y},
+      {{"--text", "axis-angle 0,1,0 1e20"}, expected_y},
+      {{"--euler", "ZXZ,1e20,1e20,1e20"}, expected_zxz},
+      {{"--text", "euler ZXZ 1e20,1e20,1e20"}, expected_zxz},
+  };
+  for (const auto& [input, expected] : cases) {
+    SCOPED_TRACE(input[0] + " " + input[1]);
+    std::vector<std::string> args = {"convert", input[0], input[1], "--to", "matrix", "--json"};
+    const Outcome run = runRotlab(args);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_LT(maxAbsDiff(jsonMatrix(parseJson(run.out).at("matrix")), expected), 1e-15L);
+  }
+}
+
 TEST(ConvertGimbalLock, LockedSequenceReportsTheFreeCombination) {
   // Intrinsic ZYX with pitch 90: yaw and roll turn about the same axis; only yaw - roll is fixed.
   const Outcome run = runRotlab({"convert", "--euler", "ZYX,30,90,10", "--to", "euler:ZYX,ZXZ", "--json"});

@@ -31,6 +31,6 @@ macro(rotlab_lesson_test name filter timeout_s)
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
 endmacro()
-rotlab_lesson_test(gui_lesson_window "LessonWindowTest.*:-LessonWindowTest.EveryStepOfTheShippedLectureRenders" 120)
+rotlab_lesson_test(gui_lesson_window "LessonWindowTest.*:LessonViewTest.*:-LessonWindowTest.EveryStepOfTheShippedLectureRenders" 180)
 rotlab_lesson_test(gui_lesson_render "LessonWindowTest.EveryStepOfTheShippedLectureRenders" 180)
 rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*" 300)

@@ -348,6 +348,30 @@ TEST_F(LessonWindowTest, SpeakerNotesOnlyWhenAskedFor) {
   EXPECT_FALSE(window_->lessonView()->notesLabel()->isVisible());
 }
 
+// Speaker notes and key hints belong to the presenter's screen: an exporting view never shows
+// them, whatever it is asked.
+TEST(LessonViewTest, AnExportNeverShowsNotesOrKeyHints) {
+  const lesson::Lesson lesson = lesson::loadLesson(smallLesson());
+  ASSERT_FALSE(lesson.steps.front().notes.empty());
+  for (const auto audience : {LessonView::Audience::Presenter, LessonView::Audience::Export}) {
+    LessonView view(audience);
+    view.setAttribute(Qt::WA_DontShowOnScreen, true);
+    view.resize(760, 1080);
+    view.showStep(lesson, 1);
+    view.setNotesVisible(true);
+    view.show();
+    QCoreApplication::processEvents();
+    const bool presenter = audience == LessonView::Audience::Presenter;
+    EXPECT_EQ(view.notesLabel()->isVisible(), presenter);
+    const QLabel* hint = view.findChild<QLabel*>(QStringLiteral("lessonKeys"));
+    ASSERT_NE(hint, nullptr);
+    EXPECT_EQ(hint->isVisible(), presenter);
+    // The counter, title and try box are there for both.
+    EXPECT_EQ(view.counterLabel()->text(), QStringLiteral("Step 1 / %1").arg(lesson.steps.size()));
+    EXPECT_TRUE(view.tryLabel()->isVisible());
+  }
+}
+
 // Every step of the shipped lecture renders: real content, different from its neighbour; the
 // aircraft pane changes where the rotation does; the text fits without scrolling.
 TEST_F(LessonWindowTest, EveryStepOfTheShippedLectureRenders) {

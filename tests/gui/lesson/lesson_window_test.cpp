@@ -6,6 +6,7 @@
 
 #include "euler_editor.hpp"
 #include "exercise_panel.hpp"
+#include "exporter.hpp"
 #include "keyframe_panel.hpp"
 #include "lesson/lesson_controller.hpp"
 #include "lesson/lesson_view.hpp"
@@ -24,6 +25,7 @@
 #include <QLineEdit>
 #include <QScrollBar>
 #include <QSlider>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
 #include <QToolBar>
@@ -346,6 +348,43 @@ TEST_F(LessonWindowTest, SpeakerNotesOnlyWhenAskedFor) {
   EXPECT_TRUE(window_->lessonView()->notesLabel()->text().contains(QString::fromStdString(step(1).notes)));
   press(Qt::Key_N);
   EXPECT_FALSE(window_->lessonView()->notesLabel()->isVisible());
+}
+
+// File > Export works in a lesson as everywhere: the whole window, lesson text included, as a
+// PNG of the window's size (the Export dialog runs exactly this Exporter request).
+TEST_F(LessonWindowTest, ExportingTheWindowInALessonShowsTheStep) {
+  start(smallLesson(), 3);
+  for (PaneWidget* p : window_->panes()) {
+    if (p->isVisible()) {
+      ASSERT_TRUE(waitForFrame(p->view()));
+    }
+  }
+  QTemporaryDir dir;
+  ExportRequest request;
+  request.whole_window = true;
+  request.format = ExportFormat::Png;
+  request.render.scale = 1;
+  request.path = dir.filePath(QStringLiteral("step.png"));
+  std::vector<PaneWidget*> panes = window_->panes();
+  const QStringList written = Exporter(&model_, panes, window_.get()).run(request);
+  ASSERT_EQ(written.size(), 1);
+  const QImage image(request.path);
+  ASSERT_EQ(image.size(), window_->size());
+  // The lesson's text column: the theme's near-black background with light text on it.
+  const QRect column = window_->lessonView()->geometry().translated(window_->lessonView()->mapTo(window_.get(), QPoint(0, 0)) -
+                                                                   window_->lessonView()->pos());
+  const QImage text = image.copy(column);
+  long long dark = 0, light = 0;
+  for (int y = 0; y < text.height(); ++y)
+    for (int x = 0; x < text.width(); ++x) {
+      const int v = qGray(text.pixel(x, y));
+      dark += v < 40;
+      light += v > 200;
+    }
+  const double n = static_cast<double>(text.width()) * text.height();
+  EXPECT_GT(dark / n, 0.6);
+  EXPECT_GT(light / n, 0.005);
+  keep(image, QStringLiteral("lesson_window_export"));
 }
 
 // Speaker notes and key hints belong to the presenter's screen: an exporting view never shows

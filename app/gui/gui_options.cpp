@@ -1,7 +1,10 @@
 #include "gui_options.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <set>
 
 namespace rotlab::gui {
@@ -38,7 +41,7 @@ void parseSize(const std::string& text, GuiOptions& o) {
 }  // namespace
 
 std::string guiUsage() {
-  return "usage: rotlab-gui [--rotation TEXT] [--sequence SEQ] [--keyframes FILE] [--fresh]\n"
+  return "usage: rotlab-gui [--rotation TEXT] [--sequence SEQ] [--keyframes FILE] [--fresh] [FILE]\n"
          "       rotlab-gui --render --out FILE.png [--pane aircraft|gimbal|axis|sphere|all]\n"
          "                  [--rotation TEXT] [--keyframes FILE] [--sequence SEQ] [--size WxH]\n"
          "                  [--scale 1|2|4] [--method slerp|nlerp|euler-lerp|matrix-lerp|squad|all]\n"
@@ -48,7 +51,8 @@ std::string guiUsage() {
          "\n"
          "Without --render: opens the explorer window. It restores the last session (rotation,\n"
          "keyframes, sequence, method, layout; autosaved every few seconds) unless --fresh is given\n"
-         "or ROTLAB_NO_RESTORE=1; the arguments override what is restored.\n"
+         "or ROTLAB_NO_RESTORE=1; the arguments override what is restored. A FILE ending in .md\n"
+         "is a lesson (as --lesson FILE), one ending in .json a keyframe set (as --keyframes FILE).\n"
          "--render draws one pane (or all four in a grid) into a PNG without showing a window.\n"
          "It still needs an X display: on a headless machine run it under `xvfb-run -a`.\n"
          "  --rotation TEXT   the rotation in the library's text form, e.g. \"axis-angle 1,1,1 80\",\n"
@@ -80,6 +84,7 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   static const std::set<std::string> kWindowOnly = {"--fresh"};
   std::vector<std::string> render_only_seen;
   std::vector<std::string> window_only_seen;
+  std::string positional_file;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -130,11 +135,27 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
     } else if (a == "--threshold") {
       o.threshold = parseDouble(value(), "--threshold");
       if (o.threshold < 0.0 || o.threshold > 1.0) throw UsageError("--threshold must be a fraction in [0, 1]");
+    } else if (!a.empty() && a.front() != '-') {
+      // A file given as such (the desktop entry's %f, "Open with"): a lesson or a keyframe set,
+      // told apart by the extension.
+      if (!positional_file.empty())
+        throw UsageError("one file at a time: got '" + positional_file + "' and '" + a + "'");
+      positional_file = a;
     } else {
       throw UsageError("unknown argument '" + a + "' (see rotlab-gui --help)");
     }
   }
   if (o.help || o.version) return o;
+  if (!positional_file.empty()) {
+    std::string extension = std::filesystem::path(positional_file).extension().string();
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    std::optional<std::string>& slot = extension == ".md" ? o.lesson_path : o.keyframes_path;
+    if (extension != ".md" && extension != ".json")
+      throw UsageError("'" + positional_file + "': rotlab-gui opens a lesson (.md) or a keyframe set (.json)");
+    if (slot) throw UsageError("'" + positional_file + "' and " + (extension == ".md" ? "--lesson" : "--keyframes") +
+                               " both name a file to open");
+    slot = positional_file;
+  }
   if (o.export_lesson_path) {
     if (o.render || o.lesson_path) throw UsageError("--export-lesson cannot be combined with --render or --lesson");
     for (const std::string& flag : render_only_seen)

@@ -39,6 +39,12 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
       {{"--render", "--rotation", "identity", "--method", "cubic", "--out", "x.png"}, "cubic"},
       {{"--render", "--rotation", "identity", "--out", "/nonexistent/dir/x.png"}, "/nonexistent/dir"},
       {{"--pane", "axis"}, "--render"},
+      // A file given as such is a lesson (.md) or a keyframe set (.json), one at a time.
+      {{"notes.txt"}, ".md"},
+      {{"a.json", "b.json"}, "one file at a time"},
+      {{QStringLiteral(ROTLAB_GUI_TEST_DATA "/../lesson/data/malformed.md")}, "colour"},  // parsed as a lesson
+      {{"/nonexistent/keys.json"}, "keys.json"},                                          // read as keyframes
+      {{"x.json", "--keyframes", "y.json"}, "--keyframes"},
   };
   for (const auto& c : cases) {
     const GuiRun r = runGui(c.args);

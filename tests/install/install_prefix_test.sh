@@ -119,7 +119,7 @@ if [ "$with_gui" = ON ]; then
     else
       fail "desktop-file-validate: $out"
     fi
-    grep -qx 'Exec=rotlab-gui %F' "$desktop" || fail "rotlab.desktop: no line 'Exec=rotlab-gui %F'"
+    grep -qx 'Exec=rotlab-gui %f' "$desktop" || fail "rotlab.desktop: no line 'Exec=rotlab-gui %f'"
     grep -qx 'Icon=rotlab' "$desktop" || fail "rotlab.desktop: no line 'Icon=rotlab'"
     grep -qx 'Categories=Education;Science;Math;' "$desktop" || fail "rotlab.desktop: Categories"
   else

@@ -602,6 +602,15 @@ TEST(ExerciseDiagnoses, HugeVectorAnswersGetFiniteLengths) {
   EXPECT_NE(v.error_text.find("direction off by"), std::string::npos) << v.error_text;
 }
 
+TEST(ExerciseDiagnoses, HugeMatrixAnswersAreNamedNotQuestionMarks) {
+  // Found by fuzzing: entries near 1e81 overflowed RᵀR − I, and the text said "norm ?".
+  const Exercise e = generate(Kind::Compose, 1);
+  const Verdict v = check(e, "420, 3e81, 8, 0, 20, 8e31, 8, 420, 4");
+  EXPECT_FALSE(v.correct);
+  EXPECT_EQ(v.error_text.find('?'), std::string::npos) << v.error_text;
+  EXPECT_NE(v.error_text.find("3e+81"), std::string::npos) << v.error_text;
+}
+
 TEST(ExerciseChecker, UnreadableAnswersAreErrorsNamingTheProblem) {
   const Exercise e = lectureEulerExercise();
   for (const char* bad : {"", "   ", "70, 63", "70, 63, x", "abc", "70 63 -19 5", "quat 1,0,0,0", "euler ZQZ 1,2,3", "nan, 1, 2",

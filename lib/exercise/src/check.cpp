@@ -393,6 +393,16 @@ Verdict checkAngles(const Exercise& e, const Key& key, const ParsedAnswer& a) {
 // ---------------------------------------------------------------------------------------------
 // Matrices (kinds 2 and 4): entry by entry.
 
+/// Why a matrix is not a rotation: "RᵀR − I has norm 0.21, det 1.1", or, for entries so large
+/// that those overflow (1e81 squared twice), its largest entry instead of "?".
+std::string notRotationFacts(const Mat3& m) {
+  const double error = orthogonalityError(m), det = determinant(m);
+  if (std::isfinite(error) && std::isfinite(det)) return "RᵀR − I has norm " + num(error, 3) + ", det " + num(det, 3);
+  double largest = 0.0;
+  for (const double v : matrixRows(m)) largest = std::max(largest, std::abs(v));
+  return "an entry is " + formatNumberExact(largest) + ", while a rotation's entries are at most 1";
+}
+
 /// How far a student's matrix is from the key: the rotation angle between them when the
 /// answer is (nearly) a rotation, else the largest entry difference.
 void describeMatrixError(Verdict& v, const std::vector<double>& answer, const std::vector<double>& key) {
@@ -403,8 +413,7 @@ void describeMatrixError(Verdict& v, const std::vector<double>& answer, const st
     v.error_text = "off by " + degText(*v.error) + " (your matrix is a rotation, the angle between it and the key)";
   } else {
     v.error = componentError(answer, key);
-    v.error_text = "largest entry difference " + num(*v.error, 4) + "; your matrix is not a rotation (RᵀR − I has norm " +
-                   num(orthogonalityError(m), 3) + ", det " + num(determinant(m), 3) + ")";
+    v.error_text = "largest entry difference " + num(*v.error, 4) + "; your matrix is not a rotation (" + notRotationFacts(m) + ")";
   }
 }
 
@@ -717,7 +726,7 @@ StudentRotation readRotation(const ParsedAnswer& a) {
     s.matrix_rows = x;
     const Mat3 m = matrixFromRows({x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]});
     if (isRotation(m, 0.01)) s.rotation = Rotation::fromMatrixOrthonormalized(m);
-    else s.problem = "your matrix is not a rotation (RᵀR − I has norm " + num(orthogonalityError(m), 3) + ", det " + num(determinant(m), 3) + ")";
+    else s.problem = "your matrix is not a rotation (" + notRotationFacts(m) + ")";
   } else if (kw == "axis-angle") {
     requireCount(a, 4, "four numbers X, Y, Z, ANGLE after 'axis-angle'");
     const Vec3 axis(x[0], x[1], x[2]);

@@ -65,12 +65,13 @@ if(TARGET rotlab::lesson)
   target_compile_definitions(fuzz_lesson PRIVATE ROTLAB_FUZZ_LESSON_SOURCE="${PROJECT_SOURCE_DIR}/lessons/fuzz.md")
 endif()
 
-# Keyframe files: only ui/src/keyframe_file.cpp, on Qt6::Core (QFile, QSaveFile) and
+# Keyframe files: only ui/src/keyframe_file.cpp (+ its atomic writer), on Qt6::Core (QFile) and
 # nlohmann_json; no widgets, no VTK, so it builds with the GUI off too.
 find_package(Qt6 QUIET COMPONENTS Core)
 find_package(nlohmann_json REQUIRED)
 if(Qt6Core_FOUND)
   rotlab_fuzz_target(keyframe_file SOURCES fuzz_keyframe_file.cpp ${PROJECT_SOURCE_DIR}/ui/src/keyframe_file.cpp
+                     ${PROJECT_SOURCE_DIR}/ui/src/session/atomic_file.cpp
                      LIBS rotlab::core Qt6::Core nlohmann_json::nlohmann_json)
   target_include_directories(fuzz_keyframe_file PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
 else()

@@ -1,7 +1,8 @@
 #include "keyframe_file.hpp"
 
+#include "session/atomic_file.hpp"
+
 #include <QFile>
-#include <QSaveFile>
 
 #include <nlohmann/json.hpp>
 
@@ -129,12 +130,9 @@ KeyframeSet loadKeyframeFile(const QString& path) {
 }
 
 void saveKeyframeFile(const QString& path, const KeyframeSet& set) {
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly))
-    throw std::runtime_error("cannot write '" + path.toStdString() + "': " + file.errorString().toStdString());
+  // Not QSaveFile: Qt 6.4's commits a short write as a success (see session/atomic_file.hpp).
   const std::string text = keyframeJson(set);
-  if (file.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) || !file.commit())
-    throw std::runtime_error("cannot write '" + path.toStdString() + "': " + file.errorString().toStdString());
+  writeFileAtomically(path, QByteArray(text.data(), static_cast<qsizetype>(text.size())));
 }
 
 }  // namespace rotlab::ui

@@ -12,7 +12,7 @@
 //   }
 //
 // Reading never modifies the file; writing goes to a temporary file that is renamed over the
-// target (QSaveFile), so a failed write leaves the old file whole.
+// target (writeFileAtomically), so a failed write leaves the old file whole.
 
 #include "scenes/view_state.hpp"
 

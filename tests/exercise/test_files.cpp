@@ -348,3 +348,27 @@ TEST(AtomicWrite, SeveralFilesAllOrNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ReadTextFile, WholeFilesPipesAndTheSizeLimit) {
+  const fs::path dir = tempDir("read-limit");
+  writeFileAtomically(dir / "exact.txt", std::string(1000, 'a'));
+  EXPECT_EQ(readTextFile(dir / "exact.txt", 1000).size(), 1000u) << "a file of exactly the limit is read";
+  try {
+    readTextFile(dir / "exact.txt", 999);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("exact.txt"), std::string::npos) << e.what();
+  }
+  // /dev/zero never ends: refused at the limit (here 1 MiB) with a message, not read forever.
+  try {
+    readTextFile("/dev/zero", std::size_t{1} << 20);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("larger than 1 MiB"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(readTextFile("/dev/null"), "") << "an empty device reads as empty";
+}
+
+}  // namespace

@@ -281,6 +281,14 @@ TEST(LessonErrors, UnreadableFile) {
   } catch (const InputError& e) {
     EXPECT_HAS(std::string(e.what()), "is a folder");
   }
+  // A device that never ends is refused at the size limit instead of filling the memory.
+  try {
+    loadLesson("/dev/zero");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_HAS(std::string(e.what()), "/dev/zero");
+    EXPECT_HAS(std::string(e.what()), "larger than 64 MiB");
+  }
 }
 
 TEST(LessonNames, PanesAndEditorsRoundTrip) {

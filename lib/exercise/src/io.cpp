@@ -403,15 +403,23 @@ ExerciseFile parseExerciseFile(std::string_view text, const std::string& source)
   return file;
 }
 
-std::string readTextFile(const std::filesystem::path& path) {
+std::string readTextFile(const std::filesystem::path& path, std::size_t max_bytes) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError("'" + path.string() + "' is a folder, expected a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot read '" + path.string() + "': no such file or not readable");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read in chunks up to the limit: a device such as /dev/zero (or a runaway pipe) ends with a
+  // message instead of filling the memory. Pipes stay readable (`rotlab grade <(...)`).
+  std::string content;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    content.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (content.size() > max_bytes)
+      throw InputError("'" + path.string() + "' is larger than " + std::to_string(max_bytes >> 20) +
+                       " MiB: not a text file rotlab reads");
+  }
   if (in.bad()) throw InputError("error while reading '" + path.string() + "'");
-  return ss.str();
+  return content;
 }
 
 ExerciseFile loadExerciseFile(const std::filesystem::path& path) {

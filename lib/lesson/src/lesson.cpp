@@ -442,12 +442,7 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
 Lesson loadLesson(const fs::path& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(path.string() + " is a folder; expected a lesson file (.md)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read the lesson file " + path.string() + " (does it exist?)");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw InputError("cannot read the lesson file " + path.string());
-  return parseLesson(content.str(), path);
+  return parseLesson(exercise::readTextFile(path), path);
 }
 
 std::string mathToHtml(std::string_view tex, bool display) { return detail::texToHtml(tex, display); }

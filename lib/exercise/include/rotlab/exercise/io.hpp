@@ -35,6 +35,7 @@
 #include <rotlab/exercise/exercise.hpp>
 #include <rotlab/exercise/grade.hpp>
 
+#include <cstddef>
 #include <filesystem>
 #include <utility>
 #include <string>
@@ -74,8 +75,11 @@ std::string reportJson(const ClassReport& report, const ExerciseFile& file);
 std::string reportCsv(const ClassReport& report, const ExerciseFile& file);
 std::string reportHtml(const ClassReport& report, const ExerciseFile& file);
 
-/// Reads a whole text file; throws InputError naming the path when it cannot.
-std::string readTextFile(const std::filesystem::path& path);
+/// The largest file readTextFile() reads by default (exercise files, answer CSVs, lessons).
+inline constexpr std::size_t kMaxTextFileBytes = std::size_t{64} << 20;
+/// Reads a whole text file (also a pipe); throws InputError naming the path when it cannot or
+/// when it holds more than max_bytes (e.g. /dev/zero).
+std::string readTextFile(const std::filesystem::path& path, std::size_t max_bytes = kMaxTextFileBytes);
 /// Writes `content` to a temporary file in the same folder and renames it over `path`, so the
 /// file is complete or untouched. Throws InputError on failure (the temporary is removed).
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);

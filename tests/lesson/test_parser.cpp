@@ -268,6 +268,20 @@ TEST(LessonErrors, NotUtf8) {
   EXPECT_HAS(errorOf("---\ntitle: ok\n---\noverlong \xc0\xaf\n"), "line 4: not UTF-8");
 }
 
+TEST(LessonFormat, ByteOrderMarkIsNotText) {
+  // Windows Notepad starts UTF-8 files with EF BB BF.
+  const Lesson l = parseLesson("\xEF\xBB\xBF# Title\n\n---\ntitle: one\n---\nText.\n", "t.md");
+  EXPECT_EQ(l.title, "Title");
+  ASSERT_EQ(l.steps.size(), 1u);
+  EXPECT_EQ(l.steps[0].title, "one");
+}
+
+TEST(LessonErrors, DashRuleInTheTextSaysItOpensAHeader) {
+  // A Markdown rule `---` inside a step's text opens a new header: the message says so.
+  EXPECT_HAS(errorOf("---\ntitle: a\n---\nabove\n\n---\n\nbelow\n"), "a step's text cannot contain one");
+  EXPECT_HAS(errorOf("---\ntitle: a\n---\nabove\n---\nbelow the rule\n---\nmore\n"), "a step's text cannot contain one");
+}
+
 TEST(LessonErrors, UnreadableFile) {
   try {
     loadLesson("/nonexistent/dir/lesson.md");

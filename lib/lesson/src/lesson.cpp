@@ -335,6 +335,9 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
   ctx.source = source.empty() ? std::string("lesson") : source.string();
   ctx.base_dir = source.empty() ? fs::path(".") : source.parent_path();
   if (ctx.base_dir.empty()) ctx.base_dir = ".";
+  // Windows editors (Notepad) start UTF-8 files with a byte order mark: not text of the lesson.
+  constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+  if (text.substr(0, kUtf8Bom.size()) == kUtf8Bom) text.remove_prefix(kUtf8Bom.size());
   if (const int bad = firstInvalidUtf8Line(text); bad > 0)
     failAt(ctx, nullptr, bad, "", "not UTF-8 text (save the lesson as UTF-8)");
 
@@ -386,7 +389,8 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
       }
     }
     if (close >= lines.size())
-      failAt(ctx, &step, step.line, "", "the header opened by `---` is not closed by a `---` line");
+      failAt(ctx, &step, step.line, "", "the header opened by `---` is not closed by a `---` line (a `---` line always opens a step's "
+             "header: a step's text cannot contain one)");
     int play_line = 0, playhead_line = 0;
     for (std::size_t k = i + 1; k < close; ++k) {
       const int line = static_cast<int>(k) + 1;
@@ -396,7 +400,8 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
       if (colon == std::string_view::npos || colon == 0)
         failAt(ctx, &step, line, "",
                "'" + std::string(t.substr(0, 40)) + "' is not a `key: value` line (did a step's text start without "
-               "the closing `---` of its header?)");
+               "the closing `---` of its header? A `---` line always opens a step's header: a step's text "
+               "cannot contain one)");
       const std::string key = lower(trim(t.substr(0, colon)));
       if (key == "play") play_line = line;
       if (key == "playhead") playhead_line = line;

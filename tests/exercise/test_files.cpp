@@ -372,3 +372,34 @@ TEST(ReadTextFile, WholeFilesPipesAndTheSizeLimit) {
 }
 
 }  // namespace
+
+#include <sys/stat.h>  // umask (appended here: this file's head is shared)
+
+namespace {
+
+// Only the permission bits of a file (no type bits).
+unsigned modeOf(const fs::path& p) { return static_cast<unsigned>(fs::status(p).permissions()) & 07777u; }
+
+TEST(AtomicWrite, KeepsAnExistingFilesPermissionsAndNewFilesGetTheUmaskDefault) {
+  const fs::path dir = tempDir("atomic-mode");
+  const mode_t mask = ::umask(022);
+  ::umask(mask);  // read the process's umask without changing it
+  writeFileAtomically(dir / "key.md", "old\n");
+  fs::permissions(dir / "key.md", fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
+  ASSERT_EQ(modeOf(dir / "key.md"), 0600u);
+  writeFileAtomically(dir / "key.md", "new\n");
+  EXPECT_EQ(readTextFile(dir / "key.md"), "new\n");
+  EXPECT_EQ(modeOf(dir / "key.md"), 0600u) << "a private file stays private after a rewrite";
+
+  writeFileAtomically(dir / "grades.csv", "old\n");
+  fs::permissions(dir / "grades.csv", fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read,
+                  fs::perm_options::replace);
+  writeFilesAtomically({{dir / "key.md", "newer\n"}, {dir / "grades.csv", "new\n"}, {dir / "fresh.json", "{}\n"}});
+  EXPECT_EQ(modeOf(dir / "key.md"), 0600u);
+  EXPECT_EQ(modeOf(dir / "grades.csv"), 0640u);
+  // A new file: what open(…, 0666) gives under the umask, as any program creating a file.
+  EXPECT_EQ(modeOf(dir / "fresh.json"), 0666u & ~static_cast<unsigned>(mask));
+  fs::remove_all(dir);
+}
+
+}  // namespace

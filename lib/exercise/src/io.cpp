@@ -17,6 +17,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace rotlab::exercise {
@@ -498,6 +499,10 @@ std::filesystem::path writeTemporary(const std::filesystem::path& path, std::str
   if (!std::filesystem::is_directory(dir, ec)) throw InputError("cannot write '" + path.string() + "': the folder '" + dir.string() + "' does not exist");
   if (std::filesystem::is_directory(path, ec)) throw InputError("cannot write '" + path.string() + "': it is a folder");
   const std::filesystem::path tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  // A file that exists keeps its permission bits (a private key chmod 600 must not become
+  // world-readable by a rewrite); a new one gets the umask default like any created file.
+  struct stat existing {};
+  const bool keep_mode = ::stat(path.c_str(), &existing) == 0 && S_ISREG(existing.st_mode);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0)
     throw InputError("cannot write '" + path.string() + "': cannot create a file in '" + dir.string() + "': " + std::strerror(errno));
@@ -507,6 +512,7 @@ std::filesystem::path writeTemporary(const std::filesystem::path& path, std::str
     std::filesystem::remove(tmp, ec);
     throw InputError("cannot write '" + path.string() + "': " + what + ": " + std::strerror(err));
   };
+  if (keep_mode && ::fchmod(fd, existing.st_mode & 07777) != 0) fail("keeping the file's permissions failed");
   std::size_t done = 0;
   while (done < content.size()) {
     const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
@@ -550,6 +556,16 @@ void writeFilesAtomically(const std::vector<std::pair<std::filesystem::path, std
     if (ec) {
       removeTemporaries(i);
       throw InputError("cannot write '" + files[i].first.string() + "': " + ec.message());
+    }
+  }
+  // The renames reach the disk with their folders' metadata (each folder once).
+  std::set<std::filesystem::path> folders;
+  for (const auto& tmp : temporaries) folders.insert(tmp.parent_path());
+  for (const auto& folder : folders) {
+    const int dir_fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir_fd >= 0) {
+      ::fsync(dir_fd);
+      ::close(dir_fd);
     }
   }
 }

@@ -64,6 +64,8 @@ int main(int argc, char** argv) {
       model.setKeyframes(set.keys);
       model.markKeyframesSaved(QFileInfo(QString::fromStdString(*options.keyframes_path)).absoluteFilePath().toStdString());
     }
+    // The lesson replaces the keyframes: restored keys in no file are copied aside first.
+    if (options.lesson_path) session.keepUnsavedKeyframesBeforeOverride();
     if (options.rotation_text) {
       if (auto error = model.setFromText(*options.rotation_text)) throw InputError("--rotation: " + *error);
     }

@@ -616,7 +616,14 @@ void MainWindow::startLesson(lesson::Lesson lesson, int step_number, bool full_s
 
 std::optional<QString> MainWindow::openLesson(const QString& path, bool full_screen) {
   try {
-    startLesson(lesson::loadLesson(path.toStdString()), 1, full_screen);
+    lesson::Lesson lesson = lesson::loadLesson(path.toStdString());
+    // The lesson replaces the keyframes (applyStepState): unsaved ones are saved or given up
+    // first, never lost silently (issue 6). Cancel = the user keeps them and no lesson starts.
+    if (!keyframes_->confirmUnsavedKeyframes()) {
+      showStatus(tr("Lesson not opened: the unsaved keyframes are kept"));
+      return std::nullopt;
+    }
+    startLesson(std::move(lesson), 1, full_screen);
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());
   }

@@ -325,6 +325,46 @@ TEST_F(LessonWindowTest, EscapeLeavesTheLessonKeepingTheRotation) {
   EXPECT_EQ(controller().stepNumber(), 3);
 }
 
+// Opening a lesson from the window replaces the keyframes: unsaved ones are asked about first
+// (issue 6). Cancel keeps them and starts nothing; Discard starts the lesson, whose own keys then
+// count as saved (closing does not ask about them).
+TEST_F(LessonWindowTest, OpeningALessonAsksAboutUnsavedKeyframes) {
+  const std::vector<Rotation> mine = {Rotation::fromAxisAngle(Vec3(0.0, 0.0, 1.0), 0.4),
+                                      Rotation::fromAxisAngle(Vec3(1.0, 0.0, 0.0), 1.3),
+                                      Rotation::fromAxisAngle(Vec3(0.0, 1.0, 0.0), -0.7)};
+  model_.setKeyframes(mine);
+  ASSERT_TRUE(model_.keyframesModified());
+  int asked = 0;
+  auto answer = KeyframePanel::UnsavedChoice::Cancel;
+  window_->keyframePanel()->setUnsavedPrompt([&](const QString&) {
+    ++asked;
+    return answer;
+  });
+  const QString path = QString::fromStdString(smallLesson().string());
+  EXPECT_EQ(window_->openLesson(path, /*full_screen=*/false), std::nullopt);
+  EXPECT_EQ(asked, 1);
+  EXPECT_FALSE(window_->isLessonActive());
+  ASSERT_EQ(model_.keyframes().size(), mine.size());
+  for (std::size_t k = 0; k < mine.size(); ++k) EXPECT_TRUE(model_.keyframes()[k].isApprox(mine[k], 1e-12)) << k;
+  EXPECT_TRUE(model_.keyframesModified());
+
+  answer = KeyframePanel::UnsavedChoice::Discard;
+  EXPECT_EQ(window_->openLesson(path, /*full_screen=*/false), std::nullopt);
+  EXPECT_EQ(asked, 2);
+  ASSERT_TRUE(window_->isLessonActive());
+  lesson_ = lesson::loadLesson(smallLesson());
+  expectStepState(1);
+  for (int n = 2; n <= static_cast<int>(lesson_.steps.size()); ++n) {
+    controller().goTo(n);
+    EXPECT_FALSE(model_.keyframesModified()) << "step " << n;
+  }
+  // Saved keys are not asked about.
+  window_->leaveLesson();
+  EXPECT_EQ(window_->openLesson(path, false), std::nullopt);
+  EXPECT_EQ(asked, 2);
+  EXPECT_TRUE(window_->isLessonActive());
+}
+
 TEST_F(LessonWindowTest, StartingOutOfRangeNamesTheStepAndChangesNothing) {
   const Rotation before = Rotation::fromAxisAngle(Vec3(1.0, 0.0, 0.0), 0.3);
   model_.setRotation(before);

@@ -60,7 +60,10 @@ void LessonController::applyStepKeys(RotationModel& model, const lesson::Step& s
   // The order matters: the sequence before the rotation (so the Euler angles are extracted in
   // the step's sequence), the keyframes before the playhead, an explicit rotation last.
   if (step.sequence) model.setSequence(*step.sequence);
-  if (!step.keyframes.empty()) model.setKeyframes(step.keyframes);
+  if (!step.keyframes.empty()) {
+    model.setKeyframes(step.keyframes);
+    model.markKeyframesSaved("");  // the lesson's own set: nothing to save, closing does not ask
+  }
   if (step.method) {
     if (*step.method == "all") {
       model.setCompareAll(true);
@@ -77,6 +80,7 @@ void LessonController::applyStepState(RotationModel& model, const lesson::Lesson
   model.pause();
   // A fresh model's state (the lesson starts from it).
   model.clearKeyframes();
+  model.markKeyframesSaved("");
   model.setCompareAll(false);
   model.setMethod(InterpolationMethod::Slerp);
   model.setSequence(EulerSequence::parse("ZXZ"));

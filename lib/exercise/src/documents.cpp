@@ -11,11 +11,10 @@ namespace rotlab::exercise {
 using json = nlohmann::ordered_json;
 using namespace detail;
 
-namespace {
-
-std::string html(std::string_view s) {
+std::string escapeHtml(std::string_view text) {
   std::string out;
-  for (char c : s) {
+  out.reserve(text.size());
+  for (char c : text) {
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
@@ -26,6 +25,10 @@ std::string html(std::string_view s) {
   }
   return out;
 }
+
+namespace {
+
+std::string html(std::string_view s) { return escapeHtml(s); }
 
 /// Formulas in HTML without MathJax: R_z(α) -> R<sub>z</sub>(α), R32 stays, ² etc. are Unicode.
 std::string htmlFormula(std::string_view s) {

@@ -5,6 +5,7 @@
 // an error, so no TeX source ever reaches the screen.
 #include "markup.hpp"
 
+#include <rotlab/exercise/io.hpp>
 #include <rotlab/types.hpp>
 
 #include <algorithm>
@@ -16,20 +17,7 @@
 
 namespace rotlab::lesson::detail {
 
-std::string escapeHtml(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escapeHtml(std::string_view text) { return exercise::escapeHtml(text); }
 
 namespace {
 

@@ -75,6 +75,9 @@ std::string reportJson(const ClassReport& report, const ExerciseFile& file);
 std::string reportCsv(const ClassReport& report, const ExerciseFile& file);
 std::string reportHtml(const ClassReport& report, const ExerciseFile& file);
 
+/// Text made safe inside HTML (and Qt rich text): & < > " as entities. Sheets, reports, lessons.
+std::string escapeHtml(std::string_view text);
+
 /// The largest file readTextFile() reads by default (exercise files, answer CSVs, lessons).
 inline constexpr std::size_t kMaxTextFileBytes = std::size_t{64} << 20;
 /// Reads a whole text file (also a pipe); throws InputError naming the path when it cannot or

@@ -70,6 +70,30 @@ TEST(LessonCommandLine, ExportWritesOnePngPerStepOfTheRequestedSize) {
   }
 }
 
+// Re-exporting into a folder that holds a longer lesson's pictures: the steps this lesson does
+// not have are removed (they would pass for its steps); files not named step-NN.png stay.
+TEST(LessonCommandLine, ReExportingAShorterLessonRemovesTheOldStepsOnly) {
+  QTemporaryDir tmp;
+  const QDir dir(tmp.path());
+  const QStringList stale = {"step-06.png", "step-07.png", "step-18.png", "step-100.png", "step-003.png"};
+  const QStringList foreign = {"step-6.png", "step-07.png.bak", "step-08.txt", "Step-09.png", "title.png", "step-xy.png"};
+  for (const QString& name : stale + foreign) {
+    QFile f(dir.filePath(name));
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly)) << name.toStdString();
+    f.write("old");
+  }
+  const ProcessRun r = gui({"--export-lesson", data("small.md"), "--out", tmp.path(), "--size", "320x180"});
+  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+  const int steps = static_cast<int>(rotlab::lesson::loadLesson(data("small.md").toStdString()).steps.size());
+  ASSERT_LT(steps, 6);
+  for (const QString& name : stale) EXPECT_FALSE(dir.exists(name)) << name.toStdString() << " left behind";
+  for (const QString& name : foreign) EXPECT_TRUE(dir.exists(name)) << name.toStdString() << " removed";
+  for (int n = 1; n <= steps; ++n) {
+    const QString name = QStringLiteral("step-%1.png").arg(n, 2, 10, QLatin1Char('0'));
+    EXPECT_EQ(QImage(dir.filePath(name)).size(), QSize(320, 180)) << name.toStdString();
+  }
+}
+
 TEST(LessonCommandLine, TheShippedLectureExportsEveryStep) {
   const QString lecture = shippedLesson();
   ASSERT_TRUE(QFile::exists(lecture)) << lecture.toStdString();

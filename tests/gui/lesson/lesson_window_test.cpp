@@ -21,6 +21,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
+#include <QFontInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QScrollBar>
@@ -28,11 +29,14 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
+#include <QTextDocument>
+#include <QRegularExpression>
 #include <QToolBar>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
 
 namespace rotlab::ui {
@@ -365,6 +369,74 @@ TEST_F(LessonWindowTest, OpeningALessonAsksAboutUnsavedKeyframes) {
   EXPECT_TRUE(window_->isLessonActive());
 }
 
+// The Lesson menu's lesson really fills the screen (the window manager's full-screen state),
+// and Escape gives the explorer its normal window back.
+TEST_F(LessonWindowTest, ALessonGoesFullScreenAndEscapeLeavesIt) {
+  ASSERT_FALSE(window_->windowState() & Qt::WindowFullScreen);
+  ASSERT_EQ(window_->openLesson(QString::fromStdString(smallLesson().string()), /*full_screen=*/true), std::nullopt);
+  ASSERT_TRUE(window_->isLessonActive());
+  EXPECT_TRUE(waitUntil([this] { return bool(window_->windowState() & Qt::WindowFullScreen); }, 3000))
+      << "window state " << int(window_->windowState());
+  EXPECT_TRUE(window_->isFullScreen());
+  press(Qt::Key_Escape);
+  EXPECT_FALSE(window_->isLessonActive());
+  EXPECT_TRUE(waitUntil([this] { return !(window_->windowState() & Qt::WindowFullScreen); }, 3000))
+      << "window state " << int(window_->windowState());
+  EXPECT_FALSE(window_->isFullScreen());
+}
+
+// WCAG 2 relative luminance of an sRGB colour and the contrast ratio of two colours.
+double relativeLuminance(const QColor& c) {
+  auto linear = [](double v) { return v <= 0.03928 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); };
+  return 0.2126 * linear(c.redF()) + 0.7152 * linear(c.greenF()) + 0.0722 * linear(c.blueF());
+}
+double contrastRatio(const QColor& a, const QColor& b) {
+  const double la = relativeLuminance(a), lb = relativeLuminance(b);
+  return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+
+// The lecture-hall theme: readable from the back row. At a 1080-px-high window the body text
+// is at least 24 px, and its colour on its background (the colours the body widget really
+// uses: its polished palette, and the pixels it paints) has a contrast of at least 7:1 (WCAG AAA).
+TEST_F(LessonWindowTest, TheLectureHallThemeIsLargeAndHighContrast) {
+  window_->resize(1600, 1080);
+  ASSERT_TRUE(waitUntil([this] { return window_->height() == 1080; }, 3000)) << window_->height();
+  start(smallLesson(), 1);
+  QTextBrowser* body = window_->lessonView()->body();
+  ASSERT_TRUE(waitUntil([&] { return body->isVisible() && body->viewport()->height() > 0; }, 3000));
+  QCoreApplication::processEvents();
+  EXPECT_GE(window_->lessonView()->bodyPixelSize(), 24);
+  EXPECT_GE(QFontInfo(body->document()->defaultFont()).pixelSize(), 24);
+  EXPECT_GE(QFontInfo(body->font()).pixelSize(), 24);
+
+  body->ensurePolished();
+  const QColor text = body->palette().color(QPalette::Text);
+  const QColor base = body->palette().color(QPalette::Base);
+  EXPECT_GE(contrastRatio(text, base), 7.0) << text.name().toStdString() << " on " << base.name().toStdString();
+  // What is painted: the commonest colour is the background, the brightest the text.
+  const QImage shot = body->viewport()->grab().toImage();
+  ASSERT_FALSE(shot.isNull());
+  std::map<QRgb, long> counts;
+  QColor brightest = QColor(shot.pixel(0, 0));
+  for (int y = 0; y < shot.height(); ++y)
+    for (int x = 0; x < shot.width(); ++x) {
+      const QRgb px = shot.pixel(x, y) | 0xff000000u;
+      ++counts[px];
+      if (relativeLuminance(QColor(px)) > relativeLuminance(brightest)) brightest = QColor(px);
+    }
+  QRgb commonest = 0;
+  long most = 0;
+  for (const auto& [rgb, n] : counts)
+    if (n > most) {
+      most = n;
+      commonest = rgb;
+    }
+  EXPECT_EQ(QColor(commonest).name(), base.name());
+  EXPECT_GE(contrastRatio(brightest, QColor(commonest)), 7.0)
+      << brightest.name().toStdString() << " on " << QColor(commonest).name().toStdString();
+  EXPECT_EQ(brightest.name(), text.name());
+}
+
 TEST_F(LessonWindowTest, StartingOutOfRangeNamesTheStepAndChangesNothing) {
   const Rotation before = Rotation::fromAxisAngle(Vec3(1.0, 0.0, 0.0), 0.3);
   model_.setRotation(before);
@@ -449,6 +521,46 @@ TEST(LessonViewTest, AnExportNeverShowsNotesOrKeyHints) {
     EXPECT_EQ(view.counterLabel()->text(), QStringLiteral("Step 1 / %1").arg(lesson.steps.size()));
     EXPECT_TRUE(view.tryLabel()->isVisible());
   }
+}
+
+// A studied matrix with huge entries (1e90: 91 digits in fixed notation) stays in its column:
+// every number shown is short, and the box is narrower than the lesson column.
+TEST(LessonViewTest, HugeMatrixEntriesStayShort) {
+  lesson::Lesson lesson;
+  lesson.steps.resize(1);
+  lesson::Step& s = lesson.steps.front();
+  s.number = 1;
+  s.title = "Huge";
+  s.text_html = "<p>A matrix far from a rotation.</p>";
+  lesson::StudiedMatrix m;
+  m.matrix = Mat3{{1e90, -2.5e90, 3.0}, {0.001, -7.77e95, 12345.678}, {-1e-7, 4.0, 1e90}};
+  m.determinant = det3(m.matrix);  // about 6e275: finite
+  m.orthogonality_error = 6.0e191;
+  m.is_rotation = false;
+  s.matrix = m;
+  ASSERT_TRUE(std::isfinite(m.determinant));
+  LessonView view(LessonView::Audience::Presenter);
+  view.setAttribute(Qt::WA_DontShowOnScreen, true);
+  view.resize(760, 1080);
+  view.showStep(lesson, 1);
+  view.show();
+  QCoreApplication::processEvents();
+  QTextDocument doc;
+  doc.setHtml(view.matrixLabel()->text());
+  const QString text = doc.toPlainText();
+  const QRegularExpression numbers(QStringLiteral("[\\x{2212}\\-]?[0-9][0-9.e+\\x{2212}\\-]*"));
+  int count = 0;
+  for (auto it = numbers.globalMatch(text); it.hasNext();) {
+    const QString n = it.next().captured(0);
+    if (n.size() <= 1) continue;  // the T and ij indices, single digits
+    ++count;
+    EXPECT_LE(n.size(), 12) << n.toStdString() << " in " << text.toStdString();
+  }
+  EXPECT_GE(count, 9 + 2) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("1e+90"))) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("\u22127.77e+95"))) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("1.235e+04"))) << text.toStdString();
+  EXPECT_LE(view.matrixLabel()->sizeHint().width(), view.width()) << text.toStdString();
 }
 
 // Every step of the shipped lecture renders: real content, different from its neighbour; the

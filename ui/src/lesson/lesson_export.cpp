@@ -9,8 +9,10 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QPainter>
+#include <QRegularExpression>
 #include <QTemporaryFile>
 
 #include <cmath>
@@ -122,6 +124,17 @@ QStringList exportLesson(const lesson::Lesson& lesson, const QString& dir, const
     writePngAtomically(image, path);
     files << path;
     if (written) written(path);
+  }
+  // A re-export of a shorter lesson into the same folder: pictures of steps it no longer has
+  // (or of another numbering width) would pass for its steps. Only our own names go.
+  const QRegularExpression step_name(QStringLiteral("^step-([0-9]{2,})\\.png$"));
+  for (const QString& name : QDir(dir).entryList(QDir::Files | QDir::Hidden)) {
+    const QRegularExpressionMatch m = step_name.match(name);
+    if (!m.hasMatch()) continue;
+    bool ok = false;
+    const int number = m.captured(1).toInt(&ok);
+    if (ok && number >= 1 && number <= count && name == lessonStepFileName(number, count)) continue;
+    QFile::remove(QDir(dir).filePath(name));
   }
   return files;
 }

@@ -22,10 +22,15 @@ namespace {
 
 QString esc(const std::string& text) { return QString::fromStdString(text).toHtmlEscaped(); }
 
-// Numbers as people read them on a slide: three decimals, no "-0.000".
+// Numbers as people read them on a slide: three decimals, no "-0.000"; from 1e4 on four
+// significant digits with an exponent (a fixed 1e90 is 91 digits wide and runs off the column).
+// Below 1e-3 the three decimals stay: 0.000 reads as "zero up to rounding" for det / M^T M - I.
 QString number(double value, int decimals = 3) {
+  if (std::isnan(value)) return QStringLiteral("undefined");
+  if (std::isinf(value)) return value > 0 ? QStringLiteral("\u221e") : QStringLiteral("\u2212\u221e");
   if (std::abs(value) < 0.5 * std::pow(10.0, -decimals)) value = 0.0;
-  return QString::number(value, 'f', decimals).replace(QLatin1Char('-'), QChar(0x2212));
+  const QString text = std::abs(value) >= 1e4 ? QString::number(value, 'g', 4) : QString::number(value, 'f', decimals);
+  return QString(text).replace(QLatin1Char('-'), QChar(0x2212));
 }
 
 }  // namespace
@@ -155,7 +160,7 @@ QString LessonView::matrixHtml(const lesson::StudiedMatrix& m) {
   for (int r = 0; r < 3; ++r) {
     rows += QStringLiteral("<tr>");
     for (int c = 0; c < 3; ++c)
-      rows += QStringLiteral("<td align='right' style='padding:0px 10px'>%1</td>").arg(number(at(m.matrix, r, c)));
+      rows += QStringLiteral("<td align='right' style='padding:0px 10px; white-space:nowrap'>%1</td>").arg(number(at(m.matrix, r, c)));
     rows += QStringLiteral("</tr>");
   }
   QString verdict;
@@ -177,7 +182,7 @@ QString LessonView::matrixHtml(const lesson::StudiedMatrix& m) {
              "<td style='border-left:3px solid; border-right:3px solid; padding:2px 4px'>"
              "<table cellspacing='0' cellpadding='2' style='font-family:monospace'>%1</table></td>"
              "</tr></table>"
-             "<div>det M = <b>%2</b><br>max |(M<sup>T</sup>M \u2212 I)<sub>ij</sub>| = <b>%3</b></div>"
+             "<div style='white-space:nowrap'>det M = <b>%2</b><br>max |(M<sup>T</sup>M \u2212 I)<sub>ij</sub>| = <b>%3</b></div>"
              "<div>%4</div>")
       .arg(rows, number(m.determinant), number(m.orthogonality_error), verdict);
 }

@@ -3,6 +3,10 @@
 // with 2 and a message naming the step and key (or --step), before any window.
 #include "gui_test_support.hpp"
 
+#include "rotation_model.hpp"
+#include "session/session_file.hpp"
+#include "session/session_keeper.hpp"
+
 #include <rotlab/lesson/lesson.hpp>
 
 #include <QCoreApplication>
@@ -11,6 +15,7 @@
 #include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QTest>
 
 #include <gtest/gtest.h>
 
@@ -92,6 +97,45 @@ TEST(LessonCommandLine, ReExportingAShorterLessonRemovesTheOldStepsOnly) {
     const QString name = QStringLiteral("step-%1.png").arg(n, 2, 10, QLatin1Char('0'));
     EXPECT_EQ(QImage(dir.filePath(name)).size(), QSize(320, 180)) << name.toStdString();
   }
+}
+
+// rotlab-gui --lesson FILE replaces the keyframes restored from the last session: keys that
+// were in no file are copied to session.json.unsaved-<time> first, as --keyframes does (issue 6).
+TEST(LessonCommandLine, ALessonOnTheCommandLineKeepsRestoredUnsavedKeys) {
+  QTemporaryDir tmp;
+  ASSERT_TRUE(QDir().mkpath(tmp.filePath("config")));
+  const QString folder = tmp.filePath("data/rotlab/rotlab-gui");
+  ASSERT_TRUE(QDir().mkpath(folder));
+  const QString session_path = QDir(folder).filePath("session.json");
+  const std::vector<rotlab::Rotation> keys = {rotlab::Rotation::fromAxisAngle(rotlab::Vec3(0.0, 0.0, 1.0), 0.25),
+                                              rotlab::Rotation::fromAxisAngle(rotlab::Vec3(0.6, 0.8, 0.0), 2.0)};
+  {
+    rotlab::ui::RotationModel model;
+    rotlab::ui::session::SessionKeeper keeper(&model, session_path);
+    model.setKeyframes(keys);  // in no file
+    ASSERT_TRUE(keeper.saveNow());
+  }
+  QProcess p;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert("XDG_DATA_HOME", tmp.filePath("data"));
+  env.insert("XDG_CONFIG_HOME", tmp.filePath("config"));
+  env.remove("ROTLAB_NO_RESTORE");
+  p.setProcessEnvironment(env);
+  p.start(QStringLiteral(ROTLAB_GUI_EXE), {"--lesson", data("small.md")});
+  ASSERT_TRUE(p.waitForStarted(10000));
+  QStringList copies;
+  // The copy is made before the window opens; once the window is up it is there or never.
+  for (int waited_ms = 0; waited_ms < 30000 && copies.isEmpty() && p.state() == QProcess::Running; waited_ms += 100) {
+    QTest::qWait(100);
+    copies = QDir(folder).entryList({QStringLiteral("session.json.unsaved-*")}, QDir::Files);
+  }
+  p.terminate();  // SIGTERM: the session is saved, then the program quits
+  EXPECT_TRUE(p.waitForFinished(20000));
+  ASSERT_EQ(copies.size(), 1) << QDir(folder).entryList(QDir::Files).join(' ').toStdString() << "\n"
+                              << QString::fromLocal8Bit(p.readAllStandardError()).toStdString();
+  const rotlab::ui::session::SessionData copy = rotlab::ui::session::readSessionFile(QDir(folder).filePath(copies.front()));
+  ASSERT_EQ(copy.model.keyframes.size(), keys.size());
+  for (std::size_t k = 0; k < keys.size(); ++k) EXPECT_TRUE(copy.model.keyframes[k].isApprox(keys[k], 1e-12)) << k;
 }
 
 TEST(LessonCommandLine, TheShippedLectureExportsEveryStep) {

@@ -2,7 +2,7 @@
 # a kill -9 loop against the real rotlab-gui, and failing writes (file size limit, a full or
 # read-only tmpfs). Run under xvfb-run when there is no display, as tests/gui does.
 find_package(nlohmann_json REQUIRED)
-add_executable(test_gui_session session_test.cpp kill_test.cpp write_failure_gui_test.cpp session_test_main.cpp)
+add_executable(test_gui_session session_test.cpp kill_test.cpp write_failure_gui_test.cpp lock_test.cpp session_test_main.cpp)
 target_link_libraries(test_gui_session PRIVATE rotlab::ui GTest::gtest nlohmann_json::nlohmann_json rotlab_warnings)
 target_compile_definitions(test_gui_session PRIVATE
   ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
@@ -23,7 +23,7 @@ macro(rotlab_session_test name filter timeout_s)
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
 endmacro()
-rotlab_session_test(gui_session "SessionFile*:Session.*:UnsavedKeyframes*" 120)
+rotlab_session_test(gui_session "SessionFile*:Session.*:UnsavedKeyframes*:SessionLock*:SessionSignals*" 180)
 rotlab_session_test(gui_session_write_failure "GuiWriteFailure*" 120)
 # Separate display numbers: the kill loop runs rotlab-gui 30 times.
 rotlab_next_launcher()

@@ -100,7 +100,9 @@ TEST_F(KillDuringAutosave, TheSessionFileIsAlwaysWholeAndTheNextStartRestoresIt)
     EXPECT_EQ(gui.exitStatus(), QProcess::CrashExit);
 
     // Never half a file, never a temporary left behind.
-    const QStringList entries = entriesOf(sessionFolder());
+    // The lock of the killed process stays (stale: the next start takes it over).
+    QStringList entries = entriesOf(sessionFolder());
+    entries.removeIf([](const QString& e) { return e.startsWith(QStringLiteral("session.json.lock")); });  // .rmlock: killed while taking over a stale lock
     if (kill == 0 && entries.isEmpty()) continue;  // killed before the very first write
     EXPECT_EQ(entries, QStringList{QStringLiteral("session.json")}) << entries.join(' ').toStdString();
     try {

@@ -267,11 +267,12 @@ TEST_F(Session, UnsavedRestoredKeysReplacedByTheCommandLineAreKeptInACopy) {
     model.setKeyframes(keys);  // in no file
     ASSERT_TRUE(keeper.saveNow());
   }
+  const QString folder = QFileInfo(sessionPath()).absolutePath();
+  {
   RotationModel model;
   SessionKeeper keeper(&model, sessionPath());
   keeper.restoreModel();
   keeper.keepUnsavedKeyframesBeforeOverride();  // what rotlab-gui --keyframes FILE does first
-  const QString folder = QFileInfo(sessionPath()).absolutePath();
   const QStringList copies = QDir(folder).entryList({QStringLiteral("session.json.unsaved-*")}, QDir::Files);
   ASSERT_EQ(copies.size(), 1) << entriesOf(folder).join(' ').toStdString();
   EXPECT_TRUE(keeper.restoreMessage().contains(copies.front())) << keeper.restoreMessage().toStdString();
@@ -280,11 +281,13 @@ TEST_F(Session, UnsavedRestoredKeysReplacedByTheCommandLineAreKeptInACopy) {
   QFile::remove(QDir(folder).filePath(copies.front()));
   model.markKeyframesSaved(file(QStringLiteral("k.json")).toStdString());
   ASSERT_TRUE(keeper.saveNow());
+  }  // one keeper at a time: the next one owns the session (its lock) and restores it
   RotationModel again;
   SessionKeeper keeper_again(&again, sessionPath());
   keeper_again.restoreModel();
+  EXPECT_FALSE(again.keyframes().empty()) << "restored";
   keeper_again.keepUnsavedKeyframesBeforeOverride();
-  EXPECT_EQ(entriesOf(folder), QStringList{QStringLiteral("session.json")});
+  EXPECT_EQ(entriesOf(folder), (QStringList{QStringLiteral("session.json"), QStringLiteral("session.json.lock")}));
 }
 
 TEST_F(Session, DuringALessonTheExplorersLayoutIsWhatIsSaved) {
@@ -322,7 +325,9 @@ TEST_F(Session, AutosaveWritesWhenSomethingChangedAndOnlyThen) {
   const SessionData on_disk = readSessionFile(sessionPath());
   EXPECT_TRUE(sameBits(on_disk.model.rotation.quaternion(), r.quaternion()));
   EXPECT_FALSE(on_disk.clean_exit);
-  EXPECT_EQ(entriesOf(QFileInfo(sessionPath()).absolutePath()), QStringList{QStringLiteral("session.json")});
+  EXPECT_EQ(entriesOf(QFileInfo(sessionPath()).absolutePath()),
+            (QStringList{QStringLiteral("session.json"), QStringLiteral("session.json.lock")}))
+      << "no temporary left; the lock is the running keeper's";
   app.keeper.startAutosave(0);
 }
 
@@ -359,7 +364,8 @@ TEST_F(Session, ACorruptOrUnreadableFileIsSetAsideAndTheStartGoesOn) {
     const QString message = app.keeper.restoreModel();
     EXPECT_TRUE(message.contains(QStringLiteral("set aside"))) << message.toStdString();
     EXPECT_FALSE(QFileInfo::exists(sessionPath()));
-    const QStringList left = entriesOf(folder);
+    QStringList left = entriesOf(folder);
+    EXPECT_TRUE(left.removeOne(QStringLiteral("session.json.lock"))) << "the running keeper's lock";
     ASSERT_EQ(left.size(), 1) << left.join(' ').toStdString();
     EXPECT_TRUE(left.front().startsWith(QStringLiteral("session.json.corrupt-"))) << left.front().toStdString();
     EXPECT_EQ(contentsOf(QDir(folder).filePath(left.front())), bad) << "set aside as it was";
@@ -470,6 +476,7 @@ TEST_F(UnsavedKeyframes, DiscardPutsTheFilesKeysBackInTheSession) {
   EXPECT_TRUE(app_->window->close());
   EXPECT_EQ(asked_, 1);
   EXPECT_EQ(contentsOf(keys_file), file_before) << "Discard never writes the file";
+  app_.reset();  // rotlab-gui has quit: the next start owns the session
   App next(sessionPath());
   next.keeper.restoreModel();
   EXPECT_TRUE(sameBits(next.model.keyframes(), in_file));

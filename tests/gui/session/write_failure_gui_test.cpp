@@ -153,10 +153,17 @@ TEST(GuiWriteFailure, AutosaveOnAReadOnlyMountKeepsTheOldFile) {
   const TinyTmpfs tmpfs(dir.path());
   if (!tmpfs.why().empty()) GTEST_SKIP() << "no tmpfs (needs root in this multi-threaded test): " << tmpfs.why();
   App app(dir.path());
+  // The keeper holds its lock file open for writing, so the tmpfs cannot be remounted read-only
+  // (EBUSY): a read-only bind mount over the folder refuses every new write the same way (EROFS).
+  const QByteArray folder = QFile::encodeName(dir.path());
   expectFailingAutosaveKeepsTheOldFile(
-      app, dir.path(), [&] { ASSERT_TRUE(tmpfs.remountReadOnly()); },
-      [&] { ::mount(nullptr, QFile::encodeName(dir.path()).constData(), nullptr, MS_REMOUNT, nullptr); },
-      QStringLiteral("Read-only"));
+      app, dir.path(),
+      [&] {
+        ASSERT_EQ(::mount(folder.constData(), folder.constData(), nullptr, MS_BIND, nullptr), 0) << std::strerror(errno);
+        ASSERT_EQ(::mount(nullptr, folder.constData(), nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr), 0)
+            << std::strerror(errno);
+      },
+      [&] { ::umount2(folder.constData(), 0); }, QStringLiteral("Read-only"));
 }
 
 TEST(GuiWriteFailure, KeyframeSaveAndExportsKeepTheOldFiles) {

@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <iterator>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -49,6 +50,8 @@ std::string stateOnly(SessionData d) {
 
 // The self-pipe: a signal handler may only write(); the event loop reads and acts.
 int g_signal_pipe[2] = {-1, -1};
+constexpr int kHandledSignals[] = {SIGTERM, SIGINT, SIGHUP};
+struct sigaction g_previous_actions[3];  // what was installed before, restored afterwards
 
 extern "C" void onSignal(int signal_number) {
   const int saved_errno = errno;
@@ -64,7 +67,41 @@ SessionKeeper::SessionKeeper(RotationModel* model, QString path, QObject* parent
   connect(&timer_, &QTimer::timeout, this, [this] { autosaveIfChanged(); });
 }
 
-SessionKeeper::~SessionKeeper() = default;
+SessionKeeper::~SessionKeeper() { restoreSignalHandlers(); }  // lock_ unlocks (removes the file) itself
+
+QString SessionKeeper::anotherInstanceMessage() {
+  return tr("Another rotlab-gui is running: this window's state is not saved as the session.");
+}
+
+bool SessionKeeper::claimSession() {
+  if (ownership_ != Ownership::Undecided) return ownership_ == Ownership::Owner;
+  QDir().mkpath(QFileInfo(path_).absolutePath());
+  lock_ = std::make_unique<QLockFile>(lockPath(path_));
+  // Held for the whole run: never stale by age (QLockFile's default, 30 s, would let a second
+  // instance take a live lock); a crashed holder is recognized by its pid instead.
+  lock_->setStaleLockTime(0);
+  if (lock_->tryLock(0)) {
+    ownership_ = Ownership::Owner;
+    return true;
+  }
+  if (lock_->error() != QLockFile::LockFailedError) {
+    // No lock can be made here (read-only or full disk): that is not another instance.
+    std::fprintf(stderr, "rotlab-gui: cannot create %s; going on without it\n", lockPath(path_).toLocal8Bit().constData());
+    lock_.reset();
+    ownership_ = Ownership::Owner;
+    return true;
+  }
+  qint64 pid = 0;
+  QString host;
+  QString app;
+  lock_->getLockInfo(&pid, &host, &app);
+  lock_.reset();
+  ownership_ = Ownership::Other;
+  restore_message_ = anotherInstanceMessage();
+  std::fprintf(stderr, "rotlab-gui: %s (%s is held by process %lld)\n", restore_message_.toLocal8Bit().constData(),
+               lockPath(path_).toLocal8Bit().constData(), static_cast<long long>(pid));
+  return false;
+}
 
 QString SessionKeeper::defaultPath() {
   return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/session.json");
@@ -90,6 +127,10 @@ int SessionKeeper::autosaveIntervalFromEnvironment() {
 QString SessionKeeper::restoreModel() {
   restored_.reset();
   restore_message_.clear();
+  if (!claimSession()) {
+    restore_message_ = anotherInstanceMessage();
+    return restore_message_;  // neither its file nor its temporaries are this window's
+  }
   const QFileInfo info(path_);
   // A kill between naming a finished temporary and its rename leaves one behind: drop it.
   const QDir folder = info.absoluteDir();
@@ -143,6 +184,7 @@ QString SessionKeeper::setAside(const QString& reason) {
 
 void SessionKeeper::attach(MainWindow* window) {
   window_ = window;
+  const bool owner = claimSession();
   if (restored_) {
     if (!restored_->window_geometry.isEmpty()) window->restoreGeometry(restored_->window_geometry);
     if (!restored_->window_state.isEmpty()) window->restoreState(restored_->window_state);
@@ -154,7 +196,8 @@ void SessionKeeper::attach(MainWindow* window) {
   connect(this, &SessionKeeper::statusMessage, window,
           [window](const QString& message) { window->statusBar()->showMessage(message, kStatusTimeoutMs); });
   window->installEventFilter(this);
-  if (!restore_message_.isEmpty()) window->statusBar()->showMessage(restore_message_, kStatusTimeoutMs);
+  // Not saving is lasting news: that message stays (until another replaces it).
+  if (!restore_message_.isEmpty()) window->statusBar()->showMessage(restore_message_, owner ? kStatusTimeoutMs : 0);
   // A quit that closes no window (the session manager logging out) still saves.
   connect(QCoreApplication::instance(), &QCoreApplication::aboutToQuit, this, [this] {
     if (timer_.isActive() || window_ != nullptr) saveNow(true);
@@ -162,7 +205,7 @@ void SessionKeeper::attach(MainWindow* window) {
 }
 
 void SessionKeeper::startAutosave(int interval_ms) {
-  if (interval_ms <= 0) {
+  if (interval_ms <= 0 || !claimSession()) {  // another instance's session: nothing to autosave
     timer_.stop();
     return;
   }
@@ -175,19 +218,35 @@ void SessionKeeper::handleTerminationSignals() {
     std::fprintf(stderr, "rotlab-gui: no signal handling (pipe: %s)\n", std::strerror(errno));
     return;
   }
-  auto* notifier = new QSocketNotifier(g_signal_pipe[0], QSocketNotifier::Read, this);
-  connect(notifier, &QSocketNotifier::activated, this, &SessionKeeper::onTerminationSignal);
+  signal_notifier_ = new QSocketNotifier(g_signal_pipe[0], QSocketNotifier::Read, this);
+  connect(signal_notifier_, &QSocketNotifier::activated, this, &SessionKeeper::onTerminationSignal);
   struct sigaction action {};
   action.sa_handler = onSignal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESTART;
-  for (int s : {SIGTERM, SIGINT, SIGHUP}) sigaction(s, &action, nullptr);
+  for (std::size_t i = 0; i < std::size(kHandledSignals); ++i) sigaction(kHandledSignals[i], &action, &g_previous_actions[i]);
+  handles_signals_ = true;
+}
+
+void SessionKeeper::restoreSignalHandlers() {
+  if (!handles_signals_) return;
+  handles_signals_ = false;
+  // The handlers first: from here on a signal acts as before, never into a closed pipe.
+  for (std::size_t i = 0; i < std::size(kHandledSignals); ++i) sigaction(kHandledSignals[i], &g_previous_actions[i], nullptr);
+  // Possibly called from the notifier's own activated(): disabled now, deleted later.
+  signal_notifier_->setEnabled(false);
+  signal_notifier_->deleteLater();
+  signal_notifier_ = nullptr;
+  ::close(g_signal_pipe[0]);
+  ::close(g_signal_pipe[1]);
+  g_signal_pipe[0] = g_signal_pipe[1] = -1;
 }
 
 void SessionKeeper::onTerminationSignal() {
   char bytes[16];
   while (::read(g_signal_pipe[0], bytes, sizeof bytes) > 0) {
   }
+  restoreSignalHandlers();  // a second signal while saving or shutting down is not swallowed
   timer_.stop();
   if (!saveNow(true))
     std::fprintf(stderr, "rotlab-gui: the session was not saved: %s\n", last_error_.toLocal8Bit().constData());
@@ -217,6 +276,10 @@ void SessionKeeper::reportStatus(const QString& message) {
 }
 
 bool SessionKeeper::saveNow(bool clean_exit) {
+  if (!claimSession()) {
+    last_error_ = tr("not saved as %1: %2").arg(path_, anotherInstanceMessage());
+    return false;  // said once on the status bar, not at every autosave
+  }
   const SessionData data = collect(clean_exit);
   try {
     const QString dir = QFileInfo(path_).absolutePath();

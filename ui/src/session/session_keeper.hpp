@@ -9,17 +9,27 @@
 // ~/.local/share/rotlab/rotlab-gui/session.json. A file that cannot be read or parsed is
 // renamed to session.json.corrupt-<UTC time> and the start goes on without it.
 //
+// One session, one window: the first rotlab-gui takes session.json.lock (a QLockFile next to
+// the file; a lock left by a killed process is stale by its dead pid and taken over). Another
+// instance with the same file neither restores, cleans up after, nor writes that session: it
+// says so on its status bar. A lock that cannot be made at all (read-only or full disk) is not
+// another instance: the keeper goes on as the only one.
+//
 // Environment: ROTLAB_NO_RESTORE=1 starts without restoring (as --fresh does; the session is
 // still saved); ROTLAB_AUTOSAVE_MS sets the autosave interval (default 5000 ms).
 
 #include "main_window.hpp"
 #include "session/session_file.hpp"
 
+#include <QLockFile>
 #include <QObject>
 #include <QPointer>
 #include <QString>
 #include <QTimer>
 
+class QSocketNotifier;
+
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -64,8 +74,18 @@ class SessionKeeper : public QObject {
   void startAutosave(int interval_ms);
   /// SIGTERM, SIGINT and SIGHUP (logging out, Ctrl+C, `kill`) save the session and quit,
   /// without the unsaved-keyframes question: the session keeps them, still marked unsaved.
-  /// For one keeper per process (rotlab-gui's).
+  /// For one keeper per process (rotlab-gui's). The previous handlers come back on the first
+  /// such signal (a second one during the shutdown acts as it did before) and in the destructor.
   void handleTerminationSignals();
+
+  /// Takes the session's lock on the first call (every other call says what the first found):
+  /// false when another keeper, in this or another process, holds it. restoreModel(), attach()
+  /// and saveNow() call it first.
+  bool claimSession();
+  /// What the status bar says when another instance holds the session.
+  static QString anotherInstanceMessage();
+  /// The lock file of `session_path`.
+  static QString lockPath(const QString& session_path) { return session_path + QStringLiteral(".lock"); }
 
   /// Writes the session now. False on failure: the old file is kept, lastError() says why
   /// (naming the path) and statusMessage() reported it.
@@ -91,6 +111,13 @@ class SessionKeeper : public QObject {
   void reportStatus(const QString& message);
 
   void onTerminationSignal();
+  void restoreSignalHandlers();
+
+  enum class Ownership { Undecided, Owner, Other };
+  Ownership ownership_ = Ownership::Undecided;
+  std::unique_ptr<QLockFile> lock_;
+  bool handles_signals_ = false;
+  QSocketNotifier* signal_notifier_ = nullptr;
 
   RotationModel* model_;
   QPointer<MainWindow> window_;

@@ -878,10 +878,12 @@ Verdict checkBasis(const Exercise& e, const Key&, const ParsedAnswer& a) {
   requireKeyword(a, {}, "six numbers");
   requireCount(a, 6, "six numbers s_x, s_y, s_z, t_x, t_y, t_z");
   const double tol = e.tolerance.component;
+  // hypot, not glm::length: an answer near 1e308 would overflow the squares to inf ("?").
+  const auto length = [](const Vec3& x) { return std::hypot(x.x, x.y, x.z); };
   const Vec3 r = glm::normalize(e.vector);
   const Vec3 s(a.numbers[0], a.numbers[1], a.numbers[2]), t(a.numbers[3], a.numbers[4], a.numbers[5]);
   const auto close = [&](const Vec3& x, const Vec3& y) { return componentError({x.x, x.y, x.z}, {y.x, y.y, y.z}) <= tol; };
-  const double s_length_error = std::abs(glm::length(s) - 1.0), s_dot_r = std::abs(glm::dot(s, r));
+  const double s_length_error = std::abs(length(s) - 1.0), s_dot_r = std::abs(glm::dot(s, r));
   const bool s_ok = s_length_error <= tol && s_dot_r <= tol;
   Verdict v;
   if (s_ok && close(t, glm::cross(r, s))) {
@@ -893,16 +895,16 @@ Verdict checkBasis(const Exercise& e, const Key&, const ParsedAnswer& a) {
   }
   const Vec3 rs = glm::cross(r, s);
   v.error = std::max({s_length_error, s_dot_r, componentError({t.x, t.y, t.z}, {rs.x, rs.y, rs.z})});
-  v.error_text = "|s| = " + num(glm::length(s)) + ", s · r = " + num(glm::dot(s, r)) + ", |t − r × s| = " + num(glm::length(t - rs));
+  v.error_text = "|s| = " + num(length(s)) + ", s · r = " + num(glm::dot(s, r)) + ", |t − r × s| = " + num(length(t - rs));
   std::vector<Candidate> c;
   c.push_back({Mistake::SignOrHandedness, "t = s × r gives a left-handed basis; eq. (15) is t = r × s",
                [&] { return s_ok && close(t, glm::cross(s, r)); }});
   c.push_back({Mistake::AxisNotNormalized,
-               "s is perpendicular to r but has length " + num(glm::length(s)) + ": normalize s̃ (eq. 14)",
-               [&] { return s_dot_r <= tol * std::max(1.0, glm::length(s)) && s_length_error > tol && glm::length(s) > tol; }});
-  if (std::abs(glm::length(e.vector) - 1.0) > 1e-9)
+               "s is perpendicular to r but has length " + num(length(s)) + ": normalize s̃ (eq. 14)",
+               [&] { return s_dot_r <= tol * std::max(1.0, length(s)) && s_length_error > tol && length(s) > tol; }});
+  if (std::abs(length(e.vector) - 1.0) > 1e-9)
     c.push_back({Mistake::AxisNotNormalized,
-                 "t = r × s with the unnormalized r (length " + num(glm::length(e.vector)) + "): normalize r first",
+                 "t = r × s with the unnormalized r (length " + num(length(e.vector)) + "): normalize r first",
                  [&] { return s_ok && close(t, glm::cross(e.vector, s)); }});
   v.diagnosis = firstMatch(c);
   if (!v.diagnosis)

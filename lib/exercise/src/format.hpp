@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,12 @@ namespace rotlab::exercise::detail {
 /// (a non-finite value prints as "?" - it would be a bug, but must not print "nan").
 inline std::string num(double value, int decimals = 4) {
   if (!std::isfinite(value)) return "?";
+  // Beyond 1e15 fixed point is a wall of digits: a huge (wrong) answer is shown as 5.77e+304.
+  if (std::abs(value) >= 1e15) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
+  }
   std::string s = formatNumberFixed(value, decimals);
   if (s.find('.') != std::string::npos) {
     while (!s.empty() && s.back() == '0') s.pop_back();

@@ -90,7 +90,7 @@ TEST_F(KillDuringAutosave, TheSessionFileIsAlwaysWholeAndTheNextStartRestoresIt)
     startGui(gui, kill == 0 ? QStringList{"--keyframes", keys_file} : QStringList{}, 20, true);
     // Half the kills come at a random moment of the start, half once the autosave loop runs.
     if (kill % 2 == 0) {
-      const bool saving = waitFor([&] { return savedAt() != before && !savedAt().empty(); }, 30000);
+      const bool saving = waitUntil([&] { return savedAt() != before && !savedAt().empty(); }, 30000);
       ASSERT_TRUE(saving) << "no autosave within 30 s; stderr: " << gui.readAllStandardError().toStdString();
       ++killed_while_writing_possible;
     }
@@ -141,7 +141,7 @@ TEST_F(KillDuringAutosave, SigtermSavesCleanlyAndArgumentsOverrideTheRestoredSta
     QProcess gui;
     startGui(gui, args, 50, false);
     // The window's first layout is new state: an autosave shows the start is complete.
-    EXPECT_TRUE(waitFor([&] { return savedAt() != before && !savedAt().empty(); }, 30000))
+    EXPECT_TRUE(waitUntil([&] { return savedAt() != before && !savedAt().empty(); }, 30000))
         << gui.readAllStandardError().toStdString();
     ::kill(static_cast<pid_t>(gui.processId()), SIGTERM);
     EXPECT_TRUE(gui.waitForFinished(20000));

@@ -117,7 +117,7 @@ TEST_F(SessionLockProcesses, ASecondRotlabGuiLeavesTheSessionAloneAndAKilledOnes
       return false;
     }
   };
-  ASSERT_TRUE(waitFor(autosaved, 30000))
+  ASSERT_TRUE(waitUntil(autosaved, 30000))
       << gui.readAllStandardError().toStdString();
   {
     RotationModel model;
@@ -140,14 +140,14 @@ TEST_F(SessionLockProcesses, ASecondRotlabGuiLeavesTheSessionAloneAndAKilledOnes
   // A rotlab-gui started now is the second instance: it runs, says so, and writes nothing.
   QProcess second;
   startGui(second);
-  ASSERT_TRUE(waitFor([&] { return second.state() == QProcess::Running; }, 10000));
+  ASSERT_TRUE(waitUntil([&] { return second.state() == QProcess::Running; }, 10000));
   QByteArray err;
-  waitFor([&] {
+  waitUntil([&] {
     err += second.readAllStandardError();
     return err.contains("Another rotlab-gui is running");
   }, 30000);
   EXPECT_TRUE(err.contains("Another rotlab-gui is running")) << err.toStdString();
-  waitFor([] { return false; }, 500);  // 25 autosave ticks
+  waitUntil([] { return false; }, 500);  // 25 autosave ticks
   ::kill(static_cast<pid_t>(second.processId()), SIGTERM);
   ASSERT_TRUE(second.waitForFinished(10000));
   EXPECT_EQ(second.exitStatus(), QProcess::NormalExit);

@@ -230,7 +230,7 @@ TEST_F(Session, StateComesBackAfterCloseAndRestart) {
   EXPECT_FALSE(m.isPlaying());
   EXPECT_EQ(QString::fromStdString(m.keyframeFilePath()), QFileInfo(keys_file).absoluteFilePath());
   EXPECT_FALSE(m.keyframesModified());
-  ASSERT_TRUE(waitFor([&] { return second.window->findChild<QDockWidget*>(QStringLiteral("pane_aircraft"))->isVisible(); }));
+  ASSERT_TRUE(waitUntil([&] { return second.window->findChild<QDockWidget*>(QStringLiteral("pane_aircraft"))->isVisible(); }));
   EXPECT_FALSE(second.window->findChild<QDockWidget*>(QStringLiteral("pane_sphere"))->isVisible());
   // The panel says where the keys are from.
   EXPECT_TRUE(second.window->findChild<QLabel*>(QStringLiteral("keyframeFileLabel"))->text().contains("keys.json"));
@@ -294,7 +294,7 @@ TEST_F(Session, DuringALessonTheExplorersLayoutIsWhatIsSaved) {
   App app(sessionPath());
   app.keeper.restoreModel();
   app.open();
-  ASSERT_TRUE(waitFor([&] { return app.window->isVisible(); }));
+  ASSERT_TRUE(waitUntil([&] { return app.window->isVisible(); }));
   const QByteArray explorer = app.window->saveState();
   ASSERT_TRUE(app.keeper.saveNow());
   const auto error = app.window->openLesson(QStringLiteral(ROTLAB_LESSONS_DIR "/lecture.md"), /*full_screen=*/false);
@@ -314,14 +314,14 @@ TEST_F(Session, AutosaveWritesWhenSomethingChangedAndOnlyThen) {
   app.keeper.restoreModel();
   app.open();
   app.keeper.startAutosave(40);
-  ASSERT_TRUE(waitFor([&] { return app.keeper.writeCount() >= 1; }, 5000));  // the window's layout is new
+  ASSERT_TRUE(waitUntil([&] { return app.keeper.writeCount() >= 1; }, 5000));  // the window's layout is new
   const int after_first = app.keeper.writeCount();
   QThread::msleep(10);
-  waitFor([] { return false; }, 400);
+  waitUntil([] { return false; }, 400);
   EXPECT_EQ(app.keeper.writeCount(), after_first) << "nothing changed: nothing written";
   const Rotation r = Rotation::fromAxisAngle(Vec3(1, 2, 3), 0.7);
   app.model.setRotation(r);
-  ASSERT_TRUE(waitFor([&] { return app.keeper.writeCount() > after_first; }, 5000));
+  ASSERT_TRUE(waitUntil([&] { return app.keeper.writeCount() > after_first; }, 5000));
   const SessionData on_disk = readSessionFile(sessionPath());
   EXPECT_TRUE(sameBits(on_disk.model.rotation.quaternion(), r.quaternion()));
   EXPECT_FALSE(on_disk.clean_exit);

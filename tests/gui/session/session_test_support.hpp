@@ -2,6 +2,8 @@
 // Helpers shared by the session tests: random rotations made here (not by the code under
 // test), bit-exact comparisons, folder listings and running rotlab-gui as a child process.
 
+#include "../gui_test_support.hpp"
+
 #include <rotlab/rotlab.hpp>
 
 #include <QByteArray>
@@ -62,15 +64,7 @@ inline bool writeContents(const QString& path, const QByteArray& bytes) {
   return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
 }
 
-template <typename Done>
-bool waitFor(Done done, int timeout_ms = 10000) {
-  QElapsedTimer clock;
-  clock.start();
-  while (!done() && clock.elapsed() < timeout_ms) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    QThread::msleep(5);
-  }
-  return done();
-}
+/// Processes events until done() or the timeout (the GUI tests' own helper).
+using test::waitUntil;
 
 }  // namespace rotlab::ui::session_test

@@ -2,6 +2,9 @@
 //
 // Streams: a line is read into one reused string and its JSON appended to one reused output
 // buffer, flushed in 64 KiB blocks, so 10^5 lines take about as long as their conversions.
+// A line is at most kMaxLineChars long: a text form is one short line (a matrix at full
+// precision is ~250 characters), and without a cap `--batch /dev/zero` or a binary file
+// would be read into memory until the machine runs out of it.
 #include "cli.hpp"
 #include "commands.hpp"
 #include "input.hpp"
@@ -12,8 +15,29 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <string>
+#include <string_view>
+#include <vector>
 
 namespace rotlab::cli {
+namespace {
+
+constexpr std::streamsize kMaxLineChars = 1 << 16;
+
+enum class LineRead { Line, End, TooLong };
+
+// The next line (without its '\n') into `line`, which views `buffer`.
+LineRead readLine(std::istream& in, std::vector<char>& buffer, std::string_view& line) {
+  in.getline(buffer.data(), static_cast<std::streamsize>(buffer.size()));  // stores <= size - 1
+  const std::streamsize extracted = in.gcount();
+  if (in.bad() || (extracted == 0 && in.eof())) return LineRead::End;
+  if (in.fail() && !in.eof()) return LineRead::TooLong;  // size - 1 characters and no '\n' yet
+  const bool newline_extracted = !in.eof();
+  line = std::string_view(buffer.data(), static_cast<std::size_t>(extracted - (newline_extracted ? 1 : 0)));
+  return LineRead::Line;
+}
+
+}  // namespace
 
 int runBatch(const ConvertOptions& options) {
   const Selection selection = parseSelection(options.to, Selection::everything());
@@ -27,15 +51,25 @@ int runBatch(const ConvertOptions& options) {
     std::ios::sync_with_stdio(false);  // stdin is read only through std::cin from here on
   }
 
-  std::string line;
+  std::vector<char> line_buffer(static_cast<std::size_t>(kMaxLineChars) + 1);
+  std::string_view line;
   std::string out;
   constexpr std::size_t kFlushBytes = 1 << 16;
   out.reserve(2 * kFlushBytes);
   long long line_number = 0;
   long long converted = 0;
   long long failed = 0;
-  while (std::getline(*in, line)) {
+  for (;;) {
+    const LineRead read = readLine(*in, line_buffer, line);
+    if (read == LineRead::End) break;
     ++line_number;
+    if (read == LineRead::TooLong) {
+      writeStdout(out);  // the lines before it are converted
+      std::fflush(stdout);
+      throw UsageError("line " + std::to_string(line_number) + " of the batch input '" + options.batch +
+                       "' is longer than " + std::to_string(kMaxLineChars) +
+                       " characters; a text form is one short line (is it a text file of rotations?)");
+    }
     const std::string_view text = trim(line);  // also drops the \r of CRLF files
     if (text.empty() || text.front() == '#') continue;
     const std::size_t start = out.size();

@@ -43,12 +43,7 @@ std::optional<std::string> configure(RotationModel& model, const GuiOptions& o) 
       model.setCompareAll(true);
     }
     if (o.method) {
-      if (*o.method == "all") {
-        model.setCompareAll(true);
-      } else {
-        model.setMethod(parseMethodKeyword(*o.method));
-        model.setCompareAll(false);
-      }
+      model.setMethodKeyword(*o.method);
     }
     if (o.rotation_text) {
       if (auto error = model.setFromText(*o.rotation_text)) return "--rotation: " + *error;

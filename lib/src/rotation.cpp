@@ -8,6 +8,12 @@ namespace rotlab {
 
 Rotation Rotation::fromQuaternion(const Quaternion& q) { return Rotation(q.normalized().canonical()); }
 
+Rotation Rotation::fromUnitQuaternionExact(const Quaternion& q, double unit_tolerance) {
+  const Rotation normalized = fromQuaternion(q);  // refuses zero, NaN and inf with a message
+  if (std::abs(q.squaredNorm() - 1.0) <= unit_tolerance) return Rotation(q.canonical());
+  return normalized;
+}
+
 Rotation Rotation::fromMatrix(const Mat3& m, double tolerance) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)

@@ -118,5 +118,36 @@ TEST(Batch, InvalidUtf8InABadLineStillGivesValidJson) {
   EXPECT_TRUE(parseJson(out[0]).contains("error"));
 }
 
+// A text form is one short line; a longer line (a binary file, /dev/zero) ends the run with
+// a message instead of being read into memory without end.
+TEST(Batch, AnOverlongLineEndsTheRunNamingIt) {
+  const std::string longest(65536 - 8, ' ');
+  const Outcome run = runRotlab({"convert", "--batch", "-", "--to", "quat"},
+                                "identity" + longest + "\nquat 1,0,0,0\n" + std::string(70000, '1') + "\nidentity\n");
+  EXPECT_EQ(run.exit_code, 2);
+  const auto out = lines(run.out);
+  ASSERT_EQ(out.size(), 2u) << "the lines before the long one are converted";
+  EXPECT_EQ(parseJson(out[0]).at("line").get<int>(), 1);  // exactly 65536 characters is allowed
+  EXPECT_FALSE(parseJson(out[0]).contains("error"));
+  EXPECT_EQ(parseJson(out[1]).at("line").get<int>(), 2);
+  EXPECT_NE(run.err.find("line 3 of the batch input '-' is longer than 65536 characters"), std::string::npos) << run.err;
+}
+
+TEST(Batch, DevZeroIsRefusedNotReadForever) {
+  const Outcome run = runRotlab({"convert", "--batch", "/dev/zero"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(run.out.empty());
+  EXPECT_NE(run.err.find("line 1 of the batch input '/dev/zero' is longer"), std::string::npos) << run.err;
+}
+
+TEST(Batch, LastLineWithoutNewlineAndNulBytes) {
+  const Outcome run = runRotlab({"convert", "--batch", "-", "--to", "quat"}, std::string("quat 1,0\0,0,0\nidentity", 22));
+  EXPECT_EQ(run.exit_code, 2);
+  const auto out = lines(run.out);
+  ASSERT_EQ(out.size(), 2u) << run.out;
+  EXPECT_TRUE(parseJson(out[0]).contains("error")) << "a NUL inside a line is part of it, not its end";
+  EXPECT_EQ(parseJson(out[1]).at("quaternion"), nlohmann::json::parse("[1.0, 0.0, 0.0, 0.0]"));
+}
+
 }  // namespace
 }  // namespace rotlab_cli_test

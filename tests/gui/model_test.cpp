@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <limits>
 
 namespace rotlab::ui {
@@ -204,6 +205,27 @@ TEST(Model, EveryMethodStaysFiniteEvenThroughAHalfTurn) {
     m.setPlayheadU(1.0);
     EXPECT_TRUE(m.rotation().isApprox(m.keyframes()[1], 1e-9)) << static_cast<int>(method);
   }
+}
+
+TEST(Model, MethodKeywordShowsOneMethodOrComparesAll) {
+  RotationModel m;
+  m.setMethodKeyword("all");
+  EXPECT_TRUE(m.compareAll());
+  m.setMethodKeyword("squad");
+  EXPECT_FALSE(m.compareAll());
+  EXPECT_EQ(m.method(), InterpolationMethod::Squad);
+  m.setMethodKeyword("all");
+  int signals_seen = 0;
+  QObject::connect(&m, &RotationModel::changed, [&signals_seen] { ++signals_seen; });
+  try {
+    m.setMethodKeyword("Slerp");  // keywords are lower case, as in the keyframe files
+    ADD_FAILURE() << "an unknown method word was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'Slerp'"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(signals_seen, 0);
+  EXPECT_TRUE(m.compareAll());
+  EXPECT_EQ(m.method(), InterpolationMethod::Squad);
 }
 
 TEST(Model, EulerLerpMovesTheAnglesLinearly) {

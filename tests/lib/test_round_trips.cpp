@@ -12,6 +12,10 @@
 
 #include "test_support.hpp"
 
+#include <cstdio>
+#include <cstring>
+#include <limits>
+
 namespace {
 
 using namespace rotlab_test;
@@ -153,6 +157,33 @@ TEST(RoundTrips, EdgeList) {
       }
     }
   }
+}
+
+// Files store a rotation's quaternion; loading it back must give the same bits, which
+// re-normalizing does not (the count printed below is why fromUnitQuaternionExact exists).
+TEST(RoundTrips, UnitQuaternionExactKeepsEveryBit) {
+  const auto same_bits = [](const Quaternion& a, const Quaternion& b) {
+    return std::memcmp(&a, &b, sizeof(Quaternion)) == 0;
+  };
+  rotlab::RandomRotations random(77);
+  int renormalization_moved = 0;
+  for (int n = 0; n < 5000; ++n) {
+    const Quaternion q = rotlab::Rotation::fromQuaternion(random.next()).quaternion();  // canonical
+    ASSERT_TRUE(same_bits(rotlab::Rotation::fromUnitQuaternionExact(q).quaternion(), q)) << str(q);
+    // The other sign of the same rotation comes back canonical, still bit for bit (negation).
+    ASSERT_TRUE(same_bits(rotlab::Rotation::fromUnitQuaternionExact(-q).quaternion(), q)) << str(q);
+    if (!same_bits(rotlab::Rotation::fromQuaternion(q).quaternion(), q)) ++renormalization_moved;
+  }
+  std::printf("re-normalizing moved %d of 5000 unit quaternions by an ulp\n", renormalization_moved);
+  // Beyond the tolerance it normalizes, as fromQuaternion does.
+  const Quaternion long_q = Quaternion::fromWxyz(-2.0, 0.0, 0.0, 0.0);
+  EXPECT_EQ(rotlab::Rotation::fromUnitQuaternionExact(long_q).quaternion().w, 1.0);
+  const Quaternion near_unit = Quaternion::fromWxyz(1.0 + 1e-9, 0.0, 0.0, 0.0);
+  EXPECT_EQ(rotlab::Rotation::fromUnitQuaternionExact(near_unit).quaternion().w, 1.0);
+  EXPECT_EQ(rotlab::Rotation::fromUnitQuaternionExact(near_unit, 1e-8).quaternion().w, 1.0 + 1e-9);
+  EXPECT_THROW(rotlab::Rotation::fromUnitQuaternionExact(Quaternion::fromWxyz(0, 0, 0, 0)), rotlab::InputError);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(rotlab::Rotation::fromUnitQuaternionExact(Quaternion::fromWxyz(nan, 0, 0, 0)), rotlab::InputError);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "rotation_model.hpp"
 
+#include "keyframe_file.hpp"  // parseMethodKeyword
+
 #include <algorithm>
 #include <cmath>
 
@@ -348,6 +350,15 @@ void RotationModel::setCompareAll(bool compare_all) {
   if (compare_all == compare_all_) return;
   compare_all_ = compare_all;
   emit changed();
+}
+
+void RotationModel::setMethodKeyword(const std::string& word) {
+  if (word == "all") {
+    setCompareAll(true);
+    return;
+  }
+  setMethod(parseMethodKeyword(word));  // throws before anything changes
+  setCompareAll(false);
 }
 
 double RotationModel::lastU() const { return keys_.empty() ? 0.0 : static_cast<double>(keys_.size() - 1); }

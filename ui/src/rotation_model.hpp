@@ -128,6 +128,10 @@ class RotationModel : public QObject {
   void setMethod(InterpolationMethod method);
   bool compareAll() const { return compare_all_; }
   void setCompareAll(bool compare_all);
+  /// The command line's and the lesson's `method` word: "all" compares every method, a
+  /// method keyword (slerp, nlerp, euler-lerp, matrix-lerp, squad) shows that one alone.
+  /// Throws InputError naming an unknown word; the model is then unchanged.
+  void setMethodKeyword(const std::string& word);
   bool isPlaying() const { return playing_; }
   void play();   // needs at least two keys; from the start if the playhead is at the end
   void pause();

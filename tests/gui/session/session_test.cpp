@@ -91,22 +91,6 @@ TEST(SessionFile, JsonRoundTripIsBitExact) {
   }
 }
 
-TEST(SessionFile, ExactRotationKeepsEveryBitOfAUnitQuaternion) {
-  int renormalization_moved = 0;
-  for (const Rotation& r : randomRotations(5000, 99)) {
-    const Quaternion& q = r.quaternion();
-    EXPECT_TRUE(sameBits(exactRotation(q).quaternion(), q));
-    if (!sameBits(Rotation::fromQuaternion(q).quaternion(), q)) ++renormalization_moved;
-  }
-  // Not a requirement, a record of why exactRotation exists.
-  std::printf("re-normalizing moved %d of 5000 unit quaternions by an ulp\n", renormalization_moved);
-  // Non-unit and non-canonical input is normalized as Rotation::fromQuaternion does.
-  const Quaternion flipped = exactRotation(Quaternion::fromWxyz(-2.0, 0.0, 0.0, 0.0)).quaternion();
-  EXPECT_EQ(flipped.w, 1.0);  // == : the sign flip makes the zeros -0.0
-  EXPECT_EQ(flipped.x, 0.0);
-  EXPECT_THROW(exactRotation(Quaternion::fromWxyz(0, 0, 0, 0)), InputError);
-}
-
 TEST(SessionFile, RefusesBadContentNamingTheField) {
   std::mt19937_64 rng(5);
   SessionData d = randomSession(rng);

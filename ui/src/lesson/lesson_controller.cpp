@@ -1,7 +1,6 @@
 #include "lesson/lesson_controller.hpp"
 
 #include "exercise_panel.hpp"
-#include "keyframe_file.hpp"
 
 #include <QString>
 
@@ -65,12 +64,7 @@ void LessonController::applyStepKeys(RotationModel& model, const lesson::Step& s
     model.markKeyframesSaved("");  // the lesson's own set: nothing to save, closing does not ask
   }
   if (step.method) {
-    if (*step.method == "all") {
-      model.setCompareAll(true);
-    } else {
-      model.setMethod(parseMethodKeyword(*step.method));
-      model.setCompareAll(false);
-    }
+    model.setMethodKeyword(*step.method);
   }
   if (step.playhead_u) model.setPlayheadU(*step.playhead_u);
   if (step.rotation) model.setRotation(*step.rotation);

@@ -7,7 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <bit>
 #include <cmath>
 #include <stdexcept>
 
@@ -58,7 +57,7 @@ Rotation parseQuat(const json& v, const std::string& what) {
   double c[4];
   for (std::size_t i = 0; i < 4; ++i) c[i] = number(v[i], what + "[" + std::to_string(i) + "]");
   try {
-    return exactRotation(Quaternion::fromWxyz(c[0], c[1], c[2], c[3]));
+    return Rotation::fromUnitQuaternionExact(Quaternion::fromWxyz(c[0], c[1], c[2], c[3]));
   } catch (const InputError& e) {
     throw InputError("\"" + what + "\": " + e.what());
   }
@@ -80,22 +79,6 @@ QByteArray parseBase64(const json& v, const std::string& what) {
 
 
 }  // namespace
-
-Rotation exactRotation(const Quaternion& q) {
-  const Rotation normalized = Rotation::fromQuaternion(q);  // validates (zero, NaN, inf)
-  const Quaternion& n = normalized.quaternion();
-  if (n.w == q.w && n.x == q.x && n.y == q.y && n.z == q.z) return normalized;
-  // Re-normalizing a unit quaternion may move a component by an ulp; a unit, canonical q is
-  // taken over as it is. Rotation is trivially copyable and holds just its quaternion, so the
-  // bit copy is well defined; the checks above keep its invariant (unit, canonical).
-  static_assert(sizeof(Rotation) == sizeof(Quaternion) && std::is_trivially_copyable_v<Rotation> &&
-                std::is_trivially_copyable_v<Quaternion>);
-  const bool unit = std::abs(q.squaredNorm() - 1.0) <= 1e-12;
-  const Quaternion c = q.canonical();
-  const bool canonical = c.w == q.w && c.x == q.x && c.y == q.y && c.z == q.z;
-  if (unit && canonical) return std::bit_cast<Rotation>(q);
-  return normalized;
-}
 
 std::string sessionJson(const SessionData& d) {
   const RotationModel::Snapshot& m = d.model;

@@ -51,9 +51,4 @@ SessionData readSessionFile(const QString& path);
 /// std::runtime_error names the path and the system's reason.
 void writeTextFileAtomically(const QString& path, const std::string& text);
 
-/// A Rotation holding exactly the unit quaternion q (w, x, y, z): Rotation::fromQuaternion
-/// re-normalizes, which may move an already-unit quaternion by an ulp. Throws InputError for
-/// a zero or non-finite q; a q that is not unit (within 1e-12) is normalized.
-Rotation exactRotation(const Quaternion& q);
-
 }  // namespace rotlab::ui::session

@@ -14,6 +14,9 @@ foreach(suite lesson install)
   endif()
 endforeach()
 if(ROTLAB_BUILD_GUI)
+  if(ROTLAB_SANITIZE)
+    add_subdirectory(sanitizer)  # rotlab_sanitizer_gui_environment() for the GUI tests
+  endif()
   add_subdirectory(gui)
 endif()
 # Fuzz targets: libFuzzer with ROTLAB_BUILD_FUZZ (clang), else a replay of their corpus.

@@ -76,3 +76,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lesson/CMakeLists.txt)
   add_subdirectory(lesson)
 endif()
+
+if(ROTLAB_SANITIZE)
+  rotlab_sanitizer_gui_environment()
+endif()

@@ -20,3 +20,7 @@ set_tests_properties(gui_exercise PROPERTIES LABELS gui TIMEOUT 120
 #   xvfb-run -a -s "-screen 0 1600x1000x24" tests/gui/exercise/exercise_screenshot out.png
 add_executable(exercise_screenshot screenshot_main.cpp)
 target_link_libraries(exercise_screenshot PRIVATE rotlab::ui Qt6::Test rotlab_warnings)
+
+if(ROTLAB_SANITIZE)
+  rotlab_sanitizer_gui_environment()
+endif()

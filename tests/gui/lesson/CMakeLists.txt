@@ -34,3 +34,7 @@ endmacro()
 rotlab_lesson_test(gui_lesson_window "LessonWindowTest.*:LessonViewTest.*:-LessonWindowTest.EveryStepOfTheShippedLectureRenders" 180)
 rotlab_lesson_test(gui_lesson_render "LessonWindowTest.EveryStepOfTheShippedLectureRenders" 180)
 rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*" 300)
+
+if(ROTLAB_SANITIZE)
+  rotlab_sanitizer_gui_environment()
+endif()

@@ -32,3 +32,7 @@ if(NOT session_launcher AND NOT COMMAND rotlab_next_launcher)
   set(session_launcher xvfb-run -a -s "-screen 0 1600x1200x24")
 endif()
 rotlab_session_test(gui_session_kill "KillDuringAutosave*" 300)
+
+if(ROTLAB_SANITIZE)
+  rotlab_sanitizer_gui_environment()
+endif()

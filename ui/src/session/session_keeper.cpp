@@ -309,7 +309,9 @@ bool SessionKeeper::autosaveIfChanged() {
 }
 
 bool SessionKeeper::eventFilter(QObject* watched, QEvent* event) {
-  if (window_ != nullptr && watched == window_ && event->type() == QEvent::Close) {
+  // The event type first: the filter also sees the window's own destruction (ChildRemoved from
+  // ~QWidget), when reading window_ would downcast a half-destroyed MainWindow (UBSan: vptr).
+  if (event->type() == QEvent::Close && window_ != nullptr && watched == window_) {
     if (!window_->keyframePanel()->confirmUnsavedKeyframes()) {
       event->ignore();  // Cancel: the window stays open
       return true;

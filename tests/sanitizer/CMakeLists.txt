@@ -1,0 +1,16 @@
+# Sanitizer builds (ROTLAB_SANITIZE): what the GUI tests need to run with the leak check on.
+# The shim is preloaded into Xvfb and the shell too, so it is built without the sanitizers.
+add_library(rotlab_keep_loaded_modules SHARED keep_loaded_modules.c)
+target_compile_options(rotlab_keep_loaded_modules PRIVATE -fno-sanitize=all)
+target_link_options(rotlab_keep_loaded_modules PRIVATE -fno-sanitize=all)
+
+# Gives every test of the calling directory the shim and the suppressions (call it after the
+# directory's add_test calls; a test property can only be set where the test was added).
+function(rotlab_sanitizer_gui_environment)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(test IN LISTS tests)
+    set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
+      "LD_PRELOAD=$<TARGET_FILE:rotlab_keep_loaded_modules>"
+      "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/sanitizer/lsan.supp:print_suppressions=0")
+  endforeach()
+endfunction()

@@ -1,10 +1,10 @@
 // rotlab convert --batch FILE: one text-form rotation per line in, one JSON line per line out.
 //
-// Streams: a line is read into one reused string and its JSON appended to one reused output
+// Streams: a line is read into one reused buffer and its JSON appended to one reused output
 // buffer, flushed in 64 KiB blocks, so 10^5 lines take about as long as their conversions.
-// A line is at most kMaxLineChars long: a text form is one short line (a matrix at full
-// precision is ~250 characters), and without a cap `--batch /dev/zero` or a binary file
-// would be read into memory until the machine runs out of it.
+// A line is at most kMaxLineBytes long (a CRLF line's \r included): a text form is one short
+// line (a matrix at full precision is ~250 bytes), and without a cap `--batch /dev/zero` or a
+// binary file would be read into memory until the machine runs out of it.
 #include "cli.hpp"
 #include "commands.hpp"
 #include "input.hpp"
@@ -22,7 +22,7 @@
 namespace rotlab::cli {
 namespace {
 
-constexpr std::streamsize kMaxLineChars = 1 << 16;
+constexpr std::streamsize kMaxLineBytes = 1 << 16;
 
 enum class LineRead { Line, End, TooLong };
 
@@ -51,7 +51,7 @@ int runBatch(const ConvertOptions& options) {
     std::ios::sync_with_stdio(false);  // stdin is read only through std::cin from here on
   }
 
-  std::vector<char> line_buffer(static_cast<std::size_t>(kMaxLineChars) + 1);
+  std::vector<char> line_buffer(static_cast<std::size_t>(kMaxLineBytes) + 1);
   std::string_view line;
   std::string out;
   constexpr std::size_t kFlushBytes = 1 << 16;
@@ -66,9 +66,10 @@ int runBatch(const ConvertOptions& options) {
     if (read == LineRead::TooLong) {
       writeStdout(out);  // the lines before it are converted
       std::fflush(stdout);
+      if (failed > 0) std::fprintf(stderr, "rotlab: %lld of the %lld lines before it could not be converted\n", failed, failed + converted);
       throw UsageError("line " + std::to_string(line_number) + " of the batch input '" + options.batch +
-                       "' is longer than " + std::to_string(kMaxLineChars) +
-                       " characters; a text form is one short line (is it a text file of rotations?)");
+                       "' is longer than " + std::to_string(kMaxLineBytes) +
+                       " bytes; a text form is one short line (is it a text file of rotations?)");
     }
     const std::string_view text = trim(line);  // also drops the \r of CRLF files
     if (text.empty() || text.front() == '#') continue;

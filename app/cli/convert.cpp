@@ -29,7 +29,7 @@ Batch mode (--batch FILE): one JSON line per input line, in order, each the obje
 plus "line": N (1-based line number in FILE). Blank lines and lines starting with # are
 skipped. A bad line gives {"line": N, "error": "..."} and the others go on; the exit status
 is then 2 (0 when every line converted). --to, --rad and --orthonormalize apply to every line.
-A line longer than 65536 characters ends the run (exit 2): a text form is one short line.
+A line longer than 65536 bytes ends the run (exit 2): a text form is one short line.
 
 JSON (--json and --batch): {"matrix": [[r11,r12,r13],[r21,r22,r23],[r31,r32,r33]],
   "quaternion": [w,x,y,z] (w >= 0), "axis_angle": {"axis": [x,y,z], "angle": A},

@@ -54,6 +54,10 @@ int main(int argc, char** argv) {
   ui::RotationModel model;
   // No lost work (issue 6): the last session first, then the arguments override it.
   ui::session::SessionKeeper session(&model);
+  // kill / logout / Ctrl+C: save, then quit. Installed first, so a signal during the start
+  // (building the VTK panes takes a while) waits in the keeper's pipe for the event loop
+  // instead of killing the program.
+  session.handleTerminationSignals();
   if (!options.fresh && !ui::session::SessionKeeper::restoreDisabledByEnvironment()) session.restoreModel();
   try {
     if (options.keyframes_path) {
@@ -77,7 +81,6 @@ int main(int argc, char** argv) {
   ui::MainWindow window(&model);
   session.attach(&window);  // layout, status message, unsaved-keyframes prompt on close
   session.startAutosave(ui::session::SessionKeeper::autosaveIntervalFromEnvironment());
-  session.handleTerminationSignals();  // kill / logout / Ctrl+C: save, then quit
   // Test hook (tests/gui/session): the animation plays, so the state changes while autosaving.
   if (qEnvironmentVariableIsSet("ROTLAB_TEST_PLAY")) model.play();
   window.show();

@@ -8,9 +8,9 @@ namespace rotlab {
 
 Rotation Rotation::fromQuaternion(const Quaternion& q) { return Rotation(q.normalized().canonical()); }
 
-Rotation Rotation::fromUnitQuaternionExact(const Quaternion& q, double unit_tolerance) {
+Rotation Rotation::fromUnitQuaternionExact(const Quaternion& q) {
   const Rotation normalized = fromQuaternion(q);  // refuses zero, NaN and inf with a message
-  if (std::abs(q.squaredNorm() - 1.0) <= unit_tolerance) return Rotation(q.canonical());
+  if (std::abs(q.squaredNorm() - 1.0) <= kExactUnitTolerance) return Rotation(q.canonical());
   return normalized;
 }
 

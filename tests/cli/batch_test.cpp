@@ -130,22 +130,36 @@ TEST(Batch, AnOverlongLineEndsTheRunNamingIt) {
   EXPECT_EQ(parseJson(out[0]).at("line").get<int>(), 1);  // exactly 65536 characters is allowed
   EXPECT_FALSE(parseJson(out[0]).contains("error"));
   EXPECT_EQ(parseJson(out[1]).at("line").get<int>(), 2);
-  EXPECT_NE(run.err.find("line 3 of the batch input '-' is longer than 65536 characters"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("line 3 of the batch input '-' is longer than 65536 bytes"), std::string::npos) << run.err;
+  // One byte more is refused; the cap counts the \r of a CRLF line, and a last line without
+  // a newline has the same limit.
+  for (const std::string& input : {"identity" + longest + " \n", "identity" + longest + "\r\n", "identity" + longest + " "}) {
+    const Outcome over = runRotlab({"convert", "--batch", "-"}, input);
+    EXPECT_EQ(over.exit_code, 2);
+    EXPECT_TRUE(over.out.empty()) << over.out.substr(0, 200);
+    EXPECT_NE(over.err.find("line 1 of the batch input '-' is longer than 65536 bytes"), std::string::npos) << over.err;
+  }
+  const Outcome at_end = runRotlab({"convert", "--batch", "-", "--to", "quat"}, "quat 1,2\nidentity" + longest);
+  EXPECT_EQ(at_end.exit_code, 2) << "line 1 is bad";
+  ASSERT_EQ(lines(at_end.out).size(), 2u) << "65536 bytes without a newline at the end are one line";
+  EXPECT_FALSE(parseJson(lines(at_end.out)[1]).contains("error"));
 }
 
 TEST(Batch, DevZeroIsRefusedNotReadForever) {
   const Outcome run = runRotlab({"convert", "--batch", "/dev/zero"});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(run.out.empty());
-  EXPECT_NE(run.err.find("line 1 of the batch input '/dev/zero' is longer"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("line 1 of the batch input '/dev/zero' is longer than 65536 bytes"), std::string::npos) << run.err;
 }
 
 TEST(Batch, LastLineWithoutNewlineAndNulBytes) {
-  const Outcome run = runRotlab({"convert", "--batch", "-", "--to", "quat"}, std::string("quat 1,0\0,0,0\nidentity", 22));
+  // "identity" alone would convert: the NUL is part of the line, not its end.
+  const Outcome run = runRotlab({"convert", "--batch", "-", "--to", "quat"}, std::string("identity\0x\nidentity", 19));
   EXPECT_EQ(run.exit_code, 2);
   const auto out = lines(run.out);
   ASSERT_EQ(out.size(), 2u) << run.out;
-  EXPECT_TRUE(parseJson(out[0]).contains("error")) << "a NUL inside a line is part of it, not its end";
+  EXPECT_TRUE(parseJson(out[0]).contains("error")) << out[0];
+  EXPECT_EQ(parseJson(out[1]).at("line").get<int>(), 2);
   EXPECT_EQ(parseJson(out[1]).at("quaternion"), nlohmann::json::parse("[1.0, 0.0, 0.0, 0.0]"));
 }
 

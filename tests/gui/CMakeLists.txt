@@ -77,6 +77,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lesson/CMakeLists.txt)
   add_subdirectory(lesson)
 endif()
 
-if(ROTLAB_SANITIZE)
+if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer
   rotlab_sanitizer_gui_environment()
 endif()

@@ -162,28 +162,36 @@ TEST(RoundTrips, EdgeList) {
 // Files store a rotation's quaternion; loading it back must give the same bits, which
 // re-normalizing does not (the count printed below is why fromUnitQuaternionExact exists).
 TEST(RoundTrips, UnitQuaternionExactKeepsEveryBit) {
+  using rotlab::Rotation;
   const auto same_bits = [](const Quaternion& a, const Quaternion& b) {
     return std::memcmp(&a, &b, sizeof(Quaternion)) == 0;
   };
-  rotlab::RandomRotations random(77);
+  TestRng rng(77);
   int renormalization_moved = 0;
   for (int n = 0; n < 5000; ++n) {
-    const Quaternion q = rotlab::Rotation::fromQuaternion(random.next()).quaternion();  // canonical
-    ASSERT_TRUE(same_bits(rotlab::Rotation::fromUnitQuaternionExact(q).quaternion(), q)) << str(q);
+    const Quaternion q = Rotation::fromQuaternion(rng.anyQuaternion()).quaternion();  // unit, canonical
+    ASSERT_TRUE(same_bits(Rotation::fromUnitQuaternionExact(q).quaternion(), q)) << str(q);
     // The other sign of the same rotation comes back canonical, still bit for bit (negation).
-    ASSERT_TRUE(same_bits(rotlab::Rotation::fromUnitQuaternionExact(-q).quaternion(), q)) << str(q);
-    if (!same_bits(rotlab::Rotation::fromQuaternion(q).quaternion(), q)) ++renormalization_moved;
+    ASSERT_TRUE(same_bits(Rotation::fromUnitQuaternionExact(-q).quaternion(), q)) << str(q);
+    if (!same_bits(Rotation::fromQuaternion(q).quaternion(), q)) ++renormalization_moved;
   }
   std::printf("re-normalizing moved %d of 5000 unit quaternions by an ulp\n", renormalization_moved);
-  // Beyond the tolerance it normalizes, as fromQuaternion does.
-  const Quaternion long_q = Quaternion::fromWxyz(-2.0, 0.0, 0.0, 0.0);
-  EXPECT_EQ(rotlab::Rotation::fromUnitQuaternionExact(long_q).quaternion().w, 1.0);
-  const Quaternion near_unit = Quaternion::fromWxyz(1.0 + 1e-9, 0.0, 0.0, 0.0);
-  EXPECT_EQ(rotlab::Rotation::fromUnitQuaternionExact(near_unit).quaternion().w, 1.0);
-  EXPECT_EQ(rotlab::Rotation::fromUnitQuaternionExact(near_unit, 1e-8).quaternion().w, 1.0 + 1e-9);
-  EXPECT_THROW(rotlab::Rotation::fromUnitQuaternionExact(Quaternion::fromWxyz(0, 0, 0, 0)), rotlab::InputError);
+  // w == 0 and signed zeros: the first non-zero component decides the sign, -0.0 does not.
+  const Quaternion half_turn = Rotation::fromUnitQuaternionExact(Quaternion::fromWxyz(0.0, 0.0, -1.0, 0.0)).quaternion();
+  EXPECT_TRUE(same_bits(half_turn, Quaternion::fromWxyz(-0.0, -0.0, 1.0, -0.0))) << str(half_turn);
+  const Quaternion signed_zero = Quaternion::fromWxyz(-0.0, 0.0, 1.0, 0.0);
+  EXPECT_TRUE(same_bits(Rotation::fromUnitQuaternionExact(signed_zero).quaternion(), signed_zero));
+  // Within the tolerance it keeps q, beyond it normalizes as fromQuaternion does: a Rotation
+  // is always unit to ~1e-14.
+  const Quaternion nearly = Quaternion::fromWxyz(1.0 + 2e-15, 0.0, 0.0, 0.0);
+  EXPECT_EQ(Rotation::fromUnitQuaternionExact(nearly).quaternion().w, 1.0 + 2e-15);
+  for (double w : {1.0 + 1e-9, -2.0, 0.5}) {
+    const Rotation r = Rotation::fromUnitQuaternionExact(Quaternion::fromWxyz(w, 0.0, 0.0, 0.0));
+    EXPECT_EQ(r.quaternion().w, 1.0) << w;
+  }
+  EXPECT_THROW(Rotation::fromUnitQuaternionExact(Quaternion::fromWxyz(0, 0, 0, 0)), rotlab::InputError);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(rotlab::Rotation::fromUnitQuaternionExact(Quaternion::fromWxyz(nan, 0, 0, 0)), rotlab::InputError);
+  EXPECT_THROW(Rotation::fromUnitQuaternionExact(Quaternion::fromWxyz(nan, 0, 0, 0)), rotlab::InputError);
 }
 
 }  // namespace

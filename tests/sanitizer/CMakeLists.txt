@@ -5,12 +5,13 @@ target_compile_options(rotlab_keep_loaded_modules PRIVATE -fno-sanitize=all)
 target_link_options(rotlab_keep_loaded_modules PRIVATE -fno-sanitize=all)
 
 # Gives every test of the calling directory the shim and the suppressions (call it after the
-# directory's add_test calls; a test property can only be set where the test was added).
+# directory's add_test calls; a test property can only be set where the test was added). A
+# LD_PRELOAD or LSAN_OPTIONS of the caller's own is kept.
 function(rotlab_sanitizer_gui_environment)
   get_property(tests DIRECTORY PROPERTY TESTS)
   foreach(test IN LISTS tests)
-    set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
-      "LD_PRELOAD=$<TARGET_FILE:rotlab_keep_loaded_modules>"
-      "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/sanitizer/lsan.supp:print_suppressions=0")
+    set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT_MODIFICATION
+      "LD_PRELOAD=path_list_prepend:$<TARGET_FILE:rotlab_keep_loaded_modules>"
+      "LSAN_OPTIONS=string_append::suppressions=${CMAKE_CURRENT_FUNCTION_LIST_DIR}/lsan.supp:print_suppressions=0")
   endforeach()
 endfunction()

@@ -23,11 +23,14 @@ class Rotation {
   static Rotation identity() { return {}; }
   /// Any non-zero finite quaternion; normalized here.
   static Rotation fromQuaternion(const Quaternion& q);
-  /// For files that store a rotation's quaternion: a q within `unit_tolerance` of unit length
-  /// (|q|^2 - 1) is taken over bit for bit (up to the sign, canonical() negates exactly), so a
-  /// saved rotation loads back identical; re-normalizing would move a component by an ulp in
-  /// about 4 of 10 random unit quaternions. Any other q is normalized as by fromQuaternion.
-  static Rotation fromUnitQuaternionExact(const Quaternion& q, double unit_tolerance = 1e-12);
+  /// For files that store a rotation's quaternion: a q with |(|q|^2 - 1)| <= kExactUnitTolerance
+  /// is taken over bit for bit (up to the sign: canonical() negates exactly), so a saved
+  /// rotation loads back identical; re-normalizing would move a component by an ulp in about
+  /// 4 of 10 random unit quaternions. Any other q is normalized as by fromQuaternion.
+  static Rotation fromUnitQuaternionExact(const Quaternion& q);
+  /// About 45 ulps of 1: a normalized quaternion has |q|^2 - 1 of a few 1e-16, and one printed
+  /// with 17 significant digits reads back within that; anything farther is normalized.
+  static constexpr double kExactUnitTolerance = 1e-14;
   /// Refused (InputError, with the orthogonality error and det) unless a rotation within
   /// `tolerance`; the accepted matrix is then projected exactly onto SO(3).
   static Rotation fromMatrix(const Mat3& m, double tolerance = kMatrixTolerance);

@@ -21,6 +21,6 @@ set_tests_properties(gui_exercise PROPERTIES LABELS gui TIMEOUT 120
 add_executable(exercise_screenshot screenshot_main.cpp)
 target_link_libraries(exercise_screenshot PRIVATE rotlab::ui Qt6::Test rotlab_warnings)
 
-if(ROTLAB_SANITIZE)
+if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer
   rotlab_sanitizer_gui_environment()
 endif()

@@ -35,6 +35,6 @@ rotlab_lesson_test(gui_lesson_window "LessonWindowTest.*:LessonViewTest.*:-Lesso
 rotlab_lesson_test(gui_lesson_render "LessonWindowTest.EveryStepOfTheShippedLectureRenders" 180)
 rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*" 300)
 
-if(ROTLAB_SANITIZE)
+if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer
   rotlab_sanitizer_gui_environment()
 endif()

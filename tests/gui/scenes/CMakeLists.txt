@@ -15,6 +15,6 @@ endif()
 add_test(NAME gui_scenes COMMAND ${scenes_launcher} $<TARGET_FILE:test_gui_scenes>)
 set_tests_properties(gui_scenes PROPERTIES LABELS gui TIMEOUT 300)
 
-if(ROTLAB_SANITIZE)
+if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer
   rotlab_sanitizer_gui_environment()
 endif()

@@ -33,6 +33,6 @@ if(NOT session_launcher AND NOT COMMAND rotlab_next_launcher)
 endif()
 rotlab_session_test(gui_session_kill "KillDuringAutosave*" 300)
 
-if(ROTLAB_SANITIZE)
+if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer
   rotlab_sanitizer_gui_environment()
 endif()

@@ -6,6 +6,7 @@
 #include "export_dialog.hpp"
 #include "exporter.hpp"
 #include "keyframe_panel.hpp"
+#include "lesson/blank_screen.hpp"
 #include "lesson/lesson_controller.hpp"
 #include "lesson/lesson_export.hpp"
 #include "lesson/lesson_keys.hpp"
@@ -457,10 +458,20 @@ void MainWindow::createLessonActions() {
   notes_action_->setCheckable(true);
   notes_action_->setStatusTip(tr("Show the step's speaker notes under the text (for the presenter's screen)"));
   connect(notes_action_, &QAction::toggled, this, &MainWindow::setSpeakerNotesVisible);
+  auto* black = menu->addAction(tr("&Black screen\t(B, .)"), this, [this] {
+    if (blank_screen_ != nullptr) blank_screen_->toggle(Qt::black);
+  });
+  black->setStatusTip(tr("Blank the projector while you talk or write on the board; any key brings the lesson back"));
+  auto* white = menu->addAction(tr("&White screen\t(W, ,)"), this, [this] {
+    if (blank_screen_ != nullptr) blank_screen_->toggle(Qt::white);
+  });
+  white->setStatusTip(tr("A white screen (a light for the board); any key brings the lesson back"));
   leave_lesson_action_ = menu->addAction(tr("&Leave lesson\t(Esc)"), this, &MainWindow::leaveLesson);
   leave_lesson_action_->setStatusTip(tr("Back to free exploration; the rotation stays as it is"));
-  for (QAction* a : {next, previous, notes_action_, leave_lesson_action_}) a->setEnabled(false);
-  connect(menu, &QMenu::aboutToShow, this, [this, next, previous] {
+  for (QAction* a : {next, previous, notes_action_, black, white, leave_lesson_action_}) a->setEnabled(false);
+  connect(menu, &QMenu::aboutToShow, this, [this, next, previous, black, white] {
+    black->setEnabled(lesson_active_);
+    white->setEnabled(lesson_active_);
     next->setEnabled(lesson_active_ && lesson_->stepNumber() < lesson_->stepCount());
     previous->setEnabled(lesson_active_ && lesson_->stepNumber() > 1);
     notes_action_->setEnabled(lesson_active_);
@@ -488,6 +499,10 @@ void MainWindow::ensureLessonWidgets() {
   connect(lesson_keys_, &LessonKeyFilter::last, lesson_, &LessonController::last);
   connect(lesson_keys_, &LessonKeyFilter::leave, this, &MainWindow::leaveLesson);
   connect(lesson_keys_, &LessonKeyFilter::toggleNotes, notes_action_, &QAction::toggle);
+  blank_screen_ = new BlankScreen(this);
+  lesson_keys_->setBlankScreen(blank_screen_);
+  connect(lesson_keys_, &LessonKeyFilter::blackScreen, this, [this] { blank_screen_->toggle(Qt::black); });
+  connect(lesson_keys_, &LessonKeyFilter::whiteScreen, this, [this] { blank_screen_->toggle(Qt::white); });
 }
 
 void MainWindow::arrangeLessonLayout() {
@@ -634,6 +649,7 @@ void MainWindow::leaveLesson() {
   if (!lesson_active_) return;
   lesson_active_ = false;
   qApp->removeEventFilter(lesson_keys_);
+  blank_screen_->dismiss();
   setPaneTextZoom(false);
   play_action_->setShortcut(QKeySequence(Qt::Key_Space));
   rewind_action_->setShortcut(QKeySequence(Qt::Key_Home));

@@ -37,6 +37,7 @@ class QuaternionEditor;
 class MatrixView;
 class TextInput;
 class ExercisePanel;
+class BlankScreen;
 class LessonController;
 class LessonKeyFilter;
 class LessonView;
@@ -68,6 +69,8 @@ class MainWindow : public QMainWindow {
   ExercisePanel* exercisePanel() const { return exercise_; }
   LessonController* lessonController() const { return lesson_; }
   LessonView* lessonView() const { return lesson_view_; }
+  /// The black / white screen of a lesson (B, W; created with the first lesson; null before).
+  BlankScreen* blankScreen() const { return blank_screen_; }
   /// The "Matrix under study" pane (created with the first lesson; null before).
   PaneWidget* studiedMatrixPane() const { return matrix_pane_; }
   bool isLessonActive() const { return lesson_active_; }
@@ -141,6 +144,7 @@ class MainWindow : public QMainWindow {
   QAction* export_lesson_action_ = nullptr;
   LessonController* lesson_ = nullptr;
   LessonKeyFilter* lesson_keys_ = nullptr;
+  BlankScreen* blank_screen_ = nullptr;
   LessonView* lesson_view_ = nullptr;
   QDockWidget* lesson_dock_ = nullptr;
   PaneWidget* matrix_pane_ = nullptr;

@@ -8,7 +8,9 @@
 #include "exercise_panel.hpp"
 #include "exporter.hpp"
 #include "keyframe_panel.hpp"
+#include "lesson/blank_screen.hpp"
 #include "lesson/lesson_controller.hpp"
+#include "lesson/lesson_keys.hpp"
 #include "lesson/lesson_view.hpp"
 #include "main_window.hpp"
 #include "pane_widget.hpp"
@@ -271,6 +273,50 @@ TEST_F(LessonWindowTest, NavigationKeysMoveEvenWhenASliderHasFocus) {
   press(Qt::Key_End);
   press(Qt::Key_PageDown);
   EXPECT_EQ(controller().stepNumber(), count);
+}
+
+TEST_F(LessonWindowTest, BAndWBlankTheScreenAndAnyKeyBringsTheLessonBack) {
+  start(smallLesson());
+  // What the projector shows: the grabbed window, at its corners and in the middle.
+  const auto shows_only = [this](const QColor& color) {
+    const QImage shot = window_->grab().toImage();
+    const int w = shot.width() - 1, h = shot.height() - 1;
+    for (const QPoint p : {QPoint(0, 0), QPoint(w, 0), QPoint(0, h), QPoint(w, h), QPoint(w / 2, h / 2), QPoint(w / 3, h / 4)})
+      if (shot.pixelColor(p).rgb() != color.rgb()) return false;
+    return true;
+  };
+  ASSERT_FALSE(shows_only(Qt::black));
+  press(Qt::Key_B);
+  BlankScreen* blank = window_->blankScreen();
+  ASSERT_NE(blank, nullptr);
+  EXPECT_TRUE(blank->isBlanking());
+  EXPECT_EQ(blank->geometry(), window_->rect());
+  EXPECT_TRUE(shows_only(Qt::black));
+  press(Qt::Key_Right);  // brings the lesson back and is not also "next"
+  EXPECT_FALSE(blank->isBlanking());
+  EXPECT_EQ(controller().stepNumber(), 1);
+  EXPECT_FALSE(shows_only(Qt::black));
+
+  press(Qt::Key_W);
+  EXPECT_TRUE(blank->isBlanking());
+  EXPECT_TRUE(shows_only(Qt::white));
+  press(Qt::Key_Period);  // black from white
+  EXPECT_TRUE(shows_only(Qt::black));
+  press(Qt::Key_Escape);  // back to the lesson, not out of it
+  EXPECT_FALSE(blank->isBlanking());
+  EXPECT_TRUE(window_->isLessonActive());
+  press(Qt::Key_Comma);
+  EXPECT_EQ(blank->color(), QColor(Qt::white));
+  press(Qt::Key_W);  // the same key again: back
+  EXPECT_FALSE(blank->isBlanking());
+
+  // The window grows (a projector's resolution): the blank screen still covers all of it.
+  press(Qt::Key_B);
+  window_->resize(window_->width() + 40, window_->height() + 30);
+  ASSERT_TRUE(waitUntil([&] { return blank->geometry() == window_->rect(); }, 2000));
+  window_->leaveLesson();  // leaving never leaves the explorer blank
+  EXPECT_FALSE(blank->isBlanking());
+  EXPECT_EQ(LessonKeyFilter::actionFor(Qt::Key_B, Qt::ControlModifier), LessonKeyFilter::Action::None);
 }
 
 TEST_F(LessonWindowTest, SpaceIsNextStepNotPlay) {

@@ -1,5 +1,7 @@
 #include "lesson/lesson_keys.hpp"
 
+#include "lesson/blank_screen.hpp"
+
 #include <QAbstractSpinBox>
 #include <QApplication>
 #include <QKeyEvent>
@@ -9,6 +11,15 @@
 #include <QWidget>
 
 namespace rotlab::ui {
+
+namespace {
+
+bool isModifierOnly(int key) {
+  return key == Qt::Key_Shift || key == Qt::Key_Control || key == Qt::Key_Alt || key == Qt::Key_Meta ||
+         key == Qt::Key_AltGr || key == Qt::Key_unknown;
+}
+
+}  // namespace
 
 LessonKeyFilter::LessonKeyFilter(QWidget* window, QWidget* focus_home, QObject* parent)
     : QObject(parent), window_(window), focus_home_(focus_home) {}
@@ -32,6 +43,10 @@ LessonKeyFilter::Action LessonKeyFilter::actionFor(int key, Qt::KeyboardModifier
     case Qt::Key_End: return shift ? Action::None : Action::Last;
     case Qt::Key_Escape: return Action::Leave;
     case Qt::Key_N: return shift ? Action::None : Action::ToggleNotes;
+    case Qt::Key_B:
+    case Qt::Key_Period: return shift ? Action::None : Action::BlackScreen;
+    case Qt::Key_W:
+    case Qt::Key_Comma: return shift ? Action::None : Action::WhiteScreen;
     default: return Action::None;
   }
 }
@@ -74,6 +89,14 @@ bool LessonKeyFilter::eventFilter(QObject* watched, QEvent* event) {
     return QObject::eventFilter(watched, event);
   const auto* key = static_cast<QKeyEvent*>(event);
   const Action action = actionIn(watched, key);
+  const bool blank_key = action == Action::BlackScreen || action == Action::WhiteScreen;
+  if (blank_ != nullptr && blank_->isBlanking() && !blank_key && concernsWindow(watched) && !isModifierOnly(key->key())) {
+    // A blank screen: the key brings the lesson back and is not also a step or a shortcut
+    // (B and W still switch black <-> white, or back with the same key).
+    event->accept();
+    if (event->type() == QEvent::KeyPress) blank_->dismiss();
+    return true;
+  }
   if (action == Action::None) return QObject::eventFilter(watched, event);
   if (event->type() == QEvent::ShortcutOverride) {
     // Claim the key, so no shortcut (Space = play in the explorer, Home = rewind) takes it;
@@ -92,6 +115,8 @@ bool LessonKeyFilter::eventFilter(QObject* watched, QEvent* event) {
     case Action::Last: emit last(); break;
     case Action::Leave: emit leave(); break;
     case Action::ToggleNotes: emit toggleNotes(); break;
+    case Action::BlackScreen: emit blackScreen(); break;
+    case Action::WhiteScreen: emit whiteScreen(); break;
     case Action::None: break;
   }
   return true;

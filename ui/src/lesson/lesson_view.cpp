@@ -129,7 +129,9 @@ LessonView::LessonView(Audience audience, QWidget* parent) : QWidget(parent), au
   notes_ = make_label("stepNotes");
   keys_hint_ = make_label("lessonKeys");
   keys_hint_->setTextFormat(Qt::PlainText);
-  keys_hint_->setText(tr("PgDn \u2192 Space: next    PgUp \u2190 Backspace: back    Home/End    N: notes    Esc: leave"));
+  // No-break spaces inside each hint: a narrow column wraps between hints, never inside one.
+  keys_hint_->setText(tr("PgDn\u00a0\u2192\u00a0Space:\u00a0next    PgUp\u00a0\u2190:\u00a0back    N:\u00a0notes    "
+                         "B:\u00a0blank    Esc:\u00a0leave"));
 
   auto* header = new QHBoxLayout;
   header->addWidget(counter_);

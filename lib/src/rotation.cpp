@@ -9,9 +9,9 @@ namespace rotlab {
 Rotation Rotation::fromQuaternion(const Quaternion& q) { return Rotation(q.normalized().canonical()); }
 
 Rotation Rotation::fromUnitQuaternionExact(const Quaternion& q) {
-  const Rotation normalized = fromQuaternion(q);  // refuses zero, NaN and inf with a message
+  // NaN and inf fail the comparison and zero is far from unit: fromQuaternion refuses them.
   if (std::abs(q.squaredNorm() - 1.0) <= kExactUnitTolerance) return Rotation(q.canonical());
-  return normalized;
+  return fromQuaternion(q);
 }
 
 Rotation Rotation::fromMatrix(const Mat3& m, double tolerance) {

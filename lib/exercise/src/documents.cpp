@@ -28,11 +28,9 @@ std::string escapeHtml(std::string_view text) {
 
 namespace {
 
-std::string html(std::string_view s) { return escapeHtml(s); }
-
 /// Formulas in HTML without MathJax: R_z(α) -> R<sub>z</sub>(α), R32 stays, ² etc. are Unicode.
 std::string htmlFormula(std::string_view s) {
-  std::string escaped = html(s), out;
+  std::string escaped = escapeHtml(s), out;
   for (std::size_t i = 0; i < escaped.size(); ++i) {
     if (escaped[i] == '_' && i > 0 && i + 1 < escaped.size() && std::isalpha(static_cast<unsigned char>(escaped[i - 1]))) {
       std::size_t j = i + 1;
@@ -72,7 +70,7 @@ std::string htmlMatrix(const std::vector<std::vector<std::string>>& rows) {
   std::string s = "<table class=\"matrix\">";
   for (const auto& row : rows) {
     s += "<tr>";
-    for (const auto& c : row) s += "<td>" + html(c) + "</td>";
+    for (const auto& c : row) s += "<td>" + escapeHtml(c) + "</td>";
     s += "</tr>";
   }
   return s + "</table>\n";
@@ -138,22 +136,22 @@ std::string sheetMarkdown(const ExerciseFile& file, bool with_solutions) {
 }
 
 std::string sheetHtml(const ExerciseFile& file, bool with_solutions) {
-  std::string s = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + html(fileTitle(file)) +
-                  "</title>\n<style>" + kCss + "</style></head><body>\n<h1>" + html(fileTitle(file)) + "</h1>\n";
+  std::string s = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + escapeHtml(fileTitle(file)) +
+                  "</title>\n<style>" + kCss + "</style></head><body>\n<h1>" + escapeHtml(fileTitle(file)) + "</h1>\n";
   s += "<p class=\"small\">Angles are in degrees unless an exercise says otherwise. Quaternions are written scalar first, "
        "(w, x, y, z). Euler sequences: UPPERCASE intrinsic (about the moving axes), lowercase extrinsic (about the fixed axes).</p>\n";
   int n = 0;
   for (const auto& e : file.exercises) {
     const Statement st = statement(e);
-    s += "<h2>" + std::to_string(++n) + ". " + html(st.title) + "</h2>\n<p class=\"small\">Exercise <code>" + html(e.id) +
+    s += "<h2>" + std::to_string(++n) + ". " + escapeHtml(st.title) + "</h2>\n<p class=\"small\">Exercise <code>" + escapeHtml(e.id) +
          "</code>, " + pointsText(e.points) + "</p>\n<p>" + htmlFormula(st.text) + "</p>\n";
     if (!st.matrix.empty()) s += htmlMatrix(st.matrix);
     const std::string tolerance = toleranceText(e);
-    s += "<p class=\"answer\">Answer: " + htmlFormula(st.answer_format) + (tolerance.empty() ? "" : "; " + html(tolerance)) + "</p>\n";
+    s += "<p class=\"answer\">Answer: " + htmlFormula(st.answer_format) + (tolerance.empty() ? "" : "; " + escapeHtml(tolerance)) + "</p>\n";
     if (with_solutions) {
       const Key key = solve(e);
-      s += "<div class=\"key\"><b>Key:</b> <code>" + html(keyLine(key)) + "</code></div>\n<pre>" +
-           html(formatSolution(solveStepByStep(e))) + "</pre>\n";
+      s += "<div class=\"key\"><b>Key:</b> <code>" + escapeHtml(keyLine(key)) + "</code></div>\n<pre>" +
+           escapeHtml(formatSolution(solveStepByStep(e))) + "</pre>\n";
     }
   }
   return s + "</body></html>\n";
@@ -260,8 +258,8 @@ std::string reportCsv(const ClassReport& r, const ExerciseFile&) {
 }
 
 std::string reportHtml(const ClassReport& r, const ExerciseFile& file) {
-  std::string s = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Report: " + html(fileTitle(file)) +
-                  "</title>\n<style>" + kCss + "</style></head><body>\n<h1>Report: " + html(fileTitle(file)) + "</h1>\n";
+  std::string s = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Report: " + escapeHtml(fileTitle(file)) +
+                  "</title>\n<style>" + kCss + "</style></head><body>\n<h1>Report: " + escapeHtml(fileTitle(file)) + "</h1>\n";
   s += "<p>" + std::to_string(r.students.size()) + " students, " + std::to_string(r.exercises.size()) + " exercises, " +
        std::to_string(r.answers.size()) + " answers graded, " + std::to_string(r.problems.size()) + " malformed rows.</p>\n";
   s += "<h2>The most common mistakes</h2>\n";
@@ -269,34 +267,34 @@ std::string reportHtml(const ClassReport& r, const ExerciseFile& file) {
   else {
     s += "<table class=\"data\"><tr><th>Mistake</th><th>Lecture</th><th>Answers</th></tr>\n";
     for (const auto& c : r.common_mistakes)
-      s += "<tr><td>" + html(info(c.mistake).title) + "</td><td>" + html(info(c.mistake).equation) + "</td><td>" + std::to_string(c.count) + "</td></tr>\n";
+      s += "<tr><td>" + escapeHtml(info(c.mistake).title) + "</td><td>" + escapeHtml(info(c.mistake).equation) + "</td><td>" + std::to_string(c.count) + "</td></tr>\n";
     s += "</table>\n";
   }
   s += "<h2>Per exercise</h2>\n<table class=\"data\"><tr><th>Exercise</th><th>Kind</th><th>Points</th><th>Answered</th><th>Correct</th><th>Most common mistake</th></tr>\n";
   for (const auto& e : r.exercises) {
-    s += "<tr><td>" + html(e.id) + "</td><td>" + html(kindTitle(e.kind)) + "</td><td>" + num(e.points, 2) + "</td><td>" +
+    s += "<tr><td>" + escapeHtml(e.id) + "</td><td>" + escapeHtml(kindTitle(e.kind)) + "</td><td>" + num(e.points, 2) + "</td><td>" +
          std::to_string(e.answered) + "</td><td>" + std::to_string(e.correct) +
          (e.answered ? " (" + num(100.0 * e.correct / e.answered, 0) + " %)" : "") + "</td><td>" +
-         (e.mistakes.empty() ? "" : html(info(e.mistakes.front().mistake).title) + " (" + std::to_string(e.mistakes.front().count) + ")") + "</td></tr>\n";
+         (e.mistakes.empty() ? "" : escapeHtml(info(e.mistakes.front().mistake).title) + " (" + std::to_string(e.mistakes.front().count) + ")") + "</td></tr>\n";
   }
   s += "</table>\n<h2>Per student</h2>\n<table class=\"data\"><tr><th>Student</th><th>Points</th><th>Correct</th><th>Answered</th></tr>\n";
   for (const auto& st : r.students)
-    s += "<tr><td>" + html(st.student) + "</td><td>" + num(st.points, 2) + " / " + num(st.max_points, 2) + "</td><td>" +
+    s += "<tr><td>" + escapeHtml(st.student) + "</td><td>" + num(st.points, 2) + " / " + num(st.max_points, 2) + "</td><td>" +
          std::to_string(st.correct) + "</td><td>" + std::to_string(st.answered) + " of " + std::to_string(r.exercises.size()) + "</td></tr>\n";
   s += "</table>\n";
   if (!r.problems.empty()) {
     s += "<h2>Malformed rows (not graded)</h2>\n<ul>\n";
-    for (const auto& p : r.problems) s += "<li>line " + std::to_string(p.line) + ": " + html(p.message) + "</li>\n";
+    for (const auto& p : r.problems) s += "<li>line " + std::to_string(p.line) + ": " + escapeHtml(p.message) + "</li>\n";
     s += "</ul>\n";
   }
   s += "<h2>Answers</h2>\n";
   for (const auto& st : r.students) {
-    s += "<h3>" + html(st.student) + "</h3>\n<table class=\"data\"><tr><th>Exercise</th><th>Answer</th><th>Verdict</th><th>Details</th></tr>\n";
+    s += "<h3>" + escapeHtml(st.student) + "</h3>\n<table class=\"data\"><tr><th>Exercise</th><th>Answer</th><th>Verdict</th><th>Details</th></tr>\n";
     for (std::size_t i : st.answers) {
       const GradedAnswer& g = r.answers[i];
-      s += "<tr><td>" + html(g.row.exercise_id) + "</td><td><code>" + html(g.row.answer) + "</code></td><td class=\"" +
+      s += "<tr><td>" + escapeHtml(g.row.exercise_id) + "</td><td><code>" + escapeHtml(g.row.answer) + "</code></td><td class=\"" +
            (g.verdict.correct ? "ok" : "bad") + "\">" + verdictWord(g) +
-           (g.verdict.diagnosis ? ": " + html(info(g.verdict.diagnosis->mistake).title) : "") + "</td><td>" + htmlFormula(detailText(g)) + "</td></tr>\n";
+           (g.verdict.diagnosis ? ": " + escapeHtml(info(g.verdict.diagnosis->mistake).title) : "") + "</td><td>" + htmlFormula(detailText(g)) + "</td></tr>\n";
     }
     s += "</table>\n";
   }

@@ -5,7 +5,6 @@
 // an error, so no TeX source ever reaches the screen.
 #include "markup.hpp"
 
-#include <rotlab/exercise/io.hpp>
 #include <rotlab/types.hpp>
 
 #include <algorithm>
@@ -16,8 +15,6 @@
 #include <vector>
 
 namespace rotlab::lesson::detail {
-
-std::string escapeHtml(std::string_view text) { return exercise::escapeHtml(text); }
 
 namespace {
 

@@ -11,4 +11,5 @@
 #include <rotlab/random.hpp>
 #include <rotlab/rotation.hpp>
 #include <rotlab/text_form.hpp>
+#include <rotlab/error.hpp>
 #include <rotlab/types.hpp>

@@ -1,15 +1,16 @@
 #pragma once
 // Basic types of the rotation library.
 //
-// Conventions (see shared/conventions.md): right-handed coordinates, column vectors, active
+// Conventions (docs/conventions.md): right-handed coordinates, column vectors, active
 // rotations v' = R v. Composition "first A, then B" is B * A. All angles inside the library
 // are radians; every name that holds an angle says its unit (angle_rad, angle_deg).
+
+#include <rotlab/error.hpp>
 
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
 #include <array>
-#include <stdexcept>
 #include <string>
 
 namespace rotlab {
@@ -48,12 +49,5 @@ inline Vec3 axisVector(Axis a) {
   v[static_cast<int>(a)] = 1.0;
   return v;
 }
-
-/// Bad input to the library (a zero axis, NaN, a malformed text, not a rotation, ...).
-/// The message names the offending value or token and says what was expected.
-class InputError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
 
 }  // namespace rotlab

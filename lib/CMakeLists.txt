@@ -1,5 +1,8 @@
-# The rotation library: standard C++ and GLM only. It links nothing else, so a stray Qt or
-# VTK include fails to build.
+# Text, HTML and file helpers of every layer (standard C++ only): rotlab::support.
+add_subdirectory(support)
+
+# The rotation library: standard C++ and GLM only. It links nothing but GLM and
+# rotlab::support, so a stray Qt or VTK include fails to build.
 add_library(rotlab_core
   src/angle.cpp
   src/quaternion.cpp
@@ -15,16 +18,16 @@ add_library(rotlab_core
 )
 add_library(rotlab::core ALIAS rotlab_core)
 target_include_directories(rotlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rotlab_core PUBLIC glm::glm PRIVATE rotlab_warnings)
+target_link_libraries(rotlab_core PUBLIC glm::glm rotlab::support PRIVATE rotlab_warnings)
 # GLM: radians everywhere, no deprecated implicit conversions.
 target_compile_definitions(rotlab_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_CTOR_INIT)
 
-# The exercise engine (issue 4): its own targets, built on rotlab::core.
+# The exercise engine: its own targets, built on rotlab::core.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exercise/CMakeLists.txt)
   add_subdirectory(exercise)
 endif()
 
-# Lessons (issue 5): rotlab::lesson, on the library and the exercise engine.
+# Lessons: rotlab::lesson, on the library and the exercise engine.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lesson/CMakeLists.txt AND TARGET rotlab_exercise_io)
   add_subdirectory(lesson)
 endif()

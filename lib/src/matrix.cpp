@@ -68,12 +68,32 @@ bool allFinite(const Mat3& m) {
 }
 }  // namespace
 
+std::string matrixClassName(MatrixClass matrix_class) {
+  switch (matrix_class) {
+    case MatrixClass::Rotation: return "rotation";
+    case MatrixClass::Reflection: return "reflection";
+    case MatrixClass::NotOrthogonal: break;
+  }
+  return "not-orthogonal";
+}
+
+MatrixClassification classifyMatrix(const Mat3& m, double tolerance) {
+  MatrixClassification c;
+  c.determinant = determinant(m);
+  c.orthogonality_error = orthogonalityError(m);
+  // A NaN error or determinant fails the comparisons: not orthogonal.
+  if (!allFinite(m) || !(c.orthogonality_error <= tolerance)) return c;
+  if (c.determinant > 0.0) c.matrix_class = MatrixClass::Rotation;
+  else if (c.determinant < 0.0) c.matrix_class = MatrixClass::Reflection;
+  return c;
+}
+
 bool isOrthogonal(const Mat3& m, double tolerance) {
-  return allFinite(m) && orthogonalityError(m) <= tolerance;
+  return classifyMatrix(m, tolerance).matrix_class != MatrixClass::NotOrthogonal;
 }
 
 bool isRotation(const Mat3& m, double tolerance) {
-  return isOrthogonal(m, tolerance) && std::abs(determinant(m) - 1.0) <= tolerance;
+  return classifyMatrix(m, tolerance).matrix_class == MatrixClass::Rotation;
 }
 
 namespace {

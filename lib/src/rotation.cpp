@@ -18,15 +18,16 @@ Rotation Rotation::fromMatrix(const Mat3& m, double tolerance) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (!std::isfinite(at(m, i, j))) throw InputError("matrix has a NaN or infinite entry");
-  const double err = orthogonalityError(m), det = determinant(m);
+  const MatrixClassification c = classifyMatrix(m, tolerance);
+  const double err = c.orthogonality_error, det = c.determinant;
   if (!std::isfinite(err) || !std::isfinite(det))
     throw InputError("matrix is not a rotation: its entries are far too large (a rotation's entries lie in [-1, 1])");
-  if (!(err <= tolerance && std::abs(det - 1.0) <= tolerance)) {
+  if (c.matrix_class != MatrixClass::Rotation) {
     std::ostringstream s;
     s.precision(3);
-    s << "matrix is not a rotation: ||R^T R - I|| = " << err << ", det = " << det << " (needs both within "
-      << tolerance << " of a rotation";
-    if (det < 0.0) s << "; det < 0 means it includes a reflection, it is in O(3) but not SO(3)";
+    s << "matrix is not a rotation: ||R^T R - I|| = " << err << ", det = " << det << " (needs ||R^T R - I|| within "
+      << tolerance << " and det > 0";
+    if (c.matrix_class == MatrixClass::Reflection) s << "; det < 0 means it includes a reflection, it is in O(3) but not SO(3)";
     s << ")";
     throw InputError(s.str());
   }

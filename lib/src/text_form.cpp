@@ -1,8 +1,8 @@
 #include <rotlab/angle.hpp>
+#include <rotlab/support/text.hpp>
 #include <rotlab/text_form.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -15,7 +15,7 @@ namespace {
 // "1,,2" or a leading or trailing comma is an empty field - a missing number - and refused.
 std::vector<std::string_view> tokenize(std::string_view text) {
   std::vector<std::string_view> tokens;
-  const auto space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  const auto space = [](char c) { return support::isAsciiSpace(c); };
   bool after_comma = false;  // a comma seen since the last token
   std::size_t i = 0;
   while (i < text.size()) {
@@ -41,12 +41,6 @@ std::vector<std::string_view> tokenize(std::string_view text) {
   return tokens;
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 
 struct FormSpec {
@@ -67,7 +61,7 @@ constexpr FormSpec kForms[] = {
 };
 
 const FormSpec* findForm(std::string_view keyword) {
-  const std::string k = lower(keyword);
+  const std::string k = support::toLower(keyword);
   for (const FormSpec& f : kForms)
     if (k == f.keyword) return &f;
   // A few spellings people use.
@@ -91,7 +85,7 @@ std::string formKeyword(RotationForm form) { return specOf(form).keyword; }
 double parseNumber(std::string_view token, std::string_view what) {
   std::string_view t = token;
   if (!t.empty() && t.front() == '+') t.remove_prefix(1);
-  const std::string l = lower(t);
+  const std::string l = support::toLower(t);
   const std::string context = what.empty() ? std::string() : " (" + std::string(what) + ")";
   if (l.find("nan") != std::string::npos)
     throw InputError(quoted(token) + " is NaN; expected a finite number" + context);
@@ -132,7 +126,7 @@ ParsedRotation parseRotation(std::string_view text) {
   std::size_t first_number = 1;
   // Optional unit word at the end.
   std::size_t end = tokens.size();
-  const std::string last = lower(tokens.back());
+  const std::string last = support::toLower(tokens.back());
   if (end > 1 && (last == "rad" || last == "deg" || last == "degrees" || last == "radians")) {
     if (!spec->has_angles)
       throw InputError(quoted(tokens.back()) + ": " + spec->keyword + " has no angles, so no unit may be given");

@@ -17,6 +17,8 @@ add_executable(rotlab_lib_tests
   test_text_form.cpp
   test_edges.cpp
   test_exercise.cpp
+  test_matrix_class.cpp
+  test_support_lib.cpp
 )
 target_link_libraries(rotlab_lib_tests PRIVATE rotlab::core GTest::gtest_main Eigen3::Eigen rotlab_warnings)
 

@@ -5,6 +5,8 @@
 #include <rotlab/quaternion.hpp>
 #include <rotlab/types.hpp>
 
+#include <string>
+
 namespace rotlab {
 
 /// Basic rotations; throw InputError for a NaN or infinite angle.
@@ -13,16 +15,40 @@ Mat3 rotationY(double angle_rad);  // eq. (4)
 Mat3 rotationZ(double angle_rad);  // eq. (5)
 Mat3 basicRotation(Axis axis, double angle_rad);
 
-/// Frobenius norm ||R^T R - I||_F: zero exactly for orthogonal matrices (eq. 1).
+/// The orthogonality error of m: the Frobenius norm ||m^T m - I||_F, zero exactly for the
+/// orthogonal matrices of eq. (1). The one metric of rotlab (the library, the exercises, the
+/// lessons and the GUI all show and judge this number). Being a norm of the whole matrix, it
+/// does not depend on the coordinate frame: ||(Q m Q^T)^T (Q m Q^T) - I||_F is the same for
+/// every rotation Q, which an entry-wise maximum is not.
 double orthogonalityError(const Mat3& m);
 double determinant(const Mat3& m);
 /// Largest absolute entry difference.
 double maxAbsDifference(const Mat3& a, const Mat3& b);
 
-/// Membership of SO(3) (eq. 2): orthogonality error and |det - 1| both within tolerance.
-bool isRotation(const Mat3& m, double tolerance = 1e-6);
-/// Membership of O(3) (eq. 1) only: a reflection (det -1) passes, a rotation too.
-bool isOrthogonal(const Mat3& m, double tolerance = 1e-6);
+/// The default tolerance of classifyMatrix(), isRotation() and isOrthogonal().
+inline constexpr double kOrthogonalityTolerance = 1e-6;
+
+/// Where a 3x3 matrix lies: in SO(3) (eq. 1 and 2), in O(3) but not SO(3), or outside O(3).
+enum class MatrixClass { Rotation, Reflection, NotOrthogonal };
+/// "rotation", "reflection", "not-orthogonal".
+std::string matrixClassName(MatrixClass matrix_class);
+
+struct MatrixClassification {
+  MatrixClass matrix_class = MatrixClass::NotOrthogonal;
+  double determinant = 0.0;
+  double orthogonality_error = 0.0;  // ||m^T m - I||_F (not finite for entries near the double range)
+};
+/// The one classifier: NotOrthogonal when an entry is not finite or the orthogonality error
+/// exceeds `tolerance` (eq. 1 fails); otherwise the sign of det m decides, Rotation for det > 0
+/// (eq. 2), Reflection for det < 0. No separate bound on |det -+ 1| is needed: the eigenvalues
+/// of m^T m lie within e = orthogonalityError(m) of 1, so |det m| = sqrt(det m^T m) lies in
+/// [(1 - e)^1.5, (1 + e)^1.5], within about 1.5 e of 1.
+MatrixClassification classifyMatrix(const Mat3& m, double tolerance = kOrthogonalityTolerance);
+
+/// classifyMatrix(m, tolerance) is Rotation: m is in SO(3) (eq. 2).
+bool isRotation(const Mat3& m, double tolerance = kOrthogonalityTolerance);
+/// classifyMatrix(m, tolerance) is not NotOrthogonal: m is in O(3) (eq. 1), a rotation or a reflection.
+bool isOrthogonal(const Mat3& m, double tolerance = kOrthogonalityTolerance);
 
 /// The rotation nearest to m in the Frobenius norm (the orthogonal polar factor, with det +1
 /// enforced), found as the dominant eigenvector of Horn's / Bar-Itzhack's symmetric 4x4

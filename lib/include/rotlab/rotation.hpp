@@ -13,8 +13,8 @@
 
 namespace rotlab {
 
-/// Default tolerance for accepting a matrix as a rotation (orthogonality error and |det - 1|).
-inline constexpr double kMatrixTolerance = 1e-6;
+/// Default tolerance for accepting a matrix as a rotation (classifyMatrix, matrix.hpp).
+inline constexpr double kMatrixTolerance = kOrthogonalityTolerance;
 
 class Rotation {
  public:

@@ -1,0 +1,25 @@
+#pragma once
+// ASCII text helpers shared by every layer (keywords, file formats, command-line values).
+// Only ASCII letters and white space are touched: UTF-8 text passes through unchanged.
+
+#include <string>
+#include <string_view>
+
+namespace rotlab::support {
+
+/// ' ', '\t', '\n', '\v', '\f' or '\r' (std::isspace in the "C" locale, without its locale).
+constexpr bool isAsciiSpace(char c) noexcept {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
+}
+
+/// A..Z lowered to a..z; every other byte (digits, punctuation, UTF-8) kept.
+std::string toLower(std::string_view text);
+
+/// `text` without leading and trailing ASCII white space (a view into `text`).
+std::string_view trim(std::string_view text);
+
+/// The first line (1-based) that is not valid UTF-8 (an overlong form, a surrogate, a code
+/// point above U+10FFFF, a cut sequence), or 0 when all of `text` is valid.
+int firstInvalidUtf8Line(std::string_view text);
+
+}  // namespace rotlab::support

@@ -10,6 +10,8 @@
 #include "input.hpp"
 #include "output.hpp"
 
+#include <rotlab/support/text.hpp>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -71,7 +73,7 @@ int runBatch(const ConvertOptions& options) {
                        "' is longer than " + std::to_string(kMaxLineBytes) +
                        " bytes; a text form is one short line (is it a text file of rotations?)");
     }
-    const std::string_view text = trim(line);  // also drops the \r of CRLF files
+    const std::string_view text = support::trim(line);  // also drops the \r of CRLF files
     if (text.empty() || text.front() == '#') continue;
     const std::size_t start = out.size();
     try {

@@ -5,6 +5,7 @@
 
 #include <rotlab/matrix.hpp>
 #include <rotlab/rotation.hpp>
+#include <rotlab/support/text.hpp>
 
 #include <optional>
 #include <string>
@@ -31,8 +32,8 @@ InputRotation readEulerOption(std::string_view value, bool radians);
 InputRotation readRotationVectorOption(std::string_view value, bool radians);
 
 /// A rotation in the text form (its own unit word decides degrees or radians). With
-/// `orthonormalize`, a "matrix ..." text is projected onto the nearest rotation instead of
-/// being refused when it is not a rotation within 1e-6.
+/// `orthonormalize`, a matrix is projected onto the nearest rotation instead of being
+/// refused when it is not a rotation within 1e-6.
 InputRotation readRotationText(std::string_view text, bool orthonormalize = false);
 
 /// The same for the value of `option` (e.g. "--from"), which messages then name.
@@ -43,7 +44,7 @@ Vec3 readVector(std::string_view value, std::string_view what);
 /// One or more finite numbers separated by commas and/or spaces.
 std::vector<double> readNumberSequence(std::string_view value, std::string_view what);
 
-/// Leading and trailing white space removed.
-std::string_view trim(std::string_view text);
+/// The echo of a text is its trimmed form (support's trim).
+using support::trim;
 
 }  // namespace rotlab::cli

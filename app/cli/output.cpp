@@ -3,6 +3,7 @@
 #include "cli.hpp"
 
 #include <rotlab/angle.hpp>
+#include <rotlab/support/text.hpp>
 #include <rotlab/text_form.hpp>
 
 #include <nlohmann/json.hpp>
@@ -121,7 +122,7 @@ Selection parseSelection(const std::vector<std::string>& to_values, const Select
     if (std::find(s.euler.begin(), s.euler.end(), sequence) == s.euler.end()) s.euler.push_back(sequence);
   };
   for (const auto& raw : to_values) {
-    const std::string_view value = trim(raw);
+    const std::string_view value = support::trim(raw);
     if (value == "all") {
       s.matrix = s.quaternion = s.axis_angle = s.rotvec = true;
       for (const auto& sequence : EulerSequence::all()) addSequence(sequence);
@@ -137,10 +138,10 @@ Selection parseSelection(const std::vector<std::string>& to_values, const Select
       for (const auto& sequence : EulerSequence::all()) addSequence(sequence);
     } else if (value.substr(0, 6) == "euler:") {
       std::string_view list = value.substr(6);
-      if (trim(list).empty()) throw UsageError("--to euler: needs a sequence, e.g. euler:ZXZ,xyz or euler:all");
+      if (support::trim(list).empty()) throw UsageError("--to euler: needs a sequence, e.g. euler:ZXZ,xyz or euler:all");
       while (!list.empty()) {
         const auto comma = list.find(',');
-        const std::string_view name = trim(list.substr(0, comma));
+        const std::string_view name = support::trim(list.substr(0, comma));
         try {
           addSequence(EulerSequence::parse(name));
         } catch (const InputError& e) {

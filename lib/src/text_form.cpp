@@ -3,6 +3,7 @@
 #include <rotlab/text_form.hpp>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -11,15 +12,18 @@ namespace rotlab {
 
 namespace {
 
+using support::toLower;
+
+std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
+
 // Splits at spaces and commas. Spaces may repeat; a comma separates exactly two fields, so
 // "1,,2" or a leading or trailing comma is an empty field - a missing number - and refused.
 std::vector<std::string_view> tokenize(std::string_view text) {
   std::vector<std::string_view> tokens;
-  const auto space = [](char c) { return support::isAsciiSpace(c); };
   bool after_comma = false;  // a comma seen since the last token
   std::size_t i = 0;
   while (i < text.size()) {
-    if (space(text[i])) {
+    if (support::isAsciiSpace(text[i])) {
       ++i;
       continue;
     }
@@ -32,7 +36,7 @@ std::vector<std::string_view> tokenize(std::string_view text) {
       continue;
     }
     std::size_t j = i;
-    while (j < text.size() && !space(text[j]) && text[j] != ',') ++j;
+    while (j < text.size() && !support::isAsciiSpace(text[j]) && text[j] != ',') ++j;
     tokens.push_back(text.substr(i, j - i));
     after_comma = false;
     i = j;
@@ -40,8 +44,6 @@ std::vector<std::string_view> tokenize(std::string_view text) {
   if (after_comma) throw InputError("'" + std::string(text) + "' ends with a comma: a number is missing");
   return tokens;
 }
-
-std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 
 struct FormSpec {
   RotationForm form;
@@ -60,15 +62,15 @@ constexpr FormSpec kForms[] = {
     {RotationForm::Identity, "identity", 0, "", false},
 };
 
-const FormSpec* findForm(std::string_view keyword) {
-  const std::string k = support::toLower(keyword);
+const FormSpec* findForm(std::string_view keyword, bool answer_spellings) {
+  const std::string k = toLower(keyword);
   for (const FormSpec& f : kForms)
     if (k == f.keyword) return &f;
   // A few spellings people use.
   if (k == "quaternion" || k == "q") return &kForms[1];
   if (k == "axisangle" || k == "axis_angle" || k == "aa") return &kForms[0];
   if (k == "rotation-vector" || k == "rotvec_rad" || k == "rv") return &kForms[4];
-  if (k == "mat" || k == "m") return &kForms[3];
+  if (k == "mat" || k == "m" || (answer_spellings && k == "r")) return &kForms[3];
   return nullptr;
 }
 
@@ -78,14 +80,154 @@ const FormSpec& specOf(RotationForm form) {
   return kForms[5];
 }
 
+std::optional<AngleUnit> unitWord(std::string_view lowered, bool answer_spellings) {
+  if (lowered == "rad" || lowered == "radians" || (answer_spellings && lowered == "radian")) return AngleUnit::Radians;
+  if (lowered == "deg" || lowered == "degrees" || (answer_spellings && lowered == "degree")) return AngleUnit::Degrees;
+  return std::nullopt;
+}
+
+// ---- the plain dialect ----
+
+RotationWords readPlainWords(std::string_view text) {
+  const auto tokens = tokenize(text);
+  if (tokens.empty())
+    throw InputError("empty rotation text; expected e.g. 'axis-angle 1,1,1 80', 'quat 1,0,0,0', "
+                     "'euler ZXZ 10,20,30', 'matrix r11,...,r33' or 'rotvec 0,0,90'");
+  const FormSpec* spec = findForm(tokens.front(), false);
+  if (!spec)
+    throw InputError("unknown rotation form " + quoted(tokens.front()) +
+                     "; expected one of axis-angle, quat, euler, matrix, rotvec, identity");
+  RotationWords words;
+  words.keyword = spec->keyword;
+  std::size_t first_number = 1;
+  // Optional unit word at the end.
+  std::size_t end = tokens.size();
+  if (const auto unit = unitWord(toLower(tokens.back()), false); end > 1 && unit) {
+    if (!spec->has_angles)
+      throw InputError(quoted(tokens.back()) + ": " + spec->keyword + " has no angles, so no unit may be given");
+    words.unit = *unit;
+    --end;
+  }
+  if (spec->form == RotationForm::Euler) {
+    if (end < 2) throw InputError("euler: expected a sequence name and 3 angles (euler SEQ A,B,C), e.g. 'euler ZXZ 10,20,30'");
+    words.sequence = EulerSequence::parse(tokens[1]);
+    first_number = 2;
+  }
+  const std::size_t got = end - first_number;
+  if (got != spec->count) {
+    std::string msg = std::string(spec->keyword) + ": expected " + std::to_string(spec->count) + " numbers (" +
+                      spec->keyword + " " + spec->layout + "), got " + std::to_string(got);
+    if (got > spec->count) msg += "; first extra token " + quoted(tokens[first_number + spec->count]);
+    throw InputError(msg);
+  }
+  const std::string what = std::string(spec->keyword) + " " + spec->layout;
+  for (std::size_t i = first_number; i < end; ++i) words.numbers.push_back(parseNumber(tokens[i], what));
+  return words;
+}
+
+// ---- the answer dialect ----
+
+// Students paste Unicode: the minus sign U+2212 and the degree sign; "SO(3)" and "O(3)" are
+// one word each (parentheses separate numbers otherwise).
+std::string normalizeAnswerText(std::string_view text) {
+  std::string s(text);
+  const auto replaceAll = [&](std::string_view from, std::string_view to) {
+    for (std::size_t pos = s.find(from); pos != std::string::npos; pos = s.find(from, pos + to.size()))
+      s.replace(pos, from.size(), to);
+  };
+  replaceAll("\xE2\x88\x92", "-");  // − MINUS SIGN
+  replaceAll("\xC2\xB0", " deg ");  // ° DEGREE SIGN
+  for (const auto& [group, word] : {std::pair<std::string_view, std::string_view>{"SO(3)", "SO3"},
+                                    {"so(3)", "so3"}, {"O(3)", "O3"}, {"o(3)", "o3"}})
+    replaceAll(group, word);
+  return s;
+}
+
+bool startsNumber(char c) { return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.'; }
+
+std::vector<std::string> answerTokens(std::string_view raw) {
+  const std::string text = normalizeAnswerText(raw);
+  const auto separator = [](char c) {
+    return support::isAsciiSpace(c) || c == ',' || c == ';' || c == '(' || c == ')' || c == '[' || c == ']' ||
+           c == '{' || c == '}' || c == '=';
+  };
+  std::vector<std::string> tokens;
+  std::string current;
+  // A word written before '=' is a label ("h = 40, p = 25, r = -15", "s = (...), t = (...)"):
+  // dropped, so that only the values remain.
+  for (char c : text) {
+    if (!separator(c)) {
+      current += c;
+      continue;
+    }
+    if (!current.empty()) tokens.push_back(current);
+    current.clear();
+    if (c == '=' && !tokens.empty() && !(startsNumber(tokens.back()[0]) && tokens.back()[0] != '+')) tokens.pop_back();
+  }
+  if (!current.empty()) tokens.push_back(current);
+  return tokens;
+}
+
+RotationWords readAnswerWords(std::string_view raw) {
+  const std::vector<std::string> tokens = answerTokens(raw);
+  if (tokens.empty()) throw InputError("the answer is empty");
+  RotationWords words;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    std::string t = toLower(tokens[i]);
+    if (const auto unit = unitWord(t, true)) {
+      words.unit = *unit;
+      continue;
+    }
+    // A number with a unit glued on: "1.2rad", "30deg".
+    for (const auto& [suffix, unit] : {std::pair<std::string_view, AngleUnit>{"rad", AngleUnit::Radians}, {"deg", AngleUnit::Degrees}}) {
+      if (t.size() > suffix.size() && t.compare(t.size() - suffix.size(), suffix.size(), suffix) == 0) {
+        const char before = t[t.size() - suffix.size() - 1];
+        if ((before >= '0' && before <= '9') || before == '.') {
+          t.erase(t.size() - suffix.size());
+          words.unit = unit;
+        }
+      }
+    }
+    if (startsNumber(t[0])) {
+      try {
+        words.numbers.push_back(parseNumber(t, "a number"));
+      } catch (const InputError&) {
+        throw InputError("cannot read '" + tokens[i] + "' in the answer as a number");
+      }
+      continue;
+    }
+    if (!words.keyword.empty() || !words.numbers.empty())
+      throw InputError("cannot read the word '" + tokens[i] + "' in the answer '" + std::string(raw) +
+                       "': expected numbers, with at most one leading word (quat, matrix, euler SEQ, axis-angle, rotvec) "
+                       "and \"rad\" or \"deg\" at the end");
+    const FormSpec* spec = findForm(t, true);
+    words.keyword = spec ? spec->keyword : t;
+    if (spec && spec->form == RotationForm::Euler) {
+      if (i + 1 >= tokens.size()) throw InputError("'euler' must be followed by a sequence such as ZXZ");
+      words.sequence = EulerSequence::parse(tokens[++i]);
+    }
+  }
+  return words;
+}
+
+std::string joinNumbers(const std::vector<double>& values) {
+  std::string text;
+  for (std::size_t i = 0; i < values.size(); ++i) text += (i ? "," : "") + formatNumberExact(values[i]);
+  return text;
+}
+
 }  // namespace
 
 std::string formKeyword(RotationForm form) { return specOf(form).keyword; }
 
+double angleRadFromText(double angle, AngleUnit unit) {
+  return unit == AngleUnit::Radians ? angle : degToRad(wrapTo180(angle));
+}
+
 double parseNumber(std::string_view token, std::string_view what) {
   std::string_view t = token;
   if (!t.empty() && t.front() == '+') t.remove_prefix(1);
-  const std::string l = support::toLower(t);
+  const std::string l = toLower(t);
   const std::string context = what.empty() ? std::string() : " (" + std::string(what) + ")";
   if (l.find("nan") != std::string::npos)
     throw InputError(quoted(token) + " is NaN; expected a finite number" + context);
@@ -113,47 +255,39 @@ std::vector<double> parseNumberList(std::string_view text, std::size_t expected_
   return values;
 }
 
-ParsedRotation parseRotation(std::string_view text) {
-  auto tokens = tokenize(text);
-  if (tokens.empty())
-    throw InputError("empty rotation text; expected e.g. 'axis-angle 1,1,1 80', 'quat 1,0,0,0', "
-                     "'euler ZXZ 10,20,30', 'matrix r11,...,r33' or 'rotvec 0,0,90'");
-  const FormSpec* spec = findForm(tokens.front());
-  if (!spec)
-    throw InputError("unknown rotation form " + quoted(tokens.front()) +
-                     "; expected one of axis-angle, quat, euler, matrix, rotvec, identity");
-  ParsedRotation out{Rotation(), spec->form, std::nullopt, false, {}};
-  std::size_t first_number = 1;
-  // Optional unit word at the end.
-  std::size_t end = tokens.size();
-  const std::string last = support::toLower(tokens.back());
-  if (end > 1 && (last == "rad" || last == "deg" || last == "degrees" || last == "radians")) {
-    if (!spec->has_angles)
-      throw InputError(quoted(tokens.back()) + ": " + spec->keyword + " has no angles, so no unit may be given");
-    out.radians = last == "rad" || last == "radians";
-    --end;
+RotationWords readRotationWords(std::string_view text, const ParseOptions& options) {
+  return options.answer_spellings ? readAnswerWords(text) : readPlainWords(text);
+}
+
+ParsedRotation rotationFromWords(const RotationWords& words, const ParseOptions& options) {
+  const std::vector<double>& v = words.numbers;
+  const FormSpec* spec = nullptr;
+  if (!words.keyword.empty()) {
+    spec = findForm(words.keyword, options.answer_spellings);
+    if (!spec)
+      throw InputError(options.answer_spellings
+                           ? "unknown word '" + words.keyword + "' in the answer; expected quat, matrix, axis-angle, euler SEQ, rotvec or identity"
+                           : "unknown rotation form " + quoted(words.keyword) + "; expected one of axis-angle, quat, euler, matrix, rotvec, identity");
+  } else if (options.answer_spellings && (v.size() == 4 || v.size() == 9)) {
+    spec = &specOf(v.size() == 4 ? RotationForm::Quaternion : RotationForm::Matrix);
+  } else {
+    throw InputError("expected a rotation: four numbers (a quaternion w, x, y, z), nine (a matrix), or a text form "
+                     "such as \"axis-angle 1,0,0 90\"; got " + std::to_string(v.size()) + " numbers");
   }
-  if (spec->form == RotationForm::Euler) {
-    if (end < 2) throw InputError("euler: expected a sequence name and 3 angles (euler SEQ A,B,C), e.g. 'euler ZXZ 10,20,30'");
-    out.sequence = EulerSequence::parse(tokens[1]);
-    first_number = 2;
-  }
-  const std::size_t got = end - first_number;
-  if (got != spec->count) {
-    std::string msg = std::string(spec->keyword) + ": expected " + std::to_string(spec->count) + " numbers (" +
-                      spec->keyword + " " + spec->layout + "), got " + std::to_string(got);
-    if (got > spec->count) msg += "; first extra token " + quoted(tokens[first_number + spec->count]);
-    throw InputError(msg);
-  }
-  const std::string what = std::string(spec->keyword) + " " + spec->layout;
-  for (std::size_t i = first_number; i < end; ++i) out.values.push_back(parseNumber(tokens[i], what));
-  // Angles in degrees are reduced exactly (wrapTo180) before the conversion: 1e12 deg is then
-  // exactly -80 deg, where 1e12 * pi/180 rad would carry the rounding of a 1.7e10 rad number
-  // (and 1e20 deg would be any angle at all). A rotation vector's components are not angles
-  // on their own (its length is), so they are only converted.
-  const auto angle = [&](double v) { return out.radians ? v : degToRad(wrapTo180(v)); };
-  const auto component = [&](double v) { return out.radians ? v : degToRad(v); };
-  const auto& v = out.values;
+  if (v.size() != spec->count)
+    throw InputError(std::string(spec->keyword) + ": expected " + std::to_string(spec->count) + " numbers (" +
+                     spec->keyword + " " + spec->layout + "), got " + std::to_string(v.size()));
+  if (spec->form == RotationForm::Euler && !words.sequence)
+    throw InputError("euler: expected a sequence name and 3 angles (euler SEQ A,B,C), e.g. 'euler ZXZ 10,20,30'");
+  ParsedRotation out;
+  out.form = spec->form;
+  out.sequence = words.sequence;
+  out.radians = words.unit == AngleUnit::Radians;
+  out.values = v;
+  // A rotation vector's components are not angles on their own (its length is), so they are
+  // only converted, never reduced.
+  const auto angle = [&](double a) { return angleRadFromText(a, words.unit); };
+  const auto component = [&](double c) { return out.radians ? c : degToRad(c); };
   switch (spec->form) {
     case RotationForm::AxisAngle:
       out.rotation = Rotation::fromAxisAngle(Vec3(v[0], v[1], v[2]), angle(v[3]));
@@ -167,7 +301,18 @@ ParsedRotation parseRotation(std::string_view text) {
     case RotationForm::Matrix: {
       std::array<double, 9> rows{};
       std::copy(v.begin(), v.end(), rows.begin());
-      out.rotation = Rotation::fromMatrix(matrixFromRows(rows));
+      const Mat3 m = matrixFromRows(rows);
+      if (!options.orthonormalize) {
+        out.rotation = Rotation::fromMatrix(m);
+        break;
+      }
+      const NearestRotation n = nearestRotation(m);
+      // Entries near the double range overflow inside the projection (seen with 1e308).
+      if (!n.quaternion.isFinite() || !std::isfinite(n.distance_frobenius) || !std::isfinite(n.input_orthogonality_error) ||
+          !std::isfinite(n.input_determinant))
+        throw InputError("matrix '" + joinNumbers(v) + "' is too large to orthonormalize; expected entries of a nearly orthogonal matrix");
+      out.rotation = Rotation::fromQuaternion(n.quaternion);
+      out.orthonormalized = n;
       break;
     }
     case RotationForm::RotationVector:
@@ -179,6 +324,9 @@ ParsedRotation parseRotation(std::string_view text) {
   return out;
 }
 
+ParsedRotation parseRotation(std::string_view text, const ParseOptions& options) {
+  return rotationFromWords(readRotationWords(text, options), options);
+}
 std::string formatNumberExact(double value) {
   if (value == 0.0) return "0";
   char buf[64];

@@ -321,4 +321,147 @@ TEST(TextForm, MatrixToleranceAsTyped) {
   expectRejected(buf, {"rotation"});
 }
 
+// ---- dialects (ParseOptions) ----
+
+const rotlab::ParseOptions kAnswers{false, true};
+
+bool sameQuaternion(const rotlab::Rotation& a, const rotlab::Rotation& b) {
+  const Quaternion &p = a.quaternion(), &q = b.quaternion();
+  return p.w == q.w && p.x == q.x && p.y == q.y && p.z == q.z;
+}
+
+// Every answer spelling gives exactly the rotation of the canonical text form.
+TEST(TextDialects, AnswerAliasesAndSpellings) {
+  const struct {
+    const char* answer;
+    const char* canonical;
+  } cases[] = {
+      {"q 0.5,0.5,0.5,0.5", "quat 0.5,0.5,0.5,0.5"},
+      {"quaternion 0.5 0.5 0.5 0.5", "quat 0.5,0.5,0.5,0.5"},
+      {"r 0,-1,0,1,0,0,0,0,1", "matrix 0,-1,0,1,0,0,0,0,1"},
+      {"m 0,-1,0,1,0,0,0,0,1", "matrix 0,-1,0,1,0,0,0,0,1"},
+      {"axisangle 1,1,1 80", "axis-angle 1,1,1 80"},
+      {"axis_angle 1,1,1 80", "axis-angle 1,1,1 80"},
+      {"AXIS-ANGLE 1,1,1 80", "axis-angle 1,1,1 80"},
+      {"axis-angle 0,0,1 \xE2\x88\x92" "90", "axis-angle 0,0,1 -90"},          // U+2212 MINUS SIGN
+      {"axis-angle 0,0,1 90\xC2\xB0", "axis-angle 0,0,1 90"},                  // degree sign
+      {"euler ZXZ 10\xC2\xB0, \xE2\x88\x92" "20\xC2\xB0, 30\xC2\xB0", "euler ZXZ 10,-20,30"},
+      {"axis-angle 0,0,1 1.5rad", "axis-angle 0,0,1 1.5 rad"},
+      {"axis-angle 0,0,1 30deg", "axis-angle 0,0,1 30"},
+      {"axis-angle rad 0,0,1 1.5", "axis-angle 0,0,1 1.5 rad"},                // the unit anywhere
+      {"axis-angle 0,0,1 1.5 radian", "axis-angle 0,0,1 1.5 rad"},
+      {"axis-angle 0,0,1 30 degree", "axis-angle 0,0,1 30"},
+      {"quat (0.5; 0.5; 0.5; 0.5)", "quat 0.5,0.5,0.5,0.5"},                   // brackets, ';'
+      {"[0.5, 0.5, 0.5, 0.5]", "quat 0.5,0.5,0.5,0.5"},                        // four numbers: a quaternion
+      {"{0,-1,0},{1,0,0},{0,0,1}", "matrix 0,-1,0,1,0,0,0,0,1"},               // nine: a matrix
+      {"w = 0.5, x = 0.5, y = 0.5, z = 0.5", "quat 0.5,0.5,0.5,0.5"},          // labels dropped
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.answer);
+    const ParsedRotation a = rotlab::parseRotation(c.answer, kAnswers);
+    const ParsedRotation p = rotlab::parseRotation(c.canonical);
+    EXPECT_TRUE(sameQuaternion(a.rotation, p.rotation)) << str(a.rotation.quaternion()) << " vs " << str(p.rotation.quaternion());
+    EXPECT_EQ(a.form, p.form);
+    EXPECT_EQ(a.radians, p.radians);
+    // The plain dialect keeps its grammar: none of these spellings except its own aliases.
+    const std::string first = rotlab::readRotationWords(c.canonical).keyword;
+    const bool plain_alias = std::string(c.answer).rfind("axisangle", 0) == 0 || std::string(c.answer).rfind("axis_angle", 0) == 0 ||
+                             std::string(c.answer).rfind("AXIS-ANGLE", 0) == 0 || std::string(c.answer).rfind("q ", 0) == 0 ||
+                             std::string(c.answer).rfind("quaternion", 0) == 0 || std::string(c.answer).rfind("m ", 0) == 0;
+    if (plain_alias) {
+      EXPECT_TRUE(sameQuaternion(rotlab::parseRotation(c.answer).rotation, p.rotation)) << first;
+    } else {
+      EXPECT_THROW((void)rotlab::parseRotation(c.answer), rotlab::InputError) << "the plain dialect accepted it";
+    }
+  }
+  // Against Eigen: the Unicode minus is a minus.
+  const ParsedRotation m = rotlab::parseRotation("axis-angle 0,0,1 \xE2\x88\x92" "90\xC2\xB0", kAnswers);
+  EXPECT_LT(maxAbsDiff(m.rotation.matrix(), Eigen::AngleAxisd(deg(-90), Eigen::Vector3d::UnitZ()).toRotationMatrix()), 1e-15);
+}
+
+TEST(TextDialects, AnswerWords) {
+  const auto labels = rotlab::readRotationWords("h = 40, p = 25, r = \xE2\x88\x92" "15", kAnswers);
+  EXPECT_EQ(labels.keyword, "");
+  EXPECT_EQ(labels.numbers, (std::vector<double>{40, 25, -15}));
+  EXPECT_EQ(labels.unit, rotlab::AngleUnit::Unspecified);
+  EXPECT_EQ(rotlab::readRotationWords("SO(3)", kAnswers).keyword, "so3");
+  EXPECT_EQ(rotlab::readRotationWords("O(3)", kAnswers).keyword, "o3");
+  EXPECT_EQ(rotlab::readRotationWords("Rotation", kAnswers).keyword, "rotation");
+  const auto glued = rotlab::readRotationWords("1.2rad, 3.rad", kAnswers);
+  EXPECT_EQ(glued.numbers, (std::vector<double>{1.2, 3.0}));
+  EXPECT_EQ(glued.unit, rotlab::AngleUnit::Radians);
+  const auto e = rotlab::readRotationWords("euler zxz 10 20 30 deg", kAnswers);
+  EXPECT_EQ(e.keyword, "euler");
+  ASSERT_TRUE(e.sequence.has_value());
+  EXPECT_EQ(e.sequence->name(), "zxz");
+  EXPECT_EQ(e.unit, rotlab::AngleUnit::Degrees);
+  // The plain dialect refuses every one of these spellings.
+  for (const char* text : {"h = 40, p = 25, r = -15", "SO(3)", "r 1,0,0,0,1,0,0,0,1", "quat 1;0;0;0", "quat (1,0,0,0)",
+                           "axis-angle 0,0,1 30deg", "axis-angle 0,0,1 30\xC2\xB0", "axis-angle 0,0,1 \xE2\x88\x92" "30",
+                           "axis-angle 0,0,1 1 radian", "1,0,0,0", "axis-angle rad 0,0,1 1"})
+    EXPECT_THROW((void)rotlab::readRotationWords(text), rotlab::InputError) << text;
+}
+
+TEST(TextDialects, AnswerErrorsNameTheToken) {
+  const auto rejected = [](const std::string& text, const std::string& needle) {
+    try {
+      (void)rotlab::parseRotation(text, kAnswers);
+      ADD_FAILURE() << "accepted '" << text << "'";
+    } catch (const rotlab::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << text << ": " << e.what();
+    }
+  };
+  rejected("", "empty");
+  rejected(" ;, ", "empty");
+  rejected("quat 1, 1.2.3, 0, 0", "'1.2.3'");
+  rejected("quat 1, 0, 0, 0 banana", "'banana'");
+  rejected("euler", "sequence");
+  rejected("euler ZZX 1,2,3", "ZZX");
+  rejected("yes", "'yes'");
+  rejected("1, 2, 3", "got 3 numbers");
+  rejected("quat 1,0,0", "quat: expected 4 numbers");
+  rejected("axis-angle 0,0,0 90", "zero");
+}
+
+// Degrees are reduced exactly modulo 360 before they become radians, in both dialects and
+// for words put together by a caller: 1e12 deg is exactly -80 deg (1e12 = 2777777777 * 360 + 280).
+TEST(TextDialects, DegreesReducedExactlyEverywhere) {
+  const rotlab::Rotation minus80 = rotlab::parseRotation("axis-angle 0,0,1 -80").rotation;
+  EXPECT_LT(maxAbsDiff(minus80.matrix(), Eigen::AngleAxisd(deg(-80), Eigen::Vector3d::UnitZ()).toRotationMatrix()), 1e-15);
+  EXPECT_TRUE(sameQuaternion(rotlab::parseRotation("axis-angle 0,0,1 1e12").rotation, minus80));
+  EXPECT_TRUE(sameQuaternion(rotlab::parseRotation("axis-angle 0,0,1 1e12\xC2\xB0", kAnswers).rotation, minus80));
+  EXPECT_TRUE(sameQuaternion(rotlab::parseRotation("axisangle 0,0,1 1e12deg", kAnswers).rotation, minus80));
+  rotlab::RotationWords words;
+  words.keyword = "axis-angle";
+  words.numbers = {0, 0, 1, 1e12};
+  EXPECT_TRUE(sameQuaternion(rotlab::rotationFromWords(words).rotation, minus80));
+  EXPECT_EQ(rotlab::angleRadFromText(1e12, rotlab::AngleUnit::Degrees), rotlab::angleRadFromText(-80, rotlab::AngleUnit::Unspecified));
+  EXPECT_EQ(rotlab::angleRadFromText(1e12, rotlab::AngleUnit::Radians), 1e12);
+  const rotlab::Rotation e = rotlab::parseRotation("euler ZXZ 10,-20,30").rotation;
+  EXPECT_TRUE(sameQuaternion(rotlab::parseRotation("euler ZXZ 370,-380,1e12", kAnswers).rotation,
+                             rotlab::parseRotation("euler ZXZ 10,-20,-80").rotation));
+  EXPECT_TRUE(sameQuaternion(rotlab::parseRotation("euler ZXZ 370 -380 390").rotation, e));
+}
+
+TEST(TextDialects, Orthonormalize) {
+  const rotlab::ParseOptions project{true, false};
+  expectRejected("matrix 1,0,0,0,1,0,0,0,1.01", {"not a rotation"});
+  const ParsedRotation p = rotlab::parseRotation("matrix 1,0,0,0,1,0,0,0,1.01", project);
+  ASSERT_TRUE(p.orthonormalized.has_value());
+  // diag(1,1,1.01): the nearest rotation is I, 0.01 away; ||M^T M - I||_F = 1.01^2 - 1.
+  EXPECT_TRUE(p.rotation.isApprox(rotlab::Rotation::identity(), 1e-15));
+  EXPECT_NEAR(p.orthonormalized->distance_frobenius, 0.01, 1e-15);
+  EXPECT_NEAR(p.orthonormalized->input_orthogonality_error, 1.01 * 1.01 - 1.0, 1e-15);
+  EXPECT_FALSE(rotlab::parseRotation("quat 1,0,0,0", project).orthonormalized.has_value());
+  EXPECT_FALSE(rotlab::parseRotation("matrix 1,0,0,0,1,0,0,0,1").orthonormalized.has_value());
+  try {
+    (void)rotlab::parseRotation("matrix 1e308,1e308,0,0,1,0,0,0,1", project);
+    ADD_FAILURE() << "accepted";
+  } catch (const rotlab::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("too large to orthonormalize"), std::string::npos) << e.what();
+  }
+  // The answer dialect projects too when asked.
+  EXPECT_TRUE(rotlab::parseRotation("r 1 0 0; 0 1 0; 0 0 1.01", {true, true}).orthonormalized.has_value());
+}
+
 }  // namespace

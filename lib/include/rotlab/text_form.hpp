@@ -10,11 +10,28 @@
 //   identity
 //
 // Angles are degrees unless the word "rad" ends the text ("deg" may be written too). Angles in
-// degrees are reduced modulo 360 exactly before they become radians, so "axis-angle 0,0,1 1e12"
-// is exactly -80 deg; a rotvec's components are converted, not reduced (its length is the angle).
+// degrees are reduced modulo 360 exactly before they become radians (angleRadFromText), so
+// "axis-angle 0,0,1 1e12" is exactly -80 deg; a rotvec's components are converted, not reduced
+// (its length is the angle). This rule holds in every dialect and for every caller (the CLI's
+// options, the answer checker, lessons, the GUI).
 // Errors (InputError) name the bad token and what was expected.
+//
+// Dialects (ParseOptions):
+//   plain (the default)   exactly the grammar above; a few keyword spellings are accepted:
+//                         quaternion, q; axisangle, axis_angle, aa; rotation-vector,
+//                         rotvec_rad, rv; mat, m.
+//   answer_spellings      what students type into an answer, in addition to the plain form:
+//                         U+2212 MINUS SIGN for '-', the degree sign U+00B0 for "deg"; labels
+//                         before '=' dropped ("h = 40, p = 25"); ( ) [ ] { } ; as separators;
+//                         "SO(3)" and "O(3)" read as the words so3 and o3; r for matrix; the
+//                         unit anywhere, also "degree(s)"/"radian(s)" and glued on ("30deg",
+//                         "1.2rad"); no keyword at all (the numbers alone). Other words are
+//                         kept (lowered) for the caller, e.g. "rotation" or "yes".
+//   orthonormalize        a matrix is projected onto the nearest rotation (nearestRotation)
+//                         instead of being refused when it is not a rotation within 1e-6.
 
 #include <rotlab/euler.hpp>
+#include <rotlab/matrix.hpp>
 #include <rotlab/rotation.hpp>
 
 #include <optional>
@@ -29,16 +46,51 @@ enum class RotationForm { AxisAngle, Quaternion, Euler, Matrix, RotationVector, 
 /// The keyword of a form: "axis-angle", "quat", "euler", "matrix", "rotvec", "identity".
 std::string formKeyword(RotationForm form);
 
+/// The unit a text gave its angles; Unspecified reads as degrees.
+enum class AngleUnit { Unspecified, Degrees, Radians };
+
+/// An angle as written, in radians: radians kept, degrees (also Unspecified) reduced exactly
+/// modulo 360 (wrapTo180) and then converted. 1e12 deg is then exactly -80 deg, where
+/// 1e12 * pi/180 rad would carry the rounding of a 1.7e10 rad number.
+double angleRadFromText(double angle, AngleUnit unit);
+
+struct ParseOptions {
+  bool orthonormalize = false;    // project a matrix onto SO(3) instead of refusing it
+  bool answer_spellings = false;  // the answer dialect (see above)
+};
+
+/// A text read into its words, before any rotation is built.
+struct RotationWords {
+  /// The form's keyword as formKeyword() spells it ("quat" for "q"); empty when the text is
+  /// numbers only (answer dialect); with answer spellings any other leading word, lowered.
+  std::string keyword;
+  std::optional<EulerSequence> sequence;  // after "euler"
+  std::vector<double> numbers;            // finite, as written
+  AngleUnit unit = AngleUnit::Unspecified;
+};
+/// Reads the words of a rotation text. The plain dialect also checks the count of numbers
+/// of the form (the message names the first extra token); the answer dialect leaves counts
+/// to the caller. Throws InputError naming the token that cannot be read.
+RotationWords readRotationWords(std::string_view text, const ParseOptions& options = {});
+
 struct ParsedRotation {
   Rotation rotation;
-  RotationForm form;
+  RotationForm form = RotationForm::Identity;
   std::optional<EulerSequence> sequence;  // for euler
   bool radians = false;                   // the text said "rad"
   std::vector<double> values;             // the numbers as written
+  /// With orthonormalize, for a matrix: the projection onto SO(3) and how far it moved.
+  std::optional<NearestRotation> orthonormalized;
 };
 
-/// Parses the text form; throws InputError naming the offending token.
-ParsedRotation parseRotation(std::string_view text);
+/// The rotation of words read by readRotationWords() (or put together by a caller, e.g. from
+/// a command-line option's numbers). The keyword names the form; without one (answer
+/// dialect) four numbers are a quaternion and nine a matrix. Throws InputError for a wrong
+/// count, an unknown keyword, or numbers that are not that form's rotation.
+ParsedRotation rotationFromWords(const RotationWords& words, const ParseOptions& options = {});
+
+/// Parses the text form: rotationFromWords(readRotationWords(text, options), options).
+ParsedRotation parseRotation(std::string_view text, const ParseOptions& options = {});
 
 struct FormatOptions {
   bool radians = false;  // angles in radians (and the word "rad" appended)

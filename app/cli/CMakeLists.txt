@@ -16,16 +16,18 @@ add_executable(rotlab
   random.cpp
   handover.cpp
 )
+# app/common: what rotlab shares with rotlab-gui (usage_error.hpp).
+target_include_directories(rotlab PRIVATE ${PROJECT_SOURCE_DIR}/app/common)
 target_link_libraries(rotlab PRIVATE rotlab::core CLI11::CLI11 nlohmann_json::nlohmann_json rotlab_warnings)
 target_compile_definitions(rotlab PRIVATE ROTLAB_VERSION="${PROJECT_VERSION}")
-# The exercise commands of issue 4 (exercise new|solve|sheet, check, grade), written by the
+# The exercise commands (exercise new|solve|sheet, check, grade), written by the
 # exercise engine's side on top of rotlab::exercise_io.
 if(TARGET rotlab::exercise_io)
   target_sources(rotlab PRIVATE exercise/exercise_commands.cpp)
   target_link_libraries(rotlab PRIVATE rotlab::exercise_io)
   target_compile_definitions(rotlab PRIVATE ROTLAB_WITH_EXERCISES=1)
 endif()
-# The lesson commands of issue 5 (lesson check|list|export), on rotlab::lesson.
+# The lesson commands (lesson check|list|export), on rotlab::lesson.
 if(TARGET rotlab::lesson)
   target_sources(rotlab PRIVATE lesson_commands.cpp)
   target_link_libraries(rotlab PRIVATE rotlab::lesson)

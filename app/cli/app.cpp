@@ -41,8 +41,9 @@ Examples:
   rotlab render --help          (pictures without a window)
 
 Run `rotlab SUBCOMMAND --help` for each subcommand's options and examples.
-Exit status: 0 success, 2 bad input (a message on stderr names the problem), 1 internal error
-(except `rotlab check`: 1 = a wrong answer).)";
+Exit status: 0 success; 2 bad input or usage (a message on stderr names the problem);
+1 the system refused (a file or stream could not be read or written: the message names it
+and the system's reason), or an internal error; `rotlab check`: 1 = a wrong answer.)";
 
 bool looksLikeNegativeNumber(const std::string& arg) {
   return arg.size() > 1 && arg[0] == '-' && (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.');

@@ -47,7 +47,7 @@ int runBatch(const ConvertOptions& options) {
   std::istream* in = &std::cin;
   if (options.batch != "-") {
     file.open(options.batch);
-    if (!file) throw UsageError("cannot open the batch file '" + options.batch + "': " + std::strerror(errno));
+    if (!file) throw IoError("cannot open the batch file '" + options.batch + "': " + std::strerror(errno));
     in = &file;
   } else {
     std::ios::sync_with_stdio(false);  // stdin is read only through std::cin from here on
@@ -67,7 +67,7 @@ int runBatch(const ConvertOptions& options) {
     ++line_number;
     if (read == LineRead::TooLong) {
       writeStdout(out);  // the lines before it are converted
-      std::fflush(stdout);
+      flushStdout();
       if (failed > 0) std::fprintf(stderr, "rotlab: %lld of the %lld lines before it could not be converted\n", failed, failed + converted);
       throw UsageError("line " + std::to_string(line_number) + " of the batch input '" + options.batch +
                        "' is longer than " + std::to_string(kMaxLineBytes) +
@@ -96,9 +96,9 @@ int runBatch(const ConvertOptions& options) {
       out.clear();
     }
   }
-  if (in->bad()) throw UsageError("reading the batch input '" + options.batch + "' failed: " + std::strerror(errno));
+  if (in->bad()) throw IoError("reading the batch input '" + options.batch + "' failed: " + std::strerror(errno));
   writeStdout(out);
-  std::fflush(stdout);
+  flushStdout();
   if (failed > 0) {
     std::fprintf(stderr, "rotlab: %lld of %lld lines could not be converted (see their \"error\" objects)\n", failed,
                  failed + converted);

@@ -1,28 +1,22 @@
 #pragma once
-// The rotlab command line: entry point, exit codes and the error type for bad usage.
+// The rotlab command line: entry point and exit codes.
 //
-// Exit status: 0 success, 2 bad input (a message on stderr names the problem), 1 an internal
-// error (a bug: please report it). Bad rotation input from the library arrives as
-// rotlab::InputError; bad usage of the command line (unknown option, two inputs, an unknown
-// --to value) as UsageError. main() maps both to exit status 2.
+// Errors are rotlab's one vocabulary (rotlab/error.hpp): bad input from the library and bad
+// usage of the command line (UsageError, app/common/usage_error.hpp: an unknown option, two
+// inputs, an unknown --to value) are InputErrors, exit status 2; a file or stream the system
+// refused to read or write is an IoError, exit status 1. main() maps every rotlab::Error to
+// its exitCode(); anything else is a bug, reported as an internal error with exit status 1.
 
-#include <stdexcept>
-#include <string>
+#include "usage_error.hpp"
 
 namespace rotlab::cli {
 
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternal = 1;
-inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitBadInput = InputError::kExitCode;
 
-/// Bad usage of the command line; the message says what was wrong and what was expected.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// Parses the arguments and runs the subcommand; returns the exit status. Throws UsageError or
-/// rotlab::InputError for bad input.
+/// Parses the arguments and runs the subcommand; returns the exit status. Throws InputError
+/// (UsageError among them) for bad input and IoError when reading or writing fails.
 int run(int argc, char** argv);
 
 }  // namespace rotlab::cli

@@ -4,6 +4,7 @@
 
 #include "cli.hpp"
 #include "commands.hpp"
+#include "output.hpp"
 
 #include <rotlab/lesson/lesson.hpp>
 #include <rotlab/exercise/exercise.hpp>
@@ -23,7 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void print(const std::string& s) { std::fwrite(s.data(), 1, s.size(), stdout); }
+void print(const std::string& s) { writeStdout(s); }
 
 fs::path executableDir() {
   std::error_code error;

@@ -1,5 +1,5 @@
 #pragma once
-// The lesson subcommands of `rotlab` (issue 5):
+// The lesson subcommands of `rotlab`:
 //   rotlab lesson check FILE                         parse it; print the numbered steps; exit 0
 //   rotlab lesson list                               the shipped lesson (the lecture) and its steps
 //   rotlab lesson export FILE --out DIR [--size WxH] check it, then run

@@ -9,9 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace rotlab::cli {
 namespace {
@@ -358,8 +360,18 @@ void writeOrthonormalized(JsonWriter& json, const NearestRotation& report) {
   json.endObject();
 }
 
+namespace {
+[[noreturn]] void stdoutFailed(int err) {
+  throw IoError(std::string("cannot write to standard output: ") + std::strerror(err));
+}
+}  // namespace
+
 void writeStdout(std::string_view text) {
-  if (!text.empty()) std::fwrite(text.data(), 1, text.size(), stdout);
+  if (!text.empty() && std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) stdoutFailed(errno);
+}
+
+void flushStdout() {
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) stdoutFailed(errno);
 }
 
 }  // namespace rotlab::cli

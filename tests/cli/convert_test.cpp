@@ -286,7 +286,6 @@ TEST(ConvertBadInput, ExitTwoWithAMessageNamingTheProblem) {
       {{"convert", "--quat", "1,0,0,0", "--axis-angle", "1,0,0,1"}, "exactly one"},
       {{"convert", "--text", "banana 1,2,3"}, "banana"},
       {{"convert", "--text", "axis-angle 1,1 80"}, "axis-angle"},
-      {{"convert", "--batch", "/nonexistent/rotations.txt"}, "/nonexistent/rotations.txt"},
       {{"convert", "--axis-angle", "1,1,1,80", "--precision", "99"}, "precision"},
       {{"convert", "--axis-angle"}, "axis-angle"},
       {{"convert", "--bogus"}, "bogus"},

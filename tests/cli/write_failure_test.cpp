@@ -1,7 +1,8 @@
-// Files the CLI writes when the disk says no (issue 6, "No lost work"): an exercise sheet with
+// Files the CLI writes when the disk says no (no lost work): an exercise sheet with
 // its key and a grade report, written (1) under a file size limit (RLIMIT_FSIZE: writes fail
 // with EFBIG; always possible), (2) onto a full 64 KiB tmpfs, (3) onto a read-only mount, (4)
-// into a folder that does not exist. Every time: a non-zero exit, a message naming the path,
+// into a folder that does not exist. Every time: exit status 1 (an IoError: the system refused,
+// not the user's input), a message naming the path,
 // the previous file at that path byte for byte as it was, and no temporary file left behind.
 // The tmpfs cases run in a private mount namespace (as root, or as a user through a user
 // namespace); where that is not allowed they are skipped, saying why.
@@ -133,8 +134,7 @@ void expectCleanFailure(const WritingCommand& c, const std::string& dir, const s
   for (const auto& name : c.outputs) writeFile(dir + "/" + name, "previous " + name + "\n");
   const std::vector<std::string> before = entries(dir);
   const Outcome o = run();
-  EXPECT_NE(o.exit_code, 0) << o.out << o.err;
-  EXPECT_LT(o.exit_code, 128) << "killed by a signal: " << o.err;
+  EXPECT_EQ(o.exit_code, 1) << "a write failure is an IoError (exit 1): " << o.out << o.err;
   // The message names one of the outputs (the one that failed) and the system's reason.
   bool named = false;
   for (const auto& name : c.outputs) named = named || o.err.find(dir + "/" + name) != std::string::npos;
@@ -163,7 +163,7 @@ TEST(WriteFailure, IntoAMissingFolderTheMessageNamesIt) {
   const std::string missing = dir.path() + "/no such folder";
   for (const WritingCommand& c : kCommands) {
     const Outcome o = runLimited(c.args(missing), -1);
-    EXPECT_NE(o.exit_code, 0) << c.name;
+    EXPECT_EQ(o.exit_code, 1) << c.name << ": " << o.err;
     EXPECT_NE(o.err.find(missing), std::string::npos) << o.err;
     EXPECT_NE(o.err.find("does not exist"), std::string::npos) << o.err;
     EXPECT_FALSE(fs::exists(missing));
@@ -246,6 +246,55 @@ TEST(WriteFailure, InAFolderWithoutWritePermission) {
     expectCleanFailure(c, dir.path(), [&] { return runLimited(c.args(dir.path()), -1); }, "Permission denied");
     fs::permissions(dir.path(), fs::perms::owner_all);
   }
+}
+
+// Standard output onto a full device (/dev/full: every write fails with ENOSPC): the output
+// cannot be lost silently, so the command ends with exit status 1 naming the reason.
+TEST(WriteFailure, StandardOutputOnAFullDevice) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"convert", "--text", "identity"},
+                                               std::vector<std::string>{"random", "--seed", "1", "--count", "3"}}) {
+    SCOPED_TRACE(args[0]);
+    TempDir dir;
+    const std::string err_path = dir.path() + "/stderr.txt";
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const int full = ::open("/dev/full", O_WRONLY);
+      const int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (full < 0 || err < 0) ::_exit(126);
+      ::dup2(full, 1);
+      ::dup2(err, 2);
+      std::vector<char*> argv;
+      std::string exe = ROTLAB_EXE;
+      argv.push_back(exe.data());
+      std::vector<std::string> copy = args;
+      for (auto& a : copy) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(exe.c_str(), argv.data());
+      ::_exit(127);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    const std::string err = readFile(err_path);
+    EXPECT_NE(err.find("cannot write to standard output: No space left on device"), std::string::npos) << err;
+  }
+}
+
+// A batch file that cannot be read is the system's refusal too (not bad input, which is exit 2:
+// convert_test.cpp): exit 1, one line naming the path and the reason, nothing on stdout.
+TEST(WriteFailure, UnreadableBatchFileIsExitOne) {
+  TempDir dir;
+  const std::string missing = dir.path() + "/no-such-file.txt";
+  const Outcome o = runLimited({"convert", "--batch", missing}, -1);
+  EXPECT_EQ(o.exit_code, 1) << o.err;
+  EXPECT_NE(o.err.find(missing), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("No such file or directory"), std::string::npos) << o.err;
+  EXPECT_EQ(o.err.rfind("rotlab: error: ", 0), 0u) << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  EXPECT_TRUE(o.out.empty()) << o.out;
 }
 
 }  // namespace

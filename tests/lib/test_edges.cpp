@@ -1,4 +1,4 @@
-// Property tests at the library's edges (issue 6): NaN and +-inf in every input position,
+// Property tests at the library's edges: NaN and +-inf in every input position,
 // subnormal numbers (1e-310), huge angles (1e12 deg, 1e300 rad), non-unit and zero
 // quaternions, matrices with det -1 or rank 0, 1, 2, zero and antiparallel vectors, and the
 // text form with such numbers. Each must be refused with an InputError whose message names

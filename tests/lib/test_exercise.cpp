@@ -67,12 +67,12 @@ TEST(Exercise, CyclicSymmetryOfTheAxis) {
   }
 }
 
-// The issue's example "euler ZXZ 70.85,63.31,-19.15" is the exercise's ZXZ answer rounded to
+// The text form's example "euler ZXZ 70.85,63.31,-19.15" is the exercise's ZXZ answer rounded to
 // two decimals: our own extraction gives (70.848, 63.314, -19.152) deg, and so does the library.
-TEST(Exercise, IssueExampleValuesMatchOwnExtraction) {
+TEST(Exercise, TextFormExampleValuesMatchOwnExtraction) {
   const EulerAnglesRad own = ownExtraction(exerciseMatrix(), EulerSequence::parse("ZXZ"));
   const double a = own[0] * 180 / kPi, b = own[1] * 180 / kPi, c = own[2] * 180 / kPi;
-  // the library agrees with our own numbers (independent of the issue's rounding)
+  // the library agrees with our own numbers (independent of the example's rounding)
   const auto lib = rotlab::matrixToEuler(fromEigen(exerciseMatrix()), EulerSequence::parse("ZXZ")).angles_rad;
   EXPECT_NEAR(lib[0] * 180 / kPi, a, 1e-10);
   EXPECT_NEAR(lib[1] * 180 / kPi, b, 1e-10);

@@ -64,6 +64,18 @@ std::string drain(int fd) {
   return s;
 }
 
+/// In a forked child: replaces it by rotlab with `args` (exit 127 when that fails).
+[[noreturn]] void execRotlab(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  std::string exe = ROTLAB_EXE;
+  argv.push_back(exe.data());
+  std::vector<std::string> copy = args;
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  ::execv(exe.c_str(), argv.data());
+  ::_exit(127);
+}
+
 /// Runs rotlab with a file size limit (bytes; < 0: none). SIGXFSZ is ignored in the child, as
 /// a shell's `ulimit -f` user would see it: the write fails with EFBIG instead of a kill.
 Outcome runLimited(const std::vector<std::string>& args, long long fsize_limit_bytes) {
@@ -80,14 +92,7 @@ Outcome runLimited(const std::vector<std::string>& args, long long fsize_limit_b
       const rlimit limit{static_cast<rlim_t>(fsize_limit_bytes), static_cast<rlim_t>(fsize_limit_bytes)};
       ::setrlimit(RLIMIT_FSIZE, &limit);
     }
-    std::vector<char*> argv;
-    std::string exe = ROTLAB_EXE;
-    argv.push_back(exe.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(exe.c_str(), argv.data());
-    ::_exit(127);
+    execRotlab(args);
   }
   ::close(out_pipe[1]);
   ::close(err_pipe[1]);
@@ -265,14 +270,7 @@ TEST(WriteFailure, StandardOutputOnAFullDevice) {
       if (full < 0 || err < 0) ::_exit(126);
       ::dup2(full, 1);
       ::dup2(err, 2);
-      std::vector<char*> argv;
-      std::string exe = ROTLAB_EXE;
-      argv.push_back(exe.data());
-      std::vector<std::string> copy = args;
-      for (auto& a : copy) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      ::execv(exe.c_str(), argv.data());
-      ::_exit(127);
+      execRotlab(args);
     }
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);

@@ -4,15 +4,9 @@ include(GoogleTest)
 
 add_subdirectory(lib)
 add_subdirectory(cli)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exercise/CMakeLists.txt)
-  add_subdirectory(exercise)
-endif()
-# Issue 5/6 suites, picked up once their owners commit them.
-foreach(suite lesson install)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
-    add_subdirectory(${suite})
-  endif()
-endforeach()
+add_subdirectory(exercise)
+add_subdirectory(lesson)
+add_subdirectory(install)
 if(ROTLAB_BUILD_GUI)
   if(ROTLAB_SANITIZE)
     add_subdirectory(sanitizer)  # rotlab_sanitizer_gui_environment() for the GUI tests

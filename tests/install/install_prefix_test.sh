@@ -72,25 +72,21 @@ check_programs() {  # $1 = prefix to run from, $2 = what to call it in messages
     fail "$where: exercise solve on the installed lecture.json: no 'answer: (α, β, γ) = $expected' in:"$'\n'"$out"
   fi
 
-  # The shipped lesson, once the lesson command exists (issue 5).
-  if "$rotlab" lesson --help > /dev/null 2>&1; then
-    local lesson=$p/share/rotlab/lessons/lecture.md
-    if [ ! -f "$lesson" ]; then
-      fail "$where: rotlab has a lesson command but $lesson is not installed"
-    elif out=$("$rotlab" lesson check "$lesson" 2>&1); then
-      pass "$where: rotlab lesson check on the installed lecture.md"
-    else
-      fail "$where: rotlab lesson check $lesson failed: $out"
-    fi
-    # The shipped lesson is found beside the program (../share/rotlab), not in the source tree.
-    out=$("$rotlab" lesson list 2>&1 | head -1) || true
-    case "$out" in
-      "$lesson:"*) pass "$where: rotlab lesson list finds $lesson" ;;
-      *) fail "$where: rotlab lesson list should name $lesson first, printed: $out" ;;
-    esac
+  # The shipped lesson: installed beside the program and found there.
+  local lesson=$p/share/rotlab/lessons/lecture.md
+  if [ ! -f "$lesson" ]; then
+    fail "$where: $lesson is not installed"
+  elif out=$("$rotlab" lesson check "$lesson" 2>&1); then
+    pass "$where: rotlab lesson check on the installed lecture.md"
   else
-    echo "note: rotlab has no lesson command yet; lesson check skipped"
+    fail "$where: rotlab lesson check $lesson failed: $out"
   fi
+  # The shipped lesson is found beside the program (../share/rotlab), not in the source tree.
+  out=$("$rotlab" lesson list 2>&1 | head -1) || true
+  case "$out" in
+    "$lesson:"*) pass "$where: rotlab lesson list finds $lesson" ;;
+    *) fail "$where: rotlab lesson list should name $lesson first, printed: $out" ;;
+  esac
 
   if [ "$with_gui" = ON ]; then
     local gui=$p/bin/rotlab-gui

@@ -35,10 +35,8 @@ void checkRotation(const Rotation& r, std::string_view input) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text = fuzz::asText(data, size);
-  // `exercise: FILE:ID` reads FILE: devices such as /dev/zero never end (readTextFile reads to
-  // the end; see notes/lib-requests.md), so the fuzzer stays away from them.
-  for (const std::string_view device : {"/dev", "/proc", "/sys"})
-    if (text.find(device) != std::string_view::npos) return 0;
+  // `exercise: FILE:ID` may name any path, devices such as /dev/zero included: readTextFile
+  // stops at its size cap with an InputError.
   // Relative exercise files resolve against the shipped lessons' folder (../examples/...).
   try {
     const lesson::Lesson l = lesson::parseLesson(text, ROTLAB_FUZZ_LESSON_SOURCE);

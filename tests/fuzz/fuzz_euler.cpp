@@ -2,7 +2,7 @@
 // three angles after the name, Euler angle extraction. Input: the name, then optionally a
 // newline and 24 bytes read as three doubles (radians).
 // Properties: an accepted name prints back as a name parsed to the same sequence; extracted
-// angles lie in the ranges of conventions.md and rebuild the rotation (both branches), within
+// angles lie in the ranges of docs/conventions.md and rebuild the rotation (both branches), within
 // 1e-12, or 4 * kGimbalToleranceRad at gimbal lock where only the pair's sum is determined.
 
 #include "fuzz_support.hpp"
@@ -17,7 +17,7 @@ namespace {
 
 using namespace rotlab;
 
-// The primary branch (conventions.md). The other branch negates the middle angle (proper
+// The primary branch (docs/conventions.md). The other branch negates the middle angle (proper
 // Euler) or mirrors it about +-pi/2 (Tait-Bryan), so only its first and third angle share
 // these ranges; its middle angle lies in [-pi, pi].
 void checkRanges(const EulerSequence& seq, const EulerAnglesRad& a, const std::string& what, bool primary = true) {

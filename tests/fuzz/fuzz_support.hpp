@@ -38,7 +38,7 @@ inline bool containsWord(std::string_view text, std::string_view word) {
   return false;
 }
 
-/// Output must never show a NaN or an infinity (conventions.md, Errors).
+/// Output must never show a NaN or an infinity (docs/conventions.md, Errors).
 inline bool printsNonFinite(std::string_view text) {
   return containsWord(text, "nan") || containsWord(text, "inf") || containsWord(text, "infinity");
 }

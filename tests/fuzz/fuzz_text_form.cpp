@@ -1,5 +1,5 @@
 // Fuzz target: the rotation text form (rotlab::parseRotation), then the properties every
-// parsed rotation must have: finite, unit, canonical sign (conventions.md), and every form
+// parsed rotation must have: finite, unit, canonical sign (docs/conventions.md), and every form
 // formatRotation prints reads back as the same rotation (17 digits: within 1e-12) without
 // ever printing NaN or inf.
 

@@ -14,6 +14,7 @@ add_executable(rotlab_lib_tests
   test_align.cpp
   test_interpolation.cpp
   test_random.cpp
+  test_random_pinned.cpp
   test_text_form.cpp
   test_edges.cpp
   test_exercise.cpp

@@ -1,10 +1,12 @@
-# Lessons (issue 5): the lesson file format, its Markdown/TeX subset typeset as rich-text HTML,
+# Lessons: the lesson file format, its Markdown/TeX subset typeset as rich-text HTML,
 # and the shipped lecture's location. Standard C++ on the library and the exercise engine only
 # (no Qt, no VTK), so the CLI can check a lesson and the parser can be fuzzed.
 add_library(rotlab_lesson
   src/lesson.cpp
   src/markdown.cpp
   src/tex.cpp
+  src/tex_parse.cpp
+  src/tex_symbols.cpp
 )
 add_library(rotlab::lesson ALIAS rotlab_lesson)
 target_include_directories(rotlab_lesson PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -2,9 +2,9 @@
 // Private to rotlab_lesson: the TeX and Markdown subsets of lesson.hpp, with errors that carry
 // a line number so the parser can name the file's line.
 
+#include <rotlab/error.hpp>
 #include <rotlab/exercise/io.hpp>
 
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -14,10 +14,16 @@ namespace rotlab::lesson::detail {
 /// fractions, roots, scripts and matrices.
 inline constexpr int kMaxMathDepth = 24;
 
-/// A problem in a step's text; `line` is 1-based, relative to the start of the text.
-class MarkupError : public std::runtime_error {
+/// Character classes of the Markdown and TeX scanners (ASCII only, locale-free).
+inline bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+inline bool isLetter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+inline bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+/// A problem in a step's text; `line` is 1-based, relative to the start of the text. An
+/// InputError like every other problem in a lesson: catch it first where the line matters.
+class MarkupError : public InputError {
  public:
-  MarkupError(int line, const std::string& message) : std::runtime_error(message), line_(line) {}
+  MarkupError(int line, const std::string& message) : InputError(message), line_(line) {}
   int line() const { return line_; }
 
  private:

@@ -2,6 +2,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# rotlab_gtest_group(NAME COMMAND...): one CTest entry for a group of GoogleTest tests (one
+# program, usually with --gtest_filter; COMMAND may start with a launcher such as xvfb-run),
+# run through scripts/gtest-group.sh: a failing test fails the entry, a filter that selects no
+# test fails it, and a GTEST_SKIP in a group that otherwise passed shows the entry as skipped.
+function(rotlab_gtest_group name)
+  add_test(NAME ${name} COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/gtest-group.sh ${ARGN})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+
 add_subdirectory(lib)
 add_subdirectory(cli)
 add_subdirectory(exercise)

@@ -30,7 +30,7 @@ add_dependencies(test_gui_app rotlab-gui)
 
 macro(rotlab_gui_test name filter timeout_s)
   rotlab_next_launcher()
-  add_test(NAME ${name} COMMAND ${ROTLAB_GUI_TEST_LAUNCHER} $<TARGET_FILE:test_gui_app> --gtest_filter=${filter})
+  rotlab_gtest_group(${name} ${ROTLAB_GUI_TEST_LAUNCHER} $<TARGET_FILE:test_gui_app> --gtest_filter=${filter})
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
 endmacro()

@@ -10,7 +10,7 @@ if(COMMAND rotlab_next_launcher)
 else()
   set(exercise_launcher xvfb-run -a -s "-screen 0 1280x1024x24")
 endif()
-add_test(NAME gui_exercise COMMAND ${exercise_launcher} $<TARGET_FILE:test_gui_exercise>)
+rotlab_gtest_group(gui_exercise ${exercise_launcher} $<TARGET_FILE:test_gui_exercise>)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
 file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 set_tests_properties(gui_exercise PROPERTIES LABELS gui TIMEOUT 120

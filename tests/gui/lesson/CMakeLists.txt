@@ -1,4 +1,4 @@
-# Classroom mode tests (issue 5, label gui): the lesson in the window (state, keys, Escape,
+# Classroom mode tests (label gui): the lesson in the window (state, keys, Escape,
 # every step of the shipped lecture renders) and rotlab-gui's --lesson / --export-lesson
 # command line. Each group runs under its own `xvfb-run -a` when there is no display.
 find_package(Qt6 REQUIRED COMPONENTS Test)
@@ -27,13 +27,15 @@ macro(rotlab_lesson_test name filter timeout_s)
   else()
     set(lesson_launcher xvfb-run -a -s "-screen 0 1600x1200x24")
   endif()
-  add_test(NAME ${name} COMMAND ${lesson_launcher} $<TARGET_FILE:test_gui_lesson> --gtest_filter=${filter})
+  rotlab_gtest_group(${name} ${lesson_launcher} $<TARGET_FILE:test_gui_lesson> --gtest_filter=${filter})
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
 endmacro()
 rotlab_lesson_test(gui_lesson_window "LessonWindowTest.*:LessonViewTest.*:-LessonWindowTest.EveryStepOfTheShippedLectureRenders" 180)
 rotlab_lesson_test(gui_lesson_render "LessonWindowTest.EveryStepOfTheShippedLectureRenders" 180)
-rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*" 300)
+rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*:-LessonCommandLine.AnUnwritableFolderIsACleanError" 300)
+# Skipped as root (who may write into a read-only folder): its own entry, so the skip shows.
+rotlab_lesson_test(gui_lesson_unwritable_folder "LessonCommandLine.AnUnwritableFolderIsACleanError" 120)
 
 if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer
   rotlab_sanitizer_gui_environment()

@@ -12,8 +12,11 @@ if(DEFINED ROTLAB_GUI_TEST_LAUNCHER)
 else()
   set(scenes_launcher xvfb-run -a -s "-screen 0 1280x1024x24")
 endif()
-add_test(NAME gui_scenes COMMAND ${scenes_launcher} $<TARGET_FILE:test_gui_scenes>)
+rotlab_gtest_group(gui_scenes ${scenes_launcher} $<TARGET_FILE:test_gui_scenes> --gtest_filter=-ScenesGallery.*)
 set_tests_properties(gui_scenes PROPERTIES LABELS gui TIMEOUT 300)
+# The gallery writes pictures for a look when ROTLAB_SCENE_PNG_DIR is set, and is skipped otherwise.
+rotlab_gtest_group(gui_scenes_gallery ${scenes_launcher} $<TARGET_FILE:test_gui_scenes> --gtest_filter=ScenesGallery.*)
+set_tests_properties(gui_scenes_gallery PROPERTIES LABELS gui TIMEOUT 300)
 
 if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer
   rotlab_sanitizer_gui_environment()

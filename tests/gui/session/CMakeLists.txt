@@ -1,4 +1,4 @@
-# No lost work (issue 6, label gui): the session file, autosave, the unsaved-keyframes prompt,
+# No lost work (label gui): the session file, autosave, the unsaved-keyframes prompt,
 # a kill -9 loop against the real rotlab-gui, and failing writes (file size limit, a full or
 # read-only tmpfs). Run under xvfb-run when there is no display, as tests/gui does.
 find_package(nlohmann_json REQUIRED)
@@ -19,7 +19,7 @@ endif()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
 file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 macro(rotlab_session_test name filter timeout_s)
-  add_test(NAME ${name} COMMAND ${session_launcher} $<TARGET_FILE:test_gui_session> --gtest_filter=${filter})
+  rotlab_gtest_group(${name} ${session_launcher} $<TARGET_FILE:test_gui_session> --gtest_filter=${filter})
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
 endmacro()

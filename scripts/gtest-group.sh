@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Runs a group of GoogleTest tests (one program, usually with a --gtest_filter) as one CTest
+# entry, so that the entry tells what happened inside it:
+#   - a failing test (or a crash) fails the entry with the program's exit code;
+#   - a filter that selects no test fails it (exit 1): a renamed test must not vanish unseen;
+#   - when every test that ran passed but some were skipped (GTEST_SKIP), it exits 77, which
+#     the CMake helper rotlab_gtest_group() declares as the entry's SKIP_RETURN_CODE, so CTest
+#     shows it as skipped, and the skipped tests are listed.
+# Usage: gtest-group.sh COMMAND [ARGS...]   (COMMAND may be a launcher such as xvfb-run -a PROG)
+set -uo pipefail
+[ $# -ge 1 ] || { echo "usage: $0 COMMAND [ARGS...]" >&2; exit 2; }
+log=$(mktemp "${TMPDIR:-/tmp}/gtest-group.XXXXXX") || exit 1
+trap 'rm -f "$log"' EXIT
+
+"$@" 2>&1 | tee "$log"
+rc=${PIPESTATUS[0]}
+[ "$rc" -eq 0 ] || exit "$rc"
+
+# GoogleTest's summary: "[==========] 12 tests from 3 test suites ran. (345 ms total)".
+ran=$(sed -n 's/^\[==========\] \([0-9][0-9]*\) tests\{0,1\} from .* ran\..*/\1/p' "$log" | tail -n 1)
+if [ -z "$ran" ]; then
+  echo "gtest-group: no GoogleTest summary in the output" >&2
+  exit 1
+fi
+if [ "$ran" -eq 0 ]; then
+  echo "gtest-group: the filter selected no test: $*" >&2
+  exit 1
+fi
+if grep -q '^\[  SKIPPED \] [0-9][0-9]* tests\{0,1\}, listed below' "$log"; then
+  echo "gtest-group: $ran tests ran; skipped:"
+  sed -n 's/^\[  SKIPPED \] \([A-Za-z_][A-Za-z0-9_]*\.[A-Za-z0-9_/]*\).*/  \1/p' "$log" | sort -u
+  exit 77
+fi
+exit 0

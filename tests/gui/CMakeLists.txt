@@ -35,11 +35,13 @@ macro(rotlab_gui_test name filter timeout_s)
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
 endmacro()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
-rotlab_gui_test(gui_model "Model*:KeyframeFile*" 60)
-rotlab_gui_test(gui_editors "Editors*" 60)
-rotlab_gui_test(gui_window "Window*" 120)
-rotlab_gui_test(gui_export "Export*" 120)
-rotlab_gui_test(gui_command_line "CommandLine*" 120)
+# Timeouts only bound a hang: a loaded 2-core machine or a sanitizer build runs these several
+# times more slowly than an idle one, and no test checks wall-clock time.
+rotlab_gui_test(gui_model "Model*:KeyframeFile*" 600)
+rotlab_gui_test(gui_editors "Editors*" 600)
+rotlab_gui_test(gui_window "Window*" 600)
+rotlab_gui_test(gui_export "Export*" 600)
+rotlab_gui_test(gui_command_line "CommandLine*" 600)
 
 # --- `rotlab-gui --render` against reviewed reference images -------------------------------
 # Each test renders one pane and compares it with tests/gui/references/<name>.png: at most 1 %
@@ -52,7 +54,7 @@ macro(rotlab_render_test name)
     COMMAND ${ROTLAB_GUI_TEST_LAUNCHER} $<TARGET_FILE:rotlab-gui> --render ${ARGN} --size 480x360
             --out ${CMAKE_CURRENT_BINARY_DIR}/render_${name}.png
             --reference ${CMAKE_CURRENT_SOURCE_DIR}/references/${name}.png)
-  set_tests_properties(gui_render_${name} PROPERTIES LABELS gui TIMEOUT 60)
+  set_tests_properties(gui_render_${name} PROPERTIES LABELS gui TIMEOUT 300)
 endmacro()
 rotlab_render_test(aircraft --pane aircraft --rotation "euler ZYX 30,20,10")
 rotlab_render_test(gimbal_lock --pane gimbal --rotation "euler ZYX 30,90,20")

@@ -13,7 +13,7 @@ endif()
 rotlab_gtest_group(gui_exercise ${exercise_launcher} $<TARGET_FILE:test_gui_exercise>)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
 file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
-set_tests_properties(gui_exercise PROPERTIES LABELS gui TIMEOUT 120
+set_tests_properties(gui_exercise PROPERTIES LABELS gui TIMEOUT 600
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
 
 # A look at the panel in the whole window (not a test):

@@ -357,15 +357,26 @@ TEST(ExercisePanel, ShowSolutionAnimatesInRealTimeAndEndsAtTheExercisesRotation)
       max_step_rad = std::max(max_step_rad, distanceRad(model.rotation(), last));
       last = model.rotation();
     });
+    const Rotation expected = Rotation::fromAxisAngle(e.axis, e.angle_rad);
+    // Time driven by the test in the timer's 30 ms ticks (no event loop runs, so the panel's
+    // own timer cannot add a step): the rotation moves in small steps and stops at the answer.
     panel.showSolution();
-    QElapsedTimer clock;
-    clock.start();
-    while (panel.isAnimating() && clock.elapsed() < 10000) QTest::qWait(20);
+    for (int tick = 0; tick < 100000 && panel.isAnimating(); ++tick) panel.advanceAnimation(0.030);
     QObject::disconnect(conn);
     EXPECT_FALSE(panel.isAnimating()) << kindName(kind);
     EXPECT_GE(changes, 10) << kindName(kind);   // moved over time, not in one jump
     EXPECT_LT(max_step_rad, 0.5) << kindName(kind);
-    const Rotation expected = Rotation::fromAxisAngle(e.axis, e.angle_rad);
+    EXPECT_LT(distanceRad(model.rotation(), expected), 1e-9) << kindName(kind);
+
+    // The panel's timer drives the same animation in real time to the same end, however
+    // slowly the machine runs (the deadline only bounds a hang).
+    model.setRotation(Rotation::identity());
+    panel.showSolution();
+    EXPECT_TRUE(panel.isAnimating()) << kindName(kind);
+    QElapsedTimer deadline;
+    deadline.start();
+    while (panel.isAnimating() && deadline.elapsed() < 120000) QTest::qWait(20);
+    EXPECT_FALSE(panel.isAnimating()) << kindName(kind);
     EXPECT_LT(distanceRad(model.rotation(), expected), 1e-9) << kindName(kind);
   }
 }

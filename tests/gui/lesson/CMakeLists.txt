@@ -31,11 +31,11 @@ macro(rotlab_lesson_test name filter timeout_s)
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
 endmacro()
-rotlab_lesson_test(gui_lesson_window "LessonWindowTest.*:LessonViewTest.*:-LessonWindowTest.EveryStepOfTheShippedLectureRenders" 180)
-rotlab_lesson_test(gui_lesson_render "LessonWindowTest.EveryStepOfTheShippedLectureRenders" 180)
-rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*:-LessonCommandLine.AnUnwritableFolderIsACleanError" 300)
+rotlab_lesson_test(gui_lesson_window "LessonWindowTest.*:LessonViewTest.*:-LessonWindowTest.EveryStepOfTheShippedLectureRenders" 600)
+rotlab_lesson_test(gui_lesson_render "LessonWindowTest.EveryStepOfTheShippedLectureRenders" 600)
+rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*:-LessonCommandLine.AnUnwritableFolderIsACleanError" 600)
 # Skipped as root (who may write into a read-only folder): its own entry, so the skip shows.
-rotlab_lesson_test(gui_lesson_unwritable_folder "LessonCommandLine.AnUnwritableFolderIsACleanError" 120)
+rotlab_lesson_test(gui_lesson_unwritable_folder "LessonCommandLine.AnUnwritableFolderIsACleanError" 300)
 
 if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer
   rotlab_sanitizer_gui_environment()

@@ -265,7 +265,7 @@ TEST_F(LessonWindowTest, NavigationKeysMoveEvenWhenASliderHasFocus) {
     ASSERT_NE(slider, nullptr);
     ASSERT_TRUE(slider->isVisible());
     slider->setFocus(Qt::OtherFocusReason);
-    ASSERT_TRUE(waitUntil([&] { return slider->hasFocus(); }, 2000)) << "the slider did not take the focus";
+    ASSERT_TRUE(waitUntil([&] { return slider->hasFocus(); }, 30000)) << "the slider did not take the focus";
     press(p.key, p.modifiers);
     EXPECT_EQ(controller().stepNumber(), p.expected_step) << "key " << QKeySequence(p.key).toString().toStdString();
   }
@@ -313,7 +313,7 @@ TEST_F(LessonWindowTest, BAndWBlankTheScreenAndAnyKeyBringsTheLessonBack) {
   // The window grows (a projector's resolution): the blank screen still covers all of it.
   press(Qt::Key_B);
   window_->resize(window_->width() + 40, window_->height() + 30);
-  ASSERT_TRUE(waitUntil([&] { return blank->geometry() == window_->rect(); }, 2000));
+  ASSERT_TRUE(waitUntil([&] { return blank->geometry() == window_->rect(); }, 30000));
   window_->leaveLesson();  // leaving never leaves the explorer blank
   EXPECT_FALSE(blank->isBlanking());
   EXPECT_EQ(LessonKeyFilter::actionFor(Qt::Key_B, Qt::ControlModifier), LessonKeyFilter::Action::None);
@@ -337,7 +337,7 @@ TEST_F(LessonWindowTest, ATextFieldKeepsItsTypingKeysButPageKeysStillMove) {
   QLineEdit* answer = window_->exercisePanel()->answerLine();
   ASSERT_TRUE(answer->isVisible());
   answer->setFocus(Qt::OtherFocusReason);
-  ASSERT_TRUE(waitUntil([&] { return answer->hasFocus(); }, 2000));
+  ASSERT_TRUE(waitUntil([&] { return answer->hasFocus(); }, 30000));
   QTest::keyClicks(answer, QStringLiteral("80 0"));
   press(Qt::Key_Space);
   press(Qt::Key_Left);
@@ -348,7 +348,7 @@ TEST_F(LessonWindowTest, ATextFieldKeepsItsTypingKeysButPageKeysStillMove) {
   EXPECT_TRUE(window_->isLessonActive());
   EXPECT_FALSE(answer->hasFocus());
   answer->setFocus(Qt::OtherFocusReason);
-  ASSERT_TRUE(waitUntil([&] { return answer->hasFocus(); }, 2000));
+  ASSERT_TRUE(waitUntil([&] { return answer->hasFocus(); }, 30000));
   press(Qt::Key_PageUp);
   EXPECT_EQ(controller().stepNumber(), 4);
 }
@@ -421,12 +421,12 @@ TEST_F(LessonWindowTest, ALessonGoesFullScreenAndEscapeLeavesIt) {
   ASSERT_FALSE(window_->windowState() & Qt::WindowFullScreen);
   ASSERT_EQ(window_->openLesson(QString::fromStdString(smallLesson().string()), /*full_screen=*/true), std::nullopt);
   ASSERT_TRUE(window_->isLessonActive());
-  EXPECT_TRUE(waitUntil([this] { return bool(window_->windowState() & Qt::WindowFullScreen); }, 3000))
+  EXPECT_TRUE(waitUntil([this] { return bool(window_->windowState() & Qt::WindowFullScreen); }, 30000))
       << "window state " << int(window_->windowState());
   EXPECT_TRUE(window_->isFullScreen());
   press(Qt::Key_Escape);
   EXPECT_FALSE(window_->isLessonActive());
-  EXPECT_TRUE(waitUntil([this] { return !(window_->windowState() & Qt::WindowFullScreen); }, 3000))
+  EXPECT_TRUE(waitUntil([this] { return !(window_->windowState() & Qt::WindowFullScreen); }, 30000))
       << "window state " << int(window_->windowState());
   EXPECT_FALSE(window_->isFullScreen());
 }
@@ -446,10 +446,10 @@ double contrastRatio(const QColor& a, const QColor& b) {
 // uses: its polished palette, and the pixels it paints) has a contrast of at least 7:1 (WCAG AAA).
 TEST_F(LessonWindowTest, TheLectureHallThemeIsLargeAndHighContrast) {
   window_->resize(1600, 1080);
-  ASSERT_TRUE(waitUntil([this] { return window_->height() == 1080; }, 3000)) << window_->height();
+  ASSERT_TRUE(waitUntil([this] { return window_->height() == 1080; }, 30000)) << window_->height();
   start(smallLesson(), 1);
   QTextBrowser* body = window_->lessonView()->body();
-  ASSERT_TRUE(waitUntil([&] { return body->isVisible() && body->viewport()->height() > 0; }, 3000));
+  ASSERT_TRUE(waitUntil([&] { return body->isVisible() && body->viewport()->height() > 0; }, 30000));
   QCoreApplication::processEvents();
   EXPECT_GE(window_->lessonView()->bodyPixelSize(), 24);
   EXPECT_GE(QFontInfo(body->document()->defaultFont()).pixelSize(), 24);

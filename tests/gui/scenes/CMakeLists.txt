@@ -13,7 +13,7 @@ else()
   set(scenes_launcher xvfb-run -a -s "-screen 0 1280x1024x24")
 endif()
 rotlab_gtest_group(gui_scenes ${scenes_launcher} $<TARGET_FILE:test_gui_scenes> --gtest_filter=-ScenesGallery.*)
-set_tests_properties(gui_scenes PROPERTIES LABELS gui TIMEOUT 300)
+set_tests_properties(gui_scenes PROPERTIES LABELS gui TIMEOUT 600)
 # The gallery writes pictures for a look when ROTLAB_SCENE_PNG_DIR is set, and is skipped otherwise.
 rotlab_gtest_group(gui_scenes_gallery ${scenes_launcher} $<TARGET_FILE:test_gui_scenes> --gtest_filter=ScenesGallery.*)
 set_tests_properties(gui_scenes_gallery PROPERTIES LABELS gui TIMEOUT 300)

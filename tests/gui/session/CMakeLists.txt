@@ -23,15 +23,16 @@ macro(rotlab_session_test name filter timeout_s)
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
 endmacro()
-rotlab_session_test(gui_session "SessionFile*:Session.*:UnsavedKeyframes*:SessionLock*:SessionSignals*" 180)
-rotlab_session_test(gui_session_write_failure "GuiWriteFailure*" 120)
-# Separate display numbers: the kill loop runs rotlab-gui 30 times.
+rotlab_session_test(gui_session "SessionFile*:Session.*:UnsavedKeyframes*:SessionLock*:SessionSignals*" 600)
+rotlab_session_test(gui_session_write_failure "GuiWriteFailure*" 600)
+# Separate display numbers: the kill loop runs rotlab-gui 30 times. Its timeout only bounds a
+# hang: a loaded machine or a sanitizer build starts rotlab-gui several times more slowly.
 rotlab_next_launcher()
 set(session_launcher ${ROTLAB_GUI_TEST_LAUNCHER})
 if(NOT session_launcher AND NOT COMMAND rotlab_next_launcher)
   set(session_launcher xvfb-run -a -s "-screen 0 1600x1200x24")
 endif()
-rotlab_session_test(gui_session_kill "KillDuringAutosave*" 300)
+rotlab_session_test(gui_session_kill "KillDuringAutosave*" 1500)
 
 if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer
   rotlab_sanitizer_gui_environment()

@@ -90,8 +90,9 @@ TEST_F(KillDuringAutosave, TheSessionFileIsAlwaysWholeAndTheNextStartRestoresIt)
     startGui(gui, kill == 0 ? QStringList{"--keyframes", keys_file} : QStringList{}, 20, true);
     // Half the kills come at a random moment of the start, half once the autosave loop runs.
     if (kill % 2 == 0) {
-      const bool saving = waitUntil([&] { return savedAt() != before && !savedAt().empty(); }, 30000);
-      ASSERT_TRUE(saving) << "no autosave within 30 s; stderr: " << gui.readAllStandardError().toStdString();
+      // The deadline only bounds a hang: a loaded machine (or a sanitizer build) starts slowly.
+      const bool saving = waitUntil([&] { return savedAt() != before && !savedAt().empty(); }, 120000);
+      ASSERT_TRUE(saving) << "no autosave within 120 s; stderr: " << gui.readAllStandardError().toStdString();
       ++killed_while_writing_possible;
     }
     QThread::msleep(static_cast<unsigned long>(delay_ms(rng)));
@@ -141,7 +142,7 @@ TEST_F(KillDuringAutosave, SigtermSavesCleanlyAndArgumentsOverrideTheRestoredSta
     QProcess gui;
     startGui(gui, args, 50, false);
     // The window's first layout is new state: an autosave shows the start is complete.
-    EXPECT_TRUE(waitUntil([&] { return savedAt() != before && !savedAt().empty(); }, 30000))
+    EXPECT_TRUE(waitUntil([&] { return savedAt() != before && !savedAt().empty(); }, 120000))
         << gui.readAllStandardError().toStdString();
     ::kill(static_cast<pid_t>(gui.processId()), SIGTERM);
     EXPECT_TRUE(gui.waitForFinished(20000));

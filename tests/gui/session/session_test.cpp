@@ -298,14 +298,14 @@ TEST_F(Session, AutosaveWritesWhenSomethingChangedAndOnlyThen) {
   app.keeper.restoreModel();
   app.open();
   app.keeper.startAutosave(40);
-  ASSERT_TRUE(waitUntil([&] { return app.keeper.writeCount() >= 1; }, 5000));  // the window's layout is new
+  ASSERT_TRUE(waitUntil([&] { return app.keeper.writeCount() >= 1; }, 30000));  // the window's layout is new
   const int after_first = app.keeper.writeCount();
   QThread::msleep(10);
   waitUntil([] { return false; }, 400);
   EXPECT_EQ(app.keeper.writeCount(), after_first) << "nothing changed: nothing written";
   const Rotation r = Rotation::fromAxisAngle(Vec3(1, 2, 3), 0.7);
   app.model.setRotation(r);
-  ASSERT_TRUE(waitUntil([&] { return app.keeper.writeCount() > after_first; }, 5000));
+  ASSERT_TRUE(waitUntil([&] { return app.keeper.writeCount() > after_first; }, 30000));
   const SessionData on_disk = readSessionFile(sessionPath());
   EXPECT_TRUE(sameBits(on_disk.model.rotation.quaternion(), r.quaternion()));
   EXPECT_FALSE(on_disk.clean_exit);

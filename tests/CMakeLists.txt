@@ -1,18 +1,22 @@
-# Tests: labels lib, cli, gui, fuzz. Benchmarks live in tests/bench (not run by CTest).
+# Tests: labels lib, cli, gui, fuzz, install, docs. Benchmarks live in tests/bench (not run by CTest).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# rotlab_gtest_group(NAME COMMAND...): one CTest entry for a group of GoogleTest tests (one
+# program, usually with --gtest_filter; COMMAND may start with a launcher such as xvfb-run),
+# run through scripts/gtest-group.sh: a failing test fails the entry, a filter that selects no
+# test fails it, and a GTEST_SKIP in a group that otherwise passed shows the entry as skipped.
+function(rotlab_gtest_group name)
+  add_test(NAME ${name} COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/gtest-group.sh ${ARGN})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+
 add_subdirectory(lib)
 add_subdirectory(cli)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exercise/CMakeLists.txt)
-  add_subdirectory(exercise)
-endif()
-# Issue 5/6 suites, picked up once their owners commit them.
-foreach(suite lesson install)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
-    add_subdirectory(${suite})
-  endif()
-endforeach()
+add_subdirectory(exercise)
+add_subdirectory(lesson)
+add_subdirectory(install)
+add_subdirectory(docs)
 if(ROTLAB_BUILD_GUI)
   if(ROTLAB_SANITIZE)
     add_subdirectory(sanitizer)  # rotlab_sanitizer_gui_environment() for the GUI tests

@@ -28,3 +28,6 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lesson/CMakeLists.txt AND TARGET rotlab_exercise_io)
   add_subdirectory(lesson)
 endif()
+
+# The conventions of other tools: snippets and the convention detective.
+add_subdirectory(tools)

@@ -4,6 +4,7 @@ include(GoogleTest)
 
 add_subdirectory(lib)
 add_subdirectory(cli)
+add_subdirectory(tools)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exercise/CMakeLists.txt)
   add_subdirectory(exercise)
 endif()

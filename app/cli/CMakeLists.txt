@@ -15,8 +15,9 @@ add_executable(rotlab
   compose.cpp
   random.cpp
   handover.cpp
+  identify.cpp
 )
-target_link_libraries(rotlab PRIVATE rotlab::core CLI11::CLI11 nlohmann_json::nlohmann_json rotlab_warnings)
+target_link_libraries(rotlab PRIVATE rotlab::core rotlab::tools CLI11::CLI11 nlohmann_json::nlohmann_json rotlab_warnings)
 target_compile_definitions(rotlab PRIVATE ROTLAB_VERSION="${PROJECT_VERSION}")
 # The exercise commands of issue 4 (exercise new|solve|sheet, check, grade), written by the
 # exercise engine's side on top of rotlab::exercise_io.

@@ -104,6 +104,7 @@ int run(int argc, char** argv) {
   add("align", "The minimal rotation taking one vector onto another", addAlign);
   add("compose", "Apply rotations one after another (left to right)", addCompose);
   add("random", "Uniform random rotations from a seed", addRandom);
+  add("identify", "Which convention do three angles follow? Every reading that gives the rotation", addIdentify);
 #ifdef ROTLAB_WITH_EXERCISES
   for (auto& command : addExerciseCommands(app)) commands.push_back(std::move(command));
 #endif

@@ -40,7 +40,7 @@ LineRead readLine(std::istream& in, std::vector<char>& buffer, std::string_view&
 }  // namespace
 
 int runBatch(const ConvertOptions& options) {
-  const Selection selection = parseSelection(options.to, Selection::everything());
+  const Selection selection = parseConvertSelection(options);
   std::ifstream file;
   std::istream* in = &std::cin;
   if (options.batch != "-") {

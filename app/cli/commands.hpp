@@ -19,6 +19,7 @@ Runner addSlerp(CLI::App& slerp);      // slerp.cpp
 Runner addAlign(CLI::App& align);      // align.cpp
 Runner addCompose(CLI::App& compose);  // compose.cpp
 Runner addRandom(CLI::App& random);    // random.cpp
+Runner addIdentify(CLI::App& identify);  // identify.cpp
 
 /// The output options most subcommands share: --json, --rad (described by `rad_help`) and
 /// --precision N (decimals of the readable output, 0..17).
@@ -39,6 +40,7 @@ int handOverToGui(const std::vector<std::string>& args_after_rotlab);  // handov
 struct ConvertOptions {
   std::string axis_angle, quat, matrix, euler, rotvec, text, batch;
   std::vector<std::string> to;
+  std::string frame = "same";  // --frame of code snippets: same | native
   bool radians = false;
   bool json = false;
   bool orthonormalize = false;
@@ -46,5 +48,8 @@ struct ConvertOptions {
   std::vector<std::string> given_inputs;  // the input options present, e.g. {"--quat"}
 };
 int runBatch(const ConvertOptions& options);  // batch.cpp
+struct Selection;
+/// The --to and --frame of convert (and its batch mode); throws UsageError.
+Selection parseConvertSelection(const ConvertOptions& options);  // convert.cpp
 
 }  // namespace rotlab::cli

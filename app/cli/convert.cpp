@@ -50,6 +50,20 @@ Examples:
 
 Exit status: 0 success, 2 bad input (the message on stderr names the problem).)";
 
+}  // namespace
+
+Selection parseConvertSelection(const ConvertOptions& options) {
+  Selection selection = parseSelection(options.to, Selection::everything());
+  try {
+    selection.frame = tools::parseFrame(options.frame);
+  } catch (const InputError& e) {
+    throw UsageError(std::string("--frame: ") + e.what());
+  }
+  return selection;
+}
+
+namespace {
+
 int runConvert(const ConvertOptions& options) {
   if (options.given_inputs.empty()) {
     throw UsageError("convert needs one input: --axis-angle, --quat, --matrix, --euler, --rotvec, --text or --batch");
@@ -61,7 +75,7 @@ int runConvert(const ConvertOptions& options) {
   }
   if (options.given_inputs.front() == "--batch") return runBatch(options);
 
-  const Selection selection = parseSelection(options.to, Selection::everything());
+  const Selection selection = parseConvertSelection(options);
   const std::string& which = options.given_inputs.front();
   InputRotation input = which == "--axis-angle" ? readAxisAngleOption(options.axis_angle, options.radians)
                         : which == "--quat"     ? readQuaternionOption(options.quat)
@@ -105,6 +119,10 @@ Runner addConvert(CLI::App& convert) {
                                                     "Convert every line of FILE (- for stdin); see below")
                                      ->type_name("FILE"));
   convert.add_option("--to", options->to, kToHelp)->type_name("WHAT")->take_all();
+  convert.add_option("--frame", options->frame,
+                     "Frame of the code snippets: same (the tool's x, y, z are rotlab's; default) or native "
+                     "(the aircraft's turn in the tool's own world)")
+      ->type_name("same|native");
   convert.add_flag("--orthonormalize", options->orthonormalize,
                    "Accept any matrix and use the nearest rotation, reporting how far it moved");
   addOutputOptions(convert, options->json, options->radians, options->precision,

@@ -148,9 +148,17 @@ Selection parseSelection(const std::vector<std::string>& to_values, const Select
         }
         list = comma == std::string_view::npos ? std::string_view{} : list.substr(comma + 1);
       }
+    } else if (value.substr(0, 5) == "code:") {
+      try {
+        for (tools::Tool tool : tools::parseToolList(value.substr(5)))
+          if (std::find(s.code.begin(), s.code.end(), tool) == s.code.end()) s.code.push_back(tool);
+      } catch (const InputError& e) {
+        throw UsageError("--to " + std::string(value) + ": " + e.what());
+      }
     } else {
       throw UsageError("unknown --to value '" + std::string(value) +
-                       "' (expected all, matrix, quat, axis-angle, rotvec, euler:SEQ[,SEQ...] or euler:all)");
+                       "' (expected all, matrix, quat, axis-angle, rotvec, euler:SEQ[,SEQ...], euler:all, "
+                       "code:TOOL[,TOOL...] or code:all)");
     }
   }
   return s;
@@ -220,6 +228,17 @@ void appendReadable(std::string& out, const Rotation& rotation, const Selection&
   if (!selection.euler.empty()) {
     out += "\n";
     appendEulerTable(out, rotation, selection.euler, options);
+  }
+  // Snippets are printed as they are, unindented, so that they paste.
+  for (std::size_t i = 0; i < selection.code.size(); ++i) {
+    const tools::Tool tool = selection.code[i];
+    if (i > 0 || selection.matrix || selection.quaternion || selection.axis_angle || selection.rotvec ||
+        !selection.euler.empty())
+      out += "\n";
+    std::string heading = "--- " + tools::convention(tool).name + " (code:" + tools::keyword(tool) + ", frame " +
+                          tools::keyword(selection.frame) + ") ";
+    if (heading.size() < 72) heading.resize(72, '-');
+    out += heading + "\n" + tools::snippet(rotation, tool, selection.frame);
   }
 }
 
@@ -345,6 +364,12 @@ void writeRepresentations(JsonWriter& json, const Rotation& rotation, const Sele
       if (solution.gimbal_lock) json.key("free_combination").string(freeCombination(solution, radians, 6));
       json.endObject();
     }
+    json.endObject();
+  }
+  if (!selection.code.empty()) {
+    json.key("code").beginObject();
+    for (tools::Tool tool : selection.code)
+      json.key(tools::keyword(tool)).string(tools::snippet(rotation, tool, selection.frame));
     json.endObject();
   }
 }

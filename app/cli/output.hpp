@@ -9,6 +9,7 @@
 
 #include <rotlab/euler.hpp>
 #include <rotlab/rotation.hpp>
+#include <rotlab/tools/conventions.hpp>
 
 #include <string>
 #include <string_view>
@@ -23,18 +24,22 @@ struct Selection {
   bool axis_angle = false;
   bool rotvec = false;
   std::vector<EulerSequence> euler;  // in the order asked for, without repeats
+  std::vector<tools::Tool> code;     // snippets for these tools (code:TOOL,...), in that order
+  tools::Frame frame = tools::Frame::Same;  // --frame of the snippets
 
   static Selection everything();
 };
 
-/// Reads the --to values: all, matrix, quat, axis-angle, rotvec, euler:SEQ[,SEQ...], euler:all.
+/// Reads the --to values: all, matrix, quat, axis-angle, rotvec, euler:SEQ[,SEQ...], euler:all,
+/// code:TOOL[,TOOL...], code:all ("all" is every representation, not the snippets).
 /// No values: `fallback`. Throws UsageError naming an unknown value or sequence.
 Selection parseSelection(const std::vector<std::string>& to_values, const Selection& fallback);
 
 /// The --help text for --to.
 inline constexpr const char* kToHelp =
     "Representations to print (repeatable): all (default: every representation with all 24 Euler "
-    "conventions), matrix, quat, axis-angle, rotvec, euler:SEQ[,SEQ...] (e.g. euler:ZXZ,xyz), euler:all";
+    "conventions), matrix, quat, axis-angle, rotvec, euler:SEQ[,SEQ...] (e.g. euler:ZXZ,xyz), euler:all, "
+    "code:TOOL[,TOOL...] (code for scipy, matlab, eigen, glm, threejs, unity, godot, blender, ros), code:all";
 
 struct ReadableOptions {
   bool radians = false;  // angles in radians instead of degrees
@@ -74,7 +79,8 @@ class JsonWriter {
 };
 
 /// Writes the selected representations as keys of the object being written:
-/// "matrix", "quaternion", "axis_angle", "rotvec", "euler" (angles in degrees unless `radians`).
+/// "matrix", "quaternion", "axis_angle", "rotvec", "euler" (angles in degrees unless `radians`),
+/// "code" ({"scipy": "...", ...}).
 void writeRepresentations(JsonWriter& json, const Rotation& rotation, const Selection& selection, bool radians);
 /// "orthonormalized": {"distance_frobenius", "input_orthogonality_error", "input_determinant"}.
 void writeOrthonormalized(JsonWriter& json, const NearestRotation& report);

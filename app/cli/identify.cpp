@@ -95,9 +95,9 @@ int runIdentify(const IdentifyOptions& options) {
   } else {
     const std::string numbers = formatNumberExact(a[0]) + ", " + formatNumberExact(a[1]) + ", " + formatNumberExact(a[2]);
     if (!matches.empty()) {
-      out += "The angles " + numbers + " give " + target_text + " when read as (" + std::to_string(matches.size()) +
-             (matches.size() == 1 ? " reading" : " readings") + " within " + formatNumberExact(options.tolerance_deg) +
-             " deg):\n";
+      out += "The angles " + numbers + " give " + target_text + " read " +
+             (matches.size() == 1 ? std::string("this way") : "in any of these " + std::to_string(matches.size()) + " ways") +
+             " (within " + formatNumberExact(options.tolerance_deg) + " deg):\n";
     } else {
       out += "No reading of the angles " + numbers + " gives " + target_text + " within " +
              formatNumberExact(options.tolerance_deg) + " deg. The closest:\n";

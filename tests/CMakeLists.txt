@@ -13,6 +13,7 @@ endfunction()
 
 add_subdirectory(lib)
 add_subdirectory(cli)
+add_subdirectory(tools)
 add_subdirectory(exercise)
 add_subdirectory(lesson)
 add_subdirectory(install)

@@ -15,6 +15,8 @@ add_library(rotlab_core
   src/random.cpp
   src/rotation.cpp
   src/text_form.cpp
+  src/animation.cpp
+  src/views.cpp
 )
 add_library(rotlab::core ALIAS rotlab_core)
 target_include_directories(rotlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

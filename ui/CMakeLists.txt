@@ -1,5 +1,5 @@
 # ui/: the Qt6 widgets and the VTK scenes of the explorer. VTK appears only in .cpp files and
-# private headers under src/. Debian's VTK Qt module is built for Qt5 and is never linked:
+# private headers under src/, and is linked PRIVATE. Debian's VTK Qt module is built for Qt5 and is never linked:
 # src/ carries its own Qt6 bridge widget (QOpenGLWidget + vtkGenericOpenGLRenderWindow).
 find_package(nlohmann_json REQUIRED)  # keyframe files
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
@@ -11,16 +11,75 @@ find_package(VTK REQUIRED COMPONENTS
   IOGeometry IOPLY IOImage IOExportGL2PS IOOggTheora
 )
 
-# Scenes (src/scenes) and widgets (src/) are picked up by glob so that adding a file needs
-# no edit here; CONFIGURE_DEPENDS re-globs at build time.
-file(GLOB_RECURSE ROTLAB_UI_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/*.hpp)
-add_library(rotlab_ui STATIC ${ROTLAB_UI_SOURCES})
+# include/rotlab/ui: the public headers (the model, the window, the pane widget, the
+# session), free of VTK. src/: everything else; tests and rotlab-gui's own modes reach it
+# through rotlab::ui_internals. Headers are listed too, for AUTOMOC.
+set(ROTLAB_UI_PUBLIC_HEADERS
+  include/rotlab/ui/dock_registry.hpp
+  include/rotlab/ui/main_window.hpp
+  include/rotlab/ui/pane_widget.hpp
+  include/rotlab/ui/rotation_model.hpp
+  include/rotlab/ui/scene.hpp
+  include/rotlab/ui/session_file.hpp
+  include/rotlab/ui/session_keeper.hpp
+  include/rotlab/ui/view_state.hpp)
+set(ROTLAB_UI_SOURCES
+  src/axis_angle_editor.cpp src/axis_angle_editor.hpp
+  src/editor_support.cpp src/editor_support.hpp
+  src/euler_editor.cpp src/euler_editor.hpp
+  src/exercise_panel.cpp src/exercise_panel.hpp
+  src/export_dialog.cpp src/export_dialog.hpp
+  src/exporter.cpp src/exporter.hpp
+  src/help_texts.cpp src/help_texts.hpp
+  src/image_compare.cpp src/image_compare.hpp
+  src/keyframe_file.cpp src/keyframe_file.hpp
+  src/keyframe_panel.cpp src/keyframe_panel.hpp
+  src/main_window.cpp
+  src/matrix_view.cpp src/matrix_view.hpp
+  src/pane_grid.cpp src/pane_grid.hpp
+  src/pane_widget.cpp
+  src/presets_panel.cpp src/presets_panel.hpp
+  src/quaternion_editor.cpp src/quaternion_editor.hpp
+  src/rotation_model.cpp
+  src/scene_render.cpp src/scene_render.hpp
+  src/text_input.cpp src/text_input.hpp
+  src/vtk_opengl_widget.cpp src/vtk_opengl_widget.hpp
+  src/lesson/blank_screen.cpp src/lesson/blank_screen.hpp
+  src/lesson/classroom_mode.cpp src/lesson/classroom_mode.hpp
+  src/lesson/lesson_controller.cpp src/lesson/lesson_controller.hpp
+  src/lesson/lesson_export.cpp src/lesson/lesson_export.hpp
+  src/lesson/lesson_keys.cpp src/lesson/lesson_keys.hpp
+  src/lesson/lesson_theme.cpp src/lesson/lesson_theme.hpp
+  src/lesson/lesson_view.cpp src/lesson/lesson_view.hpp
+  src/lesson/studied_matrix_scene.cpp src/lesson/studied_matrix_scene.hpp
+  src/scenes/aircraft_model.cpp src/scenes/aircraft_model.hpp
+  src/scenes/aircraft_scene.cpp
+  src/scenes/axis_scene.cpp
+  src/scenes/gimbal_scene.cpp
+  src/scenes/scene.cpp src/scenes/scene_factories.hpp
+  src/scenes/sphere_scene.cpp
+  src/scenes/vtk_util.cpp src/scenes/vtk_util.hpp
+  src/session/atomic_file.cpp src/session/atomic_file.hpp
+  src/session/session_file.cpp
+  src/session/session_keeper.cpp)
+add_library(rotlab_ui STATIC ${ROTLAB_UI_PUBLIC_HEADERS} ${ROTLAB_UI_SOURCES})
 add_library(rotlab::ui ALIAS rotlab_ui)
 set_target_properties(rotlab_ui PROPERTIES AUTOMOC ON AUTORCC ON)
-target_include_directories(rotlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# include/rotlab/ui also privately, by its file names: the quoted "rotation_model.hpp" of
+# sources written before the split still finds the header.
+target_include_directories(rotlab_ui
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include/rotlab/ui)
 target_link_libraries(rotlab_ui
-  PUBLIC rotlab::core rotlab::exercise_io rotlab::lesson Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets ${VTK_LIBRARIES}
-  PRIVATE rotlab_warnings nlohmann_json::nlohmann_json)
+  PUBLIC rotlab::core rotlab::exercise_io rotlab::lesson Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PRIVATE ${VTK_LIBRARIES} rotlab_warnings nlohmann_json::nlohmann_json)
 target_compile_definitions(rotlab_ui PRIVATE ROTLAB_GUI_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS rotlab_ui MODULES ${VTK_LIBRARIES})
+
+# The private headers under src/ for the GUI tests and rotlab-gui's render and export modes
+# (none of them includes a VTK header).
+add_library(rotlab_ui_internals INTERFACE)
+add_library(rotlab::ui_internals ALIAS rotlab_ui_internals)
+target_include_directories(rotlab_ui_internals INTERFACE
+  ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include/rotlab/ui)
+target_link_libraries(rotlab_ui_internals INTERFACE rotlab_ui)

@@ -39,15 +39,15 @@ std::string stepSummary(const lesson::Step& step) {
   if (step.sequence) add("sequence " + step.sequence->name());
   if (!step.keyframes.empty()) {
     std::string k = "keyframes " + std::to_string(step.keyframes.size());
-    if (step.method) k += " (" + *step.method + (step.play ? ", plays" : "") + ")";
+    if (step.method) k += " (" + keyword(*step.method) + (step.play ? ", plays" : "") + ")";
     else if (step.play) k += " (plays)";
     add(k);
   }
-  if (step.matrix) add(step.matrix->is_rotation ? "matrix (a rotation)" : "matrix (not a rotation)");
+  if (step.matrix) add(step.matrix->matrix_class == MatrixClass::Rotation ? "matrix (a rotation)" : "matrix (not a rotation)");
   if (step.exercise) add("exercise " + step.exercise->id);
   if (!step.panes.empty()) {
     std::string p = "panes ";
-    for (std::size_t i = 0; i < step.panes.size(); ++i) p += (i ? "," : "") + lesson::paneName(step.panes[i]);
+    for (std::size_t i = 0; i < step.panes.size(); ++i) p += (i ? "," : "") + keyword(step.panes[i]);
     add(p);
   }
   if (!step.try_text.empty()) add("try");

@@ -1,6 +1,7 @@
 # rotlab-gui: the Qt6/VTK explorer (see ui/), and `--render` for pictures without a window.
-add_executable(rotlab-gui main.cpp gui_options.cpp render_mode.cpp lesson_mode.cpp)
-target_link_libraries(rotlab-gui PRIVATE rotlab::ui rotlab_warnings)
+find_package(CLI11 REQUIRED)
+add_executable(rotlab-gui main.cpp gui_options.cpp apply_options.cpp render_mode.cpp lesson_mode.cpp)
+target_link_libraries(rotlab-gui PRIVATE rotlab::ui rotlab::ui_internals CLI11::CLI11 rotlab_warnings)
 target_compile_definitions(rotlab-gui PRIVATE ROTLAB_VERSION="${PROJECT_VERSION}")
 # Beside `rotlab`, which hands `rotlab gui` / `rotlab render` over to it.
 set_target_properties(rotlab-gui PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -9,5 +10,5 @@ install(TARGETS rotlab-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # rotlab-gui-bench: frames per second of each pane and of the whole window while the animation
 # plays, and the time to the first frame. Not a test; see its --help.
 add_executable(rotlab-gui-bench bench_main.cpp)
-target_link_libraries(rotlab-gui-bench PRIVATE rotlab::ui rotlab_warnings)
+target_link_libraries(rotlab-gui-bench PRIVATE rotlab::ui rotlab::ui_internals rotlab_warnings)
 set_target_properties(rotlab-gui-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -7,9 +7,9 @@
 //   xvfb-run -a -s "-screen 0 1920x1200x24" rotlab-gui-bench [--seconds S] [--size WxH]
 
 #include "keyframe_panel.hpp"
-#include "main_window.hpp"
-#include "pane_widget.hpp"
-#include "rotation_model.hpp"
+#include <rotlab/ui/main_window.hpp>
+#include <rotlab/ui/pane_widget.hpp>
+#include <rotlab/ui/rotation_model.hpp>
 #include "vtk_opengl_widget.hpp"
 
 #include <QApplication>
@@ -149,14 +149,14 @@ int main(int argc, char** argv) {
   // else draws), then the whole window.
   window.hide();
   QCoreApplication::processEvents();
-  for (PaneKind kind : {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere}) {
+  for (Pane kind : {Pane::Aircraft, Pane::Gimbal, Pane::Axis, Pane::Sphere}) {
     PaneWidget pane(kind, makeScene(kind), &model);
     pane.resize(pane_width, pane_height);
     pane.show();
     VtkOpenGLWidget* view = pane.view();
     waitForFirstFrame(view);
     const Figures f = measure(model, seconds, view, [view] { view->repaint(); });
-    std::printf("%-10s %5dx%-4d %8lld %8.1f %12.1f\n", paneKeyword(kind).toLocal8Bit().constData(), view->width(),
+    std::printf("%-10s %5dx%-4d %8lld %8.1f %12.1f\n", keyword(kind).c_str(), view->width(),
                 view->height(), f.frames, f.fps(), f.cpuMsPerFrame());
   }
   window.show();

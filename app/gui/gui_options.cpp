@@ -1,5 +1,11 @@
 #include "gui_options.hpp"
 
+#include <rotlab/error.hpp>
+#include <rotlab/views.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -16,7 +22,7 @@ double parseDouble(const std::string& text, const std::string& option) {
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
   if (ec != std::errc() || ptr != end || !std::isfinite(value))
-    throw UsageError(option + " needs a number, got '" + text + "'");
+    throw InputError(option + " needs a number, got '" + text + "'");
   return value;
 }
 
@@ -24,18 +30,53 @@ int parseInt(const std::string& text, const std::string& option) {
   int value = 0;
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end) throw UsageError(option + " needs a whole number, got '" + text + "'");
+  if (ec != std::errc() || ptr != end) throw InputError(option + " needs a whole number, got '" + text + "'");
   return value;
 }
 
 void parseSize(const std::string& text, GuiOptions& o) {
   const auto x = text.find_first_of("xX");
-  if (x == std::string::npos) throw UsageError("--size needs WIDTHxHEIGHT such as 800x600, got '" + text + "'");
+  if (x == std::string::npos) throw InputError("--size needs WIDTHxHEIGHT such as 800x600, got '" + text + "'");
   o.width_px = parseInt(text.substr(0, x), "--size (width)");
   o.height_px = parseInt(text.substr(x + 1), "--size (height)");
   o.size_given = true;
   if (o.width_px < 16 || o.width_px > 8192 || o.height_px < 16 || o.height_px > 8192)
-    throw UsageError("--size " + text + " is out of range: each side 16 to 8192 pixels");
+    throw InputError("--size " + text + " is out of range: each side 16 to 8192 pixels");
+}
+
+// The options that take a value. The value is the next argument whatever it looks like (a
+// negative --u, a rotation text starting with '-'), so each is joined to its option with '='
+// before CLI11 sees it; CLI11 would take "-0.5" for a short option.
+const std::set<std::string> kValueOptions = {"--pane", "--rotation", "--sequence", "--keyframes", "--method",
+                                             "--u",    "--size",     "--scale",    "--lesson",    "--step",
+                                             "--export-lesson", "--out", "--reference", "--threshold"};
+const std::set<std::string> kRenderOnly = {"--pane", "--size", "--scale", "--out", "--method",
+                                           "--u", "--transparent", "--reference", "--threshold"};
+const std::set<std::string> kWindowOnly = {"--fresh"};
+
+std::vector<std::string> joinValues(const std::vector<std::string>& args) {
+  std::vector<std::string> joined;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (kValueOptions.count(args[i]) == 0) {
+      joined.push_back(args[i]);
+      continue;
+    }
+    if (i + 1 >= args.size()) throw InputError(args[i] + " needs a value");
+    joined.push_back(args[i] + "=" + args[i + 1]);
+    ++i;
+  }
+  return joined;
+}
+
+/// The options in the order given, by their long name ("--pane").
+std::vector<std::string> givenInOrder(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::Option* option : app.parse_order()) {
+    if (option->get_lnames().empty()) continue;  // the positional file
+    const std::string name = "--" + option->get_lnames().front();
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  }
+  return names;
 }
 
 }  // namespace
@@ -78,113 +119,123 @@ std::string guiUsage() {
 
 GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   GuiOptions o;
-  static const std::set<std::string> kPanes = {"aircraft", "gimbal", "axis", "sphere", "all"};
-  static const std::set<std::string> kRenderOnly = {"--pane", "--size", "--scale", "--out", "--method",
-                                                    "--u", "--transparent", "--reference", "--threshold"};
-  static const std::set<std::string> kWindowOnly = {"--fresh"};
-  std::vector<std::string> render_only_seen;
-  std::vector<std::string> window_only_seen;
-  std::string positional_file;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (kRenderOnly.count(a) != 0) render_only_seen.push_back(a);
-    if (kWindowOnly.count(a) != 0) window_only_seen.push_back(a);
-    if (a == "--help" || a == "-h") {
-      o.help = true;
-    } else if (a == "--version") {
-      o.version = true;
-    } else if (a == "--fresh") {
-      o.fresh = true;
-    } else if (a == "--render") {
-      o.render = true;
-    } else if (a == "--pane") {
-      o.pane = value();
-      if (kPanes.count(o.pane) == 0)
-        throw UsageError("--pane '" + o.pane + "' is not one of aircraft, gimbal, axis, sphere, all");
-    } else if (a == "--rotation") {
-      o.rotation_text = value();
-    } else if (a == "--sequence") {
-      o.sequence = value();
-    } else if (a == "--keyframes") {
-      o.keyframes_path = value();
-    } else if (a == "--method") {
-      o.method = value();
-    } else if (a == "--u") {
-      o.playhead_u = parseDouble(value(), "--u");
-    } else if (a == "--size") {
-      parseSize(value(), o);
-    } else if (a == "--scale") {
-      o.scale = parseInt(value(), "--scale");
-      if (o.scale != 1 && o.scale != 2 && o.scale != 4) throw UsageError("--scale must be 1, 2 or 4, got " + args[i]);
-    } else if (a == "--transparent") {
-      o.transparent = true;
-    } else if (a == "--lesson") {
-      o.lesson_path = value();
-    } else if (a == "--step") {
-      o.lesson_step = parseInt(value(), "--step");
-    } else if (a == "--export-lesson") {
-      o.export_lesson_path = value();
-    } else if (a == "--out") {
-      o.out_path = value();
-    } else if (a == "--reference") {
-      o.reference_path = value();
-    } else if (a == "--threshold") {
-      o.threshold = parseDouble(value(), "--threshold");
-      if (o.threshold < 0.0 || o.threshold > 1.0) throw UsageError("--threshold must be a fraction in [0, 1]");
-    } else if (!a.empty() && a.front() != '-') {
-      // A file given as such (the desktop entry's %f, "Open with"): a lesson or a keyframe set,
-      // told apart by the extension.
-      if (!positional_file.empty())
-        throw UsageError("one file at a time: got '" + positional_file + "' and '" + a + "'");
-      positional_file = a;
-    } else {
-      throw UsageError("unknown argument '" + a + "' (see rotlab-gui --help)");
-    }
+  CLI::App app{"rotlab-gui"};
+  app.set_help_flag();  // --help prints guiUsage(), not CLI11's text
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last one counts
+  std::string pane, u, size, scale, step, threshold, rotation, sequence, keyframes, method, lesson, export_lesson,
+      reference;
+  std::vector<std::string> files;
+  app.add_flag("-h,--help", o.help);
+  app.add_flag("--version", o.version);
+  app.add_flag("--fresh", o.fresh);
+  app.add_flag("--render", o.render);
+  app.add_flag("--transparent", o.transparent);
+  app.add_option("--pane", pane);
+  app.add_option("--rotation", rotation);
+  app.add_option("--sequence", sequence);
+  app.add_option("--keyframes", keyframes);
+  app.add_option("--method", method);
+  app.add_option("--u", u);
+  app.add_option("--size", size);
+  app.add_option("--scale", scale);
+  app.add_option("--lesson", lesson);
+  app.add_option("--step", step);
+  app.add_option("--export-lesson", export_lesson);
+  app.add_option("--out", o.out_path);
+  app.add_option("--reference", reference);
+  app.add_option("--threshold", threshold);
+  // A file given as such (the desktop entry's %f, "Open with"): a lesson or a keyframe set,
+  // told apart by the extension.
+  app.add_option("file", files);
+  std::vector<std::string> reversed = joinValues(args);
+  std::reverse(reversed.begin(), reversed.end());  // CLI11 parses a reversed vector
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    throw InputError(std::string(e.what()) + " (see rotlab-gui --help)");
   }
   if (o.help || o.version) return o;
-  if (!positional_file.empty()) {
-    std::string extension = std::filesystem::path(positional_file).extension().string();
+
+  const std::vector<std::string> given = givenInOrder(app);
+  const auto was_given = [&](const char* name) { return std::find(given.begin(), given.end(), name) != given.end(); };
+  const auto take = [&](const char* name, const std::string& value, std::optional<std::string>& field) {
+    if (was_given(name)) field = value;
+  };
+  take("--rotation", rotation, o.rotation_text);
+  take("--sequence", sequence, o.sequence);
+  take("--keyframes", keyframes, o.keyframes_path);
+  take("--method", method, o.method);
+  take("--lesson", lesson, o.lesson_path);
+  take("--export-lesson", export_lesson, o.export_lesson_path);
+  take("--reference", reference, o.reference_path);
+  if (was_given("--pane")) {
+    o.pane = pane;
+    if (pane != "all") {
+      try {
+        parsePane(pane);
+      } catch (const InputError&) {
+        throw InputError("--pane '" + pane + "' is not one of " + paneKeywordList() + ", all");
+      }
+    }
+  }
+  if (was_given("--u")) o.playhead_u = parseDouble(u, "--u");
+  if (was_given("--size")) parseSize(size, o);
+  if (was_given("--scale")) {
+    o.scale = parseInt(scale, "--scale");
+    if (o.scale != 1 && o.scale != 2 && o.scale != 4) throw InputError("--scale must be 1, 2 or 4, got " + scale);
+  }
+  if (was_given("--step")) o.lesson_step = parseInt(step, "--step");
+  if (was_given("--threshold")) {
+    o.threshold = parseDouble(threshold, "--threshold");
+    if (o.threshold < 0.0 || o.threshold > 1.0) throw InputError("--threshold must be a fraction in [0, 1]");
+  }
+  std::vector<std::string> render_only_seen, window_only_seen;
+  for (const std::string& name : given) {
+    if (kRenderOnly.count(name) != 0) render_only_seen.push_back(name);
+    if (kWindowOnly.count(name) != 0) window_only_seen.push_back(name);
+  }
+
+  if (files.size() > 1) throw InputError("one file at a time: got '" + files[0] + "' and '" + files[1] + "'");
+  if (!files.empty()) {
+    const std::string& file = files.front();
+    std::string extension = std::filesystem::path(file).extension().string();
     for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     std::optional<std::string>& slot = extension == ".md" ? o.lesson_path : o.keyframes_path;
     if (extension != ".md" && extension != ".json")
-      throw UsageError("'" + positional_file + "': rotlab-gui opens a lesson (.md) or a keyframe set (.json)");
-    if (slot) throw UsageError("'" + positional_file + "' and " + (extension == ".md" ? "--lesson" : "--keyframes") +
+      throw InputError("'" + file + "': rotlab-gui opens a lesson (.md) or a keyframe set (.json)");
+    if (slot) throw InputError("'" + file + "' and " + (extension == ".md" ? "--lesson" : "--keyframes") +
                                " both name a file to open");
-    slot = positional_file;
+    slot = file;
   }
   if (o.export_lesson_path) {
-    if (o.render || o.lesson_path) throw UsageError("--export-lesson cannot be combined with --render or --lesson");
+    if (o.render || o.lesson_path) throw InputError("--export-lesson cannot be combined with --render or --lesson");
     for (const std::string& flag : render_only_seen)
-      if (flag != "--out" && flag != "--size") throw UsageError(flag + " is not for --export-lesson (only --out and --size)");
+      if (flag != "--out" && flag != "--size") throw InputError(flag + " is not for --export-lesson (only --out and --size)");
     if (o.rotation_text || o.sequence || o.keyframes_path || o.lesson_step)
-      throw UsageError("--export-lesson takes only --out DIR and --size WxH (the lesson sets every step's state)");
-    if (o.out_path.empty()) throw UsageError("--export-lesson needs --out DIR (the folder for step-01.png, ...)");
+      throw InputError("--export-lesson takes only --out DIR and --size WxH (the lesson sets every step's state)");
+    if (o.out_path.empty()) throw InputError("--export-lesson needs --out DIR (the folder for step-01.png, ...)");
     if (!o.size_given) {
       o.width_px = kLessonExportWidthPx;
       o.height_px = kLessonExportHeightPx;
     }
     return o;
   }
-  if (o.lesson_step && !o.lesson_path) throw UsageError("--step needs --lesson FILE");
+  if (o.lesson_step && !o.lesson_path) throw InputError("--step needs --lesson FILE");
   if (o.lesson_path) {
-    if (o.render) throw UsageError("--lesson opens the window; it cannot be combined with --render");
+    if (o.render) throw InputError("--lesson opens the window; it cannot be combined with --render");
     if (o.rotation_text || o.sequence || o.keyframes_path)
-      throw UsageError("--lesson sets the rotation, sequence and keyframes itself; drop --rotation, --sequence, --keyframes");
+      throw InputError("--lesson sets the rotation, sequence and keyframes itself; drop --rotation, --sequence, --keyframes");
     if (o.lesson_step && *o.lesson_step < 1)
-      throw UsageError("--step " + std::to_string(*o.lesson_step) + " is out of range: steps are numbered from 1");
+      throw InputError("--step " + std::to_string(*o.lesson_step) + " is out of range: steps are numbered from 1");
   }
   if (!o.render && !render_only_seen.empty())
-    throw UsageError(render_only_seen.front() + " is only for --render (see rotlab-gui --help)");
+    throw InputError(render_only_seen.front() + " is only for --render (see rotlab-gui --help)");
   if (o.render && !window_only_seen.empty())
-    throw UsageError(window_only_seen.front() + " is only for the window, not for --render (see rotlab-gui --help)");
+    throw InputError(window_only_seen.front() + " is only for the window, not for --render (see rotlab-gui --help)");
   if (o.render) {
-    if (o.out_path.empty()) throw UsageError("--render needs --out FILE.png");
-    if (!o.rotation_text && !o.keyframes_path) throw UsageError("--render needs --rotation TEXT or --keyframes FILE");
-    if (o.threshold >= 0.0 && !o.reference_path) throw UsageError("--threshold needs --reference");
+    if (o.out_path.empty()) throw InputError("--render needs --out FILE.png");
+    if (!o.rotation_text && !o.keyframes_path) throw InputError("--render needs --rotation TEXT or --keyframes FILE");
+    if (o.threshold >= 0.0 && !o.reference_path) throw InputError("--threshold needs --reference");
   }
   return o;
 }

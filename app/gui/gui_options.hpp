@@ -9,19 +9,14 @@
 //   rotlab-gui --lesson FILE [--step N]                                  the window, presenting
 //   rotlab-gui --export-lesson FILE --out DIR [--size WxH]               every step as a PNG
 //
-// Bad arguments throw UsageError naming the argument; main() prints it and exits with 2.
+// CLI11 reads the command line; the values are checked here. Bad arguments throw
+// rotlab::InputError naming the argument; main() prints it and exits with its exitCode() (2).
 
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace rotlab::gui {
-
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct GuiOptions {
   bool help = false;
@@ -43,7 +38,7 @@ struct GuiOptions {
   std::optional<std::string> reference_path;
   double threshold = -1.0;  // < 0: the default of image_compare.hpp
 
-  // classroom mode (issue 5)
+  // classroom mode
   std::optional<std::string> lesson_path;         // --lesson FILE: start presenting it
   std::optional<int> lesson_step;                 // --step N (1-based; checked against the lesson later)
   std::optional<std::string> export_lesson_path;  // --export-lesson FILE: every step to --out DIR

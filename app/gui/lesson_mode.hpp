@@ -1,6 +1,6 @@
 #pragma once
-// `rotlab-gui --export-lesson FILE --out DIR [--size WxH]` (issue 5): every step of a lesson
-// as DIR/step-01.png ... without showing a window; and the checks `--lesson` needs before the
+// `rotlab-gui --export-lesson FILE --out DIR [--size WxH]`: every step of a lesson as
+// DIR/step-01.png ... without showing a window; and the checks `--lesson` needs before the
 // window opens.
 
 #include "gui_options.hpp"
@@ -12,13 +12,13 @@
 
 namespace rotlab::gui {
 
-/// Loads the lesson of --lesson / --export-lesson and checks --step against it; the message
-/// (the parser's, naming the file, step and key; or naming --step and the range) on failure.
-std::optional<std::string> loadLessonFor(const std::string& path, std::optional<int> step,
-                                         lesson::Lesson& out);
+/// Loads the lesson of --lesson / --export-lesson and checks --step against it. Throws the
+/// parser's InputError (naming the file, step and key) or one naming --step and the range.
+lesson::Lesson loadLessonFor(const std::string& path, std::optional<int> step);
 
-/// Exit code: 0 every step written, 2 bad input (lesson, --size, DIR not creatable or not
-/// writable), 1 rendering failed or no X display. Creates its own QApplication.
-int runLessonExport(const GuiOptions& options, int argc, char** argv);
+/// Writes every step. Throws InputError for bad input (the lesson, DIR not creatable or not
+/// writable), IoError when no X display is set or writing a picture fails. Creates its own
+/// QApplication.
+void runLessonExport(const GuiOptions& options, int argc, char** argv);
 
 }  // namespace rotlab::gui

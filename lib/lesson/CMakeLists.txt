@@ -1,4 +1,4 @@
-# Lessons (issue 5): the lesson file format, its Markdown/TeX subset typeset as rich-text HTML,
+# Lessons: the lesson file format, its Markdown/TeX subset typeset as rich-text HTML,
 # and the shipped lecture's location. Standard C++ on the library and the exercise engine only
 # (no Qt, no VTK), so the CLI can check a lesson and the parser can be fuzzed.
 add_library(rotlab_lesson

@@ -22,7 +22,7 @@ add_executable(test_gui_app
   window_test.cpp
   export_test.cpp
   command_line_test.cpp)
-target_link_libraries(test_gui_app PRIVATE rotlab::ui GTest::gtest rotlab_warnings)
+target_link_libraries(test_gui_app PRIVATE rotlab::ui rotlab::ui_internals GTest::gtest rotlab_warnings)
 target_compile_definitions(test_gui_app PRIVATE
   ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
   ROTLAB_GUI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -69,6 +69,11 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exercise/CMakeLists.txt)
   rotlab_next_launcher()
   add_subdirectory(exercise)
+  foreach(target test_gui_exercise exercise_screenshot)  # they test ui/src's exercise panel
+    if(TARGET ${target})
+      target_link_libraries(${target} PRIVATE rotlab::ui_internals)
+    endif()
+  endforeach()
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/session/CMakeLists.txt)
   add_subdirectory(session)

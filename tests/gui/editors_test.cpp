@@ -5,7 +5,7 @@
 #include "keyframe_panel.hpp"
 #include "matrix_view.hpp"
 #include "quaternion_editor.hpp"
-#include "rotation_model.hpp"
+#include <rotlab/ui/rotation_model.hpp>
 #include "text_input.hpp"
 
 #include <QComboBox>

@@ -6,9 +6,9 @@
 #include "export_dialog.hpp"
 #include "exporter.hpp"
 #include "keyframe_panel.hpp"
-#include "main_window.hpp"
-#include "pane_widget.hpp"
-#include "rotation_model.hpp"
+#include <rotlab/ui/main_window.hpp>
+#include <rotlab/ui/pane_widget.hpp>
+#include <rotlab/ui/rotation_model.hpp>
 
 #include <QComboBox>
 #include <QDir>
@@ -48,7 +48,7 @@ class ExportTest : public ::testing::Test {
 TEST_F(ExportTest, PanePngHasTheRequestedSizeAtEachScale) {
   for (int scale : {1, 2}) {
     ExportRequest r;
-    r.pane = PaneKind::Aircraft;
+    r.pane = Pane::Aircraft;
     r.render.width_px = 320;
     r.render.height_px = 200;
     r.render.scale = scale;
@@ -65,7 +65,7 @@ TEST_F(ExportTest, PanePngHasTheRequestedSizeAtEachScale) {
 
 TEST_F(ExportTest, TransparentBackground) {
   ExportRequest r;
-  r.pane = PaneKind::Axis;
+  r.pane = Pane::Axis;
   r.render = {300, 240, 1, true};
   r.path = dir_.filePath("axis.png");
   exporter().run(r);
@@ -95,11 +95,11 @@ TEST_F(ExportTest, AllPanesGridAndWholeWindow) {
   if (const QString keep = qEnvironmentVariable("ROTLAB_GUI_PNG_DIR"); !keep.isEmpty())
     window_png.save(QDir(keep).filePath("export_window_2x.png"));
   // The panes are re-rendered at 2x: the aircraft pane's region matches a 2x render of it.
-  PaneWidget* aircraft = window_->pane(PaneKind::Aircraft);
+  PaneWidget* aircraft = window_->pane(Pane::Aircraft);
   const QPoint at = aircraft->view()->mapTo(window_.get(), QPoint(0, 0)) * 2;
   const QImage region = window_png.copy(QRect(at, aircraft->view()->size() * 2));
   ExportRequest pane;
-  pane.pane = PaneKind::Aircraft;
+  pane.pane = Pane::Aircraft;
   pane.render = {aircraft->view()->width(), aircraft->view()->height(), 2, false};
   pane.path = dir_.filePath("aircraft2x.png");
   exporter().run(pane);
@@ -108,7 +108,7 @@ TEST_F(ExportTest, AllPanesGridAndWholeWindow) {
 
 TEST_F(ExportTest, VectorFormats) {
   ExportRequest r;
-  r.pane = PaneKind::Axis;
+  r.pane = Pane::Axis;
   r.render = {400, 300, 1, false};
   r.format = ExportFormat::Svg;
   r.path = dir_.filePath("axis.svg");
@@ -131,12 +131,12 @@ TEST_F(ExportTest, VectorFormats) {
 
 TEST_F(ExportTest, AnimationAsFramesAndVideo) {
   ExportRequest r;
-  r.pane = PaneKind::Sphere;
+  r.pane = Pane::Sphere;
   r.render = {160, 120, 1, false};
   r.format = ExportFormat::PngSequence;
   r.frame_count = 4;
   r.path = dir_.filePath("frames.png");
-  EXPECT_THROW(exporter().run(r), std::invalid_argument);  // no keyframes yet
+  EXPECT_THROW(exporter().run(r), rotlab::InputError);  // no keyframes yet
   window_->keyframePanel()->loadDemo();
   const QStringList frames = exporter().run(r);
   ASSERT_EQ(frames.size(), 4);
@@ -155,12 +155,12 @@ TEST_F(ExportTest, AnimationAsFramesAndVideo) {
 
 TEST_F(ExportTest, BadRequestsAreRefused) {
   ExportRequest r;
-  r.pane = PaneKind::Aircraft;
+  r.pane = Pane::Aircraft;
   r.render = {8, 8, 1, false};
   r.path = dir_.filePath("tiny.png");
-  EXPECT_THROW(exporter().run(r), std::invalid_argument);
+  EXPECT_THROW(exporter().run(r), rotlab::InputError);
   r.render = {100, 100, 3, false};
-  EXPECT_THROW(exporter().run(r), std::invalid_argument);
+  EXPECT_THROW(exporter().run(r), rotlab::InputError);
   r.render = {100, 100, 1, false};
   r.path = dir_.filePath("no/such/dir/x.png");
   EXPECT_THROW(exporter().run(r), std::runtime_error);
@@ -168,11 +168,11 @@ TEST_F(ExportTest, BadRequestsAreRefused) {
 }
 
 TEST_F(ExportTest, DialogDefaultsToThePaneSizeAndKeepsTheExtensionInStep) {
-  std::vector<std::pair<PaneKind, QSize>> sizes{{PaneKind::Aircraft, QSize(500, 400)}, {PaneKind::Sphere, QSize(300, 200)}};
+  std::vector<std::pair<Pane, QSize>> sizes{{Pane::Aircraft, QSize(500, 400)}, {Pane::Sphere, QSize(300, 200)}};
   ExportDialog dialog(QSize(1200, 800), sizes, /*has_animation=*/true, window_.get());
   ExportRequest r = dialog.request();
   ASSERT_TRUE(r.pane.has_value());
-  EXPECT_EQ(*r.pane, PaneKind::Aircraft);
+  EXPECT_EQ(*r.pane, Pane::Aircraft);
   EXPECT_EQ(r.render.width_px, 500);
   EXPECT_EQ(r.render.height_px, 400);
   EXPECT_EQ(r.format, ExportFormat::Png);

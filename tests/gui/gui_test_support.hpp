@@ -1,7 +1,7 @@
 #pragma once
 // Helpers for the GUI tests: waiting for panes to draw, and pixel statistics.
 
-#include "pane_widget.hpp"
+#include <rotlab/ui/pane_widget.hpp>
 #include "vtk_opengl_widget.hpp"
 
 #include <QColor>

@@ -1,6 +1,6 @@
 // RotationModel: the single source of truth. Expectations come from hand-derived formulas
 // (basic rotations applied to basis vectors), never from the model's own output.
-#include "rotation_model.hpp"
+#include <rotlab/ui/rotation_model.hpp>
 
 #include <gtest/gtest.h>
 

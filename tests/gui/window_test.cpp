@@ -6,9 +6,9 @@
 
 #include "image_compare.hpp"
 #include "keyframe_panel.hpp"
-#include "main_window.hpp"
-#include "pane_widget.hpp"
-#include "rotation_model.hpp"
+#include <rotlab/ui/main_window.hpp>
+#include <rotlab/ui/pane_widget.hpp>
+#include <rotlab/ui/rotation_model.hpp>
 #include "scene_render.hpp"
 #include "text_input.hpp"
 #include "vtk_opengl_widget.hpp"
@@ -58,7 +58,7 @@ class WindowTest : public ::testing::Test {
     })) << "not every pane drew a frame";
   }
 
-  QImage grab(PaneKind kind) {
+  QImage grab(Pane kind) {
     PaneWidget* pane = window_->pane(kind);
     EXPECT_TRUE(waitForFrame(pane->view()));
     return pane->grabImage();
@@ -73,40 +73,40 @@ TEST_F(WindowTest, EveryPaneRendersRealContent) {
   ASSERT_EQ(window_->panes().size(), 4u);
   for (PaneWidget* pane : window_->panes()) {
     const QImage image = grab(pane->kind());
-    keep(image, "window_" + paneKeyword(pane->kind()));
+    keep(image, "window_" + QString::fromStdString(keyword(pane->kind())));
     ASSERT_GE(image.width(), 150);
     ASSERT_GE(image.height(), 120);
     // A background (flat or gradient) gives a few dozen colours; shaded geometry, coloured
     // axes and text give hundreds.
-    EXPECT_GT(distinctColours(image), 150u) << paneKeyword(pane->kind()).toStdString();
+    EXPECT_GT(distinctColours(image), 150u) << keyword(pane->kind());
   }
   // The axis pane draws the rotation axis in its magenta.
-  EXPECT_GT(countHue(grab(PaneKind::Axis), kRotationAxisRgb, 8.0), 100);
+  EXPECT_GT(countHue(grab(Pane::Axis), kRotationAxisRgb, 8.0), 100);
 }
 
 TEST_F(WindowTest, AircraftMovesWhenTheRotationChanges) {
   model_.applyPreset(Preset::Identity);
-  const QImage before = grab(PaneKind::Aircraft);
+  const QImage before = grab(Pane::Aircraft);
   model_.setAxisAngle(Vec3(0, 0, 1), degToRad(90.0));
-  const QImage after = grab(PaneKind::Aircraft);
+  const QImage after = grab(Pane::Aircraft);
   keep(before, "aircraft_identity");
   keep(after, "aircraft_z90");
   EXPECT_GT(changedFraction(before, after), 0.01);
   // And back: the same picture again (the panes show the state, nothing accumulates).
   model_.applyPreset(Preset::Identity);
-  EXPECT_LT(changedFraction(before, grab(PaneKind::Aircraft)), 0.001);
+  EXPECT_LT(changedFraction(before, grab(Pane::Aircraft)), 0.001);
 }
 
 TEST_F(WindowTest, GimbalLockHighlightOnlyNearTheSingularity) {
   model_.setSequence(EulerSequence::parse("ZYX"));
   model_.setEulerAnglesRad({degToRad(30.0), degToRad(30.0), degToRad(20.0)});
-  const long long free_px = countHue(grab(PaneKind::Gimbal), kGimbalLockHighlightRgb, 6.0, 0.7);
+  const long long free_px = countHue(grab(Pane::Gimbal), kGimbalLockHighlightRgb, 6.0, 0.7);
   model_.setEulerAnglesRad({degToRad(30.0), degToRad(90.0), degToRad(20.0)});
-  const QImage locked = grab(PaneKind::Gimbal);
+  const QImage locked = grab(Pane::Gimbal);
   keep(locked, "gimbal_locked");
   const long long locked_px = countHue(locked, kGimbalLockHighlightRgb, 6.0, 0.7);
   model_.setEulerAnglesRad({degToRad(30.0), degToRad(-90.0), degToRad(20.0)});
-  const long long locked_minus_px = countHue(grab(PaneKind::Gimbal), kGimbalLockHighlightRgb, 6.0, 0.7);
+  const long long locked_minus_px = countHue(grab(Pane::Gimbal), kGimbalLockHighlightRgb, 6.0, 0.7);
   EXPECT_LT(free_px, 20);
   EXPECT_GT(locked_px, 300);
   EXPECT_GT(locked_minus_px, 300);
@@ -117,9 +117,9 @@ TEST_F(WindowTest, SphereShowsOneTraceColourPerComparedMethod) {
   model_.setPlayheadU(2.5);
   model_.setMethod(InterpolationMethod::Slerp);
   model_.setCompareAll(false);
-  const QImage one = grab(PaneKind::Sphere);
+  const QImage one = grab(Pane::Sphere);
   model_.setCompareAll(true);
-  const QImage all = grab(PaneKind::Sphere);
+  const QImage all = grab(Pane::Sphere);
   keep(one, "sphere_slerp");
   keep(all, "sphere_all");
   for (InterpolationMethod m : kAllInterpolationMethods) {
@@ -143,10 +143,10 @@ TEST_F(WindowTest, PaneMatchesItsOffscreenRender) {
     options.width_px = shown.width();
     options.height_px = shown.height();
     const QImage rendered = renderScenes({scene.get()}, options);
-    keep(rendered, "offscreen_" + paneKeyword(pane->kind()));
+    keep(rendered, "offscreen_" + QString::fromStdString(keyword(pane->kind())));
     const ImageDifference diff = compareImages(shown, rendered);
     EXPECT_TRUE(diff.same_size);
-    EXPECT_LE(diff.different_fraction, kDefaultMaxDifferentFraction) << paneKeyword(pane->kind()).toStdString();
+    EXPECT_LE(diff.different_fraction, kDefaultMaxDifferentFraction) << keyword(pane->kind());
   }
 }
 
@@ -171,7 +171,7 @@ TEST_F(WindowTest, SpaceShortcutPlaysAndPauses) {
   EXPECT_TRUE(override_in_line.isAccepted());
   QKeyEvent override_in_pane(QEvent::ShortcutOverride, Qt::Key_Space, Qt::NoModifier, QStringLiteral(" "));
   override_in_pane.ignore();
-  QApplication::sendEvent(window_->pane(PaneKind::Aircraft)->view(), &override_in_pane);
+  QApplication::sendEvent(window_->pane(Pane::Aircraft)->view(), &override_in_pane);
   EXPECT_FALSE(override_in_pane.isAccepted());
 }
 
@@ -184,25 +184,28 @@ TEST_F(WindowTest, UserModelLoadsAndBadFilesAreRefused) {
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
     f.write("v 1 0 0\nv -1 0.8 0\nv -1 -0.8 0\nv -1 0 0.6\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n");
   }
-  const QImage builtin = grab(PaneKind::Aircraft);
-  EXPECT_TRUE(window_->loadAircraftModel(obj));
-  const QImage wedge = grab(PaneKind::Aircraft);
+  const QImage builtin = grab(Pane::Aircraft);
+  EXPECT_NO_THROW(window_->loadAircraftModel(obj));
+  EXPECT_EQ(window_->model()->aircraftModelPath(), obj.toStdString());
+  const QImage wedge = grab(Pane::Aircraft);
   keep(wedge, "aircraft_user_model");
   EXPECT_GT(changedFraction(builtin, wedge), 0.005);
   // A missing file: refused with a message, the wedge stays, nothing crashes.
-  EXPECT_FALSE(window_->loadAircraftModel(dir.filePath("missing.stl")));
-  EXPECT_LT(changedFraction(wedge, grab(PaneKind::Aircraft)), 0.001);
-  auto* box = window_->findChild<QMessageBox*>(QStringLiteral("warningBox"));
-  ASSERT_NE(box, nullptr);
-  EXPECT_TRUE(box->text().contains("missing.stl"));
-  box->close();
+  try {
+    window_->loadAircraftModel(dir.filePath("missing.stl"));
+    ADD_FAILURE() << "a missing model file was accepted";
+  } catch (const rotlab::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.stl"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(window_->model()->aircraftModelPath(), obj.toStdString());
+  EXPECT_LT(changedFraction(wedge, grab(Pane::Aircraft)), 0.001);
 }
 
 TEST_F(WindowTest, MouseTurnsAndZoomsTheViewAndResetRestoresIt) {
   model_.applyPreset(Preset::Eighty_deg_about_111);  // an axis, an arc, a circle to look at
-  PaneWidget* pane = window_->pane(PaneKind::Axis);
+  PaneWidget* pane = window_->pane(Pane::Axis);
   VtkOpenGLWidget* view = pane->view();
-  const QImage start = grab(PaneKind::Axis);
+  const QImage start = grab(Pane::Axis);
   const QPointF centre(view->width() / 2.0, view->height() / 2.0);
   auto send_mouse = [&](QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons) {
     QMouseEvent event(type, at, view->mapToGlobal(at), button, buttons, Qt::NoModifier);
@@ -213,31 +216,31 @@ TEST_F(WindowTest, MouseTurnsAndZoomsTheViewAndResetRestoresIt) {
   for (int i = 1; i <= 10; ++i)
     send_mouse(QEvent::MouseMove, centre + QPointF(8.0 * i, 3.0 * i), Qt::NoButton, Qt::LeftButton);
   send_mouse(QEvent::MouseButtonRelease, centre + QPointF(80, 30), Qt::LeftButton, Qt::NoButton);
-  const QImage turned = grab(PaneKind::Axis);
+  const QImage turned = grab(Pane::Axis);
   EXPECT_GT(changedFraction(start, turned), 0.01);
   // The wheel zooms.
   QWheelEvent wheel(centre, view->mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
                     Qt::NoScrollPhase, false);
   QApplication::sendEvent(view, &wheel);
-  EXPECT_GT(changedFraction(turned, grab(PaneKind::Axis)), 0.01);
+  EXPECT_GT(changedFraction(turned, grab(Pane::Axis)), 0.01);
   // Reset view: the scene's default camera again.
   pane->resetCamera();
-  EXPECT_LT(changedFraction(start, grab(PaneKind::Axis)), 0.002);
+  EXPECT_LT(changedFraction(start, grab(Pane::Axis)), 0.002);
 }
 
 TEST_F(WindowTest, AClosedPaneCatchesUpWhenShownAgain) {
   auto* dock = window_->findChild<QDockWidget*>(QStringLiteral("pane_axis"));
   ASSERT_NE(dock, nullptr);
-  const QImage before = grab(PaneKind::Axis);
+  const QImage before = grab(Pane::Axis);
   dock->hide();
   QCoreApplication::processEvents();
   model_.setAxisAngle(Vec3(0, 1, 0), degToRad(130.0));  // while hidden
   dock->show();
-  const QImage shown = grab(PaneKind::Axis);
+  const QImage shown = grab(Pane::Axis);
   EXPECT_GT(changedFraction(before, shown), 0.01);
-  std::unique_ptr<Scene> scene = makeScene(PaneKind::Axis);
+  std::unique_ptr<Scene> scene = makeScene(Pane::Axis);
   scene->update(model_.viewState());
-  copyCamera(window_->pane(PaneKind::Axis)->scene(), *scene);
+  copyCamera(window_->pane(Pane::Axis)->scene(), *scene);
   const QImage expected = renderScenes({scene.get()}, {shown.width(), shown.height(), 1, false});
   EXPECT_LE(compareImages(shown, expected).different_fraction, kDefaultMaxDifferentFraction);
 }
@@ -269,7 +272,7 @@ TEST(WindowLayout, IsRememberedAcrossSessions) {
 // export must never be such a motion frame.
 TEST_F(WindowTest, AfterMotionTheStillFrameComesByItselfAndExportsAreStill) {
   model_.applyPreset(Preset::Eighty_deg_about_111);
-  PaneWidget* pane = window_->pane(PaneKind::Sphere);
+  PaneWidget* pane = window_->pane(Pane::Sphere);
   VtkOpenGLWidget* view = pane->view();
   ASSERT_TRUE(waitForFrame(view));
   QElapsedTimer pause;  // long enough that the next frame is not a motion frame

@@ -1,7 +1,7 @@
 if(NOT TARGET rotlab::lesson)
   return()  # the lesson library needs the exercise engine
 endif()
-# Tests of the lessons (issue 5).
+# Tests of the lessons.
 #  - rotlab_lesson_tests      parser, Markdown/TeX typesetting, the shipped lesson (label lib)
 #  - rotlab_lesson_cli_tests  `rotlab lesson ...` run as the real program (label cli)
 add_executable(rotlab_lesson_tests

@@ -73,7 +73,7 @@ TEST(LessonParser, EveryKey) {
   ASSERT_EQ(s.keyframes.size(), 3u);
   EXPECT_TRUE(s.keyframes[1].isApprox(Rotation::fromBasic(Axis::X, degToRad(30)), 1e-12));
   EXPECT_TRUE(s.keyframes[2].isApprox(Rotation::fromAxisAngle({1, 0, 0}, kPi), 1e-12));
-  EXPECT_EQ(s.method.value_or(""), "matrix-lerp");
+  EXPECT_EQ((s.method ? keyword(*s.method) : std::string()), "matrix-lerp");
   EXPECT_TRUE(s.play);
   EXPECT_DOUBLE_EQ(s.playhead_u.value_or(-1), 1.5);
   EXPECT_EQ(s.panes, (std::vector<Pane>{Pane::Gimbal, Pane::Sphere}));
@@ -83,7 +83,7 @@ TEST(LessonParser, EveryKey) {
   ASSERT_TRUE(s.matrix.has_value());
   EXPECT_DOUBLE_EQ(s.matrix->determinant, -1.0);
   EXPECT_DOUBLE_EQ(s.matrix->orthogonality_error, 0.0);
-  EXPECT_FALSE(s.matrix->is_rotation);
+  EXPECT_EQ(s.matrix->matrix_class, MatrixClass::Reflection);
   ASSERT_TRUE(s.exercise.has_value());
   EXPECT_EQ(s.exercise->kind, exercise::Kind::BasicRotation);
   EXPECT_EQ(s.try_text, "Drag **pitch** to $90^\\circ$");
@@ -115,11 +115,11 @@ TEST(LessonParser, StudiedMatrixAgainstItsDefinition) {
   const StudiedMatrix& m = *l.steps[0].matrix;
   EXPECT_DOUBLE_EQ(m.determinant, 1.0);
   EXPECT_DOUBLE_EQ(m.orthogonality_error, std::max(a, a * a));
-  EXPECT_FALSE(m.is_rotation);
+  EXPECT_EQ(m.matrix_class, MatrixClass::NotOrthogonal);
   EXPECT_DOUBLE_EQ(at(m.matrix, 0, 1), 0.5);  // row-major as written
   EXPECT_DOUBLE_EQ(at(m.matrix, 1, 0), 0.0);
   const Lesson r = parseLesson("---\ntitle: r\nmatrix: 0,-1,0, 1,0,0, 0,0,1\n---\n", "");
-  EXPECT_TRUE(r.steps[0].matrix->is_rotation);
+  EXPECT_EQ(r.steps[0].matrix->matrix_class, MatrixClass::Rotation);
 }
 
 TEST(LessonParser, ExerciseFromAFileRelativeToTheLesson) {
@@ -307,12 +307,12 @@ TEST(LessonErrors, UnreadableFile) {
 
 TEST(LessonNames, PanesAndEditorsRoundTrip) {
   for (Pane p : {Pane::Aircraft, Pane::Gimbal, Pane::Axis, Pane::Sphere}) {
-    const Lesson l = parseLesson("---\ntitle: p\npanes: " + paneName(p) + "\n---\n", "");
+    const Lesson l = parseLesson("---\ntitle: p\npanes: " + keyword(p) + "\n---\n", "");
     EXPECT_EQ(l.steps[0].panes.at(0), p);
   }
   for (Editor e : {Editor::Euler, Editor::AxisAngle, Editor::Quaternion, Editor::Matrix, Editor::Text,
                    Editor::Keyframes, Editor::Exercise}) {
-    const Lesson l = parseLesson("---\ntitle: e\neditors: " + editorName(e) + "\n---\n", "");
+    const Lesson l = parseLesson("---\ntitle: e\neditors: " + keyword(e) + "\n---\n", "");
     EXPECT_EQ(l.steps[0].editors.at(0), e);
   }
 }

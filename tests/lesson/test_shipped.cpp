@@ -77,7 +77,7 @@ TEST(ShippedLesson, WorksInTheInstalledLayout) {
 TEST(ShippedLesson, HasTheLecturesTopicsInItsOrder) {
   ASSERT_GE(shipped().steps.size(), 13u);
   EXPECT_EQ(shipped().title, "Rotations in Computer Graphics");
-  // The topics of issue 5, in the lecture's order.
+  // The topics of the classroom mode, in the lecture's order.
   const std::vector<std::string> topics = {
       "keyframing",        "SO(n)",          "basic rotations", "Tait-Bryan",   "80°",
       "head, pitch",       "extraction",     "gimbal lock",     "arbitrary axis", "rotation theorem",
@@ -137,7 +137,7 @@ TEST(ShippedLesson, ReflectionBesideARotation) {
   EXPECT_NEAR(step.matrix->determinant, -1.0, 1e-15);
   EXPECT_LT(step.matrix->orthogonality_error, 1e-15);
   EXPECT_TRUE(isOrthogonal(step.matrix->matrix));
-  EXPECT_FALSE(step.matrix->is_rotation);
+  EXPECT_EQ(step.matrix->matrix_class, MatrixClass::Reflection);
   ASSERT_TRUE(step.rotation.has_value());
   EXPECT_TRUE(isRotation(step.rotation->matrix()));
 }
@@ -154,11 +154,11 @@ TEST(ShippedLesson, GimbalLockStepIsAtLock) {
 
 TEST(ShippedLesson, KeyframingStepComparesAllMethods) {
   const Step& first = shipped().steps.front();
-  EXPECT_EQ(first.method.value_or(""), "all");
+  EXPECT_EQ((first.method ? keyword(*first.method) : std::string()), "all");
   EXPECT_GE(first.keyframes.size(), 2u);
   EXPECT_TRUE(first.play);
   const Step& geodesics = stepTitled("geodesics");
-  EXPECT_EQ(geodesics.method.value_or(""), "slerp");
+  EXPECT_EQ((geodesics.method ? keyword(*geodesics.method) : std::string()), "slerp");
   EXPECT_NE(std::find(geodesics.panes.begin(), geodesics.panes.end(), Pane::Sphere), geodesics.panes.end());
 }
 
@@ -177,7 +177,7 @@ TEST(ShippedLesson, EulerLerpOfTheFirstStepReallyTakesADetour) {
 
 TEST(ShippedLesson, LerpedMatrixOfEq39IsWhatRotlabComputes) {
   const Step& step = stepTitled("lerping matrices");
-  EXPECT_EQ(step.method.value_or(""), "matrix-lerp");
+  EXPECT_EQ((step.method ? keyword(*step.method) : std::string()), "matrix-lerp");
   ASSERT_EQ(step.keyframes.size(), 2u);
   ASSERT_TRUE(step.playhead_u.has_value() && step.matrix.has_value());
   // The step's matrix is the library's lerp of its own two keyframes at its playhead.
@@ -188,7 +188,7 @@ TEST(ShippedLesson, LerpedMatrixOfEq39IsWhatRotlabComputes) {
   // Not a rotation: det away from 1, orthogonality error well above rounding.
   EXPECT_GT(std::abs(step.matrix->determinant - 1.0), 0.01);
   EXPECT_GT(step.matrix->orthogonality_error, 0.01);
-  EXPECT_FALSE(step.matrix->is_rotation);
+  EXPECT_EQ(step.matrix->matrix_class, MatrixClass::NotOrthogonal);
   // The numbers the text states are these, to the digits it prints.
   const std::string det_text = "\\det M = " + formatNumberFixed(step.matrix->determinant, 2);
   const std::string err_text = "\\max |M^T M - I| = " + formatNumberFixed(step.matrix->orthogonality_error, 2);

@@ -1,7 +1,7 @@
 #include "axis_angle_editor.hpp"
 
 #include "editor_support.hpp"
-#include "rotation_model.hpp"
+#include <rotlab/ui/rotation_model.hpp>
 
 #include <QDoubleSpinBox>
 #include <QFormLayout>

@@ -1,7 +1,7 @@
 #include "euler_editor.hpp"
 
 #include "editor_support.hpp"
-#include "rotation_model.hpp"
+#include <rotlab/ui/rotation_model.hpp>
 
 #include <QComboBox>
 #include <QDoubleSpinBox>

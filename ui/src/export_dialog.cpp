@@ -1,6 +1,6 @@
 #include "export_dialog.hpp"
 
-#include "pane_widget.hpp"
+#include <rotlab/ui/pane_widget.hpp>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -35,14 +35,14 @@ QString extensionOf(ExportFormat format) {
 
 }  // namespace
 
-ExportDialog::ExportDialog(QSize window_size, std::vector<std::pair<PaneKind, QSize>> pane_sizes, bool has_animation,
+ExportDialog::ExportDialog(QSize window_size, std::vector<std::pair<Pane, QSize>> pane_sizes, bool has_animation,
                            QWidget* parent)
     : QDialog(parent), window_size_(window_size), pane_sizes_(std::move(pane_sizes)), has_animation_(has_animation) {
   setWindowTitle(tr("Export"));
   auto* form = new QFormLayout(this);
 
   target_ = new QComboBox(this);
-  for (const auto& [kind, size] : pane_sizes_) target_->addItem(tr("Pane: %1").arg(paneKeyword(kind)), static_cast<int>(kind));
+  for (const auto& [kind, size] : pane_sizes_) target_->addItem(tr("Pane: %1").arg(QString::fromStdString(keyword(kind))), static_cast<int>(kind));
   target_->addItem(tr("All four panes (grid)"), kTargetAllPanes);
   target_->addItem(tr("Whole window (PNG)"), kTargetWindow);
   form->addRow(tr("What"), target_);
@@ -153,7 +153,7 @@ ExportRequest ExportDialog::request() const {
   ExportRequest r;
   const int target = target_->currentData().toInt();
   r.whole_window = target == kTargetWindow;
-  if (target >= 0) r.pane = static_cast<PaneKind>(target);
+  if (target >= 0) r.pane = static_cast<Pane>(target);
   r.format = static_cast<ExportFormat>(format_->currentData().toInt());
   r.render.width_px = width_->value();
   r.render.height_px = height_->value();

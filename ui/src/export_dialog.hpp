@@ -20,7 +20,7 @@ class ExportDialog : public QDialog {
 
  public:
   /// `pane_sizes` gives each pane's on-screen size, used as the default picture size.
-  ExportDialog(QSize window_size, std::vector<std::pair<PaneKind, QSize>> pane_sizes, bool has_animation,
+  ExportDialog(QSize window_size, std::vector<std::pair<Pane, QSize>> pane_sizes, bool has_animation,
                QWidget* parent = nullptr);
   ExportRequest request() const;
 
@@ -30,7 +30,7 @@ class ExportDialog : public QDialog {
   void fitSizeToTarget();
 
   QSize window_size_;
-  std::vector<std::pair<PaneKind, QSize>> pane_sizes_;
+  std::vector<std::pair<Pane, QSize>> pane_sizes_;
   bool has_animation_;
   QComboBox* target_;
   QComboBox* format_;

@@ -1,7 +1,7 @@
 #include "exporter.hpp"
 
-#include "pane_widget.hpp"
-#include "rotation_model.hpp"
+#include <rotlab/ui/pane_widget.hpp>
+#include <rotlab/ui/rotation_model.hpp>
 #include "vtk_opengl_widget.hpp"
 
 #include <QPainter>
@@ -14,18 +14,10 @@ namespace rotlab::ui {
 
 namespace {
 
-// A fresh copy of a pane's scene showing `state` through the pane's camera (and, for the
-// aircraft, the same model file).
+// A fresh copy of a pane's scene showing `state` (the aircraft's model file included) through
+// the pane's camera.
 std::unique_ptr<Scene> cloneScene(const PaneWidget& pane, const ViewState& state) {
-  std::unique_ptr<Scene> scene;
-  if (const auto* aircraft = dynamic_cast<const AircraftScene*>(&pane.scene());
-      aircraft != nullptr && !aircraft->modelPath().empty()) {
-    auto copy = std::make_unique<AircraftScene>();
-    copy->loadModel(aircraft->modelPath());
-    scene = std::move(copy);
-  } else {
-    scene = makeScene(pane.kind());
-  }
+  std::unique_ptr<Scene> scene = makeScene(pane.kind());
   scene->update(state);
   copyCamera(pane.scene(), *scene);
   return scene;
@@ -37,10 +29,10 @@ Exporter::Exporter(RotationModel* model, std::vector<PaneWidget*> panes, QWidget
     : model_(model), panes_(std::move(panes)), window_(window) {}
 
 QStringList Exporter::run(const ExportRequest& request) const {
-  if (request.path.isEmpty()) throw std::invalid_argument("no output file given");
+  if (request.path.isEmpty()) throw InputError("no output file given");
 
   if (request.whole_window) {
-    if (request.format != ExportFormat::Png) throw std::invalid_argument("the whole window exports as PNG only");
+    if (request.format != ExportFormat::Png) throw InputError("the whole window exports as PNG only");
     validateRenderOptions({std::max(16, window_->width()), std::max(16, window_->height()), request.render.scale, false});
     const int s = request.render.scale;
     QImage image(window_->size() * s, QImage::Format_ARGB32_Premultiplied);
@@ -73,7 +65,7 @@ QStringList Exporter::run(const ExportRequest& request) const {
   std::vector<const PaneWidget*> chosen;
   for (const PaneWidget* pane : panes_)
     if (!request.pane || pane->kind() == *request.pane) chosen.push_back(pane);
-  if (chosen.empty()) throw std::invalid_argument("that pane does not exist");
+  if (chosen.empty()) throw InputError("that pane does not exist");
 
   const ViewState state = model_->viewState();
   std::vector<std::unique_ptr<Scene>> scenes;
@@ -95,7 +87,7 @@ QStringList Exporter::run(const ExportRequest& request) const {
     case ExportFormat::PngSequence:
     case ExportFormat::OggTheora: {
       if (model_->keyframes().size() < 2)
-        throw std::invalid_argument("an animation export needs at least two keyframes");
+        throw InputError("an animation export needs at least two keyframes");
       const int frames = request.frame_count;
       const double last_u = model_->lastU();
       auto prepare = [&](int i) {

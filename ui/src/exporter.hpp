@@ -23,7 +23,7 @@ enum class ExportFormat { Png, Svg, Pdf, PngSequence, OggTheora };
 
 struct ExportRequest {
   /// The pane to export, or none for the whole window (PNG) / all four panes in a grid.
-  std::optional<PaneKind> pane;
+  std::optional<Pane> pane;
   bool whole_window = false;  // PNG only: the window as it looks, menus and editors included
   ExportFormat format = ExportFormat::Png;
   RenderOptions render;       // size at scale 1, scale, transparency

@@ -17,16 +17,6 @@ namespace {
 constexpr const char* kFormatName = "rotlab-keyframes";
 constexpr int kFormatVersion = 1;
 
-struct MethodWord {
-  InterpolationMethod method;
-  const char* word;
-};
-constexpr MethodWord kMethodWords[] = {{InterpolationMethod::Slerp, "slerp"},
-                                       {InterpolationMethod::Nlerp, "nlerp"},
-                                       {InterpolationMethod::EulerLerp, "euler-lerp"},
-                                       {InterpolationMethod::MatrixLerp, "matrix-lerp"},
-                                       {InterpolationMethod::Squad, "squad"}};
-
 Rotation parseKey(const nlohmann::json& key, std::size_t index) {
   const std::string where = "keyframe " + std::to_string(index + 1);
   if (!key.is_object()) throw InputError(where + ": expected an object like {\"quat\": [w, x, y, z]}");
@@ -59,19 +49,6 @@ Rotation parseKey(const nlohmann::json& key, std::size_t index) {
 
 }  // namespace
 
-std::string methodKeyword(InterpolationMethod method) {
-  for (const auto& mw : kMethodWords)
-    if (mw.method == method) return mw.word;
-  return "slerp";
-}
-
-InterpolationMethod parseMethodKeyword(const std::string& word) {
-  for (const auto& mw : kMethodWords)
-    if (word == mw.word) return mw.method;
-  throw InputError("unknown interpolation method '" + word +
-                   "': expected slerp, nlerp, euler-lerp, matrix-lerp or squad");
-}
-
 KeyframeSet parseKeyframeJson(const std::string& text) {
   nlohmann::json doc;
   try {
@@ -97,7 +74,7 @@ KeyframeSet parseKeyframeJson(const std::string& text) {
   }
   if (doc.contains("method")) {
     if (!doc["method"].is_string()) throw InputError("\"method\" must be a string such as \"slerp\"");
-    set.method = parseMethodKeyword(doc["method"].get<std::string>());
+    set.method = parseInterpolationMethod(doc["method"].get<std::string>());
   }
   return set;
 }
@@ -107,7 +84,7 @@ std::string keyframeJson(const KeyframeSet& set) {
   doc["format"] = kFormatName;
   doc["version"] = kFormatVersion;
   if (set.sequence) doc["sequence"] = set.sequence->name();
-  if (set.method) doc["method"] = methodKeyword(*set.method);
+  if (set.method) doc["method"] = keyword(*set.method);
   nlohmann::json keys = nlohmann::json::array();
   for (const Rotation& key : set.keys) {
     const Quaternion& q = key.quaternion();

@@ -14,7 +14,7 @@
 // Reading never modifies the file; writing goes to a temporary file that is renamed over the
 // target (writeFileAtomically), so a failed write leaves the old file whole.
 
-#include "scenes/view_state.hpp"
+#include <rotlab/animation.hpp>
 
 #include <rotlab/rotlab.hpp>
 
@@ -32,11 +32,6 @@ struct KeyframeSet {
   std::optional<InterpolationMethod> method;
 };
 
-/// "slerp", "nlerp", "euler-lerp", "matrix-lerp", "squad" (the file's and the CLI's words).
-std::string methodKeyword(InterpolationMethod method);
-/// Inverse of methodKeyword; throws InputError listing the accepted words.
-InterpolationMethod parseMethodKeyword(const std::string& word);
-
 /// Parses the JSON text; throws InputError naming the problem (and the keyframe's index).
 KeyframeSet parseKeyframeJson(const std::string& text);
 /// The JSON text of a set (quaternions with 17 significant digits: exact round trip).
@@ -44,7 +39,7 @@ std::string keyframeJson(const KeyframeSet& set);
 
 /// Reads a file; throws InputError naming the file for unreadable or invalid content.
 KeyframeSet loadKeyframeFile(const QString& path);
-/// Writes atomically; throws std::runtime_error naming the file on failure.
+/// Writes atomically; throws IoError naming the file on failure.
 void saveKeyframeFile(const QString& path, const KeyframeSet& set);
 
 }  // namespace rotlab::ui

@@ -2,7 +2,7 @@
 
 #include "editor_support.hpp"
 #include "keyframe_file.hpp"
-#include "rotation_model.hpp"
+#include <rotlab/ui/rotation_model.hpp>
 #include "session/atomic_file.hpp"
 
 #include <QCheckBox>

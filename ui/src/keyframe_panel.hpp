@@ -4,7 +4,7 @@
 // reorder; the interpolation method or "compare all" (traces on the sphere); play/pause, loop,
 // a scrubbable timeline and the speed; save and load keyframe JSON files.
 //
-// No lost work (issue 6): the panel shows which file the keys came from and whether they
+// No lost work: the panel shows which file the keys came from and whether they
 // differ from it; before they are replaced (Load, Demo, Clear) or the window closes it asks
 // "Save changes to the keyframes?" (Save / Discard / Cancel). The question is not asked when
 // the keys equal their file or there are none.

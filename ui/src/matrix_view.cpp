@@ -1,6 +1,6 @@
 #include "matrix_view.hpp"
 
-#include "rotation_model.hpp"
+#include <rotlab/ui/rotation_model.hpp>
 
 #include <QFontDatabase>
 #include <QGridLayout>
@@ -41,8 +41,9 @@ void MatrixView::refresh() {
     for (int col = 0; col < 3; ++col)
       entries_[static_cast<std::size_t>(3 * row + col)]->setText(
           QString::fromStdString(formatNumberFixed(at(r, row, col), 5)));
-  det_->setText(tr("det R = %1").arg(QString::fromStdString(formatNumberFixed(determinant(r), 12))));
-  orthogonality_->setText(tr("orthogonality error ||R\u1d40R \u2212 I|| = %1").arg(orthogonalityError(r), 0, 'e', 2));
+  const MatrixClassification c = classifyMatrix(r);
+  det_->setText(tr("det R = %1").arg(QString::fromStdString(formatNumberFixed(c.determinant, 12))));
+  orthogonality_->setText(tr("orthogonality error ||R\u1d40R \u2212 I|| = %1").arg(c.orthogonality_error, 0, 'e', 2));
 }
 
 }  // namespace rotlab::ui

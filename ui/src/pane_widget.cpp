@@ -1,6 +1,6 @@
-#include "pane_widget.hpp"
+#include <rotlab/ui/pane_widget.hpp>
 
-#include "rotation_model.hpp"
+#include <rotlab/ui/rotation_model.hpp>
 #include "vtk_opengl_widget.hpp"
 
 #include <QVBoxLayout>
@@ -9,17 +9,7 @@
 
 namespace rotlab::ui {
 
-QString paneKeyword(PaneKind kind) {
-  switch (kind) {
-    case PaneKind::Aircraft: return QStringLiteral("aircraft");
-    case PaneKind::Gimbal: return QStringLiteral("gimbal");
-    case PaneKind::Axis: return QStringLiteral("axis");
-    case PaneKind::Sphere: return QStringLiteral("sphere");
-  }
-  return {};
-}
-
-PaneWidget::PaneWidget(PaneKind kind, std::unique_ptr<Scene> scene, RotationModel* model, QWidget* parent)
+PaneWidget::PaneWidget(Pane kind, std::unique_ptr<Scene> scene, RotationModel* model, QWidget* parent)
     : QWidget(parent), kind_(kind), scene_(std::move(scene)), model_(model), view_(new VtkOpenGLWidget(this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -30,7 +20,14 @@ PaneWidget::PaneWidget(PaneKind kind, std::unique_ptr<Scene> scene, RotationMode
                         .arg(title()));
 
   connect(model_, &RotationModel::changed, this, &PaneWidget::refresh);
-  scene_->update(model_->viewState());  // also while still hidden: exports may use the scene
+  showState(model_->viewState());  // also while still hidden: exports may use the scene
+}
+
+void PaneWidget::showState(const ViewState& state) {
+  // The scenes size their texts by the pane's logical height (pixels * 72 / DPI); a lecture
+  // raises the DPI (ViewState::pane_text_dpi) so that even small panes' captions are large.
+  if (view_->renderWindow()->GetDPI() != state.pane_text_dpi) view_->renderWindow()->SetDPI(state.pane_text_dpi);
+  scene_->update(state);
 }
 
 PaneWidget::~PaneWidget() {
@@ -50,7 +47,7 @@ void PaneWidget::refresh() {
     return;
   }
   stale_ = false;
-  scene_->update(model_->viewState());
+  showState(model_->viewState());
   view_->update();
 }
 

@@ -1,6 +1,6 @@
 #include "presets_panel.hpp"
 
-#include "rotation_model.hpp"
+#include <rotlab/ui/rotation_model.hpp>
 
 #include <QPushButton>
 #include <QVBoxLayout>

@@ -1,6 +1,5 @@
-#include "rotation_model.hpp"
+#include <rotlab/ui/rotation_model.hpp>
 
-#include "keyframe_file.hpp"  // parseMethodKeyword
 
 #include <algorithm>
 #include <cmath>
@@ -337,6 +336,28 @@ void RotationModel::goToKeyframe(int index) {
   emit changed();
 }
 
+void RotationModel::setAircraftModelPath(const std::string& path) {
+  if (path == aircraft_model_path_) return;
+  aircraft_model_path_ = path;
+  emit changed();
+}
+
+void RotationModel::setStudiedMatrix(const Mat3& m) {
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r)
+      if (!std::isfinite(m[c][r])) throw InputError("a matrix under study needs finite entries");
+  if (m == studied_matrix_) return;
+  studied_matrix_ = m;
+  emit changed();
+}
+
+void RotationModel::setPaneTextDpi(int dpi) {
+  if (dpi < 36 || dpi > 600) throw InputError("pane text DPI " + std::to_string(dpi) + " is outside [36, 600]");
+  if (dpi == pane_text_dpi_) return;
+  pane_text_dpi_ = dpi;
+  emit changed();
+}
+
 // --- animation ---------------------------------------------------------------------------
 
 void RotationModel::setMethod(InterpolationMethod method) {
@@ -352,13 +373,17 @@ void RotationModel::setCompareAll(bool compare_all) {
   emit changed();
 }
 
-void RotationModel::setMethodKeyword(const std::string& word) {
-  if (word == "all") {
+void RotationModel::setMethodChoice(const MethodChoice& choice) {
+  if (choice.compare_all) {
     setCompareAll(true);
     return;
   }
-  setMethod(parseMethodKeyword(word));  // throws before anything changes
+  setMethod(choice.method);
   setCompareAll(false);
+}
+
+void RotationModel::setMethodKeyword(const std::string& word) {
+  setMethodChoice(parseMethodChoice(word));  // throws before anything changes
 }
 
 double RotationModel::lastU() const { return keys_.empty() ? 0.0 : static_cast<double>(keys_.size() - 1); }
@@ -462,6 +487,9 @@ ViewState RotationModel::viewState() const {
     s.compared_methods = {method_};
   }
   s.traced_body_axis = traced_axis_;
+  s.aircraft_model_path = aircraft_model_path_;
+  s.studied_matrix = studied_matrix_;
+  s.pane_text_dpi = pane_text_dpi_;
   return s;
 }
 

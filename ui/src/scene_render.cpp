@@ -1,5 +1,6 @@
 #include "scene_render.hpp"
 
+#include "pane_grid.hpp"
 #include "session/atomic_file.hpp"
 
 #include <QBuffer>
@@ -43,12 +44,13 @@ constexpr int kBaseDpi = 72;  // VTK's default: font sizes are in points at 72 d
 
 using Viewport = std::array<double, 4>;  // xmin, ymin, xmax, ymax in [0, 1], y up
 
+// The pane's cell of paneGrid() as a VTK viewport (x0, y0, x1, y1; y from the bottom).
 Viewport cellOf(std::size_t index, std::size_t count) {
-  if (count <= 1) return {0.0, 0.0, 1.0, 1.0};
-  if (count == 2) return index == 0 ? Viewport{0.0, 0.0, 0.5, 1.0} : Viewport{0.5, 0.0, 1.0, 1.0};
-  const double col = static_cast<double>(index % 2);
-  const double row = static_cast<double>(index / 2);  // row 0 at the top
-  return {0.5 * col, 0.5 - 0.5 * row, 0.5 * col + 0.5, 1.0 - 0.5 * row};
+  const PaneGrid grid = paneGrid(static_cast<int>(count));
+  const PaneGridCell& cell = grid.cells.at(index);
+  const double cols = grid.columns, rows = grid.rows;
+  return {cell.column / cols, 1.0 - (cell.row + 1) / rows, (cell.column + cell.column_span) / cols,
+          1.0 - cell.row / rows};
 }
 
 // A viewport given relative to the whole window, mapped into a cell.
@@ -64,7 +66,8 @@ class OffscreenWindow {
  public:
   OffscreenWindow(const std::vector<Scene*>& scenes, const RenderOptions& options) : scenes_(scenes) {
     validateRenderOptions(options);
-    if (scenes.empty()) throw std::invalid_argument("nothing to render: no pane given");
+    if (scenes.empty()) throw InputError("nothing to render: no pane given");
+    if (scenes.size() > 6) throw InputError("at most six panes fit in one picture");
     width_ = options.width_px * options.scale;
     height_ = options.height_px * options.scale;
     window_->SetOffScreenRendering(1);
@@ -151,13 +154,13 @@ std::string str(const QString& s) { return s.toStdString(); }
 // Fails early, naming the path, when the target's folder is missing (before any rendering).
 void requireWritableFolder(const QString& path) {
   const QFileInfo dir(QFileInfo(path).absolutePath());
-  if (!dir.isDir()) throw std::runtime_error("cannot write '" + str(path) + "': the folder '" + str(dir.filePath()) + "' does not exist");
+  if (!dir.isDir()) throw IoError("cannot write '" + str(path) + "': the folder '" + str(dir.filePath()) + "' does not exist");
 }
 
 // rename(2) replaces the target atomically (QFile::rename would refuse an existing one).
 void renameOver(const QString& from, const QString& to) {
   if (std::rename(QFile::encodeName(from).constData(), QFile::encodeName(to).constData()) != 0)
-    throw std::runtime_error("cannot write '" + str(to) + "': " + std::strerror(errno));
+    throw IoError("cannot write '" + str(to) + "': " + std::strerror(errno));
 }
 
 // The 3D geometry alone (text and 2D overlays hidden), for the SVG's raster layer.
@@ -233,15 +236,15 @@ QByteArray withRasterLayer(const QByteArray& svg, const QImage& geometry) {
 void validateRenderOptions(const RenderOptions& options) {
   auto check_side = [](int px, const char* what) {
     if (px < kMinSidePx || px > kMaxSidePx)
-      throw std::invalid_argument(std::string(what) + " " + std::to_string(px) + " px is out of range (" +
+      throw InputError(std::string(what) + " " + std::to_string(px) + " px is out of range (" +
                                   std::to_string(kMinSidePx) + " to " + std::to_string(kMaxSidePx) + ")");
   };
   check_side(options.width_px, "width");
   check_side(options.height_px, "height");
   if (options.scale != 1 && options.scale != 2 && options.scale != 4)
-    throw std::invalid_argument("scale " + std::to_string(options.scale) + " is not 1, 2 or 4");
+    throw InputError("scale " + std::to_string(options.scale) + " is not 1, 2 or 4");
   if (options.width_px * options.scale > kMaxScaledSidePx || options.height_px * options.scale > kMaxScaledSidePx)
-    throw std::invalid_argument("the scaled picture would exceed " + std::to_string(kMaxScaledSidePx) + " px");
+    throw InputError("the scaled picture would exceed " + std::to_string(kMaxScaledSidePx) + " px");
 }
 
 QImage renderScenes(const std::vector<Scene*>& scenes, const RenderOptions& options) {
@@ -260,7 +263,7 @@ void writePngAtomically(const QImage& image, const QString& path) {
   {
     QBuffer buffer(&png);
     buffer.open(QIODevice::WriteOnly);
-    if (!image.save(&buffer, "PNG")) throw std::runtime_error("cannot encode a PNG for '" + str(path) + "'");
+    if (!image.save(&buffer, "PNG")) throw IoError("cannot encode a PNG for '" + str(path) + "'");
   }
   writeBytesAtomically(png, path);
 }
@@ -271,7 +274,7 @@ void exportVector(const std::vector<Scene*>& scenes, const RenderOptions& option
   // GL2PS appends the extension to a prefix and reports no write errors: it writes into a
   // private temporary folder, the result is checked whole, then written atomically to `path`.
   QTemporaryDir tmp_dir(QDir::tempPath() + QStringLiteral("/rotlab-export-XXXXXX"));
-  if (!tmp_dir.isValid()) throw std::runtime_error("cannot create a temporary folder for '" + str(path) + "'");
+  if (!tmp_dir.isValid()) throw IoError("cannot create a temporary folder for '" + str(path) + "'");
   const QString prefix = tmp_dir.filePath(QStringLiteral("export"));
   const QString written = prefix + (format == VectorFormat::Svg ? QStringLiteral(".svg") : QStringLiteral(".pdf"));
   {
@@ -293,12 +296,12 @@ void exportVector(const std::vector<Scene*>& scenes, const RenderOptions& option
     exporter->SetSortToBSP();
     exporter->Write();
     QFile result(written);
-    if (!result.open(QIODevice::ReadOnly)) throw std::runtime_error("the vector exporter wrote nothing for '" + str(path) + "'");
+    if (!result.open(QIODevice::ReadOnly)) throw IoError("the vector exporter wrote nothing for '" + str(path) + "'");
     QByteArray bytes = result.readAll();
     result.close();
     // A whole document ends with its trailer; a short write (full temporary disk) does not.
     const bool whole = format == VectorFormat::Svg ? bytes.contains("</svg>") : bytes.trimmed().endsWith("%%EOF");
-    if (!whole) throw std::runtime_error("the vector exporter wrote an incomplete file for '" + str(path) + "'");
+    if (!whole) throw IoError("the vector exporter wrote an incomplete file for '" + str(path) + "'");
     if (format == VectorFormat::Svg) bytes = withRasterLayer(bytes, grabGeometryOnly(off, scenes));
     writeBytesAtomically(bytes, path);
   }
@@ -308,8 +311,8 @@ QStringList exportAnimation(const std::vector<Scene*>& scenes, const RenderOptio
                             double fps, const std::function<void(int)>& prepare_frame, AnimationFormat format,
                             const QString& path) {
   if (frame_count < 1 || frame_count > 100000)
-    throw std::invalid_argument("frame count " + std::to_string(frame_count) + " is out of range (1 to 100000)");
-  if (!(fps > 0.0 && fps <= 240.0)) throw std::invalid_argument("frame rate must be in (0, 240] frames per second");
+    throw InputError("frame count " + std::to_string(frame_count) + " is out of range (1 to 100000)");
+  if (!(fps > 0.0 && fps <= 240.0)) throw InputError("frame rate must be in (0, 240] frames per second");
   QStringList written;
   requireWritableFolder(path);
   if (format == AnimationFormat::PngSequence) {
@@ -318,7 +321,7 @@ QStringList exportAnimation(const std::vector<Scene*>& scenes, const RenderOptio
     OffscreenWindow off(scenes, options);
     const QFileInfo info(path);
     QTemporaryDir staging(info.absolutePath() + QStringLiteral("/.rotlab-frames-XXXXXX"));
-    if (!staging.isValid()) throw std::runtime_error("cannot write into the folder of '" + str(path) + "'");
+    if (!staging.isValid()) throw IoError("cannot write into the folder of '" + str(path) + "'");
     const QString base = info.absolutePath() + QLatin1Char('/') + info.completeBaseName();
     QStringList staged;
     for (int i = 0; i < frame_count; ++i) {
@@ -338,7 +341,7 @@ QStringList exportAnimation(const std::vector<Scene*>& scenes, const RenderOptio
   // The Theora writer reports no write errors: it writes into a private temporary folder,
   // then the whole video is written atomically to `path`.
   QTemporaryDir tmp_dir(QDir::tempPath() + QStringLiteral("/rotlab-video-XXXXXX"));
-  if (!tmp_dir.isValid()) throw std::runtime_error("cannot create a temporary folder for '" + str(path) + "'");
+  if (!tmp_dir.isValid()) throw IoError("cannot create a temporary folder for '" + str(path) + "'");
   const QString tmp = tmp_dir.filePath(QStringLiteral("video.ogv"));
   {
     OffscreenWindow off(scenes, even);
@@ -367,14 +370,14 @@ QStringList exportAnimation(const std::vector<Scene*>& scenes, const RenderOptio
       if (writer->GetError() != 0) {
         writer->End();
         QFile::remove(tmp);
-        throw std::runtime_error("the Ogg Theora writer failed for '" + str(path) + "'");
+        throw IoError("the Ogg Theora writer failed for '" + str(path) + "'");
       }
     }
     writer->End();
   }
   QFile video(tmp);
   if (!video.open(QIODevice::ReadOnly) || video.size() == 0)
-    throw std::runtime_error("the Ogg Theora writer wrote nothing for '" + str(path) + "'");
+    throw IoError("the Ogg Theora writer wrote nothing for '" + str(path) + "'");
   writeBytesAtomically(video.readAll(), path);
   written << path;
   return written;

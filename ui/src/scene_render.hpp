@@ -2,13 +2,13 @@
 // Rendering scenes without a window on screen: the `rotlab-gui --render` mode, File > Export
 // and the image tests all go through here. An off-screen VTK render window (it still needs an
 // X display: run under xvfb-run on a headless machine) renders one scene over the whole image,
-// or several in a grid (two: side by side; three or four: 2 x 2, in the order given).
+// or several in the grid of paneGrid() (pane_grid.hpp: four as 2 x 2, in the order given).
 //
 // Every file is written to a temporary file beside the target and renamed over it, so a failed
-// export never leaves a half-written file. Failures throw std::runtime_error naming the file.
+// export never leaves a half-written file. Failures throw IoError naming the file.
 // VTK appears only in the .cpp.
 
-#include "scenes/scene.hpp"
+#include <rotlab/ui/scene.hpp>
 
 #include <QImage>
 #include <QString>
@@ -26,7 +26,7 @@ struct RenderOptions {
 };
 
 /// Checks sizes (16 ... 8192 px at scale 1, at most 16384 px after scaling) and the scale;
-/// throws std::invalid_argument naming the bad value.
+/// throws InputError naming the bad value.
 void validateRenderOptions(const RenderOptions& options);
 
 /// Renders the scenes (already update()d) into an image of width*scale x height*scale.

@@ -1,7 +1,7 @@
 #include "text_input.hpp"
 
 #include "editor_support.hpp"
-#include "rotation_model.hpp"
+#include <rotlab/ui/rotation_model.hpp>
 
 #include <QComboBox>
 #include <QFontDatabase>

@@ -8,6 +8,7 @@
 #include <rotlab/angle.hpp>
 #include <rotlab/exercise/io.hpp>
 #include <rotlab/matrix.hpp>
+#include <rotlab/support/text.hpp>
 #include <rotlab/text_form.hpp>
 
 #include <algorithm>
@@ -28,50 +29,6 @@ using detail::MarkupError;
 
 constexpr std::size_t kMaxKeyframes = 1000;
 constexpr std::size_t kMaxTitleInMessage = 60;
-
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && isSpace(s.front())) s.remove_prefix(1);
-  while (!s.empty() && isSpace(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return out;
-}
-
-/// The first line (1-based) that is not valid UTF-8, or 0.
-int firstInvalidUtf8Line(std::string_view text) {
-  int line = 1;
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c == '\n') ++line;
-    std::size_t len = 1;
-    unsigned min = 0;
-    if (c < 0x80) {
-      ++i;
-      continue;
-    }
-    if (c >= 0xC2 && c <= 0xDF) len = 2, min = 0x80;
-    else if (c >= 0xE0 && c <= 0xEF) len = 3, min = 0x800;
-    else if (c >= 0xF0 && c <= 0xF4) len = 4, min = 0x10000;
-    else return line;
-    if (i + len > text.size()) return line;
-    unsigned code = c & (0xFF >> (len + 1));
-    for (std::size_t k = 1; k < len; ++k) {
-      const auto cc = static_cast<unsigned char>(text[i + k]);
-      if ((cc & 0xC0) != 0x80) return line;
-      code = (code << 6) | (cc & 0x3F);
-    }
-    if (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return line;
-    i += len;
-  }
-  return 0;
-}
 
 /// Quoted for a message: control characters dropped, long text cut.
 std::string quoteForMessage(std::string_view text) {
@@ -108,18 +65,18 @@ struct Context {
 
 /// `basic x 30`, `basic y -45 deg`, `basic z 0.5 rad`, else the library's text form.
 Rotation parseRotationValue(std::string_view text) {
-  const std::string_view t = trim(text);
-  if (lower(t.substr(0, 6)) == "basic " || lower(t) == "basic") {
+  const std::string_view t = support::trim(text);
+  if (support::toLower(t.substr(0, 6)) == "basic " || support::toLower(t) == "basic") {
     std::istringstream words{std::string(t.substr(5))};
     std::string axis_word, angle_word, unit_word, extra;
     words >> axis_word >> angle_word >> unit_word >> extra;
     if (axis_word.empty() || angle_word.empty())
       throw InputError("`basic` needs an axis and an angle, e.g. `basic x 30` (degrees) or `basic z 0.5 rad`");
-    const std::string axis = lower(axis_word);
+    const std::string axis = support::toLower(axis_word);
     if (axis != "x" && axis != "y" && axis != "z")
       throw InputError("'" + axis_word + "' is not an axis; expected x, y or z after `basic`");
     const double value = parseNumber(angle_word, "the angle of `basic`");
-    const std::string unit = lower(unit_word);
+    const std::string unit = support::toLower(unit_word);
     if (!unit.empty() && unit != "deg" && unit != "rad")
       throw InputError("'" + unit_word + "' after the angle of `basic`; expected deg, rad or nothing (degrees)");
     if (!extra.empty()) throw InputError("'" + extra + "' after `basic " + axis_word + " " + angle_word + " " + unit_word + "`");
@@ -134,48 +91,26 @@ std::vector<std::string_view> splitList(std::string_view text, char separator) {
   std::size_t start = 0;
   while (true) {
     const std::size_t end = text.find(separator, start);
-    items.push_back(trim(text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start)));
+    items.push_back(support::trim(text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start)));
     if (end == std::string_view::npos) break;
     start = end + 1;
   }
   return items;
 }
 
-const std::vector<std::string>& methodWords() {
-  static const std::vector<std::string> words = {"slerp", "nlerp", "euler-lerp", "matrix-lerp", "squad", "all"};
-  return words;
-}
-
-template <typename Enum>
-std::vector<Enum> parseWordList(std::string_view value, const std::vector<std::pair<std::string, Enum>>& words,
-                                const std::string& what) {
+/// A comma list of words, each parsed by `parse` (which throws InputError for an unknown
+/// word); `known` lists the words for the message about an empty entry.
+template <typename Enum, typename Parse>
+std::vector<Enum> parseWordList(std::string_view value, Parse parse, const std::string& known, const std::string& what) {
   std::vector<Enum> result;
-  std::string known;
-  for (const auto& [word, e] : words) known += (known.empty() ? "" : ", ") + word;
   for (std::string_view item : splitList(value, ',')) {
     if (item.empty()) throw InputError("an empty entry in the comma list; expected " + what + " words: " + known);
-    const std::string w = lower(item);
-    const auto it = std::find_if(words.begin(), words.end(), [&](const auto& p) { return p.first == w; });
-    if (it == words.end())
-      throw InputError("'" + std::string(item.substr(0, 40)) + "' is not " + what + "; expected a comma list of " + known);
-    if (std::find(result.begin(), result.end(), it->second) != result.end())
+    const Enum e = parse(support::toLower(item));
+    if (std::find(result.begin(), result.end(), e) != result.end())
       throw InputError("'" + std::string(item) + "' is listed twice");
-    result.push_back(it->second);
+    result.push_back(e);
   }
   return result;
-}
-
-const std::vector<std::pair<std::string, Pane>>& paneWords() {
-  static const std::vector<std::pair<std::string, Pane>> words = {
-      {"aircraft", Pane::Aircraft}, {"gimbal", Pane::Gimbal}, {"axis", Pane::Axis}, {"sphere", Pane::Sphere}};
-  return words;
-}
-const std::vector<std::pair<std::string, Editor>>& editorWords() {
-  static const std::vector<std::pair<std::string, Editor>> words = {
-      {"euler", Editor::Euler},         {"axis-angle", Editor::AxisAngle}, {"quaternion", Editor::Quaternion},
-      {"matrix", Editor::Matrix},       {"text", Editor::Text},            {"keyframes", Editor::Keyframes},
-      {"exercise", Editor::Exercise}};
-  return words;
 }
 
 StudiedMatrix studyMatrix(std::string_view value) {
@@ -191,20 +126,21 @@ StudiedMatrix studyMatrix(std::string_view value) {
     throw InputError("an entry of " + formatNumberExact(largest) + " is too large for a matrix under study (at most 1e100)");
   StudiedMatrix studied;
   studied.matrix = matrixFromRows(rows);
-  studied.determinant = determinant(studied.matrix);
-  // max |(M^T M - I)_ij| (eq. 1), the entry-wise form the step shows.
+  const MatrixClassification c = classifyMatrix(studied.matrix);
+  studied.determinant = c.determinant;
+  studied.matrix_class = c.matrix_class;
+  // The figure the step shows, as the lecture writes eq. (1): max |(M^T M - I)_ij|.
   const Mat3 gram = glm::transpose(studied.matrix) * studied.matrix;
   double error = 0.0;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) error = std::max(error, std::abs(at(gram, r, c) - (r == c ? 1.0 : 0.0)));
+    for (int col = 0; col < 3; ++col) error = std::max(error, std::abs(at(gram, r, col) - (r == col ? 1.0 : 0.0)));
   studied.orthogonality_error = error;
-  studied.is_rotation = isRotation(studied.matrix, kMatrixTolerance);
   return studied;
 }
 
 exercise::Exercise parseExerciseValue(std::string_view value, const fs::path& base_dir) {
-  const std::string v(trim(value));
-  if (lower(v.substr(0, 9)) == "generate " || lower(v) == "generate") {
+  const std::string v(support::trim(value));
+  if (support::toLower(v.substr(0, 9)) == "generate " || support::toLower(v) == "generate") {
     std::istringstream words{v.substr(8)};
     std::string kind_word, seed_word, extra;
     words >> kind_word >> seed_word >> extra;
@@ -227,7 +163,7 @@ exercise::Exercise parseExerciseValue(std::string_view value, const fs::path& ba
   if (colon != std::string::npos && colon > 0) {
     file = v.substr(0, colon);
     id = v.substr(colon + 1);
-    if (trim(id).empty()) throw InputError("'" + v + "' ends with `:` but no exercise id; expected FILE:ID");
+    if (support::trim(id).empty()) throw InputError("'" + v + "' ends with `:` but no exercise id; expected FILE:ID");
   }
   fs::path path(file);
   if (path.is_relative()) path = base_dir / path;
@@ -248,9 +184,9 @@ void setKey(const Context& ctx, Step& step, int line, const std::string& key, st
                                       "); each key at most once per step");
   seen.push_back(key);
   seen_lines.push_back(line);
-  std::string v(trim(value));
+  std::string v(support::trim(value));
   // A value may be quoted ("Exercise: 80°"), as in YAML; the quotes are not part of it.
-  if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = std::string(trim(std::string_view(v).substr(1, v.size() - 2)));
+  if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = std::string(support::trim(std::string_view(v).substr(1, v.size() - 2)));
   if (v.empty() && key != "notes" && key != "try")
     failAt(ctx, &step, line, key, "has no value");
   try {
@@ -276,21 +212,17 @@ void setKey(const Context& ctx, Step& step, int line, const std::string& key, st
       if (step.keyframes.size() < 2)
         throw InputError("needs at least two rotations separated by `;` (an animation runs between keyframes)");
     } else if (key == "method") {
-      const std::string w = lower(v);
-      const auto& words = methodWords();
-      if (std::find(words.begin(), words.end(), w) == words.end())
-        throw InputError("'" + v.substr(0, 40) + "' is not a method; expected slerp, nlerp, euler-lerp, matrix-lerp, squad or all");
-      step.method = w;
+      step.method = parseMethodChoice(support::toLower(v));
     } else if (key == "play") {
-      const std::string w = lower(v);
+      const std::string w = support::toLower(v);
       if (w != "yes" && w != "no") throw InputError("'" + v.substr(0, 40) + "'; expected yes or no");
       step.play = w == "yes";
     } else if (key == "playhead") {
       step.playhead_u = parseNumber(v, "the playhead u (a number from 0 to the number of keyframes - 1)");
     } else if (key == "panes") {
-      step.panes = parseWordList(v, paneWords(), "a pane");
+      step.panes = parseWordList<Pane>(v, parsePane, paneKeywordList(), "pane");
     } else if (key == "editors") {
-      step.editors = parseWordList(v, editorWords(), "an editor");
+      step.editors = parseWordList<Editor>(v, parseEditor, editorKeywordList(), "editor");
     } else if (key == "matrix") {
       step.matrix = studyMatrix(v);
     } else if (key == "exercise") {
@@ -314,21 +246,9 @@ void setKey(const Context& ctx, Step& step, int line, const std::string& key, st
   }
 }
 
-bool isHeaderRule(std::string_view line) { return trim(line) == "---"; }
+bool isHeaderRule(std::string_view line) { return support::trim(line) == "---"; }
 
 }  // namespace
-
-std::string paneName(Pane pane) {
-  for (const auto& [word, p] : paneWords())
-    if (p == pane) return word;
-  return "?";
-}
-
-std::string editorName(Editor editor) {
-  for (const auto& [word, e] : editorWords())
-    if (e == editor) return word;
-  return "?";
-}
 
 Lesson parseLesson(std::string_view text, const fs::path& source) {
   Context ctx;
@@ -338,7 +258,7 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
   // Windows editors (Notepad) start UTF-8 files with a byte order mark: not text of the lesson.
   constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
   if (text.substr(0, kUtf8Bom.size()) == kUtf8Bom) text.remove_prefix(kUtf8Bom.size());
-  if (const int bad = firstInvalidUtf8Line(text); bad > 0)
+  if (const int bad = support::firstInvalidUtf8Line(text); bad > 0)
     failAt(ctx, nullptr, bad, "", "not UTF-8 text (save the lesson as UTF-8)");
 
   std::vector<std::string_view> lines;
@@ -355,11 +275,11 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
   std::size_t i = 0;
   // Before step 1: blank lines and at most one `# title`.
   for (; i < lines.size() && !isHeaderRule(lines[i]); ++i) {
-    const std::string_view t = trim(lines[i]);
+    const std::string_view t = support::trim(lines[i]);
     if (t.empty()) continue;
     const int line = static_cast<int>(i) + 1;
     if (t.size() >= 2 && t[0] == '#' && t[1] == ' ' && lesson.title.empty()) {
-      lesson.title = std::string(trim(t.substr(2)));
+      lesson.title = std::string(support::trim(t.substr(2)));
       continue;
     }
     failAt(ctx, nullptr, line, "",
@@ -380,9 +300,9 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
     std::size_t close = i + 1;
     while (close < lines.size() && !isHeaderRule(lines[close])) ++close;
     for (std::size_t k = i + 1; k < close; ++k) {
-      const std::string_view t = trim(lines[k]);
+      const std::string_view t = support::trim(lines[k]);
       if (t.substr(0, 6) == "title:") {
-        step.title = std::string(trim(t.substr(6)));
+        step.title = std::string(support::trim(t.substr(6)));
         if (step.title.size() >= 2 && step.title.front() == '"' && step.title.back() == '"')
           step.title = step.title.substr(1, step.title.size() - 2);
         break;
@@ -394,7 +314,7 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
     int play_line = 0, playhead_line = 0;
     for (std::size_t k = i + 1; k < close; ++k) {
       const int line = static_cast<int>(k) + 1;
-      const std::string_view t = trim(lines[k]);
+      const std::string_view t = support::trim(lines[k]);
       if (t.empty()) continue;
       const std::size_t colon = t.find(':');
       if (colon == std::string_view::npos || colon == 0)
@@ -402,7 +322,7 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
                "'" + std::string(t.substr(0, 40)) + "' is not a `key: value` line (did a step's text start without "
                "the closing `---` of its header? A `---` line always opens a step's header: a step's text "
                "cannot contain one)");
-      const std::string key = lower(trim(t.substr(0, colon)));
+      const std::string key = support::toLower(support::trim(t.substr(0, colon)));
       if (key == "play") play_line = line;
       if (key == "playhead") playhead_line = line;
       setKey(ctx, step, line, key, t.substr(colon + 1), seen, seen_lines);
@@ -429,7 +349,7 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
       if (k + 1 < end) body += '\n';
     }
     // Trailing blank lines are not part of the text.
-    while (!body.empty() && isSpace(body.back())) body.pop_back();
+    while (!body.empty() && support::isAsciiSpace(body.back())) body.pop_back();
     step.text_markdown = body;
     try {
       step.text_html = detail::markdownBodyToHtml(body);

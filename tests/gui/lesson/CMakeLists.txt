@@ -1,4 +1,4 @@
-# Classroom mode tests (issue 5, label gui): the lesson in the window (state, keys, Escape,
+# Classroom mode tests (label gui): the lesson in the window (state, keys, Escape,
 # every step of the shipped lecture renders) and rotlab-gui's --lesson / --export-lesson
 # command line. Each group runs under its own `xvfb-run -a` when there is no display.
 find_package(Qt6 REQUIRED COMPONENTS Test)
@@ -7,7 +7,7 @@ add_executable(test_gui_lesson
   lesson_window_test.cpp
   lesson_command_line_test.cpp)
 target_include_directories(test_gui_lesson PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(test_gui_lesson PRIVATE rotlab::ui rotlab::lesson Qt6::Test GTest::gtest rotlab_warnings)
+target_link_libraries(test_gui_lesson PRIVATE rotlab::ui rotlab::ui_internals rotlab::lesson Qt6::Test GTest::gtest rotlab_warnings)
 target_compile_definitions(test_gui_lesson PRIVATE
   ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
   ROTLAB_LESSON_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -3,9 +3,9 @@
 // with 2 and a message naming the step and key (or --step), before any window.
 #include "gui_test_support.hpp"
 
-#include "rotation_model.hpp"
-#include "session/session_file.hpp"
-#include "session/session_keeper.hpp"
+#include <rotlab/ui/rotation_model.hpp>
+#include <rotlab/ui/session_file.hpp>
+#include <rotlab/ui/session_keeper.hpp>
 
 #include <rotlab/lesson/lesson.hpp>
 
@@ -100,7 +100,7 @@ TEST(LessonCommandLine, ReExportingAShorterLessonRemovesTheOldStepsOnly) {
 }
 
 // rotlab-gui --lesson FILE replaces the keyframes restored from the last session: keys that
-// were in no file are copied to session.json.unsaved-<time> first, as --keyframes does (issue 6).
+// were in no file are copied to session.json.unsaved-<time> first, as --keyframes does.
 TEST(LessonCommandLine, ALessonOnTheCommandLineKeepsRestoredUnsavedKeys) {
   QTemporaryDir tmp;
   ASSERT_TRUE(QDir().mkpath(tmp.filePath("config")));

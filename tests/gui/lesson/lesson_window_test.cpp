@@ -1,4 +1,4 @@
-// Classroom mode in the window (issue 5): every step puts its state into the model (checked
+// Classroom mode in the window: every step puts its state into the model (checked
 // against the parsed Step values, not against what the window shows), the presenter's keys
 // move through the steps wherever the focus is, Escape leaves with the state kept, and every
 // step of the shipped lecture renders.
@@ -12,9 +12,9 @@
 #include "lesson/lesson_controller.hpp"
 #include "lesson/lesson_keys.hpp"
 #include "lesson/lesson_view.hpp"
-#include "main_window.hpp"
-#include "pane_widget.hpp"
-#include "rotation_model.hpp"
+#include <rotlab/ui/main_window.hpp>
+#include <rotlab/ui/pane_widget.hpp>
+#include <rotlab/ui/rotation_model.hpp>
 
 #include <rotlab/lesson/lesson.hpp>
 
@@ -127,7 +127,8 @@ class LessonWindowTest : public ::testing::Test {
         break;
       }
     }
-    for (int i = n; i >= 1 && !method; --i) method = step(i).method;
+    for (int i = n; i >= 1 && !method; --i)
+      if (step(i).method) method = keyword(*step(i).method);
     EXPECT_EQ(model_.sequence().name(), sequence);
     ASSERT_EQ(model_.keyframes().size(), keys.size());
     for (std::size_t k = 0; k < keys.size(); ++k) EXPECT_TRUE(model_.keyframes()[k].isApprox(keys[k], 1e-9)) << k;
@@ -148,19 +149,19 @@ class LessonWindowTest : public ::testing::Test {
     // Panes: those the step names (all four when none).
     for (PaneWidget* pane : window_->panes()) {
       bool expected = s.panes.empty();
-      for (lesson::Pane p : s.panes) expected = expected || paneKindOf(p) == pane->kind();
-      EXPECT_EQ(pane->isVisible(), expected) << paneKeyword(pane->kind()).toStdString();
+      for (Pane p : s.panes) expected = expected || p == pane->kind();
+      EXPECT_EQ(pane->isVisible(), expected) << keyword(pane->kind());
     }
     // Editors: the latest step's list up to n, plus the exercise panel for an exercise.
-    std::vector<lesson::Editor> editors;
+    std::vector<Editor> editors;
     for (int i = n; i >= 1 && editors.empty(); --i) editors = step(i).editors;
-    auto listed = [&](lesson::Editor e) {
+    auto listed = [&](Editor e) {
       return std::find(editors.begin(), editors.end(), e) != editors.end() ||
-             (e == lesson::Editor::Exercise && s.exercise.has_value());
+             (e == Editor::Exercise && s.exercise.has_value());
     };
-    EXPECT_EQ(window_->eulerEditor()->isVisible(), listed(lesson::Editor::Euler));
-    EXPECT_EQ(window_->keyframePanel()->isVisible(), listed(lesson::Editor::Keyframes));
-    EXPECT_EQ(window_->exercisePanel()->isVisible(), listed(lesson::Editor::Exercise));
+    EXPECT_EQ(window_->eulerEditor()->isVisible(), listed(Editor::Euler));
+    EXPECT_EQ(window_->keyframePanel()->isVisible(), listed(Editor::Keyframes));
+    EXPECT_EQ(window_->exercisePanel()->isVisible(), listed(Editor::Exercise));
     if (s.exercise) {
       ASSERT_TRUE(window_->exercisePanel()->hasExercise());
       EXPECT_EQ(window_->exercisePanel()->currentExercise().id, s.exercise->id);
@@ -363,7 +364,7 @@ TEST_F(LessonWindowTest, EscapeLeavesTheLessonKeepingTheRotation) {
   EXPECT_TRUE(model_.rotation().isApprox(chosen, 1e-12));
   QCoreApplication::processEvents();
   // The explorer as it was: all four panes, the toolbar, no lesson text, the explorer's look.
-  for (PaneWidget* pane : window_->panes()) EXPECT_TRUE(pane->isVisible()) << paneKeyword(pane->kind()).toStdString();
+  for (PaneWidget* pane : window_->panes()) EXPECT_TRUE(pane->isVisible()) << keyword(pane->kind());
   EXPECT_FALSE(window_->lessonView()->isVisible());
   EXPECT_FALSE(window_->studiedMatrixPane()->isVisible());
   EXPECT_TRUE(window_->styleSheet().isEmpty());
@@ -375,8 +376,8 @@ TEST_F(LessonWindowTest, EscapeLeavesTheLessonKeepingTheRotation) {
   EXPECT_EQ(controller().stepNumber(), 3);
 }
 
-// Opening a lesson from the window replaces the keyframes: unsaved ones are asked about first
-// (issue 6). Cancel keeps them and starts nothing; Discard starts the lesson, whose own keys then
+// Opening a lesson from the window replaces the keyframes: unsaved ones are asked about first.
+// Cancel keeps them and starts nothing; Discard starts the lesson, whose own keys then
 // count as saved (closing does not ask about them).
 TEST_F(LessonWindowTest, OpeningALessonAsksAboutUnsavedKeyframes) {
   const std::vector<Rotation> mine = {Rotation::fromAxisAngle(Vec3(0.0, 0.0, 1.0), 0.4),
@@ -391,7 +392,7 @@ TEST_F(LessonWindowTest, OpeningALessonAsksAboutUnsavedKeyframes) {
     return answer;
   });
   const QString path = QString::fromStdString(smallLesson().string());
-  EXPECT_EQ(window_->openLesson(path, /*full_screen=*/false), std::nullopt);
+  EXPECT_FALSE(window_->openLesson(path, /*full_screen=*/false));  // Cancel: no lesson
   EXPECT_EQ(asked, 1);
   EXPECT_FALSE(window_->isLessonActive());
   ASSERT_EQ(model_.keyframes().size(), mine.size());
@@ -399,7 +400,7 @@ TEST_F(LessonWindowTest, OpeningALessonAsksAboutUnsavedKeyframes) {
   EXPECT_TRUE(model_.keyframesModified());
 
   answer = KeyframePanel::UnsavedChoice::Discard;
-  EXPECT_EQ(window_->openLesson(path, /*full_screen=*/false), std::nullopt);
+  EXPECT_TRUE(window_->openLesson(path, /*full_screen=*/false));
   EXPECT_EQ(asked, 2);
   ASSERT_TRUE(window_->isLessonActive());
   lesson_ = lesson::loadLesson(smallLesson());
@@ -410,7 +411,7 @@ TEST_F(LessonWindowTest, OpeningALessonAsksAboutUnsavedKeyframes) {
   }
   // Saved keys are not asked about.
   window_->leaveLesson();
-  EXPECT_EQ(window_->openLesson(path, false), std::nullopt);
+  EXPECT_TRUE(window_->openLesson(path, false));
   EXPECT_EQ(asked, 2);
   EXPECT_TRUE(window_->isLessonActive());
 }
@@ -419,7 +420,7 @@ TEST_F(LessonWindowTest, OpeningALessonAsksAboutUnsavedKeyframes) {
 // and Escape gives the explorer its normal window back.
 TEST_F(LessonWindowTest, ALessonGoesFullScreenAndEscapeLeavesIt) {
   ASSERT_FALSE(window_->windowState() & Qt::WindowFullScreen);
-  ASSERT_EQ(window_->openLesson(QString::fromStdString(smallLesson().string()), /*full_screen=*/true), std::nullopt);
+  ASSERT_TRUE(window_->openLesson(QString::fromStdString(smallLesson().string()), /*full_screen=*/true));
   ASSERT_TRUE(window_->isLessonActive());
   EXPECT_TRUE(waitUntil([this] { return bool(window_->windowState() & Qt::WindowFullScreen); }, 3000))
       << "window state " << int(window_->windowState());
@@ -490,7 +491,7 @@ TEST_F(LessonWindowTest, StartingOutOfRangeNamesTheStepAndChangesNothing) {
     window_->startLesson(lesson::loadLesson(smallLesson()), 6, false);
     FAIL() << "step 6 of 5 was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--step 6"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("step 6 is out of range"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("1 to 5"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(window_->isLessonActive());
@@ -582,7 +583,7 @@ TEST(LessonViewTest, HugeMatrixEntriesStayShort) {
   m.matrix = Mat3{{1e90, -2.5e90, 3.0}, {0.001, -7.77e95, 12345.678}, {-1e-7, 4.0, 1e90}};
   m.determinant = det3(m.matrix);  // about 6e275: finite
   m.orthogonality_error = 6.0e191;
-  m.is_rotation = false;
+  m.matrix_class = MatrixClass::NotOrthogonal;
   s.matrix = m;
   ASSERT_TRUE(std::isfinite(m.determinant));
   LessonView view(LessonView::Audience::Presenter);
@@ -636,7 +637,7 @@ TEST_F(LessonWindowTest, EveryStepOfTheShippedLectureRenders) {
       EXPECT_GT(changedFraction(shot, previous_window), 0.002);
     }
 
-    PaneWidget* aircraft = window_->pane(PaneKind::Aircraft);
+    PaneWidget* aircraft = window_->pane(Pane::Aircraft);
     QImage aircraft_image;
     if (aircraft->isVisible()) aircraft_image = aircraft->grabImage();
     if (!aircraft_image.isNull() && !previous_aircraft.isNull() && previous_rotation &&

@@ -3,7 +3,7 @@
 # ROTLAB_SCENE_PNG_DIR=<dir> to keep the rendered images for a look.
 find_package(VTK REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 IOImage)
 add_executable(test_gui_scenes scenes_test.cpp)
-target_link_libraries(test_gui_scenes PRIVATE rotlab::ui GTest::gtest GTest::gtest_main rotlab_warnings)
+target_link_libraries(test_gui_scenes PRIVATE rotlab::ui rotlab::ui_internals ${VTK_LIBRARIES} GTest::gtest GTest::gtest_main rotlab_warnings)
 vtk_module_autoinit(TARGETS test_gui_scenes MODULES ${VTK_LIBRARIES})
 # The launcher of tests/gui (xvfb-run when configured without a display); xvfb-run when this
 # directory is built on its own.

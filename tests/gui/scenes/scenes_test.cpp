@@ -3,7 +3,7 @@
 // state changes. Positions are checked against the camera's own projection of points the
 // rotation library computes, never against earlier renders.
 
-#include "scenes/scene.hpp"
+#include <rotlab/ui/scene.hpp>
 
 #include <rotlab/rotlab.hpp>
 
@@ -278,7 +278,9 @@ TEST(AircraftScene, LoadModelReadsTinyStlAndObj) {
     const std::string path = file.path.string();
     ASSERT_NO_THROW(scene.loadModel(path)) << path;
     EXPECT_EQ(scene.modelPath(), path);
-    const Image loaded = renderer.render(stateFor(Rotation()), std::string("aircraft_loaded_") + name);
+    ViewState state = stateFor(Rotation());
+    state.aircraft_model_path = path;  // what the window's model says after loadModel() succeeded
+    const Image loaded = renderer.render(state, std::string("aircraft_loaded_") + name);
     // The tetrahedron (unit size, centred) is there and is not the aircraft.
     EXPECT_GT(loaded.count(hullLike, kBox0, kBox0, kBox1, kBox1), 1500);
     int changed = 0;
@@ -304,7 +306,7 @@ ViewState gimbalState(const std::string& sequence, const EulerAnglesRad& angles_
 int highlightPixels(const Image& im) { return im.count(hueLike(kGimbalLockHighlightRgb, 7.0, 0.75)); }
 
 TEST(GimbalScene, LockHighlightAppearsAtNinetyDegreesOnly) {
-  auto scene = makeScene(PaneKind::Gimbal);
+  auto scene = makeScene(Pane::Gimbal);
   Renderer renderer(*scene);
   EXPECT_EQ(scene->title(), "Euler gimbals");
   struct Case {
@@ -330,7 +332,7 @@ TEST(GimbalScene, LockHighlightAppearsAtNinetyDegreesOnly) {
 }
 
 TEST(GimbalScene, EverySequenceHighlightsAtItsSingularityOnly) {
-  auto scene = makeScene(PaneKind::Gimbal);
+  auto scene = makeScene(Pane::Gimbal);
   Renderer renderer(*scene);
   for (const EulerSequence& seq : EulerSequence::all()) {
     const double singular_deg = radToDeg(seq.singularMiddleAnglesRad()[1]);  // 90 or 180
@@ -346,7 +348,7 @@ TEST(GimbalScene, EverySequenceHighlightsAtItsSingularityOnly) {
 
 TEST(GimbalScene, InnerRingCarriesTheAircraft) {
   // The aircraft in the innermost ring follows the rotation: its hull pixels move with yaw.
-  auto scene = makeScene(PaneKind::Gimbal);
+  auto scene = makeScene(Pane::Gimbal);
   Renderer renderer(*scene);
   const Image a = renderer.render(gimbalState("ZYX", {0.0, 20.0, 0.0}), "gimbal_aircraft_a");
   const Image b = renderer.render(gimbalState("ZYX", {90.0, 20.0, 0.0}), "gimbal_aircraft_b");
@@ -367,7 +369,7 @@ TEST(GimbalScene, InnerRingCarriesTheAircraft) {
 }
 
 TEST(AxisScene, DrawsTheAxisArrowWhereTheRotationsAxisIs) {
-  auto scene = makeScene(PaneKind::Axis);
+  auto scene = makeScene(Pane::Axis);
   Renderer renderer(*scene);
   const auto magenta = hueLike(kRotationAxisRgb, 12.0, 0.6);
   for (const Vec3& axis : {Vec3(1.0, 1.0, 1.0), Vec3(0.0, 0.0, 1.0), Vec3(1.0, -2.0, 0.5)}) {
@@ -406,7 +408,7 @@ ViewState sphereState(const std::vector<InterpolationMethod>& methods) {
 }
 
 TEST(SphereScene, ShowsOneColouredTracePerComparedMethod) {
-  auto scene = makeScene(PaneKind::Sphere);
+  auto scene = makeScene(Pane::Sphere);
   Renderer renderer(*scene);
   EXPECT_EQ(scene->insetRenderers().size(), 1u);
   const std::vector<InterpolationMethod> all(std::begin(kAllInterpolationMethods), std::end(kAllInterpolationMethods));
@@ -432,7 +434,7 @@ TEST(SphereScene, ShowsOneColouredTracePerComparedMethod) {
 }
 
 TEST(SphereScene, WithoutKeyframesTracesFromStartToCurrent) {
-  auto scene = makeScene(PaneKind::Sphere);
+  auto scene = makeScene(Pane::Sphere);
   Renderer renderer(*scene);
   ViewState s;
   s.compared_methods = {InterpolationMethod::Slerp};
@@ -473,7 +475,7 @@ std::map<vtkDataSet*, vtkMTimeType> bigMeshes(Scene& scene) {
 
 TEST(Scenes, UpdatesNeverRebuildTheBigMeshes) {
   // update() runs on every slider move: it may change matrices and small polylines only.
-  for (PaneKind k : {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere}) {
+  for (Pane k : {Pane::Aircraft, Pane::Gimbal, Pane::Axis, Pane::Sphere}) {
     auto scene = makeScene(k);
     Renderer renderer(*scene);
     ViewState s = sphereState({InterpolationMethod::Slerp, InterpolationMethod::Squad});
@@ -491,7 +493,7 @@ TEST(Scenes, UpdatesNeverRebuildTheBigMeshes) {
 }
 
 TEST(Scenes, EveryKindRendersAndHasATitle) {
-  for (PaneKind k : {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere}) {
+  for (Pane k : {Pane::Aircraft, Pane::Gimbal, Pane::Axis, Pane::Sphere}) {
     auto scene = makeScene(k);
     ASSERT_NE(scene->renderer(), nullptr);
     EXPECT_FALSE(scene->title().empty());
@@ -515,12 +517,12 @@ TEST(ScenesGallery, TypicalStates) {
   s.euler_angles_rad = preset.euler(s.sequence).angles_rad;
   s.compared_methods = {InterpolationMethod::Slerp, InterpolationMethod::Nlerp, InterpolationMethod::EulerLerp,
                         InterpolationMethod::MatrixLerp, InterpolationMethod::Squad};
-  for (PaneKind k : {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere}) {
+  for (Pane k : {Pane::Aircraft, Pane::Gimbal, Pane::Axis, Pane::Sphere}) {
     auto scene = makeScene(k);
     Renderer renderer(*scene);
     renderer.render(s, "gallery_" + scene->title() + "_80_about_111");
   }
-  for (PaneKind k : {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere}) {
+  for (Pane k : {Pane::Aircraft, Pane::Gimbal, Pane::Axis, Pane::Sphere}) {
     auto scene = makeScene(k);
     Renderer small(*scene, 320, 240);  // a pane in a crowded window
     small.render(s, "gallery_small_" + scene->title());
@@ -534,7 +536,7 @@ TEST(ScenesGallery, TypicalStates) {
   anim.animation_u = 1.4;
   anim.rotation = Rotation::fromQuaternion(slerp(anim.keyframes[1].quaternion(), anim.keyframes[2].quaternion(), 0.4));
   anim.start_rotation = anim.keyframes[0];
-  auto sphere = makeScene(PaneKind::Sphere);
+  auto sphere = makeScene(Pane::Sphere);
   Renderer r(*sphere);
   r.render(anim, "gallery_sphere_4_keys");
   ViewState turn = anim;  // 360 deg about a tilted axis in three keys: q runs into w < 0
@@ -548,7 +550,7 @@ TEST(ScenesGallery, TypicalStates) {
 
   // For the report, not a check: the cost of update() plus a 400 x 400 offscreen render
   // while the playhead moves (what a slider drag or the animation does).
-  for (PaneKind k : {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere}) {
+  for (Pane k : {Pane::Aircraft, Pane::Gimbal, Pane::Axis, Pane::Sphere}) {
     auto scene = makeScene(k);
     vtkNew<vtkRenderWindow> window;
     window->SetOffScreenRendering(1);

@@ -1,9 +1,9 @@
-# No lost work (issue 6, label gui): the session file, autosave, the unsaved-keyframes prompt,
+# No lost work (label gui): the session file, autosave, the unsaved-keyframes prompt,
 # a kill -9 loop against the real rotlab-gui, and failing writes (file size limit, a full or
 # read-only tmpfs). Run under xvfb-run when there is no display, as tests/gui does.
 find_package(nlohmann_json REQUIRED)
 add_executable(test_gui_session session_test.cpp kill_test.cpp write_failure_gui_test.cpp lock_test.cpp session_test_main.cpp)
-target_link_libraries(test_gui_session PRIVATE rotlab::ui GTest::gtest nlohmann_json::nlohmann_json rotlab_warnings)
+target_link_libraries(test_gui_session PRIVATE rotlab::ui rotlab::ui_internals GTest::gtest nlohmann_json::nlohmann_json rotlab_warnings)
 target_compile_definitions(test_gui_session PRIVATE
   ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
   ROTLAB_GUI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/gui/data"

@@ -6,9 +6,9 @@
 #include "session_test_support.hpp"
 
 #include "keyframe_file.hpp"
-#include "rotation_model.hpp"
-#include "session/session_file.hpp"
-#include "session/session_keeper.hpp"
+#include <rotlab/ui/rotation_model.hpp>
+#include <rotlab/ui/session_file.hpp>
+#include <rotlab/ui/session_keeper.hpp>
 
 #include <QFileInfo>
 #include <QProcess>

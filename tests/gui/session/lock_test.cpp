@@ -1,14 +1,14 @@
-// One session, one window (issue 6): a second SessionKeeper on the same session.json, in this
+// One session, one window: a second SessionKeeper on the same session.json, in this
 // process or another rotlab-gui with the same XDG_DATA_HOME, neither restores, cleans up the
 // first one's temporaries, nor writes; the lock of a kill -9'd process is taken over; and the
 // keeper gives back the signal handlers it replaced.
 #include "session_test_support.hpp"
 
-#include "main_window.hpp"
-#include "rotation_model.hpp"
+#include <rotlab/ui/main_window.hpp>
+#include <rotlab/ui/rotation_model.hpp>
 #include "session/atomic_file.hpp"
-#include "session/session_file.hpp"
-#include "session/session_keeper.hpp"
+#include <rotlab/ui/session_file.hpp>
+#include <rotlab/ui/session_keeper.hpp>
 
 #include <QFileInfo>
 #include <QProcess>

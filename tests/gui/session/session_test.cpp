@@ -6,10 +6,10 @@
 
 #include "keyframe_file.hpp"
 #include "keyframe_panel.hpp"
-#include "main_window.hpp"
-#include "rotation_model.hpp"
-#include "session/session_file.hpp"
-#include "session/session_keeper.hpp"
+#include <rotlab/ui/main_window.hpp>
+#include <rotlab/ui/rotation_model.hpp>
+#include <rotlab/ui/session_file.hpp>
+#include <rotlab/ui/session_keeper.hpp>
 
 #include <QAbstractButton>
 #include <QApplication>
@@ -281,8 +281,7 @@ TEST_F(Session, DuringALessonTheExplorersLayoutIsWhatIsSaved) {
   ASSERT_TRUE(waitUntil([&] { return app.window->isVisible(); }));
   const QByteArray explorer = app.window->saveState();
   ASSERT_TRUE(app.keeper.saveNow());
-  const auto error = app.window->openLesson(QStringLiteral(ROTLAB_LESSONS_DIR "/lecture.md"), /*full_screen=*/false);
-  ASSERT_FALSE(error) << error->toStdString();
+  ASSERT_TRUE(app.window->openLesson(QStringLiteral(ROTLAB_LESSONS_DIR "/lecture.md"), /*full_screen=*/false));
   ASSERT_TRUE(app.window->isLessonActive());
   ASSERT_NE(app.window->saveState(), explorer) << "the lesson has its own layout";
   app.model.setRotation(Rotation::fromAxisAngle(Vec3(0, 1, 0), 0.25));

@@ -7,10 +7,10 @@
 
 #include "exporter.hpp"
 #include "keyframe_panel.hpp"
-#include "main_window.hpp"
-#include "rotation_model.hpp"
-#include "session/session_file.hpp"
-#include "session/session_keeper.hpp"
+#include <rotlab/ui/main_window.hpp>
+#include <rotlab/ui/rotation_model.hpp>
+#include <rotlab/ui/session_file.hpp>
+#include <rotlab/ui/session_keeper.hpp>
 
 #include <QFileInfo>
 #include <QProcess>
@@ -177,7 +177,7 @@ TEST(GuiWriteFailure, KeyframeSaveAndExportsKeepTheOldFiles) {
   const QStringList entries_before = entriesOf(dir.path());
   Exporter exporter(&app.model, app.window->panes(), app.window.get());
   ExportRequest request;
-  request.pane = PaneKind::Axis;
+  request.pane = Pane::Axis;
   request.render = {320, 240, 1, false};
   {
     const FileSizeLimit limit(4096);

@@ -9,39 +9,31 @@
 
 namespace rotlab::ui {
 
-PaneKind paneKindOf(lesson::Pane pane) {
-  switch (pane) {
-    case lesson::Pane::Aircraft: return PaneKind::Aircraft;
-    case lesson::Pane::Gimbal: return PaneKind::Gimbal;
-    case lesson::Pane::Axis: return PaneKind::Axis;
-    case lesson::Pane::Sphere: return PaneKind::Sphere;
-  }
-  return PaneKind::Aircraft;
-}
-
 LessonController::LessonController(RotationModel& model, QObject* parent) : QObject(parent), model_(model) {}
 
-void LessonController::setLesson(lesson::Lesson lesson, int step_number) {
+void LessonController::checkStepNumber(const lesson::Lesson& lesson, int step_number) {
   const int count = static_cast<int>(lesson.steps.size());
   if (count == 0) throw InputError("the lesson has no steps");
   if (step_number < 1 || step_number > count)
-    throw InputError("--step " + std::to_string(step_number) + " is out of range: the lesson has steps 1 to " +
+    throw InputError("step " + std::to_string(step_number) + " is out of range: the lesson has steps 1 to " +
                      std::to_string(count));
+}
+
+void LessonController::setLesson(lesson::Lesson lesson, int step_number) {
+  checkStepNumber(lesson, step_number);
   lesson_ = std::move(lesson);
   index_ = -1;
   goTo(step_number);
 }
 
-std::vector<PaneKind> LessonController::visiblePanes() const {
+std::vector<Pane> LessonController::visiblePanes() const {
   if (!lesson_ || step().panes.empty())
-    return {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere};
-  std::vector<PaneKind> kinds;
-  for (lesson::Pane p : step().panes) kinds.push_back(paneKindOf(p));
-  return kinds;
+    return {std::begin(kAllPanes), std::end(kAllPanes)};
+  return step().panes;
 }
 
-std::vector<lesson::Editor> LessonController::visibleEditors() const {
-  std::vector<lesson::Editor> editors;
+std::vector<Editor> LessonController::visibleEditors() const {
+  std::vector<Editor> editors;
   if (!lesson_) return editors;
   for (int i = index_; i >= 0; --i) {
     const auto& e = lesson_->steps[static_cast<std::size_t>(i)].editors;
@@ -50,8 +42,8 @@ std::vector<lesson::Editor> LessonController::visibleEditors() const {
       break;
     }
   }
-  if (step().exercise && std::find(editors.begin(), editors.end(), lesson::Editor::Exercise) == editors.end())
-    editors.push_back(lesson::Editor::Exercise);
+  if (step().exercise && std::find(editors.begin(), editors.end(), Editor::Exercise) == editors.end())
+    editors.push_back(Editor::Exercise);
   return editors;
 }
 
@@ -64,9 +56,10 @@ void LessonController::applyStepKeys(RotationModel& model, const lesson::Step& s
     model.markKeyframesSaved("");  // the lesson's own set: nothing to save, closing does not ask
   }
   if (step.method) {
-    model.setMethodKeyword(*step.method);
+    model.setMethodChoice(*step.method);
   }
   if (step.playhead_u) model.setPlayheadU(*step.playhead_u);
+  model.setStudiedMatrix(step.matrix ? step.matrix->matrix : Mat3(1.0));
   if (step.rotation) model.setRotation(*step.rotation);
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// LessonController (issue 5, classroom mode): walks through a lesson's steps and puts each
+// LessonController (classroom mode): walks through a lesson's steps and puts each
 // step's state into the one RotationModel. No widgets: the main window observes
 // stepChanged() and shows the panes and editors the step asks for (visiblePanes(),
 // visibleEditors()); the lesson view shows its text.
@@ -13,8 +13,8 @@
 // exercise belong to their own step only; `panes:` too (empty: all four), while `editors:`
 // holds until a later step names others.
 
-#include "rotation_model.hpp"
-#include "scenes/scene.hpp"
+#include <rotlab/ui/rotation_model.hpp>
+#include <rotlab/ui/scene.hpp>
 
 #include <rotlab/lesson/lesson.hpp>
 
@@ -36,6 +36,8 @@ class LessonController : public QObject {
   /// Takes a lesson (at least one step, as the parser guarantees) and goes to `step_number`
   /// (1-based). Throws InputError naming the number and the range if it is out of range.
   void setLesson(lesson::Lesson lesson, int step_number = 1);
+  /// Throws InputError unless the lesson has steps and `step_number` is one of them.
+  static void checkStepNumber(const lesson::Lesson& lesson, int step_number);
   bool hasLesson() const { return lesson_.has_value(); }
   const lesson::Lesson& lesson() const { return *lesson_; }
   int stepCount() const { return lesson_ ? static_cast<int>(lesson_->steps.size()) : 0; }
@@ -47,10 +49,10 @@ class LessonController : public QObject {
   void setExercisePanel(ExercisePanel* panel) { exercise_panel_ = panel; }
 
   /// Panes to show for the current step (all four when the step names none).
-  std::vector<PaneKind> visiblePanes() const;
+  std::vector<Pane> visiblePanes() const;
   /// Editors to show: those of the latest step up to the current one that names editors
   /// (none before), plus the exercise panel when the step poses an exercise.
-  std::vector<lesson::Editor> visibleEditors() const;
+  std::vector<Editor> visibleEditors() const;
 
   /// Applies the state of steps 1..N to the model (see the file comment).
   static void applyStepState(RotationModel& model, const lesson::Lesson& lesson, int step_number);
@@ -77,8 +79,5 @@ class LessonController : public QObject {
   int index_ = -1;
   ExercisePanel* exercise_panel_ = nullptr;
 };
-
-/// Pane and editor words of the lesson format mapped to the explorer's.
-PaneKind paneKindOf(lesson::Pane pane);
 
 }  // namespace rotlab::ui

@@ -4,7 +4,8 @@
 #include "lesson/lesson_theme.hpp"
 #include "lesson/lesson_view.hpp"
 #include "lesson/studied_matrix_scene.hpp"
-#include "rotation_model.hpp"
+#include "pane_grid.hpp"
+#include <rotlab/ui/rotation_model.hpp>
 #include "scene_render.hpp"
 
 #include <QApplication>
@@ -22,30 +23,15 @@
 namespace rotlab::ui {
 
 std::vector<QRect> lessonPaneCells(int count, const QRect& area) {
+  const PaneGrid grid = paneGrid(count);
   const int x = area.x(), y = area.y(), w = area.width(), h = area.height();
-  auto grid = [&](int cols, int rows, int n) {
-    std::vector<QRect> cells;
-    for (int i = 0; i < n; ++i) {
-      const int c = i % cols, r = i / cols;
-      const int x0 = x + w * c / cols, x1 = x + w * (c + 1) / cols;
-      const int y0 = y + h * r / rows, y1 = y + h * (r + 1) / rows;
-      cells.emplace_back(x0, y0, x1 - x0, y1 - y0);
-    }
-    return cells;
-  };
-  switch (count) {
-    case 0: return {};
-    case 1: return {area};
-    case 2: return grid(1, 2, 2);
-    case 3: {
-      std::vector<QRect> cells{QRect(x, y, w, h / 2)};
-      cells.emplace_back(x, y + h / 2, w / 2, h - h / 2);
-      cells.emplace_back(x + w / 2, y + h / 2, w - w / 2, h - h / 2);
-      return cells;
-    }
-    case 4: return grid(2, 2, 4);
-    default: return grid(3, 2, std::min(count, 6));
+  std::vector<QRect> cells;
+  for (const PaneGridCell& cell : grid.cells) {
+    const int x0 = x + w * cell.column / grid.columns, x1 = x + w * (cell.column + cell.column_span) / grid.columns;
+    const int y0 = y + h * cell.row / grid.rows, y1 = y + h * (cell.row + 1) / grid.rows;
+    cells.emplace_back(x0, y0, x1 - x0, y1 - y0);
   }
+  return cells;
 }
 
 QString lessonStepFileName(int step_number, int step_count) {
@@ -76,20 +62,14 @@ QImage renderLessonStep(const RotationModel& model, const lesson::Lesson& lesson
   }
 
   // The panes the step shows, each rendered at its cell's size, plus the matrix under study.
-  std::vector<PaneKind> kinds;
-  if (step.panes.empty()) {
-    kinds = {PaneKind::Aircraft, PaneKind::Gimbal, PaneKind::Axis, PaneKind::Sphere};
-  } else {
-    for (lesson::Pane p : step.panes) kinds.push_back(paneKindOf(p));
-  }
+  std::vector<Pane> kinds = step.panes;
+  if (kinds.empty()) kinds.assign(std::begin(kAllPanes), std::end(kAllPanes));
   const ViewState state = model.viewState();
   std::vector<std::unique_ptr<Scene>> scenes;
   if (step.matrix) {
-    auto matrix_scene = std::make_unique<StudiedMatrixScene>();
-    matrix_scene->setMatrix(step.matrix->matrix);
-    scenes.push_back(std::move(matrix_scene));
+    scenes.push_back(std::make_unique<StudiedMatrixScene>());
   }
-  for (PaneKind kind : kinds) scenes.push_back(makeScene(kind));
+  for (Pane kind : kinds) scenes.push_back(makeScene(kind));
   const QRect area(text_w, 0, size.width() - text_w, size.height());
   const std::vector<QRect> cells = lessonPaneCells(static_cast<int>(scenes.size()), area);
   constexpr int kGapPx = 4;  // a thin dark line between panes
@@ -106,12 +86,12 @@ QImage renderLessonStep(const RotationModel& model, const lesson::Lesson& lesson
 QStringList exportLesson(const lesson::Lesson& lesson, const QString& dir, const QSize& size,
                          const std::function<void(const QString&)>& written) {
   validateRenderOptions({size.width(), size.height(), 1, false});
-  if (!QDir().mkpath(dir)) throw std::invalid_argument("cannot create the folder '" + dir.toStdString() + "'");
+  if (!QDir().mkpath(dir)) throw IoError("cannot create the folder '" + dir.toStdString() + "'");
   {
     // Can we write there at all? (A read-only folder should fail before any rendering.)
     QTemporaryFile probe(QDir(dir).filePath(QStringLiteral(".rotlab-write-test-XXXXXX")));
     if (!probe.open())
-      throw std::invalid_argument("cannot write to the folder '" + dir.toStdString() + "': " +
+      throw IoError("cannot write to the folder '" + dir.toStdString() + "': " +
                                   probe.errorString().toStdString());
   }
   RotationModel model;

@@ -1,5 +1,5 @@
 #pragma once
-// Lesson export (issue 5): every step of a lesson as one PNG, as the lesson view shows it -
+// Lesson export: every step of a lesson as one PNG, as the lesson view shows it -
 // the step's text on the left (without speaker notes or key hints), the step's panes on the
 // right, rendered off-screen from the step's state - for the course web page
 // (`rotlab-gui --export-lesson FILE --out DIR`, `rotlab lesson export`). Needs a QApplication
@@ -24,8 +24,7 @@ class RotationModel;
 /// Share of the width the text column takes.
 inline constexpr double kLessonTextWidthFraction = 0.40;
 
-/// Cells for `count` panes in `area`: 1 fills it; 2 are stacked; 3: one on top, two below;
-/// 4: 2 x 2; 5-6: 3 x 2.
+/// Cells for `count` panes in `area`, as paneGrid() arranges them.
 std::vector<QRect> lessonPaneCells(int count, const QRect& area);
 
 /// The picture of step `step_number` (1-based) at `size`, for a model already in that step's
@@ -36,8 +35,8 @@ QImage renderLessonStep(const RotationModel& model, const lesson::Lesson& lesson
 QString lessonStepFileName(int step_number, int step_count);
 
 /// Writes DIR/step-NN.png for every step (each written to a temporary file and renamed);
-/// creates DIR. `written` is called after each file. Throws std::invalid_argument when DIR
-/// cannot be created or written to (naming it), std::runtime_error when rendering fails.
+/// creates DIR. `written` is called after each file. Throws IoError when DIR
+/// cannot be created or written to (naming it) or when writing a picture fails.
 QStringList exportLesson(const lesson::Lesson& lesson, const QString& dir, const QSize& size,
                          const std::function<void(const QString&)>& written = {});
 

@@ -1,5 +1,5 @@
 #pragma once
-// LessonKeyFilter (issue 5, "Presenting"): the keys a presenter remote sends move through the
+// LessonKeyFilter ("Presenting"): the keys a presenter remote sends move through the
 // lesson wherever the keyboard focus is. Installed on the application while a lesson runs, it
 // sees every key before any widget or shortcut: PageDown, Right, Down, Space -> next step;
 // PageUp, Left, Up, Backspace, Shift+Space -> previous; Home, End -> first, last; Escape ->

@@ -1,5 +1,5 @@
 #pragma once
-// The lecture-hall theme (issue 5, "Presenting"): large type and high contrast, readable from
+// The lecture-hall theme ("Presenting"): large type and high contrast, readable from
 // the back of a 200-seat hall. Light text on a near-black background (contrast about 17:1),
 // one accent colour for titles, a second for the `try:` box. Sizes are pixels at a 1080 px
 // tall screen and scale with `scale` (screen height / 1080).

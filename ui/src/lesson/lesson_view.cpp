@@ -3,6 +3,7 @@
 #include "lesson/lesson_theme.hpp"
 
 #include <rotlab/exercise/exercise.hpp>
+#include <rotlab/support/html.hpp>
 
 #include <QEvent>
 #include <QLabel>
@@ -158,35 +159,37 @@ LessonView::LessonView(Audience audience, QWidget* parent) : QWidget(parent), au
 LessonView::~LessonView() = default;
 
 QString LessonView::matrixHtml(const lesson::StudiedMatrix& m) {
-  QString rows;
-  for (int r = 0; r < 3; ++r) {
-    rows += QStringLiteral("<tr>");
-    for (int c = 0; c < 3; ++c)
-      rows += QStringLiteral("<td align='right' style='padding:0px 10px; white-space:nowrap'>%1</td>").arg(number(at(m.matrix, r, c)));
-    rows += QStringLiteral("</tr>");
-  }
+  std::vector<std::vector<std::string>> rows(3);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) rows[static_cast<std::size_t>(r)].push_back(number(at(m.matrix, r, c)).toStdString());
   QString verdict;
-  if (m.is_rotation) {
-    verdict = QStringLiteral("<span style='color:%1'>%2</span>")
-                  .arg(theme::css(theme::kGood), tr("a rotation: orthogonal, det +1 (in SO(3))"));
-  } else if (m.orthogonality_error < 1e-6 && m.determinant < 0.0) {
-    verdict = QStringLiteral("<span style='color:%1'>%2</span>")
-                  .arg(theme::css(theme::kBad), tr("orthogonal but det \u22121: a reflection, in O(3) but not SO(3)"));
-  } else {
-    verdict = QStringLiteral("<span style='color:%1'>%2</span>")
-                  .arg(theme::css(theme::kBad), tr("not orthogonal: not a rotation"));
+  switch (m.matrix_class) {
+    case MatrixClass::Rotation:
+      verdict = QStringLiteral("<span style='color:%1'>%2</span>")
+                    .arg(theme::css(theme::kGood), tr("a rotation: orthogonal, det +1 (in SO(3))"));
+      break;
+    case MatrixClass::Reflection:
+      verdict = QStringLiteral("<span style='color:%1'>%2</span>")
+                    .arg(theme::css(theme::kBad), tr("orthogonal but det \u22121: a reflection, in O(3) but not SO(3)"));
+      break;
+    case MatrixClass::NotOrthogonal:
+      verdict = QStringLiteral("<span style='color:%1'>%2</span>")
+                    .arg(theme::css(theme::kBad), tr("not orthogonal: not a rotation"));
+      break;
   }
   // The matrix between tall brackets (a bordered table cell each side reads as [ ]), the
   // figures of eq. (1)-(2) under it, each on one line.
-  return QStringLiteral(
-             "<table cellspacing='0' cellpadding='0'><tr>"
-             "<td style='vertical-align:middle; padding-right:14px'><b>M</b> =</td>"
-             "<td style='border-left:3px solid; border-right:3px solid; padding:2px 4px'>"
-             "<table cellspacing='0' cellpadding='2' style='font-family:monospace'>%1</table></td>"
-             "</tr></table>"
-             "<div style='white-space:nowrap'>det M = <b>%2</b><br>max |(M<sup>T</sup>M \u2212 I)<sub>ij</sub>| = <b>%3</b></div>"
-             "<div>%4</div>")
-      .arg(rows, number(m.determinant), number(m.orthogonality_error), verdict);
+  support::MatrixTableStyle style;
+  style.table_css = "font-family:monospace";
+  style.cell_css = "padding:0px 10px; white-space:nowrap";
+  style.cell_padding_px = 2;
+  style.align_right = true;
+  style.brackets = support::MatrixBrackets::Rules;
+  style.label_html = "<b>M</b> =";
+  return QString::fromStdString(support::matrixTableHtml(rows, style)) +
+         QStringLiteral("<div style='white-space:nowrap'>det M = <b>%1</b><br>max |(M<sup>T</sup>M \u2212 I)<sub>ij</sub>| = "
+                        "<b>%2</b></div><div>%3</div>")
+             .arg(number(m.determinant), number(m.orthogonality_error), verdict);
 }
 
 void LessonView::showStep(const lesson::Lesson& lesson, int step_number) {
@@ -210,13 +213,12 @@ void LessonView::showStep(const lesson::Lesson& lesson, int step_number) {
     QString html = QStringLiteral("<b style='color:%1'>%2</b> %3").arg(theme::css(theme::kTitle), tr("Question:"),
                                                                       esc(st.text));
     if (!st.matrix.empty()) {
-      html += QStringLiteral("<table cellspacing='0' cellpadding='2' style='font-family:monospace; margin-left:20px'>");
-      for (const auto& row : st.matrix) {
-        html += QStringLiteral("<tr>");
-        for (const auto& entry : row) html += QStringLiteral("<td align='right' style='padding:0px 8px'>%1</td>").arg(esc(entry));
-        html += QStringLiteral("</tr>");
-      }
-      html += QStringLiteral("</table>");
+      support::MatrixTableStyle style;
+      style.table_css = "font-family:monospace; margin-left:20px";
+      style.cell_css = "padding:0px 8px";
+      style.cell_padding_px = 2;
+      style.align_right = true;
+      html += QString::fromStdString(support::matrixTableHtml(st.matrix, style));
     }
     html += QStringLiteral("<br><span style='color:%1'>%2: %3</span>")
                 .arg(theme::css(theme::kDim), tr("Answer"), esc(st.answer_format));

@@ -1,5 +1,5 @@
 #pragma once
-// LessonView (issue 5): the text side of a lesson step, in the lecture-hall theme - the step
+// LessonView: the text side of a lesson step, in the lecture-hall theme - the step
 // counter ("Step 4 / 15") and progress dots, the title, the step's typeset text, the matrix
 // under study with its determinant and orthogonality error (eq. 1-2), the exercise question,
 // the boxed `try:` line and, for the presenter only, the speaker notes and a key reminder.

@@ -156,7 +156,9 @@ StudiedMatrixScene::StudiedMatrixScene() : impl_(std::make_unique<Impl>()) { imp
 StudiedMatrixScene::~StudiedMatrixScene() = default;
 vtkRenderer* StudiedMatrixScene::renderer() const { return impl_->renderer; }
 void StudiedMatrixScene::resetCamera() { impl_->resetCamera(); }
-void StudiedMatrixScene::update(const ViewState& state) { impl_->refresh(state.rotation); }
-void StudiedMatrixScene::setMatrix(const Mat3& m) { impl_->m = m; }
+void StudiedMatrixScene::update(const ViewState& state) {
+  impl_->m = state.studied_matrix;
+  impl_->refresh(state.rotation);
+}
 
 }  // namespace rotlab::ui

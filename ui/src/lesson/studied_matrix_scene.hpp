@@ -1,12 +1,12 @@
 #pragma once
-// StudiedMatrixScene (issue 5, the O(n)/SO(n) step): the aircraft turned by the current
-// rotation R beside the same aircraft mapped by the matrix under study M (lesson key
-// `matrix:`). With det M = -1 the right one is the mirror image - left and right wing (red
+// StudiedMatrixScene (the O(n)/SO(n) step): the aircraft turned by the current rotation R
+// beside the same aircraft mapped by the matrix under study M (lesson key `matrix:`,
+// ViewState::studied_matrix). With det M = -1 the right one is the mirror image - left and right wing (red
 // and green lights) swapped, its axes a left-handed frame - which no rotation can produce;
 // a non-orthogonal M (the lerped matrix of eq. 39) shows a squashed, sheared aircraft.
 // VTK only in the .cpp.
 
-#include "scenes/scene.hpp"
+#include <rotlab/ui/scene.hpp>
 
 #include <rotlab/rotlab.hpp>
 
@@ -22,9 +22,6 @@ class StudiedMatrixScene final : public Scene {
   void update(const ViewState& state) override;
   std::string title() const override { return "Matrix under study"; }
   void resetCamera() override;
-
-  /// Any finite matrix (not only rotations); row/column as rotlab::at().
-  void setMatrix(const Mat3& m);
 
  private:
   struct Impl;

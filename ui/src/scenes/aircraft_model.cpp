@@ -217,10 +217,10 @@ std::vector<AircraftPart> buildAircraftParts() {
 vtkSmartPointer<vtkPolyData> readModelFile(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw std::runtime_error("model file '" + path + "' does not exist");
-  if (!fs::is_regular_file(path, ec)) throw std::runtime_error("model file '" + path + "' is not a regular file");
-  if (fs::file_size(path, ec) == 0 || ec) throw std::runtime_error("model file '" + path + "' is empty");
-  if (!std::ifstream(path).good()) throw std::runtime_error("model file '" + path + "' cannot be read");
+  if (!fs::exists(path, ec)) throw IoError("model file '" + path + "' does not exist");
+  if (!fs::is_regular_file(path, ec)) throw IoError("model file '" + path + "' is not a regular file");
+  if (fs::file_size(path, ec) == 0 || ec) throw InputError("model file '" + path + "' is empty");
+  if (!std::ifstream(path).good()) throw IoError("model file '" + path + "' cannot be read");
 
   const std::string ext = lowerExtension(path);
   vtkSmartPointer<vtkAbstractPolyDataReader> reader;
@@ -228,7 +228,7 @@ vtkSmartPointer<vtkPolyData> readModelFile(const std::string& path) {
   else if (ext == ".stl") reader = vtkSmartPointer<vtkSTLReader>::New();
   else if (ext == ".ply") reader = vtkSmartPointer<vtkPLYReader>::New();
   else
-    throw std::runtime_error("model file '" + path + "' has an unsupported type '" + ext +
+    throw InputError("model file '" + path + "' has an unsupported type '" + ext +
                              "' (expected .obj, .stl or .ply)");
   reader->SetFileName(path.c_str());
   // The reader's own complaint goes into our message instead of VTK's log on stderr.
@@ -252,16 +252,16 @@ vtkSmartPointer<vtkPolyData> readModelFile(const std::string& path) {
       detail = reader_message.substr(colon + 3);
       detail = detail.substr(0, detail.find('\n'));
     }
-    throw std::runtime_error("model file '" + path + "' contains no surface (no points or faces could be read" +
+    throw InputError("model file '" + path + "' contains no surface (no points or faces could be read" +
                              (detail.empty() ? std::string(")") : "; the reader said: " + detail + ")"));
   }
 
   double b[6];
   raw->GetBounds(b);
   for (double v : b)
-    if (!std::isfinite(v)) throw std::runtime_error("model file '" + path + "' has non-finite coordinates");
+    if (!std::isfinite(v)) throw InputError("model file '" + path + "' has non-finite coordinates");
   const double extent = std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4]});
-  if (!(extent > 0.0)) throw std::runtime_error("model file '" + path + "' is degenerate (all points coincide)");
+  if (!(extent > 0.0)) throw InputError("model file '" + path + "' is degenerate (all points coincide)");
 
   // Centre on the bounding box and scale the largest extent to 1, like the built-in aircraft.
   auto t = vtkSmartPointer<vtkTransform>::New();

@@ -5,7 +5,7 @@
 // Body frame as in figure 3: nose +x, left (port) wing +y, fin up +z; length 1 (x in
 // [-0.5, 0.5]).
 
-#include "scenes/scene.hpp"
+#include <rotlab/ui/scene.hpp>
 
 #include <rotlab/rotlab.hpp>
 
@@ -31,8 +31,8 @@ struct AircraftPart {
 std::vector<AircraftPart> buildAircraftParts();
 
 /// Reads an OBJ, STL or PLY file (by extension), centres it on its bounding box and scales
-/// it so its largest extent is 1, with normals. Throws std::runtime_error naming the file for
-/// a missing, unreadable, empty or unsupported file.
+/// it so its largest extent is 1, with normals. Throws IoError naming the file for a missing
+/// or unreadable file, InputError for an empty, unsupported or degenerate one.
 vtkSmartPointer<vtkPolyData> readModelFile(const std::string& path);
 
 /// One aircraft in a scene: a vtkAssembly of part actors sharing one user matrix.

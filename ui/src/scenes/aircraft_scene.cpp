@@ -2,7 +2,7 @@
 // axes, a ground grid and the ghost of the start orientation.
 
 #include "scenes/aircraft_model.hpp"
-#include "scenes/scene.hpp"
+#include <rotlab/ui/scene.hpp>
 #include "scenes/vtk_util.hpp"
 
 #include <vtkActor.h>
@@ -117,7 +117,23 @@ struct AircraftScene::Impl {
 AircraftScene::AircraftScene() : impl_(std::make_unique<Impl>()) { impl_->update(ViewState{}); }
 AircraftScene::~AircraftScene() = default;
 vtkRenderer* AircraftScene::renderer() const { return impl_->renderer; }
-void AircraftScene::update(const ViewState& state) { impl_->update(state); }
+void AircraftScene::update(const ViewState& state) {
+  // The model file as the state says: a path the window checked with loadModel() is loaded
+  // already; another one (an export's fresh scene) is loaded here, or the built-in aircraft
+  // stays when it cannot be read.
+  if (state.aircraft_model_path != impl_->model_path) {
+    if (state.aircraft_model_path.empty()) {
+      useBuiltInModel();
+    } else {
+      try {
+        loadModel(state.aircraft_model_path);
+      } catch (const Error&) {
+        useBuiltInModel();
+      }
+    }
+  }
+  impl_->update(state);
+}
 void AircraftScene::resetCamera() { impl_->resetCamera(); }
 
 void AircraftScene::loadModel(const std::string& path) {

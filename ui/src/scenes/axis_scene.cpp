@@ -3,7 +3,7 @@
 // (r, s, t) of eq. (13)-(15) from completeToBasis, the plane spanned by s and t, the circle a
 // point (the tip of s) travels about r, its start and end, and alpha as an arc.
 
-#include "scenes/scene.hpp"
+#include <rotlab/ui/scene.hpp>
 #include "scenes/scene_factories.hpp"
 #include "scenes/vtk_util.hpp"
 

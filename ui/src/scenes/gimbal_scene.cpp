@@ -6,7 +6,7 @@
 // inner axis C coincide (gimbal lock): those two rings are highlighted.
 
 #include "scenes/aircraft_model.hpp"
-#include "scenes/scene.hpp"
+#include <rotlab/ui/scene.hpp>
 #include "scenes/scene_factories.hpp"
 #include "scenes/vtk_util.hpp"
 

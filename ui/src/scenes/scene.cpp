@@ -1,4 +1,4 @@
-#include "scenes/scene.hpp"
+#include <rotlab/ui/scene.hpp>
 
 #include "scenes/scene_factories.hpp"
 
@@ -9,12 +9,12 @@ namespace rotlab::ui {
 
 Scene::~Scene() = default;
 
-std::unique_ptr<Scene> makeScene(PaneKind kind) {
+std::unique_ptr<Scene> makeScene(Pane kind) {
   switch (kind) {
-    case PaneKind::Aircraft: return std::make_unique<AircraftScene>();
-    case PaneKind::Gimbal: return detail::makeGimbalScene();
-    case PaneKind::Axis: return detail::makeAxisScene();
-    case PaneKind::Sphere: return detail::makeSphereScene();
+    case Pane::Aircraft: return std::make_unique<AircraftScene>();
+    case Pane::Gimbal: return detail::makeGimbalScene();
+    case Pane::Axis: return detail::makeAxisScene();
+    case Pane::Sphere: return detail::makeSphereScene();
   }
   return std::make_unique<AircraftScene>();
 }

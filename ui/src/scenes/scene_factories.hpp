@@ -1,7 +1,7 @@
 #pragma once
 // Private: the constructors of the scenes without a public class (makeScene uses them).
 
-#include "scenes/scene.hpp"
+#include <rotlab/ui/scene.hpp>
 
 #include <memory>
 

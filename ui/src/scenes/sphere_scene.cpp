@@ -16,8 +16,8 @@
 // sampled quaternion path is sign-aligned (q_{j+1} . q_j >= 0) so it is continuous in S^3;
 // the inset shows the hemisphere w >= 0 solid and w < 0 dashed.
 
-#include "keyframe_interpolation.hpp"
-#include "scenes/scene.hpp"
+#include <rotlab/animation.hpp>
+#include <rotlab/ui/scene.hpp>
 #include "scenes/scene_factories.hpp"
 #include "scenes/vtk_util.hpp"
 

@@ -2,7 +2,7 @@
 // Private helpers shared by the scenes: the one conversion from rotlab matrices to VTK, and
 // small builders for arrows, labels, captions and polylines. VTK only; no Qt.
 
-#include "scenes/scene.hpp"
+#include <rotlab/ui/scene.hpp>
 
 #include <rotlab/rotlab.hpp>
 

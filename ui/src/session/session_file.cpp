@@ -1,4 +1,4 @@
-#include "session/session_file.hpp"
+#include <rotlab/ui/session_file.hpp>
 
 #include "keyframe_file.hpp"
 #include "session/atomic_file.hpp"
@@ -91,7 +91,7 @@ std::string sessionJson(const SessionData& d) {
   doc["sequence"] = m.sequence.name();
   doc["euler_angles_rad"] = json::array({m.euler_angles_rad[0], m.euler_angles_rad[1], m.euler_angles_rad[2]});
   doc["keyframes"] = keysJson(m.keyframes);
-  doc["method"] = methodKeyword(m.method);
+  doc["method"] = keyword(m.method);
   doc["compare_all"] = m.compare_all;
   doc["looping"] = m.looping;
   doc["speed_segments_per_s"] = m.speed_segments_per_s;
@@ -136,7 +136,7 @@ SessionData parseSessionJson(const std::string& source) {
   for (std::size_t i = 0; i < 3; ++i) m.euler_angles_rad[i] = number(angles[i], "euler_angles_rad[" + std::to_string(i) + "]");
   m.keyframes = parseKeys(field(doc, "keyframes"), "keyframes");
   try {
-    m.method = parseMethodKeyword(text(field(doc, "method"), "method"));
+    m.method = parseInterpolationMethod(text(field(doc, "method"), "method"));
   } catch (const InputError& e) {
     throw InputError(std::string("\"method\": ") + e.what());
   }

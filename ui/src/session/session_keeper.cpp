@@ -1,8 +1,8 @@
-#include "session/session_keeper.hpp"
+#include <rotlab/ui/session_keeper.hpp>
 
 #include "keyframe_panel.hpp"
-#include "main_window.hpp"
-#include "rotation_model.hpp"
+#include <rotlab/ui/main_window.hpp>
+#include <rotlab/ui/rotation_model.hpp>
 #include "session/atomic_file.hpp"
 
 #include <QCloseEvent>
@@ -283,7 +283,7 @@ bool SessionKeeper::saveNow(bool clean_exit) {
   const SessionData data = collect(clean_exit);
   try {
     const QString dir = QFileInfo(path_).absolutePath();
-    if (!QDir().mkpath(dir)) throw std::runtime_error("cannot create the folder '" + dir.toStdString() + "'");
+    if (!QDir().mkpath(dir)) throw IoError("cannot create the folder '" + dir.toStdString() + "'");
     writeTextFileAtomically(path_, sessionJson(data));
   } catch (const std::exception& e) {
     last_error_ = QString::fromStdString(e.what());

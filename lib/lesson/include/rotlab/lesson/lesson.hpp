@@ -1,5 +1,5 @@
 #pragma once
-// Lessons (issue 5): a lecture as a sequence of steps in a text file a teacher edits without
+// Lessons: a lecture as a sequence of steps in a text file a teacher edits without
 // recompiling. Standard C++ on rotlab::core and rotlab::exercise only (no Qt, no VTK), so the
 // parser can be fuzzed and the CLI can check a lesson without a window.
 //
@@ -22,11 +22,14 @@
 //               `basic x|y|z ANGLE` (degrees; `ANGLE rad` for radians), eq. (3)-(5)
 //   sequence:   the Euler sequence of the Euler editor and gimbal pane (SciPy name, e.g. zyx, ZXZ)
 //   keyframes:  rotations as for `rotation:`, separated by ";"  (at least two)
-//   method:     slerp | nlerp | euler-lerp | matrix-lerp | squad | all  (all: compare on the sphere)
+//   method:     slerp | nlerp | euler-lerp | matrix-lerp | squad | all  (all: compare on the sphere;
+//               rotlab::parseMethodChoice)
 //   play:       yes | no      (start the keyframe animation when the step opens; needs keyframes)
 //   playhead:   u in [0, keys-1]  (where the animation stands when the step opens)
-//   panes:      a comma list of aircraft, gimbal, axis, sphere  (the panes shown; default all)
+//   panes:      a comma list of aircraft, gimbal, axis, sphere  (the panes shown; default all;
+//               rotlab::parsePane)
 //   editors:    a comma list of euler, axis-angle, quaternion, matrix, text, keyframes, exercise
+//               (rotlab::parseEditor)
 //   matrix:     nine numbers row-major (a matrix under study, need not be a rotation: the step
 //               shows its determinant and orthogonality error, eq. (1)-(2))
 //   exercise:   FILE:ID (relative to the lesson file; rotlab::exercise::loadExercise) or
@@ -52,9 +55,12 @@
 // Inline, \frac is a/b and a matrix (a b; c d); in $$display$$ math they are small tables.
 // An unknown command is an error naming the step, the line and the command.
 
+#include <rotlab/animation.hpp>
+#include <rotlab/matrix.hpp>
 #include <rotlab/rotation.hpp>
 #include <rotlab/euler.hpp>
 #include <rotlab/types.hpp>
+#include <rotlab/views.hpp>
 #include <rotlab/exercise/exercise.hpp>
 
 #include <filesystem>
@@ -65,19 +71,12 @@
 
 namespace rotlab::lesson {
 
-enum class Pane { Aircraft, Gimbal, Axis, Sphere };
-enum class Editor { Euler, AxisAngle, Quaternion, Matrix, Text, Keyframes, Exercise };
-
-/// "aircraft", "gimbal", ... and "euler", "axis-angle", ...: the file's words.
-std::string paneName(Pane pane);
-std::string editorName(Editor editor);
-
 /// A matrix under study (key `matrix:`) and what the library says about it.
 struct StudiedMatrix {
   Mat3 matrix{1.0};
   double determinant = 1.0;
-  double orthogonality_error = 0.0;  // max |(M^T M - I)_ij|
-  bool is_rotation = true;           // orthogonal (within the library's tolerance) and det +1
+  double orthogonality_error = 0.0;  // max |(M^T M - I)_ij|, the figure the lecture shows
+  MatrixClass matrix_class = MatrixClass::Rotation;  // classifyMatrix's verdict: SO(3), O(3) \ SO(3) or neither
 };
 
 struct Step {
@@ -90,11 +89,11 @@ struct Step {
   std::optional<Rotation> rotation;
   std::optional<EulerSequence> sequence;
   std::vector<Rotation> keyframes;
-  std::optional<std::string> method;   // one of the method words above, or "all"
+  std::optional<MethodChoice> method;  // one method, or all compared
   bool play = false;
   std::optional<double> playhead_u;
-  std::vector<Pane> panes;             // empty: all four
-  std::vector<Editor> editors;         // empty: leave the editors as they are
+  std::vector<rotlab::Pane> panes;     // empty: all four
+  std::vector<rotlab::Editor> editors; // empty: leave the editors as they are
   std::optional<StudiedMatrix> matrix;
   std::optional<exercise::Exercise> exercise;
   std::string try_text;                // "" if none (plain text, as written)

@@ -1,5 +1,5 @@
 #pragma once
-// The session file: everything the explorer restores on the next start (issue 6, "No lost
+// The session file: everything the explorer restores on the next start ("No lost
 // work"). JSON, versioned:
 //
 //   {
@@ -20,7 +20,7 @@
 // every double reads back bit for bit. Reading checks everything and refuses the whole file
 // (InputError naming the field) rather than restoring half of it.
 
-#include "rotation_model.hpp"
+#include <rotlab/ui/rotation_model.hpp>
 
 #include <QByteArray>
 #include <QString>
@@ -48,7 +48,7 @@ SessionData parseSessionJson(const std::string& text);
 SessionData readSessionFile(const QString& path);
 /// Writes atomically (writeFileAtomically of atomic_file.hpp: a temporary file in the same
 /// folder, fsynced, renamed over `path`); on failure the old file is untouched and
-/// std::runtime_error names the path and the system's reason.
+/// IoError names the path and the system's reason.
 void writeTextFileAtomically(const QString& path, const std::string& text);
 
 }  // namespace rotlab::ui::session

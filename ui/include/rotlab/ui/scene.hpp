@@ -1,5 +1,5 @@
 #pragma once
-// The four VTK scenes of the explorer (issue 3, "The panes"), behind one small interface.
+// The four VTK scenes of the explorer ("The panes"), behind one small interface.
 //
 // A Scene owns a vtkRenderer (and possibly inset renderers) with everything it draws. The
 // model fills a ViewState (view_state.hpp) and calls update() on every change - on every
@@ -13,7 +13,9 @@
 // are not interactive, so mouse interaction anywhere in the pane turns the main view. Texts
 // scale with the pane's logical height (pixels * 72 / window DPI).
 
-#include "scenes/view_state.hpp"
+#include <rotlab/ui/view_state.hpp>
+
+#include <rotlab/views.hpp>
 
 #include <array>
 #include <memory>
@@ -24,8 +26,6 @@ class vtkRenderer;
 class vtkRenderWindow;
 
 namespace rotlab::ui {
-
-enum class PaneKind { Aircraft, Gimbal, Axis, Sphere };
 
 /// An RGB colour with components in [0, 1].
 using Rgb = std::array<double, 3>;
@@ -64,7 +64,7 @@ class Scene {
 
 /// One of the four scenes. For the aircraft pane prefer AircraftScene directly when the
 /// user may load a model file (loadModel()).
-std::unique_ptr<Scene> makeScene(PaneKind kind);
+std::unique_ptr<Scene> makeScene(Pane kind);
 
 /// Adds renderer() and then insetRenderers() to the window (which does not take ownership:
 /// the scene must outlive its use in the window, or be removed first).
@@ -86,8 +86,9 @@ class AircraftScene final : public Scene {
   /// Replaces the built-in aircraft by a model file (.obj, .stl or .ply, by extension,
   /// case-insensitive), centred on its bounding box and scaled so its largest extent is 1,
   /// the size of the built-in aircraft. The model's own axes are taken as body axes (nose
-  /// +x, left wing +y, up +z). Throws std::runtime_error naming the file for a missing,
-  /// unreadable, empty or unsupported file; the current model then stays.
+  /// +x, left wing +y, up +z). Throws IoError naming the file for a missing or unreadable
+  /// file, InputError for an empty or unsupported one; the current model then stays.
+  /// update() follows ViewState::aircraft_model_path (loading it when it differs).
   void loadModel(const std::string& path);
   /// Back to the built-in procedural aircraft.
   void useBuiltInModel();

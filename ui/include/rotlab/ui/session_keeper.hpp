@@ -1,5 +1,5 @@
 #pragma once
-// SessionKeeper: no lost work in the explorer (issue 6). It restores the last session on start
+// SessionKeeper: no lost work in the explorer. It restores the last session on start
 // (the model before the command-line arguments override it, then the window's layout),
 // autosaves every few seconds while something changed, asks about unsaved keyframes when the
 // window closes and then writes the session one last time. Every write is atomic
@@ -18,8 +18,8 @@
 // Environment: ROTLAB_NO_RESTORE=1 starts without restoring (as --fresh does; the session is
 // still saved); ROTLAB_AUTOSAVE_MS sets the autosave interval (default 5000 ms).
 
-#include "main_window.hpp"
-#include "session/session_file.hpp"
+#include <rotlab/ui/main_window.hpp>
+#include <rotlab/ui/session_file.hpp>
 
 #include <QLockFile>
 #include <QObject>

@@ -3,7 +3,7 @@
 // the model. It owns its scene; on every model change it hands the scene a fresh ViewState
 // and schedules a repaint (Qt coalesces repaints, so dragging a slider stays smooth).
 
-#include "scenes/scene.hpp"
+#include <rotlab/ui/scene.hpp>
 
 #include <QWidget>
 
@@ -18,10 +18,10 @@ class PaneWidget : public QWidget {
   Q_OBJECT
 
  public:
-  PaneWidget(PaneKind kind, std::unique_ptr<Scene> scene, RotationModel* model, QWidget* parent = nullptr);
+  PaneWidget(Pane kind, std::unique_ptr<Scene> scene, RotationModel* model, QWidget* parent = nullptr);
   ~PaneWidget() override;
 
-  PaneKind kind() const { return kind_; }
+  Pane kind() const { return kind_; }
   Scene& scene() const { return *scene_; }
   VtkOpenGLWidget* view() const { return view_; }
   QString title() const;
@@ -36,15 +36,13 @@ class PaneWidget : public QWidget {
 
  private:
   void refresh();
+  void showState(const ViewState& state);
 
-  PaneKind kind_;
+  Pane kind_;
   std::unique_ptr<Scene> scene_;
   RotationModel* model_;
   VtkOpenGLWidget* view_;
   bool stale_ = false;  // the model changed while the pane was hidden
 };
-
-/// "aircraft", "gimbal", "axis", "sphere" (the words of `--pane`).
-QString paneKeyword(PaneKind kind);
 
 }  // namespace rotlab::ui

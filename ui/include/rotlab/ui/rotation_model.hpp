@@ -5,8 +5,8 @@
 // text) and leaves the model untouched, so no NaN ever gets in. All angles in this interface
 // are radians (names say so); the widgets convert to degrees for people.
 
-#include "keyframe_interpolation.hpp"
-#include "scenes/view_state.hpp"
+#include <rotlab/animation.hpp>
+#include <rotlab/ui/view_state.hpp>
 
 #include <rotlab/rotlab.hpp>
 
@@ -21,7 +21,7 @@
 
 namespace rotlab::ui {
 
-/// The presets of the "Presets" menu (issue 3, Controls).
+/// The presets of the "Presets" menu.
 enum class Preset {
   Identity,
   Eighty_deg_about_111,   // 80 deg about (1,1,1), the lecture's exercise
@@ -73,6 +73,16 @@ class RotationModel : public QObject {
   void setShowStartGhost(bool show);
   Axis tracedBodyAxis() const { return traced_axis_; }
   void setTracedBodyAxis(Axis axis);
+  /// The aircraft pane's model file ("" for the built-in aircraft). The aircraft scene reads
+  /// it (AircraftScene::loadModel() checks a file before the window sets it here).
+  const std::string& aircraftModelPath() const { return aircraft_model_path_; }
+  void setAircraftModelPath(const std::string& path);
+  /// A lesson's matrix under study (any finite matrix; identity when the step has none).
+  /// Throws InputError for a non-finite entry.
+  void setStudiedMatrix(const Mat3& m);
+  /// The panes' text DPI: kDeskPaneTextDpi, or lesson_theme::kPaneTextDpi in the lecture hall.
+  /// Throws InputError unless in [36, 600].
+  void setPaneTextDpi(int dpi);
 
   // --- keyframes --------------------------------------------------------------------------
   const std::vector<Rotation>& keyframes() const { return keys_; }
@@ -128,9 +138,11 @@ class RotationModel : public QObject {
   void setMethod(InterpolationMethod method);
   bool compareAll() const { return compare_all_; }
   void setCompareAll(bool compare_all);
-  /// The command line's and the lesson's `method` word: "all" compares every method, a
-  /// method keyword (slerp, nlerp, euler-lerp, matrix-lerp, squad) shows that one alone.
-  /// Throws InputError naming an unknown word; the model is then unchanged.
+  /// The command line's and the lesson's `method`: "all" compares every method (the driving
+  /// method unchanged), one method is shown alone.
+  void setMethodChoice(const MethodChoice& choice);
+  /// The same from its word (parseMethodChoice); throws InputError naming an unknown word,
+  /// the model is then unchanged.
   void setMethodKeyword(const std::string& word);
   bool isPlaying() const { return playing_; }
   void play();   // needs at least two keys; from the start if the playhead is at the end
@@ -170,6 +182,9 @@ class RotationModel : public QObject {
   double gimbal_band_rad_;
   bool show_ghost_ = true;
   Axis traced_axis_ = Axis::X;
+  std::string aircraft_model_path_;
+  Mat3 studied_matrix_{1.0};
+  int pane_text_dpi_ = kDeskPaneTextDpi;
 
   std::vector<Rotation> keys_;
   std::vector<Rotation> saved_keys_;  // what key_file_path_ holds (the baseline)

@@ -3,16 +3,16 @@
 // fills one ViewState and hands it to each pane's scene whenever anything changes; scenes
 // never reach back into the model.
 
+#include <rotlab/animation.hpp>
 #include <rotlab/rotlab.hpp>
 
+#include <string>
 #include <vector>
 
 namespace rotlab::ui {
 
-enum class InterpolationMethod { Slerp, Nlerp, EulerLerp, MatrixLerp, Squad };
-inline constexpr InterpolationMethod kAllInterpolationMethods[] = {
-    InterpolationMethod::Slerp, InterpolationMethod::Nlerp, InterpolationMethod::EulerLerp,
-    InterpolationMethod::MatrixLerp, InterpolationMethod::Squad};
+/// The panes' text DPI at a desk: the scenes size their texts by pixels * 72 / DPI.
+inline constexpr int kDeskPaneTextDpi = 72;
 
 struct ViewState {
   Rotation rotation;                                   // the current rotation
@@ -29,6 +29,10 @@ struct ViewState {
   InterpolationMethod method = InterpolationMethod::Slerp;  // the method that drives `rotation` while playing
   std::vector<InterpolationMethod> compared_methods;   // traces drawn on the sphere
   Axis traced_body_axis = Axis::X;                     // which body axis the sphere traces (nose = x)
+
+  std::string aircraft_model_path;                     // the aircraft's model file; "" built in
+  Mat3 studied_matrix{1.0};                            // a lesson's matrix under study, eq. (1)-(2)
+  int pane_text_dpi = kDeskPaneTextDpi;                // the panes' text DPI (raised for a lecture)
 };
 
 }  // namespace rotlab::ui

@@ -1,0 +1,36 @@
+#include "apply_options.hpp"
+
+#include "keyframe_file.hpp"
+#include <rotlab/ui/rotation_model.hpp>
+
+#include <QFileInfo>
+
+#include <string>
+
+namespace rotlab::gui {
+
+void applyOptionsToModel(ui::RotationModel& model, const GuiOptions& o, const std::function<void()>& before_keyframes) {
+  if (o.keyframes_path) {
+    const QString path = QString::fromStdString(*o.keyframes_path);
+    const ui::KeyframeSet set = ui::loadKeyframeFile(path);
+    if (before_keyframes) before_keyframes();
+    if (set.sequence) model.setSequence(*set.sequence);
+    if (set.method) model.setMethod(*set.method);
+    model.setKeyframes(set.keys);
+    model.markKeyframesSaved(QFileInfo(path).absoluteFilePath().toStdString());
+    if (o.render) model.setCompareAll(true);  // a picture shows every method unless --method says
+  }
+  if (o.method) model.setMethodKeyword(*o.method);
+  if (o.rotation_text) {
+    if (auto error = model.setFromText(*o.rotation_text)) throw InputError("--rotation: " + *error);
+  }
+  if (o.sequence) model.setSequence(EulerSequence::parse(*o.sequence));
+  if (o.playhead_u) {
+    if (model.keyframes().empty()) throw InputError("--u needs --keyframes");
+    if (*o.playhead_u < 0.0 || *o.playhead_u > model.lastU())
+      throw InputError("--u " + std::to_string(*o.playhead_u) + " is outside [0, " + std::to_string(model.lastU()) + "]");
+    model.setPlayheadU(*o.playhead_u);
+  }
+}
+
+}  // namespace rotlab::gui

@@ -1,0 +1,36 @@
+#include "help_texts.hpp"
+
+#include <QCoreApplication>
+
+namespace rotlab::ui {
+
+QString quickHelpHtml() {
+  return QCoreApplication::translate(
+      "MainWindow",
+      "<p><b>One rotation, four pictures.</b> Every editor on the right changes the same rotation; every "
+      "pane shows it.</p>"
+      "<ul><li><b>Aircraft</b>: body axes x' (nose), y' (left wing), z' (up) and the world axes "
+      "(x red, y green, z blue).</li>"
+      "<li><b>Euler gimbals</b>: one ring per angle, outermost = first rotation. Near the singular middle "
+      "angle two rings align and turn the aircraft about the same axis: gimbal lock.</li>"
+      "<li><b>Rotation axis</b>: Euler's rotation theorem - every rotation turns about one axis "
+      "(eq. (11)-(15)).</li>"
+      "<li><b>Sphere</b>: where the traced body axis goes during the animation, for each interpolation "
+      "method; marks at equal time steps show the speed.</li></ul>"
+      "<p>Mouse in a pane: drag to turn the view, wheel to zoom, middle-drag to pan, 'r' to fit. "
+      "Space plays the animation, Ctrl+K adds a keyframe, Ctrl+E exports, F11 full screen.</p>");
+}
+
+QString aboutHtml() {
+  return QCoreApplication::translate(
+             "MainWindow",
+             "<h3>rotlab %1</h3><p>Learn and teach 3D rotations: rotation matrices, Euler angles "
+             "(all 24 conventions), axis-angle, quaternions and their interpolation, after the "
+             "lecture \"Rotations in Computer Graphics\".</p>"
+             "<p>Conventions: right-handed, column vectors, active rotations v' = R v; "
+             "quaternions scalar first (w, x, y, z); angles in degrees.</p>"
+             "<p>Built with Qt %2 and VTK.</p>")
+      .arg(QStringLiteral(ROTLAB_GUI_VERSION), QString::fromLatin1(qVersion()));
+}
+
+}  // namespace rotlab::ui

@@ -24,6 +24,7 @@
 
 namespace {
 
+using namespace rotlab;
 using namespace rotlab::ui;
 
 constexpr double kAnimationStepS = 1.0 / 60.0;  // the model advances as at 60 Hz per frame
@@ -149,7 +150,7 @@ int main(int argc, char** argv) {
   // else draws), then the whole window.
   window.hide();
   QCoreApplication::processEvents();
-  for (Pane kind : {Pane::Aircraft, Pane::Gimbal, Pane::Axis, Pane::Sphere}) {
+  for (Pane kind : kAllPanes) {
     PaneWidget pane(kind, makeScene(kind), &model);
     pane.resize(pane_width, pane_height);
     pane.show();

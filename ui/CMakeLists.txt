@@ -25,6 +25,7 @@ set(ROTLAB_UI_PUBLIC_HEADERS
   include/rotlab/ui/view_state.hpp)
 set(ROTLAB_UI_SOURCES
   src/axis_angle_editor.cpp src/axis_angle_editor.hpp
+  src/conventions_panel.cpp src/conventions_panel.hpp
   src/editor_support.cpp src/editor_support.hpp
   src/euler_editor.cpp src/euler_editor.hpp
   src/exercise_panel.cpp src/exercise_panel.hpp
@@ -72,7 +73,7 @@ target_include_directories(rotlab_ui
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include/rotlab/ui)
 target_link_libraries(rotlab_ui
   PUBLIC rotlab::core rotlab::exercise_io rotlab::lesson Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
-  PRIVATE ${VTK_LIBRARIES} rotlab_warnings nlohmann_json::nlohmann_json)
+  PRIVATE rotlab::tools ${VTK_LIBRARIES} rotlab_warnings nlohmann_json::nlohmann_json)
 target_compile_definitions(rotlab_ui PRIVATE ROTLAB_GUI_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS rotlab_ui MODULES ${VTK_LIBRARIES})
 

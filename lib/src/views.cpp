@@ -15,13 +15,14 @@ constexpr std::size_t kMaxWordInMessage = 40;
 constexpr std::array<std::pair<Pane, const char*>, 4> kPaneWords = {{
     {Pane::Aircraft, "aircraft"}, {Pane::Gimbal, "gimbal"}, {Pane::Axis, "axis"}, {Pane::Sphere, "sphere"}}};
 
-constexpr std::array<std::pair<Editor, const char*>, 7> kEditorWords = {{{Editor::Euler, "euler"},
+constexpr std::array<std::pair<Editor, const char*>, 8> kEditorWords = {{{Editor::Euler, "euler"},
                                                                          {Editor::AxisAngle, "axis-angle"},
                                                                          {Editor::Quaternion, "quaternion"},
                                                                          {Editor::Matrix, "matrix"},
                                                                          {Editor::Text, "text"},
                                                                          {Editor::Keyframes, "keyframes"},
-                                                                         {Editor::Exercise, "exercise"}}};
+                                                                         {Editor::Exercise, "exercise"},
+                                                                         {Editor::Conventions, "conventions"}}};
 
 template <typename Enum, std::size_t N>
 std::string wordOf(const std::array<std::pair<Enum, const char*>, N>& words, Enum e) {

@@ -61,7 +61,7 @@ TEST(Views, PaneAndEditorKeywordsRoundTrip) {
   EXPECT_EQ(panes, (std::set<std::string>{"aircraft", "gimbal", "axis", "sphere"}));
   EXPECT_EQ(editors.size(), std::size(kAllEditors));
   EXPECT_EQ(paneKeywordList(), "aircraft, gimbal, axis, sphere");
-  EXPECT_EQ(editorKeywordList(), "euler, axis-angle, quaternion, matrix, text, keyframes, exercise");
+  EXPECT_EQ(editorKeywordList(), "euler, axis-angle, quaternion, matrix, text, keyframes, exercise, conventions");
 }
 
 TEST(Views, UnknownWordsAreRefusedListingTheWords) {

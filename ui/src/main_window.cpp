@@ -1,6 +1,10 @@
 #include <rotlab/ui/main_window.hpp>
 
+#include <rotlab/ui/pane_widget.hpp>
+#include <rotlab/ui/rotation_model.hpp>
+
 #include "axis_angle_editor.hpp"
+#include "conventions_panel.hpp"
 #include "euler_editor.hpp"
 #include "exercise_panel.hpp"
 #include "export_dialog.hpp"
@@ -9,10 +13,8 @@
 #include "keyframe_panel.hpp"
 #include "lesson/classroom_mode.hpp"
 #include "matrix_view.hpp"
-#include <rotlab/ui/pane_widget.hpp>
 #include "presets_panel.hpp"
 #include "quaternion_editor.hpp"
-#include <rotlab/ui/rotation_model.hpp>
 #include "text_input.hpp"
 #include "vtk_opengl_widget.hpp"
 
@@ -33,9 +35,7 @@
 
 namespace rotlab::ui {
 
-namespace {
-constexpr int kStatusTimeoutMs = 8000;
-}
+namespace { constexpr int kStatusTimeoutMs = 8000; }
 
 MainWindow::MainWindow(RotationModel* model, bool remember_layout, QWidget* parent)
     : QMainWindow(parent), model_(model), remember_layout_(remember_layout) {
@@ -114,6 +114,10 @@ void MainWindow::createEditors() {
   docks_.addEditor(Editor::Keyframes,
                    addDock(tr("Keyframes"), QStringLiteral("editor_keyframes"), scrolled(keyframes_)));
   docks_.addEditor(Editor::Exercise, addDock(tr("Exercise"), QStringLiteral("editor_exercise"), scrolled(exercise_)));
+  auto* conventions = new ConventionsPanel(model_, this);  // the rotation as code for other tools
+  docks_.addEditor(Editor::Conventions,
+                   addDock(tr("Other tools"), QStringLiteral("editor_conventions"), scrolled(conventions)));
+  connect(conventions, &ConventionsPanel::statusMessage, this, &MainWindow::showStatus);
   connect(exercise_, &ExercisePanel::statusMessage, this, &MainWindow::showStatus);
   connect(axis_angle_, &AxisAngleEditor::statusMessage, this, &MainWindow::showStatus);
   connect(quaternion_, &QuaternionEditor::statusMessage, this, &MainWindow::showStatus);
@@ -142,6 +146,7 @@ void MainWindow::arrangeDefaultLayout() {
   tabifyDockWidget(axis_angle, docks_.editor(Editor::Quaternion));
   tabifyDockWidget(docks_.editor(Editor::Quaternion), docks_.editor(Editor::Matrix));
   tabifyDockWidget(docks_.editor(Editor::Matrix), docks_.presets());
+  tabifyDockWidget(docks_.presets(), docks_.editor(Editor::Conventions));
   axis_angle->raise();
   tabifyDockWidget(keys, docks_.editor(Editor::Exercise));  // behind the Keyframes tab
   keys->raise();
@@ -179,9 +184,7 @@ void MainWindow::createActions() {
   connect(export_action_, &QAction::triggered, this, &MainWindow::showExportDialog);
   reset_views_action_ = new QAction(style()->standardIcon(QStyle::SP_BrowserReload), tr("&Reset views"), this);
   reset_views_action_->setStatusTip(tr("Every pane back to its default camera"));
-  connect(reset_views_action_, &QAction::triggered, this, [this] {
-    for (PaneWidget* p : panes_) p->resetCamera();
-  });
+  connect(reset_views_action_, &QAction::triggered, this, [this] { for (PaneWidget* p : panes_) p->resetCamera(); });
   full_screen_action_ = new QAction(tr("&Full screen"), this);
   full_screen_action_->setShortcut(QKeySequence(Qt::Key_F11));
   full_screen_action_->setCheckable(true);
@@ -209,8 +212,7 @@ void MainWindow::createMenus() {
   file->addSeparator();
   file->addAction(export_action_);
   file->addSeparator();
-  auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-  quit->setShortcut(QKeySequence::Quit);
+  file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 
   QMenu* rotation = menuBar()->addMenu(tr("&Rotation"));
   for (Preset preset : kAllPresets) {
@@ -244,8 +246,7 @@ void MainWindow::createMenus() {
   view->addAction(full_screen_action_);
 
   help_menu_ = menuBar()->addMenu(tr("&Help"));
-  auto* quick = help_menu_->addAction(tr("&Quick help"), this, &MainWindow::showQuickHelp);
-  quick->setShortcut(QKeySequence::HelpContents);
+  help_menu_->addAction(tr("&Quick help"), this, &MainWindow::showQuickHelp)->setShortcut(QKeySequence::HelpContents);
   help_menu_->addAction(tr("&About rotlab"), this, &MainWindow::showAbout);
   help_menu_->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
 }

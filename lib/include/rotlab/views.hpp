@@ -11,13 +11,13 @@ namespace rotlab {
 enum class Pane { Aircraft, Gimbal, Axis, Sphere };
 inline constexpr Pane kAllPanes[] = {Pane::Aircraft, Pane::Gimbal, Pane::Axis, Pane::Sphere};
 
-enum class Editor { Euler, AxisAngle, Quaternion, Matrix, Text, Keyframes, Exercise };
-inline constexpr Editor kAllEditors[] = {Editor::Euler,  Editor::AxisAngle, Editor::Quaternion, Editor::Matrix,
-                                         Editor::Text,   Editor::Keyframes, Editor::Exercise};
+enum class Editor { Euler, AxisAngle, Quaternion, Matrix, Text, Keyframes, Exercise, Conventions };
+inline constexpr Editor kAllEditors[] = {Editor::Euler, Editor::AxisAngle, Editor::Quaternion, Editor::Matrix,
+                                         Editor::Text,  Editor::Keyframes, Editor::Exercise,   Editor::Conventions};
 
 /// "aircraft", "gimbal", "axis", "sphere".
 std::string keyword(Pane pane);
-/// "euler", "axis-angle", "quaternion", "matrix", "text", "keyframes", "exercise".
+/// "euler", "axis-angle", "quaternion", "matrix", "text", "keyframes", "exercise", "conventions".
 std::string keyword(Editor editor);
 
 /// Inverse of keyword() (exact, lower case); throws InputError "'teapot' is not a pane;

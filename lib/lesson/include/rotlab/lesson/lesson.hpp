@@ -28,8 +28,8 @@
 //   playhead:   u in [0, keys-1]  (where the animation stands when the step opens)
 //   panes:      a comma list of aircraft, gimbal, axis, sphere  (the panes shown; default all;
 //               rotlab::parsePane)
-//   editors:    a comma list of euler, axis-angle, quaternion, matrix, text, keyframes, exercise
-//               (rotlab::parseEditor)
+//   editors:    a comma list of euler, axis-angle, quaternion, matrix, text, keyframes, exercise,
+//               conventions (rotlab::parseEditor)
 //   matrix:     nine numbers row-major (a matrix under study, need not be a rotation: the step
 //               shows its determinant and orthogonality error, eq. (1)-(2))
 //   exercise:   FILE:ID (relative to the lesson file; rotlab::exercise::loadExercise) or

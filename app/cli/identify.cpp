@@ -105,7 +105,7 @@ int runIdentify(const IdentifyOptions& options) {
     for (std::size_t i = 0; i < shown; ++i) {
       const auto& r = matches.empty() ? readings[i] : matches[i];
       std::string line = "  " + std::to_string(i + 1) + ". " + r.description();
-      if (line.size() < 66) line.resize(66, ' ');
+      if (line.size() < 76) line.resize(76, ' ');
       out += line + "  error " + formatNumberFixed(r.error_deg, r.error_deg < 0.01 ? 6 : 3) + " deg\n";
     }
   }

@@ -1,4 +1,4 @@
-# Tests of the exercise engine (issue 4).
+# Tests of the exercise engine.
 #  - rotlab_exercise_tests          engine tests (label lib): solvers against independent
 #                                   computations, every correct form accepted, every diagnosis
 #                                   triggered by a real wrong answer, files, grading.

@@ -1,4 +1,4 @@
-// Grading a class: 300 students x 10 exercises (issue 4 asks for "well under a second").
+// Grading a class: 300 students x 10 exercises, which must take well under a second.
 // Half the answers are right (in varied correct forms), half wrong with or without a typical
 // mistake, so the diagnosis search runs as it would on a real class.
 #include <rotlab/exercise/grade.hpp>

@@ -38,7 +38,7 @@ constexpr int kSeeds = 60;
 
 void expectCorrect(const Exercise& e, const std::string& answer) {
   const Verdict v = check(e, answer);
-  EXPECT_TRUE(v.correct) << kindName(e.kind) << " " << e.id << ": '" << answer << "' rejected: " << verdictLine(v) << " / "
+  EXPECT_TRUE(v.correct) << kindName(e.kind()) << " " << e.id << ": '" << answer << "' rejected: " << verdictLine(v) << " / "
                          << v.error_text;
   EXPECT_FALSE(v.diagnosis.has_value()) << "a right answer got a diagnosis";
   EXPECT_EQ(v.points, e.points);
@@ -47,11 +47,11 @@ void expectCorrect(const Exercise& e, const std::string& answer) {
 /// Asserts the answer is wrong with the given diagnosis; returns whether it was.
 bool expectDiagnosis(const Exercise& e, const std::string& answer, Mistake mistake) {
   const Verdict v = check(e, answer);
-  EXPECT_FALSE(v.correct) << kindName(e.kind) << " '" << answer << "'";
-  EXPECT_TRUE(v.diagnosis.has_value()) << kindName(e.kind) << " " << e.id << " '" << answer << "': no diagnosis, expected "
+  EXPECT_FALSE(v.correct) << kindName(e.kind()) << " '" << answer << "'";
+  EXPECT_TRUE(v.diagnosis.has_value()) << kindName(e.kind()) << " " << e.id << " '" << answer << "': no diagnosis, expected "
                                        << info(mistake).id << " (" << v.error_text << ")";
   if (!v.diagnosis) return false;
-  EXPECT_EQ(info(v.diagnosis->mistake).id, std::string(info(mistake).id)) << kindName(e.kind) << " " << e.id << " '" << answer
+  EXPECT_EQ(info(v.diagnosis->mistake).id, std::string(info(mistake).id)) << kindName(e.kind()) << " " << e.id << " '" << answer
                                                                           << "': " << v.diagnosis->explanation;
   EXPECT_FALSE(v.diagnosis->explanation.empty());
   EXPECT_EQ(v.diagnosis->explanation.find('\n'), std::string::npos) << "one line";
@@ -68,12 +68,13 @@ own::M3 eulerDeg(const EulerSequence& s, const std::vector<double>& a) {
   return own::euler(s.name(), own::rad(a[0]), own::rad(a[1]), own::rad(a[2]));
 }
 
-/// The rotation of an Euler-angle exercise, by the test's own arithmetic.
+/// The rotation of an Euler-angle exercise (or the matrix of kind 11), by the test's own arithmetic.
 own::M3 target(const Exercise& e) {
-  if (e.kind == Kind::AxisAngleToEuler) return own::rodrigues(v3(e.axis), e.angle_rad);
+  if (e.kind() == Kind::AxisAngleToEuler) return own::rodrigues(v3(e.as<AxisAngleToEuler>().axis), e.as<AxisAngleToEuler>().angle_rad);
+  const Mat3& shown = e.kind() == Kind::IsRotation ? e.as<IsRotation>().matrix : e.as<MatrixToHeadPitchRoll>().matrix;
   own::M3 m{};
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = at(e.matrix, i, j);
+    for (int j = 0; j < 3; ++j) m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = at(shown, i, j);
   return m;
 }
 
@@ -156,8 +157,11 @@ TEST(ExerciseChecker, QuaternionsAsQOrMinusQAndRoundedToFourDecimals) {
     for (int seed = 1; seed <= kSeeds; ++seed) {
       const Exercise e = generate(k, static_cast<std::uint64_t>(seed));
       own::Q4 q{};
-      if (k == Kind::AxisAngleToQuaternion) q = own::fromAxisAngle(v3(e.axis), e.angle_rad);
-      else q = own::slerp(q4(e.q.normalized()), q4(e.p.normalized()), e.t, e.shortest);
+      if (k == Kind::AxisAngleToQuaternion) q = own::fromAxisAngle(v3(e.as<AxisAngleToQuaternion>().axis), e.as<AxisAngleToQuaternion>().angle_rad);
+      else {
+        const auto& p = e.as<Slerp>();
+        q = own::slerp(q4(p.from.normalized()), q4(p.to.normalized()), p.t, p.shortest);
+      }
       expectCorrect(e, text(q, 4));
       expectCorrect(e, "quat " + text(own::neg(q), 6));
       expectCorrect(e, "(" + text(own::neg(q), 4) + ")");
@@ -186,7 +190,7 @@ TEST(ExerciseChecker, AnyRotationTakingAOntoBIsCorrect) {
     const Exercise e = generate(Kind::VectorOntoVector, static_cast<std::uint64_t>(seed));
     const Key key = solve(e);
     const own::Q4 minimal{key.values[0], key.values[1], key.values[2], key.values[3]};
-    const own::V3 b = own::unit(v3(e.vector_to));
+    const own::V3 b = own::unit(v3(e.as<VectorOntoVector>().to));
     // First the minimal rotation, then any turn about b: still takes a onto b.
     const own::Q4 twist = own::fromAxisAngle(b, own::rad(40.0 + seed));
     const own::Q4 other = own::hamilton(twist, minimal);
@@ -202,10 +206,10 @@ TEST(ExerciseChecker, AnyRotationTakingAOntoBIsCorrect) {
 TEST(ExerciseChecker, VectorOntoVectorWithParallelAndAntiparallelDirections) {
   for (const own::V3& to : {own::V3{-1, 0, 0}, own::V3{2, 0, 0}}) {
     Exercise e;
-    e.kind = Kind::VectorOntoVector;
+    e.parameters = VectorOntoVector{};
     e.id = "ends";
-    e.vector = Vec3(1, 0, 0);
-    e.vector_to = Vec3(to[0], to[1], to[2]);
+    e.as<VectorOntoVector>().from = Vec3(1, 0, 0);
+    e.as<VectorOntoVector>().to = Vec3(to[0], to[1], to[2]);
     const bool antiparallel = to[0] < 0;
     // Every half turn about an axis perpendicular to a takes a onto -a; the identity takes a onto 2a/|2a|.
     const own::Q4 right = antiparallel ? own::fromAxisAngle(own::unit({0, 1, 1}), own::pi) : own::Q4{1, 0, 0, 0};
@@ -226,7 +230,7 @@ TEST(ExerciseChecker, AnyRightHandedOrthonormalCompletionIsCorrect) {
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const Exercise e = generate(Kind::CompleteBasis, static_cast<std::uint64_t>(seed));
     const Key key = solve(e);
-    const own::V3 r = own::unit(v3(e.vector));
+    const own::V3 r = own::unit(v3(e.as<CompleteBasis>().axis));
     const own::V3 s0{key.values[0], key.values[1], key.values[2]};
     const own::V3 s = own::rotate(own::fromAxisAngle(r, own::rad(33.0)), s0);  // another s perpendicular to r
     const own::V3 t = own::cross(r, s);
@@ -282,30 +286,30 @@ void forSeeds(Kind kind, Mistake mistake, Make make, int min_cases = 10) {
 TEST(ExerciseDiagnoses, IntrinsicExtrinsicSwapped) {
   // Proper Euler: the angles in reversed order (= the extrinsic reading).
   forSeeds(Kind::AxisAngleToEuler, Mistake::IntrinsicExtrinsicSwapped, [](Exercise& e, std::string& answer) {
-    e.sequence = EulerSequence::parse("ZXZ");
+    e.as<AxisAngleToEuler>().sequence = EulerSequence::parse("ZXZ");
     const auto a = solve(e).values;
     const std::vector<double> reversed{a[2], a[1], a[0]};
-    if (distanceDeg(eulerDeg(e.sequence, reversed), target(e)) < 1.0) return false;
+    if (distanceDeg(eulerDeg(e.as<AxisAngleToEuler>().sequence, reversed), target(e)) < 1.0) return false;
     answer = text(reversed, 4);
     return true;
   });
   // Tait-Bryan: the angles of extrinsic xyz given for intrinsic XYZ.
   forSeeds(Kind::AxisAngleToEuler, Mistake::IntrinsicExtrinsicSwapped, [](Exercise& e, std::string& answer) {
-    e.sequence = EulerSequence::parse("ZYX");
+    e.as<AxisAngleToEuler>().sequence = EulerSequence::parse("ZYX");
     const auto z = solve(e).values;           // intrinsic ZYX angles (c, b, a)
-    e.sequence = EulerSequence::parse("XYZ");  // asked: intrinsic XYZ
+    e.as<AxisAngleToEuler>().sequence = EulerSequence::parse("XYZ");  // asked: intrinsic XYZ
     const std::vector<double> extrinsic_xyz{z[2], z[1], z[0]};  // extrinsic xyz (a, b, c) = intrinsic ZYX (c, b, a)
     if (distanceDeg(eulerDeg(EulerSequence::parse("xyz"), extrinsic_xyz), target(e)) > 1e-6) return false;
-    if (distanceDeg(eulerDeg(e.sequence, extrinsic_xyz), target(e)) < 1.0) return false;
+    if (distanceDeg(eulerDeg(e.as<AxisAngleToEuler>().sequence, extrinsic_xyz), target(e)) < 1.0) return false;
     answer = text(extrinsic_xyz, 4);
     return true;
   });
   // The matrix multiplied in the other order.
   forSeeds(Kind::EulerToMatrix, Mistake::IntrinsicExtrinsicSwapped, [](Exercise& e, std::string& answer) {
-    std::string other = e.sequence.name();
+    std::string other = e.as<EulerToMatrix>().sequence.name();
     for (char& c : other) c = static_cast<char>(std::isupper(static_cast<unsigned char>(c)) ? std::tolower(c) : std::toupper(c));
-    const own::M3 wrong = own::euler(other, e.angles_rad[0], e.angles_rad[1], e.angles_rad[2]);
-    if (own::maxDiff(wrong, own::euler(e.sequence.name(), e.angles_rad[0], e.angles_rad[1], e.angles_rad[2])) < 0.01) return false;
+    const own::M3 wrong = own::euler(other, e.as<EulerToMatrix>().angles_rad[0], e.as<EulerToMatrix>().angles_rad[1], e.as<EulerToMatrix>().angles_rad[2]);
+    if (own::maxDiff(wrong, own::euler(e.as<EulerToMatrix>().sequence.name(), e.as<EulerToMatrix>().angles_rad[0], e.as<EulerToMatrix>().angles_rad[1], e.as<EulerToMatrix>().angles_rad[2])) < 0.01) return false;
     answer = own::listM(wrong, 5);
     return true;
   });
@@ -313,10 +317,10 @@ TEST(ExerciseDiagnoses, IntrinsicExtrinsicSwapped) {
 
 TEST(ExerciseDiagnoses, AnglesInWrongOrder) {
   forSeeds(Kind::AxisAngleToEuler, Mistake::AnglesInWrongOrder, [](Exercise& e, std::string& answer) {
-    e.sequence = EulerSequence::parse("XYZ");
+    e.as<AxisAngleToEuler>().sequence = EulerSequence::parse("XYZ");
     const auto a = solve(e).values;
     const std::vector<double> swapped{a[1], a[0], a[2]};
-    if (distanceDeg(eulerDeg(e.sequence, swapped), target(e)) < 1.0) return false;
+    if (distanceDeg(eulerDeg(e.as<AxisAngleToEuler>().sequence, swapped), target(e)) < 1.0) return false;
     answer = text(swapped, 4);
     return true;
   });
@@ -330,9 +334,9 @@ TEST(ExerciseDiagnoses, AnglesInWrongOrder) {
     return true;
   });
   forSeeds(Kind::EulerToMatrix, Mistake::AnglesInWrongOrder, [](Exercise& e, std::string& answer) {
-    const auto& a = e.angles_rad;
-    const own::M3 right = own::euler(e.sequence.name(), a[0], a[1], a[2]);
-    const own::M3 wrong = own::euler(e.sequence.name(), a[1], a[0], a[2]);
+    const auto& a = e.as<EulerToMatrix>().angles_rad;
+    const own::M3 right = own::euler(e.as<EulerToMatrix>().sequence.name(), a[0], a[1], a[2]);
+    const own::M3 wrong = own::euler(e.as<EulerToMatrix>().sequence.name(), a[1], a[0], a[2]);
     if (own::maxDiff(wrong, right) < 0.01) return false;
     answer = own::listM(wrong, 5);
     return true;
@@ -348,15 +352,15 @@ TEST(ExerciseDiagnoses, UnitMixup) {
   // A calculator in radian mode: the angle's number taken as radians (Rodrigues, own).
   forSeeds(Kind::AxisAngleToEuler, Mistake::UnitMixup, [](Exercise& e, std::string& answer) {
     Exercise radian_mode = e;
-    radian_mode.angle_rad = own::deg(e.angle_rad);  // 80 -> 80 rad
+    radian_mode.as<AxisAngleToEuler>().angle_rad = own::deg(e.as<AxisAngleToEuler>().angle_rad);  // 80 -> 80 rad
     const auto a = solve(radian_mode).values;
-    if (distanceDeg(own::rodrigues(v3(e.axis), own::deg(e.angle_rad)), target(e)) < 1.0) return false;
+    if (distanceDeg(own::rodrigues(v3(e.as<AxisAngleToEuler>().axis), own::deg(e.as<AxisAngleToEuler>().angle_rad)), target(e)) < 1.0) return false;
     answer = text(a, 4);
     return true;
   });
   forSeeds(Kind::BasicRotation, Mistake::UnitMixup, [](Exercise& e, std::string& answer) {
-    const own::M3 wrong = own::basic(axisLetter(e.basic_axis), own::deg(e.angle_rad));
-    if (own::maxDiff(wrong, own::basic(axisLetter(e.basic_axis), e.angle_rad)) < 0.01) return false;
+    const own::M3 wrong = own::basic(axisLetter(e.as<BasicRotation>().axis), own::deg(e.as<BasicRotation>().angle_rad));
+    if (own::maxDiff(wrong, own::basic(axisLetter(e.as<BasicRotation>().axis), e.as<BasicRotation>().angle_rad)) < 0.01) return false;
     answer = own::listM(wrong, 5);
     return true;
   });
@@ -364,14 +368,14 @@ TEST(ExerciseDiagnoses, UnitMixup) {
 
 TEST(ExerciseDiagnoses, TransposedMatrix) {
   forSeeds(Kind::EulerToMatrix, Mistake::TransposedMatrix, [](Exercise& e, std::string& answer) {
-    const own::M3 R = own::euler(e.sequence.name(), e.angles_rad[0], e.angles_rad[1], e.angles_rad[2]);
+    const own::M3 R = own::euler(e.as<EulerToMatrix>().sequence.name(), e.as<EulerToMatrix>().angles_rad[0], e.as<EulerToMatrix>().angles_rad[1], e.as<EulerToMatrix>().angles_rad[2]);
     if (own::maxDiff(R, own::transpose(R)) < 0.01) return false;
     answer = own::listM(own::transpose(R), 5);
     return true;
   });
   forSeeds(Kind::RotateVector, Mistake::TransposedMatrix, [](Exercise& e, std::string& answer) {
-    const own::Q4 q = q4(e.q);
-    const own::V3 wrong = own::rotate(own::conj(q), v3(e.vector)), right = own::rotate(q, v3(e.vector));
+    const own::Q4 q = q4(e.as<RotateVector>().q);
+    const own::V3 wrong = own::rotate(own::conj(q), v3(e.as<RotateVector>().vector)), right = own::rotate(q, v3(e.as<RotateVector>().vector));
     if (own::norm({wrong[0] - right[0], wrong[1] - right[1], wrong[2] - right[2]}) < 0.01) return false;
     answer = text(wrong, 5);
     return true;
@@ -381,8 +385,8 @@ TEST(ExerciseDiagnoses, TransposedMatrix) {
     if (std::abs(q[0]) < 0.01 || std::abs(q[0]) > 0.9999) return false;  // 180 deg: its own inverse
     // Skip when (B A)^-1 = A B (both half turns): then "the wrong order" explains it as well.
     double x, y, z, a, x2, y2, z2, a2;
-    std::sscanf(e.first_text.c_str(), "axis-angle %lf,%lf,%lf %lf", &x, &y, &z, &a);
-    std::sscanf(e.second_text.c_str(), "axis-angle %lf,%lf,%lf %lf", &x2, &y2, &z2, &a2);
+    std::sscanf(e.as<Compose>().first.text.c_str(), "axis-angle %lf,%lf,%lf %lf", &x, &y, &z, &a);
+    std::sscanf(e.as<Compose>().then.text.c_str(), "axis-angle %lf,%lf,%lf %lf", &x2, &y2, &z2, &a2);
     const own::Q4 ab = own::hamilton(own::fromAxisAngle({x, y, z}, own::rad(a)), own::fromAxisAngle({x2, y2, z2}, own::rad(a2)));
     if (own::qMaxDiffUpToSign(ab, own::conj(q)) < 0.01) return false;
     answer = text(own::conj(q), 5);
@@ -392,15 +396,15 @@ TEST(ExerciseDiagnoses, TransposedMatrix) {
 
 TEST(ExerciseDiagnoses, HalfAngleForgotten) {
   forSeeds(Kind::AxisAngleToQuaternion, Mistake::HalfAngleForgotten, [](Exercise& e, std::string& answer) {
-    const own::V3 n = own::unit(v3(e.axis));
-    const double phi = e.angle_rad;
+    const own::V3 n = own::unit(v3(e.as<AxisAngleToQuaternion>().axis));
+    const double phi = e.as<AxisAngleToQuaternion>().angle_rad;
     const own::Q4 wrong{std::cos(phi), std::sin(phi) * n[0], std::sin(phi) * n[1], std::sin(phi) * n[2]};
     if (own::qMaxDiffUpToSign(wrong, own::fromAxisAngle(n, phi)) < 0.01) return false;
     answer = text(wrong, 5);
     return true;
   });
   forSeeds(Kind::VectorOntoVector, Mistake::HalfAngleForgotten, [](Exercise& e, std::string& answer) {
-    const own::V3 a = own::unit(v3(e.vector)), b = own::unit(v3(e.vector_to));
+    const own::V3 a = own::unit(v3(e.as<VectorOntoVector>().from)), b = own::unit(v3(e.as<VectorOntoVector>().to));
     const own::V3 n = own::unit(own::cross(a, b));
     const double theta = std::acos(own::dot(a, b));
     if (theta > own::rad(170)) return false;  // 2 theta ~ 360: close to right
@@ -414,15 +418,15 @@ TEST(ExerciseDiagnoses, HalfAngleForgotten) {
 
 TEST(ExerciseDiagnoses, ScalarLast) {
   forSeeds(Kind::AxisAngleToQuaternion, Mistake::ScalarLast, [](Exercise& e, std::string& answer) {
-    const own::Q4 q = own::fromAxisAngle(v3(e.axis), e.angle_rad);
+    const own::Q4 q = own::fromAxisAngle(v3(e.as<AxisAngleToQuaternion>().axis), e.as<AxisAngleToQuaternion>().angle_rad);
     const own::Q4 xyzw{q[1], q[2], q[3], q[0]};
     if (own::qMaxDiffUpToSign(xyzw, q) < 0.01) return false;
     answer = text(xyzw, 5);
     return true;
   });
   forSeeds(Kind::QuaternionAlgebra, Mistake::ScalarLast, [](Exercise& e, std::string& answer) {
-    e.operation = QuaternionOperation::Product;
-    const own::Q4 r = own::hamilton(q4(e.q), q4(e.p));
+    e.as<QuaternionAlgebra>().operation = QuaternionOperation::Product;
+    const own::Q4 r = own::hamilton(q4(e.as<QuaternionAlgebra>().q), q4(e.as<QuaternionAlgebra>().p));
     if (std::abs(r[0] - r[1]) < 0.01 && std::abs(r[1] - r[2]) < 0.01 && std::abs(r[2] - r[3]) < 0.01) return false;
     answer = text({r[1], r[2], r[3], r[0]}, 3);
     return true;
@@ -431,22 +435,22 @@ TEST(ExerciseDiagnoses, ScalarLast) {
 
 TEST(ExerciseDiagnoses, SignOrHandedness) {
   forSeeds(Kind::BasicRotation, Mistake::SignOrHandedness, [](Exercise& e, std::string& answer) {
-    if (std::abs(std::sin(e.angle_rad)) < 0.01) return false;
-    answer = own::listM(own::basic(axisLetter(e.basic_axis), -e.angle_rad), 5);  // -sin on the other side
+    if (std::abs(std::sin(e.as<BasicRotation>().angle_rad)) < 0.01) return false;
+    answer = own::listM(own::basic(axisLetter(e.as<BasicRotation>().axis), -e.as<BasicRotation>().angle_rad), 5);  // -sin on the other side
     return true;
   });
   forSeeds(Kind::CompleteBasis, Mistake::SignOrHandedness, [](Exercise& e, std::string& answer) {
     const Key key = solve(e);
-    const own::V3 r = own::unit(v3(e.vector)), s{key.values[0], key.values[1], key.values[2]};
+    const own::V3 r = own::unit(v3(e.as<CompleteBasis>().axis)), s{key.values[0], key.values[1], key.values[2]};
     answer = text(s, 6) + ", " + text(own::cross(s, r), 6);  // t = s x r: left-handed
     return true;
   });
   forSeeds(Kind::AxisAngleToEuler, Mistake::SignOrHandedness, [](Exercise& e, std::string& answer) {
-    e.sequence = EulerSequence::parse("ZYX");
+    e.as<AxisAngleToEuler>().sequence = EulerSequence::parse("ZYX");
     const Key key = solve(e);
     if (key.gimbal_lock) return false;
     const std::vector<double> wrong{key.values[0], key.values[1], -key.values[2]};
-    if (distanceDeg(eulerDeg(e.sequence, wrong), target(e)) < 1.0) return false;
+    if (distanceDeg(eulerDeg(e.as<AxisAngleToEuler>().sequence, wrong), target(e)) < 1.0) return false;
     // Skip when the same numbers are also right for extrinsic zyx (axes in the yz plane do that):
     // then "intrinsic and extrinsic swapped" explains them just as well.
     if (distanceDeg(eulerDeg(EulerSequence::parse("zyx"), wrong), target(e)) < 0.1) return false;
@@ -468,15 +472,15 @@ TEST(ExerciseDiagnoses, OtherArcsinBranch) {
 TEST(ExerciseDiagnoses, CompositionOrder) {
   forSeeds(Kind::Compose, Mistake::CompositionOrder, [](Exercise& e, std::string& answer) {
     double x, y, z, a, x2, y2, z2, a2;
-    std::sscanf(e.first_text.c_str(), "axis-angle %lf,%lf,%lf %lf", &x, &y, &z, &a);
-    std::sscanf(e.second_text.c_str(), "axis-angle %lf,%lf,%lf %lf", &x2, &y2, &z2, &a2);
+    std::sscanf(e.as<Compose>().first.text.c_str(), "axis-angle %lf,%lf,%lf %lf", &x, &y, &z, &a);
+    std::sscanf(e.as<Compose>().then.text.c_str(), "axis-angle %lf,%lf,%lf %lf", &x2, &y2, &z2, &a2);
     const own::Q4 qa = own::fromAxisAngle({x, y, z}, own::rad(a)), qb = own::fromAxisAngle({x2, y2, z2}, own::rad(a2));
     answer = text(own::hamilton(qa, qb), 5);  // A B instead of B A
     return true;
   });
   forSeeds(Kind::QuaternionAlgebra, Mistake::CompositionOrder, [](Exercise& e, std::string& answer) {
-    e.operation = QuaternionOperation::Product;
-    const own::Q4 pq = own::hamilton(q4(e.p), q4(e.q)), qp = own::hamilton(q4(e.q), q4(e.p));
+    e.as<QuaternionAlgebra>().operation = QuaternionOperation::Product;
+    const own::Q4 pq = own::hamilton(q4(e.as<QuaternionAlgebra>().p), q4(e.as<QuaternionAlgebra>().q)), qp = own::hamilton(q4(e.as<QuaternionAlgebra>().q), q4(e.as<QuaternionAlgebra>().p));
     if (own::qMaxDiffUpToSign(pq, qp) < 0.01 && std::abs(pq[0] - qp[0]) < 0.01) return false;
     answer = text(pq, 3);
     return true;
@@ -485,16 +489,16 @@ TEST(ExerciseDiagnoses, CompositionOrder) {
 
 TEST(ExerciseDiagnoses, AxisNotNormalized) {
   forSeeds(Kind::AxisAngleToQuaternion, Mistake::AxisNotNormalized, [](Exercise& e, std::string& answer) {
-    const own::V3 raw = v3(e.axis);
+    const own::V3 raw = v3(e.as<AxisAngleToQuaternion>().axis);
     if (std::abs(own::norm(raw) - 1) < 1e-9) return false;
-    const double h = e.angle_rad / 2;
+    const double h = e.as<AxisAngleToQuaternion>().angle_rad / 2;
     const own::Q4 wrong{std::cos(h), std::sin(h) * raw[0], std::sin(h) * raw[1], std::sin(h) * raw[2]};
-    if (own::qMaxDiffUpToSign(wrong, own::fromAxisAngle(raw, e.angle_rad)) < 0.01) return false;
+    if (own::qMaxDiffUpToSign(wrong, own::fromAxisAngle(raw, e.as<AxisAngleToQuaternion>().angle_rad)) < 0.01) return false;
     answer = text(wrong, 5);
     return true;
   });
   forSeeds(Kind::CompleteBasis, Mistake::AxisNotNormalized, [](Exercise& e, std::string& answer) {
-    const own::V3 r = own::unit(v3(e.vector));
+    const own::V3 r = own::unit(v3(e.as<CompleteBasis>().axis));
     const double ax = std::abs(r[0]), ay = std::abs(r[1]), az = std::abs(r[2]);
     // s~ of eq. (13) without eq. (14), with the test's own case selection (ties: first).
     own::V3 st = (ax <= ay && ax <= az) ? own::V3{0, -r[2], r[1]} : (ay <= az) ? own::V3{-r[2], 0, r[0]} : own::V3{-r[1], r[0], 0};
@@ -503,7 +507,7 @@ TEST(ExerciseDiagnoses, AxisNotNormalized) {
     return true;
   });
   forSeeds(Kind::VectorOntoVector, Mistake::AxisNotNormalized, [](Exercise& e, std::string& answer) {
-    const own::V3 a = own::unit(v3(e.vector)), b = own::unit(v3(e.vector_to));
+    const own::V3 a = own::unit(v3(e.as<VectorOntoVector>().from)), b = own::unit(v3(e.as<VectorOntoVector>().to));
     const own::V3 axb = own::cross(a, b);  // length sin(theta), not 1
     const double theta = std::acos(own::dot(a, b));
     if (std::abs(own::norm(axb) - 1) < 0.05) return false;
@@ -514,11 +518,11 @@ TEST(ExerciseDiagnoses, AxisNotNormalized) {
 
 TEST(ExerciseDiagnoses, WrongSequence) {
   forSeeds(Kind::AxisAngleToEuler, Mistake::WrongSequence, [](Exercise& e, std::string& answer) {
-    e.sequence = EulerSequence::parse("ZXZ");
+    e.as<AxisAngleToEuler>().sequence = EulerSequence::parse("ZXZ");
     Exercise other = e;
-    other.sequence = EulerSequence::parse("zyx");
+    other.as<AxisAngleToEuler>().sequence = EulerSequence::parse("zyx");
     const auto a = solve(other).values;
-    if (distanceDeg(eulerDeg(other.sequence, a), target(e)) > 1e-6) return false;
+    if (distanceDeg(eulerDeg(other.as<AxisAngleToEuler>().sequence, a), target(e)) > 1e-6) return false;
     answer = "euler zyx " + text(a, 4);
     return true;
   });
@@ -526,39 +530,39 @@ TEST(ExerciseDiagnoses, WrongSequence) {
 
 TEST(ExerciseDiagnoses, QuaternionAlgebraMistakes) {
   forSeeds(Kind::QuaternionAlgebra, Mistake::SquareRootForgotten, [](Exercise& e, std::string& answer) {
-    e.operation = QuaternionOperation::Norm;
-    const double n2 = own::qdot(q4(e.q), q4(e.q));
+    e.as<QuaternionAlgebra>().operation = QuaternionOperation::Norm;
+    const double n2 = own::qdot(q4(e.as<QuaternionAlgebra>().q), q4(e.as<QuaternionAlgebra>().q));
     if (std::abs(n2 - 1) < 0.01) return false;
     answer = text({n2}, 4);
     return true;
   });
   forSeeds(Kind::QuaternionAlgebra, Mistake::NormDivisionForgotten, [](Exercise& e, std::string& answer) {
-    e.operation = QuaternionOperation::Inverse;
-    if (std::abs(own::qnorm(q4(e.q)) - 1) < 0.01) return false;
-    answer = text(own::conj(q4(e.q)), 4);
+    e.as<QuaternionAlgebra>().operation = QuaternionOperation::Inverse;
+    if (std::abs(own::qnorm(q4(e.as<QuaternionAlgebra>().q)) - 1) < 0.01) return false;
+    answer = text(own::conj(q4(e.as<QuaternionAlgebra>().q)), 4);
     return true;
   });
   forSeeds(Kind::QuaternionAlgebra, Mistake::SignOrHandedness, [](Exercise& e, std::string& answer) {
-    e.operation = QuaternionOperation::Conjugate;
-    if (e.q.w == 0) return false;
-    answer = text(own::neg(q4(e.q)), 1);  // every component negated
+    e.as<QuaternionAlgebra>().operation = QuaternionOperation::Conjugate;
+    if (e.as<QuaternionAlgebra>().q.w == 0) return false;
+    answer = text(own::neg(q4(e.as<QuaternionAlgebra>().q)), 1);  // every component negated
     return true;
   });
 }
 
 TEST(ExerciseDiagnoses, SlerpMistakes) {
   forSeeds(Kind::Slerp, Mistake::InterpolationDirection, [](Exercise& e, std::string& answer) {
-    if (e.t == 0.5) return false;  // 1 - t = t: the same point
-    answer = text(own::slerp(q4(e.q), q4(e.p), 1 - e.t, e.shortest), 6);
+    if (e.as<Slerp>().t == 0.5) return false;  // 1 - t = t: the same point
+    answer = text(own::slerp(q4(e.as<Slerp>().from), q4(e.as<Slerp>().to), 1 - e.as<Slerp>().t, e.as<Slerp>().shortest), 6);
     return true;
   }, 5);
   forSeeds(Kind::Slerp, Mistake::LongArc, [](Exercise& e, std::string& answer) {
-    if (own::qdot(q4(e.q), q4(e.p)) >= 0) return false;
-    answer = text(own::slerp(q4(e.q), q4(e.p), e.t, false), 6);
+    if (own::qdot(q4(e.as<Slerp>().from), q4(e.as<Slerp>().to)) >= 0) return false;
+    answer = text(own::slerp(q4(e.as<Slerp>().from), q4(e.as<Slerp>().to), e.as<Slerp>().t, false), 6);
     return true;
   }, 5);
   forSeeds(Kind::Slerp, Mistake::NlerpInsteadOfSlerp, [](Exercise& e, std::string& answer) {
-    const own::Q4 n = own::nlerp(q4(e.q), q4(e.p), e.t, e.shortest), s = own::slerp(q4(e.q), q4(e.p), e.t, e.shortest);
+    const own::Q4 n = own::nlerp(q4(e.as<Slerp>().from), q4(e.as<Slerp>().to), e.as<Slerp>().t, e.as<Slerp>().shortest), s = own::slerp(q4(e.as<Slerp>().from), q4(e.as<Slerp>().to), e.as<Slerp>().t, e.as<Slerp>().shortest);
     if (own::qMaxDiffUpToSign(n, s) < 0.005) return false;  // indistinguishable within the tolerance
     answer = text(n, 6);
     return true;

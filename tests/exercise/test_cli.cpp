@@ -115,7 +115,7 @@ TEST(ExerciseCli, NewIsReproducibleAndReadsBackAsAnExerciseFile) {
     EXPECT_EQ(a.out, b.out);
     const ExerciseFile f = parseExerciseFile(a.out, "new.json");
     ASSERT_EQ(f.exercises.size(), 1u);
-    EXPECT_EQ(f.exercises[0].kind, parseKind(kind));
+    EXPECT_EQ(f.exercises[0].kind(), parseKind(kind));
     const Result text = run({"exercise", "new", "--kind", kind, "--seed", "5"});
     EXPECT_NE(text.out.find("Answer:"), std::string::npos);
   }
@@ -134,7 +134,7 @@ TEST(ExerciseCli, SheetWritesTheSheetAndAGradableKey) {
   EXPECT_NE(md.find("## 6."), std::string::npos);
   const ExerciseFile key = loadExerciseFile(dir / "key.json");
   ASSERT_EQ(key.exercises.size(), 6u);
-  EXPECT_EQ(key.exercises[1].kind, Kind::MatrixToHeadPitchRoll);
+  EXPECT_EQ(key.exercises[1].kind(), Kind::MatrixToHeadPitchRoll);
   // Reproducible from the seed.
   ASSERT_EQ(run({"exercise", "sheet", "--count", "6", "--kinds", "1,3,5", "--seed", "42", "--out", (dir / "again.md").string()}).exit_code, 0);
   EXPECT_EQ(readTextFile(dir / "again.md"), md);

@@ -41,7 +41,7 @@ TEST(ExerciseFiles, TheLectureExampleLoads) {
   const ExerciseFile f = loadExerciseFile(kExamples + "/lecture.json");
   ASSERT_EQ(f.exercises.size(), 16u);
   EXPECT_EQ(f.exercises[0].id, "euler-80");
-  EXPECT_EQ(f.exercises[0].kind, Kind::AxisAngleToEuler);
+  EXPECT_EQ(f.exercises[0].kind(), Kind::AxisAngleToEuler);
   EXPECT_EQ(f.exercises[0].points, 2.0);
   // The lecture's exercise, checked with the test's own arithmetic: 80 deg about (1,1,1).
   const Key key = solve(f.exercises[0]);
@@ -54,7 +54,7 @@ TEST(ExerciseFiles, TheLectureExampleLoads) {
   EXPECT_EQ(statement(lock).title, lock.title) << "the teacher's title is shown";
   EXPECT_TRUE(solve(lock).gimbal_lock);
   std::set<Kind> kinds;
-  for (const auto& e : f.exercises) kinds.insert(e.kind);
+  for (const auto& e : f.exercises) kinds.insert(e.kind());
   EXPECT_EQ(kinds.size(), 12u) << "the example shows every kind";
 }
 
@@ -71,13 +71,13 @@ TEST(ExerciseFiles, WrittenFilesReadBackToTheSameExercises) {
     EXPECT_EQ(back.title, "round trip");
     for (std::size_t i = 0; i < f.exercises.size(); ++i) {
       EXPECT_EQ(back.exercises[i].id, f.exercises[i].id);
-      EXPECT_EQ(back.exercises[i].kind, f.exercises[i].kind);
+      EXPECT_EQ(back.exercises[i].kind(), f.exercises[i].kind());
       EXPECT_EQ(back.exercises[i].points, f.exercises[i].points);
       EXPECT_EQ(back.exercises[i].radians, f.exercises[i].radians);
       EXPECT_EQ(back.exercises[i].title, f.exercises[i].title);
       const Key a = solve(f.exercises[i]), b = solve(back.exercises[i]);
       ASSERT_EQ(a.values.size(), b.values.size());
-      for (std::size_t j = 0; j < a.values.size(); ++j) EXPECT_NEAR(a.values[j], b.values[j], 1e-9) << kindName(f.exercises[i].kind);
+      for (std::size_t j = 0; j < a.values.size(); ++j) EXPECT_NEAR(a.values[j], b.values[j], 1e-9) << kindName(f.exercises[i].kind());
       EXPECT_EQ(a.matrix_class, b.matrix_class);
     }
   }
@@ -140,7 +140,7 @@ TEST(ExerciseFiles, MalformedFilesGiveClearErrors) {
 }
 
 TEST(ExerciseFiles, LoadExerciseByFileAndId) {
-  EXPECT_EQ(loadExercise(kExamples + "/lecture.json:quat-80").kind, Kind::AxisAngleToQuaternion);
+  EXPECT_EQ(loadExercise(kExamples + "/lecture.json:quat-80").kind(), Kind::AxisAngleToQuaternion);
   EXPECT_THROW(loadExercise(kExamples + "/lecture.json"), InputError);  // 16 exercises: which one?
   try {
     loadExercise(kExamples + "/lecture.json:nope");

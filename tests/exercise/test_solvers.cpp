@@ -62,10 +62,10 @@ TEST(ExerciseSolvers, AxisAngleToEulerMatchesRodriguesForAll24Sequences) {
     Exercise e = generate(Kind::AxisAngleToEuler, static_cast<std::uint64_t>(seed));
     for (const char* seq : {"ZXZ", "xyz", "YXZ", "zyx"}) {  // the generated one plus fixed ones
       for (int pass = 0; pass < 2; ++pass) {
-        if (pass == 1) e.sequence = EulerSequence::parse(seq);
+        if (pass == 1) e.as<AxisAngleToEuler>().sequence = EulerSequence::parse(seq);
         const Key key = solve(e);
-        const own::M3 expected = own::rodrigues(v3(e.axis), e.angle_rad);
-        const std::string name = e.sequence.name();
+        const own::M3 expected = own::rodrigues(v3(e.as<AxisAngleToEuler>().axis), e.as<AxisAngleToEuler>().angle_rad);
+        const std::string name = e.as<AxisAngleToEuler>().sequence.name();
         const own::M3 got = own::euler(name, own::rad(key.values[0]), own::rad(key.values[1]), own::rad(key.values[2]));
         ASSERT_LT(own::maxDiff(got, expected), 1e-9) << name << " seed " << seed;
         if (key.alternative) {
@@ -94,8 +94,8 @@ TEST(ExerciseSolvers, EulerToMatrixIsTheProductOfBasicRotations) {
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const Exercise e = generate(Kind::EulerToMatrix, static_cast<std::uint64_t>(seed));
     const Key key = solve(e);
-    const own::M3 expected = own::euler(e.sequence.name(), e.angles_rad[0], e.angles_rad[1], e.angles_rad[2]);
-    ASSERT_LT(own::maxDiff(rowsToM3(key.values), expected), 1e-12) << e.sequence.name();
+    const own::M3 expected = own::euler(e.as<EulerToMatrix>().sequence.name(), e.as<EulerToMatrix>().angles_rad[0], e.as<EulerToMatrix>().angles_rad[1], e.as<EulerToMatrix>().angles_rad[2]);
+    ASSERT_LT(own::maxDiff(rowsToM3(key.values), expected), 1e-12) << e.as<EulerToMatrix>().sequence.name();
   }
 }
 
@@ -107,8 +107,8 @@ TEST(ExerciseSolvers, HeadPitchRollRebuildTheMatrixByEq7IncludingGimbalLock) {
     const double h = own::rad(key.values[0]), p = own::rad(key.values[1]), r = own::rad(key.values[2]);
     // E(h, p, r) = R_z(r) R_x(p) R_y(h), eq. (7).
     const own::M3 E = own::mul(own::mul(own::rz(r), own::rx(p)), own::ry(h));
-    ASSERT_LT(own::maxDiff(E, m3(e.matrix)), 1e-8) << "seed " << seed;
-    const double r32 = at(e.matrix, 2, 1);
+    ASSERT_LT(own::maxDiff(E, m3(e.as<MatrixToHeadPitchRoll>().matrix)), 1e-8) << "seed " << seed;
+    const double r32 = at(e.as<MatrixToHeadPitchRoll>().matrix, 2, 1);
     if (std::abs(std::abs(r32) - 1.0) < 1e-12) {
       ++locked;
       EXPECT_TRUE(key.gimbal_lock);
@@ -123,7 +123,7 @@ TEST(ExerciseSolvers, HeadPitchRollRebuildTheMatrixByEq7IncludingGimbalLock) {
     if (key.alternative) {
       const auto& a = *key.alternative;
       const own::M3 E2 = own::mul(own::mul(own::rz(own::rad(a[2])), own::rx(own::rad(a[1]))), own::ry(own::rad(a[0])));
-      EXPECT_LT(own::maxDiff(E2, m3(e.matrix)), 1e-8);
+      EXPECT_LT(own::maxDiff(E2, m3(e.as<MatrixToHeadPitchRoll>().matrix)), 1e-8);
     }
   }
   EXPECT_GT(locked, 10);
@@ -135,7 +135,7 @@ TEST(ExerciseSolvers, BasicRotationsAreEq3To5) {
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const Exercise e = generate(Kind::BasicRotation, static_cast<std::uint64_t>(seed));
     const Key key = solve(e);
-    ASSERT_LT(own::maxDiff(rowsToM3(key.values), own::basic(axisLetter(e.basic_axis), e.angle_rad)), 1e-15);
+    ASSERT_LT(own::maxDiff(rowsToM3(key.values), own::basic(axisLetter(e.as<BasicRotation>().axis), e.as<BasicRotation>().angle_rad)), 1e-15);
   }
 }
 
@@ -143,7 +143,7 @@ TEST(ExerciseSolvers, AxisAngleToQuaternionIsEq34) {
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const Exercise e = generate(Kind::AxisAngleToQuaternion, static_cast<std::uint64_t>(seed));
     const Key key = solve(e);
-    const own::Q4 q = own::fromAxisAngle(v3(e.axis), e.angle_rad);
+    const own::Q4 q = own::fromAxisAngle(v3(e.as<AxisAngleToQuaternion>().axis), e.as<AxisAngleToQuaternion>().angle_rad);
     ASSERT_LT(own::qMaxDiffUpToSign({key.values[0], key.values[1], key.values[2], key.values[3]}, q), 1e-12);
   }
 }
@@ -153,9 +153,9 @@ TEST(ExerciseSolvers, QuaternionAlgebraIsEq23To31) {
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const Exercise e = generate(Kind::QuaternionAlgebra, static_cast<std::uint64_t>(seed));
     const Key key = solve(e);
-    seen.insert(e.operation);
-    const own::Q4 q = q4(e.q), p = q4(e.p);
-    switch (e.operation) {
+    seen.insert(e.as<QuaternionAlgebra>().operation);
+    const own::Q4 q = q4(e.as<QuaternionAlgebra>().q), p = q4(e.as<QuaternionAlgebra>().p);
+    switch (e.as<QuaternionAlgebra>().operation) {
       case QuaternionOperation::Product: {
         const own::Q4 r = own::hamilton(q, p);
         for (int i = 0; i < 4; ++i) EXPECT_NEAR(key.values[static_cast<std::size_t>(i)], r[static_cast<std::size_t>(i)], 1e-12);
@@ -180,7 +180,7 @@ TEST(ExerciseSolvers, RotateVectorIsTheSandwichOfEq37) {
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const Exercise e = generate(Kind::RotateVector, static_cast<std::uint64_t>(seed));
     const Key key = solve(e);
-    const own::V3 r = own::rotate(q4(e.q), v3(e.vector));
+    const own::V3 r = own::rotate(q4(e.as<RotateVector>().q), v3(e.as<RotateVector>().vector));
     for (int i = 0; i < 3; ++i) ASSERT_NEAR(key.values[static_cast<std::size_t>(i)], r[static_cast<std::size_t>(i)], 1e-12);
   }
 }
@@ -189,7 +189,7 @@ TEST(ExerciseSolvers, ComposeIsSecondTimesFirst) {
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const Exercise e = generate(Kind::Compose, static_cast<std::uint64_t>(seed));
     const Key key = solve(e);
-    const own::Q4 qa = axisAngleText(e.first_text), qb = axisAngleText(e.second_text);
+    const own::Q4 qa = axisAngleText(e.as<Compose>().first.text), qb = axisAngleText(e.as<Compose>().then.text);
     const own::Q4 got{key.values[0], key.values[1], key.values[2], key.values[3]};
     ASSERT_LT(own::qMaxDiffUpToSign(got, own::hamilton(qb, qa)), 1e-12);
     // And with matrices: first A, then B is B A.
@@ -204,7 +204,7 @@ TEST(ExerciseSolvers, VectorOntoVectorTakesAOntoBMinimally) {
     const Exercise e = generate(Kind::VectorOntoVector, static_cast<std::uint64_t>(seed));
     const Key key = solve(e);
     const own::Q4 q{key.values[0], key.values[1], key.values[2], key.values[3]};
-    const own::V3 a = own::unit(v3(e.vector)), b = own::unit(v3(e.vector_to));
+    const own::V3 a = own::unit(v3(e.as<VectorOntoVector>().from)), b = own::unit(v3(e.as<VectorOntoVector>().to));
     const own::V3 ra = own::rotate(q, a);
     for (int i = 0; i < 3; ++i) ASSERT_NEAR(ra[static_cast<std::size_t>(i)], b[static_cast<std::size_t>(i)], 1e-12);
     // Minimal: the rotation angle is the angle between a and b.
@@ -217,12 +217,12 @@ TEST(ExerciseSolvers, SlerpIsTheConstantSpeedFormula) {
   for (int seed = 1; seed <= kSeeds; ++seed) {
     Exercise e = generate(Kind::Slerp, static_cast<std::uint64_t>(seed));
     for (bool shortest : {true, false}) {
-      e.shortest = shortest;
+      e.as<Slerp>().shortest = shortest;
       const Key key = solve(e);
-      const own::Q4 expected = own::slerp(q4(e.q.normalized()), q4(e.p.normalized()), e.t, shortest);
+      const own::Q4 expected = own::slerp(q4(e.as<Slerp>().from.normalized()), q4(e.as<Slerp>().to.normalized()), e.as<Slerp>().t, shortest);
       ASSERT_LT(own::qMaxDiffUpToSign({key.values[0], key.values[1], key.values[2], key.values[3]}, expected), 1e-12);
     }
-    if (own::qdot(q4(e.q), q4(e.p)) < 0) ++long_way;
+    if (own::qdot(q4(e.as<Slerp>().from), q4(e.as<Slerp>().to)) < 0) ++long_way;
   }
   EXPECT_GT(long_way, 10);  // the shorter-arc choice is exercised
 }
@@ -232,7 +232,7 @@ TEST(ExerciseSolvers, IsRotationClassifiesByEq1And2) {
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const Exercise e = generate(Kind::IsRotation, static_cast<std::uint64_t>(seed));
     const Key key = solve(e);
-    const own::M3 m = m3(e.matrix);
+    const own::M3 m = m3(e.as<IsRotation>().matrix);
     const own::M3 mtm = own::mul(own::transpose(m), m);
     double err = 0;
     for (int i = 0; i < 3; ++i)
@@ -248,7 +248,7 @@ TEST(ExerciseSolvers, CompleteBasisIsEq13To15) {
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const Exercise e = generate(Kind::CompleteBasis, static_cast<std::uint64_t>(seed));
     const Key key = solve(e);
-    const own::V3 r = own::unit(v3(e.vector));
+    const own::V3 r = own::unit(v3(e.as<CompleteBasis>().axis));
     const own::V3 s{key.values[0], key.values[1], key.values[2]}, t{key.values[3], key.values[4], key.values[5]};
     EXPECT_NEAR(own::norm(s), 1.0, 1e-12);
     EXPECT_NEAR(own::dot(s, r), 0.0, 1e-12);
@@ -271,7 +271,7 @@ TEST(ExerciseSolvers, CompleteBasisIsEq13To15) {
 
 TEST(ExerciseSolvers, ValidationNamesTheProblem) {
   Exercise e = lectureEulerExercise();
-  e.axis = Vec3(0.0);
+  e.as<AxisAngleToEuler>().axis = Vec3(0.0);
   try {
     solve(e);
     FAIL() << "a zero axis was accepted";
@@ -279,11 +279,11 @@ TEST(ExerciseSolvers, ValidationNamesTheProblem) {
     EXPECT_NE(std::string(err.what()).find("axis"), std::string::npos) << err.what();
   }
   Exercise m = generate(Kind::MatrixToHeadPitchRoll, 1);
-  m.matrix = Mat3(2.0);
+  m.as<MatrixToHeadPitchRoll>().matrix = Mat3(2.0);
   EXPECT_THROW(solve(m), InputError);
   Exercise q = generate(Kind::QuaternionAlgebra, 1);
-  q.operation = QuaternionOperation::Inverse;
-  q.q = Quaternion::fromWxyz(0, 0, 0, 0);
+  q.as<QuaternionAlgebra>().operation = QuaternionOperation::Inverse;
+  q.as<QuaternionAlgebra>().q = Quaternion::fromWxyz(0, 0, 0, 0);
   EXPECT_THROW(solve(q), InputError);
 }
 
@@ -307,7 +307,7 @@ TEST(ExerciseSolutions, ExtractionFormulasAgreeWithTheKeyInEverySequence) {
   // key's (outside gimbal lock), for all 24 sequences.
   for (const EulerSequence& seq : EulerSequence::all()) {
     Exercise e = generate(Kind::AxisAngleToEuler, 5);
-    e.sequence = seq;
+    e.as<AxisAngleToEuler>().sequence = seq;
     const Key key = solve(e);
     const std::string text = formatSolution(solveStepByStep(e));
     for (double v : key.values) {

@@ -85,7 +85,7 @@ TEST(LessonParser, EveryKey) {
   EXPECT_DOUBLE_EQ(s.matrix->orthogonality_error, 0.0);
   EXPECT_FALSE(s.matrix->is_rotation);
   ASSERT_TRUE(s.exercise.has_value());
-  EXPECT_EQ(s.exercise->kind, exercise::Kind::BasicRotation);
+  EXPECT_EQ(s.exercise->kind(), exercise::Kind::BasicRotation);
   EXPECT_EQ(s.try_text, "Drag **pitch** to $90^\\circ$");
   EXPECT_EQ(s.try_html, "Drag <b>pitch</b> to 90°");
   EXPECT_EQ(s.notes, "say it slowly");
@@ -151,8 +151,8 @@ TEST(LessonParser, ExerciseFromAFileRelativeToTheLesson) {
 TEST(LessonParser, GeneratedExerciseIsReproducible) {
   const Lesson a = parseLesson("---\ntitle: g\nexercise: generate axis-angle-to-euler 42\n---\n", "");
   const exercise::Exercise b = exercise::generate(exercise::Kind::AxisAngleToEuler, 42);
-  EXPECT_DOUBLE_EQ(a.steps[0].exercise->angle_rad, b.angle_rad);
-  EXPECT_EQ(a.steps[0].exercise->axis, b.axis);
+  EXPECT_DOUBLE_EQ(a.steps[0].exercise->as<exercise::AxisAngleToEuler>().angle_rad, b.as<exercise::AxisAngleToEuler>().angle_rad);
+  EXPECT_EQ(a.steps[0].exercise->as<exercise::AxisAngleToEuler>().axis, b.as<exercise::AxisAngleToEuler>().axis);
   EXPECT_HAS(errorOf("---\ntitle: g\nexercise: generate nokind 1\n---\n"), "key `exercise`");
   EXPECT_HAS(errorOf("---\ntitle: g\nexercise: generate slerp -1\n---\n"), "'-1' is not a seed");
   EXPECT_HAS(errorOf("---\ntitle: g\nexercise: generate slerp\n---\n"), "needs a kind and a seed");

@@ -116,7 +116,7 @@ TEST(ShippedLesson, EveryExerciseResolvesAndSolves) {
     const auto it = std::find_if(file.exercises.begin(), file.exercises.end(),
                                  [&](const auto& e) { return e.id == step.exercise->id; });
     ASSERT_NE(it, file.exercises.end()) << step.exercise->id;
-    EXPECT_EQ(it->kind, step.exercise->kind);
+    EXPECT_EQ(it->kind(), step.exercise->kind());
     const exercise::Key key = exercise::solve(*step.exercise);
     EXPECT_FALSE(key.text.empty());
   }
@@ -124,9 +124,9 @@ TEST(ShippedLesson, EveryExerciseResolvesAndSolves) {
   // The lecture's exercise: 80 deg about (1,1,1).
   const Step& ex = stepTitled("80°");
   ASSERT_TRUE(ex.exercise.has_value());
-  EXPECT_EQ(ex.exercise->kind, exercise::Kind::AxisAngleToEuler);
-  EXPECT_NEAR(radToDeg(ex.exercise->angle_rad), 80.0, 1e-12);
-  EXPECT_EQ(ex.exercise->axis, Vec3(1, 1, 1));
+  EXPECT_EQ(ex.exercise->kind(), exercise::Kind::AxisAngleToEuler);
+  EXPECT_NEAR(radToDeg(ex.exercise->as<exercise::AxisAngleToEuler>().angle_rad), 80.0, 1e-12);
+  EXPECT_EQ(ex.exercise->as<exercise::AxisAngleToEuler>().axis, Vec3(1, 1, 1));
   ASSERT_TRUE(ex.rotation.has_value());
   EXPECT_TRUE(ex.rotation->isApprox(Rotation::fromAxisAngle({1, 1, 1}, degToRad(80)), 1e-12));
 }

@@ -9,6 +9,7 @@
 #include <rotlab/exercise/exercise.hpp>
 #include <rotlab/exercise/grade.hpp>
 #include <rotlab/exercise/io.hpp>
+#include <rotlab/exercise/phrase.hpp>
 #include <rotlab/exercise/solution.hpp>
 #include <rotlab/text_form.hpp>
 
@@ -19,7 +20,6 @@
 #include <filesystem>
 #include <memory>
 #include <random>
-#include <regex>
 
 namespace rotlab::cli {
 namespace {
@@ -57,46 +57,24 @@ std::vector<Exercise> resolveExercises(const std::string& spec, const std::strin
     if (all_if_many && fs::is_regular_file(spec, ec)) return loadExerciseFile(spec).exercises;
     return {loadExercise(spec)};
   }
-  // "80 deg about (1,1,1)", "80° around 1,1,1", "1.396 rad about (1, 1, 1)"
-  static const std::regex phrase(
-      R"(^\s*([-+]?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(deg|degrees|°|rad|radians)?\s+(?:about|around)\s+(?:the\s+axis\s+)?\(?\s*([-+0-9.eE]+)\s*[, ]\s*([-+0-9.eE]+)\s*[, ]\s*([-+0-9.eE]+)\s*\)?\s*(?:/\s*sqrt\s*\(?\s*[0-9.]+\s*\)?)?\s*$)",
-      std::regex::icase);
-  Exercise e;
-  e.kind = Kind::AxisAngleToEuler;
-  e.id = "text";
-  e.sequence = EulerSequence::parse(sequence);
-  std::smatch m;
-  if (std::regex_match(spec, m, phrase)) {
-    const bool rad = m[2].matched && (m[2].str()[0] == 'r' || m[2].str()[0] == 'R');
-    const double value = parseNumber(m[1].str(), "the angle");
-    e.axis = Vec3(parseNumber(m[3].str(), "the axis x"), parseNumber(m[4].str(), "the axis y"), parseNumber(m[5].str(), "the axis z"));
-    e.angle_rad = rad ? value : degToRad(value);
-    e.radians = rad;
-  } else {
-    ParsedRotation p;
-    try {
-      p = parseRotation(spec);
-    } catch (const InputError& err) {
-      throw InputError("'" + spec + "' is neither an exercise file (FILE or FILE:ID) nor a rotation: " + err.what() +
-                       "; or write e.g. \"80 deg about (1,1,1)\"");
-    }
-    if (p.form == RotationForm::AxisAngle) {
-      e.axis = Vec3(p.values[0], p.values[1], p.values[2]);
-      e.angle_rad = p.radians ? p.values[3] : degToRad(p.values[3]);
-      e.radians = p.radians;
-    } else {
-      const AxisAngle aa = p.rotation.axisAngle();
-      e.axis = aa.axis;
-      e.angle_rad = aa.angle_rad;
-    }
+  // "80 deg about (1,1,1)", "80° around 1,1,1", "1.396 rad about (1, 1, 1)", or a text form
+  AxisAnglePhrase phrase;
+  try {
+    phrase = parseRotationPhrase(spec);
+  } catch (const InputError& err) {
+    throw InputError("'" + spec + "' is neither an exercise file (FILE or FILE:ID) nor a rotation: " + err.what());
   }
+  Exercise e;
+  e.id = "text";
+  e.radians = phrase.radians;
+  e.parameters = AxisAngleToEuler{phrase.axis, phrase.angle_rad, EulerSequence::parse(sequence)};
   validate(e);
   return {e};
 }
 
 std::string statementText(const Exercise& e) {
   const Statement st = statement(e);
-  std::string s = st.title + "  [" + kindName(e.kind) + ", id " + e.id + "]\n" + st.text + "\n";
+  std::string s = st.title + "  [" + kindName(e.kind()) + ", id " + e.id + "]\n" + st.text + "\n";
   if (!st.matrix.empty()) {
     std::size_t w = 0;
     for (const auto& r : st.matrix)

@@ -1,5 +1,5 @@
 #pragma once
-// The exercise subcommands of `rotlab` (issue 4):
+// The exercise subcommands of `rotlab`:
 //   rotlab exercise new --kind K [--seed N] [--json]
 //   rotlab exercise solve FILE[:ID] | TEXT [--sequence SEQ]
 //   rotlab exercise sheet [--count N --kinds K,... --seed S | --exercises FILE] --out sheet.md|.html [--key key.json]

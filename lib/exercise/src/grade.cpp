@@ -167,7 +167,7 @@ ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& she
     report.max_points += exercises[i].points;
     ExerciseResult r;
     r.id = exercises[i].id;
-    r.kind = exercises[i].kind;
+    r.kind = exercises[i].kind();
     r.points = exercises[i].points;
     report.exercises.push_back(r);
   }

@@ -1,4 +1,5 @@
-// Exercise files and keys (JSON), reading and atomic writing of files.
+// Exercise files and keys (JSON): the common keys of an exercise, and each kind's parameters
+// read and written with one overload per parameter struct.
 #include "format.hpp"
 
 #include <rotlab/angle.hpp>
@@ -9,16 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include <atomic>
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
-#include <cerrno>
-#include <cstring>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
+#include <variant>
 
 namespace rotlab::exercise {
 
@@ -48,6 +42,7 @@ class ObjectReader {
     return *j;
   }
   void ignore(const std::string& key) { used_.insert(key); }
+  const std::string& where() const { return where_; }
   [[noreturn]] void fail(const std::string& message) const { throw InputError(where_ + ": " + message); }
 
   double valueOf(const json& j, const std::string& key) const {
@@ -137,6 +132,88 @@ class ObjectReader {
   std::set<std::string> used_;
 };
 
+// ---------------------------------------------------------------------------------------------
+// The parameters of each kind, read (the keys of the file format in io.hpp) and written back.
+
+/// Runs `read`, reporting an InputError of the library (a bad sequence, a bad rotation text)
+/// under the exercise's name and `key`.
+template <class F>
+auto readValue(ObjectReader& r, const std::string& key, F read) {
+  try {
+    return read();
+  } catch (const InputError& err) {
+    if (std::string(err.what()).rfind(r.where(), 0) == 0) throw;
+    r.fail(key.empty() ? std::string(err.what()) : "\"" + key + "\": " + err.what());
+  }
+}
+
+EulerSequence readSequence(ObjectReader& r) {
+  return readValue(r, "", [&] { return EulerSequence::parse(r.string("sequence", "an Euler sequence such as ZXZ or xyz")); });
+}
+
+Mat3 readMatrix(ObjectReader& r) {
+  const auto v = r.numbers(r.require("matrix", "nine entries, row by row"), "matrix", 9);
+  return matrixFromRows({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]});
+}
+
+Quaternion readWxyz(ObjectReader& r, const std::string& key, const std::string& what) {
+  const auto v = r.numbers(r.require(key, what), key, 4);
+  return Quaternion::fromWxyz(v[0], v[1], v[2], v[3]);
+}
+
+void readParameters(ObjectReader& r, AxisAngleToEuler& p) {
+  p.axis = r.vector("axis", "the rotation axis [x, y, z]");
+  p.angle_rad = r.angle("angle");
+  p.sequence = readSequence(r);
+}
+void readParameters(ObjectReader& r, EulerToMatrix& p) {
+  p.sequence = readSequence(r);
+  p.angles_rad = r.angles("angles");
+}
+void readParameters(ObjectReader& r, MatrixToHeadPitchRoll& p) {
+  if (r.has("rotation"))
+    p.matrix = readValue(r, "rotation", [&] { return parseRotation(r.string("rotation", "a rotation in the text form")).rotation.matrix(); });
+  else
+    p.matrix = readMatrix(r);
+}
+void readParameters(ObjectReader& r, BasicRotation& p) {
+  const std::string a = lower(r.string("axis", "\"x\", \"y\" or \"z\""));
+  if (a != "x" && a != "y" && a != "z") r.fail("\"axis\" must be \"x\", \"y\" or \"z\", got \"" + a + "\"");
+  p.axis = static_cast<Axis>(a[0] - 'x');
+  p.angle_rad = r.angle("angle");
+}
+void readParameters(ObjectReader& r, AxisAngleToQuaternion& p) {
+  p.axis = r.vector("axis", "the rotation axis [x, y, z]");
+  p.angle_rad = r.angle("angle");
+}
+void readParameters(ObjectReader& r, QuaternionAlgebra& p) {
+  p.operation = readValue(r, "", [&] { return parseOperation(r.string("operation", "product, conjugate, norm or inverse")); });
+  p.q = readWxyz(r, "q", "[w, x, y, z]");
+  if (p.operation == QuaternionOperation::Product) p.p = readWxyz(r, "p", "[w, x, y, z], the right factor of q p");
+}
+void readParameters(ObjectReader& r, RotateVector& p) {
+  p.q = r.has("rotation") ? r.quaternion("rotation", "a rotation in the text form") : r.quaternion("q", "the unit quaternion [w, x, y, z]");
+  p.vector = r.vector("vector", "the vector [x, y, z] to rotate");
+}
+void readParameters(ObjectReader& r, Compose& p) {
+  p.first = readValue(r, "first", [&] {
+    return WrittenRotation::parse(r.string("first", "the first rotation, text form, e.g. \"axis-angle 1,0,0 90\""));
+  });
+  p.then = readValue(r, "then", [&] { return WrittenRotation::parse(r.string("then", "the second rotation, text form")); });
+}
+void readParameters(ObjectReader& r, VectorOntoVector& p) {
+  p.from = r.vector("from", "the direction a");
+  p.to = r.vector("to", "the direction b");
+}
+void readParameters(ObjectReader& r, Slerp& p) {
+  p.from = r.quaternion("from", "q0 as [w, x, y, z] or a text form");
+  p.to = r.quaternion("to", "q1 as [w, x, y, z] or a text form");
+  p.t = r.number("t", "the parameter in [0, 1]");
+  p.shortest = r.boolean("shortest", true);
+}
+void readParameters(ObjectReader& r, IsRotation& p) { p.matrix = readMatrix(r); }
+void readParameters(ObjectReader& r, CompleteBasis& p) { p.axis = r.vector("axis", "the direction r"); }
+
 Exercise readExercise(const json& j, std::size_t position, const std::string& source, const Exercise& defaults) {
   std::string where = source + ": exercise " + std::to_string(position + 1);
   if (j.is_object() && j.contains("id") && j["id"].is_string()) where += " (id \"" + j["id"].get<std::string>() + "\")";
@@ -153,7 +230,7 @@ Exercise readExercise(const json& j, std::size_t position, const std::string& so
     e.id = std::to_string(position + 1);
   }
   try {
-    e.kind = parseKind(r.string("kind", "one of " + kindNameList()));
+    e.parameters = parametersOf(parseKind(r.string("kind", "one of " + kindNameList())));
   } catch (const InputError& err) {
     if (std::string(err.what()).rfind(where, 0) == 0) throw;
     r.fail(err.what());
@@ -168,85 +245,7 @@ Exercise readExercise(const json& j, std::size_t position, const std::string& so
     if (!t->is_string()) r.fail("\"title\" must be a string");
     e.title = t->get<std::string>();
   }
-  const auto sequence = [&] {
-    try {
-      return EulerSequence::parse(r.string("sequence", "an Euler sequence such as ZXZ or xyz"));
-    } catch (const InputError& err) {
-      if (std::string(err.what()).rfind(where, 0) == 0) throw;
-      r.fail(err.what());
-    }
-  };
-  const auto matrixOrRotation = [&](bool allow_rotation) {
-    if (allow_rotation && r.has("rotation")) {
-      try {
-        return parseRotation(r.string("rotation", "a rotation in the text form")).rotation.matrix();
-      } catch (const InputError& err) {
-        if (std::string(err.what()).rfind(where, 0) == 0) throw;
-        r.fail(std::string("\"rotation\": ") + err.what());
-      }
-    }
-    const auto v = r.numbers(r.require("matrix", "nine entries, row by row"), "matrix", 9);
-    return matrixFromRows({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]});
-  };
-  switch (e.kind) {
-    case Kind::AxisAngleToEuler:
-      e.axis = r.vector("axis", "the rotation axis [x, y, z]");
-      e.angle_rad = r.angle("angle");
-      e.sequence = sequence();
-      break;
-    case Kind::EulerToMatrix:
-      e.sequence = sequence();
-      e.angles_rad = r.angles("angles");
-      break;
-    case Kind::MatrixToHeadPitchRoll: e.matrix = matrixOrRotation(true); break;
-    case Kind::BasicRotation: {
-      const std::string a = lower(r.string("axis", "\"x\", \"y\" or \"z\""));
-      if (a != "x" && a != "y" && a != "z") r.fail("\"axis\" must be \"x\", \"y\" or \"z\", got \"" + a + "\"");
-      e.basic_axis = static_cast<Axis>(a[0] - 'x');
-      e.angle_rad = r.angle("angle");
-      break;
-    }
-    case Kind::AxisAngleToQuaternion:
-      e.axis = r.vector("axis", "the rotation axis [x, y, z]");
-      e.angle_rad = r.angle("angle");
-      break;
-    case Kind::QuaternionAlgebra:
-      try {
-        e.operation = parseOperation(r.string("operation", "product, conjugate, norm or inverse"));
-      } catch (const InputError& err) {
-        if (std::string(err.what()).rfind(where, 0) == 0) throw;
-        r.fail(err.what());
-      }
-      {
-        const auto q = r.numbers(r.require("q", "[w, x, y, z]"), "q", 4);
-        e.q = Quaternion::fromWxyz(q[0], q[1], q[2], q[3]);
-      }
-      if (e.operation == QuaternionOperation::Product) {
-        const auto p = r.numbers(r.require("p", "[w, x, y, z], the right factor of q p"), "p", 4);
-        e.p = Quaternion::fromWxyz(p[0], p[1], p[2], p[3]);
-      }
-      break;
-    case Kind::RotateVector:
-      e.q = r.has("rotation") ? r.quaternion("rotation", "a rotation in the text form") : r.quaternion("q", "the unit quaternion [w, x, y, z]");
-      e.vector = r.vector("vector", "the vector [x, y, z] to rotate");
-      break;
-    case Kind::Compose:
-      e.first_text = r.string("first", "the first rotation, text form, e.g. \"axis-angle 1,0,0 90\"");
-      e.second_text = r.string("then", "the second rotation, text form");
-      break;
-    case Kind::VectorOntoVector:
-      e.vector = r.vector("from", "the direction a");
-      e.vector_to = r.vector("to", "the direction b");
-      break;
-    case Kind::Slerp:
-      e.q = r.quaternion("from", "q0 as [w, x, y, z] or a text form");
-      e.p = r.quaternion("to", "q1 as [w, x, y, z] or a text form");
-      e.t = r.number("t", "the parameter in [0, 1]");
-      e.shortest = r.boolean("shortest", true);
-      break;
-    case Kind::IsRotation: e.matrix = matrixOrRotation(false); break;
-    case Kind::CompleteBasis: e.vector = r.vector("axis", "the direction r"); break;
-  }
+  std::visit([&](auto& p) { readParameters(r, p); }, e.parameters);
   r.finish();
   try {
     validate(e);
@@ -276,63 +275,64 @@ void putAngle(json& j, const std::string& base, double angle_rad, bool radians) 
   j[base + (radians ? "_rad" : "_deg")] = angleValue(angle_rad, radians);
 }
 
+json vec3(const Vec3& v) { return cleanArray({v.x, v.y, v.z}); }
+json q4(const Quaternion& q) { return cleanArray({q.w, q.x, q.y, q.z}); }
+json m9(const Mat3& m) {
+  const auto r = matrixRows(m);
+  return cleanArray({r.begin(), r.end()});
+}
+
+void writeParameters(json& j, const AxisAngleToEuler& p, bool radians) {
+  j["axis"] = vec3(p.axis);
+  putAngle(j, "angle", p.angle_rad, radians);
+  j["sequence"] = p.sequence.name();
+}
+void writeParameters(json& j, const EulerToMatrix& p, bool radians) {
+  j["sequence"] = p.sequence.name();
+  j[radians ? "angles_rad" : "angles_deg"] = json::array(
+      {angleValue(p.angles_rad[0], radians), angleValue(p.angles_rad[1], radians), angleValue(p.angles_rad[2], radians)});
+}
+void writeParameters(json& j, const MatrixToHeadPitchRoll& p, bool) { j["matrix"] = m9(p.matrix); }
+void writeParameters(json& j, const BasicRotation& p, bool radians) {
+  j["axis"] = std::string(1, axisLetter(p.axis));
+  putAngle(j, "angle", p.angle_rad, radians);
+}
+void writeParameters(json& j, const AxisAngleToQuaternion& p, bool radians) {
+  j["axis"] = vec3(p.axis);
+  putAngle(j, "angle", p.angle_rad, radians);
+}
+void writeParameters(json& j, const QuaternionAlgebra& p, bool) {
+  j["operation"] = operationName(p.operation);
+  j["q"] = q4(p.q);
+  if (p.operation == QuaternionOperation::Product) j["p"] = q4(p.p);
+}
+void writeParameters(json& j, const RotateVector& p, bool) {
+  j["q"] = q4(p.q);
+  j["vector"] = vec3(p.vector);
+}
+void writeParameters(json& j, const Compose& p, bool) {
+  j["first"] = p.first.text;  // as the teacher wrote them
+  j["then"] = p.then.text;
+}
+void writeParameters(json& j, const VectorOntoVector& p, bool) {
+  j["from"] = vec3(p.from);
+  j["to"] = vec3(p.to);
+}
+void writeParameters(json& j, const Slerp& p, bool) {
+  j["from"] = q4(p.from);
+  j["to"] = q4(p.to);
+  j["t"] = p.t;
+  j["shortest"] = p.shortest;
+}
+void writeParameters(json& j, const IsRotation& p, bool) { j["matrix"] = m9(p.matrix); }
+void writeParameters(json& j, const CompleteBasis& p, bool) { j["axis"] = vec3(p.axis); }
+
 json exerciseJson(const Exercise& e) {
   json j;
   j["id"] = e.id;
-  j["kind"] = kindName(e.kind);
+  j["kind"] = kindName(e.kind());
   if (!e.title.empty()) j["title"] = e.title;
-  const auto vec3 = [](const Vec3& v) { return cleanArray({v.x, v.y, v.z}); };
-  const auto q4 = [](const Quaternion& q) { return cleanArray({q.w, q.x, q.y, q.z}); };
-  const auto m9 = [](const Mat3& m) {
-    const auto r = matrixRows(m);
-    return cleanArray({r.begin(), r.end()});
-  };
-  switch (e.kind) {
-    case Kind::AxisAngleToEuler:
-      j["axis"] = vec3(e.axis);
-      putAngle(j, "angle", e.angle_rad, e.radians);
-      j["sequence"] = e.sequence.name();
-      break;
-    case Kind::EulerToMatrix:
-      j["sequence"] = e.sequence.name();
-      j[e.radians ? "angles_rad" : "angles_deg"] = json::array({angleValue(e.angles_rad[0], e.radians), angleValue(e.angles_rad[1], e.radians),
-                                                                angleValue(e.angles_rad[2], e.radians)});
-      break;
-    case Kind::MatrixToHeadPitchRoll:
-    case Kind::IsRotation: j["matrix"] = m9(e.matrix); break;
-    case Kind::BasicRotation:
-      j["axis"] = std::string(1, axisLetter(e.basic_axis));
-      putAngle(j, "angle", e.angle_rad, e.radians);
-      break;
-    case Kind::AxisAngleToQuaternion:
-      j["axis"] = vec3(e.axis);
-      putAngle(j, "angle", e.angle_rad, e.radians);
-      break;
-    case Kind::QuaternionAlgebra:
-      j["operation"] = operationName(e.operation);
-      j["q"] = q4(e.q);
-      if (e.operation == QuaternionOperation::Product) j["p"] = q4(e.p);
-      break;
-    case Kind::RotateVector:
-      j["q"] = q4(e.q);
-      j["vector"] = vec3(e.vector);
-      break;
-    case Kind::Compose:
-      j["first"] = e.first_text;
-      j["then"] = e.second_text;
-      break;
-    case Kind::VectorOntoVector:
-      j["from"] = vec3(e.vector);
-      j["to"] = vec3(e.vector_to);
-      break;
-    case Kind::Slerp:
-      j["from"] = q4(e.q);
-      j["to"] = q4(e.p);
-      j["t"] = e.t;
-      j["shortest"] = e.shortest;
-      break;
-    case Kind::CompleteBasis: j["axis"] = vec3(e.vector); break;
-  }
+  std::visit([&](const auto& p) { writeParameters(j, p, e.radians); }, e.parameters);
   if (e.radians) j["radians"] = true;
   const Exercise defaults;
   if (e.points != defaults.points) j["points"] = e.points;
@@ -404,25 +404,6 @@ ExerciseFile parseExerciseFile(std::string_view text, const std::string& source)
   return file;
 }
 
-std::string readTextFile(const std::filesystem::path& path, std::size_t max_bytes) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError("'" + path.string() + "' is a folder, expected a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read '" + path.string() + "': no such file or not readable");
-  // Read in chunks up to the limit: a device such as /dev/zero (or a runaway pipe) ends with a
-  // message instead of filling the memory. Pipes stay readable (`rotlab grade <(...)`).
-  std::string content;
-  char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    content.append(chunk, static_cast<std::size_t>(in.gcount()));
-    if (content.size() > max_bytes)
-      throw InputError("'" + path.string() + "' is larger than " + std::to_string(max_bytes >> 20) +
-                       " MiB: not a text file rotlab reads");
-  }
-  if (in.bad()) throw InputError("error while reading '" + path.string() + "'");
-  return content;
-}
-
 ExerciseFile loadExerciseFile(const std::filesystem::path& path) {
   return parseExerciseFile(readTextFile(path), path.filename().string());
 }
@@ -485,89 +466,6 @@ std::string keyJson(const ExerciseFile& file) {
     root["exercises"].push_back(j);
   }
   return root.dump(2) + "\n";
-}
-
-namespace {
-
-/// Writes `content` to a new temporary file next to `path`, flushed to the disk (fsync), and
-/// returns its name. POSIX calls, so the message says the system's reason (a full disk, a
-/// read-only folder, a file size limit) and nothing half written is left behind.
-std::filesystem::path writeTemporary(const std::filesystem::path& path, std::string_view content) {
-  static std::atomic<unsigned> counter{0};
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) throw InputError("cannot write '" + path.string() + "': the folder '" + dir.string() + "' does not exist");
-  if (std::filesystem::is_directory(path, ec)) throw InputError("cannot write '" + path.string() + "': it is a folder");
-  const std::filesystem::path tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  // A file that exists keeps its permission bits (a private key chmod 600 must not become
-  // world-readable by a rewrite); a new one gets the umask default like any created file.
-  struct stat existing {};
-  const bool keep_mode = ::stat(path.c_str(), &existing) == 0 && S_ISREG(existing.st_mode);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0)
-    throw InputError("cannot write '" + path.string() + "': cannot create a file in '" + dir.string() + "': " + std::strerror(errno));
-  const auto fail = [&](const char* what) {
-    const int err = errno;
-    ::close(fd);
-    std::filesystem::remove(tmp, ec);
-    throw InputError("cannot write '" + path.string() + "': " + what + ": " + std::strerror(err));
-  };
-  if (keep_mode && ::fchmod(fd, existing.st_mode & 07777) != 0) fail("keeping the file's permissions failed");
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      if (n == 0) errno = ENOSPC;
-      fail("writing failed");
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) fail("flushing to the disk failed");
-  if (::close(fd) != 0) {
-    const int err = errno;
-    std::filesystem::remove(tmp, ec);
-    throw InputError("cannot write '" + path.string() + "': closing failed: " + std::strerror(err));
-  }
-  return tmp;
-}
-
-}  // namespace
-
-void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
-  writeFilesAtomically({{path, std::string(content)}});
-}
-
-void writeFilesAtomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
-  std::vector<std::filesystem::path> temporaries;
-  const auto removeTemporaries = [&](std::size_t from) {
-    std::error_code ignored;
-    for (std::size_t i = from; i < temporaries.size(); ++i) std::filesystem::remove(temporaries[i], ignored);
-  };
-  try {
-    for (const auto& [path, content] : files) temporaries.push_back(writeTemporary(path, content));
-  } catch (...) {
-    removeTemporaries(0);
-    throw;
-  }
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    std::error_code ec;
-    std::filesystem::rename(temporaries[i], files[i].first, ec);
-    if (ec) {
-      removeTemporaries(i);
-      throw InputError("cannot write '" + files[i].first.string() + "': " + ec.message());
-    }
-  }
-  // The renames reach the disk with their folders' metadata (each folder once).
-  std::set<std::filesystem::path> folders;
-  for (const auto& tmp : temporaries) folders.insert(tmp.parent_path());
-  for (const auto& folder : folders) {
-    const int dir_fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dir_fd >= 0) {
-      ::fsync(dir_fd);
-      ::close(dir_fd);
-    }
-  }
 }
 
 }  // namespace rotlab::exercise

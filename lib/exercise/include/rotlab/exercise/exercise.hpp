@@ -1,6 +1,7 @@
 #pragma once
-// The exercise engine (issue 4): the twelve kinds of exercise the lecture asks about, each with
-// a generator (seeded, reproducible) and a solver. Standard C++ on rotlab::core only.
+// The exercise engine: the twelve kinds of exercise the lecture asks about, each with a
+// generator (seeded, reproducible), a solver, a statement and a checker. Standard C++ on
+// rotlab::core only.
 //
 // An Exercise holds the parameters of one question exactly (radians inside, like the rest of
 // the library); what a person sees and types is in degrees unless the exercise says
@@ -9,17 +10,19 @@
 #include <rotlab/euler.hpp>
 #include <rotlab/quaternion.hpp>
 #include <rotlab/rotation.hpp>
+#include <rotlab/text_form.hpp>
 #include <rotlab/types.hpp>
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 namespace rotlab::exercise {
 
-/// The twelve kinds of issue 4, numbered 1..12 in that order.
+/// The twelve kinds, numbered 1..12 in this order (files and the CLI accept the numbers).
 enum class Kind {
   AxisAngleToEuler = 1,   // Euler angles (any of the 24 sequences) of an axis-angle rotation
   EulerToMatrix,          // the matrix of given Euler angles
@@ -59,39 +62,118 @@ struct Tolerances {
   double component = 0.002;
 };
 
-/// One exercise. Only the parameters of its kind are used; the others keep their defaults.
+// ---------------------------------------------------------------------------------------------
+// The parameters of each kind: one small struct per kind, each naming its Kind.
+
+/// Euler angles (`sequence`, a SciPy name) of the rotation by angle_rad about `axis`. The axis
+/// is kept as written (not necessarily unit), which matters for the "axis not normalized" diagnosis.
+struct AxisAngleToEuler {
+  static constexpr Kind kind = Kind::AxisAngleToEuler;
+  Vec3 axis{0.0, 0.0, 1.0};
+  double angle_rad = 0.0;
+  EulerSequence sequence = EulerSequence::parse("ZXZ");
+};
+/// The matrix of the Euler angles `angles_rad` in `sequence`.
+struct EulerToMatrix {
+  static constexpr Kind kind = Kind::EulerToMatrix;
+  EulerSequence sequence = EulerSequence::parse("ZXZ");
+  EulerAnglesRad angles_rad{0.0, 0.0, 0.0};
+};
+/// Head, pitch and roll of the rotation matrix shown to the student.
+struct MatrixToHeadPitchRoll {
+  static constexpr Kind kind = Kind::MatrixToHeadPitchRoll;
+  Mat3 matrix{1.0};
+};
+/// R_x, R_y or R_z of angle_rad.
+struct BasicRotation {
+  static constexpr Kind kind = Kind::BasicRotation;
+  Axis axis = Axis::X;
+  double angle_rad = 0.0;
+};
+/// The unit quaternion of the rotation by angle_rad about `axis` (as written, see AxisAngleToEuler).
+struct AxisAngleToQuaternion {
+  static constexpr Kind kind = Kind::AxisAngleToQuaternion;
+  Vec3 axis{0.0, 0.0, 1.0};
+  double angle_rad = 0.0;
+};
+/// `operation` on q (the product: q p).
+struct QuaternionAlgebra {
+  static constexpr Kind kind = Kind::QuaternionAlgebra;
+  QuaternionOperation operation = QuaternionOperation::Product;
+  Quaternion q = Quaternion::identity();
+  Quaternion p = Quaternion::identity();
+};
+/// x' = q x q* for the unit quaternion q.
+struct RotateVector {
+  static constexpr Kind kind = Kind::RotateVector;
+  Quaternion q = Quaternion::identity();
+  Vec3 vector{1.0, 0.0, 0.0};
+};
+/// A rotation as a teacher wrote it in the text form (rotlab::parseRotation): parsed once, and
+/// the text kept, so that files and sheets show it as written.
+struct WrittenRotation {
+  std::string text = "identity";
+  ParsedRotation parsed{Rotation::identity(), RotationForm::Identity, std::nullopt, false, {}};
+  /// Throws InputError (the parser's message) when `text` is not a rotation.
+  static WrittenRotation parse(std::string_view text);
+  const Rotation& rotation() const { return parsed.rotation; }
+};
+/// First `first`, then `then`: the rotation then * first (eq. 38).
+struct Compose {
+  static constexpr Kind kind = Kind::Compose;
+  WrittenRotation first;
+  WrittenRotation then;
+};
+/// A rotation taking the direction `from` onto the direction `to`.
+struct VectorOntoVector {
+  static constexpr Kind kind = Kind::VectorOntoVector;
+  Vec3 from{1.0, 0.0, 0.0};
+  Vec3 to{0.0, 1.0, 0.0};
+};
+/// Slerp from `from` (t = 0) to `to` (t = 1) at t in [0, 1], along the shorter arc if asked.
+struct Slerp {
+  static constexpr Kind kind = Kind::Slerp;
+  Quaternion from = Quaternion::identity();
+  Quaternion to = Quaternion::identity();
+  double t = 0.5;
+  bool shortest = true;
+};
+/// Rotation, reflection or neither, of the matrix shown.
+struct IsRotation {
+  static constexpr Kind kind = Kind::IsRotation;
+  Mat3 matrix{1.0};
+};
+/// Complete the direction `axis` (r) to an orthonormal basis (r, s, t).
+struct CompleteBasis {
+  static constexpr Kind kind = Kind::CompleteBasis;
+  Vec3 axis{1.0, 0.0, 0.0};
+};
+
+/// The parameters of one exercise; the alternative's index is its Kind's number minus one.
+using Parameters = std::variant<AxisAngleToEuler, EulerToMatrix, MatrixToHeadPitchRoll, BasicRotation,
+                                AxisAngleToQuaternion, QuaternionAlgebra, RotateVector, Compose, VectorOntoVector,
+                                Slerp, IsRotation, CompleteBasis>;
+static_assert(std::variant_size_v<Parameters> == kKindCount);
+
+/// Default parameters of a kind (what a generator or a file reader fills in).
+Parameters parametersOf(Kind kind);
+
+/// One exercise: what every kind has, and the parameters of its kind.
 struct Exercise {
   std::string id;    // unique within a file: the CSV refers to it
   std::string title; // optional, for people (the sheet shows it instead of the kind's title)
-  Kind kind = Kind::AxisAngleToEuler;
   double points = 1.0;
   Tolerances tolerance;
   /// Angles given and expected in radians instead of degrees (kinds 1-5).
   bool radians = false;
+  Parameters parameters;
 
-  // Kinds 1, 4, 5: rotation by angle_rad about `axis` (as written: not necessarily unit,
-  // which matters for the "axis not normalized" diagnosis). Kind 4 uses basic_axis instead.
-  Vec3 axis{0.0, 0.0, 1.0};
-  double angle_rad = 0.0;
-  Axis basic_axis = Axis::X;
-  // Kinds 1, 2: the Euler sequence (SciPy name); kind 2: its angles.
-  EulerSequence sequence = EulerSequence::parse("ZXZ");
-  EulerAnglesRad angles_rad{0.0, 0.0, 0.0};
-  // Kinds 3, 11: the matrix shown to the student (kind 3: a rotation).
-  Mat3 matrix{1.0};
-  // Kind 6: q (and p for the product); kind 7: q (unit) and `vector`; kind 10: q from, p to.
-  Quaternion q = Quaternion::identity();
-  Quaternion p = Quaternion::identity();
-  QuaternionOperation operation = QuaternionOperation::Product;
-  // Kind 7: the vector rotated; kind 9: from `vector` onto `vector_to`; kind 12: r = `vector`.
-  Vec3 vector{1.0, 0.0, 0.0};
-  Vec3 vector_to{0.0, 1.0, 0.0};
-  // Kind 8: first `first`, then `second`, as the rotation text form (rotlab::parseRotation).
-  std::string first_text = "identity";
-  std::string second_text = "identity";
-  // Kind 10: the parameter t in [0, 1] and whether the shorter arc is asked for.
-  double t = 0.5;
-  bool shortest = true;
+  Kind kind() const { return static_cast<Kind>(parameters.index() + 1); }
+  /// The parameters as kind P; throws std::bad_variant_access for another kind.
+  template <class P>
+  const P& as() const { return std::get<P>(parameters); }
+  template <class P>
+  P& as() { return std::get<P>(parameters); }
 };
 
 /// Throws InputError naming the exercise and the parameter when it cannot be posed: a zero
@@ -141,9 +223,18 @@ Key solve(const Exercise& exercise);
 // ---------------------------------------------------------------------------------------------
 // Generators
 
-/// A new exercise of the kind, reproducible from the seed on every platform (RandomRotations'
-/// own engine): "nice" numbers a student can work with (integer degrees, small integer axes),
-/// and for kind 3 one case in three at and one in three near gimbal lock.
+/// A new exercise of the kind, reproducible from the seed on every platform: "nice" numbers a
+/// student can work with (integer degrees, small integer axes), and for kind 3 one case in three
+/// at and one in three near gimbal lock.
+///
+/// The draws, exactly (so that any implementation can reproduce them): the engine is
+/// RandomRotations(seed * 0x9E3779B97F4A7C15 + kind number) (mod 2^64); an integer in [lo, hi] is
+/// min(hi, lo + floor(u (hi - lo + 1))) with u = nextUniform(); a multiple of `step` in [lo, hi]
+/// is step times an integer in [lo / step, hi / step]; an integer vector in [-n, n]^3 draws z,
+/// then y, then x, again until it is not zero. Each kind draws its parameters in the order its
+/// generator lists them (e.g. kind 4: the axis x, y, z as an integer in [0, 2], then the angle as
+/// a non-zero multiple of 5 degrees in [-175, 180]; kind 5: the axis in [-2, 2]^3, then the angle
+/// as an integer in [10, 350] degrees).
 Exercise generate(Kind kind, std::uint64_t seed, std::string id = "");
 
 /// `count` exercises cycling through `kinds` (all twelve if empty), ids "1", "2", ...

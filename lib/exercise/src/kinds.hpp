@@ -1,0 +1,147 @@
+#pragma once
+// Private: what the families of kinds share, and the six operations every kind implements, one
+// overload per parameter struct (exercise.cpp, check.cpp and solution.cpp dispatch to them with
+// std::visit). The families: euler_kinds.cpp (1, 3), matrix_kinds.cpp (2, 4, 11),
+// quaternion_kinds.cpp (5, 6, 10), rotation_kinds.cpp (8, 9), vector_kinds.cpp (7, 12).
+#include "format.hpp"
+
+#include <rotlab/exercise/check.hpp>
+#include <rotlab/exercise/exercise.hpp>
+#include <rotlab/exercise/solution.hpp>
+#include <rotlab/random.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace rotlab::exercise::detail {
+
+// ---------------------------------------------------------------------------------------------
+// Validation
+
+[[noreturn]] void fail(const Exercise& e, const std::string& what);
+bool finite(const Vec3& v);
+bool zero(const Vec3& v);
+void requireDirection(const Exercise& e, const Vec3& v, const char* name);
+void requireQuaternion(const Exercise& e, const Quaternion& q, const char* name);
+
+// ---------------------------------------------------------------------------------------------
+// Generators: the draws documented at rotlab::exercise::generate.
+
+class Dice {
+ public:
+  explicit Dice(std::uint64_t seed) : random_(seed) {}
+  /// A uniform integer in [lo, hi].
+  int integer(int lo, int hi);
+  /// A uniform multiple of `step` in [lo, hi] (lo, hi multiples of step), not zero if asked.
+  double multiple(int lo, int hi, int step, bool nonzero = false);
+  /// An integer vector in [-range, range]^3, not zero; z is drawn first, then y, then x.
+  Vec3 integerVector(int range);
+  /// The angle (a multiple of `step` degrees in [lo, hi]), then the axis in [-axis_range, axis_range]^3.
+  std::pair<Vec3, double> axisAndAngleDeg(int axis_range, int lo, int hi, int step);
+  Quaternion rotation() { return random_.next(); }
+
+ private:
+  RandomRotations random_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Keys
+
+std::vector<double> rowsOf(const Mat3& m);
+std::vector<double> wxyz(const Quaternion& q);
+/// The key of a quaternion answer: values w, x, y, z, text "quat ...", rotation q (or -q).
+void setQuaternion(Key& key, const Quaternion& q, AnswerShape shape);
+/// The key of a matrix answer: values row-major, text "matrix ...", the rotation.
+void setMatrix(Key& key, const Mat3& m, const Rotation& r);
+
+// ---------------------------------------------------------------------------------------------
+// Reading answers (check.cpp)
+
+enum class Unit { Unspecified, Degrees, Radians };
+
+struct ParsedAnswer {
+  std::string keyword;  // "", "euler", "quat", "matrix", "axis-angle", "rotvec", "identity", or a word
+  std::optional<EulerSequence> sequence;
+  std::vector<double> numbers;
+  Unit unit = Unit::Unspecified;
+};
+
+/// Throws AnswerError naming the token that cannot be read.
+ParsedAnswer readAnswer(std::string_view raw);
+void requireCount(const ParsedAnswer& a, std::size_t count, const std::string& what);
+void requireKeyword(const ParsedAnswer& a, std::initializer_list<const char*> allowed, const std::string& what);
+
+// ---------------------------------------------------------------------------------------------
+// Comparing answers and diagnosing them (check.cpp)
+
+double rotationDistanceDeg(const Rotation& a, const Rotation& b);
+/// Largest component difference relative to max(1, |expected|).
+double componentError(const std::vector<double>& answer, const std::vector<double>& expected);
+std::vector<double> negated(std::vector<double> v);
+double quaternionErrorUpToSign(const std::vector<double>& answer, const std::vector<double>& expected);
+/// The student's numbers in (x, y, z, w) read back as (w, x, y, z).
+std::vector<double> scalarLastReadBack(const std::vector<double>& v);
+/// Intrinsic ABC <-> extrinsic abc.
+EulerSequence otherKind(const EulerSequence& s);
+/// "12.3°" (four decimals below 0.1°).
+std::string degText(double d);
+/// Why a matrix is not a rotation: "RᵀR − I has norm 0.21, det 1.1" (or its largest entry when
+/// those overflow).
+std::string notRotationFacts(const Mat3& m);
+
+/// A diagnosis candidate: the mistake, its explanation, and whether the answer matches it.
+struct Candidate {
+  Mistake mistake;
+  std::string explanation;
+  std::function<bool()> matches;
+};
+std::optional<Diagnosis> firstMatch(const std::vector<Candidate>& candidates);
+/// "every magnitude is right but some signs are not": answer and key must outlive the candidate.
+Candidate signMagnitudes(const std::vector<double>& answer, const std::vector<double>& key, double tol, std::string what);
+/// Points from correctness; a non-finite error is dropped (never printed as NaN).
+void finish(Verdict& v, const Exercise& e);
+/// A verdict "correct" with the exercise's points.
+Verdict correctVerdict(const Exercise& e);
+
+// ---------------------------------------------------------------------------------------------
+// Worked solutions (solution.cpp)
+
+void addMatrix(SolutionStep& step, const std::string& name, const Mat3& m, int decimals = 4);
+/// The three rotations of an Euler sequence one after the other, with their matrices, and the
+/// orientations after each as the solution's stages.
+void threeRotations(Solution& sol, SolutionStep& step, const EulerSequence& seq, const EulerAnglesRad& a, bool radians,
+                    const char* const names[3]);
+
+// ---------------------------------------------------------------------------------------------
+// The operations of each kind. validateParameters throws InputError (via fail); stateParameters
+// fills text, answer_format and matrix; workSolution fills steps, stages and answer.
+
+#define ROTLAB_EXERCISE_KIND_OPERATIONS(P)                                                            \
+  void validateParameters(const Exercise& e, const P& p);                                             \
+  void generateParameters(Dice& dice, P& p);                                                          \
+  Key solveParameters(const Exercise& e, const P& p);                                                 \
+  void stateParameters(Statement& s, const Exercise& e, const P& p);                                  \
+  Verdict checkAnswer(const Exercise& e, const P& p, const Key& key, const ParsedAnswer& a);          \
+  void workSolution(Solution& sol, const Exercise& e, const P& p, const Key& key);
+
+ROTLAB_EXERCISE_KIND_OPERATIONS(AxisAngleToEuler)
+ROTLAB_EXERCISE_KIND_OPERATIONS(EulerToMatrix)
+ROTLAB_EXERCISE_KIND_OPERATIONS(MatrixToHeadPitchRoll)
+ROTLAB_EXERCISE_KIND_OPERATIONS(BasicRotation)
+ROTLAB_EXERCISE_KIND_OPERATIONS(AxisAngleToQuaternion)
+ROTLAB_EXERCISE_KIND_OPERATIONS(QuaternionAlgebra)
+ROTLAB_EXERCISE_KIND_OPERATIONS(RotateVector)
+ROTLAB_EXERCISE_KIND_OPERATIONS(Compose)
+ROTLAB_EXERCISE_KIND_OPERATIONS(VectorOntoVector)
+ROTLAB_EXERCISE_KIND_OPERATIONS(Slerp)
+ROTLAB_EXERCISE_KIND_OPERATIONS(IsRotation)
+ROTLAB_EXERCISE_KIND_OPERATIONS(CompleteBasis)
+
+#undef ROTLAB_EXERCISE_KIND_OPERATIONS
+
+}  // namespace rotlab::exercise::detail

@@ -3,8 +3,8 @@
 #                        grading statistics: standard C++ on rotlab::core only (no Qt, no VTK,
 #                        no JSON), so the GUI's Exercise panel can link it alone.
 #  - rotlab_exercise_io  the files: exercise files and keys (JSON, nlohmann_json), answers CSV
-#                        reading from disk, sheets (Markdown, HTML) and reports (HTML, CSV, JSON),
-#                        written atomically.
+#                        reading from disk, sheets (Markdown, HTML) and reports (HTML, CSV, JSON);
+#                        files are read and written atomically by rotlab::support.
 # Each family of kinds keeps its generators, solvers, statements, checkers and worked solutions
 # together (src/*_kinds.cpp); exercise.cpp, check.cpp and solution.cpp dispatch to them.
 add_library(rotlab_exercise
@@ -21,12 +21,11 @@ add_library(rotlab_exercise
 )
 add_library(rotlab::exercise ALIAS rotlab_exercise)
 target_include_directories(rotlab_exercise PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rotlab_exercise PUBLIC rotlab::core PRIVATE rotlab_warnings)
+target_link_libraries(rotlab_exercise PUBLIC rotlab::core rotlab::support PRIVATE rotlab_warnings)
 
 find_package(nlohmann_json REQUIRED)
 add_library(rotlab_exercise_io
   src/io.cpp
-  src/files.cpp
   src/documents.cpp
 )
 add_library(rotlab::exercise_io ALIAS rotlab_exercise_io)

@@ -3,6 +3,7 @@
 #include "own_math.hpp"
 
 #include <rotlab/exercise/io.hpp>
+#include <rotlab/support/files.hpp>
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace rotlab::exercise;
+using rotlab::support::readTextFile;
 
 const std::string kExamples = ROTLAB_EXERCISE_EXAMPLES;
 
@@ -143,9 +145,9 @@ TEST(ExerciseCli, SheetWritesTheSheetAndAGradableKey) {
   EXPECT_NE(readTextFile(dir / "lecture.html").find("<table class=\"matrix\">"), std::string::npos);
   EXPECT_EQ(run({"exercise", "sheet", "--out", (dir / "sheet.pdf").string()}).exit_code, 2);
   EXPECT_FALSE(fs::exists(dir / "sheet.pdf"));
-  // A key that cannot be written: exit 2 and no sheet without its key (found in review).
+  // A key that cannot be written (the system refuses: IoError, exit 1) and no sheet without its key.
   const Result no_key = run({"exercise", "sheet", "--out", (dir / "lonely.md").string(), "--key", (dir / "missing" / "key.json").string()});
-  EXPECT_EQ(no_key.exit_code, 2);
+  EXPECT_EQ(no_key.exit_code, 1);
   EXPECT_NE(no_key.err.find("missing"), std::string::npos) << no_key.err;
   EXPECT_FALSE(fs::exists(dir / "lonely.md"));
 }
@@ -178,11 +180,11 @@ TEST(ExerciseCli, GradeWritesReportsAndNeverTouchesItsInputs) {
   EXPECT_NE(broken.err.find("line 3"), std::string::npos) << broken.err;
   EXPECT_FALSE(fs::exists(dir / "new-report.csv"));
   EXPECT_EQ(run({"grade", "--exercises", (dir / "lecture.json").string(), "--answers", (dir / "missing.csv").string(), "--out",
-                 (dir / "r.csv").string()}).exit_code, 2);
+                 (dir / "r.csv").string()}).exit_code, 1) << "a missing file: the system refuses (IoError)";
   // Reports go together: the second one unwritable, the first is not written either.
   const Result half = run({"grade", "--exercises", (dir / "lecture.json").string(), "--answers", (dir / "answers.csv").string(), "--out",
                         (dir / "first.csv").string(), "--out", (dir / "missing" / "second.json").string()});
-  EXPECT_EQ(half.exit_code, 2);
+  EXPECT_EQ(half.exit_code, 1);
   EXPECT_FALSE(fs::exists(dir / "first.csv"));
 }
 

@@ -3,6 +3,7 @@
 #include "own_math.hpp"
 
 #include <rotlab/exercise/io.hpp>
+#include <rotlab/support/files.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +18,7 @@ namespace {
 
 using namespace rotlab;
 using namespace rotlab::exercise;
+using rotlab::support::readTextFile;
 namespace fs = std::filesystem;
 
 const std::string kExamples = ROTLAB_EXERCISE_EXAMPLES;
@@ -28,13 +30,6 @@ std::string messageOf(const std::string& json_text) {
     return e.what();
   }
   return "";
-}
-
-fs::path tempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("rotlab-exercise-test-" + name + "-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
 }
 
 TEST(ExerciseFiles, TheLectureExampleLoads) {
@@ -136,7 +131,7 @@ TEST(ExerciseFiles, MalformedFilesGiveClearErrors) {
   const std::string m = messageOf("{\"exercises\": [{\"kind\": \"is-rotation\", \"matrix\": [1,0,0,0,1,0,0,0,1]}, "
                                   "{\"id\": \"q7\", \"kind\": \"basic-rotation\", \"axis\": \"x\"}]}");
   EXPECT_NE(m.find("exercise 2 (id \"q7\")"), std::string::npos) << m;
-  EXPECT_THROW(loadExerciseFile("/nonexistent/file.json"), InputError);
+  EXPECT_THROW(loadExerciseFile("/nonexistent/file.json"), IoError);
 }
 
 TEST(ExerciseFiles, LoadExerciseByFileAndId) {
@@ -313,93 +308,6 @@ TEST(Sheets, MarkdownAndHtmlShowEveryExerciseWithoutNetwork) {
       EXPECT_EQ(s.find("Key:") != std::string::npos, solutions);
     }
   }
-}
-
-TEST(AtomicWrite, ReplacesWholeOrFailsWithoutLeftovers) {
-  const fs::path dir = tempDir("atomic");
-  const fs::path p = dir / "report.csv";
-  writeFileAtomically(p, "first\n");
-  writeFileAtomically(p, "second\n");
-  EXPECT_EQ(readTextFile(p), "second\n");
-  EXPECT_THROW(writeFileAtomically(dir / "missing" / "x.csv", "x"), InputError);
-  EXPECT_THROW(writeFileAtomically(dir, "x"), InputError);
-  int files = 0;
-  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++files;
-  EXPECT_EQ(files, 1) << "no temporary file left behind";
-  fs::remove_all(dir);
-}
-
-// Found in review: `exercise sheet --out sheet.md --key /missing/key.json` wrote the sheet and
-// then failed on the key. Several files go together or not at all.
-TEST(AtomicWrite, SeveralFilesAllOrNothing) {
-  const fs::path dir = tempDir("atomic-many");
-  writeFileAtomically(dir / "b.json", "old b\n");
-  EXPECT_THROW(writeFilesAtomically({{dir / "a.md", "new a\n"}, {dir / "b.json", "new b\n"}, {dir / "missing" / "c.csv", "c"}}),
-               InputError);
-  EXPECT_FALSE(fs::exists(dir / "a.md")) << "nothing written when one of them fails";
-  EXPECT_EQ(readTextFile(dir / "b.json"), "old b\n") << "an existing file is left as it was";
-  int files = 0;
-  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++files;
-  EXPECT_EQ(files, 1) << "no temporary file left behind";
-  writeFilesAtomically({{dir / "a.md", "new a\n"}, {dir / "b.json", "new b\n"}});
-  EXPECT_EQ(readTextFile(dir / "a.md"), "new a\n");
-  EXPECT_EQ(readTextFile(dir / "b.json"), "new b\n");
-  fs::remove_all(dir);
-}
-
-}  // namespace
-
-namespace {
-
-TEST(ReadTextFile, WholeFilesPipesAndTheSizeLimit) {
-  const fs::path dir = tempDir("read-limit");
-  writeFileAtomically(dir / "exact.txt", std::string(1000, 'a'));
-  EXPECT_EQ(readTextFile(dir / "exact.txt", 1000).size(), 1000u) << "a file of exactly the limit is read";
-  try {
-    readTextFile(dir / "exact.txt", 999);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("exact.txt"), std::string::npos) << e.what();
-  }
-  // /dev/zero never ends: refused at the limit (here 1 MiB) with a message, not read forever.
-  try {
-    readTextFile("/dev/zero", std::size_t{1} << 20);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("larger than 1 MiB"), std::string::npos) << e.what();
-  }
-  EXPECT_EQ(readTextFile("/dev/null"), "") << "an empty device reads as empty";
-}
-
-}  // namespace
-
-#include <sys/stat.h>  // umask (appended here: this file's head is shared)
-
-namespace {
-
-// Only the permission bits of a file (no type bits).
-unsigned modeOf(const fs::path& p) { return static_cast<unsigned>(fs::status(p).permissions()) & 07777u; }
-
-TEST(AtomicWrite, KeepsAnExistingFilesPermissionsAndNewFilesGetTheUmaskDefault) {
-  const fs::path dir = tempDir("atomic-mode");
-  const mode_t mask = ::umask(022);
-  ::umask(mask);  // read the process's umask without changing it
-  writeFileAtomically(dir / "key.md", "old\n");
-  fs::permissions(dir / "key.md", fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
-  ASSERT_EQ(modeOf(dir / "key.md"), 0600u);
-  writeFileAtomically(dir / "key.md", "new\n");
-  EXPECT_EQ(readTextFile(dir / "key.md"), "new\n");
-  EXPECT_EQ(modeOf(dir / "key.md"), 0600u) << "a private file stays private after a rewrite";
-
-  writeFileAtomically(dir / "grades.csv", "old\n");
-  fs::permissions(dir / "grades.csv", fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read,
-                  fs::perm_options::replace);
-  writeFilesAtomically({{dir / "key.md", "newer\n"}, {dir / "grades.csv", "new\n"}, {dir / "fresh.json", "{}\n"}});
-  EXPECT_EQ(modeOf(dir / "key.md"), 0600u);
-  EXPECT_EQ(modeOf(dir / "grades.csv"), 0640u);
-  // A new file: what open(…, 0666) gives under the umask, as any program creating a file.
-  EXPECT_EQ(modeOf(dir / "fresh.json"), 0666u & ~static_cast<unsigned>(mask));
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -60,7 +60,7 @@ TEST(LessonCli, CheckMathErrorAndMissingFile) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(has(run.err, "step 1 (\"TeX\"), line 5: math: unknown TeX command \\unknowncmd")) << run.err;
   const auto missing = runRotlab({"lesson", "check", dir.path() + "/none.md"});
-  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.exit_code, 1);  // IoError: the system cannot open it
   EXPECT_TRUE(has(missing.err, "none.md")) << missing.err;
   const auto empty = runRotlab({"lesson", "check", dir.file("empty.md", "")});
   EXPECT_EQ(empty.exit_code, 2);

@@ -286,7 +286,7 @@ TEST(LessonErrors, UnreadableFile) {
   try {
     loadLesson("/nonexistent/dir/lesson.md");
     FAIL() << "no error";
-  } catch (const InputError& e) {
+  } catch (const IoError& e) {  // the system cannot open it
     EXPECT_HAS(std::string(e.what()), "/nonexistent/dir/lesson.md");
   }
   try {

@@ -11,6 +11,7 @@
 #include <rotlab/exercise/io.hpp>
 #include <rotlab/exercise/phrase.hpp>
 #include <rotlab/exercise/solution.hpp>
+#include <rotlab/support/files.hpp>
 #include <rotlab/text_form.hpp>
 
 #include <CLI/CLI.hpp>
@@ -38,12 +39,6 @@ std::string numText(double v) {
     if (dot) break;
   }
   return s;
-}
-
-std::string lowerExtension(const fs::path& p) {
-  std::string ext = p.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
 }
 
 /// An exercise named on the command line: FILE, FILE:ID, or a text such as
@@ -160,7 +155,7 @@ int runSheet(const SheetOptions& o) {
     for (const auto& p : outputs)
       if (fs::exists(p, ec) && fs::equivalent(p, o.exercises, ec))
         throw InputError("'" + p.string() + "' is the input exercise file; inputs are never overwritten");
-  const std::string ext = lowerExtension(o.out);
+  const std::string ext = support::lowerCaseExtension(o.out);
   std::string sheet;
   if (ext == ".md" || ext == ".markdown") sheet = sheetMarkdown(file, o.solutions);
   else if (ext == ".html" || ext == ".htm") sheet = sheetHtml(file, o.solutions);
@@ -179,7 +174,7 @@ int runSheet(const SheetOptions& o) {
     files.emplace_back(o.save_exercises, exercises);
     report += "wrote " + o.save_exercises + " (the exercise file)\n";
   }
-  writeFilesAtomically(files);
+  support::writeFilesAtomically(files);
   print(report);
   return 0;
 }
@@ -212,10 +207,10 @@ struct GradeOptions {
 
 int runGrade(const GradeOptions& o) {
   const ExerciseFile file = loadExerciseFile(o.exercises);
-  const std::string csv = readTextFile(o.answers);
+  const std::string csv = support::readTextFile(o.answers);
   std::error_code ec;
   for (const auto& out : o.out) {
-    const std::string ext = lowerExtension(out);
+    const std::string ext = support::lowerCaseExtension(out);
     if (ext != ".html" && ext != ".htm" && ext != ".csv" && ext != ".json")
       throw InputError("--out '" + out + "': a report is .html, .csv or .json, by the extension");
     for (const auto& in : {o.exercises, o.answers})
@@ -225,10 +220,10 @@ int runGrade(const GradeOptions& o) {
   const ClassReport report = grade(file.exercises, parseAnswersCsv(csv));
   std::vector<std::pair<fs::path, std::string>> contents;
   for (const auto& out : o.out) {
-    const std::string ext = lowerExtension(out);
+    const std::string ext = support::lowerCaseExtension(out);
     contents.emplace_back(out, ext == ".json" ? reportJson(report, file) : ext == ".csv" ? reportCsv(report, file) : reportHtml(report, file));
   }
-  writeFilesAtomically(contents);  // all reports or none
+  support::writeFilesAtomically(contents);  // all reports or none
 
   std::string s = std::to_string(report.students.size()) + " students, " + std::to_string(file.exercises.size()) + " exercises, " +
                   std::to_string(report.answers.size()) + " answers graded";

@@ -11,6 +11,7 @@
 #include <rotlab/interpolation.hpp>
 #include <rotlab/exercise/check.hpp>
 #include <rotlab/matrix.hpp>
+#include <rotlab/support/text.hpp>
 #include <rotlab/text_form.hpp>
 
 #include <algorithm>
@@ -123,7 +124,7 @@ ParsedAnswer readAnswer(std::string_view raw) {
 
   ParsedAnswer a;
   for (std::size_t i = 0; i < tokens.size(); ++i) {
-    std::string t = lower(tokens[i]);
+    std::string t = support::toLower(tokens[i]);
     if (t == "rad" || t == "radians" || t == "radian") {
       a.unit = Unit::Radians;
       continue;

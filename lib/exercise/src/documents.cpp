@@ -3,6 +3,7 @@
 
 #include <rotlab/exercise/io.hpp>
 #include <rotlab/exercise/solution.hpp>
+#include <rotlab/support/html.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -11,20 +12,7 @@ namespace rotlab::exercise {
 using json = nlohmann::ordered_json;
 using namespace detail;
 
-std::string escapeHtml(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+using support::escapeHtml;
 
 namespace {
 
@@ -67,13 +55,9 @@ table.data{border-collapse:collapse;margin:.8em 0}table.data th,table.data td{bo
 pre{background:#f6f6f6;padding:.6em;overflow-x:auto}.ok{color:#186a1d}.bad{color:#a01818}.small{color:#666;font-size:.9em})";
 
 std::string htmlMatrix(const std::vector<std::vector<std::string>>& rows) {
-  std::string s = "<table class=\"matrix\">";
-  for (const auto& row : rows) {
-    s += "<tr>";
-    for (const auto& c : row) s += "<td>" + escapeHtml(c) + "</td>";
-    s += "</tr>";
-  }
-  return s + "</table>\n";
+  support::MatrixTableStyle style;
+  style.table_class = "matrix";  // drawn by kCss
+  return support::matrixTableHtml(rows, style) + "\n";
 }
 
 std::string mdMatrix(const std::vector<std::vector<std::string>>& rows) {

@@ -4,6 +4,7 @@
 
 #include <rotlab/angle.hpp>
 #include <rotlab/exercise/exercise.hpp>
+#include <rotlab/support/text.hpp>
 #include <rotlab/text_form.hpp>
 
 #include <algorithm>
@@ -79,7 +80,7 @@ std::string kindNameList() {
 }
 
 Kind parseKind(std::string_view text) {
-  const std::string t = lower(std::string(text));
+  const std::string t = support::toLower(text);
   for (const auto& k : kKinds)
     if (t == k.name) return k.kind;
   if (!t.empty() && t.size() <= 2 && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; })) {
@@ -103,18 +104,9 @@ std::string operationName(QuaternionOperation op) {
 QuaternionOperation parseOperation(std::string_view text) {
   for (auto op : {QuaternionOperation::Product, QuaternionOperation::Conjugate, QuaternionOperation::Norm,
                   QuaternionOperation::Inverse})
-    if (lower(std::string(text)) == operationName(op)) return op;
+    if (support::toLower(text) == operationName(op)) return op;
   throw InputError("unknown quaternion operation '" + std::string(text) +
                    "'; expected product, conjugate, norm or inverse");
-}
-
-std::string matrixClassName(MatrixClass c) {
-  switch (c) {
-    case MatrixClass::Rotation: return "rotation";
-    case MatrixClass::Reflection: return "reflection";
-    case MatrixClass::NotOrthogonal: return "not-orthogonal";
-  }
-  return "rotation";
 }
 
 Parameters parametersOf(Kind kind) {

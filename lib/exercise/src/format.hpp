@@ -131,11 +131,6 @@ inline std::vector<std::string> matrixLines(const Mat3& m, int decimals = 4) {
   return lines;
 }
 
-inline std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 inline std::string upperAxis(Axis a) { return std::string(1, static_cast<char>(axisLetter(a) - 'a' + 'A')); }
 
 /// "R_z(α) R_x(β) R_z(γ)": the product of an Euler sequence with angles α, β, γ in the order

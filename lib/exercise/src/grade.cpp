@@ -1,5 +1,6 @@
 // Grading a class: the answers CSV and the statistics.
 #include <rotlab/exercise/grade.hpp>
+#include <rotlab/support/text.hpp>
 
 #include <algorithm>
 #include <map>
@@ -9,13 +10,6 @@
 namespace rotlab::exercise {
 
 namespace {
-
-std::string trim(std::string_view s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && (s[b] == ' ' || s[b] == '\t' || s[b] == '\r')) ++b;
-  while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r')) --e;
-  return std::string(s.substr(b, e - b));
-}
 
 struct Fields {
   std::vector<std::string> values;
@@ -31,12 +25,12 @@ bool readRecord(std::string_view text, std::size_t& pos, std::size_t& line, Fiel
   bool quoted_field = false;
   for (;;) {
     if (pos >= text.size() || text[pos] == '\n') {
-      out.values.push_back(quoted_field ? field : trim(field));
+      out.values.push_back(quoted_field ? field : std::string(support::trim(field)));
       if (pos < text.size()) ++pos;
       return true;
     }
     const char c = text[pos];
-    if (c == '"' && trim(field).empty() && !quoted_field) {
+    if (c == '"' && support::trim(field).empty() && !quoted_field) {
       field.clear();
       quoted_field = true;
       out.any_quoted = true;
@@ -69,7 +63,7 @@ bool readRecord(std::string_view text, std::size_t& pos, std::size_t& line, Fiel
       continue;
     }
     if (c == ',') {
-      out.values.push_back(quoted_field ? field : trim(field));
+      out.values.push_back(quoted_field ? field : std::string(support::trim(field)));
       field.clear();
       quoted_field = false;
       ++pos;
@@ -110,7 +104,7 @@ AnswerSheet parseAnswersCsv(std::string_view text) {
     const std::size_t record_line = line;
     // Blank lines and '#' comments.
     std::size_t end = text.find('\n', pos);
-    const std::string whole = trim(text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos));
+    const std::string whole(support::trim(text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos)));
     if (whole.empty() || whole[0] == '#') {
       pos = end == std::string_view::npos ? text.size() : end + 1;
       ++line;

@@ -6,6 +6,8 @@
 #include <rotlab/exercise/check.hpp>
 #include <rotlab/exercise/io.hpp>
 #include <rotlab/matrix.hpp>
+#include <rotlab/support/files.hpp>
+#include <rotlab/support/text.hpp>
 #include <rotlab/text_form.hpp>
 
 #include <nlohmann/json.hpp>
@@ -177,7 +179,7 @@ void readParameters(ObjectReader& r, MatrixToHeadPitchRoll& p) {
     p.matrix = readMatrix(r);
 }
 void readParameters(ObjectReader& r, BasicRotation& p) {
-  const std::string a = lower(r.string("axis", "\"x\", \"y\" or \"z\""));
+  const std::string a = support::toLower(r.string("axis", "\"x\", \"y\" or \"z\""));
   if (a != "x" && a != "y" && a != "z") r.fail("\"axis\" must be \"x\", \"y\" or \"z\", got \"" + a + "\"");
   p.axis = static_cast<Axis>(a[0] - 'x');
   p.angle_rad = r.angle("angle");
@@ -405,7 +407,7 @@ ExerciseFile parseExerciseFile(std::string_view text, const std::string& source)
 }
 
 ExerciseFile loadExerciseFile(const std::filesystem::path& path) {
-  return parseExerciseFile(readTextFile(path), path.filename().string());
+  return parseExerciseFile(support::readTextFile(path), path.filename().string());
 }
 
 Exercise loadExercise(const std::string& file_and_id) {

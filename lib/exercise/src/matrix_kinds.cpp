@@ -37,14 +37,9 @@ std::optional<Verdict> matrixAnswerCorrect(const Exercise& e, const Key& key, co
   return std::nullopt;
 }
 
-// Below this orthogonality error (||M^T M - I||_F) and |det -+ 1| a matrix shown with four
-// decimals still counts as orthogonal (rounding to 1e-4 gives errors of about 1e-4).
+// Below this orthogonality error (||M^T M - I||_F) a matrix shown with four decimals still
+// counts as orthogonal (rounding to 1e-4 gives errors of about 1e-4).
 constexpr double kClassificationTolerance = 0.01;
-
-MatrixClass classify(const Mat3& m) {
-  if (orthogonalityError(m) > kClassificationTolerance) return MatrixClass::NotOrthogonal;
-  return determinant(m) > 0.0 ? MatrixClass::Rotation : MatrixClass::Reflection;
-}
 
 Mat3 rounded(const Mat3& m, int decimals) {
   Mat3 out(0.0);
@@ -238,7 +233,7 @@ void generateParameters(Dice& dice, IsRotation& p) {
 Key solveParameters(const Exercise&, const IsRotation& p) {
   Key key;
   key.shape = AnswerShape::Classification;
-  key.matrix_class = classify(p.matrix);
+  key.matrix_class = classifyMatrix(p.matrix, kClassificationTolerance).matrix_class;
   key.text = matrixClassName(key.matrix_class);
   return key;
 }

@@ -7,6 +7,7 @@
 
 #include <rotlab/angle.hpp>
 #include <rotlab/exercise/io.hpp>
+#include <rotlab/support/files.hpp>
 #include <rotlab/matrix.hpp>
 #include <rotlab/text_form.hpp>
 
@@ -447,7 +448,7 @@ Lesson parseLesson(std::string_view text, const fs::path& source) {
 Lesson loadLesson(const fs::path& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(path.string() + " is a folder; expected a lesson file (.md)");
-  return parseLesson(exercise::readTextFile(path), path);
+  return parseLesson(support::readTextFile(path), path);
 }
 
 std::string mathToHtml(std::string_view tex, bool display) { return detail::texToHtml(tex, display); }

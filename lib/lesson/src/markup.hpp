@@ -2,7 +2,7 @@
 // Private to rotlab_lesson: the TeX and Markdown subsets of lesson.hpp, with errors that carry
 // a line number so the parser can name the file's line.
 
-#include <rotlab/exercise/io.hpp>
+#include <rotlab/support/html.hpp>
 
 #include <stdexcept>
 #include <string>
@@ -32,7 +32,7 @@ std::string markdownBodyToHtml(std::string_view markdown);
 /// MarkupError with line 1.
 std::string inlineMarkdownToHtml(std::string_view text);
 
-/// HTML-escapes & < > " (the exercise library's, which sheets and reports use too).
-using exercise::escapeHtml;
+/// HTML-escapes & < > " (rotlab::support, which sheets and reports use too).
+using support::escapeHtml;
 
 }  // namespace rotlab::lesson::detail

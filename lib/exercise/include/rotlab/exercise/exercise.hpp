@@ -8,6 +8,7 @@
 // `radians`. The answer key is always derived by solve(), never typed in.
 
 #include <rotlab/euler.hpp>
+#include <rotlab/matrix.hpp>
 #include <rotlab/quaternion.hpp>
 #include <rotlab/rotation.hpp>
 #include <rotlab/text_form.hpp>
@@ -195,10 +196,6 @@ enum class AnswerShape {
   Basis,           // s then t, six numbers (kind 12)
 };
 
-/// Kind 11's three answers.
-enum class MatrixClass { Rotation, Reflection, NotOrthogonal };
-std::string matrixClassName(MatrixClass c);  // "rotation", "reflection", "not-orthogonal"
-
 struct Key {
   AnswerShape shape = AnswerShape::Angles;
   /// The values as a person reads them: angles in degrees (radians if the exercise says so),
@@ -210,7 +207,7 @@ struct Key {
   std::string gimbal_note;  // e.g. "gimbal lock: only h + r = 42 deg is determined"
   /// The rotation the answer stands for (kinds 1-5, 8, 9, 10); kind 9: the minimal one.
   std::optional<Rotation> rotation;
-  MatrixClass matrix_class = MatrixClass::Rotation;  // kind 11
+  MatrixClass matrix_class = MatrixClass::Rotation;  // kind 11 (rotlab::classifyMatrix)
   /// The key in a form check() accepts, e.g. "euler ZXZ 70.8509,63.3077,-19.1491".
   std::string text;
   /// The Euler sequence the angles are in (kinds 1, 3).

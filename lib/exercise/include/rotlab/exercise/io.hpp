@@ -1,8 +1,8 @@
 #pragma once
 // Files of the exercise engine (target rotlab_exercise_io, on nlohmann_json): the exercise
 // file (JSON, written by hand or generated), the answer key, sheets (Markdown, HTML) and class
-// reports (HTML, CSV, JSON). Outputs are written to a temporary file and renamed, so a file is
-// written whole or not at all; inputs are never opened for writing.
+// reports (HTML, CSV, JSON). Files are read and written with rotlab::support (files.hpp): a
+// bounded read, and writes that leave a file whole or untouched.
 //
 // Exercise file (unknown keys are errors, so a typo is not silently ignored):
 //   {
@@ -35,9 +35,7 @@
 #include <rotlab/exercise/exercise.hpp>
 #include <rotlab/exercise/grade.hpp>
 
-#include <cstddef>
 #include <filesystem>
-#include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -53,7 +51,7 @@ struct ExerciseFile {
 /// with the line and column of a JSON syntax error, or the exercise (position and id) and the
 /// key of a bad value. Ids must be unique.
 ExerciseFile parseExerciseFile(std::string_view json_text, const std::string& source);
-/// Reads and parses a file; throws InputError when it cannot be read.
+/// Reads and parses a file; throws IoError when it cannot be read (rotlab::support::readTextFile).
 ExerciseFile loadExerciseFile(const std::filesystem::path& path);
 /// "FILE:ID" -> the exercise with that id; "FILE" -> the only (or, with several, an error
 /// listing the ids). A path that exists as a whole wins over the FILE:ID split.
@@ -74,21 +72,5 @@ std::string sheetHtml(const ExerciseFile& file, bool with_solutions = false);
 std::string reportJson(const ClassReport& report, const ExerciseFile& file);
 std::string reportCsv(const ClassReport& report, const ExerciseFile& file);
 std::string reportHtml(const ClassReport& report, const ExerciseFile& file);
-
-/// Text made safe inside HTML (and Qt rich text): & < > " as entities. Sheets, reports, lessons.
-std::string escapeHtml(std::string_view text);
-
-/// The largest file readTextFile() reads by default (exercise files, answer CSVs, lessons).
-inline constexpr std::size_t kMaxTextFileBytes = std::size_t{64} << 20;
-/// Reads a whole text file (also a pipe); throws InputError naming the path when it cannot or
-/// when it holds more than max_bytes (e.g. /dev/zero).
-std::string readTextFile(const std::filesystem::path& path, std::size_t max_bytes = kMaxTextFileBytes);
-/// Writes `content` to a temporary file in the same folder and renames it over `path`, so the
-/// file is complete or untouched. Throws InputError on failure (the temporary is removed).
-void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
-/// Several files written together (a sheet and its key, the reports of one grading): every
-/// temporary is written first and only then are they renamed, so a failure on any one of them
-/// (a missing folder, a full disk) leaves every path untouched. Throws InputError.
-void writeFilesAtomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 }  // namespace rotlab::exercise

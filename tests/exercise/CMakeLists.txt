@@ -1,7 +1,9 @@
 # Tests of the exercise engine.
 #  - rotlab_exercise_tests          engine tests (label lib): solvers against independent
 #                                   computations, every correct form accepted, every diagnosis
-#                                   triggered by a real wrong answer, files, grading.
+#                                   triggered by a real wrong answer, every kind through
+#                                   generate -> solve -> check, the generators pinned by value,
+#                                   files, grading.
 #  - rotlab_exercise_cli_tests      command tests (label cli), run against the real `rotlab`.
 #  - rotlab_exercise_bench          Google Benchmark of grading a class (not a CTest test).
 set(ROTLAB_EXERCISE_EXAMPLES ${CMAKE_CURRENT_SOURCE_DIR}/../../examples/exercises)
@@ -10,6 +12,8 @@ add_executable(rotlab_exercise_tests
   test_solvers.cpp
   test_checker.cpp
   test_files.cpp
+  test_every_kind.cpp
+  test_pinned.cpp
 )
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(rotlab_exercise_tests PRIVATE rotlab::exercise_io nlohmann_json::nlohmann_json GTest::gtest_main rotlab_warnings)

@@ -18,6 +18,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -170,11 +171,14 @@ struct Exercise {
   Parameters parameters;
 
   Kind kind() const { return static_cast<Kind>(parameters.index() + 1); }
-  /// The parameters as kind P; throws std::bad_variant_access for another kind.
+  /// The parameters as kind P; throws std::bad_variant_access for another kind. On a
+  /// temporary (generate(...).as<P>()) a copy, so that no reference outlives the exercise.
   template <class P>
-  const P& as() const { return std::get<P>(parameters); }
+  const P& as() const& { return std::get<P>(parameters); }
   template <class P>
-  P& as() { return std::get<P>(parameters); }
+  P& as() & { return std::get<P>(parameters); }
+  template <class P>
+  P as() && { return std::get<P>(std::move(parameters)); }
 };
 
 /// Throws InputError naming the exercise and the parameter when it cannot be posed: a zero

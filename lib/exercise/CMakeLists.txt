@@ -18,6 +18,7 @@ add_library(rotlab_exercise
   src/vector_kinds.cpp
   src/grade.cpp
   src/phrase.cpp
+  src/practice.cpp
 )
 add_library(rotlab::exercise ALIAS rotlab_exercise)
 target_include_directories(rotlab_exercise PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -24,14 +24,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <limits>
 
 namespace rotlab::ui {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
 constexpr int kAnimationTickMs = 30;
 constexpr int kRandomKindIndex = 0;  // first entry of the kind box
 constexpr const char* kGreen = "#1b7a1b";
@@ -84,6 +83,7 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   // --- pick or generate -------------------------------------------------------------------
   auto* pick = new QGridLayout;
   kind_ = new QComboBox(this);
+  kind_->setObjectName(QStringLiteral("exerciseKind"));
   kind_->addItem(tr("Random kind"));
   for (exercise::Kind k : exercise::allKinds())
     kind_->addItem(QStringLiteral("%1. %2").arg(static_cast<int>(k)).arg(QString::fromStdString(exercise::kindTitle(k))),
@@ -94,6 +94,7 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   auto* new_button = new QPushButton(tr("New"), this);
   new_button->setToolTip(tr("Generate a new exercise of the chosen kind with the seed on the right"));
   seed_ = new QSpinBox(this);
+  seed_->setObjectName(QStringLiteral("exerciseSeed"));
   seed_->setRange(0, std::numeric_limits<int>::max());
   seed_->setValue(static_cast<int>(QRandomGenerator::global()->bounded(1, 100000)));
   seed_->setPrefix(tr("seed "));
@@ -107,6 +108,7 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   lecture_button->setToolTip(tr("The lecture's question: the Euler angles of a rotation of 80° about "
                                 "(1,1,1)/√3, in the sequence on the right"));
   sequence_ = new QComboBox(this);
+  sequence_->setObjectName(QStringLiteral("exerciseSequence"));
   for (const EulerSequence& seq : EulerSequence::all()) sequence_->addItem(QString::fromStdString(seq.name()));
   sequence_->setCurrentText(QStringLiteral("ZXZ"));
   sequence_->setToolTip(tr("Euler sequence of the lecture exercise: UPPERCASE intrinsic (moving axes, "
@@ -117,6 +119,7 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   auto* open_button = new QPushButton(tr("Open file..."), this);
   open_button->setToolTip(tr("Load a teacher's exercise file (JSON) and pick one of its exercises"));
   file_exercises_ = new QComboBox(this);
+  file_exercises_->setObjectName(QStringLiteral("exerciseFileExercises"));
   file_exercises_->setEnabled(false);
   file_exercises_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   file_exercises_->setMinimumContentsLength(8);
@@ -128,6 +131,7 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   layout->addLayout(pick);
 
   origin_ = new QLabel(tr("No exercise yet: press New, Lecture exercise or open a file."), this);
+  origin_->setObjectName(QStringLiteral("exerciseOrigin"));
   origin_->setWordWrap(true);
   origin_->setStyleSheet(QStringLiteral("color:gray;"));
   origin_->setToolTip(tr("Where the current exercise came from (kind and seed, or file and id)"));
@@ -135,6 +139,7 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
 
   // --- the question -----------------------------------------------------------------------
   statement_ = new QLabel(this);
+  statement_->setObjectName(QStringLiteral("exerciseStatement"));
   statement_->setTextFormat(Qt::RichText);
   statement_->setWordWrap(true);
   statement_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -147,16 +152,19 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   // --- the answer -------------------------------------------------------------------------
   auto* answer_row = new QHBoxLayout;
   answer_ = new QLineEdit(this);
+  answer_->setObjectName(QStringLiteral("exerciseAnswer"));
   answer_->setClearButtonEnabled(true);
   answer_->setToolTip(tr("Type your answer as the grey text says: plain numbers separated by commas; "
                          "angles in degrees unless the exercise says radians (or write 'rad'). Enter checks."));
   check_button_ = new QPushButton(tr("Check"), this);
+  check_button_->setObjectName(QStringLiteral("exerciseCheck"));
   check_button_->setToolTip(tr("Check the answer (Enter): verdict, and what went wrong if it is wrong"));
   check_button_->setDefault(true);
   answer_row->addWidget(answer_, 1);
   answer_row->addWidget(check_button_);
   layout->addLayout(answer_row);
   answer_error_ = new QLabel(this);
+  answer_error_->setObjectName(QStringLiteral("exerciseAnswerError"));
   answer_error_->setWordWrap(true);
   answer_error_->setStyleSheet(QStringLiteral("color:%1;").arg(QLatin1String(kRed)));
   answer_error_->setToolTip(tr("Why the answer could not be read (not counted as an attempt)"));
@@ -164,10 +172,12 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   layout->addWidget(answer_error_);
 
   verdict_label_ = new QLabel(this);
+  verdict_label_->setObjectName(QStringLiteral("exerciseVerdict"));
   verdict_label_->setWordWrap(true);
   verdict_label_->setToolTip(tr("The verdict on the last answer checked"));
   layout->addWidget(verdict_label_);
   details_ = new QLabel(this);
+  details_->setObjectName(QStringLiteral("exerciseDetails"));
   details_->setTextFormat(Qt::RichText);
   details_->setWordWrap(true);
   details_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -180,11 +190,14 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   // --- solution and practice --------------------------------------------------------------
   auto* actions = new QHBoxLayout;
   solution_button_ = new QPushButton(tr("Show solution"), this);
+  solution_button_->setObjectName(QStringLiteral("exerciseShowSolution"));
   solution_button_->setToolTip(tr("The worked solution step by step, animated in the panes (Euler angles: the "
                                   "three rotations one after the other on the gimbal). Press again to replay."));
   skip_button_ = new QPushButton(tr("Skip"), this);
+  skip_button_->setObjectName(QStringLiteral("exerciseSkip"));
   skip_button_->setToolTip(tr("Practice mode: give up on this one (counts as not solved) and get the next"));
   practice_ = new QCheckBox(tr("Practice mode"), this);
+  practice_->setObjectName(QStringLiteral("exercisePractice"));
   practice_->setToolTip(tr("After each correct answer (or Skip) a new random exercise of the chosen kind is "
                            "served, and the score is kept"));
   actions->addWidget(solution_button_);
@@ -193,15 +206,18 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   actions->addStretch(1);
   layout->addLayout(actions);
   score_ = new QLabel(this);
+  score_->setObjectName(QStringLiteral("exerciseScore"));
   score_->setToolTip(tr("Exercises solved at the first try without looking at the solution, of those done"));
   score_->hide();
   layout->addWidget(score_);
 
   stage_label_ = new QLabel(this);
+  stage_label_->setObjectName(QStringLiteral("exerciseStage"));
   stage_label_->setToolTip(tr("The rotation the panes are showing now"));
   stage_label_->hide();
   layout->addWidget(stage_label_);
   solution_text_ = new QPlainTextEdit(this);
+  solution_text_->setObjectName(QStringLiteral("exerciseSolution"));
   solution_text_->setReadOnly(true);
   solution_text_->setLineWrapMode(QPlainTextEdit::NoWrap);
   solution_text_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
@@ -241,23 +257,12 @@ std::uint64_t ExercisePanel::takeSeed() {
   return seed;
 }
 
-exercise::Kind ExercisePanel::selectedKindFor(std::uint64_t seed) const {
-  if (kind_->currentIndex() == kRandomKindIndex) {
-    // Derived from the seed, so "random kind, seed N" is reproducible too.
-    const auto& kinds = exercise::allKinds();
-    // A splitmix64 step mixes the bits: consecutive seeds (practice) give unrelated kinds.
-    std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    z ^= z >> 31;
-    return kinds[static_cast<std::size_t>(z % kinds.size())];
-  }
-  return static_cast<exercise::Kind>(kind_->currentData().toInt());
-}
-
 void ExercisePanel::newExercise() {
   const std::uint64_t seed = takeSeed();
-  const exercise::Kind kind = selectedKindFor(seed);
+  const std::optional<exercise::Kind> chosen =
+      kind_->currentIndex() == kRandomKindIndex ? std::nullopt
+                                                : std::optional(static_cast<exercise::Kind>(kind_->currentData().toInt()));
+  const exercise::Kind kind = exercise::PracticeSession::kindFor(chosen, seed);
   try {
     setExercise(exercise::generate(kind, seed, std::to_string(seed)),
                 tr("Generated: %1, seed %2").arg(QString::fromStdString(exercise::kindTitle(kind))).arg(seed));
@@ -287,7 +292,7 @@ std::optional<QString> ExercisePanel::openExerciseFile(const QString& path) {
   file_name_ = QFileInfo(path).fileName();
   file_exercises_->clear();
   for (const auto& e : file_list_) {
-    const std::string title = e.title.empty() ? exercise::kindTitle(e.kind) : e.title;
+    const std::string title = e.title.empty() ? exercise::kindTitle(e.kind()) : e.title;
     file_exercises_->addItem(QStringLiteral("%1 \u2014 %2").arg(QString::fromStdString(e.id), QString::fromStdString(title)));
     file_exercises_->setItemData(file_exercises_->count() - 1, QString::fromStdString(title), Qt::ToolTipRole);
   }
@@ -327,8 +332,7 @@ void ExercisePanel::setExercise(const exercise::Exercise& e, const QString& orig
   exercise_ = e;
   key_ = std::move(key);
   verdict_.reset();
-  attempted_ = first_try_correct_ = solution_seen_ = counted_ = false;
-  ++posed_count_;
+  session_.posed();
 
   const exercise::Statement st = exercise::statement(e);
   origin_->setText(origin);
@@ -376,10 +380,7 @@ bool ExercisePanel::checkAnswer() {
   }
   answer_error_->hide();
   verdict_ = v;
-  if (!attempted_) {
-    attempted_ = true;
-    first_try_correct_ = v.correct && !solution_seen_;
-  }
+  session_.answered(v.correct);
 
   QString line = QString::fromStdString(exercise::verdictLine(v));
   if (!line.isEmpty()) line[0] = line[0].toUpper();
@@ -405,11 +406,6 @@ bool ExercisePanel::checkAnswer() {
   details_->setVisible(!parts.isEmpty());
   verdict_label_->show();
 
-  if (v.correct && !counted_) {
-    counted_ = true;
-    ++done_count_;
-    if (first_try_correct_) ++correct_count_;
-  }
   refreshScore();
   emit statusMessage(line);
 
@@ -427,22 +423,19 @@ bool ExercisePanel::checkAnswer() {
 }
 
 void ExercisePanel::skip() {
-  if (exercise_ && !counted_) {
-    counted_ = true;
-    ++done_count_;
-  }
+  session_.skipped();
   refreshScore();
   newExercise();
 }
 
 void ExercisePanel::refreshScore() {
   skip_button_->setVisible(practice_->isChecked());
-  score_->setVisible(practice_->isChecked() || done_count_ > 0);
-  if (done_count_ == 0) {
+  score_->setVisible(practice_->isChecked() || session_.doneCount() > 0);
+  if (session_.doneCount() == 0) {
     score_->setText(tr("Score: nothing done yet"));
     return;
   }
-  score_->setText(tr("Score: %1 of %2 correct at the first try").arg(correct_count_).arg(done_count_));
+  score_->setText(tr("Score: %1 of %2 correct at the first try").arg(session_.correctCount()).arg(session_.doneCount()));
 }
 
 // --- solution and its animation ------------------------------------------------------------
@@ -456,7 +449,7 @@ void ExercisePanel::showSolution() {
     emit statusMessage(tr("No solution: %1").arg(QString::fromUtf8(e.what())));
     return;
   }
-  solution_seen_ = true;
+  session_.solutionShown();
   solution_text_->setPlainText(QString::fromStdString(exercise::formatSolution(s)));
   solution_text_->show();
   stage_label_->show();
@@ -486,11 +479,11 @@ void ExercisePanel::showSolution() {
   // axes R = R1 R2 R3); used only when these agree with the engine's stages.
   std::optional<EulerSequence> seq;
   EulerAnglesRad angles_rad{0.0, 0.0, 0.0};
-  if (exercise_->kind == exercise::Kind::EulerToMatrix) {
-    seq = exercise_->sequence;
-    angles_rad = exercise_->angles_rad;
-  } else if (isEulerKind(exercise_->kind) && key_->sequence && key_->values.size() == 3) {
-    const double to_rad = exercise_->radians ? 1.0 : kDegToRad;
+  if (exercise_->kind() == exercise::Kind::EulerToMatrix) {
+    seq = exercise_->as<exercise::EulerToMatrix>().sequence;
+    angles_rad = exercise_->as<exercise::EulerToMatrix>().angles_rad;
+  } else if (isEulerKind(exercise_->kind()) && key_->sequence && key_->values.size() == 3) {
+    const double to_rad = exercise_->radians ? 1.0 : std::numbers::pi / 180.0;
     seq = *key_->sequence;
     angles_rad = {key_->values[0] * to_rad, key_->values[1] * to_rad, key_->values[2] * to_rad};
   }

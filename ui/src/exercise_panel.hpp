@@ -1,13 +1,19 @@
 #pragma once
-// ExercisePanel (issue 4, GUI): pick or generate an exercise, type the answer, Check -> verdict
-// and diagnosis in the lecture's words; "Show solution" prints the worked steps and animates
-// the solution's stages in the panes (Euler exercises: the three rotations one after the other,
-// with the model's sequence set to the exercise's so the gimbal shows them); a practice mode
-// serves a new random exercise after each correct answer (or Skip) and keeps a score.
-// Plain Qt widgets on the model and lib/exercise; no VTK.
+// ExercisePanel: pick or generate an exercise, type the answer, Check -> verdict and diagnosis in
+// the lecture's words; "Show solution" prints the worked steps and animates the solution's
+// stages in the panes (Euler exercises: the three rotations one after the other, with the
+// model's sequence set to the exercise's so the gimbal shows them); a practice mode serves a new
+// exercise after each correct answer (or Skip) and shows the score of its
+// exercise::PracticeSession. Plain Qt widgets on the model and lib/exercise; no VTK.
+//
+// Its widgets have object names (tests find them with findChild): exerciseKind, exerciseSeed,
+// exerciseSequence, exerciseFileExercises, exerciseOrigin, exerciseStatement, exerciseAnswer,
+// exerciseAnswerError, exerciseVerdict, exerciseDetails, exerciseScore, exerciseStage,
+// exerciseSolution, exerciseCheck, exerciseShowSolution, exerciseSkip, exercisePractice.
 
 #include <rotlab/exercise/check.hpp>
 #include <rotlab/exercise/exercise.hpp>
+#include <rotlab/exercise/practice.hpp>
 #include <rotlab/exercise/solution.hpp>
 
 #include <QElapsedTimer>
@@ -69,28 +75,8 @@ class ExercisePanel : public QWidget {
   bool animatesRingByRing() const { return anim_sequence_.has_value(); }
   /// Advances the solution animation by dt_s seconds (the timer calls it; tests too).
   void advanceAnimation(double dt_s);
-  int exercisesDone() const { return done_count_; }
-  int exercisesCorrect() const { return correct_count_; }
-  /// How many exercises this panel has posed (each New, file pick, practice step).
-  int exercisesPosed() const { return posed_count_; }
-
-  QComboBox* kindCombo() const { return kind_; }
-  QSpinBox* seedBox() const { return seed_; }
-  QComboBox* sequenceCombo() const { return sequence_; }
-  QComboBox* fileExercisesCombo() const { return file_exercises_; }
-  QLabel* originLabel() const { return origin_; }
-  QLabel* statementLabel() const { return statement_; }
-  QLineEdit* answerLine() const { return answer_; }
-  QLabel* answerErrorLabel() const { return answer_error_; }
-  QLabel* verdictLabel() const { return verdict_label_; }
-  QLabel* detailsLabel() const { return details_; }
-  QLabel* scoreLabel() const { return score_; }
-  QLabel* stageLabel() const { return stage_label_; }
-  QPlainTextEdit* solutionText() const { return solution_text_; }
-  QPushButton* checkButton() const { return check_button_; }
-  QPushButton* solutionButton() const { return solution_button_; }
-  QPushButton* skipButton() const { return skip_button_; }
-  QCheckBox* practiceBox() const { return practice_; }
+  /// The score of this panel's exercises (each New, file pick, practice step is one posed).
+  const exercise::PracticeSession& session() const { return session_; }
 
  signals:
   void statusMessage(const QString& message);
@@ -104,7 +90,6 @@ class ExercisePanel : public QWidget {
   void onAnimationTick();
   void applyAnimationAt(double t_s);
   std::uint64_t takeSeed();
-  exercise::Kind selectedKindFor(std::uint64_t seed) const;
 
   RotationModel& model_;
   std::optional<exercise::Exercise> exercise_;
@@ -113,15 +98,7 @@ class ExercisePanel : public QWidget {
   std::vector<exercise::Exercise> file_list_;
   QString file_name_;
 
-  // Score: an exercise counts once done (answered correctly or skipped); it counts as correct
-  // when its first readable answer was right and the solution was not looked at before.
-  bool attempted_ = false;
-  bool first_try_correct_ = false;
-  bool solution_seen_ = false;
-  bool counted_ = false;
-  int done_count_ = 0;
-  int correct_count_ = 0;
-  int posed_count_ = 0;
+  exercise::PracticeSession session_;
 
   // The solution animation: stage i runs from start_[i] to stages_[i] in kStageSeconds.
   std::vector<Rotation> anim_from_;

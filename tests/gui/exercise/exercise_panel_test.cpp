@@ -1,4 +1,4 @@
-// Exercise panel (issue 4, GUI): generating, checking (right, wrong with a diagnosis, unreadable),
+// Exercise panel (GUI): generating, checking (right, wrong with a diagnosis, unreadable),
 // the animated solution and practice mode, driven through the panel's widgets on a real
 // RotationModel. Expected rotations are computed independently from the exercise's own
 // parameters (axis and angle), not taken from the panel.
@@ -28,6 +28,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <set>
 #include <string>
@@ -39,7 +40,15 @@ using rotlab::ui::RotationModel;
 
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+/// The panel's widget of that type and object name (the names are listed in exercise_panel.hpp).
+template <class W>
+W* child(const QWidget* panel, const char* name) {
+  W* w = panel->findChild<W*>(QString::fromLatin1(name));
+  if (!w) ADD_FAILURE() << "no " << name << " in the exercise panel";
+  return w;
+}
 
 /// The key as a student would type it: plain numbers separated by ", " (or the class word).
 std::string typedAnswer(const Key& key) {
@@ -55,9 +64,9 @@ std::string typedAnswer(const Key& key) {
 }
 
 void typeAndPressEnter(ExercisePanel& panel, const std::string& answer) {
-  panel.answerLine()->clear();
-  QTest::keyClicks(panel.answerLine(), QString::fromStdString(answer));
-  QTest::keyClick(panel.answerLine(), Qt::Key_Return);
+  child<QLineEdit>(&panel, "exerciseAnswer")->clear();
+  QTest::keyClicks(child<QLineEdit>(&panel, "exerciseAnswer"), QString::fromStdString(answer));
+  QTest::keyClick(child<QLineEdit>(&panel, "exerciseAnswer"), Qt::Key_Return);
 }
 
 bool mentionsNan(const QString& s) {
@@ -65,8 +74,8 @@ bool mentionsNan(const QString& s) {
 }
 
 bool anyLabelMentionsNan(const ExercisePanel& panel) {
-  for (const QLabel* l : {panel.statementLabel(), panel.verdictLabel(),
-                          panel.detailsLabel(), panel.scoreLabel(), panel.stageLabel()})
+  for (const QLabel* l : {child<QLabel>(&panel, "exerciseStatement"), child<QLabel>(&panel, "exerciseVerdict"),
+                          child<QLabel>(&panel, "exerciseDetails"), child<QLabel>(&panel, "exerciseScore"), child<QLabel>(&panel, "exerciseStage")})
     if (mentionsNan(l->text())) return true;
   return false;
 }
@@ -74,7 +83,7 @@ bool anyLabelMentionsNan(const ExercisePanel& panel) {
 double distanceRad(const Rotation& a, const Rotation& b) { return angularDistance(a.quaternion(), b.quaternion()); }
 
 int kindIndex(const ExercisePanel& panel, Kind kind) {
-  return panel.kindCombo()->findData(static_cast<int>(kind));
+  return child<QComboBox>(&panel, "exerciseKind")->findData(static_cast<int>(kind));
 }
 
 }  // namespace
@@ -82,19 +91,19 @@ int kindIndex(const ExercisePanel& panel, Kind kind) {
 TEST(ExercisePanel, GeneratesAnExerciseWithTheSeedShown) {
   RotationModel model;
   ExercisePanel panel(model);
-  EXPECT_EQ(panel.kindCombo()->count(), kKindCount + 1);  // "Random kind" and the twelve
-  panel.kindCombo()->setCurrentIndex(kindIndex(panel, Kind::AxisAngleToEuler));
-  panel.seedBox()->setValue(42);
-  EXPECT_FALSE(panel.checkButton()->isEnabled());
+  EXPECT_EQ(child<QComboBox>(&panel, "exerciseKind")->count(), kKindCount + 1);  // "Random kind" and the twelve
+  child<QComboBox>(&panel, "exerciseKind")->setCurrentIndex(kindIndex(panel, Kind::AxisAngleToEuler));
+  child<QSpinBox>(&panel, "exerciseSeed")->setValue(42);
+  EXPECT_FALSE(child<QPushButton>(&panel, "exerciseCheck")->isEnabled());
   panel.newExercise();
   ASSERT_TRUE(panel.hasExercise());
-  EXPECT_EQ(panel.currentExercise().kind, Kind::AxisAngleToEuler);
-  EXPECT_TRUE(panel.originLabel()->text().contains(QStringLiteral("seed 42")));
-  EXPECT_EQ(panel.seedBox()->value(), 43);
-  EXPECT_TRUE(panel.checkButton()->isEnabled());
+  EXPECT_EQ(panel.currentExercise().kind(), Kind::AxisAngleToEuler);
+  EXPECT_TRUE(child<QLabel>(&panel, "exerciseOrigin")->text().contains(QStringLiteral("seed 42")));
+  EXPECT_EQ(child<QSpinBox>(&panel, "exerciseSeed")->value(), 43);
+  EXPECT_TRUE(child<QPushButton>(&panel, "exerciseCheck")->isEnabled());
   const Statement st = statement(generate(Kind::AxisAngleToEuler, 42));
-  EXPECT_EQ(panel.answerLine()->placeholderText().toStdString(), st.answer_format);
-  EXPECT_FALSE(panel.statementLabel()->text().isEmpty());
+  EXPECT_EQ(child<QLineEdit>(&panel, "exerciseAnswer")->placeholderText().toStdString(), st.answer_format);
+  EXPECT_FALSE(child<QLabel>(&panel, "exerciseStatement")->text().isEmpty());
   // Reproducible: the same seed poses the same exercise.
   EXPECT_EQ(solve(panel.currentExercise()).text, solve(generate(Kind::AxisAngleToEuler, 42)).text);
 }
@@ -121,7 +130,7 @@ TEST(ExercisePanel, MatrixIsShownAsAGrid) {
   panel.setExercise(generate(Kind::IsRotation, 3), QStringLiteral("test"));
   const Statement st = statement(panel.currentExercise());
   ASSERT_FALSE(st.matrix.empty());
-  const QString text = panel.statementLabel()->text();
+  const QString text = child<QLabel>(&panel, "exerciseStatement")->text();
   EXPECT_EQ(text.count(QStringLiteral("<tr>")), static_cast<int>(st.matrix.size()));
   EXPECT_TRUE(text.contains(QString::fromStdString(st.matrix[0][0]).toHtmlEscaped()));
 }
@@ -137,11 +146,11 @@ TEST(ExercisePanel, TheKeyTypedAsPlainNumbersIsCorrectForEveryKind) {
       const std::string answer = typedAnswer(solve(e));
       typeAndPressEnter(panel, answer);
       ASSERT_TRUE(panel.lastVerdict().has_value()) << kindName(kind) << " seed " << seed << ": " << answer << " -> "
-                                                   << panel.answerErrorLabel()->text().toStdString();
+                                                   << child<QLabel>(&panel, "exerciseAnswerError")->text().toStdString();
       EXPECT_TRUE(panel.lastVerdict()->correct) << kindName(kind) << " seed " << seed << ": " << answer;
-      EXPECT_TRUE(panel.verdictLabel()->text().startsWith(QStringLiteral("\u2714"))) << kindName(kind);
-      EXPECT_TRUE(panel.verdictLabel()->styleSheet().contains(QStringLiteral("#1b7a1b")));
-      EXPECT_FALSE(panel.answerErrorLabel()->isVisible());
+      EXPECT_TRUE(child<QLabel>(&panel, "exerciseVerdict")->text().startsWith(QStringLiteral("\u2714"))) << kindName(kind);
+      EXPECT_TRUE(child<QLabel>(&panel, "exerciseVerdict")->styleSheet().contains(QStringLiteral("#1b7a1b")));
+      EXPECT_FALSE(child<QLabel>(&panel, "exerciseAnswerError")->isVisible());
       EXPECT_EQ(distanceRad(model.rotation(), before), 0.0);  // checking never moves the model
       EXPECT_FALSE(anyLabelMentionsNan(panel));
     }
@@ -151,7 +160,7 @@ TEST(ExercisePanel, TheKeyTypedAsPlainNumbersIsCorrectForEveryKind) {
 TEST(ExercisePanel, LectureExerciseAnsweredExtrinsicallyIsDiagnosed) {
   RotationModel model;
   ExercisePanel panel(model);
-  panel.sequenceCombo()->setCurrentText(QStringLiteral("ZXZ"));
+  child<QComboBox>(&panel, "exerciseSequence")->setCurrentText(QStringLiteral("ZXZ"));
   panel.lectureExercise();
   ASSERT_TRUE(panel.hasExercise());
   // The rounded intrinsic answer, checked independently: R_z(70.85) R_x(63.31) R_z(-19.15)
@@ -167,12 +176,12 @@ TEST(ExercisePanel, LectureExerciseAnsweredExtrinsicallyIsDiagnosed) {
   EXPECT_FALSE(panel.lastVerdict()->correct);
   ASSERT_TRUE(panel.lastVerdict()->diagnosis.has_value());
   EXPECT_EQ(panel.lastVerdict()->diagnosis->mistake, Mistake::IntrinsicExtrinsicSwapped);
-  EXPECT_TRUE(panel.verdictLabel()->text().startsWith(QStringLiteral("\u2718")));
-  EXPECT_TRUE(panel.verdictLabel()->styleSheet().contains(QStringLiteral("#b00020")));
+  EXPECT_TRUE(child<QLabel>(&panel, "exerciseVerdict")->text().startsWith(QStringLiteral("\u2718")));
+  EXPECT_TRUE(child<QLabel>(&panel, "exerciseVerdict")->styleSheet().contains(QStringLiteral("#b00020")));
   // Title (in the verdict line or the details), explanation and the lecture's equation.
-  const QString details = panel.detailsLabel()->text();
+  const QString details = child<QLabel>(&panel, "exerciseDetails")->text();
   const QString title = QString::fromUtf8(info(Mistake::IntrinsicExtrinsicSwapped).title);
-  EXPECT_TRUE(panel.verdictLabel()->text().contains(title) || details.contains(title.toHtmlEscaped()))
+  EXPECT_TRUE(child<QLabel>(&panel, "exerciseVerdict")->text().contains(title) || details.contains(title.toHtmlEscaped()))
       << details.toStdString();
   EXPECT_TRUE(details.contains(QString::fromStdString(panel.lastVerdict()->diagnosis->explanation).mid(1).toHtmlEscaped()));
   EXPECT_TRUE(details.contains(QStringLiteral("eq. ("))) << details.toStdString();
@@ -182,8 +191,8 @@ TEST(ExercisePanel, LectureExerciseAnsweredExtrinsicallyIsDiagnosed) {
   ASSERT_TRUE(panel.lastVerdict().has_value());
   EXPECT_TRUE(panel.lastVerdict()->correct);
   // Wrong first, right second: done, but not correct at the first try.
-  EXPECT_EQ(panel.exercisesDone(), 1);
-  EXPECT_EQ(panel.exercisesCorrect(), 0);
+  EXPECT_EQ(panel.session().doneCount(), 1);
+  EXPECT_EQ(panel.session().correctCount(), 0);
 }
 
 TEST(ExercisePanel, ExtrinsicLectureExerciseTakesTheReversedAngles) {
@@ -191,8 +200,8 @@ TEST(ExercisePanel, ExtrinsicLectureExerciseTakesTheReversedAngles) {
   // is wrong for ZXZ is right for zxz, and the animation ends at the same rotation.
   RotationModel model;
   ExercisePanel panel(model);
-  panel.sequenceCombo()->setCurrentText(QStringLiteral("zxz"));
-  ASSERT_EQ(panel.sequenceCombo()->currentText(), QStringLiteral("zxz"));
+  child<QComboBox>(&panel, "exerciseSequence")->setCurrentText(QStringLiteral("zxz"));
+  ASSERT_EQ(child<QComboBox>(&panel, "exerciseSequence")->currentText(), QStringLiteral("zxz"));
   panel.lectureExercise();
   typeAndPressEnter(panel, "-19.15, 63.31, 70.85");
   ASSERT_TRUE(panel.lastVerdict().has_value());
@@ -216,13 +225,13 @@ TEST(ExercisePanel, RadianExercisesAnimateTheRightAngles) {
       e.radians = true;
       panel.setExercise(e, QStringLiteral("test"));
       typeAndPressEnter(panel, typedAnswer(solve(e)));  // the key in radians
-      ASSERT_TRUE(panel.lastVerdict().has_value()) << panel.answerErrorLabel()->text().toStdString();
+      ASSERT_TRUE(panel.lastVerdict().has_value()) << child<QLabel>(&panel, "exerciseAnswerError")->text().toStdString();
       EXPECT_TRUE(panel.lastVerdict()->correct);
       panel.showSolution();
       EXPECT_TRUE(panel.animatesRingByRing()) << kindName(kind) << " seed " << seed;
       panel.advanceAnimation(10.0);
-      const Rotation expected = kind == Kind::AxisAngleToEuler ? Rotation::fromAxisAngle(e.axis, e.angle_rad)
-                                                               : Rotation::fromMatrix(e.matrix);
+      const Rotation expected = kind == Kind::AxisAngleToEuler ? Rotation::fromAxisAngle(e.as<AxisAngleToEuler>().axis, e.as<AxisAngleToEuler>().angle_rad)
+                                                               : Rotation::fromMatrix(e.as<MatrixToHeadPitchRoll>().matrix);
       EXPECT_LT(distanceRad(model.rotation(), expected), 1e-9) << kindName(kind) << " seed " << seed;
     }
   }
@@ -238,41 +247,41 @@ TEST(ExercisePanel, UnreadableAnswerIsRefusedWithoutAnAttempt) {
   for (const char* bad : {"seventy, 63, 12", "70.85, 63.31", "nan, 1, 2", "1e999, 0, 0", ",,,"}) {
     typeAndPressEnter(panel, bad);
     EXPECT_FALSE(panel.lastVerdict().has_value()) << bad;
-    EXPECT_TRUE(panel.answerErrorLabel()->isVisible()) << bad;
-    EXPECT_FALSE(panel.answerErrorLabel()->text().isEmpty()) << bad;
-    EXPECT_TRUE(panel.answerErrorLabel()->styleSheet().contains(QStringLiteral("#b00020")));
-    EXPECT_FALSE(anyLabelMentionsNan(panel)) << bad << ": " << panel.answerErrorLabel()->text().toStdString();
+    EXPECT_TRUE(child<QLabel>(&panel, "exerciseAnswerError")->isVisible()) << bad;
+    EXPECT_FALSE(child<QLabel>(&panel, "exerciseAnswerError")->text().isEmpty()) << bad;
+    EXPECT_TRUE(child<QLabel>(&panel, "exerciseAnswerError")->styleSheet().contains(QStringLiteral("#b00020")));
+    EXPECT_FALSE(anyLabelMentionsNan(panel)) << bad << ": " << child<QLabel>(&panel, "exerciseAnswerError")->text().toStdString();
     // The message may quote the offending token ('nan'), never a computed NaN.
-    QString message = panel.answerErrorLabel()->text();
+    QString message = child<QLabel>(&panel, "exerciseAnswerError")->text();
     message.replace(QStringLiteral("'nan'"), QString());
     EXPECT_FALSE(mentionsNan(message)) << bad << ": " << message.toStdString();
     EXPECT_EQ(distanceRad(model.rotation(), before), 0.0) << bad;
     EXPECT_TRUE(std::isfinite(model.rotation().quaternion().w));
   }
-  EXPECT_EQ(panel.exercisesDone(), 0);
+  EXPECT_EQ(panel.session().doneCount(), 0);
   // An unreadable answer is not an attempt: the right one after it still counts as first try.
   typeAndPressEnter(panel, "70.85, 63.31, -19.15");
   ASSERT_TRUE(panel.lastVerdict().has_value());
   EXPECT_TRUE(panel.lastVerdict()->correct);
-  EXPECT_EQ(panel.exercisesCorrect(), 1);
+  EXPECT_EQ(panel.session().correctCount(), 1);
   // Typing again hides the message.
   typeAndPressEnter(panel, "x");
-  EXPECT_TRUE(panel.answerErrorLabel()->isVisible());
-  QTest::keyClicks(panel.answerLine(), QStringLiteral("1"));
-  EXPECT_FALSE(panel.answerErrorLabel()->isVisible());
+  EXPECT_TRUE(child<QLabel>(&panel, "exerciseAnswerError")->isVisible());
+  QTest::keyClicks(child<QLineEdit>(&panel, "exerciseAnswer"), QStringLiteral("1"));
+  EXPECT_FALSE(child<QLabel>(&panel, "exerciseAnswerError")->isVisible());
 }
 
 TEST(ExercisePanel, ShowSolutionTurnsTheGimbalOneRingAtATime) {
   RotationModel model;
   ExercisePanel panel(model);
-  panel.sequenceCombo()->setCurrentText(QStringLiteral("ZXZ"));
+  child<QComboBox>(&panel, "exerciseSequence")->setCurrentText(QStringLiteral("ZXZ"));
   panel.lectureExercise();
   model.setSequence(EulerSequence::parse("xyz"));
   model.setRotation(Rotation::identity());
   panel.showSolution();
   EXPECT_TRUE(panel.isAnimating());
   EXPECT_EQ(model.sequence().name(), "ZXZ");  // the gimbal shows the exercise's sequence
-  EXPECT_FALSE(panel.solutionText()->toPlainText().isEmpty());
+  EXPECT_FALSE(child<QPlainTextEdit>(&panel, "exerciseSolution")->toPlainText().isEmpty());
   EXPECT_LT(distanceRad(model.rotation(), Rotation::identity()), 1e-12);  // starts at the identity
 
   const double alpha_rad = panel.currentKey().values[0] * kDegToRad;
@@ -288,7 +297,7 @@ TEST(ExercisePanel, ShowSolutionTurnsTheGimbalOneRingAtATime) {
   EXPECT_LT(distanceRad(model.rotation(),
                         Rotation::fromBasic(Axis::Z, alpha_rad) * Rotation::fromBasic(Axis::X, 0.5 * beta_rad)),
             1e-9);
-  EXPECT_TRUE(panel.stageLabel()->text().contains(QStringLiteral("2 of 3")));
+  EXPECT_TRUE(child<QLabel>(&panel, "exerciseStage")->text().contains(QStringLiteral("2 of 3")));
   panel.advanceAnimation(1.25);
   EXPECT_LT(distanceRad(model.rotation(), Rotation::fromBasic(Axis::Z, alpha_rad) *
                                               Rotation::fromBasic(Axis::X, beta_rad) *
@@ -332,8 +341,8 @@ TEST(ExercisePanel, EveryAnimationPassesThroughTheStagesAndEndsAtTheKey) {
       }
       if (kind == Kind::EulerToMatrix) {
         // Independent: the rotation of the given angles in the given sequence.
-        EXPECT_LT(distanceRad(model.rotation(), Rotation::fromEuler(e.sequence, e.angles_rad)), 1e-9);
-        EXPECT_EQ(model.sequence().name(), e.sequence.name());  // the gimbal shows the three rotations
+        EXPECT_LT(distanceRad(model.rotation(), Rotation::fromEuler(e.as<EulerToMatrix>().sequence, e.as<EulerToMatrix>().angles_rad)), 1e-9);
+        EXPECT_EQ(model.sequence().name(), e.as<EulerToMatrix>().sequence.name());  // the gimbal shows the three rotations
       }
       if (key.sequence) {
         EXPECT_EQ(model.sequence().name(), key.sequence->name()) << kindName(kind);
@@ -365,7 +374,9 @@ TEST(ExercisePanel, ShowSolutionAnimatesInRealTimeAndEndsAtTheExercisesRotation)
     EXPECT_FALSE(panel.isAnimating()) << kindName(kind);
     EXPECT_GE(changes, 10) << kindName(kind);   // moved over time, not in one jump
     EXPECT_LT(max_step_rad, 0.5) << kindName(kind);
-    const Rotation expected = Rotation::fromAxisAngle(e.axis, e.angle_rad);
+    const Rotation expected = kind == Kind::AxisAngleToEuler
+                                  ? Rotation::fromAxisAngle(e.as<AxisAngleToEuler>().axis, e.as<AxisAngleToEuler>().angle_rad)
+                                  : Rotation::fromAxisAngle(e.as<AxisAngleToQuaternion>().axis, e.as<AxisAngleToQuaternion>().angle_rad);
     EXPECT_LT(distanceRad(model.rotation(), expected), 1e-9) << kindName(kind);
   }
 }
@@ -374,53 +385,53 @@ TEST(ExercisePanel, PracticeModeServesTheNextExerciseAfterACorrectAnswer) {
   RotationModel model;
   ExercisePanel panel(model);
   panel.show();
-  panel.practiceBox()->setChecked(true);
-  EXPECT_TRUE(panel.skipButton()->isVisible());
-  panel.kindCombo()->setCurrentIndex(kindIndex(panel, Kind::AxisAngleToQuaternion));
-  panel.seedBox()->setValue(100);
+  child<QCheckBox>(&panel, "exercisePractice")->setChecked(true);
+  EXPECT_TRUE(child<QPushButton>(&panel, "exerciseSkip")->isVisible());
+  child<QComboBox>(&panel, "exerciseKind")->setCurrentIndex(kindIndex(panel, Kind::AxisAngleToQuaternion));
+  child<QSpinBox>(&panel, "exerciseSeed")->setValue(100);
   panel.newExercise();
-  ASSERT_EQ(panel.exercisesPosed(), 1);
+  ASSERT_EQ(panel.session().posedCount(), 1);
   const Exercise first = panel.currentExercise();
 
   // A wrong answer keeps the exercise.
   typeAndPressEnter(panel, "1, 0, 0, 0");
   ASSERT_TRUE(panel.lastVerdict().has_value());
   ASSERT_FALSE(panel.lastVerdict()->correct);
-  EXPECT_EQ(panel.exercisesPosed(), 1);
+  EXPECT_EQ(panel.session().posedCount(), 1);
 
   typeAndPressEnter(panel, typedAnswer(solve(first)));
-  EXPECT_EQ(panel.exercisesPosed(), 2);  // served the next one
-  EXPECT_EQ(panel.currentExercise().kind, Kind::AxisAngleToQuaternion);
+  EXPECT_EQ(panel.session().posedCount(), 2);  // served the next one
+  EXPECT_EQ(panel.currentExercise().kind(), Kind::AxisAngleToQuaternion);
   EXPECT_EQ(solve(panel.currentExercise()).text, solve(generate(Kind::AxisAngleToQuaternion, 101)).text);
-  EXPECT_TRUE(panel.answerLine()->text().isEmpty());
-  EXPECT_TRUE(panel.verdictLabel()->text().contains(QStringLiteral("next")));
-  EXPECT_EQ(panel.scoreLabel()->text(), QStringLiteral("Score: 0 of 1 correct at the first try"));
+  EXPECT_TRUE(child<QLineEdit>(&panel, "exerciseAnswer")->text().isEmpty());
+  EXPECT_TRUE(child<QLabel>(&panel, "exerciseVerdict")->text().contains(QStringLiteral("next")));
+  EXPECT_EQ(child<QLabel>(&panel, "exerciseScore")->text(), QStringLiteral("Score: 0 of 1 correct at the first try"));
 
   typeAndPressEnter(panel, typedAnswer(solve(panel.currentExercise())));
-  EXPECT_EQ(panel.exercisesPosed(), 3);
-  EXPECT_EQ(panel.scoreLabel()->text(), QStringLiteral("Score: 1 of 2 correct at the first try"));
+  EXPECT_EQ(panel.session().posedCount(), 3);
+  EXPECT_EQ(child<QLabel>(&panel, "exerciseScore")->text(), QStringLiteral("Score: 1 of 2 correct at the first try"));
 
   panel.skip();
-  EXPECT_EQ(panel.exercisesPosed(), 4);
-  EXPECT_EQ(panel.scoreLabel()->text(), QStringLiteral("Score: 1 of 3 correct at the first try"));
+  EXPECT_EQ(panel.session().posedCount(), 4);
+  EXPECT_EQ(child<QLabel>(&panel, "exerciseScore")->text(), QStringLiteral("Score: 1 of 3 correct at the first try"));
 
   // Random kind: the kinds come from the seeds and every exercise can be answered.
-  panel.kindCombo()->setCurrentIndex(0);
+  child<QComboBox>(&panel, "exerciseKind")->setCurrentIndex(0);
   std::set<Kind> kinds_seen;
   for (int i = 0; i < 12; ++i) {
-    const int posed = panel.exercisesPosed();
+    const int posed = panel.session().posedCount();
     typeAndPressEnter(panel, typedAnswer(solve(panel.currentExercise())));
-    EXPECT_EQ(panel.exercisesPosed(), posed + 1);
-    kinds_seen.insert(panel.currentExercise().kind);
+    EXPECT_EQ(panel.session().posedCount(), posed + 1);
+    kinds_seen.insert(panel.currentExercise().kind());
   }
   EXPECT_GE(kinds_seen.size(), 4u);  // not stuck on one kind
 
   // Outside practice mode a correct answer keeps the exercise on screen.
-  panel.practiceBox()->setChecked(false);
-  const int posed = panel.exercisesPosed();
+  child<QCheckBox>(&panel, "exercisePractice")->setChecked(false);
+  const int posed = panel.session().posedCount();
   typeAndPressEnter(panel, typedAnswer(solve(panel.currentExercise())));
   EXPECT_TRUE(panel.lastVerdict()->correct);
-  EXPECT_EQ(panel.exercisesPosed(), posed);
+  EXPECT_EQ(panel.session().posedCount(), posed);
 }
 
 TEST(ExercisePanel, OpensAnExerciseFileAndReportsBadOnes) {
@@ -429,10 +440,10 @@ TEST(ExercisePanel, OpensAnExerciseFileAndReportsBadOnes) {
   const QString lecture = QStringLiteral(ROTLAB_EXAMPLES_DIR "/lecture.json");
   ASSERT_FALSE(panel.openExerciseFile(lecture).has_value());
   const auto file = loadExerciseFile(lecture.toStdString());
-  EXPECT_EQ(panel.fileExercisesCombo()->count(), static_cast<int>(file.exercises.size()));
+  EXPECT_EQ(child<QComboBox>(&panel, "exerciseFileExercises")->count(), static_cast<int>(file.exercises.size()));
   ASSERT_TRUE(panel.hasExercise());
   EXPECT_EQ(panel.currentExercise().id, file.exercises.front().id);
-  EXPECT_TRUE(panel.originLabel()->text().contains(QStringLiteral("lecture.json")));
+  EXPECT_TRUE(child<QLabel>(&panel, "exerciseOrigin")->text().contains(QStringLiteral("lecture.json")));
 
   QTemporaryDir dir;
   const QString bad = dir.filePath(QStringLiteral("broken.json"));
@@ -446,7 +457,7 @@ TEST(ExercisePanel, OpensAnExerciseFileAndReportsBadOnes) {
   EXPECT_TRUE(error->contains(QStringLiteral("line 3"))) << error->toStdString();
   // Nothing changed: still the lecture file's exercise and list.
   EXPECT_EQ(panel.currentExercise().id, file.exercises.front().id);
-  EXPECT_EQ(panel.fileExercisesCombo()->count(), static_cast<int>(file.exercises.size()));
+  EXPECT_EQ(child<QComboBox>(&panel, "exerciseFileExercises")->count(), static_cast<int>(file.exercises.size()));
   EXPECT_TRUE(panel.openExerciseFile(dir.filePath(QStringLiteral("missing.json"))).has_value());
 }
 

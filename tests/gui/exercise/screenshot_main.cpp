@@ -17,6 +17,16 @@
 
 #include <cstdio>
 
+namespace {
+
+/// The panel's widget of that type and object name (the names are listed in exercise_panel.hpp).
+template <class W>
+W* child(const QWidget* panel, const char* name) {
+  return panel->findChild<W*>(QString::fromLatin1(name));
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: exercise_screenshot OUT.png [wrong|matrix|practice [DOCK_HEIGHT_PX]]\n");
@@ -38,16 +48,16 @@ int main(int argc, char** argv) {
   if (argc > 3) window.resizeDocks({dock}, {QString::fromLocal8Bit(argv[3]).toInt()}, Qt::Vertical);
   if (state == QStringLiteral("matrix")) {
     panel->setExercise(rotlab::exercise::generate(rotlab::exercise::Kind::MatrixToHeadPitchRoll, 4), "seed 4");
-    QTest::keyClicks(panel->answerLine(), QStringLiteral("10, 20, 30"));
+    QTest::keyClicks(child<QLineEdit>(panel, "exerciseAnswer"), QStringLiteral("10, 20, 30"));
     panel->checkAnswer();
   } else if (state == QStringLiteral("practice")) {
-    panel->practiceBox()->setChecked(true);
+    child<QCheckBox>(panel, "exercisePractice")->setChecked(true);
     panel->lectureExercise();
-    QTest::keyClicks(panel->answerLine(), QStringLiteral("70.85, 63.31, -19.15"));
+    QTest::keyClicks(child<QLineEdit>(panel, "exerciseAnswer"), QStringLiteral("70.85, 63.31, -19.15"));
     panel->checkAnswer();  // correct: the next exercise is served
   } else {
     panel->lectureExercise();
-    QTest::keyClicks(panel->answerLine(), QStringLiteral("-19.15, 63.31, 70.85"));
+    QTest::keyClicks(child<QLineEdit>(panel, "exerciseAnswer"), QStringLiteral("-19.15, 63.31, 70.85"));
     panel->checkAnswer();
     panel->showSolution();
   }

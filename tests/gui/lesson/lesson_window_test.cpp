@@ -334,7 +334,7 @@ TEST_F(LessonWindowTest, SpaceIsNextStepNotPlay) {
 
 TEST_F(LessonWindowTest, ATextFieldKeepsItsTypingKeysButPageKeysStillMove) {
   start(smallLesson(), 5);  // the exercise step: the answer field is there
-  QLineEdit* answer = window_->exercisePanel()->answerLine();
+  QLineEdit* answer = window_->exercisePanel()->findChild<QLineEdit*>(QStringLiteral("exerciseAnswer"));
   ASSERT_TRUE(answer->isVisible());
   answer->setFocus(Qt::OtherFocusReason);
   ASSERT_TRUE(waitUntil([&] { return answer->hasFocus(); }, 2000));

@@ -4,6 +4,7 @@
 
 #include <rotlab/exercise/io.hpp>
 #include <rotlab/interpolation.hpp>
+#include <rotlab/support/html.hpp>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -43,23 +44,15 @@ QString html(const std::string& text) {
 QString statementHtml(const exercise::Statement& st) {
   QString out = QStringLiteral("<p><b>%1</b></p><p>%2</p>").arg(html(st.title), html(st.text));
   if (!st.matrix.empty()) {
-    // The matrix as a grid between brackets drawn with ⎡ ⎢ ⎣ (kinds 3 and 11).
-    const auto rows = static_cast<int>(st.matrix.size());
-    auto bracket = [rows](int r, bool left) {
-      if (rows == 1) return left ? QStringLiteral("[") : QStringLiteral("]");
-      if (r == 0) return left ? QStringLiteral("⎡") : QStringLiteral("⎤");
-      if (r == rows - 1) return left ? QStringLiteral("⎣") : QStringLiteral("⎦");
-      return left ? QStringLiteral("⎢") : QStringLiteral("⎥");
-    };
-    out += QStringLiteral("<table cellspacing='0' cellpadding='1' style='margin-left:16px'>");
-    for (int r = 0; r < rows; ++r) {
-      out += QStringLiteral("<tr><td style='font-family:monospace'>%1</td>").arg(bracket(r, true));
-      for (const auto& entry : st.matrix[static_cast<std::size_t>(r)])
-        out += QStringLiteral("<td align='right' style='font-family:monospace;padding:0px 6px'>%1</td>")
-                   .arg(html(entry));
-      out += QStringLiteral("<td style='font-family:monospace'>%1</td></tr>").arg(bracket(r, false));
-    }
-    out += QStringLiteral("</table>");
+    // The matrix between brackets drawn with ⎡ ⎢ ⎣ (kinds 3 and 11).
+    support::MatrixTableStyle style;
+    style.table_css = "margin-left:16px";
+    style.cell_css = "font-family:monospace;padding:0px 6px";
+    style.cell_padding_px = 1;
+    style.align_right = true;
+    style.brackets = support::MatrixBrackets::Glyphs;
+    style.bracket_css = "font-family:monospace";
+    out += QString::fromStdString(support::matrixTableHtml(st.matrix, style));
   }
   return out;
 }

@@ -9,7 +9,9 @@
 #include <rotlab/exercise/exercise.hpp>
 #include <rotlab/exercise/grade.hpp>
 #include <rotlab/exercise/io.hpp>
+#include <rotlab/exercise/phrase.hpp>
 #include <rotlab/exercise/solution.hpp>
+#include <rotlab/support/files.hpp>
 #include <rotlab/text_form.hpp>
 
 #include <CLI/CLI.hpp>
@@ -19,7 +21,6 @@
 #include <filesystem>
 #include <memory>
 #include <random>
-#include <regex>
 
 namespace rotlab::cli {
 namespace {
@@ -40,12 +41,6 @@ std::string numText(double v) {
   return s;
 }
 
-std::string lowerExtension(const fs::path& p) {
-  std::string ext = p.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 /// An exercise named on the command line: FILE, FILE:ID, or a text such as
 /// "80 deg about (1,1,1)" / "axis-angle 1,1,1 80" (the lecture's exercise in `sequence`).
 std::vector<Exercise> resolveExercises(const std::string& spec, const std::string& sequence, bool all_if_many) {
@@ -57,46 +52,24 @@ std::vector<Exercise> resolveExercises(const std::string& spec, const std::strin
     if (all_if_many && fs::is_regular_file(spec, ec)) return loadExerciseFile(spec).exercises;
     return {loadExercise(spec)};
   }
-  // "80 deg about (1,1,1)", "80° around 1,1,1", "1.396 rad about (1, 1, 1)"
-  static const std::regex phrase(
-      R"(^\s*([-+]?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(deg|degrees|°|rad|radians)?\s+(?:about|around)\s+(?:the\s+axis\s+)?\(?\s*([-+0-9.eE]+)\s*[, ]\s*([-+0-9.eE]+)\s*[, ]\s*([-+0-9.eE]+)\s*\)?\s*(?:/\s*sqrt\s*\(?\s*[0-9.]+\s*\)?)?\s*$)",
-      std::regex::icase);
-  Exercise e;
-  e.kind = Kind::AxisAngleToEuler;
-  e.id = "text";
-  e.sequence = EulerSequence::parse(sequence);
-  std::smatch m;
-  if (std::regex_match(spec, m, phrase)) {
-    const bool rad = m[2].matched && (m[2].str()[0] == 'r' || m[2].str()[0] == 'R');
-    const double value = parseNumber(m[1].str(), "the angle");
-    e.axis = Vec3(parseNumber(m[3].str(), "the axis x"), parseNumber(m[4].str(), "the axis y"), parseNumber(m[5].str(), "the axis z"));
-    e.angle_rad = rad ? value : degToRad(value);
-    e.radians = rad;
-  } else {
-    ParsedRotation p;
-    try {
-      p = parseRotation(spec);
-    } catch (const InputError& err) {
-      throw InputError("'" + spec + "' is neither an exercise file (FILE or FILE:ID) nor a rotation: " + err.what() +
-                       "; or write e.g. \"80 deg about (1,1,1)\"");
-    }
-    if (p.form == RotationForm::AxisAngle) {
-      e.axis = Vec3(p.values[0], p.values[1], p.values[2]);
-      e.angle_rad = p.radians ? p.values[3] : degToRad(p.values[3]);
-      e.radians = p.radians;
-    } else {
-      const AxisAngle aa = p.rotation.axisAngle();
-      e.axis = aa.axis;
-      e.angle_rad = aa.angle_rad;
-    }
+  // "80 deg about (1,1,1)", "80° around 1,1,1", "1.396 rad about (1, 1, 1)", or a text form
+  AxisAnglePhrase phrase;
+  try {
+    phrase = parseRotationPhrase(spec);
+  } catch (const InputError& err) {
+    throw InputError("'" + spec + "' is neither an exercise file (FILE or FILE:ID) nor a rotation: " + err.what());
   }
+  Exercise e;
+  e.id = "text";
+  e.radians = phrase.radians;
+  e.parameters = AxisAngleToEuler{phrase.axis, phrase.angle_rad, EulerSequence::parse(sequence)};
   validate(e);
   return {e};
 }
 
 std::string statementText(const Exercise& e) {
   const Statement st = statement(e);
-  std::string s = st.title + "  [" + kindName(e.kind) + ", id " + e.id + "]\n" + st.text + "\n";
+  std::string s = st.title + "  [" + kindName(e.kind()) + ", id " + e.id + "]\n" + st.text + "\n";
   if (!st.matrix.empty()) {
     std::size_t w = 0;
     for (const auto& r : st.matrix)
@@ -182,7 +155,7 @@ int runSheet(const SheetOptions& o) {
     for (const auto& p : outputs)
       if (fs::exists(p, ec) && fs::equivalent(p, o.exercises, ec))
         throw InputError("'" + p.string() + "' is the input exercise file; inputs are never overwritten");
-  const std::string ext = lowerExtension(o.out);
+  const std::string ext = support::lowerCaseExtension(o.out);
   std::string sheet;
   if (ext == ".md" || ext == ".markdown") sheet = sheetMarkdown(file, o.solutions);
   else if (ext == ".html" || ext == ".htm") sheet = sheetHtml(file, o.solutions);
@@ -201,7 +174,7 @@ int runSheet(const SheetOptions& o) {
     files.emplace_back(o.save_exercises, exercises);
     report += "wrote " + o.save_exercises + " (the exercise file)\n";
   }
-  writeFilesAtomically(files);
+  support::writeFilesAtomically(files);
   print(report);
   return 0;
 }
@@ -234,10 +207,10 @@ struct GradeOptions {
 
 int runGrade(const GradeOptions& o) {
   const ExerciseFile file = loadExerciseFile(o.exercises);
-  const std::string csv = readTextFile(o.answers);
+  const std::string csv = support::readTextFile(o.answers);
   std::error_code ec;
   for (const auto& out : o.out) {
-    const std::string ext = lowerExtension(out);
+    const std::string ext = support::lowerCaseExtension(out);
     if (ext != ".html" && ext != ".htm" && ext != ".csv" && ext != ".json")
       throw InputError("--out '" + out + "': a report is .html, .csv or .json, by the extension");
     for (const auto& in : {o.exercises, o.answers})
@@ -247,10 +220,10 @@ int runGrade(const GradeOptions& o) {
   const ClassReport report = grade(file.exercises, parseAnswersCsv(csv));
   std::vector<std::pair<fs::path, std::string>> contents;
   for (const auto& out : o.out) {
-    const std::string ext = lowerExtension(out);
+    const std::string ext = support::lowerCaseExtension(out);
     contents.emplace_back(out, ext == ".json" ? reportJson(report, file) : ext == ".csv" ? reportCsv(report, file) : reportHtml(report, file));
   }
-  writeFilesAtomically(contents);  // all reports or none
+  support::writeFilesAtomically(contents);  // all reports or none
 
   std::string s = std::to_string(report.students.size()) + " students, " + std::to_string(file.exercises.size()) + " exercises, " +
                   std::to_string(report.answers.size()) + " answers graded";

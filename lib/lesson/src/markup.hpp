@@ -3,7 +3,7 @@
 // a line number so the parser can name the file's line.
 
 #include <rotlab/error.hpp>
-#include <rotlab/exercise/io.hpp>
+#include <rotlab/support/html.hpp>
 
 #include <string>
 #include <string_view>
@@ -38,7 +38,7 @@ std::string markdownBodyToHtml(std::string_view markdown);
 /// MarkupError with line 1.
 std::string inlineMarkdownToHtml(std::string_view text);
 
-/// HTML-escapes & < > " (the exercise library's, which sheets and reports use too).
-using exercise::escapeHtml;
+/// HTML-escapes & < > " (rotlab::support, which sheets and reports use too).
+using support::escapeHtml;
 
 }  // namespace rotlab::lesson::detail

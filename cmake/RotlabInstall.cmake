@@ -10,7 +10,7 @@
 
 set(ROTLAB_DATA_DESTINATION ${CMAKE_INSTALL_DATADIR}/rotlab)
 
-# The lesson is written in lessons/ (issue 5); OPTIONAL so that a tree without it still installs.
+# The shipped lesson, lessons/lecture.md.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/lessons/ DESTINATION ${ROTLAB_DATA_DESTINATION}/lessons OPTIONAL)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/exercises/ DESTINATION ${ROTLAB_DATA_DESTINATION}/examples/exercises)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -16,6 +16,11 @@ packages=(
   xvfb xauth
   # install and package (tests/install): dpkg-shlibdeps for the .deb's Depends, desktop-file-validate
   dpkg-dev desktop-file-utils
+  # CI's sanitizer build (preset asan-gui): clang with its ASan/UBSan/libFuzzer runtimes
+  clang libclang-rt-14-dev
+  # tests/tools: the SciPy snippets run in Debian's Python with SciPy; the three.js snippets in
+  # node (three itself comes from the npm registry at test time; without npm that test is skipped)
+  python3-scipy nodejs
 )
 
 missing=()

@@ -75,99 +75,17 @@ Mistake parseMistake(std::string_view id) {
 
 namespace detail {
 
-namespace {
-
-// Students paste Unicode: the minus sign U+2212 and the degree sign.
-std::string normalizeUnicode(std::string_view text) {
-  std::string s(text);
-  const auto replaceAll = [&](const std::string& from, const std::string& to) {
-    for (std::size_t pos = s.find(from); pos != std::string::npos; pos = s.find(from, pos + to.size()))
-      s.replace(pos, from.size(), to);
-  };
-  replaceAll("\xE2\x88\x92", "-");     // − MINUS SIGN
-  replaceAll("\xC2\xB0", " deg ");     // ° DEGREE SIGN
-  // "SO(3)" and "O(3)" as one word (parentheses separate numbers otherwise).
-  for (const char* group : {"SO(3)", "so(3)", "O(3)", "o(3)"}) {
-    std::string word(group);
-    word.erase(std::remove(word.begin(), word.end(), '('), word.end());
-    word.erase(std::remove(word.begin(), word.end(), ')'), word.end());
-    replaceAll(group, word);
-  }
-  return s;
-}
-
-}  // namespace
-
+// The library's one rotation parser in its answer dialect (text_form.hpp): Unicode minus and
+// degree signs, labels before '=', brackets, aliases, glued units and bare numbers. Its
+// InputError becomes an AnswerError, which check() callers report as an unreadable answer.
 ParsedAnswer readAnswer(std::string_view raw) {
-  const std::string text = normalizeUnicode(raw);
-  std::vector<std::string> tokens;
-  std::string current;
-  const auto separator = [](char c) {
-    return std::isspace(static_cast<unsigned char>(c)) || c == ',' || c == ';' || c == '(' || c == ')' || c == '[' ||
-           c == ']' || c == '{' || c == '}' || c == '=';
-  };
-  // A word written before '=' is a label ("h = 40, p = 25, r = -15", "s = (...), t = (...)"):
-  // dropped, so that only the values remain.
-  for (char c : text) {
-    if (separator(c)) {
-      if (!current.empty()) tokens.push_back(current);
-      current.clear();
-      if (c == '=' && !tokens.empty() &&
-          !(std::isdigit(static_cast<unsigned char>(tokens.back()[0])) || tokens.back()[0] == '-' || tokens.back()[0] == '.'))
-        tokens.pop_back();
-    } else {
-      current += c;
-    }
+  try {
+    return readRotationWords(raw, ParseOptions{.orthonormalize = false, .answer_spellings = true});
+  } catch (const AnswerError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw AnswerError(e.what());
   }
-  if (!current.empty()) tokens.push_back(current);
-  if (tokens.empty()) throw AnswerError("the answer is empty");
-
-  ParsedAnswer a;
-  for (std::size_t i = 0; i < tokens.size(); ++i) {
-    std::string t = support::toLower(tokens[i]);
-    if (t == "rad" || t == "radians" || t == "radian") {
-      a.unit = Unit::Radians;
-      continue;
-    }
-    if (t == "deg" || t == "degrees" || t == "degree") {
-      a.unit = Unit::Degrees;
-      continue;
-    }
-    // Number with a unit glued on: "1.2rad", "30deg".
-    for (const auto& [suffix, unit] : {std::pair<std::string, Unit>{"rad", Unit::Radians}, {"deg", Unit::Degrees}}) {
-      if (t.size() > suffix.size() && t.compare(t.size() - suffix.size(), suffix.size(), suffix) == 0 &&
-          (std::isdigit(static_cast<unsigned char>(t[t.size() - suffix.size() - 1])) || t[t.size() - suffix.size() - 1] == '.')) {
-        t.erase(t.size() - suffix.size());
-        a.unit = unit;
-      }
-    }
-    const bool looks_numeric = std::isdigit(static_cast<unsigned char>(t[0])) || t[0] == '-' || t[0] == '+' || t[0] == '.';
-    if (looks_numeric) {
-      try {
-        a.numbers.push_back(parseNumber(t, "a number"));
-      } catch (const InputError&) {
-        throw AnswerError("cannot read '" + tokens[i] + "' in the answer as a number");
-      }
-      continue;
-    }
-    if (!a.keyword.empty() || !a.numbers.empty())
-      throw AnswerError("cannot read the word '" + tokens[i] + "' in the answer '" + std::string(raw) +
-                        "': expected numbers, with at most one leading word (quat, matrix, euler SEQ, axis-angle, rotvec) "
-                        "and \"rad\" or \"deg\" at the end");
-    if (t == "q" || t == "quaternion") t = "quat";
-    if (t == "r" || t == "m") t = "matrix";
-    if (t == "axisangle" || t == "axis_angle") t = "axis-angle";
-    a.keyword = t;
-    if (t == "euler") {
-      if (i + 1 >= tokens.size()) throw AnswerError("'euler' must be followed by a sequence such as ZXZ");
-      try {
-        a.sequence = EulerSequence::parse(tokens[++i]);
-      } catch (const InputError& e) {
-        throw AnswerError(e.what());
-      }
-    }
-  }
-  return a;
 }
 
 void requireCount(const ParsedAnswer& a, std::size_t count, const std::string& what) {

@@ -9,6 +9,7 @@
 #include <rotlab/exercise/exercise.hpp>
 #include <rotlab/exercise/solution.hpp>
 #include <rotlab/random.hpp>
+#include <rotlab/text_form.hpp>
 
 #include <cstdint>
 #include <functional>
@@ -62,14 +63,9 @@ void setMatrix(Key& key, const Mat3& m, const Rotation& r);
 // ---------------------------------------------------------------------------------------------
 // Reading answers (check.cpp)
 
-enum class Unit { Unspecified, Degrees, Radians };
-
-struct ParsedAnswer {
-  std::string keyword;  // "", "euler", "quat", "matrix", "axis-angle", "rotvec", "identity", or a word
-  std::optional<EulerSequence> sequence;
-  std::vector<double> numbers;
-  Unit unit = Unit::Unspecified;
-};
+/// A student's answer read into its words: keyword, sequence, numbers and unit.
+using ParsedAnswer = RotationWords;
+using Unit = AngleUnit;
 
 /// Throws AnswerError naming the token that cannot be read.
 ParsedAnswer readAnswer(std::string_view raw);

@@ -22,18 +22,14 @@ struct StudentRotation {
   std::string problem;                   // why it is not a rotation
 };
 
+// A student's quaternion or matrix may be rounded: it is taken within 0.01 of a unit
+// quaternion or of SO(3), and what keeps it from being a rotation is said. Every other form is
+// built by the library's parser from the words (degrees reduced exactly, as everywhere).
 StudentRotation readRotation(const ParsedAnswer& a) {
   StudentRotation s;
-  const bool rad = a.unit == Unit::Radians;
-  const auto angleRad = [&](double v) { return rad ? v : degToRad(v); };
   const auto& x = a.numbers;
   std::string kw = a.keyword;
-  if (kw.empty()) {
-    if (x.size() == 4) kw = "quat";
-    else if (x.size() == 9) kw = "matrix";
-    else throw AnswerError("expected a rotation: four numbers (a quaternion w, x, y, z), nine (a matrix), or a text form "
-                           "such as \"axis-angle 1,0,0 90\"; got " + std::to_string(x.size()) + " numbers");
-  }
+  if (kw.empty() && (x.size() == 4 || x.size() == 9)) kw = x.size() == 4 ? "quat" : "matrix";
   if (kw == "quat") {
     requireCount(a, 4, "four numbers w, x, y, z after 'quat'");
     const Quaternion q = fromWxyzList(x);
@@ -46,22 +42,14 @@ StudentRotation readRotation(const ParsedAnswer& a) {
     const Mat3 m = matrixFromRows({x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]});
     if (isRotation(m, 0.01)) s.rotation = Rotation::fromMatrixOrthonormalized(m);
     else s.problem = "your matrix is not a rotation (" + notRotationFacts(m) + ")";
-  } else if (kw == "axis-angle") {
-    requireCount(a, 4, "four numbers X, Y, Z, ANGLE after 'axis-angle'");
-    const Vec3 axis(x[0], x[1], x[2]);
-    if (axis == Vec3(0.0)) throw AnswerError("the axis of the answer is the zero vector");
-    s.rotation = Rotation::fromAxisAngle(axis, angleRad(x[3]));
-  } else if (kw == "euler") {
-    requireCount(a, 3, "three angles after 'euler SEQ'");
-    s.rotation = Rotation::fromEuler(*a.sequence, {angleRad(x[0]), angleRad(x[1]), angleRad(x[2])});
-  } else if (kw == "rotvec") {
-    requireCount(a, 3, "three numbers after 'rotvec'");
-    s.rotation = Rotation::fromRotationVector(Vec3(angleRad(x[0]), angleRad(x[1]), angleRad(x[2])));
-  } else if (kw == "identity") {
-    requireCount(a, 0, "no numbers after 'identity'");
-    s.rotation = Rotation::identity();
   } else {
-    throw AnswerError("unknown word '" + kw + "' in the answer; expected quat, matrix, axis-angle, euler SEQ, rotvec or identity");
+    try {
+      s.rotation = rotationFromWords(a, ParseOptions{.orthonormalize = false, .answer_spellings = true}).rotation;
+    } catch (const AnswerError&) {
+      throw;
+    } catch (const InputError& e) {
+      throw AnswerError(e.what());
+    }
   }
   return s;
 }

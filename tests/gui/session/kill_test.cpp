@@ -97,7 +97,7 @@ TEST_F(KillDuringAutosave, TheSessionFileIsAlwaysWholeAndTheNextStartRestoresIt)
     }
     QThread::msleep(static_cast<unsigned long>(delay_ms(rng)));
     ::kill(static_cast<pid_t>(gui.processId()), SIGKILL);
-    ASSERT_TRUE(gui.waitForFinished(10000));
+    ASSERT_TRUE(gui.waitForFinished(120000));  // a sanitized process takes a while to unmap
     EXPECT_EQ(gui.exitStatus(), QProcess::CrashExit);
 
     // Never half a file, never a temporary left behind.

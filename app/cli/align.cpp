@@ -28,7 +28,7 @@ struct AlignOptions {
 constexpr const char* kAlignFooter = R"(The minimal rotation: axis perpendicular to both vectors, angle between them; lengths are
 ignored. Parallel vectors give the identity. Antiparallel vectors: every axis perpendicular to
 --from-vector works; rotlab takes the 180 deg turn about the axis s of eq. (13)-(14) built from
---from-vector (ties of eq. 13 broken deterministically), so the answer is reproducible.
+--from-vector (ties of eq. (13) broken deterministically), so the answer is reproducible.
 
 Examples:
   rotlab align --from-vector 1,0,0 --to-vector 0,1,0 --to axis-angle

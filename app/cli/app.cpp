@@ -101,7 +101,7 @@ int run(int argc, char** argv) {
   };
   add("convert", "Convert one rotation (or a file of them) into matrix, quaternion, axis-angle, "
                  "rotation vector and Euler angles", addConvert);
-  add("slerp", "Interpolate between two rotations (the lecture's eq. 40 or the usual slerp)", addSlerp);
+  add("slerp", "Interpolate between two rotations (the lecture's eq. (40) or the usual slerp)", addSlerp);
   add("align", "The minimal rotation taking one vector onto another", addAlign);
   add("compose", "Apply rotations one after another (left to right)", addCompose);
   add("random", "Uniform random rotations from a seed", addRandom);

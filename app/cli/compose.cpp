@@ -21,7 +21,7 @@ struct ComposeOptions {
 };
 
 constexpr const char* kComposeFooter = R"(Applied left to right: first the first ROT, then the second, ... The result is
-R = R_n ... R_2 R_1 as matrices (q_n ... q_2 q_1 as quaternions, eq. 38), for column vectors
+R = R_n ... R_2 R_1 as matrices (q_n ... q_2 q_1 as quaternions, eq. (38)), for column vectors
 v' = R v. Each ROT is one argument in the text form, so quote it.
 
 Examples:

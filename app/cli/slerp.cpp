@@ -32,7 +32,7 @@ constexpr const char* kSlerpFooter = R"(Direction: t = 0 gives --from and t = 1 
   standard  slerp(q0, q1, t) = (sin((1-t) W) q0 + sin(t W) q1) / sin W with q0 = --from, q1 = --to
             (default --shortest: q1 is negated first when q0 . q1 < 0, so the shorter arc is taken)
   lecture   s(q1, q2, t) = (q1 q2^-1)^t q2, eq. (40), runs from q2 at t = 0 to q1 at t = 1
-            (eq. 41-42), so rotlab passes q2 = --from and q1 = --to. Taken literally by default
+            (eq. (41)-(42)), so rotlab passes q2 = --from and q1 = --to. Taken literally by default
             (--no-shortest), as in the lecture: it may go the long way round.
 The quaternions used are the canonical ones (w >= 0) of --from and --to; "path_quaternion" is the
 interpolated quaternion itself, "quaternion" its canonical sign. t outside [0, 1] extrapolates.
@@ -104,7 +104,7 @@ int runSlerp(const SlerpOptions& options) {
   const std::string unit = options.radians ? "rad" : "deg";
   out += "From   " + from.echo + "   q = " + tupleText({q_from.w, q_from.x, q_from.y, q_from.z}, d) + "\n";
   out += "To     " + to.echo + "   q = " + tupleText({q_to.w, q_to.x, q_to.y, q_to.z}, d) + "\n";
-  out += lecture ? "Form   lecture s(q1, q2, t) = (q1 q2^-1)^t q2 (eq. 40) with q2 = --from, q1 = --to\n"
+  out += lecture ? "Form   lecture s(q1, q2, t) = (q1 q2^-1)^t q2 (eq. (40)) with q2 = --from, q1 = --to\n"
                  : "Form   standard slerp(q0, q1, t) with q0 = --from, q1 = --to\n";
   out += "       t = 0 gives --from, t = 1 gives --to; shortest path: ";
   out += is_shortest ? "yes (the far end is negated when the dot product is negative)\n"
@@ -151,7 +151,7 @@ Runner addSlerp(CLI::App& app) {
   app.add_option("--from", options->from, "Start rotation in the text form (t = 0)")->required()->type_name("ROT");
   app.add_option("--to", options->to, "End rotation in the text form (t = 1)")->required()->type_name("ROT");
   app.add_option("--t", options->t, "Parameter values T[,T...]")->required()->type_name("T,...");
-  app.add_option("--form", options->form, "lecture (eq. 40) or standard (default)")
+  app.add_option("--form", options->form, "lecture (eq. (40)) or standard (default)")
       ->check(CLI::IsMember({"lecture", "standard"}))
       ->type_name("FORM");
   auto* shortest = app.add_flag("--shortest", options->shortest_flag, "Take the shorter arc (default for --form standard)");

@@ -155,7 +155,7 @@ Quaternion eulerToQuaternion(const EulerSequence& seq, const EulerAnglesRad& ang
 
 namespace {
 
-// Finishes an extraction: wraps into the ranges of conventions.md, adds the other branch,
+// Finishes an extraction: wraps into the ranges of docs/conventions.md, adds the other branch,
 // and the free combination at gimbal lock.
 EulerSolution finish(const EulerSequence& seq, EulerAnglesRad a, bool lock, double distance_rad) {
   EulerSolution s{seq, {}, std::nullopt, lock, 0, distance_rad};
@@ -212,7 +212,7 @@ EulerSolution matrixToEuler(const Mat3& r, const EulerSequence& seq, double gimb
   if (!proper) {
     // R' = Rx(a) Ry(b) Rz(c): R'13 = sin b, R'11 = cos b cos c, R'12 = -cos b sin c,
     // R'23 = -sin a cos b, R'33 = cos a cos b. The middle angle from atan2 against the
-    // hypotenuse (never arcsin, cf. eq. 9), so rounding cannot push it past +-pi/2.
+    // hypotenuse (never arcsin, cf. eq. (9)), so rounding cannot push it past +-pi/2.
     const double cos_b = std::hypot(e(0, 0), e(0, 1));
     beta = std::atan2(e(0, 2), cos_b);
     distance = kPi / 2.0 - std::abs(beta);

@@ -40,7 +40,7 @@ using LD = long double;
 using Angles = std::array<double, 3>;
 
 // ---------------------------------------------------------------------------------------------
-// Long double reference: basic rotations (eq. 3-5) and quaternions, written out here so the
+// Long double reference: basic rotations (eq. (3)-(5)) and quaternions, written out here so the
 // reference shares no code with any library under test.
 
 struct QL {

@@ -39,7 +39,7 @@ TEST(Compose, AppliedLeftToRight) {
   ASSERT_EQ(yx.exit_code, 0) << yx.err;
   const M3 m_xy = jsonMatrix(parseJson(xy.out).at("matrix"));
   const M3 m_yx = jsonMatrix(parseJson(yx.out).at("matrix"));
-  // First x90, then y90: v' = Ry (Rx v), so R = Ry Rx (column vectors, eq. 38).
+  // First x90, then y90: v' = Ry (Rx v), so R = Ry Rx (column vectors, eq. (38)).
   EXPECT_LT(maxAbsDiff(m_xy, mul(ry, rx)), 1e-15L);
   EXPECT_LT(maxAbsDiff(m_yx, mul(rx, ry)), 1e-15L);
   EXPECT_GT(maxAbsDiff(m_xy, m_yx), 0.5L) << "rotations do not commute";

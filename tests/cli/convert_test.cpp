@@ -19,7 +19,7 @@ M3 fromAnglesDeg(const std::string& sequence, const nlohmann::json& angles_deg) 
                      degToRadL(angles_deg.at(2).get<double>()));
 }
 
-// Ranges of conventions.md, with a hair of slack for the degree conversion of +-180. The
+// Ranges of docs/conventions.md, with a hair of slack for the degree conversion of +-180. The
 // primary branch has them all; the other branch has the outer angles' range only (its middle
 // angle is -b for proper Euler and 180 - b for Tait-Bryan, outside the primary range).
 constexpr double kSlack = 1e-9;

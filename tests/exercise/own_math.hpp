@@ -1,6 +1,6 @@
 #pragma once
 // The tests' own, independent rotation arithmetic: plain arrays, the lecture's formulas typed in
-// again (eq. 3-5, Rodrigues, eq. 23-26, eq. 34, slerp), no rotlab code. The solvers are checked
+// again (eq. (3)-(5), Rodrigues, eq. (23)-(26), eq. (34), slerp), no rotlab code. The solvers are checked
 // against these, never against their own output.
 
 #include <algorithm>

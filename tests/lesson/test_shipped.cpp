@@ -146,7 +146,7 @@ TEST(ShippedLesson, GimbalLockStepIsAtLock) {
   const Step& step = stepTitled("gimbal lock");
   ASSERT_TRUE(step.rotation && step.sequence);
   EXPECT_TRUE(step.rotation->euler(*step.sequence).gimbal_lock);
-  EXPECT_EQ(step.sequence->name(), "yxz");  // the camera's head/pitch/roll (eq. 7)
+  EXPECT_EQ(step.sequence->name(), "yxz");  // the camera's head/pitch/roll (eq. (7))
   ASSERT_TRUE(step.playhead_u.has_value());
   const Rotation at_playhead = step.keyframes.at(static_cast<std::size_t>(*step.playhead_u));
   EXPECT_TRUE(at_playhead.isApprox(*step.rotation, 1e-12));

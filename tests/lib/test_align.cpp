@@ -65,7 +65,7 @@ TEST(RotationBetween, ParallelGivesIdentity) {
 }
 
 // Antiparallel: 180 deg about an axis perpendicular to a; deterministic; the documented axis
-// is completeToBasis(a).s (eq. 13-14 with the tie-break).
+// is completeToBasis(a).s (eq. (13)-(14) with the tie-break).
 TEST(RotationBetween, AntiparallelGives180AboutPerpendicularAxis) {
   TestRng rng(503);
   std::vector<Vec3> inputs = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {1, 1, 1}, {-2, 1, 1}};

@@ -1,4 +1,4 @@
-// Rotation about an arbitrary axis (eq. 11-15), axis-angle and rotation vectors (exp / log).
+// Rotation about an arbitrary axis (eq. (11)-(15)), axis-angle and rotation vectors (exp / log).
 
 #include "test_support.hpp"
 

@@ -1,4 +1,4 @@
-// Basic rotations (eq. 3-5), O(3) / SO(3) membership (eq. 1-2), and the nearest rotation.
+// Basic rotations (eq. (3)-(5)), O(3) / SO(3) membership (eq. (1)-(2)), and the nearest rotation.
 
 #include "test_support.hpp"
 

@@ -1,4 +1,4 @@
-// The lecture's camera head/pitch/roll (eq. 7-10) and the aircraft yaw/pitch/roll (figure 3).
+// The lecture's camera head/pitch/roll (eq. (7)-(10)) and the aircraft yaw/pitch/roll (figure 3).
 
 #include "test_support.hpp"
 

@@ -195,7 +195,7 @@ TEST(Edges, SubnormalQuaternions) {
   }
 }
 
-// q^-1 = q*/|q|^2 (eq. 31): for |q| ~ 1e-310 the true inverse (~1e310) lies beyond the
+// q^-1 = q*/|q|^2 (eq. (31)): for |q| ~ 1e-310 the true inverse (~1e310) lies beyond the
 // double range. It must be refused (and not called the zero quaternion, which it is not) or
 // be finite - never inf.
 TEST(Edges, InverseOfATinyQuaternionNeverOverflowsToInf) {

@@ -1,4 +1,4 @@
-// The one matrix classifier (eq. 1-2): classifyMatrix() against an independent computation
+// The one matrix classifier (eq. (1)-(2)): classifyMatrix() against an independent computation
 // with Eigen (||M^T M - I||_F by Eigen's norm(), det by Eigen's LU), and isRotation() /
 // isOrthogonal() / Rotation::fromMatrix() agreeing with it.
 #include "test_support.hpp"

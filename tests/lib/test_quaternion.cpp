@@ -148,7 +148,7 @@ TEST(QuaternionBasics, Eq29to31_ConjugateNormInverse) {
 }
 
 // n(q), q / n(q) and q^-1 for components near the ends of the double range: the quaternion
-// is finite and non-zero, so it has a direction and an inverse (eq. 30-31; quaternion.hpp
+// is finite and non-zero, so it has a direction and an inverse (eq. (30)-(31); quaternion.hpp
 // refuses only zero or non-finite input), and where n(q) and q^-1 are representable they must
 // come out right. A naive sqrt(w^2 + ...) or a multiplication by 1/n overflows to inf or
 // underflows to 0 there. Relative 1e-15, or 1e-13 for subnormal inputs (about 44 bits).
@@ -366,7 +366,7 @@ TEST(UnitQuaternion, Eq35to37_SandwichEqualsRotateEqualsMatrix) {
     const Vec3 x = rng.direction() * rng.uniform(0.1, 10.0);
     const double s = 2e-15 * glm::length(x);
     const Quaternion sandwich = q * Quaternion::pure(x) * q.conjugate();
-    EXPECT_NEAR(sandwich.w, 0.0, s);  // stays pure imaginary (eq. 36)
+    EXPECT_NEAR(sandwich.w, 0.0, s);  // stays pure imaginary (eq. (36))
     const Vec3 by_eigen = fromEigen(Eigen::AngleAxisd(phi, toEigen(r)) * toEigen(x));
     EXPECT_LT(maxAbsDiff(sandwich.vector(), by_eigen), s);
     EXPECT_LT(maxAbsDiff(q.rotateBySandwich(x), by_eigen), s);

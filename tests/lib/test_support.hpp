@@ -98,7 +98,7 @@ inline std::string str(const rotlab::EulerAnglesRad& a) {
 inline Eigen::Vector3d unitAxis(rotlab::Axis a) { return Eigen::Vector3d::Unit(static_cast<int>(a)); }
 inline int idx(rotlab::Axis a) { return static_cast<int>(a); }
 
-/// Reference for eulerToMatrix, from the definition in euler.hpp / conventions.md with Eigen:
+/// Reference for eulerToMatrix, from the definition in euler.hpp / docs/conventions.md with Eigen:
 /// intrinsic ABC: R = R_A(a) R_B(b) R_C(c); extrinsic abc: R = R_c(c) R_b(b) R_a(a).
 inline Eigen::Matrix3d eulerReference(const rotlab::EulerSequence& seq, const rotlab::EulerAnglesRad& ang) {
   const Eigen::Matrix3d r0 = Eigen::AngleAxisd(ang[0], unitAxis(seq.axis(0))).toRotationMatrix();
@@ -113,7 +113,7 @@ inline Eigen::Quaterniond eulerReferenceQuat(const rotlab::EulerSequence& seq, c
   return seq.isIntrinsic() ? Eigen::Quaterniond(q0 * q1 * q2) : Eigen::Quaterniond(q2 * q1 * q0);
 }
 
-/// The same reference written with plain arrays (eq. 3-5 by hand, no Eigen), for the big
+/// The same reference written with plain arrays (eq. (3)-(5) by hand, no Eigen), for the big
 /// loops: Eigen in a Debug + sanitizer build is ~50x slower. Checked against eulerReference
 /// in test_euler.cpp.
 inline Eigen::Matrix3d eulerReferenceFast(const rotlab::EulerSequence& seq, const rotlab::EulerAnglesRad& ang) {

@@ -1,6 +1,6 @@
 #pragma once
 // AxisAngleEditor: Euler's rotation theorem as numbers: an axis (any non-zero vector, it is
-// normalized) and an angle in degrees (eq. 11-15, 34). A zero axis is refused and marked.
+// normalized) and an angle in degrees (eq. (11)-(15), 34). A zero axis is refused and marked.
 
 #include <QWidget>
 

@@ -34,7 +34,7 @@ QString methodLabel(InterpolationMethod method) {
     case InterpolationMethod::Slerp: return QObject::tr("slerp (great arc, constant speed)");
     case InterpolationMethod::Nlerp: return QObject::tr("nlerp (same arc, uneven speed)");
     case InterpolationMethod::EulerLerp: return QObject::tr("Euler-angle lerp");
-    case InterpolationMethod::MatrixLerp: return QObject::tr("matrix lerp + re-orthonormalize (eq. 39)");
+    case InterpolationMethod::MatrixLerp: return QObject::tr("matrix lerp + re-orthonormalize (eq. (39))");
     case InterpolationMethod::Squad: return QObject::tr("SQUAD spline (smooth through keys)");
   }
   return {};

@@ -26,9 +26,9 @@ MatrixView::MatrixView(RotationModel* model, QWidget* parent) : QWidget(parent),
     }
   }
   det_ = new QLabel(this);
-  det_->setToolTip(tr("det R: +1 for a rotation, -1 for a reflection (eq. 2)"));
+  det_->setToolTip(tr("det R: +1 for a rotation, -1 for a reflection (eq. (2))"));
   orthogonality_ = new QLabel(this);
-  orthogonality_->setToolTip(tr("||R\u1d40R - I|| (Frobenius): 0 exactly for an orthogonal matrix (eq. 1)"));
+  orthogonality_->setToolTip(tr("||R\u1d40R - I|| (Frobenius): 0 exactly for an orthogonal matrix (eq. (1))"));
   grid->addWidget(det_, 3, 0, 1, 3);
   grid->addWidget(orthogonality_, 4, 0, 1, 3);
   connect(model_, &RotationModel::changed, this, &MatrixView::refresh);

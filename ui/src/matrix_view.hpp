@@ -1,6 +1,6 @@
 #pragma once
 // MatrixView: the current rotation matrix R (v' = R v, column vectors), live, with its
-// determinant and orthogonality error ||R^T R - I||_F (eq. 1-2): 1 and ~1e-16 for a rotation.
+// determinant and orthogonality error ||R^T R - I||_F (eq. (1)-(2)): 1 and ~1e-16 for a rotation.
 
 #include <QWidget>
 

@@ -1,6 +1,6 @@
 #pragma once
-// QuaternionEditor: (w, x, y, z), scalar first (eq. 16). Any non-zero quaternion is accepted
-// and stands for the rotation of its normalization (eq. 34); "Normalize" shows that unit
+// QuaternionEditor: (w, x, y, z), scalar first (eq. (16)). Any non-zero quaternion is accepted
+// and stands for the rotation of its normalization (eq. (34)); "Normalize" shows that unit
 // quaternion. The zero quaternion is refused and marked.
 
 #include <QWidget>

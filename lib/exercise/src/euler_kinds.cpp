@@ -1,5 +1,5 @@
 // Kinds 1 and 3, Euler angles of a rotation: axis-angle to Euler angles (any of the 24
-// sequences) and a matrix to the camera's head, pitch and roll (eq. 8-10). Both answers are three
+// sequences) and a matrix to the camera's head, pitch and roll (eq. (8)-(10)). Both answers are three
 // angles compared as rotations, so both branches and every split at gimbal lock pass.
 #include "kinds.hpp"
 
@@ -132,7 +132,7 @@ Verdict checkAngles(const Exercise& e, const Key& key, const ParsedAnswer& a, bo
                      ", " + names[1] + ", " + names[2],
                  [&, reordered] { return gives(seq, reordered, target); }});
   }
-  // Other arcsin/arccos branch for the middle angle with the outer angles kept (eq. 9).
+  // Other arcsin/arccos branch for the middle angle with the outer angles kept (eq. (9)).
   {
     const double mid = seq.isTaitBryan() ? kPi - ang[1] : -ang[1];
     const std::string mid_text = seq.isTaitBryan() ? std::string("180° − ") + names[1] : std::string("−") + names[1];
@@ -348,7 +348,7 @@ void workSolution(Solution& sol, const Exercise& e, const AxisAngleToEuler& p, c
   for (std::size_t i = before; i < sol.steps.size(); ++i)
     sol.steps[i].heading = std::to_string(i + 1) + ". " + sol.steps[i].heading;
   const Quaternion q = Quaternion::fromAxisAngle(n, phi);
-  SolutionStep sq{std::to_string(sol.steps.size() + 1) + ". The quaternion (eq. 34)", {}};
+  SolutionStep sq{std::to_string(sol.steps.size() + 1) + ". The quaternion (eq. (34))", {}};
   sq.lines.push_back("q = (cos φ/2, sin φ/2 n) = (cos " + angle(phi / 2, rad) + ", sin " + angle(phi / 2, rad) + " · " + vec(n) + ") = " + quat(q));
   const EulerAnglesRad key_angles = Rotation::fromQuaternion(q).euler(p.sequence).angles_rad;
   sq.lines.push_back("check: the product of the three basic quaternions (cos(a/2), sin(a/2) axis) of these angles is " +

@@ -79,7 +79,7 @@ inline std::string angle(double angle_rad, bool radians, int decimals = 4) {
 inline double shown(double angle_rad, bool radians) { return radians ? angle_rad : radToDeg(angle_rad); }
 inline double fromShown(double value, bool radians) { return radians ? value : degToRad(value); }
 
-/// A quaternion as 1 + 2i − j + 3k (eq. 16).
+/// A quaternion as 1 + 2i − j + 3k (eq. (16)).
 inline std::string quatAlgebraic(const Quaternion& q, int decimals = 4) {
   std::string s;
   const double c[4] = {q.w, q.x, q.y, q.z};

@@ -1,5 +1,5 @@
-// Kinds 2, 4 and 11, matrices: Euler angles to a matrix (the product of eq. 3-5), a basic
-// rotation (eq. 3-5), and whether a matrix is a rotation (eq. 1-2). Matrix answers are compared
+// Kinds 2, 4 and 11, matrices: Euler angles to a matrix (the product of eq. (3)-(5)), a basic
+// rotation (eq. (3)-(5)), and whether a matrix is a rotation (eq. (1)-(2)). Matrix answers are compared
 // entry by entry.
 #include "kinds.hpp"
 
@@ -133,7 +133,7 @@ Verdict checkAnswer(const Exercise& e, const EulerToMatrix& p, const Key& key, c
 
 void workSolution(Solution& sol, const Exercise& e, const EulerToMatrix& p, const Key& key) {
   const bool rad = e.radians;
-  SolutionStep s{"The product of the basic rotations (eq. 3-5)", {}};
+  SolutionStep s{"The product of the basic rotations (eq. (3)-(5))", {}};
   const char* names[3] = {"α", "β", "γ"};
   threeRotations(sol, s, p.sequence, p.angles_rad, rad, names);
   sol.steps.push_back(s);

@@ -1,5 +1,5 @@
-// Kinds 5, 6 and 10, quaternions: axis-angle to a unit quaternion (eq. 34), quaternion algebra
-// (eq. 23-31, exact: -q is another quaternion there) and slerp (eq. 40). Quaternions of rotations
+// Kinds 5, 6 and 10, quaternions: axis-angle to a unit quaternion (eq. (34)), quaternion algebra
+// (eq. (23)-(31), exact: -q is another quaternion there) and slerp (eq. (40)). Quaternions of rotations
 // are compared component by component as q or -q.
 #include "kinds.hpp"
 
@@ -110,7 +110,7 @@ Verdict checkAnswer(const Exercise& e, const AxisAngleToQuaternion& p, const Key
                e.radians ? "φ is in radians but your calculator was in degree mode"
                          : "φ is in degrees but your calculator was in radian mode",
                [&, n, mixed] { return matches(Quaternion::fromAxisAngle(n, mixed)); }});
-  return diagnose(e, key, a, v, c, "normalize the axis, then q = (cos φ/2, sin φ/2 n) (eq. 34)");
+  return diagnose(e, key, a, v, c, "normalize the axis, then q = (cos φ/2, sin φ/2 n) (eq. (34))");
 }
 
 void workSolution(Solution& sol, const Exercise& e, const AxisAngleToQuaternion& p, const Key& key) {
@@ -138,8 +138,8 @@ void validateParameters(const Exercise& e, const QuaternionAlgebra& p) {
     fail(e, "q or p is too large: n(q)^2 or the product q p exceeds the double range; expected components below 1e150");
   if (p.operation == QuaternionOperation::Inverse && p.q.squaredNorm() == 0.0)
     fail(e, p.q == Quaternion::fromWxyz(0.0, 0.0, 0.0, 0.0)
-                ? "the zero quaternion has no inverse (eq. 31 divides by n(q)^2)"
-                : "q is too small: n(q)^2 underflows to 0, so eq. 31 cannot divide by it; expected components above 1e-150");
+                ? "the zero quaternion has no inverse (eq. (31) divides by n(q)^2)"
+                : "q is too small: n(q)^2 underflows to 0, so eq. (31) cannot divide by it; expected components above 1e-150");
 }
 
 void generateParameters(Dice& dice, QuaternionAlgebra& p) {
@@ -212,7 +212,7 @@ Verdict checkAnswer(const Exercise& e, const QuaternionAlgebra& p, const Key& ke
                               "you gave n(q)² = q_s² + q_x² + q_y² + q_z² = " + num(n * n) + "; the norm is its square root",
                               info(Mistake::SquareRootForgotten).equation};
     else
-      v.hint = "n(q) = √(q_s² + q_x² + q_y² + q_z²) (eq. 30)";
+      v.hint = "n(q) = √(q_s² + q_x² + q_y² + q_z²) (eq. (30))";
     finish(v, e);
     return v;
   }
@@ -224,7 +224,7 @@ Verdict checkAnswer(const Exercise& e, const QuaternionAlgebra& p, const Key& ke
   v.error = componentError(x, key.values);
   v.error_text = "largest component difference " + num(*v.error, 4) + " (relative to max(1, |key component|))";
   std::vector<Candidate> c;
-  c.push_back({Mistake::ScalarLast, "you wrote (x, y, z, w): the scalar part comes first (eq. 16)",
+  c.push_back({Mistake::ScalarLast, "you wrote (x, y, z, w): the scalar part comes first (eq. (16))",
                [&] { return componentError(scalarLastReadBack(x), key.values) <= tol; }});
   switch (p.operation) {
     case QuaternionOperation::Product:
@@ -233,7 +233,7 @@ Verdict checkAnswer(const Exercise& e, const QuaternionAlgebra& p, const Key& ke
                    [&] { return matches(p.p * p.q); }});
       break;
     case QuaternionOperation::Conjugate:
-      c.push_back({Mistake::SignOrHandedness, "the conjugate negates only the vector part: q* = (q_s, −q_v) (eq. 29)",
+      c.push_back({Mistake::SignOrHandedness, "the conjugate negates only the vector part: q* = (q_s, −q_v) (eq. (29))",
                    [&] { return matches(-p.q) || matches(Quaternion{-p.q.w, p.q.x, p.q.y, p.q.z}); }});
       break;
     case QuaternionOperation::Inverse:
@@ -249,8 +249,8 @@ Verdict checkAnswer(const Exercise& e, const QuaternionAlgebra& p, const Key& ke
   v.diagnosis = firstMatch(c);
   if (!v.diagnosis)
     v.hint = p.operation == QuaternionOperation::Product
-                 ? "q p = (q_s p_s − q_v · p_v, q_v × p_v + p_s q_v + q_s p_v) (eq. 27)"
-                 : p.operation == QuaternionOperation::Conjugate ? "q* = (q_s, −q_v) (eq. 29)" : "q⁻¹ = q* / n(q)² (eq. 31)";
+                 ? "q p = (q_s p_s − q_v · p_v, q_v × p_v + p_s q_v + q_s p_v) (eq. (27))"
+                 : p.operation == QuaternionOperation::Conjugate ? "q* = (q_s, −q_v) (eq. (29))" : "q⁻¹ = q* / n(q)² (eq. (31))";
   finish(v, e);
   return v;
 }
@@ -342,13 +342,13 @@ Verdict checkAnswer(const Exercise& e, const Slerp& p, const Key& key, const Par
                "you interpolated linearly and normalized (nlerp): slerp moves at constant angular speed, (sin((1−t)Ω) q₀ + sin(tΩ) q₁)/sin Ω",
                [&, q0, q1, asked] { return matches(nlerp(q0, q1, p.t, asked)); }});
   return diagnose(e, key, a, v, c,
-                  "slerp(q₀, q₁, t) = (sin((1−t)Ω) q₀ + sin(tΩ) q₁)/sin Ω with cos Ω = q₀ · q₁ (eq. 40 with q1 and q2 swapped)");
+                  "slerp(q₀, q₁, t) = (sin((1−t)Ω) q₀ + sin(tΩ) q₁)/sin Ω with cos Ω = q₀ · q₁ (eq. (40) with q1 and q2 swapped)");
 }
 
 void workSolution(Solution& sol, const Exercise&, const Slerp& p, const Key& key) {
   const Quaternion q0 = p.from.normalized();
   Quaternion q1 = p.to.normalized();
-  SolutionStep s{"slerp(q₀, q₁, t) = (sin((1−t)Ω) q₀ + sin(tΩ) q₁) / sin Ω, cos Ω = q₀ · q₁  (eq. 40 with q1, q2 renamed)", {}};
+  SolutionStep s{"slerp(q₀, q₁, t) = (sin((1−t)Ω) q₀ + sin(tΩ) q₁) / sin Ω, cos Ω = q₀ · q₁  (eq. (40) with q1, q2 renamed)", {}};
   s.lines.push_back("q₀ · q₁ = " + num(dot(q0, q1), 6));
   if (p.shortest && dot(q0, q1) < 0) {
     q1 = -q1;

@@ -1,4 +1,4 @@
-// Kinds 8 and 9, rotations in any form: composing two rotations (eq. 38) and a rotation taking
+// Kinds 8 and 9, rotations in any form: composing two rotations (eq. (38)) and a rotation taking
 // one direction onto another. The answer may be any text form of a rotation, or 4 (quaternion)
 // or 9 (matrix) plain numbers; kind 9 accepts every rotation taking a onto b.
 #include "kinds.hpp"
@@ -80,7 +80,7 @@ RotationAnswer readRotationAnswer(const Exercise& e, const Key& key, const Parse
 void addScalarLast(std::vector<Candidate>& c, const StudentRotation& s, const std::function<bool(const Rotation&)>& acceptable) {
   if (!s.quaternion) return;
   const std::vector<double> read_back = scalarLastReadBack(wxyz(*s.quaternion));
-  c.push_back({Mistake::ScalarLast, "you wrote (x, y, z, w): the scalar part w comes first (eq. 16)", [&acceptable, read_back] {
+  c.push_back({Mistake::ScalarLast, "you wrote (x, y, z, w): the scalar part w comes first (eq. (16))", [&acceptable, read_back] {
                const Quaternion q = fromWxyzList(read_back);
                if (std::abs(q.norm() - 1.0) > 0.01) return false;
                return acceptable(Rotation::fromQuaternion(q));
@@ -119,13 +119,13 @@ void generateParameters(Dice& dice, Compose& p) {
   do {
     p.first = WrittenRotation::parse(one());
     p.then = WrittenRotation::parse(one());
-    // Pick rotations that do not commute, so the order matters (eq. 38).
+    // Pick rotations that do not commute, so the order matters (eq. (38)).
   } while (p.first.rotation().then(p.then.rotation()).isApprox(p.then.rotation().then(p.first.rotation()), 1e-6));
 }
 
 Key solveParameters(const Exercise&, const Compose& p) {
   Key key;
-  // First A, then B = B A (eq. 38).
+  // First A, then B = B A (eq. (38)).
   setQuaternion(key, (p.then.rotation() * p.first.rotation()).quaternion(), AnswerShape::Rotation);
   return key;
 }
@@ -158,12 +158,12 @@ Verdict checkAnswer(const Exercise& e, const Compose& p, const Key& key, const P
   addScalarLast(c, s, acceptable);
   const Rotation& A = p.first.rotation();
   const Rotation& B = p.then.rotation();
-  c.push_back({Mistake::CompositionOrder, "you computed A B (first B, then A); first A, then B is B A (eq. 38)",
+  c.push_back({Mistake::CompositionOrder, "you computed A B (first B, then A); first A, then B is B A (eq. (38))",
                [&] { return rotationIs(A * B); }});
   c.push_back({Mistake::TransposedMatrix, "your rotation is the inverse (B A)⁻¹ = Aᵀ Bᵀ of the answer",
                [&] { return rotationIs(target.inverse()); }});
   v.diagnosis = firstMatch(c);
-  if (!v.diagnosis) v.hint = "first A, then B is B A for matrices and q_B q_A for quaternions (eq. 38)";
+  if (!v.diagnosis) v.hint = "first A, then B is B A for matrices and q_B q_A for quaternions (eq. (38))";
   finish(v, e);
   return v;
 }
@@ -255,7 +255,7 @@ Verdict checkAnswer(const Exercise& e, const VectorOntoVector& p, const Key& key
   if (s.quaternion) {
     const Vec3 raw = glm::cross(p.from, p.to), unit_vectors = glm::cross(from, to);
     c.push_back({Mistake::AxisNotNormalized,
-                 "your quaternion is (cos θ/2, sin θ/2 (a × b)) with |a × b| ≠ 1: normalize the axis a × b (eq. 34)",
+                 "your quaternion is (cos θ/2, sin θ/2 (a × b)) with |a × b| ≠ 1: normalize the axis a × b (eq. (34))",
                  [&, raw, unit_vectors, theta] {
                    const auto x = wxyz(*s.quaternion);
                    for (const Vec3& axis : {raw, unit_vectors})
@@ -277,7 +277,7 @@ void workSolution(Solution& sol, const Exercise&, const VectorOntoVector& p, con
   SolutionStep s{"The rotation about a × b by the angle between a and b",
                  {"a = " + vec(a) + ",  b = " + vec(b) + "   (normalized)", "cos θ = a · b = " + num(glm::dot(a, b)) + ",  θ = " + angle(theta, false),
                   "a × b = " + vec(c) + ",  n = (a × b)/|a × b| = " + (glm::length(c) > 1e-12 ? vec(glm::normalize(c)) : std::string("undefined (parallel)")),
-                  "q = (cos θ/2, sin θ/2 n) = " + quat(key.rotation->quaternion()) + "   (eq. 34)",
+                  "q = (cos θ/2, sin θ/2 n) = " + quat(key.rotation->quaternion()) + "   (eq. (34))",
                   "check: q (0, a) q* = (0, " + vec(key.rotation->apply(a)) + ") = (0, b)",
                   "every rotation R with R a = b is correct; this one is the smallest"}};
   sol.steps.push_back(s);

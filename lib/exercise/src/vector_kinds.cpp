@@ -1,5 +1,5 @@
-// Kinds 7 and 12, vectors: rotating a vector with q x q* (eq. 35-37) and completing an axis to an
-// orthonormal basis (eq. 13-15; any right-handed completion is correct).
+// Kinds 7 and 12, vectors: rotating a vector with q x q* (eq. (35)-(37)) and completing an axis to an
+// orthonormal basis (eq. (13)-(15); any right-handed completion is correct).
 #include "kinds.hpp"
 
 #include <rotlab/align.hpp>
@@ -19,7 +19,7 @@ void validateParameters(const Exercise& e, const RotateVector& p) {
   requireQuaternion(e, p.q, "q");
   if (std::abs(p.q.norm() - 1.0) > 1e-3)
     fail(e, "q = " + quat(p.q, 6) + " has norm " + num(p.q.norm(), 6) +
-                "; q x q* rotates only for a unit quaternion (eq. 34-36)");
+                "; q x q* rotates only for a unit quaternion (eq. (34)-(36))");
   if (!finite(p.vector)) fail(e, "the vector has a non-finite component");
 }
 
@@ -66,14 +66,14 @@ Verdict checkAnswer(const Exercise& e, const RotateVector& p, const Key& key, co
   }
   const Quaternion q = p.q.normalized();
   std::vector<Candidate> c;
-  c.push_back({Mistake::TransposedMatrix, "you computed q* x q, the inverse rotation: x' = q x q* (eq. 36)",
+  c.push_back({Mistake::TransposedMatrix, "you computed q* x q, the inverse rotation: x' = q x q* (eq. (36))",
                [&] { return matches(q.conjugate().rotate(p.vector)); }});
   c.push_back({Mistake::ScalarLast,
-               "you read q as (x, y, z, w); it is written scalar first, q = (w, x, y, z) (eq. 16)",
+               "you read q as (x, y, z, w); it is written scalar first, q = (w, x, y, z) (eq. (16))",
                [&] { return matches(Quaternion{q.z, q.w, q.x, q.y}.normalized().rotate(p.vector)); }});
-  c.push_back(signMagnitudes(x, key.values, tol, "check the signs in the Hamilton products (eq. 23-26)"));
+  c.push_back(signMagnitudes(x, key.values, tol, "check the signs in the Hamilton products (eq. (23)-(26))"));
   v.diagnosis = firstMatch(c);
-  if (!v.diagnosis) v.hint = "compute q (0, x) first, then multiply by q* on the right (eq. 37); the scalar part must come out 0";
+  if (!v.diagnosis) v.hint = "compute q (0, x) first, then multiply by q* on the right (eq. (37)); the scalar part must come out 0";
   finish(v, e);
   return v;
 }
@@ -140,7 +140,7 @@ Verdict checkAnswer(const Exercise& e, const CompleteBasis& p, const Key&, const
   c.push_back({Mistake::SignOrHandedness, "t = s × r gives a left-handed basis; eq. (15) is t = r × s",
                [&] { return s_ok && close(t, glm::cross(s, r)); }});
   c.push_back({Mistake::AxisNotNormalized,
-               "s is perpendicular to r but has length " + num(length(s)) + ": normalize s̃ (eq. 14)",
+               "s is perpendicular to r but has length " + num(length(s)) + ": normalize s̃ (eq. (14))",
                [&] { return s_dot_r <= tol * std::max(1.0, length(s)) && s_length_error > tol && length(s) > tol; }});
   if (std::abs(length(p.axis) - 1.0) > 1e-9)
     c.push_back({Mistake::AxisNotNormalized,
@@ -148,7 +148,7 @@ Verdict checkAnswer(const Exercise& e, const CompleteBasis& p, const Key&, const
                  [&] { return s_ok && close(t, glm::cross(p.axis, s)); }});
   v.diagnosis = firstMatch(c);
   if (!v.diagnosis)
-    v.hint = "zero the smallest |component| of r, swap the other two with one sign change (eq. 13), normalize (eq. 14), t = r × s (eq. 15)";
+    v.hint = "zero the smallest |component| of r, swap the other two with one sign change (eq. (13)), normalize (eq. (14)), t = r × s (eq. (15))";
   finish(v, e);
   return v;
 }
@@ -159,7 +159,7 @@ void workSolution(Solution& sol, const Exercise&, const CompleteBasis& p, const 
   const char* names[3] = {"x", "y", "z"};
   SolutionStep s{"Eq. (13)-(15)", {"r = " + direction(p.axis) + " = " + vec(r)}};
   s.lines.push_back(std::string("the smallest |component| is r_") + names[b.zeroed_component] +
-                    ": zero it, swap the other two and negate the first of them (eq. 13)");
+                    ": zero it, swap the other two and negate the first of them (eq. (13))");
   std::array<double, 3> sorted{std::abs(r.x), std::abs(r.y), std::abs(r.z)};
   std::sort(sorted.begin(), sorted.end());
   if (sorted[0] == sorted[1])

@@ -1,5 +1,5 @@
 #pragma once
-// Rotation about an arbitrary axis (lecture eq. 11-15, Euler's rotation theorem) and rotation
+// Rotation about an arbitrary axis (lecture eq. (11)-(15), Euler's rotation theorem) and rotation
 // vectors (axis * angle) with their exponential and logarithm.
 
 #include <rotlab/quaternion.hpp>

@@ -10,7 +10,7 @@
 // Proper Euler sequences repeat the first axis (zxz xyx yzy zyz xzx yxy); Tait-Bryan use all
 // three (xyz yzx zxy xzy zyx yxz).
 //
-// Extraction ranges (conventions.md): first and third angle in (-pi, pi]; second in [0, pi]
+// Extraction ranges (docs/conventions.md): first and third angle in (-pi, pi]; second in [0, pi]
 // for proper Euler and [-pi/2, pi/2] for Tait-Bryan. The other solution branch is returned too.
 // Gimbal lock: when the second angle is within `gimbal_tolerance_rad` of its singular value
 // (0 or pi for proper Euler, +-pi/2 for Tait-Bryan) only a sum or difference of the first and

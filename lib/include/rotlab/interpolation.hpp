@@ -1,5 +1,5 @@
 #pragma once
-// Interpolating rotations (lecture eq. 39-42 and the spline remark that follows).
+// Interpolating rotations (lecture eq. (39)-(42) and the spline remark that follows).
 
 #include <rotlab/euler.hpp>
 #include <rotlab/quaternion.hpp>
@@ -12,7 +12,7 @@ namespace rotlab {
 enum class ShortestPath { Yes, No };
 
 /// The lecture's form, eq. (40): s(q1, q2, t) = (q1 q2^-1)^t q2. Runs from q2 at t = 0 to q1
-/// at t = 1 (eq. 41-42). With ShortestPath::No it is taken literally and may go the long way
+/// at t = 1 (eq. (41)-(42)). With ShortestPath::No it is taken literally and may go the long way
 /// round (q1 and -q1 give different paths); with Yes, q1 is negated first when q1 . q2 < 0.
 Quaternion slerpLecture(const Quaternion& q1, const Quaternion& q2, double t,
                         ShortestPath shortest = ShortestPath::No);
@@ -31,7 +31,7 @@ Quaternion nlerp(const Quaternion& q0, const Quaternion& q1, double t,
 /// Throws InputError for a NaN or infinite angle or t (lerpMatrices: entry or t).
 EulerAnglesRad lerpEulerAngles(const EulerAnglesRad& a0_rad, const EulerAnglesRad& a1_rad, double t);
 
-/// (1 - t) R0 + t R1 and how far it leaves SO(3) (eq. 39).
+/// (1 - t) R0 + t R1 and how far it leaves SO(3) (eq. (39)).
 struct LerpedMatrix {
   Mat3 matrix;
   double orthogonality_error;  // ||M^T M - I||_F

@@ -1,5 +1,5 @@
 #pragma once
-// Rotation matrices: basic rotations (eq. 3-5), membership of O(3) and SO(3) (eq. 1-2), the
+// Rotation matrices: basic rotations (eq. (3)-(5)), membership of O(3) and SO(3) (eq. (1)-(2)), the
 // nearest rotation to a nearly orthogonal matrix, and conversions matrix <-> quaternion.
 
 #include <rotlab/quaternion.hpp>
@@ -28,7 +28,7 @@ double maxAbsDifference(const Mat3& a, const Mat3& b);
 /// The default tolerance of classifyMatrix(), isRotation() and isOrthogonal().
 inline constexpr double kOrthogonalityTolerance = 1e-6;
 
-/// Where a 3x3 matrix lies: in SO(3) (eq. 1 and 2), in O(3) but not SO(3), or outside O(3).
+/// Where a 3x3 matrix lies: in SO(3) (eq. (1) and 2), in O(3) but not SO(3), or outside O(3).
 enum class MatrixClass { Rotation, Reflection, NotOrthogonal };
 /// "rotation", "reflection", "not-orthogonal".
 std::string matrixClassName(MatrixClass matrix_class);
@@ -39,15 +39,15 @@ struct MatrixClassification {
   double orthogonality_error = 0.0;  // ||m^T m - I||_F (not finite for entries near the double range)
 };
 /// The one classifier: NotOrthogonal when an entry is not finite or the orthogonality error
-/// exceeds `tolerance` (eq. 1 fails); otherwise the sign of det m decides, Rotation for det > 0
-/// (eq. 2), Reflection for det < 0. No separate bound on |det -+ 1| is needed: the eigenvalues
+/// exceeds `tolerance` (eq. (1) fails); otherwise the sign of det m decides, Rotation for det > 0
+/// (eq. (2)), Reflection for det < 0. No separate bound on |det -+ 1| is needed: the eigenvalues
 /// of m^T m lie within e = orthogonalityError(m) of 1, so |det m| = sqrt(det m^T m) lies in
 /// [(1 - e)^1.5, (1 + e)^1.5], within about 1.5 e of 1.
 MatrixClassification classifyMatrix(const Mat3& m, double tolerance = kOrthogonalityTolerance);
 
-/// classifyMatrix(m, tolerance) is Rotation: m is in SO(3) (eq. 2).
+/// classifyMatrix(m, tolerance) is Rotation: m is in SO(3) (eq. (2)).
 bool isRotation(const Mat3& m, double tolerance = kOrthogonalityTolerance);
-/// classifyMatrix(m, tolerance) is not NotOrthogonal: m is in O(3) (eq. 1), a rotation or a reflection.
+/// classifyMatrix(m, tolerance) is not NotOrthogonal: m is in O(3) (eq. (1)), a rotation or a reflection.
 bool isOrthogonal(const Mat3& m, double tolerance = kOrthogonalityTolerance);
 
 /// The rotation nearest to m in the Frobenius norm (the orthogonal polar factor, with det +1

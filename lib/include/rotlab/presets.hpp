@@ -1,7 +1,7 @@
 #pragma once
 // The lecture's named angle conventions, built on the general Euler code.
 //
-// Camera head/pitch/roll (lecture, "General Rotations", eq. 7-10): head h about y, pitch p
+// Camera head/pitch/roll (lecture, "General Rotations", eq. (7)-(10)): head h about y, pitch p
 // about x, roll r about z, applied in that order about the fixed axes:
 //     E(h, p, r) = R_z(r) R_x(p) R_y(h)      = extrinsic "yxz" with angles (h, p, r)
 // which is eq. (7) term by term. Its extraction (8)-(10) uses p = arcsin(R32), which only

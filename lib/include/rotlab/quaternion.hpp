@@ -1,12 +1,12 @@
 #pragma once
 // Quaternions as in the lecture, eq. (16)-(38).
 //
-// A quaternion q = q_s + i q_x + j q_y + k q_z (eq. 16) is stored and printed scalar first,
+// A quaternion q = q_s + i q_x + j q_y + k q_z (eq. (16)) is stored and printed scalar first,
 // (w, x, y, z) with w = q_s. Unit quaternions represent rotations: (cos(phi/2), sin(phi/2) r)
-// rotates by phi about the unit axis r (eq. 34) - the half angle. q and -q are the same
+// rotates by phi about the unit axis r (eq. (34)) - the half angle. q and -q are the same
 // rotation (the double cover of SO(3)); canonical() picks w >= 0 (for w == 0 the first
 // non-zero component positive), and sameRotation() compares up to that sign.
-// Composition "first q1, then q2" is q2 * q1 (eq. 38). The Hamilton product is not
+// Composition "first q1, then q2" is q2 * q1 (eq. (38)). The Hamilton product is not
 // commutative.
 
 #include <rotlab/types.hpp>
@@ -69,7 +69,7 @@ struct Quaternion {
   /// Throws InputError for a NaN or infinite t or component.
   Quaternion pow(double t) const;
 
-  /// Rotates v by the unit quaternion: x -> q (0, x) q* (eq. 35-37), evaluated in the
+  /// Rotates v by the unit quaternion: x -> q (0, x) q* (eq. (35)-(37)), evaluated in the
   /// equivalent closed form v + 2 w (q_v x v) + 2 q_v x (q_v x v).
   Vec3 rotate(const Vec3& v) const;
   /// The same through two explicit Hamilton products, literally eq. (37).

@@ -49,7 +49,7 @@ class Rotation {
 
   Vec3 apply(const Vec3& v) const { return q_.rotate(v); }
   Rotation inverse() const;
-  /// "first *this, then next" = next * this (eq. 38).
+  /// "first *this, then next" = next * this (eq. (38)).
   Rotation then(const Rotation& next) const;
   /// The angle of this rotation, in [0, pi].
   double angleRad() const;

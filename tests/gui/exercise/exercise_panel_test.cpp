@@ -196,7 +196,7 @@ TEST(ExercisePanel, LectureExerciseAnsweredExtrinsicallyIsDiagnosed) {
 }
 
 TEST(ExercisePanel, ExtrinsicLectureExerciseTakesTheReversedAngles) {
-  // Intrinsic ABC = extrinsic cba with the angles reversed (conventions.md): the answer that
+  // Intrinsic ABC = extrinsic cba with the angles reversed (docs/conventions.md): the answer that
   // is wrong for ZXZ is right for zxz, and the animation ends at the same rotation.
   RotationModel model;
   ExercisePanel panel(model);

@@ -160,7 +160,6 @@ TEST(LessonCommandLine, AMalformedLessonExitsWith2NamingTheStepAndKey) {
       {{"--lesson", data("small.md"), "--step", "0"}, {"--step"}},
       {{"--lesson", data("small.md"), "--step", "two"}, {"--step", "two"}},
       {{"--step", "2"}, {"--step", "--lesson"}},
-      {{"--lesson", "/nonexistent/lesson.md"}, {"/nonexistent/lesson.md"}},
       {{"--export-lesson", data("malformed.md"), "--out", tmp.filePath("x")}, {"step 2", "colour"}},
       {{"--export-lesson", data("small.md")}, {"--out"}},
       {{"--export-lesson", data("small.md"), "--out", tmp.filePath("y"), "--pane", "axis"}, {"--pane"}},
@@ -175,6 +174,12 @@ TEST(LessonCommandLine, AMalformedLessonExitsWith2NamingTheStepAndKey) {
     EXPECT_FALSE(r.err.contains(QStringLiteral("nan"), Qt::CaseInsensitive)) << r.err.toStdString();
   }
   EXPECT_FALSE(QFile::exists(tmp.filePath("x/step-01.png")));  // nothing rendered for a bad lesson
+  // A lesson file that cannot be read is the system's refusal (an IoError): exit 1, the path
+  // and the reason named.
+  const ProcessRun missing = gui({QStringLiteral("--lesson"), QStringLiteral("/nonexistent/lesson.md")});
+  EXPECT_EQ(missing.exit_code, 1) << missing.err.toStdString();
+  EXPECT_TRUE(missing.err.contains(QStringLiteral("/nonexistent/lesson.md"))) << missing.err.toStdString();
+  EXPECT_TRUE(missing.err.contains(QStringLiteral("No such file"))) << missing.err.toStdString();
 }
 
 TEST(LessonCommandLine, AnUnwritableFolderIsACleanError) {

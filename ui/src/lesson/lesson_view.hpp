@@ -1,7 +1,7 @@
 #pragma once
 // LessonView: the text side of a lesson step, in the lecture-hall theme - the step
 // counter ("Step 4 / 15") and progress dots, the title, the step's typeset text, the matrix
-// under study with its determinant and orthogonality error (eq. 1-2), the exercise question,
+// under study with its determinant and orthogonality error (eq. (1)-(2)), the exercise question,
 // the boxed `try:` line and, for the presenter only, the speaker notes and a key reminder.
 // An exporting view (Audience::Export) never shows notes or key hints. Long text shrinks
 // (down to lesson_theme::kMinBodyPx) rather than being cut off.

@@ -3,7 +3,7 @@
 // beside the same aircraft mapped by the matrix under study M (lesson key `matrix:`,
 // ViewState::studied_matrix). With det M = -1 the right one is the mirror image - left and right wing (red
 // and green lights) swapped, its axes a left-handed frame - which no rotation can produce;
-// a non-orthogonal M (the lerped matrix of eq. 39) shows a squashed, sheared aircraft.
+// a non-orthogonal M (the lerped matrix of eq. (39)) shows a squashed, sheared aircraft.
 // VTK only in the .cpp.
 
 #include <rotlab/ui/scene.hpp>

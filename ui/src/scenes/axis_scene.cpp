@@ -1,4 +1,4 @@
-// The rotation-axis pane (Euler's rotation theorem, lecture eq. 11-15): every rotation turns
+// The rotation-axis pane (Euler's rotation theorem, lecture eq. (11)-(15)): every rotation turns
 // about one axis r by one angle alpha. Shown: r as an arrow through the origin, the basis
 // (r, s, t) of eq. (13)-(15) from completeToBasis, the plane spanned by s and t, the circle a
 // point (the tip of s) travels about r, its start and end, and alpha as an arc.
@@ -163,7 +163,7 @@ class AxisScene final : public Scene {
     const char zeroed = "xyz"[basis.zeroed_component];
     std::string text = concat({"Euler's theorem: a turn by alpha = ", formatDeg(aa.angle_rad), " about r\nr = (",
                                formatNumberFixed(r.x, 3), ", ", formatNumberFixed(r.y, 3), ", ",
-                               formatNumberFixed(r.z, 3), ")\nbasis (r, s, t), eq. 13-15: s zeroes ",
+                               formatNumberFixed(r.z, 3), ")\nbasis (r, s, t), eq. (13)-(15): s zeroes ",
                                std::string(1, zeroed), ", t = r x s\nwhite: the circle of p = s about r"});
     if (std::abs(aa.angle_rad - kPi) < 1e-9) text += "\nalpha = 180\xC2\xB0: r and -r are the same rotation";
     caption_->SetInput(text.c_str());

@@ -3,12 +3,12 @@
 // at equal time steps (their spacing shows the speed) and, in an inset, the quaternion path
 // itself inside S^3 drawn as the ball of vector parts.
 //
-// Method by method (lecture eq. 39-42 and the spline remark):
+// Method by method (lecture eq. (39)-(42) and the spline remark):
 //  - slerp: the great arc of figure 7 at constant speed;
 //  - nlerp: the same arc, faster in the middle of each segment;
 //  - Euler-angle lerp: each key's angles in the ViewState's sequence (primary branch), lerped
 //    component-wise, rebuilt into a rotation;
-//  - matrix lerp: (1 - t) R0 + t R1 is not a rotation (eq. 39); the trace on the sphere is its
+//  - matrix lerp: (1 - t) R0 + t R1 is not a rotation (eq. (39)); the trace on the sphere is its
 //    nearest rotation (nearestRotation) applied to the axis, and the faint chord inside the
 //    sphere is the raw lerped matrix applied to the axis;
 //  - SQUAD: the C1 spline (QuaternionSpline), drawn when there are more than two keys.

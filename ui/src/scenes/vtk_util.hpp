@@ -32,7 +32,7 @@ vtkSmartPointer<vtkMatrix4x4> toVtkMatrix(const Mat3& r, const Vec3& scale = Vec
                                           const Vec3& translation = Vec3(0.0));
 
 /// A rotation whose first column is the unit vector `direction` (columns r, s, t of
-/// eq. 13-15 via completeToBasis, with t = r x s so that det = +1).
+/// eq. (13)-(15) via completeToBasis, with t = r x s so that det = +1).
 Mat3 frameWithFirstAxis(const Vec3& direction);
 
 /// An actor for `data` with a flat colour and Phong-ish material.

@@ -37,7 +37,7 @@ using Rgb = std::array<double, 3>;
 /// inner ring) and the "gimbal lock" notice, while ViewState::gimbal_near_lock is set.
 /// Vivid orange, 8-bit (255, 128, 0), hue 30 deg; no other gimbal-scene object uses it.
 inline constexpr Rgb kGimbalLockHighlightRgb = {1.0, 128.0 / 255.0, 0.0};
-/// Axis scene: the arrow of the rotation axis r (eq. 11-15). Magenta, 8-bit (220, 0, 220).
+/// Axis scene: the arrow of the rotation axis r (eq. (11)-(15)). Magenta, 8-bit (220, 0, 220).
 inline constexpr Rgb kRotationAxisRgb = {220.0 / 255.0, 0.0, 220.0 / 255.0};
 /// Sphere scene: one colour per interpolation method (traces, time marks, legend, S^3 path).
 Rgb methodColor(InterpolationMethod method);

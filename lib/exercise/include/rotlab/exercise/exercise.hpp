@@ -120,7 +120,7 @@ struct WrittenRotation {
   static WrittenRotation parse(std::string_view text);
   const Rotation& rotation() const { return parsed.rotation; }
 };
-/// First `first`, then `then`: the rotation then * first (eq. 38).
+/// First `first`, then `then`: the rotation then * first (eq. (38)).
 struct Compose {
   static constexpr Kind kind = Kind::Compose;
   WrittenRotation first;

@@ -42,6 +42,7 @@ set(ROTLAB_UI_SOURCES
   src/presets_panel.cpp src/presets_panel.hpp
   src/quaternion_editor.cpp src/quaternion_editor.hpp
   src/rotation_model.cpp
+  src/staged_animation.cpp src/staged_animation.hpp
   src/scene_render.cpp src/scene_render.hpp
   src/text_input.cpp src/text_input.hpp
   src/vtk_opengl_widget.cpp src/vtk_opengl_widget.hpp

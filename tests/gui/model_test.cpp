@@ -7,6 +7,8 @@
 #include <cmath>
 #include <string>
 #include <limits>
+#include <optional>
+#include <vector>
 
 namespace rotlab::ui {
 namespace {
@@ -259,6 +261,74 @@ TEST(Model, ViewStateCarriesEverythingAndViewStateAtChangesNothing) {
   EXPECT_EQ(m.rotation().quaternion(), before);
   m.setCompareAll(false);
   EXPECT_EQ(m.viewState().compared_methods.size(), 1u);
+}
+
+TEST(Model, StagedAnimationReachesEachStageAndLeavesTheKeyframesAlone) {
+  RotationModel m;
+  const std::vector<Rotation> keys{Rotation::identity(), Rotation::fromAxisAngle(Vec3(0, 1, 0), 0.7)};
+  m.setKeyframes(keys);
+  const double a = 0.6, b = 0.8, c = 0.5;
+  // Intrinsic ZXZ (a, b, c): R = Rz(a) Rx(b) Rz(c), eq. (6); stage k turns the k-th ring.
+  const Rotation r1 = Rotation::fromBasic(Axis::Z, a);
+  const Rotation r2 = r1 * Rotation::fromBasic(Axis::X, b);
+  const Rotation r3 = r2 * Rotation::fromBasic(Axis::Z, c);
+  const double seconds_per_stage = 0.5;
+  for (bool ring_by_ring : {false, true}) {
+    std::vector<AnimationStage> stages{{r1, std::nullopt}, {r2, std::nullopt}, {r3, std::nullopt}};
+    if (ring_by_ring) {
+      stages[0].euler_angles_rad = EulerAnglesRad{a, 0.0, 0.0};
+      stages[1].euler_angles_rad = EulerAnglesRad{a, b, 0.0};
+      stages[2].euler_angles_rad = EulerAnglesRad{a, b, c};
+    }
+    m.setSequence(EulerSequence::parse("xyz"));
+    m.playStages(stages, seconds_per_stage,
+                 ring_by_ring ? std::optional<EulerSequence>(EulerSequence::parse("ZXZ")) : std::nullopt);
+    ASSERT_TRUE(m.isPlayingStages());
+    EXPECT_EQ(m.sequence().name(), ring_by_ring ? "ZXZ" : "xyz");
+    EXPECT_TRUE(m.rotation().isApprox(Rotation::identity(), 1e-12));  // starts at the identity
+    const Rotation* ends[] = {&r1, &r2, &r3};
+    Rotation last = m.rotation();
+    for (int stage = 0; stage < 3; ++stage) {
+      for (int step = 0; step < 50; ++step) {
+        m.advanceClock(0.01);
+        // Each 10 ms turns at most 1/50 of the stage's one angle (both paths turn about one axis).
+        EXPECT_LT(angularDistance(m.rotation().quaternion(), last.quaternion()), 0.8 / 50.0 + 1e-9);
+        last = m.rotation();
+        if (step == 24 && stage == 1)  // halfway through the second stage: half of b
+          EXPECT_TRUE(m.rotation().isApprox(r1 * Rotation::fromBasic(Axis::X, 0.5 * b), 1e-9));
+      }
+      EXPECT_TRUE(m.rotation().isApprox(*ends[stage], 1e-9)) << "stage " << stage;
+      if (ring_by_ring) EXPECT_NEAR(m.eulerAnglesRad()[static_cast<std::size_t>(stage)], (EulerAnglesRad{a, b, c})[static_cast<std::size_t>(stage)], 1e-9);
+    }
+    m.advanceClock(0.1);
+    EXPECT_FALSE(m.isPlayingStages());
+    EXPECT_TRUE(m.stageProgress().finished);
+    EXPECT_TRUE(m.rotation().isApprox(r3, 1e-9));
+    // The user's keyframes are exactly as they were.
+    ASSERT_EQ(m.keyframes().size(), keys.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) EXPECT_EQ(m.keyframes()[i].quaternion(), keys[i].quaternion());
+  }
+
+  // Keyframe playback stops a staged animation, and a staged animation pauses playback.
+  m.playStages({{r1, std::nullopt}}, seconds_per_stage);
+  m.play();
+  EXPECT_TRUE(m.isPlaying());
+  EXPECT_FALSE(m.isPlayingStages());
+  m.setPlayheadU(0.0);
+  m.advanceClock(0.2);  // the clock moves the playhead now, not the stages
+  EXPECT_NEAR(m.playheadU(), 0.2 * m.speedSegmentsPerSecond(), 1e-12);
+  m.playStages({{r1, std::nullopt}}, seconds_per_stage);
+  EXPECT_FALSE(m.isPlaying());
+  EXPECT_TRUE(m.isPlayingStages());
+  // An edit of the rotation stops it where the user put it.
+  const Rotation edited = Rotation::fromAxisAngle(Vec3(1, 0, 0), 0.3);
+  m.setRotation(edited);
+  EXPECT_FALSE(m.isPlayingStages());
+  m.advanceClock(1.0);
+  EXPECT_TRUE(m.rotation().isApprox(edited, 1e-15));
+  EXPECT_THROW(m.playStages({{r1, std::nullopt}}, 0.0), InputError);
+  EXPECT_THROW(m.playStages({{r1, std::nullopt}}, 1.0, EulerSequence::parse("ZXZ")), InputError);  // no angles
+  EXPECT_FALSE(m.isPlayingStages());
 }
 
 }  // namespace

@@ -32,7 +32,6 @@ namespace rotlab::ui {
 
 namespace {
 
-constexpr int kAnimationTickMs = 30;
 constexpr int kRandomKindIndex = 0;  // first entry of the kind box
 constexpr const char* kGreen = "#1b7a1b";
 constexpr const char* kRed = "#b00020";
@@ -232,8 +231,7 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   connect(skip_button_, &QPushButton::clicked, this, &ExercisePanel::skip);
   connect(practice_, &QCheckBox::toggled, this, &ExercisePanel::refreshScore);
 
-  anim_timer_.setInterval(kAnimationTickMs);
-  connect(&anim_timer_, &QTimer::timeout, this, &ExercisePanel::onAnimationTick);
+  connect(&model_, &RotationModel::changed, this, &ExercisePanel::showStageLabel);
 
   check_button_->setEnabled(false);
   solution_button_->setEnabled(false);
@@ -448,25 +446,16 @@ void ExercisePanel::showSolution() {
   stage_label_->show();
 
   stopAnimation();
-  anim_from_.clear();
-  anim_to_.clear();
   anim_labels_ = s.stage_labels;
-  anim_sequence_.reset();
-  anim_angles_from_.clear();
-  anim_angles_to_.clear();
+  ring_by_ring_ = false;
   if (s.stages.empty()) {
     stage_label_->setText(tr("Nothing to animate for this kind of exercise."));
     return;
   }
-  Rotation from = Rotation::identity();
-  for (const Rotation& to : s.stages) {
-    anim_from_.push_back(from);
-    anim_to_.push_back(to);
-    from = to;
-  }
-  anim_labels_.resize(anim_to_.size());
+  std::vector<AnimationStage> stages;
+  for (const Rotation& to : s.stages) stages.push_back({to, std::nullopt});
+  anim_labels_.resize(stages.size());
 
-  model_.pause();  // a running keyframe animation would fight this one
   // Euler exercises: the three rotations one after the other, so the gimbal of the exercise's
   // sequence turns one ring at a time. Stage k has the first k angles (eq. 6: for the moving
   // axes R = R1 R2 R3); used only when these agree with the engine's stages.
@@ -484,60 +473,34 @@ void ExercisePanel::showSolution() {
     EulerAnglesRad a{0.0, 0.0, 0.0};
     bool agrees = true;
     for (std::size_t k = 0; k < 3; ++k) {
-      anim_angles_from_.push_back(a);
       a[k] = angles_rad[k];
-      anim_angles_to_.push_back(a);
+      stages[k].euler_angles_rad = a;
       agrees = agrees && angularDistance(Rotation::fromEuler(*seq, a).quaternion(), s.stages[k].quaternion()) < 1e-7;
     }
-    if (agrees) {
-      anim_sequence_ = *seq;
-      model_.setSequence(*seq);
-    } else {
-      anim_angles_from_.clear();
-      anim_angles_to_.clear();
-    }
+    ring_by_ring_ = agrees;
+    if (!agrees)
+      for (AnimationStage& stage : stages) stage.euler_angles_rad.reset();
   }
-  anim_t_s_ = 0.0;
-  applyAnimationAt(0.0);
-  anim_clock_.start();
-  anim_timer_.start();
+  animation_ours_ = true;
+  model_.playStages(std::move(stages), kStageSeconds, ring_by_ring_ ? seq : std::nullopt);
 }
 
-void ExercisePanel::stopAnimation() { anim_timer_.stop(); }
+bool ExercisePanel::isAnimating() const { return animation_ours_ && model_.isPlayingStages(); }
 
-void ExercisePanel::onAnimationTick() {
-  const double dt_s = static_cast<double>(anim_clock_.restart()) / 1000.0;
-  advanceAnimation(dt_s);
+void ExercisePanel::stopAnimation() {
+  if (isAnimating()) model_.stopStages();
+  animation_ours_ = false;
 }
 
-void ExercisePanel::advanceAnimation(double dt_s) {
-  if (anim_to_.empty() || !(dt_s >= 0.0) || !std::isfinite(dt_s)) return;
-  anim_t_s_ = std::min(anim_t_s_ + dt_s, kStageSeconds * static_cast<double>(anim_to_.size()));
-  applyAnimationAt(anim_t_s_);
-  if (anim_t_s_ >= kStageSeconds * static_cast<double>(anim_to_.size())) stopAnimation();
-}
-
-void ExercisePanel::applyAnimationAt(double t_s) {
-  const int n = static_cast<int>(anim_to_.size());
-  const int stage = std::min(static_cast<int>(t_s / kStageSeconds), n - 1);
-  const double u = std::clamp(t_s / kStageSeconds - stage, 0.0, 1.0);
-  const auto i = static_cast<std::size_t>(stage);
-  const bool last = stage == n - 1 && u >= 1.0;
-  if (anim_sequence_) {
-    EulerAnglesRad a = anim_angles_from_[i];
-    for (std::size_t k = 0; k < 3; ++k) a[k] += u * (anim_angles_to_[i][k] - anim_angles_from_[i][k]);
-    if (model_.sequence().name() != anim_sequence_->name()) model_.setSequence(*anim_sequence_);
-    model_.setEulerAnglesRad(a);
-  } else if (last) {
-    model_.setRotation(anim_to_[i]);  // exactly the result, not slerp's rounding
-  } else {
-    model_.setRotation(Rotation::fromQuaternion(slerp(anim_from_[i].quaternion(), anim_to_[i].quaternion(), u)));
-  }
+void ExercisePanel::showStageLabel() {
+  if (!animation_ours_) return;
+  const RotationModel::StageProgress progress = model_.stageProgress();
+  if (progress.stage_index < 0 || progress.stage_count != static_cast<int>(anim_labels_.size())) return;
   stage_label_->setText(tr("Step %1 of %2: %3%4")
-                            .arg(stage + 1)
-                            .arg(n)
-                            .arg(QString::fromStdString(anim_labels_[i]))
-                            .arg(last ? tr(" (done)") : QString()));
+                            .arg(progress.stage_index + 1)
+                            .arg(progress.stage_count)
+                            .arg(QString::fromStdString(anim_labels_[static_cast<std::size_t>(progress.stage_index)]))
+                            .arg(progress.finished ? tr(" (done)") : QString()));
 }
 
 }  // namespace rotlab::ui

@@ -16,8 +16,6 @@
 #include <rotlab/exercise/practice.hpp>
 #include <rotlab/exercise/solution.hpp>
 
-#include <QElapsedTimer>
-#include <QTimer>
 #include <QWidget>
 
 #include <cstdint>
@@ -70,11 +68,10 @@ class ExercisePanel : public QWidget {
   const exercise::Exercise& currentExercise() const { return *exercise_; }
   const exercise::Key& currentKey() const { return *key_; }
   const std::optional<exercise::Verdict>& lastVerdict() const { return verdict_; }
-  bool isAnimating() const { return anim_timer_.isActive(); }
+  /// The model plays this panel's solution animation (its clock drives it: advanceClock).
+  bool isAnimating() const;
   /// The running (or last) solution animation turns the Euler angles one at a time (kinds 1-3).
-  bool animatesRingByRing() const { return anim_sequence_.has_value(); }
-  /// Advances the solution animation by dt_s seconds (the timer calls it; tests too).
-  void advanceAnimation(double dt_s);
+  bool animatesRingByRing() const { return ring_by_ring_; }
   /// The score of this panel's exercises (each New, file pick, practice step is one posed).
   const exercise::PracticeSession& session() const { return session_; }
 
@@ -87,8 +84,7 @@ class ExercisePanel : public QWidget {
   void refreshScore();
   void clearFeedback();
   void stopAnimation();
-  void onAnimationTick();
-  void applyAnimationAt(double t_s);
+  void showStageLabel();
   std::uint64_t takeSeed();
 
   RotationModel& model_;
@@ -100,18 +96,11 @@ class ExercisePanel : public QWidget {
 
   exercise::PracticeSession session_;
 
-  // The solution animation: stage i runs from start_[i] to stages_[i] in kStageSeconds.
-  std::vector<Rotation> anim_from_;
-  std::vector<Rotation> anim_to_;
+  // The solution animation the model plays (kStageSeconds a stage): its stages' labels, and
+  // whether it is this panel's (the model may play another's) and turns ring by ring.
   std::vector<std::string> anim_labels_;
-  // Euler exercises: the angles of each stage, so the gimbal turns one ring at a time exactly
-  // (the angle path of a stage is the slerp between its ends: one rotation about one axis).
-  std::optional<EulerSequence> anim_sequence_;
-  std::vector<EulerAnglesRad> anim_angles_from_;
-  std::vector<EulerAnglesRad> anim_angles_to_;
-  double anim_t_s_ = 0.0;
-  QTimer anim_timer_;
-  QElapsedTimer anim_clock_;
+  bool animation_ours_ = false;
+  bool ring_by_ring_ = false;
 
   QComboBox* kind_;
   QSpinBox* seed_;

@@ -1,5 +1,7 @@
 #include <rotlab/ui/rotation_model.hpp>
 
+#include "staged_animation.hpp"
+
 
 #include <algorithm>
 #include <cmath>
@@ -66,12 +68,14 @@ void RotationModel::setRotationInternal(const Rotation& rotation) {
 }
 
 void RotationModel::setRotation(const Rotation& rotation) {
+  endStages();
   setRotationInternal(rotation);
   emit changed();
 }
 
 void RotationModel::setEulerAnglesRad(const EulerAnglesRad& angles_rad) {
   for (double a : angles_rad) requireFinite(a, "an Euler angle");
+  endStages();
   rotation_ = Rotation::fromEuler(sequence_, angles_rad);
   euler_rad_ = angles_rad;
   emit changed();
@@ -86,6 +90,7 @@ void RotationModel::setEulerAngleRad(int index, double angle_rad) {
 
 void RotationModel::setSequence(const EulerSequence& sequence) {
   if (sequence == sequence_) return;
+  endStages();
   sequence_ = sequence;
   euler_rad_ = rotation_.euler(sequence_).angles_rad;
   rebuildPath();  // Euler-angle lerp depends on the sequence
@@ -112,6 +117,7 @@ std::optional<std::string> RotationModel::setFromText(const std::string& text) {
         angles_rad[i] = parsed.radians ? parsed.values[i] : degToRad(parsed.values[i]);
       for (double a : angles_rad) requireFinite(a, "an Euler angle");
       const bool sequence_changed = !(*parsed.sequence == sequence_);
+      endStages();
       sequence_ = *parsed.sequence;
       if (sequence_changed) rebuildPath();
       rotation_ = parsed.rotation;
@@ -232,6 +238,7 @@ void RotationModel::moveKeyframe(int from, int to) {
 }
 
 void RotationModel::setKeyframes(std::vector<Rotation> keys) {
+  if (!keys.empty()) endStages();  // the playhead's rotation is shown
   keys_ = std::move(keys);
   u_ = 0.0;
   rebuildPath();
@@ -309,6 +316,7 @@ void RotationModel::restore(const Snapshot& s) {
   for (InterpolationMethod m : kAllInterpolationMethods) known_method = known_method || m == s.method;
   if (!known_method) throw InputError("unknown interpolation method");
 
+  endStages();
   playing_ = false;
   timer_.stop();
   rotation_ = s.rotation;
@@ -331,6 +339,7 @@ void RotationModel::restore(const Snapshot& s) {
 
 void RotationModel::goToKeyframe(int index) {
   requireIndex(index, keys_.size(), "keyframe");
+  endStages();
   u_ = static_cast<double>(index);
   setRotationInternal(keys_[static_cast<std::size_t>(index)]);
   emit changed();
@@ -390,6 +399,7 @@ double RotationModel::lastU() const { return keys_.empty() ? 0.0 : static_cast<d
 
 void RotationModel::play() {
   if (keys_.size() < 2 || playing_) return;
+  endStages();
   if (u_ >= lastU()) u_ = 0.0;
   playing_ = true;
   clock_.start();
@@ -429,6 +439,7 @@ void RotationModel::setSpeedSegmentsPerSecond(double speed) {
 void RotationModel::setPlayheadU(double u) {
   requireFinite(u, "the playhead position");
   if (!path_) return;
+  endStages();
   u_ = std::clamp(u, 0.0, lastU());
   showPlayhead();
   emit changed();
@@ -459,9 +470,65 @@ void RotationModel::advanceSeconds(double dt_s) {
   emit changed();
 }
 
+void RotationModel::advanceClock(double seconds) {
+  if (stages_playing_) {
+    stages_->advance(seconds);
+    if (stages_->finished()) endStages();
+    showStagePose();
+    emit changed();
+  } else if (playing_) {
+    advanceSeconds(seconds);
+  }
+}
+
 void RotationModel::onTick() {
   const double dt_s = static_cast<double>(clock_.restart()) / 1000.0;
-  advanceSeconds(dt_s);
+  advanceClock(dt_s);
+}
+
+// --- staged animation --------------------------------------------------------------------
+
+void RotationModel::playStages(std::vector<AnimationStage> stages, double seconds_per_stage,
+                               std::optional<EulerSequence> euler_sequence) {
+  if (stages.empty()) {
+    stopStages();
+    return;
+  }
+  auto animation = std::make_unique<StagedAnimation>(std::move(stages), seconds_per_stage, std::move(euler_sequence));
+  pause();  // a running keyframe animation would fight this one
+  stages_ = std::move(animation);
+  if (const auto& seq = stages_->eulerSequence(); seq && !(*seq == sequence_)) {
+    sequence_ = *seq;
+    rebuildPath();  // Euler-angle lerp of the keyframes depends on the sequence
+  }
+  stages_playing_ = true;
+  showStagePose();
+  clock_.start();
+  timer_.start();
+  emit changed();
+}
+
+void RotationModel::endStages() {
+  if (!stages_playing_) return;
+  stages_playing_ = false;
+  if (!playing_) timer_.stop();
+}
+
+void RotationModel::stopStages() {
+  if (!stages_playing_) return;
+  endStages();
+  emit changed();
+}
+
+void RotationModel::showStagePose() {
+  const StagedAnimation::Pose pose = stages_->pose();
+  rotation_ = pose.rotation;
+  euler_rad_ = pose.euler_angles_rad ? *pose.euler_angles_rad : rotation_.euler(sequence_).angles_rad;
+}
+
+RotationModel::StageProgress RotationModel::stageProgress() const {
+  if (!stages_) return {};
+  return {stages_->stageIndex(), stages_->stageCount(), stages_->finished()};
 }
 
 Rotation RotationModel::rotationAt(InterpolationMethod method, double u) const {

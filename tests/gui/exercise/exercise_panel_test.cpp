@@ -209,10 +209,10 @@ TEST(ExercisePanel, ExtrinsicLectureExerciseTakesTheReversedAngles) {
   panel.showSolution();
   EXPECT_EQ(model.sequence().name(), "zxz");
   // First stage of extrinsic zxz: about the fixed z by the first angle (-19.15 deg).
-  panel.advanceAnimation(1.0);
+  model.advanceClock(1.0);
   EXPECT_LT(distanceRad(model.rotation(), Rotation::fromBasic(Axis::Z, panel.currentKey().values[0] * kDegToRad)), 1e-9);
   EXPECT_NEAR(panel.currentKey().values[0], -19.15, 0.01);
-  panel.advanceAnimation(10.0);
+  model.advanceClock(10.0);
   EXPECT_LT(distanceRad(model.rotation(), Rotation::fromAxisAngle(Vec3{1.0, 1.0, 1.0}, 80.0 * kDegToRad)), 1e-9);
 }
 
@@ -229,7 +229,7 @@ TEST(ExercisePanel, RadianExercisesAnimateTheRightAngles) {
       EXPECT_TRUE(panel.lastVerdict()->correct);
       panel.showSolution();
       EXPECT_TRUE(panel.animatesRingByRing()) << kindName(kind) << " seed " << seed;
-      panel.advanceAnimation(10.0);
+      model.advanceClock(10.0);
       const Rotation expected = kind == Kind::AxisAngleToEuler ? Rotation::fromAxisAngle(e.as<AxisAngleToEuler>().axis, e.as<AxisAngleToEuler>().angle_rad)
                                                                : Rotation::fromMatrix(e.as<MatrixToHeadPitchRoll>().matrix);
       EXPECT_LT(distanceRad(model.rotation(), expected), 1e-9) << kindName(kind) << " seed " << seed;
@@ -288,23 +288,23 @@ TEST(ExercisePanel, ShowSolutionTurnsTheGimbalOneRingAtATime) {
   const double beta_rad = panel.currentKey().values[1] * kDegToRad;
   const double gamma_rad = panel.currentKey().values[2] * kDegToRad;
   // Halfway through the first stage: half the first rotation, about z.
-  panel.advanceAnimation(0.5);
+  model.advanceClock(0.5);
   EXPECT_LT(distanceRad(model.rotation(), Rotation::fromBasic(Axis::Z, 0.5 * alpha_rad)), 1e-9);
-  panel.advanceAnimation(0.5);
+  model.advanceClock(0.5);
   EXPECT_LT(distanceRad(model.rotation(), Rotation::fromBasic(Axis::Z, alpha_rad)), 1e-9);
   // Second stage: about the moving x axis (intrinsic: multiplied on the right).
-  panel.advanceAnimation(0.5);
+  model.advanceClock(0.5);
   EXPECT_LT(distanceRad(model.rotation(),
                         Rotation::fromBasic(Axis::Z, alpha_rad) * Rotation::fromBasic(Axis::X, 0.5 * beta_rad)),
             1e-9);
   EXPECT_TRUE(child<QLabel>(&panel, "exerciseStage")->text().contains(QStringLiteral("2 of 3")));
-  panel.advanceAnimation(1.25);
+  model.advanceClock(1.25);
   EXPECT_LT(distanceRad(model.rotation(), Rotation::fromBasic(Axis::Z, alpha_rad) *
                                               Rotation::fromBasic(Axis::X, beta_rad) *
                                               Rotation::fromBasic(Axis::Z, 0.75 * gamma_rad)),
             1e-9);
   EXPECT_TRUE(panel.isAnimating());
-  panel.advanceAnimation(5.0);
+  model.advanceClock(5.0);
   EXPECT_FALSE(panel.isAnimating());
   const Rotation expected = Rotation::fromAxisAngle(Vec3{1.0, 1.0, 1.0}, 80.0 * kDegToRad);
   EXPECT_LT(distanceRad(model.rotation(), expected), 1e-9);
@@ -329,7 +329,7 @@ TEST(ExercisePanel, EveryAnimationPassesThroughTheStagesAndEndsAtTheKey) {
                               kind == Kind::MatrixToHeadPitchRoll;
       EXPECT_EQ(panel.animatesRingByRing(), euler_kind) << kindName(kind) << " seed " << seed;
       for (std::size_t k = 0; k < s.stages.size(); ++k) {
-        panel.advanceAnimation(ExercisePanel::kStageSeconds);
+        model.advanceClock(ExercisePanel::kStageSeconds);
         EXPECT_LT(distanceRad(model.rotation(), s.stages[k]), 1e-9) << kindName(kind) << " seed " << seed << " stage " << k;
         EXPECT_TRUE(std::isfinite(model.eulerAnglesRad()[0]) && std::isfinite(model.eulerAnglesRad()[1]) &&
                     std::isfinite(model.eulerAnglesRad()[2]));
@@ -369,17 +369,17 @@ TEST(ExercisePanel, ShowSolutionAnimatesInRealTimeAndEndsAtTheExercisesRotation)
     const Rotation expected = kind == Kind::AxisAngleToEuler
                                   ? Rotation::fromAxisAngle(e.as<AxisAngleToEuler>().axis, e.as<AxisAngleToEuler>().angle_rad)
                                   : Rotation::fromAxisAngle(e.as<AxisAngleToQuaternion>().axis, e.as<AxisAngleToQuaternion>().angle_rad);
-    // Time driven by the test in the timer's 30 ms ticks (no event loop runs, so the panel's
+    // Time driven by the test through the model's clock in 30 ms steps (no event loop runs, so the model's
     // own timer cannot add a step): the rotation moves in small steps and stops at the answer.
     panel.showSolution();
-    for (int tick = 0; tick < 100000 && panel.isAnimating(); ++tick) panel.advanceAnimation(0.030);
+    for (int tick = 0; tick < 100000 && panel.isAnimating(); ++tick) model.advanceClock(0.030);
     QObject::disconnect(conn);
     EXPECT_FALSE(panel.isAnimating()) << kindName(kind);
     EXPECT_GE(changes, 10) << kindName(kind);   // moved over time, not in one jump
     EXPECT_LT(max_step_rad, 0.5) << kindName(kind);
     EXPECT_LT(distanceRad(model.rotation(), expected), 1e-9) << kindName(kind);
 
-    // The panel's timer drives the same animation in real time to the same end, however
+    // The model's timer drives the same animation in real time to the same end, however
     // slowly the machine runs (the deadline only bounds a hang).
     model.setRotation(Rotation::identity());
     panel.showSolution();

@@ -33,6 +33,15 @@ std::string presetName(Preset preset);
 inline constexpr Preset kAllPresets[] = {Preset::Identity, Preset::Eighty_deg_about_111, Preset::GimbalLock,
                                          Preset::CameraHeadPitchRoll, Preset::AircraftYawPitchRoll};
 
+/// One stage of a staged animation: the rotation reached at its end, from the previous stage's
+/// (the identity before the first). Ring by ring, also its angles in the animation's sequence.
+struct AnimationStage {
+  Rotation rotation;
+  std::optional<EulerAnglesRad> euler_angles_rad;
+};
+
+class StagedAnimation;
+
 class RotationModel : public QObject {
   Q_OBJECT
 
@@ -157,8 +166,29 @@ class RotationModel : public QObject {
   double lastU() const;  // keys - 1 (0 without keys)
   /// Scrubbing: moves the playhead (clamped to [0, lastU()]) and shows that rotation.
   void setPlayheadU(double u);
-  /// Advances the animation by a time step, as the timer does (for tests and exports).
+  /// Advances the keyframe animation by a time step (for exports; the clock calls it).
   void advanceSeconds(double dt_s);
+  /// The model's one clock: moves whatever plays (the keyframes or a staged animation) on by
+  /// `seconds`. The timer's tick calls it; tests call it to drive time.
+  void advanceClock(double seconds);
+
+  // --- staged animation (never touches the keyframes) -----------------------------------
+  /// Plays the stages one after the other, each in seconds_per_stage: slerp between the stage
+  /// rotations, or, with euler_sequence, the angles of that sequence lerped (the sequence is
+  /// set, the gimbal turns ring by ring). Pauses keyframe playback; play() and every edit of
+  /// the rotation or the sequence stop it. Throws InputError for seconds_per_stage not finite
+  /// and > 0, or for a missing angle with a sequence; nothing to play for no stages.
+  void playStages(std::vector<AnimationStage> stages, double seconds_per_stage,
+                  std::optional<EulerSequence> euler_sequence = std::nullopt);
+  bool isPlayingStages() const { return stages_playing_; }
+  void stopStages();
+  /// Where the staged animation is (or stopped): stage_index is -1 before any.
+  struct StageProgress {
+    int stage_index = -1;
+    int stage_count = 0;
+    bool finished = false;  // reached the end of the last stage
+  };
+  StageProgress stageProgress() const;
   /// The rotation at playhead u for a method (current keys and sequence); identity if none.
   Rotation rotationAt(InterpolationMethod method, double u) const;
 
@@ -175,6 +205,8 @@ class RotationModel : public QObject {
   void showPlayhead();  // sets rotation and angles from the playhead
   void setRotationInternal(const Rotation& rotation);
   void onTick();
+  void showStagePose();
+  void endStages();  // stops a staged animation without a signal (the caller emits)
 
   Rotation rotation_;
   EulerSequence sequence_ = EulerSequence::parse("ZXZ");
@@ -196,6 +228,8 @@ class RotationModel : public QObject {
   bool looping_ = true;
   double speed_ = 0.5;
   double u_ = 0.0;
+  std::unique_ptr<StagedAnimation> stages_;
+  bool stages_playing_ = false;
   QTimer timer_;
   QElapsedTimer clock_;
 };

@@ -294,11 +294,15 @@ TEST(Model, StagedAnimationReachesEachStageAndLeavesTheKeyframesAlone) {
         // Each 10 ms turns at most 1/50 of the stage's one angle (both paths turn about one axis).
         EXPECT_LT(angularDistance(m.rotation().quaternion(), last.quaternion()), 0.8 / 50.0 + 1e-9);
         last = m.rotation();
-        if (step == 24 && stage == 1)  // halfway through the second stage: half of b
+        if (step == 24 && stage == 1) {  // halfway through the second stage: half of b
           EXPECT_TRUE(m.rotation().isApprox(r1 * Rotation::fromBasic(Axis::X, 0.5 * b), 1e-9));
+        }
       }
       EXPECT_TRUE(m.rotation().isApprox(*ends[stage], 1e-9)) << "stage " << stage;
-      if (ring_by_ring) EXPECT_NEAR(m.eulerAnglesRad()[static_cast<std::size_t>(stage)], (EulerAnglesRad{a, b, c})[static_cast<std::size_t>(stage)], 1e-9);
+      if (ring_by_ring) {
+        const auto k = static_cast<std::size_t>(stage);
+        EXPECT_NEAR(m.eulerAnglesRad()[k], (EulerAnglesRad{a, b, c})[k], 1e-9);
+      }
     }
     m.advanceClock(0.1);
     EXPECT_FALSE(m.isPlayingStages());

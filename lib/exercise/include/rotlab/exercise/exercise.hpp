@@ -115,7 +115,7 @@ struct RotateVector {
 /// the text kept, so that files and sheets show it as written.
 struct WrittenRotation {
   std::string text = "identity";
-  ParsedRotation parsed{Rotation::identity(), RotationForm::Identity, std::nullopt, false, {}, std::nullopt};
+  ParsedRotation parsed{};  // the identity
   /// Throws InputError (the parser's message) when `text` is not a rotation.
   static WrittenRotation parse(std::string_view text);
   const Rotation& rotation() const { return parsed.rotation; }

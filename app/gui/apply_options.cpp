@@ -22,7 +22,11 @@ void applyOptionsToModel(ui::RotationModel& model, const GuiOptions& o, const st
   }
   if (o.method) model.setMethodKeyword(*o.method);
   if (o.rotation_text) {
-    if (auto error = model.setFromText(*o.rotation_text)) throw InputError("--rotation: " + *error);
+    try {
+      model.setFromText(*o.rotation_text);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--rotation: ") + e.what());
+    }
   }
   if (o.sequence) model.setSequence(EulerSequence::parse(*o.sequence));
   if (o.playhead_u) {

@@ -89,10 +89,10 @@ TEST(Model, InvalidInputIsRefusedAndNothingChanges) {
   EXPECT_THROW(m.setGimbalWarningBandRad(kNan), InputError);
   EXPECT_THROW(m.setPlayheadU(kNan), InputError);
   EXPECT_THROW(m.removeKeyframe(0), InputError);
-  EXPECT_TRUE(m.setFromText("quat nan,0,0,0").has_value());
-  EXPECT_TRUE(m.setFromText("axis-angle 0,0,0 30").has_value());
-  EXPECT_TRUE(m.setFromText("euler ZXZ 1,2").has_value());
-  EXPECT_TRUE(m.setFromText("banana").has_value());
+  EXPECT_THROW(m.setFromText("quat nan,0,0,0"), InputError);
+  EXPECT_THROW(m.setFromText("axis-angle 0,0,0 30"), InputError);
+  EXPECT_THROW(m.setFromText("euler ZXZ 1,2"), InputError);
+  EXPECT_THROW(m.setFromText("banana"), InputError);
   EXPECT_EQ(signals_seen, 0);
   EXPECT_EQ(m.rotation().quaternion(), q0);
   EXPECT_TRUE(allFinite(m));
@@ -100,9 +100,9 @@ TEST(Model, InvalidInputIsRefusedAndNothingChanges) {
 
 TEST(Model, TextFormSetsRotationAndKeepsTypedEulerAngles) {
   RotationModel m;
-  ASSERT_FALSE(m.setFromText("axis-angle 0,0,1 90").has_value());
+  ASSERT_NO_THROW(m.setFromText("axis-angle 0,0,1 90"));
   expectVecNear(m.rotation().apply(Vec3(1, 0, 0)), Vec3(0, 1, 0));
-  ASSERT_FALSE(m.setFromText("euler zyx 10,20,200").has_value());
+  ASSERT_NO_THROW(m.setFromText("euler zyx 10,20,200"));
   EXPECT_EQ(m.sequence().name(), "zyx");
   EXPECT_DOUBLE_EQ(m.eulerAnglesRad()[2], degToRad(200.0));  // as typed, not wrapped
 }

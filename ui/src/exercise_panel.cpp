@@ -270,15 +270,10 @@ void ExercisePanel::lectureExercise() {
               tr("The lecture's exercise, sequence %1").arg(QString::fromStdString(name)));
 }
 
-std::optional<QString> ExercisePanel::openExerciseFile(const QString& path) {
-  std::vector<exercise::Exercise> list;
-  try {
-    list = exercise::loadExerciseFile(path.toStdString()).exercises;
-    for (const auto& e : list) exercise::validate(e);
-  } catch (const std::exception& e) {
-    return QString::fromUtf8(e.what());
-  }
-  if (list.empty()) return tr("%1 holds no exercises").arg(path);
+void ExercisePanel::openExerciseFile(const QString& path) {
+  std::vector<exercise::Exercise> list = exercise::loadExerciseFile(path.toStdString()).exercises;
+  for (const auto& e : list) exercise::validate(e);
+  if (list.empty()) throw InputError(tr("%1 holds no exercises").arg(path).toStdString());
   file_list_ = std::move(list);
   file_name_ = QFileInfo(path).fileName();
   file_exercises_->clear();
@@ -291,16 +286,18 @@ std::optional<QString> ExercisePanel::openExerciseFile(const QString& path) {
   file_exercises_->setCurrentIndex(0);
   pickFileExercise(0);
   emit statusMessage(tr("%1: %2 exercises").arg(file_name_).arg(file_list_.size()));
-  return std::nullopt;
 }
 
 void ExercisePanel::openExerciseFileDialog() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Open exercise file"), QString(),
                                                     tr("Exercise files (*.json);;All files (*)"));
   if (path.isEmpty()) return;
-  if (auto error = openExerciseFile(path)) {
-    QMessageBox::warning(this, tr("Cannot open exercise file"), *error);
-    emit statusMessage(*error);
+  try {
+    openExerciseFile(path);
+  } catch (const Error& e) {
+    const QString message = QString::fromUtf8(e.what());
+    QMessageBox::warning(this, tr("Cannot open exercise file"), message);
+    emit statusMessage(message);
   }
 }
 
@@ -457,7 +454,7 @@ void ExercisePanel::showSolution() {
   anim_labels_.resize(stages.size());
 
   // Euler exercises: the three rotations one after the other, so the gimbal of the exercise's
-  // sequence turns one ring at a time. Stage k has the first k angles (eq. 6: for the moving
+  // sequence turns one ring at a time. Stage k has the first k angles (eq. (6): for the moving
   // axes R = R1 R2 R3); used only when these agree with the engine's stages.
   std::optional<EulerSequence> seq;
   EulerAnglesRad angles_rad{0.0, 0.0, 0.0};

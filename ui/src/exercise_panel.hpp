@@ -50,9 +50,9 @@ class ExercisePanel : public QWidget {
   void newExercise();
   /// The lecture's "80 deg about (1,1,1)/sqrt(3)" in the selected sequence.
   void lectureExercise();
-  /// Loads an exercise file and shows its first exercise; the error message (naming the file
-  /// and line) when it cannot, with nothing changed.
-  std::optional<QString> openExerciseFile(const QString& path);
+  /// Loads an exercise file and shows its first exercise. Throws InputError (naming the file
+  /// and line) or IoError when it cannot, with nothing changed.
+  void openExerciseFile(const QString& path);
   /// Poses the exercise (solving it once); `origin` says where it came from.
   void setExercise(const exercise::Exercise& exercise, const QString& origin);
   /// Checks the answer line. False when there is no exercise or the answer is unreadable (then

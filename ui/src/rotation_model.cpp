@@ -41,7 +41,7 @@ std::string presetName(Preset preset) {
     case Preset::Identity: return "Identity";
     case Preset::Eighty_deg_about_111: return "80\u00b0 about (1, 1, 1)";
     case Preset::GimbalLock: return "Gimbal lock (middle angle singular)";
-    case Preset::CameraHeadPitchRoll: return "Camera head/pitch/roll (extrinsic y-x-z, eq. 7)";
+    case Preset::CameraHeadPitchRoll: return "Camera head/pitch/roll (extrinsic y-x-z, eq. (7))";
     case Preset::AircraftYawPitchRoll: return "Aircraft yaw/pitch/roll (intrinsic Z-Y'-X'')";
   }
   return {};
@@ -107,8 +107,8 @@ void RotationModel::setAxisAngle(const Vec3& axis, double angle_rad) {
   setRotation(Rotation::fromAxisAngle(axis, angle_rad));
 }
 
-std::optional<std::string> RotationModel::setFromText(const std::string& text) {
-  try {
+void RotationModel::setFromText(const std::string& text) {
+  {
     const ParsedRotation parsed = parseRotation(text);
     if (parsed.form == RotationForm::Euler && parsed.sequence && parsed.values.size() == 3) {
       // Keep the angles exactly as typed (and switch to the typed sequence).
@@ -126,9 +126,6 @@ std::optional<std::string> RotationModel::setFromText(const std::string& text) {
     } else {
       setRotation(parsed.rotation);
     }
-    return std::nullopt;
-  } catch (const InputError& e) {
-    return std::string(e.what());
   }
 }
 

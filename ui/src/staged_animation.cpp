@@ -38,7 +38,7 @@ StagedAnimation::Pose StagedAnimation::pose() const {
   const auto i = static_cast<std::size_t>(stage);
   const bool last = stage == n - 1 && u >= 1.0;
   if (sequence_) {
-    // The angle path of a stage that turns one angle is one rotation about one axis (eq. 6:
+    // The angle path of a stage that turns one angle is one rotation about one axis (eq. (6):
     // for the moving axes R = R1 R2 R3), so the gimbal turns one ring at a time exactly.
     const EulerAnglesRad from = i == 0 ? EulerAnglesRad{0.0, 0.0, 0.0} : *stages_[i - 1].euler_angles_rad;
     const EulerAnglesRad& to = *stages_[i].euler_angles_rad;

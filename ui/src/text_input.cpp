@@ -62,9 +62,10 @@ TextInput::TextInput(RotationModel* model, QWidget* parent) : QWidget(parent), m
 }
 
 bool TextInput::apply() {
-  const std::optional<std::string> error = model_->setFromText(line_->text().toStdString());
-  if (error) {
-    const QString message = tr("Not a rotation: %1").arg(QString::fromStdString(*error));
+  try {
+    model_->setFromText(line_->text().toStdString());
+  } catch (const InputError& e) {
+    const QString message = tr("Not a rotation: %1").arg(QString::fromStdString(e.what()));
     markInvalid(line_, message);
     message_->setText(QStringLiteral("<span style='color:#c00000'>%1</span>").arg(message.toHtmlEscaped()));
     emit statusMessage(message);

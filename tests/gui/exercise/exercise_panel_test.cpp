@@ -449,7 +449,7 @@ TEST(ExercisePanel, OpensAnExerciseFileAndReportsBadOnes) {
   RotationModel model;
   ExercisePanel panel(model);
   const QString lecture = QStringLiteral(ROTLAB_EXAMPLES_DIR "/lecture.json");
-  ASSERT_FALSE(panel.openExerciseFile(lecture).has_value());
+  ASSERT_NO_THROW(panel.openExerciseFile(lecture));
   const auto file = loadExerciseFile(lecture.toStdString());
   EXPECT_EQ(child<QComboBox>(&panel, "exerciseFileExercises")->count(), static_cast<int>(file.exercises.size()));
   ASSERT_TRUE(panel.hasExercise());
@@ -462,14 +462,18 @@ TEST(ExercisePanel, OpensAnExerciseFileAndReportsBadOnes) {
   ASSERT_TRUE(out.open(QIODevice::WriteOnly));
   out.write("{\n  \"exercises\": [\n    {\"id\": \"a\", \"kind\": \"axis-angle-to-euler\",, }\n  ]\n}\n");
   out.close();
-  const auto error = panel.openExerciseFile(bad);
-  ASSERT_TRUE(error.has_value());
-  EXPECT_TRUE(error->contains(QStringLiteral("broken.json"))) << error->toStdString();
-  EXPECT_TRUE(error->contains(QStringLiteral("line 3"))) << error->toStdString();
+  std::string error;
+  try {
+    panel.openExerciseFile(bad);
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("broken.json"), std::string::npos) << error;
+  EXPECT_NE(error.find("line 3"), std::string::npos) << error;
   // Nothing changed: still the lecture file's exercise and list.
   EXPECT_EQ(panel.currentExercise().id, file.exercises.front().id);
   EXPECT_EQ(child<QComboBox>(&panel, "exerciseFileExercises")->count(), static_cast<int>(file.exercises.size()));
-  EXPECT_TRUE(panel.openExerciseFile(dir.filePath(QStringLiteral("missing.json"))).has_value());
+  EXPECT_THROW(panel.openExerciseFile(dir.filePath(QStringLiteral("missing.json"))), IoError);
 }
 
 int main(int argc, char** argv) {

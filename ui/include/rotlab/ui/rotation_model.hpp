@@ -71,8 +71,8 @@ class RotationModel : public QObject {
   void setQuaternion(const Quaternion& q);
   /// Throws InputError for a zero or non-finite axis or a non-finite angle.
   void setAxisAngle(const Vec3& axis, double angle_rad);
-  /// The library's text form; returns the InputError message on refusal (model unchanged).
-  std::optional<std::string> setFromText(const std::string& text);
+  /// The library's text form; throws the parser's InputError on refusal (model unchanged).
+  void setFromText(const std::string& text);
   void applyPreset(Preset preset);
   /// Throws InputError for a negative or non-finite band.
   void setGimbalWarningBandRad(double band_rad);

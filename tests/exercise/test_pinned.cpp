@@ -6,6 +6,8 @@
 #include <rotlab/exercise/exercise.hpp>
 #include <rotlab/random.hpp>
 
+#include "../common/mt19937_64_reference.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -18,35 +20,7 @@ namespace {
 using namespace rotlab;
 using namespace rotlab::exercise;
 
-/// MT19937-64 from its definition ([rand.eng.mers] with the parameters of [rand.predef]).
-class Mt19937x64 {
- public:
-  explicit Mt19937x64(std::uint64_t seed) {
-    x_[0] = seed;
-    for (std::size_t i = 1; i < kN; ++i) x_[i] = 6364136223846793005ULL * (x_[i - 1] ^ (x_[i - 1] >> 62)) + i;
-  }
-  std::uint64_t operator()() {
-    if (next_ == kN) twist();
-    std::uint64_t y = x_[next_++];
-    y ^= (y >> 29) & 0x5555555555555555ULL;
-    y ^= (y << 17) & 0x71D67FFFEDA60000ULL;
-    y ^= (y << 37) & 0xFFF7EEE000000000ULL;
-    return y ^ (y >> 43);
-  }
-
- private:
-  static constexpr std::size_t kN = 312, kM = 156;
-  void twist() {
-    constexpr std::uint64_t upper = ~std::uint64_t{0} << 31, lower = ~upper;
-    for (std::size_t i = 0; i < kN; ++i) {
-      const std::uint64_t y = (x_[i] & upper) | (x_[(i + 1) % kN] & lower);
-      x_[i] = x_[(i + kM) % kN] ^ (y >> 1) ^ ((y & 1) ? 0xB5026F5AA96619E9ULL : 0);
-    }
-    next_ = 0;
-  }
-  std::array<std::uint64_t, kN> x_{};
-  std::size_t next_ = kN;
-};
+using Mt19937x64 = rotlab_test::Mt19937_64Reference;
 
 /// random.hpp: the top 53 bits of a draw, times 2^-53.
 double uniform(Mt19937x64& engine) { return static_cast<double>(engine() >> 11) / 9007199254740992.0; }

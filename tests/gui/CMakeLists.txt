@@ -19,6 +19,7 @@ add_executable(test_gui_app
   model_test.cpp
   keyframe_file_test.cpp
   editors_test.cpp
+  conventions_panel_test.cpp
   window_test.cpp
   export_test.cpp
   command_line_test.cpp)

@@ -54,14 +54,6 @@ ConventionsPanel::ConventionsPanel(RotationModel* model, QWidget* parent) : QWid
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(summary_);
 
-  code_ = new QPlainTextEdit(this);
-  code_->setObjectName(QStringLiteral("conventionsCode"));
-  code_->setReadOnly(true);
-  code_->setLineWrapMode(QPlainTextEdit::NoWrap);
-  code_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
-  code_->setMinimumHeight(5 * code_->fontMetrics().lineSpacing());
-  layout->addWidget(code_, 1);
-
   auto* detective = new QFormLayout();
   angles_ = new QLineEdit(this);
   angles_->setObjectName(QStringLiteral("conventionsAngles"));
@@ -75,6 +67,15 @@ ConventionsPanel::ConventionsPanel(RotationModel* model, QWidget* parent) : QWid
   readings_->setWordWrap(true);
   readings_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(readings_);
+
+  // The code last: it takes the height that is left.
+  code_ = new QPlainTextEdit(this);
+  code_->setObjectName(QStringLiteral("conventionsCode"));
+  code_->setReadOnly(true);
+  code_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  code_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  code_->setMinimumHeight(5 * code_->fontMetrics().lineSpacing());
+  layout->addWidget(code_, 1);
 
   connect(tool_, &QComboBox::currentIndexChanged, this, &ConventionsPanel::refreshSnippet);
   connect(frame_, &QComboBox::currentIndexChanged, this, &ConventionsPanel::refreshSnippet);

@@ -146,9 +146,9 @@ void MainWindow::arrangeDefaultLayout() {
   tabifyDockWidget(axis_angle, docks_.editor(Editor::Quaternion));
   tabifyDockWidget(docks_.editor(Editor::Quaternion), docks_.editor(Editor::Matrix));
   tabifyDockWidget(docks_.editor(Editor::Matrix), docks_.presets());
-  tabifyDockWidget(docks_.presets(), docks_.editor(Editor::Conventions));
   axis_angle->raise();
   tabifyDockWidget(keys, docks_.editor(Editor::Exercise));  // behind the Keyframes tab
+  tabifyDockWidget(docks_.editor(Editor::Exercise), docks_.editor(Editor::Conventions));
   keys->raise();
   resizeDocks({euler, text, axis_angle, keys}, {235, 125, 150, 330}, Qt::Vertical);
   resizeDocks({aircraft, gimbal, euler}, {480, 480, 440}, Qt::Horizontal);

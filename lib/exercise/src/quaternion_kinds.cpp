@@ -47,6 +47,13 @@ std::optional<Verdict> unitQuaternionCorrect(const Exercise& e, const Key& key, 
   return std::nullopt;
 }
 
+/// Whether the answer's four numbers are q or −q within the component tolerance (a candidate's test).
+auto answerIs(const Exercise& e, const ParsedAnswer& a) {
+  return [&x = a.numbers, tol = e.tolerance.component](const Quaternion& q) {
+    return quaternionErrorUpToSign(x, wxyz(q)) <= tol;
+  };
+}
+
 Verdict diagnose(const Exercise& e, const Key& key, const ParsedAnswer& a, Verdict& v, std::vector<Candidate>& c,
                  const std::string& hint) {
   c.push_back(signMagnitudes(a.numbers, key.values, e.tolerance.component, "check the signs of the vector part"));
@@ -89,9 +96,7 @@ Verdict checkAnswer(const Exercise& e, const AxisAngleToQuaternion& p, const Key
   Verdict v;
   std::vector<Candidate> c;
   if (auto correct = unitQuaternionCorrect(e, key, a, v, c)) return *correct;
-  const double tol = e.tolerance.component;
-  const auto& x = a.numbers;
-  const auto matches = [&](const Quaternion& q) { return quaternionErrorUpToSign(x, wxyz(q)) <= tol; };
+  const auto matches = answerIs(e, a);
   const Quaternion k = fromList(key.values);
   const Vec3 n = glm::normalize(p.axis);
   const double phi = p.angle_rad;
@@ -101,8 +106,7 @@ Verdict checkAnswer(const Exercise& e, const AxisAngleToQuaternion& p, const Key
   if (std::abs(glm::length(p.axis) - 1.0) > 1e-9)
     c.push_back({Mistake::AxisNotNormalized,
                  "you used the axis " + vec(p.axis) + " as given; normalize it first (length " + num(glm::length(p.axis)) + ")",
-                 [&, phi] { return componentError(x, wxyz(Quaternion::fromScalarVector(std::cos(phi / 2), std::sin(phi / 2) * p.axis))) <= tol ||
-                                   componentError(x, negated(wxyz(Quaternion::fromScalarVector(std::cos(phi / 2), std::sin(phi / 2) * p.axis)))) <= tol; }});
+                 [&, phi] { return matches(Quaternion::fromScalarVector(std::cos(phi / 2), std::sin(phi / 2) * p.axis)); }});
   c.push_back({Mistake::SignOrHandedness, "this is q*, the rotation by −φ: the vector part is +sin(φ/2) n",
                [&] { return matches(k.conjugate()); }});
   const double mixed = e.radians ? degToRad(phi) : radToDeg(phi);
@@ -326,9 +330,7 @@ Verdict checkAnswer(const Exercise& e, const Slerp& p, const Key& key, const Par
   Verdict v;
   std::vector<Candidate> c;
   if (auto correct = unitQuaternionCorrect(e, key, a, v, c)) return *correct;
-  const double tol = e.tolerance.component;
-  const auto& x = a.numbers;
-  const auto matches = [&](const Quaternion& q) { return quaternionErrorUpToSign(x, wxyz(q)) <= tol; };
+  const auto matches = answerIs(e, a);
   const Quaternion q0 = p.from.normalized(), q1 = p.to.normalized();
   const ShortestPath asked = p.shortest ? ShortestPath::Yes : ShortestPath::No;
   c.push_back({Mistake::InterpolationDirection,

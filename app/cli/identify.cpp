@@ -60,16 +60,13 @@ int runIdentify(const IdentifyOptions& options) {
   Rotation target;
   std::string target_text;
   if (!options.matrix.empty()) {
-    const NearestRotation nearest = nearestRotation(matrixFromRows([&] {
-      const std::vector<double> v = parseNumberList(options.matrix, 9, "--matrix needs 9 numbers R11,...,R33 (row-major)");
-      std::array<double, 9> rows{};
-      std::copy(v.begin(), v.end(), rows.begin());
-      return rows;
-    }()));
+    // The CLI's own --matrix reader, projecting onto SO(3); refused when the projection is far.
+    const InputRotation input = readMatrixOption(options.matrix, /*orthonormalize=*/true);
+    const NearestRotation& nearest = *input.orthonormalized;
     if (nearest.distance_frobenius > 0.01)
       throw InputError("--matrix is not a rotation: the nearest rotation is " + formatNumberFixed(nearest.distance_frobenius, 4) +
                        " away (Frobenius norm; det " + formatNumberFixed(nearest.input_determinant, 4) + ")");
-    target = Rotation::fromQuaternion(nearest.quaternion);
+    target = input.rotation;
     target_text = "the matrix";
   } else {
     target = readRotationTextOption("--rotation", options.rotation).rotation;

@@ -36,7 +36,9 @@ set(ROTLAB_UI_SOURCES
   src/keyframe_file.cpp src/keyframe_file.hpp
   src/keyframe_panel.cpp src/keyframe_panel.hpp
   src/main_window.cpp
+  src/main_window_actions.cpp
   src/matrix_view.cpp src/matrix_view.hpp
+  src/model_checks.cpp src/model_checks.hpp
   src/pane_grid.cpp src/pane_grid.hpp
   src/pane_widget.cpp
   src/presets_panel.cpp src/presets_panel.hpp
@@ -61,6 +63,9 @@ set(ROTLAB_UI_SOURCES
   src/scenes/scene.cpp src/scenes/scene_factories.hpp
   src/scenes/sphere_scene.cpp
   src/scenes/vtk_util.cpp src/scenes/vtk_util.hpp
+  src/history/edit_menu.cpp src/history/edit_menu.hpp
+  src/history/gesture_bracket.cpp src/history/gesture_bracket.hpp
+  src/history/model_history.cpp src/history/model_history.hpp
   src/session/atomic_file.cpp src/session/atomic_file.hpp
   src/session/session_file.cpp
   src/session/session_keeper.cpp)

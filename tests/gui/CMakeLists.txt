@@ -22,8 +22,11 @@ add_executable(test_gui_app
   conventions_panel_test.cpp
   window_test.cpp
   export_test.cpp
-  command_line_test.cpp)
+  command_line_test.cpp
+  undo_test.cpp)
 target_link_libraries(test_gui_app PRIVATE rotlab::ui rotlab::ui_internals GTest::gtest rotlab_warnings)
+find_package(Qt6 REQUIRED COMPONENTS Test)  # undo_test drives the widgets with QTest
+target_link_libraries(test_gui_app PRIVATE Qt6::Test)
 target_compile_definitions(test_gui_app PRIVATE
   ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
   ROTLAB_GUI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -43,6 +46,7 @@ rotlab_gui_test(gui_editors "Editors*" 600)
 rotlab_gui_test(gui_window "Window*" 600)
 rotlab_gui_test(gui_export "Export*" 600)
 rotlab_gui_test(gui_command_line "CommandLine*" 600)
+rotlab_gui_test(gui_undo "Undo*" 600)
 
 # --- `rotlab-gui --render` against reviewed reference images -------------------------------
 # Each test renders one pane and compares it with tests/gui/references/<name>.png: at most 1 %

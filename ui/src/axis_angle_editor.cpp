@@ -1,6 +1,7 @@
 #include "axis_angle_editor.hpp"
 
 #include "editor_support.hpp"
+#include "history/gesture_bracket.hpp"
 #include <rotlab/ui/rotation_model.hpp>
 
 #include <QDoubleSpinBox>
@@ -21,11 +22,13 @@ AxisAngleEditor::AxisAngleEditor(RotationModel* model, QWidget* parent) : QWidge
     box->setToolTip(tr("Rotation axis (normalized for you; must not be zero)"));
     axis_row->addWidget(box);
     connect(box, &QDoubleSpinBox::valueChanged, this, &AxisAngleEditor::commit);
+    GestureBracket::install(box, model_, tr("Set axis-angle"));  // a held arrow is one undo step
   }
   form->addRow(tr("Axis"), axis_row);
   angle_ = makeDegreeSpinBox(-360.0, 360.0, this);
   angle_->setToolTip(tr("Angle about the axis, right-hand rule (degrees)"));
   connect(angle_, &QDoubleSpinBox::valueChanged, this, &AxisAngleEditor::commit);
+  GestureBracket::install(angle_, model_, tr("Set axis-angle"));
   form->addRow(tr("Angle"), angle_);
   message_ = new QLabel(this);
   message_->setWordWrap(true);

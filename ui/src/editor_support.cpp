@@ -1,5 +1,7 @@
 #include "editor_support.hpp"
 
+#include "history/edit_menu.hpp"
+
 #include <QSignalBlocker>
 
 namespace rotlab::ui {
@@ -24,6 +26,7 @@ QDoubleSpinBox* makeDegreeSpinBox(double min_deg, double max_deg, QWidget* paren
   box->setSuffix(QStringLiteral("\u00b0"));
   box->setKeyboardTracking(false);  // commit on Enter / focus out / arrows, not on each digit
   box->setAccelerated(true);
+  passUndoKeysToWindow(box);  // Ctrl+Z undoes the last edit, not the box's text
   return box;
 }
 
@@ -33,6 +36,7 @@ QDoubleSpinBox* makeComponentSpinBox(double min, double max, int decimals, QWidg
   box->setDecimals(decimals);
   box->setSingleStep(0.05);
   box->setKeyboardTracking(false);
+  passUndoKeysToWindow(box);
   return box;
 }
 

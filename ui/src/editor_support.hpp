@@ -13,6 +13,7 @@ namespace rotlab::ui {
 void markInvalid(QWidget* field, const QString& message, const QString& normal_tooltip = {});
 
 /// A spin box for degrees with the given range, 0.1 deg steps, 3 decimals and a degree suffix.
+/// Ctrl+Z in these boxes is the window's undo (passUndoKeysToWindow).
 QDoubleSpinBox* makeDegreeSpinBox(double min_deg, double max_deg, QWidget* parent);
 /// A spin box for a plain number (vector or quaternion component).
 QDoubleSpinBox* makeComponentSpinBox(double min, double max, int decimals, QWidget* parent);

@@ -1,6 +1,7 @@
 #include "euler_editor.hpp"
 
 #include "editor_support.hpp"
+#include "history/gesture_bracket.hpp"
 #include <rotlab/ui/rotation_model.hpp>
 
 #include <QComboBox>
@@ -67,6 +68,8 @@ EulerEditor::EulerEditor(RotationModel* model, QWidget* parent) : QWidget(parent
     grid->addWidget(sliders_[k], i, 1);
     grid->addWidget(spins_[k], i, 2);
     connect(sliders_[k], &QSlider::valueChanged, this, [this, i](int v) { onSliderMoved(i, v); });
+    GestureBracket::install(sliders_[k], model_, tr("Drag Euler angle %1").arg(i + 1));  // one undo step
+    GestureBracket::install(spins_[k], model_, tr("Set Euler angle %1").arg(i + 1));      // a held arrow
     connect(spins_[k], &QDoubleSpinBox::valueChanged, this, [this, i](double v) { onSpinChanged(i, v); });
   }
   grid->setColumnStretch(1, 1);

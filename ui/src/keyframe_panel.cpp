@@ -252,18 +252,22 @@ void KeyframePanel::editKey(int row) {
 void KeyframePanel::loadDemo() {
   if (!confirmUnsavedKeyframes()) return;
   model_->pause();
+  model_->beginGesture(tr("Load demo animation"));  // the keys and their file: one undo step
   model_->setKeyframes({Rotation::identity(), Rotation::fromAxisAngle(Vec3(0, 0, 1), degToRad(90.0)),
                         Rotation::fromAxisAngle(Vec3(1, 1, 0), degToRad(120.0)),
                         Rotation::fromEuler(EulerSequence::parse("ZYX"), {degToRad(-60.0), degToRad(30.0), degToRad(150.0)})});
   model_->markKeyframesSaved("");  // built in: nothing to save, it can be loaded again
+  model_->endGesture();
   emit statusMessage(tr("Demo animation loaded: 4 keyframes. Press Space to play."));
 }
 
 void KeyframePanel::clearWithPrompt() {
   if (!confirmUnsavedKeyframes()) return;
   model_->pause();
+  model_->beginGesture(tr("Clear keyframes"));
   model_->clearKeyframes();
   model_->markKeyframesSaved("");  // a new, empty set: a later save asks for a file
+  model_->endGesture();
   emit statusMessage(tr("Keyframes cleared"));
 }
 
@@ -321,10 +325,12 @@ bool KeyframePanel::loadFrom(const QString& path) {
   try {
     const KeyframeSet set = loadKeyframeFile(path);
     model_->pause();
+    model_->beginGesture(tr("Load keyframes"));  // nothing below throws: the gesture ends
     if (set.sequence) model_->setSequence(*set.sequence);
     if (set.method) model_->setMethod(*set.method);
     model_->setKeyframes(set.keys);
     model_->markKeyframesSaved(QFileInfo(path).absoluteFilePath().toStdString());
+    model_->endGesture();
     emit statusMessage(tr("Loaded %1 keyframes from %2").arg(set.keys.size()).arg(path));
     return true;
   } catch (const std::exception& e) {

@@ -10,6 +10,7 @@
 #include "export_dialog.hpp"
 #include "exporter.hpp"
 #include "help_texts.hpp"
+#include "history/edit_menu.hpp"
 #include "keyframe_panel.hpp"
 #include "lesson/classroom_mode.hpp"
 #include "matrix_view.hpp"
@@ -155,43 +156,6 @@ void MainWindow::arrangeDefaultLayout() {
   resizeDocks({aircraft, axis}, {420, 420}, Qt::Vertical);
 }
 
-void MainWindow::createActions() {
-  // The actions the menus and the toolbar share.
-  play_action_ = new QAction(style()->standardIcon(QStyle::SP_MediaPlay), tr("&Play / pause"), this);
-  play_action_->setShortcut(QKeySequence(Qt::Key_Space));
-  play_action_->setShortcutContext(Qt::ApplicationShortcut);
-  play_action_->setStatusTip(tr("Play or pause the keyframe animation (Space)"));
-  connect(play_action_, &QAction::triggered, model_, &RotationModel::togglePlay);
-  rewind_action_ = new QAction(style()->standardIcon(QStyle::SP_MediaSkipBackward), tr("&Rewind"), this);
-  rewind_action_->setShortcut(QKeySequence(Qt::Key_Home));
-  connect(rewind_action_, &QAction::triggered, model_, [this] { model_->setPlayheadU(0.0); });
-  add_key_action_ = new QAction(style()->standardIcon(QStyle::SP_FileDialogNewFolder), tr("&Add keyframe"), this);
-  add_key_action_->setShortcut(QKeySequence(tr("Ctrl+K")));
-  add_key_action_->setStatusTip(tr("Append the current rotation as a keyframe (Ctrl+K)"));
-  connect(add_key_action_, &QAction::triggered, model_, &RotationModel::addKeyframe);
-  loop_action_ = new QAction(tr("&Loop"), this);
-  loop_action_->setCheckable(true);
-  loop_action_->setChecked(model_->looping());
-  connect(loop_action_, &QAction::toggled, model_, &RotationModel::setLooping);
-  ghost_action_ = new QAction(tr("Show start &ghost"), this);
-  ghost_action_->setCheckable(true);
-  ghost_action_->setChecked(model_->showStartGhost());
-  ghost_action_->setStatusTip(tr("A translucent aircraft in the start orientation (first keyframe or identity)"));
-  connect(ghost_action_, &QAction::toggled, model_, &RotationModel::setShowStartGhost);
-  export_action_ = new QAction(style()->standardIcon(QStyle::SP_DialogSaveButton), tr("&Export\u2026"), this);
-  export_action_->setShortcut(QKeySequence(tr("Ctrl+E")));
-  export_action_->setStatusTip(tr("Export a pane or the window as PNG/SVG/PDF, or the animation as frames/video"));
-  connect(export_action_, &QAction::triggered, this, &MainWindow::showExportDialog);
-  reset_views_action_ = new QAction(style()->standardIcon(QStyle::SP_BrowserReload), tr("&Reset views"), this);
-  reset_views_action_->setStatusTip(tr("Every pane back to its default camera"));
-  connect(reset_views_action_, &QAction::triggered, this, [this] { for (PaneWidget* p : panes_) p->resetCamera(); });
-  full_screen_action_ = new QAction(tr("&Full screen"), this);
-  full_screen_action_->setShortcut(QKeySequence(Qt::Key_F11));
-  full_screen_action_->setCheckable(true);
-  full_screen_action_->setStatusTip(tr("Full screen for the lecture hall (F11)"));
-  connect(full_screen_action_, &QAction::toggled, this, [this](bool on) { on ? showFullScreen() : showNormal(); });
-}
-
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   auto* load_keys = file->addAction(tr("&Open keyframes\u2026"), keyframes_, &KeyframePanel::loadWithDialog);
@@ -213,6 +177,7 @@ void MainWindow::createMenus() {
   file->addAction(export_action_);
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
+  addEditMenu(this, model_->undoStack());  // Undo / Redo
 
   QMenu* rotation = menuBar()->addMenu(tr("&Rotation"));
   for (Preset preset : kAllPresets) {

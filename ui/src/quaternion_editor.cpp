@@ -1,6 +1,7 @@
 #include "quaternion_editor.hpp"
 
 #include "editor_support.hpp"
+#include "history/gesture_bracket.hpp"
 #include <rotlab/ui/rotation_model.hpp>
 
 #include <QDoubleSpinBox>
@@ -27,6 +28,7 @@ QuaternionEditor::QuaternionEditor(RotationModel* model, QWidget* parent) : QWid
     box->setToolTip(tr(kTips[i]));
     grid->addWidget(box, i / 2, i % 2);
     connect(box, &QDoubleSpinBox::valueChanged, this, &QuaternionEditor::commit);
+    GestureBracket::install(box, model_, tr("Set quaternion"));  // a held arrow is one undo step
   }
   norm_ = new QLabel(this);
   grid->addWidget(norm_, 2, 0);

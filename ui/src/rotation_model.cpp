@@ -1,7 +1,8 @@
 #include <rotlab/ui/rotation_model.hpp>
 
+#include "history/model_history.hpp"
+#include "model_checks.hpp"
 #include "staged_animation.hpp"
-
 
 #include <algorithm>
 #include <cmath>
@@ -14,16 +15,6 @@ namespace {
 // library's 1e-9 rad: a student should see the warning while approaching the singularity.
 constexpr double kDefaultGimbalBandRad = degToRad(10.0);
 constexpr int kTickIntervalMs = 16;  // ~60 Hz
-
-void requireFinite(double value, const char* what) {
-  if (!std::isfinite(value)) throw InputError(std::string(what) + " must be a finite number");
-}
-
-void requireIndex(int index, std::size_t size, const char* what) {
-  if (index < 0 || static_cast<std::size_t>(index) >= size)
-    throw InputError(std::string(what) + " " + std::to_string(index) + " does not exist (there are " +
-                     std::to_string(size) + ")");
-}
 
 // Whether the middle angle is within the band of one of its singular values (0/180 deg for
 // proper Euler, +-90 deg for Tait-Bryan), measured on the circle.
@@ -51,9 +42,33 @@ RotationModel::RotationModel(QObject* parent) : QObject(parent), gimbal_band_rad
   timer_.setInterval(kTickIntervalMs);
   timer_.setTimerType(Qt::PreciseTimer);
   connect(&timer_, &QTimer::timeout, this, &RotationModel::onTick);
+  history_ = std::make_unique<ModelHistory>([this] { return editState(); },
+                                            [this](const EditState& s) { applyEditState(s); });
 }
 
 RotationModel::~RotationModel() = default;
+
+QUndoStack* RotationModel::undoStack() const { return history_->stack(); }
+void RotationModel::beginGesture(const QString& label) { history_->begin(label); }
+void RotationModel::endGesture() { history_->end(); }
+
+EditState RotationModel::editState() const {
+  return {rotation_, sequence_, euler_rad_, keys_, saved_keys_, key_file_path_};
+}
+
+void RotationModel::applyEditState(const EditState& s) {
+  endStages();
+  playing_ = false;  // undo while playing pauses first
+  timer_.stop();
+  rotation_ = s.rotation;
+  sequence_ = s.sequence;
+  euler_rad_ = s.euler_angles_rad;
+  keys_ = s.keyframes;
+  saved_keys_ = s.saved_keyframes;
+  key_file_path_ = s.keyframe_file_path;
+  rebuildPath();
+  emit changed();
+}
 
 EulerSolution RotationModel::eulerSolution() const { return rotation_.euler(sequence_); }
 
@@ -68,6 +83,7 @@ void RotationModel::setRotationInternal(const Rotation& rotation) {
 }
 
 void RotationModel::setRotation(const Rotation& rotation) {
+  const auto step = history_->step(tr("Set rotation"));
   endStages();
   setRotationInternal(rotation);
   emit changed();
@@ -75,6 +91,7 @@ void RotationModel::setRotation(const Rotation& rotation) {
 
 void RotationModel::setEulerAnglesRad(const EulerAnglesRad& angles_rad) {
   for (double a : angles_rad) requireFinite(a, "an Euler angle");
+  const auto step = history_->step(tr("Set Euler angles"));
   endStages();
   rotation_ = Rotation::fromEuler(sequence_, angles_rad);
   euler_rad_ = angles_rad;
@@ -83,6 +100,7 @@ void RotationModel::setEulerAnglesRad(const EulerAnglesRad& angles_rad) {
 
 void RotationModel::setEulerAngleRad(int index, double angle_rad) {
   requireIndex(index, 3, "Euler angle");
+  const auto step = history_->step(tr("Set Euler angle %1").arg(index + 1));
   EulerAnglesRad angles = euler_rad_;
   angles[static_cast<std::size_t>(index)] = angle_rad;
   setEulerAnglesRad(angles);
@@ -90,6 +108,7 @@ void RotationModel::setEulerAngleRad(int index, double angle_rad) {
 
 void RotationModel::setSequence(const EulerSequence& sequence) {
   if (sequence == sequence_) return;
+  const auto step = history_->step(tr("Change sequence to %1").arg(QString::fromStdString(sequence.name())));
   endStages();
   sequence_ = sequence;
   euler_rad_ = rotation_.euler(sequence_).angles_rad;
@@ -99,16 +118,19 @@ void RotationModel::setSequence(const EulerSequence& sequence) {
 }
 
 void RotationModel::setQuaternion(const Quaternion& q) {
+  const auto step = history_->step(tr("Set quaternion"));
   setRotation(Rotation::fromQuaternion(q));  // validates: zero / non-finite throw
 }
 
 void RotationModel::setAxisAngle(const Vec3& axis, double angle_rad) {
   requireFinite(angle_rad, "the angle");
+  const auto step = history_->step(tr("Set axis-angle"));
   setRotation(Rotation::fromAxisAngle(axis, angle_rad));
 }
 
 void RotationModel::setFromText(const std::string& text) {
   {
+    const auto step = history_->step(tr("Rotation from text"));
     const ParsedRotation parsed = parseRotation(text);
     if (parsed.form == RotationForm::Euler && parsed.sequence && parsed.values.size() == 3) {
       // Keep the angles exactly as typed (and switch to the typed sequence).
@@ -130,6 +152,7 @@ void RotationModel::setFromText(const std::string& text) {
 }
 
 void RotationModel::applyPreset(Preset preset) {
+  const auto step = history_->step(tr("Preset %1").arg(QString::fromStdString(presetName(preset))));
   switch (preset) {
     case Preset::Identity: setRotation(Rotation::identity()); return;
     case Preset::Eighty_deg_about_111: setRotation(Rotation::fromAxisAngle(Vec3(1.0, 1.0, 1.0), degToRad(80.0))); return;
@@ -195,6 +218,7 @@ void RotationModel::rebuildPath() {
 }
 
 void RotationModel::addKeyframe() {
+  const auto step = history_->step(tr("Add keyframe"));
   keys_.push_back(rotation_);
   rebuildPath();
   u_ = lastU();  // the playhead sits on the key just added
@@ -204,6 +228,7 @@ void RotationModel::addKeyframe() {
 void RotationModel::insertKeyframe(int index, const Rotation& rotation) {
   if (index < 0 || static_cast<std::size_t>(index) > keys_.size())
     throw InputError("cannot insert a keyframe at position " + std::to_string(index));
+  const auto step = history_->step(tr("Insert keyframe %1").arg(index + 1));
   keys_.insert(keys_.begin() + index, rotation);
   rebuildPath();
   emit changed();
@@ -211,6 +236,7 @@ void RotationModel::insertKeyframe(int index, const Rotation& rotation) {
 
 void RotationModel::replaceKeyframe(int index, const Rotation& rotation) {
   requireIndex(index, keys_.size(), "keyframe");
+  const auto step = history_->step(tr("Replace keyframe %1").arg(index + 1));
   keys_[static_cast<std::size_t>(index)] = rotation;
   rebuildPath();
   emit changed();
@@ -218,6 +244,7 @@ void RotationModel::replaceKeyframe(int index, const Rotation& rotation) {
 
 void RotationModel::removeKeyframe(int index) {
   requireIndex(index, keys_.size(), "keyframe");
+  const auto step = history_->step(tr("Remove keyframe %1").arg(index + 1));
   keys_.erase(keys_.begin() + index);
   rebuildPath();
   emit changed();
@@ -227,6 +254,7 @@ void RotationModel::moveKeyframe(int from, int to) {
   requireIndex(from, keys_.size(), "keyframe");
   requireIndex(to, keys_.size(), "keyframe");
   if (from == to) return;
+  const auto step = history_->step(tr("Move keyframe %1 to %2").arg(from + 1).arg(to + 1));
   const Rotation moved = keys_[static_cast<std::size_t>(from)];
   keys_.erase(keys_.begin() + from);
   keys_.insert(keys_.begin() + to, moved);
@@ -235,6 +263,7 @@ void RotationModel::moveKeyframe(int from, int to) {
 }
 
 void RotationModel::setKeyframes(std::vector<Rotation> keys) {
+  const auto step = history_->step(tr("Set keyframes"));
   if (!keys.empty()) endStages();  // the playhead's rotation is shown
   keys_ = std::move(keys);
   u_ = 0.0;
@@ -243,23 +272,15 @@ void RotationModel::setKeyframes(std::vector<Rotation> keys) {
   emit changed();
 }
 
-void RotationModel::clearKeyframes() { setKeyframes({}); }
-
-namespace {
-bool sameKeys(const std::vector<Rotation>& a, const std::vector<Rotation>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const Quaternion& p = a[i].quaternion();
-    const Quaternion& q = b[i].quaternion();
-    if (p.w != q.w || p.x != q.x || p.y != q.y || p.z != q.z) return false;  // exact: any edit counts
-  }
-  return true;
+void RotationModel::clearKeyframes() {
+  const auto step = history_->step(tr("Clear keyframes"));
+  setKeyframes({});
 }
-}  // namespace
 
-bool RotationModel::keyframesModified() const { return !keys_.empty() && !sameKeys(keys_, saved_keys_); }
+bool RotationModel::keyframesModified() const { return !keys_.empty() && !sameRotations(keys_, saved_keys_); }
 
 void RotationModel::markKeyframesSaved(const std::string& path) {
+  history_->keyframesSaved(key_file_path_, path, keys_);
   saved_keys_ = keys_;
   key_file_path_ = path;
   emit changed();
@@ -267,6 +288,7 @@ void RotationModel::markKeyframesSaved(const std::string& path) {
 
 void RotationModel::revertKeyframes() {
   // Unlike setKeyframes, the current rotation stays where it is.
+  const auto step = history_->step(tr("Revert keyframes"));
   keys_ = saved_keys_;
   rebuildPath();
   emit changed();
@@ -292,27 +314,7 @@ RotationModel::Snapshot RotationModel::snapshot() const {
 }
 
 void RotationModel::restore(const Snapshot& s) {
-  // Everything is checked before anything changes.
-  for (double a : s.euler_angles_rad) requireFinite(a, "an Euler angle");
-  // The angles must describe the rotation (they are kept as given, so a mismatch would show
-  // sliders that disagree with the panes).
-  if (!Rotation::fromEuler(s.sequence, s.euler_angles_rad).isApprox(s.rotation, 1e-9))
-    throw InputError("the Euler angles do not describe the rotation");
-  requireFinite(s.speed_segments_per_s, "the animation speed");
-  if (!(s.speed_segments_per_s > 0.0)) throw InputError("the animation speed must be positive");
-  requireFinite(s.gimbal_warning_band_rad, "the gimbal warning band");
-  if (s.gimbal_warning_band_rad < 0.0) throw InputError("the gimbal warning band must not be negative");
-  requireFinite(s.playhead_u, "the playhead position");
-  const double last_u = s.keyframes.empty() ? 0.0 : static_cast<double>(s.keyframes.size() - 1);
-  if (s.playhead_u < 0.0 || s.playhead_u > last_u)
-    throw InputError("the playhead position " + std::to_string(s.playhead_u) + " is outside [0, " +
-                     std::to_string(last_u) + "]");
-  if (s.traced_body_axis != Axis::X && s.traced_body_axis != Axis::Y && s.traced_body_axis != Axis::Z)
-    throw InputError("the traced body axis must be x, y or z");
-  bool known_method = false;
-  for (InterpolationMethod m : kAllInterpolationMethods) known_method = known_method || m == s.method;
-  if (!known_method) throw InputError("unknown interpolation method");
-
+  checkSnapshot(s);  // everything is checked before anything changes
   endStages();
   playing_ = false;
   timer_.stop();
@@ -331,11 +333,13 @@ void RotationModel::restore(const Snapshot& s) {
   saved_keys_ = s.saved_keyframes;
   u_ = s.playhead_u;
   rebuildPath();
+  history_->clear();  // a loaded session starts a new history
   emit changed();
 }
 
 void RotationModel::goToKeyframe(int index) {
   requireIndex(index, keys_.size(), "keyframe");
+  const auto step = history_->step(tr("Go to keyframe %1").arg(index + 1));
   endStages();
   u_ = static_cast<double>(index);
   setRotationInternal(keys_[static_cast<std::size_t>(index)]);

@@ -4,6 +4,8 @@
 // validates its input: a refused value throws rotlab::InputError (or returns the message, for
 // text) and leaves the model untouched, so no NaN ever gets in. All angles in this interface
 // are radians (names say so); the widgets convert to degrees for people.
+// Every edit of the rotation, the sequence or the keyframes through the setters is one step
+// of the undo history (undoStack()); the clock, the playhead and restore() record none.
 
 #include <rotlab/animation.hpp>
 #include <rotlab/ui/view_state.hpp>
@@ -12,12 +14,15 @@
 
 #include <QElapsedTimer>
 #include <QObject>
+#include <QString>
 #include <QTimer>
 
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+class QUndoStack;
 
 namespace rotlab::ui {
 
@@ -41,6 +46,8 @@ struct AnimationStage {
 };
 
 class StagedAnimation;
+class ModelHistory;
+struct EditState;
 
 class RotationModel : public QObject {
   Q_OBJECT
@@ -76,6 +83,16 @@ class RotationModel : public QObject {
   void applyPreset(Preset preset);
   /// Throws InputError for a negative or non-finite band.
   void setGimbalWarningBandRad(double band_rad);
+
+  // --- undo/redo --------------------------------------------------------------------------
+  /// The history of the edits (the model owns it): each a step named in words, e.g. "Add
+  /// keyframe". Undo and redo restore the exact previous state, pausing playback first.
+  QUndoStack* undoStack() const;
+  /// Every change between beginGesture and its endGesture is one step named `label` (a drag
+  /// in a pane, a slider press..release). Calls nest (the outermost label wins); endGesture
+  /// without a begin does nothing; a gesture that changed nothing records nothing.
+  void beginGesture(const QString& label);
+  void endGesture();
 
   // --- display options ------------------------------------------------------------------
   bool showStartGhost() const { return show_ghost_; }
@@ -207,6 +224,8 @@ class RotationModel : public QObject {
   void onTick();
   void showStagePose();
   void endStages();  // stops a staged animation without a signal (the caller emits)
+  EditState editState() const;                  // what an undo step records
+  void applyEditState(const EditState& state);  // an undo or redo
 
   Rotation rotation_;
   EulerSequence sequence_ = EulerSequence::parse("ZXZ");
@@ -232,6 +251,7 @@ class RotationModel : public QObject {
   bool stages_playing_ = false;
   QTimer timer_;
   QElapsedTimer clock_;
+  std::unique_ptr<ModelHistory> history_;
 };
 
 }  // namespace rotlab::ui

@@ -10,6 +10,7 @@
 #include "vtk_opengl_widget.hpp"
 
 #include <QApplication>
+#include <QUndoStack>
 
 #include <cstdio>
 #include <string>
@@ -48,6 +49,7 @@ int runWindow(const gui::GuiOptions& options, int argc, char** argv) {
   session.startAutosave(ui::session::SessionKeeper::autosaveIntervalFromEnvironment());
   // Test hook (tests/gui/session): the animation plays, so the state changes while autosaving.
   if (qEnvironmentVariableIsSet("ROTLAB_TEST_PLAY")) model.play();
+  model.undoStack()->clear();  // the start (session, arguments) is not an undo step
   window.show();
   if (options.lesson_path) window.startLesson(std::move(lesson), options.lesson_step.value_or(1));  // full screen
   return QApplication::exec();

@@ -17,6 +17,7 @@ QString quickHelpHtml() {
       "(eq. (11)-(15)).</li>"
       "<li><b>Sphere</b>: where the traced body axis goes during the animation, for each interpolation "
       "method; marks at equal time steps show the speed.</li></ul>"
+      "<p>Ctrl+Z undoes the last change of the rotation, sequence or keyframes (a whole drag at once), Ctrl+Shift+Z redoes it (Edit menu).</p>"
       "<p>Mouse in a pane: drag to turn the view, wheel to zoom, middle-drag to pan, 'r' to fit. "
       "Space plays the animation, Ctrl+K adds a keyframe, Ctrl+E exports, F11 full screen.</p>");
 }

@@ -10,6 +10,8 @@ namespace rotlab::ui {
 
 namespace {
 
+constexpr int kUndoLimitSteps = 1000;  // bounds the memory of a long lecture; older steps go
+
 bool sameQuaternion(const Quaternion& p, const Quaternion& q) {
   return p.w == q.w && p.x == q.x && p.y == q.y && p.z == q.z;
 }
@@ -58,7 +60,9 @@ bool sameEditState(const EditState& a, const EditState& b) {
 }
 
 ModelHistory::ModelHistory(Capture capture, Apply apply)
-    : capture_(std::move(capture)), apply_(std::move(apply)), stack_(std::make_unique<QUndoStack>()) {}
+    : capture_(std::move(capture)), apply_(std::move(apply)), stack_(std::make_unique<QUndoStack>()) {
+  stack_->setUndoLimit(kUndoLimitSteps);
+}
 
 ModelHistory::~ModelHistory() = default;
 

@@ -6,6 +6,7 @@
 // inner axis C coincide (gimbal lock): those two rings are highlighted.
 
 #include "scenes/aircraft_model.hpp"
+#include "scenes/gimbal_geometry.hpp"
 #include <rotlab/ui/scene.hpp>
 #include "scenes/scene_factories.hpp"
 #include "scenes/vtk_util.hpp"
@@ -31,7 +32,7 @@
 namespace rotlab::ui::detail {
 namespace {
 
-constexpr std::array<double, 3> kRingRadius = {1.0, 0.86, 0.72};
+constexpr const std::array<double, 3>& kRingRadius = kGimbalRingRadius;
 constexpr double kAircraftScale = 0.84;
 
 // A ring of elliptical cross-section (radial half-thickness a, half-width b along the
@@ -69,20 +70,6 @@ vtkSmartPointer<vtkPolyData> ringMesh(double radius, double a, double b) {
   data->GetPointData()->SetNormals(normals);
   return data;
 }
-
-// The rotation taking local x, y, z to the axes p, q and n = p x q (all coordinate axes).
-Mat3 planeFrame(Axis p, Axis q) {
-  const Vec3 x = axisVector(p), y = axisVector(q), z = glm::cross(x, y);
-  Mat3 m(1.0);
-  for (int row = 0; row < 3; ++row) {
-    set(m, row, 0, x[row]);
-    set(m, row, 1, y[row]);
-    set(m, row, 2, z[row]);
-  }
-  return m;
-}
-
-Axis otherAxis(Axis a, Axis b) { return static_cast<Axis>(3 - static_cast<int>(a) - static_cast<int>(b)); }
 
 // Muted versions of the axis colours: the rings must not compete with the highlight.
 Rgb ringRgb(Axis a) {
@@ -140,34 +127,23 @@ class GimbalScene final : public Scene {
   }
 
   void update(const ViewState& state) override {
-    // The angles as edited, unless they do not describe the current rotation (then the
-    // library's extraction, primary branch).
-    EulerAnglesRad edited_rad = state.euler_angles_rad;
-    const bool finite = std::isfinite(edited_rad[0]) && std::isfinite(edited_rad[1]) && std::isfinite(edited_rad[2]);
-    if (!finite || !Rotation::fromEuler(state.sequence, edited_rad).isApprox(state.rotation, 1e-6))
-      edited_rad = state.rotation.euler(state.sequence).angles_rad;
-
-    // An extrinsic sequence abc is drawn as its intrinsic equivalent CBA with the angles
-    // reversed (euler.hpp): a gimbal is a chain of moving axes.
-    const EulerSequence seq = state.sequence.isIntrinsic() ? state.sequence : state.sequence.reversedKind();
-    const EulerAnglesRad intrinsic_rad =
-        state.sequence.isIntrinsic() ? edited_rad : EulerAnglesRad{edited_rad[2], edited_rad[1], edited_rad[0]};
-    const std::array<Axis, 3> axis = {seq.axis(0), seq.axis(1), seq.axis(2)};
-
-    // Frames: the fixed frame, then each ring's frame after its own rotation.
-    std::array<Mat3, 4> frame;
-    frame[0] = Mat3(1.0);
-    for (std::size_t k = 0; k < 3; ++k) frame[k + 1] = frame[k] * basicRotation(axis[k], intrinsic_rad[k]);
+    // The angles as edited (or extracted), the rings' axes and frames (gimbal_geometry.hpp):
+    // an extrinsic sequence is drawn as its intrinsic equivalent, a chain of moving axes.
+    const GimbalPose pose = gimbalPose(state);
+    const EulerAnglesRad& edited_rad = pose.edited_rad;
+    const EulerSequence& seq = pose.drawn_sequence;
+    const EulerAnglesRad& intrinsic_rad = pose.intrinsic_rad;
+    const std::array<Axis, 3>& axis = pose.axis;
+    const std::array<Mat3, 4>& frame = pose.frame;
 
     const bool lock = state.gimbal_near_lock;
-    // Ring planes: outer (A, B), middle (B, C), inner (C, the axis other than B and C).
-    const std::array<Axis, 3> partner = {axis[1], axis[2], otherAxis(axis[1], axis[2])};
+    const std::array<Axis, 3>& partner = pose.partner;
     const std::array<const char*, 3> order = {"1st", "2nd", "3rd"};
     for (std::size_t k = 0; k < 3; ++k) {
       const bool highlighted = lock && k != 1;  // outer and inner axes coincide
       const Rgb color = highlighted ? kGimbalLockHighlightRgb : ringRgb(axis[k]);
       rings_[k]->GetProperty()->SetColor(color[0], color[1], color[2]);
-      setMatrix(rings_[k]->GetUserMatrix(), frame[k + 1] * planeFrame(axis[k], partner[k]));
+      setMatrix(rings_[k]->GetUserMatrix(), pose.ringFrame(k));
       rings_[k]->GetUserMatrix()->Modified();
 
       // The axle: ring k turns about axis[k] of its parent's frame, pivoting on the parent

@@ -19,6 +19,7 @@
 #include <rotlab/animation.hpp>
 #include <rotlab/ui/scene.hpp>
 #include "scenes/scene_factories.hpp"
+#include "scenes/sphere_geometry.hpp"
 #include "scenes/vtk_util.hpp"
 
 #include <vtkActor.h>
@@ -102,7 +103,7 @@ class SphereScene final : public Scene {
     // through the faint sphere reads best with it.
     styleRenderer(renderer_);
     auto sphere = makeActor(nullptr, {0.55, 0.62, 0.75}, 0.16, 0.1);
-    sphere->GetMapper()->SetInputConnection(sphereSource(1.0, 48)->GetOutputPort());
+    sphere->GetMapper()->SetInputConnection(sphereSource(kSphereRadius, 48)->GetOutputPort());
     renderer_->AddActor(sphere);
     // Lat/long grid every 30 deg (the equator brighter).
     std::vector<std::vector<Vec3>> grid, equator;
@@ -250,8 +251,7 @@ class SphereScene final : public Scene {
 
   void update(const ViewState& state) override {
     const bool animated = state.keyframes.size() >= 2;
-    std::vector<Rotation> keys = animated ? state.keyframes
-                                          : std::vector<Rotation>{state.start_rotation, state.rotation};
+    std::vector<Rotation> keys = sphereKeyRotations(state);
     std::vector<InterpolationMethod> methods = state.compared_methods;
     if (methods.empty()) methods.push_back(state.method);
     const Vec3 body_axis = axisVector(state.traced_body_axis);
@@ -280,7 +280,7 @@ class SphereScene final : public Scene {
         beads_[m].actor->SetVisibility(true);
       }
     }
-    const Vec3 now = state.rotation.apply(body_axis);
+    const Vec3 now = tracedPoint(state);
     current_.set({now});
     setLabelPosition(current_label_, 1.16 * now);
     const char* axis_names[] = {"nose", "body y", "body z"};
@@ -417,8 +417,8 @@ class SphereScene final : public Scene {
   vtkSmartPointer<vtkRenderer> inset_ = vtkSmartPointer<vtkRenderer>::New();
   std::vector<TubeLine> traces_, chords_, s3_solid_, s3_dashed_;
   std::vector<Dots> marks_, beads_;
-  Dots keys_{0.038, {1.0, 1.0, 1.0}};
-  Dots current_{0.05, {1.0, 1.0, 1.0}};
+  Dots keys_{kKeyMarkRadius, {1.0, 1.0, 1.0}};
+  Dots current_{kTracedPointRadius, {1.0, 1.0, 1.0}};
   Dots q_dot_{0.05, {1.0, 1.0, 1.0}};
   Dots minus_q_dot_{0.05, {0.8, 0.8, 0.8}};
   std::vector<vtkSmartPointer<vtkTextActor>> legend_;

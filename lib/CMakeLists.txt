@@ -11,6 +11,7 @@ add_library(rotlab_core
   src/presets.cpp
   src/axis_angle.cpp
   src/align.cpp
+  src/drag_geometry.cpp
   src/interpolation.cpp
   src/random.cpp
   src/rotation.cpp

@@ -12,6 +12,7 @@ add_executable(rotlab_lib_tests
   test_round_trips.cpp
   test_eigen_crosscheck.cpp
   test_align.cpp
+  test_drag_geometry.cpp
   test_interpolation.cpp
   test_random.cpp
   test_random_pinned.cpp

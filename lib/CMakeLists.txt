@@ -17,6 +17,7 @@ add_library(rotlab_core
   src/text_form.cpp
   src/animation.cpp
   src/views.cpp
+  src/arcball.cpp
 )
 add_library(rotlab::core ALIAS rotlab_core)
 target_include_directories(rotlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -36,6 +36,9 @@ set(ROTLAB_UI_SOURCES
   src/keyframe_file.cpp src/keyframe_file.hpp
   src/keyframe_panel.cpp src/keyframe_panel.hpp
   src/main_window.cpp
+  src/manipulation/manipulator.cpp src/manipulation/manipulator.hpp
+  src/manipulation/pane_camera.cpp src/manipulation/pane_camera.hpp
+  src/manipulation/pane_hint.cpp src/manipulation/pane_hint.hpp
   src/matrix_view.cpp src/matrix_view.hpp
   src/pane_grid.cpp src/pane_grid.hpp
   src/pane_widget.cpp

@@ -1,8 +1,12 @@
 #include <rotlab/ui/pane_widget.hpp>
 
 #include <rotlab/ui/rotation_model.hpp>
+#include "manipulation/manipulator.hpp"
+#include "manipulation/pane_hint.hpp"
 #include "vtk_opengl_widget.hpp"
 
+#include <QDebug>
+#include <QMouseEvent>
 #include <QVBoxLayout>
 
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -15,9 +19,13 @@ PaneWidget::PaneWidget(Pane kind, std::unique_ptr<Scene> scene, RotationModel* m
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(view_);
   addSceneToWindow(*scene_, view_->renderWindow());
-  view_->setToolTip(tr("%1: drag to turn the view, right-drag or wheel to zoom, middle-drag to pan, "
-                       "'r' fits the view (View > Reset views restores it)")
-                        .arg(title()));
+  manipulator_ = makeManipulator(kind_, *scene_);
+  const std::string hint = manipulator_ ? manipulator_->hint() : std::string(kOrbitOnlyHint);
+  hint_ = std::make_unique<PaneHint>(*scene_, hint);
+  view_->installEventFilter(this);
+  view_->setToolTip(tr("%1: %2; Alt+drag always orbits the view, right-drag or wheel zooms, middle-drag "
+                       "pans, 'r' fits the view (View > Reset views restores it)")
+                        .arg(title(), QString::fromStdString(hint)));
 
   connect(model_, &RotationModel::changed, this, &PaneWidget::refresh);
   showState(model_->viewState());  // also while still hidden: exports may use the scene
@@ -34,6 +42,8 @@ PaneWidget::~PaneWidget() {
   // The window holds references to the scene's renderers; let go before the scene dies, with
   // the pane's GL context current, since the renderers free their GL resources then.
   view_->makeCurrent();
+  manipulator_.reset();
+  hint_.reset();
   removeSceneFromWindow(*scene_, view_->renderWindow());
   view_->doneCurrent();
 }
@@ -58,6 +68,101 @@ void PaneWidget::showEvent(QShowEvent* event) {
 
 void PaneWidget::resetCamera() {
   scene_->resetCamera();
+  view_->update();
+}
+
+// ---- direct manipulation -----------------------------------------------------------------
+
+namespace {
+
+// The same display coordinates VtkOpenGLWidget gives VTK: device pixels, y from the bottom.
+PointerEvent pointerEvent(const QWidget* view, const QPointF& position, Qt::KeyboardModifiers modifiers) {
+  const double ratio = view->devicePixelRatioF();
+  PointerEvent e;
+  e.x_px = position.x() * ratio;
+  e.y_px = (view->height() - position.y()) * ratio - 1.0;
+  e.shift = modifiers.testFlag(Qt::ShiftModifier);
+  e.ctrl = modifiers.testFlag(Qt::ControlModifier);
+  e.alt = modifiers.testFlag(Qt::AltModifier);
+  return e;
+}
+
+// The one place a manipulator's edit reaches the model.
+void applyEdit(RotationModel& model, const ModelEdit& edit) {
+  struct Apply {
+    RotationModel& model;
+    void operator()(const SetRotation& e) const { model.setRotation(e.rotation); }
+    void operator()(const SetEulerAngle& e) const { model.setEulerAngleRad(e.index, e.angle_rad); }
+    void operator()(const SetAxisAngle& e) const { model.setAxisAngle(e.axis, e.angle_rad); }
+    void operator()(const ReplaceKeyframe& e) const { model.replaceKeyframe(e.index, e.rotation); }
+  };
+  std::visit(Apply{model}, edit);
+}
+
+}  // namespace
+
+bool PaneWidget::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == view_ && manipulator_ && routeMouse(event)) return true;
+  return QWidget::eventFilter(watched, event);
+}
+
+// True when the event is the manipulator's (VTK does not see it).
+bool PaneWidget::routeMouse(QEvent* event) {
+  switch (event->type()) {
+    case QEvent::MouseButtonPress:
+    case QEvent::MouseButtonDblClick: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (dragging_) return true;  // other buttons while a drag is held do nothing
+      if (mouse->button() != Qt::LeftButton || mouse->modifiers().testFlag(Qt::AltModifier)) return false;
+      if (!manipulator_->press(pointerEvent(view_, mouse->position(), mouse->modifiers()), model_->viewState()))
+        return false;
+      beginDrag();
+      return true;
+    }
+    case QEvent::MouseMove: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      const PointerEvent pointer = pointerEvent(view_, mouse->position(), mouse->modifiers());
+      if (!dragging_) {
+        // Hovering (no button): an open hand over what a press would grab.
+        if (mouse->buttons() == Qt::NoButton) {
+          const bool grabbable = !pointer.alt && manipulator_->wouldGrab(pointer, model_->viewState());
+          view_->setCursor(grabbable ? Qt::OpenHandCursor : Qt::ArrowCursor);
+        }
+        return false;
+      }
+      try {
+        if (const auto edit = manipulator_->move(pointer, model_->viewState())) applyEdit(*model_, *edit);
+      } catch (const Error& error) {
+        // A manipulator asks only for valid edits; should one be refused, the drag goes on.
+        qWarning("rotlab: a drag's edit was refused: %s", error.what());
+      }
+      view_->update();  // the drag's feedback changed even when the model did not
+      return true;
+    }
+    case QEvent::MouseButtonRelease: {
+      if (!dragging_) return false;
+      if (static_cast<QMouseEvent*>(event)->button() != Qt::LeftButton) return true;
+      endDrag();
+      return true;
+    }
+    case QEvent::Hide:
+      if (dragging_) endDrag();  // a drag cannot outlive the pane's visibility
+      return false;
+    default: return false;
+  }
+}
+
+// One gesture: press ... release (the undo history's step).
+void PaneWidget::beginDrag() {
+  dragging_ = true;
+  view_->setCursor(Qt::ClosedHandCursor);
+  view_->update();
+}
+
+void PaneWidget::endDrag() {
+  dragging_ = false;
+  manipulator_->release();
+  view_->setCursor(Qt::OpenHandCursor);
   view_->update();
 }
 

@@ -2,6 +2,7 @@
 // Everything of the rotlab rotation library.
 #include <rotlab/align.hpp>
 #include <rotlab/angle.hpp>
+#include <rotlab/arcball.hpp>
 #include <rotlab/axis_angle.hpp>
 #include <rotlab/euler.hpp>
 #include <rotlab/interpolation.hpp>

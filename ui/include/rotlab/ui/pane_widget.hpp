@@ -2,6 +2,12 @@
 // PaneWidget: one VTK pane of the explorer - a VtkOpenGLWidget showing one Scene, observing
 // the model. It owns its scene; on every model change it hands the scene a fresh ViewState
 // and schedules a repaint (Qt coalesces repaints, so dragging a slider stays smooth).
+//
+// Mouse: an event filter on the view routes a left press (without Alt) to the pane's
+// Manipulator (ui/src/manipulation/manipulator.hpp) when there is one; a press it grabs,
+// and every move and the release after it, go to the manipulator, whose edits are applied
+// through the model's setters. Everything else reaches VTK's camera style unchanged.
+// beginDrag() and endDrag() bracket one gesture.
 
 #include <rotlab/ui/scene.hpp>
 
@@ -11,6 +17,8 @@
 
 namespace rotlab::ui {
 
+class Manipulator;
+class PaneHint;
 class RotationModel;
 class VtkOpenGLWidget;
 
@@ -33,6 +41,7 @@ class PaneWidget : public QWidget {
 
  protected:
   void showEvent(QShowEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void refresh();
@@ -43,6 +52,14 @@ class PaneWidget : public QWidget {
   RotationModel* model_;
   VtkOpenGLWidget* view_;
   bool stale_ = false;  // the model changed while the pane was hidden
+
+  // Direct manipulation (the event filter on view_).
+  bool routeMouse(QEvent* event);
+  void beginDrag();
+  void endDrag();
+  std::unique_ptr<Manipulator> manipulator_;  // nullptr: the pane only orbits
+  std::unique_ptr<PaneHint> hint_;
+  bool dragging_ = false;
 };
 
 }  // namespace rotlab::ui

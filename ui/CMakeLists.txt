@@ -39,6 +39,9 @@ set(ROTLAB_UI_SOURCES
   src/manipulation/manipulator.cpp src/manipulation/manipulator.hpp
   src/manipulation/pane_camera.cpp src/manipulation/pane_camera.hpp
   src/manipulation/pane_hint.cpp src/manipulation/pane_hint.hpp
+  src/manipulation/gimbal_manipulator.cpp src/manipulation/gimbal_manipulator.hpp
+  src/manipulation/sphere_manipulator.cpp src/manipulation/sphere_manipulator.hpp
+  src/manipulation/turn_arrow.cpp src/manipulation/turn_arrow.hpp
   src/matrix_view.cpp src/matrix_view.hpp
   src/pane_grid.cpp src/pane_grid.hpp
   src/pane_widget.cpp

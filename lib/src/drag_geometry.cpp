@@ -29,7 +29,7 @@ SphereSide sphereSideSeenFrom(const Vec3& eye, const Vec3& point, const Vec3& ce
   return glm::dot(point - centre, eye - centre) >= radius * radius ? SphereSide::Near : SphereSide::Far;
 }
 
-std::optional<Vec3> raySphereExitHit(const ViewRay& ray, const Vec3& centre, double radius) {
+std::optional<Vec3> raySphereExitHit(const Ray& ray, const Vec3& centre, double radius) {
   const Vec3 u = requireDirection(ray.direction, "the ray's direction");
   // |o + s u - c|^2 = r^2 with |u| = 1: s^2 + 2 b s + c0 = 0; the larger root.
   const Vec3 oc = ray.origin - centre;
@@ -63,17 +63,11 @@ Vec3 nearestSilhouettePoint(const Vec3& eye, const Vec3& direction, const Vec3& 
   return silhouette_centre + silhouette_radius * glm::normalize(w);
 }
 
-Vec3 spherePointUnderRayOnSide(const ViewRay& ray, const Vec3& eye, const Vec3& centre, double radius,
+Vec3 spherePointUnderRayOnSide(const Ray& ray, const Vec3& eye, const Vec3& centre, double radius,
                                SphereSide side) {
-  if (const auto exit = raySphereExitHit(ray, centre, radius)) {
-    if (side == SphereSide::Far) return *exit;
-    // The entry: the exit mirrored through the foot of the perpendicular from the centre.
-    const Vec3 u = glm::normalize(ray.direction);
-    const Vec3 foot = ray.origin + glm::dot(centre - ray.origin, u) * u;
-    const Vec3 entry = 2.0 * foot - *exit;
-    if (glm::dot(entry - ray.origin, u) >= 0.0) return entry;
-    return *exit;  // the origin is inside the sphere
-  }
+  if (const auto hit = side == SphereSide::Near ? raySphereHit(ray, centre, radius)
+                                                : raySphereExitHit(ray, centre, radius))
+    return *hit;
   return nearestSilhouettePoint(eye, ray.direction, centre, radius);
 }
 

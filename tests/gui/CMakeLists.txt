@@ -44,6 +44,12 @@ rotlab_gui_test(gui_window "Window*" 600)
 rotlab_gui_test(gui_export "Export*" 600)
 rotlab_gui_test(gui_command_line "CommandLine*" 600)
 
+# Drags in the gimbal and the sphere panes, driven by QTest mouse events.
+find_package(Qt6 REQUIRED COMPONENTS Test)
+target_sources(test_gui_app PRIVATE manipulation_gimbal_sphere_test.cpp)
+target_link_libraries(test_gui_app PRIVATE Qt6::Test)
+rotlab_gui_test(gui_manipulation_gs "ManipulationGimbalSphere*" 600)
+
 # --- `rotlab-gui --render` against reviewed reference images -------------------------------
 # Each test renders one pane and compares it with tests/gui/references/<name>.png: at most 1 %
 # of the pixels may differ by more than 40 (of 255) in a channel (see ui/src/image_compare.hpp).

@@ -11,7 +11,7 @@ namespace {
 
 using namespace rotlab_test;
 using rotlab::Vec2;
-using rotlab::ViewRay;
+using rotlab::Ray;
 
 std::mt19937_64& rng() {
   static std::mt19937_64 engine(20261216);
@@ -48,7 +48,7 @@ TEST(DragGeometry, RaySphereCrossingsByPythagoras) {
     const Eigen::ParametrizedLine<double, 3> line(origin, direction);
     const double s_foot = (centre - origin).dot(direction);
     const double h = (line.pointAt(s_foot) - centre).norm();
-    const ViewRay ray{fromEigen(origin), fromEigen(Eigen::Vector3d(direction * 2.5))};
+    const Ray ray{fromEigen(origin), fromEigen(Eigen::Vector3d(direction * 2.5))};
     const Vec3 eye = fromEigen(origin), c = fromEigen(centre);
     const auto far = rotlab::raySphereExitHit(ray, c, radius);
     if (std::abs(h - radius) < 1e-6) continue;  // grazing
@@ -112,10 +112,10 @@ TEST(DragGeometry, NearestSilhouettePointIsOnTheTangentConeAndNearest) {
 
 TEST(DragGeometry, SpherePointUnderRayFollowsTheSideAndKeepsToTheRim) {
   const Vec3 eye(5.0, 0.0, 0.0), centre(0.0);
-  const ViewRay hit{eye, Vec3(-1.0, 0.1, 0.05)};
+  const Ray hit{eye, Vec3(-1.0, 0.1, 0.05)};
   EXPECT_GT(rotlab::spherePointUnderRayOnSide(hit, eye, centre, 1.0, rotlab::SphereSide::Near).x, 0.0);
   EXPECT_LT(rotlab::spherePointUnderRayOnSide(hit, eye, centre, 1.0, rotlab::SphereSide::Far).x, 0.0);
-  const ViewRay miss{eye, Vec3(-1.0, 0.5, 0.0)};
+  const Ray miss{eye, Vec3(-1.0, 0.5, 0.0)};
   for (auto side : {rotlab::SphereSide::Near, rotlab::SphereSide::Far}) {
     const Vec3 p = rotlab::spherePointUnderRayOnSide(miss, eye, centre, 1.0, side);
     EXPECT_NEAR(glm::length(p), 1.0, 1e-12);

@@ -1,9 +1,11 @@
 #pragma once
-// More geometry of grabbing a rotation with the mouse, for the explorer's ring and sphere
-// drags: the back side of a sphere and its exact silhouette seen from the eye, the turn that
-// follows a motion along a projected tangent, and how far a screen point lies from a
-// projected curve. Plain vector geometry (no windowing, no rendering).
+// More geometry of grabbing a rotation with the mouse (besides arcball.hpp's rays, planes and
+// spheres), for the explorer's ring and sphere drags: the back side of a sphere and its exact
+// silhouette seen from the eye, the turn that follows a motion along a projected tangent, and
+// how far a screen point lies from a projected curve. Plain vector geometry (no windowing, no
+// rendering).
 
+#include <rotlab/arcball.hpp>
 #include <rotlab/types.hpp>
 
 #include <glm/vec2.hpp>
@@ -15,13 +17,6 @@
 namespace rotlab {
 
 using Vec2 = glm::dvec2;
-
-/// The half line origin + s * direction, s >= 0: the ray through one pixel, from the eye
-/// (a perspective camera) into the scene. The direction need not be a unit vector.
-struct ViewRay {
-  Vec3 origin;
-  Vec3 direction;
-};
 
 /// The turn that moves a point by `motion_px` on the screen when the point's image moves by
 /// `velocity_px_per_rad` per radian of the turn: the least-squares angle
@@ -38,7 +33,7 @@ SphereSide sphereSideSeenFrom(const Vec3& eye, const Vec3& point, const Vec3& ce
 
 /// The second point where the ray crosses the sphere (the far one, where it leaves the
 /// sphere), or none when it misses it or leaves it behind the origin.
-std::optional<Vec3> raySphereExitHit(const ViewRay& ray, const Vec3& centre, double radius);
+std::optional<Vec3> raySphereExitHit(const Ray& ray, const Vec3& centre, double radius);
 
 /// The point of the sphere's silhouette, seen from `eye` (outside the sphere), nearest to
 /// the ray from the eye along `direction`: the silhouette is the circle where the tangent
@@ -51,10 +46,10 @@ Vec3 nearestSilhouettePoint(const Vec3& eye, const Vec3& direction, const Vec3& 
                             const Vec3& fallback_up = Vec3(0.0, 0.0, 1.0));
 
 /// The point of the sphere under the ray on the given side of the silhouette seen from
-/// `eye` (the first crossing for Near, the second for Far), or the nearest silhouette point
-/// when the ray misses the sphere: a point dragged over the front or the back of the sphere
-/// follows the mouse and stays on the rim when the mouse leaves the sphere.
-Vec3 spherePointUnderRayOnSide(const ViewRay& ray, const Vec3& eye, const Vec3& centre, double radius,
+/// `eye` (the first crossing, raySphereHit, for Near; the second for Far), or the nearest
+/// silhouette point when the ray misses the sphere: a point dragged over the front or the
+/// back of the sphere follows the mouse and stays on the rim when the mouse leaves it.
+Vec3 spherePointUnderRayOnSide(const Ray& ray, const Vec3& eye, const Vec3& centre, double radius,
                                SphereSide side);
 
 /// The point of a polyline (vertices in pixels) nearest to `point_px`.

@@ -2,6 +2,9 @@
 
 #include "manipulation/manipulator.hpp"
 
+#include "manipulation/gimbal_manipulator.hpp"
+#include "manipulation/sphere_manipulator.hpp"
+
 namespace rotlab::ui {
 
 Manipulator::~Manipulator() = default;
@@ -10,9 +13,9 @@ std::unique_ptr<Manipulator> makeManipulator(Pane pane, Scene& scene) {
   (void)scene;
   switch (pane) {
     case Pane::Aircraft: return nullptr;
-    case Pane::Gimbal: return nullptr;
+    case Pane::Gimbal: return makeGimbalManipulator(scene);
     case Pane::Axis: return nullptr;
-    case Pane::Sphere: return nullptr;
+    case Pane::Sphere: return makeSphereManipulator(scene);
   }
   return nullptr;
 }

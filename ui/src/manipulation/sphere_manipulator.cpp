@@ -98,9 +98,7 @@ class SphereManipulator final : public Manipulator {
   }
 
   std::string gestureLabel() const override { return label_; }
-  std::string hint() const override {
-    return "drag the white dot: move the traced axis; a key dot: edit its keyframe; elsewhere: orbit";
-  }
+  std::string hint() const override { return "drag a white dot to move it; elsewhere: orbit"; }
 
  private:
   struct Drag {

@@ -36,6 +36,8 @@ set(ROTLAB_UI_SOURCES
   src/keyframe_file.cpp src/keyframe_file.hpp
   src/keyframe_panel.cpp src/keyframe_panel.hpp
   src/main_window.cpp
+  src/manipulation/aircraft_manipulator.cpp src/manipulation/aircraft_manipulator.hpp
+  src/manipulation/axis_manipulator.cpp src/manipulation/axis_manipulator.hpp
   src/manipulation/manipulator.cpp src/manipulation/manipulator.hpp
   src/manipulation/pane_camera.cpp src/manipulation/pane_camera.hpp
   src/manipulation/pane_hint.cpp src/manipulation/pane_hint.hpp

@@ -23,9 +23,10 @@ PaneWidget::PaneWidget(Pane kind, std::unique_ptr<Scene> scene, RotationModel* m
   const std::string hint = manipulator_ ? manipulator_->hint() : std::string(kOrbitOnlyHint);
   hint_ = std::make_unique<PaneHint>(*scene_, hint);
   view_->installEventFilter(this);
-  view_->setToolTip(tr("%1: %2; Alt+drag always orbits the view, right-drag or wheel zooms, middle-drag "
-                       "pans, 'r' fits the view (View > Reset views restores it)")
-                        .arg(title(), QString::fromStdString(hint)));
+  // The hint's lines, then the camera's controls.
+  view_->setToolTip(tr("%1: %2.\nAlt+drag always orbits the view, right-drag or wheel zooms, middle-drag pans, "
+                       "'r' fits the view (View > Reset views restores it)")
+                        .arg(title(), QString::fromStdString(hint).replace(QLatin1Char('\n'), QStringLiteral("; "))));
 
   connect(model_, &RotationModel::changed, this, &PaneWidget::refresh);
   showState(model_->viewState());  // also while still hidden: exports may use the scene

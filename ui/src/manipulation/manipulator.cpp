@@ -2,16 +2,18 @@
 
 #include "manipulation/manipulator.hpp"
 
+#include "manipulation/aircraft_manipulator.hpp"
+#include "manipulation/axis_manipulator.hpp"
+
 namespace rotlab::ui {
 
 Manipulator::~Manipulator() = default;
 
 std::unique_ptr<Manipulator> makeManipulator(Pane pane, Scene& scene) {
-  (void)scene;
   switch (pane) {
-    case Pane::Aircraft: return nullptr;
+    case Pane::Aircraft: return makeAircraftManipulator(scene);
     case Pane::Gimbal: return nullptr;
-    case Pane::Axis: return nullptr;
+    case Pane::Axis: return makeAxisManipulator(scene);
     case Pane::Sphere: return nullptr;
   }
   return nullptr;

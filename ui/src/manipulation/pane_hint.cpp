@@ -19,7 +19,8 @@ PaneHint::PaneHint(Scene& scene, const std::string& text) : impl_(std::make_uniq
   impl_->renderer = scene.renderer();
   impl_->text = text;
   // Dimmer than the captions: a hint, not a reading.
-  impl_->actor = detail::makeCaption(detail::Corner::TopRight, {0.78, 0.80, 0.86}, 11);
+  const auto corner = scene.insetRenderers().empty() ? detail::Corner::BottomRight : detail::Corner::BottomLeft;
+  impl_->actor = detail::makeCaption(corner, {0.78, 0.80, 0.86}, 11);
   impl_->actor->SetInput(text.c_str());
   impl_->renderer->AddViewProp(impl_->actor);
 }

@@ -1,6 +1,7 @@
 #pragma once
-// The pane's hint line: one small text in the top right corner of a scene's main renderer
-// saying what a drag does there (it costs no layout space). No VTK in this header.
+// The pane's hint line: a small text in the bottom right corner of a scene's main renderer
+// (bottom left when the scene has inset renderers, which sit bottom right) saying what a drag
+// does there; it costs no layout space. No VTK in this header.
 
 #include <rotlab/ui/scene.hpp>
 

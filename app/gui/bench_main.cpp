@@ -1,8 +1,10 @@
 // rotlab-gui-bench: how smooth the explorer is on this machine (for example under Xvfb with
 // Mesa's software renderer). Measures the time from program start to the first frame of every
 // pane, then the frames per second of each pane alone and of the whole window while the demo
-// animation plays (all interpolation methods traced on the sphere). Not a test: it prints
-// figures and always exits 0 unless the window cannot be shown.
+// animation plays (all interpolation methods traced on the sphere), then, during a drag in the
+// aircraft pane (synthetic mouse events: a press at the pane's centre, moves round a circle),
+// the frames per second of the dragged pane and of each other pane following it. Not a test:
+// it prints figures and always exits 0 unless the window cannot be shown.
 //
 //   xvfb-run -a -s "-screen 0 1920x1200x24" rotlab-gui-bench [--seconds S] [--size WxH]
 
@@ -14,12 +16,15 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QMouseEvent>
 #include <QThread>
 
 #include <sys/resource.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <string>
 
 namespace {
@@ -76,6 +81,56 @@ void waitForFirstFrame(VtkOpenGLWidget* view) {
   }
 }
 
+void sendMouse(QWidget* view, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons) {
+  QMouseEvent event(type, at, view->mapToGlobal(at), button, buttons, Qt::NoModifier);
+  QApplication::sendEvent(view, &event);
+}
+
+// A left drag in `dragged`'s view for `duration_s`: a press at its centre, then one move per
+// event-loop turn round a circle (a turn every two seconds), then the release. Prints the frames
+// per second of every pane meanwhile (each pane repaints when the model changes).
+void measureDrag(const std::vector<PaneWidget*>& panes, PaneWidget* dragged, RotationModel& model, double duration_s) {
+  VtkOpenGLWidget* view = dragged->view();
+  const QPointF centre(0.5 * view->width(), 0.5 * view->height());
+  const double radius = 0.15 * std::min(view->width(), view->height());
+  const Rotation before = model.rotation();
+  std::map<PaneWidget*, long long> frames_before;
+  for (PaneWidget* p : panes) frames_before[p] = p->view()->framesRendered();
+  const double cpu_before = processCpuSeconds();
+  sendMouse(view, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+  QElapsedTimer clock;
+  clock.start();
+  long long moves = 0;
+  double elapsed_s = 0.0;
+  while ((elapsed_s = static_cast<double>(clock.nsecsElapsed()) * 1e-9) < duration_s) {
+    const double a = kPi * elapsed_s;  // half a turn per second
+    sendMouse(view, QEvent::MouseMove, centre + QPointF(radius * (std::cos(a) - 1.0), radius * std::sin(a)),
+              Qt::NoButton, Qt::LeftButton);
+    ++moves;
+    QCoreApplication::processEvents();
+  }
+  const double cpu_s = processCpuSeconds() - cpu_before;
+  sendMouse(view, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
+  QCoreApplication::processEvents();
+  const bool turned = !model.rotation().isApprox(before, 1e-12);
+  std::printf("drag in the %s pane (%lld mouse moves, %s)\n", keyword(dragged->kind()).c_str(), moves,
+              turned ? "the rotation followed" : "WARNING: the press did not grab, the camera moved instead");
+  std::printf("%-10s %10s %8s %8s %12s\n", "pane", "size", "frames", "fps", "cpu ms/frame");
+  for (PaneWidget* p : panes) {
+    Figures f;
+    f.frames = p->view()->framesRendered() - frames_before[p];
+    f.seconds = elapsed_s;
+    if (p == dragged) {
+      f.cpu_seconds = cpu_s;  // the whole process's CPU, per frame of the dragged pane
+      std::printf("%-10s %5dx%-4d %8lld %8.1f %12.1f   (dragged)\n", keyword(p->kind()).c_str(), p->view()->width(),
+                  p->view()->height(), f.frames, f.fps(), f.cpuMsPerFrame());
+    } else {
+      std::printf("%-10s %5dx%-4d %8lld %8.1f %12s   (following)\n", keyword(p->kind()).c_str(), p->view()->width(),
+                  p->view()->height(), f.frames, f.fps(), "-");
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -87,8 +142,9 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--seconds") == 0 && i + 1 < argc) {
       seconds = std::atof(argv[++i]);
     } else if (std::strcmp(argv[i], "--size") == 0 && i + 1 < argc) {
-      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2) {
-        std::fprintf(stderr, "rotlab-gui-bench: error: --size needs WxH\n");
+      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2 || width < 200 || height < 200 || width > 8192 ||
+          height > 8192) {
+        std::fprintf(stderr, "rotlab-gui-bench: error: --size needs WxH, each from 200 to 8192 pixels\n");
         return 2;
       }
     } else {
@@ -135,6 +191,9 @@ int main(int argc, char** argv) {
 
   std::printf("rotlab-gui-bench: window %dx%d, %.1f s per measurement, demo animation (4 keys, all methods)\n",
               window.width(), window.height(), seconds);
+  if (window.width() != width || window.height() != height)
+    std::printf("note: asked for %dx%d; the window's minimum size or the screen gave %dx%d\n", width, height,
+                window.width(), window.height());
   std::printf("time from start to the first frame of every pane: %.0f ms\n", first_frame_ms);
   // Cost of one animation step without drawing: the model, every editor and every scene's update().
   {
@@ -161,6 +220,7 @@ int main(int argc, char** argv) {
                 view->height(), f.frames, f.fps(), f.cpuMsPerFrame());
   }
   window.show();
+  window.resize(width, height);  // a window manager may have placed it anew
   // The whole window: every pane and every editor follow each animation step.
   VtkOpenGLWidget* first = window.panes().front()->view();
   waitForFirstFrame(first);
@@ -169,5 +229,11 @@ int main(int argc, char** argv) {
   const Figures whole = measure(model, seconds, first, [] {});
   std::printf("%-10s %5dx%-4d %8lld %8.1f %12.1f   (all four panes and the editors per frame)\n", "window",
               window.width(), window.height(), whole.frames, whole.fps(), whole.cpuMsPerFrame());
+
+  // A drag in the aircraft pane while nothing plays.
+  model.pause();
+  model.setCompareAll(false);
+  QCoreApplication::processEvents();
+  measureDrag(window.panes(), window.pane(Pane::Aircraft), model, seconds);
   return 0;
 }

@@ -153,6 +153,23 @@ TEST_F(ManipulationTest, ADragFromThePaneMiddleTurnsTheAircraft) {
   EXPECT_GT(turnBetween(start, model_.rotation()).angle_rad, degToRad(10.0));
 }
 
+TEST_F(ManipulationTest, GrabbingTheAircraftPausesTheAnimation) {
+  model_.setRotation(Rotation());
+  model_.addKeyframe();
+  model_.setRotation(Rotation::fromBasic(Axis::Z, 1.0));
+  model_.addKeyframe();
+  model_.play();
+  ASSERT_TRUE(model_.isPlaying());
+  const Ball b = ball();
+  drag(aircraft()->view(), b.centre, b.centre + glm::dvec2(30.0, 10.0), {}, 10, /*keep_pressed=*/true);
+  EXPECT_FALSE(model_.isPlaying());
+  const Rotation held = model_.rotation();
+  waitUntil([] { return false; }, 200);  // the clock would have moved the playhead by now
+  EXPECT_TRUE(model_.rotation().isApprox(held, 0.0));
+  send(aircraft()->view(), QEvent::MouseButtonRelease, toWidget(aircraft()->view(), b.centre + glm::dvec2(30.0, 10.0)),
+       Qt::LeftButton, Qt::NoButton, {});
+}
+
 TEST_F(ManipulationTest, ShiftKeepsTheTurnOnAWorldAxis) {
   const Rotation start = Rotation::fromEuler(EulerSequence::parse("ZYX"), {0.7, -0.4, 0.9});
   model_.setRotation(start);

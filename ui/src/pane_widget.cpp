@@ -156,6 +156,7 @@ bool PaneWidget::routeMouse(QEvent* event) {
 // One gesture: press ... release (the undo history's step).
 void PaneWidget::beginDrag() {
   dragging_ = true;
+  if (model_->isPlaying()) model_->pause();  // the hand holds the rotation, not the playhead
   view_->setCursor(Qt::ClosedHandCursor);
   view_->update();
 }

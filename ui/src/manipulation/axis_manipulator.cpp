@@ -83,8 +83,9 @@ class AxisManipulator final : public Manipulator {
     const AxisAngle aa = state.rotation.axisAngle();
     if (!(aa.angle_rad > kIdentityAngleRad)) return Grab::None;
     const glm::dvec2 pointer(event.x_px, event.y_px);
-    if (const auto tip = projectToDisplay(scene_, kAxisTipDistance * aa.axis))
-      if (glm::length(*tip - pointer) <= kAxisGrabPx) return Grab::Tip;
+    const auto tip = projectToDisplay(scene_, kAxisTipDistance * aa.axis);
+    const auto head = projectToDisplay(scene_, (kAxisTipDistance - kAxisTipGrabLength) * aa.axis);
+    if (tip && head && distanceToSegmentPx(pointer, *head, *tip) <= kAxisGrabPx) return Grab::Tip;
     // The arcs as the scene draws them: from s by alpha about r.
     const OrthonormalBasis basis = completeToBasis(aa.axis);
     const Vec3 s = basis.s, t = glm::cross(basis.r, basis.s);

@@ -20,7 +20,7 @@ using namespace detail;
 namespace {
 
 constexpr double kAxisHalfLength = 1.05;   // the drawn drag axis, world units
-constexpr double kAngleArcRadius = 0.62;   // the drawn angle arc
+constexpr double kAngleArcRadius = 0.7;    // the drawn angle arc (clear of the aircraft)
 constexpr double kNoTurnRad = 1e-9;        // below this the turn has no axis to draw
 
 std::vector<Vec3> arcPoints(const Vec3& u, const Vec3& v, double radius, double angle_rad, int segments) {
@@ -89,7 +89,7 @@ class AircraftManipulator final : public Manipulator {
 
   std::string gestureLabel() const override { return "Turn aircraft"; }
   std::string hint() const override {
-    return "drag aircraft: turn it (Shift/Ctrl: world/body axis)\nbackground or Alt: orbit";
+    return "drag aircraft: turn it\nShift / Ctrl: world / body axis\nbackground, Alt: orbit";
   }
 
  private:
@@ -165,7 +165,7 @@ class AircraftManipulator final : public Manipulator {
   Constraint constraint_ = Constraint::None;
   int axis_index_ = -1;  // the constraint's axis once chosen
   TubeLine axis_line_{0.012, kDragFeedbackRgb};
-  TubeLine angle_arc_{0.010, kDragFeedbackRgb};
+  TubeLine angle_arc_{0.013, kDragFeedbackRgb};
   TubeLine circle_{0.004, kDragFeedbackRgb, 0.7};
   vtkSmartPointer<vtkTextActor> caption_ = makeLabel("", kDragFeedbackRgb, 18, true);
 };

@@ -73,7 +73,7 @@ class AxisManipulator final : public Manipulator {
 
   std::string gestureLabel() const override { return grabbed_ == Grab::Angle ? "Change angle" : "Move axis"; }
   std::string hint() const override {
-    return "drag r's tip: axis; the angle arc: angle\nbackground or Alt: orbit";
+    return "drag r's tip: move the axis\ndrag the arc: the angle\nbackground, Alt: orbit";
   }
 
  private:

@@ -154,7 +154,7 @@ class GimbalManipulator final : public Manipulator {
   }
 
   std::string gestureLabel() const override { return label_; }
-  std::string hint() const override { return "drag a ring: turn its angle; elsewhere: orbit"; }
+  std::string hint() const override { return "drag a ring: turn its angle\nbackground, Alt: orbit"; }
 
  private:
   struct Drag {

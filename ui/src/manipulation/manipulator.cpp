@@ -2,6 +2,8 @@
 
 #include "manipulation/manipulator.hpp"
 
+#include "manipulation/aircraft_manipulator.hpp"
+#include "manipulation/axis_manipulator.hpp"
 #include "manipulation/gimbal_manipulator.hpp"
 #include "manipulation/sphere_manipulator.hpp"
 
@@ -10,11 +12,10 @@ namespace rotlab::ui {
 Manipulator::~Manipulator() = default;
 
 std::unique_ptr<Manipulator> makeManipulator(Pane pane, Scene& scene) {
-  (void)scene;
   switch (pane) {
-    case Pane::Aircraft: return nullptr;
+    case Pane::Aircraft: return makeAircraftManipulator(scene);
     case Pane::Gimbal: return makeGimbalManipulator(scene);
-    case Pane::Axis: return nullptr;
+    case Pane::Axis: return makeAxisManipulator(scene);
     case Pane::Sphere: return makeSphereManipulator(scene);
   }
   return nullptr;

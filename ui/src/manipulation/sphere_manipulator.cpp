@@ -98,7 +98,9 @@ class SphereManipulator final : public Manipulator {
   }
 
   std::string gestureLabel() const override { return label_; }
-  std::string hint() const override { return "drag a white dot to move it; elsewhere: orbit"; }
+  std::string hint() const override {
+    return "drag the traced axis's dot\nor a key dot to move it\nbackground, Alt: orbit";
+  }
 
  private:
   struct Drag {

@@ -11,12 +11,14 @@ add_library(rotlab_core
   src/presets.cpp
   src/axis_angle.cpp
   src/align.cpp
+  src/drag_geometry.cpp
   src/interpolation.cpp
   src/random.cpp
   src/rotation.cpp
   src/text_form.cpp
   src/animation.cpp
   src/views.cpp
+  src/arcball.cpp
 )
 add_library(rotlab::core ALIAS rotlab_core)
 target_include_directories(rotlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

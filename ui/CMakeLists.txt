@@ -37,6 +37,14 @@ set(ROTLAB_UI_SOURCES
   src/keyframe_panel.cpp src/keyframe_panel.hpp
   src/main_window.cpp
   src/main_window_actions.cpp
+  src/manipulation/aircraft_manipulator.cpp src/manipulation/aircraft_manipulator.hpp
+  src/manipulation/axis_manipulator.cpp src/manipulation/axis_manipulator.hpp
+  src/manipulation/manipulator.cpp src/manipulation/manipulator.hpp
+  src/manipulation/pane_camera.cpp src/manipulation/pane_camera.hpp
+  src/manipulation/pane_hint.cpp src/manipulation/pane_hint.hpp
+  src/manipulation/gimbal_manipulator.cpp src/manipulation/gimbal_manipulator.hpp
+  src/manipulation/sphere_manipulator.cpp src/manipulation/sphere_manipulator.hpp
+  src/manipulation/turn_arrow.cpp src/manipulation/turn_arrow.hpp
   src/matrix_view.cpp src/matrix_view.hpp
   src/model_checks.cpp src/model_checks.hpp
   src/pane_grid.cpp src/pane_grid.hpp
@@ -62,6 +70,7 @@ set(ROTLAB_UI_SOURCES
   src/scenes/gimbal_scene.cpp
   src/scenes/scene.cpp src/scenes/scene_factories.hpp
   src/scenes/sphere_scene.cpp
+  src/scenes/gimbal_geometry.hpp src/scenes/sphere_geometry.hpp
   src/scenes/vtk_util.cpp src/scenes/vtk_util.hpp
   src/history/edit_menu.cpp src/history/edit_menu.hpp
   src/history/gesture_bracket.cpp src/history/gesture_bracket.hpp

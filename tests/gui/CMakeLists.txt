@@ -23,9 +23,11 @@ add_executable(test_gui_app
   window_test.cpp
   export_test.cpp
   command_line_test.cpp
-  undo_test.cpp)
+  undo_test.cpp
+  manipulation_test.cpp
+  manipulation_gimbal_sphere_test.cpp)
 target_link_libraries(test_gui_app PRIVATE rotlab::ui rotlab::ui_internals GTest::gtest rotlab_warnings)
-find_package(Qt6 REQUIRED COMPONENTS Test)  # undo_test drives the widgets with QTest
+find_package(Qt6 REQUIRED COMPONENTS Test)  # the undo and manipulation tests drive the widgets with QTest
 target_link_libraries(test_gui_app PRIVATE Qt6::Test)
 target_compile_definitions(test_gui_app PRIVATE
   ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
@@ -47,6 +49,8 @@ rotlab_gui_test(gui_window "Window*" 600)
 rotlab_gui_test(gui_export "Export*" 600)
 rotlab_gui_test(gui_command_line "CommandLine*" 600)
 rotlab_gui_test(gui_undo "Undo*" 600)
+rotlab_gui_test(gui_manipulation "ManipulationTest*" 600)
+rotlab_gui_test(gui_manipulation_gs "ManipulationGimbalSphere*" 600)
 
 # --- `rotlab-gui --render` against reviewed reference images -------------------------------
 # Each test renders one pane and compares it with tests/gui/references/<name>.png: at most 1 %

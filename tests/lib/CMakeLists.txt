@@ -12,6 +12,7 @@ add_executable(rotlab_lib_tests
   test_round_trips.cpp
   test_eigen_crosscheck.cpp
   test_align.cpp
+  test_drag_geometry.cpp
   test_interpolation.cpp
   test_random.cpp
   test_random_pinned.cpp
@@ -21,6 +22,7 @@ add_executable(rotlab_lib_tests
   test_matrix_class.cpp
   test_support_lib.cpp
   test_animation.cpp
+  test_arcball.cpp
 )
 target_link_libraries(rotlab_lib_tests PRIVATE rotlab::core GTest::gtest_main Eigen3::Eigen rotlab_warnings)
 

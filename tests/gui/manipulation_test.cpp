@@ -18,6 +18,8 @@
 #include <QApplication>
 #include <QDir>
 #include <QMouseEvent>
+#include <QTest>
+#include <QUndoStack>
 
 #include <gtest/gtest.h>
 
@@ -298,6 +300,27 @@ TEST_F(ManipulationTest, DraggingTheAngleArcChangesTheAngleAndKeepsTheAxis) {
   const AxisAngle now = model_.rotation().axisAngle();
   EXPECT_GT(glm::dot(now.axis, start.axis), 1.0 - 1e-12);
   EXPECT_GT(now.angle_rad, start.angle_rad + degToRad(5.0));
+}
+
+TEST_F(ManipulationTest, ADragIsOneUndoStepAndCtrlZRestoresTheExactRotation) {
+  const Rotation start = Rotation::fromEuler(EulerSequence::parse("ZYX"), {0.4, -0.2, 0.7});
+  model_.setRotation(start);
+  const int steps_before = model_.undoStack()->count();
+  const Ball b = ball();
+  drag(aircraft()->view(), b.centre, b.centre + glm::dvec2(70.0, 30.0), {}, 20);
+  const Rotation dragged = model_.rotation();
+  ASSERT_GT(turnBetween(start, dragged).angle_rad, degToRad(5.0));
+  EXPECT_EQ(model_.undoStack()->count(), steps_before + 1) << "twenty moves, one gesture";
+
+  window_->activateWindow();
+  aircraft()->view()->setFocus();
+  ASSERT_TRUE(waitUntil([this] { return QApplication::focusWidget() == aircraft()->view(); }));
+  QTest::keyClick(aircraft()->view(), Qt::Key_Z, Qt::ControlModifier);
+  const Quaternion q = model_.rotation().quaternion(), q0 = start.quaternion();
+  EXPECT_TRUE(q.w == q0.w && q.x == q0.x && q.y == q0.y && q.z == q0.z) << "undo gives back the exact rotation";
+  QTest::keyClick(aircraft()->view(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  const Quaternion r = model_.rotation().quaternion(), r0 = dragged.quaternion();
+  EXPECT_TRUE(r.w == r0.w && r.x == r0.x && r.y == r0.y && r.z == r0.z) << "redo re-applies the drag";
 }
 
 TEST_F(ManipulationTest, EveryPaneSaysWhatADragDoes) {

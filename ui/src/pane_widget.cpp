@@ -157,6 +157,7 @@ bool PaneWidget::routeMouse(QEvent* event) {
 void PaneWidget::beginDrag() {
   dragging_ = true;
   if (model_->isPlaying()) model_->pause();  // the hand holds the rotation, not the playhead
+  model_->beginGesture(QString::fromStdString(manipulator_->gestureLabel()));
   view_->setCursor(Qt::ClosedHandCursor);
   view_->update();
 }
@@ -164,6 +165,7 @@ void PaneWidget::beginDrag() {
 void PaneWidget::endDrag() {
   dragging_ = false;
   manipulator_->release();
+  model_->endGesture();
   view_->setCursor(Qt::OpenHandCursor);
   view_->update();
 }

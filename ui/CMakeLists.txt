@@ -26,6 +26,7 @@ set(ROTLAB_UI_PUBLIC_HEADERS
 set(ROTLAB_UI_SOURCES
   src/axis_angle_editor.cpp src/axis_angle_editor.hpp
   src/conventions_panel.cpp src/conventions_panel.hpp
+  src/default_layout.cpp src/default_layout.hpp
   src/editor_support.cpp src/editor_support.hpp
   src/euler_editor.cpp src/euler_editor.hpp
   src/exercise_panel.cpp src/exercise_panel.hpp

@@ -9,6 +9,17 @@
 
 namespace rotlab::gui {
 
+void applyFirstStartState(ui::RotationModel& model) {
+  // Not the identity: in ZXZ, the lecture's first sequence and the model's default, the
+  // identity has its middle angle at the singular 0 and opens on a gimbal-lock warning. The
+  // shipped lecture's Euler-angle step (lessons/lecture.md) uses z-x'-z'' 45, 30, 20 deg: three
+  // clearly different nonzero angles, so the aircraft is turned, pitched and banked, the three
+  // gimbal rings stand apart, and the middle angle is 20 deg outside the 10 deg warning band.
+  model.setSequence(EulerSequence::parse(kFirstStartSequence));
+  model.setEulerAnglesRad({degToRad(kFirstStartEulerDeg[0]), degToRad(kFirstStartEulerDeg[1]),
+                           degToRad(kFirstStartEulerDeg[2])});
+}
+
 void applyOptionsToModel(ui::RotationModel& model, const GuiOptions& o, const std::function<void()>& before_keyframes) {
   if (o.keyframes_path) {
     const QString path = QString::fromStdString(*o.keyframes_path);

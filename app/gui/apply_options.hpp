@@ -11,6 +11,15 @@ class RotationModel;
 
 namespace rotlab::gui {
 
+/// The orientation of a start without a session (the first start, --fresh, a session set
+/// aside): intrinsic ZXZ with the angles kFirstStartEulerDeg, see applyFirstStartState().
+inline constexpr const char* kFirstStartSequence = "ZXZ";
+inline constexpr double kFirstStartEulerDeg[3] = {45.0, 30.0, 20.0};
+
+/// Puts the first start's orientation into the model. Call it before the session is restored
+/// (a restored session replaces it) and before applyOptionsToModel() (the options win).
+void applyFirstStartState(ui::RotationModel& model);
+
 /// Puts what the options name into the model, in this order: the keyframe file (its keys,
 /// sequence and method; marked as saved under its absolute path; for --render every method is
 /// then compared on the sphere), --method, --rotation, --sequence, --u. `before_keyframes`

@@ -39,6 +39,9 @@ int runWindow(const gui::GuiOptions& options, int argc, char** argv) {
   // (building the VTK panes takes a while) waits in the keeper's pipe for the event loop
   // instead of killing the program.
   session.handleTerminationSignals();
+  // Without a session (the first start, --fresh, a session set aside) the window opens on an
+  // inviting orientation; a restored session replaces it.
+  gui::applyFirstStartState(model);
   if (!options.fresh && !ui::session::SessionKeeper::restoreDisabledByEnvironment()) session.restoreModel();
   // Restored keys in no file are copied aside before a keyframe file or a lesson replaces them.
   gui::applyOptionsToModel(model, options, [&session] { session.keepUnsavedKeyframesBeforeOverride(); });

@@ -22,7 +22,8 @@ add_executable(test_gui_app
   conventions_panel_test.cpp
   window_test.cpp
   export_test.cpp
-  command_line_test.cpp)
+  command_line_test.cpp
+  layout_fit_test.cpp)
 target_link_libraries(test_gui_app PRIVATE rotlab::ui rotlab::ui_internals GTest::gtest rotlab_warnings)
 target_compile_definitions(test_gui_app PRIVATE
   ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
@@ -43,6 +44,7 @@ rotlab_gui_test(gui_editors "Editors*" 600)
 rotlab_gui_test(gui_window "Window*" 600)
 rotlab_gui_test(gui_export "Export*" 600)
 rotlab_gui_test(gui_command_line "CommandLine*" 600)
+rotlab_gui_test(gui_layout_fit "LayoutFit*" 600)
 
 # --- `rotlab-gui --render` against reviewed reference images -------------------------------
 # Each test renders one pane and compares it with tests/gui/references/<name>.png: at most 1 %

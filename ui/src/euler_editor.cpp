@@ -74,6 +74,10 @@ EulerEditor::EulerEditor(RotationModel* model, QWidget* parent) : QWidget(parent
 
   lock_label_ = new QLabel(this);
   lock_label_->setWordWrap(true);
+  // Room for the gimbal-lock note's three lines whatever it says now: the editor keeps its
+  // height when the note appears.
+  lock_label_->setMinimumHeight(3 * lock_label_->fontMetrics().lineSpacing());
+  lock_label_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
   layout->addWidget(lock_label_);
   layout->addStretch(1);
 

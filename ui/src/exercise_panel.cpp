@@ -81,6 +81,9 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
     kind_->addItem(QStringLiteral("%1. %2").arg(static_cast<int>(k)).arg(QString::fromStdString(exercise::kindTitle(k))),
                    static_cast<int>(k));
   kind_->setCurrentIndex(1);
+  // As wide as the column allows: the kinds' titles are long, the popup shows them whole.
+  kind_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  kind_->setMinimumContentsLength(12);
   kind_->setToolTip(tr("The kind of exercise New (and practice mode) generates; \"Random kind\" picks one of "
                        "the twelve from the seed"));
   auto* new_button = new QPushButton(tr("New"), this);
@@ -90,11 +93,14 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   seed_->setRange(0, std::numeric_limits<int>::max());
   seed_->setValue(static_cast<int>(QRandomGenerator::global()->bounded(1, 100000)));
   seed_->setPrefix(tr("seed "));
+  // Room for six digits, not for the largest seed (its box would widen the whole panel).
+  seed_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  seed_->setMinimumWidth(seed_->fontMetrics().horizontalAdvance(tr("seed 000000")) + 40);
   seed_->setToolTip(tr("Seed of the next generated exercise: the same kind and seed give the same exercise "
                        "(tell a classmate the seed). Advances by one after each New."));
   pick->addWidget(kind_, 0, 0, 1, 2);
-  pick->addWidget(new_button, 0, 2);
-  pick->addWidget(seed_, 0, 3);
+  pick->addWidget(seed_, 0, 2);
+  pick->addWidget(new_button, 0, 3);
 
   auto* lecture_button = new QPushButton(tr("Lecture exercise"), this);
   lecture_button->setToolTip(tr("The lecture's question: the Euler angles of a rotation of 80° about "
@@ -114,12 +120,11 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   file_exercises_->setObjectName(QStringLiteral("exerciseFileExercises"));
   file_exercises_->setEnabled(false);
   file_exercises_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-  file_exercises_->setMinimumContentsLength(8);
+  file_exercises_->setMinimumContentsLength(5);
   file_exercises_->setToolTip(tr("The exercises of the opened file"));
   pick->addWidget(open_button, 1, 2);
   pick->addWidget(file_exercises_, 1, 3);
   pick->setColumnStretch(0, 1);
-  pick->setColumnStretch(3, 1);
   layout->addLayout(pick);
 
   origin_ = new QLabel(tr("No exercise yet: press New, Lecture exercise or open a file."), this);
@@ -215,7 +220,10 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   solution_text_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   solution_text_->setPlaceholderText(tr("Show solution writes the worked steps here."));
   solution_text_->setToolTip(tr("The worked solution, with the lecture's equations"));
-  solution_text_->setMinimumHeight(160);
+  // Five lines at least, and whatever height the panel has left (the text scrolls, the panel
+  // does not): its size hint must not make the panel's scroll area scroll.
+  solution_text_->setMinimumHeight(5 * solution_text_->fontMetrics().lineSpacing());
+  solution_text_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Ignored);
   solution_text_->hide();  // until Show solution: keeps the panel short in a small dock
   layout->addWidget(solution_text_, 10);
   layout->addStretch(1);  // extra height below the last line, not between the lines

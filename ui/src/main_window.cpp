@@ -5,6 +5,7 @@
 
 #include "axis_angle_editor.hpp"
 #include "conventions_panel.hpp"
+#include "default_layout.hpp"
 #include "euler_editor.hpp"
 #include "exercise_panel.hpp"
 #include "export_dialog.hpp"
@@ -27,6 +28,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QResizeEvent>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
@@ -126,33 +128,8 @@ void MainWindow::createEditors() {
 }
 
 void MainWindow::arrangeDefaultLayout() {
-  // Panes 2 x 2 on the left; editors stacked on the right.
-  QDockWidget* aircraft = docks_.pane(Pane::Aircraft);
-  QDockWidget* gimbal = docks_.pane(Pane::Gimbal);
-  QDockWidget* axis = docks_.pane(Pane::Axis);
-  addDockWidget(Qt::LeftDockWidgetArea, aircraft);
-  splitDockWidget(aircraft, gimbal, Qt::Horizontal);
-  splitDockWidget(aircraft, axis, Qt::Vertical);
-  splitDockWidget(gimbal, docks_.pane(Pane::Sphere), Qt::Vertical);
-
-  QDockWidget* euler = docks_.editor(Editor::Euler);
-  QDockWidget* text = docks_.editor(Editor::Text);
-  QDockWidget* axis_angle = docks_.editor(Editor::AxisAngle);
-  QDockWidget* keys = docks_.editor(Editor::Keyframes);
-  addDockWidget(Qt::RightDockWidgetArea, euler);
-  splitDockWidget(euler, text, Qt::Vertical);
-  splitDockWidget(text, keys, Qt::Vertical);
-  splitDockWidget(text, axis_angle, Qt::Vertical);  // between the text input and the keyframes
-  tabifyDockWidget(axis_angle, docks_.editor(Editor::Quaternion));
-  tabifyDockWidget(docks_.editor(Editor::Quaternion), docks_.editor(Editor::Matrix));
-  tabifyDockWidget(docks_.editor(Editor::Matrix), docks_.presets());
-  axis_angle->raise();
-  tabifyDockWidget(keys, docks_.editor(Editor::Exercise));  // behind the Keyframes tab
-  tabifyDockWidget(docks_.editor(Editor::Exercise), docks_.editor(Editor::Conventions));
-  keys->raise();
-  resizeDocks({euler, text, axis_angle, keys}, {235, 125, 150, 330}, Qt::Vertical);
-  resizeDocks({aircraft, gimbal, euler}, {480, 480, 440}, Qt::Horizontal);
-  resizeDocks({aircraft, axis}, {420, 420}, Qt::Vertical);
+  resize(defaultWindowSize(screen()->availableGeometry()));  // laid out at the size a first start has
+  applyDefaultLayout(*this, docks_);
 }
 
 void MainWindow::createActions() {
@@ -275,7 +252,9 @@ void MainWindow::createStatusBar() {
   statusBar()->addPermanentWidget(rotation_label_);
   connect(model_, &RotationModel::changed, this, &MainWindow::refreshStatus);
   refreshStatus();
-  showStatus(tr("Drag the Euler sliders or type a rotation; Animation > Demo shows keyframing."));
+  // The start hint stays until another message replaces it.
+  statusBar()->showMessage(tr("Drag the aircraft to turn it (Shift: about a world axis, Ctrl: about a body axis); "
+                              "drag the background or Alt-drag to orbit the view; Ctrl+Z undoes."));
 }
 
 void MainWindow::createClassroomMode() {
@@ -358,11 +337,7 @@ void MainWindow::showAbout() { QMessageBox::about(this, tr("About rotlab"), abou
 void MainWindow::readSettings() {
   QSettings settings;
   const QByteArray geometry = settings.value(QStringLiteral("window/geometry")).toByteArray();
-  if (geometry.isEmpty()) {
-    resize(1400, 900);
-  } else {
-    restoreGeometry(geometry);
-  }
+  if (!geometry.isEmpty()) restoreGeometry(geometry);  // else the default size stays
   const QByteArray state = settings.value(QStringLiteral("window/state")).toByteArray();
   if (!state.isEmpty()) restoreState(state);
 }

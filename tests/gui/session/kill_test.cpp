@@ -171,10 +171,19 @@ TEST_F(KillDuringAutosave, SigtermSavesCleanlyAndArgumentsOverrideTheRestoredSta
   EXPECT_TRUE(third.model.rotation.isApprox(Rotation::fromAxisAngle(Vec3(0, 0, 1), kPi / 2), 1e-15));
   EXPECT_TRUE(sameBits(third.model.keyframes, first.model.keyframes));
 
-  // 4. --fresh restores nothing: the defaults (identity, no keys).
+  // 4. --fresh restores nothing: no keys, and the first start's orientation, intrinsic ZXZ
+  // 45, 30, 20 deg = Rz(45) Rx(30) Rz(20) (not the identity, a gimbal-lock warning in ZXZ).
   const SessionData fresh = run_and_terminate({"--fresh"});
   EXPECT_TRUE(fresh.model.keyframes.empty());
-  EXPECT_TRUE(sameBits(fresh.model.rotation.quaternion(), Quaternion::identity()));
+  const Rotation first_start = Rotation::fromAxisAngle(Vec3(0, 0, 1), degToRad(45.0)) *
+                               Rotation::fromAxisAngle(Vec3(1, 0, 0), degToRad(30.0)) *
+                               Rotation::fromAxisAngle(Vec3(0, 0, 1), degToRad(20.0));
+  EXPECT_TRUE(fresh.model.rotation.isApprox(first_start, 1e-12));
+  EXPECT_EQ(fresh.model.sequence.name(), "ZXZ");
+
+  // 5. --fresh with --rotation: the option wins over the first start's orientation.
+  const SessionData fresh_rotated = run_and_terminate({"--fresh", "--rotation", "axis-angle 1,0,0 90"});
+  EXPECT_TRUE(fresh_rotated.model.rotation.isApprox(Rotation::fromAxisAngle(Vec3(1, 0, 0), kPi / 2), 1e-15));
 }
 
 }  // namespace

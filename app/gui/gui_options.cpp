@@ -49,9 +49,10 @@ void parseSize(const std::string& text, GuiOptions& o) {
 // before CLI11 sees it; CLI11 would take "-0.5" for a short option.
 const std::set<std::string> kValueOptions = {"--pane", "--rotation", "--sequence", "--keyframes", "--method",
                                              "--u",    "--size",     "--scale",    "--lesson",    "--step",
-                                             "--export-lesson", "--out", "--reference", "--threshold"};
-const std::set<std::string> kRenderOnly = {"--pane", "--size", "--scale", "--out", "--method",
-                                           "--u", "--transparent", "--reference", "--threshold"};
+                                             "--export-lesson", "--out", "--reference", "--threshold",
+                                             "--expect-color"};
+const std::set<std::string> kRenderOnly = {"--pane", "--size", "--scale", "--out", "--method", "--u",
+                                           "--transparent", "--reference", "--threshold", "--expect-color"};
 const std::set<std::string> kWindowOnly = {"--fresh"};
 
 std::vector<std::string> joinValues(const std::vector<std::string>& args) {
@@ -87,6 +88,7 @@ std::string guiUsage() {
          "                  [--rotation TEXT] [--keyframes FILE] [--sequence SEQ] [--size WxH]\n"
          "                  [--scale 1|2|4] [--method slerp|nlerp|euler-lerp|matrix-lerp|squad|all]\n"
          "                  [--u U] [--transparent] [--reference REF.png [--threshold FRACTION]]\n"
+         "                  [--expect-color R,G,B:MIN_PIXELS[:TOL]]...\n"
          "       rotlab-gui --lesson FILE [--step N]\n"
          "       rotlab-gui --export-lesson FILE --out DIR [--size WxH]\n"
          "\n"
@@ -104,8 +106,13 @@ std::string guiUsage() {
          "  --u U             playhead position in [0, keys-1]; the rotation is then the animated one\n"
          "  --size WxH        picture size in pixels (default 800x600); --scale multiplies it\n"
          "  --transparent     transparent background\n"
-         "  --reference REF   compare with REF (missing: REF is written and the run fails);\n"
-         "                    --threshold is the allowed fraction of different pixels (0.01)\n"
+         "  --reference REF   compare with REF; --threshold is the allowed fraction of different\n"
+         "                    pixels (0.01). A missing REF fails the run and is not written: the\n"
+         "                    render is at --out, to look at and copy to REF if it is right\n"
+         "  --expect-color R,G,B:MIN_PIXELS[:TOL]\n"
+         "                    the render must show at least MIN_PIXELS pixels of that colour's hue\n"
+         "                    (within TOL degrees, default 12; vivid, not grey): a thin feature such\n"
+         "                    as the magenta rotation axis 220,0,220 must be there. Repeatable\n"
          "Classroom mode:\n"
          "  --lesson FILE     open the window full screen presenting the lesson FILE (Markdown\n"
          "                    steps, e.g. lessons/lecture.md); keys: PgDn/Right/Down/Space next,\n"
@@ -124,7 +131,7 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last one counts
   std::string pane, u, size, scale, step, threshold, rotation, sequence, keyframes, method, lesson, export_lesson,
       reference;
-  std::vector<std::string> files;
+  std::vector<std::string> files, expected_colors;
   app.add_flag("-h,--help", o.help);
   app.add_flag("--version", o.version);
   app.add_flag("--fresh", o.fresh);
@@ -144,6 +151,7 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   app.add_option("--out", o.out_path);
   app.add_option("--reference", reference);
   app.add_option("--threshold", threshold);
+  app.add_option("--expect-color", expected_colors)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   // A file given as such (the desktop entry's %f, "Open with"): a lesson or a keyframe set,
   // told apart by the extension.
   app.add_option("file", files);
@@ -183,6 +191,13 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   if (was_given("--scale")) {
     o.scale = parseInt(scale, "--scale");
     if (o.scale != 1 && o.scale != 2 && o.scale != 4) throw InputError("--scale must be 1, 2 or 4, got " + scale);
+  }
+  for (const std::string& text : expected_colors) {
+    try {
+      o.expected_colors.push_back(ui::parseColorExpectation(text));
+    } catch (const InputError& e) {
+      throw InputError(std::string("--expect-color: ") + e.what());
+    }
   }
   if (was_given("--step")) o.lesson_step = parseInt(step, "--step");
   if (was_given("--threshold")) {

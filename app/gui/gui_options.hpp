@@ -5,12 +5,14 @@
 //   rotlab-gui --render --out FILE.png [--pane aircraft|gimbal|axis|sphere|all]
 //              [--rotation TEXT] [--keyframes FILE] [--sequence SEQ] [--size WxH] [--scale 1|2|4]
 //              [--method slerp|nlerp|euler-lerp|matrix-lerp|squad|all] [--u U] [--transparent]
-//              [--reference REF.png [--threshold FRACTION]]
+//              [--reference REF.png [--threshold FRACTION]] [--expect-color R,G,B:MIN_PIXELS[:TOL]]...
 //   rotlab-gui --lesson FILE [--step N]                                  the window, presenting
 //   rotlab-gui --export-lesson FILE --out DIR [--size WxH]               every step as a PNG
 //
 // CLI11 reads the command line; the values are checked here. Bad arguments throw
 // rotlab::InputError naming the argument; main() prints it and exits with its exitCode() (2).
+
+#include "image_compare.hpp"
 
 #include <optional>
 #include <string>
@@ -37,6 +39,7 @@ struct GuiOptions {
   std::string out_path;
   std::optional<std::string> reference_path;
   double threshold = -1.0;  // < 0: the default of image_compare.hpp
+  std::vector<ui::ColorExpectation> expected_colors;  // --expect-color, each a feature the render must show
 
   // classroom mode
   std::optional<std::string> lesson_path;         // --lesson FILE: start presenting it

@@ -12,6 +12,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace rotlab::gui {
 
@@ -22,6 +25,49 @@ using namespace rotlab::ui;
 std::vector<Pane> panesFor(const std::string& word) {
   if (word == "all") return {std::begin(kAllPanes), std::end(kAllPanes)};
   return {parsePane(word)};
+}
+
+/// The --expect-color features the render lacks, one message each; prints every count.
+std::vector<std::string> checkExpectedColors(const QImage& image, const std::vector<ColorExpectation>& expected) {
+  std::vector<std::string> failures;
+  for (const ColorExpectation& e : expected) {
+    const long long found = countPixels(image, e);
+    std::printf("expect-color %s: %lld pixels of that hue (at least %lld needed)\n", describe(e).c_str(), found,
+                e.min_pixels);
+    if (found < e.min_pixels)
+      failures.push_back("the feature of colour " + describe(e) + " is missing: " + std::to_string(found) +
+                         " pixels of its hue, at least " + std::to_string(e.min_pixels) + " needed");
+  }
+  return failures;
+}
+
+/// Compares with --reference; the failure's message, or nothing when the render matches.
+std::optional<std::string> compareWithReference(const QImage& image, const QString& out, const GuiOptions& o) {
+  const std::string& ref_path = *o.reference_path;
+  const QString ref = QString::fromStdString(ref_path);
+  if (!QFileInfo::exists(ref)) {
+    // Never written from a test run: a reference is reviewed by a person before it counts.
+    return "reference '" + ref_path + "' is missing (nothing was written there). This render is " + out.toStdString() +
+           ": look at it, and if it is right make it the reference and commit it: cp '" + out.toStdString() + "' '" +
+           ref_path + "' && git add '" + ref_path + "'";
+  }
+  const QImage reference(ref);
+  if (reference.isNull()) throw IoError("reference '" + ref_path + "' is not a readable image");
+  const ImageDifference diff = compareImages(image, reference);
+  const double allowed = o.threshold >= 0.0 ? o.threshold : kDefaultMaxDifferentFraction;
+  if (!diff.same_size)
+    return "render " + std::to_string(image.width()) + "x" + std::to_string(image.height()) + " and reference " +
+           std::to_string(reference.width()) + "x" + std::to_string(reference.height()) + " differ in size";
+  std::printf("compared with %s: %.4f %% of the pixels differ (allowed %.4f %%), largest channel difference %d\n",
+              ref_path.c_str(), 100.0 * diff.different_fraction, 100.0 * allowed, diff.max_channel_difference);
+  if (diff.different_fraction <= allowed) return std::nullopt;
+  const QString diff_path = out + QStringLiteral(".diff.png");
+  try {
+    writePngAtomically(differenceImage(image, reference), diff_path);
+  } catch (const IoError&) {
+    // The verdict matters more than the difference picture.
+  }
+  return "render differs from the reference (difference image: " + diff_path.toStdString() + ")";
 }
 
 }  // namespace
@@ -53,36 +99,17 @@ void runRender(const GuiOptions& o) {
   const QImage image = renderScenes(raw, render);
   writePngAtomically(image, out);
 
-  if (!o.reference_path) return;
-  const QString ref_path = QString::fromStdString(*o.reference_path);
-  if (!QFileInfo::exists(ref_path)) {
-    // As F3D does: a missing reference is written from this render (review and commit it).
-    QDir().mkpath(QFileInfo(ref_path).absolutePath());
-    writePngAtomically(image, ref_path);
-    throw ReferenceMismatch("reference '" + *o.reference_path +
-                            "' was missing; it has been written from this render: look at it, and commit it if it "
-                            "is right");
+  std::vector<std::string> failures = checkExpectedColors(image, o.expected_colors);
+  if (o.reference_path) {
+    if (std::optional<std::string> failure = compareWithReference(image, out, o)) failures.push_back(*failure);
   }
-  const QImage reference(ref_path);
-  if (reference.isNull()) throw IoError("reference '" + *o.reference_path + "' is not a readable image");
-  const ImageDifference diff = compareImages(image, reference);
-  const double allowed = o.threshold >= 0.0 ? o.threshold : kDefaultMaxDifferentFraction;
-  if (!diff.same_size)
-    throw ReferenceMismatch("render " + std::to_string(image.width()) + "x" + std::to_string(image.height()) +
-                            " and reference " + std::to_string(reference.width()) + "x" +
-                            std::to_string(reference.height()) + " differ in size");
-  std::printf("compared with %s: %.4f %% of the pixels differ (allowed %.4f %%), largest channel difference %d\n",
-              o.reference_path->c_str(), 100.0 * diff.different_fraction, 100.0 * allowed,
-              diff.max_channel_difference);
-  if (diff.different_fraction > allowed) {
-    const QString diff_path = out + QStringLiteral(".diff.png");
-    try {
-      writePngAtomically(differenceImage(image, reference), diff_path);
-    } catch (const IoError&) {
-      // The verdict below matters more than the difference picture.
-    }
-    throw ReferenceMismatch("render differs from the reference (difference image: " + diff_path.toStdString() + ")");
+  if (failures.empty()) return;
+  std::string message = failures.front();
+  if (failures.size() > 1) {
+    message = "the render fails " + std::to_string(failures.size()) + " checks:";
+    for (const std::string& failure : failures) message += "\n  - " + failure;
   }
+  throw ReferenceMismatch(message);
 }
 
 }  // namespace rotlab::gui

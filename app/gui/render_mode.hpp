@@ -7,16 +7,18 @@
 
 namespace rotlab::gui {
 
-/// The render does not match --reference (or the reference was missing and has now been
-/// written): the check failed, exit code 1.
+/// A check of the render failed: it does not match --reference, the reference is missing, or
+/// an --expect-color feature is not there. Exit code 1.
 class ReferenceMismatch : public Error {
  public:
   using Error::Error;
   int exitCode() const noexcept override { return 1; }
 };
 
-/// Writes the picture (and compares it with --reference). Throws InputError for bad input,
-/// IoError when writing fails or there is no X display, ReferenceMismatch (see above).
+/// Writes the picture to --out, then checks it: every --expect-color, then --reference (a
+/// missing reference is never written: the message says where the render is and how to make
+/// it the reference). Throws InputError for bad input, IoError when writing fails or there is
+/// no X display, ReferenceMismatch naming every failed check (see above).
 void runRender(const GuiOptions& options);
 
 }  // namespace rotlab::gui

@@ -23,7 +23,8 @@ add_executable(test_gui_app
   window_test.cpp
   export_test.cpp
   command_line_test.cpp
-  layout_fit_test.cpp)
+  layout_fit_test.cpp
+  image_compare_test.cpp)
 target_link_libraries(test_gui_app PRIVATE rotlab::ui rotlab::ui_internals GTest::gtest rotlab_warnings)
 target_compile_definitions(test_gui_app PRIVATE
   ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
@@ -45,12 +46,18 @@ rotlab_gui_test(gui_window "Window*" 600)
 rotlab_gui_test(gui_export "Export*" 600)
 rotlab_gui_test(gui_command_line "CommandLine*" 600)
 rotlab_gui_test(gui_layout_fit "LayoutFit*" 600)
+rotlab_gui_test(gui_image_compare "ImageCompare*" 600)
 
 # --- `rotlab-gui --render` against reviewed reference images -------------------------------
-# Each test renders one pane and compares it with tests/gui/references/<name>.png: at most 1 %
-# of the pixels may differ by more than 40 (of 255) in a channel (see ui/src/image_compare.hpp).
-# A missing reference is written from the render and the test fails: look at the new image,
-# and commit it if it is right (as F3D does).
+# Each test renders one pane into the build folder (render_<name>.png) and compares it with
+# tests/gui/references/<name>.png: at most 1 % of the pixels may differ by more than 40 (of 255)
+# in a channel (see ui/src/image_compare.hpp). A thin feature can vanish within that 1 %, so
+# each test also names the features it needs by colour (--expect-color R,G,B:MIN_PIXELS, the
+# colours of ui/include/rotlab/ui/scene.hpp); MIN_PIXELS is above what the feature's caption
+# or legend alone draws in that colour, so the feature itself must be there.
+# A missing reference fails the test and is never written into the source tree: the message
+# names the render in the build folder; look at it, and if it is right copy it to
+# tests/gui/references/<name>.png and commit it.
 macro(rotlab_render_test name)
   rotlab_next_launcher()
   add_test(NAME gui_render_${name}
@@ -59,12 +66,24 @@ macro(rotlab_render_test name)
             --reference ${CMAKE_CURRENT_SOURCE_DIR}/references/${name}.png)
   set_tests_properties(gui_render_${name} PROPERTIES LABELS gui TIMEOUT 300)
 endmacro()
-rotlab_render_test(aircraft --pane aircraft --rotation "euler ZYX 30,20,10")
-rotlab_render_test(gimbal_lock --pane gimbal --rotation "euler ZYX 30,90,20")
+# The features: the y axes (world and body, green; their labels draw ~110 of their ~420
+# pixels); the orange highlight of the two aligned rings; the magenta axis r (its two captions
+# draw ~330 of its ~1250 pixels); the five method traces on the sphere and on S^3 (their legend
+# lines draw 100-700 pixels each); in the grid the small axis pane's r (captions ~190 of ~390).
+set(ROTLAB_WORLD_Y_RGB 64,230,77)  # kWorldYRgb (the body y' has the same hue)
+set(ROTLAB_GIMBAL_LOCK_RGB 255,128,0)
+set(ROTLAB_AXIS_RGB 220,0,220)
+rotlab_render_test(aircraft --pane aircraft --rotation "euler ZYX 30,20,10" --expect-color ${ROTLAB_WORLD_Y_RGB}:250)
+rotlab_render_test(gimbal_lock --pane gimbal --rotation "euler ZYX 30,90,20" --expect-color ${ROTLAB_GIMBAL_LOCK_RGB}:4000)
 rotlab_render_test(gimbal_free --pane gimbal --rotation "euler ZXZ 40,50,30")
-rotlab_render_test(axis --pane axis --rotation "axis-angle 1,1,1 80")
-rotlab_render_test(sphere --pane sphere --keyframes ${CMAKE_CURRENT_SOURCE_DIR}/data/demo_keyframes.json --u 1.5)
-rotlab_render_test(all --pane all --rotation "axis-angle 1,2,3 60")
+rotlab_render_test(axis --pane axis --rotation "axis-angle 1,1,1 80" --expect-color ${ROTLAB_AXIS_RGB}:700)
+rotlab_render_test(sphere --pane sphere --keyframes ${CMAKE_CURRENT_SOURCE_DIR}/data/demo_keyframes.json --u 1.5
+  --expect-color 242,38,38:500      # slerp (methodColor in ui/src/scenes/scene.cpp, 8-bit)
+  --expect-color 38,217,242:450     # nlerp
+  --expect-color 64,217,51:700      # Euler-angle lerp
+  --expect-color 250,217,25:1100    # matrix lerp (two legend lines)
+  --expect-color 153,89,255:600)    # SQUAD
+rotlab_render_test(all --pane all --rotation "axis-angle 1,2,3 60" --expect-color ${ROTLAB_AXIS_RGB}:280)
 
 # The subdirectories use ROTLAB_GUI_TEST_LAUNCHER too: each gets its own display start number.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/CMakeLists.txt)

@@ -1,8 +1,11 @@
 // rotlab-gui's command line, run as a separate process: bad arguments give a message naming
-// the problem and exit code 2; --render writes a PNG of the requested size.
+// the problem and exit code 2; --render writes a PNG of the requested size; a missing
+// reference fails without being written; --expect-color fails a render without the feature.
+#include <QFile>
+#include <QFileInfo>
+#include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
-#include <QImage>
 
 #include <gtest/gtest.h>
 
@@ -39,6 +42,9 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
       {{"--render", "--rotation", "identity", "--method", "cubic", "--out", "x.png"}, "cubic"},
       {{"--render", "--rotation", "identity", "--out", "/nonexistent/dir/x.png"}, "/nonexistent/dir"},
       {{"--pane", "axis"}, "--render"},
+      {{"--render", "--rotation", "identity", "--out", "x.png", "--expect-color", "220,0,220"}, "MIN_PIXELS"},
+      {{"--render", "--rotation", "identity", "--out", "x.png", "--expect-color", "999,0,0:5"}, "'999'"},
+      {{"--expect-color", "220,0,220:5"}, "--render"},
       // A file given as such is a lesson (.md) or a keyframe set (.json), one at a time.
       {{"notes.txt"}, ".md"},
       {{"a.json", "b.json"}, "one file at a time"},
@@ -68,22 +74,41 @@ TEST(CommandLine, RenderWritesAPngOfTheRequestedSize) {
   EXPECT_EQ(QImage(dir.filePath("sphere.png")).size(), QSize(200, 150));
 }
 
-TEST(CommandLine, MissingReferenceIsWrittenAndFails) {
+TEST(CommandLine, MissingReferenceFailsAndIsNotWritten) {
   QTemporaryDir dir;
   const QString ref = dir.filePath("ref.png");
+  const QString out = dir.filePath("out.png");
   const QStringList args{"--render", "--pane", "gimbal", "--rotation", "euler ZYX 10,20,30", "--size", "160x120",
-                         "--out", dir.filePath("out.png"), "--reference", ref};
+                         "--out", out, "--reference", ref};
   const GuiRun first = runGui(args);
   EXPECT_EQ(first.exit_code, 1);
-  EXPECT_TRUE(first.err.contains("missing"));
-  EXPECT_EQ(QImage(ref).size(), QSize(160, 120));
-  EXPECT_EQ(runGui(args).exit_code, 0);  // now it matches itself
+  EXPECT_TRUE(first.err.contains("missing")) << first.err.toStdString();
+  EXPECT_TRUE(first.err.contains(out)) << "the message names the render: " << first.err.toStdString();
+  EXPECT_FALSE(QFileInfo::exists(ref)) << "a test run must not write a reference";
+  EXPECT_EQ(QImage(out).size(), QSize(160, 120));
+  // Reviewed and copied as the message says, the render is the reference and matches itself.
+  ASSERT_TRUE(QFile::copy(out, ref));
+  EXPECT_EQ(runGui(args).exit_code, 0);
   // A different rotation does not match.
   QStringList other = args;
   other[4] = QStringLiteral("euler ZYX 100,60,-30");
   const GuiRun differs = runGui(other);
   EXPECT_EQ(differs.exit_code, 1);
   EXPECT_TRUE(differs.err.contains("differs"));
+}
+
+TEST(CommandLine, ExpectColorFailsARenderWithoutTheFeature) {
+  QTemporaryDir dir;
+  // The magenta rotation axis r is drawn for a rotation, not for the identity (no unique axis).
+  const auto render_axis = [&](const QString& rotation) {
+    return runGui({"--render", "--pane", "axis", "--rotation", rotation, "--size", "320x240", "--out",
+                   dir.filePath("axis.png"), "--expect-color", "220,0,220:300"});
+  };
+  EXPECT_EQ(render_axis(QStringLiteral("axis-angle 1,1,1 80")).exit_code, 0);
+  const GuiRun identity = render_axis(QStringLiteral("identity"));
+  EXPECT_EQ(identity.exit_code, 1);
+  EXPECT_TRUE(identity.err.contains("220,0,220")) << identity.err.toStdString();
+  EXPECT_TRUE(identity.err.contains("missing")) << identity.err.toStdString();
 }
 
 }  // namespace

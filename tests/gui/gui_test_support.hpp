@@ -1,6 +1,7 @@
 #pragma once
 // Helpers for the GUI tests: waiting for panes to draw, and pixel statistics.
 
+#include "image_compare.hpp"
 #include <rotlab/ui/pane_widget.hpp>
 #include "vtk_opengl_widget.hpp"
 
@@ -36,24 +37,12 @@ inline bool waitForFrame(VtkOpenGLWidget* view, int timeout_ms = 10000) {
 }
 
 /// Pixels whose hue is within `hue_tolerance_deg` of `rgb`'s hue with saturation and value
-/// at least `min_saturation`, `min_value` (lit surfaces vary in brightness, not in hue).
+/// at least `min_saturation`, `min_value` (lit surfaces vary in brightness, not in hue): the
+/// count `rotlab-gui --render --expect-color` checks.
 inline long long countHue(const QImage& image, const std::array<double, 3>& rgb, double hue_tolerance_deg = 10.0,
                           double min_saturation = 0.5, double min_value = 0.25) {
   const QColor target = QColor::fromRgbF(static_cast<float>(rgb[0]), static_cast<float>(rgb[1]), static_cast<float>(rgb[2]));
-  const double target_hue = target.hsvHueF() * 360.0;
-  long long n = 0;
-  const QImage img = image.convertToFormat(QImage::Format_RGB32);
-  for (int y = 0; y < img.height(); ++y) {
-    const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-    for (int x = 0; x < img.width(); ++x) {
-      const QColor c(line[x]);
-      if (c.hsvSaturationF() < min_saturation || c.valueF() < min_value) continue;
-      double d = std::abs(c.hsvHueF() * 360.0 - target_hue);
-      d = std::min(d, 360.0 - d);
-      if (d <= hue_tolerance_deg) ++n;
-    }
-  }
-  return n;
+  return countPixelsNearHue(image, target, hue_tolerance_deg, min_saturation, min_value);
 }
 
 /// Distinct colours after quantizing each channel to 4 bits: a flat or gradient background

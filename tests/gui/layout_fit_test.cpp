@@ -2,7 +2,7 @@
 // opens at on a 1280x800 screen under a window manager) every editor, raised in turn, shows all its controls whole (no scroll
 // bar, nothing cut by a parent's or a scroll area's edge); the Exercise panel shows its Check
 // button and its feedback for every kind of exercise after a wrong answer; the panes keep most
-// of the window with the aircraft pane top left; the start hint on the status bar fits.
+// of the window with the aircraft pane top left; the hint on the status bar fits.
 #include "gui_test_support.hpp"
 
 #include "default_layout.hpp"
@@ -203,15 +203,22 @@ TEST_P(LayoutFitTest, PanesKeepMostOfTheWindowAircraftFirst) {
   }
 }
 
-TEST_P(LayoutFitTest, StartHintFitsOnTheStatusBar) {
-  QStatusBar* bar = window_->statusBar();
-  const QString hint = bar->currentMessage();
-  ASSERT_FALSE(hint.isEmpty());
-  // The message is drawn left of the permanent widgets (the sequence and the rotation).
-  int free_right_px = bar->width();
-  for (const QLabel* label : bar->findChildren<QLabel*>())
-    if (label->isVisible()) free_right_px = std::min(free_right_px, label->x());
-  EXPECT_LE(bar->fontMetrics().horizontalAdvance(hint) + 8, free_right_px) << hint.toStdString();
+TEST_P(LayoutFitTest, HintFitsOnTheStatusBar) {
+  auto* hint = window_->statusBar()->findChild<QLabel*>(QStringLiteral("statusHint"));
+  ASSERT_NE(hint, nullptr);
+  EXPECT_TRUE(hint->isVisible());
+  EXPECT_TRUE(hint->text().startsWith(QStringLiteral("Drag the aircraft to turn it"))) << hint->text().toStdString();
+  EXPECT_LE(hint->fontMetrics().horizontalAdvance(hint->text()), hint->contentsRect().width()) << hint->text().toStdString();
+  // Left of the sequence and the rotation, not under them.
+  for (const QLabel* label : window_->statusBar()->findChildren<QLabel*>()) {
+    if (label == hint || !label->isVisible()) continue;
+    EXPECT_LE(hint->geometry().right(), label->geometry().left()) << label->text().toStdString();
+  }
+  // A message covers it; when the message goes, it is back.
+  window_->statusBar()->showMessage(QStringLiteral("a message"));
+  EXPECT_FALSE(hint->isVisible());
+  window_->statusBar()->clearMessage();
+  EXPECT_TRUE(hint->isVisible());
 }
 
 INSTANTIATE_TEST_SUITE_P(LayoutFit, LayoutFitTest,

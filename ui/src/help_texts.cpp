@@ -17,8 +17,17 @@ QString quickHelpHtml() {
       "(eq. (11)-(15)).</li>"
       "<li><b>Sphere</b>: where the traced body axis goes during the animation, for each interpolation "
       "method; marks at equal time steps show the speed.</li></ul>"
-      "<p>Mouse in a pane: drag to turn the view, wheel to zoom, middle-drag to pan, 'r' to fit. "
-      "Space plays the animation, Ctrl+K adds a keyframe, Ctrl+E exports, F11 full screen.</p>");
+      "<p><b>Mouse</b></p>"
+      "<ul><li><b>Aircraft</b>: drag the aircraft to turn it (an arcball: a full circle of the mouse brings "
+      "it back); with Shift it turns about a world axis, with Ctrl about a body axis.</li>"
+      "<li><b>Euler gimbals</b>: drag a ring to change that angle; the other two stay.</li>"
+      "<li><b>Rotation axis</b>: drag the tip of r to move the axis (the angle stays); drag the angle arc "
+      "to change the angle.</li>"
+      "<li><b>Sphere</b>: drag the traced point to turn it along the shortest arc; drag a keyframe mark to "
+      "edit that keyframe.</li>"
+      "<li><b>Every pane</b>: drag the background or Alt-drag to orbit the view, right-drag to zoom, "
+      "middle-drag to pan, 'r' fits the view.</li></ul>"
+      "<p>Space plays the animation, Ctrl+K adds a keyframe, Ctrl+E exports, F11 full screen.</p>");
 }
 
 QString aboutHtml() {

@@ -252,9 +252,11 @@ void MainWindow::createStatusBar() {
   statusBar()->addPermanentWidget(rotation_label_);
   connect(model_, &RotationModel::changed, this, &MainWindow::refreshStatus);
   refreshStatus();
-  // The start hint stays until another message replaces it.
-  statusBar()->showMessage(tr("Drag the aircraft to turn it (Shift: about a world axis, Ctrl: about a body axis); "
-                              "drag the background or Alt-drag to orbit the view; Ctrl+Z undoes."));
+  // The hint: on the status bar whenever no message covers it.
+  auto* hint = new QLabel(tr("Drag the aircraft to turn it (Shift: about a world axis, Ctrl: about a body axis); "
+                             "drag the background or Alt-drag to orbit the view; Ctrl+Z undoes."), this);
+  hint->setObjectName(QStringLiteral("statusHint"));
+  statusBar()->addWidget(hint, 1);
 }
 
 void MainWindow::createClassroomMode() {

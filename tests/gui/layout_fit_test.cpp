@@ -84,6 +84,14 @@ std::vector<std::string> clippedControls(const QDockWidget* dock) {
   }
   for (const QWidget* w : dock->widget()->findChildren<QWidget*>()) {
     if (!w->isVisible() || !isCheckedControl(w)) continue;
+    // A label squeezed below the height its (wrapped) text needs shows it cut.
+    if (const auto* label = qobject_cast<const QLabel*>(w);
+        label != nullptr && !label->text().isEmpty() && label->heightForWidth(label->width()) > label->height()) {
+      std::ostringstream out;
+      out << where << describe(w) << " is " << label->height() << " px high, its text needs "
+          << label->heightForWidth(label->width());
+      failures.push_back(out.str());
+    }
     for (const QWidget* a = w->parentWidget(); a != nullptr; a = a->parentWidget()) {
       const QRect in_ancestor(w->mapTo(a, QPoint(0, 0)), w->size());
       if (!a->rect().contains(in_ancestor)) {
@@ -177,11 +185,11 @@ TEST_P(LayoutFitTest, ExerciseCheckAndFeedbackShowWholeForEveryKind) {
     raise(exerciseDock());
     ASSERT_TRUE(verdict->isVisible() && check->isVisible());
     for (const std::string& failure : clippedControls(exerciseDock())) ADD_FAILURE() << failure;
+    // With the worked solution shown below the feedback, everything stays whole and in view.
+    panel->showSolution();
+    settle();
+    for (const std::string& failure : clippedControls(exerciseDock())) ADD_FAILURE() << "solution shown: " << failure;
   }
-  // With the worked solution shown below the feedback, Check and the verdict stay in view.
-  panel->showSolution();
-  settle();
-  for (const std::string& failure : clippedControls(exerciseDock())) ADD_FAILURE() << "solution shown: " << failure;
 }
 
 TEST_P(LayoutFitTest, PanesKeepMostOfTheWindowAircraftFirst) {

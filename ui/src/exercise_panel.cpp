@@ -71,6 +71,7 @@ bool isEulerKind(exercise::Kind kind) {
 
 ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(parent), model_(model) {
   auto* layout = new QVBoxLayout(this);
+  layout->setSpacing(4);
 
   // --- pick or generate -------------------------------------------------------------------
   auto* pick = new QGridLayout;
@@ -132,7 +133,9 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   origin_->setWordWrap(true);
   origin_->setStyleSheet(QStringLiteral("color:gray;"));
   origin_->setToolTip(tr("Where the current exercise came from (kind and seed, or file and id)"));
-  layout->addWidget(origin_);
+  auto* origin_row = new QHBoxLayout;
+  origin_row->addWidget(origin_, 1);
+  layout->addLayout(origin_row);
 
   // --- the question -----------------------------------------------------------------------
   statement_ = new QLabel(this);
@@ -185,7 +188,6 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   details_->hide();
 
   // --- solution and practice --------------------------------------------------------------
-  auto* actions = new QHBoxLayout;
   solution_button_ = new QPushButton(tr("Show solution"), this);
   solution_button_->setObjectName(QStringLiteral("exerciseShowSolution"));
   solution_button_->setToolTip(tr("The worked solution step by step, animated in the panes (Euler angles: the "
@@ -197,11 +199,10 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   practice_->setObjectName(QStringLiteral("exercisePractice"));
   practice_->setToolTip(tr("After each correct answer (or Skip) a new random exercise of the chosen kind is "
                            "served, and the score is kept"));
-  actions->addWidget(solution_button_);
-  actions->addWidget(skip_button_);
-  actions->addWidget(practice_);
-  actions->addStretch(1);
-  layout->addLayout(actions);
+  // Compact for an 800-px screen: Show solution beside Check, practice mode beside the origin.
+  answer_row->addWidget(solution_button_);
+  origin_row->addWidget(practice_);
+  origin_row->addWidget(skip_button_);
   score_ = new QLabel(this);
   score_->setObjectName(QStringLiteral("exerciseScore"));
   score_->setToolTip(tr("Exercises solved at the first try without looking at the solution, of those done"));
@@ -220,9 +221,9 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   solution_text_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   solution_text_->setPlaceholderText(tr("Show solution writes the worked steps here."));
   solution_text_->setToolTip(tr("The worked solution, with the lecture's equations"));
-  // Five lines at least, and whatever height the panel has left (the text scrolls, the panel
+  // Three lines at least, and whatever height the panel has left (the text scrolls, the panel
   // does not): its size hint must not make the panel's scroll area scroll.
-  solution_text_->setMinimumHeight(5 * solution_text_->fontMetrics().lineSpacing());
+  solution_text_->setMinimumHeight(3 * solution_text_->fontMetrics().lineSpacing() + 8);
   solution_text_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Ignored);
   solution_text_->hide();  // until Show solution: keeps the panel short in a small dock
   layout->addWidget(solution_text_, 10);

@@ -21,6 +21,7 @@ constexpr int kFrameWidthPx = 8;
 constexpr int kFrameHeightPx = 40;
 // The editor column's share of the window's width when that is more than the editors need.
 constexpr double kEditorColumnFraction = 0.3;
+
 /// The editor a dock holds (inside its scroll area).
 const QWidget* editorOf(const QDockWidget* dock) {
   const auto* area = qobject_cast<const QScrollArea*>(dock->widget());

@@ -71,6 +71,7 @@ bool isEulerKind(exercise::Kind kind) {
 
 ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(parent), model_(model) {
   auto* layout = new QVBoxLayout(this);
+  layout->setSpacing(4);
 
   // --- pick or generate -------------------------------------------------------------------
   auto* pick = new QGridLayout;
@@ -81,6 +82,9 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
     kind_->addItem(QStringLiteral("%1. %2").arg(static_cast<int>(k)).arg(QString::fromStdString(exercise::kindTitle(k))),
                    static_cast<int>(k));
   kind_->setCurrentIndex(1);
+  // As wide as the column allows: the kinds' titles are long, the popup shows them whole.
+  kind_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  kind_->setMinimumContentsLength(12);
   kind_->setToolTip(tr("The kind of exercise New (and practice mode) generates; \"Random kind\" picks one of "
                        "the twelve from the seed"));
   auto* new_button = new QPushButton(tr("New"), this);
@@ -90,11 +94,14 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   seed_->setRange(0, std::numeric_limits<int>::max());
   seed_->setValue(static_cast<int>(QRandomGenerator::global()->bounded(1, 100000)));
   seed_->setPrefix(tr("seed "));
+  // Room for six digits, not for the largest seed (its box would widen the whole panel).
+  seed_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  seed_->setMinimumWidth(seed_->fontMetrics().horizontalAdvance(tr("seed 000000")) + 40);
   seed_->setToolTip(tr("Seed of the next generated exercise: the same kind and seed give the same exercise "
                        "(tell a classmate the seed). Advances by one after each New."));
   pick->addWidget(kind_, 0, 0, 1, 2);
-  pick->addWidget(new_button, 0, 2);
-  pick->addWidget(seed_, 0, 3);
+  pick->addWidget(seed_, 0, 2);
+  pick->addWidget(new_button, 0, 3);
 
   auto* lecture_button = new QPushButton(tr("Lecture exercise"), this);
   lecture_button->setToolTip(tr("The lecture's question: the Euler angles of a rotation of 80° about "
@@ -114,12 +121,11 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   file_exercises_->setObjectName(QStringLiteral("exerciseFileExercises"));
   file_exercises_->setEnabled(false);
   file_exercises_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-  file_exercises_->setMinimumContentsLength(8);
+  file_exercises_->setMinimumContentsLength(5);
   file_exercises_->setToolTip(tr("The exercises of the opened file"));
   pick->addWidget(open_button, 1, 2);
   pick->addWidget(file_exercises_, 1, 3);
   pick->setColumnStretch(0, 1);
-  pick->setColumnStretch(3, 1);
   layout->addLayout(pick);
 
   origin_ = new QLabel(tr("No exercise yet: press New, Lecture exercise or open a file."), this);
@@ -127,7 +133,9 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   origin_->setWordWrap(true);
   origin_->setStyleSheet(QStringLiteral("color:gray;"));
   origin_->setToolTip(tr("Where the current exercise came from (kind and seed, or file and id)"));
-  layout->addWidget(origin_);
+  auto* origin_row = new QHBoxLayout;
+  origin_row->addWidget(origin_, 1);
+  layout->addLayout(origin_row);
 
   // --- the question -----------------------------------------------------------------------
   statement_ = new QLabel(this);
@@ -180,7 +188,6 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   details_->hide();
 
   // --- solution and practice --------------------------------------------------------------
-  auto* actions = new QHBoxLayout;
   solution_button_ = new QPushButton(tr("Show solution"), this);
   solution_button_->setObjectName(QStringLiteral("exerciseShowSolution"));
   solution_button_->setToolTip(tr("The worked solution step by step, animated in the panes (Euler angles: the "
@@ -192,11 +199,10 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   practice_->setObjectName(QStringLiteral("exercisePractice"));
   practice_->setToolTip(tr("After each correct answer (or Skip) a new random exercise of the chosen kind is "
                            "served, and the score is kept"));
-  actions->addWidget(solution_button_);
-  actions->addWidget(skip_button_);
-  actions->addWidget(practice_);
-  actions->addStretch(1);
-  layout->addLayout(actions);
+  // Compact for an 800-px screen: Show solution beside Check, practice mode beside the origin.
+  answer_row->addWidget(solution_button_);
+  origin_row->addWidget(practice_);
+  origin_row->addWidget(skip_button_);
   score_ = new QLabel(this);
   score_->setObjectName(QStringLiteral("exerciseScore"));
   score_->setToolTip(tr("Exercises solved at the first try without looking at the solution, of those done"));
@@ -215,7 +221,10 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   solution_text_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   solution_text_->setPlaceholderText(tr("Show solution writes the worked steps here."));
   solution_text_->setToolTip(tr("The worked solution, with the lecture's equations"));
-  solution_text_->setMinimumHeight(160);
+  // Three lines at least, and whatever height the panel has left (the text scrolls, the panel
+  // does not): its size hint must not make the panel's scroll area scroll.
+  solution_text_->setMinimumHeight(3 * solution_text_->fontMetrics().lineSpacing() + 8);
+  solution_text_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Ignored);
   solution_text_->hide();  // until Show solution: keeps the panel short in a small dock
   layout->addWidget(solution_text_, 10);
   layout->addStretch(1);  // extra height below the last line, not between the lines

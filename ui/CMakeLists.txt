@@ -60,6 +60,7 @@ set(ROTLAB_UI_SOURCES
   src/scenes/gimbal_scene.cpp
   src/scenes/scene.cpp src/scenes/scene_factories.hpp
   src/scenes/sphere_scene.cpp
+  src/scenes/label_layout.cpp src/scenes/label_layout.hpp
   src/scenes/vtk_util.cpp src/scenes/vtk_util.hpp
   src/session/atomic_file.cpp src/session/atomic_file.hpp
   src/session/session_file.cpp

@@ -18,6 +18,13 @@ set_tests_properties(gui_scenes PROPERTIES LABELS gui TIMEOUT 600)
 rotlab_gtest_group(gui_scenes_gallery ${scenes_launcher} $<TARGET_FILE:test_gui_scenes> --gtest_filter=ScenesGallery.*)
 set_tests_properties(gui_scenes_gallery PROPERTIES LABELS gui TIMEOUT 300)
 
+# Texts of the 3D panes never overlap (label placement), and the rings' angle numbering.
+add_executable(test_gui_label_overlap label_overlap_test.cpp)
+target_link_libraries(test_gui_label_overlap PRIVATE rotlab::ui rotlab::ui_internals ${VTK_LIBRARIES} GTest::gtest GTest::gtest_main rotlab_warnings)
+vtk_module_autoinit(TARGETS test_gui_label_overlap MODULES ${VTK_LIBRARIES})
+rotlab_gtest_group(gui_label_overlap ${scenes_launcher} $<TARGET_FILE:test_gui_label_overlap>)
+set_tests_properties(gui_label_overlap PROPERTIES LABELS gui TIMEOUT 300)
+
 if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer
   rotlab_sanitizer_gui_environment()
 endif()

@@ -35,6 +35,7 @@ struct AircraftScene::Impl {
   vtkSmartPointer<vtkTextActor> angles = makeCaption(Corner::BottomLeft, kTextRgb, 13);
   std::string model_path;
   FontScaler fonts{renderer};
+  LabelLayout layout{renderer};
 
   Impl() {
     styleRenderer(renderer);

@@ -181,6 +181,7 @@ class AxisScene final : public Scene {
   vtkSmartPointer<vtkTextActor> caption_ = makeCaption(Corner::TopLeft, kTextRgb, 13);
   vtkSmartPointer<vtkTextActor> notice_ = makeCaption(Corner::TopLeft, kTextRgb, 18, true);
   FontScaler fonts_{renderer_};
+  LabelLayout layout_{renderer_};
 };
 
 }  // namespace

@@ -185,7 +185,9 @@ class GimbalScene final : public Scene {
       // Label on the ring, a quarter of the way between its axis and its partner.
       const Vec3 local = std::cos(kPi / 5.0) * axisVector(axis[k]) + std::sin(kPi / 5.0) * axisVector(partner[k]);
       setLabelPosition(labels_[k], (kRingRadius[k] + 0.09) * (frame[k + 1] * local));
-      std::string text = order[k];
+      // Numbered by the angle's place in the sequence as chosen (the editor's numbering): an
+      // extrinsic sequence's 1st angle turns the inner ring.
+      std::string text = order[state.sequence.isIntrinsic() ? k : 2 - k];
       text += ' ';
       text += axisLetter(axis[k]);
       text += ": ";
@@ -207,7 +209,8 @@ class GimbalScene final : public Scene {
                      formatDeg(edited_rad[1]), ", ", formatDeg(edited_rad[2]), ", drawn as its equivalent\n",
                      seq.description(), " ", intrinsic_angles, " (angles reversed)"});
     }
-    text += "\nouter ring: 1st rotation; inner: the aircraft";
+    text += state.sequence.isIntrinsic() ? "\nouter ring: 1st rotation; inner: the aircraft"
+                                         : "\nouter ring: 3rd (last) rotation; inner: 1st, the aircraft";
     caption_->SetInput(text.c_str());
 
     notice_->SetVisibility(lock);
@@ -240,6 +243,7 @@ class GimbalScene final : public Scene {
   vtkSmartPointer<vtkTextActor> caption_ = makeCaption(Corner::TopLeft, kTextRgb, 13);
   vtkSmartPointer<vtkTextActor> notice_ = makeCaption(Corner::BottomLeft, kGimbalLockHighlightRgb, 14, true);
   FontScaler fonts_{renderer_};
+  LabelLayout layout_{renderer_};
 };
 
 }  // namespace

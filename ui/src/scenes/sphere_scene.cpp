@@ -428,6 +428,8 @@ class SphereScene final : public Scene {
 
   FontScaler fonts_{renderer_};
   FontScaler inset_fonts_{inset_, renderer_};
+  LabelLayout layout_{renderer_};
+  LabelLayout inset_layout_{inset_};
   unsigned long sync_tag_ = 0;
   bool cached_ = false;
   std::vector<Rotation> cached_keys_;

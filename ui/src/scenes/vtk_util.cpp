@@ -1,9 +1,17 @@
 #include "scenes/vtk_util.hpp"
 
+#include "scenes/label_layout.hpp"
+
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCoordinate.h>
 #include <vtkPropCollection.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLFXAAFilter.h>
+#include <vtkOpenGLRenderer.h>
+#include <vtkRenderState.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkCellArray.h>
@@ -109,12 +117,21 @@ vtkSmartPointer<vtkTextActor> makeLabel(const std::string& text, const Rgb& colo
   p->SetVerticalJustificationToCentered();
   p->SetShadow(true);
   p->SetShadowOffset(1, -1);
-  label->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+  // Position -> offset -> anchor (label_layout.hpp): moving the anchor or the offset leaves
+  // the actor unmodified, so its text is not rasterized again.
+  auto anchor = vtkSmartPointer<vtkCoordinate>::New();
+  anchor->SetCoordinateSystemToWorld();
+  auto offset = vtkSmartPointer<vtkCoordinate>::New();
+  offset->SetCoordinateSystemToDisplay();
+  offset->SetReferenceCoordinate(anchor);
+  label->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+  label->GetPositionCoordinate()->SetValue(0.0, 0.0);
+  label->GetPositionCoordinate()->SetReferenceCoordinate(offset);
   return label;
 }
 
 void setLabelPosition(vtkTextActor* label, const Vec3& position) {
-  label->GetPositionCoordinate()->SetValue(position.x, position.y, position.z);
+  if (vtkCoordinate* anchor = labelAnchor(label)) anchor->SetValue(position.x, position.y, position.z);
 }
 
 vtkSmartPointer<vtkTextActor> makeCaption(Corner corner, const Rgb& color, int font_size, bool bold) {
@@ -211,12 +228,38 @@ void styleRenderer(vtkRenderer* renderer) {
   renderer->SetUseFXAA(true);
 }
 
+namespace {
+
+// VTK applies a renderer's FXAA only on its default path (after the translucent geometry,
+// before the overlays); a renderer with its own pass skips it. This step runs it there.
+class FxaaStep : public vtkRenderPass {
+ public:
+  static FxaaStep* New();
+  vtkTypeMacro(FxaaStep, vtkRenderPass)
+  void Render(const vtkRenderState* state) override {
+    auto* renderer = vtkOpenGLRenderer::SafeDownCast(state->GetRenderer());
+    if (renderer == nullptr || !renderer->GetUseFXAA()) return;
+    if (renderer->GetFXAAOptions() != nullptr) filter_->UpdateConfiguration(renderer->GetFXAAOptions());
+    filter_->Execute(renderer);
+  }
+  void ReleaseGraphicsResources(vtkWindow*) override { filter_->ReleaseGraphicsResources(); }
+
+ private:
+  vtkNew<vtkOpenGLFXAAFilter> filter_;
+};
+vtkStandardNewMacro(FxaaStep)
+
+}  // namespace
+
 void useBlendedTranslucency(vtkRenderer* renderer) {
   // VTK 9.1 draws translucent actors with its order-independent pass unless told otherwise:
   // extra float render targets and a full-pane composite, about a third of a frame in Mesa's
   // software renderer. The default steps pass blends them in plain alpha order instead; the
-  // translucent surfaces here are few and faint, so the order does not show.
-  renderer->SetPass(vtkSmartPointer<vtkRenderStepsPass>::New());
+  // translucent surfaces here are few and faint, so the order does not show. There are no
+  // volumes: the volume step's place runs the renderer's FXAA instead.
+  auto steps = vtkSmartPointer<vtkRenderStepsPass>::New();
+  steps->SetVolumetricPass(vtkSmartPointer<FxaaStep>::New());
+  renderer->SetPass(steps);
 }
 
 Rgb worldAxisRgb(Axis a) {

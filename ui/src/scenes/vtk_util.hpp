@@ -3,6 +3,7 @@
 // small builders for arrows, labels, captions and polylines. VTK only; no Qt.
 
 #include <rotlab/ui/scene.hpp>
+#include "scenes/label_layout.hpp"
 
 #include <rotlab/rotlab.hpp>
 
@@ -47,7 +48,9 @@ vtkSmartPointer<vtkPolyData> makeArrowData(double shaft_radius, double tip_radiu
 /// `origin`, its length |direction|.
 void setArrow(vtkActor* arrow, const Vec3& origin, const Vec3& direction);
 
-/// A label at a 3D point, drawn in 2D over the scene at a constant pixel size.
+/// A label at a 3D point, drawn in 2D over the scene at a constant pixel size; moving it
+/// keeps its rasterized text, and a scene's LabelLayout keeps it clear of other texts
+/// (label_layout.hpp).
 vtkSmartPointer<vtkTextActor> makeLabel(const std::string& text, const Rgb& color,
                                                    int font_size, bool bold = false);
 void setLabelPosition(vtkTextActor* label, const Vec3& position);
@@ -100,7 +103,8 @@ class FontScaler {
 
 /// Gradient background and lighting shared by every pane.
 void styleRenderer(vtkRenderer* renderer);
-/// Plain alpha blending for translucent actors instead of VTK's order-independent pass.
+/// Plain alpha blending for translucent actors instead of VTK's order-independent pass (the
+/// renderer's FXAA setting still applies).
 void useBlendedTranslucency(vtkRenderer* renderer);
 
 /// Scene colours used by more than one pane.

@@ -1,0 +1,134 @@
+#include "scenes/label_layout.hpp"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCoordinate.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+namespace rotlab::ui::detail {
+namespace {
+
+constexpr double kGapPx = 2.0;           // free space kept between two texts
+constexpr double kHiddenOffsetPx = -1e5;  // far outside any viewport
+
+struct Box {
+  double x0, x1, y0, y1;  // display pixels
+  bool intersects(const Box& o) const {
+    return x0 < o.x1 + kGapPx && o.x0 < x1 + kGapPx && y0 < o.y1 + kGapPx && o.y0 < y1 + kGapPx;
+  }
+  Box moved(double dx, double dy) const { return {x0 + dx, x1 + dx, y0 + dy, y1 + dy}; }
+};
+
+bool hasText(vtkTextActor* text) {
+  return text->GetVisibility() != 0 && text->GetInput() != nullptr && std::strlen(text->GetInput()) > 0;
+}
+
+// The text's box in display pixels where it is drawn now; `relative` is its box around its
+// position (vtkTextActor::GetBoundingBox: x0, x1, y0, y1).
+Box boxAt(const double* position, const double* relative) {
+  return {position[0] + relative[0], position[0] + relative[1], position[1] + relative[2], position[1] + relative[3]};
+}
+
+struct Placed {
+  vtkTextActor* label;
+  double anchor_display[3];
+  double relative[4];
+};
+
+}  // namespace
+
+vtkCoordinate* labelOffset(vtkTextActor* label) {
+  vtkCoordinate* offset = label->GetPositionCoordinate()->GetReferenceCoordinate();
+  return offset != nullptr && offset->GetReferenceCoordinate() != nullptr ? offset : nullptr;
+}
+
+vtkCoordinate* labelAnchor(vtkTextActor* label) {
+  vtkCoordinate* offset = labelOffset(label);
+  return offset != nullptr ? offset->GetReferenceCoordinate() : nullptr;
+}
+
+LabelLayout::LabelLayout(vtkRenderer* renderer) : renderer_(renderer) {
+  auto callback = vtkSmartPointer<vtkCallbackCommand>::New();
+  callback->SetClientData(this);
+  callback->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<LabelLayout*>(self)->apply(); });
+  // After FontScaler (priority 0): the boxes are measured at the final font sizes.
+  tag_ = renderer_->AddObserver(vtkCommand::StartEvent, callback, -1.0f);
+}
+
+LabelLayout::~LabelLayout() { renderer_->RemoveObserver(tag_); }
+
+void LabelLayout::apply() {
+  if (renderer_->GetRenderWindow() == nullptr) return;
+  const int* size = renderer_->GetSize();
+  const int* origin = renderer_->GetOrigin();
+  if (size[0] < 2 || size[1] < 2) return;
+  const Box viewport{static_cast<double>(origin[0]), static_cast<double>(origin[0] + size[0]),
+                     static_cast<double>(origin[1]), static_cast<double>(origin[1] + size[1])};
+
+  std::vector<Box> taken;
+  std::vector<Placed> labels;
+  vtkPropCollection* props = renderer_->GetViewProps();
+  props->InitTraversal();
+  for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp()) {
+    auto* text = vtkTextActor::SafeDownCast(p);
+    if (text == nullptr || !hasText(text)) continue;
+    Placed placed{text, {}, {}};
+    text->GetBoundingBox(renderer_, placed.relative);
+    if (vtkCoordinate* anchor = labelAnchor(text)) {
+      const double* world = anchor->GetValue();
+      renderer_->SetWorldPoint(world[0], world[1], world[2], 1.0);
+      renderer_->WorldToDisplay();
+      std::copy_n(renderer_->GetDisplayPoint(), 3, placed.anchor_display);
+      labels.push_back(placed);
+    } else {
+      taken.push_back(boxAt(text->GetActualPositionCoordinate()->GetComputedDoubleDisplayValue(renderer_), placed.relative));
+    }
+  }
+  // Nearest first: the label behind is the one that moves.
+  std::stable_sort(labels.begin(), labels.end(),
+                   [](const Placed& a, const Placed& b) { return a.anchor_display[2] < b.anchor_display[2]; });
+
+  for (Placed& label : labels) {
+    const Box home = boxAt(label.anchor_display, label.relative);
+    const double height = home.y1 - home.y0, width = home.x1 - home.x0;
+    const double reach_y = 2.2 * height + 2.0 * kGapPx, reach_x = width + kGapPx;
+    // Candidate shifts: none, or one that puts an edge of the box just past an edge of a
+    // box in the way, in x, in y or both.
+    std::vector<double> dxs{0.0}, dys{0.0};
+    for (const Box& t : taken) {
+      for (double dx : {t.x1 + kGapPx + 0.5 - home.x0, t.x0 - kGapPx - 0.5 - home.x1})
+        if (std::abs(dx) <= reach_x) dxs.push_back(dx);
+      for (double dy : {t.y1 + kGapPx + 0.5 - home.y0, t.y0 - kGapPx - 0.5 - home.y1})
+        if (std::abs(dy) <= reach_y) dys.push_back(dy);
+    }
+    bool found = false;
+    double best_dx = kHiddenOffsetPx, best_dy = kHiddenOffsetPx, best_cost = 0.0;
+    for (double dx : dxs) {
+      for (double dy : dys) {
+        // Sideways shifts cost more: a label above or below its point still reads as its own.
+        const double cost = 2.0 * std::abs(dx) + std::abs(dy);
+        if (found && cost >= best_cost) continue;
+        const Box box = home.moved(dx, dy);
+        const bool shifted = dx != 0.0 || dy != 0.0;
+        if (shifted && (box.x0 < viewport.x0 || box.x1 > viewport.x1 || box.y0 < viewport.y0 || box.y1 > viewport.y1))
+          continue;
+        if (std::any_of(taken.begin(), taken.end(), [&](const Box& t) { return box.intersects(t); })) continue;
+        found = true;
+        best_cost = cost;
+        best_dx = dx;
+        best_dy = dy;
+      }
+    }
+    vtkCoordinate* offset = labelOffset(label.label);
+    offset->SetValue(std::round(best_dx), std::round(best_dy));  // unchanged values leave it unmodified
+    if (found) taken.push_back(home.moved(std::round(best_dx), std::round(best_dy)));
+  }
+}
+
+}  // namespace rotlab::ui::detail

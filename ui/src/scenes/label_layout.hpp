@@ -1,0 +1,47 @@
+#pragma once
+// The 3D labels of a scene (makeLabel: a text anchored at a world point, drawn in 2D) and
+// their placement. VTK only; no Qt.
+//
+// A label's position is a chain of three VTK coordinates: its own (display, always 0, 0)
+// refers to an offset (display pixels, set by LabelLayout), which refers to the anchor
+// (world, set by setLabelPosition). VTK re-rasterizes a vtkTextActor's text whenever the
+// actor counts as modified, and moving its own position coordinate counts; the referenced
+// coordinates do not, so a label that only moves keeps its texture.
+
+#include <rotlab/rotlab.hpp>
+
+#include <vtkSmartPointer.h>
+
+class vtkCoordinate;
+class vtkRenderer;
+class vtkTextActor;
+
+namespace rotlab::ui::detail {
+
+/// The anchor (world) and offset (display pixels) coordinates of a label made by makeLabel;
+/// nullptr for any other text actor.
+vtkCoordinate* labelAnchor(vtkTextActor* label);
+vtkCoordinate* labelOffset(vtkTextActor* label);
+
+/// Keeps the labels of one renderer from overlapping each other and the renderer's other
+/// texts (captions), at the start of every render: the other texts stay where they are, then
+/// the labels, nearest to the camera first, each at its anchor if its box is free, otherwise
+/// moved by the smallest shift (at most about two lines up or down and one label width
+/// sideways) that frees it and keeps it inside the viewport. A label with no free place
+/// within that reach is the one behind: it is moved out of the viewport for that frame.
+class LabelLayout {
+ public:
+  explicit LabelLayout(vtkRenderer* renderer);
+  ~LabelLayout();
+  LabelLayout(const LabelLayout&) = delete;
+  LabelLayout& operator=(const LabelLayout&) = delete;
+
+  /// Places the labels now (also run at the start of every render).
+  void apply();
+
+ private:
+  vtkRenderer* renderer_;
+  unsigned long tag_ = 0;
+};
+
+}  // namespace rotlab::ui::detail

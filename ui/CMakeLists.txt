@@ -41,6 +41,7 @@ set(ROTLAB_UI_SOURCES
   src/pane_widget.cpp
   src/presets_panel.cpp src/presets_panel.hpp
   src/quaternion_editor.cpp src/quaternion_editor.hpp
+  src/refresh_throttle.cpp src/refresh_throttle.hpp
   src/rotation_model.cpp
   src/staged_animation.cpp src/staged_animation.hpp
   src/scene_render.cpp src/scene_render.hpp

@@ -1,4 +1,5 @@
 #include "axis_angle_editor.hpp"
+#include "refresh_throttle.hpp"
 
 #include "editor_support.hpp"
 #include <rotlab/ui/rotation_model.hpp>
@@ -30,7 +31,7 @@ AxisAngleEditor::AxisAngleEditor(RotationModel* model, QWidget* parent) : QWidge
   message_ = new QLabel(this);
   message_->setWordWrap(true);
   form->addRow(message_);
-  connect(model_, &RotationModel::changed, this, &AxisAngleEditor::refresh);
+  connect(model_, &RotationModel::changed, throttledRefresh(model_, this, [this] { refresh(); }), &RefreshThrottle::request);
   refresh();
 }
 

@@ -1,4 +1,5 @@
 #include "euler_editor.hpp"
+#include "refresh_throttle.hpp"
 
 #include "editor_support.hpp"
 #include <rotlab/ui/rotation_model.hpp>
@@ -78,7 +79,7 @@ EulerEditor::EulerEditor(RotationModel* model, QWidget* parent) : QWidget(parent
   layout->addStretch(1);
 
   connect(sequence_box_, &QComboBox::currentIndexChanged, this, &EulerEditor::onSequenceChosen);
-  connect(model_, &RotationModel::changed, this, &EulerEditor::refresh);
+  connect(model_, &RotationModel::changed, throttledRefresh(model_, this, [this] { refresh(); }), &RefreshThrottle::request);
   refresh();
 }
 

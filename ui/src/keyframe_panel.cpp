@@ -1,4 +1,5 @@
 #include "keyframe_panel.hpp"
+#include "refresh_throttle.hpp"
 
 #include "editor_support.hpp"
 #include "keyframe_file.hpp"
@@ -187,7 +188,7 @@ KeyframePanel::KeyframePanel(RotationModel* model, QWidget* parent) : QWidget(pa
   connect(save, &QPushButton::clicked, this, &KeyframePanel::saveWithDialog);
   connect(load, &QPushButton::clicked, this, &KeyframePanel::loadWithDialog);
   connect(clear, &QPushButton::clicked, this, &KeyframePanel::clearWithPrompt);
-  connect(model_, &RotationModel::changed, this, &KeyframePanel::refresh);
+  connect(model_, &RotationModel::changed, throttledRefresh(model_, this, [this] { refresh(); }), &RefreshThrottle::request);
   refresh();
 }
 

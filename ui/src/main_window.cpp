@@ -1,4 +1,5 @@
 #include <rotlab/ui/main_window.hpp>
+#include "refresh_throttle.hpp"
 
 #include <rotlab/ui/pane_widget.hpp>
 #include <rotlab/ui/rotation_model.hpp>
@@ -273,7 +274,7 @@ void MainWindow::createStatusBar() {
   lock_label_ = new QLabel(this);
   statusBar()->addPermanentWidget(lock_label_);
   statusBar()->addPermanentWidget(rotation_label_);
-  connect(model_, &RotationModel::changed, this, &MainWindow::refreshStatus);
+  connect(model_, &RotationModel::changed, throttledRefresh(model_, this, [this] { refreshStatus(); }), &RefreshThrottle::request);
   refreshStatus();
   showStatus(tr("Drag the Euler sliders or type a rotation; Animation > Demo shows keyframing."));
 }

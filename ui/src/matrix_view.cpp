@@ -1,4 +1,5 @@
 #include "matrix_view.hpp"
+#include "refresh_throttle.hpp"
 
 #include <rotlab/ui/rotation_model.hpp>
 
@@ -31,7 +32,7 @@ MatrixView::MatrixView(RotationModel* model, QWidget* parent) : QWidget(parent),
   orthogonality_->setToolTip(tr("||R\u1d40R - I|| (Frobenius): 0 exactly for an orthogonal matrix (eq. (1))"));
   grid->addWidget(det_, 3, 0, 1, 3);
   grid->addWidget(orthogonality_, 4, 0, 1, 3);
-  connect(model_, &RotationModel::changed, this, &MatrixView::refresh);
+  connect(model_, &RotationModel::changed, throttledRefresh(model_, this, [this] { refresh(); }), &RefreshThrottle::request);
   refresh();
 }
 

@@ -1,4 +1,5 @@
 #include "quaternion_editor.hpp"
+#include "refresh_throttle.hpp"
 
 #include "editor_support.hpp"
 #include <rotlab/ui/rotation_model.hpp>
@@ -40,7 +41,7 @@ QuaternionEditor::QuaternionEditor(RotationModel* model, QWidget* parent) : QWid
     committing_ = false;
     refresh();
   });
-  connect(model_, &RotationModel::changed, this, &QuaternionEditor::refresh);
+  connect(model_, &RotationModel::changed, throttledRefresh(model_, this, [this] { refresh(); }), &RefreshThrottle::request);
   refresh();
 }
 

@@ -1,4 +1,5 @@
 #include "text_input.hpp"
+#include "refresh_throttle.hpp"
 
 #include "editor_support.hpp"
 #include <rotlab/ui/rotation_model.hpp>
@@ -57,7 +58,7 @@ TextInput::TextInput(RotationModel* model, QWidget* parent) : QWidget(parent), m
   connect(copy_button, &QPushButton::clicked, this, &TextInput::showCurrent);
   connect(line_, &QLineEdit::textEdited, this, [this] { markInvalid(line_, {}, kLineTip); });
   connect(form_, &QComboBox::currentIndexChanged, this, &TextInput::refreshEcho);
-  connect(model_, &RotationModel::changed, this, &TextInput::refreshEcho);
+  connect(model_, &RotationModel::changed, throttledRefresh(model_, this, [this] { refreshEcho(); }), &RefreshThrottle::request);
   refreshEcho();
 }
 

@@ -30,6 +30,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
@@ -98,9 +99,8 @@ std::size_t methodIndex(InterpolationMethod m) { return static_cast<std::size_t>
 class SphereScene final : public Scene {
  public:
   SphereScene() {
-    // The main view keeps VTK's order-independent translucency: the back of the grid seen
-    // through the faint sphere reads best with it.
     styleRenderer(renderer_);
+    useBlendedTranslucency(renderer_);
     auto sphere = makeActor(nullptr, {0.55, 0.62, 0.75}, 0.16, 0.1);
     sphere->GetMapper()->SetInputConnection(sphereSource(1.0, 48)->GetOutputPort());
     renderer_->AddActor(sphere);
@@ -147,7 +147,7 @@ class SphereScene final : public Scene {
       const Rgb c = methodColor(kAllInterpolationMethods[m]);
       // Coinciding paths (slerp and nlerp share their arcs) stay visible: each method gets a
       // slightly larger radius and a thinner tube than the one before it.
-      traces_.emplace_back(0.017 - 0.0022 * static_cast<double>(m), c);
+      traces_.emplace_back(traceRadius(m), c);
       marks_.emplace_back(0.022, c);
       beads_.emplace_back(0.042, c);
       chords_.emplace_back(0.005, c, 0.45);
@@ -181,8 +181,11 @@ class SphereScene final : public Scene {
       static_cast<SphereScene*>(self)->syncInsetCamera();
     });
     sync_tag_ = renderer_->GetActiveCamera()->AddObserver(vtkCommand::ModifiedEvent, sync);
-    inset_->SetUseFXAA(true);
+    // No FXAA in the inset: VTK 9.1's FXAA filter run on this inset viewport washes out its
+    // translucent ball (seen with Mesa).
+    inset_->SetUseFXAA(false);
     useBlendedTranslucency(inset_);
+    dropCuller(inset_);
     inset_->InteractiveOff();  // mouse drags over the inset turn the main view (and so both)
     auto ball = makeActor(nullptr, {0.6, 0.65, 0.8}, 0.12, 0.0);
     ball->GetMapper()->SetInputConnection(sphereSource(1.0, 40)->GetOutputPort());
@@ -223,11 +226,20 @@ class SphereScene final : public Scene {
     inset_->AddViewProp(inset_caption_);
     fonts_.addAll();
     inset_fonts_.addAll();
+    auto widths = vtkSmartPointer<vtkCallbackCommand>::New();
+    widths->SetClientData(this);
+    widths->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+      static_cast<SphereScene*>(self)->keepTracesReadable();
+    });
+    widths_tag_ = renderer_->AddObserver(vtkCommand::StartEvent, widths);
     resetCamera();
     update(ViewState{});
   }
 
-  ~SphereScene() override { renderer_->GetActiveCamera()->RemoveObserver(sync_tag_); }
+  ~SphereScene() override {
+    renderer_->GetActiveCamera()->RemoveObserver(sync_tag_);
+    renderer_->RemoveObserver(widths_tag_);
+  }
 
   vtkRenderer* renderer() const override { return renderer_; }
   std::vector<vtkRenderer*> insetRenderers() const override { return {inset_.Get()}; }
@@ -398,6 +410,30 @@ class SphereScene final : public Scene {
     s3_dashed_[m].actor->SetVisibility(!dashes.empty());
   }
 
+  // The traces' tube radii in world units, thinner per method so coinciding paths stay visible.
+  static double traceRadius(std::size_t m) { return 0.017 - 0.0022 * static_cast<double>(m); }
+  // Their least width in points (1/72 inch at the window's DPI): about 2 px at a desk, where
+  // the world radius is wider anyway in a pane of usual size; a lecture's raised DPI
+  // (ViewState::pane_text_dpi, 156) makes every trace at least 4 px wide on the projector.
+  static double minTraceWidthPt(std::size_t m) { return 2.6 - 0.15 * static_cast<double>(m); }
+
+  // At the start of each render: each trace as wide as its world radius or its least width,
+  // whichever is wider on screen (pixels per world unit at the focal point).
+  void keepTracesReadable() {
+    vtkRenderWindow* window = renderer_->GetRenderWindow();
+    const int height_px = renderer_->GetSize()[1];
+    vtkCamera* camera = renderer_->GetActiveCamera();
+    if (window == nullptr || height_px < 2) return;
+    const double px_per_unit =
+        height_px / (2.0 * camera->GetDistance() * std::tan(degToRad(camera->GetViewAngle()) / 2.0));
+    const double px_per_pt = (window->GetDPI() > 0 ? window->GetDPI() : 72) / 72.0;
+    for (std::size_t m = 0; m < kMethodCount; ++m) {
+      const double radius = std::max(traceRadius(m), 0.5 * minTraceWidthPt(m) * px_per_pt / px_per_unit);
+      vtkTubeFilter* tube = traces_[m].tube;
+      if (std::abs(tube->GetRadius() - radius) > 0.02 * radius) tube->SetRadius(radius);
+    }
+  }
+
   void syncInsetCamera() {
     vtkCamera* main = renderer_->GetActiveCamera();
     vtkCamera* inset = inset_->GetActiveCamera();
@@ -431,6 +467,7 @@ class SphereScene final : public Scene {
   LabelLayout layout_{renderer_};
   LabelLayout inset_layout_{inset_};
   unsigned long sync_tag_ = 0;
+  unsigned long widths_tag_ = 0;
   bool cached_ = false;
   std::vector<Rotation> cached_keys_;
   std::vector<InterpolationMethod> cached_methods_;

@@ -5,7 +5,9 @@
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCoordinate.h>
+#include <vtkCullerCollection.h>
 #include <vtkPropCollection.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -221,11 +223,39 @@ void FontScaler::apply() {
     text->GetTextProperty()->SetFontSize(std::max(6, static_cast<int>(std::lround(base * factor))));
 }
 
+vtkMTimeType pictureMTime(const Scene& scene) {
+  std::vector<vtkRenderer*> renderers{scene.renderer()};
+  for (vtkRenderer* inset : scene.insetRenderers()) renderers.push_back(inset);
+  vtkMTimeType latest = 0;
+  for (vtkRenderer* r : renderers) {
+    latest = std::max({latest, r->GetMTime(), r->GetActiveCamera()->GetMTime()});
+    if (vtkWindow* window = r->GetVTKWindow()) latest = std::max(latest, window->GetMTime());
+    vtkPropCollection* props = r->GetViewProps();
+    props->InitTraversal();
+    for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp()) {
+      latest = std::max(latest, p->GetRedrawMTime());
+      if (auto* text = vtkTextActor::SafeDownCast(p)) {
+        latest = std::max(latest, text->GetTextProperty()->GetMTime());
+        if (vtkCoordinate* anchor = labelAnchor(text))
+          latest = std::max({latest, anchor->GetMTime(), labelOffset(text)->GetMTime()});
+      }
+    }
+  }
+  return latest;
+}
+
 void styleRenderer(vtkRenderer* renderer) {
   renderer->GradientBackgroundOn();
   renderer->SetBackground(0.30, 0.34, 0.42);   // bottom
   renderer->SetBackground2(0.12, 0.14, 0.20);  // top
   renderer->SetUseFXAA(true);
+  dropCuller(renderer);
+}
+
+void dropCuller(vtkRenderer* renderer) {
+  // Every prop of a pane is in view: VTK's frustum culler would only ask each one for its
+  // bounds (bringing its pipeline up to date) on every frame.
+  renderer->GetCullers()->RemoveAllItems();
 }
 
 namespace {

@@ -101,8 +101,15 @@ class FontScaler {
   double factor_ = 1.0;
 };
 
-/// Gradient background and lighting shared by every pane.
+/// The latest modification time of anything that shows in the scene's picture: its
+/// renderers and cameras, every prop (with its properties, matrices and mapper input, the
+/// pipeline brought up to date), texts and label anchors. A picture older than this is stale.
+vtkMTimeType pictureMTime(const Scene& scene);
+
+/// Gradient background, FXAA and no culler (dropCuller), shared by every pane.
 void styleRenderer(vtkRenderer* renderer);
+/// Removes VTK's frustum culler (the panes' props are always in view).
+void dropCuller(vtkRenderer* renderer);
 /// Plain alpha blending for translucent actors instead of VTK's order-independent pass (the
 /// renderer's FXAA setting still applies).
 void useBlendedTranslucency(vtkRenderer* renderer);

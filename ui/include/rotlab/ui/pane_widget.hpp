@@ -43,6 +43,13 @@ class PaneWidget : public QWidget {
   RotationModel* model_;
   VtkOpenGLWidget* view_;
   bool stale_ = false;  // the model changed while the pane was hidden
+  // Repaint policy (refresh()): a pane repaints only when its picture changed; while a mouse
+  // button is held in another pane it follows at a shared pace.
+  void onPaceTick();
+  void repaintIfChanged();
+  QObject* drag_watch_ = nullptr;   // sees this view's presses and releases
+  bool paced_pending_ = false;      // a change waits for the next pacing tick
+  unsigned long long shown_mtime_ = 0;  // pictureMTime() of the last repaint scheduled
 };
 
 }  // namespace rotlab::ui

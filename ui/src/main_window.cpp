@@ -1,6 +1,4 @@
 #include <rotlab/ui/main_window.hpp>
-#include "refresh_throttle.hpp"
-
 #include <rotlab/ui/pane_widget.hpp>
 #include <rotlab/ui/rotation_model.hpp>
 
@@ -16,6 +14,7 @@
 #include "matrix_view.hpp"
 #include "presets_panel.hpp"
 #include "quaternion_editor.hpp"
+#include "refresh_throttle.hpp"
 #include "text_input.hpp"
 #include "vtk_opengl_widget.hpp"
 

@@ -44,9 +44,9 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   QImage grabStillFramebuffer();
 
   /// A frame started less than this after the previous one started counts as motion
-  /// (animation, slider drag, camera drag; also when the whole window only manages a few
-  /// frames per second): it skips the FXAA pass. Zero turns motion frames off.
-  static constexpr int kMotionFrameMs = 300;
+  /// (animation, slider drag, camera drag; also when a loaded machine only manages one or
+  /// two frames per second): it skips the FXAA pass. Zero turns motion frames off.
+  static constexpr int kMotionFrameMs = 1000;
   /// The full-quality frame follows this long after the last motion frame.
   static constexpr int kStillDelayMs = 150;
 

@@ -17,9 +17,9 @@ namespace rotlab::ui {
 
 namespace {
 
-// While a mouse button is held in one pane, the others follow at this pace (25 frames a
+// While a mouse button is held in one pane, the others follow at this pace (22 frames a
 // second) so the dragged one gets the processor.
-constexpr int kPacedFrameMs = 40;
+constexpr int kPacedFrameMs = 45;
 
 // The view that holds a pressed mouse button, if any (Qt sends a drag's moves to the view
 // that got the press); only compared, never dereferenced.
@@ -99,7 +99,7 @@ void PaneWidget::refresh() {
   if (g_dragged_view != nullptr && g_dragged_view != view_) {
     paced_pending_ = true;
     connect(pacer(), &QTimer::timeout, this, &PaneWidget::onPaceTick, Qt::UniqueConnection);
-    pacer()->start();
+    if (!pacer()->isActive()) pacer()->start();  // restarting would hold the tick back
     return;
   }
   paced_pending_ = false;

@@ -44,7 +44,7 @@ class PaneWidget : public QWidget {
   VtkOpenGLWidget* view_;
   bool stale_ = false;  // the model changed while the pane was hidden
   // Repaint policy (refresh()): a pane repaints only when its picture changed; while a mouse
-  // button is held in another pane it follows at a shared pace.
+  // button is held in another pane it follows at a shared pace (about 22 frames a second).
   void onPaceTick();
   void repaintIfChanged();
   QObject* drag_watch_ = nullptr;   // sees this view's presses and releases

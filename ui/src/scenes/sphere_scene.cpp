@@ -83,6 +83,16 @@ struct Dots {
     points->SetPoints(p);
     points->Modified();
   }
+  // One dot that moves every frame: its mesh is built once at the origin and moved by the
+  // actor's matrix.
+  void place(const Vec3& where) {
+    if (actor->GetUserMatrix() == nullptr) {
+      set({Vec3(0.0)});
+      actor->SetUserMatrix(vtkSmartPointer<vtkMatrix4x4>::New());
+    }
+    setMatrix(actor->GetUserMatrix(), Mat3(1.0), Vec3(1.0), where);
+    actor->GetUserMatrix()->Modified();
+  }
 };
 
 // The raw lerped matrix (1 - t) R_i + t R_{i+1} of eq. (39) at playhead u, before it is
@@ -288,19 +298,19 @@ class SphereScene final : public Scene {
         if (method == InterpolationMethod::Squad && !spline) continue;
         const std::size_t m = methodIndex(method);
         const Quaternion q = path.evaluate(method, u).quaternion();
-        beads_[m].set({radiusOf(method) * q.rotate(body_axis)});
+        beads_[m].place(radiusOf(method) * q.rotate(body_axis));
         beads_[m].actor->SetVisibility(true);
       }
     }
     const Vec3 now = state.rotation.apply(body_axis);
-    current_.set({now});
+    current_.place(now);
     setLabelPosition(current_label_, 1.16 * now);
     const char* axis_names[] = {"nose", "body y", "body z"};
     current_label_->SetInput(axis_names[static_cast<int>(state.traced_body_axis)]);
 
     const Quaternion q = state.rotation.quaternion();
-    q_dot_.set({q.vector()});
-    minus_q_dot_.set({-q.vector()});
+    q_dot_.place(q.vector());
+    minus_q_dot_.place(-q.vector());
     setLabelPosition(q_label_, q.vector() + Vec3(0.0, 0.0, 0.13));
     // Below its dot: at w = +-1 (the identity) q and -q both sit at the centre.
     setLabelPosition(minus_q_label_, -q.vector() - Vec3(0.0, 0.0, 0.13));

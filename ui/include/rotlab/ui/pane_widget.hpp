@@ -1,7 +1,8 @@
 #pragma once
 // PaneWidget: one VTK pane of the explorer - a VtkOpenGLWidget showing one Scene, observing
 // the model. It owns its scene; on every model change it hands the scene a fresh ViewState
-// and schedules a repaint (Qt coalesces repaints, so dragging a slider stays smooth).
+// and schedules a repaint if the picture changed (Qt coalesces repaints). While a mouse
+// button is held in another pane, it follows at a shared pace instead.
 
 #include <rotlab/ui/scene.hpp>
 

@@ -52,6 +52,7 @@ set(ROTLAB_UI_SOURCES
   src/pane_widget.cpp
   src/presets_panel.cpp src/presets_panel.hpp
   src/quaternion_editor.cpp src/quaternion_editor.hpp
+  src/refresh_throttle.cpp src/refresh_throttle.hpp
   src/rotation_model.cpp
   src/staged_animation.cpp src/staged_animation.hpp
   src/scene_render.cpp src/scene_render.hpp
@@ -72,6 +73,7 @@ set(ROTLAB_UI_SOURCES
   src/scenes/scene.cpp src/scenes/scene_factories.hpp
   src/scenes/sphere_scene.cpp
   src/scenes/gimbal_geometry.hpp src/scenes/sphere_geometry.hpp
+  src/scenes/label_layout.cpp src/scenes/label_layout.hpp
   src/scenes/vtk_util.cpp src/scenes/vtk_util.hpp
   src/history/edit_menu.cpp src/history/edit_menu.hpp
   src/history/gesture_bracket.cpp src/history/gesture_bracket.hpp

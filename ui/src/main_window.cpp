@@ -1,5 +1,4 @@
 #include <rotlab/ui/main_window.hpp>
-
 #include <rotlab/ui/pane_widget.hpp>
 #include <rotlab/ui/rotation_model.hpp>
 
@@ -17,6 +16,7 @@
 #include "matrix_view.hpp"
 #include "presets_panel.hpp"
 #include "quaternion_editor.hpp"
+#include "refresh_throttle.hpp"
 #include "text_input.hpp"
 #include "vtk_opengl_widget.hpp"
 
@@ -215,7 +215,7 @@ void MainWindow::createStatusBar() {
   lock_label_ = new QLabel(this);
   statusBar()->addPermanentWidget(lock_label_);
   statusBar()->addPermanentWidget(rotation_label_);
-  connect(model_, &RotationModel::changed, this, &MainWindow::refreshStatus);
+  connect(model_, &RotationModel::changed, throttledRefresh(model_, this, [this] { refreshStatus(); }), &RefreshThrottle::request);
   refreshStatus();
   // The hint: on the status bar whenever no message covers it.
   auto* hint = new QLabel(tr("Drag the aircraft to turn it (Shift: about a world axis, Ctrl: about a body axis); "

@@ -1,9 +1,19 @@
 #include "scenes/vtk_util.hpp"
 
+#include "scenes/label_layout.hpp"
+
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCoordinate.h>
+#include <vtkCullerCollection.h>
 #include <vtkPropCollection.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLFXAAFilter.h>
+#include <vtkOpenGLRenderer.h>
+#include <vtkRenderState.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkCellArray.h>
@@ -109,12 +119,21 @@ vtkSmartPointer<vtkTextActor> makeLabel(const std::string& text, const Rgb& colo
   p->SetVerticalJustificationToCentered();
   p->SetShadow(true);
   p->SetShadowOffset(1, -1);
-  label->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+  // Position -> offset -> anchor (label_layout.hpp): moving the anchor or the offset leaves
+  // the actor unmodified, so its text is not rasterized again.
+  auto anchor = vtkSmartPointer<vtkCoordinate>::New();
+  anchor->SetCoordinateSystemToWorld();
+  auto offset = vtkSmartPointer<vtkCoordinate>::New();
+  offset->SetCoordinateSystemToDisplay();
+  offset->SetReferenceCoordinate(anchor);
+  label->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+  label->GetPositionCoordinate()->SetValue(0.0, 0.0);
+  label->GetPositionCoordinate()->SetReferenceCoordinate(offset);
   return label;
 }
 
 void setLabelPosition(vtkTextActor* label, const Vec3& position) {
-  label->GetPositionCoordinate()->SetValue(position.x, position.y, position.z);
+  if (vtkCoordinate* anchor = labelAnchor(label)) anchor->SetValue(position.x, position.y, position.z);
 }
 
 vtkSmartPointer<vtkTextActor> makeCaption(Corner corner, const Rgb& color, int font_size, bool bold) {
@@ -204,19 +223,73 @@ void FontScaler::apply() {
     text->GetTextProperty()->SetFontSize(std::max(6, static_cast<int>(std::lround(base * factor))));
 }
 
+vtkMTimeType pictureMTime(const Scene& scene) {
+  std::vector<vtkRenderer*> renderers{scene.renderer()};
+  for (vtkRenderer* inset : scene.insetRenderers()) renderers.push_back(inset);
+  vtkMTimeType latest = 0;
+  for (vtkRenderer* r : renderers) {
+    latest = std::max({latest, r->GetMTime(), r->GetActiveCamera()->GetMTime()});
+    if (vtkWindow* window = r->GetVTKWindow()) latest = std::max(latest, window->GetMTime());
+    vtkPropCollection* props = r->GetViewProps();
+    props->InitTraversal();
+    for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp()) {
+      latest = std::max(latest, p->GetRedrawMTime());
+      if (auto* text = vtkTextActor::SafeDownCast(p)) {
+        latest = std::max(latest, text->GetTextProperty()->GetMTime());
+        if (vtkCoordinate* anchor = labelAnchor(text))
+          latest = std::max({latest, anchor->GetMTime(), labelOffset(text)->GetMTime()});
+      }
+    }
+  }
+  return latest;
+}
+
 void styleRenderer(vtkRenderer* renderer) {
   renderer->GradientBackgroundOn();
   renderer->SetBackground(0.30, 0.34, 0.42);   // bottom
   renderer->SetBackground2(0.12, 0.14, 0.20);  // top
   renderer->SetUseFXAA(true);
+  dropCuller(renderer);
 }
+
+void dropCuller(vtkRenderer* renderer) {
+  // Every prop of a pane is in view: VTK's frustum culler would only ask each one for its
+  // bounds (bringing its pipeline up to date) on every frame.
+  renderer->GetCullers()->RemoveAllItems();
+}
+
+namespace {
+
+// VTK applies a renderer's FXAA only on its default path (after the translucent geometry,
+// before the overlays); a renderer with its own pass skips it. This step runs it there.
+class FxaaStep : public vtkRenderPass {
+ public:
+  static FxaaStep* New();
+  vtkTypeMacro(FxaaStep, vtkRenderPass)
+  void Render(const vtkRenderState* state) override {
+    auto* renderer = vtkOpenGLRenderer::SafeDownCast(state->GetRenderer());
+    if (renderer == nullptr || !renderer->GetUseFXAA()) return;
+    if (renderer->GetFXAAOptions() != nullptr) filter_->UpdateConfiguration(renderer->GetFXAAOptions());
+    filter_->Execute(renderer);
+  }
+  void ReleaseGraphicsResources(vtkWindow*) override { filter_->ReleaseGraphicsResources(); }
+
+ private:
+  vtkNew<vtkOpenGLFXAAFilter> filter_;
+};
+vtkStandardNewMacro(FxaaStep)
+
+}  // namespace
 
 void useBlendedTranslucency(vtkRenderer* renderer) {
   // VTK 9.1 draws translucent actors with its order-independent pass unless told otherwise:
   // extra float render targets and a full-pane composite, about a third of a frame in Mesa's
   // software renderer. The default steps pass blends them in plain alpha order instead; the
-  // translucent surfaces here are few and faint, so the order does not show.
-  renderer->SetPass(vtkSmartPointer<vtkRenderStepsPass>::New());
+  // translucent surfaces here are few and faint, so the order does not show. There are no
+  // volumes: the volume step's place runs the renderer's FXAA instead.
+  auto steps = vtkSmartPointer<vtkRenderStepsPass>::New();
+  steps->SetVolumetricPass(vtkSmartPointer<FxaaStep>::New());
+  renderer->SetPass(steps);
 }
 
 Rgb worldAxisRgb(Axis a) {

@@ -1,7 +1,8 @@
 #pragma once
 // PaneWidget: one VTK pane of the explorer - a VtkOpenGLWidget showing one Scene, observing
 // the model. It owns its scene; on every model change it hands the scene a fresh ViewState
-// and schedules a repaint (Qt coalesces repaints, so dragging a slider stays smooth).
+// and schedules a repaint if the picture changed (Qt coalesces repaints). While a mouse
+// button is held in another pane, it follows at a shared pace instead.
 //
 // Mouse: an event filter on the view routes a left press (without Alt) to the pane's
 // Manipulator (ui/src/manipulation/manipulator.hpp) when there is one; a press it grabs,
@@ -60,6 +61,13 @@ class PaneWidget : public QWidget {
   std::unique_ptr<Manipulator> manipulator_;  // nullptr: the pane only orbits
   std::unique_ptr<PaneHint> hint_;
   bool dragging_ = false;
+  // Repaint policy (refresh()): a pane repaints only when its picture changed; while a mouse
+  // button is held in another pane it follows at a shared pace (about 22 frames a second).
+  void onPaceTick();
+  void repaintIfChanged();
+  QObject* drag_watch_ = nullptr;   // sees this view's presses and releases
+  bool paced_pending_ = false;      // a change waits for the next pacing tick
+  unsigned long long shown_mtime_ = 0;  // pictureMTime() of the last repaint scheduled
 };
 
 }  // namespace rotlab::ui

@@ -369,13 +369,13 @@ void MainWindow::readSettings() {
 
 void MainWindow::writeSettings() {
   QSettings settings;
-  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-  settings.setValue(QStringLiteral("window/state"), saveState());
+  settings.setValue(QStringLiteral("window/geometry"), classroom_->explorerGeometry());  // never a lesson's
+  settings.setValue(QStringLiteral("window/state"), classroom_->explorerState());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  classroom_->leave();  // the explorer's layout is what gets remembered, not the lesson's
-  if (remember_layout_) writeSettings();
+  if (remember_layout_) writeSettings();  // the explorer's layout, also when closed in a lesson
+  classroom_->leave();
   model_->pause();
   event->accept();
 }

@@ -5,6 +5,7 @@ find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(test_gui_lesson
   ../gui_test_main.cpp
   lesson_window_test.cpp
+  lesson_layout_test.cpp
   lesson_command_line_test.cpp)
 target_include_directories(test_gui_lesson PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(test_gui_lesson PRIVATE rotlab::ui rotlab::ui_internals rotlab::lesson Qt6::Test GTest::gtest rotlab_warnings)
@@ -20,19 +21,25 @@ endif()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
 file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
-macro(rotlab_lesson_test name filter timeout_s)
+# `screen`: the Xvfb screen(s) (the layout tests need a 1920x1080 window).
+macro(rotlab_lesson_test_on name filter timeout_s screen)
   if(COMMAND rotlab_next_launcher)
     rotlab_next_launcher()
     set(lesson_launcher ${ROTLAB_GUI_TEST_LAUNCHER})
+    string(REPLACE "-screen 0 1600x1200x24" "${screen}" lesson_launcher "${lesson_launcher}")
   else()
-    set(lesson_launcher xvfb-run -a -s "-screen 0 1600x1200x24")
+    set(lesson_launcher xvfb-run -a -s "${screen}")
   endif()
   rotlab_gtest_group(${name} ${lesson_launcher} $<TARGET_FILE:test_gui_lesson> --gtest_filter=${filter})
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
 endmacro()
+macro(rotlab_lesson_test name filter timeout_s)
+  rotlab_lesson_test_on(${name} ${filter} ${timeout_s} "-screen 0 1600x1200x24")
+endmacro()
 rotlab_lesson_test(gui_lesson_window "LessonWindowTest.*:LessonViewTest.*:-LessonWindowTest.EveryStepOfTheShippedLectureRenders" 600)
 rotlab_lesson_test(gui_lesson_render "LessonWindowTest.EveryStepOfTheShippedLectureRenders" 600)
+rotlab_lesson_test_on(gui_lesson_layout "LessonLayoutTest.*" 600 "-screen 0 1920x1200x24")
 rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*:-LessonCommandLine.AnUnwritableFolderIsACleanError" 600)
 # Skipped as root (who may write into a read-only folder): its own entry, so the skip shows.
 rotlab_lesson_test(gui_lesson_unwritable_folder "LessonCommandLine.AnUnwritableFolderIsACleanError" 300)

@@ -18,10 +18,15 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QLayout>
 #include <QMainWindow>
 #include <QMenu>
+#include <QMenuBar>
+#include <QStyle>
 #include <QScreen>
+#include <QScrollArea>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QTimer>
 #include <QToolBar>
 
@@ -35,6 +40,7 @@
 namespace rotlab::ui {
 
 namespace {
+constexpr int kRestoreSettleMs = 1500;  // a window manager's full-screen exit takes a moment
 constexpr Qt::Corner kCorners[] = {Qt::TopLeftCorner, Qt::TopRightCorner, Qt::BottomLeftCorner,
                                    Qt::BottomRightCorner};
 }
@@ -122,22 +128,29 @@ void ClassroomMode::ensureWidgets() {
 }
 
 void ClassroomMode::arrangeLayout() {
-  // Left, full height: the lesson text. Right: the step's panes (arrangePanes()), the step's
-  // editors as tabs under them.
+  // Left, full height: the lesson text and under it the step's editors as tabs, the one its
+  // `try:` works with in front (showStep()). Right: the step's panes (arrangePanes()), so a
+  // step's panes get the whole right side, not what the editors leave of it.
   const DockRegistry& docks = *explorer_.docks;
   for (QDockWidget* d : docks.paneDocks()) d->setFloating(false);
   for (QDockWidget* d : docks.editorDocks()) d->setFloating(false);
   window_->setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
   window_->setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   window_->addDockWidget(Qt::LeftDockWidgetArea, text_dock_);
-  for (QDockWidget* d : docks.paneDocks()) window_->addDockWidget(Qt::RightDockWidgetArea, d);  // placed per step
+  // The panes are placed per step (arrangePanes()); hidden until then, as all five stacked
+  // would ask the window for more height than the screen has.
+  for (QDockWidget* d : docks.paneDocks()) {
+    d->hide();
+    window_->addDockWidget(Qt::RightDockWidgetArea, d);
+  }
+  matrix_dock_->hide();
   window_->addDockWidget(Qt::RightDockWidgetArea, matrix_dock_);
-  // The editors as tabs (side by side they would need more width than the panes have).
+  // The editors as tabs (one above the other they would squeeze the text).
   QDockWidget* first = nullptr;
   for (Editor e : kAllEditors) {
     QDockWidget* editor = docks.editor(e);
     if (first == nullptr) {
-      window_->addDockWidget(Qt::BottomDockWidgetArea, editor);
+      window_->splitDockWidget(text_dock_, editor, Qt::Vertical);
       first = editor;
     } else {
       window_->tabifyDockWidget(first, editor);
@@ -181,8 +194,7 @@ void ClassroomMode::arrangePanes() {
     }
   }
   for (QDockWidget* d : shown) d->show();
-  // Equal cells once the docks have their geometry (a narrow pane would crop its scene), and
-  // the editors under the panes at most a third of the height.
+  // Equal cells once the docks have their geometry (a narrow pane would crop its scene).
   QTimer::singleShot(0, this, [this, rows] {
     if (!active_) return;
     const int right_w = window_->width() - text_dock_->width();
@@ -193,13 +205,29 @@ void ClassroomMode::arrangePanes() {
     }
     const int h = window_->height();
     if (rows.size() > 1) window_->resizeDocks({rows[0].front(), rows[1].front()}, {h / 3, h / 3}, Qt::Vertical);
-    for (QDockWidget* e : explorer_.docks->editorDocks()) {
-      if (e->isVisible()) {
-        window_->resizeDocks({e}, {h * 3 / 10}, Qt::Vertical);
-        break;
-      }
-    }
+    fitEditorToContent();
   });
+}
+
+void ClassroomMode::fitEditorToContent() {
+  // The editor in front at most as tall as its content (and its tab bar) asks, and at most
+  // kMaxEditorHeightFraction of the window: the lesson text takes the rest of its column. A
+  // maximum height, as resizeDocks() is not kept while docks are being shown and hidden.
+  constexpr double kMaxEditorHeightFraction = 0.55;
+  for (QDockWidget* d : explorer_.docks->editorDocks()) d->setMaximumHeight(QWIDGETSIZE_MAX);
+  if (front_editor_ == nullptr || !front_editor_->isVisible()) return;
+  int content_h = front_editor_->widget()->sizeHint().height();
+  if (const auto* area = qobject_cast<QScrollArea*>(front_editor_->widget()); area != nullptr && area->widget() != nullptr)
+    content_h = area->widget()->sizeHint().height() + 2 * area->frameWidth();
+  const int chrome_h = front_editor_->height() - front_editor_->widget()->height();  // its title bar
+  // The slide comes first: its text shows whole (at the smallest type at worst); the editor
+  // scrolls in what is left.
+  const int separator_px = window_->style()->pixelMetric(QStyle::PM_DockWidgetSeparatorExtent, nullptr, window_);
+  const int column_h = window_->height() - window_->menuBar()->height() - separator_px;
+  const int text_needed_h = view_->heightNeededAtSmallestType() + (text_dock_->height() - view_->height());
+  const int editor_h = std::min({content_h + chrome_h, static_cast<int>(window_->height() * kMaxEditorHeightFraction),
+                                 column_h - text_needed_h});
+  front_editor_->setMaximumHeight(std::max(editor_h, front_editor_->minimumSizeHint().height()));
 }
 
 void ClassroomMode::resizeTextColumn() {
@@ -213,11 +241,23 @@ void ClassroomMode::start(lesson::Lesson lesson, int step_number, bool full_scre
   LessonController::checkStepNumber(lesson, step_number);  // before anything changes
   ensureWidgets();
   if (!active_) {
-    pre_lesson_state_ = window_->saveState();
-    for (Qt::Corner c : kCorners) pre_lesson_corners_.push_back(window_->corner(c));
-    explorer_title_ = window_->windowTitle();
+    // The explorer as it is: what leave() puts back and what is saved while the lesson runs.
+    explorer_look_ = {};
+    explorer_look_.geometry = window_->saveGeometry();
+    explorer_look_.normal_geometry = window_->geometry();
+    explorer_look_.window_state = window_->windowState();
+    explorer_look_.state = window_->saveState();
+    for (Qt::Corner c : kCorners) explorer_look_.corners.push_back(window_->corner(c));
+    explorer_look_.title = window_->windowTitle();
+    for (QWidget* w : window_->findChildren<QWidget*>())
+      explorer_look_.fonts.push_back({w, w->testAttribute(Qt::WA_SetFont) ? std::optional<QFont>(w->font()) : std::nullopt});
+    explorer_look_.toolbar_visible = !explorer_.toolbar->isHidden();
+    explorer_look_.status_bar_visible = !window_->statusBar()->isHidden();
     active_ = true;
     explorer_.model->pause();
+    explorer_look_.animated = window_->isAnimated();
+    for (QDockWidget* d : explorer_.docks->editorDocks()) explorer_look_.editor_max_heights.push_back(d->maximumHeight());
+    window_->setAnimated(false);  // a step's layout at once (resizeDocks() does not wait for an animation)
     explorer_.toolbar->hide();
     window_->statusBar()->hide();
     // In a lesson Space and Home are lesson keys (LessonKeyFilter), not play and rewind.
@@ -230,7 +270,6 @@ void ClassroomMode::start(lesson::Lesson lesson, int step_number, bool full_scre
     applyScale();
     made_full_screen_ = full_screen && !window_->isFullScreen();
     if (made_full_screen_) {
-      pre_lesson_geometry_ = window_->geometry();
       // Without a window manager (a bare X server, a kiosk) full screen alone does not resize.
       if (window_->screen() != nullptr) window_->setGeometry(window_->screen()->geometry());
       explorer_.full_screen->setChecked(true);
@@ -255,31 +294,73 @@ bool ClassroomMode::open(const QString& path, bool full_screen) {
 void ClassroomMode::leave() {
   if (!active_) return;
   active_ = false;
+  front_editor_ = nullptr;
   qApp->removeEventFilter(keys_);
   blank_screen_->dismiss();
   explorer_.model->setPaneTextDpi(kDeskPaneTextDpi);
   explorer_.play->setShortcut(QKeySequence(Qt::Key_Space));
   explorer_.rewind->setShortcut(QKeySequence(Qt::Key_Home));
+  // The explorer's type first (no style sheet: every widget's own font again, polished now),
+  // so that its docks are sized with the explorer's fonts, not the lecture hall's.
   window_->setStyleSheet(QString());
-  for (std::size_t i = 0; i < pre_lesson_corners_.size() && i < std::size(kCorners); ++i)
-    window_->setCorner(kCorners[i], pre_lesson_corners_[i]);
-  pre_lesson_corners_.clear();
-  window_->restoreState(pre_lesson_state_);
-  text_dock_->hide();
-  matrix_dock_->hide();
-  explorer_.toolbar->show();
-  window_->statusBar()->show();
-  if (made_full_screen_) {
-    explorer_.full_screen->setChecked(false);
-    window_->setGeometry(pre_lesson_geometry_);
+  // The style sheet's type sizes stay in some widgets (a spin box's line edit, a scroll area's
+  // viewport): each widget its own font again, or none (it inherits), as before the lesson.
+  // A widget with a style sheet of its own (a field marked invalid and back) keeps the lecture
+  // hall's padding until its sheet is applied again.
+  for (const auto& [widget, font] : explorer_look_.fonts) {
+    if (widget == nullptr) continue;
+    widget->setFont(font.value_or(QFont()));
+    if (widget->testAttribute(Qt::WA_StyleSheet)) widget->setStyleSheet(widget->styleSheet());
+    QEvent style_change(QEvent::StyleChange);  // drops size hints cached under the lesson's style
+    QCoreApplication::sendEvent(widget, &style_change);
   }
+  explorer_look_.fonts.clear();
+  for (std::size_t i = 0; i < explorer_look_.corners.size() && i < std::size(kCorners); ++i)
+    window_->setCorner(kCorners[i], explorer_look_.corners[i]);
+  // The lesson's docks leave the window: no saved layout ever names them.
+  for (QDockWidget* d : {text_dock_, matrix_dock_}) {
+    d->hide();
+    window_->removeDockWidget(d);
+  }
+  if (made_full_screen_) explorer_.full_screen->setChecked(false);
   made_full_screen_ = false;
-  window_->setWindowTitle(explorer_title_);
+  explorer_.toolbar->setVisible(explorer_look_.toolbar_visible);
+  window_->statusBar()->setVisible(explorer_look_.status_bar_visible);
+  window_->setWindowTitle(explorer_look_.title);
+  window_->setAnimated(explorer_look_.animated);
+  for (std::size_t i = 0; i < explorer_look_.editor_max_heights.size(); ++i)
+    explorer_.docks->editorDocks()[i]->setMaximumHeight(explorer_look_.editor_max_heights[i]);
+  restoreExplorerLayout();
+  // A window manager leaves full screen when it gets round to it: the layout once more when
+  // the window has its size again (windowResized()) and after the events now queued.
+  restoring_layout_ = true;
+  QTimer::singleShot(0, this, &ClassroomMode::restoreExplorerLayout);
+  QTimer::singleShot(kRestoreSettleMs, this, [this] {
+    if (!active_) restoreExplorerLayout();
+    restoring_layout_ = false;
+  });
   emit left();
   emit statusMessage(tr("Left the lesson at step %1 of %2; the rotation and keyframes stay as they are")
                          .arg(controller_->stepNumber())
                          .arg(controller_->stepCount()));
 }
+
+void ClassroomMode::restoreExplorerLayout() {
+  if (active_) return;
+  // The widgets' size hints with the explorer's fonts first: restoreState() clamps to them.
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+  if (QLayout* layout = window_->layout()) layout->activate();
+  if (window_->windowState() != explorer_look_.window_state) window_->setWindowState(explorer_look_.window_state);
+  const bool normal = !(explorer_look_.window_state & (Qt::WindowFullScreen | Qt::WindowMaximized));
+  if (normal && window_->geometry() != explorer_look_.normal_geometry) window_->setGeometry(explorer_look_.normal_geometry);
+  window_->restoreState(explorer_look_.state);
+}
+
+QByteArray ClassroomMode::explorerGeometry() const {
+  return active_ ? explorer_look_.geometry : window_->saveGeometry();
+}
+
+QByteArray ClassroomMode::explorerState() const { return active_ ? explorer_look_.state : window_->saveState(); }
 
 void ClassroomMode::showStep(int step_number) {
   if (!active_) return;
@@ -290,12 +371,12 @@ void ClassroomMode::showStep(int step_number) {
   for (Editor e : kAllEditors)
     explorer_.docks->editor(e)->setVisible(std::find(editors.begin(), editors.end(), e) != editors.end());
   explorer_.docks->presets()->hide();
-  // The tab in front: the exercise when the step poses one, else the first editor it names.
-  if (step.exercise) {
-    explorer_.docks->editor(Editor::Exercise)->raise();
-  } else if (!editors.empty()) {
-    explorer_.docks->editor(editors.front())->raise();
-  }
+  // The tab in front: the exercise when the step poses one, else the first editor it names
+  // (the one its `try:` works with), sized to its content once the docks are placed.
+  front_editor_ = step.exercise    ? explorer_.docks->editor(Editor::Exercise)
+                  : editors.empty() ? nullptr
+                                    : explorer_.docks->editor(editors.front());
+  if (front_editor_ != nullptr) front_editor_->raise();
   view_->setFocus(Qt::OtherFocusReason);  // not the exercise's answer field: keys move on
   const QString lesson_title = QString::fromStdString(controller_->lesson().title);
   window_->setWindowTitle(tr("rotlab \u2014 %1 \u2014 step %2 / %3")
@@ -315,6 +396,10 @@ void ClassroomMode::applyScale() {
 }
 
 void ClassroomMode::windowResized(const QSize& old_size, const QSize& new_size) {
+  if (restoring_layout_ && !active_) {
+    restoreExplorerLayout();
+    return;
+  }
   applyScale();
   if (active_ && old_size.width() != new_size.width()) resizeTextColumn();
 }

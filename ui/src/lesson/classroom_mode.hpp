@@ -11,11 +11,15 @@
 #include <rotlab/lesson/lesson.hpp>
 
 #include <QByteArray>
+#include <QFont>
+#include <QPointer>
 #include <QObject>
 #include <QRect>
 #include <QSize>
 #include <QString>
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 class QAction;
@@ -76,6 +80,12 @@ class ClassroomMode : public QObject {
   bool open(const QString& path, bool full_screen = true);
   /// Back to free exploration: the explorer's layout and look, the model as it is now.
   void leave();
+  /// The explorer's window geometry and dock layout (QWidget::saveGeometry(),
+  /// QMainWindow::saveState()): the window's own outside a lesson, the explorer's as the lesson
+  /// found it while one runs. What QSettings and the session save, so that a lesson's layout
+  /// is never remembered.
+  QByteArray explorerGeometry() const;
+  QByteArray explorerState() const;
   /// Speaker notes in the lesson view (presenter only; never in exports).
   void setSpeakerNotesVisible(bool visible);
   /// The window's size changed: type sizes and the text column follow it.
@@ -93,6 +103,8 @@ class ClassroomMode : public QObject {
   void arrangeLayout();
   void arrangePanes();
   void resizeTextColumn();
+  void fitEditorToContent();
+  void restoreExplorerLayout();
   void showStep(int step_number);
   void applyScale();
   void openWithDialog();
@@ -113,14 +125,26 @@ class ClassroomMode : public QObject {
   PaneWidget* matrix_pane_ = nullptr;
   QDockWidget* matrix_dock_ = nullptr;
 
-  // What leave() puts back.
+  // What leave() puts back: the explorer as start() found it.
+  struct ExplorerLook {
+    QByteArray geometry;  // QWidget::saveGeometry(): position, size, screen, maximized / full screen
+    QByteArray state;     // QMainWindow::saveState(): docks, their sizes, the toolbar
+    QRect normal_geometry;
+    std::vector<std::pair<QPointer<QWidget>, std::optional<QFont>>> fonts;  // a widget's own font, or none
+    Qt::WindowStates window_state;
+    std::vector<Qt::DockWidgetArea> corners;
+    QString title;
+    bool toolbar_visible = true;
+    bool status_bar_visible = true;
+    bool animated = true;  // QMainWindow::isAnimated()
+    std::vector<int> editor_max_heights;  // DockRegistry::editorDocks()' order
+  };
   bool active_ = false;
   bool made_full_screen_ = false;
+  bool restoring_layout_ = false;  // leave() waits for the window's size to come back
   double scale_ = 0.0;
-  QByteArray pre_lesson_state_;
-  QRect pre_lesson_geometry_;
-  std::vector<Qt::DockWidgetArea> pre_lesson_corners_;
-  QString explorer_title_;
+  ExplorerLook explorer_look_;
+  QDockWidget* front_editor_ = nullptr;  // the current step's editor in front
 };
 
 }  // namespace rotlab::ui

@@ -316,6 +316,36 @@ void LessonView::applyFit(double fit) {
   body_->document()->setTextWidth(body_->viewport()->width());
 }
 
+int LessonView::heightNeededAtSmallestType() {
+  // The layout's own sum at the smallest type: margins, spacing, and each shown item at its
+  // height for the view's width (the body: its document's height at the viewport's width).
+  if (fitting_) return height();
+  fitting_ = true;
+  applyFit(static_cast<double>(theme::kMinBodyPx) / theme::kBodyPx);
+  const QMargins m = layout()->contentsMargins();
+  const int inner_w = width() - m.left() - m.right();
+  int needed_px = m.top() + m.bottom();
+  int shown = 0;
+  for (int i = 0; i < layout()->count(); ++i) {
+    QLayoutItem* item = layout()->itemAt(i);
+    if (item->isEmpty()) continue;
+    ++shown;
+    if (item->widget() == body_) {
+      needed_px += static_cast<int>(std::ceil(body_->document()->size().height())) + 2 * body_->frameWidth();
+    } else if (item->hasHeightForWidth()) {
+      needed_px += item->heightForWidth(inner_w);
+    } else {
+      needed_px += item->sizeHint().height();
+    }
+  }
+  needed_px += std::max(0, shown - 1) * layout()->spacing();
+  // Two lines of slack: wrapped rich-text boxes lay out a little taller than their hint says.
+  needed_px += static_cast<int>(std::lround(2 * theme::kMinBodyPx * scale_));
+  applyFit(fit_);
+  fitting_ = false;
+  return needed_px;
+}
+
 bool LessonView::fits() const {
   if (width() <= 0 || height() <= 0 || body_->viewport()->height() <= 0) return true;  // not laid out yet
   if (body_->document()->size().height() > body_->viewport()->height()) return false;

@@ -44,6 +44,9 @@ class LessonView : public QWidget {
   QLabel* notesLabel() const { return notes_; }
   /// The body's font size after fitting the text, in pixels.
   int bodyPixelSize() const { return body_px_; }
+  /// The height the step needs to show whole at the smallest type (kMinBodyPx), at the view's
+  /// width: what the lesson layout leaves it before it sizes the editors.
+  int heightNeededAtSmallestType();
   /// The type size after fitting, as a fraction of the full size (1 when nothing had to shrink).
   double fitFraction() const { return fit_; }
 

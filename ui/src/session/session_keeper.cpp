@@ -1,6 +1,7 @@
 #include <rotlab/ui/session_keeper.hpp>
 
 #include "keyframe_panel.hpp"
+#include "lesson/classroom_mode.hpp"
 #include <rotlab/ui/main_window.hpp>
 #include <rotlab/ui/rotation_model.hpp>
 #include "session/atomic_file.hpp"
@@ -189,10 +190,8 @@ void SessionKeeper::attach(MainWindow* window) {
     if (!restored_->window_geometry.isEmpty()) window->restoreGeometry(restored_->window_geometry);
     if (!restored_->window_state.isEmpty()) window->restoreState(restored_->window_state);
   }
-  if (!window->isLessonActive()) {
-    layout_geometry_ = window->saveGeometry();
-    layout_state_ = window->saveState();
-  }
+  layout_geometry_ = window->classroom()->explorerGeometry();
+  layout_state_ = window->classroom()->explorerState();
   connect(this, &SessionKeeper::statusMessage, window,
           [window](const QString& message) { window->statusBar()->showMessage(message, kStatusTimeoutMs); });
   window->installEventFilter(this);
@@ -257,12 +256,12 @@ void SessionKeeper::onTerminationSignal() {
 SessionData SessionKeeper::collect(bool clean_exit) const {
   SessionData d;
   d.model = model_->snapshot();
-  if (window_ != nullptr && !window_->isLessonActive()) {
-    layout_geometry_ = window_->saveGeometry();
-    layout_state_ = window_->saveState();
+  if (window_ != nullptr) {
+    // During a lesson (its slide layout, full screen) the explorer's layout as the lesson found it.
+    layout_geometry_ = window_->classroom()->explorerGeometry();
+    layout_state_ = window_->classroom()->explorerState();
   }
-  // During a lesson (its slide layout, full screen) and without a window, the explorer's last
-  // layout is kept rather than forgotten.
+  // Without a window (closed), its last layout is kept rather than forgotten.
   d.window_geometry = layout_geometry_;
   d.window_state = layout_state_;
   d.clean_exit = clean_exit;

@@ -53,6 +53,8 @@ set(ROTLAB_UI_SOURCES
   src/lesson/lesson_keys.cpp src/lesson/lesson_keys.hpp
   src/lesson/lesson_theme.cpp src/lesson/lesson_theme.hpp
   src/lesson/lesson_view.cpp src/lesson/lesson_view.hpp
+  src/lesson/lesson_screens.cpp src/lesson/lesson_screens.hpp
+  src/lesson/presenter_view.cpp src/lesson/presenter_view.hpp
   src/lesson/studied_matrix_scene.cpp src/lesson/studied_matrix_scene.hpp
   src/scenes/aircraft_model.cpp src/scenes/aircraft_model.hpp
   src/scenes/aircraft_scene.cpp

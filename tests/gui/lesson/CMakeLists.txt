@@ -6,6 +6,7 @@ add_executable(test_gui_lesson
   ../gui_test_main.cpp
   lesson_window_test.cpp
   lesson_layout_test.cpp
+  presenter_test.cpp
   lesson_command_line_test.cpp)
 target_include_directories(test_gui_lesson PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(test_gui_lesson PRIVATE rotlab::ui rotlab::ui_internals rotlab::lesson Qt6::Test GTest::gtest rotlab_warnings)
@@ -40,6 +41,8 @@ endmacro()
 rotlab_lesson_test(gui_lesson_window "LessonWindowTest.*:LessonViewTest.*:-LessonWindowTest.EveryStepOfTheShippedLectureRenders" 600)
 rotlab_lesson_test(gui_lesson_render "LessonWindowTest.EveryStepOfTheShippedLectureRenders" 600)
 rotlab_lesson_test_on(gui_lesson_layout "LessonLayoutTest.*" 600 "-screen 0 1920x1200x24")
+# Two X screens (a laptop and a projector) for the presenter view.
+rotlab_lesson_test_on(gui_lesson_presenter "PresenterView.*" 600 "-screen 0 1280x800x24 -screen 1 1920x1080x24")
 rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*:-LessonCommandLine.AnUnwritableFolderIsACleanError" 600)
 # Skipped as root (who may write into a read-only folder): its own entry, so the skip shows.
 rotlab_lesson_test(gui_lesson_unwritable_folder "LessonCommandLine.AnUnwritableFolderIsACleanError" 300)

@@ -10,7 +10,10 @@
 #include "keyframe_panel.hpp"
 #include "lesson/blank_screen.hpp"
 #include "lesson/lesson_controller.hpp"
+#include "lesson/classroom_mode.hpp"
 #include "lesson/lesson_keys.hpp"
+#include "lesson/lesson_screens.hpp"
+#include "lesson/presenter_view.hpp"
 #include "lesson/lesson_view.hpp"
 #include <rotlab/ui/main_window.hpp>
 #include <rotlab/ui/pane_widget.hpp>
@@ -24,6 +27,7 @@
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QFontInfo>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QLineEdit>
 #include <QScrollBar>
@@ -498,15 +502,38 @@ TEST_F(LessonWindowTest, StartingOutOfRangeNamesTheStepAndChangesNothing) {
   EXPECT_TRUE(model_.rotation().isApprox(before, 1e-12));
 }
 
-TEST_F(LessonWindowTest, SpeakerNotesOnlyWhenAskedFor) {
+// Does any label or text browser under `root` (not under `except`) show `text`?
+bool showsText(const QWidget* root, const QString& text, const QWidget* except = nullptr) {
+  for (const QWidget* w : root->findChildren<QWidget*>()) {
+    if (except != nullptr && (w == except || except->isAncestorOf(w))) continue;
+    if (const auto* label = qobject_cast<const QLabel*>(w); label != nullptr && label->text().contains(text)) return true;
+    if (const auto* browser = qobject_cast<const QTextBrowser*>(w);
+        browser != nullptr && browser->toPlainText().contains(text))
+      return true;
+  }
+  return false;
+}
+
+// One screen (the test's X server): the slide never shows the notes; N opens them in the
+// presenter view, a window of its own, and N again closes it.
+TEST_F(LessonWindowTest, SpeakerNotesOnlyWhenAskedForAndNeverOnTheSlide) {
+  ASSERT_EQ(QGuiApplication::screens().size(), 1);
   start(smallLesson());
-  ASSERT_FALSE(step(1).notes.empty());
-  EXPECT_FALSE(window_->lessonView()->notesLabel()->isVisible());
+  const QString notes = QString::fromStdString(step(1).notes);
+  ASSERT_FALSE(notes.isEmpty());
+  LessonScreens* screens = window_->classroom()->screens();
+  ASSERT_NE(screens, nullptr);
+  EXPECT_FALSE(screens->presenterShown()) << "one screen: no presenter view unless asked";
   press(Qt::Key_N);
-  EXPECT_TRUE(window_->lessonView()->notesLabel()->isVisible());
-  EXPECT_TRUE(window_->lessonView()->notesLabel()->text().contains(QString::fromStdString(step(1).notes)));
+  ASSERT_TRUE(screens->presenterShown());
+  PresenterView* presenter = screens->presenter();
+  EXPECT_TRUE(presenter->isWindow());
+  EXPECT_TRUE(presenter->notesLabel()->isVisible());
+  EXPECT_TRUE(presenter->notesLabel()->text().contains(notes));
+  EXPECT_FALSE(showsText(window_.get(), notes, presenter)) << "the slide shows the notes";
   press(Qt::Key_N);
-  EXPECT_FALSE(window_->lessonView()->notesLabel()->isVisible());
+  EXPECT_FALSE(screens->presenterShown());
+  EXPECT_FALSE(showsText(window_.get(), notes, presenter));
 }
 
 // File > Export works in a lesson as everywhere: the whole window, lesson text included, as a
@@ -546,24 +573,22 @@ TEST_F(LessonWindowTest, ExportingTheWindowInALessonShowsTheStep) {
   keep(image, QStringLiteral("lesson_window_export"));
 }
 
-// Speaker notes and key hints belong to the presenter's screen: an exporting view never shows
-// them, whatever it is asked.
-TEST(LessonViewTest, AnExportNeverShowsNotesOrKeyHints) {
+// Speaker notes belong to the presenter view: no slide shows them, whatever the step has; the
+// key reminder is the window's slide's only (never in an export).
+TEST(LessonViewTest, NoSlideShowsNotesAndAnExportNoKeyHints) {
   const lesson::Lesson lesson = lesson::loadLesson(smallLesson());
   ASSERT_FALSE(lesson.steps.front().notes.empty());
-  for (const auto audience : {LessonView::Audience::Presenter, LessonView::Audience::Export}) {
+  for (const auto audience : {LessonView::Audience::Slide, LessonView::Audience::Export}) {
     LessonView view(audience);
     view.setAttribute(Qt::WA_DontShowOnScreen, true);
     view.resize(760, 1080);
     view.showStep(lesson, 1);
-    view.setNotesVisible(true);
     view.show();
     QCoreApplication::processEvents();
-    const bool presenter = audience == LessonView::Audience::Presenter;
-    EXPECT_EQ(view.notesLabel()->isVisible(), presenter);
+    EXPECT_FALSE(showsText(&view, QString::fromStdString(lesson.steps.front().notes)));
     const QLabel* hint = view.findChild<QLabel*>(QStringLiteral("lessonKeys"));
     ASSERT_NE(hint, nullptr);
-    EXPECT_EQ(hint->isVisible(), presenter);
+    EXPECT_EQ(hint->isVisible(), audience == LessonView::Audience::Slide);
     // The counter, title and try box are there for both.
     EXPECT_EQ(view.counterLabel()->text(), QStringLiteral("Step 1 / %1").arg(lesson.steps.size()));
     EXPECT_TRUE(view.tryLabel()->isVisible());
@@ -586,7 +611,7 @@ TEST(LessonViewTest, HugeMatrixEntriesStayShort) {
   m.matrix_class = MatrixClass::NotOrthogonal;
   s.matrix = m;
   ASSERT_TRUE(std::isfinite(m.determinant));
-  LessonView view(LessonView::Audience::Presenter);
+  LessonView view(LessonView::Audience::Slide);
   view.setAttribute(Qt::WA_DontShowOnScreen, true);
   view.resize(760, 1080);
   view.showStep(lesson, 1);

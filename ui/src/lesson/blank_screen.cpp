@@ -35,6 +35,16 @@ void BlankScreen::mousePressEvent(QMouseEvent* event) {
   hide();
 }
 
+void BlankScreen::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  emit blankingChanged(true);
+}
+
+void BlankScreen::hideEvent(QHideEvent* event) {
+  QWidget::hideEvent(event);
+  emit blankingChanged(false);
+}
+
 void BlankScreen::paintEvent(QPaintEvent*) {
   QPainter painter(this);
   painter.fillRect(rect(), color_);

@@ -22,7 +22,13 @@ class BlankScreen : public QWidget {
   bool isBlanking() const { return isVisible(); }
   QColor color() const { return color_; }
 
+ signals:
+  /// Shown (true) or gone (false), by a key, a click or toggle().
+  void blankingChanged(bool blanking);
+
  protected:
+  void showEvent(QShowEvent* event) override;
+  void hideEvent(QHideEvent* event) override;
   bool eventFilter(QObject* watched, QEvent* event) override;  // the window's resize
   void mousePressEvent(QMouseEvent* event) override;
   void paintEvent(QPaintEvent* event) override;

@@ -7,6 +7,8 @@
 #include "lesson/lesson_controller.hpp"
 #include "lesson/lesson_export.hpp"
 #include "lesson/lesson_keys.hpp"
+#include "lesson/lesson_screens.hpp"
+#include "lesson/presenter_view.hpp"
 #include "lesson/lesson_theme.hpp"
 #include "lesson/lesson_view.hpp"
 #include "lesson/studied_matrix_scene.hpp"
@@ -72,7 +74,8 @@ void ClassroomMode::createMenu() {
       menu_->addAction(tr("&Previous step\t(PgUp, \u2190, Backspace)"), controller_, &LessonController::previous);
   notes_action_ = menu_->addAction(tr("Speaker &notes\t(N)"));
   notes_action_->setCheckable(true);
-  notes_action_->setStatusTip(tr("Show the step's speaker notes under the text (for the presenter's screen)"));
+  notes_action_->setStatusTip(tr("The step's speaker notes in the presenter view (with one screen: its own window); "
+                                 "never on the slide"));
   connect(notes_action_, &QAction::toggled, this, &ClassroomMode::setSpeakerNotesVisible);
   auto* black = menu_->addAction(tr("&Black screen\t(B, .)"), this, [this] {
     if (blank_screen_ != nullptr) blank_screen_->toggle(Qt::black);
@@ -104,7 +107,7 @@ void ClassroomMode::ensureWidgets() {
     d->setWidget(content);
     return d;
   };
-  view_ = new LessonView(LessonView::Audience::Presenter, window_);
+  view_ = new LessonView(LessonView::Audience::Slide, window_);
   view_->setFocusPolicy(Qt::StrongFocus);  // the keys' home while presenting
   text_dock_ = dock(tr("Lesson"), QStringLiteral("lesson_text"), view_);
   text_dock_->setFeatures(QDockWidget::NoDockWidgetFeatures);
@@ -125,6 +128,14 @@ void ClassroomMode::ensureWidgets() {
   keys_->setBlankScreen(blank_screen_);
   connect(keys_, &LessonKeyFilter::blackScreen, this, [this] { blank_screen_->toggle(Qt::black); });
   connect(keys_, &LessonKeyFilter::whiteScreen, this, [this] { blank_screen_->toggle(Qt::white); });
+  screens_ = new LessonScreens(window_, this);
+  connect(screens_, &LessonScreens::next, controller_, &LessonController::next);
+  connect(screens_, &LessonScreens::previous, controller_, &LessonController::previous);
+  connect(screens_, &LessonScreens::blackScreen, this, [this] { blank_screen_->toggle(Qt::black); });
+  connect(screens_, &LessonScreens::leave, this, &ClassroomMode::leave);
+  connect(blank_screen_, &BlankScreen::blankingChanged, this, [this](bool blanking) {
+    screens_->setProjectorBlank(!blanking ? QString() : blank_screen_->color() == Qt::black ? tr("black") : tr("white"));
+  });
 }
 
 void ClassroomMode::arrangeLayout() {
@@ -268,6 +279,9 @@ void ClassroomMode::start(lesson::Lesson lesson, int step_number, bool full_scre
     arrangeLayout();
     scale_ = 0.0;
     applyScale();
+    explorer_look_.screen = window_->screen();
+    screens_->begin();  // the slide onto the projector, the presenter view onto the laptop
+    view_->setKeyHintsVisible(!screens_->presenterShown());
     made_full_screen_ = full_screen && !window_->isFullScreen();
     if (made_full_screen_) {
       // Without a window manager (a bare X server, a kiosk) full screen alone does not resize.
@@ -276,6 +290,7 @@ void ClassroomMode::start(lesson::Lesson lesson, int step_number, bool full_scre
     }
   }
   controller_->setLesson(std::move(lesson), step_number);  // emits stepChanged -> showStep
+  notes_action_->setChecked(screens_->presenterShown());
   export_action_->setEnabled(true);
 }
 
@@ -324,6 +339,8 @@ void ClassroomMode::leave() {
   }
   if (made_full_screen_) explorer_.full_screen->setChecked(false);
   made_full_screen_ = false;
+  screens_->end(explorer_look_.screen);
+  notes_action_->setChecked(false);
   explorer_.toolbar->setVisible(explorer_look_.toolbar_visible);
   window_->statusBar()->setVisible(explorer_look_.status_bar_visible);
   window_->setWindowTitle(explorer_look_.title);
@@ -366,6 +383,7 @@ void ClassroomMode::showStep(int step_number) {
   if (!active_) return;
   const lesson::Step& step = controller_->step();
   view_->showStep(controller_->lesson(), step_number);
+  screens_->showStep(controller_->lesson(), step_number);
   arrangePanes();
   const std::vector<Editor> editors = controller_->visibleEditors();
   for (Editor e : kAllEditors)
@@ -406,7 +424,7 @@ void ClassroomMode::windowResized(const QSize& old_size, const QSize& new_size) 
 
 void ClassroomMode::setSpeakerNotesVisible(bool visible) {
   if (notes_action_->isChecked() != visible) notes_action_->setChecked(visible);  // re-enters once
-  if (view_ != nullptr) view_->setNotesVisible(visible);
+  if (screens_ != nullptr && active_) screens_->setNotesVisible(visible);  // never on the slide
 }
 
 void ClassroomMode::openReportingErrors(const QString& path) {

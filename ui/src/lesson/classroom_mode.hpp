@@ -15,6 +15,7 @@
 #include <QPointer>
 #include <QObject>
 #include <QRect>
+#include <QScreen>
 #include <QSize>
 #include <QString>
 
@@ -36,6 +37,7 @@ class ExercisePanel;
 class KeyframePanel;
 class LessonController;
 class LessonKeyFilter;
+class LessonScreens;
 class LessonView;
 class PaneWidget;
 class RotationModel;
@@ -69,6 +71,8 @@ class ClassroomMode : public QObject {
   BlankScreen* blankScreen() const { return blank_screen_; }
   PaneWidget* studiedMatrixPane() const { return matrix_pane_; }
   bool isActive() const { return active_; }
+  /// Which screen shows the slide and which the presenter view (created with the first lesson).
+  LessonScreens* screens() const { return screens_; }
 
   /// Starts `lesson` at `step_number` (1-based). Throws InputError naming the step number and
   /// the range when it is out of range (nothing changes then). `full_screen`: as for a
@@ -86,7 +90,8 @@ class ClassroomMode : public QObject {
   /// is never remembered.
   QByteArray explorerGeometry() const;
   QByteArray explorerState() const;
-  /// Speaker notes in the lesson view (presenter only; never in exports).
+  /// Speaker notes in the presenter view (LessonScreens::setNotesVisible()); never on the
+  /// slide, never in exports.
   void setSpeakerNotesVisible(bool visible);
   /// The window's size changed: type sizes and the text column follow it.
   void windowResized(const QSize& old_size, const QSize& new_size);
@@ -119,6 +124,7 @@ class ClassroomMode : public QObject {
   QAction* notes_action_ = nullptr;
   QAction* export_action_ = nullptr;
   LessonKeyFilter* keys_ = nullptr;
+  LessonScreens* screens_ = nullptr;
   BlankScreen* blank_screen_ = nullptr;
   LessonView* view_ = nullptr;
   QDockWidget* text_dock_ = nullptr;
@@ -130,6 +136,7 @@ class ClassroomMode : public QObject {
     QByteArray geometry;  // QWidget::saveGeometry(): position, size, screen, maximized / full screen
     QByteArray state;     // QMainWindow::saveState(): docks, their sizes, the toolbar
     QRect normal_geometry;
+    QPointer<QScreen> screen;
     std::vector<std::pair<QPointer<QWidget>, std::optional<QFont>>> fonts;  // a widget's own font, or none
     Qt::WindowStates window_state;
     std::vector<Qt::DockWidgetArea> corners;

@@ -24,7 +24,6 @@ inline constexpr int kCounterPx = 26;
 inline constexpr int kTitlePx = 48;
 inline constexpr int kBodyPx = 32;
 inline constexpr int kBoxPx = 30;
-inline constexpr int kNotesPx = 24;
 inline constexpr int kEditorPx = 20;
 
 /// The smallest body size the lesson view shrinks a long step to, at scale 1 (2 % of the

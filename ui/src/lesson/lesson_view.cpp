@@ -127,7 +127,6 @@ LessonView::LessonView(Audience audience, QWidget* parent) : QWidget(parent), au
   matrix_ = make_label("stepMatrix");
   exercise_ = make_label("stepExercise");
   try_ = make_label("stepTry");
-  notes_ = make_label("stepNotes");
   keys_hint_ = make_label("lessonKeys");
   keys_hint_->setTextFormat(Qt::PlainText);
   // No-break spaces inside each hint: a narrow column wraps between hints, never inside one.
@@ -146,13 +145,11 @@ LessonView::LessonView(Audience audience, QWidget* parent) : QWidget(parent), au
   layout->addWidget(matrix_);
   layout->addWidget(exercise_);
   layout->addWidget(try_);
-  layout->addWidget(notes_);
   layout->addWidget(keys_hint_);
   matrix_->hide();
   exercise_->hide();
   try_->hide();
-  notes_->hide();
-  keys_hint_->setVisible(audience_ == Audience::Presenter);
+  keys_hint_->setVisible(audience_ == Audience::Slide);
   applyStyle();
 }
 
@@ -229,10 +226,6 @@ void LessonView::showStep(const lesson::Lesson& lesson, int step_number) {
   try_->setText(QStringLiteral("<b style='color:%1'>%2</b>&nbsp;&nbsp;%3")
                     .arg(theme::css(theme::kTry), tr("Try:"),
                          step.try_html.empty() ? esc(step.try_text) : QString::fromStdString(step.try_html)));
-
-  has_notes_ = !step.notes.empty();
-  notes_->setText(QStringLiteral("<b>%1</b> %2").arg(tr("Notes:"), esc(step.notes)));
-  notes_->setVisible(audience_ == Audience::Presenter && notes_visible_ && has_notes_);
   fitBody();
 }
 
@@ -243,15 +236,14 @@ void LessonView::setScale(double scale) {
   fitBody();
 }
 
-void LessonView::setNotesVisible(bool visible) {
-  notes_visible_ = visible;
-  notes_->setVisible(audience_ == Audience::Presenter && notes_visible_ && has_notes_);
+void LessonView::setKeyHintsVisible(bool visible) {
+  keys_hint_->setVisible(audience_ == Audience::Slide && visible);
   fitBody();
 }
 
 void LessonView::applyStyle(double fit) {
   auto px = [this](int size) { return QString::number(static_cast<int>(std::lround(size * scale_))); };
-  // Title, boxes and notes shrink with the text when a step is long (fitBody()).
+  // Title and boxes shrink with the text when a step is long (fitBody()).
   auto fpx = [this, fit](int size) { return QString::number(static_cast<int>(std::lround(size * scale_ * fit))); };
   const int margin = static_cast<int>(std::lround(28 * scale_));
   layout()->setContentsMargins(margin, margin * 2 / 3, margin, margin * 2 / 3);
@@ -262,15 +254,14 @@ void LessonView::applyStyle(double fit) {
                     "#lessonCounter { font-size: %5px; font-weight: bold; color: %3; }"
                     "#lessonTitle { font-size: %5px; color: %3; }"
                     "#stepTitle { font-size: %6px; font-weight: bold; color: %4; }"
-                    "#stepBody { background: %1; color: %2; border: none; padding: 0px; font-size: %12px; }"
-                    "#stepMatrix, #stepExercise { font-size: %7px; background: #161d26; padding: %9px;"
+                    "#stepBody { background: %1; color: %2; border: none; padding: 0px; font-size: %11px; }"
+                    "#stepMatrix, #stepExercise { font-size: %7px; background: #161d26; padding: %8px;"
                     "  border-radius: 6px; }"
-                    "#stepTry { font-size: %7px; border: 3px solid %10; border-radius: 8px; padding: %9px; }"
-                    "#stepNotes { font-size: %8px; color: %3; border-top: 2px dashed #5a6878; padding-top: %9px; }"
-                    "#lessonKeys { font-size: %11px; color: #8a949e; }")
+                    "#stepTry { font-size: %7px; border: 3px solid %9; border-radius: 8px; padding: %8px; }"
+                    "#lessonKeys { font-size: %10px; color: #8a949e; }")
                     .arg(theme::css(theme::kBackground), theme::css(theme::kText), theme::css(theme::kDim),
                          theme::css(theme::kTitle), px(theme::kCounterPx), fpx(theme::kTitlePx), fpx(theme::kBoxPx),
-                         fpx(theme::kNotesPx), fpx(12))
+                         fpx(12))
                     .arg(theme::css(theme::kTry), px(18), fpx(theme::kBodyPx)));
   // The body's document: headings, code and tables in the theme (the lib's HTML carries
   // structure, the look is ours).
@@ -349,7 +340,7 @@ int LessonView::heightNeededAtSmallestType() {
 bool LessonView::fits() const {
   if (width() <= 0 || height() <= 0 || body_->viewport()->height() <= 0) return true;  // not laid out yet
   if (body_->document()->size().height() > body_->viewport()->height()) return false;
-  for (const QLabel* label : {title_, matrix_, exercise_, try_, notes_})
+  for (const QLabel* label : {title_, matrix_, exercise_, try_})
     if (!label->isHidden() && label->height() < label->heightForWidth(label->width())) return false;
   return true;
 }

@@ -21,7 +21,7 @@ class LessonView : public QWidget {
   Q_OBJECT
 
  public:
-  enum class Audience { Presenter, Export };
+  enum class Audience { Slide, Export };  // the lesson window's slide; a picture for the web
   explicit LessonView(Audience audience, QWidget* parent = nullptr);
   ~LessonView() override;
 
@@ -30,9 +30,8 @@ class LessonView : public QWidget {
   /// Type sizes relative to a 1080 px tall screen (1.0 there; 2.0 on a 4K projector).
   void setScale(double scale);
   double scale() const { return scale_; }
-  /// Speaker notes box (presenter only; an export view ignores this).
-  void setNotesVisible(bool visible);
-  bool notesVisible() const { return notes_visible_; }
+  /// The key reminder under the slide (the window's only; off while a presenter view shows the keys).
+  void setKeyHintsVisible(bool visible);
 
   /// For tests.
   QLabel* counterLabel() const { return counter_; }
@@ -41,7 +40,6 @@ class LessonView : public QWidget {
   QLabel* matrixLabel() const { return matrix_; }
   QLabel* exerciseLabel() const { return exercise_; }
   QLabel* tryLabel() const { return try_; }
-  QLabel* notesLabel() const { return notes_; }
   /// The body's font size after fitting the text, in pixels.
   int bodyPixelSize() const { return body_px_; }
   /// The height the step needs to show whole at the smallest type (kMinBodyPx), at the view's
@@ -65,8 +63,6 @@ class LessonView : public QWidget {
 
   Audience audience_;
   double scale_ = 1.0;
-  bool notes_visible_ = false;
-  bool has_notes_ = false;
   int body_px_ = 0;
   bool fitting_ = false;
   double fit_ = 1.0;
@@ -78,7 +74,6 @@ class LessonView : public QWidget {
   QLabel* matrix_;
   QLabel* exercise_;
   QLabel* try_;
-  QLabel* notes_;
   QLabel* keys_hint_;
 };
 

@@ -49,10 +49,11 @@ void parseSize(const std::string& text, GuiOptions& o) {
 // before CLI11 sees it; CLI11 would take "-0.5" for a short option.
 const std::set<std::string> kValueOptions = {"--pane", "--rotation", "--sequence", "--keyframes", "--method",
                                              "--u",    "--size",     "--scale",    "--lesson",    "--step",
-                                             "--export-lesson", "--out", "--reference", "--threshold"};
+                                             "--export-lesson", "--out", "--reference", "--threshold",
+                                             "--projector-screen"};
 const std::set<std::string> kRenderOnly = {"--pane", "--size", "--scale", "--out", "--method",
                                            "--u", "--transparent", "--reference", "--threshold"};
-const std::set<std::string> kWindowOnly = {"--fresh"};
+const std::set<std::string> kWindowOnly = {"--fresh", "--presenter", "--projector-screen"};
 
 std::vector<std::string> joinValues(const std::vector<std::string>& args) {
   std::vector<std::string> joined;
@@ -111,6 +112,13 @@ std::string guiUsage() {
          "                    steps, e.g. lessons/lecture.md); keys: PgDn/Right/Down/Space next,\n"
          "                    PgUp/Left/Up/Backspace previous, Home/End, N notes, Esc leaves\n"
          "  --step N          start at step N (1-based)\n"
+         "  --projector-screen N\n"
+         "                    with two screens the slide goes full screen on the projector and a\n"
+         "                    presenter view (current and next step, speaker notes, clock, timer)\n"
+         "                    opens on the screen the window started on; the projector is the\n"
+         "                    other screen, or screen N (1-based, in the presenter view's numbering)\n"
+         "  --presenter       the presenter view also with one screen (to rehearse); without it\n"
+         "                    one screen shows no notes until N opens them in a window of their own\n"
          "  --export-lesson FILE --out DIR\n"
          "                    render every step (text and panes, no speaker notes) to\n"
          "                    DIR/step-01.png, step-02.png, ... without a window (needs an X\n"
@@ -140,6 +148,9 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   app.add_option("--scale", scale);
   app.add_option("--lesson", lesson);
   app.add_option("--step", step);
+  std::string projector_screen;
+  app.add_flag("--presenter", o.presenter);
+  app.add_option("--projector-screen", projector_screen);
   app.add_option("--export-lesson", export_lesson);
   app.add_option("--out", o.out_path);
   app.add_option("--reference", reference);
@@ -185,6 +196,11 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
     if (o.scale != 1 && o.scale != 2 && o.scale != 4) throw InputError("--scale must be 1, 2 or 4, got " + scale);
   }
   if (was_given("--step")) o.lesson_step = parseInt(step, "--step");
+  if (was_given("--projector-screen")) {
+    o.projector_screen = parseInt(projector_screen, "--projector-screen");
+    if (*o.projector_screen < 1)
+      throw InputError("--projector-screen " + projector_screen + " is out of range: screens are numbered from 1");
+  }
   if (was_given("--threshold")) {
     o.threshold = parseDouble(threshold, "--threshold");
     if (o.threshold < 0.0 || o.threshold > 1.0) throw InputError("--threshold must be a fraction in [0, 1]");

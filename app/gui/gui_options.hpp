@@ -6,7 +6,7 @@
 //              [--rotation TEXT] [--keyframes FILE] [--sequence SEQ] [--size WxH] [--scale 1|2|4]
 //              [--method slerp|nlerp|euler-lerp|matrix-lerp|squad|all] [--u U] [--transparent]
 //              [--reference REF.png [--threshold FRACTION]]
-//   rotlab-gui --lesson FILE [--step N]                                  the window, presenting
+//   rotlab-gui --lesson FILE [--step N] [--projector-screen N] [--presenter]   the window, presenting
 //   rotlab-gui --export-lesson FILE --out DIR [--size WxH]               every step as a PNG
 //
 // CLI11 reads the command line; the values are checked here. Bad arguments throw
@@ -42,6 +42,8 @@ struct GuiOptions {
   std::optional<std::string> lesson_path;         // --lesson FILE: start presenting it
   std::optional<int> lesson_step;                 // --step N (1-based; checked against the lesson later)
   std::optional<std::string> export_lesson_path;  // --export-lesson FILE: every step to --out DIR
+  std::optional<int> projector_screen;            // --projector-screen N (1-based; as the presenter view numbers them)
+  bool presenter = false;                         // --presenter: the presenter view also with one screen
 };
 
 /// The picture size of --export-lesson when --size is not given.

@@ -1,11 +1,16 @@
 #include "lesson_mode.hpp"
 
+#include "lesson/classroom_mode.hpp"
 #include "lesson/lesson_export.hpp"
+#include "lesson/lesson_screens.hpp"
+#include <rotlab/ui/main_window.hpp>
 
 #include <rotlab/error.hpp>
 
 #include <QApplication>
 #include <QDir>
+#include <QGuiApplication>
+#include <QScreen>
 #include <QSize>
 #include <QTemporaryFile>
 
@@ -21,6 +26,19 @@ lesson::Lesson loadLessonFor(const std::string& path, std::optional<int> step) {
     throw InputError("--step " + std::to_string(*step) + " is out of range: " + path + " has steps 1 to " +
                      std::to_string(count));
   return lesson;
+}
+
+void applyPresenterOptions(ui::MainWindow& window, const GuiOptions& o) {
+  ui::LessonScreens& screens = *window.classroom()->screens();
+  screens.setPresenterForced(o.presenter);
+  if (!o.projector_screen) return;
+  const auto count = static_cast<int>(QGuiApplication::screens().size());
+  if (*o.projector_screen > count) {
+    std::fprintf(stderr, "rotlab-gui: --projector-screen %d: there %s %d screen%s; the projector is the default one\n",
+                 *o.projector_screen, count == 1 ? "is" : "are", count, count == 1 ? "" : "s");
+    return;
+  }
+  screens.setProjectorScreen(*o.projector_screen - 1);
 }
 
 void runLessonExport(const GuiOptions& o, int argc, char** argv) {

@@ -10,7 +10,15 @@
 #include <optional>
 #include <string>
 
+namespace rotlab::ui {
+class MainWindow;
+}
+
 namespace rotlab::gui {
+
+/// --projector-screen N and --presenter for the window's lessons. A screen number beyond the
+/// screens there are is reported on stderr and the default projector is used.
+void applyPresenterOptions(ui::MainWindow& window, const GuiOptions& options);
 
 /// Loads the lesson of --lesson / --export-lesson and checks --step against it. Throws the
 /// parser's InputError (naming the file, step and key) or one naming --step and the range.

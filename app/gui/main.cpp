@@ -49,6 +49,7 @@ int runWindow(const gui::GuiOptions& options, int argc, char** argv) {
   // Test hook (tests/gui/session): the animation plays, so the state changes while autosaving.
   if (qEnvironmentVariableIsSet("ROTLAB_TEST_PLAY")) model.play();
   window.show();
+  gui::applyPresenterOptions(window, options);
   if (options.lesson_path) window.startLesson(std::move(lesson), options.lesson_step.value_or(1));  // full screen
   return QApplication::exec();
 }

@@ -18,7 +18,11 @@ QString quickHelpHtml() {
       "<li><b>Sphere</b>: where the traced body axis goes during the animation, for each interpolation "
       "method; marks at equal time steps show the speed.</li></ul>"
       "<p>Mouse in a pane: drag to turn the view, wheel to zoom, middle-drag to pan, 'r' to fit. "
-      "Space plays the animation, Ctrl+K adds a keyframe, Ctrl+E exports, F11 full screen.</p>");
+      "Space plays the animation, Ctrl+K adds a keyframe, Ctrl+E exports, F11 full screen.</p>"
+      "<p><b>Lessons</b> (Lesson menu): with two screens the slide goes full screen on the projector and "
+      "the presenter view (current and next step, speaker notes, clock, timer) opens on this screen; N "
+      "hides or shows the notes there. The slide never shows speaker notes: with one screen N opens them "
+      "in a window of their own (the hall may see it) and N again closes it.</p>");
 }
 
 QString aboutHtml() {

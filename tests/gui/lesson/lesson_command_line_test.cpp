@@ -215,3 +215,26 @@ TEST(LessonCommandLine, RotlabGuiHandsTheLessonOver) {
 #endif
 
 }  // namespace
+
+namespace {
+
+// --projector-screen and --presenter: a screen number below 1 and either with --render are
+// refused before any window (exit 2, the option named); --help lists both.
+TEST(LessonCommandLine, PresenterOptionsAreCheckedAndDocumented) {
+  ProcessRun r = gui({"--lesson", data("small.md"), "--projector-screen", "0"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.err.contains(QStringLiteral("--projector-screen 0 is out of range"))) << r.err.toStdString();
+  r = gui({"--lesson", data("small.md"), "--projector-screen", "two"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.err.contains(QStringLiteral("--projector-screen"))) << r.err.toStdString();
+  QTemporaryDir tmp;
+  r = gui({"--render", "--out", tmp.filePath(QStringLiteral("x.png")), "--presenter"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.err.contains(QStringLiteral("--presenter"))) << r.err.toStdString();
+  r = gui({"--help"});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_TRUE(r.out.contains(QStringLiteral("--projector-screen N")));
+  EXPECT_TRUE(r.out.contains(QStringLiteral("--presenter")));
+}
+
+}  // namespace

@@ -52,6 +52,13 @@ ClassroomMode::ClassroomMode(const Explorer& explorer)
   controller_ = new LessonController(*explorer_.model, this);
   controller_->setExercisePanel(explorer_.exercise);
   connect(controller_, &LessonController::stepChanged, this, &ClassroomMode::showStep);
+  screens_ = new LessonScreens(window_, this);
+  connect(screens_, &LessonScreens::next, controller_, &LessonController::next);
+  connect(screens_, &LessonScreens::previous, controller_, &LessonController::previous);
+  connect(screens_, &LessonScreens::blackScreen, this, [this] {
+    if (blank_screen_ != nullptr) blank_screen_->toggle(Qt::black);
+  });
+  connect(screens_, &LessonScreens::leave, this, &ClassroomMode::leave);
   createMenu();
 }
 
@@ -128,11 +135,6 @@ void ClassroomMode::ensureWidgets() {
   keys_->setBlankScreen(blank_screen_);
   connect(keys_, &LessonKeyFilter::blackScreen, this, [this] { blank_screen_->toggle(Qt::black); });
   connect(keys_, &LessonKeyFilter::whiteScreen, this, [this] { blank_screen_->toggle(Qt::white); });
-  screens_ = new LessonScreens(window_, this);
-  connect(screens_, &LessonScreens::next, controller_, &LessonController::next);
-  connect(screens_, &LessonScreens::previous, controller_, &LessonController::previous);
-  connect(screens_, &LessonScreens::blackScreen, this, [this] { blank_screen_->toggle(Qt::black); });
-  connect(screens_, &LessonScreens::leave, this, &ClassroomMode::leave);
   connect(blank_screen_, &BlankScreen::blankingChanged, this, [this](bool blanking) {
     screens_->setProjectorBlank(!blanking ? QString() : blank_screen_->color() == Qt::black ? tr("black") : tr("white"));
   });
@@ -239,6 +241,18 @@ void ClassroomMode::fitEditorToContent() {
   const int editor_h = std::min({content_h + chrome_h, static_cast<int>(window_->height() * kMaxEditorHeightFraction),
                                  column_h - text_needed_h});
   front_editor_->setMaximumHeight(std::max(editor_h, front_editor_->minimumSizeHint().height()));
+  // The estimate checked against the laid-out slide: while its text still lacks room, the
+  // editor gives it up (a few rounds, once the layout has run).
+  QTimer::singleShot(0, this, [this] { giveTheTextRoom(3); });
+}
+
+void ClassroomMode::giveTheTextRoom(int rounds) {
+  if (!active_ || front_editor_ == nullptr || rounds <= 0) return;
+  const int missing_px = view_->missingHeightPx();
+  const int floor_px = front_editor_->minimumSizeHint().height();
+  if (missing_px <= 0 || front_editor_->height() <= floor_px) return;
+  front_editor_->setMaximumHeight(std::max(floor_px, front_editor_->height() - missing_px - 8));
+  QTimer::singleShot(0, this, [this, rounds] { giveTheTextRoom(rounds - 1); });
 }
 
 void ClassroomMode::resizeTextColumn() {

@@ -71,7 +71,7 @@ class ClassroomMode : public QObject {
   BlankScreen* blankScreen() const { return blank_screen_; }
   PaneWidget* studiedMatrixPane() const { return matrix_pane_; }
   bool isActive() const { return active_; }
-  /// Which screen shows the slide and which the presenter view (created with the first lesson).
+  /// Which screen shows the slide and which the presenter view.
   LessonScreens* screens() const { return screens_; }
 
   /// Starts `lesson` at `step_number` (1-based). Throws InputError naming the step number and
@@ -109,6 +109,7 @@ class ClassroomMode : public QObject {
   void arrangePanes();
   void resizeTextColumn();
   void fitEditorToContent();
+  void giveTheTextRoom(int rounds);
   void restoreExplorerLayout();
   void showStep(int step_number);
   void applyScale();

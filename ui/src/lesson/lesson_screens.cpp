@@ -16,6 +16,7 @@ void LessonScreens::ensurePresenter() {
   connect(presenter_, &PresenterView::previous, this, &LessonScreens::previous);
   connect(presenter_, &PresenterView::blackScreen, this, &LessonScreens::blackScreen);
   connect(presenter_, &PresenterView::leave, this, &LessonScreens::leave);
+  if (lesson_ != nullptr) presenter_->showStep(*lesson_, step_number_);  // opened by N mid-lesson
 }
 
 namespace {
@@ -94,6 +95,7 @@ void LessonScreens::showPresenter() {
 
 void LessonScreens::end(QScreen* screen) {
   if (presenter_ != nullptr) presenter_->hide();
+  lesson_ = nullptr;
   if (screen != nullptr) changeXScreen(window_, screen);
   two_screens_ = false;
 }
@@ -101,6 +103,8 @@ void LessonScreens::end(QScreen* screen) {
 bool LessonScreens::presenterShown() const { return presenter_ != nullptr && presenter_->isVisible(); }
 
 void LessonScreens::showStep(const lesson::Lesson& lesson, int step_number) {
+  lesson_ = &lesson;
+  step_number_ = step_number;
   if (presenter_ != nullptr) presenter_->showStep(lesson, step_number);
 }
 

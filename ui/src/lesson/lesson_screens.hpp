@@ -41,6 +41,7 @@ class LessonScreens : public QObject {
   /// At the lesson's end: the presenter view closes, the window returns to `screen` (its
   /// screen before the lesson; its geometry is the caller's).
   void end(QScreen* screen);
+  /// The step to show; `lesson` must live until end().
   void showStep(const lesson::Lesson& lesson, int step_number);
   /// N: the notes in the presenter view; with one screen (not forced) the presenter view
   /// itself opens (true) or closes (false).
@@ -74,6 +75,8 @@ class LessonScreens : public QObject {
   bool presenter_forced_ = false;
   bool two_screens_ = false;
   QString blank_;
+  const lesson::Lesson* lesson_ = nullptr;  // the controller's, while a lesson runs
+  int step_number_ = 1;
 };
 
 }  // namespace rotlab::ui

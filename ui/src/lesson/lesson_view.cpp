@@ -337,6 +337,14 @@ int LessonView::heightNeededAtSmallestType() {
   return needed_px;
 }
 
+int LessonView::missingHeightPx() const {
+  if (width() <= 0 || height() <= 0 || body_->viewport()->height() <= 0) return 0;
+  int missing_px = std::max(0, static_cast<int>(std::ceil(body_->document()->size().height())) - body_->viewport()->height());
+  for (const QLabel* label : {title_, matrix_, exercise_, try_})
+    if (!label->isHidden()) missing_px += std::max(0, label->heightForWidth(label->width()) - label->height());
+  return missing_px;
+}
+
 bool LessonView::fits() const {
   if (width() <= 0 || height() <= 0 || body_->viewport()->height() <= 0) return true;  // not laid out yet
   if (body_->document()->size().height() > body_->viewport()->height()) return false;

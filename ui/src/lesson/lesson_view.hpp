@@ -45,6 +45,8 @@ class LessonView : public QWidget {
   /// The height the step needs to show whole at the smallest type (kMinBodyPx), at the view's
   /// width: what the lesson layout leaves it before it sizes the editors.
   int heightNeededAtSmallestType();
+  /// Pixels the step lacks to show whole at the current size (0: it fits).
+  int missingHeightPx() const;
   /// The type size after fitting, as a fraction of the full size (1 when nothing had to shrink).
   double fitFraction() const { return fit_; }
 

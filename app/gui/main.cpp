@@ -54,6 +54,7 @@ int runWindow(const gui::GuiOptions& options, int argc, char** argv) {
   if (qEnvironmentVariableIsSet("ROTLAB_TEST_PLAY")) model.play();
   model.undoStack()->clear();  // the start (session, arguments) is not an undo step
   window.show();
+  gui::applyPresenterOptions(window, options);
   if (options.lesson_path) window.startLesson(std::move(lesson), options.lesson_step.value_or(1));  // full screen
   return QApplication::exec();
 }

@@ -29,7 +29,11 @@ QString quickHelpHtml() {
       "middle-drag to pan, 'r' fits the view.</li></ul>"
       "<p>Ctrl+Z undoes the last change of the rotation, sequence or keyframes (a whole drag at once), "
       "Ctrl+Shift+Z redoes it (Edit menu).</p>"
-      "<p>Space plays the animation, Ctrl+K adds a keyframe, Ctrl+E exports, F11 full screen.</p>");
+      "<p>Space plays the animation, Ctrl+K adds a keyframe, Ctrl+E exports, F11 full screen.</p>"
+      "<p><b>Lessons</b> (Lesson menu): with two screens the slide goes full screen on the projector and "
+      "the presenter view (current and next step, speaker notes, clock, timer) opens on this screen; N "
+      "hides or shows the notes there. The slide never shows speaker notes: with one screen N opens them "
+      "in a window of their own (the hall may see it) and N again closes it.</p>");
 }
 
 QString aboutHtml() {

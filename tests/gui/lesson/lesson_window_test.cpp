@@ -36,6 +36,7 @@
 #include <QTest>
 #include <QTextBrowser>
 #include <QTextDocument>
+#include <QUndoStack>
 #include <QRegularExpression>
 #include <QToolBar>
 
@@ -247,6 +248,20 @@ TEST_F(LessonWindowTest, NextKeepsWhatTheLecturerChangedPreviousShowsTheStepAsPr
   EXPECT_EQ(model_.sequence().name(), step(2).sequence->name());
   controller().previous();
   EXPECT_TRUE(model_.rotation().isApprox(*step(1).rotation, 1e-9));
+}
+
+TEST_F(LessonWindowTest, AStepIsNoUndoStepAndUndoStaysOnTheSlide) {
+  start(smallLesson());
+  EXPECT_EQ(model_.undoStack()->count(), 0) << "setting up a step is not the student's edit";
+  const Rotation prepared = model_.rotation();
+  model_.setEulerAngleRad(0, 0.5);  // the student turns the first ring on the slide
+  ASSERT_EQ(model_.undoStack()->count(), 1);
+  model_.undoStack()->undo();
+  EXPECT_TRUE(model_.rotation().quaternion() == prepared.quaternion()) << "undo gives back the step as prepared";
+  model_.setEulerAngleRad(0, 0.5);
+  controller().next();
+  EXPECT_EQ(model_.undoStack()->count(), 0) << "each step starts a fresh history";
+  EXPECT_EQ(controller().stepNumber(), 2);
 }
 
 TEST_F(LessonWindowTest, NavigationKeysMoveEvenWhenASliderHasFocus) {

@@ -3,6 +3,7 @@
 #include "exercise_panel.hpp"
 
 #include <QString>
+#include <QUndoStack>
 
 #include <algorithm>
 #include <string>
@@ -105,6 +106,9 @@ void LessonController::last() {
 }
 
 void LessonController::finishStep() {
+  // A step sets the scene; it is not the student's edit: each step starts a fresh history, so
+  // Ctrl+Z undoes only what was done on this slide.
+  model_.undoStack()->clear();
   const lesson::Step& s = step();
   if (s.play && model_.keyframes().size() >= 2) model_.play();
   if (s.exercise && exercise_panel_ != nullptr)

@@ -324,6 +324,7 @@ TEST_F(ManipulationGimbalSphere, AtGimbalLockTheOuterRingTurnsAngleOneAndBothAli
   };
   const QImage before = pane_->grabImage();
   long long outer_before = 0, inner_before = 0, outer_held = 0, inner_held = 0;
+  Vec3 outer_arrow(0.0), inner_arrow(0.0);
   drag(from, to, [&] {
     const EulerAnglesRad held = model_.eulerAnglesRad();
     const double turn = wrapped(held[0] - start_rad[0]);
@@ -335,8 +336,10 @@ TEST_F(ManipulationGimbalSphere, AtGimbalLockTheOuterRingTurnsAngleOneAndBothAli
     const Vec3 inner_far = far_point(now, 2, outer_far);
     outer_before = feedback_near(before, arrow_middle(outer_far, 0, sense));
     inner_before = feedback_near(before, arrow_middle(inner_far, 2, sense));
-    outer_held = feedback_near(image, arrow_middle(outer_far, 0, sense));
-    inner_held = feedback_near(image, arrow_middle(inner_far, 2, sense));
+    outer_arrow = arrow_middle(outer_far, 0, sense);
+    inner_arrow = arrow_middle(inner_far, 2, sense);
+    outer_held = feedback_near(image, outer_arrow);
+    inner_held = feedback_near(image, inner_arrow);
   });
   EXPECT_EQ(outer_before + inner_before, 0);
   EXPECT_GE(outer_held, 6) << "no turning arrow on the outer ring";
@@ -345,8 +348,9 @@ TEST_F(ManipulationGimbalSphere, AtGimbalLockTheOuterRingTurnsAngleOneAndBothAli
   EXPECT_EQ(after[1], start_rad[1]);
   EXPECT_EQ(after[2], start_rad[2]);
   EXPECT_GT(std::abs(wrapped(after[0] - start_rad[0])), degToRad(10.0));
-  // Released: the arrows are gone.
-  EXPECT_EQ(countHue(pane_->grabImage(), kDragFeedbackRgb, 8.0, 0.6, 0.5), countHue(before, kDragFeedbackRgb, 8.0, 0.6, 0.5));
+  // Released: the arrows are gone (where they were drawn; the rings have moved elsewhere).
+  const QImage released = pane_->grabImage();
+  EXPECT_EQ(feedback_near(released, outer_arrow) + feedback_near(released, inner_arrow), 0);
 }
 
 TEST_F(ManipulationGimbalSphere, GestureLabelsNameTheRingTheTracedPointAndTheKeyframe) {

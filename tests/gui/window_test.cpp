@@ -135,7 +135,9 @@ TEST_F(WindowTest, SphereShowsOneTraceColourPerComparedMethod) {
 TEST_F(WindowTest, PaneMatchesItsOffscreenRender) {
   model_.setFromText("euler ZYX 30,20,10");
   for (PaneWidget* pane : window_->panes()) {
+    pane->setHintVisible(false);  // the hint line is the window's, never an export's
     const QImage shown = grab(pane->kind());
+    pane->setHintVisible(true);
     std::unique_ptr<Scene> scene = makeScene(pane->kind());
     scene->update(model_.viewState());
     copyCamera(pane->scene(), *scene);

@@ -241,6 +241,11 @@ void PaneWidget::endDrag() {
   view_->update();
 }
 
+void PaneWidget::setHintVisible(bool visible) {
+  hint_->setVisible(visible);
+  view_->update();
+}
+
 QImage PaneWidget::grabImage() { return view_->grabStillFramebuffer(); }
 
 }  // namespace rotlab::ui

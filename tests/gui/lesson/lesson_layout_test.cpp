@@ -4,6 +4,7 @@
 // lesson's layout, also when the window is closed inside a lesson. And in a lesson the panes
 // the step names get the screen, the editor its `try:` works with in front, sized to its content.
 #include "gui_test_support.hpp"
+#include "exercise_panel.hpp"
 
 #include "lesson/classroom_mode.hpp"
 #include "lesson/lesson_controller.hpp"
@@ -84,6 +85,12 @@ void expectSameLook(const std::vector<Look>& before, QMainWindow& window) {
     QWidget* w = was.widget;
     const std::string name = describe(w);
     if (qobject_cast<QTabBar*>(w) != nullptr && w->parentWidget() == &window) continue;  // pooled: tabBars()
+    // The lesson's exercise stays in the Exercise panel (content, like the rotation): its labels
+    // are as tall as the new statement.
+    bool in_exercise_panel = false;
+    for (QWidget* a = w; a != nullptr && !in_exercise_panel; a = a->parentWidget())
+      in_exercise_panel = qobject_cast<ExercisePanel*>(a) != nullptr;
+    if (in_exercise_panel) continue;
     const bool seen = was.on_screen || (w->isVisible() && window.rect().intersects(QRect(w->mapTo(&window, QPoint(0, 0)), w->size())));
     if (seen && w->isVisible() != was.visible)  // behind a tab, off screen: not seen
       ADD_FAILURE() << name << ": visible " << w->isVisible() << ", was " << was.visible;
@@ -160,6 +167,7 @@ TEST_F(LessonLayoutTest, LeavingALessonGivesTheExplorerBackExactly) {
   // The lesson changed the rotation and keys (they stay, on purpose): the same content again,
   // so that only the layout is compared.
   model_.restore(model_before);
+  window_->statusBar()->clearMessage();  // "Left the lesson" is a message, not the layout
   settle();
 
   EXPECT_EQ(window_->geometry(), geometry);

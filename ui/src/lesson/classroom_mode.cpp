@@ -281,7 +281,10 @@ void ClassroomMode::start(lesson::Lesson lesson, int step_number, bool full_scre
     active_ = true;
     explorer_.model->pause();
     explorer_look_.animated = window_->isAnimated();
-    for (QDockWidget* d : explorer_.docks->editorDocks()) explorer_look_.editor_max_heights.push_back(d->maximumHeight());
+    for (QDockWidget* d : explorer_.docks->editorDocks()) {
+      explorer_look_.editor_heights.emplace_back(d->maximumHeight(), d->widget()->minimumHeight());
+      d->widget()->setMinimumHeight(0);
+    }
     window_->setAnimated(false);  // a step's layout at once (resizeDocks() does not wait for an animation)
     explorer_.toolbar->hide();
     window_->statusBar()->hide();
@@ -359,8 +362,11 @@ void ClassroomMode::leave() {
   window_->statusBar()->setVisible(explorer_look_.status_bar_visible);
   window_->setWindowTitle(explorer_look_.title);
   window_->setAnimated(explorer_look_.animated);
-  for (std::size_t i = 0; i < explorer_look_.editor_max_heights.size(); ++i)
-    explorer_.docks->editorDocks()[i]->setMaximumHeight(explorer_look_.editor_max_heights[i]);
+  for (std::size_t i = 0; i < explorer_look_.editor_heights.size(); ++i) {
+    QDockWidget* d = explorer_.docks->editorDocks()[i];
+    d->setMaximumHeight(explorer_look_.editor_heights[i].first);
+    d->widget()->setMinimumHeight(explorer_look_.editor_heights[i].second);
+  }
   restoreExplorerLayout();
   // A window manager leaves full screen when it gets round to it: the layout once more when
   // the window has its size again (windowResized()) and after the events now queued.

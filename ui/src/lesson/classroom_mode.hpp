@@ -145,7 +145,9 @@ class ClassroomMode : public QObject {
     bool toolbar_visible = true;
     bool status_bar_visible = true;
     bool animated = true;  // QMainWindow::isAnimated()
-    std::vector<int> editor_max_heights;  // DockRegistry::editorDocks()' order
+    // DockRegistry::editorDocks()' order: each dock's maximum height and its content's minimum
+    // height (the explorer's column keeps the rotation editors whole; a slide lets them shrink).
+    std::vector<std::pair<int, int>> editor_heights;
   };
   bool active_ = false;
   bool made_full_screen_ = false;

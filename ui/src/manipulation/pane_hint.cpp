@@ -29,4 +29,8 @@ PaneHint::~PaneHint() { impl_->renderer->RemoveViewProp(impl_->actor); }
 
 std::string PaneHint::text() const { return impl_->text; }
 
+void PaneHint::setVisible(bool visible) { impl_->actor->SetVisibility(visible ? 1 : 0); }
+
+bool PaneHint::isVisible() const { return impl_->actor->GetVisibility() != 0; }
+
 }  // namespace rotlab::ui

@@ -18,6 +18,8 @@ class PaneHint {
   PaneHint(const PaneHint&) = delete;
   PaneHint& operator=(const PaneHint&) = delete;
   std::string text() const;
+  void setVisible(bool visible);
+  bool isVisible() const;
 
  private:
   struct Impl;

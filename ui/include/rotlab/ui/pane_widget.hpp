@@ -39,6 +39,8 @@ class PaneWidget : public QWidget {
   QImage grabImage();
   /// Back to the scene's default camera.
   void resetCamera();
+  /// The pane's hint line (what a drag does here), shown by default; exports never carry it.
+  void setHintVisible(bool visible);
 
  protected:
   void showEvent(QShowEvent* event) override;

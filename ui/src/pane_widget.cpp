@@ -246,6 +246,8 @@ void PaneWidget::setHintVisible(bool visible) {
   view_->update();
 }
 
+bool PaneWidget::hintVisible() const { return hint_->isVisible(); }
+
 QImage PaneWidget::grabImage() { return view_->grabStillFramebuffer(); }
 
 }  // namespace rotlab::ui

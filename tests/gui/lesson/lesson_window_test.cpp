@@ -264,6 +264,15 @@ TEST_F(LessonWindowTest, AStepIsNoUndoStepAndUndoStaysOnTheSlide) {
   EXPECT_EQ(controller().stepNumber(), 2);
 }
 
+TEST_F(LessonWindowTest, TheSlideShowsNoMouseHintsAndLeavingBringsThemBack) {
+  for (PaneWidget* p : window_->panes()) EXPECT_TRUE(p->hintVisible()) << p->title().toStdString();
+  start(smallLesson());
+  for (PaneWidget* p : window_->panes()) EXPECT_FALSE(p->hintVisible()) << p->title().toStdString();
+  EXPECT_FALSE(window_->studiedMatrixPane()->hintVisible());
+  window_->leaveLesson();
+  for (PaneWidget* p : window_->panes()) EXPECT_TRUE(p->hintVisible()) << p->title().toStdString();
+}
+
 TEST_F(LessonWindowTest, NavigationKeysMoveEvenWhenASliderHasFocus) {
   start(smallLesson());
   const int count = static_cast<int>(lesson_.steps.size());

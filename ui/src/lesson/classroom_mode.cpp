@@ -222,6 +222,12 @@ void ClassroomMode::arrangePanes() {
   });
 }
 
+void ClassroomMode::setPaneHintsVisible(bool visible) {
+  for (QDockWidget* dock : explorer_.docks->paneDocks())
+    if (auto* pane = qobject_cast<PaneWidget*>(dock->widget())) pane->setHintVisible(visible);
+  if (matrix_pane_ != nullptr) matrix_pane_->setHintVisible(false);  // only ever in a lesson
+}
+
 void ClassroomMode::fitEditorToContent() {
   // The editor in front at most as tall as its content (and its tab bar) asks, and at most
   // kMaxEditorHeightFraction of the window: the lesson text takes the rest of its column. A
@@ -293,6 +299,7 @@ void ClassroomMode::start(lesson::Lesson lesson, int step_number, bool full_scre
     explorer_.rewind->setShortcut(QKeySequence());
     qApp->installEventFilter(keys_);
     explorer_.model->setPaneTextDpi(lesson_theme::kPaneTextDpi);
+    setPaneHintsVisible(false);  // the hall reads the slide, not the mouse's hints
     arrangeLayout();
     scale_ = 0.0;
     applyScale();
@@ -330,6 +337,7 @@ void ClassroomMode::leave() {
   qApp->removeEventFilter(keys_);
   blank_screen_->dismiss();
   explorer_.model->setPaneTextDpi(kDeskPaneTextDpi);
+  setPaneHintsVisible(true);
   explorer_.play->setShortcut(QKeySequence(Qt::Key_Space));
   explorer_.rewind->setShortcut(QKeySequence(Qt::Key_Home));
   // The explorer's type first (no style sheet: every widget's own font again, polished now),

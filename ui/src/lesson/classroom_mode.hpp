@@ -109,6 +109,7 @@ class ClassroomMode : public QObject {
   void arrangePanes();
   void resizeTextColumn();
   void fitEditorToContent();
+  void setPaneHintsVisible(bool visible);  // the panes' hint lines (off on a slide)
   void giveTheTextRoom(int rounds);
   void restoreExplorerLayout();
   void showStep(int step_number);

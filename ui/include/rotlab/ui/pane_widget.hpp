@@ -41,6 +41,7 @@ class PaneWidget : public QWidget {
   void resetCamera();
   /// The pane's hint line (what a drag does here), shown by default; exports never carry it.
   void setHintVisible(bool visible);
+  bool hintVisible() const;
 
  protected:
   void showEvent(QShowEvent* event) override;

@@ -11,6 +11,7 @@
 #include <rotlab/ui/session_keeper.hpp>
 
 #include <QFileInfo>
+#include <QLockFile>
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QStatusBar>
@@ -110,9 +111,15 @@ TEST_F(SessionLockProcesses, ASecondRotlabGuiLeavesTheSessionAloneAndAKilledOnes
   // The first rotlab-gui restores the keys and autosaves; killed, its lock stays behind.
   QProcess gui;
   startGui(gui);
+  // Running: its autosave is there and its lock names its pid (QLockFile creates the file,
+  // then writes the pid: a lock read in between names no one).
   const auto autosaved = [&] {
+    qint64 holder_pid = 0;
+    QString host, app;
+    QLockFile lock(SessionKeeper::lockPath(sessionPath()));
+    if (!lock.getLockInfo(&holder_pid, &host, &app) || holder_pid != gui.processId()) return false;
     try {
-      return !readSessionFile(sessionPath()).clean_exit && QFileInfo::exists(SessionKeeper::lockPath(sessionPath()));
+      return !readSessionFile(sessionPath()).clean_exit;
     } catch (const std::exception&) {
       return false;
     }

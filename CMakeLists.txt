@@ -39,6 +39,7 @@ endif()
 
 find_package(glm REQUIRED)
 include(GNUInstallDirs)  # the install layout: cmake/RotlabInstall.cmake, at the end
+include(cmake/PrecompiledHeaders.cmake)
 
 add_subdirectory(lib)
 if(ROTLAB_BUILD_GUI)

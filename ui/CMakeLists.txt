@@ -96,6 +96,7 @@ target_link_libraries(rotlab_ui
   PRIVATE rotlab::tools ${VTK_LIBRARIES} rotlab_warnings nlohmann_json::nlohmann_json)
 target_compile_definitions(rotlab_ui PRIVATE ROTLAB_GUI_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS rotlab_ui MODULES ${VTK_LIBRARIES})
+rotlab_precompile_headers(rotlab_ui ${ROTLAB_PCH_STD} ${ROTLAB_PCH_QT} ${ROTLAB_PCH_VTK})
 
 # The private headers under src/ for the GUI tests and rotlab-gui's render and export modes
 # (none of them includes a VTK header).

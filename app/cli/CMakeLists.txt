@@ -21,6 +21,7 @@ add_executable(rotlab
 target_include_directories(rotlab PRIVATE ${PROJECT_SOURCE_DIR}/app/common)
 target_link_libraries(rotlab PRIVATE rotlab::core rotlab::tools CLI11::CLI11 nlohmann_json::nlohmann_json rotlab_warnings)
 target_compile_definitions(rotlab PRIVATE ROTLAB_VERSION="${PROJECT_VERSION}")
+rotlab_precompile_headers(rotlab ${ROTLAB_PCH_STD} <CLI/CLI.hpp> <nlohmann/json.hpp>)
 # The exercise commands (exercise new|solve|sheet, check, grade), written by the
 # exercise engine's side on top of rotlab::exercise_io.
 if(TARGET rotlab::exercise_io)

@@ -3,6 +3,7 @@ find_package(CLI11 REQUIRED)
 add_executable(rotlab-gui main.cpp gui_options.cpp apply_options.cpp render_mode.cpp lesson_mode.cpp)
 target_link_libraries(rotlab-gui PRIVATE rotlab::ui rotlab::ui_internals CLI11::CLI11 rotlab_warnings)
 target_compile_definitions(rotlab-gui PRIVATE ROTLAB_VERSION="${PROJECT_VERSION}")
+rotlab_precompile_headers(rotlab-gui ${ROTLAB_PCH_STD} ${ROTLAB_PCH_QT} <CLI/CLI.hpp>)
 # Beside `rotlab`, which hands `rotlab gui` / `rotlab render` over to it.
 set_target_properties(rotlab-gui PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 install(TARGETS rotlab-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -9,6 +9,7 @@ add_executable(rotlab_cli_tests
   commands_test.cpp
 )
 target_link_libraries(rotlab_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json rotlab_warnings)
+rotlab_precompile_headers(rotlab_cli_tests ${ROTLAB_PCH_STD} ${ROTLAB_PCH_GTEST} <nlohmann/json.hpp>)
 target_compile_definitions(rotlab_cli_tests PRIVATE
   ROTLAB_EXE="$<TARGET_FILE:rotlab>"
   ROTLAB_VERSION="${PROJECT_VERSION}")

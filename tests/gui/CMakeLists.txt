@@ -31,6 +31,7 @@ add_executable(test_gui_app
 target_link_libraries(test_gui_app PRIVATE rotlab::ui rotlab::ui_internals GTest::gtest rotlab_warnings)
 find_package(Qt6 REQUIRED COMPONENTS Test)  # the undo and manipulation tests drive the widgets with QTest
 target_link_libraries(test_gui_app PRIVATE Qt6::Test)
+rotlab_precompile_headers(test_gui_app ${ROTLAB_PCH_STD} ${ROTLAB_PCH_QT} ${ROTLAB_PCH_GTEST} <QTest>)
 target_compile_definitions(test_gui_app PRIVATE
   ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
   ROTLAB_GUI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

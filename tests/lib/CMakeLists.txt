@@ -25,6 +25,7 @@ add_executable(rotlab_lib_tests
   test_arcball.cpp
 )
 target_link_libraries(rotlab_lib_tests PRIVATE rotlab::core GTest::gtest_main Eigen3::Eigen rotlab_warnings)
+rotlab_precompile_headers(rotlab_lib_tests ${ROTLAB_PCH_STD} ${ROTLAB_PCH_GTEST} <Eigen/Geometry> <Eigen/SVD>)
 
 # PRE_TEST discovery: a broken library makes tests fail, not the build.
 gtest_discover_tests(rotlab_lib_tests

@@ -10,6 +10,7 @@ add_executable(test_gui_lesson
   lesson_command_line_test.cpp)
 target_include_directories(test_gui_lesson PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(test_gui_lesson PRIVATE rotlab::ui rotlab::ui_internals rotlab::lesson Qt6::Test GTest::gtest rotlab_warnings)
+rotlab_precompile_headers(test_gui_lesson ${ROTLAB_PCH_STD} ${ROTLAB_PCH_QT} ${ROTLAB_PCH_GTEST} <QTest>)
 target_compile_definitions(test_gui_lesson PRIVATE
   ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
   ROTLAB_LESSON_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -4,6 +4,7 @@
 find_package(nlohmann_json REQUIRED)
 add_executable(test_gui_session session_test.cpp kill_test.cpp write_failure_gui_test.cpp lock_test.cpp session_test_main.cpp)
 target_link_libraries(test_gui_session PRIVATE rotlab::ui rotlab::ui_internals GTest::gtest nlohmann_json::nlohmann_json rotlab_warnings)
+rotlab_precompile_headers(test_gui_session ${ROTLAB_PCH_STD} ${ROTLAB_PCH_QT} ${ROTLAB_PCH_GTEST} <nlohmann/json.hpp>)
 target_compile_definitions(test_gui_session PRIVATE
   ROTLAB_GUI_EXE="$<TARGET_FILE:rotlab-gui>"
   ROTLAB_GUI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/gui/data"

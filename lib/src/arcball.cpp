@@ -4,6 +4,8 @@
 
 #include <rotlab/error.hpp>
 
+#include "ray_math.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -11,18 +13,8 @@
 #include <string>
 
 namespace rotlab {
-namespace {
-
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-Vec3 unitOrThrow(const Vec3& v, const char* what) {
-  if (!finite(v)) throw InputError(std::string(what) + " has a NaN or infinite component");
-  const double n = glm::length(v);
-  if (!(n > 0.0)) throw InputError(std::string(what) + " is the zero vector; expected a direction");
-  return v / n;
-}
-
-}  // namespace
+using detail::finite;
+using detail::unitOrThrow;
 
 Vec3 arcballPoint(double x, double y) {
   if (!std::isfinite(x) || !std::isfinite(y)) throw InputError("arcball point has a NaN or infinite coordinate");
@@ -85,18 +77,12 @@ int nearestAxisIndex(const Vec3& direction, const std::array<Vec3, 3>& candidate
 }
 
 std::optional<Vec3> raySphereHit(const Ray& ray, const Vec3& centre, double radius) {
-  const Vec3 d = unitOrThrow(ray.direction, "ray direction");
-  // |o + t d - c|^2 = r^2 with |d| = 1: t^2 + 2 b t + (|o - c|^2 - r^2) = 0, b = d . (o - c).
-  const Vec3 oc = ray.origin - centre;
-  const double b = glm::dot(d, oc);
-  const double c = glm::dot(oc, oc) - radius * radius;
-  const double disc = b * b - c;
-  if (disc < 0.0) return std::nullopt;
-  const double root = std::sqrt(disc);
-  double t = -b - root;
-  if (t < 0.0) t = -b + root;  // the origin is inside the sphere
+  const auto roots = detail::raySphereRoots(ray, centre, radius);
+  if (!roots) return std::nullopt;
+  double t = roots->near_t;
+  if (t < 0.0) t = roots->far_t;  // the origin is inside the sphere
   if (t < 0.0) return std::nullopt;
-  return ray.origin + t * d;
+  return ray.origin + t * roots->direction;
 }
 
 Vec3 spherePointUnderRay(const Ray& ray, const Vec3& centre, double radius) {

@@ -1,5 +1,6 @@
 #include <rotlab/drag_geometry.hpp>
 
+#include "ray_math.hpp"
 
 #include <glm/geometric.hpp>
 
@@ -9,15 +10,7 @@
 
 namespace rotlab {
 
-namespace {
-
-Vec3 requireDirection(const Vec3& v, const char* what) {
-  const double n = glm::length(v);
-  if (!(n > 0.0) || !std::isfinite(n)) throw InputError(std::string(what) + " must be a finite non-zero vector");
-  return v / n;
-}
-
-}  // namespace
+using detail::unitOrThrow;
 
 double angleAlongScreenTangentRad(const Vec2& motion_px, const Vec2& velocity_px_per_rad) {
   const double speed2 = glm::dot(velocity_px_per_rad, velocity_px_per_rad);
@@ -30,22 +23,15 @@ SphereSide sphereSideSeenFrom(const Vec3& eye, const Vec3& point, const Vec3& ce
 }
 
 std::optional<Vec3> raySphereExitHit(const Ray& ray, const Vec3& centre, double radius) {
-  const Vec3 u = requireDirection(ray.direction, "the ray's direction");
-  // |o + s u - c|^2 = r^2 with |u| = 1: s^2 + 2 b s + c0 = 0; the larger root.
-  const Vec3 oc = ray.origin - centre;
-  const double b = glm::dot(u, oc);
-  const double c0 = glm::dot(oc, oc) - radius * radius;
-  const double discriminant = b * b - c0;
-  if (discriminant < 0.0) return std::nullopt;
-  const double s = -b + std::sqrt(discriminant);
-  if (s < 0.0) return std::nullopt;
-  return ray.origin + s * u;
+  const auto roots = detail::raySphereRoots(ray, centre, radius);
+  if (!roots || roots->far_t < 0.0) return std::nullopt;
+  return ray.origin + roots->far_t * roots->direction;
 }
 
 Vec3 nearestSilhouettePoint(const Vec3& eye, const Vec3& direction, const Vec3& centre, double radius,
                             const Vec3& fallback_up) {
   if (!(radius > 0.0)) throw InputError("the sphere's radius must be positive");
-  const Vec3 u = requireDirection(direction, "the ray's direction");
+  const Vec3 u = unitOrThrow(direction, "ray direction");
   const Vec3 v = eye - centre;
   const double d2 = glm::dot(v, v);
   if (!(d2 > radius * radius)) throw InputError("the eye must lie outside the sphere to see its silhouette");

@@ -1,7 +1,9 @@
 #pragma once
-// Helpers for the GUI tests: waiting for panes to draw, and pixel statistics.
+// Helpers for the GUI tests: waiting for panes to draw, VTK display coordinates to widget
+// points, and pixel statistics.
 
 #include "image_compare.hpp"
+#include <rotlab/ui/main_window.hpp>
 #include <rotlab/ui/pane_widget.hpp>
 #include "vtk_opengl_widget.hpp"
 
@@ -9,7 +11,10 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QImage>
+#include <QPointF>
 #include <QThread>
+
+#include <glm/vec2.hpp>
 
 #include <array>
 #include <cmath>
@@ -34,6 +39,28 @@ inline bool waitForFrame(VtkOpenGLWidget* view, int timeout_ms = 10000) {
   const long long before = view->framesRendered();
   view->update();
   return waitUntil([&] { return view->framesRendered() > before; }, timeout_ms);
+}
+
+/// Waits until every pane of `window` has drawn its first frame.
+inline bool waitForEveryPane(const MainWindow& window, int timeout_ms = 10000) {
+  return waitUntil(
+      [&] {
+        for (PaneWidget* p : window.panes())
+          if (p->view()->framesRendered() == 0) return false;
+        return true;
+      },
+      timeout_ms);
+}
+
+/// VTK's display coordinates (device pixels from the bottom left) to the widget's logical
+/// point, and back.
+inline QPointF widgetPointOf(const VtkOpenGLWidget* view, const glm::dvec2& display) {
+  const double ratio = view->devicePixelRatioF();
+  return {display.x / ratio, view->height() - (display.y + 1.0) / ratio};
+}
+inline glm::dvec2 displayPointOf(const VtkOpenGLWidget* view, const QPointF& widget) {
+  const double ratio = view->devicePixelRatioF();
+  return {widget.x() * ratio, (view->height() - widget.y()) * ratio - 1.0};
 }
 
 /// Pixels whose hue is within `hue_tolerance_deg` of `rgb`'s hue with saturation and value

@@ -117,11 +117,8 @@ class ManipulationGimbalSphere : public ::testing::Test {
   double ratio() const { return view()->devicePixelRatioF(); }
 
   // Display coordinates (device px from the bottom left, as VTK) <-> the widget's points.
-  QPoint widgetPoint(const Vec2& display) const {
-    return {static_cast<int>(std::lround(display.x / ratio())),
-            static_cast<int>(std::lround(view()->height() - (display.y + 1.0) / ratio()))};
-  }
-  Vec2 displayOf(const QPoint& p) const { return {p.x() * ratio(), (view()->height() - p.y()) * ratio() - 1.0}; }
+  QPoint widgetPoint(const Vec2& display) const { return test::widgetPointOf(view(), display).toPoint(); }
+  Vec2 displayOf(const QPoint& p) const { return test::displayPointOf(view(), QPointF(p)); }
   bool inside(const Vec2& display, double margin_px) const {
     const double w = view()->width() * ratio(), h = view()->height() * ratio();
     return display.x > margin_px && display.y > margin_px && display.x < w - margin_px && display.y < h - margin_px;

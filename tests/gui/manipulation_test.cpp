@@ -82,18 +82,11 @@ class ManipulationTest : public ::testing::Test {
     window_ = std::make_unique<MainWindow>(&model_, /*remember_layout=*/false);
     window_->resize(1400, 900);
     window_->show();
-    ASSERT_TRUE(waitUntil([this] {
-      for (PaneWidget* p : window_->panes())
-        if (p->view()->framesRendered() == 0) return false;
-      return true;
-    })) << "not every pane drew a frame";
+    ASSERT_TRUE(test::waitForEveryPane(*window_)) << "not every pane drew a frame";
   }
 
   // Display coordinates (device px, y up) to the widget's logical position.
-  static QPointF toWidget(VtkOpenGLWidget* view, const glm::dvec2& display) {
-    const double ratio = view->devicePixelRatioF();
-    return {display.x / ratio, view->height() - (display.y + 1.0) / ratio};
-  }
+  static QPointF toWidget(VtkOpenGLWidget* view, const glm::dvec2& display) { return test::widgetPointOf(view, display); }
   static void send(VtkOpenGLWidget* view, QEvent::Type type, QPointF at, Qt::MouseButton button,
                    Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers) {
     QMouseEvent event(type, at, view->mapToGlobal(at), button, buttons, modifiers);

@@ -51,11 +51,7 @@ class WindowTest : public ::testing::Test {
     window_ = std::make_unique<MainWindow>(&model_, /*remember_layout=*/false);
     window_->resize(1400, 900);
     window_->show();
-    ASSERT_TRUE(waitUntil([this] {
-      for (PaneWidget* p : window_->panes())
-        if (p->view()->framesRendered() == 0) return false;
-      return true;
-    })) << "not every pane drew a frame";
+    ASSERT_TRUE(test::waitForEveryPane(*window_)) << "not every pane drew a frame";
   }
 
   QImage grab(Pane kind) {

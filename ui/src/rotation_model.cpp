@@ -56,9 +56,9 @@ EditState RotationModel::editState() const {
   return {rotation_, sequence_, euler_rad_, keys_, saved_keys_, key_file_path_};
 }
 
-void RotationModel::applyEditState(const EditState& s) {
+void RotationModel::takeEditState(const EditState& s) {
   endStages();
-  playing_ = false;  // undo while playing pauses first
+  playing_ = false;  // undo or restore while playing pauses first
   timer_.stop();
   rotation_ = s.rotation;
   sequence_ = s.sequence;
@@ -66,6 +66,10 @@ void RotationModel::applyEditState(const EditState& s) {
   keys_ = s.keyframes;
   saved_keys_ = s.saved_keyframes;
   key_file_path_ = s.keyframe_file_path;
+}
+
+void RotationModel::applyEditState(const EditState& s) {
+  takeEditState(s);
   rebuildPath();
   emit changed();
 }
@@ -315,13 +319,7 @@ RotationModel::Snapshot RotationModel::snapshot() const {
 
 void RotationModel::restore(const Snapshot& s) {
   checkSnapshot(s);  // everything is checked before anything changes
-  endStages();
-  playing_ = false;
-  timer_.stop();
-  rotation_ = s.rotation;
-  sequence_ = s.sequence;
-  euler_rad_ = s.euler_angles_rad;
-  keys_ = s.keyframes;
+  takeEditState({s.rotation, s.sequence, s.euler_angles_rad, s.keyframes, s.saved_keyframes, s.keyframe_file_path});
   method_ = s.method;
   compare_all_ = s.compare_all;
   looping_ = s.looping;
@@ -329,8 +327,6 @@ void RotationModel::restore(const Snapshot& s) {
   traced_axis_ = s.traced_body_axis;
   show_ghost_ = s.show_start_ghost;
   gimbal_band_rad_ = s.gimbal_warning_band_rad;
-  key_file_path_ = s.keyframe_file_path;
-  saved_keys_ = s.saved_keyframes;
   u_ = s.playhead_u;
   rebuildPath();
   history_->clear();  // a loaded session starts a new history

@@ -132,11 +132,7 @@ class LessonLayoutTest : public ::testing::Test {
     window_->resize(width, height);
     window_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
-    ASSERT_TRUE(waitUntil([this] {
-      for (PaneWidget* p : window_->panes())
-        if (p->view()->framesRendered() == 0) return false;
-      return true;
-    }));
+    ASSERT_TRUE(test::waitForEveryPane(*window_));
     settle();
   }
   // Layout requests and deferred resizes run.

@@ -3,6 +3,7 @@
 #include "manipulation/aircraft_manipulator.hpp"
 
 #include "manipulation/pane_camera.hpp"
+#include "manipulation/turn_arrow.hpp"
 #include "scenes/vtk_util.hpp"
 
 #include <vtkProperty.h>
@@ -20,7 +21,7 @@ using namespace detail;
 namespace {
 
 constexpr double kAxisHalfLength = 1.05;   // the drawn drag axis, world units
-constexpr double kAngleArcRadius = 0.7;    // the drawn angle arc (clear of the aircraft)
+constexpr double kAngleArcRadius = 0.7;    // the drawn turn arrow (clear of the aircraft)
 constexpr double kNoTurnRad = 1e-9;        // below this the turn has no axis to draw
 
 std::vector<Vec3> arcPoints(const Vec3& u, const Vec3& v, double radius, double angle_rad, int segments) {
@@ -36,8 +37,8 @@ enum class Constraint { None, World, Body };
 
 class AircraftManipulator final : public Manipulator {
  public:
-  explicit AircraftManipulator(Scene& scene) : scene_(scene) {
-    for (TubeLine* line : {&axis_line_, &angle_arc_, &circle_}) line->actor->GetProperty()->SetLighting(false);
+  explicit AircraftManipulator(Scene& scene) : scene_(scene), arrow_(scene) {
+    for (TubeLine* line : {&axis_line_, &circle_}) line->actor->GetProperty()->SetLighting(false);
   }
   ~AircraftManipulator() override { showFeedback(false); }
 
@@ -120,13 +121,14 @@ class AircraftManipulator final : public Manipulator {
 
   void showFeedback(bool shown) {
     vtkRenderer* renderer = scene_.renderer();
-    for (vtkProp* prop : std::initializer_list<vtkProp*>{axis_line_.actor, angle_arc_.actor, circle_.actor, caption_}) {
+    if (!shown) arrow_.hide();
+    for (vtkProp* prop : std::initializer_list<vtkProp*>{axis_line_.actor, circle_.actor, caption_}) {
       if (shown && !renderer->HasViewProp(prop)) renderer->AddViewProp(prop);
       if (!shown && renderer->HasViewProp(prop)) renderer->RemoveViewProp(prop);
     }
   }
 
-  // The turn's axis through the centre, the arc the grabbed point travels, "37.5°".
+  // The turn's axis through the centre, an arrow along the arc the grabbed point travels, "37.5°".
   void showTurn(const Rotation& turn_world) {
     const double angle_rad = turn_world.angleRad();
     std::string about;
@@ -135,7 +137,7 @@ class AircraftManipulator final : public Manipulator {
                       constraint_ == Constraint::Body ? "'" : ""});
     if (!(angle_rad > kNoTurnRad)) {
       axis_line_.actor->SetVisibility(false);
-      angle_arc_.actor->SetVisibility(false);
+      arrow_.hide();
       caption_->SetInput(concat({formatDeg(0.0), about}).c_str());
       setLabelPosition(caption_, glm::transpose(world_to_camera_) * (kAircraftBallRadius * start_point_));
       return;
@@ -148,9 +150,8 @@ class AircraftManipulator final : public Manipulator {
     if (glm::length(u) < 1e-6) u = completeToBasis(axis).s;
     u = glm::normalize(u);
     const Vec3 v = glm::cross(axis, u);
-    angle_arc_.set({arcPoints(u, v, kAngleArcRadius, angle_rad, 48)});
+    arrow_.show(axis, kAngleArcRadius * u, angle_rad);
     axis_line_.actor->SetVisibility(true);
-    angle_arc_.actor->SetVisibility(true);
     caption_->SetInput(concat({formatDeg(angle_rad), about}).c_str());
     const double mid = 0.5 * angle_rad;
     setLabelPosition(caption_, (kAngleArcRadius + 0.12) * (std::cos(mid) * u + std::sin(mid) * v));
@@ -165,7 +166,7 @@ class AircraftManipulator final : public Manipulator {
   Constraint constraint_ = Constraint::None;
   int axis_index_ = -1;  // the constraint's axis once chosen
   TubeLine axis_line_{0.012, kDragFeedbackRgb};
-  TubeLine angle_arc_{0.013, kDragFeedbackRgb};
+  TurnArrow arrow_;
   TubeLine circle_{0.004, kDragFeedbackRgb, 0.7};
   vtkSmartPointer<vtkTextActor> caption_ = makeLabel("", kDragFeedbackRgb, 18, true);
 };

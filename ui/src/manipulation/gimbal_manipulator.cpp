@@ -80,7 +80,8 @@ std::string ringGestureLabel(const EulerSequence& sequence, int angle_index) {
   const char letter = axisLetter(sequence.axis(angle_index));
   std::string axis_name;
   if (sequence.isIntrinsic()) {
-    axis_name = std::string(1, static_cast<char>(letter - 'a' + 'A')) + std::string(static_cast<std::size_t>(angle_index), '\'');
+    axis_name.assign(1, static_cast<char>(letter - 'a' + 'A'));
+    axis_name.append(static_cast<std::size_t>(angle_index), '\'');  // B', C''
   } else {
     axis_name = std::string(1, letter);
   }

@@ -226,6 +226,7 @@ class RotationModel : public QObject {
   void endStages();  // stops a staged animation without a signal (the caller emits)
   EditState editState() const;                  // what an undo step records
   void applyEditState(const EditState& state);  // an undo or redo
+  void takeEditState(const EditState& state);   // stops the clock, sets what an undo step records
 
   Rotation rotation_;
   EulerSequence sequence_ = EulerSequence::parse("ZXZ");

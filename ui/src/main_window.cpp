@@ -153,7 +153,9 @@ void MainWindow::createMenus() {
   file->addSeparator();
   file->addAction(export_action_);
   file->addSeparator();
-  file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+  quit->setShortcutContext(Qt::ApplicationShortcut);  // from the presenter's own window too
   addEditMenu(this, model_->undoStack());  // Undo / Redo
 
   QMenu* rotation = menuBar()->addMenu(tr("&Rotation"));

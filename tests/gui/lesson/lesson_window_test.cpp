@@ -30,6 +30,7 @@
 #include <QGuiApplication>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMouseEvent>
 #include <QScrollBar>
 #include <QSlider>
 #include <QTemporaryDir>
@@ -92,11 +93,7 @@ class LessonWindowTest : public ::testing::Test {
     window_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
     window_->activateWindow();
-    ASSERT_TRUE(waitUntil([this] {
-      for (PaneWidget* p : window_->panes())
-        if (p->view()->framesRendered() == 0) return false;
-      return true;
-    }));
+    ASSERT_TRUE(test::waitForEveryPane(*window_));
   }
 
   void start(const std::filesystem::path& path, int step = 1) {
@@ -271,6 +268,34 @@ TEST_F(LessonWindowTest, TheSlideShowsNoMouseHintsAndLeavingBringsThemBack) {
   EXPECT_FALSE(window_->studiedMatrixPane()->hintVisible());
   window_->leaveLesson();
   for (PaneWidget* p : window_->panes()) EXPECT_TRUE(p->hintVisible()) << p->title().toStdString();
+}
+
+// The matrix pane shows R beside M (not the aircraft pane's picture): a left drag there
+// orbits its camera and never turns the rotation.
+TEST_F(LessonWindowTest, ADragOnTheStudiedMatrixPaneOrbitsAndLeavesTheRotation) {
+  start(smallLesson());
+  int matrix_step = 0;
+  for (int n = 1; n <= static_cast<int>(lesson_.steps.size()) && matrix_step == 0; ++n)
+    if (step(n).matrix) matrix_step = n;
+  ASSERT_GT(matrix_step, 0) << "small.md has a matrix step";
+  controller().goTo(matrix_step);
+  QCoreApplication::processEvents();
+  PaneWidget* pane = window_->studiedMatrixPane();
+  ASSERT_TRUE(pane->isVisible());
+  EXPECT_TRUE(pane->view()->toolTip().contains(QStringLiteral("drag: orbit the view"))) << pane->view()->toolTip().toStdString();
+  const Rotation before = model_.rotation();
+  const int undo_steps = model_.undoStack()->count();
+  QWidget* view = pane->view();
+  const QPoint centre(view->width() / 2, view->height() / 2);
+  QTest::mousePress(view, Qt::LeftButton, {}, centre);
+  for (int i = 1; i <= 8; ++i) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(centre + QPoint(6 * i, 3 * i)), view->mapToGlobal(QPointF(centre + QPoint(6 * i, 3 * i))),
+                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &move);
+  }
+  QTest::mouseRelease(view, Qt::LeftButton, {}, centre + QPoint(48, 24));
+  EXPECT_TRUE(model_.rotation().quaternion() == before.quaternion()) << "the rotation is not dragged here";
+  EXPECT_EQ(model_.undoStack()->count(), undo_steps);
 }
 
 TEST_F(LessonWindowTest, NavigationKeysMoveEvenWhenASliderHasFocus) {

@@ -142,5 +142,30 @@ TEST(PresenterView, TheSlideOnTheProjectorTheNotesOnlyOnTheLaptop) {
       << window.geometry().x() << "," << window.geometry().y() << " " << window.width() << "x" << window.height();
 }
 
+// The presenter view is a window of its own: File > Quit's Ctrl+Q works there too.
+TEST(PresenterView, CtrlQInThePresenterViewQuits) {
+  const QList<QScreen*> screens = QGuiApplication::screens();
+  if (screens.size() < 2)
+    GTEST_SKIP() << "one screen only; run under xvfb-run -s \"-screen 0 1280x800x24 -screen 1 1920x1080x24\"";
+  RotationModel model;
+  MainWindow window(&model, /*remember_layout=*/false);
+  window.setScreen(screens[0]);
+  window.resize(1200, 750);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  const std::filesystem::path path = std::filesystem::path(ROTLAB_LESSON_TEST_DATA) / "small.md";
+  window.startLesson(lesson::loadLesson(path), 1, /*full_screen=*/true);
+  LessonScreens* lesson_screens = window.classroom()->screens();
+  ASSERT_NE(lesson_screens, nullptr);
+  ASSERT_TRUE(waitUntil([&] { return lesson_screens->presenterShown() && window.isVisible(); }, 30000));
+  PresenterView* presenter = lesson_screens->presenter();
+  presenter->activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(presenter));
+  QTest::keyClick(presenter, Qt::Key_Q, Qt::ControlModifier);
+  QCoreApplication::processEvents();
+  EXPECT_FALSE(window.isVisible()) << "the explorer closed";
+  EXPECT_FALSE(presenter->isVisible()) << "and its presenter view with it";
+}
+
 }  // namespace
 }  // namespace rotlab::ui

@@ -11,6 +11,9 @@
 #include <rotlab/ui/session_keeper.hpp>
 
 #include <QFileInfo>
+#include <QSettings>
+#include <QSize>
+#include <QWidget>
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QTemporaryDir>
@@ -172,8 +175,24 @@ TEST_F(KillDuringAutosave, SigtermSavesCleanlyAndArgumentsOverrideTheRestoredSta
   EXPECT_TRUE(sameBits(third.model.keyframes, first.model.keyframes));
 
   // 4. --fresh restores nothing: no keys, and the first start's orientation, intrinsic ZXZ
-  // 45, 30, 20 deg = Rz(45) Rx(30) Rz(20) (not the identity, a gimbal-lock warning in ZXZ).
+  // 45, 30, 20 deg = Rz(45) Rx(30) Rz(20) (not the identity, a gimbal-lock warning in ZXZ);
+  // nor the window layout remembered in its settings (here a planted 641x401 window), which
+  // it leaves as it was.
+  const QString settings_path = dir_.filePath("config/rotlab/rotlab-gui.conf");
+  {
+    QWidget planted;
+    planted.resize(641, 401);
+    QSettings settings(settings_path, QSettings::IniFormat);
+    settings.setValue(QStringLiteral("window/geometry"), planted.saveGeometry());
+  }
+  const QByteArray settings_before = contentsOf(settings_path);
   const SessionData fresh = run_and_terminate({"--fresh"});
+  {
+    QWidget shown;
+    ASSERT_TRUE(shown.restoreGeometry(fresh.window_geometry));
+    EXPECT_NE(shown.size(), QSize(641, 401)) << "--fresh opened the remembered layout";
+  }
+  EXPECT_EQ(contentsOf(settings_path), settings_before) << "--fresh wrote over the remembered layout";
   EXPECT_TRUE(fresh.model.keyframes.empty());
   const Rotation first_start = Rotation::fromAxisAngle(Vec3(0, 0, 1), degToRad(45.0)) *
                                Rotation::fromAxisAngle(Vec3(1, 0, 0), degToRad(30.0)) *

@@ -10,6 +10,9 @@
 #include <rotlab/ui/session_file.hpp>
 #include <rotlab/ui/session_keeper.hpp>
 
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QFile>
 #include <QFileInfo>
 #include <QLockFile>
 #include <QProcess>
@@ -164,6 +167,36 @@ TEST_F(SessionLockProcesses, ASecondRotlabGuiLeavesTheSessionAloneAndAKilledOnes
 
 int g_counted_signals = 0;
 extern "C" void countSignal(int) { ++g_counted_signals; }
+
+// QLockFile creates the file, then writes its pid: a holder killed in between leaves an
+// empty lock. A fresh one may be a holder still writing and is respected; an old one is taken.
+TEST(SessionLock, AnEmptyLockIsRespectedWhileFreshAndTakenOverWhenOld) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString path = dir.filePath("session.json");
+  const QString lock_path = SessionKeeper::lockPath(path);
+  ASSERT_TRUE(writeContents(lock_path, ""));
+  {
+    RotationModel model;
+    SessionKeeper keeper(&model, path);
+    EXPECT_EQ(keeper.restoreModel(), SessionKeeper::anotherInstanceMessage()) << "a fresh empty lock is respected";
+  }
+  QFile lock(lock_path);
+  ASSERT_TRUE(lock.open(QIODevice::ReadWrite));
+  ASSERT_TRUE(lock.setFileTime(QDateTime::currentDateTime().addSecs(-60), QFileDevice::FileModificationTime));
+  lock.close();
+  RotationModel model;
+  SessionKeeper keeper(&model, path);
+  EXPECT_NE(keeper.restoreModel(), SessionKeeper::anotherInstanceMessage()) << "an old empty lock names no one";
+  model.setRotation(Rotation::fromAxisAngle(Vec3(0, 0, 1), 0.5));
+  EXPECT_TRUE(keeper.saveNow()) << keeper.lastError().toStdString();
+  QLockFile probe(lock_path);
+  qint64 pid = 0;
+  QString host;
+  QString app;
+  ASSERT_TRUE(probe.getLockInfo(&pid, &host, &app));
+  EXPECT_EQ(pid, QCoreApplication::applicationPid()) << "the lock now names this process";
+}
 
 TEST(SessionSignals, TheDestructorGivesBackThePreviousHandlers) {
   struct sigaction counting {};

@@ -22,6 +22,7 @@ class StudiedMatrixScene final : public Scene {
   void update(const ViewState& state) override;
   std::string title() const override { return "Matrix under study"; }
   void resetCamera() override;
+  bool acceptsManipulation() const override { return false; }  // R and M side by side: orbit only
 
  private:
   struct Impl;

@@ -12,6 +12,7 @@ namespace rotlab::ui {
 Manipulator::~Manipulator() = default;
 
 std::unique_ptr<Manipulator> makeManipulator(Pane pane, Scene& scene) {
+  if (!scene.acceptsManipulation()) return nullptr;
   switch (pane) {
     case Pane::Aircraft: return makeAircraftManipulator(scene);
     case Pane::Gimbal: return makeGimbalManipulator(scene);

@@ -11,6 +11,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
+#include <QLockFile>
 #include <QPointer>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -35,6 +36,19 @@ constexpr int kStatusTimeoutMs = 15000;
 constexpr int kMinAutosaveMs = 10;
 constexpr int kMaxAutosaveMs = 3600000;
 constexpr int kReportEveryNthFailure = 12;  // a lasting failure (full disk) is repeated, not spammed
+// A live QLockFile names its pid microseconds after creating the file: an unnamed lock older
+// than this was left by a holder killed in between.
+constexpr qint64 kUnnamedLockAgeS = 5;
+
+bool unreadableAndOld(const QString& lock_path) {
+  QLockFile probe(lock_path);
+  qint64 pid = 0;
+  QString host;
+  QString app;
+  if (probe.getLockInfo(&pid, &host, &app)) return false;
+  const QFileInfo info(lock_path);
+  return info.exists() && info.lastModified().secsTo(QDateTime::currentDateTime()) >= kUnnamedLockAgeS;
+}
 
 QString localTime(const QString& iso_utc) {
   const QDateTime t = QDateTime::fromString(iso_utc, Qt::ISODateWithMs);
@@ -81,7 +95,14 @@ bool SessionKeeper::claimSession() {
   // Held for the whole run: never stale by age (QLockFile's default, 30 s, would let a second
   // instance take a live lock); a crashed holder is recognized by its pid instead.
   lock_->setStaleLockTime(0);
-  if (lock_->tryLock(0)) {
+  bool locked = lock_->tryLock(0);
+  if (!locked && lock_->error() == QLockFile::LockFailedError && unreadableAndOld(lockPath(path_))) {
+    // QLockFile creates the file and then writes its pid: a holder killed in between leaves a
+    // lock naming no one, which no pid check can ever call stale.
+    lock_->removeStaleLockFile();
+    locked = lock_->tryLock(0);
+  }
+  if (locked) {
     ownership_ = Ownership::Owner;
     return true;
   }

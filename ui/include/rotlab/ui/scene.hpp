@@ -60,6 +60,9 @@ class Scene {
   virtual std::string title() const = 0;
   /// Puts the camera back to the scene's default view (the one a fresh scene has).
   virtual void resetCamera() = 0;
+  /// Whether the pane kind's direct manipulation (makeManipulator()) fits this picture; a
+  /// scene drawing something else under that kind (the studied matrix) only orbits.
+  virtual bool acceptsManipulation() const { return true; }
 };
 
 /// One of the four scenes. For the aircraft pane prefer AircraftScene directly when the

@@ -10,6 +10,7 @@ add_executable(rotlab
   output.cpp
   convert.cpp
   batch.cpp
+  batch_pipeline.cpp
   slerp.cpp
   align.cpp
   compose.cpp
@@ -19,7 +20,8 @@ add_executable(rotlab
 )
 # app/common: what rotlab shares with rotlab-gui (usage_error.hpp).
 target_include_directories(rotlab PRIVATE ${PROJECT_SOURCE_DIR}/app/common)
-target_link_libraries(rotlab PRIVATE rotlab::core rotlab::tools CLI11::CLI11 nlohmann_json::nlohmann_json rotlab_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(rotlab PRIVATE Threads::Threads rotlab::core rotlab::tools CLI11::CLI11 nlohmann_json::nlohmann_json rotlab_warnings)
 target_compile_definitions(rotlab PRIVATE ROTLAB_VERSION="${PROJECT_VERSION}")
 # The exercise commands (exercise new|solve|sheet, check, grade), written by the
 # exercise engine's side on top of rotlab::exercise_io.

@@ -45,6 +45,7 @@ struct ConvertOptions {
   bool json = false;
   bool orthonormalize = false;
   int precision = 6;
+  int threads = 0;  // --threads of --batch: worker threads; 0: one per core
   std::vector<std::string> given_inputs;  // the input options present, e.g. {"--quat"}
 };
 int runBatch(const ConvertOptions& options);  // batch.cpp

@@ -30,6 +30,9 @@ plus "line": N (1-based line number in FILE). Blank lines and lines starting wit
 skipped. A bad line gives {"line": N, "error": "..."} and the others go on; the exit status
 is then 2 (0 when every line converted). --to, --rad and --orthonormalize apply to every line.
 A line longer than 65536 bytes ends the run (exit 2): a text form is one short line.
+The input is streamed (any size, bounded memory); chunks of lines are converted on
+--threads N worker threads (default: one per core) and written in input order, so the
+output is byte for byte the same for every N; --threads 1 converts on the main thread.
 
 JSON (--json and --batch): {"matrix": [[r11,r12,r13],[r21,r22,r23],[r31,r32,r33]],
   "quaternion": [w,x,y,z] (w >= 0), "axis_angle": {"axis": [x,y,z], "angle": A},
@@ -74,6 +77,7 @@ int runConvert(const ConvertOptions& options) {
     throw UsageError("convert takes exactly one input, got " + list);
   }
   if (options.given_inputs.front() == "--batch") return runBatch(options);
+  if (options.threads != 0) throw UsageError("--threads applies to --batch only");
 
   const Selection selection = parseConvertSelection(options);
   const std::string& which = options.given_inputs.front();
@@ -123,6 +127,10 @@ Runner addConvert(CLI::App& convert) {
                      "Frame of the code snippets: same (the tool's x, y, z are rotlab's; default) or native "
                      "(the aircraft's turn in the tool's own world)")
       ->type_name("same|native");
+  convert.add_option("--threads", options->threads,
+                     "Worker threads of --batch (default: one per core; 1: convert on the main thread)")
+      ->check(CLI::Range(1, 256))
+      ->type_name("N");
   convert.add_flag("--orthonormalize", options->orthonormalize,
                    "Accept any matrix and use the nearest rotation, reporting how far it moved");
   addOutputOptions(convert, options->json, options->radians, options->precision,

@@ -6,6 +6,7 @@ add_executable(rotlab_cli_tests
   run_rotlab.cpp
   convert_test.cpp
   batch_test.cpp
+  batch_threads_test.cpp
   commands_test.cpp
 )
 target_link_libraries(rotlab_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json rotlab_warnings)

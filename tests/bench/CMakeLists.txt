@@ -2,6 +2,8 @@
 #  - rotlab_bench     timings (matrix <-> quaternion, Euler extraction, slerp, rotating a
 #                     vector, parse + convert per line, `rotlab convert --batch` of 10^5 lines)
 #                     and a summary of the ratios rotlab / GLM and rotlab / Eigen.
+#  - rotlab_batch_bench  `rotlab convert --batch` to a file: lines/s, peak RSS, and the
+#                     limits of this machine (write bandwidth, std::to_chars per double).
 #  - rotlab_accuracy  the largest angle error against a long double reference, random
 #                     rotations and near gimbal lock.
 # Both take --markdown to print their summary as a Markdown table (for the README).
@@ -22,6 +24,15 @@ if(TARGET rotlab)
   add_dependencies(rotlab_bench rotlab)  # never time a stale CLI
 endif()
 
+# `rotlab convert --batch` as whole processes writing to a file, with lines/s, peak RSS and
+# the machine's limits (write bandwidth, std::to_chars per double).
+add_executable(rotlab_batch_bench batch_bench.cpp)
+target_link_libraries(rotlab_batch_bench PRIVATE rotlab::core rotlab_warnings)
+target_compile_definitions(rotlab_batch_bench PRIVATE ROTLAB_CLI_PATH="${CMAKE_BINARY_DIR}/bin/rotlab")
+if(TARGET rotlab)
+  add_dependencies(rotlab_batch_bench rotlab)
+endif()
+
 add_executable(rotlab_accuracy rotlab_accuracy.cpp)
 target_link_libraries(rotlab_accuracy PRIVATE rotlab_bench_support rotlab_warnings)
 
@@ -30,4 +41,5 @@ target_link_libraries(rotlab_accuracy PRIVATE rotlab_bench_support rotlab_warnin
 add_test(NAME bench_smoke
   COMMAND rotlab_bench --benchmark_min_time=0.01 "--benchmark_filter=^(m2q|q2m|rotate)/")
 add_test(NAME accuracy_smoke COMMAND rotlab_accuracy --samples=2000)
-set_tests_properties(bench_smoke accuracy_smoke PROPERTIES LABELS bench TIMEOUT 120)
+add_test(NAME batch_bench_smoke COMMAND rotlab_batch_bench --lines=500 --repeat=1 --rss-lines=1000)
+set_tests_properties(bench_smoke accuracy_smoke batch_bench_smoke PROPERTIES LABELS bench TIMEOUT 120)

@@ -338,9 +338,10 @@ std::string formatNumberExact(double value) {
 std::string formatNumberFixed(double value, int decimals) {
   // Fixed notation of a double has up to 309 integer digits (1e308), a sign, a point and the
   // decimals (at most 30): a smaller buffer would cut large values off to a wrong number.
+  // std::to_chars in fixed format with a precision prints what printf's "%.*f" prints.
   char buf[400];
-  std::snprintf(buf, sizeof buf, "%.*f", std::clamp(decimals, 0, 30), value);
-  std::string s(buf);
+  const auto result = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed, std::clamp(decimals, 0, 30));
+  std::string s(buf, result.ptr);
   if (s.front() == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
   return s;
 }

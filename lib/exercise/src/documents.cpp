@@ -1,15 +1,13 @@
 // Sheets (Markdown, HTML) and class reports (HTML, CSV, JSON).
 #include "format.hpp"
+#include "pretty_json.hpp"
 
 #include <rotlab/exercise/io.hpp>
 #include <rotlab/exercise/solution.hpp>
 #include <rotlab/support/html.hpp>
 
-#include <nlohmann/json.hpp>
-
 namespace rotlab::exercise {
 
-using json = nlohmann::ordered_json;
 using namespace detail;
 
 using support::escapeHtml;
@@ -146,28 +144,30 @@ std::string sheetHtml(const ExerciseFile& file, bool with_solutions) {
 
 namespace {
 
-json verdictJson(const Verdict& v) {
-  json j;
-  j["correct"] = v.correct;
-  j["points"] = v.points;
+// The verdict's members of an answer object.
+void writeVerdict(PrettyJson& j, const Verdict& v) {
+  j.member("correct", v.correct).member("points", v.points);
   if (v.diagnosis) {
-    j["mistake"] = info(v.diagnosis->mistake).id;
-    j["mistake_title"] = info(v.diagnosis->mistake).title;
-    j["explanation"] = v.diagnosis->explanation;
-    j["equation"] = v.diagnosis->equation;
+    j.member("mistake", info(v.diagnosis->mistake).id).member("mistake_title", info(v.diagnosis->mistake).title);
+    j.member("explanation", v.diagnosis->explanation).member("equation", v.diagnosis->equation);
   }
-  if (v.error) j["error"] = *v.error;
-  if (!v.error_text.empty()) j["error_text"] = v.error_text;
-  if (!v.hint.empty()) j["hint"] = v.hint;
-  if (!v.notes.empty()) j["notes"] = v.notes;
-  return j;
+  if (v.error) j.member("error", *v.error);
+  if (!v.error_text.empty()) j.member("error_text", v.error_text);
+  if (!v.hint.empty()) j.member("hint", v.hint);
+  if (!v.notes.empty()) {
+    j.key("notes").beginArray();
+    for (const std::string& note : v.notes) j.value(note);
+    j.endArray();
+  }
 }
 
-json countsJson(const std::vector<MistakeCount>& counts) {
-  json a = json::array();
-  for (const auto& c : counts)
-    a.push_back({{"mistake", info(c.mistake).id}, {"title", info(c.mistake).title}, {"equation", info(c.mistake).equation}, {"count", c.count}});
-  return a;
+void writeCounts(PrettyJson& j, const std::vector<MistakeCount>& counts) {
+  j.beginArray();
+  for (const auto& c : counts) {
+    j.beginObject().member("mistake", info(c.mistake).id).member("title", info(c.mistake).title);
+    j.member("equation", info(c.mistake).equation).member("count", c.count).endObject();
+  }
+  j.endArray();
 }
 
 std::string csvField(const std::string& s) {
@@ -199,32 +199,40 @@ std::string detailText(const GradedAnswer& g) {
 }  // namespace
 
 std::string reportJson(const ClassReport& r, const ExerciseFile& file) {
-  json root;
-  root["title"] = fileTitle(file);
-  root["max_points"] = r.max_points;
-  root["students"] = json::array();
+  std::string out;
+  PrettyJson j(out);
+  j.beginObject().member("title", fileTitle(file)).member("max_points", r.max_points);
+  j.key("students").beginArray();
   for (const auto& s : r.students) {
-    json js{{"student", s.student}, {"points", s.points}, {"max_points", s.max_points}, {"answered", s.answered}, {"correct", s.correct}};
-    js["answers"] = json::array();
+    j.beginObject().member("student", s.student).member("points", s.points).member("max_points", s.max_points);
+    j.member("answered", s.answered).member("correct", s.correct);
+    j.key("answers").beginArray();
     for (std::size_t i : s.answers) {
       const GradedAnswer& g = r.answers[i];
-      json a{{"exercise", g.row.exercise_id}, {"line", g.row.line}, {"answer", g.row.answer}, {"verdict", verdictWord(g)}};
-      a.update(verdictJson(g.verdict));
-      if (!g.readable) a["read_error"] = g.read_error;
-      js["answers"].push_back(a);
+      j.beginObject().member("exercise", g.row.exercise_id).member("line", g.row.line).member("answer", g.row.answer);
+      j.member("verdict", verdictWord(g));
+      writeVerdict(j, g.verdict);
+      if (!g.readable) j.member("read_error", g.read_error);
+      j.endObject();
     }
-    root["students"].push_back(js);
+    j.endArray().endObject();
   }
-  root["exercises"] = json::array();
-  for (const auto& e : r.exercises)
-    root["exercises"].push_back({{"id", e.id}, {"kind", kindName(e.kind)}, {"points", e.points}, {"answered", e.answered},
-                                 {"correct", e.correct}, {"unreadable", e.unreadable}, {"mistakes", countsJson(e.mistakes)}});
-  root["common_mistakes"] = countsJson(r.common_mistakes);
-  root["problems"] = json::array();
-  for (const auto& p : r.problems) root["problems"].push_back({{"line", p.line}, {"message", p.message}});
-  // Names and answers come from the CSV as bytes: a spreadsheet saved as Latin-1 ("M\xfcller")
-  // is not UTF-8, and dump() would throw; such bytes become U+FFFD instead.
-  return root.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+  j.endArray();
+  j.key("exercises").beginArray();
+  for (const auto& e : r.exercises) {
+    j.beginObject().member("id", e.id).member("kind", kindName(e.kind)).member("points", e.points);
+    j.member("answered", e.answered).member("correct", e.correct).member("unreadable", e.unreadable);
+    j.key("mistakes");
+    writeCounts(j, e.mistakes);
+    j.endObject();
+  }
+  j.endArray();
+  j.key("common_mistakes");
+  writeCounts(j, r.common_mistakes);
+  j.key("problems").beginArray();
+  for (const auto& p : r.problems) j.beginObject().member("line", p.line).member("message", p.message).endObject();
+  j.endArray().endObject();
+  return out + "\n";
 }
 
 std::string reportCsv(const ClassReport& r, const ExerciseFile&) {

@@ -227,15 +227,21 @@ double angleRadFromText(double angle, AngleUnit unit) {
 double parseNumber(std::string_view token, std::string_view what) {
   std::string_view t = token;
   if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  double value = 0.0;
+  const char* begin = t.data();
+  const char* end = t.data() + t.size();
+  if (!t.empty()) {
+    // The common case, without building messages: a whole finite number (digits, point,
+    // sign and exponent only, so neither "nan" nor "inf" is in it).
+    const auto [ptr, ec] = std::from_chars(begin, end, value);
+    if (ec == std::errc{} && ptr == end && std::isfinite(value)) return value;
+  }
   const std::string l = toLower(t);
   const std::string context = what.empty() ? std::string() : " (" + std::string(what) + ")";
   if (l.find("nan") != std::string::npos)
     throw InputError(quoted(token) + " is NaN; expected a finite number" + context);
   if (l.find("inf") != std::string::npos)
     throw InputError(quoted(token) + " is infinite; expected a finite number" + context);
-  double value = 0.0;
-  const char* begin = t.data();
-  const char* end = t.data() + t.size();
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (t.empty() || ec == std::errc::invalid_argument || ptr != end)
     throw InputError(quoted(token) + " is not a number; expected a decimal number such as 1, -0.5 or 2e-3" + context);

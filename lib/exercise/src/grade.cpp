@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace rotlab::exercise {
 
@@ -149,6 +149,13 @@ AnswerSheet parseAnswersCsv(std::string_view text) {
   return sheet;
 }
 
+namespace {
+// One string per (student, exercise id): the student's length first, so no two pairs meet.
+std::string answerKey(const AnswerRow& row) {
+  return std::to_string(row.student.size()) + ':' + row.student + row.exercise_id;
+}
+}  // namespace
+
 ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& sheet) {
   ClassReport report;
   report.problems = sheet.problems;
@@ -166,7 +173,7 @@ ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& she
     report.exercises.push_back(r);
   }
   std::map<std::string, std::size_t> student_index;  // sorted by name
-  std::set<std::pair<std::string, std::string>> seen;
+  std::unordered_set<std::string> seen;  // student and exercise id, see answerKey()
   std::vector<std::map<Mistake, int>> per_exercise(exercises.size());
   std::map<Mistake, int> overall;
   for (const AnswerRow& row : sheet.rows) {
@@ -175,7 +182,7 @@ ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& she
       report.problems.push_back({row.line, "unknown exercise id '" + row.exercise_id + "'"});
       continue;
     }
-    if (!seen.insert({row.student, row.exercise_id}).second) {
+    if (!seen.insert(answerKey(row)).second) {
       report.problems.push_back({row.line, "a second answer of '" + row.student + "' to exercise '" + row.exercise_id +
                                                "' (the first one is graded)"});
       continue;

@@ -273,24 +273,38 @@ JsonWriter& JsonWriter::endArray() {
   return *this;
 }
 JsonWriter& JsonWriter::key(std::string_view key) {
-  separate();
-  out_ += '"';
-  out_ += key;
-  out_ += "\":";
+  char text[64];  // the writer's own names are short; one append for ,"key":
+  if (key.size() + 4 > sizeof text) {
+    separate();
+    out_ += '"';
+    out_ += key;
+    out_ += "\":";
+  } else {
+    char* p = text;
+    if (need_comma_) *p++ = ',';
+    *p++ = '"';
+    p = std::copy(key.begin(), key.end(), p);
+    *p++ = '"';
+    *p++ = ':';
+    out_.append(text, p);
+  }
   need_comma_ = false;
   return *this;
 }
-JsonWriter& JsonWriter::number(double value) {
+char* JsonWriter::appendNumber(char* p, double value) {
   // Never print NaN or inf: JSON has no such numbers and rotlab promises none.
   if (!std::isfinite(value)) throw std::logic_error("a non-finite number reached the JSON output");
-  separate();
   if (value == 0.0) {
-    out_ += '0';  // also -0
-  } else {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);  // shortest round trip
-    out_.append(buffer, result.ptr);
+    *p++ = '0';  // also -0
+    return p;
   }
+  return std::to_chars(p, p + kNumberChars, value).ptr;  // shortest round trip
+}
+JsonWriter& JsonWriter::number(double value) {
+  char text[kNumberChars + 1];
+  char* p = text;
+  if (need_comma_) *p++ = ',';
+  out_.append(text, appendNumber(p, value));
   need_comma_ = true;
   return *this;
 }
@@ -321,9 +335,24 @@ JsonWriter& JsonWriter::string(std::string_view text) {
   return *this;
 }
 JsonWriter& JsonWriter::numbers(const double* values, std::size_t count) {
-  beginArray();
-  for (std::size_t i = 0; i < count; ++i) number(values[i]);
-  return endArray();
+  constexpr std::size_t kBatch = 16;  // [x,y,z] of up to kBatch numbers in one append
+  if (count > kBatch) {
+    beginArray();
+    for (std::size_t i = 0; i < count; ++i) number(values[i]);
+    return endArray();
+  }
+  char text[2 + kBatch * (kNumberChars + 1) + 1];
+  char* p = text;
+  if (need_comma_) *p++ = ',';
+  *p++ = '[';
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i > 0) *p++ = ',';
+    p = appendNumber(p, values[i]);
+  }
+  *p++ = ']';
+  out_.append(text, p);
+  need_comma_ = true;
+  return *this;
 }
 
 void writeRepresentations(JsonWriter& json, const Rotation& rotation, const Selection& selection, bool radians) {

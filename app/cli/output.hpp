@@ -73,6 +73,9 @@ class JsonWriter {
   JsonWriter& numbers(const double* values, std::size_t count);
 
  private:
+  static constexpr std::size_t kNumberChars = 24;  // the longest shortest-round-trip double
+  // Writes the JSON number of `value` at `p` (at most kNumberChars); returns its end.
+  static char* appendNumber(char* p, double value);
   void separate();
   std::string& out_;
   bool need_comma_ = false;

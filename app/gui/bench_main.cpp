@@ -6,7 +6,9 @@
 // the frames per second of the dragged pane and of each other pane following it. Not a test:
 // it prints figures and always exits 0 unless the window cannot be shown.
 //
-//   xvfb-run -a -s "-screen 0 1920x1200x24" rotlab-gui-bench [--seconds S] [--size WxH]
+//   xvfb-run -a -s "-screen 0 1920x1200x24" rotlab-gui-bench [--seconds S] [--size WxH] [--only PART]
+//
+// --only panes|window|drag runs one of the three measurements (for profiling one scenario).
 
 #include "keyframe_panel.hpp"
 #include <rotlab/ui/main_window.hpp>
@@ -138,6 +140,7 @@ int main(int argc, char** argv) {
   since_start.start();
   double seconds = 3.0;
   int width = 1600, height = 1000;
+  std::string only;  // empty: every measurement
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--seconds") == 0 && i + 1 < argc) {
       seconds = std::atof(argv[++i]);
@@ -147,8 +150,14 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "rotlab-gui-bench: error: --size needs WxH, each from 200 to 8192 pixels\n");
         return 2;
       }
+    } else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
+      only = argv[++i];
+      if (only != "panes" && only != "window" && only != "drag") {
+        std::fprintf(stderr, "rotlab-gui-bench: error: --only needs panes, window or drag\n");
+        return 2;
+      }
     } else {
-      std::fprintf(stderr, "usage: rotlab-gui-bench [--seconds S] [--size WxH]\n");
+      std::fprintf(stderr, "usage: rotlab-gui-bench [--seconds S] [--size WxH] [--only panes|window|drag]\n");
       return 2;
     }
   }
@@ -207,9 +216,11 @@ int main(int argc, char** argv) {
   std::printf("%-10s %10s %8s %8s %12s\n", "pane", "size", "frames", "fps", "cpu ms/frame");
   // Each pane alone, in its own window of the same size (the main window hidden, so nothing
   // else draws), then the whole window.
+  auto runs = [&only](const char* part) { return only.empty() || only == part; };
   window.hide();
   QCoreApplication::processEvents();
   for (Pane kind : kAllPanes) {
+    if (!runs("panes")) break;
     PaneWidget pane(kind, makeScene(kind), &model);
     pane.resize(pane_width, pane_height);
     pane.show();
@@ -226,14 +237,16 @@ int main(int argc, char** argv) {
   waitForFirstFrame(first);
   // As in use: the step marks the panes and editors dirty, and Qt's own repaint (posted
   // UpdateRequest, handled by processEvents) draws them all in one frame.
-  const Figures whole = measure(model, seconds, first, [] {});
-  std::printf("%-10s %5dx%-4d %8lld %8.1f %12.1f   (all four panes and the editors per frame)\n", "window",
-              window.width(), window.height(), whole.frames, whole.fps(), whole.cpuMsPerFrame());
+  if (runs("window")) {
+    const Figures whole = measure(model, seconds, first, [] {});
+    std::printf("%-10s %5dx%-4d %8lld %8.1f %12.1f   (all four panes and the editors per frame)\n", "window",
+                window.width(), window.height(), whole.frames, whole.fps(), whole.cpuMsPerFrame());
+  }
 
   // A drag in the aircraft pane while nothing plays.
   model.pause();
   model.setCompareAll(false);
   QCoreApplication::processEvents();
-  measureDrag(window.panes(), window.pane(Pane::Aircraft), model, seconds);
+  if (runs("drag")) measureDrag(window.panes(), window.pane(Pane::Aircraft), model, seconds);
   return 0;
 }

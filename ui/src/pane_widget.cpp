@@ -25,24 +25,8 @@ namespace {
 constexpr int kPacedFrameMs = 45;
 
 // The view that holds a pressed mouse button, if any (Qt sends a drag's moves to the view
-// that got the press); only compared, never dereferenced.
+// that got the press); only compared, never dereferenced. Kept by PaneWidget::watchButtons.
 const QObject* g_dragged_view = nullptr;
-
-class DragWatch : public QObject {
- public:
-  using QObject::QObject;
-  bool eventFilter(QObject* watched, QEvent* event) override {
-    if (event->type() == QEvent::MouseButtonPress) {
-      g_dragged_view = watched;
-    } else if (event->type() == QEvent::MouseButtonRelease) {
-      if (static_cast<QMouseEvent*>(event)->buttons() == Qt::NoButton && g_dragged_view == watched)
-        g_dragged_view = nullptr;
-    } else if (event->type() == QEvent::Hide && g_dragged_view == watched) {
-      g_dragged_view = nullptr;
-    }
-    return false;
-  }
-};
 
 // One timer paces every pane.
 QTimer* pacer() {
@@ -65,9 +49,7 @@ PaneWidget::PaneWidget(Pane kind, std::unique_ptr<Scene> scene, RotationModel* m
   manipulator_ = makeManipulator(kind_, *scene_);
   const std::string hint = manipulator_ ? manipulator_->hint() : std::string(kOrbitOnlyHint);
   hint_ = std::make_unique<PaneHint>(*scene_, hint);
-  view_->installEventFilter(this);
-  drag_watch_ = new DragWatch(view_);    // installed last, so it sees a press first
-  view_->installEventFilter(drag_watch_);
+  view_->installEventFilter(this);  // the one filter: button bookkeeping, then the manipulator
   // The hint's lines, then the camera's controls.
   view_->setToolTip(tr("%1: %2.\nAlt+drag always orbits the view, right-drag or wheel zooms, middle-drag pans, "
                        "'r' fits the view (View > Reset views restores it)")
@@ -174,8 +156,27 @@ void applyEdit(RotationModel& model, const ModelEdit& edit) {
 }  // namespace
 
 bool PaneWidget::eventFilter(QObject* watched, QEvent* event) {
-  if (watched == view_ && manipulator_ && routeMouse(event)) return true;
+  if (watched == view_) {
+    watchButtons(event);  // before the manipulator: its edits already see this view as dragged
+    if (manipulator_ && routeMouse(event)) return true;
+  }
   return QWidget::eventFilter(watched, event);
+}
+
+// Which view holds a pressed button (the pacing of refresh()): from a press until the release
+// of the last button, or until the view hides.
+void PaneWidget::watchButtons(const QEvent* event) {
+  switch (event->type()) {
+    case QEvent::MouseButtonPress: g_dragged_view = view_; break;
+    case QEvent::MouseButtonRelease:
+      if (static_cast<const QMouseEvent*>(event)->buttons() == Qt::NoButton && g_dragged_view == view_)
+        g_dragged_view = nullptr;
+      break;
+    case QEvent::Hide:
+      if (g_dragged_view == view_) g_dragged_view = nullptr;
+      break;
+    default: break;
+  }
 }
 
 // True when the event is the manipulator's (VTK does not see it).

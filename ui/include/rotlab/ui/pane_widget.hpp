@@ -57,7 +57,9 @@ class PaneWidget : public QWidget {
   VtkOpenGLWidget* view_;
   bool stale_ = false;  // the model changed while the pane was hidden
 
-  // Direct manipulation (the event filter on view_).
+  // The one event filter on view_: watchButtons() notes a held button for the pacing, then
+  // routeMouse() gives the manipulator what it grabs.
+  void watchButtons(const QEvent* event);
   bool routeMouse(QEvent* event);
   void beginDrag();
   void endDrag();
@@ -68,7 +70,6 @@ class PaneWidget : public QWidget {
   // button is held in another pane it follows at a shared pace (about 22 frames a second).
   void onPaceTick();
   void repaintIfChanged();
-  QObject* drag_watch_ = nullptr;   // sees this view's presses and releases
   bool paced_pending_ = false;      // a change waits for the next pacing tick
   unsigned long long shown_mtime_ = 0;  // pictureMTime() of the last repaint scheduled
 };

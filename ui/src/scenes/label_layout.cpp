@@ -1,6 +1,9 @@
 #include "scenes/label_layout.hpp"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkTextProperty.h>
+#include <vtkWindow.h>
 #include <vtkCoordinate.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderer.h>
@@ -63,8 +66,38 @@ LabelLayout::LabelLayout(vtkRenderer* renderer) : renderer_(renderer) {
 
 LabelLayout::~LabelLayout() { renderer_->RemoveObserver(tag_); }
 
+LabelLayout::Inputs LabelLayout::inputs() const {
+  // What the placement reads: the viewport, the camera, and each text's own state, text
+  // property and anchor. The offsets it writes are not inputs.
+  Inputs now;
+  const int* size = renderer_->GetSize();
+  const int* origin = renderer_->GetOrigin();
+  now.viewport = {origin[0], origin[1], size[0], size[1]};
+  now.mtime = renderer_->GetActiveCamera()->GetMTime();
+  if (vtkWindow* window = renderer_->GetVTKWindow()) now.mtime = std::max(now.mtime, window->GetMTime());
+  vtkPropCollection* props = renderer_->GetViewProps();
+  props->InitTraversal();
+  for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp()) {
+    auto* text = vtkTextActor::SafeDownCast(p);
+    if (text == nullptr) continue;
+    ++now.texts;
+    now.mtime = std::max({now.mtime, text->GetMTime(), text->GetTextProperty()->GetMTime(),
+                          text->GetPositionCoordinate()->GetMTime()});
+    if (vtkCoordinate* anchor = labelAnchor(text)) now.mtime = std::max(now.mtime, anchor->GetMTime());
+  }
+  return now;
+}
+
 void LabelLayout::apply() {
   if (renderer_->GetRenderWindow() == nullptr) return;
+  // A frame in which no label, text or the camera changed (another prop moved, a still frame
+  // after motion) keeps the last placement.
+  if (inputs() == placed_for_) return;
+  place();
+  placed_for_ = inputs();  // measuring the boxes may itself touch the texts' times
+}
+
+void LabelLayout::place() {
   const int* size = renderer_->GetSize();
   const int* origin = renderer_->GetOrigin();
   if (size[0] < 2 || size[1] < 2) return;

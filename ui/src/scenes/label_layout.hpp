@@ -11,6 +11,9 @@
 #include <rotlab/rotlab.hpp>
 
 #include <vtkSmartPointer.h>
+#include <vtkType.h>
+
+#include <array>
 
 class vtkCoordinate;
 class vtkRenderer;
@@ -36,12 +39,23 @@ class LabelLayout {
   LabelLayout(const LabelLayout&) = delete;
   LabelLayout& operator=(const LabelLayout&) = delete;
 
-  /// Places the labels now (also run at the start of every render).
+  /// Places the labels now (also run at the start of every render); does nothing when
+  /// nothing it reads changed since the last placement.
   void apply();
 
  private:
+  struct Inputs {
+    std::array<int, 4> viewport{};  // origin x, y, width, height (display pixels)
+    unsigned long texts = 0;
+    vtkMTimeType mtime = 0;  // the newest of the camera, window, texts and anchors
+    bool operator==(const Inputs&) const = default;
+  };
+  Inputs inputs() const;
+  void place();
+
   vtkRenderer* renderer_;
   unsigned long tag_ = 0;
+  Inputs placed_for_;
 };
 
 }  // namespace rotlab::ui::detail

@@ -1,4 +1,5 @@
 #include <rotlab/angle.hpp>
+#include <rotlab/detail/arctan2.hpp>
 #include <rotlab/euler.hpp>
 #include <rotlab/matrix.hpp>
 #include <rotlab/text_form.hpp>
@@ -155,12 +156,18 @@ Quaternion eulerToQuaternion(const EulerSequence& seq, const EulerAnglesRad& ang
 
 namespace {
 
-// Finishes an extraction: wraps into the ranges of docs/conventions.md, adds the other branch,
+// a + pi wrapped into (-pi, pi] for a in (-pi, pi], rounded once and without a branch on a.
+double oppositeAngle(double a) { return a + (kPi - 2.0 * kPi * static_cast<double>(a > 0.0)); }
+
+// atan2 results lie in [-pi, pi]; the ranges of docs/conventions.md take pi for -pi.
+double halfOpen(double a) { return a == -kPi ? kPi : a; }
+
+// Finishes an extraction: puts the angles into the ranges of docs/conventions.md, adds the other branch,
 // and the free combination at gimbal lock.
 EulerSolution finish(const EulerSequence& seq, EulerAnglesRad a, bool lock, double distance_rad) {
   EulerSolution s{seq, {}, std::nullopt, lock, 0, distance_rad};
-  a[0] = wrapToPi(a[0]);
-  a[2] = wrapToPi(a[2]);
+  a[0] = halfOpen(a[0]);
+  a[2] = halfOpen(a[2]);
   if (seq.isTaitBryan()) {
     a[1] = std::clamp(a[1], -kPi / 2.0, kPi / 2.0);
   } else {
@@ -181,7 +188,7 @@ EulerSolution finish(const EulerSequence& seq, EulerAnglesRad a, bool lock, doub
   } else {
     // The other branch: (a + pi, pi - b, c + pi) for Tait-Bryan, (a + pi, -b, c + pi) for
     // proper Euler; both rebuild the same rotation.
-    EulerAnglesRad alt{wrapToPi(a[0] + kPi), seq.isTaitBryan() ? wrapToPi(kPi - a[1]) : -a[1], wrapToPi(a[2] + kPi)};
+    EulerAnglesRad alt{oppositeAngle(a[0]), seq.isTaitBryan() ? wrapToPi(kPi - a[1]) : -a[1], oppositeAngle(a[2])};
     s.alternative_rad = alt;
   }
   return s;
@@ -189,10 +196,34 @@ EulerSolution finish(const EulerSequence& seq, EulerAnglesRad a, bool lock, doub
 
 }  // namespace
 
-EulerSolution matrixToEuler(const Mat3& r, const EulerSequence& seq, double gimbal_tolerance_rad) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (!std::isfinite(at(r, i, j))) throw InputError("matrix has a NaN or infinite entry");
+namespace {
+
+// Entries far beyond a rotation's [-1, 1] (or not finite) leave the fast path: a product of
+// two entries must not overflow.
+double largestEntry(const Mat3& r) {
+  double largest = 0.0;
+  for (int col = 0; col < 3; ++col)
+    for (int row = 0; row < 3; ++row) largest = std::max(largest, std::abs(r[col][row]));
+  return largest;  // NaN entries compare false: caught by the finiteness check of the caller
+}
+
+bool allFinite(const Mat3& r) {
+  for (int col = 0; col < 3; ++col)
+    for (int row = 0; row < 3; ++row)
+      if (!std::isfinite(r[col][row])) return false;
+  return true;
+}
+
+}  // namespace
+
+EulerSolution matrixToEuler(const Mat3& r_in, const EulerSequence& seq, double gimbal_tolerance_rad) {
+  const double largest = largestEntry(r_in);
+  if (!(largest < 0x1p500) || !allFinite(r_in)) [[unlikely]] {
+    if (!allFinite(r_in)) throw InputError("matrix has a NaN or infinite entry");
+    // Every angle is the atan2 of a ratio: scaling the matrix changes none of them.
+    return matrixToEuler(r_in * (1.0 / largest), seq, gimbal_tolerance_rad);
+  }
+  const Mat3& r = r_in;
   // Work in the intrinsic reading R = R_p(alpha) R_q(beta) R_x(gamma), x = r (Tait-Bryan) or p.
   const IntrinsicReading reading = intrinsicReading(seq, {0, 0, 0});
   const int p = reading.axes[0], q = reading.axes[1];
@@ -207,52 +238,58 @@ EulerSolution matrixToEuler(const Mat3& r, const EulerSequence& seq, double gimb
   // alpha of the intrinsic reading, for an intrinsic one gamma.
   const bool zero_alpha_at_lock = seq.isExtrinsic();
 
+  // The middle angle from atan2 against the hypotenuse (never arcsin or arccos, cf. eq. (9)), so
+  // rounding cannot push it past its range; alpha from the two entries of its column; gamma from
+  // the row of R_p(alpha)^T R', with (sin, cos) of alpha unnormalized as the same two entries,
+  // turned by alpha's rounding error: gamma absorbs that rounding (as GLM's and Eigen's gamma do
+  // through sin and cos of the rounded alpha), which keeps the rebuilt rotation accurate near lock.
   double alpha = 0.0, beta = 0.0, gamma = 0.0, distance = 0.0;
-  bool lock = false;
   if (!proper) {
     // R' = Rx(a) Ry(b) Rz(c): R'13 = sin b, R'11 = cos b cos c, R'12 = -cos b sin c,
-    // R'23 = -sin a cos b, R'33 = cos a cos b. The middle angle from atan2 against the
-    // hypotenuse (never arcsin, cf. eq. (9)), so rounding cannot push it past +-pi/2.
-    const double cos_b = std::hypot(e(0, 0), e(0, 1));
-    beta = std::atan2(e(0, 2), cos_b);
+    // R'23 = -sin a cos b, R'33 = cos a cos b, and the middle row of Rx(a)^T R' = Ry(b) Rz(c) is
+    // (sin c, cos c, 0) = cos a (R'21, R'22) + sin a (R'31, R'32).
+    beta = detail::arctan2(e(0, 2), std::sqrt(e(0, 0) * e(0, 0) + e(0, 1) * e(0, 1)));
     distance = kPi / 2.0 - std::abs(beta);
-    // Exact sum and difference of the outer angles (no small factor near the lock):
-    // R'32 + R'21 = (1 + sin b) sin(a + c),  R'22 - R'31 = (1 + sin b) cos(a + c),
-    // R'32 - R'21 = (1 - sin b) sin(a - c),  R'22 + R'31 = (1 - sin b) cos(a - c).
-    // Only the well-conditioned one of the two is evaluated.
-    const bool upper = beta >= 0.0;
-    const double sum = upper ? std::atan2(e(2, 1) + e(1, 0), e(1, 1) - e(2, 0)) : 0.0;
-    const double diff = upper ? 0.0 : std::atan2(e(2, 1) - e(1, 0), e(1, 1) + e(2, 0));
-    lock = distance <= gimbal_tolerance_rad;
-    if (lock) {
-      if (zero_alpha_at_lock) gamma = upper ? sum : -diff;
-      else alpha = upper ? sum : diff;
-    } else {
-      alpha = std::atan2(-e(1, 2), e(2, 2));
-      gamma = upper ? sum - alpha : alpha - diff;
-    }
+    const double sa0 = -e(1, 2), ca0 = e(2, 2);  // cos b (sin a, cos a)
+    const detail::ArctanParts a = detail::arctan2Parts(sa0, ca0);
+    alpha = a.angle_rad;
+    // (sin, cos) of the rounded alpha = alpha - residual, so that gamma absorbs that rounding.
+    const double sa = sa0 - a.residual_rad * ca0, ca = ca0 + a.residual_rad * sa0;
+    gamma = detail::arctan2(ca * e(1, 0) + sa * e(2, 0), ca * e(1, 1) + sa * e(2, 1));
   } else {
     // R' = Rx(a) Ry(b) Rx(c): R'11 = cos b, R'12 = sin b sin c, R'13 = sin b cos c,
-    // R'21 = sin a sin b, R'31 = -cos a sin b.
-    const double sin_b = std::hypot(e(0, 1), e(0, 2));
-    beta = std::atan2(sin_b, e(0, 0));  // in [0, pi]
-    distance = std::min(beta, kPi - beta);
-    // R'32 - R'23 = (1 + cos b) sin(a + c),  R'22 + R'33 = (1 + cos b) cos(a + c),
-    // R'32 + R'23 = (1 - cos b) sin(a - c),  R'22 - R'33 = (1 - cos b) cos(a - c).
-    const bool near_zero = beta < kPi / 2.0;  // which of the two is well conditioned
-    const double sum = near_zero ? std::atan2(e(2, 1) - e(1, 2), e(1, 1) + e(2, 2)) : 0.0;
-    const double diff = near_zero ? 0.0 : std::atan2(e(2, 1) + e(1, 2), e(1, 1) - e(2, 2));
-    lock = distance <= gimbal_tolerance_rad;
+    // R'21 = sin a sin b, R'31 = -cos a sin b, and the middle row of Rx(a)^T R' = Ry(b) Rx(c) is
+    // (0, cos c, -sin c) = cos a (R'21, R'22, R'23) + sin a (R'31, R'32, R'33).
     // An odd relabelling negates beta: take the branch with beta' = eps * beta in the
-    // relabelled frame (the sign eps enters alpha' below), so that the final beta = beta
-    // lies in [0, pi].
-    if (lock) {
-      if (zero_alpha_at_lock) gamma = near_zero ? sum : -diff;
-      else alpha = near_zero ? sum : diff;
+    // relabelled frame (eps enters sin a, cos a), so that the final beta lies in [0, pi].
+    beta = detail::arctan2(std::sqrt(e(0, 1) * e(0, 1) + e(0, 2) * e(0, 2)), e(0, 0));  // in [0, pi]
+    distance = std::min(beta, kPi - beta);
+    const double sa0 = eps * e(1, 0), ca0 = -eps * e(2, 0);  // |sin b| (sin a, cos a)
+    const detail::ArctanParts a = detail::arctan2Parts(sa0, ca0);
+    alpha = a.angle_rad;
+    const double sa = sa0 - a.residual_rad * ca0, ca = ca0 + a.residual_rad * sa0;
+    gamma = detail::arctan2(-(ca * e(1, 2) + sa * e(2, 2)), ca * e(1, 1) + sa * e(2, 1));
+  }
+  const bool lock = distance <= gimbal_tolerance_rad;
+  if (lock) [[unlikely]] {
+    // Only a sum or difference of the outer angles is determined; it comes from entries that
+    // carry no small factor near the lock. The user's third angle is set to 0.
+    alpha = gamma = 0.0;
+    double combination = 0.0;
+    bool plus = true;
+    if (!proper) {
+      // R'32 + R'21 = (1 + sin b) sin(a + c),  R'22 - R'31 = (1 + sin b) cos(a + c),
+      // R'32 - R'21 = (1 - sin b) sin(a - c),  R'22 + R'31 = (1 - sin b) cos(a - c).
+      plus = beta >= 0.0;
+      combination = plus ? std::atan2(e(2, 1) + e(1, 0), e(1, 1) - e(2, 0)) : std::atan2(e(2, 1) - e(1, 0), e(1, 1) + e(2, 0));
     } else {
-      alpha = std::atan2(eps * e(1, 0), -eps * e(2, 0));
-      gamma = near_zero ? sum - alpha : alpha - diff;
+      // R'32 - R'23 = (1 + cos b) sin(a + c),  R'22 + R'33 = (1 + cos b) cos(a + c),
+      // R'32 + R'23 = (1 - cos b) sin(a - c),  R'22 - R'33 = (1 - cos b) cos(a - c).
+      plus = beta < kPi / 2.0;
+      combination = plus ? std::atan2(e(2, 1) - e(1, 2), e(1, 1) + e(2, 2)) : std::atan2(e(2, 1) + e(1, 2), e(1, 1) - e(2, 2));
     }
+    if (zero_alpha_at_lock) gamma = plus ? combination : -combination;
+    else alpha = combination;
   }
   // Undo the relabelling.
   alpha *= eps;
@@ -263,7 +300,13 @@ EulerSolution matrixToEuler(const Mat3& r, const EulerSequence& seq, double gimb
 }
 
 EulerSolution quaternionToEuler(const Quaternion& q_in, const EulerSequence& seq, double gimbal_tolerance_rad) {
-  const Quaternion q = q_in.normalized();
+  // Every angle below is the atan2 of a ratio of two forms of equal degree in q: the scale of q
+  // does not matter, so q is not normalized; it only has to be finite and far from 0 and the
+  // double range, which one comparison of |q|^2 checks.
+  const double n2 = q_in.squaredNorm();
+  if (!(n2 > 0x1p-900 && n2 < 0x1p900)) [[unlikely]]
+    return quaternionToEuler(q_in.normalized(), seq, gimbal_tolerance_rad);  // throws for 0, NaN, inf
+  const Quaternion& q = q_in;
   // Bernardes & Viollet (2022), in the extrinsic reading R = R_k(t3) R_j(t2) R_i(t1): an
   // intrinsic ABC (a, b, c) is the extrinsic cba (c, b, a).
   int i = static_cast<int>(seq.axis(0)), j = static_cast<int>(seq.axis(1)), k = static_cast<int>(seq.axis(2));
@@ -286,26 +329,33 @@ EulerSolution quaternionToEuler(const Quaternion& q_in, const EulerSequence& seq
     d = v[k] * sign - v[i];
   }
   // Middle angle of the proper form, in [0, pi], from atan2 of two norms (never acos).
-  // (a, b, c, d come from a unit quaternion, |.| <= 2: plain sqrt cannot overflow.)
-  double t2 = 2.0 * std::atan2(std::sqrt(c * c + d * d), std::sqrt(a * a + b * b));
-  const double half_sum = std::atan2(b, a);   // (t1 + t3) / 2
-  const double half_diff = std::atan2(d, c);  // (t3 - t1) / 2
+  double t2 = 2.0 * detail::arctan2(std::sqrt(c * c + d * d), std::sqrt(a * a + b * b));
   const double distance = std::min(t2, kPi - t2);
   const bool lock = distance <= gimbal_tolerance_rad;
-  double t1, t3;
-  if (!lock) {
-    t1 = half_sum - half_diff;
-    t3 = half_sum + half_diff;
-  } else {
+  // With half_sum = atan2(b, a) = (t1 + t3)/2 and half_diff = atan2(d, c) = (t3 - t1)/2, the
+  // outer angles are the arguments of (a + ib)(c - id) and (a + ib)(c + id): one atan2 each,
+  // already in [-pi, pi] (no sum of two rounded angles to wrap).
+  // t3 absorbs t1's rounding e1 in proportion to cos t2: a change d1 of t1 moves the rotation by
+  // d1 cos t2 about t3's axis (and d1 sin t2 across it), so t3 + cos(t2) e1 cancels the first.
+  const double ab2 = a * a + b * b, cd2 = c * c + d * d;
+  const detail::ArctanParts p1 = detail::arctan2Parts(b * c - a * d, a * c + b * d);
+  double t1 = p1.angle_rad;
+  const double cos_t2 = (ab2 - cd2) / (ab2 + cd2);
+  const double s3 = b * c + a * d, c3 = a * c - b * d;
+  const double e = cos_t2 * p1.residual_rad;  // turn (c3, s3) by e
+  double t3 = detail::arctan2(s3 + e * c3, c3 - e * s3);
+  if (lock) [[unlikely]] {
+    // Only t1 + t3 = 2 atan2(b, a) (near 0) or t3 - t1 = 2 atan2(d, c) (near pi) is determined,
+    // taken as the argument of (a + ib)^2 or (c + id)^2. The user's third angle is t3 for an
+    // extrinsic sequence and t1 for an intrinsic one: set it to 0.
     const bool near_zero = t2 < kPi / 2.0;
-    // Only t1 + t3 (near 0) or t3 - t1 (near pi) is determined. The user's third angle is
-    // t3 for an extrinsic sequence and t1 for an intrinsic one: set it to 0.
+    const double free = near_zero ? std::atan2(2.0 * a * b, a * a - b * b) : std::atan2(2.0 * c * d, c * c - d * d);
     if (seq.isExtrinsic()) {
       t3 = 0.0;
-      t1 = near_zero ? 2.0 * half_sum : -2.0 * half_diff;
+      t1 = near_zero ? free : -free;
     } else {
       t1 = 0.0;
-      t3 = near_zero ? 2.0 * half_sum : 2.0 * half_diff;
+      t3 = free;
     }
   }
   if (!proper) {

@@ -23,31 +23,64 @@ Quaternion slerpLecture(const Quaternion& q1_in, const Quaternion& q2_in, double
   return (q1 * q2.inverse()).normalized().pow(t) * q2;
 }
 
+namespace {
+
+// sin and cos of x in [0, pi/2] without a call into libm: fdlibm's kernels (polynomials of
+// degree 13 and 14, Sun Microsystems 1993, freely redistributable) at h = x / 2 in [0, pi/4],
+// then sin x = 2 sin h cos h and cos x = (cos h - sin h)(cos h + sin h).
+struct SinCos {
+  double sin, cos;
+};
+SinCos sinCosFirstQuadrant(double x) {
+  const double h = 0.5 * x, z = h * h, v = z * h;
+  const double rs = 8.33333333332248946124e-03 +
+                    z * (-1.98412698298579493134e-04 + z * (2.75573137070700676789e-06 +
+                                                            z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)));
+  const double sin_h = h + v * (-1.66666666666666324348e-01 + z * rs);
+  const double rc = z * (4.16666666666666019037e-02 +
+                         z * (-1.38888888888741095749e-03 +
+                              z * (2.48015872894767294178e-05 +
+                                   z * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+  const double half_z = 0.5 * z, one_minus = 1.0 - half_z;
+  const double cos_h = one_minus + (((1.0 - one_minus) - half_z) + z * rc);
+  return {2.0 * sin_h * cos_h, (cos_h - sin_h) * (cos_h + sin_h)};
+}
+
+}  // namespace
+
 Quaternion slerp(const Quaternion& q0_in, const Quaternion& q1_in, double t, ShortestPath shortest) {
   checkT(t);
-  const Quaternion q0 = q0_in.normalized();
-  Quaternion q1 = q1_in.normalized();
+  const double n0 = q0_in.squaredNorm(), n1 = q1_in.squaredNorm();
+  if (!(n0 > 0x1p-900 && n0 < 0x1p900 && n1 > 0x1p-900 && n1 < 0x1p900)) [[unlikely]]
+    return slerp(q0_in.normalized(), q1_in.normalized(), t, shortest);  // throws for 0, NaN, inf
+  const Quaternion q0 = q0_in * (1.0 / std::sqrt(n0));
+  Quaternion q1 = q1_in * (1.0 / std::sqrt(n1));
   double d = dot(q0, q1);
-  if (shortest == ShortestPath::Yes && d < 0.0) {
-    q1 = -q1;
-    d = -d;
+  if (shortest == ShortestPath::Yes) {
+    const double sign = std::copysign(1.0, d);
+    q1 = sign * q1;
+    d *= sign;
   }
-  // The arc angle W from atan2 of |q0 - q1| and |q0 + q1|-type terms is more accurate than
-  // acos(d) for nearly equal quaternions.
-  const double omega = 2.0 * std::atan2((q0 - q1).norm(), (q0 + q1).norm());
-  const double s = std::sin(omega);
-  if (s < 1e-12 && omega > kPi / 2.0)
-    throw InputError("slerp from q to -q without the shortest-path choice has no unique great circle");
-  if (s < 1e-12) {
-    // Nearly identical: fall back to nlerp, which agrees to rounding for small omega.
+  // The arc angle W from the chord |q1 - q0| = 2 sin(W/2), accurate for nearly equal
+  // quaternions where acos(d) is not; beyond pi/2 (only without the shortest path) from
+  // |q1 + q0| = 2 cos(W/2).
+  const bool near = d >= 0.0;
+  const Quaternion chord = near ? q1 - q0 : q1 + q0;
+  const double half_arc = std::asin(0.5 * std::sqrt(chord.squaredNorm()));
+  const double omega = near ? 2.0 * half_arc : kPi - 2.0 * half_arc;
+  // slerp = cos(tW) q0 + sin(tW) p with p the unit quaternion orthogonal to q0 in the plane of
+  // the arc (one sine and one cosine; unit for every t, extrapolation too). p is the chord minus
+  // its part along q0: the small chord carries no cancellation, unlike q1 - d q0 with d rounded.
+  const Quaternion orthogonal = chord - dot(chord, q0) * q0;  // sin W * p
+  const double sin_omega = std::sqrt(orthogonal.squaredNorm());
+  if (sin_omega < 1e-12) [[unlikely]] {
+    if (omega > kPi / 2.0) throw InputError("slerp from q to -q without the shortest-path choice has no unique great circle");
+    // Nearly identical: nlerp agrees with slerp to rounding for W < 1e-12.
     return ((1.0 - t) * q0 + t * q1).normalized();
   }
-  if (t < 0.0 || t > 1.0) {
-    // Extrapolation: for large |t| the rounded angles (1 - t) W and t W no longer add up to W
-    // and the formula below leaves the unit sphere; q0 (q0* q1)^t stays on it for every t.
-    return q0 * (q0.conjugate() * q1).normalized().pow(t);
-  }
-  return (std::sin((1.0 - t) * omega) / s) * q0 + (std::sin(t * omega) / s) * q1;
+  const double phi = t * omega;
+  const SinCos sc = phi >= 0.0 && phi <= kPi / 2.0 ? sinCosFirstQuadrant(phi) : SinCos{std::sin(phi), std::cos(phi)};
+  return sc.cos * q0 + (sc.sin / sin_omega) * orthogonal;
 }
 
 Quaternion nlerp(const Quaternion& q0_in, const Quaternion& q1_in, double t, ShortestPath shortest) {

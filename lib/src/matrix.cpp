@@ -179,7 +179,7 @@ NearestRotation nearestRotation(const Mat3& m) {
   return result;
 }
 
-Mat3 quaternionToMatrix(const Quaternion& q) {
+Mat3 detail::quaternionToMatrixSlow(const Quaternion& q) {
   if (!q.isFinite()) throw InputError("quaternion has a NaN or infinite component");
   // s = 2 / n(q)^2 makes the formula right for non-unit quaternions too; at the ends of the
   // double range (where n^2 over- or underflows) normalize robustly first.
@@ -187,13 +187,10 @@ Mat3 quaternionToMatrix(const Quaternion& q) {
   const bool in_range = n2 > 0x1p-900 && n2 < 0x1p900;
   const Quaternion u = in_range ? q : q.normalized();  // throws for the zero quaternion
   const double s = in_range ? 2.0 / n2 : 2.0;
-  const double w = u.w, x = u.x, y = u.y, z = u.z;
-  return matrixFromRows({1.0 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y),
-                         s * (x * y + w * z), 1.0 - s * (x * x + z * z), s * (y * z - w * x),
-                         s * (x * z - w * y), s * (y * z + w * x), 1.0 - s * (x * x + y * y)});
+  return rotationMatrixOf(u, s);
 }
 
-Quaternion matrixToQuaternion(const Mat3& r_in) {
+Quaternion detail::matrixToQuaternionSlow(const Mat3& r_in) {
   if (!allFinite(r_in)) throw InputError("matrix has a NaN or infinite entry");
   // Entries far beyond a rotation's [-1, 1] make the sums below overflow (inf - inf = NaN).
   // The result means nothing for such a matrix, but it must be a number: scale it down.

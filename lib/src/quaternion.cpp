@@ -125,12 +125,6 @@ Quaternion Quaternion::pow(double t) const {
   return scale * fromPolar(p.phi_rad * t, p.unit_u);
 }
 
-Vec3 Quaternion::rotate(const Vec3& v) const {
-  const Vec3 u(x, y, z);
-  const Vec3 c = glm::cross(u, v);
-  return v + 2.0 * (w * c + glm::cross(u, c));
-}
-
 Vec3 Quaternion::rotateBySandwich(const Vec3& v) const {
   const Quaternion r = (*this) * pure(v) * conjugate();  // eq. (36)-(37)
   return {r.x, r.y, r.z};

@@ -50,7 +50,6 @@ Rotation Rotation::fromRotationVector(const Vec3& rotvec_rad) {
 
 Rotation Rotation::fromBasic(Axis axis, double angle_rad) { return fromAxisAngle(axisVector(axis), angle_rad); }
 
-Mat3 Rotation::matrix() const { return quaternionToMatrix(q_); }
 AxisAngle Rotation::axisAngle() const { return quaternionToAxisAngle(q_); }
 Vec3 Rotation::rotationVector() const { return quaternionToRotationVector(q_); }
 EulerSolution Rotation::euler(const EulerSequence& seq, double gimbal_tolerance_rad) const {

@@ -23,6 +23,7 @@ add_executable(rotlab_lib_tests
   test_support_lib.cpp
   test_animation.cpp
   test_arcball.cpp
+  test_fast_paths.cpp
 )
 target_link_libraries(rotlab_lib_tests PRIVATE rotlab::core GTest::gtest_main Eigen3::Eigen rotlab_warnings)
 

@@ -17,9 +17,12 @@ enum class ShortestPath { Yes, No };
 Quaternion slerpLecture(const Quaternion& q1, const Quaternion& q2, double t,
                         ShortestPath shortest = ShortestPath::No);
 
-/// The usual slerp(q0, q1, t) from q0 (t = 0) to q1 (t = 1) along the great arc, evaluated
-/// as (sin((1-t)W) q0 + sin(tW) q1)/sin W with a linear fallback when W is tiny; outside
-/// [0, 1] (extrapolation) as q0 (q0* q1)^t, which stays a unit quaternion for any finite t.
+/// The usual slerp(q0, q1, t) from q0 (t = 0) to q1 (t = 1) along the great arc of angle W,
+/// evaluated as cos(tW) q0 + sin(tW) p, p the unit quaternion orthogonal to q0 in the arc's
+/// plane (equal to (sin((1-t)W) q0 + sin(tW) q1) / sin W), with nlerp for W < 1e-12. It stays a
+/// unit quaternion for any finite t, so it extrapolates outside [0, 1] too. Throws InputError
+/// for a NaN or infinite t, a zero or non-finite quaternion, and for q1 = -q0 with
+/// ShortestPath::No (no unique great circle).
 Quaternion slerp(const Quaternion& q0, const Quaternion& q1, double t,
                  ShortestPath shortest = ShortestPath::Yes);
 

@@ -5,6 +5,8 @@
 #include <rotlab/quaternion.hpp>
 #include <rotlab/types.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace rotlab {
@@ -63,13 +65,65 @@ struct NearestRotation {
 };
 NearestRotation nearestRotation(const Mat3& m);
 
+namespace detail {
+/// The matrix of eq. (37) for q with s = 2 / n(q)^2 (s = 2 for a unit quaternion).
+inline Mat3 rotationMatrixOf(const Quaternion& q, double s) {
+  const double w = q.w, x = q.x, y = q.y, z = q.z;
+  // glm::dmat3's nine-value constructor takes the columns one after the other.
+  return Mat3(1.0 - s * (y * y + z * z), s * (x * y + w * z), s * (x * z - w * y),   // column 1
+              s * (x * y - w * z), 1.0 - s * (x * x + z * z), s * (y * z + w * x),   // column 2
+              s * (x * z + w * y), s * (y * z - w * x), 1.0 - s * (x * x + y * y));  // column 3
+}
+/// The cases the inline conversions below hand off: non-finite input (throws), a quaternion
+/// whose n(q)^2 over- or underflows, a matrix with huge entries, a quaternion with w == 0.
+Mat3 quaternionToMatrixSlow(const Quaternion& q);
+Quaternion matrixToQuaternionSlow(const Mat3& r);
+}  // namespace detail
+
 /// Unit quaternion -> rotation matrix. A non-unit quaternion is normalized first; throws
-/// InputError for zero or non-finite input.
-Mat3 quaternionToMatrix(const Quaternion& q);
-/// Rotation matrix -> canonical unit quaternion by Shepperd's method (the largest of the
-/// four squared components is taken with a square root, the others by division): stable at
-/// every angle including 180 deg. The input should be a rotation; that is not checked, but a
+/// InputError for zero or non-finite input. One comparison of n(q)^2 validates the input.
+inline Mat3 quaternionToMatrix(const Quaternion& q) {
+  const double n2 = q.squaredNorm();  // NaN fails the comparison
+  if (!(n2 > 0x1p-900 && n2 < 0x1p900)) [[unlikely]]
+    return detail::quaternionToMatrixSlow(q);
+  return detail::rotationMatrixOf(q, 2.0 / n2);
+}
+
+/// Rotation matrix -> canonical unit quaternion by Shepperd's method: the largest of the four
+/// squared components 4 q_k^2 (1 + tr, 1 + R11 - R22 - R33, ...) decides which sums and
+/// differences of entries give 4 q_k times each component; stable at every angle including
+/// 180 deg. The choice is made by comparisons feeding table indices, not branches (random
+/// rotations would mispredict them), and the four values are normalized together, which also
+/// spares the square root of 4 q_k^2. The input should be a rotation; that is not checked, but a
 /// NaN or infinite entry throws InputError and any finite matrix gives a finite unit quaternion.
-Quaternion matrixToQuaternion(const Mat3& r);
+inline Quaternion matrixToQuaternion(const Mat3& r) {
+  const double r00 = at(r, 0, 0), r11 = at(r, 1, 1), r22 = at(r, 2, 2);
+  const double trace = r00 + r11 + r22;
+  // k: 0 for w, 1 for x, 2 for y, 3 for z; ties go to the earlier one.
+  int k = 0;
+  double largest = trace;
+  k = r00 > largest ? 1 : k;
+  largest = std::max(largest, r00);
+  k = r11 > largest ? 2 : k;
+  largest = std::max(largest, r11);
+  k = r22 > largest ? 3 : k;
+  // 4 q_k^2 = 1 + sign . diagonal, with the signs of case k.
+  static constexpr double kDiagonalSign[4][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  const double* sign = kDiagonalSign[k];
+  // 4 q_k q_i for every pair: 0 is 4 q_k^2, then 4wx, 4wy, 4wz, 4xy, 4xz, 4yz.
+  const double value[7] = {1.0 + sign[0] * r00 + sign[1] * r11 + sign[2] * r22,
+                           at(r, 2, 1) - at(r, 1, 2), at(r, 0, 2) - at(r, 2, 0), at(r, 1, 0) - at(r, 0, 1),
+                           at(r, 0, 1) + at(r, 1, 0), at(r, 0, 2) + at(r, 2, 0), at(r, 1, 2) + at(r, 2, 1)};
+  static constexpr int kPick[4][4] = {{0, 1, 2, 3}, {1, 0, 4, 5}, {2, 4, 0, 6}, {3, 5, 6, 0}};
+  const int* pick = kPick[k];
+  const double w = value[pick[0]], x = value[pick[1]], y = value[pick[2]], z = value[pick[3]];
+  // The four add up to 4 (so 4 q_k^2 >= 1 and n2 >= 1 for every finite matrix); NaN, infinite
+  // or overflowing entries fail the comparison, and w == 0 needs the canonical sign rule.
+  const double n2 = w * w + x * x + y * y + z * z;
+  if (!(n2 < 0x1p1000) || w == 0.0) [[unlikely]]
+    return detail::matrixToQuaternionSlow(r);
+  const double scale = std::copysign(1.0 / std::sqrt(n2), w);  // canonical: w > 0
+  return {w * scale, x * scale, y * scale, z * scale};
+}
 
 }  // namespace rotlab

@@ -71,7 +71,11 @@ struct Quaternion {
 
   /// Rotates v by the unit quaternion: x -> q (0, x) q* (eq. (35)-(37)), evaluated in the
   /// equivalent closed form v + 2 w (q_v x v) + 2 q_v x (q_v x v).
-  Vec3 rotate(const Vec3& v) const;
+  Vec3 rotate(const Vec3& v) const {
+    const Vec3 u(x, y, z);
+    const Vec3 c = glm::cross(u, v);
+    return v + 2.0 * (w * c + glm::cross(u, c));
+  }
   /// The same through two explicit Hamilton products, literally eq. (37).
   Vec3 rotateBySandwich(const Vec3& v) const;
 };

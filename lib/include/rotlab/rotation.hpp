@@ -42,7 +42,8 @@ class Rotation {
   static Rotation fromBasic(Axis axis, double angle_rad);
 
   const Quaternion& quaternion() const { return q_; }  // canonical, unit
-  Mat3 matrix() const;
+  /// No validation: the quaternion is unit and finite by construction.
+  Mat3 matrix() const { return detail::rotationMatrixOf(q_, 2.0 / q_.squaredNorm()); }
   AxisAngle axisAngle() const;
   Vec3 rotationVector() const;
   EulerSolution euler(const EulerSequence& seq, double gimbal_tolerance_rad = kGimbalToleranceRad) const;

@@ -56,7 +56,7 @@ struct ArctanParts {
 inline ArctanParts arctan2Parts(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
   const double big = std::max(ax, ay), small = std::min(ax, ay);
-  if (!(big > 0.0 && big < 0x1p1000)) [[unlikely]]
+  if (!(ax < 0x1p1000 && ay < 0x1p1000 && big > 0.0)) [[unlikely]]  // NaN fails too
     return {std::atan2(y, x), 0.0};
   const int octant = static_cast<int>(ay > ax) + 2 * static_cast<int>(std::signbit(x));
   const int reduction = static_cast<int>(small >= 0.4375 * big) + static_cast<int>(small >= 0.6875 * big);

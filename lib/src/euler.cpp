@@ -188,7 +188,9 @@ EulerSolution finish(const EulerSequence& seq, EulerAnglesRad a, bool lock, doub
   } else {
     // The other branch: (a + pi, pi - b, c + pi) for Tait-Bryan, (a + pi, -b, c + pi) for
     // proper Euler; both rebuild the same rotation.
-    EulerAnglesRad alt{oppositeAngle(a[0]), seq.isTaitBryan() ? wrapToPi(kPi - a[1]) : -a[1], oppositeAngle(a[2])};
+    // pi - b wrapped for b in [-pi/2, pi/2] is copysign(pi, b) - b, rounded once, no branch.
+    EulerAnglesRad alt{oppositeAngle(a[0]), seq.isTaitBryan() ? halfOpen(std::copysign(kPi, a[1]) - a[1]) : -a[1],
+                       oppositeAngle(a[2])};
     s.alternative_rad = alt;
   }
   return s;

@@ -196,7 +196,7 @@ Mat3 crossMatrix(const Vec3& n) { return matrixFromRows({0, -n.z, n.y, n.z, 0, -
 /// yzx, zxy), -1 otherwise.
 ///   proper Euler i-j-i:  β = atan2(√(R_ij² + R_ik²), R_ii),  first = atan2(R_ji, −s R_ki),
 ///                        last = atan2(R_ij, s R_ik)
-///   Tait-Bryan i-j-k:    β = arcsin(s R_ik),  first = atan2(−s R_jk, R_kk),  last = atan2(−s R_ij, R_ii)
+///   Tait-Bryan i-j-k:    β = atan2(s R_ik, √(R_jk² + R_kk²)) (= arcsin(s R_ik)),  first = atan2(−s R_jk, R_kk),  last = atan2(−s R_ij, R_ii)
 /// Returns the lines and the three angles (radians) in the order of the sequence.
 struct Extraction {
   std::vector<std::string> lines;
@@ -234,8 +234,9 @@ Extraction extractWithFormulas(const Mat3& R, const EulerSequence& seq, bool rad
     b = std::atan2(s * v(i, k), std::hypot(v(j, k), v(k, k)));
     a_first = std::atan2(-s * v(j, k), v(k, k));
     a_last = std::atan2(-s * v(i, j), v(i, i));
-    out.lines.push_back("β = arcsin(" + spos + entry(i, k) + ") = arcsin(" + num(s * v(i, k)) + ") = " + value(b) +
-                        "   (in [−90°, 90°])");
+    out.lines.push_back("β = atan2(" + spos + entry(i, k) + ", √(" + entry(j, k) + "² + " + entry(k, k) + "²)) = atan2(" +
+                        num(s * v(i, k)) + ", " + num(std::hypot(v(j, k), v(k, k))) + ") = " + value(b) +
+                        "   (that is arcsin(" + spos + entry(i, k) + "), in [−90°, 90°], but accurate near ±90°)");
     out.lines.push_back(first + " = atan2(" + sneg + entry(j, k) + ", " + entry(k, k) + ") = atan2(" + num(-s * v(j, k)) +
                         ", " + num(v(k, k)) + ") = " + outer(a_first));
     out.lines.push_back(last + " = atan2(" + sneg + entry(i, j) + ", " + entry(i, i) + ") = atan2(" + num(-s * v(i, j)) +
@@ -261,7 +262,10 @@ void eulerFromMatrix(Solution& sol, const Mat3& R, const EulerSequence& seq, boo
     extract.lines.push_back("E(h, p, r) = R_z(r) R_x(p) R_y(h) of eq. (7) has R32 = sin p, R31 = −cos p sin h, R33 = cos p cos h, R12 = −sin r cos p, R22 = cos r cos p, so");
     const auto outer = [&](double a_rad) { return lib.gimbal_lock ? std::string("undefined (gimbal lock)") : angle(a_rad, radians); };
     extract.lines.push_back("h = atan2(−R31, R33) = atan2(" + num(-at(R, 2, 0)) + ", " + num(at(R, 2, 2)) + ") = " + outer(hpr.head_rad) + "   (8)");
-    extract.lines.push_back("p = arcsin(R32) = arcsin(" + num(at(R, 2, 1)) + ") = " + angle(hpr.pitch_rad, radians) + "   (9)");
+    // Eq. (9) as the library reads it: cos p = √(R31² + R33²) ≥ 0, so atan2 gives arcsin(R32).
+    const double cos_p = std::hypot(at(R, 2, 0), at(R, 2, 2));
+    extract.lines.push_back("p = atan2(R32, √(R31² + R33²)) = atan2(" + num(at(R, 2, 1)) + ", " + num(cos_p) + ") = " +
+                            angle(std::atan2(at(R, 2, 1), cos_p), radians) + "   (9): arcsin(R32), but accurate near ±90°");
     extract.lines.push_back("r = atan2(−R12, R22) = atan2(" + num(-at(R, 0, 1)) + ", " + num(at(R, 1, 1)) + ") = " + outer(hpr.roll_rad) + "   (10)");
   } else {
     const Extraction ex = extractWithFormulas(R, seq, radians, lib.gimbal_lock);

@@ -286,7 +286,8 @@ void workSolution(Solution& sol, const Exercise&, const IsRotation& p, const Key
   addMatrix(s, "MᵀM", glm::transpose(p.matrix) * p.matrix);
   s.lines.push_back("‖MᵀM − I‖ = " + num(orthogonalityError(p.matrix), 4) + ",  det M = " + num(determinant(p.matrix), 4));
   s.lines.push_back(key.matrix_class == MatrixClass::Rotation ? "orthogonal with det +1: a rotation (in SO(3))"
-                    : key.matrix_class == MatrixClass::Reflection ? "orthogonal but det −1: a reflection (in O(3), not in SO(3))"
+                    : key.matrix_class == MatrixClass::Reflection ? "orthogonal but det −1: improper, in O(3) but not in SO(3) (the answer "
+                                                                    "word is “reflection”: a mirror, or a rotation followed by one, a rotoreflection)"
                                                                   : "MᵀM ≠ I: not orthogonal, neither rotation nor reflection");
   sol.steps.push_back(s);
   sol.answer = matrixClassName(key.matrix_class);

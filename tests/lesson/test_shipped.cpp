@@ -6,6 +6,7 @@
 #include <rotlab/lesson/lesson.hpp>
 
 #include <rotlab/angle.hpp>
+#include <rotlab/exercise/check.hpp>
 #include <rotlab/exercise/io.hpp>
 #include <rotlab/interpolation.hpp>
 #include <rotlab/matrix.hpp>
@@ -79,10 +80,12 @@ TEST(ShippedLesson, HasTheLecturesTopicsInItsOrder) {
   EXPECT_EQ(shipped().title, "Rotations in Computer Graphics");
   // The topics of the classroom mode, in the lecture's order.
   const std::vector<std::string> topics = {
-      "keyframing",        "SO(n)",          "basic rotations", "Tait-Bryan",   "80°",
-      "head, pitch",       "extraction",     "gimbal lock",     "arbitrary axis", "rotation theorem",
-      "quaternions",       "Hamilton",       "q and −q",        "one vector onto another",
-      "lerping matrices",  "slerp",          "geodesics"};
+      "keyframing",       "SO(n)",           "is a group",       "basic rotations", "Tait-Bryan",
+      "line of nodes",    "80°",             "head, pitch",      "own axes",        "camera matrix",
+      "yaw, pitch",       "extraction",      "atan2",            "gimbal lock",     "arbitrary axis",
+      "basis",            "rotation theorem", "quaternions",     "vector space",    "term by term",
+      "dot and cross",    "rules",           "unit quaternions", "q and −q",        "one vector onto another",
+      "lerping matrices", "slerp",           "usually written",  "geodesics",       "smooth path"};
   int at = 0;
   for (const auto& topic : topics) {
     const int found = findStep(topic, at);
@@ -217,6 +220,65 @@ TEST(ShippedLesson, RotationOntoVectorIsTheMinimalOne) {
   EXPECT_NEAR(image.y, r, 1e-12);
   EXPECT_NEAR(image.z, r, 1e-12);
   EXPECT_NEAR(radToDeg(step.rotation->angleRad()), 90.0, 1e-9);  // arccos(s . t) = 90 deg
+}
+
+// The lecture's loose spots are taught on the slides (the step's text), not only in the notes.
+TEST(ShippedLesson, SlidesTeachTheLecturesLooseSpots) {
+  const auto onSlide = [](const std::string& title, const std::string& text) {
+    const Step& step = stepTitled(title);
+    EXPECT_NE(step.text_markdown.find(text), std::string::npos) << "step \"" << step.title << "\" lacks " << text;
+  };
+  // eq. (12): the columns M = (r s t) map rst to xyz, so R = M R_x M^T; the printed form needs rows.
+  onSlide("arbitrary axis", "R(\\mathbf{r}, \\alpha) = M\\, R_x(\\alpha)\\, M^T");
+  onSlide("arbitrary axis", "M^T R_x(\\alpha)\\, M");
+  onSlide("arbitrary axis", "**rows**");
+  // eq. (13): strict inequalities, the tie of (1,1,1)/sqrt(3) and rotlab's rule.
+  onSlide("basis", "|r_x| < |r_y|");
+  onSlide("basis", "**A tie:**");
+  onSlide("basis", "$<$ as $\\le$");
+  // eq. (9): the clamp and the atan2 form.
+  onSlide("atan2", "clamp");
+  onSlide("atan2", "p = \\operatorname{atan2}\\left(R_{32}, \\operatorname{hypot}(R_{31}, R_{33})\\right)");
+  // eq. (40): the lecture's s runs from q2 to q1; the usual slerp from its first argument.
+  onSlide("usually written", "\\hat{s}(\\hat{q}_1, \\hat{q}_2, t) = \\operatorname{slerp}(\\hat{q}_2, \\hat{q}_1, t)");
+  // The camera: both readings of E(h, p, r).
+  onSlide("head, pitch", "**fixed** axes (extrinsic y-x-z)");
+  onSlide("own axes", "(intrinsic Z-X′-Y″");
+  onSlide("own axes", "view matrix");
+  // The gimbal lock at both signs of p.
+  onSlide("gimbal lock", "only $h - r$ is fixed");
+}
+
+// Both readings of the camera step and the full eq. (7) describe one matrix (the test's own product).
+TEST(ShippedLesson, CameraReadingsAreTheSameMatrix) {
+  const Step& fixed_axes = stepTitled("head, pitch");
+  const Step& own_axes = stepTitled("own axes");
+  ASSERT_TRUE(fixed_axes.rotation && own_axes.rotation);
+  EXPECT_TRUE(fixed_axes.rotation->isApprox(*own_axes.rotation, 1e-12));
+  EXPECT_EQ(own_axes.sequence->name(), "ZXY");
+  const double h = degToRad(40), p = degToRad(25), r = degToRad(-15);
+  const Mat3 e = basicRotation(Axis::Z, r) * basicRotation(Axis::X, p) * basicRotation(Axis::Y, h);
+  EXPECT_LT(maxAbsDifference(fixed_axes.rotation->matrix(), e), 1e-12);
+}
+
+// euler-80-xyz is not about the symmetric axis (1,1,1): its XYZ angles differ from the yxz
+// ones, so mixing up intrinsic XYZ and extrinsic yxz is marked wrong.
+TEST(ShippedLesson, XyzAndCameraExercisesHaveDifferentAnswers) {
+  const auto file = exercise::loadExerciseFile(kSourceDir / "examples" / "exercises" / "lecture.json");
+  const auto find = [&](const std::string& id) {
+    const auto it = std::find_if(file.exercises.begin(), file.exercises.end(), [&](const auto& e) { return e.id == id; });
+    if (it == file.exercises.end()) throw std::runtime_error("no exercise " + id);
+    return *it;
+  };
+  const exercise::Exercise xyz = find("euler-80-xyz");
+  const exercise::Key key = exercise::solve(xyz);
+  // SciPy: Rotation.from_rotvec(radians(80) * [1, 2, 2] / 3).as_euler("XYZ", degrees=True)
+  const double scipy_xyz[3] = {-4.1237, 57.1583, 60.6923};
+  ASSERT_EQ(key.values.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(key.values[static_cast<std::size_t>(i)], scipy_xyz[i], 1e-4);
+  // ... and as_euler("yxz"): the extrinsic y-x-z angles of the same rotation, a wrong answer here.
+  EXPECT_FALSE(exercise::check(xyz, key, "41.1621, 44.0700, 41.1621").correct);
+  EXPECT_NE(exercise::solve(find("euler-80-camera")).text, key.text);
 }
 
 }  // namespace

@@ -682,6 +682,9 @@ TEST_F(LessonWindowTest, EveryStepOfTheShippedLectureRenders) {
     EXPECT_GT(distinctColours(shot), 150u);
     EXPECT_EQ(window_->lessonView()->body()->verticalScrollBar()->maximum(), 0)
         << "the text does not fit even at the smallest size";
+    // Nor is anything cut off at the right (a wide formula): the laid-out text is as wide as the view.
+    const QTextBrowser* body = window_->lessonView()->body();
+    EXPECT_LE(body->document()->size().width(), body->viewport()->width() + 1.0) << "a line is wider than the text column";
     if (!previous_window.isNull()) {
       EXPECT_GT(changedFraction(shot, previous_window), 0.002);
     }

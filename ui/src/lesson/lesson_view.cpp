@@ -167,7 +167,7 @@ QString LessonView::matrixHtml(const lesson::StudiedMatrix& m) {
       break;
     case MatrixClass::Reflection:
       verdict = QStringLiteral("<span style='color:%1'>%2</span>")
-                    .arg(theme::css(theme::kBad), tr("orthogonal but det \u22121: a reflection, in O(3) but not SO(3)"));
+                    .arg(theme::css(theme::kBad), tr("orthogonal but det \u22121: improper (a reflection or a rotoreflection), in O(3) but not SO(3)"));
       break;
     case MatrixClass::NotOrthogonal:
       verdict = QStringLiteral("<span style='color:%1'>%2</span>")

@@ -13,6 +13,8 @@
 #include <cctype>
 #include <functional>
 #include <limits>
+#include <numbers>
+#include <string>
 
 namespace {
 
@@ -709,3 +711,22 @@ TEST(Edges, TextFormHugeDegreesAreReducedExactly) {
 }
 
 }  // namespace
+
+// Angles within half an ulp of pi of zero: the other branch's a + pi (or a - pi) rounds to
+// exactly +-pi and must still land in (-pi, pi] (libFuzzer found XZY 2.5e-310, 0, -5e-324).
+TEST(Edges, TinyAnglesKeepBothBranchesInRange) {
+  constexpr double pi = std::numbers::pi;
+  for (const EulerSequence& seq : EulerSequence::all())
+    for (const double tiny : {5e-324, 2.49886224344075e-310, 1e-300, 1e-17, -5e-324, -1e-17, 0.0, -0.0})
+      for (const double middle : {0.0, 0.4})
+      for (const double third : {tiny, -tiny, 0.3}) {
+        const Rotation r = Rotation::fromEuler(seq, {tiny, middle, third});
+        const rotlab::EulerSolution s = r.euler(seq);
+        SCOPED_TRACE(seq.name() + " first " + std::to_string(tiny));
+        for (const auto& a : {s.angles_rad, s.alternative_rad.value_or(s.angles_rad)}) {
+          EXPECT_TRUE(a[0] > -pi && a[0] <= pi) << a[0];
+          EXPECT_TRUE(a[2] > -pi && a[2] <= pi) << a[2];
+          EXPECT_TRUE(Rotation::fromEuler(seq, a).isApprox(r, 1e-12));
+        }
+      }
+}

@@ -1,6 +1,7 @@
 # ui/: the Qt6 widgets and the VTK scenes of the explorer. VTK appears only in .cpp files and
 # private headers under src/, and is linked PRIVATE. Debian's VTK Qt module is built for Qt5 and is never linked:
 # src/ carries its own Qt6 bridge widget (QOpenGLWidget + vtkGenericOpenGLRenderWindow).
+add_compile_options(${ROTLAB_GUI_SANITIZER_OPTIONS})  # -O0 under the sanitizers (top CMakeLists.txt)
 find_package(nlohmann_json REQUIRED)  # keyframe files
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 find_package(VTK REQUIRED COMPONENTS

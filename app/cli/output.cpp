@@ -247,8 +247,13 @@ void appendReadable(std::string& out, const Rotation& rotation, const Selection&
 
 // ---- JSON ------------------------------------------------------------------------------------
 
+char* JsonWriter::separate(char* p) const {
+  if (need_comma_) *p++ = ',';
+  return p;
+}
 void JsonWriter::separate() {
-  if (need_comma_) out_ += ',';
+  char comma[1];
+  out_.append(comma, separate(comma));
 }
 JsonWriter& JsonWriter::beginObject() {
   separate();
@@ -280,8 +285,7 @@ JsonWriter& JsonWriter::key(std::string_view key) {
     out_ += key;
     out_ += "\":";
   } else {
-    char* p = text;
-    if (need_comma_) *p++ = ',';
+    char* p = separate(text);
     *p++ = '"';
     p = std::copy(key.begin(), key.end(), p);
     *p++ = '"';
@@ -302,9 +306,7 @@ char* JsonWriter::appendNumber(char* p, double value) {
 }
 JsonWriter& JsonWriter::number(double value) {
   char text[kNumberChars + 1];
-  char* p = text;
-  if (need_comma_) *p++ = ',';
-  out_.append(text, appendNumber(p, value));
+  out_.append(text, appendNumber(separate(text), value));
   need_comma_ = true;
   return *this;
 }
@@ -342,8 +344,7 @@ JsonWriter& JsonWriter::numbers(const double* values, std::size_t count) {
     return endArray();
   }
   char text[2 + kBatch * (kNumberChars + 1) + 1];
-  char* p = text;
-  if (need_comma_) *p++ = ',';
+  char* p = separate(text);
   *p++ = '[';
   for (std::size_t i = 0; i < count; ++i) {
     if (i > 0) *p++ = ',';

@@ -76,7 +76,9 @@ class JsonWriter {
   static constexpr std::size_t kNumberChars = 24;  // the longest shortest-round-trip double
   // Writes the JSON number of `value` at `p` (at most kNumberChars); returns its end.
   static char* appendNumber(char* p, double value);
+  // The comma before an item (when one precedes it): appended, or written at `p` (returns the end).
   void separate();
+  char* separate(char* p) const;
   std::string& out_;
   bool need_comma_ = false;
 };

@@ -1,4 +1,5 @@
 # rotlab-gui: the Qt6/VTK explorer (see ui/), and `--render` for pictures without a window.
+add_compile_options(${ROTLAB_GUI_SANITIZER_OPTIONS})  # -O0 under the sanitizers (top CMakeLists.txt)
 find_package(CLI11 REQUIRED)
 add_executable(rotlab-gui main.cpp gui_options.cpp apply_options.cpp render_mode.cpp lesson_mode.cpp)
 target_link_libraries(rotlab-gui PRIVATE rotlab::ui rotlab::ui_internals CLI11::CLI11 rotlab_warnings)

@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
   VtkOpenGLWidget::installDefaultSurfaceFormat();
   QApplication app(argc, argv);
   RotationModel model;
-  MainWindow window(&model, /*remember_layout=*/false);
+  MainWindow window(&model);
   window.resize(width, height);
   window.show();
 

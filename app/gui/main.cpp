@@ -47,7 +47,7 @@ int runWindow(const gui::GuiOptions& options, int argc, char** argv) {
   // Restored keys in no file are copied aside before a keyframe file or a lesson replaces them.
   gui::applyOptionsToModel(model, options, [&session] { session.keepUnsavedKeyframesBeforeOverride(); });
   if (options.lesson_path) session.keepUnsavedKeyframesBeforeOverride();
-  ui::MainWindow window(&model, /*remember_layout=*/!options.fresh);  // --fresh: the default layout
+  ui::MainWindow window(&model);  // the default layout; attach() restores the session's
   session.attach(&window);  // layout, status message, unsaved-keyframes prompt on close
   session.startAutosave(ui::session::SessionKeeper::autosaveIntervalFromEnvironment());
   // Test hook (tests/gui/session): the animation plays, so the state changes while autosaving.

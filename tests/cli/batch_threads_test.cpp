@@ -1,7 +1,9 @@
 // convert --batch on worker threads: the output, stderr and exit status are those of
 // --threads 1 (every chunk converted on the main thread, in order) for any number of threads,
-// on 10^5 mixed lines with bad ones, and the line numbers are those of the input.
+// on 10^5 mixed lines with bad ones (2 x 10^4 under the sanitizers), and the line numbers are
+// those of the input.
 #include "run_rotlab.hpp"
+#include "../common/sanitized_build.hpp"
 
 #include <gtest/gtest.h>
 
@@ -103,7 +105,7 @@ void expectSameRun(const Outcome& parallel, const Outcome& serial, const std::st
 }
 
 TEST(BatchThreads, ManyMixedLinesGiveTheSameOutputOnAnyNumberOfThreads) {
-  constexpr std::size_t kLines = 100000;
+  const std::size_t kLines = rotlab::test::sanitizedOr(100000, 20000);
   const MixedInput mixed = mixedLines(kLines);
   TempDir dir;
   const std::string path = dir.file("mixed.txt", mixed.text);

@@ -1,6 +1,7 @@
 # GUI tests (label gui). They need an X display: when none is set at configure time (CI, a
 # headless machine) each test runs under its own `xvfb-run -a`. Total time is kept well under
 # three minutes on two cores with Mesa's software renderer.
+add_compile_options(${ROTLAB_GUI_SANITIZER_OPTIONS})  # -O0 under the sanitizers (top CMakeLists.txt)
 find_program(XVFB_RUN xvfb-run)
 # `xvfb-run -a` takes the first free display from its start number on; tests that start at the
 # same moment (ctest -j) could race for one number, so each test starts from its own (-n).

@@ -27,7 +27,7 @@ class ExportTest : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(dir_.isValid());
-    window_ = std::make_unique<MainWindow>(&model_, false);
+    window_ = std::make_unique<MainWindow>(&model_);
     window_->resize(1200, 800);
     window_->show();
     ASSERT_TRUE(test::waitUntil([this] { return window_->panes().front()->view()->framesRendered() > 0; }));

@@ -4,6 +4,7 @@
 // button and its feedback for every kind of exercise after a wrong answer; the panes keep most
 // of the window with the aircraft pane top left; the hint on the status bar fits.
 #include "gui_test_support.hpp"
+#include "../common/sanitized_build.hpp"
 
 #include "default_layout.hpp"
 #include "exercise_panel.hpp"
@@ -125,7 +126,7 @@ class LayoutFitTest : public ::testing::TestWithParam<WindowSize> {
     // Euler editor's lock note that appears later.
     model_.setEulerAnglesRad({degToRad(45.0), degToRad(30.0), degToRad(20.0)});
     ASSERT_FALSE(model_.gimbalNearLock());
-    window_ = std::make_unique<MainWindow>(&model_, /*remember_layout=*/false);
+    window_ = std::make_unique<MainWindow>(&model_);
     window_->resize(GetParam().width_px, GetParam().height_px);
     window_->show();
     ASSERT_TRUE(waitUntil([this] { return window_->isVisible() && window_->size() == expectedSize(); }))
@@ -177,7 +178,9 @@ TEST_P(LayoutFitTest, ExerciseCheckAndFeedbackShowWholeForEveryKind) {
   auto* check = panel->findChild<QAbstractButton*>(QStringLiteral("exerciseCheck"));
   auto* verdict = panel->findChild<QLabel*>(QStringLiteral("exerciseVerdict"));
   ASSERT_TRUE(answer && check && verdict);
-  for (exercise::Kind kind : exercise::allKinds()) {
+  const auto& kinds = exercise::allKinds();
+  for (int number : rotlab::test::numbersToWalk(static_cast<int>(kinds.size()), 3)) {
+    const exercise::Kind kind = kinds[static_cast<std::size_t>(number - 1)];
     SCOPED_TRACE("kind " + std::to_string(static_cast<int>(kind)));
     panel->setExercise(exercise::generate(kind, 7), QStringLiteral("seed 7"));
     answer->setText(wrongAnswer(panel->currentKey()));

@@ -298,7 +298,7 @@ TEST(Undo, KeyframesModifiedFollowsUndoOfEditsAndLoads) {
 class UndoWindow : public ::testing::Test {
  protected:
   void SetUp() override {
-    window_ = std::make_unique<MainWindow>(&model_, /*remember_layout=*/false);
+    window_ = std::make_unique<MainWindow>(&model_);
     window_->resize(1400, 900);
     window_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));

@@ -9,6 +9,7 @@
 #include <rotlab/ui/main_window.hpp>
 #include <rotlab/ui/pane_widget.hpp>
 #include <rotlab/ui/rotation_model.hpp>
+#include <rotlab/ui/session_keeper.hpp>
 #include "scene_render.hpp"
 #include "text_input.hpp"
 #include "vtk_opengl_widget.hpp"
@@ -18,7 +19,6 @@
 #include <QElapsedTimer>
 #include <QDockWidget>
 #include <QLineEdit>
-#include <QSettings>
 #include <QFile>
 #include <QKeyEvent>
 #include <QMessageBox>
@@ -48,7 +48,7 @@ void keep(const QImage& image, const QString& name) {
 class WindowTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    window_ = std::make_unique<MainWindow>(&model_, /*remember_layout=*/false);
+    window_ = std::make_unique<MainWindow>(&model_);
     window_->resize(1400, 900);
     window_->show();
     ASSERT_TRUE(test::waitForEveryPane(*window_)) << "not every pane drew a frame";
@@ -243,26 +243,36 @@ TEST_F(WindowTest, AClosedPaneCatchesUpWhenShownAgain) {
   EXPECT_LE(compareImages(shown, expected).different_fraction, kDefaultMaxDifferentFraction);
 }
 
+// The layout is remembered by the session (the SessionKeeper attached to the window), the one
+// store of it: what the first window closes with, the next one opens with.
 TEST(WindowLayout, IsRememberedAcrossSessions) {
-  QSettings().clear();
-  RotationModel model;
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString session_path = dir.filePath(QStringLiteral("session.json"));
   {
-    MainWindow first(&model, /*remember_layout=*/true);
+    RotationModel model;
+    session::SessionKeeper keeper(&model, session_path);
+    keeper.restoreModel();  // nothing yet: the default layout
+    MainWindow first(&model);
+    keeper.attach(&first);
     first.show();
     auto* sphere = first.findChild<QDockWidget*>(QStringLiteral("pane_sphere"));
     ASSERT_NE(sphere, nullptr);
     sphere->hide();
     first.resize(1111, 777);
     ASSERT_TRUE(waitUntil([&] { return first.width() == 1111; }));
-    first.close();  // writes the settings
+    first.close();  // the keeper writes the session
   }
-  MainWindow second(&model, true);
+  RotationModel model;
+  session::SessionKeeper keeper(&model, session_path);
+  keeper.restoreModel();
+  MainWindow second(&model);
+  keeper.attach(&second);
   second.show();
   QCoreApplication::processEvents();
   EXPECT_FALSE(second.findChild<QDockWidget*>(QStringLiteral("pane_sphere"))->isVisible());
   EXPECT_TRUE(second.findChild<QDockWidget*>(QStringLiteral("pane_aircraft"))->isVisible());
   EXPECT_EQ(second.width(), 1111);
-  QSettings().clear();
 }
 
 // Frames that follow each other quickly (playing, dragging) skip FXAA to stay smooth in

@@ -31,7 +31,6 @@
 #include <QResizeEvent>
 #include <QScreen>
 #include <QScrollArea>
-#include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
@@ -40,8 +39,7 @@ namespace rotlab::ui {
 
 namespace { constexpr int kStatusTimeoutMs = 8000; }
 
-MainWindow::MainWindow(RotationModel* model, bool remember_layout, QWidget* parent)
-    : QMainWindow(parent), model_(model), remember_layout_(remember_layout) {
+MainWindow::MainWindow(RotationModel* model, QWidget* parent) : QMainWindow(parent), model_(model) {
   setWindowTitle(tr("rotlab \u2014 3D rotations explorer"));
   setObjectName(QStringLiteral("rotlabMainWindow"));
   setDockNestingEnabled(true);
@@ -58,7 +56,6 @@ MainWindow::MainWindow(RotationModel* model, bool remember_layout, QWidget* pare
   createClassroomMode();
   arrangeDefaultLayout();
   default_state_ = saveState();
-  if (remember_layout_) readSettings();
 }
 
 MainWindow::~MainWindow() = default;
@@ -303,22 +300,7 @@ void MainWindow::showQuickHelp() { QMessageBox::information(this, tr("Quick help
 
 void MainWindow::showAbout() { QMessageBox::about(this, tr("About rotlab"), aboutHtml()); }
 
-void MainWindow::readSettings() {
-  QSettings settings;
-  const QByteArray geometry = settings.value(QStringLiteral("window/geometry")).toByteArray();
-  if (!geometry.isEmpty()) restoreGeometry(geometry);  // else the default size stays
-  const QByteArray state = settings.value(QStringLiteral("window/state")).toByteArray();
-  if (!state.isEmpty()) restoreState(state);
-}
-
-void MainWindow::writeSettings() {
-  QSettings settings;
-  settings.setValue(QStringLiteral("window/geometry"), classroom_->explorerGeometry());  // never a lesson's
-  settings.setValue(QStringLiteral("window/state"), classroom_->explorerState());
-}
-
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (remember_layout_) writeSettings();  // the explorer's layout, also when closed in a lesson
   classroom_->leave();
   model_->pause();
   event->accept();

@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   const QString out = QString::fromLocal8Bit(argv[1]);
   const QString state = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QStringLiteral("wrong");
   rotlab::ui::RotationModel model;
-  rotlab::ui::MainWindow window(&model, /*remember_layout=*/false);
+  rotlab::ui::MainWindow window(&model);
   window.resize(1600, 1000);
   window.show();
   auto* dock = window.findChild<QDockWidget*>(QStringLiteral("editor_exercise"));

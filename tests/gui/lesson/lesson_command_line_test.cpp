@@ -2,6 +2,7 @@
 // exactly one PNG per step at the requested size; a malformed lesson or a wrong --step exits
 // with 2 and a message naming the step and key (or --step), before any window.
 #include "gui_test_support.hpp"
+#include "../../common/sanitized_build.hpp"
 
 #include <rotlab/ui/rotation_model.hpp>
 #include <rotlab/ui/session_file.hpp>
@@ -142,10 +143,13 @@ TEST(LessonCommandLine, TheShippedLectureExportsEveryStep) {
   const QString lecture = shippedLesson();
   ASSERT_TRUE(QFile::exists(lecture)) << lecture.toStdString();
   QTemporaryDir tmp;
-  const ProcessRun r = gui({"--export-lesson", lecture, "--out", tmp.path(), "--size", "960x540"});
+  // Every step in both builds; a quarter of the pixels under the sanitizers.
+  const QSize size = rotlab::test::kSanitizedBuild ? QSize(480, 270) : QSize(960, 540);
+  const QString size_text = QString::number(size.width()) + "x" + QString::number(size.height());
+  const ProcessRun r = gui({"--export-lesson", lecture, "--out", tmp.path(), "--size", size_text});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   const int steps = static_cast<int>(rotlab::lesson::loadLesson(lecture.toStdString()).steps.size());
-  expectOnePngPerStep(tmp.path(), steps, QSize(960, 540));
+  expectOnePngPerStep(tmp.path(), steps, size);
 }
 
 TEST(LessonCommandLine, AMalformedLessonExitsWith2NamingTheStepAndKey) {

@@ -1,6 +1,6 @@
 // A lesson leaves no trace in the explorer: every dock, editor and widget of the explorer has
 // the same geometry, font and visibility after a lesson as before it (the window's state,
-// toolbar and status bar included); neither QSettings nor the session file ever hold the
+// toolbar and status bar included); the session file never holds the
 // lesson's layout, also when the window is closed inside a lesson. And in a lesson the panes
 // the step names get the screen, the editor its `try:` works with in front, sized to its content.
 #include "gui_test_support.hpp"
@@ -24,7 +24,6 @@
 #include <QPointer>
 #include <QScreen>
 #include <QScrollArea>
-#include <QSettings>
 #include <QStatusBar>
 #include <QTabBar>
 #include <QTemporaryDir>
@@ -127,8 +126,8 @@ std::vector<std::string> tabBars(QMainWindow& window) {
 
 class LessonLayoutTest : public ::testing::Test {
  protected:
-  void open(int width, int height, bool remember_layout = false) {
-    window_ = std::make_unique<MainWindow>(&model_, remember_layout);
+  void open(int width, int height) {
+    window_ = std::make_unique<MainWindow>(&model_);
     window_->resize(width, height);
     window_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
@@ -176,13 +175,11 @@ TEST_F(LessonLayoutTest, LeavingALessonGivesTheExplorerBackExactly) {
 TEST_F(LessonLayoutTest, TheSavedLayoutIsNeverTheLessonsEvenWhenClosingInALesson) {
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
-  QSettings::setDefaultFormat(QSettings::IniFormat);
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir.path());
-  { QSettings().clear(); }
   const QString session_path = dir.filePath(QStringLiteral("session.json"));
-  session::SessionKeeper keeper(&model_, session_path);
-  open(1400, 900, /*remember_layout=*/true);
-  keeper.attach(window_.get());
+  auto keeper = std::make_unique<session::SessionKeeper>(&model_, session_path);
+  keeper->restoreModel();  // nothing yet: the default layout
+  open(1400, 900);
+  keeper->attach(window_.get());
   settle();
   const QByteArray explorer_state = window_->saveState();
   const QByteArray explorer_geometry = window_->saveGeometry();
@@ -191,29 +188,29 @@ TEST_F(LessonLayoutTest, TheSavedLayoutIsNeverTheLessonsEvenWhenClosingInALesson
   settle();
   ASSERT_NE(window_->saveState(), explorer_state) << "the lesson has its own layout";
   // An autosave in the lesson (what a crash leaves): the explorer's layout.
-  ASSERT_TRUE(keeper.saveNow());
+  ASSERT_TRUE(keeper->saveNow());
   session::SessionData saved = session::readSessionFile(session_path);
   EXPECT_EQ(saved.window_state, explorer_state);
   EXPECT_EQ(saved.window_geometry, explorer_geometry);
 
-  // Quitting in the lesson: the session's last write and QSettings hold the explorer's layout.
+  // Quitting in the lesson: the session's last write holds the explorer's layout.
   window_->close();
   saved = session::readSessionFile(session_path);
   EXPECT_TRUE(saved.clean_exit);
   EXPECT_EQ(saved.window_state, explorer_state);
   EXPECT_EQ(saved.window_geometry, explorer_geometry);
-  QSettings settings;
-  EXPECT_EQ(settings.value(QStringLiteral("window/state")).toByteArray(), explorer_state);
-  EXPECT_EQ(settings.value(QStringLiteral("window/geometry")).toByteArray(), explorer_geometry);
-  for (const QByteArray& state : {saved.window_state, settings.value(QStringLiteral("window/state")).toByteArray()}) {
-    EXPECT_FALSE(state.contains("lesson_text")) << "no lesson dock in a saved layout";
-    EXPECT_FALSE(state.contains("lesson_matrix"));
-  }
+  EXPECT_FALSE(saved.window_state.contains("lesson_text")) << "no lesson dock in a saved layout";
+  EXPECT_FALSE(saved.window_state.contains("lesson_matrix"));
 
-  // The next start (QSettings read by the window) shows the explorer: the toolbar, all panes.
+  // The next start (the session restored into a new window) shows the explorer: the toolbar,
+  // all panes.
   window_.reset();
+  keeper.reset();
   RotationModel again;
-  MainWindow next(&again, /*remember_layout=*/true);
+  session::SessionKeeper next_keeper(&again, session_path);
+  next_keeper.restoreModel();
+  MainWindow next(&again);
+  next_keeper.attach(&next);
   next.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&next));
   settle();
@@ -223,7 +220,6 @@ TEST_F(LessonLayoutTest, TheSavedLayoutIsNeverTheLessonsEvenWhenClosingInALesson
   EXPECT_TRUE(next.statusBar()->isVisible());
   for (PaneWidget* p : next.panes()) EXPECT_TRUE(p->isVisible()) << keyword(p->kind());
   EXPECT_EQ(next.saveState(), explorer_state);
-  { QSettings().clear(); }
 }
 
 // The dock (and its tab bar) a widget is in front in: visible, its area on screen.

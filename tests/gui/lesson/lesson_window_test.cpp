@@ -3,6 +3,7 @@
 // move through the steps wherever the focus is, Escape leaves with the state kept, and every
 // step of the shipped lecture renders.
 #include "gui_test_support.hpp"
+#include "../../common/sanitized_build.hpp"
 
 #include "euler_editor.hpp"
 #include "exercise_panel.hpp"
@@ -88,7 +89,7 @@ double det3(const Mat3& m) {
 class LessonWindowTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    window_ = std::make_unique<MainWindow>(&model_, /*remember_layout=*/false);
+    window_ = std::make_unique<MainWindow>(&model_);
     window_->resize(1600, 900);
     window_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
@@ -227,7 +228,7 @@ TEST_F(LessonWindowTest, TheShippedLectureTakesEachStepsState) {
   const auto path = shippedLesson();
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
   start(path);
-  for (int n = 1; n <= static_cast<int>(lesson_.steps.size()); ++n) {
+  for (int n : rotlab::test::numbersToWalk(static_cast<int>(lesson_.steps.size()))) {
     controller().goTo(n);
     QCoreApplication::processEvents();
     expectStepState(n);
@@ -692,7 +693,7 @@ TEST_F(LessonWindowTest, EveryStepOfTheShippedLectureRenders) {
   start(path);
   QImage previous_window, previous_aircraft;
   std::optional<Rotation> previous_rotation;
-  for (int n = 1; n <= static_cast<int>(lesson_.steps.size()); ++n) {
+  for (int n : rotlab::test::numbersToWalk(static_cast<int>(lesson_.steps.size()))) {
     SCOPED_TRACE("step " + std::to_string(n) + " \"" + step(n).title + "\"");
     controller().goTo(n);
     model_.pause();  // a still picture of the step as it opens

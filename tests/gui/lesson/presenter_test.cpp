@@ -56,7 +56,7 @@ TEST(PresenterView, TheSlideOnTheProjectorTheNotesOnlyOnTheLaptop) {
   QScreen* laptop = screens[0];
   QScreen* projector = screens[1];
   RotationModel model;
-  MainWindow window(&model, /*remember_layout=*/false);
+  MainWindow window(&model);
   window.setScreen(laptop);
   window.resize(1200, 750);
   window.show();
@@ -148,7 +148,7 @@ TEST(PresenterView, CtrlQInThePresenterViewQuits) {
   if (screens.size() < 2)
     GTEST_SKIP() << "one screen only; run under xvfb-run -s \"-screen 0 1280x800x24 -screen 1 1920x1080x24\"";
   RotationModel model;
-  MainWindow window(&model, /*remember_layout=*/false);
+  MainWindow window(&model);
   window.setScreen(screens[0]);
   window.resize(1200, 750);
   window.show();

@@ -4,6 +4,7 @@
 // start restores it and says so. Then SIGTERM (a logout): the session is saved cleanly, and
 // the command line overrides what is restored (--fresh restores nothing).
 #include "session_test_support.hpp"
+#include "../../common/sanitized_build.hpp"
 
 #include "keyframe_file.hpp"
 #include <rotlab/ui/rotation_model.hpp>
@@ -11,7 +12,6 @@
 #include <rotlab/ui/session_keeper.hpp>
 
 #include <QFileInfo>
-#include <QSettings>
 #include <QSize>
 #include <QWidget>
 #include <QProcess>
@@ -82,7 +82,7 @@ TEST_F(KillDuringAutosave, TheSessionFileIsAlwaysWholeAndTheNextStartRestoresIt)
   const QString keys_file = writeKeyframeFile(keys);
   std::mt19937_64 rng(4242);
   std::uniform_int_distribution<int> delay_ms(0, 400);
-  constexpr int kKills = 30;
+  const int kKills = static_cast<int>(rotlab::test::sanitizedOr(30, 10));
   std::set<std::string> distinct_saves;
   int killed_while_writing_possible = 0;
   for (int kill = 0; kill < kKills; ++kill) {
@@ -174,25 +174,27 @@ TEST_F(KillDuringAutosave, SigtermSavesCleanlyAndArgumentsOverrideTheRestoredSta
   EXPECT_TRUE(third.model.rotation.isApprox(Rotation::fromAxisAngle(Vec3(0, 0, 1), kPi / 2), 1e-15));
   EXPECT_TRUE(sameBits(third.model.keyframes, first.model.keyframes));
 
-  // 4. --fresh restores nothing: no keys, and the first start's orientation, intrinsic ZXZ
-  // 45, 30, 20 deg = Rz(45) Rx(30) Rz(20) (not the identity, a gimbal-lock warning in ZXZ);
-  // nor the window layout remembered in its settings (here a planted 641x401 window), which
-  // it leaves as it was.
-  const QString settings_path = dir_.filePath("config/rotlab/rotlab-gui.conf");
-  {
-    QWidget planted;
-    planted.resize(641, 401);
-    QSettings settings(settings_path, QSettings::IniFormat);
-    settings.setValue(QStringLiteral("window/geometry"), planted.saveGeometry());
-  }
-  const QByteArray settings_before = contentsOf(settings_path);
-  const SessionData fresh = run_and_terminate({"--fresh"});
-  {
+  // 4. The session is where the window layout is remembered: a planted 1111x777 window opens
+  // as such. --fresh restores nothing: no keys, and the first start's orientation, intrinsic
+  // ZXZ 45, 30, 20 deg = Rz(45) Rx(30) Rz(20) (not the identity, a gimbal-lock warning in ZXZ),
+  // nor the remembered layout.
+  const auto plant_window_size = [&](const QSize& size) {
+    SessionData planted = readSessionFile(sessionPath());
+    QWidget window;
+    window.resize(size);
+    planted.window_geometry = window.saveGeometry();
+    planted.window_state.clear();
+    writeTextFileAtomically(sessionPath(), sessionJson(planted));
+  };
+  const auto shown_size = [](const SessionData& d) {
     QWidget shown;
-    ASSERT_TRUE(shown.restoreGeometry(fresh.window_geometry));
-    EXPECT_NE(shown.size(), QSize(641, 401)) << "--fresh opened the remembered layout";
-  }
-  EXPECT_EQ(contentsOf(settings_path), settings_before) << "--fresh wrote over the remembered layout";
+    return shown.restoreGeometry(d.window_geometry) ? shown.size() : QSize();
+  };
+  plant_window_size(QSize(1111, 777));
+  EXPECT_EQ(shown_size(run_and_terminate({})), QSize(1111, 777)) << "the session's layout did not come back";
+  plant_window_size(QSize(1111, 777));
+  const SessionData fresh = run_and_terminate({"--fresh"});
+  EXPECT_NE(shown_size(fresh), QSize(1111, 777)) << "--fresh opened the remembered layout";
   EXPECT_TRUE(fresh.model.keyframes.empty());
   const Rotation first_start = Rotation::fromAxisAngle(Vec3(0, 0, 1), degToRad(45.0)) *
                                Rotation::fromAxisAngle(Vec3(1, 0, 0), degToRad(30.0)) *

@@ -159,7 +159,7 @@ TEST_F(SessionLockProcesses, ASecondRotlabGuiLeavesTheSessionAloneAndAKilledOnes
   EXPECT_TRUE(err.contains("Another rotlab-gui is running")) << err.toStdString();
   waitUntil([] { return false; }, 500);  // 25 autosave ticks
   ::kill(static_cast<pid_t>(second.processId()), SIGTERM);
-  ASSERT_TRUE(second.waitForFinished(10000));
+  ASSERT_TRUE(second.waitForFinished(60000));  // it quits once its window is built (slow under ASan)
   EXPECT_EQ(second.exitStatus(), QProcess::NormalExit);
   EXPECT_EQ(contentsOf(sessionPath()), held) << "the second instance did not write the session";
   EXPECT_TRUE(QFileInfo::exists(SessionKeeper::lockPath(sessionPath()))) << "nor removed the first one's lock";

@@ -145,7 +145,7 @@ TEST(SessionFile, RefusesBadContentNamingTheField) {
 struct App {
   explicit App(const QString& session_path) : keeper(&model, session_path) {}
   void open() {
-    window = std::make_unique<MainWindow>(&model, /*remember_layout=*/false);
+    window = std::make_unique<MainWindow>(&model);
     keeper.attach(window.get());
     window->show();
   }

@@ -90,7 +90,7 @@ class TinyTmpfs {
 // A window with its keeper whose session lives in `folder`.
 struct App {
   explicit App(const QString& folder) : keeper(&model, folder + "/session.json") {
-    window = std::make_unique<MainWindow>(&model, false);
+    window = std::make_unique<MainWindow>(&model);
     keeper.attach(window.get());
     QObject::connect(&keeper, &SessionKeeper::statusMessage, [this](const QString& m) { messages << m; });
     QObject::connect(window->keyframePanel(), &KeyframePanel::statusMessage, [this](const QString& m) { messages << m; });

@@ -86,7 +86,7 @@ class ClassroomMode : public QObject {
   void leave();
   /// The explorer's window geometry and dock layout (QWidget::saveGeometry(),
   /// QMainWindow::saveState()): the window's own outside a lesson, the explorer's as the lesson
-  /// found it while one runs. What QSettings and the session save, so that a lesson's layout
+  /// found it while one runs. What the session saves, so that a lesson's layout
   /// is never remembered.
   QByteArray explorerGeometry() const;
   QByteArray explorerState() const;

@@ -40,13 +40,12 @@ constexpr int kReportEveryNthFailure = 12;  // a lasting failure (full disk) is 
 // than this was left by a holder killed in between.
 constexpr qint64 kUnnamedLockAgeS = 5;
 
-bool unreadableAndOld(const QString& lock_path) {
-  QLockFile probe(lock_path);
+bool unreadableAndOld(const QLockFile& lock) {
   qint64 pid = 0;
   QString host;
   QString app;
-  if (probe.getLockInfo(&pid, &host, &app)) return false;
-  const QFileInfo info(lock_path);
+  if (lock.getLockInfo(&pid, &host, &app)) return false;
+  const QFileInfo info(lock.fileName());
   return info.exists() && info.lastModified().secsTo(QDateTime::currentDateTime()) >= kUnnamedLockAgeS;
 }
 
@@ -96,7 +95,7 @@ bool SessionKeeper::claimSession() {
   // instance take a live lock); a crashed holder is recognized by its pid instead.
   lock_->setStaleLockTime(0);
   bool locked = lock_->tryLock(0);
-  if (!locked && lock_->error() == QLockFile::LockFailedError && unreadableAndOld(lockPath(path_))) {
+  if (!locked && lock_->error() == QLockFile::LockFailedError && unreadableAndOld(*lock_)) {
     // QLockFile creates the file and then writes its pid: a holder killed in between leaves a
     // lock naming no one, which no pid check can ever call stale.
     lock_->removeStaleLockFile();

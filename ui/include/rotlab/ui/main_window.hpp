@@ -1,6 +1,6 @@
 #pragma once
 // MainWindow: assembles the explorer and nothing more. The four panes and the editors are
-// dock widgets (rearrangeable; layout and geometry remembered with QSettings), plus menus,
+// dock widgets (rearrangeable; the session keeps layout and geometry), plus menus,
 // a toolbar, shortcuts (Space play/pause, Ctrl+E export, F11 full screen), a status bar and an
 // About box. All state lives in the RotationModel; classroom mode (the Lesson menu) is a
 // ClassroomMode, which finds the docks in the window's DockRegistry.
@@ -39,8 +39,8 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
-  /// `remember_layout`: read and write QSettings (off in tests, so they start from the default).
-  explicit MainWindow(RotationModel* model, bool remember_layout = true, QWidget* parent = nullptr);
+  /// Opens in the default layout; a SessionKeeper attached to it restores and saves the last one.
+  explicit MainWindow(RotationModel* model, QWidget* parent = nullptr);
   ~MainWindow() override;
 
   RotationModel* model() const { return model_; }
@@ -87,8 +87,6 @@ class MainWindow : public QMainWindow {
   void createStatusBar();
   void createClassroomMode();
   void arrangeDefaultLayout();
-  void readSettings();
-  void writeSettings();
   void loadAircraftModelWithDialog();
   void showExportDialog();
   void showAbout();
@@ -98,7 +96,6 @@ class MainWindow : public QMainWindow {
   void warn(const QString& title, const QString& message);
 
   RotationModel* model_;
-  bool remember_layout_;
   std::vector<PaneWidget*> panes_;
   DockRegistry docks_;
   AircraftScene* aircraft_scene_ = nullptr;

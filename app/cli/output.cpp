@@ -6,7 +6,6 @@
 #include <rotlab/support/text.hpp>
 #include <rotlab/text_form.hpp>
 
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cerrno>
@@ -246,115 +245,6 @@ void appendReadable(std::string& out, const Rotation& rotation, const Selection&
 }
 
 // ---- JSON ------------------------------------------------------------------------------------
-
-char* JsonWriter::separate(char* p) const {
-  if (need_comma_) *p++ = ',';
-  return p;
-}
-void JsonWriter::separate() {
-  char comma[1];
-  out_.append(comma, separate(comma));
-}
-JsonWriter& JsonWriter::beginObject() {
-  separate();
-  out_ += '{';
-  need_comma_ = false;
-  return *this;
-}
-JsonWriter& JsonWriter::endObject() {
-  out_ += '}';
-  need_comma_ = true;
-  return *this;
-}
-JsonWriter& JsonWriter::beginArray() {
-  separate();
-  out_ += '[';
-  need_comma_ = false;
-  return *this;
-}
-JsonWriter& JsonWriter::endArray() {
-  out_ += ']';
-  need_comma_ = true;
-  return *this;
-}
-JsonWriter& JsonWriter::key(std::string_view key) {
-  char text[64];  // the writer's own names are short; one append for ,"key":
-  if (key.size() + 4 > sizeof text) {
-    separate();
-    out_ += '"';
-    out_ += key;
-    out_ += "\":";
-  } else {
-    char* p = separate(text);
-    *p++ = '"';
-    p = std::copy(key.begin(), key.end(), p);
-    *p++ = '"';
-    *p++ = ':';
-    out_.append(text, p);
-  }
-  need_comma_ = false;
-  return *this;
-}
-char* JsonWriter::appendNumber(char* p, double value) {
-  // Never print NaN or inf: JSON has no such numbers and rotlab promises none.
-  if (!std::isfinite(value)) throw std::logic_error("a non-finite number reached the JSON output");
-  if (value == 0.0) {
-    *p++ = '0';  // also -0
-    return p;
-  }
-  return std::to_chars(p, p + kNumberChars, value).ptr;  // shortest round trip
-}
-JsonWriter& JsonWriter::number(double value) {
-  char text[kNumberChars + 1];
-  out_.append(text, appendNumber(separate(text), value));
-  need_comma_ = true;
-  return *this;
-}
-JsonWriter& JsonWriter::integer(long long value) {
-  separate();
-  char buffer[24];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out_.append(buffer, result.ptr);
-  need_comma_ = true;
-  return *this;
-}
-JsonWriter& JsonWriter::boolean(bool value) {
-  separate();
-  out_ += value ? "true" : "false";
-  need_comma_ = true;
-  return *this;
-}
-JsonWriter& JsonWriter::null() {
-  separate();
-  out_ += "null";
-  need_comma_ = true;
-  return *this;
-}
-JsonWriter& JsonWriter::string(std::string_view text) {
-  separate();
-  out_ += nlohmann::json(std::string(text)).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  need_comma_ = true;
-  return *this;
-}
-JsonWriter& JsonWriter::numbers(const double* values, std::size_t count) {
-  constexpr std::size_t kBatch = 16;  // [x,y,z] of up to kBatch numbers in one append
-  if (count > kBatch) {
-    beginArray();
-    for (std::size_t i = 0; i < count; ++i) number(values[i]);
-    return endArray();
-  }
-  char text[2 + kBatch * (kNumberChars + 1) + 1];
-  char* p = separate(text);
-  *p++ = '[';
-  for (std::size_t i = 0; i < count; ++i) {
-    if (i > 0) *p++ = ',';
-    p = appendNumber(p, values[i]);
-  }
-  *p++ = ']';
-  out_.append(text, p);
-  need_comma_ = true;
-  return *this;
-}
 
 void writeRepresentations(JsonWriter& json, const Rotation& rotation, const Selection& selection, bool radians) {
   if (selection.matrix) {

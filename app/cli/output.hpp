@@ -8,6 +8,7 @@
 #include "input.hpp"
 
 #include <rotlab/euler.hpp>
+#include <rotlab/support/json_writer.hpp>
 #include <rotlab/rotation.hpp>
 #include <rotlab/tools/conventions.hpp>
 
@@ -53,35 +54,8 @@ void appendReadable(std::string& out, const Rotation& rotation, const Selection&
 /// "Input  axis-angle 1,1,1 80" plus notes on normalization or orthonormalization.
 void appendInputHeader(std::string& out, const InputRotation& input, const ReadableOptions& options);
 
-/// A minimal streaming JSON writer appending compact JSON to a string (reused across lines
-/// in --batch, so no allocation per value).
-class JsonWriter {
- public:
-  explicit JsonWriter(std::string& out) : out_(out) {}
-  JsonWriter& beginObject();
-  JsonWriter& endObject();
-  JsonWriter& beginArray();
-  JsonWriter& endArray();
-  /// An object key; `key` must need no escaping (the writer's own ASCII names).
-  JsonWriter& key(std::string_view key);
-  JsonWriter& number(double value);
-  JsonWriter& integer(long long value);
-  JsonWriter& boolean(bool value);
-  JsonWriter& null();
-  /// Any text, escaped (invalid UTF-8 is replaced, so input lines can be echoed safely).
-  JsonWriter& string(std::string_view text);
-  JsonWriter& numbers(const double* values, std::size_t count);
-
- private:
-  static constexpr std::size_t kNumberChars = 24;  // the longest shortest-round-trip double
-  // Writes the JSON number of `value` at `p` (at most kNumberChars); returns its end.
-  static char* appendNumber(char* p, double value);
-  // The comma before an item (when one precedes it): appended, or written at `p` (returns the end).
-  void separate();
-  char* separate(char* p) const;
-  std::string& out_;
-  bool need_comma_ = false;
-};
+/// The JSON writer of every command (compact, one object per line in --batch).
+using JsonWriter = support::JsonWriter;
 
 /// Writes the selected representations as keys of the object being written:
 /// "matrix", "quaternion", "axis_angle", "rotvec", "euler" (angles in degrees unless `radians`),

@@ -1,10 +1,12 @@
-# Qt-free support code every layer shares: ASCII text helpers, HTML (escaping, matrix tables)
-# and files (bounded reading, the one atomic writer). Standard C++ only; its errors are
-# rotlab::InputError / IoError (lib/include/rotlab/error.hpp, header only).
+# Qt-free support code every layer shares: ASCII/UTF-8 text helpers, HTML (escaping, matrix
+# tables), the streaming JSON writer and files (bounded reading, the one atomic writer).
+# Standard C++ only; its errors are rotlab::InputError / IoError (lib/include/rotlab/error.hpp,
+# header only).
 add_library(rotlab_support
   src/text.cpp
   src/html.cpp
   src/files.cpp
+  src/json_writer.cpp
 )
 add_library(rotlab::support ALIAS rotlab_support)
 target_include_directories(rotlab_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

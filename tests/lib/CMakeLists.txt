@@ -1,6 +1,7 @@
 # Library tests (label lib): an independent check of the rotation library against the
 # lecture's equations, properties, and Eigen as a second implementation (tests only).
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)  # test_json_writer: the independent JSON implementation
 
 add_executable(rotlab_lib_tests
   test_angle.cpp
@@ -21,11 +22,12 @@ add_executable(rotlab_lib_tests
   test_exercise.cpp
   test_matrix_class.cpp
   test_support_lib.cpp
+  test_json_writer.cpp
   test_animation.cpp
   test_arcball.cpp
   test_fast_paths.cpp
 )
-target_link_libraries(rotlab_lib_tests PRIVATE rotlab::core GTest::gtest_main Eigen3::Eigen rotlab_warnings)
+target_link_libraries(rotlab_lib_tests PRIVATE rotlab::core GTest::gtest_main Eigen3::Eigen nlohmann_json::nlohmann_json rotlab_warnings)
 rotlab_precompile_headers(rotlab_lib_tests ${ROTLAB_PCH_STD} ${ROTLAB_PCH_GTEST} <Eigen/Geometry> <Eigen/SVD>)
 
 # PRE_TEST discovery: a broken library makes tests fail, not the build.

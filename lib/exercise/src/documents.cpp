@@ -1,10 +1,12 @@
 // Sheets (Markdown, HTML) and class reports (HTML, CSV, JSON).
 #include "format.hpp"
-#include "pretty_json.hpp"
 
 #include <rotlab/exercise/io.hpp>
 #include <rotlab/exercise/solution.hpp>
 #include <rotlab/support/html.hpp>
+#include <rotlab/support/json_writer.hpp>
+
+#include <cmath>
 
 namespace rotlab::exercise {
 
@@ -145,13 +147,13 @@ std::string sheetHtml(const ExerciseFile& file, bool with_solutions) {
 namespace {
 
 // The verdict's members of an answer object.
-void writeVerdict(PrettyJson& j, const Verdict& v) {
+void writeVerdict(support::JsonWriter& j, const Verdict& v) {
   j.member("correct", v.correct).member("points", v.points);
   if (v.diagnosis) {
     j.member("mistake", info(v.diagnosis->mistake).id).member("mistake_title", info(v.diagnosis->mistake).title);
     j.member("explanation", v.diagnosis->explanation).member("equation", v.diagnosis->equation);
   }
-  if (v.error) j.member("error", *v.error);
+  if (v.error && std::isfinite(*v.error)) j.member("error", *v.error);  // JSON has no inf
   if (!v.error_text.empty()) j.member("error_text", v.error_text);
   if (!v.hint.empty()) j.member("hint", v.hint);
   if (!v.notes.empty()) {
@@ -161,7 +163,7 @@ void writeVerdict(PrettyJson& j, const Verdict& v) {
   }
 }
 
-void writeCounts(PrettyJson& j, const std::vector<MistakeCount>& counts) {
+void writeCounts(support::JsonWriter& j, const std::vector<MistakeCount>& counts) {
   j.beginArray();
   for (const auto& c : counts) {
     j.beginObject().member("mistake", info(c.mistake).id).member("title", info(c.mistake).title);
@@ -200,7 +202,7 @@ std::string detailText(const GradedAnswer& g) {
 
 std::string reportJson(const ClassReport& r, const ExerciseFile& file) {
   std::string out;
-  PrettyJson j(out);
+  support::JsonWriter j(out, support::JsonWriter::Layout::Indented);
   j.beginObject().member("title", fileTitle(file)).member("max_points", r.max_points);
   j.key("students").beginArray();
   for (const auto& s : r.students) {

@@ -18,30 +18,43 @@ std::string_view trim(std::string_view text) {
   return text;
 }
 
+Utf8Sequence utf8SequenceAt(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  if (lead < 0x80) return {1, true};
+  // The lead byte gives the length and the second byte's range (Unicode Table 3-7: the
+  // narrower ranges exclude overlong forms, surrogates and code points above U+10FFFF).
+  std::size_t length = 0;
+  unsigned char low = 0x80;
+  unsigned char high = 0xBF;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) low = 0xA0;
+    if (lead == 0xED) high = 0x9F;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) low = 0x90;
+    if (lead == 0xF4) high = 0x8F;
+  } else {
+    return {1, false};
+  }
+  for (std::size_t k = 1; k < length; ++k) {
+    if (i + k >= text.size()) return {k, false};
+    const unsigned char c = byte(i + k);
+    if (c < (k == 1 ? low : 0x80) || c > (k == 1 ? high : 0xBF)) return {k, false};
+  }
+  return {length, true};
+}
+
 int firstInvalidUtf8Line(std::string_view text) {
   int line = 1;
   for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c < 0x80) {
-      if (c == '\n') ++line;
-      ++i;
-      continue;
-    }
-    std::size_t length = 0;
-    unsigned smallest = 0;  // the smallest code point of that length (shorter forms are overlong)
-    if (c >= 0xC2 && c <= 0xDF) length = 2, smallest = 0x80;
-    else if (c >= 0xE0 && c <= 0xEF) length = 3, smallest = 0x800;
-    else if (c >= 0xF0 && c <= 0xF4) length = 4, smallest = 0x10000;
-    else return line;
-    if (i + length > text.size()) return line;
-    unsigned code = c & (0xFFu >> (length + 1));
-    for (std::size_t k = 1; k < length; ++k) {
-      const auto cc = static_cast<unsigned char>(text[i + k]);
-      if ((cc & 0xC0) != 0x80) return line;
-      code = (code << 6) | (cc & 0x3Fu);
-    }
-    if (code < smallest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return line;
-    i += length;
+    const Utf8Sequence sequence = utf8SequenceAt(text, i);
+    if (!sequence.valid) return line;
+    if (text[i] == '\n') ++line;
+    i += sequence.length;
   }
   return 0;
 }

@@ -2,6 +2,7 @@
 // ASCII text helpers shared by every layer (keywords, file formats, command-line values).
 // Only ASCII letters and white space are touched: UTF-8 text passes through unchanged.
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -17,6 +18,16 @@ std::string toLower(std::string_view text);
 
 /// `text` without leading and trailing ASCII white space (a view into `text`).
 std::string_view trim(std::string_view text);
+
+/// What starts at byte `i` of `text` (i < text.size()): a well-formed UTF-8 sequence of
+/// `length` bytes (`valid`; 1 for ASCII), or an ill-formed one whose `length` is its maximal
+/// subpart, the bytes one U+FFFD replaces (Unicode's "best practice": at least 1, never a byte
+/// that could start the next sequence).
+struct Utf8Sequence {
+  std::size_t length = 1;
+  bool valid = true;
+};
+Utf8Sequence utf8SequenceAt(std::string_view text, std::size_t i);
 
 /// The first line (1-based) that is not valid UTF-8 (an overlong form, a surrogate, a code
 /// point above U+10FFFF, a cut sequence), or 0 when all of `text` is valid.

@@ -1,0 +1,57 @@
+#pragma once
+// One `rotlab serve` for all robustness tests of a program: started on first use on a fresh
+// --db with examples/exercises/lecture.json, killed when the program exits.
+#include "robust_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+namespace rotlab::serve_test {
+
+inline const std::filesystem::path kLectureFile = ROTLAB_SOURCE_DIR "/examples/exercises/lecture.json";
+
+class RobustServer {
+ public:
+  static RobustServer& get() {
+    static RobustServer instance;
+    return instance;
+  }
+  ServerProcess& server() { return *server_; }
+  int port() const { return server_->port(); }
+  const std::vector<PlannedAnswers>& plan() const { return plan_; }
+
+  /// Joins a new student (a unique name from `prefix`) and returns its token ("" on failure).
+  std::string join(const std::string& prefix) {
+    HttpConnection conn(port());
+    const std::string name = prefix + "-" + std::to_string(++joined_);
+    const auto r = conn.request("POST", "/api/join", nlohmann::json{{"name", name}}.dump());
+    if (!r || r->status != 201 || !r->json()) return "";
+    return r->json()->value("token", "");
+  }
+
+  /// The server process is alive and answers a normal request on a new connection in time.
+  ::testing::AssertionResult healthy() {
+    if (!server_->running()) return ::testing::AssertionFailure() << "the server exited\n" << server_->stderrText();
+    HttpConnection conn(port(), std::chrono::milliseconds(5000));
+    const auto r = conn.request("GET", "/api/exercises", "", health_token_);
+    if (!r) return ::testing::AssertionFailure() << "no reply to GET /api/exercises";
+    if (r->status != 200) return ::testing::AssertionFailure() << "GET /api/exercises: " << r->status << " " << r->body;
+    return ::testing::AssertionSuccess();
+  }
+
+ private:
+  RobustServer() : plan_(planAnswers(kLectureFile)) {
+    server_ = std::make_unique<ServerProcess>(rotlabExecutable(ROTLAB_EXE), kLectureFile, dir_.path() / "robust.db");
+    health_token_ = join("health");
+  }
+  TempDir dir_;
+  std::vector<PlannedAnswers> plan_;
+  std::unique_ptr<ServerProcess> server_;
+  std::string health_token_;
+  int joined_ = 0;
+};
+
+}  // namespace rotlab::serve_test

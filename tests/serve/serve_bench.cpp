@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <latch>
 #include <mutex>
@@ -127,10 +128,7 @@ std::string mismatch(const HttpResponse& r, const PlannedAnswers& p, bool right,
   return "";
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const Options o = parseOptions(argc, argv);
+int run(const Options& o) {
   const std::vector<PlannedAnswers> plan = planAnswers(o.exercises);
   const std::string exe = o.rotlab_cli.empty() ? rotlabExecutable(ROTLAB_CLI_PATH) : o.rotlab_cli;
   TempDir dir(o.dir.empty() ? std::filesystem::temp_directory_path() : std::filesystem::path(o.dir));
@@ -228,4 +226,15 @@ int main(int argc, char** argv) {
   errors.print();
   mismatches.print();
   return errors.count() == 0 && mismatches.count() == 0 && acknowledged > 0 ? 0 : 1;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parseOptions(argc, argv);
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rotlab_serve_bench: %s\n", e.what());
+    return 1;
+  }
 }

@@ -2,6 +2,7 @@
 #  - rotlab      the command line; links the rotation library only (no Qt, no VTK).
 #  - rotlab-gui  the Qt6/VTK explorer (built when ROTLAB_BUILD_GUI is ON). `rotlab gui` and
 #                `rotlab render` hand over to it.
+add_subdirectory(serve)  # before cli, which links it
 add_subdirectory(cli)
 if(ROTLAB_BUILD_GUI)
   add_subdirectory(gui)

@@ -112,6 +112,9 @@ int run(int argc, char** argv) {
 #ifdef ROTLAB_WITH_LESSONS
   for (auto& command : addLessonCommands(app)) commands.push_back(std::move(command));
 #endif
+#ifdef ROTLAB_WITH_SERVE
+  add("serve", "Serve the exercises to a class in the browser; the teacher sees the class live", addServe);
+#endif
   // Handed over to rotlab-gui before parsing (see above); declared here for the help.
   app.add_subcommand("gui", "Open the interactive explorer (runs rotlab-gui ARGS...)");
   app.add_subcommand("render", "Render pictures without a window (runs rotlab-gui --render ARGS...)");

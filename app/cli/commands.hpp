@@ -20,6 +20,7 @@ Runner addAlign(CLI::App& align);      // align.cpp
 Runner addCompose(CLI::App& compose);  // compose.cpp
 Runner addRandom(CLI::App& random);    // random.cpp
 Runner addIdentify(CLI::App& identify);  // identify.cpp
+Runner addServe(CLI::App& serve);        // serve_command.cpp (the server: app/serve)
 
 /// The output options most subcommands share: --json, --rad (described by `rad_help`) and
 /// --precision N (decimals of the readable output, 0..17).

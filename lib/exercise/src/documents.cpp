@@ -196,7 +196,23 @@ std::string detailText(const GradedAnswer& g) {
   return s;
 }
 
+// One answer object of a report.
+void writeAnswer(PrettyJson& j, const GradedAnswer& g) {
+  j.beginObject().member("exercise", g.row.exercise_id).member("line", g.row.line).member("answer", g.row.answer);
+  j.member("verdict", verdictWord(g));
+  writeVerdict(j, g.verdict);
+  if (!g.readable) j.member("read_error", g.read_error);
+  j.endObject();
+}
+
 }  // namespace
+
+std::string answerJson(const GradedAnswer& answer) {
+  std::string out;
+  PrettyJson j(out);
+  writeAnswer(j, answer);
+  return out;
+}
 
 std::string reportJson(const ClassReport& r, const ExerciseFile& file) {
   std::string out;
@@ -207,14 +223,7 @@ std::string reportJson(const ClassReport& r, const ExerciseFile& file) {
     j.beginObject().member("student", s.student).member("points", s.points).member("max_points", s.max_points);
     j.member("answered", s.answered).member("correct", s.correct);
     j.key("answers").beginArray();
-    for (std::size_t i : s.answers) {
-      const GradedAnswer& g = r.answers[i];
-      j.beginObject().member("exercise", g.row.exercise_id).member("line", g.row.line).member("answer", g.row.answer);
-      j.member("verdict", verdictWord(g));
-      writeVerdict(j, g.verdict);
-      if (!g.readable) j.member("read_error", g.read_error);
-      j.endObject();
-    }
+    for (std::size_t i : s.answers) writeAnswer(j, r.answers[i]);
     j.endArray().endObject();
   }
   j.endArray();

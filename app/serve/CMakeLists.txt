@@ -1,0 +1,33 @@
+# rotlab_serve: the classroom server behind `rotlab serve` (cpp-httplib, SQLite, OpenSSL),
+# with the pages of web/ compiled in. rotlab_serve_text is its request parsing alone (plain
+# C++ on nlohmann_json), for the fuzz target.
+find_package(PkgConfig REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(SQLite3)
+find_package(OpenSSL COMPONENTS Crypto)
+# Debian's libcpp-httplib-dev is the compiled library (libcpp-httplib.so, built with OpenSSL,
+# zlib and Brotli); its pkg-config file gives the matching CPPHTTPLIB_*_SUPPORT definitions.
+pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)
+if(NOT HTTPLIB_FOUND OR NOT SQLite3_FOUND OR NOT OpenSSL_FOUND OR NOT TARGET rotlab::exercise_io)
+  message(STATUS "rotlab serve is not built: it needs libcpp-httplib-dev, libsqlite3-dev and libssl-dev")
+  return()
+endif()
+
+add_library(rotlab_serve_text STATIC request_text.cpp tokens.cpp)
+target_include_directories(rotlab_serve_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rotlab_serve_text PUBLIC rotlab::core PRIVATE nlohmann_json::nlohmann_json rotlab_warnings)
+
+# web/ as a generated table; the glob is re-checked at every build, so new files are picked up.
+set(web_root ${PROJECT_SOURCE_DIR}/web)
+file(GLOB_RECURSE web_files CONFIGURE_DEPENDS ${web_root}/*)
+set(web_cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_web_files.cpp)
+add_custom_command(OUTPUT ${web_cpp}
+  COMMAND ${CMAKE_COMMAND} -DROOT=${web_root} -DOUT=${web_cpp} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_files.cmake
+  DEPENDS ${web_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_files.cmake
+  COMMENT "Embedding web/ into rotlab serve")
+
+add_library(rotlab_serve STATIC store.cpp classroom.cpp routes.cpp server.cpp static_files.cpp ${web_cpp})
+target_include_directories(rotlab_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rotlab_serve
+  PUBLIC rotlab_serve_text rotlab::exercise_io nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::HTTPLIB SQLite::SQLite3 OpenSSL::Crypto rotlab_warnings)

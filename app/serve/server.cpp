@@ -1,0 +1,167 @@
+// `rotlab serve`: start, print the URLs, serve, stop on a signal. See server.hpp.
+#include "server.hpp"
+
+#include "classroom.hpp"
+#include "routes.hpp"
+#include "store.hpp"
+
+#include <rotlab/error.hpp>
+#include <rotlab/support/files.hpp>
+
+#include <httplib.h>
+
+#include <arpa/inet.h>
+#include <ifaddrs.h>
+#include <net/if.h>
+#include <pthread.h>
+#include <sys/socket.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+namespace rotlab::serve {
+namespace {
+
+/// httplib's server with the listen backlog raised: the packaged library listens with a
+/// backlog of 5, which drops the SYNs of a class connecting at once (a 1 s retransmit each).
+template <typename Base>
+class ClassServer : public Base {
+ public:
+  using Base::Base;
+  void raiseBacklog() { ::listen(this->svr_sock_, SOMAXCONN); }
+};
+
+/// A thread waiting for SIGINT/SIGTERM (blocked in every other thread) that stops the server.
+class SignalWatcher {
+ public:
+  explicit SignalWatcher(httplib::Server& server) : server_(server), thread_([this] { run(); }) {}
+  ~SignalWatcher() {
+    listening_done_ = true;
+    if (!signalled_) pthread_kill(thread_.native_handle(), SIGTERM);  // wakes sigwait
+    thread_.join();
+  }
+  SignalWatcher(const SignalWatcher&) = delete;
+  SignalWatcher& operator=(const SignalWatcher&) = delete;
+
+ private:
+  void run() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    int signal_number = 0;
+    sigwait(&set, &signal_number);
+    if (listening_done_) return;
+    signalled_ = true;
+    // stop() does nothing before listen has started: repeat until the listen loop returned.
+    while (!listening_done_) {
+      server_.stop();
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  httplib::Server& server_;
+  std::atomic<bool> listening_done_{false};
+  std::atomic<bool> signalled_{false};
+  std::thread thread_;
+};
+
+void blockStopSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);  // a client gone mid-response is an error return, not a kill
+}
+
+}  // namespace
+
+std::string printedHost(const std::string& bind) {
+  const bool any4 = bind == "0.0.0.0";
+  const bool any6 = bind == "::" || bind == "[::]";
+  if (!any4 && !any6) return bind.find(':') != std::string::npos && bind.front() != '[' ? "[" + bind + "]" : bind;
+  std::string found4, found6;
+  ifaddrs* list = nullptr;
+  if (getifaddrs(&list) == 0) {
+    for (const ifaddrs* a = list; a; a = a->ifa_next) {
+      if (!a->ifa_addr || !(a->ifa_flags & IFF_UP) || (a->ifa_flags & IFF_LOOPBACK)) continue;
+      char text[INET6_ADDRSTRLEN] = {};
+      if (a->ifa_addr->sa_family == AF_INET && found4.empty()) {
+        inet_ntop(AF_INET, &reinterpret_cast<const sockaddr_in*>(a->ifa_addr)->sin_addr, text, sizeof text);
+        found4 = text;
+      } else if (a->ifa_addr->sa_family == AF_INET6 && found6.empty()) {
+        const auto* in6 = reinterpret_cast<const sockaddr_in6*>(a->ifa_addr);
+        if (IN6_IS_ADDR_LINKLOCAL(&in6->sin6_addr)) continue;  // needs a zone id in a URL
+        inet_ntop(AF_INET6, &in6->sin6_addr, text, sizeof text);
+        found6 = text;
+      }
+    }
+    freeifaddrs(list);
+  }
+  if (any6 && !found6.empty()) return "[" + found6 + "]";
+  if (!found4.empty()) return found4;
+  return any6 ? "[::1]" : "127.0.0.1";
+}
+
+int runServe(const ServeOptions& options) {
+  blockStopSignals();  // before any thread starts, so every thread inherits the mask
+  if (options.cert.empty() != options.key.empty()) throw InputError("--cert and --key go together (both PEM files)");
+  if (options.port < 0 || options.port > 65535) throw InputError("--port " + std::to_string(options.port) + ": expected 0 ... 65535");
+  const std::string text = support::readTextFile(options.exercises);
+  exercise::ExerciseFile file = exercise::parseExerciseFile(text, options.exercises);
+  if (file.exercises.empty()) throw InputError("'" + options.exercises + "' has no exercises");
+  const std::string hash = sha256Hex(text);
+  const std::filesystem::path db = options.db.empty() ? defaultDatabasePath(options.exercises, hash) : std::filesystem::path(options.db);
+  SessionRow wanted;
+  wanted.title = !options.title.empty() ? options.title : !file.title.empty() ? file.title : "Rotations: exercises";
+  wanted.exercises_path = std::filesystem::absolute(options.exercises).lexically_normal().string();
+  wanted.exercises_hash = hash;
+  Store store(db, wanted);
+
+  std::unique_ptr<httplib::Server> server;
+  const bool tls = !options.cert.empty();
+  if (tls) {
+    auto ssl = std::make_unique<ClassServer<httplib::SSLServer>>(options.cert.c_str(), options.key.c_str());
+    if (!ssl->is_valid()) throw InputError("--cert '" + options.cert + "' / --key '" + options.key + "': not a usable PEM certificate and key");
+    server = std::move(ssl);
+  } else {
+    server = std::make_unique<ClassServer<httplib::Server>>();
+  }
+  const int threads = options.threads > 0 ? options.threads : kDefaultWorkerThreads;
+  server->new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
+  server->set_read_timeout(5, 0);
+  server->set_write_timeout(5, 0);
+  server->set_keep_alive_timeout(5);
+  server->set_keep_alive_max_count(100000);
+  server->set_tcp_nodelay(true);
+
+  int port = options.port;
+  if (port == 0) {
+    port = server->bind_to_any_port(options.bind);
+    if (port < 0) throw InputError("cannot listen on " + options.bind + " (no free port)");
+  } else if (!server->bind_to_port(options.bind, port)) {
+    throw InputError("cannot listen on " + options.bind + ":" + std::to_string(port) + " (in use, or not an address of this machine)");
+  }
+  if (tls) static_cast<ClassServer<httplib::SSLServer>*>(server.get())->raiseBacklog();
+  else static_cast<ClassServer<httplib::Server>*>(server.get())->raiseBacklog();
+
+  const std::string base = std::string(tls ? "https" : "http") + "://" + printedHost(options.bind) + ":" + std::to_string(port);
+  Classroom classroom(std::move(file), store, base + "/");
+  installRoutes(*server, classroom);
+
+  std::printf("student: %s/\nteacher: %s/teacher?token=%s\n", base.c_str(), base.c_str(), classroom.teacherToken().c_str());
+  std::fflush(stdout);
+  std::fprintf(stderr, "rotlab serve: database %s; stop with Ctrl+C\n", db.c_str());
+  bool listened = false;
+  {
+    SignalWatcher watcher(*server);
+    listened = server->listen_after_bind();
+  }
+  if (!listened) throw IoError("the server stopped listening unexpectedly");
+  return 0;
+}
+
+}  // namespace rotlab::serve

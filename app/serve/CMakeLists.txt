@@ -7,7 +7,7 @@ find_package(SQLite3)
 find_package(OpenSSL COMPONENTS Crypto)
 # Debian's libcpp-httplib-dev is the compiled library (libcpp-httplib.so, built with OpenSSL,
 # zlib and Brotli); its pkg-config file gives the matching CPPHTTPLIB_*_SUPPORT definitions.
-pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(HTTPLIB IMPORTED_TARGET GLOBAL cpp-httplib)  # GLOBAL: tests/serve use it too
 if(NOT HTTPLIB_FOUND OR NOT SQLite3_FOUND OR NOT OpenSSL_FOUND OR NOT TARGET rotlab::exercise_io)
   message(STATUS "rotlab serve is not built: it needs libcpp-httplib-dev, libsqlite3-dev and libssl-dev")
   return()

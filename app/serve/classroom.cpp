@@ -51,15 +51,19 @@ Classroom::Classroom(ExerciseFile file, Store& store, std::string student_url)
     int& last = attempts_[{a.student, index}];
     last = std::max(last, a.attempt);
     next_seq_ = std::max(next_seq_, a.seq + 1);
-    publish(std::move(a));
+    json response = responseOf(a);
+    publish(std::move(a), std::move(response));
   }
 }
 
-void Classroom::publish(AnswerRow row) {
+json Classroom::responseOf(const AnswerRow& row) {
   json response = json::parse(row.verdict_json);
-  response.erase("line");
   response["attempt"] = row.attempt;
   response["time"] = row.time;
+  return response;
+}
+
+void Classroom::publish(AnswerRow row, json response) {
   const auto student = students_.find(row.student);
   if (student != students_.end()) student->second.answers.push_back(answers_.size());
   answers_.push_back(Answer{std::move(row), std::move(response)});
@@ -132,6 +136,8 @@ std::string Classroom::answer(std::int64_t student, std::string_view body) {
   graded.exercise_index = index;
   graded.row.exercise_id = request.exercise;
   graded.row.answer = request.answer;
+  json response = json::parse(answerJson(graded));
+  response.erase("line");  // the report's CSV line; here the answer's seq, in the feed
 
   AnswerRow row;
   row.student = student;
@@ -142,23 +148,20 @@ std::string Classroom::answer(std::int64_t student, std::string_view body) {
   row.verdict = row.correct ? "correct" : "wrong";
   row.points = graded.verdict.points;
   if (graded.verdict.diagnosis) row.mistake = info(graded.verdict.diagnosis->mistake).id;
+  row.verdict_json = dump(response);
+  response["time"] = row.time;
   Store::Ticket ticket;
   {
     std::lock_guard lock(mutex_);
     row.seq = next_seq_++;
     row.attempt = ++attempts_[{student, index}];
-    graded.row.line = static_cast<std::size_t>(row.seq);
-    row.verdict_json = answerJson(graded);
-    ticket = store_.enqueue({row}, [this, row] {
+    response["attempt"] = row.attempt;
+    ticket = store_.enqueue({row}, [this, row, response] {
       std::lock_guard publish_lock(mutex_);
-      publish(row);
+      publish(row, response);
     });
   }
   store_.wait(ticket);
-  json response = json::parse(row.verdict_json);
-  response.erase("line");
-  response["attempt"] = row.attempt;
-  response["time"] = row.time;
   return dump(response);
 }
 

@@ -72,7 +72,8 @@ class Classroom {
     AnswerRow row;
     nlohmann::json response;  // the body POST /api/answers sent
   };
-  void publish(AnswerRow row);
+  static nlohmann::json responseOf(const AnswerRow& row);  // verdict_json + attempt, time
+  void publish(AnswerRow row, nlohmann::json response);
   std::size_t exerciseIndex(const std::string& id) const;  // RequestError 404
 
   exercise::ExerciseFile file_;

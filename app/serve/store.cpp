@@ -24,10 +24,8 @@ struct Store::Pending {
   std::condition_variable finished;
 };
 
-namespace {
-
 /// A prepared statement, finalized on scope exit.
-class Statement {
+class Store::Statement {
  public:
   Statement(sqlite3* db, const char* sql) : db_(db) {
     if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK)
@@ -55,6 +53,13 @@ class Statement {
     if (rc == SQLITE_DONE) return false;
     throw IoError(std::string("database: ") + sqlite3_errmsg(db_));
   }
+  /// Runs a statement without result rows and resets it for the next bindings.
+  void run() {
+    const int rc = sqlite3_step(stmt_);
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+    if (rc != SQLITE_DONE) throw IoError(std::string("database: ") + sqlite3_errmsg(db_));
+  }
   std::string text(int column) const {
     const auto* p = sqlite3_column_text(stmt_, column);
     return p ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(sqlite3_column_bytes(stmt_, column))) : "";
@@ -66,6 +71,8 @@ class Statement {
   sqlite3* db_;
   sqlite3_stmt* stmt_ = nullptr;
 };
+
+namespace {
 
 constexpr const char* kSchema = R"(
 CREATE TABLE IF NOT EXISTS session (
@@ -156,6 +163,7 @@ Store::~Store() {
   }
   wake_writer_.notify_one();
   writer_.join();
+  statements_.clear();
   sqlite3_close(db_);
 }
 
@@ -185,18 +193,23 @@ std::vector<AnswerRow> Store::loadAnswers() {
 }
 
 void Store::insert(const Write& write) {
+  // Prepared once, by the writer thread (the only one that writes after the constructor).
+  if (statements_.empty()) {
+    statements_.push_back(std::make_unique<Statement>(db_, "INSERT INTO students (id, name, joined) VALUES (?1, ?2, ?3)"));
+    statements_.push_back(std::make_unique<Statement>(db_, "INSERT INTO tokens (role, student, secret) VALUES ('student', ?1, ?2)"));
+    statements_.push_back(std::make_unique<Statement>(
+        db_, "INSERT INTO answers (seq, student, exercise, attempt, answer, time, verdict, correct, points, mistake, verdict_json) "
+             "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, NULLIF(?10, ''), ?11)"));
+  }
   if (const auto* student = std::get_if<StudentRow>(&write)) {
-    Statement s(db_, "INSERT INTO students (id, name, joined) VALUES (?1, ?2, ?3)");
-    s.bind(1, student->id).bind(2, student->name).bind(3, student->joined).step();
-    Statement t(db_, "INSERT INTO tokens (role, student, secret) VALUES ('student', ?1, ?2)");
-    t.bind(1, student->id).bind(2, student->secret).step();
+    statements_[0]->bind(1, student->id).bind(2, student->name).bind(3, student->joined).run();
+    statements_[1]->bind(1, student->id).bind(2, student->secret).run();
     return;
   }
   const auto& a = std::get<AnswerRow>(write);
-  Statement s(db_, "INSERT INTO answers (seq, student, exercise, attempt, answer, time, verdict, correct, points, mistake, verdict_json) "
-                   "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, NULLIF(?10, ''), ?11)");
+  Statement& s = *statements_[2];
   s.bind(1, a.seq).bind(2, a.student).bind(3, a.exercise).bind(4, std::int64_t{a.attempt}).bind(5, a.answer).bind(6, a.time);
-  s.bind(7, a.verdict).bind(8, std::int64_t{a.correct ? 1 : 0}).bind(9, a.points).bind(10, a.mistake).bind(11, a.verdict_json).step();
+  s.bind(7, a.verdict).bind(8, std::int64_t{a.correct ? 1 : 0}).bind(9, a.points).bind(10, a.mistake).bind(11, a.verdict_json).run();
 }
 
 Store::Ticket Store::enqueue(std::vector<Write> writes, std::function<void()> after_commit) {
@@ -252,8 +265,10 @@ void Store::writerLoop() {
     for (const Ticket& p : batch) {
       p->error = error;
       p->done = true;
-      p->finished.notify_one();
     }
+    lock.unlock();  // so the woken requests do not wait for the lock again
+    for (const Ticket& p : batch) p->finished.notify_one();
+    lock.lock();
   }
 }
 

@@ -83,6 +83,7 @@ class Store {
   std::uint64_t transactions() const;
 
  private:
+  class Statement;
   void writerLoop();
   void exec(const char* sql);
   void insert(const Write& write);
@@ -94,6 +95,7 @@ class Store {
   std::deque<Ticket> pending_;
   bool stopping_ = false;
   std::uint64_t transactions_ = 0;
+  std::vector<std::unique_ptr<Statement>> statements_;  // the writer's inserts: student, token, answer
   std::thread writer_;
 };
 

@@ -12,6 +12,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <regex>
 #include <set>
 #include <string>
@@ -28,22 +29,22 @@ bool looksLikeAFileOutside(const std::string& body) {
          body.find("#pragma once") != std::string::npos;
 }
 
-// The /static/... files the student page refers to (src="..." and href="...").
-std::vector<std::string> staticReferences(const std::string& html) {
+// The pages' files as the server names them: /static/<path under web/>, sorted.
+std::vector<std::string> staticFiles() {
   std::vector<std::string> out;
-  const std::regex reference(R"re((?:src|href)="(/static/[^"?#]+)")re");
-  for (std::sregex_iterator it(html.begin(), html.end(), reference), end; it != end; ++it) out.push_back((*it)[1]);
+  const std::filesystem::path web = ROTLAB_SOURCE_DIR "/web";
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(web))
+    if (entry.is_regular_file() && entry.path().filename().string()[0] != '.')
+      out.push_back("/static/" + std::filesystem::relative(entry.path(), web).generic_string());
+  std::sort(out.begin(), out.end());
   return out;
 }
 
 TEST(ServeAccess, PathTraversalGets404AndNoFile) {
   RobustServer& rs = RobustServer::get();
   HttpConnection conn(rs.port());
-  const auto page = conn.request("GET", "/");
-  ASSERT_TRUE(page);
-  ASSERT_EQ(page->status, 200);
-  const std::vector<std::string> files = staticReferences(page->body);
-  ASSERT_FALSE(files.empty()) << "the student page refers to no /static/ file";
+  const std::vector<std::string> files = staticFiles();
+  ASSERT_FALSE(files.empty()) << "no file under web/";
   const auto real = conn.request("GET", files.front());
   ASSERT_TRUE(real);
   ASSERT_EQ(real->status, 200) << files.front() << ": the static route itself must work, or every 404 below proves nothing";
@@ -170,13 +171,10 @@ TEST(ServeAccess, EveryRouteChecksItsToken) {
 }
 
 // The key's numbers as the engine writes them (the numbers of Key::text) and rounded to four
-// and three decimals, leaving out those a student sees anyway in the question.
-std::vector<std::string> keyNumbers(const rotlab::exercise::Exercise& e) {
+// and three decimals, leaving out those a student sees anyway in the questions.
+// `questions` is every statement of the sheet (a number given in one question is no secret).
+std::vector<std::string> keyNumbers(const rotlab::exercise::Exercise& e, const std::string& questions) {
   const rotlab::exercise::Key key = rotlab::exercise::solve(e);
-  const rotlab::exercise::Statement st = rotlab::exercise::statement(e);
-  std::string question = st.text + " " + st.answer_format;
-  for (const auto& row : st.matrix)
-    for (const std::string& entry : row) question += " " + entry;
   std::set<std::string> forms;
   const std::regex number(R"(-?\d+\.\d+)");
   for (std::sregex_iterator it(key.text.begin(), key.text.end(), number), end; it != end; ++it) {
@@ -194,7 +192,7 @@ std::vector<std::string> keyNumbers(const rotlab::exercise::Exercise& e) {
     const std::size_t digits = static_cast<std::size_t>(std::count_if(f.begin(), f.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }));
     const std::string unsigned_form = f[0] == '-' ? f.substr(1) : f;
     // Short numbers (0.5, 0.25) say nothing about the key; those in the question are given.
-    if (digits >= 4 && question.find(unsigned_form) == std::string::npos) out.push_back(unsigned_form);
+    if (digits >= 4 && questions.find(unsigned_form) == std::string::npos) out.push_back(unsigned_form);
   }
   return out;
 }
@@ -225,8 +223,8 @@ TEST(ServeAccess, TheKeyNeverReachesAStudent) {
     if (r) seen.emplace_back(method + " " + target + " " + body, r->body);
   };
   get("GET", "/", "");
-  for (const std::string& f : staticReferences(seen.back().second))
-    if (f.find("vendor") == std::string::npos) get("GET", f, "");  // the page's own files, not the libraries
+  for (const std::string& f : staticFiles())
+    if (f.find("/vendor/") == std::string::npos) get("GET", f, "");  // the pages' own files, not the libraries
   get("GET", "/api/exercises", "");
   for (const rotlab::exercise::Exercise& e : file.exercises) {
     const std::string wrong = unrelatedWrongAnswer(e);
@@ -236,9 +234,16 @@ TEST(ServeAccess, TheKeyNeverReachesAStudent) {
   }
   get("POST", "/api/answers", json{{"exercise", "no-such-exercise"}, {"answer", "1,2,3"}}.dump());
   get("GET", "/api/answers", "");
+  std::string questions;
+  for (const rotlab::exercise::Exercise& e : file.exercises) {
+    const rotlab::exercise::Statement st = rotlab::exercise::statement(e);
+    questions += st.text + " " + st.answer_format;
+    for (const auto& row : st.matrix)
+      for (const std::string& entry : row) questions += " " + entry;
+  }
   int searched = 0;
   for (const rotlab::exercise::Exercise& e : file.exercises)
-    for (const std::string& n : keyNumbers(e)) {
+    for (const std::string& n : keyNumbers(e, questions)) {
       ++searched;
       for (const auto& [request, body] : seen)
         EXPECT_EQ(body.find(n), std::string::npos) << "the key of " << e.id << " (" << n << ") in the reply to " << request;

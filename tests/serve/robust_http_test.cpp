@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <memory>
 #include <random>
 #include <string>
@@ -48,18 +49,23 @@ TEST(ServeRobust, MalformedRequestsGetAClientErrorOrAClose) {
       garbage,
       "\r\n\r\n\r\n" + garbage,
   };
-  // All at once (each closes its sending side, so no case waits for the server's timeout).
+  // All at once. A case that does not end its head with an empty line closes its sending side,
+  // so that it does not wait for the server's read timeout; the others wait for the reply.
   std::vector<std::unique_ptr<HttpConnection>> conns;
   for (const std::string& bytes : cases) {
     conns.push_back(std::make_unique<HttpConnection>(rs.port()));
     conns.back()->sendRaw(bytes);
-    conns.back()->shutdownWrite();
+    if (bytes.find("\r\n\r\n") == std::string::npos) conns.back()->shutdownWrite();
   }
+  const auto sent = Clock::now();
   for (std::size_t i = 0; i < cases.size(); ++i) {
     SCOPED_TRACE("case " + std::to_string(i) + ": " + json(cases[i].substr(0, 60)).dump(-1, ' ', false, json::error_handler_t::replace));
-    if (const auto r = conns[i]->readResponse()) {
+    const auto r = conns[i]->readResponse();
+    if (r) {
       EXPECT_TRUE(isClientError(*r));
     }
+    std::printf("malformed case %zu: %s after %.2f s\n", i, r ? std::to_string(r->status).c_str() : "closed without a reply",
+                std::chrono::duration<double>(Clock::now() - sent).count());
   }
   EXPECT_TRUE(rs.healthy());
 }
@@ -71,9 +77,11 @@ TEST(ServeRobust, HugeHeadersAreRefusedOrSurvived) {
   {
     HttpConnection conn(rs.port());
     conn.sendRaw(formatRequest("GET", "/api/exercises", rs.port(), "", token, {{"X-Big", std::string(1 << 20, 'a')}}));
-    if (const auto r = conn.readResponse()) {
+    const auto r = conn.readResponse();
+    if (r) {
       EXPECT_TRUE(isClientError(*r)) << "a 1 MB header must be refused";
     }
+    std::printf("a 1 MB header: %s\n", r ? std::to_string(r->status).c_str() : "closed without a reply");
   }
   EXPECT_TRUE(rs.healthy());
   {
@@ -82,9 +90,11 @@ TEST(ServeRobust, HugeHeadersAreRefusedOrSurvived) {
     HttpConnection conn(rs.port());
     const auto start = Clock::now();
     conn.sendRaw(formatRequest("GET", "/api/exercises", rs.port(), "", token, many));
-    if (const auto r = conn.readResponse()) {
+    const auto r = conn.readResponse();
+    if (r) {
       EXPECT_TRUE(r->status == 200 || isClientError(*r)) << r->status;
     }
+    std::printf("10,000 headers: %s\n", r ? std::to_string(r->status).c_str() : "closed without a reply");
     EXPECT_LT(Clock::now() - start, 5s) << "10,000 headers took the server too long";
   }
   EXPECT_TRUE(rs.healthy());

@@ -83,8 +83,10 @@ TEST(ServeKill, Kill9LosesNoAcknowledgedAnswer) {
         if (!r) return;  // the server is gone
         if (r->status != 200 || !r->json()) continue;
         const json j = *r->json();
-        std::lock_guard lock(mutex);
-        acked.push_back({s, p.id, j.value("attempt", 0), answer, j.value("correct", false), j.value("points", 0.0)});
+        {
+          std::lock_guard lock(mutex);
+          acked.push_back({s, p.id, j.value("attempt", 0), answer, j.value("correct", false), j.value("points", 0.0)});
+        }
         ++ack_count;
         std::this_thread::sleep_for(60ms);  // under 20 answers/s per student
       }
@@ -168,7 +170,8 @@ TEST(ServeKill, Kill9LosesNoAcknowledgedAnswer) {
     const auto mine = conn.request("GET", "/api/answers", "", students[s].token);
     ASSERT_TRUE(mine && mine->status == 200 && mine->json()) << students[s].name;
     std::set<std::pair<std::string, int>> listed;
-    for (const json& e : (*mine->json())["answers"]) listed.insert({e.value("exercise", ""), e.value("attempt", 0)});
+    const json answers = (*mine->json())["answers"];
+    for (const json& e : answers) listed.insert({e.value("exercise", ""), e.value("attempt", 0)});
     for (const Acknowledged& a : acked)
       if (a.student == s) {
         EXPECT_TRUE(listed.count({a.exercise, a.attempt})) << students[s].name << " " << a.exercise << " " << a.attempt;
@@ -183,6 +186,7 @@ TEST(ServeKill, Kill9LosesNoAcknowledgedAnswer) {
 
   // SIGTERM: exit 0, and the database is whole (its write-ahead log checkpointed and removed).
   const std::string summary_before = conn.request("GET", "/api/teacher/summary", "", teacher_token)->body;
+  conn.close();  // (an idle kept-alive connection would hold the stop for its keep-alive timeout)
   EXPECT_EQ(second->terminate(), 0) << second->stderrText();
   second.reset();
   std::error_code ec;
@@ -204,6 +208,7 @@ TEST(ServeKill, Kill9LosesNoAcknowledgedAnswer) {
   const auto after = again_conn.request("GET", "/api/teacher/summary", "", teacher_token);
   ASSERT_TRUE(after && after->status == 200);
   EXPECT_EQ(after->body, summary_before) << "the summary changed across a clean stop";
+  again_conn.close();
   EXPECT_EQ(third.terminate(), 0);
 }
 

@@ -158,8 +158,9 @@ int run(const Options& o) {
       if (!token.empty()) {
         const auto r = conn.request("GET", "/api/exercises", "", token);
         std::set<std::string> ids;
-        if (r && r->status == 200 && r->json() && (*r->json())["exercises"].is_array())
-          for (const json& e : (*r->json())["exercises"]) ids.insert(e.value("id", ""));
+        const json reply = r && r->status == 200 ? r->json().value_or(json()) : json();
+        if (reply.is_object() && reply.contains("exercises") && reply["exercises"].is_array())
+          for (const json& e : reply["exercises"]) ids.insert(e.value("id", ""));
         if (ids != plan_ids) errors.add(std::string("exercises of ") + name + ": " + (r ? r->body.substr(0, 200) : "no reply"));
       }
       joined.count_down();

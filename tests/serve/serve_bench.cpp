@@ -13,9 +13,11 @@
 // verdict, points, attempt number and diagnosis are compared with that expectation.
 // Prints answers/s over the answering phase, the latency of an answer (send to the whole
 // reply) at p50/p90/p99/max, errors, mismatches, the server's peak RSS (VmHWM) and its CPU
-// time per answer, and the machine's load average before the run. Exits 1 on any error or
+// time per answer next to this client's, and the machine's load average and CPU pressure before the run. Exits 1 on any error or
 // mismatch, so its smoke run in CTest fails when the server answers wrongly.
 #include "robust_support.hpp"
+
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <atomic>
@@ -81,9 +83,22 @@ std::string loadAverage() {
   std::ifstream in("/proc/loadavg");
   double one = 0, five = 0, fifteen = 0;
   in >> one >> five >> fifteen;
-  char text[64];
-  std::snprintf(text, sizeof text, "%.2f, %.2f, %.2f", one, five, fifteen);
+  // The share of the last 10 s in which some runnable task waited for a core (Linux PSI).
+  std::ifstream pressure("/proc/pressure/cpu");
+  std::string word, avg10;
+  pressure >> word >> avg10;
+  char text[96];
+  std::snprintf(text, sizeof text, "%.2f, %.2f, %.2f; CPU pressure %s%%", one, five, fifteen,
+                avg10.rfind("avg10=", 0) == 0 ? avg10.substr(6).c_str() : "?");
   return text;
+}
+
+// User + system CPU seconds of this process (all its threads).
+double ownCpuSeconds() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 double percentile(const std::vector<double>& sorted, double q) {
@@ -188,11 +203,13 @@ int run(const Options& o) {
 
   joined.arrive_and_wait();
   const double cpu_before = server.cpuSeconds();
+  const double client_cpu_before = ownCpuSeconds();
   const auto start = Clock::now();
   go.count_down();
   for (std::thread& t : threads) t.join();
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   const double cpu_s = server.cpuSeconds() - cpu_before;
+  const double client_cpu_s = ownCpuSeconds() - client_cpu_before;
 
   // The teacher's count of the answers must be every acknowledged one.
   HttpConnection teacher(server.port());
@@ -216,8 +233,9 @@ int run(const Options& o) {
   std::printf("  latency ms             p50 %.2f  p90 %.2f  p99 %.2f  max %.2f\n", percentile(all, 0.5), percentile(all, 0.9),
               percentile(all, 0.99), all.empty() ? 0.0 : all.back());
   std::printf("  errors %d, verdict mismatches %d, reconnects %d\n", errors.count(), mismatches.count(), total_reconnects);
-  std::printf("  server peak RSS %.1f MiB, CPU %.3f s (%.0f us per answer)\n", static_cast<double>(peak_rss_kb) / 1024.0, cpu_s,
-              acknowledged > 0 ? 1e6 * cpu_s / acknowledged : 0.0);
+  std::printf("  server peak RSS %.1f MiB, CPU %.3f s (%.0f us per answer, %.2f cores); this client's CPU %.3f s (%.2f cores)\n",
+              static_cast<double>(peak_rss_kb) / 1024.0, cpu_s, acknowledged > 0 ? 1e6 * cpu_s / acknowledged : 0.0, cpu_s / wall_s,
+              client_cpu_s, client_cpu_s / wall_s);
   if (o.markdown)
     std::printf("\n| students x answers | answers/s | p50 ms | p90 ms | p99 ms | max ms | errors | peak RSS MiB | load before |\n"
                 "|---|---:|---:|---:|---:|---:|---:|---:|---|\n| %d x %d | %.0f | %.2f | %.2f | %.2f | %.2f | %d | %.1f | %s |\n",

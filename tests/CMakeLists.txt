@@ -1,4 +1,4 @@
-# Tests: labels lib, cli, gui, fuzz, install, docs. Benchmarks live in tests/bench (not run by CTest).
+# Tests: labels lib, cli, gui, serve, fuzz, install, docs. Benchmarks live in tests/bench (not run by CTest).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -25,6 +25,7 @@ if(ROTLAB_BUILD_GUI)
   add_subdirectory(gui)
 endif()
 # Fuzz targets: libFuzzer with ROTLAB_BUILD_FUZZ (clang), else a replay of their corpus.
+add_subdirectory(serve)  # label serve: the classroom server
 add_subdirectory(fuzz)
 if(ROTLAB_BUILD_BENCH)
   add_subdirectory(bench)

@@ -134,7 +134,7 @@ int runServe(const ServeOptions& options) {
   server->new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
   server->set_read_timeout(5, 0);
   server->set_write_timeout(5, 0);
-  server->set_keep_alive_timeout(5);
+  server->set_keep_alive_timeout(2);  // an idle connection holds a worker thread (and delays a stop) this long
   server->set_keep_alive_max_count(100000);
   server->set_tcp_nodelay(true);
 

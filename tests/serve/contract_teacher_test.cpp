@@ -1,0 +1,193 @@
+// The teacher's routes of `rotlab serve` and a restart: a real server per test on its own db;
+// the expected summary is computed here from the exercise file with rotlab::exercise.
+#include "contract_client.hpp"
+
+#include <rotlab/exercise/check.hpp>
+#include <rotlab/exercise/exercise.hpp>
+#include <rotlab/exercise/grade.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace rotlab::serve_test {
+namespace {
+
+using nlohmann::json;
+namespace ex = rotlab::exercise;
+
+const ex::Exercise& exerciseOf(const ex::ExerciseFile& file, const std::string& id) {
+  for (const auto& e : file.exercises)
+    if (e.id == id) return e;
+  throw std::runtime_error("no exercise " + id);
+}
+
+struct Session {
+  TempFolder folder;
+  std::string db = (folder.path / "class.sqlite").string();
+  ex::ExerciseFile file = ex::loadExerciseFile(lectureFile());
+  std::vector<std::string> args() const { return {"--exercises", lectureFile(), "--db", db}; }
+};
+
+TEST(ServeTeacher, SummaryAndGradesAreTheReportOfEachBestAttempt) {
+  Session s;
+  ServeProcess server(s.args());
+  ASSERT_TRUE(server.started) << server.output;
+  Api a(server.host, server.port);
+  const ex::Exercise& e = exerciseOf(s.file, "euler-80");
+  const std::string right = ex::solve(e).text;
+  const std::string reversed = "-19.15, 63.31, 70.85";
+  const std::string first_wrong = "10, 20, 30";
+  const std::string alice = a.join("alice").json["token"];
+  const std::string bob = a.join("bob").json["token"];
+  ASSERT_EQ(a.answer(alice, e.id, reversed).status, 200);
+  ASSERT_EQ(a.answer(alice, e.id, right).status, 200);
+  ASSERT_EQ(a.answer(alice, e.id, reversed).status, 200);  // a later worse attempt does not count
+  ASSERT_EQ(a.answer(bob, e.id, first_wrong).status, 200);
+  ASSERT_EQ(a.answer(bob, e.id, reversed).status, 200);  // 0 points as the first: the earliest counts
+
+  const Reply summary = a.get("/api/teacher/summary", server.teacher_token);
+  ASSERT_EQ(summary.status, 200) << summary.body;
+  const json& students = summary.json["students"];
+  ASSERT_EQ(students.size(), 2u);
+  EXPECT_EQ(students[0]["student"], "alice");
+  EXPECT_DOUBLE_EQ(students[0]["points"].get<double>(), e.points);
+  ASSERT_EQ(students[0]["answers"].size(), 1u);
+  EXPECT_EQ(students[0]["answers"][0]["answer"], right);
+  EXPECT_EQ(students[1]["student"], "bob");
+  EXPECT_DOUBLE_EQ(students[1]["points"].get<double>(), 0.0);
+  EXPECT_EQ(students[1]["answers"][0]["answer"], first_wrong);
+  // The class report of exactly these best attempts, graded here.
+  ex::AnswerSheet sheet;
+  sheet.rows = {{1, "alice", e.id, right}, {2, "bob", e.id, first_wrong}};
+  const ex::ClassReport expected = ex::grade(s.file.exercises, sheet);
+  ASSERT_EQ(summary.json["exercises"].size(), expected.exercises.size());
+  for (std::size_t i = 0; i < expected.exercises.size(); ++i) {
+    EXPECT_EQ(summary.json["exercises"][i]["id"], expected.exercises[i].id);
+    EXPECT_EQ(summary.json["exercises"][i]["answered"], expected.exercises[i].answered);
+    EXPECT_EQ(summary.json["exercises"][i]["correct"], expected.exercises[i].correct);
+  }
+  EXPECT_EQ(summary.json["common_mistakes"].size(), expected.common_mistakes.size());
+  EXPECT_DOUBLE_EQ(summary.json["max_points"].get<double>(), expected.max_points);
+
+  const Reply csv = a.get("/api/teacher/grades.csv", server.teacher_token);
+  ASSERT_EQ(csv.status, 200);
+  EXPECT_EQ(csv.header("Content-Type").rfind("text/csv", 0), 0u);
+  EXPECT_EQ(csv.body.rfind("line,student,exercise,answer,verdict,points,max_points,mistake,detail\n", 0), 0u);
+  EXPECT_EQ(std::count(csv.body.begin(), csv.body.end(), '\n'), 3);
+  EXPECT_NE(csv.body.find(",alice,euler-80,\"" + right + "\",correct,"), std::string::npos) << csv.body;
+  EXPECT_NE(csv.body.find(",bob,euler-80,\"" + first_wrong + "\",wrong,"), std::string::npos) << csv.body;
+
+  // ETag: unchanged -> 304; a new answer -> a new summary.
+  const std::string etag = summary.header("ETag");
+  ASSERT_FALSE(etag.empty());
+  EXPECT_EQ(a.get("/api/teacher/summary", server.teacher_token, {{"If-None-Match", etag}}).status, 304);
+  ASSERT_EQ(a.answer(bob, e.id, right).status, 200);
+  const Reply changed = a.get("/api/teacher/summary", server.teacher_token, {{"If-None-Match", etag}});
+  EXPECT_EQ(changed.status, 200);
+  EXPECT_NE(changed.header("ETag"), etag);
+  EXPECT_DOUBLE_EQ(changed.json["students"][1]["points"].get<double>(), e.points);
+  EXPECT_EQ(server.stop(), 0) << server.output;
+}
+
+TEST(ServeTeacher, FeedAndInfoCountEveryAttemptInOrder) {
+  Session s;
+  ServeProcess server(s.args());
+  ASSERT_TRUE(server.started) << server.output;
+  Api a(server.host, server.port);
+  const ex::Exercise& e = exerciseOf(s.file, "euler-80");
+  const std::string token = a.join("carol").json["token"];
+  a.join("dave");
+  const std::vector<std::string> answers = {"1, 2, 3", "-19.15, 63.31, 70.85", ex::solve(e).text};
+  for (const auto& answer : answers) ASSERT_EQ(a.answer(token, e.id, answer).status, 200);
+  const Reply feed = a.get("/api/teacher/answers?after=0", server.teacher_token);
+  ASSERT_EQ(feed.status, 200) << feed.body;
+  ASSERT_EQ(feed.json["answers"].size(), answers.size());
+  std::int64_t previous = 0;
+  for (std::size_t i = 0; i < answers.size(); ++i) {
+    const json& item = feed.json["answers"][i];
+    EXPECT_GT(item["seq"].get<std::int64_t>(), previous);
+    previous = item["seq"];
+    EXPECT_EQ(item["student"], "carol");
+    EXPECT_EQ(item["attempt"], static_cast<int>(i + 1));
+    EXPECT_EQ(item["answer"], answers[i]);
+    const ex::Verdict v = ex::check(e, answers[i]);
+    EXPECT_EQ(item["correct"], v.correct);
+    if (v.diagnosis) {
+      EXPECT_EQ(item["mistake"], ex::info(v.diagnosis->mistake).id);
+    } else {
+      EXPECT_TRUE(item["mistake"].is_null());
+    }
+  }
+  EXPECT_EQ(feed.json["last"], previous);
+  const Reply later = a.get("/api/teacher/answers?after=" + std::to_string(previous), server.teacher_token);
+  EXPECT_EQ(later.json["answers"].size(), 0u);
+  EXPECT_EQ(later.json["last"], previous);
+  const Reply tail = a.get("/api/teacher/answers?after=" + feed.json["answers"][0]["seq"].dump(), server.teacher_token);
+  EXPECT_EQ(tail.json["answers"].size(), answers.size() - 1);
+  EXPECT_EQ(a.get("/api/teacher/answers?after=-1", server.teacher_token).status, 400);
+  EXPECT_EQ(a.get("/api/teacher/answers?after=x", server.teacher_token).status, 400);
+  const Reply info = a.get("/api/teacher/info", server.teacher_token);
+  EXPECT_EQ(info.json["students"], 2);
+  EXPECT_EQ(info.json["answers"], 3);
+  EXPECT_EQ(server.stop(), 0) << server.output;
+}
+
+TEST(ServeRestart, TheSameDbContinuesTheSession) {
+  Session s;
+  const ex::Exercise& e = exerciseOf(s.file, "euler-80");
+  std::string token, teacher;
+  {
+    ServeProcess server(s.args());
+    ASSERT_TRUE(server.started) << server.output;
+    Api a(server.host, server.port);
+    token = a.join("erin").json["token"];
+    ASSERT_EQ(a.answer(token, e.id, "1, 2, 3").status, 200);
+    teacher = server.teacher_token;
+    ASSERT_EQ(server.stop(2), 0) << server.output;  // SIGINT
+  }
+  ServeProcess again(s.args());
+  ASSERT_TRUE(again.started) << again.output;
+  EXPECT_EQ(again.teacher_token, teacher);
+  Api a(again.host, again.port);
+  const Reply mine = a.get("/api/answers", token);
+  ASSERT_EQ(mine.status, 200) << mine.body;
+  ASSERT_EQ(mine.json["answers"].size(), 1u);
+  EXPECT_EQ(mine.json["answers"][0]["answer"], "1, 2, 3");
+  EXPECT_EQ(a.join("erin").status, 409);
+  const Reply next = a.answer(token, e.id, ex::solve(e).text);
+  EXPECT_EQ(next.json["attempt"], 2);
+  const Reply summary = a.get("/api/teacher/summary", teacher);
+  ASSERT_EQ(summary.json["students"].size(), 1u);
+  EXPECT_DOUBLE_EQ(summary.json["students"][0]["points"].get<double>(), e.points);
+  EXPECT_EQ(again.stop(), 0) << again.output;
+}
+
+TEST(ServeRestart, ADbOfAnotherExerciseFileIsRefused) {
+  Session s;
+  {
+    ServeProcess server(s.args());
+    ASSERT_TRUE(server.started) << server.output;
+    EXPECT_EQ(server.stop(), 0);
+  }
+  const std::string other = (s.folder.path / "other.json").string();
+  std::ofstream(other) << R"({"exercises": [{"id": "rx", "kind": "basic-rotation", "axis": "x", "angle_deg": 30}]})";
+  ServeProcess refused({"--exercises", other, "--db", s.db});
+  EXPECT_FALSE(refused.started);
+  EXPECT_EQ(refused.exit_status, 2);
+  EXPECT_NE(refused.output.find("lecture.json"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("other.json"), std::string::npos) << refused.output;
+}
+
+TEST(ServeBind, AnyAddressPrintsAReachableAddressOfThisMachine) {
+  Session s;
+  ServeProcess server({"--exercises", lectureFile(), "--db", s.db, "--bind", "0.0.0.0"});
+  ASSERT_TRUE(server.started) << server.output;
+  EXPECT_NE(server.host, "0.0.0.0");
+  Api a(server.host, server.port);
+  EXPECT_EQ(a.get("/").status, 200) << server.host;
+  EXPECT_EQ(server.stop(), 0);
+}
+
+}  // namespace
+}  // namespace rotlab::serve_test

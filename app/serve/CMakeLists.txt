@@ -1,8 +1,13 @@
 # rotlab_serve: the classroom server behind `rotlab serve` (cpp-httplib, SQLite, OpenSSL),
 # with the pages of web/ compiled in. rotlab_serve_text is its request parsing alone (plain
 # C++ on nlohmann_json), for the fuzz target.
-find_package(PkgConfig REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# The request parsing needs nothing else, so its fuzz target builds whatever is installed.
+add_library(rotlab_serve_text STATIC request_text.cpp tokens.cpp)
+target_include_directories(rotlab_serve_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rotlab_serve_text PUBLIC rotlab::core PRIVATE nlohmann_json::nlohmann_json rotlab_warnings)
+
+find_package(PkgConfig REQUIRED)
 find_package(SQLite3)
 find_package(OpenSSL COMPONENTS Crypto)
 # Debian's libcpp-httplib-dev is the compiled library (libcpp-httplib.so, built with OpenSSL,
@@ -12,10 +17,6 @@ if(NOT HTTPLIB_FOUND OR NOT SQLite3_FOUND OR NOT OpenSSL_FOUND OR NOT TARGET rot
   message(STATUS "rotlab serve is not built: it needs libcpp-httplib-dev, libsqlite3-dev and libssl-dev")
   return()
 endif()
-
-add_library(rotlab_serve_text STATIC request_text.cpp tokens.cpp)
-target_include_directories(rotlab_serve_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rotlab_serve_text PUBLIC rotlab::core PRIVATE nlohmann_json::nlohmann_json rotlab_warnings)
 
 # web/ as a generated table; the glob is re-checked at every build, so new files are picked up.
 set(web_root ${PROJECT_SOURCE_DIR}/web)

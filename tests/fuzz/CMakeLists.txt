@@ -60,6 +60,12 @@ if(TARGET rotlab::exercise_io)
   endforeach()
 endif()
 
+# rotlab serve's request parsing (app/serve: bodies, names, bearer tokens), plain C++.
+if(TARGET rotlab_serve_text)
+  find_package(nlohmann_json REQUIRED)
+  rotlab_fuzz_target(serve_request SOURCES fuzz_serve_request.cpp LIBS rotlab_serve_text nlohmann_json::nlohmann_json MAX_LEN 2048)
+endif()
+
 if(TARGET rotlab::lesson)
   rotlab_fuzz_target(lesson SOURCES fuzz_lesson.cpp LIBS rotlab::lesson MAX_LEN 16384)
   target_compile_definitions(fuzz_lesson PRIVATE ROTLAB_FUZZ_LESSON_SOURCE="${PROJECT_SOURCE_DIR}/lessons/fuzz.md")

@@ -10,6 +10,8 @@ packages=(
   libglm-dev libcli11-dev nlohmann-json3-dev
   # tests and benchmarks (Eigen is used by the tests only, as an independent cross-check)
   libgtest-dev libbenchmark-dev libeigen3-dev
+  # rotlab serve: the HTTP server (cpp-httplib, compiled; its TLS via OpenSSL), the class's SQLite db
+  libcpp-httplib-dev libssl-dev libsqlite3-dev
   # ui/: Qt6 widgets and Debian's VTK 9.1 (its Qt5 module is never linked)
   qt6-base-dev libqt6opengl6-dev libvtk9-dev
   # headless GUI runs and tests

@@ -115,12 +115,6 @@ int runServe(const ServeOptions& options) {
   if (file.exercises.empty()) throw InputError("'" + options.exercises + "' has no exercises");
   const std::string hash = sha256Hex(text);
   const std::filesystem::path db = options.db.empty() ? defaultDatabasePath(options.exercises, hash) : std::filesystem::path(options.db);
-  SessionRow wanted;
-  wanted.title = !options.title.empty() ? options.title : !file.title.empty() ? file.title : "Rotations: exercises";
-  wanted.exercises_path = std::filesystem::absolute(options.exercises).lexically_normal().string();
-  wanted.exercises_hash = hash;
-  Store store(db, wanted);
-
   std::unique_ptr<httplib::Server> server;
   const bool tls = !options.cert.empty();
   if (tls) {
@@ -147,6 +141,12 @@ int runServe(const ServeOptions& options) {
   }
   if (tls) static_cast<ClassServer<httplib::SSLServer>*>(server.get())->raiseBacklog();
   else static_cast<ClassServer<httplib::Server>*>(server.get())->raiseBacklog();
+
+  SessionRow wanted;
+  wanted.title = !options.title.empty() ? options.title : !file.title.empty() ? file.title : "Rotations: exercises";
+  wanted.exercises_path = std::filesystem::absolute(options.exercises).lexically_normal().string();
+  wanted.exercises_hash = hash;
+  Store store(db, wanted);
 
   const std::string base = std::string(tls ? "https" : "http") + "://" + printedHost(options.bind) + ":" + std::to_string(port);
   Classroom classroom(std::move(file), store, base + "/");

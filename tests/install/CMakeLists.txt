@@ -12,7 +12,7 @@ find_program(ROTLAB_DPKG_SHLIBDEPS dpkg-shlibdeps)
 if(ROTLAB_DPKG_SHLIBDEPS)
   add_test(NAME install.package_deb
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_deb_test.sh ${CMAKE_CPACK_COMMAND} ${PROJECT_BINARY_DIR}
-            ${PROJECT_VERSION} $<IF:$<BOOL:${ROTLAB_BUILD_GUI}>,ON,OFF>)
+            ${PROJECT_VERSION} $<IF:$<BOOL:${ROTLAB_BUILD_GUI}>,ON,OFF> $<IF:$<TARGET_EXISTS:rotlab_serve>,ON,OFF>)
   set_tests_properties(install.package_deb PROPERTIES LABELS "install;package" TIMEOUT 300)
 else()
   message(WARNING "dpkg-shlibdeps not found (package dpkg-dev): the .deb test install.package_deb is not defined")

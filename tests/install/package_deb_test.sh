@@ -5,9 +5,12 @@
 # -dev package, that it holds the agreed layout under /usr, and that the programs unpacked
 # from it (dpkg-deb -x, no root needed) run.
 #
-# usage: package_deb_test.sh CPACK BUILD_DIR VERSION WITH_GUI(ON|OFF)
+# With `rotlab serve` built, the packaged rotlab serves the packaged exercise file on a free
+# port, prints its two URLs and stops on SIGTERM with exit 0.
+#
+# usage: package_deb_test.sh CPACK BUILD_DIR VERSION WITH_GUI(ON|OFF) [WITH_SERVE(ON|OFF)]
 set -euo pipefail
-cpack=$1 build=$2 version=$3 with_gui=$4
+cpack=$1 build=$2 version=$3 with_gui=$4 with_serve=${5:-OFF}
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/rotlab-package-test.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
@@ -40,6 +43,7 @@ names=$(printf '%s\n' "$depends" | tr ',' '\n' | sed 's/|.*//; s/(.*//; s/[[:spa
 has() { printf '%s\n' "$names" | grep -qx "$1"; }
 required=(libc6 libstdc++6 libgcc-s1)
 [ "$with_gui" = ON ] && required+=(libqt6core6 libqt6gui6 libqt6widgets6 libqt6openglwidgets6 libvtk9.1)
+[ "$with_serve" = ON ] && required+=(libsqlite3-0 libssl3)
 for p in "${required[@]}"; do has "$p" && pass "Depends has $p" || fail "Depends lacks $p"; done
 dev=$(printf '%s\n' "$names" | grep -E -- '-dev$' || true)
 [ -z "$dev" ] && pass "no -dev package in Depends" || fail "Depends has development packages: $dev"
@@ -64,6 +68,25 @@ outside=$(printf '%s\n' "$contents" | grep -v -e '^\./$' -e '^\./usr/' || true)
 dpkg-deb -x "$deb" "$tmp/root"
 out=$("$tmp/root/usr/bin/rotlab" --version 2>&1) && [ "$out" = "rotlab $version" ] &&
   pass "unpacked rotlab --version = '$out'" || fail "unpacked rotlab --version: '$out'"
+if [ "$with_serve" = ON ]; then
+  has_httplib=$(printf '%s\n' "$names" | grep -E '^libcpp-httplib' || true)
+  [ -n "$has_httplib" ] && pass "Depends has $has_httplib" || fail "Depends lacks libcpp-httplib*"
+  "$tmp/root/usr/bin/rotlab" serve \
+    --exercises "$tmp/root/usr/share/rotlab/examples/exercises/lecture.json" --db "$tmp/serve.sqlite" --port 0 \
+    > "$tmp/serve.out" 2> "$tmp/serve.err" &
+  serve_pid=$!
+  for _ in $(seq 100); do [ "$(wc -l < "$tmp/serve.out")" -ge 2 ] && break; sleep 0.1; done
+  if grep -qE '^student: http://127\.0\.0\.1:[0-9]+/$' "$tmp/serve.out" &&
+     grep -qE '^teacher: http://127\.0\.0\.1:[0-9]+/teacher\?token=t-[0-9a-f]{32}$' "$tmp/serve.out"; then
+    pass "unpacked rotlab serve prints: $(head -1 "$tmp/serve.out")"
+  else
+    fail "unpacked rotlab serve printed: $(cat "$tmp/serve.out" "$tmp/serve.err")"
+  fi
+  kill -TERM "$serve_pid"
+  status=0
+  wait "$serve_pid" || status=$?
+  [ "$status" -eq 0 ] && pass "unpacked rotlab serve stops on SIGTERM with exit 0" || fail "rotlab serve exit $status after SIGTERM"
+fi
 if [ "$with_gui" = ON ]; then
   out=$(QT_QPA_PLATFORM=offscreen "$tmp/root/usr/bin/rotlab-gui" --version 2>&1) &&
     printf '%s\n' "$out" | grep -qF "$version" && pass "unpacked rotlab-gui --version = '$out'" ||

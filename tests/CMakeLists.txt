@@ -1,4 +1,4 @@
-# Tests: labels lib, cli, gui, fuzz, install, docs, serve. Benchmarks live in tests/bench (not run by CTest).
+# Tests: labels lib, cli, gui, serve, fuzz, install, docs. Benchmarks live in tests/bench (not run by CTest).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -18,7 +18,6 @@ add_subdirectory(exercise)
 add_subdirectory(lesson)
 add_subdirectory(install)
 add_subdirectory(docs)
-add_subdirectory(serve)
 if(ROTLAB_BUILD_GUI)
   if(ROTLAB_SANITIZE)
     add_subdirectory(sanitizer)  # rotlab_sanitizer_gui_environment() for the GUI tests
@@ -26,6 +25,7 @@ if(ROTLAB_BUILD_GUI)
   add_subdirectory(gui)
 endif()
 # Fuzz targets: libFuzzer with ROTLAB_BUILD_FUZZ (clang), else a replay of their corpus.
+add_subdirectory(serve)  # label serve: the classroom server
 add_subdirectory(fuzz)
 if(ROTLAB_BUILD_BENCH)
   add_subdirectory(bench)

@@ -159,7 +159,7 @@ TEST(ServeAccess, EveryRouteChecksItsToken) {
     EXPECT_EQ(r->status, 200) << route.target;
     EXPECT_EQ(r->body.find("123.456789"), std::string::npos) << route.target << " shows Alice Bob's answer";
     EXPECT_EQ(r->body.find(bob), std::string::npos) << route.target << " shows Alice Bob's token";
-    EXPECT_EQ(r->body.find(rs.server().teacherToken()), std::string::npos) << route.target << " shows the teacher token";
+    EXPECT_EQ(r->body.find(rs.server().teacher_token), std::string::npos) << route.target << " shows the teacher token";
   }
   const auto alices = conn.request("GET", "/api/answers", "", alice);
   ASSERT_TRUE(alices && alices->json());

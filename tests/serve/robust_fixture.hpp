@@ -1,12 +1,14 @@
 #pragma once
 // One `rotlab serve` for all robustness tests of a program: started on first use on a fresh
-// --db with examples/exercises/lecture.json, killed when the program exits.
+// --db with examples/exercises/lecture.json, stopped when the program exits.
+#include "contract_client.hpp"
 #include "robust_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace rotlab::serve_test {
@@ -19,8 +21,8 @@ class RobustServer {
     static RobustServer instance;
     return instance;
   }
-  ServerProcess& server() { return *server_; }
-  int port() const { return server_->port(); }
+  ServeProcess& server() { return *server_; }
+  int port() const { return server_->port; }
   const std::vector<PlannedAnswers>& plan() const { return plan_; }
 
   /// Joins a new student (a unique name from `prefix`) and returns its token ("" on failure).
@@ -34,7 +36,7 @@ class RobustServer {
 
   /// The server process is alive and answers a normal request on a new connection in time.
   ::testing::AssertionResult healthy() {
-    if (!server_->running()) return ::testing::AssertionFailure() << "the server exited\n" << server_->stderrText();
+    if (!processAlive(server_->pid)) return ::testing::AssertionFailure() << "the server exited";
     HttpConnection conn(port(), std::chrono::milliseconds(5000));
     const auto r = conn.request("GET", "/api/exercises", "", health_token_);
     if (!r) return ::testing::AssertionFailure() << "no reply to GET /api/exercises";
@@ -44,12 +46,13 @@ class RobustServer {
 
  private:
   RobustServer() : plan_(planAnswers(kLectureFile)) {
-    server_ = std::make_unique<ServerProcess>(rotlabExecutable(ROTLAB_EXE), kLectureFile, dir_.path() / "robust.db");
+    server_ = std::make_unique<ServeProcess>(std::vector<std::string>{"--exercises", kLectureFile.string(), "--db", (dir_.path / "robust.db").string()});
+    if (!server_->started) throw std::runtime_error("rotlab serve did not start: " + server_->output);
     health_token_ = join("health");
   }
-  TempDir dir_;
+  TempFolder dir_;
   std::vector<PlannedAnswers> plan_;
-  std::unique_ptr<ServerProcess> server_;
+  std::unique_ptr<ServeProcess> server_;
   std::string health_token_;
   int joined_ = 0;
 };

@@ -2,11 +2,13 @@
 // before the kill is in the database after a restart on the same --db (the live feed, the
 // summary and grades.csv count it), and the old student tokens and the teacher token still
 // work. Then SIGTERM: exit status 0 and a database that opens cleanly.
+#include "contract_client.hpp"
 #include "robust_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <csignal>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -48,17 +50,18 @@ bool names(const json& who, const Student& s) {
 
 TEST(ServeKill, Kill9LosesNoAcknowledgedAnswer) {
   const std::vector<PlannedAnswers> plan = planAnswers(kLectureFile);
-  TempDir dir;
-  const std::filesystem::path db = dir.path() / "class.db";
-  const std::string exe = rotlabExecutable(ROTLAB_EXE);
+  TempFolder dir;
+  const std::filesystem::path db = dir.path / "class.db";
+  const std::vector<std::string> args = {"--exercises", kLectureFile.string(), "--db", db.string()};
   constexpr std::size_t kStudents = 40;
   constexpr int kAnswersEach = 15;  // 600 in all; the kill comes after about 250
 
-  auto first = std::make_unique<ServerProcess>(exe, kLectureFile, db);
-  const std::string teacher_token = first->teacherToken();
+  auto first = std::make_unique<ServeProcess>(args);
+  ASSERT_TRUE(first->started) << first->output;
+  const std::string teacher_token = first->teacher_token;
   std::vector<Student> students(kStudents);
   {
-    HttpConnection conn(first->port());
+    HttpConnection conn(first->port);
     for (std::size_t s = 0; s < kStudents; ++s) {
       students[s].name = "crash-" + std::to_string(s);
       const auto r = conn.request("POST", "/api/join", json{{"name", students[s].name}}.dump());
@@ -74,7 +77,7 @@ TEST(ServeKill, Kill9LosesNoAcknowledgedAnswer) {
   std::vector<std::thread> threads;
   for (std::size_t s = 0; s < kStudents; ++s)
     threads.emplace_back([&, s] {
-      HttpConnection conn(first->port(), 3000ms);
+      HttpConnection conn(first->port, 3000ms);
       for (int k = 0; k < kAnswersEach; ++k) {
         const PlannedAnswers& p = plan[(s + static_cast<std::size_t>(k)) % plan.size()];
         const bool right = (s + static_cast<std::size_t>(k)) % 2 == 0;
@@ -93,7 +96,7 @@ TEST(ServeKill, Kill9LosesNoAcknowledgedAnswer) {
     });
   const auto start = std::chrono::steady_clock::now();
   while (ack_count < 250 && std::chrono::steady_clock::now() - start < 20s) std::this_thread::sleep_for(1ms);
-  first->kill9();
+  first->stop(SIGKILL);
   for (std::thread& t : threads) t.join();
   ASSERT_GE(acked.size(), 200u) << "too few answers before the kill to prove anything";
   ASSERT_LT(acked.size(), kStudents * kAnswersEach) << "the kill came after the load";
@@ -101,9 +104,10 @@ TEST(ServeKill, Kill9LosesNoAcknowledgedAnswer) {
   first.reset();
 
   // The same database again: the acknowledged answers are there, the tokens still work.
-  auto second = std::make_unique<ServerProcess>(exe, kLectureFile, db);
-  EXPECT_EQ(second->teacherToken(), teacher_token) << "the teacher token changed with the restart";
-  HttpConnection conn(second->port());
+  auto second = std::make_unique<ServeProcess>(args);
+  ASSERT_TRUE(second->started) << second->output;
+  EXPECT_EQ(second->teacher_token, teacher_token) << "the teacher token changed with the restart";
+  HttpConnection conn(second->port);
 
   const auto feed = conn.request("GET", "/api/teacher/answers?after=0", "", teacher_token);
   ASSERT_TRUE(feed && feed->status == 200 && feed->json()) << (feed ? feed->body.substr(0, 300) : "no reply");
@@ -187,15 +191,15 @@ TEST(ServeKill, Kill9LosesNoAcknowledgedAnswer) {
   // SIGTERM: exit 0, and the database is whole (its write-ahead log checkpointed and removed).
   const std::string summary_before = conn.request("GET", "/api/teacher/summary", "", teacher_token)->body;
   conn.close();  // (an idle kept-alive connection would hold the stop for its keep-alive timeout)
-  EXPECT_EQ(second->terminate(), 0) << second->stderrText();
+  EXPECT_EQ(second->stop(), 0) << second->output;
   second.reset();
   std::error_code ec;
   const auto wal = std::filesystem::file_size(db.string() + "-wal", ec);
   EXPECT_TRUE(ec || wal == 0) << "the -wal file is left with " << wal << " bytes after SIGTERM";
   if (std::system("command -v sqlite3 > /dev/null 2>&1") == 0) {
-    const std::string command = "sqlite3 '" + db.string() + "' 'PRAGMA integrity_check;' > '" + (dir.path() / "check.txt").string() + "' 2>&1";
+    const std::string command = "sqlite3 '" + db.string() + "' 'PRAGMA integrity_check;' > '" + (dir.path / "check.txt").string() + "' 2>&1";
     EXPECT_EQ(std::system(command.c_str()), 0);
-    std::FILE* f = std::fopen((dir.path() / "check.txt").c_str(), "r");
+    std::FILE* f = std::fopen((dir.path / "check.txt").c_str(), "r");
     char line[256] = {};
     if (f) {
       if (!std::fgets(line, sizeof line, f)) line[0] = '\0';
@@ -203,13 +207,14 @@ TEST(ServeKill, Kill9LosesNoAcknowledgedAnswer) {
     }
     EXPECT_EQ(std::string(line), "ok\n");
   }
-  ServerProcess third(exe, kLectureFile, db);
-  HttpConnection again_conn(third.port());
+  ServeProcess third(args);
+  ASSERT_TRUE(third.started) << third.output;
+  HttpConnection again_conn(third.port);
   const auto after = again_conn.request("GET", "/api/teacher/summary", "", teacher_token);
   ASSERT_TRUE(after && after->status == 200);
   EXPECT_EQ(after->body, summary_before) << "the summary changed across a clean stop";
   again_conn.close();
-  EXPECT_EQ(third.terminate(), 0);
+  EXPECT_EQ(third.stop(), 0);
 }
 
 }  // namespace

@@ -8,14 +8,10 @@
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <poll.h>
-#include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -24,9 +20,6 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
-
-extern char** environ;
 
 namespace rotlab::serve_test {
 namespace {
@@ -58,133 +51,26 @@ int remainingMs(Clock::time_point deadline) {
 
 }  // namespace
 
-std::string rotlabExecutable(const std::string& fallback) {
-  if (const char* env = std::getenv("ROTLAB_CLI"); env && *env) return env;
-  std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const std::filesystem::path beside = self.parent_path() / "rotlab";
-    if (std::filesystem::is_regular_file(beside, ec)) return beside.string();
-  }
-  return fallback;
+bool processAlive(pid_t pid) {
+  if (pid <= 0) return false;
+  const std::string stat = readWholeFile("/proc/" + std::to_string(pid) + "/stat");
+  const std::size_t paren = stat.rfind(')');  // the command name may hold spaces
+  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] != 'Z' && stat[paren + 2] != 'X';
 }
 
-// ---------------------------------------------------------------------------------------------
-
-TempDir::TempDir(const std::filesystem::path& parent) {
-  std::string pattern = (parent / "rotlab-serve-XXXXXX").string();
-  if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp in " + parent.string() + ": " + std::strerror(errno));
-  path_ = pattern;
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(path_, ec);
-}
-
-// ---------------------------------------------------------------------------------------------
-
-ServerProcess::ServerProcess(const std::string& exe, const std::filesystem::path& exercises, const std::filesystem::path& db,
-                             const std::vector<std::string>& extra_args) {
-  static std::atomic<int> started{0};
-  const std::string stem = db.string() + ".serve" + std::to_string(started++);
-  const std::string stdout_path = stem + ".stdout";
-  stderr_path_ = stem + ".stderr";
-  std::vector<std::string> args = {exe, "serve", "--exercises", exercises.string(), "--db", db.string(), "--port", "0"};
-  args.insert(args.end(), extra_args.begin(), extra_args.end());
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const int rc = posix_spawn(&pid_, exe.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " + exe + ": " + std::strerror(rc));
-
-  // The two lines, flushed by the server once it listens.
-  const auto deadline = Clock::now() + std::chrono::seconds(15);
-  std::string out;
-  while (Clock::now() < deadline) {
-    out = readWholeFile(stdout_path);
-    std::istringstream lines(out);
-    std::string line;
-    while (std::getline(lines, line)) {
-      if (line.rfind("student: ", 0) == 0) student_url_ = trim(line.substr(9));
-      if (line.rfind("teacher: ", 0) == 0) teacher_url_ = trim(line.substr(9));
-    }
-    if (!student_url_.empty() && !teacher_url_.empty()) break;
-    if (!running()) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  const auto fail = [&](const std::string& why) {
-    if (running()) kill9();
-    throw std::runtime_error("rotlab serve: " + why + "\nstdout:\n" + out + "\nstderr:\n" + stderrText());
-  };
-  if (student_url_.empty() || teacher_url_.empty()) fail("no student:/teacher: lines");
-  // http://HOST:PORT/ and http://HOST:PORT/teacher?token=TOKEN
-  const std::size_t host_start = student_url_.find("://");
-  const std::size_t colon = student_url_.rfind(':');
-  if (host_start == std::string::npos || colon == std::string::npos || colon < host_start + 3) fail("no port in " + student_url_);
-  port_ = std::atoi(student_url_.c_str() + colon + 1);
-  const std::size_t token_at = teacher_url_.find("token=");
-  if (port_ <= 0 || token_at == std::string::npos) fail("cannot read the port or the teacher token");
-  teacher_token_ = teacher_url_.substr(token_at + 6);
-}
-
-ServerProcess::~ServerProcess() {
-  if (running()) kill9();
-}
-
-bool ServerProcess::running() {
-  if (pid_ <= 0) return false;
-  int status = 0;
-  const pid_t got = ::waitpid(pid_, &status, WNOHANG);
-  if (got == 0) return true;
-  exit_status_ = (got == pid_ && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
-  pid_ = -1;
-  return false;
-}
-
-void ServerProcess::kill9() {
-  if (pid_ <= 0) return;
-  ::kill(pid_, SIGKILL);
-  int status = 0;
-  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-  }
-  exit_status_ = -1;
-  pid_ = -1;
-}
-
-int ServerProcess::terminate(std::chrono::milliseconds timeout) {
-  if (pid_ <= 0) return exit_status_;
-  ::kill(pid_, SIGTERM);
-  const auto deadline = Clock::now() + timeout;
-  while (running()) {
-    if (Clock::now() >= deadline) {
-      kill9();
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return exit_status_;
-}
-
-long ServerProcess::peakRssKb() const {
-  if (pid_ <= 0) return 0;
-  std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
+long peakRssKb(pid_t pid) {
+  if (pid <= 0) return 0;
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
   std::string line;
   while (std::getline(in, line))
     if (line.rfind("VmHWM:", 0) == 0) return std::atol(line.c_str() + 6);
   return 0;
 }
 
-double ServerProcess::cpuSeconds() const {
-  if (pid_ <= 0) return 0;
-  const std::string stat = readWholeFile("/proc/" + std::to_string(pid_) + "/stat");
-  const std::size_t paren = stat.rfind(')');  // the command name may hold spaces
+double cpuSeconds(pid_t pid) {
+  if (pid <= 0) return 0;
+  const std::string stat = readWholeFile("/proc/" + std::to_string(pid) + "/stat");
+  const std::size_t paren = stat.rfind(')');
   if (paren == std::string::npos) return 0;
   std::istringstream fields(stat.substr(paren + 2));
   std::string field;
@@ -198,8 +84,6 @@ double ServerProcess::cpuSeconds() const {
   }
   return static_cast<double>(utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
 }
-
-std::string ServerProcess::stderrText() const { return readWholeFile(stderr_path_); }
 
 // ---------------------------------------------------------------------------------------------
 

@@ -1,9 +1,11 @@
 #pragma once
-// What the load benchmark, the robustness tests and the kill -9 test share: a `rotlab serve`
-// child process (started on --port 0, its two printed URLs read back) and a minimal HTTP/1.1
-// client over a raw POSIX socket. Raw, so that a test can send exactly the bytes it wants
-// (malformed request lines, unnormalized paths, one byte a second) and a benchmark client adds
-// nothing but a write and a read per request.
+// What the load benchmark, the robustness tests and the kill -9 test add to serve_process.hpp
+// (the server as a child process): a minimal HTTP/1.1 client over a raw POSIX socket, so that a
+// test can send exactly the bytes it wants (malformed request lines, unnormalised paths, one
+// byte a second) and a benchmark client adds nothing but a write and a read per request; the
+// answers made from an exercise file's key; the server's resources from /proc.
+#include "serve_process.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <sys/types.h>
@@ -18,60 +20,11 @@
 
 namespace rotlab::serve_test {
 
-/// The rotlab executable: $ROTLAB_CLI, else `rotlab` next to the running program, else
-/// `fallback` (the build tree's, compiled in).
-std::string rotlabExecutable(const std::string& fallback);
-
-/// A fresh temporary directory, removed with its contents by the destructor.
-class TempDir {
- public:
-  explicit TempDir(const std::filesystem::path& parent = std::filesystem::temp_directory_path());
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
-/// `rotlab serve --exercises FILE --db DB --port 0` as a child process. The constructor waits
-/// (at most 15 s) for the `student:` and `teacher:` lines and throws std::runtime_error with
-/// what the server printed when they do not come. The destructor kills a server still running.
-class ServerProcess {
- public:
-  ServerProcess(const std::string& exe, const std::filesystem::path& exercises, const std::filesystem::path& db,
-                const std::vector<std::string>& extra_args = {});
-  ~ServerProcess();
-  ServerProcess(const ServerProcess&) = delete;
-  ServerProcess& operator=(const ServerProcess&) = delete;
-
-  pid_t pid() const { return pid_; }
-  int port() const { return port_; }
-  const std::string& studentUrl() const { return student_url_; }
-  const std::string& teacherUrl() const { return teacher_url_; }
-  const std::string& teacherToken() const { return teacher_token_; }
-  /// True while the process has not exited (reaps it when it has).
-  bool running();
-  /// SIGKILL and wait: a crash as far as the server can tell.
-  void kill9();
-  /// SIGTERM, then waits up to `timeout`; the exit status, or -1 (killed by a signal, or still
-  /// running after the timeout: then it is killed).
-  int terminate(std::chrono::milliseconds timeout = std::chrono::milliseconds(10000));
-  /// The peak resident set (VmHWM of /proc/PID/status) in KiB; 0 once the process is gone.
-  long peakRssKb() const;
-  /// User + system CPU seconds so far (/proc/PID/stat).
-  double cpuSeconds() const;
-  /// What the server wrote to stderr so far (for failure messages).
-  std::string stderrText() const;
-
- private:
-  pid_t pid_ = -1;
-  int exit_status_ = -1;
-  int port_ = 0;
-  std::string student_url_, teacher_url_, teacher_token_;
-  std::filesystem::path stderr_path_;
-};
+/// What /proc tells about a running process: alive (not a zombie), its peak resident set
+/// (VmHWM, KiB; 0 when gone) and its user + system CPU seconds so far.
+bool processAlive(pid_t pid);
+long peakRssKb(pid_t pid);
+double cpuSeconds(pid_t pid);
 
 struct HttpResponse {
   int status = 0;

@@ -1,23 +1,25 @@
 // rotlab_serve_bench: a class of simulated students against a real `rotlab serve`.
 //
 //   rotlab_serve_bench [--students=N] [--answers=A] [--interval-ms=M] [--exercises=FILE]
-//                      [--rotlab-cli=PATH] [--dir=DIR] [--markdown]
+//                      [--dir=DIR] [--markdown]
 //
-// Starts `rotlab serve --port 0` with a fresh --db in DIR (default: the temporary folder) and
-// the exercise file (default: examples/exercises/lecture.json). N students (300) join, each on
-// its own kept-alive connection and thread, and fetch the exercises; then all of them answer at
-// once, A answers each (20), one answer at least M ms (60) after the previous one of the same
-// student, so no student exceeds the server's 20 answers/s. Two answers in three are the key's
-// own text, the others a readable wrong answer; both are made from the exercise file's key on
-// this side (lib/exercise's solve and check, never the server's reply), and every reply's
-// verdict, points, attempt number and diagnosis are compared with that expectation.
+// Starts the build's `rotlab serve --port 0` with a fresh --db in DIR (default: the temporary
+// folder) and the exercise file (default: examples/exercises/lecture.json). N students (300)
+// join, each on its own kept-alive connection and thread, and fetch the exercises; then all of
+// them answer at once, A answers each (20), one answer at least M ms (60) after the previous one
+// of the same student, so no student exceeds the server's 20 answers/s. Two answers in three
+// are the key's own text, the others a readable wrong answer; both are made from the exercise
+// file's key on this side (lib/exercise's solve and check, never the server's reply), and every
+// reply's verdict, points, attempt number and diagnosis are compared with that expectation.
 // Prints answers/s over the answering phase, the latency of an answer (send to the whole
 // reply) at p50/p90/p99/max, errors, mismatches, the server's peak RSS (VmHWM) and its CPU
-// time per answer next to this client's, and the machine's load average and CPU pressure before the run. Exits 1 on any error or
-// mismatch, so its smoke run in CTest fails when the server answers wrongly.
+// time per answer next to this client's, and the machine's load average and CPU pressure
+// before the run. Exits 1 on any error or mismatch, so its smoke run in CTest fails when the
+// server answers wrongly.
 #include "robust_support.hpp"
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -27,6 +29,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <stdexcept>
 #include <fstream>
 #include <latch>
 #include <mutex>
@@ -46,7 +49,6 @@ struct Options {
   int answers = 20;
   int interval_ms = 60;
   std::string exercises = ROTLAB_SOURCE_DIR "/examples/exercises/lecture.json";
-  std::string rotlab_cli;
   std::string dir;
   bool markdown = false;
 };
@@ -66,13 +68,12 @@ Options parseOptions(int argc, char** argv) {
     else if (takeValue(argv[i], "--answers", v)) o.answers = std::max(1, std::atoi(v.c_str()));
     else if (takeValue(argv[i], "--interval-ms", v)) o.interval_ms = std::max(0, std::atoi(v.c_str()));
     else if (takeValue(argv[i], "--exercises", v)) o.exercises = v;
-    else if (takeValue(argv[i], "--rotlab-cli", v)) o.rotlab_cli = v;
     else if (takeValue(argv[i], "--dir", v)) o.dir = v;
     else if (std::strcmp(argv[i], "--markdown") == 0) o.markdown = true;
     else {
       std::fprintf(stderr,
                    "usage: rotlab_serve_bench [--students=N] [--answers=A] [--interval-ms=M] [--exercises=FILE] "
-                   "[--rotlab-cli=PATH] [--dir=DIR] [--markdown]\n");
+                   "[--dir=DIR] [--markdown]\n");
       std::exit(2);
     }
   }
@@ -145,10 +146,17 @@ std::string mismatch(const HttpResponse& r, const PlannedAnswers& p, bool right,
 
 int run(const Options& o) {
   const std::vector<PlannedAnswers> plan = planAnswers(o.exercises);
-  const std::string exe = o.rotlab_cli.empty() ? rotlabExecutable(ROTLAB_CLI_PATH) : o.rotlab_cli;
-  TempDir dir(o.dir.empty() ? std::filesystem::temp_directory_path() : std::filesystem::path(o.dir));
+  const std::filesystem::path db = (o.dir.empty() ? std::filesystem::temp_directory_path() : std::filesystem::path(o.dir)) /
+                                   ("rotlab_serve_bench-" + std::to_string(::getpid()) + ".db");
   const std::string load_before = loadAverage();
-  ServerProcess server(exe, o.exercises, dir.path() / "class.db");
+  ServeProcess server({"--exercises", o.exercises, "--db", db.string()});
+  const auto remove_db = [&] {
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db.string() + suffix);
+  };
+  if (!server.started) {
+    remove_db();
+    throw std::runtime_error("rotlab serve did not start: " + server.output);
+  }
 
   const std::size_t n = static_cast<std::size_t>(o.students);
   std::vector<std::vector<double>> latency_ms(n);
@@ -162,7 +170,7 @@ int run(const Options& o) {
   std::vector<std::thread> threads;
   for (std::size_t s = 0; s < n; ++s)
     threads.emplace_back([&, s] {
-      HttpConnection conn(server.port());
+      HttpConnection conn(server.port);
       char name[32];
       std::snprintf(name, sizeof name, "student-%03zu", s + 1);
       std::string token;
@@ -202,22 +210,24 @@ int run(const Options& o) {
     });
 
   joined.arrive_and_wait();
-  const double cpu_before = server.cpuSeconds();
+  const double cpu_before = cpuSeconds(server.pid);
   const double client_cpu_before = ownCpuSeconds();
   const auto start = Clock::now();
   go.count_down();
   for (std::thread& t : threads) t.join();
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  const double cpu_s = server.cpuSeconds() - cpu_before;
+  const double cpu_s = cpuSeconds(server.pid) - cpu_before;
   const double client_cpu_s = ownCpuSeconds() - client_cpu_before;
 
   // The teacher's count of the answers must be every acknowledged one.
-  HttpConnection teacher(server.port());
-  const auto info = teacher.request("GET", "/api/teacher/info", "", server.teacherToken());
+  HttpConnection teacher(server.port);
+  const auto info = teacher.request("GET", "/api/teacher/info", "", server.teacher_token);
   const long counted = info && info->status == 200 && info->json() ? info->json()->value("answers", -1L) : -1L;
   if (counted != acknowledged) errors.add("teacher info counts " + std::to_string(counted) + " answers, acknowledged " + std::to_string(acknowledged.load()));
-  const long peak_rss_kb = server.peakRssKb();
-  const int exit_code = server.terminate();
+  const long peak_rss_kb = peakRssKb(server.pid);
+  teacher.close();
+  const int exit_code = server.stop();
+  remove_db();
   if (exit_code != 0) errors.add("SIGTERM: exit status " + std::to_string(exit_code));
 
   std::vector<double> all;

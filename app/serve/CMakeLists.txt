@@ -27,7 +27,7 @@ add_custom_command(OUTPUT ${web_cpp}
   DEPENDS ${web_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_files.cmake
   COMMENT "Embedding web/ into rotlab serve")
 
-add_library(rotlab_serve STATIC store.cpp classroom.cpp routes.cpp server.cpp static_files.cpp ${web_cpp})
+add_library(rotlab_serve STATIC store.cpp classroom.cpp routes.cpp connection.cpp server.cpp static_files.cpp ${web_cpp})
 target_include_directories(rotlab_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotlab_serve
   PUBLIC rotlab_serve_text rotlab::exercise_io nlohmann_json::nlohmann_json

@@ -198,6 +198,7 @@ std::string Classroom::teacherFeed(std::int64_t after) const {
                     {"correct", a.correct},
                     {"points", a.points},
                     {"mistake", a.mistake.empty() ? json(nullptr) : json(a.mistake)},
+                    {"mistake_title", a.mistake.empty() ? json(nullptr) : json(info(parseMistake(a.mistake)).title)},
                     {"time", a.time}});
     last = a.seq;
   }
@@ -206,15 +207,19 @@ std::string Classroom::teacherFeed(std::int64_t after) const {
 
 std::shared_ptr<const Classroom::Summary> Classroom::summary() const {
   AnswerSheet sheet;
+  std::vector<std::string> silent;  // joined, no answer yet
   std::int64_t seq = 0;
+  std::size_t students = 0;
   {
     std::lock_guard lock(mutex_);
     seq = answers_.empty() ? 0 : answers_.back().row.seq;
+    students = students_.size();
     {
       std::lock_guard cache(summary_mutex_);
-      if (summary_ && summary_seq_ == seq) return summary_;
+      if (summary_ && summary_seq_ == seq && summary_students_ == students) return summary_;
     }
     for (const auto& [id, student] : students_) {
+      if (student.answers.empty()) silent.push_back(student.name);
       std::map<std::string, std::vector<std::size_t>> by_exercise;  // attempts in seq order
       for (std::size_t i : student.answers) by_exercise[answers_[i].row.exercise].push_back(i);
       for (const auto& [exercise_id, attempts] : by_exercise) {
@@ -226,15 +231,24 @@ std::shared_ptr<const Classroom::Summary> Classroom::summary() const {
     }
   }
   std::sort(sheet.rows.begin(), sheet.rows.end(), [](const auto& a, const auto& b) { return a.line < b.line; });
-  const ClassReport report = grade(file_.exercises, sheet);
+  ClassReport report = grade(file_.exercises, sheet);
+  // Students who joined but have not answered yet are in the report too, with no answers.
+  for (const std::string& name : silent) {
+    StudentResult student;
+    student.student = name;
+    student.max_points = report.max_points;
+    report.students.push_back(student);
+  }
+  std::sort(report.students.begin(), report.students.end(), [](const auto& a, const auto& b) { return a.student < b.student; });
   auto made = std::make_shared<Summary>();
-  made->etag = "\"" + std::to_string(seq) + "\"";
+  made->etag = "\"" + std::to_string(seq) + "-" + std::to_string(students) + "\"";
   made->json = reportJson(report, file_);
   made->csv = reportCsv(report, file_);
   std::lock_guard cache(summary_mutex_);
-  if (!summary_ || summary_seq_ < seq) {
+  if (!summary_ || summary_seq_ < seq || (summary_seq_ == seq && summary_students_ < students)) {
     summary_ = made;
     summary_seq_ = seq;
+    summary_students_ = students;
   }
   return made;
 }

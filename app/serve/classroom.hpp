@@ -55,7 +55,7 @@ class Classroom {
 
   struct Summary {
     std::string etag;  // quoted, changes with every committed answer
-    std::string json;  // reportJson over each student's best attempts
+    std::string json;  // reportJson over each student's best attempts (and joined students without)
     std::string csv;   // reportCsv of the same
   };
   std::shared_ptr<const Summary> summary() const;  // GET /api/teacher/summary, grades.csv
@@ -92,7 +92,8 @@ class Classroom {
 
   mutable std::mutex summary_mutex_;
   mutable std::shared_ptr<const Summary> summary_;
-  mutable std::int64_t summary_seq_ = -1;
+  mutable std::int64_t summary_seq_ = -1;  // what summary_ was made of
+  mutable std::size_t summary_students_ = 0;
 };
 
 }  // namespace rotlab::serve

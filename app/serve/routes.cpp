@@ -17,7 +17,7 @@ constexpr const char* kJson = "application/json";
 
 void sendError(httplib::Response& res, int status, const std::string& message) {
   res.status = status;
-  res.set_header("Cache-Control", "no-store");
+  if (!res.has_header("Cache-Control")) res.set_header("Cache-Control", "no-store");
   res.set_content(nlohmann::json({{"error", message}}).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), kJson);
 }
 

@@ -2,6 +2,7 @@
 #include "server.hpp"
 
 #include "classroom.hpp"
+#include "connection.hpp"
 #include "routes.hpp"
 #include "store.hpp"
 
@@ -25,13 +26,11 @@
 namespace rotlab::serve {
 namespace {
 
-/// httplib's server with the listen backlog raised: the packaged library listens with a
-/// backlog of 5, which drops the SYNs of a class connecting at once (a 1 s retransmit each).
-template <typename Base>
-class ClassServer : public Base {
+/// httplib's TLS server with the listen backlog raised (see DeadlineServer::raiseBacklog).
+class TlsServer : public httplib::SSLServer {
  public:
-  using Base::Base;
-  void raiseBacklog() { ::listen(this->svr_sock_, SOMAXCONN); }
+  using httplib::SSLServer::SSLServer;
+  void raiseBacklog() { ::listen(svr_sock_, SOMAXCONN); }
 };
 
 /// A thread waiting for SIGINT/SIGTERM (blocked in every other thread) that stops the server.
@@ -118,11 +117,11 @@ int runServe(const ServeOptions& options) {
   std::unique_ptr<httplib::Server> server;
   const bool tls = !options.cert.empty();
   if (tls) {
-    auto ssl = std::make_unique<ClassServer<httplib::SSLServer>>(options.cert.c_str(), options.key.c_str());
+    auto ssl = std::make_unique<TlsServer>(options.cert.c_str(), options.key.c_str());
     if (!ssl->is_valid()) throw InputError("--cert '" + options.cert + "' / --key '" + options.key + "': not a usable PEM certificate and key");
     server = std::move(ssl);
   } else {
-    server = std::make_unique<ClassServer<httplib::Server>>();
+    server = std::make_unique<DeadlineServer>();
   }
   const int threads = options.threads > 0 ? options.threads : kDefaultWorkerThreads;
   server->new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
@@ -139,8 +138,8 @@ int runServe(const ServeOptions& options) {
   } else if (!server->bind_to_port(options.bind, port)) {
     throw InputError("cannot listen on " + options.bind + ":" + std::to_string(port) + " (in use, or not an address of this machine)");
   }
-  if (tls) static_cast<ClassServer<httplib::SSLServer>*>(server.get())->raiseBacklog();
-  else static_cast<ClassServer<httplib::Server>*>(server.get())->raiseBacklog();
+  if (tls) static_cast<TlsServer*>(server.get())->raiseBacklog();
+  else static_cast<DeadlineServer*>(server.get())->raiseBacklog();
 
   SessionRow wanted;
   wanted.title = !options.title.empty() ? options.title : !file.title.empty() ? file.title : "Rotations: exercises";

@@ -40,6 +40,7 @@ TEST(ServeTeacher, SummaryAndGradesAreTheReportOfEachBestAttempt) {
   const std::string first_wrong = "10, 20, 30";
   const std::string alice = a.join("alice").json["token"];
   const std::string bob = a.join("bob").json["token"];
+  ASSERT_EQ(a.join("chris").status, 201);  // joined, never answers
   ASSERT_EQ(a.answer(alice, e.id, reversed).status, 200);
   ASSERT_EQ(a.answer(alice, e.id, right).status, 200);
   ASSERT_EQ(a.answer(alice, e.id, reversed).status, 200);  // a later worse attempt does not count
@@ -49,7 +50,10 @@ TEST(ServeTeacher, SummaryAndGradesAreTheReportOfEachBestAttempt) {
   const Reply summary = a.get("/api/teacher/summary", server.teacher_token);
   ASSERT_EQ(summary.status, 200) << summary.body;
   const json& students = summary.json["students"];
-  ASSERT_EQ(students.size(), 2u);
+  ASSERT_EQ(students.size(), 3u);
+  EXPECT_EQ(students[2]["student"], "chris");
+  EXPECT_EQ(students[2]["answers"].size(), 0u);
+  EXPECT_DOUBLE_EQ(students[2]["points"].get<double>(), 0.0);
   EXPECT_EQ(students[0]["student"], "alice");
   EXPECT_DOUBLE_EQ(students[0]["points"].get<double>(), e.points);
   ASSERT_EQ(students[0]["answers"].size(), 1u);
@@ -115,6 +119,7 @@ TEST(ServeTeacher, FeedAndInfoCountEveryAttemptInOrder) {
     EXPECT_EQ(item["correct"], v.correct);
     if (v.diagnosis) {
       EXPECT_EQ(item["mistake"], ex::info(v.diagnosis->mistake).id);
+      EXPECT_EQ(item["mistake_title"], ex::info(v.diagnosis->mistake).title);
     } else {
       EXPECT_TRUE(item["mistake"].is_null());
     }

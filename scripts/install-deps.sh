@@ -21,6 +21,9 @@ packages=(
   # tests/tools: the SciPy snippets run in Debian's Python with SciPy; the three.js snippets in
   # node (three itself comes from the npm registry at test time; without npm that test is skipped)
   python3-scipy nodejs
+  # tests/browser: rotlab serve's pages in a real browser: headless Chromium, its WebDriver
+  # (/usr/bin/chromedriver) and Selenium to drive it from Debian's python3 (else that test is skipped)
+  chromium chromium-driver python3-selenium
 )
 
 missing=()

@@ -1,4 +1,4 @@
-# Tests: labels lib, cli, gui, fuzz, install, docs. Benchmarks live in tests/bench (not run by CTest).
+# Tests: labels lib, cli, gui, fuzz, install, docs, browser. Benchmarks live in tests/bench (not run by CTest).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -18,6 +18,7 @@ add_subdirectory(exercise)
 add_subdirectory(lesson)
 add_subdirectory(install)
 add_subdirectory(docs)
+add_subdirectory(browser)  # rotlab serve's pages in headless Chromium
 if(ROTLAB_BUILD_GUI)
   if(ROTLAB_SANITIZE)
     add_subdirectory(sanitizer)  # rotlab_sanitizer_gui_environment() for the GUI tests

@@ -1,0 +1,217 @@
+"""Browser test of `rotlab serve` (CTest label browser): the real server, headless Chromium.
+
+A student joins on a phone-sized window, answers one exercise wrongly and sees the diagnosis,
+then correctly and sees "correct", while the lecturer's page in a second window updates its
+heat map cell and live feed without a reload; a student named <img src=x onerror=alert(1)>
+shows as text; a reload keeps the student joined. The key is computed here with SciPy from
+the exercise's parameters, never taken from the server.
+
+usage: serve_pages_test.py ROTLAB EXERCISES_JSON     (exit 0 pass, 1 fail, 77 skipped)
+"""
+import json
+import sys
+import time
+
+import serve_harness as h
+
+EXERCISE = "euler-80"
+HOSTILE_NAME = "<img src=x onerror=alert(1)>"
+checks = []
+
+
+def check(condition, what):
+    if not condition:
+        raise AssertionError(what)
+    checks.append(what)
+    print(f"ok: {what}", flush=True)
+
+
+def euler_key(exercises_json, exercise_id):
+    """(right, wrong) answers of an axis-angle-to-euler exercise: SciPy's angles of the
+    rotation, and the same angles in reversed order (a different rotation, checked here)."""
+    import numpy as np
+    from scipy.spatial.transform import Rotation
+    with open(exercises_json, encoding="utf-8") as f:
+        exercise = next(e for e in json.load(f)["exercises"] if e["id"] == exercise_id)
+    axis = np.array(exercise["axis"], dtype=float)
+    rotation = Rotation.from_rotvec(np.radians(exercise["angle_deg"]) * axis / np.linalg.norm(axis))
+    angles_deg = rotation.as_euler(exercise["sequence"], degrees=True)
+    reversed_deg = angles_deg[::-1]
+    apart_deg = np.degrees((Rotation.from_euler(exercise["sequence"], reversed_deg, degrees=True) * rotation.inv()).magnitude())
+    assert apart_deg > 1.0, "the reversed angles must be a different rotation for this test"
+    text = lambda a: ", ".join(f"{x:.3f}" for x in a)
+    return text(angles_deg), text(reversed_deg)
+
+
+def card(driver, exercise_id):
+    from selenium.webdriver.common.by import By
+    return next(c for c in driver.find_elements(By.CSS_SELECTOR, "li.exercise") if c.get_attribute("data-exercise") == exercise_id)
+
+
+def submit_answer(driver, exercise_id, answer):
+    from selenium.webdriver.common.by import By
+    c = card(driver, exercise_id)
+    field = c.find_element(By.CSS_SELECTOR, "form.answer input")
+    field.clear()
+    field.send_keys(answer)
+    c.find_element(By.CSS_SELECTOR, "form.answer button").click()
+
+
+def verdict(driver, exercise_id, css_class, attempt):
+    """The verdict box once it has `css_class` and names the attempt; else None (for wait_for)."""
+    from selenium.webdriver.common.by import By
+    box = card(driver, exercise_id).find_element(By.CSS_SELECTOR, ".verdict")
+    classes = box.get_attribute("class").split()
+    return box if css_class in classes and f"attempt {attempt}" in box.text else None
+
+
+CELL_JS = """
+for (const td of document.querySelectorAll('#heat td'))
+  if (td.dataset.student === arguments[0] && td.dataset.exercise === arguments[1]) return td.dataset.category;
+return null;"""
+
+FEED_JS = """
+return [...document.querySelectorAll('#feed li')].map(li => li.textContent);"""
+
+
+def fits_width(driver):
+    return driver.execute_script("return document.documentElement.scrollWidth <= window.innerWidth")
+
+
+def join_on_page(driver, name):
+    from selenium.webdriver.common.by import By
+    field = driver.find_element(By.ID, "name")
+    field.clear()
+    field.send_keys(name)
+    driver.find_element(By.CSS_SELECTOR, "#join button").click()
+
+
+def run(rotlab, exercises):
+    from selenium.common.exceptions import NoAlertPresentException
+    from selenium.webdriver.common.by import By
+
+    right, wrong = euler_key(exercises, EXERCISE)
+    server = h.Server(rotlab, exercises)
+    driver = None
+    try:
+        check(server.student_url.startswith("http://127.0.0.1:") and server.teacher_url.startswith(server.base + "/teacher?token="),
+              "rotlab serve printed the student: and teacher: lines")
+        server.join("Ada")  # taken before the browser tries it
+
+        driver = h.make_driver()
+        student = driver.current_window_handle
+        h.emulate(driver, h.PHONE["width"], h.PHONE["height"], mobile=True)
+        driver.get(server.student_url)
+        h.wait_for(driver, lambda d: d.find_element(By.ID, "name").is_displayed(), "the join form")
+        join_on_page(driver, "x" * 65)
+        h.wait_for(driver, lambda d: "at most 64" in d.find_element(By.ID, "join-error").text, "the too-long message")
+        check(True, "a 65-character name is refused in words")
+        join_on_page(driver, "Ada")
+        h.wait_for(driver, lambda d: "taken" in d.find_element(By.ID, "join-error").text, "the name-taken message")
+        check(True, "a taken name is refused in words")
+        join_on_page(driver, "Ada Lovelace")
+        h.wait_for(driver, lambda d: d.find_elements(By.CSS_SELECTOR, "li.exercise"), "the sheet")
+        first = card(driver, EXERCISE)
+        check(len(first.find_elements(By.CSS_SELECTOR, ".statement sub")) >= 3 and "80°" in first.text,
+              "the statement is typeset: R_z(α) as R<sub>z</sub>(α), 80°")
+        check(fits_width(driver), "the sheet at 390 px needs no horizontal scrolling")
+
+        driver.switch_to.new_window("window")
+        teacher = driver.current_window_handle
+        h.emulate(driver, 1280, 800)
+        driver.get(server.teacher_url)
+        h.wait_for(driver, lambda d: d.find_elements(By.CSS_SELECTOR, "#heat thead th"), "the heat map")
+        check(driver.find_element(By.ID, "join-url").text == server.student_url, "the lecturer's page shows the join link")
+        check("token" not in driver.current_url, "the token is gone from the lecturer's address bar")
+        driver.execute_script("window.notReloaded = true")
+
+        driver.switch_to.window(student)
+        submit_answer(driver, EXERCISE, wrong)
+        box = h.wait_for(driver, lambda d: verdict(d, EXERCISE, "bad", 1), "the wrong verdict")
+        mistake = box.find_element(By.CSS_SELECTOR, ".mistake").text
+        check(mistake != "" and "eq." in box.find_element(By.CSS_SELECTOR, ".equation").text,
+              f"the wrong answer shows its diagnosis and equation ({mistake})")
+        check(fits_width(driver), "the diagnosis at 390 px needs no horizontal scrolling")
+
+        driver.switch_to.window(teacher)
+        category = h.wait_for(driver, lambda d: d.execute_script(CELL_JS, "Ada Lovelace", EXERCISE) not in (None, "none")
+                              and d.execute_script(CELL_JS, "Ada Lovelace", EXERCISE), "the heat map cell")
+        check(category not in ("correct", "wrong", "unreadable"), f"the heat map cell shows the mistake ({category})")
+        h.wait_for(driver, lambda d: any("Ada Lovelace" in t and EXERCISE in t and "attempt 1" in t for t in d.execute_script(FEED_JS)),
+                   "attempt 1 in the live feed")
+        check(True, "the live feed shows attempt 1")
+
+        driver.switch_to.window(student)
+        submit_answer(driver, EXERCISE, right)
+        h.wait_for(driver, lambda d: verdict(d, EXERCISE, "ok", 2), "the correct verdict")
+        check("Correct" in card(driver, EXERCISE).find_element(By.CSS_SELECTOR, ".verdict").text, "the right answer shows correct, attempt 2")
+
+        driver.switch_to.window(teacher)
+        h.wait_for(driver, lambda d: d.execute_script(CELL_JS, "Ada Lovelace", EXERCISE) == "correct", "the cell turning correct")
+        h.wait_for(driver, lambda d: any("Ada Lovelace" in t and "attempt 2" in t for t in d.execute_script(FEED_JS)),
+                   "attempt 2 in the live feed")
+        check(driver.execute_script("return window.notReloaded === true"), "the lecturer's page updated cell and feed without a reload")
+
+        driver.switch_to.window(student)
+        driver.refresh()
+        h.wait_for(driver, lambda d: verdict(d, EXERCISE, "ok", 2), "the earlier verdict after a reload")
+        check(card(driver, EXERCISE).find_element(By.CSS_SELECTOR, "form.answer input").get_attribute("value") == right,
+              "a reload keeps the student joined, with the earlier answer and verdict")
+
+        driver.find_element(By.ID, "leave").click()
+        join_on_page(driver, HOSTILE_NAME)
+        h.wait_for(driver, lambda d: d.find_elements(By.CSS_SELECTOR, "li.exercise"), "the sheet of the hostile name")
+        check(driver.find_element(By.ID, "who-name").text == HOSTILE_NAME, "the student page shows the hostile name as text")
+        submit_answer(driver, EXERCISE, wrong)
+        h.wait_for(driver, lambda d: verdict(d, EXERCISE, "bad", 1), "the hostile student's verdict")
+
+        driver.switch_to.window(teacher)
+        h.wait_for(driver, lambda d: d.execute_script(CELL_JS, HOSTILE_NAME, EXERCISE) not in (None, "none"), "the hostile student's row")
+        names = driver.execute_script("return [...document.querySelectorAll('#heat tbody th')].map(th => th.textContent)")
+        check(HOSTILE_NAME in names, "the lecturer's heat map shows <img src=x onerror=alert(1)> as text")
+        h.wait_for(driver, lambda d: any(HOSTILE_NAME in t for t in d.execute_script(FEED_JS)), "the hostile name in the feed")
+        for handle in (teacher, student):
+            driver.switch_to.window(handle)
+            try:
+                driver.switch_to.alert
+                raise AssertionError("an alert opened: a name was run as markup")
+            except NoAlertPresentException:
+                pass
+            check(driver.execute_script("return document.querySelectorAll('img').length") == 0, "no img element in the page")
+
+        problems = [entry["message"] for entry in driver.get_log("browser")
+                    if "Content Security Policy" in entry["message"] or "Uncaught" in entry["message"]]
+        check(not problems, "no CSP violation and no script error in the console: " + "; ".join(problems))
+    finally:
+        if driver is not None:
+            driver.quit()
+        code = server.stop()
+    check(code == 0, f"rotlab serve exits 0 on SIGTERM (got {code})")
+
+
+def main():
+    if len(sys.argv) != 3:
+        print(__doc__)
+        return 2
+    missing = h.missing_tools()
+    if missing:
+        print(f"skipped: the browser test needs {missing}")
+        return h.SKIP
+    try:
+        import scipy  # noqa: F401
+    except ImportError:
+        print("skipped: the browser test computes the key with SciPy (Debian package python3-scipy)")
+        return h.SKIP
+    started = time.monotonic()
+    try:
+        run(sys.argv[1], sys.argv[2])
+    except AssertionError as err:
+        print(f"FAILED: {err}")
+        print(f"{len(checks)} passed, 1 failed")
+        return 1
+    print(f"{len(checks)} passed, 0 failed ({time.monotonic() - started:.1f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

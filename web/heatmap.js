@@ -95,7 +95,8 @@ export function renderHeatMap(table, legend, summary, extraNames, colours, showA
     const li = el("li");
     const label = el("span");
     appendFormula(label, c.label);
-    li.append(swatch(c), label, el("span", "count", `(${counts.get(c.key) || 0})`));
+    label.append(" ", el("span", "count", `(${counts.get(c.key) || 0})`));
+    li.append(swatch(c), label);
     return li;
   }));
 }
@@ -109,11 +110,10 @@ export function renderCommonMistakes(list, summary, colours) {
   }
   list.replaceChildren(...common.map((m) => {
     const li = el("li");
-    const title = el("span");
-    appendFormula(title, `${m.count} × ${m.title}`);
-    const eq = el("span", "eq");
-    appendFormula(eq, m.equation ? ` (${m.equation})` : "");
-    li.append(swatch(colours.category(m.mistake, m.title)), document.createTextNode(" "), title, eq);
+    const text = el("span");
+    appendFormula(text, `${m.count} × ${m.title}`);
+    if (m.equation) appendFormula(text.appendChild(el("span", "eq")), ` (${m.equation})`);
+    li.append(swatch(colours.category(m.mistake, m.title)), text);
     return li;
   }));
 }

@@ -119,7 +119,7 @@ function showVerdict(entry, result, earlier) {
   if (result.mistake_title) v.append(line("mistake", "", mathText(result.mistake_title)));
   if (result.explanation) v.append(line("", "", result.explanation));
   if (result.equation) v.append(line("equation", "Lecture: ", result.equation));
-  if (result.error_text) v.append(line("error", "", result.error_text));
+  if (result.error_text) v.append(line("off-by", "", result.error_text));
 }
 
 function showProblem(entry, text) {

@@ -74,7 +74,7 @@ function showCounts(students, answers) {
 }
 
 function showAnswers() {
-  return !document.body.classList.contains("projector") || $("show-answers").checked;
+  return !document.documentElement.classList.contains("projector") || $("show-answers").checked;
 }
 
 function redraw() {
@@ -140,10 +140,16 @@ async function poll() {
 }
 
 function toggleProjector() {
-  const on = document.body.classList.toggle("projector");
+  const on = document.documentElement.classList.toggle("projector");
   $("projector").setAttribute("aria-pressed", String(on));
   $("projector").textContent = on ? "Normal view" : "Projector view";
   redraw();
+}
+
+function toggleJoinPanel() {
+  const panel = $("join-panel");
+  panel.hidden = !panel.hidden;
+  $("join-toggle").textContent = panel.hidden ? "Show join link" : "Hide join link";
 }
 
 async function saveCsv() {
@@ -154,8 +160,9 @@ async function saveCsv() {
 async function start() {
   state.token = takeToken();
   $("projector").addEventListener("click", toggleProjector);
+  $("join-toggle").addEventListener("click", toggleJoinPanel);
   $("show-answers").addEventListener("change", () => {
-    document.body.classList.toggle("show-answers", $("show-answers").checked);
+    document.documentElement.classList.toggle("show-answers", $("show-answers").checked);
     redraw();
   });
   $("csv").addEventListener("click", saveCsv);

@@ -170,6 +170,12 @@ def run(rotlab, exercises):
         names = driver.execute_script("return [...document.querySelectorAll('#heat tbody th')].map(th => th.textContent)")
         check(HOSTILE_NAME in names, "the lecturer's heat map shows <img src=x onerror=alert(1)> as text")
         h.wait_for(driver, lambda d: any(HOSTILE_NAME in t for t in d.execute_script(FEED_JS)), "the hostile name in the feed")
+        driver.find_element(By.ID, "projector").click()
+        said = driver.find_elements(By.CSS_SELECTOR, "#feed .said")
+        check(said and not any(s.is_displayed() for s in said) and server.teacher_token not in driver.find_element(By.TAG_NAME, "body").text,
+              "the projector view shows neither the answers' text nor the token")
+        driver.find_element(By.ID, "show-answers").click()
+        check(all(s.is_displayed() for s in driver.find_elements(By.CSS_SELECTOR, "#feed .said")), "the answers show on the projector when chosen")
         for handle in (teacher, student):
             driver.switch_to.window(handle)
             try:

@@ -116,7 +116,7 @@ function showVerdict(entry, result, earlier) {
   }
   v.className = "verdict bad";
   v.append(el("p", "word", `✗ Wrong${attempt}${when}`));
-  if (result.mistake_title) v.append(line("mistake", "", mathText(result.mistake_title)));
+  if (result.mistake_title) v.append(line("mistake", "", result.mistake_title));
   if (result.explanation) v.append(line("", "", result.explanation));
   if (result.equation) v.append(line("equation", "Lecture: ", result.equation));
   if (result.error_text) v.append(line("off-by", "", result.error_text));

@@ -104,11 +104,11 @@ def run(rotlab, exercises):
         driver.get(server.student_url)
         h.wait_for(driver, lambda d: d.find_element(By.ID, "name").is_displayed(), "the join form")
         join_on_page(driver, "x" * 65)
-        h.wait_for(driver, lambda d: "at most 64" in d.find_element(By.ID, "join-error").text, "the too-long message")
-        check(True, "a 65-character name is refused in words")
+        check(h.wait_for(driver, lambda d: "at most 64" in d.find_element(By.ID, "join-error").text, "the too-long message"),
+              "a 65-character name is refused in words")
         join_on_page(driver, "Ada")
-        h.wait_for(driver, lambda d: "taken" in d.find_element(By.ID, "join-error").text, "the name-taken message")
-        check(True, "a taken name is refused in words")
+        check(h.wait_for(driver, lambda d: "taken" in d.find_element(By.ID, "join-error").text, "the name-taken message"),
+              "a taken name is refused in words")
         join_on_page(driver, "Ada Lovelace")
         h.wait_for(driver, lambda d: d.find_elements(By.CSS_SELECTOR, "li.exercise"), "the sheet")
         first = card(driver, EXERCISE)
@@ -137,9 +137,8 @@ def run(rotlab, exercises):
         category = h.wait_for(driver, lambda d: d.execute_script(CELL_JS, "Ada Lovelace", EXERCISE) not in (None, "none")
                               and d.execute_script(CELL_JS, "Ada Lovelace", EXERCISE), "the heat map cell")
         check(category not in ("correct", "wrong", "unreadable"), f"the heat map cell shows the mistake ({category})")
-        h.wait_for(driver, lambda d: any("Ada Lovelace" in t and EXERCISE in t and "attempt 1" in t for t in d.execute_script(FEED_JS)),
-                   "attempt 1 in the live feed")
-        check(True, "the live feed shows attempt 1")
+        check(h.wait_for(driver, lambda d: any("Ada Lovelace" in t and EXERCISE in t and "attempt 1" in t for t in d.execute_script(FEED_JS)),
+                         "attempt 1 in the live feed"), "the live feed shows attempt 1")
 
         driver.switch_to.window(student)
         submit_answer(driver, EXERCISE, right)

@@ -43,6 +43,23 @@ def euler_key(exercises_json, exercise_id):
     return text(angles_deg), text(reversed_deg)
 
 
+def hpr_matrix(exercises_json, exercise_id):
+    """The orientation of a matrix-to-head-pitch-roll exercise given as "euler yxz h,p,r":
+    R = R_z(r) R_x(p) R_y(h), eq. (7), i.e. SciPy's extrinsic 'yxz'."""
+    from scipy.spatial.transform import Rotation
+    with open(exercises_json, encoding="utf-8") as f:
+        exercise = next(e for e in json.load(f)["exercises"] if e["id"] == exercise_id)
+    word, sequence, angles = exercise["rotation"].split()
+    assert word == "euler" and sequence == "yxz"
+    return Rotation.from_euler("yxz", [float(a) for a in angles.split(",")], degrees=True).as_matrix()
+
+
+def shown_matrix(driver, exercise_id):
+    from selenium.webdriver.common.by import By
+    rows = card(driver, exercise_id).find_elements(By.CSS_SELECTOR, "table.matrix tr")
+    return [[float(td.text.replace("−", "-")) for td in tr.find_elements(By.TAG_NAME, "td")] for tr in rows]
+
+
 def card(driver, exercise_id):
     from selenium.webdriver.common.by import By
     return next(c for c in driver.find_elements(By.CSS_SELECTOR, "li.exercise") if c.get_attribute("data-exercise") == exercise_id)
@@ -114,7 +131,13 @@ def run(rotlab, exercises):
         first = card(driver, EXERCISE)
         check(len(first.find_elements(By.CSS_SELECTOR, ".statement sub")) >= 3 and "80°" in first.text,
               "the statement is typeset: R_z(α) as R<sub>z</sub>(α), 80°")
+        shown, expected = shown_matrix(driver, "hpr"), hpr_matrix(exercises, "hpr")
+        check(len(shown) == 3 and all(abs(shown[i][j] - expected[i][j]) < 1e-5 for i in range(3) for j in range(3)),
+              "the orientation matrix of exercise hpr is shown as a 3x3 table, equal to SciPy's R_z(r) R_x(p) R_y(h)")
         check(fits_width(driver), "the sheet at 390 px needs no horizontal scrolling")
+        submit_answer(driver, "compose", "a quarter turn")
+        check(h.wait_for(driver, lambda d: "Could not read your answer" in card(d, "compose").find_element(By.CSS_SELECTOR, ".verdict").text,
+                         "the unreadable message"), "an unreadable answer is explained in words")
 
         driver.switch_to.new_window("window")
         teacher = driver.current_window_handle

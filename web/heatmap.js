@@ -13,14 +13,17 @@ const FIXED = {
   none: { key: "none", css: "c-none", mark: "", label: "not answered" },
 };
 
-/// Keeps the colour and letter of every mistake stable while the class answers.
+/// Keeps the colour and letter of every mistake stable while the class answers, with its title
+/// and the lecture's equation once the summary has named them.
 export class MistakeColours {
   constructor() { this.order = new Map(); }
-  category(mistakeId, title) {
-    if (!this.order.has(mistakeId)) this.order.set(mistakeId, { index: this.order.size, title });
+  category(mistakeId, title, equation) {
+    if (!this.order.has(mistakeId)) this.order.set(mistakeId, { index: this.order.size, title: "", equation: "" });
     const m = this.order.get(mistakeId);
     if (title) m.title = title;
-    return { key: mistakeId, css: `c-m${m.index % PALETTE_SIZE}`, mark: LETTERS[m.index % LETTERS.length], label: m.title || mistakeId };
+    if (equation) m.equation = equation;
+    return { key: mistakeId, css: `c-m${m.index % PALETTE_SIZE}`, mark: LETTERS[m.index % LETTERS.length],
+             label: m.title || mistakeId.replace(/-/g, " "), equation: m.equation };
   }
 }
 
@@ -47,7 +50,8 @@ export function renderHeatMap(table, legend, summary, extraNames, colours, showA
   for (const s of summary.students || []) rows.set(String(s.student), s.answers || []);
   for (const name of extraNames) if (!rows.has(name)) rows.set(name, []);
   // Mistake titles first from the per-exercise lists, so letters follow the sheet's order.
-  for (const e of exercises) for (const m of e.mistakes || []) colours.category(m.mistake, m.title);
+  for (const e of exercises) for (const m of e.mistakes || []) colours.category(m.mistake, m.title, m.equation);
+  for (const m of summary.common_mistakes || []) colours.category(m.mistake, m.title, m.equation);
 
   const counts = new Map();
   const head = el("thead");
@@ -88,32 +92,18 @@ export function renderHeatMap(table, legend, summary, extraNames, colours, showA
     tr.append(td);
   }
 
-  const items = [FIXED.correct];
-  for (const [id, m] of colours.order) items.push(colours.category(id, m.title));
-  items.push(FIXED.wrong, FIXED.unreadable, FIXED.none);
+  // The legend: correct, the mistakes of the best attempts by count (the class's common
+  // mistakes, with the lecture's equation), then wrong without diagnosis, unreadable, none.
+  const mistakes = [...colours.order.keys()].map((id) => colours.category(id))
+    .filter((c) => counts.get(c.key)).sort((a, b) => counts.get(b.key) - counts.get(a.key));
+  const items = [FIXED.correct, ...mistakes, FIXED.wrong, FIXED.unreadable, FIXED.none];
   legend.replaceChildren(...items.map((c) => {
     const li = el("li");
     const label = el("span");
     appendFormula(label, c.label);
-    label.append(" ", el("span", "count", `(${counts.get(c.key) || 0})`));
+    label.append(" ", el("span", "count", `× ${counts.get(c.key) || 0}`));
+    if (c.equation) appendFormula(label.appendChild(el("span", "eq")), ` ${c.equation}`);
     li.append(swatch(c), label);
-    return li;
-  }));
-}
-
-/// The class's most common mistakes with their counts and the lecture's equation.
-export function renderCommonMistakes(list, summary, colours) {
-  const common = summary.common_mistakes || [];
-  if (!common.length) {
-    list.replaceChildren(el("li", "empty", "No diagnosed mistake yet."));
-    return;
-  }
-  list.replaceChildren(...common.map((m) => {
-    const li = el("li");
-    const text = el("span");
-    appendFormula(text, `${m.count} × ${m.title}`);
-    if (m.equation) appendFormula(text.appendChild(el("span", "eq")), ` (${m.equation})`);
-    li.append(swatch(colours.category(m.mistake, m.title)), text);
     return li;
   }));
 }

@@ -1,7 +1,7 @@
 // The lecturer's page: the join link and its QR code, the heat map and the live feed, polled
 // once a second (the summary with If-None-Match), grades.csv, and a projector view.
 import { request, download, el } from "./api.js";
-import { MistakeColours, categoryOf, renderHeatMap, renderCommonMistakes, swatch } from "./heatmap.js";
+import { MistakeColours, categoryOf, renderHeatMap, swatch } from "./heatmap.js";
 
 const TOKEN_KEY = "rotlab.teacher";
 const POLL_MS = 1000;
@@ -80,7 +80,6 @@ function showAnswers() {
 function redraw() {
   if (!state.summary) return;
   renderHeatMap($("heat"), $("legend"), state.summary, state.feedNames, colours, showAnswers());
-  renderCommonMistakes($("common"), state.summary, colours);
 }
 
 async function pollSummary() {

@@ -1,5 +1,7 @@
 """The real `rotlab serve` on a free port, a headless Chromium driven by Selenium, and the
 classroom's JSON API, for the browser test and the README screenshots."""
+import atexit
+import ctypes
 import json
 import os
 import queue
@@ -31,6 +33,14 @@ def missing_tools():
     return ", ".join(missing)
 
 
+def _terminate_with_parent():
+    """In the child before exec: SIGTERM when the test's process dies (e.g. killed by CTest's
+    timeout), so no server outlives its test."""
+    libc = ctypes.CDLL("libc.so.6", use_errno=True)
+    PR_SET_PDEATHSIG = 1
+    libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+
+
 class Server:
     """`rotlab serve --port 0` with a temporary --db; reads its two printed lines."""
 
@@ -40,7 +50,11 @@ class Server:
         command = [rotlab, "serve", "--exercises", exercises, "--db", self.db, "--port", "0"]
         if title:
             command += ["--title", title]
-        self.process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self.stderr_path = os.path.join(self.folder, "stderr.txt")
+        with open(self.stderr_path, "w") as stderr:
+            self.process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=stderr, text=True,
+                                            preexec_fn=_terminate_with_parent)
+        atexit.register(self.stop)
         self.lines = queue.Queue()
         threading.Thread(target=self._read_stdout, daemon=True).start()
         self.student_url = self._line("student: ")
@@ -55,7 +69,9 @@ class Server:
             line = None
         if line is None or not line.startswith(prefix):
             self.process.kill()
-            raise RuntimeError(f"rotlab serve printed no '{prefix}' line (got {line!r}): {self.process.stderr.read()}")
+            self.process.wait()
+            with open(self.stderr_path) as stderr:
+                raise RuntimeError(f"rotlab serve printed no '{prefix}' line (got {line!r}): {stderr.read()}")
         return line[len(prefix):].strip()
 
     def _read_stdout(self):
@@ -64,7 +80,9 @@ class Server:
         self.lines.put(None)
 
     def stop(self):
-        """SIGTERM, then the exit code (None if it had to be killed after 10 s)."""
+        """SIGTERM, then the exit code (None if it had to be killed after 10 s). Idempotent."""
+        if self.process.returncode is not None:
+            return self.process.returncode
         if self.process.poll() is None:
             self.process.send_signal(signal.SIGTERM)
         try:
@@ -90,6 +108,12 @@ class Server:
         except urllib.error.HTTPError as err:
             text = err.read()
             return err.code, (json.loads(text) if text else None)
+
+    def text(self, path, token):
+        """A GET answered with text (e.g. grades.csv)."""
+        request = urllib.request.Request(self.base + path, headers={"Authorization": "Bearer " + token})
+        with urllib.request.urlopen(request, timeout=10) as response:
+            return response.read().decode("utf-8")
 
     def join(self, name):
         status, body = self.api("/api/join", {"name": name})

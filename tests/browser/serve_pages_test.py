@@ -9,6 +9,7 @@ the exercise's parameters, never taken from the server.
 usage: serve_pages_test.py ROTLAB EXERCISES_JSON     (exit 0 pass, 1 fail, 77 skipped)
 """
 import json
+import os
 import sys
 import time
 
@@ -182,8 +183,8 @@ def run(rotlab, exercises):
 
         driver.find_element(By.ID, "leave").click()
         join_on_page(driver, HOSTILE_NAME)
-        h.wait_for(driver, lambda d: d.find_elements(By.CSS_SELECTOR, "li.exercise"), "the sheet of the hostile name")
-        check(driver.find_element(By.ID, "who-name").text == HOSTILE_NAME, "the student page shows the hostile name as text")
+        check(h.wait_for(driver, lambda d: d.find_element(By.ID, "sheet").is_displayed() and d.find_element(By.ID, "who-name").text == HOSTILE_NAME,
+                         "the sheet of the hostile name"), "the student page shows the hostile name as text")
         submit_answer(driver, EXERCISE, wrong)
         h.wait_for(driver, lambda d: verdict(d, EXERCISE, "bad", 1), "the hostile student's verdict")
 
@@ -192,6 +193,17 @@ def run(rotlab, exercises):
         names = driver.execute_script("return [...document.querySelectorAll('#heat tbody th')].map(th => th.textContent)")
         check(HOSTILE_NAME in names, "the lecturer's heat map shows <img src=x onerror=alert(1)> as text")
         h.wait_for(driver, lambda d: any(HOSTILE_NAME in t for t in d.execute_script(FEED_JS)), "the hostile name in the feed")
+        downloads = os.path.join(server.folder, "downloads")
+        driver.execute_cdp_cmd("Browser.setDownloadBehavior", {"behavior": "allow", "downloadPath": downloads})
+        driver.find_element(By.ID, "csv").click()
+        saved = h.wait_for(driver, lambda d: os.path.exists(os.path.join(downloads, "grades.csv")) and open(os.path.join(downloads, "grades.csv"), encoding="utf-8").read(),
+                           "grades.csv in the download folder")
+        check(saved == server.text("/api/teacher/grades.csv", server.teacher_token) and HOSTILE_NAME in saved,
+              "the grades.csv button saves the server's CSV (fetched with the bearer header)")
+
+        driver.refresh()
+        check(h.wait_for(driver, lambda d: d.execute_script(CELL_JS, "Ada Lovelace", EXERCISE) == "correct", "the heat map after a reload"),
+              "the lecturer's page survives a reload (the token kept for the tab)")
         driver.find_element(By.ID, "projector").click()
         said = driver.find_elements(By.CSS_SELECTOR, "#feed .said")
         check(said and not any(s.is_displayed() for s in said) and server.teacher_token not in driver.find_element(By.TAG_NAME, "body").text,

@@ -10,6 +10,8 @@ packages=(
   libglm-dev libcli11-dev nlohmann-json3-dev
   # tests and benchmarks (Eigen is used by the tests only, as an independent cross-check)
   libgtest-dev libbenchmark-dev libeigen3-dev
+  # rotlab serve: the HTTP server (cpp-httplib, compiled; its TLS via OpenSSL), the class's SQLite db
+  libcpp-httplib-dev libssl-dev libsqlite3-dev
   # ui/: Qt6 widgets and Debian's VTK 9.1 (its Qt5 module is never linked)
   qt6-base-dev libqt6opengl6-dev libvtk9-dev
   # headless GUI runs and tests
@@ -21,6 +23,9 @@ packages=(
   # tests/tools: the SciPy snippets run in Debian's Python with SciPy; the three.js snippets in
   # node (three itself comes from the npm registry at test time; without npm that test is skipped)
   python3-scipy nodejs
+  # tests/browser: rotlab serve's pages in a real browser: headless Chromium, its WebDriver
+  # (/usr/bin/chromedriver) and Selenium to drive it from Debian's python3 (else that test is skipped)
+  chromium chromium-driver python3-selenium
 )
 
 missing=()

@@ -105,8 +105,8 @@ function showVerdict(entry, result, earlier) {
   const when = earlier && result.time ? ` · ${new Date(result.time).toLocaleTimeString()}` : "";
   if (result.correct) {
     v.className = "verdict ok";
-    const note = result.verdict && result.verdict !== "correct" ? ` (${result.verdict.replace(/^correct \(|\)$/g, "")})` : "";
-    v.append(el("p", "word", `✓ Correct${note}: ${+Number(result.points).toFixed(2)} of ${+entry.points.toFixed(2)}${attempt}${when}`));
+    v.append(el("p", "word", `✓ Correct: ${+Number(result.points).toFixed(2)} of ${+entry.points.toFixed(2)}${attempt}${when}`));
+    for (const note of Array.isArray(result.notes) ? result.notes : []) v.append(line("note", "", note));
     return;
   }
   if (result.verdict === "unreadable") {
@@ -120,6 +120,7 @@ function showVerdict(entry, result, earlier) {
   if (result.explanation) v.append(line("", "", result.explanation));
   if (result.equation) v.append(line("equation", "Lecture: ", result.equation));
   if (result.error_text) v.append(line("off-by", "", result.error_text));
+  if (result.hint) v.append(line("hint", "Hint: ", result.hint));
 }
 
 function showProblem(entry, text) {

@@ -9,7 +9,7 @@ const FEED_LENGTH = 200;
 
 const $ = (id) => document.getElementById(id);
 const colours = new MistakeColours();
-const state = { token: "", etag: "", summary: null, feedAfter: 0, feedNames: new Set(), stopped: false };
+const state = { token: "", etag: "", summary: null, feedAfter: 0, feedNames: new Set(), ticks: 0, stopped: false };
 
 /// The token from ?token=..., kept in sessionStorage; the address bar then shows /teacher only,
 /// so the projected page never shows the token.
@@ -114,16 +114,17 @@ async function pollFeed() {
   if (!reply.ok || !reply.body || !Array.isArray(reply.body.answers)) return;
   const feed = $("feed");
   let newNames = false;
-  for (const a of reply.body.answers) {
-    feed.prepend(feedItem(a));
+  const answers = reply.body.answers;
+  for (const a of answers) {
     if (!state.feedNames.has(a.student)) { state.feedNames.add(a.student); newNames = true; }
     state.feedAfter = Math.max(state.feedAfter, Number(a.seq) || 0);
   }
+  for (const a of answers.slice(-FEED_LENGTH)) feed.prepend(feedItem(a));
   if (typeof reply.body.last === "number") state.feedAfter = Math.max(state.feedAfter, reply.body.last);
   while (feed.children.length > FEED_LENGTH) feed.lastElementChild.remove();
   if (!feed.children.length) feed.append(el("li", "empty", "No answer yet."));
-  else if (reply.body.answers.length) feed.querySelectorAll("li.empty").forEach((e) => e.remove());
-  if (reply.body.answers.length) await refreshCounts();
+  else if (answers.length) feed.querySelectorAll("li.empty").forEach((e) => e.remove());
+  if (answers.length) await refreshCounts();
   if (newNames) redraw();
 }
 
@@ -134,7 +135,10 @@ async function refreshCounts() {
 
 async function poll() {
   if (state.stopped) return;
-  await Promise.all([pollSummary(), pollFeed()]);
+  // the counts also change by joins alone: every fifth second without new answers
+  const tasks = [pollSummary(), pollFeed()];
+  if (++state.ticks % 5 === 0) tasks.push(refreshCounts());
+  await Promise.all(tasks);
   if (!state.stopped) setTimeout(poll, POLL_MS);
 }
 

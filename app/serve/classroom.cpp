@@ -151,18 +151,20 @@ std::string Classroom::answer(std::int64_t student, std::string_view body) {
   row.verdict_json = dump(response);
   response["time"] = row.time;
   Store::Ticket ticket;
+  std::string reply;
   {
     std::lock_guard lock(mutex_);
     row.seq = next_seq_++;
     row.attempt = ++attempts_[{student, index}];
     response["attempt"] = row.attempt;
-    ticket = store_.enqueue({row}, [this, row, response] {
+    reply = dump(response);
+    ticket = store_.enqueue({row}, [this, row, response = std::move(response)]() mutable {
       std::lock_guard publish_lock(mutex_);
-      publish(row, response);
+      publish(std::move(row), std::move(response));
     });
   }
   store_.wait(ticket);
-  return dump(response);
+  return reply;
 }
 
 std::string Classroom::studentAnswers(std::int64_t student) const {

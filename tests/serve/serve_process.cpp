@@ -20,8 +20,8 @@ namespace rotlab::serve_test {
 
 const char* rotlabExecutable() { return ROTLAB_EXE; }
 
-ServeProcess::ServeProcess(const std::vector<std::string>& args, bool add_port_zero) {
-  std::vector<std::string> argv_text = {ROTLAB_EXE, "serve"};
+ServeProcess::ServeProcess(const std::vector<std::string>& args, bool add_port_zero, const std::string& executable) {
+  std::vector<std::string> argv_text = {executable, "serve"};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   if (add_port_zero) {
     argv_text.push_back("--port");
@@ -36,7 +36,7 @@ ServeProcess::ServeProcess(const std::vector<std::string>& args, bool add_port_z
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out[1], 1);
   posix_spawn_file_actions_adddup2(&actions, err[1], 2);
-  const int rc = posix_spawn(&pid, ROTLAB_EXE, &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, executable.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   ::close(out[1]);
   ::close(err[1]);

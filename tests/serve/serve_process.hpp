@@ -14,7 +14,9 @@ struct ServeProcess {
   /// Runs `rotlab serve ARGS... --port 0` (ARGS without --port) and waits up to 20 s for both
   /// lines. On failure (the process exited, or no lines), `started` is false, `exit_status`
   /// holds its exit code when it exited, and `output` what it printed on stdout and stderr.
-  explicit ServeProcess(const std::vector<std::string>& args, bool add_port_zero = true);
+  /// `executable` is the rotlab to run (default: the one of this build).
+  explicit ServeProcess(const std::vector<std::string>& args, bool add_port_zero = true,
+                        const std::string& executable = ROTLAB_EXE);
   ~ServeProcess();  // SIGTERM and wait, when still running
   ServeProcess(const ServeProcess&) = delete;
   ServeProcess& operator=(const ServeProcess&) = delete;

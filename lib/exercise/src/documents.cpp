@@ -199,7 +199,7 @@ std::string detailText(const GradedAnswer& g) {
 }
 
 // One answer object of a report.
-void writeAnswer(PrettyJson& j, const GradedAnswer& g) {
+void writeAnswer(support::JsonWriter& j, const GradedAnswer& g) {
   j.beginObject().member("exercise", g.row.exercise_id).member("line", g.row.line).member("answer", g.row.answer);
   j.member("verdict", verdictWord(g));
   writeVerdict(j, g.verdict);
@@ -211,7 +211,7 @@ void writeAnswer(PrettyJson& j, const GradedAnswer& g) {
 
 std::string answerJson(const GradedAnswer& answer) {
   std::string out;
-  PrettyJson j(out);
+  support::JsonWriter j(out);
   writeAnswer(j, answer);
   return out;
 }

@@ -72,7 +72,7 @@ std::string sheetHtml(const ExerciseFile& file, bool with_solutions = false);
 std::string reportJson(const ClassReport& report, const ExerciseFile& file);
 std::string reportCsv(const ClassReport& report, const ExerciseFile& file);
 std::string reportHtml(const ClassReport& report, const ExerciseFile& file);
-/// One answer as reportJson writes it in a student's "answers": exercise, line, answer,
+/// One answer (compact JSON) with the members reportJson writes in a student's "answers": exercise, line, answer,
 /// verdict ("correct", "wrong", "unreadable") and the verdict's members (correct, points,
 /// mistake, mistake_title, explanation, equation, error, error_text, hint, notes).
 std::string answerJson(const GradedAnswer& answer);

@@ -16,6 +16,7 @@ find_package(VTK REQUIRED COMPONENTS
 # through rotlab::ui_internals. Headers are listed too, for AUTOMOC.
 set(ROTLAB_UI_PUBLIC_HEADERS
   include/rotlab/ui/dock_registry.hpp
+  include/rotlab/ui/hidden_answer.hpp
   include/rotlab/ui/main_window.hpp
   include/rotlab/ui/pane_widget.hpp
   include/rotlab/ui/rotation_model.hpp
@@ -24,6 +25,7 @@ set(ROTLAB_UI_PUBLIC_HEADERS
   include/rotlab/ui/session_keeper.hpp
   include/rotlab/ui/view_state.hpp)
 set(ROTLAB_UI_SOURCES
+  src/answer_hiding.cpp src/answer_hiding.hpp
   src/axis_angle_editor.cpp src/axis_angle_editor.hpp
   src/conventions_panel.cpp src/conventions_panel.hpp
   src/default_layout.cpp src/default_layout.hpp
@@ -54,6 +56,7 @@ set(ROTLAB_UI_SOURCES
   src/quaternion_editor.cpp src/quaternion_editor.hpp
   src/refresh_throttle.cpp src/refresh_throttle.hpp
   src/rotation_model.cpp
+  src/rotation_model_answer.cpp
   src/staged_animation.cpp src/staged_animation.hpp
   src/scene_render.cpp src/scene_render.hpp
   src/text_input.cpp src/text_input.hpp

@@ -41,13 +41,16 @@ AxisAngleEditor::AxisAngleEditor(RotationModel* model, QWidget* parent) : QWidge
 void AxisAngleEditor::refresh() {
   if (committing_) return;
   const AxisAngle aa = model_->rotation().axisAngle();
+  const bool hide = model_->hidesNumbers(RotationForm::AxisAngle);
+  setValueHidden(angle_, hide);
   for (int i = 0; i < 3; ++i) {
     auto* box = axis_[static_cast<std::size_t>(i)];
+    setValueHidden(box, hide);
     setSilently(box, aa.axis[i]);
     markInvalid(box, {}, tr("Rotation axis (normalized for you; must not be zero)"));
   }
   setSilently(angle_, radToDeg(aa.angle_rad));
-  message_->clear();
+  message_->setText(hide ? hiddenNoteText() : QString());
 }
 
 void AxisAngleEditor::commit() {

@@ -2,6 +2,8 @@
 
 #include "history/edit_menu.hpp"
 
+#include <rotlab/ui/hidden_answer.hpp>
+
 #include <QSignalBlocker>
 
 namespace rotlab::ui {
@@ -19,7 +21,7 @@ void markInvalid(QWidget* field, const QString& message, const QString& normal_t
 }
 
 QDoubleSpinBox* makeDegreeSpinBox(double min_deg, double max_deg, QWidget* parent) {
-  auto* box = new QDoubleSpinBox(parent);
+  auto* box = new HideableSpinBox(parent);
   box->setRange(min_deg, max_deg);
   box->setDecimals(3);
   box->setSingleStep(1.0);
@@ -31,7 +33,7 @@ QDoubleSpinBox* makeDegreeSpinBox(double min_deg, double max_deg, QWidget* paren
 }
 
 QDoubleSpinBox* makeComponentSpinBox(double min, double max, int decimals, QWidget* parent) {
-  auto* box = new QDoubleSpinBox(parent);
+  auto* box = new HideableSpinBox(parent);
   box->setRange(min, max);
   box->setDecimals(decimals);
   box->setSingleStep(0.05);
@@ -44,5 +46,26 @@ void setSilently(QDoubleSpinBox* box, double value) {
   const QSignalBlocker blocker(box);
   box->setValue(value);
 }
+
+void HideableSpinBox::setValueHidden(bool hidden) {
+  if (hidden == hidden_) return;
+  hidden_ = hidden;
+  setReadOnly(hidden);
+  setButtonSymbols(hidden ? QAbstractSpinBox::NoButtons : QAbstractSpinBox::UpDownArrows);
+  setValue(value());  // shows the text again (QAbstractSpinBox updates it on every setValue)
+}
+
+QString HideableSpinBox::textFromValue(double value) const {
+  return hidden_ ? QString::fromLatin1(kHiddenNumber) : QDoubleSpinBox::textFromValue(value);
+}
+
+void setValueHidden(QDoubleSpinBox* box, bool hidden) {
+  if (auto* hideable = dynamic_cast<HideableSpinBox*>(box)) {
+    const QSignalBlocker blocker(box);
+    hideable->setValueHidden(hidden);
+  }
+}
+
+QString hiddenNoteText() { return QStringLiteral("%1: %2").arg(QLatin1String(kHiddenNumber), QLatin1String(kHiddenNote)); }
 
 }  // namespace rotlab::ui

@@ -21,4 +21,24 @@ QDoubleSpinBox* makeComponentSpinBox(double min, double max, int decimals, QWidg
 /// Sets a spin box's value without emitting valueChanged (used when showing the model).
 void setSilently(QDoubleSpinBox* box, double value);
 
+/// The editors' spin box: it can show kHiddenNumber instead of its value (a posed exercise's
+/// answer, RotationModel::hidesNumbers), read-only then, keeping its prefix and suffix.
+class HideableSpinBox : public QDoubleSpinBox {
+ public:
+  using QDoubleSpinBox::QDoubleSpinBox;
+  void setValueHidden(bool hidden);
+  bool isValueHidden() const { return hidden_; }
+
+ protected:
+  QString textFromValue(double value) const override;
+
+ private:
+  bool hidden_ = false;
+};
+
+/// Shows or hides the value of a spin box the make...SpinBox functions made (any other: no-op).
+void setValueHidden(QDoubleSpinBox* box, bool hidden);
+/// The note beside hidden numbers (kHiddenNote), e.g. "?: hidden until you check your answer".
+QString hiddenNoteText();
+
 }  // namespace rotlab::ui

@@ -97,6 +97,7 @@ void EulerEditor::refresh() {
     sequence_box_->setCurrentIndex(sequence_box_->findData(QString::fromStdString(seq.name())));
   }
   const EulerAnglesRad& angles_rad = model_->eulerAnglesRad();
+  const bool hide = model_->hidesNumbers(RotationForm::Euler);
   for (int i = 0; i < 3; ++i) {
     const auto k = static_cast<std::size_t>(i);
     names_[k]->setText(angleName(seq, i));
@@ -106,9 +107,13 @@ void EulerEditor::refresh() {
       const QSignalBlocker blocker(sliders_[k]);
       sliders_[k]->setValue(static_cast<int>(std::lround(shown_deg * kSliderStepsPerDeg)));
     }
+    setValueHidden(spins_[k], hide);
     if (!spins_[k]->hasFocus() || std::abs(spins_[k]->value() - shown_deg) > 1e-9) setSilently(spins_[k], shown_deg);
   }
-  if (model_->gimbalNearLock()) {
+  if (hide) {
+    // The sliders still turn the rings (a picture); the lock note would name the free angle.
+    lock_label_->setText(tr("Angles in this sequence %1").arg(hiddenNoteText()));
+  } else if (model_->gimbalNearLock()) {
     const EulerSolution solution = model_->eulerSolution();
     lock_label_->setText(
         tr("<b style='color:#e07000'>Near gimbal lock</b>: middle angle within %1\u00b0 of singular; "

@@ -1,5 +1,6 @@
 #include "exercise_panel.hpp"
 
+#include "answer_hiding.hpp"
 #include "rotation_model.hpp"
 
 #include <rotlab/exercise/io.hpp>
@@ -329,7 +330,9 @@ void ExercisePanel::setExercise(const exercise::Exercise& e, const QString& orig
   exercise_ = e;
   key_ = std::move(key);
   verdict_.reset();
+  revealed_ = false;
   session_.posed();
+  model_.hideAnswer(hiddenAnswerOf(e));
 
   const exercise::Statement st = exercise::statement(e);
   origin_->setText(origin);
@@ -345,6 +348,30 @@ void ExercisePanel::setExercise(const exercise::Exercise& e, const QString& orig
   check_button_->setEnabled(true);
   solution_button_->setEnabled(true);
   answer_->setFocus();
+}
+
+void ExercisePanel::clearExercise() {
+  stopAnimation();
+  exercise_.reset();
+  key_.reset();
+  verdict_.reset();
+  revealed_ = false;
+  model_.clearHiddenAnswer();
+  origin_->setText(tr("No exercise yet: press New, Lecture exercise or open a file."));
+  statement_->clear();
+  answer_->clear();
+  answer_->setPlaceholderText(QString());
+  clearFeedback();
+  solution_text_->clear();
+  solution_text_->hide();
+  stage_label_->clear();
+  stage_label_->hide();
+  check_button_->setEnabled(false);
+  solution_button_->setEnabled(false);
+}
+
+void ExercisePanel::rehideAnswer() {
+  if (exercise_ && !revealed_) model_.hideAnswer(hiddenAnswerOf(*exercise_));
 }
 
 void ExercisePanel::clearFeedback() {
@@ -378,6 +405,10 @@ bool ExercisePanel::checkAnswer() {
   answer_error_->hide();
   verdict_ = v;
   session_.answered(v.correct);
+  if (v.correct) {
+    revealed_ = true;
+    model_.revealAnswer();
+  }
 
   QString line = QString::fromStdString(exercise::verdictLine(v));
   if (!line.isEmpty()) line[0] = line[0].toUpper();
@@ -447,6 +478,8 @@ void ExercisePanel::showSolution() {
     return;
   }
   session_.solutionShown();
+  revealed_ = true;
+  model_.revealAnswer();
   solution_text_->setPlainText(QString::fromStdString(exercise::formatSolution(s)));
   solution_text_->show();
   stage_label_->show();

@@ -5,6 +5,8 @@
 // model's sequence set to the exercise's so the gimbal shows them); a practice mode serves a new
 // exercise after each correct answer (or Skip) and shows the score of its
 // exercise::PracticeSession. Plain Qt widgets on the model and lib/exercise; no VTK.
+// While its exercise is posed, the model hides the answer's numbers everywhere
+// (RotationModel::hideAnswer, answer_hiding.hpp) until a correct Check or Show solution.
 //
 // Its widgets have object names (tests find them with findChild): exerciseKind, exerciseSeed,
 // exerciseSequence, exerciseFileExercises, exerciseOrigin, exerciseStatement, exerciseAnswer,
@@ -62,6 +64,14 @@ class ExercisePanel : public QWidget {
   void showSolution();
   /// Practice mode: counts the exercise as not solved and serves the next one.
   void skip();
+  /// No exercise any more (a lesson moved on from the step that posed it): the panel is empty
+  /// and the model hides nothing.
+  void clearExercise();
+  /// Poses the current exercise's hidden answer in the model again unless it was revealed
+  /// (after something else, e.g. a lesson step, changed what the model hides).
+  void rehideAnswer();
+  /// The answer was checked correct or the solution shown.
+  bool answerRevealed() const { return revealed_; }
 
   // --- state, for tests -----------------------------------------------------------------
   bool hasExercise() const { return exercise_.has_value(); }
@@ -91,6 +101,7 @@ class ExercisePanel : public QWidget {
   std::optional<exercise::Exercise> exercise_;
   std::optional<exercise::Key> key_;
   std::optional<exercise::Verdict> verdict_;
+  bool revealed_ = false;
   std::vector<exercise::Exercise> file_list_;
   QString file_name_;
 

@@ -41,7 +41,9 @@ QString methodLabel(InterpolationMethod method) {
   return {};
 }
 
-QString keyText(int index, const Rotation& key) {
+QString keyText(int index, const Rotation& key, bool hidden) {
+  if (hidden)
+    return QStringLiteral("%1:  %2\u00b0 about (%2, %2, %2)").arg(index + 1).arg(QLatin1String(kHiddenNumber));
   const AxisAngle aa = key.axisAngle();
   return QStringLiteral("%1:  %2\u00b0 about (%3, %4, %5)")
       .arg(index + 1)
@@ -196,13 +198,14 @@ int KeyframePanel::selectedRow() const { return list_->currentRow(); }
 
 void KeyframePanel::refresh() {
   const auto& keys = model_->keyframes();
+  const bool hide = model_->hidesNumbers(RotationForm::AxisAngle);
   if (list_->count() != static_cast<int>(keys.size())) {
     const int row = list_->currentRow();
     list_->clear();
-    for (std::size_t i = 0; i < keys.size(); ++i) list_->addItem(keyText(static_cast<int>(i), keys[i]));
+    for (std::size_t i = 0; i < keys.size(); ++i) list_->addItem(keyText(static_cast<int>(i), keys[i], hide));
     list_->setCurrentRow(std::min(row, list_->count() - 1));
   } else {
-    for (std::size_t i = 0; i < keys.size(); ++i) list_->item(static_cast<int>(i))->setText(keyText(static_cast<int>(i), keys[i]));
+    for (std::size_t i = 0; i < keys.size(); ++i) list_->item(static_cast<int>(i))->setText(keyText(static_cast<int>(i), keys[i], hide));
   }
   const bool has_selection = list_->currentRow() >= 0;
   replace_->setEnabled(has_selection);
@@ -235,8 +238,11 @@ void KeyframePanel::editKey(int row) {
   if (row < 0 || row >= static_cast<int>(model_->keyframes().size())) return;
   FormatOptions options;
   options.precision = 8;
-  const QString current = QString::fromStdString(
-      formatRotation(model_->keyframes()[static_cast<std::size_t>(row)], RotationForm::AxisAngle, std::nullopt, options));
+  const QString current =
+      model_->hidesNumbers(RotationForm::AxisAngle)
+          ? QString()
+          : QString::fromStdString(formatRotation(model_->keyframes()[static_cast<std::size_t>(row)],
+                                                  RotationForm::AxisAngle, std::nullopt, options));
   bool ok = false;
   const QString text = QInputDialog::getText(this, tr("Edit keyframe %1").arg(row + 1),
                                              tr("Rotation (text form, e.g. axis-angle 0,0,1 90):"), QLineEdit::Normal,

@@ -237,11 +237,14 @@ void MainWindow::createClassroomMode() {
 
 void MainWindow::refreshStatus() {
   const AxisAngle aa = model_->rotation().axisAngle();
-  rotation_label_->setText(tr("%1\u00b0 about (%2, %3, %4)")
-                               .arg(radToDeg(aa.angle_rad), 0, 'f', 2)
-                               .arg(aa.axis.x, 0, 'f', 3)
-                               .arg(aa.axis.y, 0, 'f', 3)
-                               .arg(aa.axis.z, 0, 'f', 3));
+  if (model_->hidesNumbers(RotationForm::AxisAngle))
+    rotation_label_->setText(tr("%1\u00b0 about (%1, %1, %1)").arg(QLatin1String(kHiddenNumber)));
+  else
+    rotation_label_->setText(tr("%1\u00b0 about (%2, %3, %4)")
+                                 .arg(radToDeg(aa.angle_rad), 0, 'f', 2)
+                                 .arg(aa.axis.x, 0, 'f', 3)
+                                 .arg(aa.axis.y, 0, 'f', 3)
+                                 .arg(aa.axis.z, 0, 'f', 3));
   lock_label_->setText(model_->gimbalNearLock()
                            ? tr("<b style='color:#e07000'>near gimbal lock (%1)</b>")
                                  .arg(QString::fromStdString(model_->sequence().name()))

@@ -1,6 +1,7 @@
 #include "matrix_view.hpp"
 #include "refresh_throttle.hpp"
 
+#include "editor_support.hpp"
 #include <rotlab/ui/rotation_model.hpp>
 
 #include <QFontDatabase>
@@ -32,16 +33,22 @@ MatrixView::MatrixView(RotationModel* model, QWidget* parent) : QWidget(parent),
   orthogonality_->setToolTip(tr("||R\u1d40R - I|| (Frobenius): 0 exactly for an orthogonal matrix (eq. (1))"));
   grid->addWidget(det_, 3, 0, 1, 3);
   grid->addWidget(orthogonality_, 4, 0, 1, 3);
+  note_ = new QLabel(this);
+  note_->setWordWrap(true);
+  grid->addWidget(note_, 5, 0, 1, 3);
   connect(model_, &RotationModel::changed, throttledRefresh(model_, this, [this] { refresh(); }), &RefreshThrottle::request);
   refresh();
 }
 
 void MatrixView::refresh() {
   const Mat3 r = model_->rotation().matrix();
+  const bool hide = model_->hidesNumbers(RotationForm::Matrix);
   for (int row = 0; row < 3; ++row)
     for (int col = 0; col < 3; ++col)
       entries_[static_cast<std::size_t>(3 * row + col)]->setText(
-          QString::fromStdString(formatNumberFixed(at(r, row, col), 5)));
+          hide ? QString::fromLatin1(kHiddenNumber) : QString::fromStdString(formatNumberFixed(at(r, row, col), 5)));
+  note_->setText(hiddenNoteText());
+  note_->setVisible(hide);
   const MatrixClassification c = classifyMatrix(r);
   det_->setText(tr("det R = %1").arg(QString::fromStdString(formatNumberFixed(c.determinant, 12))));
   orthogonality_->setText(tr("orthogonality error ||R\u1d40R \u2212 I|| = %1").arg(c.orthogonality_error, 0, 'e', 2));

@@ -28,6 +28,7 @@ class MatrixView : public QWidget {
   std::array<QLabel*, 9> entries_{};
   QLabel* det_;
   QLabel* orthogonality_;
+  QLabel* note_;  // kHiddenNote while the matrix is a posed exercise's answer
 };
 
 }  // namespace rotlab::ui

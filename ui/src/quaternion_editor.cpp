@@ -50,18 +50,22 @@ QuaternionEditor::QuaternionEditor(RotationModel* model, QWidget* parent) : QWid
 void QuaternionEditor::showNorm() {
   double sum = 0.0;
   for (auto* box : boxes_) sum += box->value() * box->value();
-  norm_->setText(tr("|q| = %1").arg(std::sqrt(sum), 0, 'f', 5));
+  norm_->setText(model_->hidesNumbers(RotationForm::Quaternion) ? tr("|q| = %1").arg(QLatin1String(kHiddenNumber))
+                                                                 : tr("|q| = %1").arg(std::sqrt(sum), 0, 'f', 5));
 }
 
 void QuaternionEditor::refresh() {
   if (committing_) return;
   const Quaternion& q = model_->rotation().quaternion();
   const double values[] = {q.w, q.x, q.y, q.z};
+  const bool hide = model_->hidesNumbers(RotationForm::Quaternion);
   for (std::size_t i = 0; i < 4; ++i) {
+    setValueHidden(boxes_[i], hide);
     setSilently(boxes_[i], values[i]);
     markInvalid(boxes_[i], {}, tr(kTips[i]));
   }
-  message_->clear();
+  normalize_->setEnabled(!hide);
+  message_->setText(hide ? hiddenNoteText() : QString());
   showNorm();
 }
 

@@ -554,6 +554,8 @@ ViewState RotationModel::viewState() const {
   s.aircraft_model_path = aircraft_model_path_;
   s.studied_matrix = studied_matrix_;
   s.pane_text_dpi = pane_text_dpi_;
+  s.hidden = {hidesNumbers(RotationForm::Euler), hidesNumbers(RotationForm::Euler, aircraftYawPitchRollSequence()),
+              hidesNumbers(RotationForm::AxisAngle)};
   return s;
 }
 

@@ -82,6 +82,11 @@ void TextInput::showCurrent() {
   const RotationForm form = kForms[std::max(0, form_->currentIndex())];
   FormatOptions options;
   options.precision = 8;
+  if (model_->hidesNumbers(form)) {
+    line_->clear();  // the form asked for is the answer: the line is for the student's own
+    message_->setText(hiddenNoteText());
+    return;
+  }
   line_->setText(QString::fromStdString(formatRotation(model_->rotation(), form, model_->sequence(), options)));
   markInvalid(line_, {}, kLineTip);
   message_->clear();
@@ -91,6 +96,10 @@ void TextInput::refreshEcho() {
   const RotationForm form = kForms[std::max(0, form_->currentIndex())];
   FormatOptions options;
   options.precision = 6;
+  if (model_->hidesNumbers(form)) {
+    echo_->setText(QStringLiteral("%1 %2").arg(QString::fromStdString(formKeyword(form)), hiddenNoteText()));
+    return;
+  }
   echo_->setText(QString::fromStdString(formatRotation(model_->rotation(), form, model_->sequence(), options)));
 }
 

@@ -1,5 +1,6 @@
 #include "lesson/lesson_controller.hpp"
 
+#include "answer_hiding.hpp"
 #include "exercise_panel.hpp"
 
 #include <QString>
@@ -62,6 +63,11 @@ void LessonController::applyStepKeys(RotationModel& model, const lesson::Step& s
   if (step.playhead_u) model.setPlayheadU(*step.playhead_u);
   model.setStudiedMatrix(step.matrix ? step.matrix->matrix : Mat3(1.0));
   if (step.rotation) model.setRotation(*step.rotation);
+  // The step's exercise is posed: its answer's numbers are hidden (on screen and in exports).
+  if (step.exercise)
+    model.hideAnswer(hiddenAnswerOf(*step.exercise));
+  else
+    model.clearHiddenAnswer();
 }
 
 void LessonController::applyStepState(RotationModel& model, const lesson::Lesson& lesson, int step_number) {
@@ -111,8 +117,17 @@ void LessonController::finishStep() {
   model_.undoStack()->clear();
   const lesson::Step& s = step();
   if (s.play && model_.keyframes().size() >= 2) model_.play();
-  if (s.exercise && exercise_panel_ != nullptr)
-    exercise_panel_->setExercise(*s.exercise, tr("Lesson step %1: %2").arg(s.number).arg(QString::fromStdString(s.title)));
+  if (exercise_panel_ != nullptr) {
+    if (s.exercise) {
+      exercise_panel_->setExercise(*s.exercise, tr("Lesson step %1: %2").arg(s.number).arg(QString::fromStdString(s.title)));
+      panel_posed_by_lesson_ = true;
+    } else if (panel_posed_by_lesson_) {
+      exercise_panel_->clearExercise();  // the exercise belonged to its step
+      panel_posed_by_lesson_ = false;
+    } else {
+      exercise_panel_->rehideAnswer();  // the student's own exercise stays posed
+    }
+  }
   emit stepChanged(index_ + 1);
 }
 

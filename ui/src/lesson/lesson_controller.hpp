@@ -10,7 +10,8 @@
 // no keyframes, slerp) and applies the keys of steps 1..N in order. next() applies only the
 // new step's keys on top of the current state, so what the lecturer did on a step (dragged a
 // slider, ...) carries over in everything the next step does not set. `play:` and the
-// exercise belong to their own step only; `panes:` too (empty: all four), while `editors:`
+// exercise belong to their own step only (its answer's numbers are hidden while the step is
+// shown, RotationModel::hideAnswer); `panes:` too (empty: all four), while `editors:`
 // holds until a later step names others.
 
 #include <rotlab/ui/rotation_model.hpp>
@@ -78,6 +79,7 @@ class LessonController : public QObject {
   std::optional<lesson::Lesson> lesson_;
   int index_ = -1;
   ExercisePanel* exercise_panel_ = nullptr;
+  bool panel_posed_by_lesson_ = false;  // the panel's exercise is a step's (withdrawn on a step without one)
 };
 
 }  // namespace rotlab::ui

@@ -158,14 +158,16 @@ class AxisScene final : public Scene {
     setLabelPosition(end_label_, 1.22 * p_end + 0.2 * r);
     const double mid = 0.5 * aa.angle_rad;
     setLabelPosition(alpha_label_, (kArcRadius + 0.16) * (std::cos(mid) * s + std::sin(mid) * t));
-    alpha_label_->SetInput(concat({"alpha ", formatDeg(aa.angle_rad)}).c_str());
+    const bool hide = state.hidden.axis_angle;
+    alpha_label_->SetInput(concat({"alpha ", formatDeg(aa.angle_rad, hide)}).c_str());
 
     const char zeroed = "xyz"[basis.zeroed_component];
-    std::string text = concat({"Euler's theorem: a turn by alpha = ", formatDeg(aa.angle_rad), " about r\nr = (",
-                               formatNumberFixed(r.x, 3), ", ", formatNumberFixed(r.y, 3), ", ",
-                               formatNumberFixed(r.z, 3), ")\nbasis (r, s, t), eq. (13)-(15): s zeroes ",
+    std::string text = concat({"Euler's theorem: a turn by alpha = ", formatDeg(aa.angle_rad, hide), " about r\nr = (",
+                               formatNumber(r.x, hide, 3), ", ", formatNumber(r.y, hide, 3), ", ",
+                               formatNumber(r.z, hide, 3), ")\nbasis (r, s, t), eq. (13)-(15): s zeroes ",
                                std::string(1, zeroed), ", t = r x s\nwhite: the circle of p = s about r"});
-    if (std::abs(aa.angle_rad - kPi) < 1e-9) text += "\nalpha = 180\xC2\xB0: r and -r are the same rotation";
+    if (std::abs(aa.angle_rad - kPi) < 1e-9 && !hide) text += "\nalpha = 180\xC2\xB0: r and -r are the same rotation";
+    text += hiddenNoteLine(hide);
     caption_->SetInput(text.c_str());
   }
 

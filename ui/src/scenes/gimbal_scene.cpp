@@ -137,6 +137,7 @@ class GimbalScene final : public Scene {
     const std::array<Mat3, 4>& frame = pose.frame;
 
     const bool lock = state.gimbal_near_lock;
+    const bool hide = state.hidden.euler_angles;
     const std::array<Axis, 3>& partner = pose.partner;
     const std::array<const char*, 3> order = {"1st", "2nd", "3rd"};
     for (std::size_t k = 0; k < 3; ++k) {
@@ -167,7 +168,7 @@ class GimbalScene final : public Scene {
       text += ' ';
       text += axisLetter(axis[k]);
       text += ": ";
-      text += formatDeg(intrinsic_rad[k]);
+      text += formatDeg(intrinsic_rad[k], hide);
       labels_[k]->SetInput(text.c_str());
       labels_[k]->GetTextProperty()->SetColor(highlighted ? kGimbalLockHighlightRgb[0] : kTextRgb[0],
                                               highlighted ? kGimbalLockHighlightRgb[1] : kTextRgb[1],
@@ -176,17 +177,19 @@ class GimbalScene final : public Scene {
     aircraft_.setPose(frame[3], kAircraftScale);
 
     const std::string intrinsic_angles =
-        concat({formatDeg(intrinsic_rad[0]), ", ", formatDeg(intrinsic_rad[1]), ", ", formatDeg(intrinsic_rad[2])});
+        concat({formatDeg(intrinsic_rad[0], hide), ", ", formatDeg(intrinsic_rad[1], hide), ", ",
+                formatDeg(intrinsic_rad[2], hide)});
     std::string text;
     if (state.sequence.isIntrinsic()) {
       text = concat({"Euler gimbals: ", seq.description(), "\nangles ", intrinsic_angles});
     } else {
-      text = concat({"Euler gimbals: ", state.sequence.description(), "\n", formatDeg(edited_rad[0]), ", ",
-                     formatDeg(edited_rad[1]), ", ", formatDeg(edited_rad[2]), ", drawn as its equivalent\n",
+      text = concat({"Euler gimbals: ", state.sequence.description(), "\n", formatDeg(edited_rad[0], hide), ", ",
+                     formatDeg(edited_rad[1], hide), ", ", formatDeg(edited_rad[2], hide), ", drawn as its equivalent\n",
                      seq.description(), " ", intrinsic_angles, " (angles reversed)"});
     }
     text += state.sequence.isIntrinsic() ? "\nouter ring: 1st rotation; inner: the aircraft"
                                          : "\nouter ring: 3rd (last) rotation; inner: 1st, the aircraft";
+    text += hiddenNoteLine(hide);
     caption_->SetInput(text.c_str());
 
     notice_->SetVisibility(lock);
@@ -201,7 +204,7 @@ class GimbalScene final : public Scene {
                                      ? concat({"within ", formatDeg(state.gimbal_warning_band_rad), " of "})
                                      : std::string("near ");
       const std::string n =
-          concat({"GIMBAL LOCK: middle angle ", formatDeg(middle_rad), " (", within, formatDeg(nearest, 0), ")\nouter ",
+          concat({"GIMBAL LOCK: middle angle ", formatDeg(middle_rad, hide), " (", within, formatDeg(nearest, 0), ")\nouter ",
                   std::string(1, axisLetter(axis[0])), " and inner ", std::string(1, axisLetter(axis[2])),
                   " rings turn about one axis:\na degree of freedom is lost"});
       notice_->SetInput(n.c_str());

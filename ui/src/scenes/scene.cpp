@@ -2,8 +2,11 @@
 
 #include "scenes/scene_factories.hpp"
 
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
 
 namespace rotlab::ui {
 
@@ -17,6 +20,21 @@ std::unique_ptr<Scene> makeScene(Pane kind) {
     case Pane::Sphere: return detail::makeSphereScene();
   }
   return std::make_unique<AircraftScene>();
+}
+
+std::vector<std::string> sceneTexts(const Scene& scene) {
+  std::vector<vtkRenderer*> renderers{scene.renderer()};
+  for (vtkRenderer* inset : scene.insetRenderers()) renderers.push_back(inset);
+  std::vector<std::string> texts;
+  for (vtkRenderer* renderer : renderers) {
+    vtkPropCollection* props = renderer->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* prop = props->GetNextProp()) {
+      auto* text = vtkTextActor::SafeDownCast(prop);
+      if (text != nullptr && text->GetVisibility() != 0 && text->GetInput() != nullptr) texts.emplace_back(text->GetInput());
+    }
+  }
+  return texts;
 }
 
 void addSceneToWindow(Scene& scene, vtkRenderWindow* window) {

@@ -320,4 +320,16 @@ std::string formatDeg(double angle_rad, int decimals) {
   return formatNumberFixed(radToDeg(angle_rad), decimals) + "\xC2\xB0";  // UTF-8 degree sign
 }
 
+std::string formatDeg(double angle_rad, bool hidden, int decimals) {
+  return hidden ? std::string(kHiddenNumber) + "\xC2\xB0" : formatDeg(angle_rad, decimals);
+}
+
+std::string formatNumber(double value, bool hidden, int decimals) {
+  return hidden ? std::string(kHiddenNumber) : formatNumberFixed(value, decimals);
+}
+
+std::string hiddenNoteLine(bool hidden) {
+  return hidden ? concat({"\n", kHiddenNumber, ": ", kHiddenNote}) : std::string();
+}
+
 }  // namespace rotlab::ui::detail

@@ -130,5 +130,11 @@ std::string concat(std::initializer_list<std::string_view> parts);
 
 /// Degrees with one decimal, never "-0.0".
 std::string formatDeg(double angle_rad, int decimals = 1);
+/// formatDeg, or kHiddenNumber and the degree sign when `hidden` (a posed exercise's answer).
+std::string formatDeg(double angle_rad, bool hidden, int decimals = 1);
+/// formatNumberFixed, or kHiddenNumber when `hidden`.
+std::string formatNumber(double value, bool hidden, int decimals);
+/// "\n(the numbers are hidden until you check your answer ...)" when `hidden`, else "".
+std::string hiddenNoteLine(bool hidden);
 
 }  // namespace rotlab::ui::detail

@@ -8,6 +8,7 @@
 // of the undo history (undoStack()); the clock, the playhead and restore() record none.
 
 #include <rotlab/animation.hpp>
+#include <rotlab/ui/hidden_answer.hpp>
 #include <rotlab/ui/view_state.hpp>
 
 #include <rotlab/rotlab.hpp>
@@ -83,6 +84,21 @@ class RotationModel : public QObject {
   void applyPreset(Preset preset);
   /// Throws InputError for a negative or non-finite band.
   void setGimbalWarningBandRad(double band_rad);
+
+  // --- an exercise's answer, hidden while it is posed (hidden_answer.hpp) ----------------
+  /// Poses an answer to hide (replacing any other): until revealAnswer() or
+  /// clearHiddenAnswer(), hidesNumbers() says which numbers show as kHiddenNumber. No undo step.
+  void hideAnswer(const HiddenAnswer& answer);
+  /// The answer was checked correct or the solution asked for: every number shows again.
+  void revealAnswer();
+  /// Nothing is posed any more (e.g. a lesson step without an exercise).
+  void clearHiddenAnswer();
+  /// An answer is posed and not revealed.
+  bool answerHidden() const { return hidden_answer_.has_value() && !answer_revealed_; }
+  /// Whether a number of `form` (Euler angles: in `sequence`) shows as kHiddenNumber now.
+  bool hidesNumbers(RotationForm form, const EulerSequence& sequence) const;
+  /// The same in the model's sequence.
+  bool hidesNumbers(RotationForm form) const { return hidesNumbers(form, sequence_); }
 
   // --- undo/redo --------------------------------------------------------------------------
   /// The history of the edits (the model owns it): each a step named in words, e.g. "Add
@@ -253,6 +269,8 @@ class RotationModel : public QObject {
   QTimer timer_;
   QElapsedTimer clock_;
   std::unique_ptr<ModelHistory> history_;
+  std::optional<HiddenAnswer> hidden_answer_;
+  bool answer_revealed_ = false;
 };
 
 }  // namespace rotlab::ui

@@ -74,6 +74,10 @@ std::unique_ptr<Scene> makeScene(Pane kind);
 void addSceneToWindow(Scene& scene, vtkRenderWindow* window);
 void removeSceneFromWindow(Scene& scene, vtkRenderWindow* window);
 
+/// The text of every visible text actor in the scene's renderers (captions, labels, and what a
+/// manipulator added), in the renderers' order: what the pane writes, read back for checks.
+std::vector<std::string> sceneTexts(const Scene& scene);
+
 /// The aircraft pane: the procedural aircraft (or a loaded model), body axes x' y' z' (dark,
 /// thin) and world axes x y z (bright), labelled, a ground grid, the optional translucent
 /// ghost of ViewState::start_rotation.

@@ -5,6 +5,7 @@
 
 #include <rotlab/animation.hpp>
 #include <rotlab/rotlab.hpp>
+#include <rotlab/ui/hidden_answer.hpp>
 
 #include <string>
 #include <vector>
@@ -33,6 +34,7 @@ struct ViewState {
   std::string aircraft_model_path;                     // the aircraft's model file; "" built in
   Mat3 studied_matrix{1.0};                            // a lesson's matrix under study, eq. (1)-(2)
   int pane_text_dpi = kDeskPaneTextDpi;                // the panes' text DPI (raised for a lecture)
+  HiddenNumbers hidden;                                // a posed exercise's answer: shown as "?"
 };
 
 }  // namespace rotlab::ui

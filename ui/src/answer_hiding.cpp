@@ -1,0 +1,49 @@
+#include "answer_hiding.hpp"
+
+#include <rotlab/presets.hpp>
+
+#include <algorithm>
+
+namespace rotlab::ui {
+
+bool HiddenAnswer::hides(RotationForm form, const EulerSequence& sequence) const {
+  if (form == RotationForm::RotationVector) form = RotationForm::AxisAngle;
+  if (std::find(forms.begin(), forms.end(), form) == forms.end()) return false;
+  if (form != RotationForm::Euler || !euler_sequence) return true;
+  return sequence == *euler_sequence || sequence == euler_sequence->reversedKind();
+}
+
+HiddenAnswer hiddenAnswerOf(const exercise::Exercise& e) {
+  using exercise::Kind;
+  HiddenAnswer answer;
+  switch (e.kind()) {
+    case Kind::AxisAngleToEuler:
+      answer.forms = {RotationForm::Euler};
+      answer.euler_sequence = e.as<exercise::AxisAngleToEuler>().sequence;
+      break;
+    case Kind::MatrixToHeadPitchRoll:
+      answer.forms = {RotationForm::Euler};
+      answer.euler_sequence = cameraHeadPitchRollSequence();
+      break;
+    case Kind::EulerToMatrix:
+    case Kind::BasicRotation:
+      answer.forms = {RotationForm::Matrix};
+      break;
+    case Kind::AxisAngleToQuaternion:
+    case Kind::QuaternionAlgebra:
+      answer.forms = {RotationForm::Quaternion};
+      break;
+    case Kind::Compose:
+    case Kind::VectorOntoVector:
+    case Kind::Slerp:
+      answer.forms = {RotationForm::AxisAngle, RotationForm::Quaternion, RotationForm::Euler, RotationForm::Matrix};
+      break;
+    case Kind::RotateVector:
+    case Kind::IsRotation:
+    case Kind::CompleteBasis:
+      break;
+  }
+  return answer;
+}
+
+}  // namespace rotlab::ui

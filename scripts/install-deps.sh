@@ -21,6 +21,9 @@ packages=(
   # tests/tools: the SciPy snippets run in Debian's Python with SciPy; the three.js snippets in
   # node (three itself comes from the npm registry at test time; without npm that test is skipped)
   python3-scipy nodejs
+  # tests/gui/lesson: the exported lesson pictures are read back by OCR to check that no exercise
+  # step shows its answer's numbers (tesseract-ocr-eng, the English data, comes with it)
+  tesseract-ocr
 )
 
 missing=()

@@ -1,16 +1,12 @@
 #include "answer_hiding.hpp"
 
-#include <rotlab/presets.hpp>
-
 #include <algorithm>
 
 namespace rotlab::ui {
 
-bool HiddenAnswer::hides(RotationForm form, const EulerSequence& sequence) const {
+bool HiddenAnswer::hides(RotationForm form) const {
   if (form == RotationForm::RotationVector) form = RotationForm::AxisAngle;
-  if (std::find(forms.begin(), forms.end(), form) == forms.end()) return false;
-  if (form != RotationForm::Euler || !euler_sequence) return true;
-  return sequence == *euler_sequence || sequence == euler_sequence->reversedKind();
+  return std::find(forms.begin(), forms.end(), form) != forms.end();
 }
 
 HiddenAnswer hiddenAnswerOf(const exercise::Exercise& e) {
@@ -18,12 +14,8 @@ HiddenAnswer hiddenAnswerOf(const exercise::Exercise& e) {
   HiddenAnswer answer;
   switch (e.kind()) {
     case Kind::AxisAngleToEuler:
-      answer.forms = {RotationForm::Euler};
-      answer.euler_sequence = e.as<exercise::AxisAngleToEuler>().sequence;
-      break;
     case Kind::MatrixToHeadPitchRoll:
       answer.forms = {RotationForm::Euler};
-      answer.euler_sequence = cameraHeadPitchRollSequence();
       break;
     case Kind::EulerToMatrix:
     case Kind::BasicRotation:

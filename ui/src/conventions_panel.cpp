@@ -57,7 +57,7 @@ ConventionsPanel::ConventionsPanel(RotationModel* model, QWidget* parent) : QWid
   auto* detective = new QFormLayout();
   angles_ = new QLineEdit(this);
   angles_->setObjectName(QStringLiteral("conventionsAngles"));
-  angles_->setPlaceholderText(tr("e.g. 70.85, 63.31, -19.15"));
+  angles_->setPlaceholderText(tr("e.g. 30, 45, 60"));
   angles_->setToolTip(tr("Three angles from a book or another program: which convention gives the current "
                          "rotation from them? (Enter)"));
   detective->addRow(tr("Which convention?"), angles_);
@@ -102,7 +102,10 @@ void ConventionsPanel::refreshSnippet() {
   summary_->setText(tr("Quaternion: %1. Euler angles: %2. World: %3%4.")
                         .arg(QString::fromStdString(c.quaternion_order), QString::fromStdString(c.euler_call),
                              QString::fromStdString(c.world), c.left_handed ? tr(", left-handed") : QString()));
-  const QString code = QString::fromStdString(tools::snippet(model_->rotation(), tool, frame));
+  // The snippet prints the rotation as numbers: not while they are a posed exercise's answer.
+  const QString code = model_->hidesSomeNumbers()
+                           ? QStringLiteral("# %1: %2").arg(QString::fromStdString(c.name), hiddenNoteText())
+                           : QString::fromStdString(tools::snippet(model_->rotation(), tool, frame));
   if (code != code_->toPlainText()) code_->setPlainText(code);
 }
 

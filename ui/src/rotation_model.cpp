@@ -554,8 +554,7 @@ ViewState RotationModel::viewState() const {
   s.aircraft_model_path = aircraft_model_path_;
   s.studied_matrix = studied_matrix_;
   s.pane_text_dpi = pane_text_dpi_;
-  s.hidden = {hidesNumbers(RotationForm::Euler), hidesNumbers(RotationForm::Euler, aircraftYawPitchRollSequence()),
-              hidesNumbers(RotationForm::AxisAngle)};
+  s.hidden = {hidesNumbers(RotationForm::Euler), hidesNumbers(RotationForm::AxisAngle)};
   return s;
 }
 

@@ -23,8 +23,4 @@ void RotationModel::clearHiddenAnswer() {
   if (was_hidden) emit changed();
 }
 
-bool RotationModel::hidesNumbers(RotationForm form, const EulerSequence& sequence) const {
-  return answerHidden() && hidden_answer_->hides(form, sequence);
-}
-
 }  // namespace rotlab::ui

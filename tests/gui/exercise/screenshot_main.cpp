@@ -1,6 +1,8 @@
 // exercise_screenshot OUT.png [STATE]: the explorer with the Exercise panel in front, after a
 // wrong answer to the lecture's exercise and halfway through its animated solution, saved as
 // a screenshot of the whole screen (run under xvfb-run). A tool for looking, not a test.
+// `posed`: the lecture's exercise posed with its rotation on screen (the numbers of the answer
+// hidden); `correct`: the same after the correct answer is checked (the numbers back).
 #include "exercise_panel.hpp"
 #include "main_window.hpp"
 #include "rotation_model.hpp"
@@ -29,7 +31,7 @@ W* child(const QWidget* panel, const char* name) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: exercise_screenshot OUT.png [wrong|matrix|practice [DOCK_HEIGHT_PX]]\n");
+    std::fprintf(stderr, "usage: exercise_screenshot OUT.png [wrong|matrix|practice|posed|correct [DOCK_HEIGHT_PX]]\n");
     return 2;
   }
   rotlab::ui::VtkOpenGLWidget::installDefaultSurfaceFormat();
@@ -55,6 +57,13 @@ int main(int argc, char** argv) {
     panel->lectureExercise();
     QTest::keyClicks(child<QLineEdit>(panel, "exerciseAnswer"), QStringLiteral("70.85, 63.31, -19.15"));
     panel->checkAnswer();  // correct: the next exercise is served
+  } else if (state == QStringLiteral("posed") || state == QStringLiteral("correct")) {
+    panel->lectureExercise();
+    model.applyPreset(rotlab::ui::Preset::Eighty_deg_about_111);  // the question's rotation on screen
+    if (state == QStringLiteral("correct")) {
+      QTest::keyClicks(child<QLineEdit>(panel, "exerciseAnswer"), QStringLiteral("70.85, 63.31, -19.15"));
+      panel->checkAnswer();
+    }
   } else {
     panel->lectureExercise();
     QTest::keyClicks(child<QLineEdit>(panel, "exerciseAnswer"), QStringLiteral("-19.15, 63.31, 70.85"));

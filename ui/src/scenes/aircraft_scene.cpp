@@ -108,7 +108,7 @@ struct AircraftScene::Impl {
     const EulerSolution ypr = aircraftAngles(r);
     std::string text;
     if (ghost.prop()->GetVisibility()) text += "translucent: the start orientation\n";
-    const bool hide = state.hidden.aircraft_angles;
+    const bool hide = state.hidden.euler_angles;
     text += concat({"yaw ", formatDeg(ypr.angles_rad[0], hide), "  pitch ", formatDeg(ypr.angles_rad[1], hide),
                     "  roll ", formatDeg(ypr.angles_rad[2], hide), "  (Z-Y'-X'', figure 3)"});
     if (ypr.gimbal_lock && !hide) text += concat({"\npitch at 90\xC2\xB0: only ", ypr.freeCombinationText(1)});

@@ -7,10 +7,8 @@
 // HiddenAnswer; every pane and editor asks it (RotationModel::hidesNumbers, ViewState::hidden)
 // when it formats a number.
 
-#include <rotlab/euler.hpp>
 #include <rotlab/text_form.hpp>
 
-#include <optional>
 #include <vector>
 
 namespace rotlab::ui {
@@ -22,22 +20,18 @@ inline constexpr const char* kHiddenNote = "hidden until you check your answer (
 
 /// The forms an exercise's answer is given in.
 struct HiddenAnswer {
-  /// Hidden forms. RotationForm::AxisAngle also covers RotationVector (the same numbers).
+  /// Hidden forms (Euler: in every sequence). RotationForm::AxisAngle also covers
+  /// RotationVector (the same numbers).
   std::vector<RotationForm> forms;
-  /// For RotationForm::Euler: the sequence asked; the angles are hidden in it and in its
-  /// reversedKind() (the same angles in reverse order). None: hidden in every sequence.
-  std::optional<EulerSequence> euler_sequence;
 
-  /// Whether a number of `form` (Euler angles in `sequence`) belongs to the answer.
-  bool hides(RotationForm form, const EulerSequence& sequence) const;
+  /// Whether a number of `form` belongs to the answer.
+  bool hides(RotationForm form) const;
 };
 
 /// Which numbers the panes show as kHiddenNumber (the model fills it in ViewState::hidden).
 struct HiddenNumbers {
-  bool euler_angles = false;     // in ViewState::sequence: the gimbal pane
-  bool aircraft_angles = false;  // yaw, pitch, roll Z-Y'-X'' (figure 3): the aircraft pane
-  bool axis_angle = false;       // the axis pane's axis and angle
-  bool any() const { return euler_angles || aircraft_angles || axis_angle; }
+  bool euler_angles = false;  // the gimbal pane's angles, the aircraft pane's yaw, pitch, roll
+  bool axis_angle = false;    // the axis pane's axis and angle
 };
 
 }  // namespace rotlab::ui

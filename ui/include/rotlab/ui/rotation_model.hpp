@@ -95,10 +95,10 @@ class RotationModel : public QObject {
   void clearHiddenAnswer();
   /// An answer is posed and not revealed.
   bool answerHidden() const { return hidden_answer_.has_value() && !answer_revealed_; }
-  /// Whether a number of `form` (Euler angles: in `sequence`) shows as kHiddenNumber now.
-  bool hidesNumbers(RotationForm form, const EulerSequence& sequence) const;
-  /// The same in the model's sequence.
-  bool hidesNumbers(RotationForm form) const { return hidesNumbers(form, sequence_); }
+  /// Whether a number of `form` (Euler angles: in any sequence) shows as kHiddenNumber now.
+  bool hidesNumbers(RotationForm form) const { return answerHidden() && hidden_answer_->hides(form); }
+  /// Some form is hidden (for what prints the rotation in several forms, e.g. code snippets).
+  bool hidesSomeNumbers() const { return answerHidden() && !hidden_answer_->forms.empty(); }
 
   // --- undo/redo --------------------------------------------------------------------------
   /// The history of the edits (the model owns it): each a step named in words, e.g. "Add

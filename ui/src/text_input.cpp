@@ -18,7 +18,7 @@ namespace {
 // The examples are no exercise's answer (the lecture's answers would sit in a tooltip).
 const QString kLineTip = QStringLiteral(
     "The text form of a rotation, degrees unless 'rad' ends the line:\n"
-    "  axis-angle 1,1,1 80\n  quat 0.924,0,0,0.383   (w first)\n  euler ZXZ 30,45,60\n"
+    "  axis-angle 1,1,1 80\n  quat 0.8,0.6,0,0   (w first)\n  euler ZXZ 30,45,60\n"
     "  matrix r11,r12,...,r33   (row-major)\n  rotvec x,y,z\n  identity\nPress Enter to apply.");
 
 const RotationForm kForms[] = {RotationForm::AxisAngle, RotationForm::Quaternion, RotationForm::Euler,

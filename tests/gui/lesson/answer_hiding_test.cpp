@@ -220,10 +220,27 @@ class AnswerHidingTest : public ::testing::Test {
 
   /// Lets the editors' throttled refresh and the panes' updates happen.
   void settle() {
-    for (int i = 0; i < 6; ++i) {
+    for (int i = 0; i < 4; ++i) {
       QCoreApplication::processEvents();
-      QTest::qWait(15);
+      QTest::qWait(10);
     }
+  }
+
+  /// What the lesson's scene carries from other steps is given too: the keyframes (as the
+  /// keyframe list writes them) unless one is the key's rotation.
+  QString lessonSceneText(const exercise::Exercise& e) const {
+    const exercise::Key key = exercise::solve(e);
+    QString text;
+    for (const Rotation& k : model_.keyframes()) {
+      if (key.rotation && k.isApprox(*key.rotation, 1e-6)) continue;
+      const AxisAngle aa = k.axisAngle();
+      text += QStringLiteral(" %1 %2 %3 %4")
+                  .arg(aa.angle_rad * kRadToDeg, 0, 'f', 1)
+                  .arg(aa.axis.x, 0, 'f', 3)
+                  .arg(aa.axis.y, 0, 'f', 3)
+                  .arg(aa.axis.z, 0, 'f', 3);
+    }
+    return text;
   }
 
   /// The rotation the key stands for on screen, in the key's Euler sequence: what a student
@@ -258,26 +275,30 @@ TEST_F(AnswerHidingTest, NoExerciseStepOfTheLectureShowsItsKeyUntilTheSolution) 
     ++exercise_steps;
     const std::string where = "step " + std::to_string(step.number) + " (" + step.exercise->id + ")";
     window_->lessonController()->goTo(step.number);
+    // Stopped where the step puts the playhead: a running "u = 0.71" is no key number.
+    model_.pause();
+    model_.setPlayheadU(step.playhead_u.value_or(0.0));
+    if (step.rotation) model_.setRotation(*step.rotation);
     settle();
-    const KeyNumbers numbers = keyNumbers(*step.exercise, QString::fromStdString(step.text_markdown + "\n" + step.try_text));
+    const KeyNumbers numbers = keyNumbers(
+        *step.exercise, QString::fromStdString(step.text_markdown + "\n" + step.try_text) + lessonSceneText(*step.exercise));
     ASSERT_FALSE(numbers.tokens.empty() && step.exercise->kind() != exercise::Kind::IsRotation) << where;
     expectHidden(numbers, where + " as the step opens");
     showKeyRotation(*step.exercise);
     expectHidden(numbers, where + " at the key's rotation");
 
-    panel().showSolution();
-    settle();
+    // The correct answer checked (Show solution: the practice test).
+    const exercise::Key key = exercise::solve(*step.exercise);
+    panel().findChild<QLineEdit*>(QStringLiteral("exerciseAnswer"))->setText(typedAnswer(key));
+    ASSERT_TRUE(panel().checkAnswer()) << where;
+    EXPECT_TRUE(panel().lastVerdict()->correct) << where;
+    showKeyRotation(*step.exercise);
     EXPECT_FALSE(model_.answerHidden()) << where;
     if (!numbers.tokens.empty()) {
-      EXPECT_FALSE(found(numbers, visibleTexts(*window_)).isEmpty()) << where << ": no key number after Show solution";
+      EXPECT_FALSE(found(numbers, visibleTexts(*window_)).isEmpty()) << where << ": no key number after Check";
     }
     // Where the step's panes and editors show the key's form, the numbers come back there.
-    const exercise::Key key = exercise::solve(*step.exercise);
-    if (key.rotation && step.exercise->kind() != exercise::Kind::QuaternionAlgebra) {
-      showKeyRotation(*step.exercise);
-      if (!found(numbers, visibleTexts(*window_, &panel())).isEmpty()) ++revealed_in_panes;
-    }
-    model_.stopStages();
+    if (key.rotation && !found(numbers, visibleTexts(*window_, &panel())).isEmpty()) ++revealed_in_panes;
   }
   EXPECT_GE(exercise_steps, 8);
   EXPECT_GE(revealed_in_panes, 4);  // euler-80, hpr, rx-30, quat-80, s-onto-t at least
@@ -371,6 +392,9 @@ QString ocr(const QImage& image, const QString& dir, const QString& name) {
   const QString path = QDir(dir).filePath(name + ".png");
   image.scaled(image.size() * 2, Qt::IgnoreAspectRatio, Qt::SmoothTransformation).save(path);
   QProcess p;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert(QStringLiteral("OMP_THREAD_LIMIT"), QStringLiteral("1"));  // one thread: the machine is shared
+  p.setProcessEnvironment(env);
   p.start(QStringLiteral("tesseract"), {path, QStringLiteral("stdout"), QStringLiteral("--psm"), QStringLiteral("11")});
   if (!p.waitForFinished(60000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0) {
     ADD_FAILURE() << "tesseract failed on " << path.toStdString() << ": " << p.readAllStandardError().toStdString()

@@ -112,7 +112,7 @@ void EulerEditor::refresh() {
   }
   if (hide) {
     // The sliders still turn the rings (a picture); the lock note would name the free angle.
-    lock_label_->setText(tr("Angles in this sequence %1").arg(hiddenNoteText()));
+    lock_label_->setText(tr("Euler angles %1").arg(hiddenNoteText()));
   } else if (model_->gimbalNearLock()) {
     const EulerSolution solution = model_->eulerSolution();
     lock_label_->setText(

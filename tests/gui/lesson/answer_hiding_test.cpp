@@ -387,10 +387,12 @@ TEST_F(AnswerHidingTest, PracticeModeHidesTheKeyEvenForThePresetsAndRevealsOnSol
 
 // --- the exported pictures, read back by OCR ---------------------------------------------------
 
-/// The text tesseract reads in `image` (enlarged twice: the panes' captions are small).
+/// The text tesseract reads in the panes of an exported step (right of the text column, whose
+/// text is the step's own and the question: given).
 QString ocr(const QImage& image, const QString& dir, const QString& name) {
   const QString path = QDir(dir).filePath(name + ".png");
-  image.scaled(image.size() * 2, Qt::IgnoreAspectRatio, Qt::SmoothTransformation).save(path);
+  const int text_w = static_cast<int>(std::lround(image.width() * kLessonTextWidthFraction));
+  image.copy(text_w, 0, image.width() - text_w, image.height()).save(path);
   QProcess p;
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
   env.insert(QStringLiteral("OMP_THREAD_LIMIT"), QStringLiteral("1"));  // one thread: the machine is shared
@@ -417,7 +419,7 @@ TEST(AnswerHidingExport, TheExportedExerciseStepsShowNoKeyNumberToOcr) {
   ASSERT_TRUE(dir.isValid());
   const lesson::Lesson lecture = lesson::loadLesson(shippedLesson());
   RotationModel model;
-  const QSize size(1280, 720);
+  const QSize size(1600, 900);
   int read_after_reveal = 0;
   for (const lesson::Step& step : lecture.steps) {
     if (!step.exercise) continue;
@@ -431,7 +433,10 @@ TEST(AnswerHidingExport, TheExportedExerciseStepsShowNoKeyNumberToOcr) {
     const QString hits = found(numbers, {text});
     EXPECT_TRUE(hits.isEmpty()) << where << ": the exported picture shows the key:\n" << hits.toStdString();
     // The same step with the answer revealed: the pane's caption carries the key, OCR reads it.
-    if (step.exercise->kind() == exercise::Kind::AxisAngleToEuler || step.exercise->kind() == exercise::Kind::MatrixToHeadPitchRoll) {
+    // (Once is enough to show that the OCR reads the panes' numbers.)
+    const bool euler = step.exercise->kind() == exercise::Kind::AxisAngleToEuler ||
+                       step.exercise->kind() == exercise::Kind::MatrixToHeadPitchRoll;
+    if (euler && read_after_reveal == 0) {
       model.revealAnswer();
       const QString revealed = ocr(renderLessonStep(model, lecture, step.number, size), dir.path(),
                                    QString::number(step.number) + QStringLiteral("-revealed"));

@@ -329,7 +329,8 @@ std::string formatNumber(double value, bool hidden, int decimals) {
 }
 
 std::string hiddenNoteLine(bool hidden) {
-  return hidden ? concat({"\n", kHiddenNumber, ": ", kHiddenNote}) : std::string();
+  // The panes' short form of kHiddenNote: a caption line must stay clear of the pane's hint.
+  return hidden ? concat({"\n", kHiddenNumber, ": hidden until you check your answer"}) : std::string();
 }
 
 }  // namespace rotlab::ui::detail

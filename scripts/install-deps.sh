@@ -26,6 +26,9 @@ packages=(
   # tests/browser: rotlab serve's pages in a real browser: headless Chromium, its WebDriver
   # (/usr/bin/chromedriver) and Selenium to drive it from Debian's python3 (else that test is skipped)
   chromium chromium-driver python3-selenium
+  # tests/gui/lesson: the exported lesson pictures are read back by OCR to check that no exercise
+  # step shows its answer's numbers (tesseract-ocr-eng, the English data, comes with it)
+  tesseract-ocr
 )
 
 missing=()

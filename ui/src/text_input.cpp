@@ -15,9 +15,10 @@ namespace rotlab::ui {
 
 namespace {
 
+// The examples are no exercise's answer (the lecture's answers would sit in a tooltip).
 const QString kLineTip = QStringLiteral(
     "The text form of a rotation, degrees unless 'rad' ends the line:\n"
-    "  axis-angle 1,1,1 80\n  quat 0.766,0.371,0.371,0.371   (w first)\n  euler ZXZ 70.85,63.31,-19.15\n"
+    "  axis-angle 1,1,1 80\n  quat 0.8,0.6,0,0   (w first)\n  euler ZXZ 30,45,60\n"
     "  matrix r11,r12,...,r33   (row-major)\n  rotvec x,y,z\n  identity\nPress Enter to apply.");
 
 const RotationForm kForms[] = {RotationForm::AxisAngle, RotationForm::Quaternion, RotationForm::Euler,
@@ -82,6 +83,11 @@ void TextInput::showCurrent() {
   const RotationForm form = kForms[std::max(0, form_->currentIndex())];
   FormatOptions options;
   options.precision = 8;
+  if (model_->hidesNumbers(form)) {
+    line_->clear();  // the form asked for is the answer: the line is for the student's own
+    message_->setText(hiddenNoteText());
+    return;
+  }
   line_->setText(QString::fromStdString(formatRotation(model_->rotation(), form, model_->sequence(), options)));
   markInvalid(line_, {}, kLineTip);
   message_->clear();
@@ -91,6 +97,10 @@ void TextInput::refreshEcho() {
   const RotationForm form = kForms[std::max(0, form_->currentIndex())];
   FormatOptions options;
   options.precision = 6;
+  if (model_->hidesNumbers(form)) {
+    echo_->setText(QStringLiteral("%1 %2").arg(QString::fromStdString(formKeyword(form)), hiddenNoteText()));
+    return;
+  }
   echo_->setText(QString::fromStdString(formatRotation(model_->rotation(), form, model_->sequence(), options)));
 }
 

@@ -320,4 +320,17 @@ std::string formatDeg(double angle_rad, int decimals) {
   return formatNumberFixed(radToDeg(angle_rad), decimals) + "\xC2\xB0";  // UTF-8 degree sign
 }
 
+std::string formatDeg(double angle_rad, bool hidden, int decimals) {
+  return hidden ? std::string(kHiddenNumber) + "\xC2\xB0" : formatDeg(angle_rad, decimals);
+}
+
+std::string formatNumber(double value, bool hidden, int decimals) {
+  return hidden ? std::string(kHiddenNumber) : formatNumberFixed(value, decimals);
+}
+
+std::string hiddenNoteLine(bool hidden) {
+  // The panes' short form of kHiddenNote: a caption line must stay clear of the pane's hint.
+  return hidden ? concat({"\n", kHiddenNumber, ": hidden until you check your answer"}) : std::string();
+}
+
 }  // namespace rotlab::ui::detail

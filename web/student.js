@@ -187,5 +187,9 @@ async function showEarlierAnswers(me) {
 }
 
 $("join").addEventListener("submit", join);
-$("leave").addEventListener("click", () => showJoin("You left this device; your answers stay with the lecturer."));
+// Leaving forgets the token on this device; the name stays taken (it holds the answers), so ask.
+$("leave").addEventListener("click", () => {
+  if (!window.confirm("Leave? Your answers stay with the lecturer, but you cannot join again under the same name.")) return;
+  showJoin("You left this device; your answers stay with the lecturer.");
+});
 openSheet();

@@ -127,6 +127,10 @@ std::string Classroom::answer(std::int64_t student, std::string_view body) {
   }
   const AnswerRequest request = parseAnswerRequest(body);
   const std::size_t index = exerciseIndex(request.exercise);
+  // Kept for the whole session (twice: the report row and the reply): a bound on its size.
+  if (request.answer.size() > kAnswerMaxBytes)
+    throw RequestError(422, "the answer cannot be read: it is longer than " + std::to_string(kAnswerMaxBytes) +
+                                " characters (a rotation needs a few dozen)");
   GradedAnswer graded;
   try {
     graded.verdict = check(file_.exercises[index], keys_[index], request.answer);

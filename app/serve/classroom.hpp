@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -28,6 +29,8 @@
 namespace rotlab::serve {
 
 inline constexpr int kAnswersPerSecondLimit = 20;
+/// The longest answer text graded (longer: 422, not stored).
+inline constexpr std::size_t kAnswerMaxBytes = 4096;
 
 /// Of several attempts, the one a report grades: the most points; the earliest among equals.
 /// `points` by attempt order; returns the index, or nullopt for none.

@@ -41,23 +41,28 @@ void addressOf(const sockaddr_storage& address, std::string& ip, int& port) {
 }
 
 /// A socket as httplib's Stream: reads buffered (httplib reads request lines byte by byte),
-/// each read bounded by the read timeout and by the deadline of the current request.
+/// each read bounded by the read timeout and by the deadline and the size of the current request.
 class DeadlineStream : public httplib::Stream {
  public:
   DeadlineStream(int fd, std::chrono::milliseconds read_timeout, std::chrono::milliseconds write_timeout)
       : fd_(fd), read_timeout_(read_timeout), write_timeout_(write_timeout) {}
-  void startRequest() { deadline_ = Clock::now() + kRequestDeadline; }
+  void startRequest() {
+    deadline_ = Clock::now() + kRequestDeadline;
+    request_bytes_ = end_ - begin_;  // already buffered: the start of this request
+  }
   bool hasBuffered() const { return begin_ < end_; }
 
   bool is_readable() const override { return hasBuffered() || waitFor(fd_, POLLIN, readWait()); }
   bool is_writable() const override { return waitFor(fd_, POLLOUT, write_timeout_); }
   ssize_t read(char* ptr, size_t size) override {
     if (!hasBuffered()) {
+      if (request_bytes_ >= kRequestMaxBytes) return -1;
       if (!waitFor(fd_, POLLIN, readWait())) return -1;
       ssize_t n;
       do n = ::recv(fd_, buffer_.data(), buffer_.size(), 0);
       while (n < 0 && errno == EINTR);
       if (n <= 0) return n;
+      request_bytes_ += static_cast<std::size_t>(n);
       begin_ = 0;
       end_ = static_cast<std::size_t>(n);
     }
@@ -96,6 +101,7 @@ class DeadlineStream : public httplib::Stream {
   Clock::time_point deadline_ = Clock::now() + kRequestDeadline;
   std::array<char, 4096> buffer_{};
   std::size_t begin_ = 0, end_ = 0;
+  std::size_t request_bytes_ = 0;  // received since the current request started
 };
 
 }  // namespace

@@ -9,10 +9,14 @@
 #include <httplib.h>
 
 #include <chrono>
+#include <cstddef>
 
 namespace rotlab::serve {
 
 inline constexpr std::chrono::seconds kRequestDeadline{10};
+/// And it must fit in this many bytes (line, headers and body; the body alone is limited to
+/// 64 KiB): a longer one is cut, so a connection never holds more than about this much.
+inline constexpr std::size_t kRequestMaxBytes = 256 * 1024;
 
 class DeadlineServer : public httplib::Server {
  public:

@@ -1,6 +1,8 @@
 // Request bodies, names, bearer tokens: see request_text.hpp.
 #include "request_text.hpp"
 
+#include <rotlab/support/text.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <charconv>
@@ -12,37 +14,12 @@ namespace {
 using nlohmann::json;
 
 /// Decodes one UTF-8 sequence at `text[i]`; returns the code point and advances `i`, or
-/// nullopt for an invalid sequence (overlong, surrogate, above U+10FFFF, truncated).
+/// nullopt for an ill-formed sequence (overlong, surrogate, above U+10FFFF, truncated).
 std::optional<char32_t> decodeUtf8(std::string_view text, std::size_t& i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char lead = byte(i);
-  std::size_t length = 0;
-  char32_t cp = 0;
-  if (lead < 0x80) {
-    ++i;
-    return lead;
-  } else if (lead >= 0xC2 && lead <= 0xDF) {
-    length = 2;
-    cp = lead & 0x1F;
-  } else if (lead >= 0xE0 && lead <= 0xEF) {
-    length = 3;
-    cp = lead & 0x0F;
-  } else if (lead >= 0xF0 && lead <= 0xF4) {
-    length = 4;
-    cp = lead & 0x07;
-  } else {
-    return std::nullopt;
-  }
-  if (text.size() - i < length) return std::nullopt;
-  for (std::size_t k = 1; k < length; ++k) {
-    const unsigned char c = byte(i + k);
-    if ((c & 0xC0) != 0x80) return std::nullopt;
-    cp = (cp << 6) | (c & 0x3F);
-  }
-  static constexpr char32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
-  if (cp < kSmallest[length] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return std::nullopt;
-  i += length;
-  return cp;
+  const support::Utf8Sequence sequence = support::utf8SequenceAt(text, i);
+  if (!sequence.valid) return std::nullopt;
+  i += sequence.length;
+  return sequence.code_point;
 }
 
 /// Unicode's White_Space property.

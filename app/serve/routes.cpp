@@ -113,7 +113,7 @@ void installRoutes(httplib::Server& server, Classroom& classroom) {
     } catch (...) {
     }
     std::fprintf(stderr, "rotlab serve: %s %s: %s\n", req.method.c_str(), req.path.c_str(), what.c_str());
-    sendError(res, 500, "internal error: " + what);
+    sendError(res, 500, "internal error (the server's output names it)");  // no internals to clients
   });
   server.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
     for (const auto& route : kRoutes) {

@@ -8,7 +8,11 @@
 #include <openssl/evp.h>
 #include <sqlite3.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <exception>
@@ -108,7 +112,13 @@ CREATE TABLE IF NOT EXISTS answers (
 
 Store::Store(const fs::path& path, SessionRow wanted) {
   std::error_code ec;
+  // The file holds the tokens: a new one is readable by its owner only (SQLite gives the -wal
+  // file the database's permissions).
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  if (!fs::exists(path, ec)) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    if (fd >= 0) ::close(fd);
+  }
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK) {
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
@@ -116,10 +126,22 @@ Store::Store(const fs::path& path, SessionRow wanted) {
   }
   try {
     sqlite3_busy_timeout(db_, 5000);
-    exec("PRAGMA journal_mode=WAL");
-    exec("PRAGMA synchronous=FULL");
-    exec("PRAGMA foreign_keys=ON");
-    exec("BEGIN IMMEDIATE");
+    // One server per database: the lock taken below is held until close; a second server on
+    // the same file stops here and says so.
+    exec("PRAGMA locking_mode=EXCLUSIVE");
+    try {
+      {
+        Statement wal(db_, "PRAGMA journal_mode=WAL");
+        if (!wal.step() || wal.text(0) != "wal")
+          throw IoError("cannot switch it to WAL mode (its file system may not support it)");
+      }
+      exec("PRAGMA synchronous=FULL");
+      exec("PRAGMA foreign_keys=ON");
+      exec("BEGIN IMMEDIATE");
+    } catch (const IoError&) {
+      if (sqlite3_errcode(db_) == SQLITE_BUSY) throw IoError("it is in use by another rotlab serve (one --db per server)");
+      throw;
+    }
     exec(kSchema);
     Statement read(db_, "SELECT title, exercises_path, exercises_hash, created FROM session WHERE id = 1");
     if (read.step()) {
@@ -258,8 +280,14 @@ void Store::writerLoop() {
       error = e.what();
     }
     if (error.empty())
-      for (const Ticket& p : batch)
-        if (p->after_commit) p->after_commit();
+      for (const Ticket& p : batch) {
+        if (!p->after_commit) continue;
+        try {
+          p->after_commit();
+        } catch (const std::exception& e) {  // committed: the answer stays acknowledged
+          std::fprintf(stderr, "rotlab serve: after a commit: %s\n", e.what());
+        }
+      }
     lock.lock();
     if (error.empty()) ++transactions_;
     for (const Ticket& p : batch) {

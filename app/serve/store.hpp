@@ -5,8 +5,8 @@
 // secret), students (id, name, joined), answers (seq, student, exercise, attempt, answer,
 // time, verdict, correct, points, mistake and the verdict's JSON as sent to the student).
 //
-// Writes are group-committed: commit() hands a write to the one writer thread and blocks until
-// the transaction holding it is durable. The writer takes every write pending at that moment
+// Writes are group-committed: enqueue() hands a write to the one writer thread and wait() blocks
+// until the transaction holding it is durable. The writer takes every write pending at that moment
 // and commits them in ONE transaction, so under load many answers share one fsync.
 
 #include <condition_variable>

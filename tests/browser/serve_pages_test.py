@@ -182,6 +182,9 @@ def run(rotlab, exercises):
               "a reload keeps the student joined, with the earlier answer and verdict")
 
         driver.find_element(By.ID, "leave").click()
+        leave = h.wait_for(driver, lambda d: d.switch_to.alert, "Leave asks first")
+        check("cannot join again" in leave.text, "Leave warns that the name stays taken")
+        leave.accept()
         join_on_page(driver, HOSTILE_NAME)
         check(h.wait_for(driver, lambda d: d.find_element(By.ID, "sheet").is_displayed() and d.find_element(By.ID, "who-name").text == HOSTILE_NAME,
                          "the sheet of the hostile name"), "the student page shows the hostile name as text")

@@ -61,7 +61,13 @@ TEST(ServeTeacher, SummaryAndGradesAreTheReportOfEachBestAttempt) {
   EXPECT_EQ(students[1]["student"], "bob");
   EXPECT_DOUBLE_EQ(students[1]["points"].get<double>(), 0.0);
   EXPECT_EQ(students[1]["answers"][0]["answer"], first_wrong);
-  // The class report of exactly these best attempts, graded here.
+  // By hand: euler-80 answered by alice (right) and bob (wrong), every other exercise by nobody.
+  for (const json& x : summary.json["exercises"]) {
+    const bool euler80 = x["id"] == e.id;
+    EXPECT_EQ(x["answered"], euler80 ? 2 : 0) << x["id"];
+    EXPECT_EQ(x["correct"], euler80 ? 1 : 0) << x["id"];
+  }
+  // The same as `rotlab grade` makes of exactly these best attempts (the contract's definition).
   ex::AnswerSheet sheet;
   sheet.rows = {{1, "alice", e.id, right}, {2, "bob", e.id, first_wrong}};
   const ex::ClassReport expected = ex::grade(s.file.exercises, sheet);

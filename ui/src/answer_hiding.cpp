@@ -22,6 +22,10 @@ HiddenAnswer hiddenAnswerOf(const exercise::Exercise& e) {
       answer.forms = {RotationForm::Matrix};
       break;
     case Kind::AxisAngleToQuaternion:
+      // The axis pane would print the normalized axis, a step of the solution (and near 180 deg
+      // the quaternion's own numbers, sin(phi/2) n ~ n).
+      answer.forms = {RotationForm::Quaternion, RotationForm::AxisAngle};
+      break;
     case Kind::QuaternionAlgebra:
       answer.forms = {RotationForm::Quaternion};
       break;

@@ -21,7 +21,7 @@ std::string_view trim(std::string_view text) {
 Utf8Sequence utf8SequenceAt(std::string_view text, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
   const unsigned char lead = byte(i);
-  if (lead < 0x80) return {1, true};
+  if (lead < 0x80) return {1, true, lead};
   // The lead byte gives the length and the second byte's range (Unicode Table 3-7: the
   // narrower ranges exclude overlong forms, surrogates and code points above U+10FFFF).
   std::size_t length = 0;
@@ -40,12 +40,14 @@ Utf8Sequence utf8SequenceAt(std::string_view text, std::size_t i) {
   } else {
     return {1, false};
   }
+  char32_t code_point = lead & (0x7Fu >> length);
   for (std::size_t k = 1; k < length; ++k) {
     if (i + k >= text.size()) return {k, false};
     const unsigned char c = byte(i + k);
     if (c < (k == 1 ? low : 0x80) || c > (k == 1 ? high : 0xBF)) return {k, false};
+    code_point = (code_point << 6) | (c & 0x3Fu);
   }
-  return {length, true};
+  return {length, true, code_point};
 }
 
 int firstInvalidUtf8Line(std::string_view text) {

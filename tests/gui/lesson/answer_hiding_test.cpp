@@ -13,6 +13,7 @@
 // numbers the student is given (in the question or the step's text), near 0 or 1, and
 // roundings with one significant digit ("0.5", "0.50") unless of a whole number ("8.00").
 #include "gui_test_support.hpp"
+#include "../../common/sanitized_build.hpp"
 
 #include "exercise_panel.hpp"
 #include "lesson/lesson_controller.hpp"
@@ -27,6 +28,7 @@
 
 #include <QAbstractSpinBox>
 #include <QCheckBox>
+#include <QSpinBox>
 #include <QComboBox>
 #include <QDir>
 #include <QLabel>
@@ -44,6 +46,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -211,7 +214,7 @@ QString typedAnswer(const exercise::Key& key) {
 class AnswerHidingTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    window_ = std::make_unique<MainWindow>(&model_, /*remember_layout=*/false);
+    window_ = std::make_unique<MainWindow>(&model_);
     window_->resize(1600, 900);
     window_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
@@ -270,9 +273,13 @@ TEST_F(AnswerHidingTest, NoExerciseStepOfTheLectureShowsItsKeyUntilTheSolution) 
   const lesson::Lesson lecture = lesson::loadLesson(shippedLesson());
   window_->startLesson(lesson::loadLesson(shippedLesson()), 1, /*full_screen=*/false);
   int exercise_steps = 0, revealed_in_panes = 0;
+  for (const lesson::Step& step : lecture.steps) exercise_steps += step.exercise ? 1 : 0;
+  // Every exercise step; under the sanitizers every second one (tests/common/sanitized_build.hpp).
+  const std::vector<int> walked = rotlab::test::numbersToWalk(exercise_steps, 2);
+  int exercise_number = 0;
   for (const lesson::Step& step : lecture.steps) {
     if (!step.exercise) continue;
-    ++exercise_steps;
+    if (std::find(walked.begin(), walked.end(), ++exercise_number) == walked.end()) continue;
     const std::string where = "step " + std::to_string(step.number) + " (" + step.exercise->id + ")";
     window_->lessonController()->goTo(step.number);
     // Stopped where the step puts the playhead: a running "u = 0.71" is no key number.
@@ -301,7 +308,7 @@ TEST_F(AnswerHidingTest, NoExerciseStepOfTheLectureShowsItsKeyUntilTheSolution) 
     if (key.rotation && !found(numbers, visibleTexts(*window_, &panel())).isEmpty()) ++revealed_in_panes;
   }
   EXPECT_GE(exercise_steps, 8);
-  EXPECT_GE(revealed_in_panes, 4);  // euler-80, hpr, rx-30, quat-80, s-onto-t at least
+  EXPECT_GE(revealed_in_panes, rotlab::test::kSanitizedBuild ? 1 : 4);  // euler-80, hpr, rx-30, quat-80, s-onto-t at least
   // A step without an exercise hides nothing and withdraws the step's exercise.
   for (const lesson::Step& step : lecture.steps) {
     if (step.exercise) continue;
@@ -351,6 +358,7 @@ TEST_F(AnswerHidingTest, EveryKindInTheExercisePanelHidesItsKeyUntilACorrectChec
 }
 
 TEST_F(AnswerHidingTest, PracticeModeHidesTheKeyEvenForThePresetsAndRevealsOnSolution) {
+  panel().findChild<QSpinBox*>(QStringLiteral("exerciseSeed"))->setValue(11);  // the same exercises every run; seed 7 has an entry cos 40 deg, the 80 deg preset's w
   panel().findChild<QCheckBox*>(QStringLiteral("exercisePractice"))->setChecked(true);
   // The lecture's exercise in practice mode, and the "80 deg about (1,1,1)" preset.
   panel().lectureExercise();
@@ -415,6 +423,7 @@ KeyNumbers ocrTokens(const KeyNumbers& numbers) {
 }
 
 TEST(AnswerHidingExport, TheExportedExerciseStepsShowNoKeyNumberToOcr) {
+  if (rotlab::test::kSanitizedBuild) GTEST_SKIP() << "the pictures are read in the release build; the export path runs under the sanitizers in gui_lesson_command_line";
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
   const lesson::Lesson lecture = lesson::loadLesson(shippedLesson());

@@ -20,12 +20,13 @@ std::string toLower(std::string_view text);
 std::string_view trim(std::string_view text);
 
 /// What starts at byte `i` of `text` (i < text.size()): a well-formed UTF-8 sequence of
-/// `length` bytes (`valid`; 1 for ASCII), or an ill-formed one whose `length` is its maximal
+/// `length` bytes (`valid`; 1 for ASCII) and its code point, or an ill-formed one whose `length` is its maximal
 /// subpart, the bytes one U+FFFD replaces (Unicode's "best practice": at least 1, never a byte
 /// that could start the next sequence).
 struct Utf8Sequence {
   std::size_t length = 1;
   bool valid = true;
+  char32_t code_point = 0;  // when valid
 };
 Utf8Sequence utf8SequenceAt(std::string_view text, std::size_t i);
 

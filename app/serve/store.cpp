@@ -4,6 +4,7 @@
 #include "tokens.hpp"
 
 #include <rotlab/error.hpp>
+#include <rotlab/support/text.hpp>
 
 #include <openssl/evp.h>
 #include <sqlite3.h>
@@ -313,13 +314,7 @@ std::string sha256Hex(std::string_view bytes) {
   unsigned int length = 0;
   if (EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr) != 1)
     throw IoError("SHA-256 of the exercise file failed (OpenSSL)");
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string hex;
-  for (unsigned int i = 0; i < length; ++i) {
-    hex += kHex[digest[i] >> 4];
-    hex += kHex[digest[i] & 0xF];
-  }
-  return hex;
+  return support::lowerHex(std::string_view(reinterpret_cast<const char*>(digest), length));
 }
 
 std::string nowIso8601() {

@@ -2,6 +2,7 @@
 #include "tokens.hpp"
 
 #include <rotlab/error.hpp>
+#include <rotlab/support/text.hpp>
 
 #include <array>
 #include <cerrno>
@@ -28,13 +29,7 @@ std::string newSecret() {
     got += static_cast<std::size_t>(n);
   }
   ::close(fd);
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string hex;
-  for (unsigned char b : bytes) {
-    hex += kHex[b >> 4];
-    hex += kHex[b & 0xF];
-  }
-  return hex;
+  return support::lowerHex(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 bool equalInConstantTime(std::string_view a, std::string_view b) {

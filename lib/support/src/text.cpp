@@ -50,6 +50,18 @@ Utf8Sequence utf8SequenceAt(std::string_view text, std::size_t i) {
   return {length, true, code_point};
 }
 
+std::string lowerHex(std::string_view bytes) {
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string hex;
+  hex.reserve(2 * bytes.size());
+  for (const char c : bytes) {
+    const auto b = static_cast<unsigned char>(c);
+    hex += kDigits[b >> 4];
+    hex += kDigits[b & 0xF];
+  }
+  return hex;
+}
+
 int firstInvalidUtf8Line(std::string_view text) {
   int line = 1;
   for (std::size_t i = 0; i < text.size();) {

@@ -30,6 +30,9 @@ struct Utf8Sequence {
 };
 Utf8Sequence utf8SequenceAt(std::string_view text, std::size_t i);
 
+/// Each byte of `bytes` as two lower-case hex digits ("\x0f\xa0" -> "0fa0").
+std::string lowerHex(std::string_view bytes);
+
 /// The first line (1-based) that is not valid UTF-8 (an overlong form, a surrogate, a code
 /// point above U+10FFFF, a cut sequence), or 0 when all of `text` is valid.
 int firstInvalidUtf8Line(std::string_view text);

@@ -28,18 +28,19 @@ if(ROTLAB_SANITIZE)
   # Bounds checks in std::vector/array/string_view operator[] (libstdc++): an out-of-range
   # index aborts with a message instead of reading a neighbour that ASan may not see.
   add_compile_definitions(_GLIBCXX_ASSERTIONS)
-  # The GUI code (ui/, app/gui, tests/gui) builds at -O0 there, about a third quicker to
-  # compile: its tests spend their time in Mesa, VTK and Qt, which are not instrumented, and take
-  # ~15 % more CPU than at -O1. The library, the CLI and their tests stay at the preset's -O1,
-  # where the sanitizer runs the numerics and the batch millions of times.
+  # The GUI's entry points and tests (app/gui, tests/gui) build at -O0 there: they are glue
+  # that drives Qt and VTK (not instrumented), and their objects compile about a third quicker.
+  # ui/ itself, the library, the CLI and their tests stay at the preset's -O1: scene building
+  # runs GLM code, and the numerics and the batch run millions of times under the sanitizer.
   set(ROTLAB_GUI_SANITIZER_OPTIONS -O0)
 endif()
 if(ROTLAB_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT ROTLAB_SANITIZE)
     message(FATAL_ERROR "ROTLAB_BUILD_FUZZ needs clang++ and ROTLAB_SANITIZE=ON (cmake --preset debug-asan)")
   endif()
-  # Coverage feedback for libFuzzer in every project object; the fuzz targets link -fsanitize=fuzzer.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # libFuzzer's coverage feedback (-fsanitize=fuzzer-no-link) goes only into what the fuzz
+  # targets run: lib/, the serve request parser and tests/fuzz itself (ROTLAB_FUZZ_COVERAGE).
+  set(ROTLAB_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
 endif()
 
 find_package(glm REQUIRED)
@@ -47,6 +48,13 @@ include(GNUInstallDirs)  # the install layout: cmake/RotlabInstall.cmake, at the
 include(cmake/PrecompiledHeaders.cmake)
 
 add_subdirectory(lib)
+# Everything after the library compiles up to 8 sources of a target as one translation unit:
+# the heavy headers (CLI11, Qt, VTK, GoogleTest, Eigen's decompositions, httplib) are parsed
+# and their templates instantiated and optimized once per batch instead of once per file. The
+# library itself stays one object per source, as its benchmarks were measured.
+option(ROTLAB_UNITY_BUILD "Compile the sources after lib/ in batches of 8 (quicker full builds)" ON)
+set(CMAKE_UNITY_BUILD ${ROTLAB_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 if(ROTLAB_BUILD_GUI)
   add_subdirectory(ui)
 endif()

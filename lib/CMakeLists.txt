@@ -1,3 +1,5 @@
+# libFuzzer coverage for the fuzz targets (ROTLAB_BUILD_FUZZ only; top CMakeLists.txt).
+add_compile_options(${ROTLAB_FUZZ_COVERAGE})
 # Text, HTML and file helpers of every layer (standard C++ only): rotlab::support.
 add_subdirectory(support)
 

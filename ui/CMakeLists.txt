@@ -1,7 +1,9 @@
 # ui/: the Qt6 widgets and the VTK scenes of the explorer. VTK appears only in .cpp files and
 # private headers under src/, and is linked PRIVATE. Debian's VTK Qt module is built for Qt5 and is never linked:
 # src/ carries its own Qt6 bridge widget (QOpenGLWidget + vtkGenericOpenGLRenderWindow).
-add_compile_options(${ROTLAB_GUI_SANITIZER_OPTIONS})  # -O0 under the sanitizers (top CMakeLists.txt)
+# One object per source here (no unity batches, top CMakeLists.txt): the panes and
+# manipulators keep file-local helpers of the same names, and the PCH parses Qt and VTK once.
+set(CMAKE_UNITY_BUILD OFF)
 find_package(nlohmann_json REQUIRED)  # keyframe files
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 find_package(VTK REQUIRED COMPONENTS

@@ -24,7 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void print(const std::string& s) { writeStdout(s); }
 
 fs::path executableDir() {
   std::error_code error;
@@ -103,8 +102,8 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addLessonCommands(CLI::A
   check->footer("Example:\n  rotlab lesson check lessons/lecture.md\n  rotlab gui --lesson lessons/lecture.md --step 5");
   const auto run_check = [check_file] {
     const lesson::Lesson lesson = lesson::loadLesson(*check_file);
-    print(lessonListing(lesson, *check_file));
-    print("ok: " + std::to_string(lesson.steps.size()) + " steps, no problem found\n");
+    writeStdout(lessonListing(lesson, *check_file));
+    writeStdout("ok: " + std::to_string(lesson.steps.size()) + " steps, no problem found\n");
     return kExitOk;
   };
 
@@ -113,7 +112,7 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addLessonCommands(CLI::A
     const fs::path path = lesson::shippedLessonPath(executableDir());
     if (path.empty())
       throw InputError("the shipped lesson lecture.md is neither in ../share/rotlab/lessons beside rotlab nor in the source tree");
-    print(lessonListing(lesson::loadLesson(path), path.string()));
+    writeStdout(lessonListing(lesson::loadLesson(path), path.string()));
     return kExitOk;
   };
 

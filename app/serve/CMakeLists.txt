@@ -6,6 +6,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(rotlab_serve_text STATIC request_text.cpp tokens.cpp)
 target_include_directories(rotlab_serve_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotlab_serve_text PUBLIC rotlab::core PRIVATE nlohmann_json::nlohmann_json rotlab_warnings)
+target_compile_options(rotlab_serve_text PRIVATE ${ROTLAB_FUZZ_COVERAGE})  # it is fuzzed
 
 find_package(PkgConfig REQUIRED)
 find_package(SQLite3)

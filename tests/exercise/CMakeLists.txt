@@ -1,3 +1,6 @@
+# One object per source here (no unity batches, top CMakeLists.txt): the test files keep
+# file-local helpers of the same names.
+set(CMAKE_UNITY_BUILD OFF)
 # Tests of the exercise engine.
 #  - rotlab_exercise_tests          engine tests (label lib): solvers against independent
 #                                   computations, every correct form accepted, every diagnosis

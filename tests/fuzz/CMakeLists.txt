@@ -4,6 +4,7 @@
 #    ROTLAB_FUZZ_SECONDS, and fuzz.replay.<target> runs every corpus file once.
 #  - In any other build (g++) they link a small replay main instead, so fuzz.replay.<target>
 #    runs the corpus, with every regression input, in the ordinary test suite too.
+add_compile_options(${ROTLAB_FUZZ_COVERAGE})  # libFuzzer coverage (top CMakeLists.txt)
 set(ROTLAB_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz.<target> test mutates its corpus")
 set(ROTLAB_FUZZ_SEED 0 CACHE STRING "libFuzzer -seed for the fuzz.<target> tests (0: a new random seed each run)")
 set(ROTLAB_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)

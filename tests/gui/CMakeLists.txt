@@ -57,6 +57,8 @@ rotlab_gui_test(gui_manipulation "ManipulationTest*" 600)
 rotlab_gui_test(gui_manipulation_gs "ManipulationGimbalSphere*" 600)
 rotlab_gui_test(gui_layout_fit "LayoutFit*" 600)
 rotlab_gui_test(gui_image_compare "ImageCompare*" 600)
+set_tests_properties(gui_layout_fit PROPERTIES COST 50)  # seconds: longest first (tests/gui/lesson)
+set_tests_properties(gui_window PROPERTIES COST 40)
 
 # --- `rotlab-gui --render` against reviewed reference images -------------------------------
 # Each test renders one pane into the build folder (render_<name>.png) and compares it with

@@ -13,9 +13,10 @@
 #include <set>
 #include <string>
 
-namespace {
+namespace animation_test {
 
 using namespace rotlab;
+using rotlab::kPi;  // not the test helpers' own (other test files in a unity batch)
 
 std::string messageOf(void (*f)()) {
   try {
@@ -137,4 +138,4 @@ TEST(KeyframePath, MatrixLerpIsTheNearestRotationOfTheLerpedMatrix) {
                   .isApprox(Rotation::fromAxisAngle(Vec3(0, 0, 1), expected_rad), 1e-12));
 }
 
-}  // namespace
+}  // namespace animation_test

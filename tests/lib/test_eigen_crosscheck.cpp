@@ -8,7 +8,7 @@ namespace {
 
 using namespace rotlab_test;
 
-constexpr int kSamples = 5000;
+constexpr int kCrosscheckSamples = 5000;
 
 TEST(EigenCrossCheck, StorageOrderOfTheWrapper) {
   const Eigen::Quaterniond e = toEigen(Quaternion::fromWxyz(1, 2, 3, 4));
@@ -22,7 +22,7 @@ TEST(EigenCrossCheck, StorageOrderOfTheWrapper) {
 // sums of three products, each side a few ulps (1.1e-15 = 5 ulps of 0.5 seen).
 TEST(EigenCrossCheck, QuaternionToMatrix) {
   TestRng rng(1001);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kCrosscheckSamples; ++n) {
     const Quaternion q = n % 2 ? rng.unitQuaternion() : rng.anyQuaternion();
     const Eigen::Matrix3d ref = toEigen(q).normalized().toRotationMatrix();
     EXPECT_LT(maxAbsDiff(rotlab::quaternionToMatrix(q), ref), 2e-15) << str(q);
@@ -33,7 +33,7 @@ TEST(EigenCrossCheck, QuaternionToMatrix) {
 // to sign; rotlab's is canonical (w >= 0).
 TEST(EigenCrossCheck, MatrixToQuaternion) {
   TestRng rng(1002);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kCrosscheckSamples; ++n) {
     const Eigen::Matrix3d m = toEigen(rng.unitQuaternion()).toRotationMatrix();
     const Quaternion got = rotlab::matrixToQuaternion(fromEigen(m));
     const Quaternion ref = fromEigen(Eigen::Quaterniond(m));
@@ -70,7 +70,7 @@ TEST(EigenCrossCheck, MatrixToQuaternionNear180AndNear0) {
 // The Hamilton product against Eigen's operator*, non-unit quaternions: relative 1e-15.
 TEST(EigenCrossCheck, HamiltonProduct) {
   TestRng rng(1003);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kCrosscheckSamples; ++n) {
     const Quaternion q = rng.anyQuaternion(), p = rng.anyQuaternion();
     const Quaternion ref = fromEigen(toEigen(q) * toEigen(p));
     EXPECT_LT(maxAbsDiffSigned(q * p, ref), 1e-15 * (1 + quatNorm(q) * quatNorm(p))) << str(q) << " " << str(p);
@@ -83,7 +83,7 @@ TEST(EigenCrossCheck, HamiltonProduct) {
 // (unique for angles below pi), 1e-14.
 TEST(EigenCrossCheck, AxisAngle) {
   TestRng rng(1004);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kCrosscheckSamples; ++n) {
     const Vec3 axis = rng.direction() * rng.uniform(0.2, 5.0);
     const double angle = rng.uniform(-2 * kPi, 2 * kPi);
     const Eigen::AngleAxisd e(angle, toEigen(axis).normalized());
@@ -108,7 +108,7 @@ TEST(EigenCrossCheck, AxisAngle) {
 // Rotating vectors and composing, against Eigen.
 TEST(EigenCrossCheck, RotateAndCompose) {
   TestRng rng(1005);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kCrosscheckSamples; ++n) {
     const Quaternion q = rng.unitQuaternion(), p = rng.unitQuaternion();
     const Vec3 v = rng.direction() * 3.0;
     const Vec3 ref = fromEigen(toEigen(q) * toEigen(v));

@@ -11,7 +11,7 @@ using namespace rotlab_test;
 // involved, a few ulps of n(q) n(p) (n(r)); 1e-14 relative is ~45 ulps of headroom.
 double tol(double scale) { return 1e-14 * (1.0 + scale); }
 
-constexpr int kSamples = 2000;
+constexpr int kQuaternionSamples = 2000;
 
 TEST(QuaternionBasics, Eq16_ScalarAndVectorPartsRealPure) {
   const Quaternion q = Quaternion::fromWxyz(1, 2, 3, 4);
@@ -57,7 +57,7 @@ TEST(QuaternionBasics, Eq17to20_UnitsTable) {
 // Eq. (21)-(22): component-wise sum and scalar product, exact.
 TEST(QuaternionBasics, Eq21to22_SumAndScalarProduct) {
   TestRng rng(21);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion q = rng.anyQuaternion(), p = rng.anyQuaternion();
     const double lambda = rng.uniform(-3, 3);
     EXPECT_EQ(q + p, Quaternion::fromWxyz(q.w + p.w, q.x + p.x, q.y + p.y, q.z + p.z));
@@ -71,7 +71,7 @@ TEST(QuaternionBasics, Eq21to22_SumAndScalarProduct) {
 // Eq. (23)-(26) written out here, and the vector form (27) with Eigen's dot and cross.
 TEST(QuaternionBasics, Eq23to27_HamiltonProductComponentwiseAndVectorForm) {
   TestRng rng(23);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion q = rng.anyQuaternion(), p = rng.anyQuaternion();
     const Quaternion got = q * p;
     const double s = tol(quatNorm(q) * quatNorm(p));
@@ -113,7 +113,7 @@ TEST(QuaternionBasics, Eq28_Identity) {
   TestRng rng(28);
   const Quaternion one = Quaternion::identity();
   EXPECT_EQ(one, Quaternion::fromWxyz(1, 0, 0, 0));
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion q = rng.anyQuaternion();
     EXPECT_EQ(one * q, q);
     EXPECT_EQ(q * one, q);
@@ -123,7 +123,7 @@ TEST(QuaternionBasics, Eq28_Identity) {
 // Eq. (29)-(31): conjugate, n(q) = sqrt(q* q) = sqrt(q q*), q^-1 = q* / n(q)^2.
 TEST(QuaternionBasics, Eq29to31_ConjugateNormInverse) {
   TestRng rng(29);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion q = rng.anyQuaternion();
     EXPECT_EQ(q.conjugate(), Quaternion::fromWxyz(q.w, -q.x, -q.y, -q.z));
     const Quaternion cq = q.conjugate() * q, qc = q * q.conjugate();
@@ -217,7 +217,7 @@ TEST(QuaternionBasics, NormalizingFunctionsAtExtremeScales) {
 
 TEST(QuaternionRules, ConjugateOfConjugate) {  // (q*)* = q
   TestRng rng(101);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion q = rng.anyQuaternion();
     EXPECT_EQ(q.conjugate().conjugate(), q);
   }
@@ -225,7 +225,7 @@ TEST(QuaternionRules, ConjugateOfConjugate) {  // (q*)* = q
 
 TEST(QuaternionRules, ConjugateOfSum) {  // (q + p)* = q* + p*
   TestRng rng(102);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion q = rng.anyQuaternion(), p = rng.anyQuaternion();
     EXPECT_EQ((q + p).conjugate(), q.conjugate() + p.conjugate());
   }
@@ -233,7 +233,7 @@ TEST(QuaternionRules, ConjugateOfSum) {  // (q + p)* = q* + p*
 
 TEST(QuaternionRules, ConjugateOfProduct) {  // (qp)* = p* q*
   TestRng rng(103);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion q = rng.anyQuaternion(), p = rng.anyQuaternion();
     EXPECT_LT(maxAbsDiffSigned((q * p).conjugate(), p.conjugate() * q.conjugate()), tol(quatNorm(q) * quatNorm(p)));
   }
@@ -244,7 +244,7 @@ TEST(QuaternionRules, ConjugateOfProduct) {  // (qp)* = p* q*
 
 TEST(QuaternionRules, NormOfConjugate) {  // n(q*) = n(q)
   TestRng rng(104);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion q = rng.anyQuaternion();
     EXPECT_EQ(q.conjugate().norm(), q.norm());
   }
@@ -252,7 +252,7 @@ TEST(QuaternionRules, NormOfConjugate) {  // n(q*) = n(q)
 
 TEST(QuaternionRules, NormOfProduct) {  // n(qp) = n(q) n(p)
   TestRng rng(105);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion q = rng.anyQuaternion(), p = rng.anyQuaternion();
     EXPECT_NEAR((q * p).norm(), q.norm() * p.norm(), tol(q.norm() * p.norm()));
   }
@@ -260,7 +260,7 @@ TEST(QuaternionRules, NormOfProduct) {  // n(qp) = n(q) n(p)
 
 TEST(QuaternionRules, LeftDistributive) {  // p (a q + b r) = a p q + b p r
   TestRng rng(106);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion p = rng.anyQuaternion(), q = rng.anyQuaternion(), r = rng.anyQuaternion();
     const double a = rng.uniform(-3, 3), b = rng.uniform(-3, 3);
     EXPECT_LT(maxAbsDiffSigned(p * (a * q + b * r), a * (p * q) + b * (p * r)),
@@ -270,7 +270,7 @@ TEST(QuaternionRules, LeftDistributive) {  // p (a q + b r) = a p q + b p r
 
 TEST(QuaternionRules, RightDistributive) {  // (a q + b r) p = a q p + b r p
   TestRng rng(107);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion p = rng.anyQuaternion(), q = rng.anyQuaternion(), r = rng.anyQuaternion();
     const double a = rng.uniform(-3, 3), b = rng.uniform(-3, 3);
     EXPECT_LT(maxAbsDiffSigned((a * q + b * r) * p, a * (q * p) + b * (r * p)),
@@ -280,7 +280,7 @@ TEST(QuaternionRules, RightDistributive) {  // (a q + b r) p = a q p + b r p
 
 TEST(QuaternionRules, Associative) {  // p (q r) = (p q) r
   TestRng rng(108);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion p = rng.anyQuaternion(), q = rng.anyQuaternion(), r = rng.anyQuaternion();
     EXPECT_LT(maxAbsDiffSigned(p * (q * r), (p * q) * r), tol(4 * quatNorm(p) * quatNorm(q) * quatNorm(r)));
   }
@@ -292,7 +292,7 @@ TEST(QuaternionRules, Associative) {  // p (q r) = (p q) r
 // every such quaternion is a unit quaternion.
 TEST(UnitQuaternion, Eq32to33_PolarForm) {
   TestRng rng(32);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion q = rng.unitQuaternion();
     const Quaternion::Polar p = q.polar();
     EXPECT_GE(p.phi_rad, 0.0);
@@ -319,7 +319,7 @@ TEST(UnitQuaternion, Eq32to33_PolarForm) {
 // Power q^t = (cos(phi t), sin(phi t) u): q^0 = 1, q^1 = q, (q^(1/2))^2 = q, q^a q^b = q^(a+b).
 TEST(UnitQuaternion, PowerOfPolarForm) {
   TestRng rng(40);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion q = rng.unitQuaternion();
     const Quaternion::Polar p = q.polar();
     const double t = rng.uniform(-2, 2);
@@ -338,7 +338,7 @@ TEST(UnitQuaternion, PowerOfPolarForm) {
 // exp and log: exp((0, v)) = (cos|v|, sin|v| v/|v|); log of a unit quaternion is (0, phi u).
 TEST(UnitQuaternion, ExpLog) {
   TestRng rng(41);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Vec3 v = rng.direction() * rng.uniform(0, 3);
     const Quaternion e = rotlab::exp(Quaternion::pure(v));
     const double len = glm::length(v);
@@ -359,7 +359,7 @@ TEST(UnitQuaternion, ExpLog) {
 // result is the rotation of Eigen's angle-axis.
 TEST(UnitQuaternion, Eq35to37_SandwichEqualsRotateEqualsMatrix) {
   TestRng rng(35);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Vec3 r = rng.direction();
     const double phi = rng.uniform(-kPi, kPi);
     const Quaternion q = Quaternion::fromAxisAngle(r, phi);
@@ -382,7 +382,7 @@ TEST(UnitQuaternion, Eq35to37_SandwichEqualsRotateEqualsMatrix) {
 // Eq. (38): q2 (q1 x q1*) q2* = (q2 q1) x (q2 q1)*: q2 q1 applies q1 first.
 TEST(UnitQuaternion, Eq38_CompositionAppliesRightFactorFirst) {
   TestRng rng(38);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion q1 = rng.unitQuaternion(), q2 = rng.unitQuaternion();
     const Vec3 x = rng.direction();
     EXPECT_LT(maxAbsDiff((q2 * q1).rotate(x), q2.rotate(q1.rotate(x))), 1e-15 * 4);
@@ -408,7 +408,7 @@ TEST(UnitQuaternion, Eq38_CompositionAppliesRightFactorFirst) {
 // q and -q define the same rotation (double cover).
 TEST(UnitQuaternion, QAndMinusQSameRotation) {
   TestRng rng(39);
-  for (int n = 0; n < kSamples; ++n) {
+  for (int n = 0; n < kQuaternionSamples; ++n) {
     const Quaternion q = rng.unitQuaternion();
     const Vec3 x = rng.direction();
     EXPECT_LT(maxAbsDiff(q.rotate(x), (-q).rotate(x)), 1e-15 * 2);

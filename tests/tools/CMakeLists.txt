@@ -22,9 +22,6 @@ endforeach()
 
 # The CLI of the tools (label cli): convert --to code:..., --frame, identify.
 find_package(nlohmann_json REQUIRED)
-add_executable(rotlab_tools_cli_tests ../cli/run_rotlab.cpp cli_tools_test.cpp)
-target_include_directories(rotlab_tools_cli_tests PRIVATE ../cli)
-target_link_libraries(rotlab_tools_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json Eigen3::Eigen rotlab_warnings)
-target_compile_definitions(rotlab_tools_cli_tests PRIVATE ROTLAB_EXE="$<TARGET_FILE:rotlab>" ROTLAB_VERSION="${PROJECT_VERSION}")
-add_dependencies(rotlab_tools_cli_tests rotlab)
+add_executable(rotlab_tools_cli_tests cli_tools_test.cpp)
+target_link_libraries(rotlab_tools_cli_tests PRIVATE rotlab_test_run_rotlab GTest::gtest_main nlohmann_json::nlohmann_json Eigen3::Eigen rotlab_warnings)
 gtest_discover_tests(rotlab_tools_cli_tests PROPERTIES LABELS cli TIMEOUT 120 DISCOVERY_TIMEOUT 60)

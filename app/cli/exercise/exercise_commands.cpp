@@ -3,6 +3,7 @@
 #include "exercise_commands.hpp"
 
 #include "../commands.hpp"
+#include "../output.hpp"
 
 #include <rotlab/angle.hpp>
 #include <rotlab/exercise/check.hpp>
@@ -27,8 +28,6 @@ namespace {
 
 using namespace rotlab::exercise;
 namespace fs = std::filesystem;
-
-void print(const std::string& s) { std::fwrite(s.data(), 1, s.size(), stdout); }
 
 /// At most two decimals, trailing zeros dropped: points and means.
 std::string numText(double v) {
@@ -106,10 +105,10 @@ int runNew(const NewOptions& o) {
     e.radians = true;
   }
   if (o.json) {
-    print(exerciseFileJson({"", {e}}));
+    writeStdout(exerciseFileJson({"", {e}}));
   } else {
-    print(statementText(e));
-    print("(seed " + std::to_string(seed) + "; `--json` prints it as an exercise file)\n");
+    writeStdout(statementText(e));
+    writeStdout("(seed " + std::to_string(seed) + "; `--json` prints it as an exercise file)\n");
   }
   return 0;
 }
@@ -122,8 +121,8 @@ struct SolveOptions {
 int runSolve(const SolveOptions& o) {
   const auto exercises = resolveExercises(o.target, o.sequence, true);
   for (std::size_t i = 0; i < exercises.size(); ++i) {
-    if (i) print("\n" + std::string(72, '-') + "\n\n");
-    print(formatSolution(solveStepByStep(exercises[i])));
+    if (i) writeStdout("\n" + std::string(72, '-') + "\n\n");
+    writeStdout(formatSolution(solveStepByStep(exercises[i])));
   }
   return 0;
 }
@@ -175,7 +174,7 @@ int runSheet(const SheetOptions& o) {
     report += "wrote " + o.save_exercises + " (the exercise file)\n";
   }
   support::writeFilesAtomically(files);
-  print(report);
+  writeStdout(report);
   return 0;
 }
 
@@ -196,7 +195,7 @@ int runCheck(const CheckOptions& o) {
          v.diagnosis->equation + "\n";
   if (!v.correct && !v.error_text.empty()) s += "  how far: " + v.error_text + "\n";
   if (!v.hint.empty()) s += "  hint: " + v.hint + "\n";
-  print(s);
+  writeStdout(s);
   return v.correct ? 0 : kExitWrongAnswer;
 }
 
@@ -240,7 +239,7 @@ int runGrade(const GradeOptions& o) {
            info(report.common_mistakes[i].mistake).equation + ")\n";
   }
   for (const auto& [path, text] : contents) s += "wrote " + path.string() + "\n";
-  print(s);
+  writeStdout(s);
   for (const auto& p : report.problems)
     std::fprintf(stderr, "rotlab grade: %s:%zu: %s (row not graded)\n", o.answers.c_str(), p.line, p.message.c_str());
   return 0;

@@ -1,3 +1,6 @@
+# One object per source here (no unity batches, top CMakeLists.txt): the test files keep
+# file-local helpers of the same names.
+set(CMAKE_UNITY_BUILD OFF)
 # Classroom mode tests (label gui): the lesson in the window (state, keys, Escape,
 # every step of the shipped lecture renders) and rotlab-gui's --lesson / --export-lesson
 # command line. Each group runs under its own `xvfb-run -a` when there is no display.
@@ -51,6 +54,11 @@ rotlab_lesson_test_on(gui_lesson_presenter "PresenterView.*" 600 "-screen 0 1280
 rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*:-LessonCommandLine.AnUnwritableFolderIsACleanError" 600)
 # Skipped as root (who may write into a read-only folder): its own entry, so the skip shows.
 rotlab_lesson_test(gui_lesson_unwritable_folder "LessonCommandLine.AnUnwritableFolderIsACleanError" 300)
+# COST (seconds, roughly as measured): `ctest -j` starts the longest tests first even in a fresh
+# build that has no timing history, so that none of them is left running alone at the end.
+set_tests_properties(gui_lesson_window gui_lesson_command_line PROPERTIES COST 120)
+set_tests_properties(gui_lesson_render gui_lesson_answer_hiding PROPERTIES COST 70)
+set_tests_properties(gui_lesson_layout PROPERTIES COST 35)
 
 if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer
   rotlab_sanitizer_gui_environment()

@@ -140,11 +140,13 @@ TEST(LessonCommandLine, ALessonOnTheCommandLineKeepsRestoredUnsavedKeys) {
 }
 
 TEST(LessonCommandLine, TheShippedLectureExportsEveryStep) {
+  // Under the sanitizers the export path runs on small.md above and every step of the lecture
+  // renders in gui_lesson_render: this whole-lecture export is left to the release build.
+  if (rotlab::test::kSanitizedBuild) GTEST_SKIP() << "the whole lecture is exported in the release build";
   const QString lecture = shippedLesson();
   ASSERT_TRUE(QFile::exists(lecture)) << lecture.toStdString();
   QTemporaryDir tmp;
-  // Every step in both builds; a quarter of the pixels under the sanitizers.
-  const QSize size = rotlab::test::kSanitizedBuild ? QSize(480, 270) : QSize(960, 540);
+  const QSize size(960, 540);
   const QString size_text = QString::number(size.width()) + "x" + QString::number(size.height());
   const ProcessRun r = gui({"--export-lesson", lecture, "--out", tmp.path(), "--size", size_text});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();

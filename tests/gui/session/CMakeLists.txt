@@ -34,6 +34,8 @@ if(NOT session_launcher AND NOT COMMAND rotlab_next_launcher)
   set(session_launcher xvfb-run -a -s "-screen 0 1600x1200x24")
 endif()
 rotlab_session_test(gui_session_kill "KillDuringAutosave*" 1500)
+set_tests_properties(gui_session_kill PROPERTIES COST 70)  # seconds: longest first (tests/gui/lesson)
+set_tests_properties(gui_session PROPERTIES COST 40)
 
 if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer
   rotlab_sanitizer_gui_environment()

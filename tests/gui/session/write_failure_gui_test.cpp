@@ -88,15 +88,15 @@ class TinyTmpfs {
 };
 
 // A window with its keeper whose session lives in `folder`.
-struct App {
-  explicit App(const QString& folder) : keeper(&model, folder + "/session.json") {
+struct WatchedApp {
+  explicit WatchedApp(const QString& folder) : keeper(&model, folder + "/session.json") {
     window = std::make_unique<MainWindow>(&model);
     keeper.attach(window.get());
     QObject::connect(&keeper, &SessionKeeper::statusMessage, [this](const QString& m) { messages << m; });
     QObject::connect(window->keyframePanel(), &KeyframePanel::statusMessage, [this](const QString& m) { messages << m; });
     window->show();
   }
-  ~App() { window->removeEventFilter(&keeper); }
+  ~WatchedApp() { window->removeEventFilter(&keeper); }
   RotationModel model;
   SessionKeeper keeper;
   std::unique_ptr<MainWindow> window;
@@ -104,7 +104,7 @@ struct App {
 };
 
 // One failing autosave, then one that works again: checked the same way for every cause.
-void expectFailingAutosaveKeepsTheOldFile(App& app, const QString& folder, const std::function<void()>& break_disk,
+void expectFailingAutosaveKeepsTheOldFile(WatchedApp& app, const QString& folder, const std::function<void()>& break_disk,
                                           const std::function<void()>& mend_disk, const QString& reason) {
   const QString path = folder + "/session.json";
   app.model.setKeyframes(randomRotations(2, 1));
@@ -131,7 +131,7 @@ void expectFailingAutosaveKeepsTheOldFile(App& app, const QString& folder, const
 
 TEST(GuiWriteFailure, AutosaveUnderAFileSizeLimitKeepsTheOldFile) {
   QTemporaryDir dir;
-  App app(dir.path());
+  WatchedApp app(dir.path());
   std::unique_ptr<FileSizeLimit> limit;
   expectFailingAutosaveKeepsTheOldFile(
       app, dir.path(), [&] { limit = std::make_unique<FileSizeLimit>(4096); }, [&] { limit.reset(); },
@@ -142,7 +142,7 @@ TEST(GuiWriteFailure, AutosaveOnAFullTmpfsKeepsTheOldFile) {
   QTemporaryDir dir;
   const TinyTmpfs tmpfs(dir.path());
   if (!tmpfs.why().empty()) GTEST_SKIP() << "no tmpfs (needs root in this multi-threaded test): " << tmpfs.why();
-  App app(dir.path());
+  WatchedApp app(dir.path());
   expectFailingAutosaveKeepsTheOldFile(
       app, dir.path(), [&] { tmpfs.fill(); }, [&] { QFile::remove(dir.filePath("filler")); },
       QStringLiteral("No space left"));
@@ -152,7 +152,7 @@ TEST(GuiWriteFailure, AutosaveOnAReadOnlyMountKeepsTheOldFile) {
   QTemporaryDir dir;
   const TinyTmpfs tmpfs(dir.path());
   if (!tmpfs.why().empty()) GTEST_SKIP() << "no tmpfs (needs root in this multi-threaded test): " << tmpfs.why();
-  App app(dir.path());
+  WatchedApp app(dir.path());
   // The keeper holds its lock file open for writing, so the tmpfs cannot be remounted read-only
   // (EBUSY): a read-only bind mount over the folder refuses every new write the same way (EROFS).
   const QByteArray folder = QFile::encodeName(dir.path());
@@ -168,7 +168,7 @@ TEST(GuiWriteFailure, AutosaveOnAReadOnlyMountKeepsTheOldFile) {
 
 TEST(GuiWriteFailure, KeyframeSaveAndExportsKeepTheOldFiles) {
   QTemporaryDir dir;
-  App app(dir.filePath("session"));
+  WatchedApp app(dir.filePath("session"));
   app.model.setKeyframes(randomRotations(150, 3));  // ~13 KB of JSON
   const QString keys = dir.filePath("keys.json");
   const QString png = dir.filePath("pane.png");

@@ -19,6 +19,8 @@ add_library(rotlab_exercise
   src/grade.cpp
   src/phrase.cpp
   src/practice.cpp
+  src/roster.cpp
+  src/variants.cpp
 )
 add_library(rotlab::exercise ALIAS rotlab_exercise)
 target_include_directories(rotlab_exercise PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -10,6 +10,8 @@
 #include <rotlab/exercise/grade.hpp>
 #include <rotlab/exercise/io.hpp>
 #include <rotlab/exercise/phrase.hpp>
+#include <rotlab/exercise/roster.hpp>
+#include <rotlab/exercise/variants.hpp>
 #include <rotlab/exercise/solution.hpp>
 #include <rotlab/support/files.hpp>
 #include <rotlab/text_form.hpp>
@@ -130,50 +132,81 @@ int runSolve(const SolveOptions& o) {
 
 struct SheetOptions {
   int count = 10;
-  std::vector<std::string> kinds;
+  std::vector<std::string> kinds, out;
   std::uint64_t seed = 1;
-  std::string exercises, out, key, save_exercises, title;
-  bool solutions = false;
+  std::string exercises, key, save_exercises, title, students;
+  bool solutions = false, allow_gimbal_lock = false;
 };
 
-int runSheet(const SheetOptions& o) {
-  ExerciseFile file;
-  if (!o.exercises.empty()) {
-    file = loadExerciseFile(o.exercises);
-  } else {
-    std::vector<Kind> kinds;
-    for (const auto& k : o.kinds) kinds.push_back(parseKind(k));
-    file.exercises = generateSheet(kinds, o.count, o.seed);
-    file.title = "Rotations: exercise sheet (seed " + std::to_string(o.seed) + ")";
-  }
-  if (!o.title.empty()) file.title = o.title;
-  std::vector<fs::path> outputs = {o.out};
-  if (!o.key.empty()) outputs.emplace_back(o.key);
-  if (!o.save_exercises.empty()) outputs.emplace_back(o.save_exercises);
+std::string sheetText(const ExerciseFile& file, const std::string& out, bool solutions) {
+  const std::string ext = support::lowerCaseExtension(out);
+  if (ext == ".md" || ext == ".markdown") return sheetMarkdown(file, solutions);
+  if (ext == ".html" || ext == ".htm") return sheetHtml(file, solutions);
+  throw InputError("--out '" + out + "': the sheet is written as .md or .html, by the extension");
+}
+
+/// A student's sheet: the --out path with "-ID" before its extension (sheets/week3.md -> sheets/week3-s01.md).
+fs::path personalPath(const fs::path& out, const std::string& student_id) {
+  return out.parent_path() / (out.stem().string() + "-" + student_id + out.extension().string());
+}
+
+void refuseInputs(const std::vector<std::pair<fs::path, std::string>>& files, const std::vector<std::string>& inputs) {
   std::error_code ec;
-  if (!o.exercises.empty())
-    for (const auto& p : outputs)
-      if (fs::exists(p, ec) && fs::equivalent(p, o.exercises, ec))
-        throw InputError("'" + p.string() + "' is the input exercise file; inputs are never overwritten");
-  const std::string ext = support::lowerCaseExtension(o.out);
-  std::string sheet;
-  if (ext == ".md" || ext == ".markdown") sheet = sheetMarkdown(file, o.solutions);
-  else if (ext == ".html" || ext == ".htm") sheet = sheetHtml(file, o.solutions);
-  else throw InputError("--out '" + o.out + "': the sheet is written as .md or .html, by the extension");
-  // Everything is generated before anything is written.
-  const std::string key = o.key.empty() ? "" : keyJson(file);
-  const std::string exercises = o.save_exercises.empty() ? "" : exerciseFileJson(file);
-  // All or nothing: a key that cannot be written leaves no sheet without its key behind.
-  std::vector<std::pair<fs::path, std::string>> files = {{o.out, sheet}};
-  std::string report = "wrote " + o.out + " (" + std::to_string(file.exercises.size()) + " exercises)\n";
-  if (!o.key.empty()) {
-    files.emplace_back(o.key, key);
-    report += "wrote " + o.key + " (the key; it is also an exercise file: rotlab grade --exercises " + o.key + " ...)\n";
+  for (const auto& [path, text] : files)
+    for (const auto& in : inputs)
+      if (!in.empty() && fs::exists(path, ec) && fs::equivalent(path, in, ec))
+        throw InputError("'" + path.string() + "' is an input file; inputs are never overwritten");
+}
+
+int runSheet(const SheetOptions& o) {
+  std::vector<Kind> kinds;
+  for (const auto& k : o.kinds) kinds.push_back(parseKind(k));
+  for (const auto& out : o.out) (void)sheetText({}, out, false);  // the extensions, before any work
+  std::vector<std::pair<fs::path, std::string>> files;
+  std::string report;
+  ExerciseFile file;  // the key and the saved exercises: every exercise of every sheet
+  if (!o.students.empty()) {
+    if (!o.exercises.empty()) throw InputError("--students draws each student's own variants; it cannot be combined with --exercises");
+    if (o.key.empty()) throw InputError("--students needs --key FILE: grading needs the key of every student's variants");
+    const std::vector<Student> roster = parseRoster(support::readTextFile(o.students), fs::path(o.students).filename().string());
+    const VariantOptions options{kinds, o.count, o.seed, o.allow_gimbal_lock};
+    file.title = o.title.empty() ? "Rotations: exercise sheet (seed " + std::to_string(o.seed) + ")" : o.title;
+    for (const Student& student : roster) {
+      ExerciseFile own{file.title + " - " + (student.name.empty() ? student.id : student.name + " (" + student.id + ")"),
+                       personalExercises(options, student.id)};
+      for (const auto& out : o.out) {
+        files.emplace_back(personalPath(out, student.id), sheetText(own, out, o.solutions));
+        report += "wrote " + files.back().first.string() + " (" + (student.name.empty() ? student.id : student.name) + ", " +
+                  std::to_string(own.exercises.size()) + " exercises)\n";
+      }
+      file.exercises.insert(file.exercises.end(), own.exercises.begin(), own.exercises.end());
+    }
+    report += "wrote " + o.key + " (the key of " + std::to_string(roster.size()) + " students' variants; rotlab grade --exercises " + o.key +
+              " grades each answer against its student's own variant)\n";
+  } else {
+    if (o.allow_gimbal_lock) throw InputError("--allow-gimbal-lock applies to personal sheets (--students) only");
+    if (!o.exercises.empty()) {
+      file = loadExerciseFile(o.exercises);
+    } else {
+      file.exercises = generateSheet(kinds, o.count, o.seed);
+      file.title = "Rotations: exercise sheet (seed " + std::to_string(o.seed) + ")";
+    }
+    if (!o.title.empty()) file.title = o.title;
+    for (const auto& out : o.out) {
+      files.emplace_back(out, sheetText(file, out, o.solutions));
+      report += "wrote " + out + " (" + std::to_string(file.exercises.size()) + " exercises)\n";
+    }
+    if (!o.key.empty())
+      report += "wrote " + o.key + " (the key; it is also an exercise file: rotlab grade --exercises " + o.key + " ...)\n";
   }
+  // Everything is generated before anything is written, and written all or nothing: a key that
+  // cannot be written leaves no sheet without its key behind.
+  if (!o.key.empty()) files.emplace_back(o.key, keyJson(file));
   if (!o.save_exercises.empty()) {
-    files.emplace_back(o.save_exercises, exercises);
+    files.emplace_back(o.save_exercises, exerciseFileJson(file));
     report += "wrote " + o.save_exercises + " (the exercise file)\n";
   }
+  refuseInputs(files, {o.exercises, o.students});
   support::writeFilesAtomically(files);
   print(report);
   return 0;
@@ -225,7 +258,7 @@ int runGrade(const GradeOptions& o) {
   }
   support::writeFilesAtomically(contents);  // all reports or none
 
-  std::string s = std::to_string(report.students.size()) + " students, " + std::to_string(file.exercises.size()) + " exercises, " +
+  std::string s = std::to_string(report.students.size()) + " students, " + std::to_string(report.exercises.size()) + " exercises, " +
                   std::to_string(report.answers.size()) + " answers graded";
   if (!report.students.empty()) {
     double total = 0;
@@ -280,12 +313,20 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addExerciseCommands(CLI:
   sheet->add_option("--kinds", sheet_options->kinds, "Kinds, cycled (default all twelve)")->delimiter(',')->type_name("K,...");
   sheet->add_option("--seed", sheet_options->seed, "Seed (default 1)")->type_name("S")->check([](const std::string& text) { return seedProblem(text); });
   sheet->add_option("--exercises", sheet_options->exercises, "Use this exercise file instead of generating")->type_name("FILE");
-  sheet->add_option("--out", sheet_options->out, "The sheet: .md or .html")->required()->type_name("FILE");
+  sheet->add_option("--out", sheet_options->out, "The sheet: .md or .html (repeatable: both); with --students each student's is FILE-ID.ext")
+      ->required()->type_name("FILE");
   sheet->add_option("--key", sheet_options->key, "Also write the key (JSON; it is also an exercise file for grading)")->type_name("FILE");
   sheet->add_option("--save-exercises", sheet_options->save_exercises, "Also write the exercise file (JSON, without key)")->type_name("FILE");
   sheet->add_option("--title", sheet_options->title, "The sheet's title")->type_name("TEXT");
   sheet->add_flag("--solutions", sheet_options->solutions, "Include the key and the worked solutions in the sheet");
-  sheet->footer("Example:\n  rotlab exercise sheet --count 6 --kinds 1,3,5 --seed 42 --out sheet.md --key key.json");
+  sheet->add_option("--students", sheet_options->students,
+                    "Personal sheets: a roster CSV (header id,name); each student gets the same kinds with their own numbers "
+                    "(drawn from --seed and the id), one sheet each and one key for all")
+      ->type_name("ROSTER");
+  sheet->add_flag("--allow-gimbal-lock", sheet_options->allow_gimbal_lock,
+                  "With --students: keep variants at gimbal lock (left out by default, like variants a typical mistake answers right)");
+  sheet->footer("Example:\n  rotlab exercise sheet --count 6 --kinds 1,3,5 --seed 42 --out sheet.md --key key.json\n"
+                "  rotlab exercise sheet --students roster.csv --kinds 1,3,10 --count 3 --seed 7 --out sheets/week3.html --key key.json");
 
   commands.emplace_back(exercise, [=]() -> int {
     if (make->parsed()) return runNew(*new_options);
@@ -308,9 +349,10 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addExerciseCommands(CLI:
   auto grade_options = std::make_shared<GradeOptions>();
   CLI::App* grade_cmd = app.add_subcommand("grade", "Grade a class: answers CSV against an exercise file; reports per student and exercise");
   grade_cmd->add_option("--exercises", grade_options->exercises, "The exercise file (or a key file)")->required()->type_name("FILE");
-  grade_cmd->add_option("--answers", grade_options->answers, "CSV rows: student, exercise id, answer")->required()->type_name("FILE");
+  grade_cmd->add_option("--answers", grade_options->answers, "CSV rows: student (the roster id for a personal key), exercise id, answer")->required()->type_name("FILE");
   grade_cmd->add_option("--out", grade_options->out, "Report(s): .html, .csv or .json (repeatable)")->required()->type_name("FILE");
   grade_cmd->footer("Malformed rows are reported with their line number on stderr and left out; the rest is graded.\n"
+                    "A personal key (exercise sheet --students) grades each row against its student's own variant.\n"
                     "Reports are written whole or not at all; inputs are never modified.\n"
                     "Example:\n  rotlab grade --exercises key.json --answers class.csv --out report.html --out report.csv");
   commands.emplace_back(grade_cmd, [=] { return runGrade(*grade_options); });

@@ -251,7 +251,7 @@ std::string reportCsv(const ClassReport& r, const ExerciseFile&) {
   for (const auto& st : r.students)
     for (std::size_t i : st.answers) {
       const GradedAnswer& g = r.answers[i];
-      const double max_points = r.exercises[g.exercise_index].points;
+      const double max_points = r.exercises[g.result_index].points;
       s += std::to_string(g.row.line) + "," + csvField(g.row.student) + "," + csvField(g.row.exercise_id) + "," + csvField(g.row.answer) +
            "," + verdictWord(g) + "," + num(g.verdict.points, 4) + "," + num(max_points, 4) + "," +
            (g.verdict.diagnosis ? info(g.verdict.diagnosis->mistake).id : "") + "," + csvField(detailText(g)) + "\n";

@@ -1,4 +1,6 @@
 // Grading a class: the answers CSV and the statistics.
+#include "csv.hpp"
+
 #include <rotlab/exercise/grade.hpp>
 #include <rotlab/support/text.hpp>
 
@@ -9,17 +11,9 @@
 
 namespace rotlab::exercise {
 
-namespace {
+namespace detail {
 
-struct Fields {
-  std::vector<std::string> values;
-  bool any_quoted = false;
-};
-
-/// Splits one record (RFC 4180): fields separated by commas, "..." quoting with "" for a quote.
-/// Quoted fields may span lines; `pos` advances past the record's line end. Returns false with
-/// `error` set for an unterminated quote.
-bool readRecord(std::string_view text, std::size_t& pos, std::size_t& line, Fields& out, std::string& error) {
+bool readCsvRecord(std::string_view text, std::size_t& pos, std::size_t& line, CsvFields& out, std::string& error) {
   out = {};
   std::string field;
   bool quoted_field = false;
@@ -74,6 +68,14 @@ bool readRecord(std::string_view text, std::size_t& pos, std::size_t& line, Fiel
   }
 }
 
+}  // namespace detail
+
+namespace {
+
+using detail::CsvFields;
+using detail::readCsvRecord;
+
+
 std::string lowerAscii(std::string s) {
   for (char& c : s)
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
@@ -110,9 +112,9 @@ AnswerSheet parseAnswersCsv(std::string_view text) {
       ++line;
       continue;
     }
-    Fields f;
+    CsvFields f;
     std::string error;
-    const bool ok = readRecord(text, pos, line, f, error);
+    const bool ok = readCsvRecord(text, pos, line, f, error);
     ++line;
     if (!ok) {
       sheet.problems.push_back({record_line, "malformed row: " + error});
@@ -159,25 +161,39 @@ std::string answerKey(const AnswerRow& row) {
 ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& sheet) {
   ClassReport report;
   report.problems = sheet.problems;
-  std::unordered_map<std::string, std::size_t> index;
+  // A personal key holds one variant of each exercise per student: rows are graded against the
+  // variant of their own student, and the statistics gather the variants by exercise id.
+  const bool personal = !exercises.empty() && !exercises.front().student.empty();
+  std::unordered_map<std::string, std::size_t> index;         // answerKey(student, id) or id -> exercise
+  std::unordered_map<std::string, std::size_t> result_index;  // id -> report.exercises
+  std::map<std::string, double> student_max;                  // personal: each student's total
   std::vector<Key> keys;
   keys.reserve(exercises.size());
   for (std::size_t i = 0; i < exercises.size(); ++i) {
-    index.emplace(exercises[i].id, i);
-    keys.push_back(solve(exercises[i]));
-    report.max_points += exercises[i].points;
+    const Exercise& e = exercises[i];
+    index.emplace(personal ? answerKey(AnswerRow{0, e.student, e.id, ""}) : e.id, i);
+    keys.push_back(solve(e));
+    if (personal) student_max[e.student] += e.points;
+    else report.max_points += e.points;
+    if (!result_index.emplace(e.id, report.exercises.size()).second) continue;
     ExerciseResult r;
-    r.id = exercises[i].id;
-    r.kind = exercises[i].kind();
-    r.points = exercises[i].points;
+    r.id = e.id;
+    r.kind = e.kind();
+    r.points = e.points;
     report.exercises.push_back(r);
   }
+  for (const auto& [student, total] : student_max) report.max_points = std::max(report.max_points, total);
   std::map<std::string, std::size_t> student_index;  // sorted by name
   std::unordered_set<std::string> seen;  // student and exercise id, see answerKey()
-  std::vector<std::map<Mistake, int>> per_exercise(exercises.size());
+  std::vector<std::map<Mistake, int>> per_exercise(report.exercises.size());
   std::map<Mistake, int> overall;
   for (const AnswerRow& row : sheet.rows) {
-    const auto it = index.find(row.exercise_id);
+    if (personal && !student_max.count(row.student)) {
+      report.problems.push_back({row.line, "the student '" + row.student + "' is not in the key (a personal key holds " +
+                                               std::to_string(student_max.size()) + " students' variants)"});
+      continue;
+    }
+    const auto it = index.find(personal ? answerKey(row) : row.exercise_id);
     if (it == index.end()) {
       report.problems.push_back({row.line, "unknown exercise id '" + row.exercise_id + "'"});
       continue;
@@ -190,6 +206,7 @@ ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& she
     GradedAnswer g;
     g.row = row;
     g.exercise_index = it->second;
+    g.result_index = result_index.at(exercises[it->second].id);
     const Exercise& e = exercises[it->second];
     try {
       g.verdict = check(e, keys[it->second], row.answer);
@@ -199,12 +216,12 @@ ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& she
       g.verdict = Verdict{};
       g.verdict.error_text = std::string("unreadable answer: ") + err.what();
     }
-    ExerciseResult& er = report.exercises[it->second];
+    ExerciseResult& er = report.exercises[g.result_index];
     ++er.answered;
     if (g.verdict.correct) ++er.correct;
     if (!g.readable) ++er.unreadable;
     if (g.verdict.diagnosis) {
-      ++per_exercise[it->second][g.verdict.diagnosis->mistake];
+      ++per_exercise[g.result_index][g.verdict.diagnosis->mistake];
       ++overall[g.verdict.diagnosis->mistake];
     }
     student_index.emplace(row.student, 0);
@@ -215,7 +232,7 @@ ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& she
     idx = report.students.size();
     StudentResult s;
     s.student = name;
-    s.max_points = report.max_points;
+    s.max_points = personal ? student_max.at(name) : report.max_points;
     report.students.push_back(s);
   }
   for (std::size_t i = 0; i < report.answers.size(); ++i) {
@@ -230,7 +247,7 @@ ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& she
     std::stable_sort(s.answers.begin(), s.answers.end(), [&](std::size_t a, std::size_t b) {
       return report.answers[a].exercise_index < report.answers[b].exercise_index;
     });
-  for (std::size_t i = 0; i < exercises.size(); ++i) report.exercises[i].mistakes = toCounts(per_exercise[i]);
+  for (std::size_t i = 0; i < report.exercises.size(); ++i) report.exercises[i].mistakes = toCounts(per_exercise[i]);
   report.common_mistakes = toCounts(overall);
   std::stable_sort(report.problems.begin(), report.problems.end(),
                    [](const RowProblem& a, const RowProblem& b) { return a.line < b.line; });

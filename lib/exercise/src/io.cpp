@@ -241,6 +241,10 @@ Exercise readExercise(const json& j, std::size_t position, const std::string& so
   if (auto v = r.optionalNumber("tolerance_deg")) e.tolerance.angle_deg = *v;
   if (auto v = r.optionalNumber("tolerance")) e.tolerance.component = *v;
   e.radians = r.boolean("radians", false);
+  if (const json* s = r.find("student")) {
+    if (!s->is_string() || s->get<std::string>().empty()) r.fail("\"student\" must be a non-empty string (the student's id)");
+    e.student = s->get<std::string>();
+  }
   r.ignore("key");        // written by keyJson(); the key is always derived again
   r.ignore("statement");  // likewise
   if (const json* t = r.find("title")) {
@@ -331,6 +335,7 @@ void writeParameters(json& j, const CompleteBasis& p, bool) { j["axis"] = vec3(p
 
 json exerciseJson(const Exercise& e) {
   json j;
+  if (!e.student.empty()) j["student"] = e.student;
   j["id"] = e.id;
   j["kind"] = kindName(e.kind());
   if (!e.title.empty()) j["title"] = e.title;
@@ -396,11 +401,15 @@ ExerciseFile parseExerciseFile(std::string_view text, const std::string& source)
   if (!list.is_array()) top.fail("\"exercises\" must be an array [...]");
   if (list.empty()) top.fail("\"exercises\" is empty");
   top.finish();
-  std::set<std::string> ids;
+  std::set<std::pair<std::string, std::string>> ids;  // (student, id): a personal key repeats ids per student
   for (std::size_t i = 0; i < list.size(); ++i) {
     Exercise e = readExercise(list[i], i, source, defaults);
-    if (!ids.insert(e.id).second)
-      throw InputError(source + ": exercise " + std::to_string(i + 1) + ": the id \"" + e.id + "\" is used twice; ids must be unique");
+    const std::string where = source + ": exercise " + std::to_string(i + 1);
+    if (i > 0 && e.student.empty() != file.exercises.front().student.empty())
+      throw InputError(where + ": either every exercise names its \"student\" (a personal key) or none does");
+    if (!ids.insert({e.student, e.id}).second)
+      throw InputError(where + ": the id \"" + e.id + "\" is used twice" + (e.student.empty() ? "" : " for the student \"" + e.student + "\"") +
+                       "; ids must be unique");
     file.exercises.push_back(std::move(e));
   }
   return file;

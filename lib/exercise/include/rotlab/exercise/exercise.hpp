@@ -162,13 +162,15 @@ Parameters parametersOf(Kind kind);
 
 /// One exercise: what every kind has, and the parameters of its kind.
 struct Exercise {
-  std::string id;    // unique within a file: the CSV refers to it
+  std::string id;    // unique within a file (per student in a personal key): the CSV refers to it
   std::string title; // optional, for people (the sheet shows it instead of the kind's title)
   double points = 1.0;
   Tolerances tolerance;
   /// Angles given and expected in radians instead of degrees (kinds 1-5).
   bool radians = false;
   Parameters parameters;
+  /// Personal sheets: the id of the student this variant belongs to; empty for a whole class.
+  std::string student;
 
   Kind kind() const { return static_cast<Kind>(parameters.index() + 1); }
   /// The parameters as kind P; throws std::bad_variant_access for another kind. On a

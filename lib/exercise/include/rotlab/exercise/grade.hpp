@@ -42,7 +42,8 @@ AnswerSheet parseAnswersCsv(std::string_view text);
 
 struct GradedAnswer {
   AnswerRow row;
-  std::size_t exercise_index = 0;  // into the exercise list
+  std::size_t exercise_index = 0;  // into the exercise list (a personal key: the student's own variant)
+  std::size_t result_index = 0;    // into ClassReport::exercises (equal to exercise_index unless the key is personal)
   Verdict verdict;
   bool readable = true;      // false: the answer could not be read (counts as wrong)
   std::string read_error;    // why, when not readable
@@ -63,7 +64,7 @@ struct StudentResult {
 };
 
 struct ExerciseResult {
-  std::string id;
+  std::string id;  // a personal key: the variants of all students with this id
   Kind kind = Kind::AxisAngleToEuler;
   double points = 0.0;   // what the exercise is worth
   int answered = 0;
@@ -82,7 +83,10 @@ struct ClassReport {
 };
 
 /// Grades every row against the exercises (unknown ids and duplicates become problems).
-/// Each exercise is solved once.
+/// Each exercise is solved once. A personal key (every Exercise::student set, see variants.hpp)
+/// grades each row against the variant of the row's student; a row whose student has no
+/// variant in the key is a problem naming the student. Its ClassReport::exercises gather the
+/// variants by id, and each student's max_points are those of their own variants.
 ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& sheet);
 
 }  // namespace rotlab::exercise

@@ -53,6 +53,9 @@ std::vector<double> valuesWith(const Exercise& e, Change change) {
   return solve(changed).values;
 }
 
+// At gimbal lock (a variant asked for with allow_gimbal_lock) the angles' order and the arcsin
+// branch are no mistakes: only h + r (or h − r) is fixed, p = 90° is its own other branch, and
+// the reversed angles often name the same rotation. Those mistakes are left out there.
 struct Mistakes {
   const Exercise& e;
   const Key& key;
@@ -62,7 +65,7 @@ struct Mistakes {
 
   void operator()(const AxisAngleToEuler& p) {
     add(Mistake::IntrinsicExtrinsicSwapped, numbers(valuesWith<AxisAngleToEuler>(e, [&](auto& c) { c.sequence = otherKind(p.sequence); })));
-    add(Mistake::AnglesInWrongOrder, numbers(reversed(key.values)));
+    if (!key.gimbal_lock) add(Mistake::AnglesInWrongOrder, numbers(reversed(key.values)));  // no mistake at gimbal lock (above)
     add(Mistake::SignOrHandedness, numbers(valuesWith<AxisAngleToEuler>(e, [&](auto& c) { c.angle_rad = -p.angle_rad; })));
   }
   void operator()(const EulerToMatrix& p) {
@@ -74,6 +77,7 @@ struct Mistakes {
   }
   void operator()(const MatrixToHeadPitchRoll& p) {
     add(Mistake::TransposedMatrix, numbers(valuesWith<MatrixToHeadPitchRoll>(e, [&](auto& c) { c.matrix = glm::transpose(p.matrix); })));
+    if (key.gimbal_lock) return;  // no mistake at gimbal lock (above)
     add(Mistake::AnglesInWrongOrder, numbers(reversed(key.values)));
     const double half_turn = e.radians ? std::numbers::pi : 180.0;  // eq. (9): p and 180° − p share R32
     add(Mistake::OtherArcsinBranch, numbers({key.values[0], half_turn - key.values[1], key.values[2]}));

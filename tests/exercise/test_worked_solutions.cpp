@@ -381,6 +381,17 @@ Expected expectedFor(const Exercise& e) {
         const own::Q4 q = own::fromAxisAngle(n, std::acos(c));
         x.add(q);
         x.add(own::rotate(q, a));
+      } else if (c < 0) {
+        // Opposite directions: a half turn about any axis n ⟂ a; the one of eq. (13), either sign.
+        const double ax = std::abs(a[0]), ay = std::abs(a[1]), az = std::abs(a[2]);
+        const own::V3 n = own::unit((ax <= ay && ax <= az) ? own::V3{0, -a[2], a[1]}
+                                    : (ay <= az)           ? own::V3{-a[2], 0, a[0]}
+                                                           : own::V3{-a[1], a[0], 0});
+        for (const double sign : {1.0, -1.0}) {
+          x.add(own::scale(sign, n));
+          x.add(own::Q4{0, sign * n[0], sign * n[1], sign * n[2]});
+        }
+        x.add(b);  // the check q (0, a) q* = (0, b)
       }
       break;
     }
@@ -522,6 +533,63 @@ INSTANTIATE_TEST_SUITE_P(AllTwelve, WorkedSolutionsOfKind, ::testing::ValuesIn(a
     if (c == '-') c = '_';
   return name;
 });
+
+// The edge cases of every kind: the identity, half turns (180°), gimbal lock (at both signs of
+// the pitch), equal and opposite directions, the ends of an interpolation, a reflection.
+const char* const kEdgeExercises = R"({"exercises": [
+  {"id": "e1-identity", "kind": "axis-angle-to-euler", "axis": [1, 2, 3], "angle_deg": 0, "sequence": "ZXZ"},
+  {"id": "e1-half-turn", "kind": "axis-angle-to-euler", "axis": [1, 1, 0], "angle_deg": 180, "sequence": "zyx"},
+  {"id": "e1-lock-proper", "kind": "axis-angle-to-euler", "axis": [0, 0, 1], "angle_deg": 40, "sequence": "ZXZ"},
+  {"id": "e1-lock-tait-bryan", "kind": "axis-angle-to-euler", "axis": [0, 1, 0], "angle_deg": 90, "sequence": "XYZ"},
+  {"id": "e1-lock-minus", "kind": "axis-angle-to-euler", "axis": [0, 1, 0], "angle_deg": -90, "sequence": "xyz"},
+  {"id": "e2-zero", "kind": "euler-to-matrix", "sequence": "ZXZ", "angles_deg": [0, 0, 0]},
+  {"id": "e2-lock", "kind": "euler-to-matrix", "sequence": "XYZ", "angles_deg": [10, 90, 20]},
+  {"id": "e2-half-turns", "kind": "euler-to-matrix", "sequence": "zxz", "angles_deg": [180, 180, 180]},
+  {"id": "e3-identity", "kind": "matrix-to-head-pitch-roll", "rotation": "identity"},
+  {"id": "e3-lock-up", "kind": "matrix-to-head-pitch-roll", "rotation": "euler yxz 30,90,10"},
+  {"id": "e3-lock-down", "kind": "matrix-to-head-pitch-roll", "rotation": "euler yxz 30,-90,10"},
+  {"id": "e3-half-turn", "kind": "matrix-to-head-pitch-roll", "rotation": "euler yxz 180,0,0"},
+  {"id": "e4-half-turn", "kind": "basic-rotation", "axis": "y", "angle_deg": 180},
+  {"id": "e4-zero", "kind": "basic-rotation", "axis": "x", "angle_deg": 0},
+  {"id": "e5-half-turn", "kind": "axis-angle-to-quaternion", "axis": [1, 1, 0], "angle_deg": 180},
+  {"id": "e5-zero", "kind": "axis-angle-to-quaternion", "axis": [0, 0, 2], "angle_deg": 0},
+  {"id": "e5-full-turn", "kind": "axis-angle-to-quaternion", "axis": [0, 3, 4], "angle_deg": 360},
+  {"id": "e6-identity-product", "kind": "quaternion-algebra", "operation": "product", "q": [1, 0, 0, 0], "p": [0, 1, -2, 3]},
+  {"id": "e6-pure-inverse", "kind": "quaternion-algebra", "operation": "inverse", "q": [0, 0, 2, 0]},
+  {"id": "e6-real-norm", "kind": "quaternion-algebra", "operation": "norm", "q": [-3, 0, 0, 0]},
+  {"id": "e6-identity-conjugate", "kind": "quaternion-algebra", "operation": "conjugate", "q": [1, 0, 0, 0]},
+  {"id": "e7-identity", "kind": "rotate-vector", "q": [1, 0, 0, 0], "vector": [1, 2, 3]},
+  {"id": "e7-half-turn", "kind": "rotate-vector", "rotation": "axis-angle 0,0,1 180", "vector": [1, 2, 3]},
+  {"id": "e7-on-axis", "kind": "rotate-vector", "rotation": "axis-angle 1,1,1 80", "vector": [2, 2, 2]},
+  {"id": "e8-identity", "kind": "compose", "first": "identity", "then": "axis-angle 1,0,0 90"},
+  {"id": "e8-half-turns", "kind": "compose", "first": "axis-angle 1,0,0 180", "then": "axis-angle 0,1,0 180"},
+  {"id": "e9-same", "kind": "vector-onto-vector", "from": [1, 2, 2], "to": [2, 4, 4]},
+  {"id": "e9-opposite", "kind": "vector-onto-vector", "from": [0, 0, 1], "to": [0, 0, -3]},
+  {"id": "e9-opposite-oblique", "kind": "vector-onto-vector", "from": [1, 1, 1], "to": [-1, -1, -1]},
+  {"id": "e10-start", "kind": "slerp", "from": "axis-angle 1,0,0 30", "to": "axis-angle 0,1,0 60", "t": 0},
+  {"id": "e10-end", "kind": "slerp", "from": "axis-angle 1,0,0 30", "to": "axis-angle 0,1,0 60", "t": 1},
+  {"id": "e10-same", "kind": "slerp", "from": [1, 0, 0, 0], "to": [1, 0, 0, 0], "t": 0.5},
+  {"id": "e10-opposite-sign", "kind": "slerp", "from": [0.8, 0.6, 0, 0], "to": [-0.6, 0, 0.8, 0], "t": 0.25},
+  {"id": "e10-long-arc", "kind": "slerp", "from": [0.8, 0.6, 0, 0], "to": [-0.6, 0, 0.8, 0], "t": 0.25, "shortest": false},
+  {"id": "e11-identity", "kind": "is-rotation", "matrix": [1, 0, 0, 0, 1, 0, 0, 0, 1]},
+  {"id": "e11-mirror", "kind": "is-rotation", "matrix": [1, 0, 0, 0, 1, 0, 0, 0, -1]},
+  {"id": "e11-half-turn", "kind": "is-rotation", "matrix": [-1, 0, 0, 0, -1, 0, 0, 0, 1]},
+  {"id": "e11-scaled", "kind": "is-rotation", "matrix": [2, 0, 0, 0, 1, 0, 0, 0, 1]},
+  {"id": "e12-z", "kind": "complete-basis", "axis": [0, 0, 1]},
+  {"id": "e12-x", "kind": "complete-basis", "axis": [5, 0, 0]},
+  {"id": "e12-tie", "kind": "complete-basis", "axis": [1, 1, 1]},
+  {"id": "e12-minus", "kind": "complete-basis", "axis": [0, -1, 0]}
+]})";
+
+TEST(WorkedSolutions, EveryNumberAtTheEdgeCasesOfEveryKind) {
+  const ExerciseFile file = parseExerciseFile(kEdgeExercises, "edge cases");
+  std::vector<int> per_kind(kKindCount, 0);
+  for (const Exercise& e : file.exercises) {
+    EXPECT_GT(checkSolution(e, "edge case " + e.id), 0) << e.id;
+    ++per_kind[static_cast<std::size_t>(static_cast<int>(e.kind()) - 1)];
+  }
+  for (int k = 0; k < kKindCount; ++k) EXPECT_GE(per_kind[static_cast<std::size_t>(k)], 2) << kindName(static_cast<Kind>(k + 1));
+}
 
 // The reader itself: it must find the numbers, and only those.
 TEST(WorkedSolutions, ReadsTheNumbersOfALine) {

@@ -2,7 +2,7 @@
 // Grading a class: the answers CSV, one verdict per answer, statistics per student, per
 // exercise and the most common mistakes of the class. Standard C++ only.
 //
-// Answers CSV (UTF-8, RFC 4180 quoting): student, exercise id, answer. An optional header row
+// Answers CSV (UTF-8, RFC 4180 quoting): student (the roster id for a personal key), exercise id, answer. An optional header row
 // "student,exercise,answer" is skipped, as are blank lines and lines starting with '#'.
 // Because answers contain commas, an unquoted row with more than three fields takes everything
 // after the second comma as the answer:  alice,euler-80,70.85,63.31,-19.15

@@ -29,6 +29,9 @@
 //   is-rotation                matrix [9]
 //   complete-basis             axis [3]
 // Every exercise may set id (default: its 1-based position), points, tolerance_deg, tolerance.
+// A personal key (rotlab::exercise::personalExercises, the CLI's `exercise sheet --students`)
+// gives every exercise "student": the roster id whose variant it is; then ids are unique per
+// student, and either every exercise names its student or none does.
 // Written keys "key" and "statement" (as in a key file) are ignored on reading: a key file is
 // also an exercise file, and its key is derived again.
 

@@ -35,8 +35,20 @@ std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
+fs::path personalScratchRoot() { return fs::temp_directory_path() / ("rotlab-personal-cli-" + std::to_string(::getpid())); }
+
+/// The scratch folders are removed when the tests end.
+class PersonalScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(personalScratchRoot(), ec);
+  }
+};
+::testing::Environment* const kPersonalScratchCleanup = ::testing::AddGlobalTestEnvironment(new PersonalScratchCleanup);
+
 fs::path personalScratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("rotlab-personal-cli-" + std::to_string(::getpid())) / name;
+  const fs::path d = personalScratchRoot() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

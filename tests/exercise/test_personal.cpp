@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <string>
 #include <vector>
@@ -86,8 +87,17 @@ own::M3 personalM9(const json& a) {
 /// Checks the key values of one key-file exercise against the test's own arithmetic.
 void expectOwnKey(const json& ex) {
   const std::string kind = ex.at("kind");
-  const std::vector<double> key = ex.at("key").at("values").get<std::vector<double>>();
   SCOPED_TRACE(ex.dump());
+  if (kind == "is-rotation") {  // eq. (1)-(2): RᵀR = I, then the sign of det R
+    const own::M3 m = personalM9(ex["matrix"]);
+    own::M3 identity{};
+    for (int i = 0; i < 3; ++i) identity[static_cast<std::size_t>(i)][static_cast<std::size_t>(i)] = 1;
+    const double off = own::maxDiff(own::mul(own::transpose(m), m), identity);
+    ASSERT_TRUE(off < 1e-3 || off > 0.05) << "a matrix between orthogonal and not: " << off;
+    EXPECT_EQ(ex["key"]["answer"], off > 0.05 ? "not-orthogonal" : own::det(m) > 0 ? "rotation" : "reflection");
+    return;
+  }
+  const std::vector<double> key = ex.at("key").at("values").get<std::vector<double>>();
   if (kind == "axis-angle-to-euler") {  // the key's angles rebuild the axis-angle rotation (Rodrigues)
     const own::M3 want = own::rodrigues(personalV3(ex["axis"]), own::rad(ex["angle_deg"].get<double>()));
     const own::M3 got = own::euler(ex["sequence"], own::rad(key[0]), own::rad(key[1]), own::rad(key[2]));
@@ -112,13 +122,47 @@ void expectOwnKey(const json& ex) {
   } else if (kind == "slerp") {  // eq. (40)
     const own::Q4 want = own::slerp(personalQ4(ex["from"]), personalQ4(ex["to"]), ex["t"].get<double>(), ex["shortest"].get<bool>());
     EXPECT_LT(own::qMaxDiffUpToSign({key[0], key[1], key[2], key[3]}, want), 1e-9);
+  } else if (kind == "quaternion-algebra") {  // eq. (23)-(31)
+    const own::Q4 q = personalQ4(ex["q"]);
+    const std::string op = ex["operation"];
+    std::vector<double> want;
+    if (op == "product") {
+      const own::Q4 r = own::hamilton(q, personalQ4(ex["p"]));
+      want.assign(r.begin(), r.end());
+    } else if (op == "conjugate") {
+      const own::Q4 r = own::conj(q);
+      want.assign(r.begin(), r.end());
+    } else if (op == "norm") {
+      want = {own::qnorm(q)};
+    } else {
+      const own::Q4 r = own::qscale(1.0 / (own::qnorm(q) * own::qnorm(q)), own::conj(q));
+      want.assign(r.begin(), r.end());
+    }
+    ASSERT_EQ(key.size(), want.size());
+    for (std::size_t i = 0; i < want.size(); ++i) EXPECT_NEAR(key[i], want[i], 1e-12);
+  } else if (kind == "compose") {  // eq. (38): first q1, then q2 is q2 q1
+    const auto parse = [](const std::string& text) {
+      double x = 0, y = 0, z = 0, angle_deg = 0;
+      EXPECT_EQ(std::sscanf(text.c_str(), "axis-angle %lf,%lf,%lf %lf", &x, &y, &z, &angle_deg), 4) << text;
+      return own::fromAxisAngle({x, y, z}, own::rad(angle_deg));
+    };
+    const own::Q4 want = own::hamilton(parse(ex["then"]), parse(ex["first"]));
+    EXPECT_LT(own::qMaxDiffUpToSign({key[0], key[1], key[2], key[3]}, want), 1e-9);
+  } else if (kind == "vector-onto-vector") {  // the key's rotation takes a onto b
+    const own::V3 got = own::rotate({key[0], key[1], key[2], key[3]}, own::unit(personalV3(ex["from"])));
+    const own::V3 want = own::unit(personalV3(ex["to"]));
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[static_cast<std::size_t>(i)], want[static_cast<std::size_t>(i)], 1e-9);
+  } else if (kind == "complete-basis") {  // (r, s, t) orthonormal and right-handed
+    const own::V3 r = own::unit(personalV3(ex["axis"])), sv{key[0], key[1], key[2]}, tv{key[3], key[4], key[5]};
+    EXPECT_NEAR(own::norm(sv), 1.0, 1e-9);
+    EXPECT_NEAR(own::dot(r, sv), 0.0, 1e-9);
+    const own::V3 t = own::cross(r, sv);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(tv[static_cast<std::size_t>(i)], t[static_cast<std::size_t>(i)], 1e-9);
   } else {
     ADD_FAILURE() << "no own computation for " << kind;
   }
 }
 
-const std::vector<Kind> kOwnKinds = {Kind::AxisAngleToEuler, Kind::EulerToMatrix,  Kind::MatrixToHeadPitchRoll, Kind::BasicRotation,
-                                     Kind::AxisAngleToQuaternion, Kind::RotateVector, Kind::Slerp};
 
 ExerciseFile personalKeyFile(const std::vector<std::string>& ids, const VariantOptions& options) {
   ExerciseFile file{"personal", {}};
@@ -132,8 +176,8 @@ ExerciseFile personalKeyFile(const std::vector<std::string>& ids, const VariantO
 TEST(PersonalVariants, EveryStudentsKeyAgreesWithTheTestsOwnArithmetic) {
   std::vector<std::string> ids;
   for (int i = 0; i < 40; ++i) ids.push_back("s" + std::to_string(i));
-  const json key = json::parse(keyJson(personalKeyFile(ids, {kOwnKinds, 7, 11, false})));
-  ASSERT_EQ(key["exercises"].size(), ids.size() * 7);
+  const json key = json::parse(keyJson(personalKeyFile(ids, {{}, 12, 11, false})));  // all twelve kinds
+  ASSERT_EQ(key["exercises"].size(), ids.size() * 12);
   std::set<std::string> students;
   for (const json& ex : key["exercises"]) {
     students.insert(ex.at("student").get<std::string>());

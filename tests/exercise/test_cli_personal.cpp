@@ -161,6 +161,15 @@ TEST(PersonalSheetsCli, GradeChecksEachRowAgainstItsOwnStudentsVariant) {
     if (e.student == "s01")
       for (const char* who : {"s01", "s02"}) csv += std::string(who) + "," + e.id + ",\"" + rotlab::exercise::solve(e).text + "\"\n";
   csv += "zed,1,\"10, 20, 30\"\n";
+  // One variant by STUDENT/ID, for check and solve.
+  const auto s01 = rotlab::exercise::loadExerciseFile(dir / "key.json").exercises.front();
+  ASSERT_EQ(s01.student, "s01");
+  const std::string answer = rotlab::exercise::solve(s01).text;
+  EXPECT_EQ(runIn(dir, {"check", "--exercise", "key.json:s01/" + s01.id, "--answer", answer}).exit_code, 0);
+  EXPECT_EQ(runIn(dir, {"check", "--exercise", "key.json:s02/" + s01.id, "--answer", answer}).exit_code, 1);
+  const CliRun plain_id = runIn(dir, {"check", "--exercise", "key.json:" + s01.id, "--answer", answer});
+  EXPECT_EQ(plain_id.exit_code, 2);
+  EXPECT_NE(plain_id.err.find("s03/4"), std::string::npos) << plain_id.err;
   writeText(dir / "answers.csv", csv);
   const CliRun r = runIn(dir, {"grade", "--exercises", "key.json", "--answers", "answers.csv", "--out", "report.csv", "--out", "report.html"});
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -430,17 +430,17 @@ Exercise loadExercise(const std::string& file_and_id) {
     }
   }
   const ExerciseFile f = loadExerciseFile(file);
+  // A personal key names an exercise as STUDENT/ID.
+  const auto name = [](const Exercise& e) { return e.student.empty() ? e.id : e.student + "/" + e.id; };
+  std::string ids;
+  for (const auto& e : f.exercises) ids += (ids.empty() ? "" : ", ") + name(e);
   if (id.empty()) {
     if (f.exercises.size() == 1) return f.exercises.front();
-    std::string ids;
-    for (const auto& e : f.exercises) ids += (ids.empty() ? "" : ", ") + e.id;
     throw InputError(file + " holds " + std::to_string(f.exercises.size()) + " exercises; choose one with " + file +
                      ":ID (ids: " + ids + ")");
   }
   for (const auto& e : f.exercises)
-    if (e.id == id) return e;
-  std::string ids;
-  for (const auto& e : f.exercises) ids += (ids.empty() ? "" : ", ") + e.id;
+    if (name(e) == id) return e;
   throw InputError(file + " has no exercise with the id '" + id + "' (ids: " + ids + ")");
 }
 

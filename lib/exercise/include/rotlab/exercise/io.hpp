@@ -56,8 +56,9 @@ struct ExerciseFile {
 ExerciseFile parseExerciseFile(std::string_view json_text, const std::string& source);
 /// Reads and parses a file; throws IoError when it cannot be read (rotlab::support::readTextFile).
 ExerciseFile loadExerciseFile(const std::filesystem::path& path);
-/// "FILE:ID" -> the exercise with that id; "FILE" -> the only (or, with several, an error
-/// listing the ids). A path that exists as a whole wins over the FILE:ID split.
+/// "FILE:ID" -> the exercise with that id ("FILE:STUDENT/ID" in a personal key); "FILE" -> the
+/// only (or, with several, an error listing the ids). A path that exists as a whole wins over
+/// the FILE:ID split.
 Exercise loadExercise(const std::string& file_and_id);
 
 /// The exercise file (parameters at full precision), readable by parseExerciseFile.

@@ -261,6 +261,11 @@ TEST(PersonalVariants, NoGimbalLockNorAnswerATypicalMistakeAlsoGives) {
           EXPECT_GT(own::qMaxDiffUpToSign(own::slerp(a, b, p.t, p.shortest), own::nlerp(a, b, p.t, p.shortest)), 0.002);
           break;
         }
+        case Kind::CompleteBasis: {  // a unit axis: t = r × s without normalizing r would pass
+          const Vec3 a = e.as<CompleteBasis>().axis;
+          EXPECT_GT(std::abs(own::norm({a.x, a.y, a.z}) - 1.0), 0.01);
+          break;
+        }
         case Kind::Compose: {  // commuting rotations: the wrong order would pass
           const auto& p = e.as<Compose>();
           const Quaternion x = p.first.rotation().quaternion(), y = p.then.rotation().quaternion();

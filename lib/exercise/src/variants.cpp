@@ -124,7 +124,11 @@ struct Mistakes {
     add(Mistake::ScalarLast, numbers(scalarLast(key.values)));
   }
   void operator()(const IsRotation&) {}
-  void operator()(const CompleteBasis&) {}
+  void operator()(const CompleteBasis& p) {  // t = r × s with r as written (eq. (15) on an axis not normalized)
+    const Vec3 s_unit{key.values[0], key.values[1], key.values[2]};
+    const Vec3 t = glm::cross(p.axis, s_unit);
+    add(Mistake::AxisNotNormalized, numbers({s_unit.x, s_unit.y, s_unit.z, t.x, t.y, t.z}));
+  }
 };
 
 }  // namespace

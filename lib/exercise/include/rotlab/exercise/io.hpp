@@ -29,6 +29,9 @@
 //   is-rotation                matrix [9]
 //   complete-basis             axis [3]
 // Every exercise may set id (default: its 1-based position), points, tolerance_deg, tolerance.
+// A personal key (rotlab::exercise::personalExercises, the CLI's `exercise sheet --students`)
+// gives every exercise "student": the roster id whose variant it is; then ids are unique per
+// student, and either every exercise names its student or none does.
 // Written keys "key" and "statement" (as in a key file) are ignored on reading: a key file is
 // also an exercise file, and its key is derived again.
 
@@ -53,8 +56,9 @@ struct ExerciseFile {
 ExerciseFile parseExerciseFile(std::string_view json_text, const std::string& source);
 /// Reads and parses a file; throws IoError when it cannot be read (rotlab::support::readTextFile).
 ExerciseFile loadExerciseFile(const std::filesystem::path& path);
-/// "FILE:ID" -> the exercise with that id; "FILE" -> the only (or, with several, an error
-/// listing the ids). A path that exists as a whole wins over the FILE:ID split.
+/// "FILE:ID" -> the exercise with that id ("FILE:STUDENT/ID" in a personal key); "FILE" -> the
+/// only (or, with several, an error listing the ids). A path that exists as a whole wins over
+/// the FILE:ID split.
 Exercise loadExercise(const std::string& file_and_id);
 
 /// The exercise file (parameters at full precision), readable by parseExerciseFile.

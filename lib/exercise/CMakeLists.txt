@@ -15,6 +15,7 @@ add_library(rotlab_exercise
   src/matrix_kinds.cpp
   src/quaternion_kinds.cpp
   src/rotation_kinds.cpp
+  src/orient_kind.cpp
   src/vector_kinds.cpp
   src/grade.cpp
   src/phrase.cpp

@@ -16,9 +16,11 @@ add_executable(rotlab_exercise_tests
   test_pinned.cpp
   test_practice.cpp
   test_worked_solutions.cpp
+  test_orient.cpp
 )
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(rotlab_exercise_tests PRIVATE rotlab::exercise_io nlohmann_json::nlohmann_json GTest::gtest_main rotlab_warnings)
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_link_libraries(rotlab_exercise_tests PRIVATE rotlab::exercise_io nlohmann_json::nlohmann_json GTest::gtest_main Eigen3::Eigen rotlab_warnings)
 rotlab_precompile_headers(rotlab_exercise_tests ${ROTLAB_PCH_STD} ${ROTLAB_PCH_GTEST} <nlohmann/json.hpp>)
 target_compile_definitions(rotlab_exercise_tests PRIVATE ROTLAB_EXERCISE_EXAMPLES="${ROTLAB_EXERCISE_EXAMPLES}")
 gtest_discover_tests(rotlab_exercise_tests PROPERTIES LABELS lib TIMEOUT 120 DISCOVERY_TIMEOUT 60)

@@ -571,7 +571,7 @@ TEST(ExerciseDiagnoses, SlerpMistakes) {
 
 TEST(ExerciseDiagnoses, EveryMistakeIsCoveredByATestAndCitesTheLecture) {
   // The tests above trigger each of these; this guards against a new mistake without a test.
-  EXPECT_EQ(allMistakes().size(), 19u);
+  EXPECT_EQ(allMistakes().size(), 20u);
   std::set<std::string> ids;
   for (Mistake m : allMistakes()) {
     EXPECT_NE(std::string(info(m).equation).find("eq. ("), std::string::npos) << info(m).id;

@@ -59,6 +59,10 @@ std::string wrongAnswer(const Exercise& e, const Key& key) {
     case Kind::AxisAngleToQuaternion:
     case Kind::Slerp:
     case Kind::Compose: return turnedQuaternion(key);
+    case Kind::OrientToAnswer: {
+      // Turned by twice the exercise's tolerance about z: beyond it.
+      return list(values(own::hamilton(q4(key.values), own::fromAxisAngle({0, 0, 1}, own::rad(2 * e.tolerance.angle_deg)))));
+    }
     case Kind::VectorOntoVector: {
       // Every rotation taking a onto b is correct: turn the key's b by 5° about an axis n ⟂ b.
       const Vec3 to = e.as<VectorOntoVector>().to;
@@ -110,6 +114,6 @@ INSTANTIATE_TEST_SUITE_P(AllTwelve, EveryKind, ::testing::ValuesIn(allKinds()), 
   return name;
 });
 
-TEST(EveryKind, CoversTwelveKinds) { EXPECT_EQ(allKinds().size(), 12u); }
+TEST(EveryKind, CoversThirteenKinds) { EXPECT_EQ(allKinds().size(), 13u); }
 
 }  // namespace

@@ -55,15 +55,15 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-TEST(PracticeSession, KindIsTheChosenOneOrOneOfTwelveFromTheSeed) {
+TEST(PracticeSession, KindIsTheChosenOneOrOneOfAllFromTheSeed) {
   for (Kind k : allKinds()) EXPECT_EQ(PracticeSession::kindFor(k, 7), k);
   std::set<Kind> seen;
   for (std::uint64_t seed = 0; seed < 500; ++seed) {
     const Kind k = PracticeSession::kindFor(std::nullopt, seed);
-    EXPECT_EQ(static_cast<std::uint64_t>(k), splitmix64(seed) % 12 + 1) << "seed " << seed;
+    EXPECT_EQ(static_cast<std::uint64_t>(k), splitmix64(seed) % 13 + 1) << "seed " << seed;
     seen.insert(k);
   }
-  EXPECT_EQ(seen.size(), 12u);
+  EXPECT_EQ(seen.size(), 13u);
 }
 
 TEST(RotationPhrase, TheLecturesWordsAndEveryTextForm) {

@@ -43,9 +43,9 @@ TEST(ExerciseSolvers, KindNamesRoundTrip) {
     EXPECT_EQ(parseKind(std::to_string(static_cast<int>(k))), k);
     names.insert(kindName(k));
   }
-  EXPECT_EQ(names.size(), 12u);
+  EXPECT_EQ(names.size(), 13u);
   EXPECT_THROW(parseKind("euler"), InputError);
-  EXPECT_THROW(parseKind("13"), InputError);
+  EXPECT_THROW(parseKind("14"), InputError);
 }
 
 TEST(ExerciseSolvers, GeneratorsAreReproducible) {

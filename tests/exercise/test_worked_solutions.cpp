@@ -432,6 +432,51 @@ Expected expectedFor(const Exercise& e) {
       x.answers.push_back({s[0], s[1], s[2], t[0], t[1], t[2]});
       break;
     }
+    case Kind::OrientToAnswer: {
+      // The orientation: nose heading then elevation, R_z(ψ) R_y(−θ); the Euler angles as
+      // written (three basic turns); or the axis-angle as written. Then q and its axis-angle.
+      const auto& p = e.as<OrientToAnswer>();
+      own::Q4 q{1, 0, 0, 0};
+      x.add(e.tolerance.angle_deg);
+      if (p.nose) {
+        const own::V3 d = own::unit(v3(*p.nose));
+        const double heading = std::atan2(d[1], d[0]), elevation = std::atan2(d[2], std::hypot(d[0], d[1]));
+        x.add(v3(*p.nose));
+        x.add(d);
+        x.addAngle(heading);
+        x.addAngle(elevation);
+        const own::M3 R = own::mul(own::rz(heading), own::ry(-elevation));
+        x.addMatrix(own::rz(heading));
+        x.addMatrix(own::ry(-elevation));
+        x.addMatrix(R);
+        x.add(own::apply(R, {1, 0, 0}));
+        x.add(own::apply(R, {0, 0, 1}));
+        q = own::hamilton(own::fromAxisAngle({0, 0, 1}, heading), own::fromAxisAngle({0, 1, 0}, -elevation));
+      } else if (p.target.parsed.form == RotationForm::Euler) {
+        const std::string seq = p.target.parsed.sequence->name();
+        const auto& v = p.target.parsed.values;
+        for (double a : v) x.addAngle(own::rad(a));
+        for (int n = 0; n < 3; ++n) x.addMatrix(own::basic(static_cast<char>(std::tolower(seq[static_cast<std::size_t>(n)])), own::rad(v[static_cast<std::size_t>(n)])));
+        x.addMatrix(own::euler(seq, own::rad(v[0]), own::rad(v[1]), own::rad(v[2])));
+        for (int n = 0; n < 3; ++n) {
+          const char c = static_cast<char>(std::tolower(seq[static_cast<std::size_t>(n)]));
+          const own::Q4 turn = own::fromAxisAngle({c == 'x' ? 1.0 : 0.0, c == 'y' ? 1.0 : 0.0, c == 'z' ? 1.0 : 0.0}, own::rad(v[static_cast<std::size_t>(n)]));
+          q = std::isupper(static_cast<unsigned char>(seq[0])) ? own::hamilton(q, turn) : own::hamilton(turn, q);
+        }
+      } else {
+        const auto& v = p.target.parsed.values;
+        x.add(own::V3{v[0], v[1], v[2]});
+        x.addAngle(own::rad(v[3]));
+        x.addMatrix(own::rodrigues(own::unit({v[0], v[1], v[2]}), own::rad(v[3])));
+        q = own::fromAxisAngle(own::unit({v[0], v[1], v[2]}), own::rad(v[3]));
+      }
+      if (q[0] < 0) q = own::neg(q);
+      x.add(q);
+      const own::V3 qv{q[1], q[2], q[3]};
+      x.addAngle(2 * std::atan2(own::norm(qv), q[0]));
+      if (own::norm(qv) > 1e-12) x.add(own::unit(qv));
+      break;
+    }
   }
   return x;
 }

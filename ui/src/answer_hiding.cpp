@@ -32,6 +32,7 @@ HiddenAnswer hiddenAnswerOf(const exercise::Exercise& e) {
     case Kind::Compose:
     case Kind::VectorOntoVector:
     case Kind::Slerp:
+    case Kind::OrientToAnswer:
       answer.forms = {RotationForm::AxisAngle, RotationForm::Quaternion, RotationForm::Euler, RotationForm::Matrix};
       break;
     case Kind::RotateVector:

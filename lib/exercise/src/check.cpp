@@ -48,6 +48,7 @@ constexpr MistakeInfo kMistakes[] = {
     {"reflection-taken-for-rotation", "a reflection (det = −1) taken for a rotation", "eq. (2): det R = +1"},
     {"not-orthogonal", "a non-orthogonal matrix taken for a rotation or reflection", "eq. (1): RᵀR = I"},
     {"rotation-rejected", "a rotation taken for a non-rotation", "eq. (1)-(2)"},
+    {"wrong-axis", "the right angle about the wrong axis", "eq. (34): the axis r and the angle φ"},
 };
 static_assert(sizeof(kMistakes) / sizeof(kMistakes[0]) == kMistakeCount);
 

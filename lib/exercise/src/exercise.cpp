@@ -35,7 +35,9 @@ constexpr KindSpec kKinds[] = {
     {Kind::Slerp, "slerp", "Spherical linear interpolation"},
     {Kind::IsRotation, "is-rotation", "Is this matrix a rotation?"},
     {Kind::CompleteBasis, "complete-basis", "Completing an axis to an orthonormal basis"},
+    {Kind::OrientToAnswer, "orient-to-answer", "Turn the aircraft to an orientation"},
 };
+static_assert(sizeof(kKinds) / sizeof(kKinds[0]) == kKindCount);
 
 const KindSpec& spec(Kind kind) { return kKinds[static_cast<int>(kind) - 1]; }
 
@@ -87,7 +89,7 @@ Kind parseKind(std::string_view text) {
     const int n = std::stoi(t);
     if (n >= 1 && n <= kKindCount) return static_cast<Kind>(n);
   }
-  throw InputError("unknown exercise kind '" + std::string(text) + "'; expected a number 1-12 or one of: " +
+  throw InputError("unknown exercise kind '" + std::string(text) + "'; expected a number 1-" + std::to_string(kKindCount) + " or one of: " +
                    kindNameList());
 }
 
@@ -145,6 +147,7 @@ Exercise generate(Kind kind, std::uint64_t seed, std::string id) {
   e.parameters = parametersOf(kind);
   e.id = id.empty() ? kindName(kind) + "-" + std::to_string(seed) : std::move(id);
   std::visit([&](auto& p) { generateParameters(dice, p); }, e.parameters);
+  if (kind == Kind::OrientToAnswer) e.tolerance.angle_deg = kOrientToleranceDeg;
   return e;
 }
 

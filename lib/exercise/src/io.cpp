@@ -215,6 +215,10 @@ void readParameters(ObjectReader& r, Slerp& p) {
 }
 void readParameters(ObjectReader& r, IsRotation& p) { p.matrix = readMatrix(r); }
 void readParameters(ObjectReader& r, CompleteBasis& p) { p.axis = r.vector("axis", "the direction r"); }
+void readParameters(ObjectReader& r, OrientToAnswer& p) {
+  if (r.has("nose")) p.nose = r.vector("nose", "the nose direction [x, y, z] (the fin up)");
+  else p.target = readValue(r, "target", [&] { return WrittenRotation::parse(r.string("target", "the orientation, text form, e.g. \"axis-angle 1,1,1 80\"")); });
+}
 
 Exercise readExercise(const json& j, std::size_t position, const std::string& source, const Exercise& defaults) {
   std::string where = source + ": exercise " + std::to_string(position + 1);
@@ -239,6 +243,7 @@ Exercise readExercise(const json& j, std::size_t position, const std::string& so
   }
   if (auto v = r.optionalNumber("points")) e.points = *v;
   if (auto v = r.optionalNumber("tolerance_deg")) e.tolerance.angle_deg = *v;
+  else if (e.kind() == Kind::OrientToAnswer && e.tolerance.angle_deg == Tolerances{}.angle_deg) e.tolerance.angle_deg = kOrientToleranceDeg;
   if (auto v = r.optionalNumber("tolerance")) e.tolerance.component = *v;
   e.radians = r.boolean("radians", false);
   r.ignore("key");        // written by keyJson(); the key is always derived again
@@ -328,6 +333,10 @@ void writeParameters(json& j, const Slerp& p, bool) {
 }
 void writeParameters(json& j, const IsRotation& p, bool) { j["matrix"] = m9(p.matrix); }
 void writeParameters(json& j, const CompleteBasis& p, bool) { j["axis"] = vec3(p.axis); }
+void writeParameters(json& j, const OrientToAnswer& p, bool) {
+  if (p.nose) j["nose"] = vec3(*p.nose);
+  else j["target"] = p.target.text;  // as the teacher wrote it
+}
 
 json exerciseJson(const Exercise& e) {
   json j;

@@ -2,7 +2,8 @@
 // Private: what the families of kinds share, and the six operations every kind implements, one
 // overload per parameter struct (exercise.cpp, check.cpp and solution.cpp dispatch to them with
 // std::visit). The families: euler_kinds.cpp (1, 3), matrix_kinds.cpp (2, 4, 11),
-// quaternion_kinds.cpp (5, 6, 10), rotation_kinds.cpp (8, 9), vector_kinds.cpp (7, 12).
+// quaternion_kinds.cpp (5, 6, 10), rotation_kinds.cpp (8, 9), vector_kinds.cpp (7, 12),
+// orient_kind.cpp (13).
 #include "format.hpp"
 
 #include <rotlab/exercise/check.hpp>
@@ -105,6 +106,33 @@ void finish(Verdict& v, const Exercise& e);
 Verdict correctVerdict(const Exercise& e);
 
 // ---------------------------------------------------------------------------------------------
+// Rotation answers (rotation_kinds.cpp): kinds 8, 9 and 13
+
+struct StudentRotation {
+  std::optional<Rotation> rotation;      // when it is (close to) a rotation
+  std::optional<Quaternion> quaternion;  // when given as a quaternion (raw, not normalized)
+  std::optional<std::vector<double>> matrix_rows;
+  std::string problem;                   // why it is not a rotation
+};
+/// Any text form, or 4 (quaternion) / 9 (matrix) plain numbers; a rounded quaternion or matrix
+/// is taken within 0.01 of a rotation. Throws AnswerError.
+StudentRotation readRotation(const ParsedAnswer& a);
+/// The student's rotation, and whether it answers the exercise: `acceptable` says so for a
+/// rotation; a quaternion or matrix also passes component by component against the key.
+struct RotationAnswer {
+  StudentRotation student;
+  bool correct = false;
+};
+RotationAnswer readRotationAnswer(const Exercise& e, const Key& key, const ParsedAnswer& a,
+                                  const std::function<bool(const Rotation&)>& acceptable);
+/// "you wrote (x, y, z, w)": the quaternion read scalar last is acceptable.
+void addScalarLast(std::vector<Candidate>& c, const StudentRotation& s, const std::function<bool(const Rotation&)>& acceptable);
+/// "axis-angle 1,0,-1 90" from integer components and degrees.
+std::string axisAngleText(const Vec3& axis, double angle_deg);
+/// "80° about (1, 1, 1)" for an axis-angle text, else the text in quotes.
+std::string rotationTextForPeople(const WrittenRotation& w);
+
+// ---------------------------------------------------------------------------------------------
 // Worked solutions (solution.cpp)
 
 void addMatrix(SolutionStep& step, const std::string& name, const Mat3& m, int decimals = 4);
@@ -137,6 +165,7 @@ ROTLAB_EXERCISE_KIND_OPERATIONS(VectorOntoVector)
 ROTLAB_EXERCISE_KIND_OPERATIONS(Slerp)
 ROTLAB_EXERCISE_KIND_OPERATIONS(IsRotation)
 ROTLAB_EXERCISE_KIND_OPERATIONS(CompleteBasis)
+ROTLAB_EXERCISE_KIND_OPERATIONS(OrientToAnswer)
 
 #undef ROTLAB_EXERCISE_KIND_OPERATIONS
 

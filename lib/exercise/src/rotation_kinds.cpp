@@ -1,5 +1,5 @@
 // Kinds 8 and 9, rotations in any form: composing two rotations (eq. (38)) and a rotation taking
-// one direction onto another. The answer may be any text form of a rotation, or 4 (quaternion)
+// one direction onto another; and reading a rotation answer (also kind 13). The answer may be any text form of a rotation, or 4 (quaternion)
 // or 9 (matrix) plain numbers; kind 9 accepts every rotation taking a onto b.
 #include "kinds.hpp"
 
@@ -13,14 +13,8 @@
 
 namespace rotlab::exercise::detail {
 
-namespace {
-
-struct StudentRotation {
-  std::optional<Rotation> rotation;      // when it is (close to) a rotation
-  std::optional<Quaternion> quaternion;  // when given as a quaternion (raw, not normalized)
-  std::optional<std::vector<double>> matrix_rows;
-  std::string problem;                   // why it is not a rotation
-};
+// ---------------------------------------------------------------------------------------------
+// Reading a rotation answer (kinds 8, 9 and 13)
 
 // A student's quaternion or matrix may be rounded: it is taken within 0.01 of a unit
 // quaternion or of SO(3), and what keeps it from being a rotation is said. Every other form is
@@ -53,13 +47,6 @@ StudentRotation readRotation(const ParsedAnswer& a) {
   }
   return s;
 }
-
-/// The student's rotation, and whether it answers the exercise: `acceptable` says so for a
-/// rotation; a quaternion or matrix also passes component by component against the key.
-struct RotationAnswer {
-  StudentRotation student;
-  bool correct = false;
-};
 
 RotationAnswer readRotationAnswer(const Exercise& e, const Key& key, const ParsedAnswer& a,
                                   const std::function<bool(const Rotation&)>& acceptable) {
@@ -99,8 +86,6 @@ std::string rotationTextForPeople(const WrittenRotation& w) {
   }
   return "“" + w.text + "”";
 }
-
-}  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // Kind 8: composing two rotations

@@ -44,8 +44,9 @@ enum class Mistake {
   ReflectionTakenForRotation, // det = -1
   NotOrthogonal,              // R^T R != I taken for a rotation
   RotationRejected,           // a rotation called "not a rotation"
+  WrongAxis,                  // the right angle about another axis
 };
-inline constexpr int kMistakeCount = 19;
+inline constexpr int kMistakeCount = 20;
 const std::vector<Mistake>& allMistakes();
 
 struct MistakeInfo {

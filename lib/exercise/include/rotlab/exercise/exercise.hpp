@@ -1,5 +1,5 @@
 #pragma once
-// The exercise engine: the twelve kinds of exercise the lecture asks about, each with a
+// The exercise engine: the thirteen kinds of exercise the lecture asks about, each with a
 // generator (seeded, reproducible), a solver, a statement and a checker. Standard C++ on
 // rotlab::core only.
 //
@@ -24,7 +24,7 @@
 
 namespace rotlab::exercise {
 
-/// The twelve kinds, numbered 1..12 in this order (files and the CLI accept the numbers).
+/// The thirteen kinds, numbered 1..13 in this order (files and the CLI accept the numbers).
 enum class Kind {
   AxisAngleToEuler = 1,   // Euler angles (any of the 24 sequences) of an axis-angle rotation
   EulerToMatrix,          // the matrix of given Euler angles
@@ -38,15 +38,16 @@ enum class Kind {
   Slerp,                  // slerp between two orientations at t, eq. (40)
   IsRotation,             // O(3) vs SO(3), eq. (1)-(2)
   CompleteBasis,          // complete an axis to an orthonormal basis, eq. (13)-(15)
+  OrientToAnswer,         // turn the aircraft to an orientation (GUI: by dragging it)
 };
-inline constexpr int kKindCount = 12;
+inline constexpr int kKindCount = 13;
 
 const std::vector<Kind>& allKinds();
 /// Stable file/CLI name, e.g. "axis-angle-to-euler".
 std::string kindName(Kind kind);
 /// A title for people, e.g. "Axis-angle to Euler angles".
 std::string kindTitle(Kind kind);
-/// Accepts the name (case-insensitive) or the number 1..12; throws InputError listing the names.
+/// Accepts the name (case-insensitive) or the number 1..13; throws InputError listing the names.
 Kind parseKind(std::string_view text);
 /// "axis-angle-to-euler, euler-to-matrix, ..." for messages and --help.
 std::string kindNameList();
@@ -151,10 +152,23 @@ struct CompleteBasis {
   Vec3 axis{1.0, 0.0, 0.0};
 };
 
+/// Turn the aircraft (nose +x, fin +z) to an orientation: `target` (a rotation as written), or,
+/// when `nose` is set, the orientation whose nose points along `nose` with the fin up (in the
+/// vertical plane through the nose, on the side of +z: heading, then elevation, no bank). The
+/// answer is the orientation reached; it is scored by its angle to the key (eq.-free: the angle
+/// of the rotation between them), within the exercise's angle tolerance.
+struct OrientToAnswer {
+  static constexpr Kind kind = Kind::OrientToAnswer;
+  WrittenRotation target;
+  std::optional<Vec3> nose;
+};
+/// The angle tolerance of an orient-to-answer exercise when none is given: a hand on a mouse.
+inline constexpr double kOrientToleranceDeg = 5.0;
+
 /// The parameters of one exercise; the alternative's index is its Kind's number minus one.
 using Parameters = std::variant<AxisAngleToEuler, EulerToMatrix, MatrixToHeadPitchRoll, BasicRotation,
                                 AxisAngleToQuaternion, QuaternionAlgebra, RotateVector, Compose, VectorOntoVector,
-                                Slerp, IsRotation, CompleteBasis>;
+                                Slerp, IsRotation, CompleteBasis, OrientToAnswer>;
 static_assert(std::variant_size_v<Parameters> == kKindCount);
 
 /// Default parameters of a kind (what a generator or a file reader fills in).
@@ -195,7 +209,7 @@ enum class AnswerShape {
   Quaternion,      // w, x, y, z (kinds 5, 6 except norm, 10)
   Scalar,          // one number (kind 6: norm)
   Vector,          // three numbers (kind 7)
-  Rotation,        // any text form of a rotation, or 4 (quaternion) / 9 (matrix) plain numbers (8, 9)
+  Rotation,        // any text form of a rotation, or 4 (quaternion) / 9 (matrix) plain numbers (8, 9, 13)
   Classification,  // "rotation", "reflection" or "not-orthogonal" (kind 11)
   Basis,           // s then t, six numbers (kind 12)
 };
@@ -209,7 +223,7 @@ struct Key {
   std::optional<std::vector<double>> alternative;
   bool gimbal_lock = false;
   std::string gimbal_note;  // e.g. "gimbal lock: only h + r = 42 deg is determined"
-  /// The rotation the answer stands for (kinds 1-5, 8, 9, 10); kind 9: the minimal one.
+  /// The rotation the answer stands for (kinds 1-5, 8, 9, 10, 13); kind 9: the minimal one.
   std::optional<Rotation> rotation;
   MatrixClass matrix_class = MatrixClass::Rotation;  // kind 11 (rotlab::classifyMatrix)
   /// The key in a form check() accepts, e.g. "euler ZXZ 70.8509,63.3077,-19.1491".
@@ -238,7 +252,7 @@ Key solve(const Exercise& exercise);
 /// as an integer in [10, 350] degrees).
 Exercise generate(Kind kind, std::uint64_t seed, std::string id = "");
 
-/// `count` exercises cycling through `kinds` (all twelve if empty), ids "1", "2", ...
+/// `count` exercises cycling through `kinds` (all thirteen if empty), ids "1", "2", ...
 std::vector<Exercise> generateSheet(const std::vector<Kind>& kinds, int count, std::uint64_t seed);
 
 // ---------------------------------------------------------------------------------------------

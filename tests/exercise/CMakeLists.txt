@@ -27,7 +27,7 @@ gtest_discover_tests(rotlab_exercise_tests PROPERTIES LABELS lib TIMEOUT 120 DIS
 
 # The CLI tests run the real `rotlab` (app/cli wires the exercise commands into it).
 set(ROTLAB_EXERCISE_CLI_TARGET rotlab)
-add_executable(rotlab_exercise_cli_tests test_cli.cpp)
+add_executable(rotlab_exercise_cli_tests test_cli.cpp test_cli_orient.cpp)
 target_link_libraries(rotlab_exercise_cli_tests PRIVATE rotlab::exercise_io GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_exercise_cli_tests PRIVATE
   ROTLAB_EXERCISE_CLI="$<TARGET_FILE:${ROTLAB_EXERCISE_CLI_TARGET}>"

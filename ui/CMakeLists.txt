@@ -33,6 +33,7 @@ set(ROTLAB_UI_SOURCES
   src/editor_support.cpp src/editor_support.hpp
   src/euler_editor.cpp src/euler_editor.hpp
   src/exercise_panel.cpp src/exercise_panel.hpp
+  src/exercise_panel_text.cpp src/exercise_panel_text.hpp
   src/export_dialog.cpp src/export_dialog.hpp
   src/exporter.cpp src/exporter.hpp
   src/help_texts.cpp src/help_texts.hpp

@@ -27,6 +27,7 @@ add_executable(test_gui_app
   undo_test.cpp
   manipulation_test.cpp
   manipulation_gimbal_sphere_test.cpp
+  orient_exercise_test.cpp
   layout_fit_test.cpp
   image_compare_test.cpp)
 target_link_libraries(test_gui_app PRIVATE rotlab::ui rotlab::ui_internals GTest::gtest rotlab_warnings)

@@ -1,6 +1,7 @@
 #include "exercise_panel.hpp"
 
 #include "answer_hiding.hpp"
+#include "exercise_panel_text.hpp"
 #include "rotation_model.hpp"
 
 #include <rotlab/exercise/io.hpp>
@@ -11,20 +12,20 @@
 #include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFontDatabase>
 #include <QFrame>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
-#include <QPlainTextEdit>
+#include <QTextBrowser>
 #include <QPushButton>
 #include <QRandomGenerator>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <limits>
@@ -42,7 +43,7 @@ QString html(const std::string& text) {
 }
 
 QString statementHtml(const exercise::Statement& st) {
-  QString out = QStringLiteral("<p><b>%1</b></p><p>%2</p>").arg(html(st.title), html(st.text));
+  QString out = QStringLiteral("<p><b>%1</b></p><p>%2</p>").arg(html(st.title), typesetExerciseText(st.text));
   if (!st.matrix.empty()) {
     // The matrix between brackets drawn with ⎡ ⎢ ⎣ (kinds 3 and 11).
     support::MatrixTableStyle style;
@@ -62,6 +63,8 @@ void setColoredText(QLabel* label, const QString& text, const char* color, bool 
   label->setStyleSheet(QStringLiteral("color:%1;%2").arg(QLatin1String(color),
                                                         bold ? QStringLiteral("font-weight:bold;") : QString()));
 }
+
+bool isOrientKind(const exercise::Exercise& e) { return e.kind() == exercise::Kind::OrientToAnswer; }
 
 bool isEulerKind(exercise::Kind kind) {
   return kind == exercise::Kind::AxisAngleToEuler || kind == exercise::Kind::EulerToMatrix ||
@@ -215,11 +218,10 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   stage_label_->setToolTip(tr("The rotation the panes are showing now"));
   stage_label_->hide();
   layout->addWidget(stage_label_);
-  solution_text_ = new QPlainTextEdit(this);
+  // Typeset like the lesson (exercise_panel_text.hpp); lines wrap, never inside a formula's brackets.
+  solution_text_ = new QTextBrowser(this);
   solution_text_->setObjectName(QStringLiteral("exerciseSolution"));
   solution_text_->setReadOnly(true);
-  solution_text_->setLineWrapMode(QPlainTextEdit::NoWrap);
-  solution_text_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   solution_text_->setPlaceholderText(tr("Show solution writes the worked steps here."));
   solution_text_->setToolTip(tr("The worked solution, with the lecture's equations"));
   // Three lines at least, and whatever height the panel has left (the text scrolls, the panel
@@ -333,12 +335,15 @@ void ExercisePanel::setExercise(const exercise::Exercise& e, const QString& orig
   revealed_ = false;
   session_.posed();
   model_.hideAnswer(hiddenAnswerOf(e));
+  // Orient to answer: the student turns the aircraft from the identity, never from the key.
+  if (isOrientKind(e)) model_.setRotation(Rotation());
 
   const exercise::Statement st = exercise::statement(e);
   origin_->setText(origin);
   statement_->setText(statementHtml(st));
   answer_->clear();
-  answer_->setPlaceholderText(QString::fromStdString(st.answer_format));
+  answer_->setPlaceholderText(isOrientKind(e) ? tr("drag the aircraft, then Check (or type a rotation)")
+                                              : QString::fromStdString(st.answer_format));
   answer_->setToolTip(tr("Answer: %1. Enter checks.").arg(QString::fromStdString(st.answer_format)));
   clearFeedback();
   solution_text_->clear();
@@ -387,7 +392,9 @@ void ExercisePanel::clearFeedback() {
 
 bool ExercisePanel::checkAnswer() {
   if (!exercise_) return false;
-  const std::string text = answer_->text().trimmed().toStdString();
+  std::string text = answer_->text().trimmed().toStdString();
+  // Orient to answer: an empty line checks the orientation the aircraft has now.
+  if (text.empty() && isOrientKind(*exercise_)) text = formatRotation(model_.rotation(), RotationForm::Quaternion);
   if (text.empty()) {
     answer_error_->setText(tr("Type an answer first: %1").arg(answer_->placeholderText()));
     answer_error_->show();
@@ -424,12 +431,13 @@ bool ExercisePanel::checkAnswer() {
     const QString title = QString::fromUtf8(exercise::info(d.mistake).title);
     const QString lead = line.contains(title, Qt::CaseInsensitive) ? QString()
                                                                    : QStringLiteral("<b>%1</b>: ").arg(title.toHtmlEscaped());
-    QString explanation = html(d.explanation);
-    if (!explanation.isEmpty()) explanation[0] = explanation[0].toUpper();
-    parts << QStringLiteral("%1%2<br><i>%3</i>").arg(lead, explanation, html(d.equation));
+    std::string plain = d.explanation;
+    if (!plain.empty()) plain[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(plain[0])));
+    const QString explanation = typesetExerciseText(plain);
+    parts << QStringLiteral("%1%2<br><i>%3</i>").arg(lead, explanation, typesetExerciseText(d.equation));
   }
   if (!v.correct && !v.error_text.empty()) parts << html(v.error_text);
-  if (!v.correct && !v.hint.empty()) parts << QStringLiteral("Hint: %1").arg(html(v.hint));
+  if (!v.correct && !v.hint.empty()) parts << QStringLiteral("Hint: %1").arg(typesetExerciseText(v.hint));
   details_->setText(parts.join(QStringLiteral("<br>")));
   details_->setVisible(!parts.isEmpty());
   verdict_label_->show();
@@ -480,7 +488,7 @@ void ExercisePanel::showSolution() {
   session_.solutionShown();
   revealed_ = true;
   model_.revealAnswer();
-  solution_text_->setPlainText(QString::fromStdString(exercise::formatSolution(s)));
+  solution_text_->setHtml(solutionHtml(s));
   solution_text_->show();
   stage_label_->show();
 

@@ -28,7 +28,7 @@ class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
-class QPlainTextEdit;
+class QTextBrowser;
 class QPushButton;
 class QSpinBox;
 
@@ -58,7 +58,9 @@ class ExercisePanel : public QWidget {
   /// Poses the exercise (solving it once); `origin` says where it came from.
   void setExercise(const exercise::Exercise& exercise, const QString& origin);
   /// Checks the answer line. False when there is no exercise or the answer is unreadable (then
-  /// the message is shown next to the field and no attempt is counted).
+  /// the message is shown next to the field and no attempt is counted). Orient to answer (kind
+  /// 13): an empty line checks the aircraft's current orientation (posing it resets the
+  /// aircraft to the identity).
   bool checkAnswer();
   /// Shows the worked solution and starts the animation of its stages.
   void showSolution();
@@ -125,7 +127,7 @@ class ExercisePanel : public QWidget {
   QLabel* details_;
   QLabel* score_;
   QLabel* stage_label_;
-  QPlainTextEdit* solution_text_;
+  QTextBrowser* solution_text_;
   QPushButton* check_button_;
   QPushButton* solution_button_;
   QPushButton* skip_button_;

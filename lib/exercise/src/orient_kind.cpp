@@ -105,8 +105,8 @@ void stateParameters(Statement& s, const Exercise& e, const OrientToAnswer& p) {
   if (p.nose) {
     s.text = "Turn the aircraft so that its nose points along " + direction(*p.nose) + " with the fin up (no bank).";
   } else if (const auto a = writtenEulerAngles(p.target); a && p.target.parsed.sequence->name() == "ZYX") {
-    s.text = "Turn the aircraft to yaw " + angle((*a)[0], e.radians, 0) + ", pitch " + angle((*a)[1], e.radians, 0) + ", roll " +
-             angle((*a)[2], e.radians, 0) + ": first the yaw about z, then the pitch about the new y, then the roll about the newest x.";
+    s.text = "Turn the aircraft to yaw " + angle((*a)[0], e.radians) + ", pitch " + angle((*a)[1], e.radians) + ", roll " +
+             angle((*a)[2], e.radians) + ": first the yaw about z, then the pitch about the new y, then the roll about the newest x.";
   } else {
     s.text = "Turn the aircraft from the identity to the orientation " + rotationTextForPeople(p.target) + ".";
   }

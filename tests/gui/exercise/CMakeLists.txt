@@ -1,7 +1,7 @@
 # Exercise panel tests (label gui): the panel on a RotationModel, without panes (no VTK
 # drawing), so they are quick. Run under xvfb-run when there is no display, as tests/gui does.
 find_package(Qt6 REQUIRED COMPONENTS Test)
-add_executable(test_gui_exercise exercise_panel_test.cpp)
+add_executable(test_gui_exercise exercise_panel_test.cpp exercise_text_test.cpp)
 target_link_libraries(test_gui_exercise PRIVATE rotlab::ui rotlab::exercise_io Qt6::Test GTest::gtest rotlab_warnings)
 target_compile_definitions(test_gui_exercise PRIVATE ROTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/exercises")
 if(COMMAND rotlab_next_launcher)

@@ -18,7 +18,7 @@
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
-#include <QPlainTextEdit>
+#include <QTextEdit>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -114,7 +114,7 @@ TEST(ExercisePanel, EveryControlHasATooltip) {
   int controls = 0;
   for (QWidget* w : panel.findChildren<QWidget*>()) {
     if (!qobject_cast<QAbstractButton*>(w) && !qobject_cast<QComboBox*>(w) && !qobject_cast<QLineEdit*>(w) &&
-        !qobject_cast<QAbstractSpinBox*>(w) && !qobject_cast<QPlainTextEdit*>(w))
+        !qobject_cast<QAbstractSpinBox*>(w) && !qobject_cast<QTextEdit*>(w))
       continue;
     // Qt's own parts: the line inside a spin box, the clear button inside a line edit.
     if (qobject_cast<QAbstractSpinBox*>(w->parentWidget()) || qobject_cast<QLineEdit*>(w->parentWidget())) continue;
@@ -281,7 +281,7 @@ TEST(ExercisePanel, ShowSolutionTurnsTheGimbalOneRingAtATime) {
   panel.showSolution();
   EXPECT_TRUE(panel.isAnimating());
   EXPECT_EQ(model.sequence().name(), "ZXZ");  // the gimbal shows the exercise's sequence
-  EXPECT_FALSE(child<QPlainTextEdit>(&panel, "exerciseSolution")->toPlainText().isEmpty());
+  EXPECT_FALSE(child<QTextEdit>(&panel, "exerciseSolution")->toPlainText().isEmpty());
   EXPECT_LT(distanceRad(model.rotation(), Rotation::identity()), 1e-12);  // starts at the identity
 
   const double alpha_rad = panel.currentKey().values[0] * kDegToRad;

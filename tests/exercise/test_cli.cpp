@@ -121,7 +121,7 @@ TEST(ExerciseCli, NewIsReproducibleAndReadsBackAsAnExerciseFile) {
     const Result text = run({"exercise", "new", "--kind", kind, "--seed", "5"});
     EXPECT_NE(text.out.find("Answer:"), std::string::npos);
   }
-  const Result bad = run({"exercise", "new", "--kind", "13"});
+  const Result bad = run({"exercise", "new", "--kind", "14"});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("axis-angle-to-euler"), std::string::npos) << "lists the kinds: " << bad.err;
 }

@@ -58,6 +58,7 @@ rotlab_gui_test(gui_manipulation "ManipulationTest*" 600)
 rotlab_gui_test(gui_manipulation_gs "ManipulationGimbalSphere*" 600)
 rotlab_gui_test(gui_layout_fit "LayoutFit*" 600)
 rotlab_gui_test(gui_image_compare "ImageCompare*" 600)
+rotlab_gui_test(gui_orient_exercise "OrientExercise*" 600)
 
 # --- `rotlab-gui --render` against reviewed reference images -------------------------------
 # Each test renders one pane into the build folder (render_<name>.png) and compares it with

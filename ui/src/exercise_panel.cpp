@@ -215,6 +215,7 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
 
   stage_label_ = new QLabel(this);
   stage_label_->setObjectName(QStringLiteral("exerciseStage"));
+  stage_label_->setTextFormat(Qt::RichText);
   stage_label_->setToolTip(tr("The rotation the panes are showing now"));
   stage_label_->hide();
   layout->addWidget(stage_label_);
@@ -546,7 +547,7 @@ void ExercisePanel::showStageLabel() {
   stage_label_->setText(tr("Step %1 of %2: %3%4")
                             .arg(progress.stage_index + 1)
                             .arg(progress.stage_count)
-                            .arg(QString::fromStdString(anim_labels_[static_cast<std::size_t>(progress.stage_index)]))
+                            .arg(typesetExerciseText(anim_labels_[static_cast<std::size_t>(progress.stage_index)]))
                             .arg(progress.finished ? tr(" (done)") : QString()));
 }
 

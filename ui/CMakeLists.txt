@@ -63,6 +63,7 @@ set(ROTLAB_UI_SOURCES
   src/text_input.cpp src/text_input.hpp
   src/vtk_opengl_widget.cpp src/vtk_opengl_widget.hpp
   src/lesson/blank_screen.cpp src/lesson/blank_screen.hpp
+  src/lesson/camera_scene.cpp src/lesson/camera_scene.hpp
   src/lesson/classroom_mode.cpp src/lesson/classroom_mode.hpp
   src/lesson/lesson_controller.cpp src/lesson/lesson_controller.hpp
   src/lesson/lesson_export.cpp src/lesson/lesson_export.hpp

@@ -46,6 +46,7 @@ std::string stepSummary(const lesson::Step& step) {
   }
   if (step.matrix) add(step.matrix->matrix_class == MatrixClass::Rotation ? "matrix (a rotation)" : "matrix (not a rotation)");
   if (step.exercise) add("exercise " + step.exercise->id);
+  if (step.camera) add("camera");
   if (!step.panes.empty()) {
     std::string p = "panes ";
     for (std::size_t i = 0; i < step.panes.size(); ++i) p += (i ? "," : "") + keyword(step.panes[i]);

@@ -16,6 +16,7 @@ add_executable(rotlab_exercise_tests
   test_pinned.cpp
   test_practice.cpp
   test_worked_solutions.cpp
+  test_key_sign.cpp
 )
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(rotlab_exercise_tests PRIVATE rotlab::exercise_io nlohmann_json::nlohmann_json GTest::gtest_main rotlab_warnings)

@@ -399,6 +399,7 @@ Expected expectedFor(const Exercise& e) {
       x.addAngle(omega);
       if (std::sin(omega) > 1e-12) x.add({std::sin((1 - p.t) * omega) / std::sin(omega), std::sin(p.t * omega) / std::sin(omega)});
       x.add(own::slerp(q0, q1, p.t, p.shortest));
+      x.add(own::neg(own::slerp(q0, q1, p.t, p.shortest)));  // the key: the sign with w >= 0
       break;
     }
     case Kind::IsRotation: {

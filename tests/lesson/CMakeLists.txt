@@ -8,6 +8,7 @@ add_executable(rotlab_lesson_tests
   test_parser.cpp
   test_markup.cpp
   test_shipped.cpp
+  test_lesson_content.cpp
 )
 target_link_libraries(rotlab_lesson_tests PRIVATE rotlab::lesson rotlab::exercise_io GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_lesson_tests PRIVATE

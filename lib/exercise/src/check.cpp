@@ -45,7 +45,7 @@ constexpr MistakeInfo kMistakes[] = {
     {"interpolation-direction", "interpolated from the wrong end", "eq. (40)-(42)"},
     {"long-arc", "the longer great arc (q and −q not chosen)", "eq. (40), q and −q are the same rotation"},
     {"nlerp-instead-of-slerp", "normalized linear interpolation instead of slerp", "eq. (40): constant angular speed"},
-    {"reflection-taken-for-rotation", "a reflection (det = −1) taken for a rotation", "eq. (2): det R = +1"},
+    {"reflection-taken-for-rotation", "an improper matrix (det = −1: a reflection or a rotoreflection) taken for a rotation", "eq. (2): det R = +1"},
     {"not-orthogonal", "a non-orthogonal matrix taken for a rotation or reflection", "eq. (1): RᵀR = I"},
     {"rotation-rejected", "a rotation taken for a non-rotation", "eq. (1)-(2)"},
 };

@@ -232,7 +232,7 @@ std::vector<double> wxyz(const Quaternion& q) { return {q.w, q.x, q.y, q.z}; }
 
 void setQuaternion(Key& key, const Quaternion& q, AnswerShape shape) {
   key.shape = shape;
-  key.values = wxyz(q);
+  key.values = wxyz(q.canonical());  // of q and -q (one rotation) the key is the one with w >= 0
   key.rotation = Rotation::fromQuaternion(q);  // a rotation: q and -q alike
   key.text = "quat " + join(key.values, 6, ",");
 }

@@ -218,7 +218,7 @@ void generateParameters(Dice& dice, IsRotation& p) {
   const int variant = dice.integer(0, 2);
   Mat3 m = r;
   if (variant == 1) {
-    // A reflection: orthogonal with det -1 (one axis mirrored).
+    // Improper: orthogonal with det -1 (R with one column negated: in general a rotoreflection).
     const int col = dice.integer(0, 2);
     for (int row = 0; row < 3; ++row) set(m, row, col, -at(m, row, col));
   } else if (variant == 2) {
@@ -241,7 +241,7 @@ Key solveParameters(const Exercise&, const IsRotation& p) {
 void stateParameters(Statement& s, const Exercise&, const IsRotation& p) {
   s.text = "Is the matrix M below a rotation, i.e. an element of SO(3)?";
   s.matrix = matrixCells(p.matrix, 4);
-  s.answer_format = "“rotation” (in SO(3)), “reflection” (in O(3) with det −1) or “not-orthogonal”; "
+  s.answer_format = "“rotation” (in SO(3)), “reflection” (in O(3) with det −1: a mirror or a rotoreflection) or “not-orthogonal”; "
                   "“yes” and “no” are read as rotation / not a rotation";
 }
 
@@ -267,16 +267,16 @@ Verdict checkAnswer(const Exercise& e, const IsRotation& p, const Key& key, cons
     finish(v, e);
     return v;
   }
-  v.error_text = "the matrix is " + std::string(truth == MatrixClass::Rotation ? "a rotation" : truth == MatrixClass::Reflection ? "a reflection" : "not orthogonal") + ": " + facts;
+  v.error_text = "the matrix is " + std::string(truth == MatrixClass::Rotation ? "a rotation" : truth == MatrixClass::Reflection ? "improper (det −1: a reflection or a rotoreflection)" : "not orthogonal") + ": " + facts;
   const auto diag = [&](Mistake m, std::string text) { v.diagnosis = Diagnosis{m, std::move(text), info(m).equation}; };
   if (truth == MatrixClass::Reflection && claim == Claim::Rotation)
-    diag(Mistake::ReflectionTakenForRotation, "MᵀM = I holds, but det M = −1: a reflection is in O(3), not in SO(3)");
+    diag(Mistake::ReflectionTakenForRotation, "MᵀM = I holds, but det M = −1: an improper matrix (a reflection or a rotoreflection) is in O(3), not in SO(3)");
   else if (truth == MatrixClass::NotOrthogonal)
     diag(Mistake::NotOrthogonal, "MᵀM ≠ I (" + facts + "): the columns are not orthonormal, so M is not in O(3) at all");
   else if (truth == MatrixClass::Rotation)
     diag(Mistake::RotationRejected, "MᵀM = I and det M = +1 (" + facts + "): M is a rotation");
   else
-    v.hint = "MᵀM = I holds (it is orthogonal), but det M = −1: a reflection";
+    v.hint = "MᵀM = I holds (it is orthogonal), but det M = −1: improper (a reflection or a rotoreflection)";
   finish(v, e);
   return v;
 }

@@ -79,8 +79,8 @@ void generateParameters(Dice& dice, AxisAngleToQuaternion& p) {
 }
 
 Key solveParameters(const Exercise&, const AxisAngleToQuaternion& p) {
-  // Eq. (34) as written: (cos(φ/2), sin(φ/2) r); for φ > 180° that has w < 0, which is as
-  // correct as its negative (both are accepted).
+  // Eq. (34) as written is (cos(φ/2), sin(φ/2) r); for φ > 180° that has w < 0, and the key is
+  // its negative, the same rotation with w >= 0 (both are accepted).
   Key key;
   setQuaternion(key, Quaternion::fromAxisAngle(p.axis, p.angle_rad), AnswerShape::Quaternion);
   return key;
@@ -123,8 +123,9 @@ void workSolution(Solution& sol, const Exercise& e, const AxisAngleToQuaternion&
   SolutionStep s{"Eq. (34): q = (cos φ/2, sin φ/2 n)",
                  {"n = " + direction(p.axis) + " = " + vec(n, 6),
                   "φ/2 = " + angle(p.angle_rad / 2, rad) + ",  cos φ/2 = " + num(std::cos(p.angle_rad / 2), 6) + ",  sin φ/2 = " + num(std::sin(p.angle_rad / 2), 6),
-                  "q = " + quat(fromWxyzList(key.values), 6)}};
-  if (key.values[0] < 0) s.lines.push_back("(−q = " + quat(-fromWxyzList(key.values), 6) + " is the same rotation)");
+                  "q = " + quat(Quaternion::fromAxisAngle(p.axis, p.angle_rad), 6)}};
+  if (std::cos(p.angle_rad / 2) < 0)
+    s.lines.push_back("−q = " + quat(fromWxyzList(key.values), 6) + " is the same rotation, with w ≥ 0 by convention");
   sol.steps.push_back(s);
   sol.stages = {*key.rotation};
   sol.stage_labels = {angle(p.angle_rad, rad, 2) + " about " + vec(n, 3)};
@@ -359,7 +360,10 @@ void workSolution(Solution& sol, const Exercise&, const Slerp& p, const Key& key
   const double omega = std::acos(std::clamp(dot(q0, q1), -1.0, 1.0));
   s.lines.push_back("Ω = " + angle(omega, false) + ",  weights sin((1−t)Ω)/sin Ω = " + (std::sin(omega) > 1e-12 ? num(std::sin((1 - p.t) * omega) / std::sin(omega), 6) : std::string("1 − t")) +
                     ",  sin(tΩ)/sin Ω = " + (std::sin(omega) > 1e-12 ? num(std::sin(p.t * omega) / std::sin(omega), 6) : std::string("t")));
-  s.lines.push_back("result: " + quat(fromWxyzList(key.values), 6));
+  const Quaternion value = slerp(q0, p.to.normalized(), p.t, p.shortest ? ShortestPath::Yes : ShortestPath::No);
+  s.lines.push_back("result: " + quat(value, 6));
+  if (value.w < 0)
+    s.lines.push_back("−q(t) = " + quat(fromWxyzList(key.values), 6) + " is the same rotation, with w ≥ 0 by convention");
   sol.steps.push_back(s);
   sol.stages = {Rotation::fromQuaternion(q0), *key.rotation};
   sol.stage_labels = {"t = 0", "t = " + num(p.t)};

@@ -218,6 +218,10 @@ void setKey(const Context& ctx, Step& step, int line, const std::string& key, st
       const std::string w = support::toLower(v);
       if (w != "yes" && w != "no") throw InputError("'" + v.substr(0, 40) + "'; expected yes or no");
       step.play = w == "yes";
+    } else if (key == "camera") {
+      const std::string w = support::toLower(v);
+      if (w != "yes" && w != "no") throw InputError("'" + v.substr(0, 40) + "'; expected yes or no");
+      step.camera = w == "yes";
     } else if (key == "playhead") {
       step.playhead_u = parseNumber(v, "the playhead u (a number from 0 to the number of keyframes - 1)");
     } else if (key == "panes") {
@@ -236,7 +240,7 @@ void setKey(const Context& ctx, Step& step, int line, const std::string& key, st
     } else {
       failAt(ctx, &step, line, key,
              "unknown key; expected title, rotation, sequence, keyframes, method, play, playhead, panes, editors, "
-             "matrix, exercise, try or notes");
+             "matrix, camera, exercise, try or notes");
     }
   } catch (const MarkupError& e) {
     failAt(ctx, &step, line, key, e.what());

@@ -8,7 +8,8 @@ add_executable(test_gui_lesson
   lesson_layout_test.cpp
   presenter_test.cpp
   lesson_command_line_test.cpp
-  answer_hiding_test.cpp)
+  answer_hiding_test.cpp
+  camera_step_test.cpp)
 target_include_directories(test_gui_lesson PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(test_gui_lesson PRIVATE rotlab::ui rotlab::ui_internals rotlab::lesson Qt6::Test GTest::gtest rotlab_warnings)
 rotlab_precompile_headers(test_gui_lesson ${ROTLAB_PCH_STD} ${ROTLAB_PCH_QT} ${ROTLAB_PCH_GTEST} <QTest>)
@@ -46,6 +47,7 @@ rotlab_lesson_test_on(gui_lesson_layout "LessonLayoutTest.*" 600 "-screen 0 1920
 # No exercise step, panel kind or practice exercise shows its key before it is earned; the
 # exported steps read back by OCR (tesseract-ocr, scripts/install-deps.sh).
 rotlab_lesson_test(gui_lesson_answer_hiding "AnswerHiding*" 600)
+rotlab_lesson_test(gui_lesson_camera "LessonCameraScene.*" 300)
 # Two X screens (a laptop and a projector) for the presenter view.
 rotlab_lesson_test_on(gui_lesson_presenter "PresenterView.*" 600 "-screen 0 1280x800x24 -screen 1 1920x1080x24")
 rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*:-LessonCommandLine.AnUnwritableFolderIsACleanError" 600)

@@ -16,6 +16,7 @@
 #include "../../common/sanitized_build.hpp"
 
 #include "exercise_panel.hpp"
+#include "lesson/classroom_mode.hpp"
 #include "lesson/lesson_controller.hpp"
 #include "lesson/lesson_export.hpp"
 #include <rotlab/ui/main_window.hpp>
@@ -181,6 +182,7 @@ QStringList visibleTexts(const MainWindow& window, const QWidget* skip = nullptr
   }
   std::vector<PaneWidget*> panes = window.panes();
   if (window.studiedMatrixPane() != nullptr) panes.push_back(window.studiedMatrixPane());
+  if (window.classroom()->cameraPane() != nullptr) panes.push_back(window.classroom()->cameraPane());
   for (const PaneWidget* pane : panes) {
     if (!pane->isVisible()) continue;
     for (const std::string& t : sceneTexts(pane->scene())) texts << QString::fromStdString(t);

@@ -172,6 +172,8 @@ class LessonWindowTest : public ::testing::Test {
     // The matrix under study: its pane, and the view shows the determinant computed here.
     ASSERT_NE(window_->studiedMatrixPane(), nullptr);
     EXPECT_EQ(window_->studiedMatrixPane()->isVisible(), s.matrix.has_value());
+    ASSERT_NE(window_->classroom()->cameraPane(), nullptr);
+    EXPECT_EQ(window_->classroom()->cameraPane()->isVisible(), s.camera);  // key `camera:`
     EXPECT_EQ(window_->lessonView()->matrixLabel()->isVisible(), s.matrix.has_value());
     if (s.matrix) {
       const double det = det3(s.matrix->matrix);

@@ -4,6 +4,7 @@
 #include "exercise_panel.hpp"
 #include "keyframe_panel.hpp"
 #include "lesson/blank_screen.hpp"
+#include "lesson/camera_scene.hpp"
 #include "lesson/lesson_controller.hpp"
 #include "lesson/lesson_export.hpp"
 #include "lesson/lesson_keys.hpp"
@@ -119,11 +120,16 @@ void ClassroomMode::ensureWidgets() {
   text_dock_ = dock(tr("Lesson"), QStringLiteral("lesson_text"), view_);
   text_dock_->setFeatures(QDockWidget::NoDockWidgetFeatures);
   text_dock_->setTitleBarWidget(new QWidget(text_dock_));  // a slide, not a tool window
-  matrix_pane_ = new PaneWidget(Pane::Aircraft, std::make_unique<StudiedMatrixScene>(), explorer_.model, window_);
-  matrix_pane_->setMinimumSize(200, 160);
-  matrix_dock_ = dock(matrix_pane_->title(), QStringLiteral("lesson_matrix"), matrix_pane_);
-  matrix_dock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
-                            QDockWidget::DockWidgetClosable);
+  // The lesson's own scenes, each in a pane of its own dock (never in a saved layout).
+  const auto scene_dock = [&](std::unique_ptr<Scene> scene, const QString& object_name, PaneWidget*& pane) {
+    pane = new PaneWidget(Pane::Aircraft, std::move(scene), explorer_.model, window_);
+    pane->setMinimumSize(200, 160);
+    QDockWidget* d = dock(pane->title(), object_name, pane);
+    d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
+    return d;
+  };
+  matrix_dock_ = scene_dock(std::make_unique<StudiedMatrixScene>(), QStringLiteral("lesson_matrix"), matrix_pane_);
+  camera_dock_ = scene_dock(std::make_unique<CameraScene>(), QStringLiteral("lesson_camera"), camera_pane_);
   keys_ = new LessonKeyFilter(window_, view_, this);
   connect(keys_, &LessonKeyFilter::next, controller_, &LessonController::next);
   connect(keys_, &LessonKeyFilter::previous, controller_, &LessonController::previous);
@@ -156,8 +162,10 @@ void ClassroomMode::arrangeLayout() {
     d->hide();
     window_->addDockWidget(Qt::RightDockWidgetArea, d);
   }
-  matrix_dock_->hide();
-  window_->addDockWidget(Qt::RightDockWidgetArea, matrix_dock_);
+  for (QDockWidget* d : {matrix_dock_, camera_dock_}) {
+    d->hide();
+    window_->addDockWidget(Qt::RightDockWidgetArea, d);
+  }
   // The editors as tabs (one above the other they would squeeze the text).
   QDockWidget* first = nullptr;
   for (Editor e : kAllEditors) {
@@ -180,10 +188,12 @@ void ClassroomMode::arrangePanes() {
   // reaches down.
   std::vector<QDockWidget*> shown;
   if (controller_->step().matrix) shown.push_back(matrix_dock_);
+  if (controller_->step().camera) shown.push_back(camera_dock_);
   for (Pane pane : controller_->visiblePanes()) shown.push_back(explorer_.docks->pane(pane));
   for (QDockWidget* d : explorer_.docks->paneDocks())
     if (std::find(shown.begin(), shown.end(), d) == shown.end()) d->hide();
-  if (std::find(shown.begin(), shown.end(), matrix_dock_) == shown.end()) matrix_dock_->hide();
+  for (QDockWidget* d : {matrix_dock_, camera_dock_})
+    if (std::find(shown.begin(), shown.end(), d) == shown.end()) d->hide();
   if (shown.empty()) return;
   const PaneGrid grid = paneGrid(static_cast<int>(shown.size()));
   std::vector<std::vector<QDockWidget*>> rows(static_cast<std::size_t>(grid.rows));
@@ -225,7 +235,8 @@ void ClassroomMode::arrangePanes() {
 void ClassroomMode::setPaneHintsVisible(bool visible) {
   for (QDockWidget* dock : explorer_.docks->paneDocks())
     if (auto* pane = qobject_cast<PaneWidget*>(dock->widget())) pane->setHintVisible(visible);
-  if (matrix_pane_ != nullptr) matrix_pane_->setHintVisible(false);  // only ever in a lesson
+  for (PaneWidget* pane : {matrix_pane_, camera_pane_})
+    if (pane != nullptr) pane->setHintVisible(false);  // only ever in a lesson
 }
 
 void ClassroomMode::fitEditorToContent() {
@@ -358,7 +369,7 @@ void ClassroomMode::leave() {
   for (std::size_t i = 0; i < explorer_look_.corners.size() && i < std::size(kCorners); ++i)
     window_->setCorner(kCorners[i], explorer_look_.corners[i]);
   // The lesson's docks leave the window: no saved layout ever names them.
-  for (QDockWidget* d : {text_dock_, matrix_dock_}) {
+  for (QDockWidget* d : {text_dock_, matrix_dock_, camera_dock_}) {
     d->hide();
     window_->removeDockWidget(d);
   }

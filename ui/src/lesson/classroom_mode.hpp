@@ -70,6 +70,8 @@ class ClassroomMode : public QObject {
   LessonView* view() const { return view_; }
   BlankScreen* blankScreen() const { return blank_screen_; }
   PaneWidget* studiedMatrixPane() const { return matrix_pane_; }
+  /// The "Camera" pane of steps with `camera: yes` (null before the first lesson).
+  PaneWidget* cameraPane() const { return camera_pane_; }
   bool isActive() const { return active_; }
   /// Which screen shows the slide and which the presenter view.
   LessonScreens* screens() const { return screens_; }
@@ -132,6 +134,8 @@ class ClassroomMode : public QObject {
   QDockWidget* text_dock_ = nullptr;
   PaneWidget* matrix_pane_ = nullptr;
   QDockWidget* matrix_dock_ = nullptr;
+  PaneWidget* camera_pane_ = nullptr;
+  QDockWidget* camera_dock_ = nullptr;
 
   // What leave() puts back: the explorer as start() found it.
   struct ExplorerLook {

@@ -3,6 +3,7 @@
 #include "lesson/lesson_controller.hpp"
 #include "lesson/lesson_theme.hpp"
 #include "lesson/lesson_view.hpp"
+#include "lesson/camera_scene.hpp"
 #include "lesson/studied_matrix_scene.hpp"
 #include "pane_grid.hpp"
 #include <rotlab/ui/rotation_model.hpp>
@@ -66,9 +67,8 @@ QImage renderLessonStep(const RotationModel& model, const lesson::Lesson& lesson
   if (kinds.empty()) kinds.assign(std::begin(kAllPanes), std::end(kAllPanes));
   const ViewState state = model.viewState();
   std::vector<std::unique_ptr<Scene>> scenes;
-  if (step.matrix) {
-    scenes.push_back(std::make_unique<StudiedMatrixScene>());
-  }
+  if (step.matrix) scenes.push_back(std::make_unique<StudiedMatrixScene>());
+  if (step.camera) scenes.push_back(std::make_unique<CameraScene>());
   for (Pane kind : kinds) scenes.push_back(makeScene(kind));
   const QRect area(text_w, 0, size.width() - text_w, size.height());
   const std::vector<QRect> cells = lessonPaneCells(static_cast<int>(scenes.size()), area);

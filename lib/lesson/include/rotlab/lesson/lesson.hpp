@@ -32,6 +32,9 @@
 //               conventions (rotlab::parseEditor)
 //   matrix:     nine numbers row-major (a matrix under study, need not be a rotation: the step
 //               shows its determinant and orthogonality error, eq. (1)-(2))
+//   camera:     yes | no  (yes: a camera pane first, before the step's panes: a camera turned by
+//               the current rotation, its frustum looking along its own -z, its up vector y;
+//               for the camera's E(h, p, r) of eq. (7), where an aircraft would mislead)
 //   exercise:   FILE:ID (relative to the lesson file; rotlab::exercise::loadExercise) or
 //               `generate KIND SEED` (rotlab::exercise::generate): the question for the audience
 //   try:        one line for the audience, shown boxed under the text ("Drag the pitch slider
@@ -95,6 +98,7 @@ struct Step {
   std::vector<rotlab::Pane> panes;     // empty: all four
   std::vector<rotlab::Editor> editors; // empty: leave the editors as they are
   std::optional<StudiedMatrix> matrix;
+  bool camera = false;                 // a camera pane before the step's panes (key `camera:`)
   std::optional<exercise::Exercise> exercise;
   std::string try_text;                // "" if none (plain text, as written)
   std::string try_html;                // try_text typeset (inline Markdown and $math$, no <p>)

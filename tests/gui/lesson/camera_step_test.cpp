@@ -124,20 +124,27 @@ TEST(LessonCameraScene, TheCameraStepsShowTheCameraNotTheAircraft) {
   ASSERT_NE(camera, nullptr);
   EXPECT_TRUE(test::waitUntil([&] { return camera->isVisible(); }));
   EXPECT_EQ(camera->title(), QStringLiteral("Camera"));
-  for (PaneWidget* pane : window.panes())
-    if (pane->kind() == Pane::Aircraft) EXPECT_FALSE(pane->isVisible());
+  for (PaneWidget* pane : window.panes()) {
+    if (pane->kind() == Pane::Aircraft) {
+      EXPECT_FALSE(pane->isVisible());
+    }
+  }
   // A step without the key hides it again.
   window.lessonController()->goTo(first - 1);
   QCoreApplication::processEvents();
   EXPECT_FALSE(camera->isVisible());
 
-  // The exported picture of the step carries the frustum; the step before has none.
+  // The exported picture of the step carries the frustum in its first pane (top right: the
+  // text column takes the left); the step before shows an aircraft there, no frustum.
+  const auto firstPane = [](const QImage& slide) {
+    return slide.copy(slide.width() / 2, 0, slide.width() / 2, slide.height() * 2 / 5);
+  };
   LessonController::applyStepState(model, lesson, first);
   const QImage with_camera = renderLessonStep(model, lesson, first, {1280, 720});
-  EXPECT_GT(test::countHue(with_camera, kCameraFrustumRgb, 8.0, 0.6, 0.4), 300);
+  EXPECT_GT(test::countHue(firstPane(with_camera), kCameraFrustumRgb, 8.0, 0.6, 0.4), 300);
   LessonController::applyStepState(model, lesson, first - 1);
   const QImage without = renderLessonStep(model, lesson, first - 1, {1280, 720});
-  EXPECT_LT(test::countHue(without, kCameraFrustumRgb, 8.0, 0.6, 0.4), 50);
+  EXPECT_LT(test::countHue(firstPane(without), kCameraFrustumRgb, 8.0, 0.6, 0.4), 50);
 }
 
 }  // namespace

@@ -22,15 +22,15 @@ namespace rotlab::ui {
 using namespace detail;
 
 namespace {
-constexpr double kWorldAxisLength = 1.15;
+constexpr double kWorldAxisLength = 1.0;
 constexpr double kBodyAxisLength = 0.62;
-constexpr double kFloorY = -0.62;
+constexpr double kFloorY = -0.55;
 // The frustum in the camera's own frame: the eye at the origin, the far rectangle at
 // z = -kFarDistance, 3:2 like a picture.
-constexpr double kFarDistance = 1.0;
-constexpr double kHalfWidth = 0.39;
-constexpr double kHalfHeight = 0.26;
-constexpr double kUpMarkerHeight = 0.13;
+constexpr double kFarDistance = 0.85;
+constexpr double kHalfWidth = 0.33;
+constexpr double kHalfHeight = 0.22;
+constexpr double kUpMarkerHeight = 0.11;
 
 std::array<Vec3, 6> frustumPointsBody() {
   const double z = -kFarDistance;
@@ -157,9 +157,9 @@ struct CameraScene::Impl {
 
   void resetCamera() {
     auto* camera = renderer->GetActiveCamera();
-    // From the right, a little above and in front: the frustum runs to the right, y up.
-    camera->SetFocalPoint(0.0, 0.05, -0.3);
-    camera->SetPosition(3.3, 1.7, 1.6);
+    // From the right, a little above and in front: the frustum at rest runs to the right, y up.
+    camera->SetFocalPoint(0.0, 0.15, -0.3);
+    camera->SetPosition(4.0, 1.4, 0.9);
     camera->SetViewUp(0.0, 1.0, 0.0);
     camera->SetViewAngle(30.0);
     renderer->ResetCameraClippingRange(-2.0, 2.0, -2.0, 2.0, -2.0, 2.0);

@@ -21,6 +21,7 @@ add_executable(rotlab_exercise_tests
   test_worked_solutions.cpp
   test_personal.cpp
   test_orient.cpp
+  test_key_sign.cpp
 )
 find_package(nlohmann_json REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)

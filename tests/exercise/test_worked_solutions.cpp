@@ -624,7 +624,12 @@ const char* const kEdgeExercises = R"({"exercises": [
   {"id": "e12-z", "kind": "complete-basis", "axis": [0, 0, 1]},
   {"id": "e12-x", "kind": "complete-basis", "axis": [5, 0, 0]},
   {"id": "e12-tie", "kind": "complete-basis", "axis": [1, 1, 1]},
-  {"id": "e12-minus", "kind": "complete-basis", "axis": [0, -1, 0]}
+  {"id": "e12-minus", "kind": "complete-basis", "axis": [0, -1, 0]},
+  {"id": "e13-identity", "kind": "orient-to-answer", "target": "axis-angle 0,0,1 0"},
+  {"id": "e13-half-turn", "kind": "orient-to-answer", "target": "axis-angle 1,1,0 180"},
+  {"id": "e13-euler-lock", "kind": "orient-to-answer", "target": "euler ZYX 30,90,10"},
+  {"id": "e13-nose-ahead", "kind": "orient-to-answer", "nose": [1, 0, 0]},
+  {"id": "e13-nose-back-and-up", "kind": "orient-to-answer", "nose": [-1, 0, 20]}
 ]})";
 
 TEST(WorkedSolutions, EveryNumberAtTheEdgeCasesOfEveryKind) {

@@ -27,9 +27,7 @@ class ExportTest : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(dir_.isValid());
-    window_ = std::make_unique<MainWindow>(&model_);
-    window_->resize(1200, 800);
-    window_->show();
+    window_ = test::showWindow(&model_, QSize(1200, 800));
     ASSERT_TRUE(test::waitUntil([this] { return window_->panes().front()->view()->framesRendered() > 0; }));
     model_.applyPreset(Preset::Eighty_deg_about_111);
   }

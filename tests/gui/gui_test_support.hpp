@@ -12,12 +12,14 @@
 #include <QElapsedTimer>
 #include <QImage>
 #include <QPointF>
+#include <QSize>
 #include <QThread>
 
 #include <glm/vec2.hpp>
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <set>
 
 namespace rotlab::ui::test {
@@ -39,6 +41,14 @@ inline bool waitForFrame(VtkOpenGLWidget* view, int timeout_ms = 10000) {
   const long long before = view->framesRendered();
   view->update();
   return waitUntil([&] { return view->framesRendered() > before; }, timeout_ms);
+}
+
+/// A main window on `model`, resized to `size_px` and shown (then waitForEveryPane).
+inline std::unique_ptr<MainWindow> showWindow(RotationModel* model, QSize size_px) {
+  auto window = std::make_unique<MainWindow>(model);
+  window->resize(size_px);
+  window->show();
+  return window;
 }
 
 /// Waits until every pane of `window` has drawn its first frame.

@@ -126,9 +126,7 @@ class LayoutFitTest : public ::testing::TestWithParam<WindowSize> {
     // Euler editor's lock note that appears later.
     model_.setEulerAnglesRad({degToRad(45.0), degToRad(30.0), degToRad(20.0)});
     ASSERT_FALSE(model_.gimbalNearLock());
-    window_ = std::make_unique<MainWindow>(&model_);
-    window_->resize(GetParam().width_px, GetParam().height_px);
-    window_->show();
+    window_ = test::showWindow(&model_, QSize(GetParam().width_px, GetParam().height_px));
     ASSERT_TRUE(waitUntil([this] { return window_->isVisible() && window_->size() == expectedSize(); }))
         << "the window is " << window_->width() << "x" << window_->height();
     settle();

@@ -79,9 +79,7 @@ AxisAngle turnBetween(const Rotation& before, const Rotation& after) { return (a
 class ManipulationTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    window_ = std::make_unique<MainWindow>(&model_);
-    window_->resize(1400, 900);
-    window_->show();
+    window_ = test::showWindow(&model_, QSize(1400, 900));
     ASSERT_TRUE(test::waitForEveryPane(*window_)) << "not every pane drew a frame";
   }
 

@@ -298,9 +298,7 @@ TEST(Undo, KeyframesModifiedFollowsUndoOfEditsAndLoads) {
 class UndoWindow : public ::testing::Test {
  protected:
   void SetUp() override {
-    window_ = std::make_unique<MainWindow>(&model_);
-    window_->resize(1400, 900);
-    window_->show();
+    window_ = test::showWindow(&model_, QSize(1400, 900));
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
     window_->activateWindow();
     ASSERT_TRUE(waitUntil([this] { return QApplication::activeWindow() == window_.get(); }));

@@ -90,7 +90,7 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   kind_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   kind_->setMinimumContentsLength(12);
   kind_->setToolTip(tr("The kind of exercise New (and practice mode) generates; \"Random kind\" picks one of "
-                       "the twelve from the seed"));
+                       "the thirteen from the seed"));
   auto* new_button = new QPushButton(tr("New"), this);
   new_button->setToolTip(tr("Generate a new exercise of the chosen kind with the seed on the right"));
   seed_ = new QSpinBox(this);

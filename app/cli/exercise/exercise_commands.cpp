@@ -288,7 +288,7 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addExerciseCommands(CLI:
 
   auto new_options = std::make_shared<NewOptions>();
   CLI::App* make = exercise->add_subcommand("new", "Print a new random exercise of a kind");
-  make->add_option("--kind", new_options->kind, "Kind: 1-12 or " + kindNameList())->required()->type_name("K");
+  make->add_option("--kind", new_options->kind, "Kind: 1-13 or " + kindNameList())->required()->type_name("K");
   make->add_option("--seed", new_options->seed, "Seed (unsigned 64-bit); without it a random one, printed")
       ->type_name("N")
       ->check([](const std::string& text) { return seedProblem(text); });
@@ -309,7 +309,7 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addExerciseCommands(CLI:
   auto sheet_options = std::make_shared<SheetOptions>();
   CLI::App* sheet = exercise->add_subcommand("sheet", "Write an exercise sheet (Markdown or HTML) and its key (JSON)");
   sheet->add_option("--count", sheet_options->count, "How many exercises (default 10)")->type_name("N");
-  sheet->add_option("--kinds", sheet_options->kinds, "Kinds, cycled (default all twelve)")->delimiter(',')->type_name("K,...");
+  sheet->add_option("--kinds", sheet_options->kinds, "Kinds, cycled (default all thirteen)")->delimiter(',')->type_name("K,...");
   sheet->add_option("--seed", sheet_options->seed, "Seed (default 1)")->type_name("S")->check([](const std::string& text) { return seedProblem(text); });
   sheet->add_option("--exercises", sheet_options->exercises, "Use this exercise file instead of generating")->type_name("FILE");
   sheet->add_option("--out", sheet_options->out, "The sheet: .md or .html (repeatable: both); with --students each student's is FILE-ID.ext")

@@ -167,6 +167,10 @@ ROTLAB_EXERCISE_KIND_OPERATIONS(IsRotation)
 ROTLAB_EXERCISE_KIND_OPERATIONS(CompleteBasis)
 ROTLAB_EXERCISE_KIND_OPERATIONS(OrientToAnswer)
 
+/// Orient-to-answer's key with its turns in the other order (the nose's two turns, or an Euler
+/// target read about the other kind of axes); none when the target has no order.
+std::optional<Rotation> orientSwappedOrder(const OrientToAnswer& p);
+
 #undef ROTLAB_EXERCISE_KIND_OPERATIONS
 
 }  // namespace rotlab::exercise::detail

@@ -48,19 +48,18 @@ std::optional<EulerAnglesRad> writtenEulerAngles(const WrittenRotation& w) {
   return a;
 }
 
-/// The rotation with the factors in the other order, when the target has an order: the nose's
-/// two turns, or the Euler sequence read about the other kind of axes (intrinsic ↔ extrinsic).
-std::optional<Rotation> swappedOrder(const OrientToAnswer& p) {
-  if (p.nose) return noseRotationSwapped(noseAngles(*p.nose));
-  if (const auto a = writtenEulerAngles(p.target)) return Rotation::fromEuler(otherKind(*p.target.parsed.sequence), *a);
-  return std::nullopt;
-}
 
 std::string eulerText(double yaw_deg, double pitch_deg, double roll_deg) {
   return "euler ZYX " + num(yaw_deg, 0) + "," + num(pitch_deg, 0) + "," + num(roll_deg, 0);
 }
 
 }  // namespace
+
+std::optional<Rotation> orientSwappedOrder(const OrientToAnswer& p) {
+  if (p.nose) return noseRotationSwapped(noseAngles(*p.nose));
+  if (const auto a = writtenEulerAngles(p.target)) return Rotation::fromEuler(otherKind(*p.target.parsed.sequence), *a);
+  return std::nullopt;
+}
 
 void validateParameters(const Exercise& e, const OrientToAnswer& p) {
   if (!p.nose) return;  // the target was parsed when written
@@ -92,7 +91,7 @@ void generateParameters(Dice& dice, OrientToAnswer& p) {
     const double pitch_deg = dice.multiple(-60, 60, 10, true);
     const double roll_deg = dice.multiple(-150, 150, 10, true);
     p.target = WrittenRotation::parse(eulerText(yaw_deg, pitch_deg, roll_deg));
-  } while (rotationDistanceDeg(*swappedOrder(p), p.target.rotation()) < 3 * kOrientToleranceDeg);
+  } while (rotationDistanceDeg(*orientSwappedOrder(p), p.target.rotation()) < 3 * kOrientToleranceDeg);
 }
 
 Key solveParameters(const Exercise&, const OrientToAnswer& p) {
@@ -142,7 +141,7 @@ Verdict checkAnswer(const Exercise& e, const OrientToAnswer& p, const Key& key, 
                "you turned the wrong way: your orientation is the inverse of the one asked; a positive angle turns "
                "counterclockwise seen from the tip of the axis (right-hand rule)",
                [&] { return rotationIs(target.inverse()); }});
-  const std::optional<Rotation> swapped = swappedOrder(p);
+  const std::optional<Rotation> swapped = orientSwappedOrder(p);
   if (swapped)
     c.push_back({Mistake::IntrinsicExtrinsicSwapped,
                  p.nose ? "you raised the nose first and then turned about the fixed z axis: turn the heading first, then raise "

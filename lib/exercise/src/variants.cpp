@@ -129,6 +129,11 @@ struct Mistakes {
     const Vec3 t = glm::cross(p.axis, s_unit);
     add(Mistake::AxisNotNormalized, numbers({s_unit.x, s_unit.y, s_unit.z, t.x, t.y, t.z}));
   }
+  void operator()(const OrientToAnswer& p) {  // turned the wrong way; the turns in the other order
+    add(Mistake::SignOrHandedness, quaternionAnswer(key.rotation->inverse().quaternion()));
+    if (const std::optional<Rotation> swapped = orientSwappedOrder(p))
+      add(Mistake::IntrinsicExtrinsicSwapped, quaternionAnswer(swapped->quaternion()));
+  }
 };
 
 }  // namespace

@@ -216,9 +216,7 @@ QString typedAnswer(const exercise::Key& key) {
 class AnswerHidingTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    window_ = std::make_unique<MainWindow>(&model_);
-    window_->resize(1600, 900);
-    window_->show();
+    window_ = test::showWindow(&model_, QSize(1600, 900));
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
     ASSERT_TRUE(test::waitForEveryPane(*window_));
   }

@@ -127,9 +127,7 @@ std::vector<std::string> tabBars(QMainWindow& window) {
 class LessonLayoutTest : public ::testing::Test {
  protected:
   void open(int width, int height) {
-    window_ = std::make_unique<MainWindow>(&model_);
-    window_->resize(width, height);
-    window_->show();
+    window_ = test::showWindow(&model_, QSize(width, height));
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
     ASSERT_TRUE(test::waitForEveryPane(*window_));
     settle();

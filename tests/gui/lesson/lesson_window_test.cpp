@@ -89,9 +89,7 @@ double det3(const Mat3& m) {
 class LessonWindowTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    window_ = std::make_unique<MainWindow>(&model_);
-    window_->resize(1600, 900);
-    window_->show();
+    window_ = test::showWindow(&model_, QSize(1600, 900));
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
     window_->activateWindow();
     ASSERT_TRUE(test::waitForEveryPane(*window_));

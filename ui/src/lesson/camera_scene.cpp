@@ -116,16 +116,10 @@ struct CameraScene::Impl {
     body.back()->GetProperty()->SetLighting(false);
     for (auto& actor : body) renderer->AddActor(actor);
 
-    auto world_arrow = makeArrowData(0.010, 0.035, 0.10);
+    addWorldAxes(renderer, makeArrowData(0.010, 0.035, 0.10), kWorldAxisLength);
     auto body_arrow = makeArrowData(0.008, 0.026, 0.12);
     for (int i = 0; i < 3; ++i) {
       const Axis a = static_cast<Axis>(i);
-      auto world = makeActor(world_arrow, worldAxisRgb(a), 1.0, 0.1);
-      setArrow(world, Vec3(0.0), kWorldAxisLength * axisVector(a));
-      renderer->AddActor(world);
-      auto world_label = makeLabel(std::string(1, axisLetter(a)), worldAxisRgb(a), 20, true);
-      setLabelPosition(world_label, (kWorldAxisLength + 0.09) * axisVector(a));
-      renderer->AddActor(world_label);
       body_axes[static_cast<std::size_t>(i)] = makeActor(body_arrow, bodyAxisRgb(a), 1.0, 0.3);
       renderer->AddActor(body_axes[static_cast<std::size_t>(i)]);
       const std::string name = std::string(1, axisLetter(a)) + (a == Axis::Y ? "' up" : a == Axis::X ? "' right" : "'");

@@ -136,6 +136,18 @@ void setLabelPosition(vtkTextActor* label, const Vec3& position) {
   if (vtkCoordinate* anchor = labelAnchor(label)) anchor->SetValue(position.x, position.y, position.z);
 }
 
+void addWorldAxes(vtkRenderer* renderer, vtkPolyData* arrow, double length) {
+  for (int i = 0; i < 3; ++i) {
+    const Axis a = static_cast<Axis>(i);
+    auto shaft = makeActor(arrow, worldAxisRgb(a), 1.0, 0.1);
+    setArrow(shaft, Vec3(0.0), length * axisVector(a));
+    renderer->AddActor(shaft);
+    auto letter = makeLabel(std::string(1, axisLetter(a)), worldAxisRgb(a), 20, true);
+    setLabelPosition(letter, (length + 0.09) * axisVector(a));
+    renderer->AddActor(letter);
+  }
+}
+
 vtkSmartPointer<vtkTextActor> makeCaption(Corner corner, const Rgb& color, int font_size, bool bold) {
   auto caption = vtkSmartPointer<vtkTextActor>::New();
   auto* p = caption->GetTextProperty();

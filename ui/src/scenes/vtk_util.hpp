@@ -54,6 +54,9 @@ void setArrow(vtkActor* arrow, const Vec3& origin, const Vec3& direction);
 vtkSmartPointer<vtkTextActor> makeLabel(const std::string& text, const Rgb& color,
                                                    int font_size, bool bold = false);
 void setLabelPosition(vtkTextActor* label, const Vec3& position);
+/// The world axes x, y, z as arrows of `length` from the origin (made from `arrow`, see
+/// makeArrowData), each with its letter just past the tip, added to `renderer`.
+void addWorldAxes(vtkRenderer* renderer, vtkPolyData* arrow, double length);
 
 /// A 2D caption anchored at a corner of the viewport in normalized coordinates; justification
 /// follows the anchor (left/right, top/bottom).

@@ -15,7 +15,7 @@ namespace rotlab::exercise {
 class PracticeSession {
  public:
   /// The kind of the exercise generated from `seed`: `kind` itself, or without one a kind of
-  /// the twelve derived from the seed by one splitmix64 step (so consecutive seeds give
+  /// the thirteen derived from the seed by one splitmix64 step (so consecutive seeds give
   /// unrelated kinds, and "any kind, seed N" is reproducible).
   static Kind kindFor(std::optional<Kind> kind, std::uint64_t seed);
 

@@ -20,7 +20,7 @@
 namespace rotlab::exercise {
 
 struct VariantOptions {
-  std::vector<Kind> kinds;  // cycled; all twelve when empty
+  std::vector<Kind> kinds;  // cycled; all thirteen when empty
   int count = 10;           // exercises per student, 1-1000
   std::uint64_t seed = 1;   // the sheet's seed: another seed, other numbers for everyone
   bool allow_gimbal_lock = false;  // keep variants whose key is at gimbal lock (kinds 1, 3)

@@ -112,6 +112,9 @@ int runServe(const ServeOptions& options) {
   const std::string text = support::readTextFile(options.exercises);
   exercise::ExerciseFile file = exercise::parseExerciseFile(text, options.exercises);
   if (file.exercises.empty()) throw InputError("'" + options.exercises + "' has no exercises");
+  if (!file.exercises.front().student.empty())
+    throw InputError("'" + options.exercises + "' is a personal key (each exercise names its student): the server poses "
+                     "one set to the whole class; grade personal sheets with rotlab grade");
   const std::string hash = sha256Hex(text);
   const std::filesystem::path db = options.db.empty() ? defaultDatabasePath(options.exercises, hash) : std::filesystem::path(options.db);
   std::unique_ptr<httplib::Server> server;

@@ -18,6 +18,7 @@ add_library(rotlab_exercise
   src/orient_kind.cpp
   src/vector_kinds.cpp
   src/grade.cpp
+  src/csv.cpp
   src/phrase.cpp
   src/practice.cpp
   src/roster.cpp

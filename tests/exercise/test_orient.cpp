@@ -150,7 +150,7 @@ TEST(OrientToAnswer, TheRightAngleAboutAnotherAxis) {
 TEST(OrientToAnswer, TheTurnsInTheOtherOrder) {
   int diagnosed = 0;
   forOrientForm("nose", [&](const Exercise& e, const Key& key, const Eigen::Quaterniond& want, int seed) {
-    // Pitch about the fixed y first, then the heading: R_y(−θ) R_z(ψ) instead of R_z(ψ) R_y(−θ).
+    // The heading, then the pitch about the fixed y: R_y(−θ) R_z(ψ) instead of R_z(ψ) R_y(−θ).
     const Vec3 n = *e.as<OrientToAnswer>().nose;
     const Eigen::Vector3d d = Eigen::Vector3d(n.x, n.y, n.z).normalized();
     const double heading = std::atan2(d.y(), d.x()), elevation = std::asin(d.z());

@@ -62,7 +62,8 @@ TEST(Roster, BadRostersNameFileAndLine) {
       {"id,name\ns01,Ada\ns02,B\xC3\x28ob\n", {"roster.csv:3:", "UTF-8"}},
       {"id,name\ns01,\"Ada\ns02,Bob\n", {"roster.csv:2:", "unterminated quote"}},
       {"id,name\ns01,\"Ada\" Lovelace\n", {"roster.csv:2:", "closing quote"}},
-      {"id,name,email\ns01\n", {"roster.csv:2:", "expected 3 fields"}},
+      {"id,name,email\ns01\n", {"roster.csv:2:", "no name", "column 2 of 3"}},
+      {"id,name\ns01,\"Ada\nLovelace\"\n", {"roster.csv:2:", "'s01'", "line break"}},
       {"id,name\n", {"roster.csv:1:", "no students"}},
       {"", {"roster.csv:1:", "empty roster"}},
   };
@@ -350,6 +351,20 @@ TEST(PersonalGrading, EachRowAgainstItsOwnStudentsVariant) {
   ASSERT_EQ(report.problems.size(), 1u);
   EXPECT_NE(report.problems[0].message.find("'carol'"), std::string::npos) << report.problems[0].message;
   EXPECT_EQ(report.problems[0].line, 26u);
+}
+
+// Roster ids are unique ignoring case (they name the sheets): an answer signed "ADA" is Ada's.
+TEST(PersonalGrading, AStudentIdMatchesIgnoringCaseAsInTheRoster) {
+  const VariantOptions options{{}, 3, 9, false};
+  const ExerciseFile file = parseExerciseFile(keyJson(personalKeyFile({"ada", "bob"}, options)), "key.json");
+  std::string csv = "student,exercise,answer\n";
+  for (const Exercise& e : file.exercises)
+    if (e.student == "ada") csv += "ADA," + e.id + ",\"" + solve(e).text + "\"\n";
+  const ClassReport report = grade(file.exercises, parseAnswersCsv(csv));
+  EXPECT_TRUE(report.problems.empty()) << report.problems.front().message;
+  ASSERT_EQ(report.students.size(), 1u);
+  EXPECT_EQ(report.students[0].student, "ada");
+  EXPECT_EQ(report.students[0].correct, 3);
 }
 
 TEST(PersonalGrading, KeyFileRules) {

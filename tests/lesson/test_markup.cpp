@@ -95,6 +95,34 @@ TEST(Math, FractionsInlineAndDisplayed) {
   EXPECT_EQ(htmlProblem(display), "");
 }
 
+// Inside brackets a formula never wraps: between an opening and its closing bracket the HTML
+// has no ordinary space and no thin space (U+2009, breakable); outside them it may wrap at an
+// operator.
+TEST(Math, NoLineBreakInsideBrackets) {
+  const auto breakableInsideBrackets = [](const std::string& html) {
+    int depth = 0;
+    bool in_tag = false;
+    for (std::size_t i = 0; i < html.size(); ++i) {
+      const char ch = html[i];
+      if (ch == '<') in_tag = true;
+      if (in_tag) {
+        if (ch == '>') in_tag = false;
+        continue;
+      }
+      if (ch == '(' || ch == '[') ++depth;
+      if ((ch == ')' || ch == ']') && depth > 0) --depth;
+      if (depth > 0 && (ch == ' ' || html.compare(i, 7, "&#8201;") == 0 || html.compare(i, 3, "\xE2\x80\x89") == 0)) return true;
+    }
+    return false;
+  };
+  for (const char* tex : {"\\cos(h + r)", "\\cos(h + r) \\sin(p - q)", "(1, 1, 0)", "R_y(-\\theta)", "\\operatorname{atan2}(y, x)",
+                          "[a \\cdot b, c]", "f(\\sin h + \\cos p, 2 r)", "(a + (b - c) \\times d)"}) {
+    const std::string html = mathToHtml(tex);
+    EXPECT_FALSE(breakableInsideBrackets(html)) << tex << " -> " << html;
+  }
+  EXPECT_TRUE(mathToHtml("a + b").find(" + ") != std::string::npos) << "outside brackets an operator may wrap";
+}
+
 TEST(Math, SquareRootHasTheRadicalAndAnOverline) {
   const std::string html = mathToHtml("\\sqrt{x + 1}");
   EXPECT_EQ(html, "√<span style=\"text-decoration: overline;\"><i>x</i> + 1</span>");

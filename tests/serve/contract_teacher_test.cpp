@@ -190,6 +190,21 @@ TEST(ServeRestart, ADbOfAnotherExerciseFileIsRefused) {
   EXPECT_NE(refused.output.find("other.json"), std::string::npos) << refused.output;
 }
 
+// A personal key (every exercise names its student) holds one variant set per student; the
+// server poses one set to the class, so it refuses the file and names it.
+TEST(ServeStart, APersonalKeyIsRefused) {
+  Session s;
+  const std::string personal = (s.folder.path / "personal-key.json").string();
+  std::ofstream(personal) << R"({"exercises": [)"
+                             R"({"id": "1", "student": "ada", "kind": "basic-rotation", "axis": "x", "angle_deg": 30},)"
+                             R"({"id": "1", "student": "emmy", "kind": "basic-rotation", "axis": "y", "angle_deg": 40}]})";
+  ServeProcess refused({"--exercises", personal, "--db", s.db});
+  EXPECT_FALSE(refused.started);
+  EXPECT_EQ(refused.exit_status, 2);
+  EXPECT_NE(refused.output.find("personal-key.json"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("personal key"), std::string::npos) << refused.output;
+}
+
 TEST(ServeBind, AnyAddressPrintsAReachableAddressOfThisMachine) {
   Session s;
   ServeProcess server({"--exercises", lectureFile(), "--db", s.db, "--bind", "0.0.0.0"});

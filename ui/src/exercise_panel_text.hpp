@@ -17,9 +17,9 @@ namespace rotlab::ui {
 /// One line or paragraph of engine text as rich-text HTML (no <p>; line breaks become <br>).
 QString typesetExerciseText(const std::string& plain);
 
-/// A worked solution as rich-text HTML: each step's heading in bold, its lines typeset in a
-/// fixed-width font (columns of numbers line up), and each matrix (three rows between ⎡ ⎢ ⎣
-/// brackets) as a table beside its typeset name; the answer last.
+/// A worked solution as rich-text HTML: each step's heading in bold, its lines typeset, and
+/// each matrix (three rows between ⎡ ⎢ ⎣ brackets) as a table of fixed-width rows beside its
+/// typeset name (the columns of numbers line up); the answer last.
 QString solutionHtml(const exercise::Solution& solution);
 
 }  // namespace rotlab::ui

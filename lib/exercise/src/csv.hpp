@@ -1,6 +1,6 @@
 #pragma once
-// Private: the one CSV record reader of the engine (RFC 4180), shared by the answers CSV
-// (grade.cpp) and the class roster (roster.cpp).
+// Private: the one CSV record reader of the engine (RFC 4180, csv.cpp), shared by the answers
+// CSV (grade.cpp) and the class roster (roster.cpp).
 #include <cstddef>
 #include <string>
 #include <string_view>

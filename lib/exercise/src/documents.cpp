@@ -77,6 +77,7 @@ std::string mdMatrix(const std::vector<std::vector<std::string>>& rows) {
 
 /// What the checker accepts, so that students know how precisely to answer.
 std::string toleranceText(const Exercise& e) {
+  if (e.kind() == Kind::OrientToAnswer) return "";  // its answer format names the angle already
   const Key key = solve(e);
   switch (key.shape) {
     case AnswerShape::Angles: return "accepted within " + num(e.tolerance.angle_deg) + "° per angle (or as a rotation)";

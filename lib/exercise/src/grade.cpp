@@ -11,76 +11,10 @@
 
 namespace rotlab::exercise {
 
-namespace detail {
-
-bool readCsvRecord(std::string_view text, std::size_t& pos, std::size_t& line, CsvFields& out, std::string& error) {
-  out = {};
-  std::string field;
-  bool quoted_field = false;
-  for (;;) {
-    if (pos >= text.size() || text[pos] == '\n') {
-      out.values.push_back(quoted_field ? field : std::string(support::trim(field)));
-      if (pos < text.size()) ++pos;
-      return true;
-    }
-    const char c = text[pos];
-    if (c == '"' && support::trim(field).empty() && !quoted_field) {
-      field.clear();
-      quoted_field = true;
-      out.any_quoted = true;
-      ++pos;
-      for (;;) {
-        if (pos >= text.size()) {
-          error = "unterminated quote";
-          return false;
-        }
-        if (text[pos] == '"') {
-          if (pos + 1 < text.size() && text[pos + 1] == '"') {
-            field += '"';
-            pos += 2;
-            continue;
-          }
-          ++pos;
-          break;
-        }
-        if (text[pos] == '\n') ++line;
-        field += text[pos++];
-      }
-      // Only spaces may follow a closing quote before the comma.
-      while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\t' || text[pos] == '\r')) ++pos;
-      if (pos < text.size() && text[pos] != ',' && text[pos] != '\n') {
-        error = "text after a closing quote";
-        while (pos < text.size() && text[pos] != '\n') ++pos;
-        if (pos < text.size()) ++pos;
-        return false;
-      }
-      continue;
-    }
-    if (c == ',') {
-      out.values.push_back(quoted_field ? field : std::string(support::trim(field)));
-      field.clear();
-      quoted_field = false;
-      ++pos;
-      continue;
-    }
-    field += c;
-    ++pos;
-  }
-}
-
-}  // namespace detail
-
 namespace {
 
 using detail::CsvFields;
 using detail::readCsvRecord;
-
-
-std::string lowerAscii(std::string s) {
-  for (char& c : s)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return s;
-}
 
 void sortCounts(std::vector<MistakeCount>& counts) {
   std::stable_sort(counts.begin(), counts.end(), [](const MistakeCount& a, const MistakeCount& b) {
@@ -123,8 +57,8 @@ AnswerSheet parseAnswersCsv(std::string_view text) {
     }
     if (first_record) {
       first_record = false;
-      if (f.values.size() >= 2 && lowerAscii(f.values[0]) == "student" &&
-          (lowerAscii(f.values[1]) == "exercise" || lowerAscii(f.values[1]) == "exercise_id" || lowerAscii(f.values[1]) == "id"))
+      if (f.values.size() >= 2 && support::toLower(f.values[0]) == "student" &&
+          (support::toLower(f.values[1]) == "exercise" || support::toLower(f.values[1]) == "exercise_id" || support::toLower(f.values[1]) == "id"))
         continue;  // the header
     }
     if (f.values.size() < 3) {
@@ -167,13 +101,17 @@ ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& she
   std::unordered_map<std::string, std::size_t> index;         // answerKey(student, id) or id -> exercise
   std::unordered_map<std::string, std::size_t> result_index;  // id -> report.exercises
   std::map<std::string, double> student_max;                  // personal: each student's total
+  std::unordered_map<std::string, std::string> key_spelling;  // personal: lower-case id -> the key's id
   std::vector<Key> keys;
   keys.reserve(exercises.size());
   for (std::size_t i = 0; i < exercises.size(); ++i) {
     const Exercise& e = exercises[i];
     index.emplace(personal ? answerKey(AnswerRow{0, e.student, e.id, ""}) : e.id, i);
     keys.push_back(solve(e));
-    if (personal) student_max[e.student] += e.points;
+    if (personal) {
+      student_max[e.student] += e.points;
+      key_spelling.emplace(support::toLower(e.student), e.student);
+    }
     else report.max_points += e.points;
     if (!result_index.emplace(e.id, report.exercises.size()).second) continue;
     ExerciseResult r;
@@ -187,7 +125,10 @@ ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& she
   std::unordered_set<std::string> seen;  // student and exercise id, see answerKey()
   std::vector<std::map<Mistake, int>> per_exercise(report.exercises.size());
   std::map<Mistake, int> overall;
-  for (const AnswerRow& row : sheet.rows) {
+  for (AnswerRow row : sheet.rows) {
+    // A roster's ids are unique ignoring case (they name files): "S01" answers as "s01".
+    if (personal)
+      if (const auto it = key_spelling.find(support::toLower(row.student)); it != key_spelling.end()) row.student = it->second;
     if (personal && !student_max.count(row.student)) {
       report.problems.push_back({row.line, "the student '" + row.student + "' is not in the key (a personal key holds " +
                                                std::to_string(student_max.size()) + " students' variants)"});

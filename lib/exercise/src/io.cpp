@@ -220,7 +220,10 @@ void readParameters(ObjectReader& r, OrientToAnswer& p) {
   else p.target = readValue(r, "target", [&] { return WrittenRotation::parse(r.string("target", "the orientation, text form, e.g. \"axis-angle 1,1,1 80\"")); });
 }
 
-Exercise readExercise(const json& j, std::size_t position, const std::string& source, const Exercise& defaults) {
+/// `defaults_give_angle_tolerance`: the file's "defaults" set tolerance_deg (then it holds for
+/// orient-to-answer too, instead of that kind's own default).
+Exercise readExercise(const json& j, std::size_t position, const std::string& source, const Exercise& defaults,
+                      bool defaults_give_angle_tolerance) {
   std::string where = source + ": exercise " + std::to_string(position + 1);
   if (j.is_object() && j.contains("id") && j["id"].is_string()) where += " (id \"" + j["id"].get<std::string>() + "\")";
   else if (j.is_object() && j.contains("id") && j["id"].is_number_integer()) where += " (id " + j["id"].dump() + ")";
@@ -243,7 +246,7 @@ Exercise readExercise(const json& j, std::size_t position, const std::string& so
   }
   if (auto v = r.optionalNumber("points")) e.points = *v;
   if (auto v = r.optionalNumber("tolerance_deg")) e.tolerance.angle_deg = *v;
-  else if (e.kind() == Kind::OrientToAnswer && e.tolerance.angle_deg == Tolerances{}.angle_deg) e.tolerance.angle_deg = kOrientToleranceDeg;
+  else if (e.kind() == Kind::OrientToAnswer && !defaults_give_angle_tolerance) e.tolerance.angle_deg = kOrientToleranceDeg;
   if (auto v = r.optionalNumber("tolerance")) e.tolerance.component = *v;
   e.radians = r.boolean("radians", false);
   if (const json* s = r.find("student")) {
@@ -352,7 +355,9 @@ json exerciseJson(const Exercise& e) {
   if (e.radians) j["radians"] = true;
   const Exercise defaults;
   if (e.points != defaults.points) j["points"] = e.points;
-  if (e.tolerance.angle_deg != defaults.tolerance.angle_deg) j["tolerance_deg"] = e.tolerance.angle_deg;
+  // Always for orient-to-answer: read back without it, that kind takes its own default.
+  if (e.tolerance.angle_deg != defaults.tolerance.angle_deg || e.kind() == Kind::OrientToAnswer)
+    j["tolerance_deg"] = e.tolerance.angle_deg;
   if (e.tolerance.component != defaults.tolerance.component) j["tolerance"] = e.tolerance.component;
   return j;
 }
@@ -398,10 +403,14 @@ ExerciseFile parseExerciseFile(std::string_view text, const std::string& source)
   }
   top.ignore("generated_by");
   Exercise defaults;
+  bool defaults_give_angle_tolerance = false;
   if (const json* d = top.find("defaults")) {
     ObjectReader dr(*d, source + ": \"defaults\"");
     if (auto v = dr.optionalNumber("points")) defaults.points = *v;
-    if (auto v = dr.optionalNumber("tolerance_deg")) defaults.tolerance.angle_deg = *v;
+    if (auto v = dr.optionalNumber("tolerance_deg")) {
+      defaults.tolerance.angle_deg = *v;
+      defaults_give_angle_tolerance = true;
+    }
     if (auto v = dr.optionalNumber("tolerance")) defaults.tolerance.component = *v;
     defaults.radians = dr.boolean("radians", false);
     dr.finish();
@@ -412,7 +421,7 @@ ExerciseFile parseExerciseFile(std::string_view text, const std::string& source)
   top.finish();
   std::set<std::pair<std::string, std::string>> ids;  // (student, id): a personal key repeats ids per student
   for (std::size_t i = 0; i < list.size(); ++i) {
-    Exercise e = readExercise(list[i], i, source, defaults);
+    Exercise e = readExercise(list[i], i, source, defaults, defaults_give_angle_tolerance);
     const std::string where = source + ": exercise " + std::to_string(i + 1);
     if (i > 0 && e.student.empty() != file.exercises.front().student.empty())
       throw InputError(where + ": either every exercise names its \"student\" (a personal key) or none does");

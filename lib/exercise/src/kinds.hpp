@@ -22,6 +22,15 @@
 
 namespace rotlab::exercise::detail {
 
+/// splitmix64 (Steele, Lea and Flood): one well-mixed 64-bit value from `x`; the practice
+/// session's kind and the personal variants' seeds.
+inline std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Validation
 

@@ -30,7 +30,8 @@ NoseAngles noseAngles(const Vec3& nose) {
 Rotation noseRotation(const NoseAngles& a) {
   return Rotation::fromBasic(Axis::Z, a.heading_rad) * Rotation::fromBasic(Axis::Y, -a.elevation_rad);
 }
-/// The same two turns in the other order (about the fixed axes: pitch first, then heading).
+/// The same two turns in the other order: the heading about z, then the nose raised about the
+/// fixed y instead of the aircraft's own (or raised first, then turned about its tilted z).
 Rotation noseRotationSwapped(const NoseAngles& a) {
   return Rotation::fromBasic(Axis::Y, -a.elevation_rad) * Rotation::fromBasic(Axis::Z, a.heading_rad);
 }
@@ -47,7 +48,6 @@ std::optional<EulerAnglesRad> writtenEulerAngles(const WrittenRotation& w) {
   for (std::size_t i = 0; i < 3; ++i) a[i] = p.radians ? p.values[i] : angleRadFromText(p.values[i], AngleUnit::Degrees);
   return a;
 }
-
 
 std::string eulerText(double yaw_deg, double pitch_deg, double roll_deg) {
   return "euler ZYX " + num(yaw_deg, 0) + "," + num(pitch_deg, 0) + "," + num(roll_deg, 0);
@@ -144,16 +144,17 @@ Verdict checkAnswer(const Exercise& e, const OrientToAnswer& p, const Key& key, 
   const std::optional<Rotation> swapped = orientSwappedOrder(p);
   if (swapped)
     c.push_back({Mistake::IntrinsicExtrinsicSwapped,
-                 p.nose ? "you raised the nose first and then turned about the fixed z axis: turn the heading first, then raise "
-                          "the nose about the aircraft's own y axis"
+                 p.nose ? "you raised the nose about the fixed y axis after the heading (or raised it first and then turned "
+                          "about the aircraft's tilted z axis): turn the heading first, then raise the nose about the "
+                          "aircraft's own y axis"
                         : "you made the turns in the reversed order (about the fixed axes instead of the aircraft's own, "
                           "or the other way round)",
                  [&] { return rotationIs(*swapped); }});
   const double target_angle_deg = radToDeg(target.angleRad());
   c.push_back({Mistake::WrongAxis,
                "you turned by the right angle, " + degText(target_angle_deg) + ", but about " +
-                   (s.rotation ? vec(s.rotation->axisAngle().axis, 3) : std::string("another axis")) + " instead of " +
-                   vec(target.axisAngle().axis, 3),
+                   (s.rotation ? vec(s.rotation->axisAngle().axis, 3) : std::string("another axis")) +
+                   ", not about the axis the question asks for",
                [&] {
                  return s.rotation && target_angle_deg > tol_deg &&
                         std::abs(radToDeg(s.rotation->angleRad()) - target_angle_deg) <= tol_deg;

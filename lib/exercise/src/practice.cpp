@@ -1,16 +1,14 @@
 // The practice session's score and its choice of kind.
+#include "kinds.hpp"
+
 #include <rotlab/exercise/practice.hpp>
 
 namespace rotlab::exercise {
 
 Kind PracticeSession::kindFor(std::optional<Kind> kind, std::uint64_t seed) {
   if (kind) return *kind;
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL;  // splitmix64
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  z ^= z >> 31;
   const auto& kinds = allKinds();
-  return kinds[static_cast<std::size_t>(z % kinds.size())];
+  return kinds[static_cast<std::size_t>(detail::splitmix64(seed) % kinds.size())];
 }
 
 void PracticeSession::posed() {

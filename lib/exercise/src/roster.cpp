@@ -5,6 +5,7 @@
 #include <rotlab/exercise/roster.hpp>
 #include <rotlab/support/text.hpp>
 
+#include <algorithm>
 #include <map>
 #include <optional>
 
@@ -66,9 +67,15 @@ std::vector<Student> parseRoster(std::string_view text, const std::string& sourc
     }
     const std::size_t needed = std::max(*id_column, *name_column) + 1;
     if (f.values.size() < needed)
-      throw fail(record_line, "expected " + std::to_string(header_fields) + " fields as in the header, got " + std::to_string(f.values.size()));
+      throw fail(record_line, "the row has " + std::to_string(f.values.size()) + (f.values.size() == 1 ? " field" : " fields") + ", no " +
+                                  (f.values.size() <= *id_column ? "id" : "name") + " (column " +
+                                  std::to_string((f.values.size() <= *id_column ? *id_column : *name_column) + 1) + " of " +
+                                  std::to_string(header_fields) + " in the header)");
     Student s{std::string(support::trim(f.values[*id_column])), f.values[*name_column], record_line};
     if (const std::string problem = studentIdProblem(s.id); !problem.empty()) throw fail(record_line, problem);
+    // A name heads the student's sheet: a control character (a line break in quotes) would end it.
+    if (std::any_of(s.name.begin(), s.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+      throw fail(record_line, "the name of '" + s.id + "' holds a line break or another control character");
     const auto [it, fresh] = first_line.emplace(support::toLower(s.id), record_line);
     if (!fresh)
       throw fail(record_line, "the id '" + s.id + "' is used twice (first on line " + std::to_string(it->second) +

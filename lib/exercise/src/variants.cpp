@@ -15,13 +15,6 @@ using namespace detail;
 
 namespace {
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
 std::uint64_t fnv1a64(std::string_view bytes) {
   std::uint64_t h = 0xCBF29CE484222325ULL;
   for (const char c : bytes) {

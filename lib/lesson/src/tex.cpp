@@ -35,15 +35,20 @@ std::string renderInline(const Node& n, const Style& style);
 /// A sequence with binary operators spaced: an operator after an operand gets spaces around
 /// it, a leading (unary) one does not (−sin φ, a − b). `after_operand`: what stands before the
 /// sequence (a table cell, in display math) is an operand. Spaces at the edges are
-/// non-breaking, since HTML drops ordinary ones at the start and end of a table cell.
+/// non-breaking, since HTML drops ordinary ones at the start and end of a table cell. Inside
+/// brackets no space breaks (no-break and narrow no-break spaces): a line never wraps inside
+/// cos(h + r), atan2(y, x) or (1, 1, 0).
 std::string renderSeqInline(const std::vector<Node>& children, const Style& style, bool after_operand = false) {
   std::string out;
+  int open_brackets = 0;  // opened before children[i] and not yet closed
+  const auto space = [&] { return open_brackets > 0 ? "&#160;" : " "; };
+  const auto thin_space = [&] { return open_brackets > 0 ? "&#8239;" : "&#8201;"; };
   for (std::size_t i = 0; i < children.size(); ++i) {
     const Node& c = children[i];
     if (c.kind == NodeKind::Atom && c.atom == AtomKind::Operator) {
-      if (after_operand) out += i == 0 ? "&#160;" : " ";
+      if (after_operand) out += i == 0 ? "&#160;" : space();
       out += c.html;
-      if (after_operand) out += i + 1 == children.size() ? "&#160;" : " ";
+      if (after_operand) out += i + 1 == children.size() ? "&#160;" : space();
       after_operand = false;
       continue;
     }
@@ -52,12 +57,18 @@ std::string renderSeqInline(const std::vector<Node>& children, const Style& styl
       const bool next_is_bracket = i + 1 < children.size() && children[i + 1].kind == NodeKind::Atom &&
                                    (children[i + 1].html == "(" || children[i + 1].atom == AtomKind::Operator ||
                                     children[i + 1].atom == AtomKind::Punct);
-      if (after_operand) out += "&#8201;";  // p sin h: a gap before the name too
-      out += next_is_bracket ? c.html : c.html + "&#8201;";
+      if (after_operand) out += thin_space();  // p sin h: a gap before the name too
+      out += next_is_bracket ? c.html : c.html + thin_space();
       after_operand = true;
       continue;
     }
-    out += renderInline(c, style);
+    if (open_brackets > 0 && c.kind == NodeKind::Atom && c.atom == AtomKind::Punct && c.html == ",&#8201;") {
+      out += ",&#8239;";
+    } else {
+      out += renderInline(c, style);
+    }
+    if (c.kind == NodeKind::Atom && (c.html == "(" || c.html == "[")) ++open_brackets;
+    if (c.kind == NodeKind::Atom && (c.html == ")" || c.html == "]") && open_brackets > 0) --open_brackets;
     const bool opening = c.kind == NodeKind::Atom && (c.html == "(" || c.html == "[" || c.html == "{" ||
                                                       c.html == "⟨" || c.atom == AtomKind::Punct);
     after_operand = !opening;

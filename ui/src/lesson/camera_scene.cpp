@@ -175,7 +175,7 @@ struct CameraScene::Impl {
     std::string text = concat({"h ", formatDeg(hpr.angles_rad[0], hide), "  p ", formatDeg(hpr.angles_rad[1], hide),
                                "  r ", formatDeg(hpr.angles_rad[2], hide), "  E = R_z(r) R_x(p) R_y(h), eq. (7)"});
     if (hpr.gimbal_lock && !hide) text += concat({"\np at \xC2\xB1" "90\xC2\xB0: only ", hpr.freeCombinationText(1)});
-    text += "\nas a view matrix E turns the world; the camera turns by E^T";
+    text += "\nthe camera drawn is turned by E; E read as a view matrix turns the world, its camera by E^T";
     text += hiddenNoteLine(hide);
     angles->SetInput(text.c_str());
   }

@@ -28,7 +28,10 @@
 //   slerp                      from [4], to [4] (or text forms), t, shortest (default true)
 //   is-rotation                matrix [9]
 //   complete-basis             axis [3]
+//   orient-to-answer           target (text form), or nose [3] (the nose along it, the fin up)
 // Every exercise may set id (default: its 1-based position), points, tolerance_deg, tolerance.
+// Orient-to-answer's tolerance_deg is 5 (kOrientToleranceDeg) unless the exercise or the
+// file's "defaults" set one; it is always written.
 // A personal key (rotlab::exercise::personalExercises, the CLI's `exercise sheet --students`)
 // gives every exercise "student": the roster id whose variant it is; then ids are unique per
 // student, and either every exercise names its student or none does.

@@ -15,7 +15,9 @@
 #include <ifaddrs.h>
 #include <net/if.h>
 #include <pthread.h>
+#include <netinet/in.h>
 #include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <csignal>
@@ -78,10 +80,54 @@ void blockStopSignals() {
 
 }  // namespace
 
+namespace {
+
+/// The local address the kernel picks for the default route (an unconnected UDP socket
+/// "connected" to a documentation address: no packet is sent), or "" without such a route.
+std::string defaultRouteAddress(int family) {
+  const int fd = ::socket(family, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return {};
+  sockaddr_storage to{};
+  socklen_t to_len = 0;
+  if (family == AF_INET) {
+    auto* in = reinterpret_cast<sockaddr_in*>(&to);
+    in->sin_family = AF_INET;
+    in->sin_port = htons(9);
+    inet_pton(AF_INET, "192.0.2.1", &in->sin_addr);  // TEST-NET-1
+    to_len = sizeof(sockaddr_in);
+  } else {
+    auto* in6 = reinterpret_cast<sockaddr_in6*>(&to);
+    in6->sin6_family = AF_INET6;
+    in6->sin6_port = htons(9);
+    inet_pton(AF_INET6, "2001:db8::1", &in6->sin6_addr);  // the documentation prefix
+    to_len = sizeof(sockaddr_in6);
+  }
+  std::string found;
+  sockaddr_storage local{};
+  socklen_t local_len = sizeof local;
+  if (::connect(fd, reinterpret_cast<const sockaddr*>(&to), to_len) == 0 &&
+      ::getsockname(fd, reinterpret_cast<sockaddr*>(&local), &local_len) == 0) {
+    char text[INET6_ADDRSTRLEN] = {};
+    const void* address = family == AF_INET ? static_cast<const void*>(&reinterpret_cast<const sockaddr_in*>(&local)->sin_addr)
+                                            : static_cast<const void*>(&reinterpret_cast<const sockaddr_in6*>(&local)->sin6_addr);
+    if (inet_ntop(family, address, text, sizeof text) != nullptr) found = text;
+  }
+  ::close(fd);
+  return found;
+}
+
+}  // namespace
+
 std::string printedHost(const std::string& bind) {
   const bool any4 = bind == "0.0.0.0";
   const bool any6 = bind == "::" || bind == "[::]";
   if (!any4 && !any6) return bind.find(':') != std::string::npos && bind.front() != '[' ? "[" + bind + "]" : bind;
+  // The address of the default route is the one students' devices reach (not a docker0 or VPN
+  // interface that happens to come first); without a default route, the first interface up.
+  if (any6) {
+    if (const std::string routed = defaultRouteAddress(AF_INET6); !routed.empty()) return "[" + routed + "]";
+  }
+  if (const std::string routed = defaultRouteAddress(AF_INET); !routed.empty()) return routed;
   std::string found4, found6;
   ifaddrs* list = nullptr;
   if (getifaddrs(&list) == 0) {

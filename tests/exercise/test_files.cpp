@@ -279,6 +279,45 @@ TEST(Grading, ReportsOfACsvThatIsNotUtf8) {
   EXPECT_NE(reportCsv(r, f).find("M\xfcller"), std::string::npos);
 }
 
+// The report's rows split into fields by RFC 4180 (quotes doubled inside quoted fields).
+std::vector<std::vector<std::string>> csvRecords(const std::string& csv) {
+  std::vector<std::vector<std::string>> records(1, std::vector<std::string>(1));
+  bool quoted = false;
+  for (std::size_t i = 0; i < csv.size(); ++i) {
+    const char c = csv[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < csv.size() && csv[i + 1] == '"') records.back().back() += csv[++i];
+      else if (c == '"') quoted = false;
+      else records.back().back() += c;
+    } else if (c == '"') quoted = true;
+    else if (c == ',') records.back().emplace_back();
+    else if (c == '\n') records.emplace_back(1);
+    else records.back().back() += c;
+  }
+  if (records.back().size() == 1 && records.back()[0].empty()) records.pop_back();
+  return records;
+}
+
+TEST(Grading, TheCsvReportNeverHandsASpreadsheetAFormula) {
+  // A name or an answer typed by a student that starts like a formula (= + - @) is written
+  // with a leading ' so a spreadsheet shows it as text; numbers stay numbers.
+  const std::vector<Exercise> ex = {lectureEulerExercise()};
+  const ClassReport r = grade(ex, parseAnswersCsv("=HYPERLINK(\"x\"),lecture-euler,70.85,63.31,-19.15\n"
+                                                  "@SUM(A1),lecture-euler,=1+2\n"
+                                                  "-carol,lecture-euler,-70.85,63.31,-19.15\n"));
+  ASSERT_EQ(r.answers.size(), 3u);
+  const auto records = csvRecords(reportCsv(r, ExerciseFile{"t", ex}));
+  ASSERT_EQ(records.size(), 4u);
+  std::set<std::string> students, answers;
+  for (std::size_t i = 1; i < records.size(); ++i) {
+    ASSERT_EQ(records[i].size(), 9u);
+    students.insert(records[i][1]);
+    answers.insert(records[i][3]);
+  }
+  EXPECT_EQ(students, (std::set<std::string>{"'=HYPERLINK(\"x\")", "'@SUM(A1)", "'-carol"}));
+  EXPECT_EQ(answers, (std::set<std::string>{"70.85,63.31,-19.15", "'=1+2", "-70.85,63.31,-19.15"}));
+}
+
 TEST(Grading, DuplicateAnswersKeepTheFirst) {
   const std::vector<Exercise> ex = {lectureEulerExercise()};
   const ClassReport r = grade(ex, parseAnswersCsv("a,lecture-euler,1,2,3\na,lecture-euler,70.85,63.31,-19.15\n"));

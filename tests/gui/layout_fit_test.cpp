@@ -18,9 +18,12 @@
 #include <QAbstractScrollArea>
 #include <QAbstractSpinBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
+#include <QList>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSlider>
@@ -134,8 +137,21 @@ class LayoutFitTest : public ::testing::TestWithParam<WindowSize> {
 
   QSize expectedSize() const { return {GetParam().width_px, GetParam().height_px}; }
 
-  static void settle() {
-    for (int i = 0; i < 5; ++i) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  /// Processes events until no widget of the window moves or resizes for three rounds in a
+  /// row (at most 3 s): on a loaded machine the X server's replies and Qt's posted layout
+  /// requests can take several rounds to arrive.
+  void settle() const {
+    QElapsedTimer waited;
+    waited.start();
+    QList<QRect> before;
+    int stable_rounds = 0;
+    while (stable_rounds < 3 && waited.elapsed() < 3000) {
+      QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+      QList<QRect> now;
+      for (const QWidget* w : window_->findChildren<QWidget*>()) now.push_back(QRect(w->mapTo(window_.get(), QPoint(0, 0)), w->size()));
+      stable_rounds = now == before ? stable_rounds + 1 : 0;
+      before = std::move(now);
+    }
   }
 
   QDockWidget* raise(QDockWidget* dock) {

@@ -8,7 +8,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <arpa/inet.h>
+#include <ifaddrs.h>
+#include <netinet/in.h>
 
 namespace rotlab::serve_test {
 namespace {
@@ -205,6 +213,35 @@ TEST(ServeStart, APersonalKeyIsRefused) {
   EXPECT_NE(refused.output.find("personal key"), std::string::npos) << refused.output;
 }
 
+/// The interface of the IPv4 default route (/proc/net/route: destination 0, mask 0), or "".
+std::string defaultRouteInterface() {
+  std::ifstream routes("/proc/net/route");
+  std::string line;
+  std::getline(routes, line);  // the header
+  while (std::getline(routes, line)) {
+    std::istringstream fields(line);
+    std::string iface, destination, gateway, flags, refcnt, use, metric, mask;
+    if (fields >> iface >> destination >> gateway >> flags >> refcnt >> use >> metric >> mask &&
+        destination == "00000000" && mask == "00000000")
+      return iface;
+  }
+  return {};
+}
+
+std::vector<std::string> ipv4AddressesOf(const std::string& iface) {
+  std::vector<std::string> found;
+  ifaddrs* list = nullptr;
+  if (getifaddrs(&list) != 0) return found;
+  for (const ifaddrs* a = list; a; a = a->ifa_next) {
+    if (!a->ifa_addr || a->ifa_addr->sa_family != AF_INET || iface != a->ifa_name) continue;
+    char text[INET_ADDRSTRLEN] = {};
+    inet_ntop(AF_INET, &reinterpret_cast<const sockaddr_in*>(a->ifa_addr)->sin_addr, text, sizeof text);
+    found.emplace_back(text);
+  }
+  freeifaddrs(list);
+  return found;
+}
+
 TEST(ServeBind, AnyAddressPrintsAReachableAddressOfThisMachine) {
   Session s;
   ServeProcess server({"--exercises", lectureFile(), "--db", s.db, "--bind", "0.0.0.0"});
@@ -213,6 +250,13 @@ TEST(ServeBind, AnyAddressPrintsAReachableAddressOfThisMachine) {
   Api a(server.host, server.port);
   EXPECT_EQ(a.get("/").status, 200) << server.host;
   EXPECT_EQ(server.stop(), 0);
+  // With a default route, the printed address is one of that route's interface (the kernel's
+  // table read here, the interface's addresses from getifaddrs), not any interface up.
+  const std::string iface = defaultRouteInterface();
+  if (iface.empty()) GTEST_SKIP() << "no IPv4 default route on this machine";
+  const std::vector<std::string> addresses = ipv4AddressesOf(iface);
+  EXPECT_NE(std::find(addresses.begin(), addresses.end(), server.host), addresses.end())
+      << server.host << " is not an address of " << iface << ", the default route's interface";
 }
 
 }  // namespace

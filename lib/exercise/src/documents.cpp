@@ -7,6 +7,7 @@
 #include <rotlab/support/json_writer.hpp>
 
 #include <cmath>
+#include <string_view>
 
 namespace rotlab::exercise {
 
@@ -173,7 +174,16 @@ void writeCounts(support::JsonWriter& j, const std::vector<MistakeCount>& counts
   j.endArray();
 }
 
-std::string csvField(const std::string& s) {
+// A spreadsheet reads a cell starting with = + - @ (or a tab or CR before one) as a formula.
+// Names and answers come from students: such a cell gets a leading ' (shown as text), unless
+// it is only numbers ("-45, 30, 20"), which a spreadsheet reads as the numbers they are.
+bool spreadsheetWouldEvaluate(const std::string& s) {
+  if (s.empty() || std::string_view("=+-@\t\r").find(s.front()) == std::string_view::npos) return false;
+  return s.find_first_not_of("0123456789+-.,eE ") != std::string::npos;
+}
+
+std::string csvField(const std::string& text) {
+  const std::string s = spreadsheetWouldEvaluate(text) ? "'" + text : text;
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string out = "\"";
   for (char c : s) {

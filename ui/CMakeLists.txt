@@ -70,6 +70,7 @@ set(ROTLAB_UI_SOURCES
   src/lesson/classroom_mode.cpp src/lesson/classroom_mode.hpp
   src/lesson/lesson_controller.cpp src/lesson/lesson_controller.hpp
   src/lesson/lesson_export.cpp src/lesson/lesson_export.hpp
+  src/lesson/lesson_handout.cpp src/lesson/lesson_handout.hpp
   src/lesson/lesson_keys.cpp src/lesson/lesson_keys.hpp
   src/lesson/lesson_theme.cpp src/lesson/lesson_theme.hpp
   src/lesson/lesson_view.cpp src/lesson/lesson_view.hpp

@@ -86,7 +86,8 @@ std::string sizeProblem(const std::string& text) {
 }
 
 struct ExportOptions {
-  std::string file, out, size;
+  std::string file, out, size, pdf, per_page, title, page_size;
+  bool notes = false, key = false;
 };
 
 }  // namespace
@@ -94,7 +95,7 @@ struct ExportOptions {
 std::vector<std::pair<CLI::App*, std::function<int()>>> addLessonCommands(CLI::App& app) {
   std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
   CLI::App* lesson_cmd = app.add_subcommand(
-      "lesson", "Lessons for classroom mode: check a lesson file (check), the shipped lecture (list), pictures of every step (export)");
+      "lesson", "Lessons for classroom mode: check a lesson file (check), the shipped lecture (list), pictures or a PDF handout of every step (export)");
   lesson_cmd->require_subcommand(1);
 
   auto check_file = std::make_shared<std::string>();
@@ -118,26 +119,63 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addLessonCommands(CLI::A
   };
 
   auto export_options = std::make_shared<ExportOptions>();
-  CLI::App* export_cmd = lesson_cmd->add_subcommand("export", "Render every step of a lesson to PNG (runs rotlab-gui --export-lesson)");
+  CLI::App* export_cmd = lesson_cmd->add_subcommand(
+      "export", "Render every step of a lesson to PNG (--out) or a PDF handout (--pdf) (runs rotlab-gui --export-lesson)");
   export_cmd->add_option("file", export_options->file, "The lesson file")->required()->type_name("FILE");
-  export_cmd->add_option("--out", export_options->out, "The folder for step-01.png, step-02.png, ...")->required()->type_name("DIR");
-  export_cmd->add_option("--size", export_options->size, "Picture size in pixels (default: rotlab-gui's)")
+  export_cmd->add_option("--out", export_options->out, "The folder for step-01.png, step-02.png, ...")->type_name("DIR");
+  export_cmd->add_option("--size", export_options->size, "Picture size of the PNGs in pixels (default: rotlab-gui's)")
       ->type_name("WxH")
       ->check([](const std::string& text) { return sizeProblem(text); });
-  export_cmd->footer("Example:\n  rotlab lesson export lessons/lecture.md --out web/lecture --size 1920x1080");
-  const auto run_export = [export_options] {
+  export_cmd->add_option("--pdf", export_options->pdf,
+                         "A handout: one PDF with a title page, every step (title, text, panes, try line) and page "
+                         "numbers; written whole or not at all")
+      ->type_name("FILE.pdf");
+  export_cmd->add_option("--per-page", export_options->per_page, "Steps per page of the handout: 1 (default) or 2")
+      ->type_name("1|2")
+      ->check(CLI::IsMember({"1", "2"}));
+  export_cmd->add_flag("--notes", export_options->notes, "The handout shows each step's speaker notes under it");
+  export_cmd->add_flag("--key", export_options->key,
+                       "The handout ends with the exercises' keys and worked solutions (Answers), never beside a question");
+  export_cmd->add_option("--title", export_options->title, "The handout's title (default: the lesson's)")->type_name("TEXT");
+  export_cmd->add_option("--page-size", export_options->page_size, "The handout's paper: A4 (default) or letter")
+      ->type_name("A4|letter")
+      ->check(CLI::IsMember({"A4", "letter"}, CLI::ignore_case));
+  export_cmd->footer(
+      "At least one of --out and --pdf (both may be given). --per-page, --notes, --key, --title and\n"
+      "--page-size are for the handout; --size for the PNGs.\n"
+      "Examples:\n  rotlab lesson export lessons/lecture.md --out web/lecture --size 1920x1080\n"
+      "  rotlab lesson export lessons/lecture.md --pdf lecture.pdf --per-page 2 --key");
+  const auto run_export = [export_options, export_cmd] {
+    const ExportOptions& o = *export_options;
+    const auto given = [&](const char* name) { return export_cmd->count(name) > 0; };
+    if (o.out.empty() && o.pdf.empty())
+      throw InputError("`rotlab lesson export` needs --out DIR (PNGs), --pdf FILE.pdf (a handout) or both");
+    if (o.pdf.empty())
+      for (const char* name : {"--per-page", "--notes", "--key", "--title", "--page-size"})
+        if (given(name)) throw InputError(std::string(name) + " is for the handout: give --pdf FILE.pdf");
+    if (o.out.empty() && given("--size"))
+      throw InputError("--size is for the PNGs of --out DIR (the handout's paper is --page-size)");
     // Every problem of the file is found here, before any window or GPU is touched.
-    lesson::loadLesson(export_options->file);
+    lesson::loadLesson(o.file);
     const fs::path dir = executableDir();
     if (dir.empty() || ::access((dir / "rotlab-gui").c_str(), X_OK) != 0)
       throw InputError("`rotlab lesson export` draws with the GUI program rotlab-gui, which is not beside rotlab" +
                        (dir.empty() ? std::string() : " in " + dir.string()) +
                        " (build rotlab with -DROTLAB_BUILD_GUI=ON)");
-    std::vector<std::string> args{"gui", "--export-lesson", export_options->file, "--out", export_options->out};
-    if (!export_options->size.empty()) {
-      args.emplace_back("--size");
-      args.push_back(export_options->size);
-    }
+    std::vector<std::string> args{"gui", "--export-lesson", o.file};
+    const auto pass = [&](const char* name, const std::string& value) {
+      if (!given(name)) return;
+      args.emplace_back(name);
+      args.push_back(value);
+    };
+    pass("--out", o.out);
+    pass("--size", o.size);
+    pass("--pdf", o.pdf);
+    pass("--per-page", o.per_page);
+    pass("--title", o.title);
+    pass("--page-size", o.page_size);
+    if (o.notes) args.emplace_back("--notes");
+    if (o.key) args.emplace_back("--key");
     return handOverToGui(args);
   };
   commands.emplace_back(lesson_cmd, [=]() -> int {

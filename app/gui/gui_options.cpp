@@ -50,10 +50,13 @@ void parseSize(const std::string& text, GuiOptions& o) {
 const std::set<std::string> kValueOptions = {"--pane", "--rotation", "--sequence", "--keyframes", "--method",
                                              "--u",    "--size",     "--scale",    "--lesson",    "--step",
                                              "--export-lesson", "--out", "--reference", "--threshold",
-                                             "--expect-color", "--projector-screen"};
+                                             "--expect-color", "--projector-screen", "--pdf", "--per-page",
+                                             "--title", "--page-size"};
 const std::set<std::string> kRenderOnly = {"--pane", "--size", "--scale", "--out", "--method", "--u",
                                            "--transparent", "--reference", "--threshold", "--expect-color"};
 const std::set<std::string> kWindowOnly = {"--fresh", "--presenter", "--projector-screen"};
+// The handout's (--export-lesson ... --pdf FILE); the first needs --export-lesson, the others --pdf too.
+const std::vector<std::string> kHandoutOptions = {"--pdf", "--per-page", "--notes", "--key", "--title", "--page-size"};
 
 std::vector<std::string> joinValues(const std::vector<std::string>& args) {
   std::vector<std::string> joined;
@@ -90,7 +93,9 @@ std::string guiUsage() {
          "                  [--u U] [--transparent] [--reference REF.png [--threshold FRACTION]]\n"
          "                  [--expect-color R,G,B:MIN_PIXELS[:TOL]]...\n"
          "       rotlab-gui --lesson FILE [--step N]\n"
-         "       rotlab-gui --export-lesson FILE --out DIR [--size WxH]\n"
+         "       rotlab-gui --export-lesson FILE [--out DIR [--size WxH]]\n"
+         "                  [--pdf FILE.pdf [--per-page 1|2] [--notes] [--key] [--title TEXT]\n"
+         "                  [--page-size A4|letter]]\n"
          "\n"
          "Without --render: opens the explorer window. It restores the last session (rotation,\n"
          "keyframes, sequence, method, layout; autosaved every few seconds) unless --fresh is given\n"
@@ -128,7 +133,19 @@ std::string guiUsage() {
          "  --export-lesson FILE --out DIR\n"
          "                    render every step (text and panes, no speaker notes) to\n"
          "                    DIR/step-01.png, step-02.png, ... without a window (needs an X\n"
-         "                    display like --render); --size WxH, default 1920x1080\n";
+         "                    display like --render); --size WxH, default 1920x1080\n"
+         "  --export-lesson FILE --pdf FILE.pdf\n"
+         "                    a handout to print: one PDF (A4 portrait) with a title page, then\n"
+         "                    every step - title, text and formulas (as text), the panes drawn from\n"
+         "                    the step's state, the try line - and page numbers; written whole or\n"
+         "                    not at all, into an existing folder. With --out too, both are made\n"
+         "  --per-page 1|2    steps per page of the handout (default 1)\n"
+         "  --notes           the speaker notes under each step (left out by default)\n"
+         "  --key             the exercises' keys and worked solutions on Answers pages at the end\n"
+         "                    (never beside the question; left out by default)\n"
+         "  --title TEXT      the handout's title (default: the lesson's first heading)\n"
+         "  --page-size A4|letter\n"
+         "                    the handout's paper (default A4)\n";
 }
 
 GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
@@ -154,8 +171,14 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   app.add_option("--scale", scale);
   app.add_option("--lesson", lesson);
   app.add_option("--step", step);
-  std::string projector_screen;
+  std::string projector_screen, per_page, page_size;
   app.add_flag("--presenter", o.presenter);
+  app.add_option("--pdf", o.pdf_path);
+  app.add_option("--per-page", per_page);
+  app.add_flag("--notes", o.handout_notes);
+  app.add_flag("--key", o.handout_key);
+  app.add_option("--title", o.handout_title);
+  app.add_option("--page-size", page_size);
   app.add_option("--projector-screen", projector_screen);
   app.add_option("--export-lesson", export_lesson);
   app.add_option("--out", o.out_path);
@@ -237,13 +260,35 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
                                " both name a file to open");
     slot = file;
   }
+  if (!o.export_lesson_path)
+    for (const std::string& name : kHandoutOptions)
+      if (was_given(name.c_str())) throw InputError(name + " is only for --export-lesson FILE --pdf FILE.pdf (see rotlab-gui --help)");
   if (o.export_lesson_path) {
     if (o.render || o.lesson_path) throw InputError("--export-lesson cannot be combined with --render or --lesson");
     for (const std::string& flag : render_only_seen)
-      if (flag != "--out" && flag != "--size") throw InputError(flag + " is not for --export-lesson (only --out and --size)");
+      if (flag != "--out" && flag != "--size")
+        throw InputError(flag + " is not for --export-lesson (only --out, --size and the handout's options)");
     if (o.rotation_text || o.sequence || o.keyframes_path || o.lesson_step)
-      throw InputError("--export-lesson takes only --out DIR and --size WxH (the lesson sets every step's state)");
-    if (o.out_path.empty()) throw InputError("--export-lesson needs --out DIR (the folder for step-01.png, ...)");
+      throw InputError("--export-lesson takes only --out DIR, --size WxH and the handout's options (the lesson sets every step's state)");
+    if (was_given("--out") && o.out_path.empty()) throw InputError("--out needs a folder, got ''");
+    if (was_given("--pdf") && o.pdf_path.empty()) throw InputError("--pdf needs a file name, got ''");
+    if (o.out_path.empty() && o.pdf_path.empty())
+      throw InputError("--export-lesson needs --out DIR (the folder for step-01.png, ...), --pdf FILE.pdf (a handout) or both");
+    if (o.pdf_path.empty())
+      for (const std::string& name : kHandoutOptions)
+        if (name != "--pdf" && was_given(name.c_str())) throw InputError(name + " is for the handout: give --pdf FILE.pdf");
+    if (o.out_path.empty() && o.size_given)
+      throw InputError("--size is for the PNGs of --out DIR (the handout's paper is --page-size)");
+    if (was_given("--per-page")) {
+      if (per_page != "1" && per_page != "2") throw InputError("--per-page must be 1 or 2, got '" + per_page + "'");
+      o.per_page = per_page == "1" ? 1 : 2;
+    }
+    if (was_given("--page-size")) {
+      std::string lower = page_size;
+      for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (lower != "a4" && lower != "letter") throw InputError("--page-size must be A4 or letter, got '" + page_size + "'");
+      o.letter_paper = lower == "letter";
+    }
     if (!o.size_given) {
       o.width_px = kLessonExportWidthPx;
       o.height_px = kLessonExportHeightPx;

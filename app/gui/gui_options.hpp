@@ -7,7 +7,9 @@
 //              [--method slerp|nlerp|euler-lerp|matrix-lerp|squad|all] [--u U] [--transparent]
 //              [--reference REF.png [--threshold FRACTION]] [--expect-color R,G,B:MIN_PIXELS[:TOL]]...
 //   rotlab-gui --lesson FILE [--step N] [--projector-screen N] [--presenter]   the window, presenting
-//   rotlab-gui --export-lesson FILE --out DIR [--size WxH]               every step as a PNG
+//   rotlab-gui --export-lesson FILE [--out DIR [--size WxH]]             every step as a PNG
+//              [--pdf FILE.pdf [--per-page 1|2] [--notes] [--key] [--title TEXT] [--page-size A4|letter]]
+//                                                                         and/or a PDF handout
 //
 // CLI11 reads the command line; the values are checked here. Bad arguments throw
 // rotlab::InputError naming the argument; main() prints it and exits with its exitCode() (2).
@@ -44,7 +46,14 @@ struct GuiOptions {
   // classroom mode
   std::optional<std::string> lesson_path;         // --lesson FILE: start presenting it
   std::optional<int> lesson_step;                 // --step N (1-based; checked against the lesson later)
-  std::optional<std::string> export_lesson_path;  // --export-lesson FILE: every step to --out DIR
+  std::optional<std::string> export_lesson_path;  // --export-lesson FILE: every step to --out DIR and/or --pdf FILE
+  // the handout of --export-lesson (--pdf FILE.pdf)
+  std::string pdf_path;                           // "" : no handout
+  int per_page = 1;                               // --per-page 1|2
+  bool handout_notes = false;                     // --notes
+  bool handout_key = false;                       // --key
+  std::string handout_title;                      // --title TEXT ("": the lesson's)
+  bool letter_paper = false;                      // --page-size letter (default A4)
   std::optional<int> projector_screen;            // --projector-screen N (1-based; as the presenter view numbers them)
   bool presenter = false;                         // --presenter: the presenter view also with one screen
 };

@@ -2,6 +2,7 @@
 
 #include "lesson/classroom_mode.hpp"
 #include "lesson/lesson_export.hpp"
+#include "lesson/lesson_handout.hpp"
 #include "lesson/lesson_screens.hpp"
 #include <rotlab/ui/main_window.hpp>
 
@@ -9,6 +10,7 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QFileInfo>
 #include <QGuiApplication>
 #include <QScreen>
 #include <QSize>
@@ -41,29 +43,61 @@ void applyPresenterOptions(ui::MainWindow& window, const GuiOptions& o) {
   screens.setProjectorScreen(*o.projector_screen - 1);
 }
 
+namespace {
+
+// The handout's file: its folder must exist and take a file (found before any rendering).
+void checkHandoutTarget(const std::string& path) {
+  const QFileInfo target(QString::fromStdString(path));
+  if (target.isDir()) throw InputError("--pdf: '" + path + "' is a folder; give the handout's file name, e.g. handout.pdf");
+  const QString folder = target.absolutePath();
+  if (!QFileInfo(folder).isDir())
+    throw InputError("--pdf: cannot write '" + path + "': the folder '" + folder.toStdString() + "' does not exist");
+  QTemporaryFile probe(QDir(folder).filePath(QStringLiteral(".rotlab-write-test-XXXXXX")));
+  if (!probe.open())
+    throw InputError("--pdf: cannot write '" + path + "': the folder '" + folder.toStdString() +
+                     "' does not take files: " + probe.errorString().toStdString());
+}
+
+}  // namespace
+
 void runLessonExport(const GuiOptions& o, int argc, char** argv) {
   const lesson::Lesson lesson = loadLessonFor(*o.export_lesson_path, std::nullopt);
   const QString dir = QString::fromStdString(o.out_path);
-  // The folder first: a wrong --out is bad input, found before any rendering.
-  if (!QDir().mkpath(dir)) throw InputError("--out: cannot create the folder '" + o.out_path + "'");
-  {
+  // The targets first: a wrong --out or --pdf is bad input, found before any rendering.
+  if (!o.out_path.empty()) {
+    if (!QDir().mkpath(dir)) throw InputError("--out: cannot create the folder '" + o.out_path + "'");
     QTemporaryFile probe(QDir(dir).filePath(QStringLiteral(".rotlab-write-test-XXXXXX")));
     if (!probe.open())
       throw InputError("--out: cannot write to the folder '" + o.out_path + "': " + probe.errorString().toStdString());
   }
+  if (!o.pdf_path.empty()) checkHandoutTarget(o.pdf_path);
   const char* display = std::getenv("DISPLAY");
   if (display == nullptr || *display == '\0')
     throw IoError("--export-lesson needs an X display; on a headless machine run: xvfb-run -a rotlab-gui "
                   "--export-lesson ...");
 
   QApplication app(argc, argv);
-  const QStringList files =
-      ui::exportLesson(lesson, dir, QSize(o.width_px, o.height_px), [](const QString& path) {
-        std::printf("wrote %s\n", path.toLocal8Bit().constData());
-        std::fflush(stdout);
-      });
-  std::printf("%lld steps of %s exported to %s (%dx%d)\n", static_cast<long long>(files.size()),
-              o.export_lesson_path->c_str(), o.out_path.c_str(), o.width_px, o.height_px);
+  if (!o.out_path.empty()) {
+    const QStringList files =
+        ui::exportLesson(lesson, dir, QSize(o.width_px, o.height_px), [](const QString& path) {
+          std::printf("wrote %s\n", path.toLocal8Bit().constData());
+          std::fflush(stdout);
+        });
+    std::printf("%lld steps of %s exported to %s (%dx%d)\n", static_cast<long long>(files.size()),
+                o.export_lesson_path->c_str(), o.out_path.c_str(), o.width_px, o.height_px);
+  }
+  if (!o.pdf_path.empty()) {
+    ui::HandoutOptions handout;
+    handout.steps_per_page = o.per_page;
+    handout.notes = o.handout_notes;
+    handout.keys = o.handout_key;
+    handout.title = o.handout_title;
+    handout.page_size = o.letter_paper ? QPageSize::Letter : QPageSize::A4;
+    const ui::HandoutSummary done = ui::writeLessonHandout(lesson, QString::fromStdString(o.pdf_path), handout);
+    std::string parts = "a title page, " + std::to_string(done.step_pages) + " of steps";
+    if (o.handout_key) parts += ", " + std::to_string(done.answer_pages) + " of answers";
+    std::printf("wrote %s: %d pages (%s)\n", o.pdf_path.c_str(), done.pages, parts.c_str());
+  }
 }
 
 }  // namespace rotlab::gui

@@ -1,7 +1,7 @@
 #pragma once
-// `rotlab-gui --export-lesson FILE --out DIR [--size WxH]`: every step of a lesson as
-// DIR/step-01.png ... without showing a window; and the checks `--lesson` needs before the
-// window opens.
+// `rotlab-gui --export-lesson FILE [--out DIR [--size WxH]] [--pdf FILE.pdf ...]`: every step
+// of a lesson as DIR/step-01.png ... and/or a PDF handout, without showing a window; and the
+// checks `--lesson` needs before the window opens.
 
 #include "gui_options.hpp"
 
@@ -24,8 +24,9 @@ void applyPresenterOptions(ui::MainWindow& window, const GuiOptions& options);
 /// parser's InputError (naming the file, step and key) or one naming --step and the range.
 lesson::Lesson loadLessonFor(const std::string& path, std::optional<int> step);
 
-/// Writes every step. Throws InputError for bad input (the lesson, DIR not creatable or not
-/// writable), IoError when no X display is set or writing a picture fails. Creates its own
+/// Writes every step (the PNGs, then the handout). Throws InputError for bad input (the
+/// lesson, DIR not creatable or not writable, the handout's folder missing or not writable),
+/// IoError when no X display is set or writing a picture or the PDF fails. Creates its own
 /// QApplication.
 void runLessonExport(const GuiOptions& options, int argc, char** argv);
 

@@ -98,4 +98,33 @@ TEST(LessonCli, ExportRefusesABadLessonBeforeAnyGui) {
   EXPECT_FALSE(fs::exists(dir.path() + "/out"));
 }
 
+// The handout's options are checked before rotlab-gui is started: --out or --pdf is needed,
+// --per-page is 1 or 2, the handout's options need --pdf and --size needs --out.
+TEST(LessonCli, ExportChecksTheHandoutOptions) {
+  TempDir dir;
+  const std::string pdf = dir.path() + "/h.pdf";
+  const struct {
+    std::vector<std::string> args;
+    std::string must_mention;
+  } cases[] = {
+      {{"lesson", "export", kLecture}, "--pdf"},
+      {{"lesson", "export", kLecture, "--pdf", pdf, "--per-page", "3"}, "--per-page"},
+      {{"lesson", "export", kLecture, "--pdf", pdf, "--page-size", "A3"}, "--page-size"},
+      {{"lesson", "export", kLecture, "--out", dir.path() + "/out", "--key"}, "--key is for the handout"},
+      {{"lesson", "export", kLecture, "--out", dir.path() + "/out", "--notes"}, "--notes is for the handout"},
+      {{"lesson", "export", kLecture, "--pdf", pdf, "--size", "640x360"}, "--size is for the PNGs"},
+  };
+  for (const auto& c : cases) {
+    const auto run = runRotlab(c.args);
+    EXPECT_EQ(run.exit_code, 2) << c.must_mention << ": " << run.err;
+    EXPECT_TRUE(has(run.err, c.must_mention)) << run.err;
+  }
+  EXPECT_FALSE(fs::exists(pdf));
+  EXPECT_FALSE(fs::exists(dir.path() + "/out"));
+  const auto help = runRotlab({"lesson", "export", "--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* option : {"--pdf", "--per-page", "--notes", "--key", "--title", "--page-size"})
+    EXPECT_TRUE(has(help.out, option)) << option << " not in:\n" << help.out;
+}
+
 }  // namespace

@@ -90,14 +90,14 @@ std::string toleranceText(const Exercise& e) {
 
 std::string fileTitle(const ExerciseFile& f) { return f.title.empty() ? "Rotations: exercises" : f.title; }
 
+}  // namespace
+
 std::string keyLine(const Key& key) {
   std::string s = key.text;
   if (key.alternative) s += "   (other branch: " + join(*key.alternative, 4) + ")";
   if (key.gimbal_lock) s += "   (" + key.gimbal_note + ")";
   return s;
 }
-
-}  // namespace
 
 std::string sheetMarkdown(const ExerciseFile& file, bool with_solutions) {
   std::string s = "# " + mdEscape(fileTitle(file)) + "\n\n";

@@ -11,6 +11,7 @@ add_executable(test_gui_lesson
   lesson_layout_test.cpp
   presenter_test.cpp
   lesson_command_line_test.cpp
+  lesson_handout_test.cpp
   answer_hiding_test.cpp
   camera_step_test.cpp)
 target_include_directories(test_gui_lesson PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -56,6 +57,11 @@ rotlab_lesson_test_on(gui_lesson_presenter "PresenterView.*" 600 "-screen 0 1280
 rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*:-LessonCommandLine.AnUnwritableFolderIsACleanError" 600)
 # Skipped as root (who may write into a read-only folder): its own entry, so the skip shows.
 rotlab_lesson_test(gui_lesson_unwritable_folder "LessonCommandLine.AnUnwritableFolderIsACleanError" 300)
+# The PDF handout, read back with poppler-utils (pdfinfo, pdftotext, pdfimages; skipped without
+# them). Its vector check and the read-only folder (skipped as root) have entries of their own.
+rotlab_lesson_test(gui_lesson_handout "LessonHandout.*:-LessonHandout.FiguresAreVectors:LessonHandout.AFolderThatTakesNoFilesIsRefused" 600)
+rotlab_lesson_test(gui_lesson_handout_vector "LessonHandout.FiguresAreVectors" 300)
+rotlab_lesson_test(gui_lesson_handout_read_only "LessonHandout.AFolderThatTakesNoFilesIsRefused" 300)
 # COST (seconds, roughly as measured): `ctest -j` starts the longest tests first even in a fresh
 # build that has no timing history, so that none of them is left running alone at the end.
 set_tests_properties(gui_lesson_window gui_lesson_command_line PROPERTIES COST 120)

@@ -40,6 +40,16 @@ QString lessonStepFileName(int step_number, int step_count) {
   return QStringLiteral("step-%1.png").arg(step_number, digits, 10, QLatin1Char('0'));
 }
 
+std::vector<std::unique_ptr<Scene>> lessonStepScenes(const lesson::Step& step) {
+  std::vector<Pane> kinds = step.panes;
+  if (kinds.empty()) kinds.assign(std::begin(kAllPanes), std::end(kAllPanes));
+  std::vector<std::unique_ptr<Scene>> scenes;
+  if (step.matrix) scenes.push_back(std::make_unique<StudiedMatrixScene>());
+  if (step.camera) scenes.push_back(std::make_unique<CameraScene>());
+  for (Pane kind : kinds) scenes.push_back(makeScene(kind));
+  return scenes;
+}
+
 QImage renderLessonStep(const RotationModel& model, const lesson::Lesson& lesson, int step_number, const QSize& size) {
   validateRenderOptions({size.width(), size.height(), 1, false});
   const lesson::Step& step = lesson.steps.at(static_cast<std::size_t>(step_number - 1));
@@ -62,14 +72,9 @@ QImage renderLessonStep(const RotationModel& model, const lesson::Lesson& lesson
     painter.drawImage(QPoint(0, 0), view.grab().toImage());
   }
 
-  // The panes the step shows, each rendered at its cell's size, plus the matrix under study.
-  std::vector<Pane> kinds = step.panes;
-  if (kinds.empty()) kinds.assign(std::begin(kAllPanes), std::end(kAllPanes));
+  // The panes the step shows, each rendered at its cell's size.
   const ViewState state = model.viewState();
-  std::vector<std::unique_ptr<Scene>> scenes;
-  if (step.matrix) scenes.push_back(std::make_unique<StudiedMatrixScene>());
-  if (step.camera) scenes.push_back(std::make_unique<CameraScene>());
-  for (Pane kind : kinds) scenes.push_back(makeScene(kind));
+  const std::vector<std::unique_ptr<Scene>> scenes = lessonStepScenes(step);
   const QRect area(text_w, 0, size.width() - text_w, size.height());
   const std::vector<QRect> cells = lessonPaneCells(static_cast<int>(scenes.size()), area);
   constexpr int kGapPx = 4;  // a thin dark line between panes

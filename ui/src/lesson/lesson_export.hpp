@@ -7,6 +7,7 @@
 // window is shown.
 
 #include <rotlab/lesson/lesson.hpp>
+#include <rotlab/ui/scene.hpp>
 
 #include <QImage>
 #include <QRect>
@@ -15,6 +16,7 @@
 #include <QStringList>
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace rotlab::ui {
@@ -26,6 +28,10 @@ inline constexpr double kLessonTextWidthFraction = 0.40;
 
 /// Cells for `count` panes in `area`, as paneGrid() arranges them.
 std::vector<QRect> lessonPaneCells(int count, const QRect& area);
+
+/// The scenes of the panes step shows, in the order the lesson view lays them out: the matrix
+/// under study, the camera, then the step's panes (all four when it names none). Not updated yet.
+std::vector<std::unique_ptr<Scene>> lessonStepScenes(const lesson::Step& step);
 
 /// The picture of step `step_number` (1-based) at `size`, for a model already in that step's
 /// state (LessonController::applyStepState). Throws std::exception with a message.

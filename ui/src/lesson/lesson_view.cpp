@@ -155,7 +155,9 @@ LessonView::LessonView(Audience audience, QWidget* parent) : QWidget(parent), au
 
 LessonView::~LessonView() = default;
 
-QString LessonView::matrixHtml(const lesson::StudiedMatrix& m) {
+LessonView::BoxColors LessonView::slideColors() { return {theme::kTitle, theme::kDim, theme::kGood, theme::kBad}; }
+
+QString LessonView::matrixHtml(const lesson::StudiedMatrix& m, const BoxColors& colors) {
   std::vector<std::vector<std::string>> rows(3);
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) rows[static_cast<std::size_t>(r)].push_back(number(at(m.matrix, r, c)).toStdString());
@@ -163,15 +165,15 @@ QString LessonView::matrixHtml(const lesson::StudiedMatrix& m) {
   switch (m.matrix_class) {
     case MatrixClass::Rotation:
       verdict = QStringLiteral("<span style='color:%1'>%2</span>")
-                    .arg(theme::css(theme::kGood), tr("a rotation: orthogonal, det +1 (in SO(3))"));
+                    .arg(theme::css(colors.good), tr("a rotation: orthogonal, det +1 (in SO(3))"));
       break;
     case MatrixClass::Reflection:
       verdict = QStringLiteral("<span style='color:%1'>%2</span>")
-                    .arg(theme::css(theme::kBad), tr("orthogonal but det \u22121: improper (a reflection or a rotoreflection), in O(3) but not SO(3)"));
+                    .arg(theme::css(colors.bad), tr("orthogonal but det \u22121: improper (a reflection or a rotoreflection), in O(3) but not SO(3)"));
       break;
     case MatrixClass::NotOrthogonal:
       verdict = QStringLiteral("<span style='color:%1'>%2</span>")
-                    .arg(theme::css(theme::kBad), tr("not orthogonal: not a rotation"));
+                    .arg(theme::css(colors.bad), tr("not orthogonal: not a rotation"));
       break;
   }
   // The matrix between tall brackets (a bordered table cell each side reads as [ ]), the
@@ -187,6 +189,23 @@ QString LessonView::matrixHtml(const lesson::StudiedMatrix& m) {
          QStringLiteral("<div style='white-space:nowrap'>det M = <b>%1</b><br>max |(M<sup>T</sup>M \u2212 I)<sub>ij</sub>| = "
                         "<b>%2</b></div><div>%3</div>")
              .arg(number(m.determinant), number(m.orthogonality_error), verdict);
+}
+
+QString LessonView::exerciseHtml(const exercise::Exercise& e, const BoxColors& colors) {
+  const exercise::Statement st = exercise::statement(e);
+  QString html = QStringLiteral("<b style='color:%1'>%2</b> %3").arg(theme::css(colors.accent), tr("Question:"),
+                                                                    esc(st.text));
+  if (!st.matrix.empty()) {
+    support::MatrixTableStyle style;
+    style.table_css = "font-family:monospace; margin-left:20px";
+    style.cell_css = "padding:0px 8px";
+    style.cell_padding_px = 2;
+    style.align_right = true;
+    html += QString::fromStdString(support::matrixTableHtml(st.matrix, style));
+  }
+  html += QStringLiteral("<br><span style='color:%1'>%2: %3</span>")
+              .arg(theme::css(colors.dim), tr("Answer"), esc(st.answer_format));
+  return html;
 }
 
 void LessonView::showStep(const lesson::Lesson& lesson, int step_number) {
@@ -205,22 +224,7 @@ void LessonView::showStep(const lesson::Lesson& lesson, int step_number) {
   // The presenter's window shows the exercise in the Exercise panel (with the answer field);
   // an export has no panel, so the question goes on the slide.
   exercise_->setVisible(step.exercise.has_value() && audience_ == Audience::Export);
-  if (step.exercise) {
-    const exercise::Statement st = exercise::statement(*step.exercise);
-    QString html = QStringLiteral("<b style='color:%1'>%2</b> %3").arg(theme::css(theme::kTitle), tr("Question:"),
-                                                                      esc(st.text));
-    if (!st.matrix.empty()) {
-      support::MatrixTableStyle style;
-      style.table_css = "font-family:monospace; margin-left:20px";
-      style.cell_css = "padding:0px 8px";
-      style.cell_padding_px = 2;
-      style.align_right = true;
-      html += QString::fromStdString(support::matrixTableHtml(st.matrix, style));
-    }
-    html += QStringLiteral("<br><span style='color:%1'>%2: %3</span>")
-                .arg(theme::css(theme::kDim), tr("Answer"), esc(st.answer_format));
-    exercise_->setText(html);
-  }
+  if (step.exercise) exercise_->setText(exerciseHtml(*step.exercise));
 
   try_->setVisible(!step.try_text.empty());
   try_->setText(QStringLiteral("<b style='color:%1'>%2</b>&nbsp;&nbsp;%3")

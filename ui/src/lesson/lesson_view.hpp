@@ -8,6 +8,7 @@
 
 #include <rotlab/lesson/lesson.hpp>
 
+#include <QColor>
 #include <QWidget>
 
 class QLabel;
@@ -50,8 +51,18 @@ class LessonView : public QWidget {
   /// The type size after fitting, as a fraction of the full size (1 when nothing had to shrink).
   double fitFraction() const { return fit_; }
 
+  /// The colours of the boxes' HTML: the lecture-hall theme's, or a handout's on paper.
+  struct BoxColors {
+    QColor accent;  // "Question:"
+    QColor dim;     // the answer format
+    QColor good;    // "a rotation"
+    QColor bad;     // "not a rotation"
+  };
+  static BoxColors slideColors();
   /// The matrix box's HTML for a studied matrix (entries, det, max |(M^T M - I)_ij|, verdict).
-  static QString matrixHtml(const lesson::StudiedMatrix& m);
+  static QString matrixHtml(const lesson::StudiedMatrix& m, const BoxColors& colors = slideColors());
+  /// The exercise box's HTML: the question, its matrix, the answer's format (never the key).
+  static QString exerciseHtml(const exercise::Exercise& e, const BoxColors& colors = slideColors());
 
  protected:
   void resizeEvent(QResizeEvent* event) override;

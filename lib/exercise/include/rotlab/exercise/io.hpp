@@ -74,6 +74,9 @@ std::string keyJson(const ExerciseFile& file);
 /// and the worked solution). HTML is self-contained (inline CSS, no scripts, no network).
 std::string sheetMarkdown(const ExerciseFile& file, bool with_solutions = false);
 std::string sheetHtml(const ExerciseFile& file, bool with_solutions = false);
+/// The key on one line as the sheets print it: its text form, then the other branch and the
+/// gimbal-lock note when there are.
+std::string keyLine(const Key& key);
 
 /// Class reports.
 std::string reportJson(const ClassReport& report, const ExerciseFile& file);

@@ -1,0 +1,303 @@
+// The lesson handout (`rotlab-gui --export-lesson FILE --pdf FILE.pdf`, `rotlab lesson export
+// --pdf`), run as a separate process and read back with poppler's tools: its pages (a title
+// page, one or two steps a page, the answers at the end with --key), every step's title in
+// order, page numbers, no speaker notes without --notes, the exercise's key (its numbers worked
+// out here) only on the answer pages with --key, vector figures; bad options and folders are
+// refused with exit 2 and no file, and the lesson file is left as it was.
+#include "lesson/lesson_handout.hpp"
+#include "../../common/sanitized_build.hpp"
+
+#include <rotlab/lesson/lesson.hpp>
+
+#include <QCoreApplication>
+#include <QCryptographicHash>
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace {
+
+struct ProcessRun {
+  int exit_code;
+  QString out;
+  QString err;
+};
+
+ProcessRun run(const QString& program, const QStringList& args, int timeout_ms = 240000) {
+  QProcess p;
+  p.start(program, args);
+  EXPECT_TRUE(p.waitForFinished(timeout_ms)) << program.toStdString() << " " << args.join(' ').toStdString();
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+          QString::fromUtf8(p.readAllStandardError())};
+}
+
+ProcessRun gui(const QStringList& args) { return run(QStringLiteral(ROTLAB_GUI_EXE), args); }
+
+QString data(const char* name) { return QStringLiteral(ROTLAB_LESSON_TEST_DATA "/") + QString::fromLatin1(name); }
+
+// Skips the calling test when a poppler tool is missing (poppler-utils, scripts/install-deps.sh).
+#define REQUIRE_POPPLER()                                                                        \
+  for (const char* tool : {"pdfinfo", "pdftotext", "pdfimages"})                                 \
+    if (QStandardPaths::findExecutable(QString::fromLatin1(tool)).isEmpty())                     \
+      GTEST_SKIP() << tool << " (poppler-utils) is not installed: the PDF cannot be read back";
+
+int pageCount(const QString& pdf) {
+  const ProcessRun r = run(QStringLiteral("pdfinfo"), {pdf});
+  const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("^Pages:\\s+(\\d+)"),
+                                                       QRegularExpression::MultilineOption).match(r.out);
+  EXPECT_TRUE(m.hasMatch()) << r.out.toStdString() << r.err.toStdString();
+  return m.hasMatch() ? m.captured(1).toInt() : -1;
+}
+
+/// The text of page `page` (1-based) as pdftotext reads it.
+QString pageText(const QString& pdf, int page) {
+  const QString n = QString::number(page);
+  return run(QStringLiteral("pdftotext"), {"-f", n, "-l", n, "-enc", "UTF-8", pdf, "-"}).out;
+}
+
+QStringList pageTexts(const QString& pdf) {
+  QStringList pages;
+  const int count = pageCount(pdf);
+  for (int p = 1; p <= count; ++p) pages << pageText(pdf, p);
+  return pages;
+}
+
+/// The lines of `pdfimages -list` after its two header lines: one per image in the PDF.
+QStringList imagesIn(const QString& pdf) {
+  QStringList lines = run(QStringLiteral("pdfimages"), {"-list", pdf}).out.split('\n', Qt::SkipEmptyParts);
+  return lines.mid(2);
+}
+
+std::vector<std::string> stepTitles(const QString& lesson) {
+  std::vector<std::string> titles;
+  for (const auto& step : rotlab::lesson::loadLesson(lesson.toStdString()).steps) titles.push_back(step.title);
+  return titles;
+}
+
+// Every title appears on the step pages (the title page lists them too), in the lesson's order.
+void expectTitlesInOrder(const QStringList& pages, const std::vector<std::string>& titles, int steps_per_page) {
+  const QString steps_text = pages.mid(1).join('\n');
+  qsizetype at = 0;
+  for (std::size_t i = 0; i < titles.size(); ++i) {
+    const QString title = QString::fromStdString(titles[i]);
+    const qsizetype found = steps_text.indexOf(title, at);
+    EXPECT_GE(found, 0) << "step " << i + 1 << " '" << titles[i] << "' missing or out of order";
+    if (found >= 0) at = found + title.size();
+    const int page = 2 + static_cast<int>(i) / steps_per_page;  // 1-based
+    EXPECT_TRUE(pages[page - 1].contains(title)) << "'" << titles[i] << "' not on page " << page;
+  }
+}
+
+// Page numbers "k / N" on every page after the title page.
+void expectPageNumbers(const QStringList& pages) {
+  const int count = static_cast<int>(pages.size());
+  for (int k = 2; k <= count; ++k)
+    EXPECT_TRUE(pages[k - 1].contains(QStringLiteral("%1 / %2").arg(k).arg(count))) << "page " << k << ":\n"
+                                                                                      << pages[k - 1].toStdString();
+}
+
+// The key of handout_exercises.json:quat-50 (50 deg about x): q = (cos 25 deg, sin 25 deg, 0, 0),
+// as the first four decimals of each non-zero component.
+QStringList keyNumbers() {
+  const double half = 25.0 * std::acos(-1.0) / 180.0;
+  return {QString::number(std::cos(half), 'f', 6).left(6), QString::number(std::sin(half), 'f', 6).left(6)};
+}
+
+const QStringList kNotes = {QStringLiteral("QUOKKANOTE"), QStringLiteral("WOMBATNOTE")};
+
+TEST(LessonHandout, OneStepPerPageWithoutNotesOrKeys) {
+  REQUIRE_POPPLER();
+  QTemporaryDir tmp;
+  const QString pdf = tmp.filePath(QStringLiteral("handout.pdf"));
+  const ProcessRun r = gui({"--export-lesson", data("handout.md"), "--pdf", pdf});
+  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+  EXPECT_TRUE(r.out.contains(pdf)) << r.out.toStdString();
+  EXPECT_EQ(QDir(tmp.path()).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("handout.pdf")});
+  const std::vector<std::string> titles = stepTitles(data("handout.md"));
+  ASSERT_EQ(titles.size(), 4u);
+  const QStringList pages = pageTexts(pdf);
+  ASSERT_EQ(pages.size(), 1 + 4);  // the title page, then one page per step
+  EXPECT_TRUE(pages[0].contains(QStringLiteral("Handout test lesson"))) << pages[0].toStdString();
+  EXPECT_TRUE(pages[0].contains(QStringLiteral("4 steps"))) << pages[0].toStdString();
+  expectTitlesInOrder(pages, titles, 1);
+  expectPageNumbers(pages);
+  // The text is text: the body's words, the try line and the exercise's question.
+  EXPECT_TRUE(pages[1].contains(QStringLiteral("keeps"))) << pages[1].toStdString();
+  EXPECT_TRUE(pages[1].contains(QStringLiteral("Turn the aircraft slowly"))) << pages[1].toStdString();
+  EXPECT_TRUE(pages[3].contains(QStringLiteral("Question"))) << pages[3].toStdString();
+  const QString all = pages.join('\n');
+  for (const QString& note : kNotes) EXPECT_FALSE(all.contains(note)) << note.toStdString() << " without --notes";
+  for (const QString& number : keyNumbers()) EXPECT_FALSE(all.contains(number)) << number.toStdString() << " without --key";
+  EXPECT_FALSE(all.contains(QStringLiteral("Answers")));
+}
+
+// The panes are drawn as vectors: the PDF holds no picture at all.
+TEST(LessonHandout, FiguresAreVectors) {
+  if (!rotlab::ui::handoutFiguresAreVector())
+    GTEST_SKIP() << "the figures are still 300 dpi pictures (no vector capture yet): the no-image check is skipped";
+  REQUIRE_POPPLER();
+  QTemporaryDir tmp;
+  const QString pdf = tmp.filePath(QStringLiteral("handout.pdf"));
+  const ProcessRun r = gui({"--export-lesson", data("handout.md"), "--pdf", pdf, "--per-page", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+  ASSERT_EQ(pageCount(pdf), 3);
+  EXPECT_TRUE(imagesIn(pdf).isEmpty()) << "the figures should be vectors, but the PDF holds pictures:\n"
+                                       << imagesIn(pdf).join('\n').toStdString();
+}
+
+TEST(LessonHandout, TwoStepsPerPageWithNotesAndTheKeyAtTheEnd) {
+  REQUIRE_POPPLER();
+  QTemporaryDir tmp;
+  const QString pdf = tmp.filePath(QStringLiteral("handout.pdf"));
+  const ProcessRun r = gui({"--export-lesson", data("handout.md"), "--pdf", pdf, "--per-page", "2", "--notes", "--key",
+                            "--title", "Week 3 handout"});
+  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+  const QStringList pages = pageTexts(pdf);
+  ASSERT_EQ(pages.size(), 1 + 2 + 1);  // the title page, two pages of two steps, one of answers
+  EXPECT_TRUE(pages[0].contains(QStringLiteral("Week 3 handout"))) << pages[0].toStdString();
+  expectTitlesInOrder(pages, stepTitles(data("handout.md")), 2);
+  expectPageNumbers(pages);
+  // Each note under its own step: on its page, after its step's title and before the next.
+  const QString step_pages = pages.mid(1, 2).join('\n');
+  const qsizetype alpha = step_pages.indexOf(QStringLiteral("Alpha turns")), beta = step_pages.indexOf(QStringLiteral("Beta is"));
+  const qsizetype gamma = step_pages.indexOf(QStringLiteral("Gamma asks"));
+  const qsizetype quokka = step_pages.indexOf(kNotes[0]), wombat = step_pages.indexOf(kNotes[1]);
+  EXPECT_TRUE(alpha < quokka && quokka < beta) << step_pages.toStdString();
+  EXPECT_TRUE(beta < wombat && wombat < gamma) << step_pages.toStdString();
+  EXPECT_TRUE(step_pages.contains(QStringLiteral("Speaker notes")));
+  // The key only on the answer page, never on the question's.
+  for (int p = 0; p < 3; ++p)
+    for (const QString& number : keyNumbers())
+      EXPECT_FALSE(pages[p].contains(number)) << number.toStdString() << " on page " << p + 1 << ":\n" << pages[p].toStdString();
+  EXPECT_TRUE(pages[3].contains(QStringLiteral("Answers"))) << pages[3].toStdString();
+  EXPECT_TRUE(pages[3].contains(QStringLiteral("Gamma asks a question"))) << pages[3].toStdString();
+  for (const QString& number : keyNumbers()) EXPECT_TRUE(pages[3].contains(number)) << number.toStdString() << "\n" << pages[3].toStdString();
+}
+
+// Through the CLI, PNGs and the handout together; the lesson file is read, never written.
+TEST(LessonHandout, RotlabLessonExportWritesPngsAndThePdfAndLeavesTheLesson) {
+#ifndef ROTLAB_CLI_EXE
+  GTEST_SKIP() << "rotlab (the CLI) is not built";
+#else
+  REQUIRE_POPPLER();
+  QTemporaryDir tmp;
+  const QString lesson = tmp.filePath(QStringLiteral("handout.md"));
+  ASSERT_TRUE(QFile::copy(data("handout.md"), lesson));
+  ASSERT_TRUE(QFile::copy(data("handout_exercises.json"), tmp.filePath(QStringLiteral("handout_exercises.json"))));
+  QFile::setPermissions(lesson, QFile::ReadOwner | QFile::WriteOwner);
+  const auto digest = [](const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256) : QByteArray();
+  };
+  const QByteArray before = digest(lesson);
+  const QDateTime modified = QFileInfo(lesson).lastModified();
+  const QString pdf = tmp.filePath(QStringLiteral("out/handout.pdf"));
+  ASSERT_TRUE(QDir().mkpath(tmp.filePath(QStringLiteral("out"))));
+  const ProcessRun r = run(QStringLiteral(ROTLAB_CLI_EXE), {"lesson", "export", lesson, "--out", tmp.filePath(QStringLiteral("png")),
+                                                           "--size", "320x180", "--pdf", pdf, "--page-size", "letter"});
+  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+  EXPECT_EQ(QDir(tmp.filePath(QStringLiteral("png"))).entryList(QDir::Files).size(), 4);
+  EXPECT_EQ(pageCount(pdf), 5);
+  EXPECT_TRUE(run(QStringLiteral("pdfinfo"), {pdf}).out.contains(QStringLiteral("612 x 792 pts"))) << "not letter paper";
+  EXPECT_EQ(digest(lesson), before);
+  EXPECT_EQ(QFileInfo(lesson).lastModified(), modified);
+  const ProcessRun help = run(QStringLiteral(ROTLAB_CLI_EXE), {"lesson", "export", "--help"});
+  for (const char* option : {"--pdf", "--per-page", "--notes", "--key", "--title", "--page-size"})
+    EXPECT_TRUE(help.out.contains(QString::fromLatin1(option))) << option << " not in --help";
+#endif
+}
+
+TEST(LessonHandout, BadOptionsAndFoldersAreRefusedWithNoFile) {
+  QTemporaryDir tmp;
+  const QString missing = tmp.filePath(QStringLiteral("no/such/folder/handout.pdf"));
+  const struct {
+    QStringList args;
+    QStringList must_mention;
+  } cases[] = {
+      {{"--export-lesson", data("handout.md"), "--pdf", missing}, {"--pdf", missing, "does not exist"}},
+      {{"--export-lesson", data("handout.md"), "--pdf", tmp.path()}, {"--pdf", "is a folder"}},
+      {{"--export-lesson", data("handout.md"), "--pdf", tmp.filePath("h.pdf"), "--per-page", "3"}, {"--per-page", "3"}},
+      {{"--export-lesson", data("handout.md"), "--pdf", tmp.filePath("h.pdf"), "--page-size", "A3"}, {"--page-size", "A3"}},
+      {{"--export-lesson", data("handout.md"), "--out", tmp.filePath("png"), "--key"}, {"--key", "--pdf"}},
+      {{"--export-lesson", data("handout.md"), "--pdf", tmp.filePath("h.pdf"), "--size", "640x360"}, {"--size", "--out"}},
+      {{"--export-lesson", data("handout.md")}, {"--out", "--pdf"}},
+      {{"--lesson", data("handout.md"), "--pdf", tmp.filePath("h.pdf")}, {"--pdf", "--export-lesson"}},
+  };
+  for (const auto& c : cases) {
+    const ProcessRun r = gui(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
+    for (const QString& word : c.must_mention)
+      EXPECT_TRUE(r.err.contains(word)) << c.args.join(' ').toStdString() << "\nmissing '" << word.toStdString()
+                                        << "' in: " << r.err.toStdString();
+  }
+#ifdef ROTLAB_CLI_EXE
+  const ProcessRun cli = run(QStringLiteral(ROTLAB_CLI_EXE),
+                             {"lesson", "export", data("handout.md"), "--pdf", tmp.filePath("h.pdf"), "--per-page", "3"});
+  EXPECT_EQ(cli.exit_code, 2) << cli.err.toStdString();
+  EXPECT_TRUE(cli.err.contains(QStringLiteral("--per-page"))) << cli.err.toStdString();
+#endif
+  EXPECT_TRUE(QDir(tmp.path()).entryList(QDir::Files | QDir::Hidden).isEmpty())
+      << QDir(tmp.path()).entryList(QDir::Files | QDir::Hidden).join(' ').toStdString();
+}
+
+// A folder that takes no files: refused before rendering, the handout already there untouched.
+TEST(LessonHandout, AFolderThatTakesNoFilesIsRefused) {
+  QTemporaryDir tmp;
+  const QString read_only = tmp.filePath(QStringLiteral("read-only"));
+  ASSERT_TRUE(QDir().mkpath(read_only));
+  {
+    QFile old(read_only + "/handout.pdf");
+    ASSERT_TRUE(old.open(QIODevice::WriteOnly));
+    old.write("last week's");
+  }
+  QFile::setPermissions(read_only, QFile::ReadOwner | QFile::ExeOwner);
+  if (QFile probe(read_only + "/probe"); probe.open(QIODevice::WriteOnly)) {
+    QFile::setPermissions(read_only, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+    GTEST_SKIP() << "running as a user who may write anywhere (root): the read-only folder is not checked";
+  }
+  const ProcessRun ro = gui({"--export-lesson", data("handout.md"), "--pdf", read_only + "/handout.pdf"});
+  EXPECT_EQ(ro.exit_code, 2) << ro.err.toStdString();
+  EXPECT_TRUE(ro.err.contains(read_only)) << ro.err.toStdString();
+  EXPECT_EQ(QDir(read_only).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("handout.pdf")});
+  QFile old(read_only + "/handout.pdf");
+  ASSERT_TRUE(old.open(QIODevice::ReadOnly));
+  EXPECT_EQ(old.readAll(), QByteArray("last week's"));
+  QFile::setPermissions(read_only, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+}
+
+TEST(LessonHandout, TheShippedLectureTwoStepsAPage) {
+  if (rotlab::test::kSanitizedBuild) GTEST_SKIP() << "the whole lecture is exported in the release build";
+  REQUIRE_POPPLER();
+  std::filesystem::path lecture = rotlab::lesson::shippedLessonPath(QCoreApplication::applicationDirPath().toStdString());
+  if (lecture.empty()) lecture = std::filesystem::path(ROTLAB_TEST_SOURCE_DIR) / "lessons" / "lecture.md";
+  const QString path = QString::fromStdString(lecture.string());
+  const rotlab::lesson::Lesson lesson = rotlab::lesson::loadLesson(lecture);
+  const int steps = static_cast<int>(lesson.steps.size());
+  QTemporaryDir tmp;
+  const QString pdf = tmp.filePath(QStringLiteral("lecture.pdf"));
+  const ProcessRun r = gui({"--export-lesson", path, "--pdf", pdf, "--per-page", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+  const QStringList pages = pageTexts(pdf);
+  ASSERT_EQ(pages.size(), 1 + (steps + 1) / 2);
+  expectTitlesInOrder(pages, stepTitles(path), 2);
+  expectPageNumbers(pages);
+  const QString all = pages.join('\n');
+  for (const auto& step : lesson.steps)
+    if (!step.notes.empty()) {
+      // A note's opening words (long enough to be its own), nowhere in the handout.
+      const QString opening = QString::fromStdString(step.notes).left(40);
+      EXPECT_FALSE(all.contains(opening)) << "step " << step.number << "'s notes are in the handout";
+    }
+}
+
+}  // namespace

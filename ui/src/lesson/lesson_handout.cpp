@@ -1,0 +1,373 @@
+#include "lesson/lesson_handout.hpp"
+
+#include "lesson/lesson_controller.hpp"
+#include "lesson/lesson_export.hpp"
+#include "lesson/lesson_theme.hpp"
+#include "lesson/lesson_view.hpp"
+#include "pane_grid.hpp"
+#include "scene_render.hpp"
+#include "session/atomic_file.hpp"
+#include <rotlab/ui/rotation_model.hpp>
+
+#include <rotlab/error.hpp>
+#include <rotlab/exercise/io.hpp>
+#include <rotlab/exercise/solution.hpp>
+
+#include <QAbstractTextDocumentLayout>
+#include <QBuffer>
+#include <QFontMetricsF>
+#include <QGuiApplication>
+#include <QPageLayout>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QTextDocument>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace rotlab::ui {
+
+namespace {
+
+// The pages are drawn in points (the writer's resolution is 72 dpi): A4 is 595 x 842.
+constexpr int kPointsPerInch = 72;
+constexpr double kMarginPt = 50.0;       // each side (about 18 mm)
+constexpr double kFooterPt = 22.0;       // the footer's band inside the bottom margin's edge
+constexpr double kSlotGapPt = 26.0;      // between two steps on a page (a rule in the middle)
+constexpr double kGapPt = 8.0;           // between a step's text, figure and try line
+constexpr double kBodyPt = 10.5;         // the step's text
+constexpr double kSmallestFit = 0.8;     // a long step's text shrinks to 80 % before its figure does
+constexpr double kMinFigurePt = 150.0;   // the least height a step's figure gets while text shrinks
+constexpr double kCellGapPt = 6.0;       // between the panes of a figure
+constexpr double kPaneAspect = 4.0 / 3.0;  // a pane's width / height when there is room
+constexpr double kWidestPaneAspect = 2.0;  // ... and the widest it gets when there is not
+constexpr double kFigureDpi = 150.0;     // the panes' own pixels per inch (their text sizes scale with it)
+constexpr int kRasterScale = 2;          // raster figures at 2 x 150 = 300 dpi
+
+// Paper colours: dark ink, one accent for titles, one for the try line.
+const QColor kInk{0x1a, 0x1a, 0x1a};
+const QColor kAccent{0x1f, 0x4e, 0x8c};
+const QColor kDimInk{0x5f, 0x63, 0x68};
+const QColor kTryInk{0x0b, 0x6e, 0x99};
+const QColor kRule{0xb8, 0xbd, 0xc4};
+const QColor kNotesPaper{0xff, 0xf6, 0xd5};
+const QColor kBoxPaper{0xf3, 0xf5, 0xf8};
+
+QString css(const QColor& color) { return lesson_theme::css(color); }
+QString esc(const std::string& text) { return QString::fromStdString(text).toHtmlEscaped(); }
+QString pt(double value) { return QString::number(value, 'f', 1); }
+
+LessonView::BoxColors paperColors() { return {kAccent, kDimInk, QColor(0x1b, 0x7a, 0x2e), QColor(0xb0, 0x35, 0x12)}; }
+
+QString styleSheet(double fit) {
+  return QStringLiteral(
+             "h1 { font-size: %1pt; color: %4; } h2 { font-size: %2pt; color: %4; } h3 { font-size: %3pt; color: %4; }"
+             "code, pre { font-family: monospace; } table { border-color: %5; } td, th { padding: 2px 6px; }")
+      .arg(pt(20 * fit), pt(15 * fit), pt(12 * fit), css(kAccent), css(kRule));
+}
+
+/// A document laid out in the writer's points at `width`: fonts in points come out at their size on paper.
+std::unique_ptr<QTextDocument> makeDocument(const QString& html, double width, double fit, QPaintDevice* device) {
+  auto doc = std::make_unique<QTextDocument>();
+  doc->documentLayout()->setPaintDevice(device);
+  QFont font = QGuiApplication::font();
+  font.setPointSizeF(kBodyPt * fit);
+  doc->setDefaultFont(font);
+  doc->setDocumentMargin(0);
+  doc->setDefaultStyleSheet(styleSheet(fit));
+  doc->setHtml(QStringLiteral("<div style='color:%1'>%2</div>").arg(css(kInk), html));
+  doc->setTextWidth(width);
+  return doc;
+}
+
+/// One cell of a table with a frame: a box on paper.
+QString boxHtml(const QString& inner, const QColor& frame, const QColor& paper, double frame_pt = 1.0) {
+  return QStringLiteral("<table width='100%' cellspacing='0' cellpadding='6' border='%1' "
+                        "style='border-style:solid; border-color:%2; margin-top:6px' bgcolor='%3'><tr><td>%4</td></tr></table>")
+      .arg(pt(frame_pt), css(frame), css(paper), inner);
+}
+
+// The figure's cells: two panes side by side (paneGrid() stacks them, for a wide screen),
+// otherwise paneGrid()'s arrangement.
+PaneGrid handoutGrid(int count) {
+  if (count != 2) return paneGrid(count);
+  return PaneGrid{1, 2, {{0, 0, 1}, {0, 1, 1}}};
+}
+
+/// The figure's height when the page has room: its cells at kPaneAspect.
+double preferredFigureHeight(int count, double width) {
+  const PaneGrid grid = handoutGrid(count);
+  if (grid.columns == 0) return 0.0;
+  return width / grid.columns / kPaneAspect * grid.rows;
+}
+
+// A step's text above its figure (title, body, matrix, question) and below it (try, notes).
+QString stepTopHtml(const lesson::Lesson& lesson, const lesson::Step& step) {
+  QString html = QStringLiteral("<p style='margin:0px'><span style='color:%1; font-size:8.5pt'>%2</span></p>"
+                                "<h2 style='margin-top:2px; margin-bottom:6px'>%3</h2>")
+                     .arg(css(kDimInk), LessonView::tr("Step %1 of %2").arg(step.number).arg(lesson.steps.size()),
+                          esc(step.title));
+  html += QString::fromStdString(step.text_html);
+  if (step.matrix) html += boxHtml(LessonView::matrixHtml(*step.matrix, paperColors()), kRule, kBoxPaper);
+  if (step.exercise) html += boxHtml(LessonView::exerciseHtml(*step.exercise, paperColors()), kRule, kBoxPaper);
+  return html;
+}
+
+QString stepBottomHtml(const lesson::Step& step, bool notes) {
+  QString html;
+  if (!step.try_text.empty())
+    html += boxHtml(QStringLiteral("<b style='color:%1'>%2</b>&nbsp;&nbsp;%3")
+                        .arg(css(kTryInk), LessonView::tr("Try:"),
+                             step.try_html.empty() ? esc(step.try_text) : QString::fromStdString(step.try_html)),
+                    kTryInk, Qt::white, 1.5);
+  if (notes && !step.notes.empty())
+    html += boxHtml(QStringLiteral("<b>%1</b>&nbsp;&nbsp;<i>%2</i>").arg(LessonView::tr("Speaker notes:"), esc(step.notes)),
+                    QColor(0xd9, 0xb9, 0x4a), kNotesPaper);
+  return html;
+}
+
+struct Pages {
+  QPdfWriter& writer;
+  QPainter& painter;
+  QRectF content;  // inside the margins, above the footer
+  int count = 0;   // all pages
+  QString title;
+
+  void footer(int page) {
+    const QRectF band(content.left(), content.bottom() + kFooterPt - 10.0, content.width(), 14.0);
+    painter.save();
+    QFont font = QGuiApplication::font();
+    font.setPointSizeF(8.5);
+    painter.setFont(font);
+    painter.setPen(QPen(kRule, 0.5));
+    painter.drawLine(QPointF(band.left(), band.top() - 6.0), QPointF(band.right(), band.top() - 6.0));
+    painter.setPen(kDimInk);
+    painter.drawText(band, Qt::AlignCenter, QStringLiteral("%1 / %2").arg(page).arg(count));
+    const QString left = QFontMetricsF(font).elidedText(title, Qt::ElideRight, band.width() * 0.4);
+    painter.drawText(band, Qt::AlignLeft | Qt::AlignVCenter, left);
+    painter.restore();
+  }
+  void next() {
+    if (!writer.newPage()) throw IoError("the PDF writer could not start a new page");
+  }
+};
+
+/// Draws one step into `slot`: the text shrinks (to kSmallestFit) before the figure gets less
+/// than kMinFigurePt; the figure keeps to its width's preferred height at most.
+void drawStep(Pages& pages, const lesson::Lesson& lesson, const lesson::Step& step, const std::vector<Scene*>& scenes,
+              const QRectF& slot, bool notes) {
+  const double w = slot.width();
+  const QString top_html = stepTopHtml(lesson, step), bottom_html = stepBottomHtml(step, notes);
+  std::unique_ptr<QTextDocument> top, bottom;
+  double figure_h = 0.0;
+  const double preferred_h = preferredFigureHeight(static_cast<int>(scenes.size()), w);
+  for (double fit = 1.0;; fit -= 0.05) {
+    fit = std::max(fit, kSmallestFit);
+    top = makeDocument(top_html, w, fit, &pages.writer);
+    bottom = bottom_html.isEmpty() ? nullptr : makeDocument(bottom_html, w, fit, &pages.writer);
+    const double text_h = top->size().height() + (bottom ? bottom->size().height() + kGapPt : 0.0);
+    figure_h = std::min(preferred_h, slot.height() - text_h - kGapPt);
+    if (figure_h >= std::min(kMinFigurePt, preferred_h) || fit <= kSmallestFit) break;
+  }
+  figure_h = std::max(figure_h, 0.0);
+
+  QPainter& p = pages.painter;
+  double y = slot.top();
+  p.save();
+  p.translate(slot.left(), y);
+  top->drawContents(&p);
+  p.restore();
+  y += top->size().height() + kGapPt;
+  if (figure_h > 1.0 && !scenes.empty()) {
+    // Cells no wider than kWidestPaneAspect: a short figure is narrowed and centred.
+    const PaneGrid grid = handoutGrid(static_cast<int>(scenes.size()));
+    const double widest = figure_h / grid.rows * kWidestPaneAspect * grid.columns;
+    const double figure_w = std::min(w, widest);
+    drawStepFigure(p, scenes, QRectF(slot.left() + (w - figure_w) / 2, y, figure_w, figure_h));
+    y += figure_h + kGapPt;
+  }
+  if (bottom) {
+    p.save();
+    p.translate(slot.left(), y);
+    bottom->drawContents(&p);
+    p.restore();
+  }
+}
+
+QString titlePageHtml(const lesson::Lesson& lesson, const HandoutOptions& options, const QString& title,
+                      const std::vector<int>& step_pages, int exercises) {
+  const int steps = static_cast<int>(lesson.steps.size());
+  QString html = QStringLiteral("<h1 align='center' style='font-size:24pt; margin-bottom:8px'>%1</h1>").arg(title.toHtmlEscaped());
+  QStringList facts{steps == 1 ? LessonView::tr("1 step") : LessonView::tr("%1 steps").arg(steps)};
+  if (options.keys) {
+    facts << (exercises == 0   ? LessonView::tr("no exercises")
+              : exercises == 1 ? LessonView::tr("the answer to its exercise at the end")
+                               : LessonView::tr("the answers to its %1 exercises at the end").arg(exercises));
+  }
+  if (options.notes) facts << LessonView::tr("with the speaker notes");
+  html += QStringLiteral("<p align='center' style='color:%1; font-size:12pt'>%2</p>").arg(css(kDimInk), facts.join(QStringLiteral(" \u00b7 ")));
+  html += QStringLiteral("<p style='margin-top:28px'></p><table width='100%' cellspacing='0' cellpadding='3'>");
+  for (int i = 0; i < steps; ++i) {
+    html += QStringLiteral("<tr><td align='right' style='color:%1'>%2</td><td width='100%'>%3</td>"
+                           "<td align='right' style='color:%1'>%4</td></tr>")
+                .arg(css(kDimInk))
+                .arg(i + 1)
+                .arg(esc(lesson.steps[static_cast<std::size_t>(i)].title))
+                .arg(step_pages[static_cast<std::size_t>(i)]);
+  }
+  return html + QStringLiteral("</table>");
+}
+
+QString answersHtml(const lesson::Lesson& lesson, const std::vector<int>& step_pages) {
+  QString html = QStringLiteral("<h1>%1</h1>").arg(LessonView::tr("Answers"));
+  bool any = false;
+  for (const lesson::Step& step : lesson.steps) {
+    if (!step.exercise) continue;
+    any = true;
+    const exercise::Key key = exercise::solve(*step.exercise);
+    const std::string solution = exercise::formatSolution(exercise::solveStepByStep(*step.exercise));
+    html += QStringLiteral("<h3 style='margin-top:14px'>%1</h3><p style='color:%2; margin-top:0px'>%3</p>")
+                .arg(LessonView::tr("Step %1: %2").arg(step.number).arg(esc(step.title)), css(kDimInk),
+                     LessonView::tr("page %1").arg(step_pages[static_cast<std::size_t>(step.number - 1)]));
+    html += boxHtml(LessonView::exerciseHtml(*step.exercise, paperColors()), kRule, kBoxPaper);
+    html += QStringLiteral("<p><b>%1</b> <code>%2</code></p><pre style='font-size:8.5pt'>%3</pre>")
+                .arg(LessonView::tr("Key:"), esc(exercise::keyLine(key)), esc(solution));
+  }
+  if (!any) html += QStringLiteral("<p>%1</p>").arg(LessonView::tr("This lesson poses no exercise."));
+  return html;
+}
+
+}  // namespace
+
+bool handoutFiguresAreVector() { return false; }
+
+void drawStepFigure(QPainter& painter, const std::vector<Scene*>& scenes, const QRectF& target) {
+  const PaneGrid grid = handoutGrid(static_cast<int>(scenes.size()));
+  if (grid.columns == 0) return;
+  const double cell_w = (target.width() + kCellGapPt) / grid.columns, cell_h = (target.height() + kCellGapPt) / grid.rows;
+  for (std::size_t i = 0; i < grid.cells.size(); ++i) {
+    const PaneGridCell& c = grid.cells[i];
+    const QRectF cell(target.left() + c.column * cell_w, target.top() + c.row * cell_h,
+                      cell_w * c.column_span - kCellGapPt, cell_h - kCellGapPt);
+    const auto px = [](double points) { return std::max(16, static_cast<int>(std::lround(points / kPointsPerInch * kFigureDpi))); };
+    const QImage image = renderScenes({scenes[i]}, {px(cell.width()), px(cell.height()), kRasterScale, false});
+    painter.drawImage(cell, image);
+    painter.save();
+    painter.setPen(QPen(kRule, 0.6));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawRect(cell);
+    painter.restore();
+  }
+}
+
+QString handoutTitle(const lesson::Lesson& lesson, const HandoutOptions& options) {
+  if (!options.title.empty()) return QString::fromStdString(options.title);
+  if (!lesson.title.empty()) return QString::fromStdString(lesson.title);
+  if (!lesson.source.empty()) return QString::fromStdString(lesson.source.stem().string());
+  return LessonView::tr("Lesson");
+}
+
+QByteArray lessonHandoutPdf(const lesson::Lesson& lesson, const HandoutOptions& options,
+                            const std::function<void(int)>& step_done, HandoutSummary* summary) {
+  if (options.steps_per_page != 1 && options.steps_per_page != 2)
+    throw InputError("--per-page must be 1 or 2, got " + std::to_string(options.steps_per_page));
+  const int steps = static_cast<int>(lesson.steps.size());
+  const QString title = handoutTitle(lesson, options);
+
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
+  QPdfWriter writer(&buffer);
+  writer.setResolution(kPointsPerInch);
+  writer.setPageLayout(QPageLayout(QPageSize(options.page_size), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
+  writer.setTitle(title);
+  writer.setCreator(QStringLiteral("rotlab"));
+  QPainter painter;
+  if (!painter.begin(&writer)) throw IoError("the PDF writer could not start");
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setRenderHint(QPainter::SmoothPixmapTransform);
+
+  const QRectF page(0, 0, writer.width(), writer.height());
+  Pages pages{writer, painter, page.adjusted(kMarginPt, kMarginPt, -kMarginPt, -kMarginPt - kFooterPt), 0, title};
+
+  // Where everything goes: the title page, the steps' pages, then the answers.
+  const int step_pages = (steps + options.steps_per_page - 1) / options.steps_per_page;
+  std::vector<int> page_of_step;
+  for (int i = 0; i < steps; ++i) page_of_step.push_back(2 + i / options.steps_per_page);
+  int exercises = 0;
+  for (const lesson::Step& step : lesson.steps) exercises += step.exercise ? 1 : 0;
+  std::unique_ptr<QTextDocument> answers;
+  int answer_pages = 0;
+  if (options.keys) {
+    answers = makeDocument(answersHtml(lesson, page_of_step), pages.content.width(), 1.0, &writer);
+    answers->setPageSize(pages.content.size());
+    answer_pages = answers->pageCount();
+  }
+  pages.count = 1 + step_pages + answer_pages;
+
+  // The title page: the contents shrink to fit (a long lesson).
+  {
+    const QString html = titlePageHtml(lesson, options, title, page_of_step, exercises);
+    std::unique_ptr<QTextDocument> doc;
+    for (double fit = 1.0;; fit -= 0.05) {
+      doc = makeDocument(html, pages.content.width(), fit, &writer);
+      if (doc->size().height() <= pages.content.height() * 0.85 || fit <= 0.55) break;
+    }
+    painter.save();
+    painter.translate(pages.content.left(), pages.content.top() + pages.content.height() * 0.12);
+    doc->drawContents(&painter, QRectF(0, 0, pages.content.width(), pages.content.height() * 0.88));
+    painter.restore();
+  }
+
+  RotationModel model;
+  const double slot_h = (pages.content.height() - (options.steps_per_page - 1) * kSlotGapPt) / options.steps_per_page;
+  for (int n = 1; n <= steps; ++n) {
+    const int index_on_page = (n - 1) % options.steps_per_page;
+    if (index_on_page == 0) {
+      pages.next();
+      pages.footer(page_of_step[static_cast<std::size_t>(n - 1)]);
+    } else {
+      const double rule_y = pages.content.top() + slot_h + kSlotGapPt / 2;
+      painter.setPen(QPen(kRule, 0.8, Qt::DashLine));
+      painter.drawLine(QPointF(pages.content.left(), rule_y), QPointF(pages.content.right(), rule_y));
+    }
+    const lesson::Step& step = lesson.steps[static_cast<std::size_t>(n - 1)];
+    LessonController::applyStepState(model, lesson, n);
+    const ViewState state = model.viewState();
+    const std::vector<std::unique_ptr<Scene>> owned = lessonStepScenes(step);
+    std::vector<Scene*> scenes;
+    for (const auto& scene : owned) {
+      scene->update(state);
+      scenes.push_back(scene.get());
+    }
+    const QRectF slot(pages.content.left(), pages.content.top() + index_on_page * (slot_h + kSlotGapPt),
+                      pages.content.width(), slot_h);
+    drawStep(pages, lesson, step, scenes, slot, options.notes);
+    if (step_done) step_done(n);
+  }
+
+  for (int i = 0; i < answer_pages; ++i) {
+    pages.next();
+    pages.footer(1 + step_pages + i + 1);
+    const double h = pages.content.height();
+    painter.save();
+    painter.translate(pages.content.left(), pages.content.top() - i * h);
+    answers->drawContents(&painter, QRectF(0, i * h, pages.content.width(), h));
+    painter.restore();
+  }
+  if (!painter.end()) throw IoError("the PDF writer could not finish");
+  buffer.close();
+  if (summary != nullptr) *summary = {pages.count, step_pages, answer_pages, exercises};
+  return bytes;
+}
+
+HandoutSummary writeLessonHandout(const lesson::Lesson& lesson, const QString& path, const HandoutOptions& options,
+                                  const std::function<void(int)>& step_done) {
+  HandoutSummary summary;
+  const QByteArray pdf = lessonHandoutPdf(lesson, options, step_done, &summary);
+  writeFileAtomically(path, pdf);
+  return summary;
+}
+
+}  // namespace rotlab::ui

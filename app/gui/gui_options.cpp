@@ -50,9 +50,52 @@ void parseSize(const std::string& text, GuiOptions& o) {
 const std::set<std::string> kValueOptions = {"--pane", "--rotation", "--sequence", "--keyframes", "--method",
                                              "--u",    "--size",     "--scale",    "--lesson",    "--step",
                                              "--export-lesson", "--out", "--reference", "--threshold",
-                                             "--expect-color", "--projector-screen"};
+                                             "--expect-color", "--projector-screen", "--width", "--font-size",
+                                             "--theme"};
 const std::set<std::string> kRenderOnly = {"--pane", "--size", "--scale", "--out", "--method", "--u",
-                                           "--transparent", "--reference", "--threshold", "--expect-color"};
+                                           "--transparent", "--reference", "--threshold", "--expect-color",
+                                           "--width", "--font-size", "--theme"};
+
+std::string lowered(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+OutFormat outFormatFor(const std::string& path) {
+  const std::string extension = lowered(std::filesystem::path(path).extension().string());
+  if (extension == ".png") return OutFormat::Png;
+  if (extension == ".svg") return OutFormat::Svg;
+  if (extension == ".pdf") return OutFormat::Pdf;
+  if (extension == ".tex") return OutFormat::Tikz;
+  throw InputError("--out '" + path + "': the format comes from the extension, one of .png, .svg, .pdf, .tex (TikZ)" +
+                   (extension.empty() ? std::string() : ", not " + extension));
+}
+
+// --width: a number and a unit, cm, mm, in (the figure's physical width) or px (the picture's).
+void parseWidth(const std::string& text, GuiOptions& o) {
+  const std::string t = lowered(text);
+  std::size_t unit_at = t.size();
+  while (unit_at > 0 && std::isalpha(static_cast<unsigned char>(t[unit_at - 1])) != 0) --unit_at;
+  const std::string unit = t.substr(unit_at);
+  const std::string number = t.substr(0, unit_at);
+  static const char* kForm = "--width needs a number and a unit (cm, mm, in or px) such as 8cm, 80mm, 3in, 600px";
+  if (number.empty() || unit.empty()) throw InputError(std::string(kForm) + ", got '" + text + "'");
+  if (unit == "px") {
+    const int px = parseInt(number, "--width");
+    if (px < 16 || px > 8192) throw InputError("--width " + text + " is out of range: 16 to 8192 pixels");
+    o.height_px = std::clamp(static_cast<int>(std::lround(static_cast<double>(o.height_px) * px / o.width_px)), 16, 8192);
+    o.width_px = px;
+    return;
+  }
+  const double value = parseDouble(number, "--width");
+  double cm = 0.0;
+  if (unit == "cm") cm = value;
+  else if (unit == "mm") cm = value / 10.0;
+  else if (unit == "in") cm = value * 2.54;
+  else throw InputError(std::string(kForm) + ", got '" + text + "'");
+  if (!(cm >= 0.5 && cm <= 500.0)) throw InputError("--width " + text + " is out of range: 5 mm to 5 m");
+  o.figure_width_cm = cm;
+}
 const std::set<std::string> kWindowOnly = {"--fresh", "--presenter", "--projector-screen"};
 
 std::vector<std::string> joinValues(const std::vector<std::string>& args) {
@@ -84,11 +127,13 @@ std::vector<std::string> givenInOrder(const CLI::App& app) {
 
 std::string guiUsage() {
   return "usage: rotlab-gui [--rotation TEXT] [--sequence SEQ] [--keyframes FILE] [--fresh] [FILE]\n"
-         "       rotlab-gui --render --out FILE.png [--pane aircraft|gimbal|axis|sphere|all]\n"
+         "       rotlab-gui --render --out FILE.png|FILE.svg|FILE.pdf|FILE.tex\n"
+         "                  [--pane aircraft|gimbal|axis|sphere|all]\n"
          "                  [--rotation TEXT] [--keyframes FILE] [--sequence SEQ] [--size WxH]\n"
          "                  [--scale 1|2|4] [--method slerp|nlerp|euler-lerp|matrix-lerp|squad|all]\n"
          "                  [--u U] [--transparent] [--reference REF.png [--threshold FRACTION]]\n"
          "                  [--expect-color R,G,B:MIN_PIXELS[:TOL]]...\n"
+         "                  [--width 8cm|80mm|3in|600px] [--font-size PX] [--theme screen|print]\n"
          "       rotlab-gui --lesson FILE [--step N]\n"
          "       rotlab-gui --export-lesson FILE --out DIR [--size WxH]\n"
          "\n"
@@ -96,7 +141,10 @@ std::string guiUsage() {
          "keyframes, sequence, method, layout; autosaved every few seconds) unless --fresh is given\n"
          "or ROTLAB_NO_RESTORE=1; the arguments override what is restored. A FILE ending in .md\n"
          "is a lesson (as --lesson FILE), one ending in .json a keyframe set (as --keyframes FILE).\n"
-         "--render draws one pane (or all four in a grid) into a PNG without showing a window.\n"
+         "--render draws one pane (or all four in a grid) into a PNG without showing a window, or\n"
+         "into a vector figure: --out's extension (any case) picks the format, .png, .svg, .pdf or\n"
+         ".tex (a TikZ picture to \\input into LaTeX; needs only \\usepackage{tikz}); any other\n"
+         "extension is refused. Vector figures hold real shapes and text, no raster image.\n"
          "It still needs an X display: on a headless machine run it under `xvfb-run -a`.\n"
          "  --rotation TEXT   the rotation in the library's text form, e.g. \"axis-angle 1,1,1 80\",\n"
          "                    \"euler ZXZ 70,60,-20\", \"quat 0.766,0.371,0.371,0.371\" (degrees)\n"
@@ -105,14 +153,21 @@ std::string guiUsage() {
          "  --method M        interpolation shown (default: the file's, and all on the sphere)\n"
          "  --u U             playhead position in [0, keys-1]; the rotation is then the animated one\n"
          "  --size WxH        picture size in pixels (default 800x600); --scale multiplies it\n"
-         "  --transparent     transparent background\n"
-         "  --reference REF   compare with REF; --threshold is the allowed fraction of different\n"
-         "                    pixels (0.01). A missing REF fails the run and is not written: the\n"
-         "                    render is at --out, to look at and copy to REF if it is right\n"
+         "  --transparent     transparent background (PNG and vector figures)\n"
+         "  --width W         vector figures: the physical width, e.g. 8cm, 80mm, 3in (default: the\n"
+         "                    picture's pixels at 96 per inch); W in px (600px) sets the picture's\n"
+         "                    width in pixels instead, the height keeping the --size aspect\n"
+         "  --font-size PX    vector figures: every text at PX picture pixels (default: the panes')\n"
+         "  --theme T         vector figures: screen (the panes' colours, default) or print (white\n"
+         "                    background, dark lines and text, for paper)\n"
+         "  --reference REF   (PNG only) compare with REF; --threshold is the allowed fraction of\n"
+         "                    different pixels (0.01). A missing REF fails the run and is not\n"
+         "                    written: the render is at --out, to look at and copy to REF if right\n"
          "  --expect-color R,G,B:MIN_PIXELS[:TOL]\n"
-         "                    the render must show at least MIN_PIXELS pixels of that colour's hue\n"
-         "                    (within TOL degrees, default 12; vivid, not grey): a thin feature such\n"
-         "                    as the magenta rotation axis 220,0,220 must be there. Repeatable\n"
+         "                    (PNG only) the render must show at least MIN_PIXELS pixels of that\n"
+         "                    colour's hue (within TOL degrees, default 12; vivid, not grey): a thin\n"
+         "                    feature such as the magenta rotation axis 220,0,220 must be there.\n"
+         "                    Repeatable\n"
          "Classroom mode:\n"
          "  --lesson FILE     open the window full screen presenting the lesson FILE (Markdown\n"
          "                    steps, e.g. lessons/lecture.md); keys: PgDn/Right/Down/Space next,\n"
@@ -137,7 +192,7 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   app.set_help_flag();  // --help prints guiUsage(), not CLI11's text
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last one counts
   std::string pane, u, size, scale, step, threshold, rotation, sequence, keyframes, method, lesson, export_lesson,
-      reference;
+      reference, width, font_size, theme;
   std::vector<std::string> files, expected_colors;
   app.add_flag("-h,--help", o.help);
   app.add_flag("--version", o.version);
@@ -161,6 +216,9 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   app.add_option("--out", o.out_path);
   app.add_option("--reference", reference);
   app.add_option("--threshold", threshold);
+  app.add_option("--width", width);
+  app.add_option("--font-size", font_size);
+  app.add_option("--theme", theme);
   app.add_option("--expect-color", expected_colors)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   // A file given as such (the desktop entry's %f, "Open with"): a lesson or a keyframe set,
   // told apart by the extension.
@@ -198,6 +256,17 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   }
   if (was_given("--u")) o.playhead_u = parseDouble(u, "--u");
   if (was_given("--size")) parseSize(size, o);
+  if (was_given("--width")) parseWidth(width, o);  // after --size: a pixel width keeps its aspect
+  if (was_given("--font-size")) {
+    o.font_size_px = parseDouble(font_size, "--font-size");
+    if (!(o.font_size_px >= 4.0 && o.font_size_px <= 200.0))
+      throw InputError("--font-size " + font_size + " is out of range: 4 to 200 pixels");
+  }
+  if (was_given("--theme")) {
+    if (theme != "screen" && theme != "print")
+      throw InputError("--theme '" + theme + "' is not screen or print");
+    o.print_theme = theme == "print";
+  }
   if (was_given("--scale")) {
     o.scale = parseInt(scale, "--scale");
     if (o.scale != 1 && o.scale != 2 && o.scale != 4) throw InputError("--scale must be 1, 2 or 4, got " + scale);
@@ -263,7 +332,19 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   if (o.render && !window_only_seen.empty())
     throw InputError(window_only_seen.front() + " is only for the window, not for --render (see rotlab-gui --help)");
   if (o.render) {
-    if (o.out_path.empty()) throw InputError("--render needs --out FILE.png");
+    if (o.out_path.empty()) throw InputError("--render needs --out FILE.png (or .svg, .pdf, .tex)");
+    o.out_format = outFormatFor(o.out_path);
+    if (o.out_format != OutFormat::Png) {
+      if (o.reference_path || !o.expected_colors.empty())
+        throw InputError(std::string(o.reference_path ? "--reference" : "--expect-color") +
+                         " checks a PNG render; it cannot be combined with a vector --out (" + o.out_path + ")");
+    } else {
+      if (o.figure_width_cm > 0.0)
+        throw InputError("--width with cm, mm or in is for vector figures (.svg, .pdf, .tex); a PNG takes pixels, e.g. --width 600px");
+      if (was_given("--font-size") || was_given("--theme"))
+        throw InputError(std::string(was_given("--font-size") ? "--font-size" : "--theme") +
+                         " is for vector figures (--out .svg, .pdf or .tex)");
+    }
     if (!o.rotation_text && !o.keyframes_path) throw InputError("--render needs --rotation TEXT or --keyframes FILE");
     if (o.threshold >= 0.0 && !o.reference_path) throw InputError("--threshold needs --reference");
   }

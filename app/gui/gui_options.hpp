@@ -2,10 +2,11 @@
 // The command line of rotlab-gui (also reached as `rotlab gui ...` and `rotlab render ...`).
 //
 //   rotlab-gui [--rotation TEXT] [--sequence SEQ] [--keyframes FILE] [--fresh]   the window
-//   rotlab-gui --render --out FILE.png [--pane aircraft|gimbal|axis|sphere|all]
+//   rotlab-gui --render --out FILE.png|.svg|.pdf|.tex [--pane aircraft|gimbal|axis|sphere|all]
 //              [--rotation TEXT] [--keyframes FILE] [--sequence SEQ] [--size WxH] [--scale 1|2|4]
 //              [--method slerp|nlerp|euler-lerp|matrix-lerp|squad|all] [--u U] [--transparent]
 //              [--reference REF.png [--threshold FRACTION]] [--expect-color R,G,B:MIN_PIXELS[:TOL]]...
+//              [--width 8cm|80mm|3in|600px] [--font-size PX] [--theme screen|print]  (vector figures)
 //   rotlab-gui --lesson FILE [--step N] [--projector-screen N] [--presenter]   the window, presenting
 //   rotlab-gui --export-lesson FILE --out DIR [--size WxH]               every step as a PNG
 //
@@ -19,6 +20,9 @@
 #include <vector>
 
 namespace rotlab::gui {
+
+/// What --out writes, by its extension (any case): .png, or a vector figure .svg, .pdf, .tex (TikZ).
+enum class OutFormat { Png, Svg, Pdf, Tikz };
 
 struct GuiOptions {
   bool help = false;
@@ -40,6 +44,11 @@ struct GuiOptions {
   std::optional<std::string> reference_path;
   double threshold = -1.0;  // < 0: the default of image_compare.hpp
   std::vector<ui::ColorExpectation> expected_colors;  // --expect-color, each a feature the render must show
+  // vector figures (--out .svg, .pdf or .tex)
+  OutFormat out_format = OutFormat::Png;      // from --out's extension
+  double figure_width_cm = 0.0;               // --width with a physical unit; 0: 96 px per inch
+  double font_size_px = 0.0;                  // --font-size; 0: the panes' own sizes
+  bool print_theme = false;                   // --theme print
 
   // classroom mode
   std::optional<std::string> lesson_path;         // --lesson FILE: start presenting it

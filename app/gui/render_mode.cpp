@@ -4,6 +4,7 @@
 #include "image_compare.hpp"
 #include <rotlab/ui/rotation_model.hpp>
 #include "scene_render.hpp"
+#include "vector/vector_writers.hpp"
 #include <rotlab/ui/scene.hpp>
 
 #include <QDir>
@@ -96,6 +97,17 @@ void runRender(const GuiOptions& o) {
   render.height_px = o.height_px;
   render.scale = o.scale;
   render.transparent = o.transparent;
+  if (o.out_format != OutFormat::Png) {
+    VectorStyle style;
+    style.theme = o.print_theme ? FigureTheme::Print : FigureTheme::Screen;
+    style.transparent = o.transparent;
+    style.font_size_px = o.font_size_px;
+    const VectorFormat format = o.out_format == OutFormat::Svg   ? VectorFormat::Svg
+                                : o.out_format == OutFormat::Pdf ? VectorFormat::Pdf
+                                                                 : VectorFormat::Tikz;
+    exportVector(raw, render, format, out, style, o.figure_width_cm);
+    return;
+  }
   const QImage image = renderScenes(raw, render);
   writePngAtomically(image, out);
 

@@ -29,7 +29,8 @@ add_executable(test_gui_app
   manipulation_gimbal_sphere_test.cpp
   orient_exercise_test.cpp
   layout_fit_test.cpp
-  image_compare_test.cpp)
+  image_compare_test.cpp
+  vector_figure_test.cpp)
 target_link_libraries(test_gui_app PRIVATE rotlab::ui rotlab::ui_internals GTest::gtest rotlab_warnings)
 find_package(Qt6 REQUIRED COMPONENTS Test)  # the undo and manipulation tests drive the widgets with QTest
 target_link_libraries(test_gui_app PRIVATE Qt6::Test)
@@ -59,6 +60,7 @@ rotlab_gui_test(gui_manipulation_gs "ManipulationGimbalSphere*" 600)
 rotlab_gui_test(gui_layout_fit "LayoutFit*" 600)
 rotlab_gui_test(gui_image_compare "ImageCompare*" 600)
 rotlab_gui_test(gui_orient_exercise "OrientExercise*" 600)
+rotlab_gui_test(gui_vector_figure "VectorFigure*" 600)
 set_tests_properties(gui_layout_fit PROPERTIES COST 50)  # seconds: longest first (tests/gui/lesson)
 set_tests_properties(gui_window PROPERTIES COST 40)
 

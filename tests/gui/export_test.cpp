@@ -1,5 +1,5 @@
 // File > Export without the dialog: PNGs of the requested size (and scale), a transparent
-// background, the whole window, SVG/PDF through GL2PS, a PNG frame sequence and an Ogg Theora
+// background, the whole window, SVG/PDF/TikZ vector figures, a PNG frame sequence and an Ogg Theora
 // video; every file complete and nothing left behind in the folder.
 #include "gui_test_support.hpp"
 
@@ -114,13 +114,18 @@ TEST_F(ExportTest, VectorFormats) {
   const QByteArray svg = head(r.path, 4000);
   EXPECT_TRUE(svg.contains("<svg")) << svg.left(200).toStdString();
   const QByteArray whole = head(r.path, 10000000);
-  EXPECT_TRUE(whole.contains("<text"));                          // labels as vectors
-  EXPECT_TRUE(whole.contains("xlink:href=\"data:image/png;base64,"));  // and the 3D geometry
+  EXPECT_TRUE(whole.contains("<text"));    // labels as text
+  EXPECT_TRUE(whole.contains("<path"));    // the 3D geometry as shapes
+  EXPECT_FALSE(whole.contains("<image"));  // not as a raster image
   r.format = ExportFormat::Pdf;
   r.path = dir_.filePath("axis.pdf");
   exporter().run(r);
   EXPECT_EQ(head(r.path, 5), QByteArray("%PDF-"));
-  EXPECT_EQ(filesInDir(), (QStringList{"axis.pdf", "axis.svg"}));  // no temporary left over
+  r.format = ExportFormat::Tikz;
+  r.path = dir_.filePath("axis.tex");
+  exporter().run(r);
+  EXPECT_TRUE(head(r.path, 10000000).contains("\\begin{tikzpicture}"));
+  EXPECT_EQ(filesInDir(), (QStringList{"axis.pdf", "axis.svg", "axis.tex"}));  // no temporary left over
   if (const QString keep = qEnvironmentVariable("ROTLAB_GUI_PNG_DIR"); !keep.isEmpty()) {
     QFile::copy(dir_.filePath("axis.svg"), QDir(keep).filePath("export_axis.svg"));
     QFile::copy(dir_.filePath("axis.pdf"), QDir(keep).filePath("export_axis.pdf"));

@@ -27,6 +27,7 @@ QString extensionOf(ExportFormat format) {
     case ExportFormat::Png: return QStringLiteral("png");
     case ExportFormat::Svg: return QStringLiteral("svg");
     case ExportFormat::Pdf: return QStringLiteral("pdf");
+    case ExportFormat::Tikz: return QStringLiteral("tex");
     case ExportFormat::PngSequence: return QStringLiteral("png");
     case ExportFormat::OggTheora: return QStringLiteral("ogv");
   }
@@ -49,8 +50,9 @@ ExportDialog::ExportDialog(QSize window_size, std::vector<std::pair<Pane, QSize>
 
   format_ = new QComboBox(this);
   format_->addItem(tr("PNG image"), static_cast<int>(ExportFormat::Png));
-  format_->addItem(tr("SVG vector (GL2PS)"), static_cast<int>(ExportFormat::Svg));
-  format_->addItem(tr("PDF vector (GL2PS)"), static_cast<int>(ExportFormat::Pdf));
+  format_->addItem(tr("SVG vector figure"), static_cast<int>(ExportFormat::Svg));
+  format_->addItem(tr("PDF vector figure"), static_cast<int>(ExportFormat::Pdf));
+  format_->addItem(tr("TikZ vector figure (.tex, for LaTeX)"), static_cast<int>(ExportFormat::Tikz));
   format_->addItem(tr("Animation: PNG frame sequence"), static_cast<int>(ExportFormat::PngSequence));
   format_->addItem(tr("Animation: Ogg Theora video"), static_cast<int>(ExportFormat::OggTheora));
   form->addRow(tr("Format"), format_);
@@ -72,8 +74,10 @@ ExportDialog::ExportDialog(QSize window_size, std::vector<std::pair<Pane, QSize>
   scale_->addItem(tr("4x (print)"), 4);
   form->addRow(tr("Scale"), scale_);
 
-  transparent_ = new QCheckBox(tr("Transparent background (PNG of panes)"), this);
+  transparent_ = new QCheckBox(tr("Transparent background (panes)"), this);
   form->addRow(transparent_);
+  print_theme_ = new QCheckBox(tr("Colours for paper: white background, dark lines and text (vector figures)"), this);
+  form->addRow(print_theme_);
 
   frames_ = new QSpinBox(this);
   frames_->setRange(2, 10000);
@@ -133,7 +137,10 @@ void ExportDialog::updateEnabled() {
   format_->setEnabled(!window);
   width_->setEnabled(!window);
   height_->setEnabled(!window);
-  transparent_->setEnabled(!window && (format == ExportFormat::Png || format == ExportFormat::PngSequence));
+  const bool vector = format == ExportFormat::Svg || format == ExportFormat::Pdf || format == ExportFormat::Tikz;
+  transparent_->setEnabled(!window && (format == ExportFormat::Png || format == ExportFormat::PngSequence || vector));
+  print_theme_->setEnabled(!window && vector);
+  scale_->setEnabled(!window && !vector);  // vectors have no pixels to multiply
   frames_->setEnabled(animation);
   fps_->setEnabled(format == ExportFormat::OggTheora);
   // Keep the file's extension in step with the format.
@@ -159,6 +166,8 @@ ExportRequest ExportDialog::request() const {
   r.render.height_px = height_->value();
   r.render.scale = scale_->currentData().toInt();
   r.render.transparent = transparent_->isChecked() && transparent_->isEnabled();
+  r.vector_style.transparent = r.render.transparent;
+  r.vector_style.theme = print_theme_->isChecked() && print_theme_->isEnabled() ? FigureTheme::Print : FigureTheme::Screen;
   r.frame_count = frames_->value();
   r.fps = fps_->value();
   r.path = path_->text();

@@ -38,6 +38,7 @@ class ExportDialog : public QDialog {
   QSpinBox* height_;
   QComboBox* scale_;
   QCheckBox* transparent_;
+  QCheckBox* print_theme_;
   QSpinBox* frames_;
   QDoubleSpinBox* fps_;
   QLineEdit* path_;

@@ -1,5 +1,7 @@
 #include "exporter.hpp"
 
+#include "vector/vector_writers.hpp"
+
 #include <rotlab/ui/pane_widget.hpp>
 #include <rotlab/ui/rotation_model.hpp>
 #include "vtk_opengl_widget.hpp"
@@ -81,8 +83,12 @@ QStringList Exporter::run(const ExportRequest& request) const {
       return {request.path};
     case ExportFormat::Svg:
     case ExportFormat::Pdf:
-      exportVector(raw, request.render, request.format == ExportFormat::Svg ? VectorFormat::Svg : VectorFormat::Pdf,
-                   request.path);
+    case ExportFormat::Tikz:
+      exportVector(raw, request.render,
+                   request.format == ExportFormat::Svg   ? VectorFormat::Svg
+                   : request.format == ExportFormat::Pdf ? VectorFormat::Pdf
+                                                         : VectorFormat::Tikz,
+                   request.path, request.vector_style);
       return {request.path};
     case ExportFormat::PngSequence:
     case ExportFormat::OggTheora: {

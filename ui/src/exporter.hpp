@@ -5,6 +5,7 @@
 // with QWidget::render (its VTK panes at screen resolution, scaled).
 
 #include "scene_render.hpp"
+#include "vector/vector_picture.hpp"
 
 #include <QString>
 #include <QStringList>
@@ -19,7 +20,7 @@ namespace rotlab::ui {
 class PaneWidget;
 class RotationModel;
 
-enum class ExportFormat { Png, Svg, Pdf, PngSequence, OggTheora };
+enum class ExportFormat { Png, Svg, Pdf, Tikz, PngSequence, OggTheora };
 
 struct ExportRequest {
   /// The pane to export, or none for the whole window (PNG) / all four panes in a grid.
@@ -27,6 +28,7 @@ struct ExportRequest {
   bool whole_window = false;  // PNG only: the window as it looks, menus and editors included
   ExportFormat format = ExportFormat::Png;
   RenderOptions render;       // size at scale 1, scale, transparency
+  VectorStyle vector_style;   // SVG, PDF, TikZ: theme and transparency
   int frame_count = 60;       // animations
   double fps = 30.0;
   QString path;

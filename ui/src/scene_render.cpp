@@ -7,23 +7,15 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QRegularExpression>
 #include <QTemporaryDir>
 
-#include <vtkActor2D.h>
-#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
-#include <vtkPropCollection.h>
-#include <vtkTextActor3D.h>
-#include <vtkGL2PSExporter.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkOggTheoraWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
-#include <vtkUnsignedCharArray.h>
-#include <vtkPointData.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <array>
@@ -163,74 +155,6 @@ void renameOver(const QString& from, const QString& to) {
     throw IoError("cannot write '" + str(to) + "': " + std::strerror(errno));
 }
 
-// The 3D geometry alone (text and 2D overlays hidden), for the SVG's raster layer.
-QImage grabGeometryOnly(OffscreenWindow& off, const std::vector<Scene*>& scenes) {
-  std::vector<vtkProp*> hidden;
-  for (Scene* scene : scenes) {
-    std::vector<vtkRenderer*> renderers{scene->renderer()};
-    for (vtkRenderer* inset : scene->insetRenderers()) renderers.push_back(inset);
-    for (vtkRenderer* r : renderers) {
-      vtkPropCollection* props = r->GetViewProps();
-      props->InitTraversal();
-      for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp()) {
-        const bool is_text = vtkActor2D::SafeDownCast(p) != nullptr || vtkBillboardTextActor3D::SafeDownCast(p) != nullptr ||
-                             vtkTextActor3D::SafeDownCast(p) != nullptr;
-        if (is_text && p->GetVisibility() != 0) {
-          p->VisibilityOff();
-          hidden.push_back(p);
-        }
-      }
-    }
-  }
-  QImage image = grab(off, false);
-  for (vtkProp* p : hidden) p->VisibilityOn();
-  return image;
-}
-
-// GL2PS writes a multi-line caption as one <text> with raw newlines, which SVG shows on one
-// line: give each line its own <tspan> one line height lower.
-QByteArray splitTextLines(const QByteArray& svg) {
-  static const QRegularExpression text_element(QStringLiteral("(<text [^>]*x=\"([^\"]*)\"[^>]*>)([^<]*\n[^<]*)</text>"));
-  QString s = QString::fromUtf8(svg);
-  QString out;
-  qsizetype last = 0;
-  for (auto it = text_element.globalMatch(s); it.hasNext();) {
-    const QRegularExpressionMatch m = it.next();
-    out += s.mid(last, m.capturedStart() - last);
-    const QStringList lines = m.captured(3).split(QLatin1Char('\n'));
-    out += m.captured(1);
-    for (qsizetype i = 0; i < lines.size(); ++i)  // the first line keeps the <text>'s own dy
-      out += (i == 0 ? QStringLiteral("<tspan x=\"%1\">%2</tspan>")
-                     : QStringLiteral("<tspan x=\"%1\" dy=\"1.2em\">%2</tspan>"))
-                 .arg(m.captured(2), lines[i]);
-    out += QStringLiteral("</text>");
-    last = m.capturedEnd();
-  }
-  out += s.mid(last);
-  return out.toUtf8();
-}
-
-// VTK's OpenGL2 GL2PS exporter writes text as vectors but rasterizes all 3D geometry, and
-// Debian's GL2PS cannot embed that raster in SVG (no PNG support): the SVG would hold the text
-// only. So the geometry is rendered here and embedded as a PNG image under the vector text.
-QByteArray withRasterLayer(const QByteArray& svg, const QImage& geometry) {
-  QByteArray png;
-  {
-    QBuffer buffer(&png);
-    buffer.open(QIODevice::WriteOnly);
-    geometry.save(&buffer, "PNG");
-  }
-  const QByteArray image = QByteArrayLiteral("<image x=\"0\" y=\"0\" width=\"") + QByteArray::number(geometry.width()) +
-                           QByteArrayLiteral("\" height=\"") + QByteArray::number(geometry.height()) +
-                           QByteArrayLiteral("\" preserveAspectRatio=\"none\" xlink:href=\"data:image/png;base64,") +
-                           png.toBase64() + QByteArrayLiteral("\"/>\n");
-  const qsizetype at = svg.indexOf("<g>");
-  if (at < 0) return svg;
-  QByteArray out = svg;
-  out.insert(at, image);
-  return splitTextLines(out);
-}
-
 }  // namespace
 
 void validateRenderOptions(const RenderOptions& options) {
@@ -252,10 +176,15 @@ QImage renderScenes(const std::vector<Scene*>& scenes, const RenderOptions& opti
   return grab(off, options.transparent);
 }
 
-namespace {
 // Every byte checked, temp + fsync + rename (QSaveFile takes a short write for a success).
 void writeBytesAtomically(const QByteArray& bytes, const QString& path) { writeFileAtomically(path, bytes); }
-}  // namespace
+
+void withRenderedScenes(const std::vector<Scene*>& scenes, const RenderOptions& options,
+                        const std::function<void(vtkRenderWindow*)>& visit) {
+  OffscreenWindow off(scenes, options);
+  off.window()->Render();
+  visit(off.window());
+}
 
 void writePngAtomically(const QImage& image, const QString& path) {
   // Encoded in memory first, so a write error is reported as one (not as an encoder failure).
@@ -266,45 +195,6 @@ void writePngAtomically(const QImage& image, const QString& path) {
     if (!image.save(&buffer, "PNG")) throw IoError("cannot encode a PNG for '" + str(path) + "'");
   }
   writeBytesAtomically(png, path);
-}
-
-void exportVector(const std::vector<Scene*>& scenes, const RenderOptions& options, VectorFormat format,
-                  const QString& path) {
-  requireWritableFolder(path);
-  // GL2PS appends the extension to a prefix and reports no write errors: it writes into a
-  // private temporary folder, the result is checked whole, then written atomically to `path`.
-  QTemporaryDir tmp_dir(QDir::tempPath() + QStringLiteral("/rotlab-export-XXXXXX"));
-  if (!tmp_dir.isValid()) throw IoError("cannot create a temporary folder for '" + str(path) + "'");
-  const QString prefix = tmp_dir.filePath(QStringLiteral("export"));
-  const QString written = prefix + (format == VectorFormat::Svg ? QStringLiteral(".svg") : QStringLiteral(".pdf"));
-  {
-    RenderOptions opaque = options;
-    opaque.transparent = false;
-    OffscreenWindow off(scenes, opaque);
-    off.window()->Render();
-    vtkNew<vtkGL2PSExporter> exporter;
-    exporter->SetRenderWindow(off.window());
-    exporter->SetFilePrefix(prefix.toLocal8Bit().constData());
-    if (format == VectorFormat::Svg) {
-      exporter->SetFileFormatToSVG();
-    } else {
-      exporter->SetFileFormatToPDF();
-    }
-    exporter->CompressOff();
-    exporter->DrawBackgroundOn();
-    exporter->Write3DPropsAsRasterImageOff();
-    exporter->SetSortToBSP();
-    exporter->Write();
-    QFile result(written);
-    if (!result.open(QIODevice::ReadOnly)) throw IoError("the vector exporter wrote nothing for '" + str(path) + "'");
-    QByteArray bytes = result.readAll();
-    result.close();
-    // A whole document ends with its trailer; a short write (full temporary disk) does not.
-    const bool whole = format == VectorFormat::Svg ? bytes.contains("</svg>") : bytes.trimmed().endsWith("%%EOF");
-    if (!whole) throw IoError("the vector exporter wrote an incomplete file for '" + str(path) + "'");
-    if (format == VectorFormat::Svg) bytes = withRasterLayer(bytes, grabGeometryOnly(off, scenes));
-    writeBytesAtomically(bytes, path);
-  }
 }
 
 QStringList exportAnimation(const std::vector<Scene*>& scenes, const RenderOptions& options, int frame_count,

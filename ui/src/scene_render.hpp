@@ -32,13 +32,17 @@ void validateRenderOptions(const RenderOptions& options);
 /// Renders the scenes (already update()d) into an image of width*scale x height*scale.
 QImage renderScenes(const std::vector<Scene*>& scenes, const RenderOptions& options);
 
+/// Runs `visit` while the scenes are in the off-screen window of renderScenes() (laid out the
+/// same way), after one Render(): pipelines, cameras, lights and text layouts are up to date.
+void withRenderedScenes(const std::vector<Scene*>& scenes, const RenderOptions& options,
+                        const std::function<void(vtkRenderWindow*)>& visit);
+
 /// Writes a QImage as PNG atomically.
 void writePngAtomically(const QImage& image, const QString& path);
 
-enum class VectorFormat { Svg, Pdf };
-/// Vector export through VTK's GL2PS exporter (geometry as vectors, text as text).
-void exportVector(const std::vector<Scene*>& scenes, const RenderOptions& options, VectorFormat format,
-                  const QString& path);
+/// Writes bytes to a temporary file beside `path`, then renames it over `path` (IoError
+/// naming the file when any step fails; nothing is left behind).
+void writeBytesAtomically(const QByteArray& bytes, const QString& path);
 
 enum class AnimationFormat { PngSequence, OggTheora };
 /// Renders `frame_count` frames; before each, `prepare_frame(i)` updates the scenes.

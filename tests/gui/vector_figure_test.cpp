@@ -1,0 +1,350 @@
+// Vector figures of the panes (ui/src/vector): SVG, PDF and TikZ hold shapes and text, no
+// raster image; rasterized by independent tools (rsvg-convert, pdftoppm, pdflatex + pdftoppm)
+// they look like the PNG render of the same scene, checked feature by feature (the colours of
+// scene.hpp: where each feature's pixels are and how many), and over the whole picture (block
+// averages); their labels are text; `rotlab-gui --render` picks the format by --out's
+// extension and refuses any other. Tests needing a tool skip without it.
+#include "gui_test_support.hpp"
+
+#include "image_compare.hpp"
+#include "scene_render.hpp"
+#include "vector/vector_picture.hpp"
+#include "vector/vector_writers.hpp"
+#include <rotlab/ui/rotation_model.hpp>
+#include <rotlab/ui/scene.hpp>
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QImage>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+namespace rotlab::ui {
+namespace {
+
+constexpr int kWidth = 480;
+constexpr int kHeight = 360;
+// A feature's centroid in the figure may lie this far (pixels of the 480 x 360 picture) from
+// its centroid in the PNG: flat shading, painter's order and another antialiasing move edges
+// by a pixel or two, never a feature across the pane.
+constexpr double kMaxCentroidDistancePx = 10.0;
+// ... and its pixel count within this ratio of the PNG's (either way).
+constexpr double kMaxCountRatio = 1.6;
+// Mean over 24 x 24 px blocks of the absolute channel difference of the block averages (0-255).
+constexpr double kMaxMeanBlockDifference = 14.0;
+
+struct Run {
+  int exit_code;
+  QString out;
+};
+
+Run run(const QString& program, const QStringList& args, const QString& cwd = {}) {
+  QProcess p;
+  if (!cwd.isEmpty()) p.setWorkingDirectory(cwd);
+  p.start(program, args);
+  if (!p.waitForFinished(120000)) return {-1, QStringLiteral("timed out")};
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+          QString::fromLocal8Bit(p.readAllStandardOutput() + p.readAllStandardError())};
+}
+
+bool haveTool(const char* name) { return !QStandardPaths::findExecutable(QString::fromLatin1(name)).isEmpty(); }
+
+QByteArray readAll(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+struct Feature {
+  long long count = 0;
+  double x = 0.0, y = 0.0;  // centroid
+};
+
+Feature feature(const QImage& image, const Rgb& rgb, double hue_tolerance_deg = 10.0) {
+  const QColor target = QColor::fromRgbF(static_cast<float>(rgb[0]), static_cast<float>(rgb[1]), static_cast<float>(rgb[2]));
+  const QImage img = image.convertToFormat(QImage::Format_RGB32);
+  Feature f;
+  // countPixelsNearHue's rule (the hue, saturation and value limits), with the positions.
+  const float th = target.hsvHueF() * 360.0f;
+  for (int y = 0; y < img.height(); ++y) {
+    const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+    for (int x = 0; x < img.width(); ++x) {
+      const QColor c(line[x]);
+      if (c.hsvSaturationF() < kMinFeatureSaturation || c.valueF() < kMinFeatureValue) continue;
+      float d = std::fabs(c.hsvHueF() * 360.0f - th);
+      d = std::min(d, 360.0f - d);
+      if (d > hue_tolerance_deg) continue;
+      ++f.count;
+      f.x += x;
+      f.y += y;
+    }
+  }
+  if (f.count > 0) {
+    f.x /= static_cast<double>(f.count);
+    f.y /= static_cast<double>(f.count);
+  }
+  return f;
+}
+
+double meanBlockDifference(const QImage& a_in, const QImage& b_in, int block = 24) {
+  const QImage a = a_in.convertToFormat(QImage::Format_RGB32), b = b_in.convertToFormat(QImage::Format_RGB32);
+  double total = 0.0;
+  int blocks = 0;
+  for (int by = 0; by + block <= a.height(); by += block)
+    for (int bx = 0; bx + block <= a.width(); bx += block) {
+      double sa[3] = {0, 0, 0}, sb[3] = {0, 0, 0};
+      for (int y = by; y < by + block; ++y) {
+        const auto* la = reinterpret_cast<const QRgb*>(a.constScanLine(y));
+        const auto* lb = reinterpret_cast<const QRgb*>(b.constScanLine(y));
+        for (int x = bx; x < bx + block; ++x) {
+          sa[0] += qRed(la[x]), sa[1] += qGreen(la[x]), sa[2] += qBlue(la[x]);
+          sb[0] += qRed(lb[x]), sb[1] += qGreen(lb[x]), sb[2] += qBlue(lb[x]);
+        }
+      }
+      for (int k = 0; k < 3; ++k) total += std::fabs(sa[k] - sb[k]) / (block * block) / 3.0;
+      ++blocks;
+    }
+  return blocks > 0 ? total / blocks : 255.0;
+}
+
+// A scene set up as rotlab-gui --render does.
+struct Case {
+  const char* name;
+  Pane pane;
+  const char* rotation;
+  std::vector<Rgb> features;
+  bool keys_across_w0 = false;
+};
+
+std::unique_ptr<Scene> sceneFor(const Case& c, RotationModel& model) {
+  model.setFromText(c.rotation);
+  if (c.keys_across_w0) {
+    // 0, 160 and 320 deg about z: the slerp path passes the half turn, where w changes sign.
+    std::vector<Rotation> keys;
+    for (const char* text : {"identity", "axis-angle 0,0,1 160", "axis-angle 0,0,1 320"}) {
+      model.setFromText(text);
+      keys.push_back(model.rotation());
+    }
+    model.setKeyframes(keys);
+    model.setCompareAll(true);
+  }
+  auto scene = makeScene(c.pane);
+  scene->update(model.viewState());
+  return scene;
+}
+
+const Case kCases[] = {
+    {"gimbal_lock", Pane::Gimbal, "euler ZXZ 70,0,-20", {kGimbalLockHighlightRgb}},
+    {"gimbal", Pane::Gimbal, "euler ZXZ 70,60,-20", {{0.80, 0.32, 0.32}, {0.36, 0.50, 0.88}}},
+    {"axis", Pane::Axis, "axis-angle 1,1,1 80", {kRotationAxisRgb}},
+    {"aircraft", Pane::Aircraft, "euler ZYX 30,20,10", {{1.0, 0.25, 0.25}, {0.25, 0.9, 0.3}}},
+    {"sphere_w0", Pane::Sphere, "identity",
+     {methodColor(InterpolationMethod::Slerp), methodColor(InterpolationMethod::Nlerp)},
+     true},
+};
+
+class VectorFigure : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(dir_.isValid()); }
+  QString path(const QString& name) const { return dir_.filePath(name); }
+  void keep(const QString& file) const {
+    if (const QString keep = qEnvironmentVariable("ROTLAB_GUI_PNG_DIR"); !keep.isEmpty())
+      QFile::copy(file, QDir(keep).filePath(QStringLiteral("vector_") + QFileInfo(file).fileName()));
+  }
+
+  // Compares a rasterized figure with the PNG, feature by feature and block by block.
+  void expectLikeThePng(const QImage& figure, const QImage& png, const Case& c, const char* what) {
+    ASSERT_EQ(figure.size(), png.size()) << what;
+    for (const Rgb& rgb : c.features) {
+      const Feature a = feature(png, rgb), b = feature(figure, rgb);
+      const std::string id = std::string(c.name) + " " + what + " colour " + std::to_string(rgb[0]) + "," +
+                             std::to_string(rgb[1]) + "," + std::to_string(rgb[2]);
+      ASSERT_GT(a.count, 50) << id << ": the PNG must show the feature";
+      const double ratio = static_cast<double>(std::max(a.count, b.count)) / static_cast<double>(std::max(1LL, std::min(a.count, b.count)));
+      const double distance = std::hypot(a.x - b.x, a.y - b.y);
+      std::printf("%s: png %lld px at (%.1f, %.1f), figure %lld px at (%.1f, %.1f): ratio %.2f, %.1f px apart\n",
+                  id.c_str(), a.count, a.x, a.y, b.count, b.x, b.y, ratio, distance);
+      EXPECT_LE(ratio, kMaxCountRatio) << id;
+      EXPECT_LE(distance, kMaxCentroidDistancePx) << id;
+    }
+    const double blocks = meanBlockDifference(figure, png);
+    std::printf("%s %s: mean block difference %.2f\n", c.name, what, blocks);
+    EXPECT_LE(blocks, kMaxMeanBlockDifference) << c.name << " " << what;
+  }
+
+  QTemporaryDir dir_;
+};
+
+TEST_F(VectorFigure, SvgAndPdfHoldNoImageAndLookLikeThePng) {
+  const bool rsvg = haveTool("rsvg-convert"), poppler = haveTool("pdftoppm") && haveTool("pdfimages");
+  if (!rsvg && !poppler) GTEST_SKIP() << "neither rsvg-convert nor pdftoppm/pdfimages is installed";
+  for (const Case& c : kCases) {
+    RotationModel model;
+    const auto scene = sceneFor(c, model);
+    const RenderOptions options{kWidth, kHeight, 1, false};
+    const QImage png = renderScenes({scene.get()}, options);
+    const VectorPicture picture = captureVectorPicture({scene.get()}, options, {});
+    const QString svg = path(QString::fromLatin1(c.name) + ".svg"), pdf = path(QString::fromLatin1(c.name) + ".pdf");
+    writeVectorPicture(picture, VectorFormat::Svg, svg);
+    writeVectorPicture(picture, VectorFormat::Pdf, pdf);
+    writePngAtomically(png, path(QString::fromLatin1(c.name) + ".png"));
+    keep(svg);
+    keep(pdf);
+    keep(path(QString::fromLatin1(c.name) + ".png"));
+    const QByteArray svg_bytes = readAll(svg);
+    EXPECT_TRUE(svg_bytes.startsWith("<?xml") || svg_bytes.startsWith("<svg")) << c.name;
+    EXPECT_FALSE(svg_bytes.contains("<image")) << c.name << ": the SVG embeds a raster image";
+    std::printf("%s: SVG %lld bytes, PDF %lld bytes\n", c.name, static_cast<long long>(QFileInfo(svg).size()),
+                static_cast<long long>(QFileInfo(pdf).size()));
+    if (rsvg) {
+      const QString raster = path(QString::fromLatin1(c.name) + "_svg.png");
+      const Run r = run(QStringLiteral("rsvg-convert"),
+                        {"-w", QString::number(kWidth), "-h", QString::number(kHeight), "-o", raster, svg});
+      ASSERT_EQ(r.exit_code, 0) << r.out.toStdString();
+      keep(raster);
+      expectLikeThePng(QImage(raster), png, c, "svg");
+    }
+    if (poppler) {
+      // pdfimages lists a header of two lines, then one line per image.
+      const Run images = run(QStringLiteral("pdfimages"), {"-list", pdf});
+      ASSERT_EQ(images.exit_code, 0) << images.out.toStdString();
+      EXPECT_EQ(images.out.trimmed().split(QLatin1Char('\n')).size(), 2) << c.name << ": images in the PDF:\n"
+                                                                          << images.out.toStdString();
+      // The page is the picture's pixels at 96 per inch: -r 96 gives the PNG's size.
+      const QString stem = path(QString::fromLatin1(c.name) + "_pdf");
+      const Run r = run(QStringLiteral("pdftoppm"), {"-r", "96", "-png", "-singlefile", pdf, stem});
+      ASSERT_EQ(r.exit_code, 0) << r.out.toStdString();
+      keep(stem + ".png");
+      expectLikeThePng(QImage(stem + ".png"), png, c, "pdf");
+    }
+  }
+}
+
+TEST_F(VectorFigure, LabelsAreText) {
+  const Case& c = kCases[0];
+  RotationModel model;
+  const auto scene = sceneFor(c, model);
+  const QString svg = path("labels.svg"), pdf = path("labels.pdf");
+  exportVector({scene.get()}, {kWidth, kHeight, 1, false}, VectorFormat::Svg, svg);
+  exportVector({scene.get()}, {kWidth, kHeight, 1, false}, VectorFormat::Pdf, pdf);
+  const QByteArray svg_bytes = readAll(svg);
+  EXPECT_TRUE(svg_bytes.contains("<text"));
+  // Every line the pane writes: the caption, the ring labels, the gimbal-lock notice.
+  const std::vector<std::string> texts = sceneTexts(*scene);
+  ASSERT_GE(texts.size(), 4u);
+  QStringList lines;
+  for (const std::string& t : texts)
+    for (const QString& line : QString::fromStdString(t).split(QLatin1Char('\n')))
+      if (!line.trimmed().isEmpty()) lines << line.toHtmlEscaped();
+  for (const QString& line : lines) EXPECT_TRUE(svg_bytes.contains(line.toUtf8())) << "SVG lacks: " << line.toStdString();
+  EXPECT_TRUE(lines.join(' ').contains("GIMBAL LOCK"));
+  if (!haveTool("pdftotext")) GTEST_SKIP() << "pdftotext is not installed";
+  const Run r = run(QStringLiteral("pdftotext"), {pdf, "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.out.toStdString();
+  const QString pdf_text = r.out.simplified();
+  for (const char* word : {"Euler gimbals", "GIMBAL LOCK", "1st Z", "3rd Z", "degree of freedom is lost"})
+    EXPECT_TRUE(pdf_text.contains(QString::fromLatin1(word))) << "PDF text lacks '" << word << "':\n" << pdf_text.toStdString();
+}
+
+TEST_F(VectorFigure, TikzCompilesAndLooksLikeThePng) {
+  if (!haveTool("pdflatex") || !haveTool("pdftoppm")) GTEST_SKIP() << "pdflatex or pdftoppm is not installed";
+  for (const Case& c : {kCases[0], kCases[4]}) {
+    RotationModel model;
+    const auto scene = sceneFor(c, model);
+    const RenderOptions options{kWidth, kHeight, 1, false};
+    const QImage png = renderScenes({scene.get()}, options);
+    exportVector({scene.get()}, options, VectorFormat::Tikz, path("figure.tex"));
+    const QByteArray tex = readAll(path("figure.tex"));
+    EXPECT_TRUE(tex.contains("\\begin{tikzpicture}")) << c.name;
+    EXPECT_FALSE(tex.contains("\\usepackage")) << "the picture is \\input, the document loads tikz";
+    std::printf("%s: TikZ %lld bytes\n", c.name, static_cast<long long>(tex.size()));
+    // The minimal document, its page the figure's size (5 in x 3.75 in at 96 px per inch).
+    const QByteArray doc =
+        "\\documentclass{article}\n\\usepackage{tikz}\n"
+        "\\pdfpagewidth=5in \\pdfpageheight=3.75in \\hoffset=-1in \\voffset=-1in \\oddsidemargin=0pt\n"
+        "\\topmargin=0pt \\headheight=0pt \\headsep=0pt \\topskip=0pt \\textheight=3.75in \\textwidth=5in\n"
+        "\\parindent=0pt \\pagestyle{empty}\n"
+        "\\begin{document}\\input{figure.tex}\\end{document}\n";
+    QFile f(path("doc.tex"));
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(doc);
+    f.close();
+    const Run latex = run(QStringLiteral("pdflatex"), {"-interaction=nonstopmode", "-halt-on-error", "doc.tex"}, dir_.path());
+    ASSERT_EQ(latex.exit_code, 0) << c.name << ":\n" << latex.out.right(3000).toStdString();
+    keep(path("doc.pdf"));
+    const Run r = run(QStringLiteral("pdftoppm"), {"-r", "96", "-png", "-singlefile", path("doc.pdf"), path("tikz")});
+    ASSERT_EQ(r.exit_code, 0) << r.out.toStdString();
+    keep(path("tikz.png"));
+    expectLikeThePng(QImage(path("tikz.png")), png, c, "tikz");
+  }
+}
+
+struct GuiRun {
+  int exit_code;
+  QString err;
+};
+
+GuiRun runGui(const QStringList& args) {
+  QProcess p;
+  p.start(QStringLiteral(ROTLAB_GUI_EXE), args);
+  EXPECT_TRUE(p.waitForFinished(60000));
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromLocal8Bit(p.readAllStandardError())};
+}
+
+TEST_F(VectorFigure, CommandLinePicksTheFormatByExtension) {
+  const QStringList base{"--render", "--pane", "gimbal", "--rotation", "euler ZXZ 70,60,-20", "--size", "320x240"};
+  for (const char* name : {"g.svg", "g.SVG", "g.pdf", "g.tex", "g.png"}) {
+    const QString out = path(QString::fromLatin1(name));
+    const GuiRun r = runGui(base + QStringList{"--out", out});
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err.toStdString();
+    const QByteArray head = readAll(out).left(64);
+    const QString suffix = QFileInfo(out).suffix().toLower();
+    if (suffix == "svg") EXPECT_TRUE(head.startsWith("<?xml") || head.startsWith("<svg")) << name;
+    if (suffix == "pdf") EXPECT_TRUE(head.startsWith("%PDF-")) << name;
+    if (suffix == "tex") EXPECT_TRUE(head.startsWith("%") && readAll(out).contains("\\begin{tikzpicture}")) << name;
+    if (suffix == "png") EXPECT_TRUE(head.startsWith("\x89PNG")) << name;
+  }
+  // The physical width: 8 cm wide, the height keeping the 4:3 aspect (pdfinfo: points).
+  const GuiRun w = runGui(base + QStringList{"--out", path("w.pdf"), "--width", "8cm", "--theme", "print"});
+  ASSERT_EQ(w.exit_code, 0) << w.err.toStdString();
+  if (haveTool("pdfinfo")) {
+    const Run info = run(QStringLiteral("pdfinfo"), {path("w.pdf")});
+    EXPECT_TRUE(info.out.contains("226.77 x 170.08 pts")) << info.out.toStdString();
+  }
+  const QStringList before = QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden);
+  const struct {
+    QStringList args;
+    const char* must_mention;
+  } refused[] = {
+      {{"--out", path("g.xyz")}, ".xyz"},
+      {{"--out", path("noext")}, ".svg"},
+      {{"--out", path("x.svg"), "--expect-color", "255,128,0:10"}, "--expect-color"},
+      {{"--out", path("x.pdf"), "--reference", path("ref.png")}, "--reference"},
+      {{"--out", path("x.svg"), "--width", "8 furlongs"}, "--width"},
+      {{"--out", path("x.png"), "--width", "8cm"}, "px"},
+      {{"--out", path("x.svg"), "--theme", "dark"}, "dark"},
+      {{"--out", path("x.svg"), "--font-size", "0"}, "--font-size"},
+  };
+  for (const auto& c : refused) {
+    const GuiRun r = runGui(base + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QString::fromLatin1(c.must_mention))) << c.args.join(' ').toStdString() << "\n"
+                                                                     << r.err.toStdString();
+  }
+  EXPECT_EQ(QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden), before) << "a refused run wrote a file";
+  // A failed write (the target is a folder) leaves nothing behind, not even a temporary.
+  ASSERT_TRUE(QDir(dir_.path()).mkdir("taken.svg"));
+  const GuiRun failed = runGui(base + QStringList{"--out", path("taken.svg")});
+  EXPECT_EQ(failed.exit_code, 1) << failed.err.toStdString();
+  EXPECT_TRUE(failed.err.contains("taken.svg")) << failed.err.toStdString();
+  EXPECT_EQ(QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden), before);
+}
+
+}  // namespace
+}  // namespace rotlab::ui

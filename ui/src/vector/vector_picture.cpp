@@ -1,0 +1,742 @@
+#include "vector/vector_picture.hpp"
+
+#include <rotlab/error.hpp>
+
+#include <QFont>
+#include <QFontMetricsF>
+#include <QLinearGradient>
+#include <QPaintDevice>
+#include <QPainter>
+#include <QPen>
+#include <QStringList>
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkAssemblyNode.h>
+#include <vtkAssemblyPath.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkCoordinate.h>
+#include <vtkDataArray.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPropCollection.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+#include <vtkTextActor3D.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+namespace rotlab::ui {
+
+namespace {
+
+using V3 = std::array<double, 3>;
+using V4 = std::array<double, 4>;
+
+V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+V3 add(const V3& a, const V3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+V3 mul(const V3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+V3 cross(const V3& a, const V3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+V3 normalized(const V3& a) {
+  const double n = std::sqrt(dot(a, a));
+  return n > 0.0 ? mul(a, 1.0 / n) : V3{0.0, 0.0, 0.0};
+}
+V3 lerp(const V3& a, const V3& b, double t) { return add(a, mul(sub(b, a), t)); }
+
+V3 transformPoint(const vtkMatrix4x4* m, const V3& p) {
+  V3 out{};
+  for (int r = 0; r < 3; ++r)
+    out[static_cast<std::size_t>(r)] =
+        m->GetElement(r, 0) * p[0] + m->GetElement(r, 1) * p[1] + m->GetElement(r, 2) * p[2] + m->GetElement(r, 3);
+  return out;
+}
+V4 transform4(const vtkMatrix4x4* m, const V3& p) {
+  V4 out{};
+  for (int r = 0; r < 4; ++r)
+    out[static_cast<std::size_t>(r)] =
+        m->GetElement(r, 0) * p[0] + m->GetElement(r, 1) * p[1] + m->GetElement(r, 2) * p[2] + m->GetElement(r, 3);
+  return out;
+}
+V3 transformVector(const double n[3][3], const V3& v) {
+  return {n[0][0] * v[0] + n[0][1] * v[1] + n[0][2] * v[2], n[1][0] * v[0] + n[1][1] * v[1] + n[1][2] * v[2],
+          n[2][0] * v[0] + n[2][1] * v[1] + n[2][2] * v[2]};
+}
+
+QColor toQColor(const V3& rgb, double alpha = 1.0) {
+  auto c = [](double v) { return std::clamp(v, 0.0, 1.0); };
+  return QColor::fromRgbF(static_cast<float>(c(rgb[0])), static_cast<float>(c(rgb[1])), static_cast<float>(c(rgb[2])),
+                          static_cast<float>(c(alpha)));
+}
+
+// Print theme: light, unsaturated colours (the white texts, grey grids) turn dark; vivid
+// colours keep their hue and are darkened just enough to show on white.
+QColor forPaper(const QColor& c) {
+  float h = 0, s = 0, v = 0, a = 0;
+  c.getHsvF(&h, &s, &v, &a);
+  if (s < 0.35f) v = 0.12f + 0.45f * (1.0f - v);
+  else v = std::min(v, 0.8f);
+  return QColor::fromHsvF(h, s, v, a);
+}
+
+// One light as the face shading sees it: the direction towards the light (world), colours
+// already multiplied by the intensity.
+struct Light {
+  V3 towards;
+  V3 diffuse;
+  V3 specular;
+};
+
+// The picture being built for one renderer: its 3D primitives with their depth (eye-space
+// distance, sorted later) and its texts (drawn above them).
+struct Sorted {
+  double depth;
+  std::size_t order;  // ties keep the order of capture
+  VectorPrimitive primitive;
+};
+
+class RendererCapture {
+ public:
+  RendererCapture(vtkRenderer* renderer, int window_height, const VectorStyle& style)
+      : renderer_(renderer), window_height_(window_height), style_(style) {
+    int* origin = renderer->GetOrigin();
+    int* size = renderer->GetSize();
+    vx_ = origin[0];
+    vy_ = origin[1];
+    vw_ = size[0];
+    vh_ = size[1];
+    vtkCamera* camera = renderer->GetActiveCamera();
+    const double aspect = vh_ > 0 ? static_cast<double>(vw_) / vh_ : 1.0;
+    view_->DeepCopy(camera->GetViewTransformMatrix());
+    projection_->DeepCopy(camera->GetProjectionTransformMatrix(aspect, -1.0, 1.0));
+    vtkMatrix4x4::Multiply4x4(projection_, view_, composite_);
+    camera->GetPosition(camera_position_.data());
+    V3 focal{};
+    camera->GetFocalPoint(focal.data());
+    view_direction_ = normalized(sub(focal, camera_position_));
+    parallel_ = camera->GetParallelProjection() != 0;
+    two_sided_ = renderer->GetTwoSidedLighting() != 0;
+    vtkLightCollection* lights = renderer->GetLights();
+    lights->InitTraversal();
+    for (vtkLight* l = lights->GetNextItem(); l != nullptr; l = lights->GetNextItem()) {
+      if (l->GetSwitch() == 0) continue;
+      V3 pos{}, foc{}, dc{}, sc{};
+      l->GetTransformedPosition(pos.data());
+      l->GetTransformedFocalPoint(foc.data());
+      l->GetDiffuseColor(dc.data());
+      l->GetSpecularColor(sc.data());
+      const double k = l->GetIntensity();
+      lights_.push_back({normalized(sub(pos, foc)), mul(dc, k), mul(sc, k)});
+    }
+  }
+
+  QRectF viewportRect() const {
+    return {static_cast<double>(vx_), static_cast<double>(window_height_ - vy_ - vh_), static_cast<double>(vw_),
+            static_cast<double>(vh_)};
+  }
+
+  void captureProps() {
+    vtkPropCollection* props = renderer_->GetViewProps();
+    props->InitTraversal();
+    for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp()) {
+      if (p->GetVisibility() == 0) continue;
+      if (auto* text = vtkTextActor::SafeDownCast(p)) {
+        captureText(text);
+      } else if (auto* billboard = vtkBillboardTextActor3D::SafeDownCast(p)) {
+        captureText3D(billboard->GetInput(), billboard->GetTextProperty(), billboard->GetPosition());
+      } else if (auto* text3d = vtkTextActor3D::SafeDownCast(p)) {
+        captureText3D(text3d->GetInput(), text3d->GetTextProperty(), text3d->GetPosition());
+      } else if (vtkActor2D::SafeDownCast(p) != nullptr) {
+        // No other 2D actor appears in the panes.
+      } else {
+        p->InitPathTraversal();
+        for (vtkAssemblyPath* path = p->GetNextPath(); path != nullptr; path = p->GetNextPath()) {
+          bool visible = true;
+          path->InitTraversal();
+          for (vtkAssemblyNode* node = path->GetNextNode(); node != nullptr; node = path->GetNextNode())
+            visible = visible && node->GetViewProp()->GetVisibility() != 0;
+          vtkAssemblyNode* last = path->GetLastNode();
+          auto* actor = vtkActor::SafeDownCast(last->GetViewProp());
+          if (!visible || actor == nullptr) continue;
+          vtkMatrix4x4* matrix = last->GetMatrix() != nullptr ? last->GetMatrix() : actor->GetMatrix();
+          captureActor(actor, matrix);
+        }
+      }
+    }
+  }
+
+  // The renderer's primitives, back to front, then its texts.
+  void appendTo(std::vector<VectorPrimitive>& out) {
+    std::stable_sort(shapes_.begin(), shapes_.end(), [](const Sorted& a, const Sorted& b) { return a.depth > b.depth; });
+    for (Sorted& s : shapes_) out.push_back(std::move(s.primitive));
+    for (VectorPrimitive& t : texts_) out.push_back(std::move(t));
+  }
+
+ private:
+  struct Material {
+    V3 ambient, diffuse, specular;  // colours times the coefficients
+    double specular_power = 1.0;
+    double opacity = 1.0;
+    bool lighting = true;
+  };
+
+  // Eye-space distance in front of the camera.
+  double depthOf(const V3& world) const {
+    const V3 eye = transformPoint(view_, world);
+    return -eye[2];
+  }
+
+  QPointF toPixels(const V4& clip) const {
+    const double x = clip[0] / clip[3], y = clip[1] / clip[3];
+    return {vx_ + (x + 1.0) * 0.5 * vw_, window_height_ - (vy_ + (y + 1.0) * 0.5 * vh_)};
+  }
+
+  // Clips a polygon (clip coordinates) to the near plane z >= -w.
+  static std::vector<V4> clipNear(const std::vector<V4>& in) {
+    std::vector<V4> out;
+    const std::size_t n = in.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const V4& a = in[i];
+      const V4& b = in[(i + 1) % n];
+      const double da = a[2] + a[3], db = b[2] + b[3];
+      if (da >= 0.0) out.push_back(a);
+      if ((da >= 0.0) != (db >= 0.0)) {
+        const double t = da / (da - db);
+        out.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]), a[3] + t * (b[3] - a[3])});
+      }
+    }
+    return out;
+  }
+
+  // Sutherland-Hodgman against the viewport rectangle (pixels).
+  std::vector<QPointF> clipToViewport(std::vector<QPointF> poly) const {
+    const QRectF r = viewportRect();
+    const std::array<std::pair<int, double>, 4> edges = {
+        {{0, r.left()}, {1, r.right()}, {2, r.top()}, {3, r.bottom()}}};
+    for (const auto& [kind, limit] : edges) {
+      if (poly.empty()) break;
+      auto inside = [&](const QPointF& p) {
+        switch (kind) {
+          case 0: return p.x() >= limit;
+          case 1: return p.x() <= limit;
+          case 2: return p.y() >= limit;
+          default: return p.y() <= limit;
+        }
+      };
+      auto cut = [&](const QPointF& a, const QPointF& b) {
+        const bool vertical = kind < 2;
+        const double t = vertical ? (limit - a.x()) / (b.x() - a.x()) : (limit - a.y()) / (b.y() - a.y());
+        return a + t * (b - a);
+      };
+      std::vector<QPointF> out;
+      for (std::size_t i = 0; i < poly.size(); ++i) {
+        const QPointF& a = poly[i];
+        const QPointF& b = poly[(i + 1) % poly.size()];
+        if (inside(a)) out.push_back(a);
+        if (inside(a) != inside(b)) out.push_back(cut(a, b));
+      }
+      poly = std::move(out);
+    }
+    return poly;
+  }
+
+  QColor shade(const Material& m, const V3& normal_in, const V3& centre) const {
+    if (!m.lighting) return toQColor(add(m.ambient, m.diffuse), m.opacity);
+    const V3 to_eye = parallel_ ? mul(view_direction_, -1.0) : normalized(sub(camera_position_, centre));
+    V3 n = normalized(normal_in);
+    if (two_sided_ && dot(n, to_eye) < 0.0) n = mul(n, -1.0);
+    V3 c = m.ambient;
+    for (const Light& l : lights_) {
+      const double d = std::max(0.0, dot(n, l.towards));
+      const V3 h = normalized(add(l.towards, to_eye));
+      const double s = d > 0.0 ? std::pow(std::max(0.0, dot(n, h)), m.specular_power) : 0.0;
+      for (std::size_t k = 0; k < 3; ++k) c[k] += d * m.diffuse[k] * l.diffuse[k] + s * m.specular[k] * l.specular[k];
+    }
+    return toQColor(c, m.opacity);
+  }
+
+  // A face (world points, one normal for shading) split into smaller ones while its picture is
+  // large, so the painter's order by mean depth holds for big faces next to small ones.
+  void addFace(const std::vector<V3>& world, const V3& normal, const Material& m, const QColor* fixed, int depth = 0) {
+    std::vector<V4> clip;
+    clip.reserve(world.size());
+    for (const V3& p : world) clip.push_back(transform4(composite_, p));
+    if (world.size() == 3 && depth < 4) {
+      double longest = 0.0;
+      bool projectable = true;
+      for (const V4& c : clip) projectable = projectable && c[3] > 0.0;
+      if (projectable) {
+        for (std::size_t i = 0; i < 3; ++i) {
+          const QPointF d = toPixels(clip[i]) - toPixels(clip[(i + 1) % 3]);
+          longest = std::max(longest, std::hypot(d.x(), d.y()));
+        }
+      }
+      if (longest > 48.0) {
+        const V3 a = lerp(world[0], world[1], 0.5), b = lerp(world[1], world[2], 0.5), c = lerp(world[2], world[0], 0.5);
+        addFace({world[0], a, c}, normal, m, fixed, depth + 1);
+        addFace({a, world[1], b}, normal, m, fixed, depth + 1);
+        addFace({c, b, world[2]}, normal, m, fixed, depth + 1);
+        addFace({a, b, c}, normal, m, fixed, depth + 1);
+        return;
+      }
+    }
+    const std::vector<V4> near = clipNear(clip);
+    if (near.size() < 3) return;
+    std::vector<QPointF> pixels;
+    pixels.reserve(near.size());
+    for (const V4& c : near) pixels.push_back(toPixels(c));
+    pixels = clipToViewport(std::move(pixels));
+    if (pixels.size() < 3) return;
+    V3 centre{0.0, 0.0, 0.0};
+    for (const V3& p : world) centre = add(centre, p);
+    centre = mul(centre, 1.0 / static_cast<double>(world.size()));
+    VectorPrimitive prim;
+    prim.kind = VectorPrimitive::Kind::Polygon;
+    prim.points = std::move(pixels);
+    prim.color = fixed != nullptr ? *fixed : shade(m, normal, centre);
+    if (style_.theme == FigureTheme::Print && !m.lighting) prim.color = forPaper(prim.color);
+    push(depthOf(centre), std::move(prim));
+  }
+
+  // A line segment, split into pieces of at most 16 px (each sorted by its own depth).
+  void addSegment(const V3& a, const V3& b, const QColor& color, double width) {
+    const V4 ca = transform4(composite_, a), cb = transform4(composite_, b);
+    int pieces = 1;
+    if (ca[3] > 0.0 && cb[3] > 0.0) {
+      const QPointF d = toPixels(ca) - toPixels(cb);
+      pieces = std::clamp(static_cast<int>(std::ceil(std::hypot(d.x(), d.y()) / 16.0)), 1, 64);
+    }
+    for (int i = 0; i < pieces; ++i) {
+      const V3 p = lerp(a, b, static_cast<double>(i) / pieces), q = lerp(a, b, static_cast<double>(i + 1) / pieces);
+      V4 cp = transform4(composite_, p), cq = transform4(composite_, q);
+      const double dp = cp[2] + cp[3], dq = cq[2] + cq[3];
+      if (dp < 0.0 && dq < 0.0) continue;
+      if (dp < 0.0 || dq < 0.0) {  // one end behind the near plane
+        const double t = dp / (dp - dq);
+        V4 cut{};
+        for (std::size_t k = 0; k < 4; ++k) cut[k] = cp[k] + t * (cq[k] - cp[k]);
+        (dp < 0.0 ? cp : cq) = cut;
+      }
+      QPointF pp = toPixels(cp), pq = toPixels(cq);
+      if (!clipSegment(pp, pq)) continue;
+      VectorPrimitive prim;
+      prim.kind = VectorPrimitive::Kind::Polyline;
+      prim.points = {pp, pq};
+      prim.color = style_.theme == FigureTheme::Print ? forPaper(color) : color;
+      prim.line_width_px = width;
+      push(depthOf(lerp(p, q, 0.5)), std::move(prim));
+    }
+  }
+
+  // Liang-Barsky against the viewport rectangle.
+  bool clipSegment(QPointF& a, QPointF& b) const {
+    const QRectF r = viewportRect();
+    double t0 = 0.0, t1 = 1.0;
+    const double dx = b.x() - a.x(), dy = b.y() - a.y();
+    const std::array<std::pair<double, double>, 4> tests = {
+        {{-dx, a.x() - r.left()}, {dx, r.right() - a.x()}, {-dy, a.y() - r.top()}, {dy, r.bottom() - a.y()}}};
+    for (const auto& [p, q] : tests) {
+      if (p == 0.0) {
+        if (q < 0.0) return false;
+        continue;
+      }
+      const double t = q / p;
+      if (p < 0.0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+      if (t0 > t1) return false;
+    }
+    const QPointF a0 = a;
+    a = a0 + t0 * QPointF(dx, dy);
+    b = a0 + t1 * QPointF(dx, dy);
+    return true;
+  }
+
+  void push(double depth, VectorPrimitive prim) { shapes_.push_back({depth, shapes_.size(), std::move(prim)}); }
+
+  void captureActor(vtkActor* actor, vtkMatrix4x4* matrix) {
+    auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+    if (mapper == nullptr) return;  // the panes draw every actor through a vtkPolyDataMapper
+    mapper->Update();
+    vtkPolyData* data = mapper->GetInput();
+    if (data == nullptr || data->GetNumberOfPoints() == 0) return;
+    vtkProperty* prop = actor->GetProperty();
+    Material m;
+    V3 ac{}, dc{}, sc{};
+    prop->GetAmbientColor(ac.data());
+    prop->GetDiffuseColor(dc.data());
+    prop->GetSpecularColor(sc.data());
+    m.ambient = mul(ac, prop->GetAmbient());
+    m.diffuse = mul(dc, prop->GetDiffuse());
+    m.specular = mul(sc, prop->GetSpecular());
+    m.specular_power = prop->GetSpecularPower();
+    m.opacity = prop->GetOpacity();
+    m.lighting = prop->GetLighting();
+    const bool cull_back = prop->GetBackfaceCulling() != 0, cull_front = prop->GetFrontfaceCulling() != 0;
+    const int representation = prop->GetRepresentation();
+    const double line_width = prop->GetLineWidth();
+    const double point_size = prop->GetPointSize();
+
+    // Colours by scalars, when the mapper shows them (per point or per cell).
+    vtkUnsignedCharArray* colors = nullptr;
+    int cell_flag = 0;
+    if (mapper->GetScalarVisibility() != 0) colors = mapper->MapScalars(data, m.opacity, cell_flag);
+    auto colorOf = [&](vtkIdType id) {
+      const double* c = colors->GetTuple4(id);
+      return V4{c[0] / 255.0, c[1] / 255.0, c[2] / 255.0, c[3] / 255.0};
+    };
+
+    // Points and normals in world coordinates (normals by the inverse transpose).
+    vtkPoints* points = data->GetPoints();
+    const vtkIdType n_points = points->GetNumberOfPoints();
+    std::vector<V3> world(static_cast<std::size_t>(n_points));
+    for (vtkIdType i = 0; i < n_points; ++i) {
+      V3 p{};
+      points->GetPoint(i, p.data());
+      world[static_cast<std::size_t>(i)] = transformPoint(matrix, p);
+    }
+    vtkNew<vtkMatrix4x4> inverse;
+    vtkMatrix4x4::Invert(matrix, inverse);
+    double normal_matrix[3][3];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) normal_matrix[r][c] = inverse->GetElement(c, r);
+    vtkDataArray* point_normals = data->GetPointData()->GetNormals();
+    vtkDataArray* cell_normals = data->GetCellData()->GetNormals();
+
+    vtkIdType cell_id = 0;
+    auto materialFor = [&](const vtkIdType* ids, vtkIdType n, vtkIdType cell) {
+      Material cm = m;
+      if (colors == nullptr || cell_flag == 2) return cm;
+      V4 c{0.0, 0.0, 0.0, 0.0};
+      if (cell_flag == 1) {
+        c = colorOf(cell);
+      } else {
+        for (vtkIdType i = 0; i < n; ++i) {
+          const V4 pc = colorOf(ids[i]);
+          for (std::size_t k = 0; k < 4; ++k) c[k] += pc[k] / static_cast<double>(n);
+        }
+      }
+      const V3 rgb{c[0], c[1], c[2]};
+      cm.ambient = mul(rgb, prop->GetAmbient());
+      cm.diffuse = mul(rgb, prop->GetDiffuse());
+      cm.opacity = c[3];
+      return cm;
+    };
+    auto unlitColor = [](const Material& cm) { return toQColor(add(cm.ambient, cm.diffuse), cm.opacity); };
+    auto lineColor = [&](const Material& cm) {
+      return cm.lighting ? toQColor(add(cm.ambient, cm.diffuse), cm.opacity) : unlitColor(cm);
+    };
+
+    auto face = [&](const vtkIdType* ids, vtkIdType n, vtkIdType cell) {
+      if (n < 3) return;
+      const Material cm = materialFor(ids, n, cell);
+      std::vector<V3> pts;
+      pts.reserve(static_cast<std::size_t>(n));
+      for (vtkIdType i = 0; i < n; ++i) pts.push_back(world[static_cast<std::size_t>(ids[i])]);
+      // Newell's normal: the face's own orientation (for culling) and the shading fallback.
+      V3 geometric{0.0, 0.0, 0.0};
+      for (std::size_t i = 0; i < pts.size(); ++i) geometric = add(geometric, cross(pts[i], pts[(i + 1) % pts.size()]));
+      V3 normal = geometric;
+      if (cell_normals != nullptr) {
+        V3 cn{};
+        cell_normals->GetTuple(cell, cn.data());
+        normal = transformVector(normal_matrix, cn);
+      } else if (point_normals != nullptr) {
+        V3 sum{0.0, 0.0, 0.0};
+        for (vtkIdType i = 0; i < n; ++i) {
+          V3 pn{};
+          point_normals->GetTuple(ids[i], pn.data());
+          sum = add(sum, normalized(transformVector(normal_matrix, pn)));
+        }
+        if (dot(sum, sum) > 1e-12) normal = sum;
+      }
+      if (cull_back || cull_front) {
+        const V3 to_eye = parallel_ ? mul(view_direction_, -1.0) : sub(camera_position_, pts.front());
+        const bool front = dot(geometric, to_eye) > 0.0;
+        if ((front && cull_front) || (!front && cull_back)) return;
+      }
+      if (representation == VTK_WIREFRAME) {
+        const QColor c = lineColor(cm);
+        for (vtkIdType i = 0; i < n; ++i) addSegment(pts[static_cast<std::size_t>(i)], pts[static_cast<std::size_t>((i + 1) % n)], c, line_width);
+        return;
+      }
+      if (representation == VTK_POINTS) {
+        for (vtkIdType i = 0; i < n; ++i) addPoint(pts[static_cast<std::size_t>(i)], lineColor(cm), point_size);
+        return;
+      }
+      addFace(pts, normal, cm, nullptr);
+    };
+
+    const auto each = [](vtkCellArray* cells, const auto& visit) {
+      if (cells == nullptr) return;
+      auto it = vtk::TakeSmartPointer(cells->NewIterator());
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell()) {
+        vtkIdType n = 0;
+        const vtkIdType* ids = nullptr;
+        it->GetCurrentCell(n, ids);
+        visit(ids, n);
+      }
+    };
+    each(data->GetVerts(), [&](const vtkIdType* ids, vtkIdType n) {
+      const Material cm = materialFor(ids, n, cell_id);
+      for (vtkIdType i = 0; i < n; ++i) addPoint(world[static_cast<std::size_t>(ids[i])], lineColor(cm), point_size);
+      ++cell_id;
+    });
+    each(data->GetLines(), [&](const vtkIdType* ids, vtkIdType n) {
+      const Material cm = materialFor(ids, n, cell_id);
+      const QColor c = lineColor(cm);
+      if (representation == VTK_POINTS) {
+        for (vtkIdType i = 0; i < n; ++i) addPoint(world[static_cast<std::size_t>(ids[i])], c, point_size);
+      } else {
+        for (vtkIdType i = 0; i + 1 < n; ++i)
+          addSegment(world[static_cast<std::size_t>(ids[i])], world[static_cast<std::size_t>(ids[i + 1])], c, line_width);
+      }
+      ++cell_id;
+    });
+    each(data->GetPolys(), [&](const vtkIdType* ids, vtkIdType n) {
+      face(ids, n, cell_id);
+      ++cell_id;
+    });
+    each(data->GetStrips(), [&](const vtkIdType* ids, vtkIdType n) {
+      for (vtkIdType i = 0; i + 2 < n; ++i) {  // every other triangle turned back to the strip's winding
+        const vtkIdType tri[3] = {ids[i], (i % 2 == 0) ? ids[i + 1] : ids[i + 2], (i % 2 == 0) ? ids[i + 2] : ids[i + 1]};
+        face(tri, 3, cell_id);
+      }
+      ++cell_id;
+    });
+  }
+
+  void addPoint(const V3& p, const QColor& color, double size) {
+    const V4 c = transform4(composite_, p);
+    if (c[2] + c[3] < 0.0 || c[3] <= 0.0) return;
+    const QPointF at = toPixels(c);
+    if (!viewportRect().contains(at)) return;
+    const double h = std::max(0.5, size * 0.5);
+    VectorPrimitive prim;
+    prim.kind = VectorPrimitive::Kind::Polygon;
+    prim.points = {at + QPointF(-h, -h), at + QPointF(h, -h), at + QPointF(h, h), at + QPointF(-h, h)};
+    prim.color = style_.theme == FigureTheme::Print ? forPaper(color) : color;
+    push(depthOf(p), std::move(prim));
+  }
+
+  // Texts: one primitive per line, placed in the box VTK draws the text in.
+  void addTextLines(const char* input, vtkTextProperty* tp, double box_x0, double box_x1, double box_y0, double box_y1) {
+    if (input == nullptr || *input == '\0') return;
+    const QStringList lines = QString::fromUtf8(input).split(QLatin1Char('\n'));
+    const double dpi_scale = renderer_->GetRenderWindow() != nullptr ? renderer_->GetRenderWindow()->GetDPI() / 72.0 : 1.0;
+    const double own_px = tp->GetFontSize() * dpi_scale;
+    const double font_px = style_.font_size_px > 0.0 ? style_.font_size_px : own_px;
+    // Picture coordinates: y down.
+    const double top = window_height_ - box_y1, bottom = window_height_ - box_y0;
+    const double n = static_cast<double>(lines.size());
+    double line_height = style_.font_size_px > 0.0 ? font_px * tp->GetLineSpacing() * 1.15 : (bottom - top) / n;
+    double first_top = top;
+    if (style_.font_size_px > 0.0) {
+      const double total = line_height * n;
+      switch (tp->GetVerticalJustification()) {
+        case VTK_TEXT_TOP: first_top = top; break;
+        case VTK_TEXT_BOTTOM: first_top = bottom - total; break;
+        default: first_top = 0.5 * (top + bottom) - 0.5 * total; break;
+      }
+    }
+    VectorPrimitive::Align align = VectorPrimitive::Align::Left;
+    double x = box_x0;
+    if (tp->GetJustification() == VTK_TEXT_CENTERED) {
+      align = VectorPrimitive::Align::Center;
+      x = 0.5 * (box_x0 + box_x1);
+    } else if (tp->GetJustification() == VTK_TEXT_RIGHT) {
+      align = VectorPrimitive::Align::Right;
+      x = box_x1;
+    }
+    V3 rgb{};
+    tp->GetColor(rgb.data());
+    QColor color = toQColor(rgb, tp->GetOpacity());
+    if (style_.theme == FigureTheme::Print) color = forPaper(color);
+    const bool shadow = tp->GetShadow() != 0 && style_.theme == FigureTheme::Screen;
+    for (qsizetype i = 0; i < lines.size(); ++i) {
+      if (lines[i].isEmpty()) continue;
+      const double baseline = first_top + line_height * static_cast<double>(i) + 0.5 * line_height + 0.35 * font_px;
+      VectorPrimitive prim;
+      prim.kind = VectorPrimitive::Kind::Text;
+      prim.text = lines[i];
+      prim.font_size_px = font_px;
+      prim.bold = tp->GetBold() != 0;
+      prim.italic = tp->GetItalic() != 0;
+      prim.align = align;
+      if (shadow) {  // VTK's shadow: one pixel right and down, black or white by the text's lightness
+        VectorPrimitive s = prim;
+        s.points = {QPointF(x + 1.0, baseline + 1.0)};
+        V3 sc{};
+        tp->GetShadowColor(sc.data());
+        s.color = toQColor(sc, tp->GetOpacity());
+        texts_.push_back(std::move(s));
+      }
+      prim.points = {QPointF(x, baseline)};
+      prim.color = color;
+      texts_.push_back(std::move(prim));
+    }
+  }
+
+  void captureText(vtkTextActor* text) {
+    if (text->GetInput() == nullptr || *text->GetInput() == '\0') return;
+    double relative[4];
+    text->GetBoundingBox(renderer_, relative);
+    const double* at = text->GetActualPositionCoordinate()->GetComputedDoubleDisplayValue(renderer_);
+    const double x0 = at[0] + relative[0], x1 = at[0] + relative[1], y0 = at[1] + relative[2], y1 = at[1] + relative[3];
+    // A label its layout moved out of the viewport is not drawn.
+    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+    if (cx < vx_ || cx > vx_ + vw_ || cy < vy_ || cy > vy_ + vh_) return;
+    addTextLines(text->GetInput(), text->GetTextProperty(), x0, x1, y0, y1);
+  }
+
+  void captureText3D(const char* input, vtkTextProperty* tp, const double* position) {
+    if (input == nullptr || tp == nullptr) return;
+    const V4 c = transform4(composite_, {position[0], position[1], position[2]});
+    if (c[3] <= 0.0 || c[2] + c[3] < 0.0) return;
+    const QPointF at = toPixels(c);
+    const double y_up = window_height_ - at.y();
+    addTextLines(input, tp, at.x(), at.x(), y_up, y_up);
+  }
+
+  vtkRenderer* renderer_;
+  int window_height_;
+  VectorStyle style_;
+  int vx_ = 0, vy_ = 0, vw_ = 1, vh_ = 1;
+  vtkNew<vtkMatrix4x4> view_, projection_, composite_;
+  V3 camera_position_{};
+  V3 view_direction_{};
+  bool parallel_ = false;
+  bool two_sided_ = true;
+  std::vector<Light> lights_;
+  std::vector<Sorted> shapes_;
+  std::vector<VectorPrimitive> texts_;
+};
+
+QFont vectorFont(const VectorPrimitive& text, const QPaintDevice* device) {
+  QFont font(QStringLiteral("Arial"));
+  font.setStyleHint(QFont::SansSerif);
+  const double dpi = device != nullptr && device->logicalDpiY() > 0 ? device->logicalDpiY() : 96.0;
+  font.setPointSizeF(std::max(0.5, text.font_size_px * 72.0 / dpi));
+  font.setBold(text.bold);
+  font.setItalic(text.italic);
+  return font;
+}
+
+}  // namespace
+
+VectorPicture captureVectorPicture(const std::vector<Scene*>& scenes, const RenderOptions& options,
+                                   const VectorStyle& style) {
+  RenderOptions capture = options;
+  capture.scale = 1;  // picture pixels are window pixels
+  capture.transparent = false;
+  if (!(style.font_size_px >= 0.0 && style.font_size_px <= 200.0))
+    throw InputError("font size must be 0 (the scene's own) to 200 px");
+  VectorPicture picture;
+  picture.width = capture.width_px;
+  picture.height = capture.height_px;
+  withRenderedScenes(scenes, capture, [&](vtkRenderWindow* window) {
+    const int height = window->GetSize()[1];
+    for (Scene* scene : scenes) {
+      std::vector<vtkRenderer*> renderers{scene->renderer()};
+      for (vtkRenderer* inset : scene->insetRenderers()) renderers.push_back(inset);
+      for (std::size_t i = 0; i < renderers.size(); ++i) {
+        vtkRenderer* r = renderers[i];
+        RendererCapture rc(r, height, style);
+        if (!style.transparent) {
+          V3 bottom{}, top{};
+          r->GetBackground(bottom.data());
+          r->GetBackground2(top.data());
+          if (r->GetGradientBackground() == 0) top = bottom;
+          VectorBackground bg{rc.viewportRect(), toQColor(top), toQColor(bottom)};
+          if (style.theme == FigureTheme::Print) {
+            bg.top = bg.bottom = i == 0 ? QColor(Qt::white) : QColor(242, 243, 246);
+          }
+          if (i == 0) {
+            picture.backgrounds.push_back(bg);
+          } else {  // an inset covers what its main renderer drew there
+            VectorPrimitive rect;
+            rect.kind = VectorPrimitive::Kind::Polygon;
+            const QRectF v = bg.rect;
+            rect.points = {v.topLeft(), v.topRight(), v.bottomRight(), v.bottomLeft()};
+            rect.color = bg.bottom;
+            picture.primitives.push_back(std::move(rect));
+          }
+        }
+        rc.captureProps();
+        rc.appendTo(picture.primitives);
+      }
+    }
+  });
+  return picture;
+}
+
+void paintVectorPicture(QPainter& painter, const VectorPicture& picture, const QRectF& target) {
+  if (picture.width <= 0 || picture.height <= 0) return;
+  painter.save();
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  painter.setRenderHint(QPainter::TextAntialiasing, true);
+  painter.translate(target.topLeft());
+  painter.scale(target.width() / picture.width, target.height() / picture.height);
+  painter.setClipRect(QRectF(0, 0, picture.width, picture.height));
+  for (const VectorBackground& bg : picture.backgrounds) {
+    if (bg.top == bg.bottom) {
+      painter.fillRect(bg.rect, bg.top);
+    } else {
+      QLinearGradient gradient(bg.rect.topLeft(), bg.rect.bottomLeft());
+      gradient.setColorAt(0.0, bg.top);
+      gradient.setColorAt(1.0, bg.bottom);
+      painter.fillRect(bg.rect, gradient);
+    }
+  }
+  for (const VectorPrimitive& p : picture.primitives) {
+    switch (p.kind) {
+      case VectorPrimitive::Kind::Polygon:
+        // An opaque face is outlined in its own colour: antialiased neighbours would
+        // otherwise let the background show through their shared edge.
+        if (p.color.alpha() == 255) painter.setPen(QPen(p.color, 0.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        else painter.setPen(Qt::NoPen);
+        painter.setBrush(p.color);
+        painter.drawPolygon(p.points.data(), static_cast<int>(p.points.size()));
+        break;
+      case VectorPrimitive::Kind::Polyline:
+        painter.setPen(QPen(p.color, p.line_width_px, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        painter.setBrush(Qt::NoBrush);
+        painter.drawPolyline(p.points.data(), static_cast<int>(p.points.size()));
+        break;
+      case VectorPrimitive::Kind::Text: {
+        if (p.points.empty()) break;
+        const QFont font = vectorFont(p, painter.device());
+        painter.setFont(font);
+        painter.setPen(p.color);
+        const double advance = QFontMetricsF(font, painter.device()).horizontalAdvance(p.text);
+        double x = p.points.front().x();
+        if (p.align == VectorPrimitive::Align::Center) x -= 0.5 * advance;
+        if (p.align == VectorPrimitive::Align::Right) x -= advance;
+        painter.drawText(QPointF(x, p.points.front().y()), p.text);
+        break;
+      }
+    }
+  }
+  painter.restore();
+}
+
+}  // namespace rotlab::ui

@@ -94,8 +94,8 @@ void runLessonExport(const GuiOptions& o, int argc, char** argv) {
     handout.title = o.handout_title;
     handout.page_size = o.letter_paper ? QPageSize::Letter : QPageSize::A4;
     const ui::HandoutSummary done = ui::writeLessonHandout(lesson, QString::fromStdString(o.pdf_path), handout);
-    std::string parts = "a title page, " + std::to_string(done.step_pages) + " of steps";
-    if (o.handout_key) parts += ", " + std::to_string(done.answer_pages) + " of answers";
+    std::string parts = "the title page, " + std::to_string(done.step_pages) + " with the steps";
+    if (o.handout_key) parts += ", " + std::to_string(done.answer_pages) + " with the answers";
     std::printf("wrote %s: %d pages (%s)\n", o.pdf_path.c_str(), done.pages, parts.c_str());
   }
 }

@@ -58,15 +58,17 @@ rotlab_lesson_test(gui_lesson_command_line "LessonCommandLine.*:-LessonCommandLi
 # Skipped as root (who may write into a read-only folder): its own entry, so the skip shows.
 rotlab_lesson_test(gui_lesson_unwritable_folder "LessonCommandLine.AnUnwritableFolderIsACleanError" 300)
 # The PDF handout, read back with poppler-utils (pdfinfo, pdftotext, pdfimages; skipped without
-# them). Its vector check and the read-only folder (skipped as root) have entries of their own.
-rotlab_lesson_test(gui_lesson_handout "LessonHandout.*:-LessonHandout.FiguresAreVectors:LessonHandout.AFolderThatTakesNoFilesIsRefused" 600)
-rotlab_lesson_test(gui_lesson_handout_vector "LessonHandout.FiguresAreVectors" 300)
+# them). The read-only folder (skipped as root) has an entry of its own, and so has the whole
+# lecture (about 20 s: it runs beside the others under ctest -j).
+rotlab_lesson_test(gui_lesson_handout "LessonHandout.*:-LessonHandout.AFolderThatTakesNoFilesIsRefused:LessonHandout.TheShippedLecture*" 600)
+rotlab_lesson_test(gui_lesson_handout_lecture "LessonHandout.TheShippedLecture*" 600)
 rotlab_lesson_test(gui_lesson_handout_read_only "LessonHandout.AFolderThatTakesNoFilesIsRefused" 300)
 # COST (seconds, roughly as measured): `ctest -j` starts the longest tests first even in a fresh
 # build that has no timing history, so that none of them is left running alone at the end.
 set_tests_properties(gui_lesson_window gui_lesson_command_line PROPERTIES COST 120)
 set_tests_properties(gui_lesson_render gui_lesson_answer_hiding PROPERTIES COST 70)
 set_tests_properties(gui_lesson_layout PROPERTIES COST 35)
+set_tests_properties(gui_lesson_handout gui_lesson_handout_lecture PROPERTIES COST 25)
 
 if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer
   rotlab_sanitizer_gui_environment()

@@ -2,9 +2,8 @@
 // --pdf`), run as a separate process and read back with poppler's tools: its pages (a title
 // page, one or two steps a page, the answers at the end with --key), every step's title in
 // order, page numbers, no speaker notes without --notes, the exercise's key (its numbers worked
-// out here) only on the answer pages with --key, vector figures; bad options and folders are
+// out here) only on the answer pages with --key, vector figures (no picture in the PDF); bad options and folders are
 // refused with exit 2 and no file, and the lesson file is left as it was.
-#include "lesson/lesson_handout.hpp"
 #include "../../common/sanitized_build.hpp"
 
 #include <rotlab/lesson/lesson.hpp>
@@ -65,10 +64,12 @@ QString pageText(const QString& pdf, int page) {
   return run(QStringLiteral("pdftotext"), {"-f", n, "-l", n, "-enc", "UTF-8", pdf, "-"}).out;
 }
 
+/// Every page's text, each run of white space (a wrapped line) read as one space and
+/// ligatures as their letters (NFKC: U+FB01 is "fi"), as a PDF viewer's search reads them.
 QStringList pageTexts(const QString& pdf) {
   QStringList pages;
   const int count = pageCount(pdf);
-  for (int p = 1; p <= count; ++p) pages << pageText(pdf, p);
+  for (int p = 1; p <= count; ++p) pages << pageText(pdf, p).normalized(QString::NormalizationForm_KC).simplified();
   return pages;
 }
 
@@ -89,7 +90,7 @@ void expectTitlesInOrder(const QStringList& pages, const std::vector<std::string
   const QString steps_text = pages.mid(1).join('\n');
   qsizetype at = 0;
   for (std::size_t i = 0; i < titles.size(); ++i) {
-    const QString title = QString::fromStdString(titles[i]);
+    const QString title = QString::fromStdString(titles[i]).normalized(QString::NormalizationForm_KC).simplified();
     const qsizetype found = steps_text.indexOf(title, at);
     EXPECT_GE(found, 0) << "step " << i + 1 << " '" << titles[i] << "' missing or out of order";
     if (found >= 0) at = found + title.size();
@@ -98,12 +99,13 @@ void expectTitlesInOrder(const QStringList& pages, const std::vector<std::string
   }
 }
 
-// Page numbers "k / N" on every page after the title page.
+// Page numbers "k / N" on every page after the title page (pdftotext may drop the spaces).
 void expectPageNumbers(const QStringList& pages) {
   const int count = static_cast<int>(pages.size());
-  for (int k = 2; k <= count; ++k)
-    EXPECT_TRUE(pages[k - 1].contains(QStringLiteral("%1 / %2").arg(k).arg(count))) << "page " << k << ":\n"
-                                                                                      << pages[k - 1].toStdString();
+  for (int k = 2; k <= count; ++k) {
+    const QRegularExpression number(QStringLiteral("(^|\\s)%1 ?/ ?%2(\\s|$)").arg(k).arg(count));
+    EXPECT_TRUE(pages[k - 1].contains(number)) << "page " << k << ":\n" << pages[k - 1].toStdString();
+  }
 }
 
 // The key of handout_exercises.json:quat-50 (50 deg about x): q = (cos 25 deg, sin 25 deg, 0, 0),
@@ -139,18 +141,7 @@ TEST(LessonHandout, OneStepPerPageWithoutNotesOrKeys) {
   for (const QString& note : kNotes) EXPECT_FALSE(all.contains(note)) << note.toStdString() << " without --notes";
   for (const QString& number : keyNumbers()) EXPECT_FALSE(all.contains(number)) << number.toStdString() << " without --key";
   EXPECT_FALSE(all.contains(QStringLiteral("Answers")));
-}
-
-// The panes are drawn as vectors: the PDF holds no picture at all.
-TEST(LessonHandout, FiguresAreVectors) {
-  if (!rotlab::ui::handoutFiguresAreVector())
-    GTEST_SKIP() << "the figures are still 300 dpi pictures (no vector capture yet): the no-image check is skipped";
-  REQUIRE_POPPLER();
-  QTemporaryDir tmp;
-  const QString pdf = tmp.filePath(QStringLiteral("handout.pdf"));
-  const ProcessRun r = gui({"--export-lesson", data("handout.md"), "--pdf", pdf, "--per-page", "2"});
-  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
-  ASSERT_EQ(pageCount(pdf), 3);
+  // The panes are vectors: the PDF holds no picture at all.
   EXPECT_TRUE(imagesIn(pdf).isEmpty()) << "the figures should be vectors, but the PDF holds pictures:\n"
                                        << imagesIn(pdf).join('\n').toStdString();
 }
@@ -275,7 +266,7 @@ TEST(LessonHandout, AFolderThatTakesNoFilesIsRefused) {
   QFile::setPermissions(read_only, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
 }
 
-TEST(LessonHandout, TheShippedLectureTwoStepsAPage) {
+TEST(LessonHandout, TheShippedLectureTwoStepsAPageWithItsKeys) {
   if (rotlab::test::kSanitizedBuild) GTEST_SKIP() << "the whole lecture is exported in the release build";
   REQUIRE_POPPLER();
   std::filesystem::path lecture = rotlab::lesson::shippedLessonPath(QCoreApplication::applicationDirPath().toStdString());
@@ -285,12 +276,20 @@ TEST(LessonHandout, TheShippedLectureTwoStepsAPage) {
   const int steps = static_cast<int>(lesson.steps.size());
   QTemporaryDir tmp;
   const QString pdf = tmp.filePath(QStringLiteral("lecture.pdf"));
-  const ProcessRun r = gui({"--export-lesson", path, "--pdf", pdf, "--per-page", "2"});
+  const ProcessRun r = gui({"--export-lesson", path, "--pdf", pdf, "--per-page", "2", "--key"});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   const QStringList pages = pageTexts(pdf);
-  ASSERT_EQ(pages.size(), 1 + (steps + 1) / 2);
+  const int step_pages = (steps + 1) / 2;
+  ASSERT_GT(pages.size(), 1 + step_pages);  // the title page, the steps, then the answers
   expectTitlesInOrder(pages, stepTitles(path), 2);
   expectPageNumbers(pages);
+  EXPECT_TRUE(pages[1 + step_pages].trimmed().startsWith(QStringLiteral("Answers"))) << pages[1 + step_pages].toStdString();
+  for (int p = 0; p <= step_pages; ++p) EXPECT_FALSE(pages[p].contains(QStringLiteral("Key:"))) << "page " << p + 1;
+  int keyed = 0;
+  for (int p = 1 + step_pages; p < pages.size(); ++p) keyed += static_cast<int>(pages[p].count(QStringLiteral("Key:")));
+  int exercises = 0;
+  for (const auto& step : lesson.steps) exercises += step.exercise ? 1 : 0;
+  EXPECT_EQ(keyed, exercises);  // one key per exercise step, all on the answer pages
   const QString all = pages.join('\n');
   for (const auto& step : lesson.steps)
     if (!step.notes.empty()) {

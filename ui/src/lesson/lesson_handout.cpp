@@ -7,6 +7,7 @@
 #include "pane_grid.hpp"
 #include "scene_render.hpp"
 #include "session/atomic_file.hpp"
+#include "vector/vector_picture.hpp"
 #include <rotlab/ui/rotation_model.hpp>
 
 #include <rotlab/error.hpp>
@@ -40,10 +41,9 @@ constexpr double kBodyPt = 10.5;         // the step's text
 constexpr double kSmallestFit = 0.8;     // a long step's text shrinks to 80 % before its figure does
 constexpr double kMinFigurePt = 150.0;   // the least height a step's figure gets while text shrinks
 constexpr double kCellGapPt = 6.0;       // between the panes of a figure
-constexpr double kPaneAspect = 4.0 / 3.0;  // a pane's width / height when there is room
-constexpr double kWidestPaneAspect = 2.0;  // ... and the widest it gets when there is not
-constexpr double kFigureDpi = 150.0;     // the panes' own pixels per inch (their text sizes scale with it)
-constexpr int kRasterScale = 2;          // raster figures at 2 x 150 = 300 dpi
+constexpr double kTallestPaneAspect = 1.2;  // a pane's width / height at least (the lesson's are about 1.1)
+constexpr double kWidestPaneAspect = 2.0;   // ... and at most (a short figure is narrowed)
+constexpr double kFigureDpi = 100.0;     // the panes' own pixels per inch (their text sizes scale with it)
 
 // Paper colours: dark ink, one accent for titles, one for the try line.
 const QColor kInk{0x1a, 0x1a, 0x1a};
@@ -88,18 +88,41 @@ QString boxHtml(const QString& inner, const QColor& frame, const QColor& paper, 
       .arg(pt(frame_pt), css(frame), css(paper), inner);
 }
 
-// The figure's cells: two panes side by side (paneGrid() stacks them, for a wide screen),
-// otherwise paneGrid()'s arrangement.
-PaneGrid handoutGrid(int count) {
-  if (count != 2) return paneGrid(count);
-  return PaneGrid{1, 2, {{0, 0, 1}, {0, 1, 1}}};
-}
+struct FigureLayout {
+  PaneGrid grid;
+  QSizeF cell;  // one column's cell (a cell spanning columns is wider by the gaps between)
+  QSizeF size;  // the whole figure
+};
 
-/// The figure's height when the page has room: its cells at kPaneAspect.
-double preferredFigureHeight(int count, double width) {
-  const PaneGrid grid = handoutGrid(count);
-  if (grid.columns == 0) return 0.0;
-  return width / grid.columns / kPaneAspect * grid.rows;
+/// The arrangement of `count` panes that gives each the most room in `room`, its cells between
+/// kTallestPaneAspect and kWidestPaneAspect: paneGrid()'s, or the panes in one row, or (two or
+/// three) stacked in one column.
+FigureLayout figureLayout(int count, const QSizeF& room) {
+  std::vector<PaneGrid> candidates{paneGrid(count)};
+  if (count == 2 || count == 3) {
+    PaneGrid row{1, count, {}}, column{count, 1, {}};
+    for (int i = 0; i < count; ++i) {
+      row.cells.push_back({0, i, 1});
+      column.cells.push_back({i, 0, 1});
+    }
+    candidates.push_back(row);
+    candidates.push_back(column);
+  }
+  FigureLayout best;
+  double best_area = -1.0;
+  for (const PaneGrid& grid : candidates) {
+    if (grid.columns == 0) continue;
+    double cell_w = (room.width() - (grid.columns - 1) * kCellGapPt) / grid.columns;
+    double cell_h = std::min(cell_w / kTallestPaneAspect, (room.height() - (grid.rows - 1) * kCellGapPt) / grid.rows);
+    if (cell_w <= 0.0 || cell_h <= 0.0) continue;
+    cell_w = std::min(cell_w, cell_h * kWidestPaneAspect);
+    if (cell_w * cell_h > best_area + 1e-6) {
+      best_area = cell_w * cell_h;
+      best = {grid, QSizeF(cell_w, cell_h),
+              QSizeF(grid.columns * cell_w + (grid.columns - 1) * kCellGapPt, grid.rows * cell_h + (grid.rows - 1) * kCellGapPt)};
+    }
+  }
+  return best;
 }
 
 // A step's text above its figure (title, body, matrix, question) and below it (try, notes).
@@ -161,16 +184,16 @@ void drawStep(Pages& pages, const lesson::Lesson& lesson, const lesson::Step& st
   const QString top_html = stepTopHtml(lesson, step), bottom_html = stepBottomHtml(step, notes);
   std::unique_ptr<QTextDocument> top, bottom;
   double figure_h = 0.0;
-  const double preferred_h = preferredFigureHeight(static_cast<int>(scenes.size()), w);
+  const int count = static_cast<int>(scenes.size());
+  const double preferred_h = figureLayout(count, QSizeF(w, slot.height())).size.height();
   for (double fit = 1.0;; fit -= 0.05) {
     fit = std::max(fit, kSmallestFit);
     top = makeDocument(top_html, w, fit, &pages.writer);
     bottom = bottom_html.isEmpty() ? nullptr : makeDocument(bottom_html, w, fit, &pages.writer);
     const double text_h = top->size().height() + (bottom ? bottom->size().height() + kGapPt : 0.0);
-    figure_h = std::min(preferred_h, slot.height() - text_h - kGapPt);
+    figure_h = figureLayout(count, QSizeF(w, slot.height() - text_h - kGapPt)).size.height();
     if (figure_h >= std::min(kMinFigurePt, preferred_h) || fit <= kSmallestFit) break;
   }
-  figure_h = std::max(figure_h, 0.0);
 
   QPainter& p = pages.painter;
   double y = slot.top();
@@ -180,11 +203,7 @@ void drawStep(Pages& pages, const lesson::Lesson& lesson, const lesson::Step& st
   p.restore();
   y += top->size().height() + kGapPt;
   if (figure_h > 1.0 && !scenes.empty()) {
-    // Cells no wider than kWidestPaneAspect: a short figure is narrowed and centred.
-    const PaneGrid grid = handoutGrid(static_cast<int>(scenes.size()));
-    const double widest = figure_h / grid.rows * kWidestPaneAspect * grid.columns;
-    const double figure_w = std::min(w, widest);
-    drawStepFigure(p, scenes, QRectF(slot.left() + (w - figure_w) / 2, y, figure_w, figure_h));
+    drawStepFigure(p, scenes, QRectF(slot.left(), y, w, figure_h));
     y += figure_h + kGapPt;
   }
   if (bottom) {
@@ -219,40 +238,90 @@ QString titlePageHtml(const lesson::Lesson& lesson, const HandoutOptions& option
   return html + QStringLiteral("</table>");
 }
 
-QString answersHtml(const lesson::Lesson& lesson, const std::vector<int>& step_pages) {
-  QString html = QStringLiteral("<h1>%1</h1>").arg(LessonView::tr("Answers"));
+// The answers flow over pages in pieces that are never split: a heading with its question and
+// key (kept with the first line of its worked solution), then the solution line by line.
+struct AnswerPiece {
+  std::unique_ptr<QTextDocument> doc;
+  double gap_before = 0.0;
+  bool keep_with_next = false;
+};
+
+std::vector<AnswerPiece> answerPieces(const lesson::Lesson& lesson, const std::vector<int>& step_pages, double width,
+                                      QPaintDevice* device) {
+  std::vector<AnswerPiece> pieces;
+  const auto add = [&](const QString& html, double gap_before, bool keep_with_next) {
+    pieces.push_back({makeDocument(html, width, 1.0, device), gap_before, keep_with_next});
+  };
   bool any = false;
+  QString html = QStringLiteral("<h1 style='margin-top:0px'>%1</h1>").arg(LessonView::tr("Answers"));
   for (const lesson::Step& step : lesson.steps) {
     if (!step.exercise) continue;
     any = true;
     const exercise::Key key = exercise::solve(*step.exercise);
-    const std::string solution = exercise::formatSolution(exercise::solveStepByStep(*step.exercise));
-    html += QStringLiteral("<h3 style='margin-top:14px'>%1</h3><p style='color:%2; margin-top:0px'>%3</p>")
+    html += QStringLiteral("<h3 style='margin-top:0px'>%1</h3><p style='color:%2; margin-top:0px'>%3</p>")
                 .arg(LessonView::tr("Step %1: %2").arg(step.number).arg(esc(step.title)), css(kDimInk),
                      LessonView::tr("page %1").arg(step_pages[static_cast<std::size_t>(step.number - 1)]));
     html += boxHtml(LessonView::exerciseHtml(*step.exercise, paperColors()), kRule, kBoxPaper);
-    html += QStringLiteral("<p><b>%1</b> <code>%2</code></p><pre style='font-size:8.5pt'>%3</pre>")
-                .arg(LessonView::tr("Key:"), esc(exercise::keyLine(key)), esc(solution));
+    html += QStringLiteral("<p style='margin-bottom:0px'><b>%1</b> <code>%2</code></p>")
+                .arg(LessonView::tr("Key:"), esc(exercise::keyLine(key)));
+    add(html, pieces.empty() ? 0.0 : 16.0, true);
+    html.clear();
+    const QStringList lines =
+        QString::fromStdString(exercise::formatSolution(exercise::solveStepByStep(*step.exercise))).split(QLatin1Char('\n'));
+    for (qsizetype i = 0; i < lines.size(); ++i) {
+      if (i + 1 == lines.size() && lines[i].isEmpty()) break;  // the text's final newline
+      add(QStringLiteral("<p style='margin:0px; font-family:monospace; font-size:8.5pt; white-space:pre-wrap'>%1</p>")
+              .arg(lines[i].isEmpty() ? QStringLiteral("&nbsp;") : lines[i].toHtmlEscaped()),
+          i == 0 ? 4.0 : 0.0, false);
+    }
   }
-  if (!any) html += QStringLiteral("<p>%1</p>").arg(LessonView::tr("This lesson poses no exercise."));
-  return html;
+  if (!any) add(html + QStringLiteral("<p>%1</p>").arg(LessonView::tr("This lesson poses no exercise.")), 0.0, false);
+  return pieces;
+}
+
+/// Each piece's page (0-based among the answer pages) and its top on that page.
+std::vector<std::pair<int, double>> flowPieces(const std::vector<AnswerPiece>& pieces, double page_h) {
+  std::vector<std::pair<int, double>> placed;
+  int page = 0;
+  double y = 0.0;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const double h = pieces[i].doc->size().height();
+    double needed = pieces[i].gap_before + h;
+    if (pieces[i].keep_with_next && i + 1 < pieces.size())
+      needed += pieces[i + 1].gap_before + pieces[i + 1].doc->size().height();
+    if (y > 0.0 && y + needed > page_h) {
+      ++page;
+      y = 0.0;
+    } else if (y > 0.0) {
+      y += pieces[i].gap_before;
+    }
+    placed.emplace_back(page, y);
+    y += h;
+  }
+  return placed;
 }
 
 }  // namespace
 
-bool handoutFiguresAreVector() { return false; }
-
 void drawStepFigure(QPainter& painter, const std::vector<Scene*>& scenes, const QRectF& target) {
-  const PaneGrid grid = handoutGrid(static_cast<int>(scenes.size()));
-  if (grid.columns == 0) return;
-  const double cell_w = (target.width() + kCellGapPt) / grid.columns, cell_h = (target.height() + kCellGapPt) / grid.rows;
-  for (std::size_t i = 0; i < grid.cells.size(); ++i) {
-    const PaneGridCell& c = grid.cells[i];
-    const QRectF cell(target.left() + c.column * cell_w, target.top() + c.row * cell_h,
-                      cell_w * c.column_span - kCellGapPt, cell_h - kCellGapPt);
-    const auto px = [](double points) { return std::max(16, static_cast<int>(std::lround(points / kPointsPerInch * kFigureDpi))); };
-    const QImage image = renderScenes({scenes[i]}, {px(cell.width()), px(cell.height()), kRasterScale, false});
-    painter.drawImage(cell, image);
+  const FigureLayout layout = figureLayout(static_cast<int>(scenes.size()), target.size());
+  if (layout.grid.columns == 0) return;
+  const QPointF origin(target.left() + (target.width() - layout.size.width()) / 2,
+                       target.top() + (target.height() - layout.size.height()) / 2);
+  const double step_x = layout.cell.width() + kCellGapPt, step_y = layout.cell.height() + kCellGapPt;
+  const auto px = [](double points) { return std::max(16, static_cast<int>(std::lround(points / kPointsPerInch * kFigureDpi))); };
+  VectorStyle style;
+  style.theme = FigureTheme::Print;
+  for (std::size_t i = 0; i < layout.grid.cells.size(); ++i) {
+    const PaneGridCell& c = layout.grid.cells[i];
+    const QRectF cell(origin.x() + c.column * step_x, origin.y() + c.row * step_y,
+                      c.column_span * step_x - kCellGapPt, layout.cell.height());
+    // Each pane captured at its cell's size (its camera fits that aspect), painted as vectors.
+    const VectorPicture picture = captureVectorPicture({scenes[i]}, {px(cell.width()), px(cell.height()), 1, false}, style);
+    painter.save();
+    painter.setClipRect(cell);
+    paintVectorPicture(painter, picture, cell);
+    painter.restore();
     painter.save();
     painter.setPen(QPen(kRule, 0.6));
     painter.setBrush(Qt::NoBrush);
@@ -297,12 +366,13 @@ QByteArray lessonHandoutPdf(const lesson::Lesson& lesson, const HandoutOptions& 
   for (int i = 0; i < steps; ++i) page_of_step.push_back(2 + i / options.steps_per_page);
   int exercises = 0;
   for (const lesson::Step& step : lesson.steps) exercises += step.exercise ? 1 : 0;
-  std::unique_ptr<QTextDocument> answers;
+  std::vector<AnswerPiece> answers;
+  std::vector<std::pair<int, double>> answer_places;
   int answer_pages = 0;
   if (options.keys) {
-    answers = makeDocument(answersHtml(lesson, page_of_step), pages.content.width(), 1.0, &writer);
-    answers->setPageSize(pages.content.size());
-    answer_pages = answers->pageCount();
+    answers = answerPieces(lesson, page_of_step, pages.content.width(), &writer);
+    answer_places = flowPieces(answers, pages.content.height());
+    answer_pages = answer_places.empty() ? 0 : answer_places.back().first + 1;
   }
   pages.count = 1 + step_pages + answer_pages;
 
@@ -347,13 +417,15 @@ QByteArray lessonHandoutPdf(const lesson::Lesson& lesson, const HandoutOptions& 
     if (step_done) step_done(n);
   }
 
-  for (int i = 0; i < answer_pages; ++i) {
-    pages.next();
-    pages.footer(1 + step_pages + i + 1);
-    const double h = pages.content.height();
+  for (std::size_t i = 0; i < answers.size(); ++i) {
+    const auto [page, top] = answer_places[i];
+    if (i == 0 || page != answer_places[i - 1].first) {
+      pages.next();
+      pages.footer(2 + step_pages + page);
+    }
     painter.save();
-    painter.translate(pages.content.left(), pages.content.top() - i * h);
-    answers->drawContents(&painter, QRectF(0, i * h, pages.content.width(), h));
+    painter.translate(pages.content.left(), pages.content.top() + top);
+    answers[i].doc->drawContents(&painter);
     painter.restore();
   }
   if (!painter.end()) throw IoError("the PDF writer could not finish");

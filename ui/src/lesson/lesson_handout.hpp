@@ -39,12 +39,10 @@ struct HandoutSummary {
   int exercises = 0;     // steps that pose an exercise
 };
 
-/// Whether drawStepFigure() draws the panes as vectors (false: as 300 dpi pictures).
-bool handoutFiguresAreVector();
-
-/// The scenes (already update()d) side by side or in a grid (two side by side, more as
-/// paneGrid() arranges them), each in its own cell of `target` (in the painter's units,
-/// points on the handout's pages), on paper colours.
+/// The scenes (already update()d), each in its own cell of `target` (in the painter's units,
+/// points on the handout's pages), arranged as paneGrid() does, in a row or in a column,
+/// whichever gives each pane the most room (centred in `target`): captured as vectors (captureVectorPicture) in the Print
+/// theme, so a PDF keeps them as shapes and text.
 void drawStepFigure(QPainter& painter, const std::vector<Scene*>& scenes, const QRectF& target);
 
 /// The handout's title: options.title, else the lesson's, else the file's name.

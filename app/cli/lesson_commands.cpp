@@ -8,6 +8,7 @@
 
 #include <rotlab/lesson/lesson.hpp>
 #include <rotlab/exercise/exercise.hpp>
+#include <rotlab/support/text.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -126,23 +127,30 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addLessonCommands(CLI::A
   export_cmd->add_option("--size", export_options->size, "Picture size of the PNGs in pixels (default: rotlab-gui's)")
       ->type_name("WxH")
       ->check([](const std::string& text) { return sizeProblem(text); });
-  export_cmd->add_option("--pdf", export_options->pdf,
-                         "A handout: one PDF with a title page, every step (title, text, panes, try line) and page "
-                         "numbers; written whole or not at all")
+  export_cmd->add_option("--pdf", export_options->pdf, "A handout to print: one PDF, a title page, then every step")
       ->type_name("FILE.pdf");
   export_cmd->add_option("--per-page", export_options->per_page, "Steps per page of the handout: 1 (default) or 2")
       ->type_name("1|2")
-      ->check(CLI::IsMember({"1", "2"}));
+      ->check([](const std::string& text) {
+        return text == "1" || text == "2" ? std::string() : "--per-page must be 1 or 2, got '" + text + "'";
+      });
   export_cmd->add_flag("--notes", export_options->notes, "The handout shows each step's speaker notes under it");
   export_cmd->add_flag("--key", export_options->key,
                        "The handout ends with the exercises' keys and worked solutions (Answers), never beside a question");
   export_cmd->add_option("--title", export_options->title, "The handout's title (default: the lesson's)")->type_name("TEXT");
   export_cmd->add_option("--page-size", export_options->page_size, "The handout's paper: A4 (default) or letter")
       ->type_name("A4|letter")
-      ->check(CLI::IsMember({"A4", "letter"}, CLI::ignore_case));
+      ->check([](const std::string& text) {
+        const std::string lower = support::toLower(text);
+        return lower == "a4" || lower == "letter" ? std::string() : "--page-size must be A4 or letter, got '" + text + "'";
+      });
   export_cmd->footer(
-      "At least one of --out and --pdf (both may be given). --per-page, --notes, --key, --title and\n"
-      "--page-size are for the handout; --size for the PNGs.\n"
+      "At least one of --out and --pdf (both may be given). The handout (A4 portrait unless\n"
+      "--page-size letter) shows each step's title, text and formulas (as text), its panes drawn\n"
+      "from the step's state (as vectors), its try line, and page numbers; no speaker notes\n"
+      "unless --notes, no exercise keys unless --key (then on Answers pages at the end). It is\n"
+      "written whole or not at all, into a folder that must exist. --per-page, --notes, --key,\n"
+      "--title and --page-size are for the handout; --size for the PNGs.\n"
       "Examples:\n  rotlab lesson export lessons/lecture.md --out web/lecture --size 1920x1080\n"
       "  rotlab lesson export lessons/lecture.md --pdf lecture.pdf --per-page 2 --key");
   const auto run_export = [export_options, export_cmd] {

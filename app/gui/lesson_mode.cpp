@@ -45,10 +45,13 @@ void applyPresenterOptions(ui::MainWindow& window, const GuiOptions& o) {
 
 namespace {
 
-// The handout's file: its folder must exist and take a file (found before any rendering).
-void checkHandoutTarget(const std::string& path) {
+// The handout's file: not the lesson itself, in a folder that exists and takes a file (found
+// before any rendering).
+void checkHandoutTarget(const std::string& path, const std::string& lesson_path) {
   const QFileInfo target(QString::fromStdString(path));
   if (target.isDir()) throw InputError("--pdf: '" + path + "' is a folder; give the handout's file name, e.g. handout.pdf");
+  if (target.exists() && target.canonicalFilePath() == QFileInfo(QString::fromStdString(lesson_path)).canonicalFilePath())
+    throw InputError("--pdf: '" + path + "' is the lesson file itself; give the handout another name, e.g. handout.pdf");
   const QString folder = target.absolutePath();
   if (!QFileInfo(folder).isDir())
     throw InputError("--pdf: cannot write '" + path + "': the folder '" + folder.toStdString() + "' does not exist");
@@ -70,7 +73,7 @@ void runLessonExport(const GuiOptions& o, int argc, char** argv) {
     if (!probe.open())
       throw InputError("--out: cannot write to the folder '" + o.out_path + "': " + probe.errorString().toStdString());
   }
-  if (!o.pdf_path.empty()) checkHandoutTarget(o.pdf_path);
+  if (!o.pdf_path.empty()) checkHandoutTarget(o.pdf_path, *o.export_lesson_path);
   const char* display = std::getenv("DISPLAY");
   if (display == nullptr || *display == '\0')
     throw IoError("--export-lesson needs an X display; on a headless machine run: xvfb-run -a rotlab-gui "

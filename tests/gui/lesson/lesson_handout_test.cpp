@@ -231,6 +231,19 @@ TEST(LessonHandout, BadOptionsAndFoldersAreRefusedWithNoFile) {
       EXPECT_TRUE(r.err.contains(word)) << c.args.join(' ').toStdString() << "\nmissing '" << word.toStdString()
                                         << "' in: " << r.err.toStdString();
   }
+  // --pdf naming the lesson itself: refused, the lesson as it was.
+  const QString lesson = tmp.filePath(QStringLiteral("lesson.md"));
+  ASSERT_TRUE(QFile::copy(data("small.md"), lesson));
+  const ProcessRun self = gui({"--export-lesson", lesson, "--pdf", lesson});
+  EXPECT_EQ(self.exit_code, 2) << self.err.toStdString();
+  EXPECT_TRUE(self.err.contains(QStringLiteral("lesson file itself"))) << self.err.toStdString();
+  QFile copy(lesson), original(data("small.md"));
+  ASSERT_TRUE(copy.open(QIODevice::ReadOnly) && original.open(QIODevice::ReadOnly));
+  EXPECT_EQ(copy.readAll(), original.readAll());
+  QFile::remove(lesson);
+  const ProcessRun help = gui({"--help"});
+  for (const char* option : {"--pdf FILE.pdf", "--per-page 1|2", "--notes", "--key", "--title TEXT", "--page-size A4|letter"})
+    EXPECT_TRUE(help.out.contains(QString::fromLatin1(option))) << option << " not in rotlab-gui --help";
 #ifdef ROTLAB_CLI_EXE
   const ProcessRun cli = run(QStringLiteral(ROTLAB_CLI_EXE),
                              {"lesson", "export", data("handout.md"), "--pdf", tmp.filePath("h.pdf"), "--per-page", "3"});

@@ -70,7 +70,7 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (options.render) {
-    gui::runRender(options);
+    gui::runRender(options, argc, argv);
     return 0;
   }
   if (options.export_lesson_path) {

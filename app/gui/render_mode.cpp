@@ -8,6 +8,7 @@
 #include <rotlab/ui/scene.hpp>
 
 #include <QDir>
+#include <QGuiApplication>
 #include <QFileInfo>
 
 #include <cstdio>
@@ -73,7 +74,7 @@ std::optional<std::string> compareWithReference(const QImage& image, const QStri
 
 }  // namespace
 
-void runRender(const GuiOptions& o) {
+void runRender(const GuiOptions& o, int argc, char** argv) {
   RotationModel model;
   applyOptionsToModel(model, o);
   const QString out = QString::fromStdString(o.out_path);
@@ -98,6 +99,7 @@ void runRender(const GuiOptions& o) {
   render.scale = o.scale;
   render.transparent = o.transparent;
   if (o.out_format != OutFormat::Png) {
+    QGuiApplication app(argc, argv);  // the texts' fonts
     VectorStyle style;
     style.theme = o.print_theme ? FigureTheme::Print : FigureTheme::Screen;
     style.transparent = o.transparent;

@@ -1,5 +1,6 @@
 #pragma once
-// `rotlab-gui --render`: draws panes into a PNG without showing a window.
+// `rotlab-gui --render`: draws panes into a PNG, or a vector figure (SVG, PDF, TikZ: by the
+// extension of --out), without showing a window.
 
 #include "gui_options.hpp"
 
@@ -19,6 +20,6 @@ class ReferenceMismatch : public Error {
 /// missing reference is never written: the message says where the render is and how to make
 /// it the reference). Throws InputError for bad input, IoError when writing fails or there is
 /// no X display, ReferenceMismatch naming every failed check (see above).
-void runRender(const GuiOptions& options);
+void runRender(const GuiOptions& options, int argc, char** argv);
 
 }  // namespace rotlab::gui

@@ -29,8 +29,8 @@
 namespace rotlab::ui {
 namespace {
 
-constexpr int kWidth = 480;
-constexpr int kHeight = 360;
+constexpr int kFigureWidth = 480;
+constexpr int kFigureHeight = 360;
 // A feature's centroid in the figure may lie this far (pixels of the 480 x 360 picture) from
 // its centroid in the PNG: flat shading, painter's order and another antialiasing move edges
 // by a pixel or two, never a feature across the pane.
@@ -40,12 +40,12 @@ constexpr double kMaxCountRatio = 1.6;
 // Mean over 24 x 24 px blocks of the absolute channel difference of the block averages (0-255).
 constexpr double kMaxMeanBlockDifference = 14.0;
 
-struct Run {
+struct ToolRun {
   int exit_code;
   QString out;
 };
 
-Run run(const QString& program, const QStringList& args, const QString& cwd = {}) {
+ToolRun runTool(const QString& program, const QStringList& args, const QString& cwd = {}) {
   QProcess p;
   if (!cwd.isEmpty()) p.setWorkingDirectory(cwd);
   p.start(program, args);
@@ -54,22 +54,22 @@ Run run(const QString& program, const QStringList& args, const QString& cwd = {}
           QString::fromLocal8Bit(p.readAllStandardOutput() + p.readAllStandardError())};
 }
 
-bool haveTool(const char* name) { return !QStandardPaths::findExecutable(QString::fromLatin1(name)).isEmpty(); }
+bool haveFigureTool(const char* name) { return !QStandardPaths::findExecutable(QString::fromLatin1(name)).isEmpty(); }
 
-QByteArray readAll(const QString& path) {
+QByteArray readWhole(const QString& path) {
   QFile f(path);
   return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-struct Feature {
+struct FeatureSpot {
   long long count = 0;
   double x = 0.0, y = 0.0;  // centroid
 };
 
-Feature feature(const QImage& image, const Rgb& rgb, double hue_tolerance_deg = 10.0) {
+FeatureSpot featureSpot(const QImage& image, const Rgb& rgb, double hue_tolerance_deg = 10.0) {
   const QColor target = QColor::fromRgbF(static_cast<float>(rgb[0]), static_cast<float>(rgb[1]), static_cast<float>(rgb[2]));
   const QImage img = image.convertToFormat(QImage::Format_RGB32);
-  Feature f;
+  FeatureSpot f;
   // countPixelsNearHue's rule (the hue, saturation and value limits), with the positions.
   const float th = target.hsvHueF() * 360.0f;
   for (int y = 0; y < img.height(); ++y) {
@@ -92,7 +92,7 @@ Feature feature(const QImage& image, const Rgb& rgb, double hue_tolerance_deg = 
   return f;
 }
 
-double meanBlockDifference(const QImage& a_in, const QImage& b_in, int block = 24) {
+double meanFigureBlockDifference(const QImage& a_in, const QImage& b_in, int block = 24) {
   const QImage a = a_in.convertToFormat(QImage::Format_RGB32), b = b_in.convertToFormat(QImage::Format_RGB32);
   double total = 0.0;
   int blocks = 0;
@@ -114,7 +114,7 @@ double meanBlockDifference(const QImage& a_in, const QImage& b_in, int block = 2
 }
 
 // A scene set up as rotlab-gui --render does.
-struct Case {
+struct FigureCase {
   const char* name;
   Pane pane;
   const char* rotation;
@@ -122,7 +122,7 @@ struct Case {
   bool keys_across_w0 = false;
 };
 
-std::unique_ptr<Scene> sceneFor(const Case& c, RotationModel& model) {
+std::unique_ptr<Scene> figureSceneFor(const FigureCase& c, RotationModel& model) {
   model.setFromText(c.rotation);
   if (c.keys_across_w0) {
     // 0, 160 and 320 deg about z: the slerp path passes the half turn, where w changes sign.
@@ -139,7 +139,7 @@ std::unique_ptr<Scene> sceneFor(const Case& c, RotationModel& model) {
   return scene;
 }
 
-const Case kCases[] = {
+const FigureCase kFigureCases[] = {
     {"gimbal_lock", Pane::Gimbal, "euler ZXZ 70,0,-20", {kGimbalLockHighlightRgb}},
     {"gimbal", Pane::Gimbal, "euler ZXZ 70,60,-20", {{0.80, 0.32, 0.32}, {0.36, 0.50, 0.88}}},
     {"axis", Pane::Axis, "axis-angle 1,1,1 80", {kRotationAxisRgb}},
@@ -159,10 +159,10 @@ class VectorFigure : public ::testing::Test {
   }
 
   // Compares a rasterized figure with the PNG, feature by feature and block by block.
-  void expectLikeThePng(const QImage& figure, const QImage& png, const Case& c, const char* what) {
+  void expectLikeThePng(const QImage& figure, const QImage& png, const FigureCase& c, const char* what) {
     ASSERT_EQ(figure.size(), png.size()) << what;
     for (const Rgb& rgb : c.features) {
-      const Feature a = feature(png, rgb), b = feature(figure, rgb);
+      const FeatureSpot a = featureSpot(png, rgb), b = featureSpot(figure, rgb);
       const std::string id = std::string(c.name) + " " + what + " colour " + std::to_string(rgb[0]) + "," +
                              std::to_string(rgb[1]) + "," + std::to_string(rgb[2]);
       ASSERT_GT(a.count, 50) << id << ": the PNG must show the feature";
@@ -173,7 +173,7 @@ class VectorFigure : public ::testing::Test {
       EXPECT_LE(ratio, kMaxCountRatio) << id;
       EXPECT_LE(distance, kMaxCentroidDistancePx) << id;
     }
-    const double blocks = meanBlockDifference(figure, png);
+    const double blocks = meanFigureBlockDifference(figure, png);
     std::printf("%s %s: mean block difference %.2f\n", c.name, what, blocks);
     EXPECT_LE(blocks, kMaxMeanBlockDifference) << c.name << " " << what;
   }
@@ -182,12 +182,12 @@ class VectorFigure : public ::testing::Test {
 };
 
 TEST_F(VectorFigure, SvgAndPdfHoldNoImageAndLookLikeThePng) {
-  const bool rsvg = haveTool("rsvg-convert"), poppler = haveTool("pdftoppm") && haveTool("pdfimages");
+  const bool rsvg = haveFigureTool("rsvg-convert"), poppler = haveFigureTool("pdftoppm") && haveFigureTool("pdfimages");
   if (!rsvg && !poppler) GTEST_SKIP() << "neither rsvg-convert nor pdftoppm/pdfimages is installed";
-  for (const Case& c : kCases) {
+  for (const FigureCase& c : kFigureCases) {
     RotationModel model;
-    const auto scene = sceneFor(c, model);
-    const RenderOptions options{kWidth, kHeight, 1, false};
+    const auto scene = figureSceneFor(c, model);
+    const RenderOptions options{kFigureWidth, kFigureHeight, 1, false};
     const QImage png = renderScenes({scene.get()}, options);
     const VectorPicture picture = captureVectorPicture({scene.get()}, options, {});
     const QString svg = path(QString::fromLatin1(c.name) + ".svg"), pdf = path(QString::fromLatin1(c.name) + ".pdf");
@@ -197,28 +197,28 @@ TEST_F(VectorFigure, SvgAndPdfHoldNoImageAndLookLikeThePng) {
     keep(svg);
     keep(pdf);
     keep(path(QString::fromLatin1(c.name) + ".png"));
-    const QByteArray svg_bytes = readAll(svg);
+    const QByteArray svg_bytes = readWhole(svg);
     EXPECT_TRUE(svg_bytes.startsWith("<?xml") || svg_bytes.startsWith("<svg")) << c.name;
     EXPECT_FALSE(svg_bytes.contains("<image")) << c.name << ": the SVG embeds a raster image";
     std::printf("%s: SVG %lld bytes, PDF %lld bytes\n", c.name, static_cast<long long>(QFileInfo(svg).size()),
                 static_cast<long long>(QFileInfo(pdf).size()));
     if (rsvg) {
       const QString raster = path(QString::fromLatin1(c.name) + "_svg.png");
-      const Run r = run(QStringLiteral("rsvg-convert"),
-                        {"-w", QString::number(kWidth), "-h", QString::number(kHeight), "-o", raster, svg});
+      const ToolRun r = runTool(QStringLiteral("rsvg-convert"),
+                        {"-w", QString::number(kFigureWidth), "-h", QString::number(kFigureHeight), "-o", raster, svg});
       ASSERT_EQ(r.exit_code, 0) << r.out.toStdString();
       keep(raster);
       expectLikeThePng(QImage(raster), png, c, "svg");
     }
     if (poppler) {
       // pdfimages lists a header of two lines, then one line per image.
-      const Run images = run(QStringLiteral("pdfimages"), {"-list", pdf});
+      const ToolRun images = runTool(QStringLiteral("pdfimages"), {"-list", pdf});
       ASSERT_EQ(images.exit_code, 0) << images.out.toStdString();
       EXPECT_EQ(images.out.trimmed().split(QLatin1Char('\n')).size(), 2) << c.name << ": images in the PDF:\n"
                                                                           << images.out.toStdString();
       // The page is the picture's pixels at 96 per inch: -r 96 gives the PNG's size.
       const QString stem = path(QString::fromLatin1(c.name) + "_pdf");
-      const Run r = run(QStringLiteral("pdftoppm"), {"-r", "96", "-png", "-singlefile", pdf, stem});
+      const ToolRun r = runTool(QStringLiteral("pdftoppm"), {"-r", "96", "-png", "-singlefile", pdf, stem});
       ASSERT_EQ(r.exit_code, 0) << r.out.toStdString();
       keep(stem + ".png");
       expectLikeThePng(QImage(stem + ".png"), png, c, "pdf");
@@ -227,13 +227,13 @@ TEST_F(VectorFigure, SvgAndPdfHoldNoImageAndLookLikeThePng) {
 }
 
 TEST_F(VectorFigure, LabelsAreText) {
-  const Case& c = kCases[0];
+  const FigureCase& c = kFigureCases[0];
   RotationModel model;
-  const auto scene = sceneFor(c, model);
+  const auto scene = figureSceneFor(c, model);
   const QString svg = path("labels.svg"), pdf = path("labels.pdf");
-  exportVector({scene.get()}, {kWidth, kHeight, 1, false}, VectorFormat::Svg, svg);
-  exportVector({scene.get()}, {kWidth, kHeight, 1, false}, VectorFormat::Pdf, pdf);
-  const QByteArray svg_bytes = readAll(svg);
+  exportVector({scene.get()}, {kFigureWidth, kFigureHeight, 1, false}, VectorFormat::Svg, svg);
+  exportVector({scene.get()}, {kFigureWidth, kFigureHeight, 1, false}, VectorFormat::Pdf, pdf);
+  const QByteArray svg_bytes = readWhole(svg);
   EXPECT_TRUE(svg_bytes.contains("<text"));
   // Every line the pane writes: the caption, the ring labels, the gimbal-lock notice.
   const std::vector<std::string> texts = sceneTexts(*scene);
@@ -244,23 +244,23 @@ TEST_F(VectorFigure, LabelsAreText) {
       if (!line.trimmed().isEmpty()) lines << line.toHtmlEscaped();
   for (const QString& line : lines) EXPECT_TRUE(svg_bytes.contains(line.toUtf8())) << "SVG lacks: " << line.toStdString();
   EXPECT_TRUE(lines.join(' ').contains("GIMBAL LOCK"));
-  if (!haveTool("pdftotext")) GTEST_SKIP() << "pdftotext is not installed";
-  const Run r = run(QStringLiteral("pdftotext"), {pdf, "-"});
+  if (!haveFigureTool("pdftotext")) GTEST_SKIP() << "pdftotext is not installed";
+  const ToolRun r = runTool(QStringLiteral("pdftotext"), {pdf, "-"});
   ASSERT_EQ(r.exit_code, 0) << r.out.toStdString();
   const QString pdf_text = r.out.simplified();
-  for (const char* word : {"Euler gimbals", "GIMBAL LOCK", "1st Z", "3rd Z", "degree of freedom is lost"})
+  for (const char* word : {"Euler gimbals", "GIMBAL LOCK", "1st z: 70.0", "3rd z: -20.0", "degree of freedom is lost"})
     EXPECT_TRUE(pdf_text.contains(QString::fromLatin1(word))) << "PDF text lacks '" << word << "':\n" << pdf_text.toStdString();
 }
 
 TEST_F(VectorFigure, TikzCompilesAndLooksLikeThePng) {
-  if (!haveTool("pdflatex") || !haveTool("pdftoppm")) GTEST_SKIP() << "pdflatex or pdftoppm is not installed";
-  for (const Case& c : {kCases[0], kCases[4]}) {
+  if (!haveFigureTool("pdflatex") || !haveFigureTool("pdftoppm")) GTEST_SKIP() << "pdflatex or pdftoppm is not installed";
+  for (const FigureCase& c : {kFigureCases[0], kFigureCases[4]}) {
     RotationModel model;
-    const auto scene = sceneFor(c, model);
-    const RenderOptions options{kWidth, kHeight, 1, false};
+    const auto scene = figureSceneFor(c, model);
+    const RenderOptions options{kFigureWidth, kFigureHeight, 1, false};
     const QImage png = renderScenes({scene.get()}, options);
     exportVector({scene.get()}, options, VectorFormat::Tikz, path("figure.tex"));
-    const QByteArray tex = readAll(path("figure.tex"));
+    const QByteArray tex = readWhole(path("figure.tex"));
     EXPECT_TRUE(tex.contains("\\begin{tikzpicture}")) << c.name;
     EXPECT_FALSE(tex.contains("\\usepackage")) << "the picture is \\input, the document loads tikz";
     std::printf("%s: TikZ %lld bytes\n", c.name, static_cast<long long>(tex.size()));
@@ -275,22 +275,22 @@ TEST_F(VectorFigure, TikzCompilesAndLooksLikeThePng) {
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
     f.write(doc);
     f.close();
-    const Run latex = run(QStringLiteral("pdflatex"), {"-interaction=nonstopmode", "-halt-on-error", "doc.tex"}, dir_.path());
+    const ToolRun latex = runTool(QStringLiteral("pdflatex"), {"-interaction=nonstopmode", "-halt-on-error", "doc.tex"}, dir_.path());
     ASSERT_EQ(latex.exit_code, 0) << c.name << ":\n" << latex.out.right(3000).toStdString();
     keep(path("doc.pdf"));
-    const Run r = run(QStringLiteral("pdftoppm"), {"-r", "96", "-png", "-singlefile", path("doc.pdf"), path("tikz")});
+    const ToolRun r = runTool(QStringLiteral("pdftoppm"), {"-r", "96", "-png", "-singlefile", path("doc.pdf"), path("tikz")});
     ASSERT_EQ(r.exit_code, 0) << r.out.toStdString();
     keep(path("tikz.png"));
     expectLikeThePng(QImage(path("tikz.png")), png, c, "tikz");
   }
 }
 
-struct GuiRun {
+struct FigureGuiRun {
   int exit_code;
   QString err;
 };
 
-GuiRun runGui(const QStringList& args) {
+FigureGuiRun runFigureGui(const QStringList& args) {
   QProcess p;
   p.start(QStringLiteral(ROTLAB_GUI_EXE), args);
   EXPECT_TRUE(p.waitForFinished(60000));
@@ -301,20 +301,22 @@ TEST_F(VectorFigure, CommandLinePicksTheFormatByExtension) {
   const QStringList base{"--render", "--pane", "gimbal", "--rotation", "euler ZXZ 70,60,-20", "--size", "320x240"};
   for (const char* name : {"g.svg", "g.SVG", "g.pdf", "g.tex", "g.png"}) {
     const QString out = path(QString::fromLatin1(name));
-    const GuiRun r = runGui(base + QStringList{"--out", out});
+    const FigureGuiRun r = runFigureGui(base + QStringList{"--out", out});
     ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err.toStdString();
-    const QByteArray head = readAll(out).left(64);
+    const QByteArray head = readWhole(out).left(64);
     const QString suffix = QFileInfo(out).suffix().toLower();
-    if (suffix == "svg") EXPECT_TRUE(head.startsWith("<?xml") || head.startsWith("<svg")) << name;
-    if (suffix == "pdf") EXPECT_TRUE(head.startsWith("%PDF-")) << name;
-    if (suffix == "tex") EXPECT_TRUE(head.startsWith("%") && readAll(out).contains("\\begin{tikzpicture}")) << name;
-    if (suffix == "png") EXPECT_TRUE(head.startsWith("\x89PNG")) << name;
+    bool right = false;
+    if (suffix == "svg") right = head.startsWith("<?xml") || head.startsWith("<svg");
+    if (suffix == "pdf") right = head.startsWith("%PDF-");
+    if (suffix == "tex") right = head.startsWith("%") && readWhole(out).contains("\\begin{tikzpicture}");
+    if (suffix == "png") right = head.startsWith("\x89PNG");
+    EXPECT_TRUE(right) << name << " starts with " << head.left(16).toStdString();
   }
   // The physical width: 8 cm wide, the height keeping the 4:3 aspect (pdfinfo: points).
-  const GuiRun w = runGui(base + QStringList{"--out", path("w.pdf"), "--width", "8cm", "--theme", "print"});
+  const FigureGuiRun w = runFigureGui(base + QStringList{"--out", path("w.pdf"), "--width", "8cm", "--theme", "print"});
   ASSERT_EQ(w.exit_code, 0) << w.err.toStdString();
-  if (haveTool("pdfinfo")) {
-    const Run info = run(QStringLiteral("pdfinfo"), {path("w.pdf")});
+  if (haveFigureTool("pdfinfo")) {
+    const ToolRun info = runTool(QStringLiteral("pdfinfo"), {path("w.pdf")});
     EXPECT_TRUE(info.out.contains("226.77 x 170.08 pts")) << info.out.toStdString();
   }
   const QStringList before = QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden);
@@ -332,7 +334,7 @@ TEST_F(VectorFigure, CommandLinePicksTheFormatByExtension) {
       {{"--out", path("x.svg"), "--font-size", "0"}, "--font-size"},
   };
   for (const auto& c : refused) {
-    const GuiRun r = runGui(base + c.args);
+    const FigureGuiRun r = runFigureGui(base + c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
     EXPECT_TRUE(r.err.contains(QString::fromLatin1(c.must_mention))) << c.args.join(' ').toStdString() << "\n"
                                                                      << r.err.toStdString();
@@ -340,7 +342,7 @@ TEST_F(VectorFigure, CommandLinePicksTheFormatByExtension) {
   EXPECT_EQ(QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden), before) << "a refused run wrote a file";
   // A failed write (the target is a folder) leaves nothing behind, not even a temporary.
   ASSERT_TRUE(QDir(dir_.path()).mkdir("taken.svg"));
-  const GuiRun failed = runGui(base + QStringList{"--out", path("taken.svg")});
+  const FigureGuiRun failed = runFigureGui(base + QStringList{"--out", path("taken.svg")});
   EXPECT_EQ(failed.exit_code, 1) << failed.err.toStdString();
   EXPECT_TRUE(failed.err.contains("taken.svg")) << failed.err.toStdString();
   EXPECT_EQ(QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden), before);

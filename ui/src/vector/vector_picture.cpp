@@ -43,6 +43,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 namespace rotlab::ui {
 
@@ -422,6 +423,13 @@ class RendererCapture {
     vtkDataArray* point_normals = data->GetPointData()->GetNormals();
     vtkDataArray* cell_normals = data->GetCellData()->GetNormals();
 
+    struct Face {
+      std::vector<V3> points;
+      V3 normal;
+      Material material;
+      bool given_normal;  // from the mesh's normals (not the winding)
+    };
+    std::vector<Face> faces;
     vtkIdType cell_id = 0;
     auto materialFor = [&](const vtkIdType* ids, vtkIdType n, vtkIdType cell) {
       Material cm = m;
@@ -483,7 +491,7 @@ class RendererCapture {
         for (vtkIdType i = 0; i < n; ++i) addPoint(pts[static_cast<std::size_t>(i)], lineColor(cm), point_size);
         return;
       }
-      addFace(pts, normal, cm, nullptr);
+      faces.push_back({std::move(pts), normal, cm, point_normals != nullptr || cell_normals != nullptr});
     };
 
     const auto each = [](vtkCellArray* cells, const auto& visit) {
@@ -523,6 +531,45 @@ class RendererCapture {
       }
       ++cell_id;
     });
+    addFaces(faces);
+  }
+
+  // The faces of one actor. An opaque closed surface hides its own far side, so faces turned
+  // away from the eye are left out (a third to half of them), when the mesh's normals say which
+  // side is out: their sum of n . (centre of face - centre of mesh) is clearly positive (out)
+  // or negative (in); a sheet or an open strip, where it is neither, keeps every face.
+  template <typename Face>
+  void addFaces(const std::vector<Face>& faces) {
+    V3 centre{0.0, 0.0, 0.0};
+    std::size_t counted = 0;
+    for (const Face& f : faces)
+      for (const V3& p : f.points) {
+        centre = add(centre, p);
+        ++counted;
+      }
+    if (counted > 0) centre = mul(centre, 1.0 / static_cast<double>(counted));
+    double signed_sum = 0.0, absolute_sum = 0.0;
+    bool opaque = true;
+    for (const Face& f : faces) {
+      V3 c{0.0, 0.0, 0.0};
+      for (const V3& p : f.points) c = add(c, p);
+      c = mul(c, 1.0 / static_cast<double>(f.points.size()));
+      const double d = dot(normalized(f.normal), normalized(sub(c, centre)));
+      signed_sum += d;
+      absolute_sum += std::abs(d);
+      opaque = opaque && f.material.opacity >= 1.0 && f.given_normal;
+    }
+    const double outward = !opaque || absolute_sum <= 0.0 ? 0.0 : (signed_sum > 0.5 * absolute_sum ? 1.0 : signed_sum < -0.5 * absolute_sum ? -1.0 : 0.0);
+    for (const Face& f : faces) {
+      if (outward != 0.0) {
+        V3 c{0.0, 0.0, 0.0};
+        for (const V3& p : f.points) c = add(c, p);
+        c = mul(c, 1.0 / static_cast<double>(f.points.size()));
+        const V3 to_eye = parallel_ ? mul(view_direction_, -1.0) : normalized(sub(camera_position_, c));
+        if (outward * dot(normalized(f.normal), to_eye) < -0.3) continue;
+      }
+      addFace(f.points, f.normal, f.material, nullptr);
+    }
   }
 
   void addPoint(const V3& p, const QColor& color, double size) {
@@ -707,26 +754,31 @@ void paintVectorPicture(QPainter& painter, const VectorPicture& picture, const Q
       painter.fillRect(bg.rect, gradient);
     }
   }
+  // The pen and brush change only when they differ (QSvgGenerator writes one group per change).
+  std::optional<QPen> pen;
+  std::optional<QBrush> brush;
+  const auto use = [&](const QPen& p, const QBrush& b) {
+    if (!pen || *pen != p) painter.setPen(*(pen = p));
+    if (!brush || *brush != b) painter.setBrush(*(brush = b));
+  };
   for (const VectorPrimitive& p : picture.primitives) {
     switch (p.kind) {
       case VectorPrimitive::Kind::Polygon:
         // An opaque face is outlined in its own colour: antialiased neighbours would
         // otherwise let the background show through their shared edge.
-        if (p.color.alpha() == 255) painter.setPen(QPen(p.color, 0.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-        else painter.setPen(Qt::NoPen);
-        painter.setBrush(p.color);
+        use(p.color.alpha() == 255 ? QPen(p.color, 0.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin) : QPen(Qt::NoPen),
+            QBrush(p.color));
         painter.drawPolygon(p.points.data(), static_cast<int>(p.points.size()));
         break;
       case VectorPrimitive::Kind::Polyline:
-        painter.setPen(QPen(p.color, p.line_width_px, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-        painter.setBrush(Qt::NoBrush);
+        use(QPen(p.color, p.line_width_px, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin), QBrush(Qt::NoBrush));
         painter.drawPolyline(p.points.data(), static_cast<int>(p.points.size()));
         break;
       case VectorPrimitive::Kind::Text: {
         if (p.points.empty()) break;
         const QFont font = vectorFont(p, painter.device());
         painter.setFont(font);
-        painter.setPen(p.color);
+        use(QPen(p.color), QBrush(Qt::NoBrush));
         const double advance = QFontMetricsF(font, painter.device()).horizontalAdvance(p.text);
         double x = p.points.front().x();
         if (p.align == VectorPrimitive::Align::Center) x -= 0.5 * advance;

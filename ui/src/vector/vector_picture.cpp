@@ -7,6 +7,8 @@
 #include <QLinearGradient>
 #include <QPaintDevice>
 #include <QPainter>
+#include <QPainterPath>
+#include <QPolygonF>
 #include <QPen>
 #include <QStringList>
 
@@ -43,6 +45,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <optional>
 
 namespace rotlab::ui {
@@ -98,6 +101,13 @@ QColor forPaper(const QColor& c) {
   if (s < 0.35f) v = 0.12f + 0.45f * (1.0f - v);
   else v = std::min(v, 0.8f);
   return QColor::fromHsvF(h, s, v, a);
+}
+
+// Shaded colours to steps of 3 in 0-255: neighbouring faces of one surface often share a
+// colour then (and are written as one path), while no step shows in the picture.
+QColor quantized(const QColor& c) {
+  auto q = [](int v) { return std::min(255, (v + 1) / 3 * 3); };
+  return QColor(q(c.red()), q(c.green()), q(c.blue()), c.alpha());
 }
 
 // One light as the face shading sees it: the direction towards the light (world), colours
@@ -314,8 +324,17 @@ class RendererCapture {
     VectorPrimitive prim;
     prim.kind = VectorPrimitive::Kind::Polygon;
     prim.points = std::move(pixels);
-    prim.color = fixed != nullptr ? *fixed : shade(m, normal, centre);
+    prim.color = fixed != nullptr ? *fixed : quantized(shade(m, normal, centre));
     if (style_.theme == FigureTheme::Print && !m.lighting) prim.color = forPaper(prim.color);
+    // Counter-clockwise on the picture, so that faces painted as one path (consecutive faces
+    // of one colour, see paintVectorPicture) fill their union under the nonzero rule.
+    double area = 0.0;
+    for (std::size_t i = 0; i < prim.points.size(); ++i) {
+      const QPointF& a = prim.points[i];
+      const QPointF& b = prim.points[(i + 1) % prim.points.size()];
+      area += a.x() * b.y() - b.x() * a.y();
+    }
+    if (area > 0.0) std::reverse(prim.points.begin(), prim.points.end());  // y down: positive is clockwise
     push(depthOf(centre), std::move(prim));
   }
 
@@ -427,7 +446,6 @@ class RendererCapture {
       std::vector<V3> points;
       V3 normal;
       Material material;
-      bool given_normal;  // from the mesh's normals (not the winding)
     };
     std::vector<Face> faces;
     vtkIdType cell_id = 0;
@@ -491,7 +509,7 @@ class RendererCapture {
         for (vtkIdType i = 0; i < n; ++i) addPoint(pts[static_cast<std::size_t>(i)], lineColor(cm), point_size);
         return;
       }
-      faces.push_back({std::move(pts), normal, cm, point_normals != nullptr || cell_normals != nullptr});
+      faces.push_back({std::move(pts), normal, cm});
     };
 
     const auto each = [](vtkCellArray* cells, const auto& visit) {
@@ -534,39 +552,57 @@ class RendererCapture {
     addFaces(faces);
   }
 
-  // The faces of one actor. An opaque closed surface hides its own far side, so faces turned
-  // away from the eye are left out (a third to half of them), when the mesh's normals say which
-  // side is out: their sum of n . (centre of face - centre of mesh) is clearly positive (out)
-  // or negative (in); a sheet or an open strip, where it is neither, keeps every face.
+  // The faces of one actor. An opaque closed surface hides its own far side, so its faces
+  // turned away from the eye are left out (about half of them). Closed: every edge (by its
+  // end points' positions) is shared by exactly two faces, once in each direction (a
+  // consistent winding); the sign of the enclosed volume then says which side is out. Any
+  // other mesh, or a translucent one, keeps every face.
   template <typename Face>
   void addFaces(const std::vector<Face>& faces) {
-    V3 centre{0.0, 0.0, 0.0};
-    std::size_t counted = 0;
-    for (const Face& f : faces)
-      for (const V3& p : f.points) {
-        centre = add(centre, p);
-        ++counted;
-      }
-    if (counted > 0) centre = mul(centre, 1.0 / static_cast<double>(counted));
-    double signed_sum = 0.0, absolute_sum = 0.0;
-    bool opaque = true;
+    bool opaque = !faces.empty();
+    V3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
     for (const Face& f : faces) {
-      V3 c{0.0, 0.0, 0.0};
-      for (const V3& p : f.points) c = add(c, p);
-      c = mul(c, 1.0 / static_cast<double>(f.points.size()));
-      const double d = dot(normalized(f.normal), normalized(sub(c, centre)));
-      signed_sum += d;
-      absolute_sum += std::abs(d);
-      opaque = opaque && f.material.opacity >= 1.0 && f.given_normal;
+      opaque = opaque && f.material.opacity >= 1.0;
+      for (const V3& p : f.points)
+        for (std::size_t k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], p[k]);
+          hi[k] = std::max(hi[k], p[k]);
+        }
     }
-    const double outward = !opaque || absolute_sum <= 0.0 ? 0.0 : (signed_sum > 0.5 * absolute_sum ? 1.0 : signed_sum < -0.5 * absolute_sum ? -1.0 : 0.0);
+    double side = 0.0;  // +1: the winding's normals point out, -1: in, 0: not closed or translucent
+    if (opaque) {
+      const double cell = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-12}) * 1e-6;
+      using Key = std::array<long long, 3>;
+      const auto key = [&](const V3& p) {
+        return Key{std::llround((p[0] - lo[0]) / cell), std::llround((p[1] - lo[1]) / cell), std::llround((p[2] - lo[2]) / cell)};
+      };
+      std::map<std::pair<Key, Key>, std::pair<int, int>> edges;  // (a < b): uses a -> b, b -> a
+      double volume6 = 0.0;
+      for (const Face& f : faces) {
+        const std::size_t n = f.points.size();
+        V3 newell{0.0, 0.0, 0.0};
+        for (std::size_t i = 0; i < n; ++i) {
+          const V3 a = sub(f.points[i], lo), b = sub(f.points[(i + 1) % n], lo);
+          newell = add(newell, cross(a, b));
+          const Key ka = key(f.points[i]), kb = key(f.points[(i + 1) % n]);
+          if (ka == kb) continue;
+          auto& e = ka < kb ? edges[{ka, kb}] : edges[{kb, ka}];
+          (ka < kb ? e.first : e.second) += 1;
+        }
+        volume6 += dot(newell, sub(f.points[0], lo));
+      }
+      const bool closed = std::all_of(edges.begin(), edges.end(), [](const auto& e) {
+        return e.second.first == 1 && e.second.second == 1;
+      });
+      if (closed && std::abs(volume6) > 1e-12) side = volume6 > 0.0 ? 1.0 : -1.0;
+    }
     for (const Face& f : faces) {
-      if (outward != 0.0) {
-        V3 c{0.0, 0.0, 0.0};
-        for (const V3& p : f.points) c = add(c, p);
-        c = mul(c, 1.0 / static_cast<double>(f.points.size()));
-        const V3 to_eye = parallel_ ? mul(view_direction_, -1.0) : normalized(sub(camera_position_, c));
-        if (outward * dot(normalized(f.normal), to_eye) < -0.3) continue;
+      if (side != 0.0) {
+        const std::size_t n = f.points.size();
+        V3 newell{0.0, 0.0, 0.0};
+        for (std::size_t i = 0; i < n; ++i) newell = add(newell, cross(f.points[i], f.points[(i + 1) % n]));
+        const V3 to_eye = parallel_ ? mul(view_direction_, -1.0) : normalized(sub(camera_position_, f.points[0]));
+        if (side * dot(normalized(newell), to_eye) < -0.02) continue;
       }
       addFace(f.points, f.normal, f.material, nullptr);
     }
@@ -761,15 +797,27 @@ void paintVectorPicture(QPainter& painter, const VectorPicture& picture, const Q
     if (!pen || *pen != p) painter.setPen(*(pen = p));
     if (!brush || *brush != b) painter.setBrush(*(brush = b));
   };
-  for (const VectorPrimitive& p : picture.primitives) {
+  const std::vector<VectorPrimitive>& primitives = picture.primitives;
+  for (std::size_t i = 0; i < primitives.size(); ++i) {
+    const VectorPrimitive& p = primitives[i];
     switch (p.kind) {
-      case VectorPrimitive::Kind::Polygon:
+      case VectorPrimitive::Kind::Polygon: {
         // An opaque face is outlined in its own colour: antialiased neighbours would
         // otherwise let the background show through their shared edge.
         use(p.color.alpha() == 255 ? QPen(p.color, 0.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin) : QPen(Qt::NoPen),
             QBrush(p.color));
-        painter.drawPolygon(p.points.data(), static_cast<int>(p.points.size()));
+        // Consecutive faces of the same colour as one path (all counter-clockwise: their union).
+        QPainterPath path;
+        path.setFillRule(Qt::WindingFill);
+        std::size_t j = i;
+        for (; j < primitives.size() && primitives[j].kind == VectorPrimitive::Kind::Polygon &&
+               primitives[j].color == p.color;
+             ++j)
+          path.addPolygon(QPolygonF(QList<QPointF>(primitives[j].points.begin(), primitives[j].points.end())));
+        painter.drawPath(path);
+        i = j - 1;
         break;
+      }
       case VectorPrimitive::Kind::Polyline:
         use(QPen(p.color, p.line_width_px, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin), QBrush(Qt::NoBrush));
         painter.drawPolyline(p.points.data(), static_cast<int>(p.points.size()));

@@ -73,16 +73,21 @@ QString num(double v) {
   return s;
 }
 
-// The TikZ text: colours defined once each (\definecolor inside the picture), coordinates in
-// picture pixels with the unit set by x and y, y negated so that up is up.
+// The TikZ text: colours defined once each (\definecolor inside the picture); the clip, the
+// background and the texts as TikZ commands in picture pixels (the unit set by x and y, y
+// negated so that up is up); the many faces and lines through PGF's basic layer (points in pt,
+// the graphic state set only when it changes), which TeX runs many times faster than \fill,
+// by short macros defined inside the picture (\rlM, \rlL: move, line; \rlF, \rlT, \rlS:
+// close and fill + stroke, close and fill, stroke).
 class TikzWriter {
  public:
   TikzWriter(const VectorPicture& picture, double width_cm) : picture_(picture) {
     unit_cm_ = figureWidthCm(picture, width_cm) / picture.width;
+    pt_per_px_ = unit_cm_ / kCmPerInch * 72.27;
   }
 
   QByteArray write() {
-    QString body;
+    QString& body = body_;
     body += QStringLiteral("\\clip (0,0) rectangle (%1,%2);\n").arg(num(picture_.width), num(-picture_.height));
     for (const VectorBackground& bg : picture_.backgrounds) {
       const QString rect = QStringLiteral("(%1,%2) rectangle (%3,%4);\n")
@@ -90,21 +95,29 @@ class TikzWriter {
       if (bg.top == bg.bottom) body += QStringLiteral("\\fill[%1] ").arg(color(bg.top)) + rect;
       else body += QStringLiteral("\\shade[top color=%1, bottom color=%2] ").arg(color(bg.top), color(bg.bottom)) + rect;
     }
-    for (const VectorPrimitive& p : picture_.primitives) {
+    const std::vector<VectorPrimitive>& primitives = picture_.primitives;
+    for (std::size_t i = 0; i < primitives.size(); ++i) {
+      const VectorPrimitive& p = primitives[i];
       switch (p.kind) {
         case VectorPrimitive::Kind::Polygon: {
-          const QString c = color(p.color);
-          QString opts = p.color.alpha() == 255 ? QStringLiteral("\\filldraw[fill=%1, draw=%1, line width=%2cm]").arg(c, num4(0.5 * unit_cm_))
-                                                : QStringLiteral("\\fill[%1, fill opacity=%2]").arg(c, num(p.color.alphaF()));
-          body += opts + path(p) + QStringLiteral(" -- cycle;\n");
+          // An opaque face is also outlined in its colour (half a pixel wide): no background
+          // shows through the shared edge of antialiased neighbours.
+          const bool opaque = p.color.alpha() == 255;
+          setFill(p.color);
+          if (opaque) setStroke(p.color, 0.5);
+          // Consecutive faces of the same colour as one path (counter-clockwise: their union).
+          for (; i < primitives.size() && primitives[i].kind == VectorPrimitive::Kind::Polygon &&
+                 primitives[i].color == p.color;
+               ++i)
+            body += path(primitives[i]) + QStringLiteral("\\pgfpathclose");
+          --i;
+          body += opaque ? QStringLiteral("\\rlF\n") : QStringLiteral("\\rlT\n");
           break;
         }
-        case VectorPrimitive::Kind::Polyline: {
-          QString opts = QStringLiteral("\\draw[%1, line width=%2cm").arg(color(p.color), num4(p.line_width_px * unit_cm_));
-          if (p.color.alpha() != 255) opts += QStringLiteral(", draw opacity=%1").arg(num(p.color.alphaF()));
-          body += opts + QStringLiteral("]") + path(p) + QStringLiteral(";\n");
+        case VectorPrimitive::Kind::Polyline:
+          setStroke(p.color, p.line_width_px);
+          body += path(p) + QStringLiteral("\\rlS\n");
           break;
-        }
         case VectorPrimitive::Kind::Text: {
           if (p.points.empty()) break;
           const char* anchor = p.align == VectorPrimitive::Align::Left     ? "base west"
@@ -123,11 +136,14 @@ class TikzWriter {
       }
     }
     QString out;
-    out += QStringLiteral("%% rotlab vector figure, %1 x %2 px (%3 cm wide). Needs only \\usepackage{tikz}.\n")
+    out += QStringLiteral("% rotlab vector figure, %1 x %2 px (%3 cm wide); needs the tikz package only.\n")
                .arg(picture_.width)
                .arg(picture_.height)
                .arg(num(unit_cm_ * picture_.width));
     out += QStringLiteral("\\begin{tikzpicture}[x=%1cm, y=%1cm, line cap=round, line join=round]\n").arg(num6(unit_cm_));
+    out += QStringLiteral(
+        "\\def\\rlM#1#2{\\pgfpathqmoveto{#1pt}{#2pt}}\\def\\rlL#1#2{\\pgfpathqlineto{#1pt}{#2pt}}\n"
+        "\\def\\rlF{\\pgfusepathqfillstroke}\\def\\rlT{\\pgfusepathqfill}\\def\\rlS{\\pgfusepathqstroke}\n");
     out += definitions_;
     out += body;
     out += QStringLiteral("\\end{tikzpicture}\n");
@@ -135,7 +151,6 @@ class TikzWriter {
   }
 
  private:
-  static QString num4(double v) { return QString::number(v, 'f', 4); }
   static QString num6(double v) { return QString::number(v, 'f', 6); }
 
   QString color(const QColor& c) {
@@ -148,17 +163,37 @@ class TikzWriter {
     return name;
   }
 
-  static QString path(const VectorPrimitive& p) {
+  // The basic layer's quick path commands (points in pt), much faster for TeX than \\fill.
+  QString path(const VectorPrimitive& p) const {
     QString s;
-    for (std::size_t i = 0; i < p.points.size(); ++i) {
-      if (i > 0) s += QStringLiteral(" --");
-      s += QStringLiteral(" (%1,%2)").arg(num(p.points[i].x()), num(-p.points[i].y()));
-    }
+    for (std::size_t i = 0; i < p.points.size(); ++i)
+      s += QStringLiteral("\\rl%1{%2}{%3}")
+               .arg(i == 0 ? QLatin1Char('M') : QLatin1Char('L'))
+               .arg(num(p.points[i].x() * pt_per_px_), num(-p.points[i].y() * pt_per_px_));
     return s;
+  }
+
+  // The graphic state, set only when it changes.
+  void setFill(const QColor& c) {
+    const QString name = color(c);
+    if (name != fill_) body_ += QStringLiteral("\\pgfsetfillcolor{%1}").arg(fill_ = name);
+    if (c.alpha() != fill_alpha_) body_ += QStringLiteral("\\pgfsetfillopacity{%1}").arg(num(c.alphaF())), fill_alpha_ = c.alpha();
+  }
+  void setStroke(const QColor& c, double width_px) {
+    const QString name = color(c);
+    if (name != stroke_) body_ += QStringLiteral("\\pgfsetstrokecolor{%1}").arg(stroke_ = name);
+    if (c.alpha() != stroke_alpha_)
+      body_ += QStringLiteral("\\pgfsetstrokeopacity{%1}").arg(num(c.alphaF())), stroke_alpha_ = c.alpha();
+    if (width_px != width_px_) body_ += QStringLiteral("\\pgfsetlinewidth{%1pt}").arg(num(width_px * pt_per_px_)), width_px_ = width_px;
   }
 
   const VectorPicture& picture_;
   double unit_cm_ = 0.0;
+  double pt_per_px_ = 0.0;
+  QString fill_, stroke_;
+  int fill_alpha_ = 255, stroke_alpha_ = 255;
+  double width_px_ = -1.0;
+  QString body_;
   QMap<QRgb, QString> names_;
   QString definitions_;
 };

@@ -132,7 +132,7 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addLessonCommands(CLI::A
   export_cmd->add_option("--per-page", export_options->per_page, "Steps per page of the handout: 1 (default) or 2")
       ->type_name("1|2")
       ->check([](const std::string& text) {
-        return text == "1" || text == "2" ? std::string() : "--per-page must be 1 or 2, got '" + text + "'";
+        return text == "1" || text == "2" ? std::string() : "must be 1 or 2, got '" + text + "'";
       });
   export_cmd->add_flag("--notes", export_options->notes, "The handout shows each step's speaker notes under it");
   export_cmd->add_flag("--key", export_options->key,
@@ -142,7 +142,7 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addLessonCommands(CLI::A
       ->type_name("A4|letter")
       ->check([](const std::string& text) {
         const std::string lower = support::toLower(text);
-        return lower == "a4" || lower == "letter" ? std::string() : "--page-size must be A4 or letter, got '" + text + "'";
+        return lower == "a4" || lower == "letter" ? std::string() : "must be A4 or letter, got '" + text + "'";
       });
   export_cmd->footer(
       "At least one of --out and --pdf (both may be given). The handout (A4 portrait unless\n"

@@ -34,7 +34,7 @@ namespace {
 // The pages are drawn in points (the writer's resolution is 72 dpi): A4 is 595 x 842.
 constexpr int kPointsPerInch = 72;
 constexpr double kMarginPt = 50.0;       // each side (about 18 mm)
-constexpr double kFooterPt = 22.0;       // the footer's band inside the bottom margin's edge
+constexpr double kFooterPt = 24.0;       // from the steps' bottom to the footer's text
 constexpr double kSlotGapPt = 26.0;      // between two steps on a page (a rule in the middle)
 constexpr double kGapPt = 8.0;           // between a step's text, figure and try line
 constexpr double kBodyPt = 10.5;         // the step's text
@@ -158,7 +158,7 @@ struct Pages {
   QString title;
 
   void footer(int page) {
-    const QRectF band(content.left(), content.bottom() + kFooterPt - 10.0, content.width(), 14.0);
+    const QRectF band(content.left(), content.bottom() + kFooterPt - 6.0, content.width(), 14.0);
     painter.save();
     QFont font = QGuiApplication::font();
     font.setPointSizeF(8.5);

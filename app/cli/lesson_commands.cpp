@@ -129,7 +129,7 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addLessonCommands(CLI::A
       ->check([](const std::string& text) { return sizeProblem(text); });
   export_cmd->add_option("--pdf", export_options->pdf, "A handout to print: one PDF, a title page, then every step")
       ->type_name("FILE.pdf");
-  export_cmd->add_option("--per-page", export_options->per_page, "Steps per page of the handout: 1 (default) or 2")
+  export_cmd->add_option("--per-page", export_options->per_page, "Steps per page of the handout: 1 (default) or 2 (a step too long for half a page gets a whole one)")
       ->type_name("1|2")
       ->check([](const std::string& text) {
         return text == "1" || text == "2" ? std::string() : "must be 1 or 2, got '" + text + "'";

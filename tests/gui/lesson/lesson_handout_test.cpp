@@ -4,6 +4,7 @@
 // order, page numbers, no speaker notes without --notes, the exercise's key (its numbers worked
 // out here) only on the answer pages with --key, vector figures (no picture in the PDF); bad options and folders are
 // refused with exit 2 and no file, and the lesson file is left as it was.
+#include "lesson/lesson_export.hpp"
 #include "../../common/sanitized_build.hpp"
 
 #include <rotlab/lesson/lesson.hpp>
@@ -85,7 +86,8 @@ std::vector<std::string> stepTitles(const QString& lesson) {
   return titles;
 }
 
-// Every title appears on the step pages (the title page lists them too), in the lesson's order.
+// Every title appears on the step pages (the title page lists them too), in the lesson's order,
+// and (steps_per_page > 0) on page 2 + (n - 1) / steps_per_page.
 void expectTitlesInOrder(const QStringList& pages, const std::vector<std::string>& titles, int steps_per_page) {
   const QString steps_text = pages.mid(1).join('\n');
   qsizetype at = 0;
@@ -94,6 +96,7 @@ void expectTitlesInOrder(const QStringList& pages, const std::vector<std::string
     const qsizetype found = steps_text.indexOf(title, at);
     EXPECT_GE(found, 0) << "step " << i + 1 << " '" << titles[i] << "' missing or out of order";
     if (found >= 0) at = found + title.size();
+    if (steps_per_page == 0) continue;
     const int page = 2 + static_cast<int>(i) / steps_per_page;  // 1-based
     EXPECT_TRUE(pages[page - 1].contains(title)) << "'" << titles[i] << "' not on page " << page;
   }
@@ -279,6 +282,15 @@ TEST(LessonHandout, AFolderThatTakesNoFilesIsRefused) {
   QFile::setPermissions(read_only, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
 }
 
+// The layout counts a step's panes before it makes them: the same count.
+TEST(LessonHandout, PaneCountIsTheScenesCount) {
+  std::filesystem::path lecture = std::filesystem::path(ROTLAB_TEST_SOURCE_DIR) / "lessons" / "lecture.md";
+  const rotlab::lesson::Lesson lesson = rotlab::lesson::loadLesson(lecture);
+  for (const auto& step : lesson.steps)
+    EXPECT_EQ(static_cast<std::size_t>(rotlab::ui::lessonStepPaneCount(step)), rotlab::ui::lessonStepScenes(step).size())
+        << "step " << step.number;
+}
+
 TEST(LessonHandout, TheShippedLectureTwoStepsAPageWithItsKeys) {
   if (rotlab::test::kSanitizedBuild) GTEST_SKIP() << "the whole lecture is exported in the release build";
   REQUIRE_POPPLER();
@@ -292,11 +304,14 @@ TEST(LessonHandout, TheShippedLectureTwoStepsAPageWithItsKeys) {
   const ProcessRun r = gui({"--export-lesson", path, "--pdf", pdf, "--per-page", "2", "--key"});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   const QStringList pages = pageTexts(pdf);
-  const int step_pages = (steps + 1) / 2;
-  ASSERT_GT(pages.size(), 1 + step_pages);  // the title page, the steps, then the answers
-  expectTitlesInOrder(pages, stepTitles(path), 2);
+  // Two steps a page, but a step too long for half a page has one of its own.
+  int step_pages = 0;
+  while (1 + step_pages < pages.size() && !pages[1 + step_pages].startsWith(QStringLiteral("Answers"))) ++step_pages;
+  EXPECT_GE(step_pages, (steps + 1) / 2);
+  EXPECT_LE(step_pages, steps * 3 / 4) << "most steps of the lecture share a page";
+  ASSERT_LT(1 + step_pages, pages.size()) << "no Answers page";
+  expectTitlesInOrder(pages, stepTitles(path), 0);
   expectPageNumbers(pages);
-  EXPECT_TRUE(pages[1 + step_pages].trimmed().startsWith(QStringLiteral("Answers"))) << pages[1 + step_pages].toStdString();
   for (int p = 0; p <= step_pages; ++p) EXPECT_FALSE(pages[p].contains(QStringLiteral("Key:"))) << "page " << p + 1;
   int keyed = 0;
   for (int p = 1 + step_pages; p < pages.size(); ++p) keyed += static_cast<int>(pages[p].count(QStringLiteral("Key:")));

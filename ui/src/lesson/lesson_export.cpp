@@ -40,6 +40,11 @@ QString lessonStepFileName(int step_number, int step_count) {
   return QStringLiteral("step-%1.png").arg(step_number, digits, 10, QLatin1Char('0'));
 }
 
+int lessonStepPaneCount(const lesson::Step& step) {
+  return (step.matrix ? 1 : 0) + (step.camera ? 1 : 0) +
+         (step.panes.empty() ? static_cast<int>(std::size(kAllPanes)) : static_cast<int>(step.panes.size()));
+}
+
 std::vector<std::unique_ptr<Scene>> lessonStepScenes(const lesson::Step& step) {
   std::vector<Pane> kinds = step.panes;
   if (kinds.empty()) kinds.assign(std::begin(kAllPanes), std::end(kAllPanes));

@@ -32,6 +32,8 @@ std::vector<QRect> lessonPaneCells(int count, const QRect& area);
 /// The scenes of the panes step shows, in the order the lesson view lays them out: the matrix
 /// under study, the camera, then the step's panes (all four when it names none). Not updated yet.
 std::vector<std::unique_ptr<Scene>> lessonStepScenes(const lesson::Step& step);
+/// How many scenes lessonStepScenes() makes.
+int lessonStepPaneCount(const lesson::Step& step);
 
 /// The picture of step `step_number` (1-based) at `size`, for a model already in that step's
 /// state (LessonController::applyStepState). Throws std::exception with a message.

@@ -39,7 +39,8 @@ constexpr double kSlotGapPt = 26.0;      // between two steps on a page (a rule 
 constexpr double kGapPt = 8.0;           // between a step's text, figure and try line
 constexpr double kBodyPt = 10.5;         // the step's text
 constexpr double kSmallestFit = 0.8;     // a long step's text shrinks to 80 % before its figure does
-constexpr double kMinFigurePt = 150.0;   // the least height a step's figure gets while text shrinks
+constexpr double kMinFigurePt = 150.0;   // the least height a step's figure gets while text shrinks,
+constexpr double kMinFigureShare = 0.3;  // ... or this share of its slot (half a page: about 100 pt)
 constexpr double kCellGapPt = 6.0;       // between the panes of a figure
 constexpr double kTallestPaneAspect = 1.2;  // a pane's width / height at least (the lesson's are about 1.1)
 constexpr double kWidestPaneAspect = 2.0;   // ... and at most (a short figure is narrowed)
@@ -176,43 +177,60 @@ struct Pages {
   }
 };
 
-/// Draws one step into `slot`: the text shrinks (to kSmallestFit) before the figure gets less
-/// than kMinFigurePt; the figure keeps to its width's preferred height at most.
-void drawStep(Pages& pages, const lesson::Lesson& lesson, const lesson::Step& step, const std::vector<Scene*>& scenes,
-              const QRectF& slot, bool notes) {
-  const double w = slot.width();
-  const QString top_html = stepTopHtml(lesson, step), bottom_html = stepBottomHtml(step, notes);
+/// A step's text laid out for a slot, and the figure's height between them.
+struct StepLayout {
   std::unique_ptr<QTextDocument> top, bottom;
   double figure_h = 0.0;
-  const int count = static_cast<int>(scenes.size());
-  const double preferred_h = figureLayout(count, QSizeF(w, slot.height())).size.height();
+  bool fits = true;  // the text fits and leaves the figure its least height (kMinFigurePt, kMinFigureShare)
+};
+
+/// The step in a slot of `slot` size: the text shrinks (to kSmallestFit) before the figure gets
+/// less than kMinFigurePt; the figure keeps to its width's preferred height at most.
+StepLayout layoutStep(const lesson::Lesson& lesson, const lesson::Step& step, int pane_count, const QSizeF& slot,
+                      bool notes, QPaintDevice* device) {
+  const double w = slot.width();
+  const QString top_html = stepTopHtml(lesson, step), bottom_html = stepBottomHtml(step, notes);
+  const double least_h = std::min({kMinFigurePt, kMinFigureShare * slot.height(),
+                                   figureLayout(pane_count, QSizeF(w, slot.height())).size.height()});
+  StepLayout layout;
   for (double fit = 1.0;; fit -= 0.05) {
     fit = std::max(fit, kSmallestFit);
-    top = makeDocument(top_html, w, fit, &pages.writer);
-    bottom = bottom_html.isEmpty() ? nullptr : makeDocument(bottom_html, w, fit, &pages.writer);
-    const double text_h = top->size().height() + (bottom ? bottom->size().height() + kGapPt : 0.0);
-    figure_h = figureLayout(count, QSizeF(w, slot.height() - text_h - kGapPt)).size.height();
-    if (figure_h >= std::min(kMinFigurePt, preferred_h) || fit <= kSmallestFit) break;
+    layout.top = makeDocument(top_html, w, fit, device);
+    layout.bottom = bottom_html.isEmpty() ? nullptr : makeDocument(bottom_html, w, fit, device);
+    const double text_h = layout.top->size().height() + (layout.bottom ? layout.bottom->size().height() + kGapPt : 0.0);
+    const double room_h = slot.height() - text_h - kGapPt;
+    layout.figure_h = room_h > 0.0 ? figureLayout(pane_count, QSizeF(w, room_h)).size.height() : 0.0;
+    layout.fits = layout.figure_h >= least_h && room_h >= 0.0;
+    if (layout.fits || fit <= kSmallestFit) break;
   }
+  return layout;
+}
 
-  QPainter& p = pages.painter;
+void drawStep(QPainter& p, const StepLayout& layout, const std::vector<Scene*>& scenes, const QRectF& slot) {
   double y = slot.top();
   p.save();
   p.translate(slot.left(), y);
-  top->drawContents(&p);
+  layout.top->drawContents(&p);
   p.restore();
-  y += top->size().height() + kGapPt;
-  if (figure_h > 1.0 && !scenes.empty()) {
-    drawStepFigure(p, scenes, QRectF(slot.left(), y, w, figure_h));
-    y += figure_h + kGapPt;
+  y += layout.top->size().height() + kGapPt;
+  if (layout.figure_h > 1.0 && !scenes.empty()) {
+    drawStepFigure(p, scenes, QRectF(slot.left(), y, slot.width(), layout.figure_h));
+    y += layout.figure_h + kGapPt;
   }
-  if (bottom) {
+  if (layout.bottom) {
     p.save();
     p.translate(slot.left(), y);
-    bottom->drawContents(&p);
+    layout.bottom->drawContents(&p);
     p.restore();
   }
 }
+
+/// Where a step goes: its page (0-based among the steps' pages) and its slot there.
+struct StepPlace {
+  int page = 0;
+  int slot = 0;        // 0: the top (or the whole page), 1: the bottom half
+  bool whole = true;   // the whole page
+};
 
 QString titlePageHtml(const lesson::Lesson& lesson, const HandoutOptions& options, const QString& title,
                       const std::vector<int>& step_pages, int exercises) {
@@ -360,10 +378,24 @@ QByteArray lessonHandoutPdf(const lesson::Lesson& lesson, const HandoutOptions& 
   const QRectF page(0, 0, writer.width(), writer.height());
   Pages pages{writer, painter, page.adjusted(kMarginPt, kMarginPt, -kMarginPt, -kMarginPt - kFooterPt), 0, title};
 
-  // Where everything goes: the title page, the steps' pages, then the answers.
-  const int step_pages = (steps + options.steps_per_page - 1) / options.steps_per_page;
+  // Where everything goes: the title page, the steps' pages, then the answers. Two steps a
+  // page share it when each fits half of it; a step that does not gets a page of its own.
+  const QSizeF half(pages.content.width(), (pages.content.height() - kSlotGapPt) / 2);
+  std::vector<StepPlace> places;
+  for (const lesson::Step& step : lesson.steps) {
+    const bool halves = options.steps_per_page == 2 &&
+                        layoutStep(lesson, step, lessonStepPaneCount(step), half, options.notes, &writer).fits;
+    if (!halves) {
+      places.push_back({places.empty() ? 0 : places.back().page + 1, 0, true});
+    } else if (!places.empty() && !places.back().whole && places.back().slot == 0) {
+      places.push_back({places.back().page, 1, false});
+    } else {
+      places.push_back({places.empty() ? 0 : places.back().page + 1, 0, false});
+    }
+  }
+  const int step_pages = places.empty() ? 0 : places.back().page + 1;
   std::vector<int> page_of_step;
-  for (int i = 0; i < steps; ++i) page_of_step.push_back(2 + i / options.steps_per_page);
+  for (const StepPlace& place : places) page_of_step.push_back(2 + place.page);
   int exercises = 0;
   for (const lesson::Step& step : lesson.steps) exercises += step.exercise ? 1 : 0;
   std::vector<AnswerPiece> answers;
@@ -391,16 +423,17 @@ QByteArray lessonHandoutPdf(const lesson::Lesson& lesson, const HandoutOptions& 
   }
 
   RotationModel model;
-  const double slot_h = (pages.content.height() - (options.steps_per_page - 1) * kSlotGapPt) / options.steps_per_page;
   for (int n = 1; n <= steps; ++n) {
-    const int index_on_page = (n - 1) % options.steps_per_page;
-    if (index_on_page == 0) {
+    const StepPlace& place = places[static_cast<std::size_t>(n - 1)];
+    if (place.slot == 0) {
       pages.next();
-      pages.footer(page_of_step[static_cast<std::size_t>(n - 1)]);
+      pages.footer(2 + place.page);
     } else {
-      const double rule_y = pages.content.top() + slot_h + kSlotGapPt / 2;
+      const double rule_y = pages.content.top() + half.height() + kSlotGapPt / 2;
+      painter.save();
       painter.setPen(QPen(kRule, 0.8, Qt::DashLine));
       painter.drawLine(QPointF(pages.content.left(), rule_y), QPointF(pages.content.right(), rule_y));
+      painter.restore();
     }
     const lesson::Step& step = lesson.steps[static_cast<std::size_t>(n - 1)];
     LessonController::applyStepState(model, lesson, n);
@@ -411,9 +444,11 @@ QByteArray lessonHandoutPdf(const lesson::Lesson& lesson, const HandoutOptions& 
       scene->update(state);
       scenes.push_back(scene.get());
     }
-    const QRectF slot(pages.content.left(), pages.content.top() + index_on_page * (slot_h + kSlotGapPt),
-                      pages.content.width(), slot_h);
-    drawStep(pages, lesson, step, scenes, slot, options.notes);
+    const QRectF slot = place.whole ? pages.content
+                                    : QRectF(pages.content.left(), pages.content.top() + place.slot * (half.height() + kSlotGapPt),
+                                             half.width(), half.height());
+    const StepLayout layout = layoutStep(lesson, step, static_cast<int>(scenes.size()), slot.size(), options.notes, &writer);
+    drawStep(painter, layout, scenes, slot);
     if (step_done) step_done(n);
   }
 

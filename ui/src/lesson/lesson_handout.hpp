@@ -4,7 +4,8 @@
 // title, its number of steps, the steps with their pages), then every step - its title, its
 // text and formulas typeset as in the lesson view (text stays text), the matrix under study,
 // the exercise's question, the step's panes drawn from its state, its `try:` line - one or two
-// steps per page, page numbers in the footer ("3 / 17"). Speaker notes only when asked for
+// steps per page (with two, a step too long for half a page gets a page of its own), page
+// numbers in the footer ("3 / 17"). Speaker notes only when asked for
 // (under their step, marked as notes); exercise keys only when asked for, and then on
 // "Answers" pages at the end, never beside their question. Needs a QApplication and an X
 // display (the panes are VTK scenes), as the PNG export.
@@ -25,7 +26,7 @@ class QPainter;
 namespace rotlab::ui {
 
 struct HandoutOptions {
-  int steps_per_page = 1;                          // 1 or 2
+  int steps_per_page = 1;                          // 1 or 2 (each step that fits half a page)
   bool notes = false;                              // the speaker notes under each step
   bool keys = false;                               // the exercises' keys, on pages at the end
   std::string title;                               // "": the lesson's (or the file's name)

@@ -286,28 +286,47 @@ class RendererCapture {
     return toQColor(c, m.opacity);
   }
 
-  // A face (world points, one normal for shading) split into smaller ones while its picture is
-  // large, so the painter's order by mean depth holds for big faces next to small ones.
+  // A face (world points, one normal for shading) split in two at its longest edge while that
+  // edge is longer than 32 px in the picture, so the painter's order by mean depth holds for
+  // long faces (a wing, an arrow's shaft) next to small ones.
   void addFace(const std::vector<V3>& world, const V3& normal, const Material& m, const QColor* fixed, int depth = 0) {
     std::vector<V4> clip;
     clip.reserve(world.size());
     for (const V3& p : world) clip.push_back(transform4(composite_, p));
-    if (world.size() == 3 && depth < 4) {
+    constexpr double longest_px = 32.0;
+    if (world.size() > 3 && depth == 0) {  // a large polygon: as a fan of triangles, split further
+      bool large = false;
+      for (std::size_t i = 0; i < clip.size() && !large; ++i) {
+        const V4& p = clip[i];
+        const V4& q = clip[(i + 1) % clip.size()];
+        if (p[3] <= 0.0 || q[3] <= 0.0) break;
+        const QPointF d = toPixels(p) - toPixels(q);
+        large = std::hypot(d.x(), d.y()) > longest_px;
+      }
+      if (large) {
+        for (std::size_t i = 1; i + 1 < world.size(); ++i) addFace({world[0], world[i], world[i + 1]}, normal, m, fixed, 1);
+        return;
+      }
+    }
+    if (world.size() == 3 && depth < 10) {
       double longest = 0.0;
+      std::size_t at = 0;
       bool projectable = true;
       for (const V4& c : clip) projectable = projectable && c[3] > 0.0;
       if (projectable) {
         for (std::size_t i = 0; i < 3; ++i) {
           const QPointF d = toPixels(clip[i]) - toPixels(clip[(i + 1) % 3]);
-          longest = std::max(longest, std::hypot(d.x(), d.y()));
+          const double length = std::hypot(d.x(), d.y());
+          if (length > longest) longest = length, at = i;
         }
       }
-      if (longest > 48.0) {
-        const V3 a = lerp(world[0], world[1], 0.5), b = lerp(world[1], world[2], 0.5), c = lerp(world[2], world[0], 0.5);
-        addFace({world[0], a, c}, normal, m, fixed, depth + 1);
-        addFace({a, world[1], b}, normal, m, fixed, depth + 1);
-        addFace({c, b, world[2]}, normal, m, fixed, depth + 1);
-        addFace({a, b, c}, normal, m, fixed, depth + 1);
+      if (longest > longest_px) {
+        const V3& a = world[at];
+        const V3& b = world[(at + 1) % 3];
+        const V3& c = world[(at + 2) % 3];
+        const V3 mid = lerp(a, b, 0.5);
+        addFace({a, mid, c}, normal, m, fixed, depth + 1);
+        addFace({mid, b, c}, normal, m, fixed, depth + 1);
         return;
       }
     }

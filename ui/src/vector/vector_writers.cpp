@@ -8,6 +8,7 @@
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
+#include <QRegularExpression>
 #include <QSvgGenerator>
 
 #include <cmath>
@@ -229,7 +230,15 @@ QByteArray svgDocument(const VectorPicture& picture, double width_cm) {
     paintVectorPicture(painter, picture, QRectF(0, 0, picture.width, picture.height));
     painter.end();
   }
-  return bytes;
+  // QSvgGenerator repeats an identity transform and the font on every group; each <text>
+  // carries its own font, so the groups' copies go (a quarter of a figure's bytes).
+  static const QRegularExpression redundant(QStringLiteral(
+      R"re( transform="matrix\(1,0,0,1,0,0\)"\s*font-family="[^"]*" font-size="[^"]*" font-weight="[^"]*" font-style="[^"]*"\s*>)re"));
+  // vector-effect="none" is SVG's default.
+  return QString::fromUtf8(bytes)
+      .replace(redundant, QStringLiteral(">"))
+      .replace(QStringLiteral(" vector-effect=\"none\""), QString())
+      .toUtf8();
 }
 
 QByteArray pdfDocument(const VectorPicture& picture, double width_cm) {

@@ -338,6 +338,13 @@ TEST_F(VectorFigure, CommandLinePicksTheFormatByExtension) {
     EXPECT_NEAR(m.captured(1).toDouble(), 226.77, 1.0);
     EXPECT_NEAR(m.captured(2).toDouble(), 170.08, 1.0);
   }
+  // --transparent: no background (the gradient is the only one); --font-size: every text at that size.
+  const FigureGuiRun t = runFigureGui(base + QStringList{"--out", path("t.svg"), "--transparent", "--font-size", "21"});
+  ASSERT_EQ(t.exit_code, 0) << t.err.toStdString();
+  const QByteArray t_svg = readWhole(path("t.svg"));
+  EXPECT_FALSE(t_svg.contains("<linearGradient"));
+  EXPECT_TRUE(readWhole(path("g.svg")).contains("<linearGradient"));
+  EXPECT_TRUE(t_svg.contains("font-size=\"21\""));
   const QStringList before = QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden);
   const struct {
     QStringList args;

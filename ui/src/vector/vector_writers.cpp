@@ -64,6 +64,21 @@ QString texEscaped(const QString& text) {
   return out;
 }
 
+// One decimal (a tenth of a point for the basic layer's coordinates).
+QString num1(double v) {
+  QString s = QString::number(v, 'f', 1);
+  if (s.endsWith(QStringLiteral(".0"))) s.chop(2);
+  if (s == QStringLiteral("-0")) s = QStringLiteral("0");
+  return s;
+}
+
+// TeX keeps a whole picture in its main memory until the page is shipped out: the faces'
+// colours in steps of 6 (of 255) give fewer colours and longer runs of one colour (one path).
+QColor texColor(const QColor& c) {
+  auto q = [](int v) { return std::min(255, (v + 3) / 6 * 6); };
+  return QColor(q(c.red()), q(c.green()), q(c.blue()), c.alpha());
+}
+
 QString num(double v) {
   QString s = QString::number(v, 'f', 2);
   if (s.contains(QLatin1Char('.'))) {
@@ -78,8 +93,8 @@ QString num(double v) {
 // background and the texts as TikZ commands in picture pixels (the unit set by x and y, y
 // negated so that up is up); the many faces and lines through PGF's basic layer (points in pt,
 // the graphic state set only when it changes), which TeX runs many times faster than \fill,
-// by short macros defined inside the picture (\rlM, \rlL: move, line; \rlF, \rlT, \rlS:
-// close and fill + stroke, close and fill, stroke).
+// by short macros defined inside the picture (\rlM, \rlL, \rlZ: move, line, close; \rlF,
+// \rlT, \rlS: fill + stroke, fill, stroke).
 class TikzWriter {
  public:
   TikzWriter(const VectorPicture& picture, double width_cm) : picture_(picture) {
@@ -104,13 +119,14 @@ class TikzWriter {
           // An opaque face is also outlined in its colour (half a pixel wide): no background
           // shows through the shared edge of antialiased neighbours.
           const bool opaque = p.color.alpha() == 255;
-          setFill(p.color);
-          if (opaque) setStroke(p.color, 0.5);
+          const QColor tc = texColor(p.color);
+          if (opaque) setBoth(tc, 0.5);
+          else setFill(tc);
           // Consecutive faces of the same colour as one path (counter-clockwise: their union).
           for (; i < primitives.size() && primitives[i].kind == VectorPrimitive::Kind::Polygon &&
-                 primitives[i].color == p.color;
+                 texColor(primitives[i].color) == tc;
                ++i)
-            body += path(primitives[i]) + QStringLiteral("\\pgfpathclose");
+            body += path(primitives[i]) + QStringLiteral("\\rlZ");
           --i;
           body += opaque ? QStringLiteral("\\rlF\n") : QStringLiteral("\\rlT\n");
           break;
@@ -144,7 +160,7 @@ class TikzWriter {
     out += QStringLiteral("\\begin{tikzpicture}[x=%1cm, y=%1cm, line cap=round, line join=round]\n").arg(num6(unit_cm_));
     out += QStringLiteral(
         "\\def\\rlM#1#2{\\pgfpathqmoveto{#1pt}{#2pt}}\\def\\rlL#1#2{\\pgfpathqlineto{#1pt}{#2pt}}\n"
-        "\\def\\rlF{\\pgfusepathqfillstroke}\\def\\rlT{\\pgfusepathqfill}\\def\\rlS{\\pgfusepathqstroke}\n");
+        "\\def\\rlZ{\\pgfpathclose}\\def\\rlF{\\pgfusepathqfillstroke}\\def\\rlT{\\pgfusepathqfill}\\def\\rlS{\\pgfusepathqstroke}\n");
     out += definitions_;
     out += body;
     out += QStringLiteral("\\end{tikzpicture}\n");
@@ -170,7 +186,7 @@ class TikzWriter {
     for (std::size_t i = 0; i < p.points.size(); ++i)
       s += QStringLiteral("\\rl%1{%2}{%3}")
                .arg(i == 0 ? QLatin1Char('M') : QLatin1Char('L'))
-               .arg(num(p.points[i].x() * pt_per_px_), num(-p.points[i].y() * pt_per_px_));
+               .arg(num1(p.points[i].x() * pt_per_px_), num1(-p.points[i].y() * pt_per_px_));
     return s;
   }
 
@@ -179,6 +195,13 @@ class TikzWriter {
     const QString name = color(c);
     if (name != fill_) body_ += QStringLiteral("\\pgfsetfillcolor{%1}").arg(fill_ = name);
     if (c.alpha() != fill_alpha_) body_ += QStringLiteral("\\pgfsetfillopacity{%1}").arg(num(c.alphaF())), fill_alpha_ = c.alpha();
+  }
+  // Fill and stroke in one colour (\pgfsetcolor: one colour change for TeX instead of two).
+  void setBoth(const QColor& c, double width_px) {
+    const QString name = color(c);
+    if (name != fill_ || name != stroke_) body_ += QStringLiteral("\\pgfsetcolor{%1}").arg(fill_ = stroke_ = name);
+    setFill(c);
+    setStroke(c, width_px);
   }
   void setStroke(const QColor& c, double width_px) {
     const QString name = color(c);

@@ -2,8 +2,9 @@
 // --pdf`), run as a separate process and read back with poppler's tools: its pages (a title
 // page, one or two steps a page, the answers at the end with --key), every step's title in
 // order, page numbers, no speaker notes without --notes, the exercise's key (its numbers worked
-// out here) only on the answer pages with --key, vector figures (no picture in the PDF); bad options and folders are
-// refused with exit 2 and no file, and the lesson file is left as it was.
+// out here) only on the answer pages with --key, vector figures (no picture in the PDF); bad
+// options and folders are refused with exit 2 and no file, a failing write leaves the old
+// file and no temporary, and the lesson file is left as it was.
 #include "lesson/lesson_export.hpp"
 #include "../../common/sanitized_build.hpp"
 
@@ -22,7 +23,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 
 namespace {
@@ -283,6 +287,36 @@ TEST(LessonHandout, AFolderThatTakesNoFilesIsRefused) {
 }
 
 // The layout counts a step's panes before it makes them: the same count.
+// The disk says no while the PDF is written (a file size limit, SIGXFSZ ignored: writes fail
+// with EFBIG): exit 1 naming the file and the reason, the previous handout untouched, no
+// temporary file left.
+TEST(LessonHandout, AWriteFailureLeavesTheOldHandoutAndNoTemporary) {
+  QTemporaryDir tmp;
+  const QString pdf = tmp.filePath(QStringLiteral("handout.pdf"));
+  {
+    QFile old(pdf);
+    ASSERT_TRUE(old.open(QIODevice::WriteOnly));
+    old.write("last week's");
+  }
+  QProcess p;
+  p.setChildProcessModifier([] {
+    ::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{64 * 1024, 64 * 1024};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+  });
+  p.start(QStringLiteral(ROTLAB_GUI_EXE), {"--export-lesson", data("handout.md"), "--pdf", pdf});
+  ASSERT_TRUE(p.waitForFinished(240000));
+  const QString err = QString::fromLocal8Bit(p.readAllStandardError());
+  EXPECT_EQ(p.exitStatus(), QProcess::NormalExit);
+  EXPECT_EQ(p.exitCode(), 1) << err.toStdString();
+  EXPECT_TRUE(err.contains(pdf)) << err.toStdString();
+  EXPECT_TRUE(err.contains(QStringLiteral("File too large"))) << err.toStdString();
+  EXPECT_EQ(QDir(tmp.path()).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("handout.pdf")});
+  QFile old(pdf);
+  ASSERT_TRUE(old.open(QIODevice::ReadOnly));
+  EXPECT_EQ(old.readAll(), QByteArray("last week's"));
+}
+
 TEST(LessonHandout, PaneCountIsTheScenesCount) {
   std::filesystem::path lecture = std::filesystem::path(ROTLAB_TEST_SOURCE_DIR) / "lessons" / "lecture.md";
   const rotlab::lesson::Lesson lesson = rotlab::lesson::loadLesson(lecture);

@@ -676,7 +676,8 @@ class RendererCapture {
     const bool shadow = tp->GetShadow() != 0 && style_.theme == FigureTheme::Screen;
     for (qsizetype i = 0; i < lines.size(); ++i) {
       if (lines[i].isEmpty()) continue;
-      const double baseline = first_top + line_height * static_cast<double>(i) + 0.5 * line_height + 0.35 * font_px;
+      // The baseline a little below the middle of the line (measured against VTK's FreeType text).
+      const double baseline = first_top + line_height * static_cast<double>(i) + 0.5 * line_height + 0.22 * font_px;
       VectorPrimitive prim;
       prim.kind = VectorPrimitive::Kind::Text;
       prim.text = lines[i];

@@ -38,8 +38,10 @@ constexpr int kFigureHeight = 360;
 constexpr double kMaxCentroidDistancePx = 12.0;
 // ... and its pixel count within this ratio of the PNG's (either way).
 constexpr double kMaxCountRatio = 1.6;
-// Mean over 24 x 24 px blocks of the absolute channel difference of the block averages (0-255).
-constexpr double kMaxMeanBlockDifference = 14.0;
+// Mean over 24 x 24 px blocks of the absolute channel difference of the block averages (0-255):
+// the figures measure 0.9 to 1.8 against their PNG, 5.8 to 14 against another pane's (checked
+// below, so the limit tells pictures apart).
+constexpr double kMaxMeanBlockDifference = 3.0;
 
 struct ToolRun {
   int exit_code;
@@ -199,6 +201,7 @@ class VectorFigure : public ::testing::Test {
 TEST_F(VectorFigure, SvgAndPdfHoldNoImageAndLookLikeThePng) {
   const bool rsvg = haveFigureTool("rsvg-convert"), poppler = haveFigureTool("pdftoppm") && haveFigureTool("pdfimages");
   if (!rsvg && !poppler) GTEST_SKIP() << "neither rsvg-convert nor pdftoppm/pdfimages is installed";
+  QImage previous_png;  // the comparison must tell panes apart: a figure is unlike another pane's PNG
   for (const FigureCase& c : kFigureCases) {
     RotationModel model;
     const auto scene = figureSceneFor(c, model);
@@ -224,7 +227,13 @@ TEST_F(VectorFigure, SvgAndPdfHoldNoImageAndLookLikeThePng) {
       ASSERT_EQ(r.exit_code, 0) << r.out.toStdString();
       keep(raster);
       expectLikeThePng(QImage(raster), png, c, "svg");
+      if (!previous_png.isNull() && c.pane != Pane::Gimbal) {
+        const double other = meanFigureBlockDifference(QImage(raster), previous_png);
+        std::printf("%s svg against the previous pane's PNG: mean block difference %.2f\n", c.name, other);
+        EXPECT_GT(other, kMaxMeanBlockDifference) << c.name;
+      }
     }
+    previous_png = png;
     if (poppler) {
       // pdfimages lists a header of two lines, then one line per image.
       const ToolRun images = runTool(QStringLiteral("pdfimages"), {"-list", pdf});

@@ -354,6 +354,10 @@ TEST_F(VectorFigure, CommandLinePicksTheFormatByExtension) {
   EXPECT_FALSE(t_svg.contains("<linearGradient"));
   EXPECT_TRUE(readWhole(path("g.svg")).contains("<linearGradient"));
   EXPECT_TRUE(t_svg.contains("font-size=\"21\""));
+  // --width in px: the picture's pixels, the height keeping the aspect of --size (320 x 240).
+  const FigureGuiRun px = runFigureGui(base + QStringList{"--out", path("px.svg"), "--width", "400px"});
+  ASSERT_EQ(px.exit_code, 0) << px.err.toStdString();
+  EXPECT_TRUE(readWhole(path("px.svg")).contains("viewBox=\"0 0 400 300\"")) << readWhole(path("px.svg")).left(600).toStdString();
   const QStringList before = QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden);
   const struct {
     QStringList args;

@@ -22,7 +22,7 @@ struct RenderOptions {
   int width_px = 800;    // size of the picture at scale 1
   int height_px = 600;
   int scale = 1;         // 1, 2 or 4: pixels per pixel (fonts scale with it through the DPI)
-  bool transparent = false;  // background alpha 0 (PNG only)
+  bool transparent = false;  // background alpha 0 (PNG; vector figures take VectorStyle::transparent)
 };
 
 /// Checks sizes (16 ... 8192 px at scale 1, at most 16384 px after scaling) and the scale;

@@ -3,11 +3,16 @@
 // depth-sorted 2D primitives (filled polygons, lines, texts) in picture pixels, then painted
 // with QPainter (onto QSvgGenerator, QPdfWriter, a QImage) or written as TikZ
 // (vector_writers.hpp). The capture projects every triangle, polygon and line with the
-// renderer's active camera, flat-shades faces with the renderer's lights as VTK's Phong does
-// (ambient + diffuse + specular with the face normal) and sorts everything back to front by
-// its mean depth (painter's algorithm: primitives are not split, so two faces crossing each
-// other are drawn whole, the farther first). Texts are drawn above the 3D content of their
-// renderer, as VTK draws 2D actors. VTK appears only in the .cpp.
+// renderer's active camera, clips them to the near plane and the viewport, flat-shades faces
+// with the renderer's lights as VTK's Phong does (ambient + diffuse + specular with the mean
+// of the face's vertex normals, two-sided), leaves out the far side of opaque closed surfaces,
+// and sorts everything back to front by its mean depth (painter's algorithm). Long faces and
+// lines are split into pieces of at most 32 and 16 px first, so their order against small
+// ones holds; faces are not split where they cross each other, so of two interpenetrating
+// surfaces the one nearer by mean depth is drawn over the other. Texts are drawn above the 3D
+// content of their renderer, as VTK draws 2D actors, in the boxes VTK draws them in. An inset
+// renderer's background covers its main renderer's picture, as in VTK. VTK appears only in
+// the .cpp.
 
 #include "scene_render.hpp"
 

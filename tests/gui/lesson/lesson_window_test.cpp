@@ -24,6 +24,11 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialog>
+#include <QElapsedTimer>
+#include <QFileDialog>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
@@ -38,6 +43,7 @@
 #include <QTest>
 #include <QTextBrowser>
 #include <QTextDocument>
+#include <QTimer>
 #include <QUndoStack>
 #include <QRegularExpression>
 #include <QToolBar>
@@ -621,6 +627,57 @@ TEST_F(LessonWindowTest, ExportingTheWindowInALessonShowsTheStep) {
   EXPECT_GT(dark / n, 0.6);
   EXPECT_GT(light / n, 0.005);
   keep(image, QStringLiteral("lesson_window_export"));
+}
+
+// Lesson > Export lesson as a PDF handout...: the options, then the file (".pdf" added to a
+// name without one); the handout is written there.
+TEST_F(LessonWindowTest, TheLessonMenuWritesAPdfHandout) {
+  start(smallLesson(), 1);
+  QAction* action = nullptr;
+  for (QAction* a : window_->findChildren<QAction*>())
+    if (a->text().contains(QStringLiteral("PDF &handout"))) action = a;
+  ASSERT_NE(action, nullptr);
+  QTemporaryDir dir;
+  const QString chosen = dir.filePath(QStringLiteral("handout"));
+  bool options_answered = false, file_answered = false;
+  QElapsedTimer waited;
+  waited.start();
+  // The two modal dialogs in turn, as they come (a timer of the test's own: it dies with it).
+  QTimer poll;
+  poll.setInterval(50);
+  QObject::connect(&poll, &QTimer::timeout, [&] {
+    QWidget* modal = QApplication::activeModalWidget();
+    if (waited.elapsed() > 30000) {  // never hang: give up on whatever is open
+      if (auto* open = qobject_cast<QDialog*>(modal)) open->reject();
+      poll.stop();
+    } else if (auto* files = qobject_cast<QFileDialog*>(modal)) {
+      // Typed into the name field and confirmed, as a user does.
+      auto* name = files->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+      if (name != nullptr && !file_answered) {
+        name->setText(chosen);
+        QTest::keyClick(name, Qt::Key_Return);
+        file_answered = true;
+      }
+    } else if (auto* options = qobject_cast<QDialog*>(modal); options != nullptr && !options_answered) {
+      if (auto* per_page = options->findChild<QComboBox*>()) per_page->setCurrentIndex(1);
+      for (QCheckBox* box : options->findChildren<QCheckBox*>())
+        if (box->text().contains(QStringLiteral("answers"))) box->setChecked(true);
+      options->accept();
+      options_answered = true;
+    } else if (file_answered && modal == nullptr) {
+      poll.stop();
+    }
+  });
+  poll.start();
+  action->setEnabled(true);  // as the menu's aboutToShow does with a lesson
+  action->trigger();
+  poll.stop();
+  EXPECT_TRUE(options_answered);
+  ASSERT_TRUE(file_answered) << "no file dialog (a native one cannot be driven here)";
+  QFile pdf(chosen + QStringLiteral(".pdf"));
+  ASSERT_TRUE(pdf.open(QIODevice::ReadOnly)) << QDir(dir.path()).entryList().join(' ').toStdString();
+  EXPECT_TRUE(pdf.read(5) == "%PDF-");
+  EXPECT_GT(pdf.size(), 10000);
 }
 
 // Speaker notes belong to the presenter view: no slide shows them, whatever the step has; the

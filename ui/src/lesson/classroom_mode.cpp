@@ -7,6 +7,7 @@
 #include "lesson/camera_scene.hpp"
 #include "lesson/lesson_controller.hpp"
 #include "lesson/lesson_export.hpp"
+#include "lesson/lesson_handout.hpp"
 #include "lesson/lesson_keys.hpp"
 #include "lesson/lesson_screens.hpp"
 #include "lesson/presenter_view.hpp"
@@ -19,8 +20,14 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
 #include <QLayout>
 #include <QMainWindow>
 #include <QMenu>
@@ -76,6 +83,10 @@ void ClassroomMode::createMenu() {
   export_action_ = menu_->addAction(tr("&Export lesson as images\u2026"), this, &ClassroomMode::exportWithDialog);
   export_action_->setStatusTip(tr("Every step of the current lesson as a 1920x1080 PNG (step-01.png, ...)"));
   export_action_->setEnabled(false);
+  handout_action_ = menu_->addAction(tr("Export lesson as a PDF &handout\u2026"), this, &ClassroomMode::exportHandoutWithDialog);
+  handout_action_->setStatusTip(tr("The lesson as one PDF to print: a title page, then every step with its text and "
+                                   "panes; speaker notes and answers only if asked for"));
+  handout_action_->setEnabled(false);
   menu_->addSeparator();
   auto* next = menu_->addAction(tr("&Next step\t(PgDn, \u2192, Space)"), controller_, &LessonController::next);
   auto* previous =
@@ -104,6 +115,7 @@ void ClassroomMode::createMenu() {
     notes_action_->setEnabled(active_);
     leave_action->setEnabled(active_);
     export_action_->setEnabled(controller_->hasLesson());
+    handout_action_->setEnabled(controller_->hasLesson());
   });
 }
 
@@ -504,6 +516,44 @@ void ClassroomMode::exportWithDialog() {
   } catch (const Error& e) {
     QApplication::restoreOverrideCursor();
     emit warning(tr("Lesson export failed"), QString::fromStdString(e.what()));
+  }
+}
+
+void ClassroomMode::exportHandoutWithDialog() {
+  if (!controller_->hasLesson()) return;
+  QDialog dialog(window_);
+  dialog.setWindowTitle(tr("PDF handout"));
+  auto* per_page = new QComboBox(&dialog);
+  per_page->addItems({tr("One step a page"), tr("Two steps a page")});
+  auto* notes = new QCheckBox(tr("The speaker notes under each step"), &dialog);
+  auto* keys = new QCheckBox(tr("The answers at the end (keys and worked solutions)"), &dialog);
+  auto* letter = new QCheckBox(tr("Letter paper (instead of A4)"), &dialog);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  auto* form = new QFormLayout(&dialog);
+  form->addRow(tr("Layout:"), per_page);
+  form->addRow(notes);
+  form->addRow(keys);
+  form->addRow(letter);
+  form->addRow(buttons);
+  if (dialog.exec() != QDialog::Accepted) return;
+  QString path = QFileDialog::getSaveFileName(window_, tr("Save the handout"), QString(), tr("PDF (*.pdf)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".pdf");
+  HandoutOptions options;
+  options.steps_per_page = per_page->currentIndex() + 1;
+  options.notes = notes->isChecked();
+  options.keys = keys->isChecked();
+  options.page_size = letter->isChecked() ? QPageSize::Letter : QPageSize::A4;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  try {
+    const HandoutSummary done = writeLessonHandout(controller_->lesson(), path, options);
+    QApplication::restoreOverrideCursor();
+    emit statusMessage(tr("Wrote the handout %1 (%2 pages)").arg(path).arg(done.pages));
+  } catch (const Error& e) {
+    QApplication::restoreOverrideCursor();
+    emit warning(tr("Handout export failed"), QString::fromStdString(e.what()));
   }
 }
 

@@ -120,6 +120,7 @@ class ClassroomMode : public QObject {
   void startShippedLesson();
   void openReportingErrors(const QString& path);
   void exportWithDialog();
+  void exportHandoutWithDialog();
 
   Explorer explorer_;
   QMainWindow* window_;
@@ -127,6 +128,7 @@ class ClassroomMode : public QObject {
   QMenu* menu_ = nullptr;
   QAction* notes_action_ = nullptr;
   QAction* export_action_ = nullptr;
+  QAction* handout_action_ = nullptr;
   LessonKeyFilter* keys_ = nullptr;
   LessonScreens* screens_ = nullptr;
   BlankScreen* blank_screen_ = nullptr;

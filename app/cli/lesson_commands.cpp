@@ -8,6 +8,7 @@
 
 #include <rotlab/lesson/lesson.hpp>
 #include <rotlab/exercise/exercise.hpp>
+#include <rotlab/support/text.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -86,7 +87,8 @@ std::string sizeProblem(const std::string& text) {
 }
 
 struct ExportOptions {
-  std::string file, out, size;
+  std::string file, out, size, pdf, per_page, title, page_size;
+  bool notes = false, key = false;
 };
 
 }  // namespace
@@ -94,7 +96,7 @@ struct ExportOptions {
 std::vector<std::pair<CLI::App*, std::function<int()>>> addLessonCommands(CLI::App& app) {
   std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
   CLI::App* lesson_cmd = app.add_subcommand(
-      "lesson", "Lessons for classroom mode: check a lesson file (check), the shipped lecture (list), pictures of every step (export)");
+      "lesson", "Lessons for classroom mode: check a lesson file (check), the shipped lecture (list), pictures or a PDF handout of every step (export)");
   lesson_cmd->require_subcommand(1);
 
   auto check_file = std::make_shared<std::string>();
@@ -118,26 +120,70 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addLessonCommands(CLI::A
   };
 
   auto export_options = std::make_shared<ExportOptions>();
-  CLI::App* export_cmd = lesson_cmd->add_subcommand("export", "Render every step of a lesson to PNG (runs rotlab-gui --export-lesson)");
+  CLI::App* export_cmd = lesson_cmd->add_subcommand(
+      "export", "Render every step of a lesson to PNG (--out) or a PDF handout (--pdf) (runs rotlab-gui --export-lesson)");
   export_cmd->add_option("file", export_options->file, "The lesson file")->required()->type_name("FILE");
-  export_cmd->add_option("--out", export_options->out, "The folder for step-01.png, step-02.png, ...")->required()->type_name("DIR");
-  export_cmd->add_option("--size", export_options->size, "Picture size in pixels (default: rotlab-gui's)")
+  export_cmd->add_option("--out", export_options->out, "The folder for step-01.png, step-02.png, ...")->type_name("DIR");
+  export_cmd->add_option("--size", export_options->size, "Picture size of the PNGs in pixels (default: rotlab-gui's)")
       ->type_name("WxH")
       ->check([](const std::string& text) { return sizeProblem(text); });
-  export_cmd->footer("Example:\n  rotlab lesson export lessons/lecture.md --out web/lecture --size 1920x1080");
-  const auto run_export = [export_options] {
+  export_cmd->add_option("--pdf", export_options->pdf, "A handout to print: one PDF, a title page, then every step")
+      ->type_name("FILE.pdf");
+  export_cmd->add_option("--per-page", export_options->per_page, "Steps per page of the handout: 1 (default) or 2 (a step too long for half a page gets a whole one)")
+      ->type_name("1|2")
+      ->check([](const std::string& text) {
+        return text == "1" || text == "2" ? std::string() : "must be 1 or 2, got '" + text + "'";
+      });
+  export_cmd->add_flag("--notes", export_options->notes, "The handout shows each step's speaker notes under it");
+  export_cmd->add_flag("--key", export_options->key,
+                       "The handout ends with the exercises' keys and worked solutions (Answers), never beside a question");
+  export_cmd->add_option("--title", export_options->title, "The handout's title (default: the lesson's)")->type_name("TEXT");
+  export_cmd->add_option("--page-size", export_options->page_size, "The handout's paper: A4 (default) or letter")
+      ->type_name("A4|letter")
+      ->check([](const std::string& text) {
+        const std::string lower = support::toLower(text);
+        return lower == "a4" || lower == "letter" ? std::string() : "must be A4 or letter, got '" + text + "'";
+      });
+  export_cmd->footer(
+      "At least one of --out and --pdf (both may be given). The handout (A4 portrait unless\n"
+      "--page-size letter) shows each step's title, text and formulas (as text), its panes drawn\n"
+      "from the step's state (as vectors), its try line, and page numbers; no speaker notes\n"
+      "unless --notes, no exercise keys unless --key (then on Answers pages at the end). It is\n"
+      "written whole or not at all, into a folder that must exist. --per-page, --notes, --key,\n"
+      "--title and --page-size are for the handout; --size for the PNGs.\n"
+      "Examples:\n  rotlab lesson export lessons/lecture.md --out web/lecture --size 1920x1080\n"
+      "  rotlab lesson export lessons/lecture.md --pdf lecture.pdf --per-page 2 --key");
+  const auto run_export = [export_options, export_cmd] {
+    const ExportOptions& o = *export_options;
+    const auto given = [&](const char* name) { return export_cmd->count(name) > 0; };
+    if (o.out.empty() && o.pdf.empty())
+      throw InputError("`rotlab lesson export` needs --out DIR (PNGs), --pdf FILE.pdf (a handout) or both");
+    if (o.pdf.empty())
+      for (const char* name : {"--per-page", "--notes", "--key", "--title", "--page-size"})
+        if (given(name)) throw InputError(std::string(name) + " is for the handout: give --pdf FILE.pdf");
+    if (o.out.empty() && given("--size"))
+      throw InputError("--size is for the PNGs of --out DIR (the handout's paper is --page-size)");
     // Every problem of the file is found here, before any window or GPU is touched.
-    lesson::loadLesson(export_options->file);
+    lesson::loadLesson(o.file);
     const fs::path dir = executableDir();
     if (dir.empty() || ::access((dir / "rotlab-gui").c_str(), X_OK) != 0)
       throw InputError("`rotlab lesson export` draws with the GUI program rotlab-gui, which is not beside rotlab" +
                        (dir.empty() ? std::string() : " in " + dir.string()) +
                        " (build rotlab with -DROTLAB_BUILD_GUI=ON)");
-    std::vector<std::string> args{"gui", "--export-lesson", export_options->file, "--out", export_options->out};
-    if (!export_options->size.empty()) {
-      args.emplace_back("--size");
-      args.push_back(export_options->size);
-    }
+    std::vector<std::string> args{"gui", "--export-lesson", o.file};
+    const auto pass = [&](const char* name, const std::string& value) {
+      if (!given(name)) return;
+      args.emplace_back(name);
+      args.push_back(value);
+    };
+    pass("--out", o.out);
+    pass("--size", o.size);
+    pass("--pdf", o.pdf);
+    pass("--per-page", o.per_page);
+    pass("--title", o.title);
+    pass("--page-size", o.page_size);
+    if (o.notes) args.emplace_back("--notes");
+    if (o.key) args.emplace_back("--key");
     return handOverToGui(args);
   };
   commands.emplace_back(lesson_cmd, [=]() -> int {

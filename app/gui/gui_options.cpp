@@ -50,10 +50,55 @@ void parseSize(const std::string& text, GuiOptions& o) {
 const std::set<std::string> kValueOptions = {"--pane", "--rotation", "--sequence", "--keyframes", "--method",
                                              "--u",    "--size",     "--scale",    "--lesson",    "--step",
                                              "--export-lesson", "--out", "--reference", "--threshold",
-                                             "--expect-color", "--projector-screen"};
+                                             "--expect-color", "--projector-screen", "--width", "--font-size",
+                                             "--theme", "--pdf", "--per-page", "--title", "--page-size"};
 const std::set<std::string> kRenderOnly = {"--pane", "--size", "--scale", "--out", "--method", "--u",
-                                           "--transparent", "--reference", "--threshold", "--expect-color"};
+                                           "--transparent", "--reference", "--threshold", "--expect-color",
+                                           "--width", "--font-size", "--theme"};
+
+std::string lowered(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+OutFormat outFormatFor(const std::string& path) {
+  const std::string extension = lowered(std::filesystem::path(path).extension().string());
+  if (extension == ".png") return OutFormat::Png;
+  if (extension == ".svg") return OutFormat::Svg;
+  if (extension == ".pdf") return OutFormat::Pdf;
+  if (extension == ".tex") return OutFormat::Tikz;
+  throw InputError("--out '" + path + "': the format comes from the extension, one of .png, .svg, .pdf, .tex (TikZ)" +
+                   (extension.empty() ? std::string() : ", not " + extension));
+}
+
+// --width: a number and a unit, cm, mm, in (the figure's physical width) or px (the picture's).
+void parseWidth(const std::string& text, GuiOptions& o) {
+  const std::string t = lowered(text);
+  std::size_t unit_at = t.size();
+  while (unit_at > 0 && std::isalpha(static_cast<unsigned char>(t[unit_at - 1])) != 0) --unit_at;
+  const std::string unit = t.substr(unit_at);
+  const std::string number = t.substr(0, unit_at);
+  static const char* kForm = "--width needs a number and a unit (cm, mm, in or px) such as 8cm, 80mm, 3in, 600px";
+  if (number.empty() || unit.empty()) throw InputError(std::string(kForm) + ", got '" + text + "'");
+  if (unit == "px") {
+    const int px = parseInt(number, "--width");
+    if (px < 16 || px > 8192) throw InputError("--width " + text + " is out of range: 16 to 8192 pixels");
+    o.height_px = std::clamp(static_cast<int>(std::lround(static_cast<double>(o.height_px) * px / o.width_px)), 16, 8192);
+    o.width_px = px;
+    return;
+  }
+  const double value = parseDouble(number, "--width");
+  double cm = 0.0;
+  if (unit == "cm") cm = value;
+  else if (unit == "mm") cm = value / 10.0;
+  else if (unit == "in") cm = value * 2.54;
+  else throw InputError(std::string(kForm) + ", got '" + text + "'");
+  if (!(cm >= 0.5 && cm <= 500.0)) throw InputError("--width " + text + " is out of range: 5 mm to 5 m");
+  o.figure_width_cm = cm;
+}
 const std::set<std::string> kWindowOnly = {"--fresh", "--presenter", "--projector-screen"};
+// The handout's (--export-lesson ... --pdf FILE); the first needs --export-lesson, the others --pdf too.
+const std::vector<std::string> kHandoutOptions = {"--pdf", "--per-page", "--notes", "--key", "--title", "--page-size"};
 
 std::vector<std::string> joinValues(const std::vector<std::string>& args) {
   std::vector<std::string> joined;
@@ -84,19 +129,26 @@ std::vector<std::string> givenInOrder(const CLI::App& app) {
 
 std::string guiUsage() {
   return "usage: rotlab-gui [--rotation TEXT] [--sequence SEQ] [--keyframes FILE] [--fresh] [FILE]\n"
-         "       rotlab-gui --render --out FILE.png [--pane aircraft|gimbal|axis|sphere|all]\n"
+         "       rotlab-gui --render --out FILE.png|FILE.svg|FILE.pdf|FILE.tex\n"
+         "                  [--pane aircraft|gimbal|axis|sphere|all]\n"
          "                  [--rotation TEXT] [--keyframes FILE] [--sequence SEQ] [--size WxH]\n"
          "                  [--scale 1|2|4] [--method slerp|nlerp|euler-lerp|matrix-lerp|squad|all]\n"
          "                  [--u U] [--transparent] [--reference REF.png [--threshold FRACTION]]\n"
          "                  [--expect-color R,G,B:MIN_PIXELS[:TOL]]...\n"
+         "                  [--width 8cm|80mm|3in|600px] [--font-size PX] [--theme screen|print]\n"
          "       rotlab-gui --lesson FILE [--step N]\n"
-         "       rotlab-gui --export-lesson FILE --out DIR [--size WxH]\n"
+         "       rotlab-gui --export-lesson FILE [--out DIR [--size WxH]]\n"
+         "                  [--pdf FILE.pdf [--per-page 1|2] [--notes] [--key] [--title TEXT]\n"
+         "                  [--page-size A4|letter]]\n"
          "\n"
          "Without --render: opens the explorer window. It restores the last session (rotation,\n"
          "keyframes, sequence, method, layout; autosaved every few seconds) unless --fresh is given\n"
          "or ROTLAB_NO_RESTORE=1; the arguments override what is restored. A FILE ending in .md\n"
          "is a lesson (as --lesson FILE), one ending in .json a keyframe set (as --keyframes FILE).\n"
-         "--render draws one pane (or all four in a grid) into a PNG without showing a window.\n"
+         "--render draws one pane (or all four in a grid) into a PNG without showing a window, or\n"
+         "into a vector figure: --out's extension (any case) picks the format, .png, .svg, .pdf or\n"
+         ".tex (a TikZ picture to \\input into LaTeX; needs only \\usepackage{tikz}); any other\n"
+         "extension is refused. Vector figures hold real shapes and text, no raster image.\n"
          "It still needs an X display: on a headless machine run it under `xvfb-run -a`.\n"
          "  --rotation TEXT   the rotation in the library's text form, e.g. \"axis-angle 1,1,1 80\",\n"
          "                    \"euler ZXZ 70,60,-20\", \"quat 0.766,0.371,0.371,0.371\" (degrees)\n"
@@ -105,14 +157,21 @@ std::string guiUsage() {
          "  --method M        interpolation shown (default: the file's, and all on the sphere)\n"
          "  --u U             playhead position in [0, keys-1]; the rotation is then the animated one\n"
          "  --size WxH        picture size in pixels (default 800x600); --scale multiplies it\n"
-         "  --transparent     transparent background\n"
-         "  --reference REF   compare with REF; --threshold is the allowed fraction of different\n"
-         "                    pixels (0.01). A missing REF fails the run and is not written: the\n"
-         "                    render is at --out, to look at and copy to REF if it is right\n"
+         "  --transparent     transparent background (PNG and vector figures)\n"
+         "  --width W         vector figures: the physical width, e.g. 8cm, 80mm, 3in (default: the\n"
+         "                    picture's pixels at 96 per inch); W in px (600px) sets the picture's\n"
+         "                    width in pixels instead, the height keeping the --size aspect\n"
+         "  --font-size PX    vector figures: every text at PX picture pixels (default: the panes')\n"
+         "  --theme T         vector figures: screen (the panes' colours, default) or print (white\n"
+         "                    background, dark lines and text, for paper)\n"
+         "  --reference REF   (PNG only) compare with REF; --threshold is the allowed fraction of\n"
+         "                    different pixels (0.01). A missing REF fails the run and is not\n"
+         "                    written: the render is at --out, to look at and copy to REF if right\n"
          "  --expect-color R,G,B:MIN_PIXELS[:TOL]\n"
-         "                    the render must show at least MIN_PIXELS pixels of that colour's hue\n"
-         "                    (within TOL degrees, default 12; vivid, not grey): a thin feature such\n"
-         "                    as the magenta rotation axis 220,0,220 must be there. Repeatable\n"
+         "                    (PNG only) the render must show at least MIN_PIXELS pixels of that\n"
+         "                    colour's hue (within TOL degrees, default 12; vivid, not grey): a thin\n"
+         "                    feature such as the magenta rotation axis 220,0,220 must be there.\n"
+         "                    Repeatable\n"
          "Classroom mode:\n"
          "  --lesson FILE     open the window full screen presenting the lesson FILE (Markdown\n"
          "                    steps, e.g. lessons/lecture.md); keys: PgDn/Right/Down/Space next,\n"
@@ -128,7 +187,20 @@ std::string guiUsage() {
          "  --export-lesson FILE --out DIR\n"
          "                    render every step (text and panes, no speaker notes) to\n"
          "                    DIR/step-01.png, step-02.png, ... without a window (needs an X\n"
-         "                    display like --render); --size WxH, default 1920x1080\n";
+         "                    display like --render); --size WxH, default 1920x1080\n"
+         "  --export-lesson FILE --pdf FILE.pdf\n"
+         "                    a handout to print: one PDF (A4 portrait) with a title page, then\n"
+         "                    every step - title, text and formulas (as text), the panes drawn from\n"
+         "                    the step's state, the try line - and page numbers; written whole or\n"
+         "                    not at all, into an existing folder. With --out too, both are made\n"
+         "  --per-page 1|2    steps per page of the handout (default 1); with 2, a step too long\n"
+         "                    for half a page gets a page of its own\n"
+         "  --notes           the speaker notes under each step (left out by default)\n"
+         "  --key             the exercises' keys and worked solutions on Answers pages at the end\n"
+         "                    (never beside the question; left out by default)\n"
+         "  --title TEXT      the handout's title (default: the lesson's first heading)\n"
+         "  --page-size A4|letter\n"
+         "                    the handout's paper (default A4)\n";
 }
 
 GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
@@ -137,7 +209,7 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   app.set_help_flag();  // --help prints guiUsage(), not CLI11's text
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last one counts
   std::string pane, u, size, scale, step, threshold, rotation, sequence, keyframes, method, lesson, export_lesson,
-      reference;
+      reference, width, font_size, theme;
   std::vector<std::string> files, expected_colors;
   app.add_flag("-h,--help", o.help);
   app.add_flag("--version", o.version);
@@ -154,13 +226,22 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   app.add_option("--scale", scale);
   app.add_option("--lesson", lesson);
   app.add_option("--step", step);
-  std::string projector_screen;
+  std::string projector_screen, per_page, page_size;
   app.add_flag("--presenter", o.presenter);
+  app.add_option("--pdf", o.pdf_path);
+  app.add_option("--per-page", per_page);
+  app.add_flag("--notes", o.handout_notes);
+  app.add_flag("--key", o.handout_key);
+  app.add_option("--title", o.handout_title);
+  app.add_option("--page-size", page_size);
   app.add_option("--projector-screen", projector_screen);
   app.add_option("--export-lesson", export_lesson);
   app.add_option("--out", o.out_path);
   app.add_option("--reference", reference);
   app.add_option("--threshold", threshold);
+  app.add_option("--width", width);
+  app.add_option("--font-size", font_size);
+  app.add_option("--theme", theme);
   app.add_option("--expect-color", expected_colors)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   // A file given as such (the desktop entry's %f, "Open with"): a lesson or a keyframe set,
   // told apart by the extension.
@@ -198,6 +279,17 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   }
   if (was_given("--u")) o.playhead_u = parseDouble(u, "--u");
   if (was_given("--size")) parseSize(size, o);
+  if (was_given("--width")) parseWidth(width, o);  // after --size: a pixel width keeps its aspect
+  if (was_given("--font-size")) {
+    o.font_size_px = parseDouble(font_size, "--font-size");
+    if (!(o.font_size_px >= 4.0 && o.font_size_px <= 200.0))
+      throw InputError("--font-size " + font_size + " is out of range: 4 to 200 pixels");
+  }
+  if (was_given("--theme")) {
+    if (theme != "screen" && theme != "print")
+      throw InputError("--theme '" + theme + "' is not screen or print");
+    o.print_theme = theme == "print";
+  }
   if (was_given("--scale")) {
     o.scale = parseInt(scale, "--scale");
     if (o.scale != 1 && o.scale != 2 && o.scale != 4) throw InputError("--scale must be 1, 2 or 4, got " + scale);
@@ -237,13 +329,34 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
                                " both name a file to open");
     slot = file;
   }
+  if (!o.export_lesson_path)
+    for (const std::string& name : kHandoutOptions)
+      if (was_given(name.c_str())) throw InputError(name + " is only for --export-lesson FILE --pdf FILE.pdf (see rotlab-gui --help)");
   if (o.export_lesson_path) {
     if (o.render || o.lesson_path) throw InputError("--export-lesson cannot be combined with --render or --lesson");
     for (const std::string& flag : render_only_seen)
-      if (flag != "--out" && flag != "--size") throw InputError(flag + " is not for --export-lesson (only --out and --size)");
+      if (flag != "--out" && flag != "--size")
+        throw InputError(flag + " is not for --export-lesson (only --out, --size and the handout's options)");
     if (o.rotation_text || o.sequence || o.keyframes_path || o.lesson_step)
-      throw InputError("--export-lesson takes only --out DIR and --size WxH (the lesson sets every step's state)");
-    if (o.out_path.empty()) throw InputError("--export-lesson needs --out DIR (the folder for step-01.png, ...)");
+      throw InputError("--export-lesson takes only --out DIR, --size WxH and the handout's options (the lesson sets every step's state)");
+    if (was_given("--out") && o.out_path.empty()) throw InputError("--out needs a folder, got ''");
+    if (was_given("--pdf") && o.pdf_path.empty()) throw InputError("--pdf needs a file name, got ''");
+    if (o.out_path.empty() && o.pdf_path.empty())
+      throw InputError("--export-lesson needs --out DIR (the folder for step-01.png, ...), --pdf FILE.pdf (a handout) or both");
+    if (o.pdf_path.empty())
+      for (const std::string& name : kHandoutOptions)
+        if (name != "--pdf" && was_given(name.c_str())) throw InputError(name + " is for the handout: give --pdf FILE.pdf");
+    if (o.out_path.empty() && o.size_given)
+      throw InputError("--size is for the PNGs of --out DIR (the handout's paper is --page-size)");
+    if (was_given("--per-page")) {
+      if (per_page != "1" && per_page != "2") throw InputError("--per-page must be 1 or 2, got '" + per_page + "'");
+      o.per_page = per_page == "1" ? 1 : 2;
+    }
+    if (was_given("--page-size")) {
+      const std::string lower = lowered(page_size);
+      if (lower != "a4" && lower != "letter") throw InputError("--page-size must be A4 or letter, got '" + page_size + "'");
+      o.letter_paper = lower == "letter";
+    }
     if (!o.size_given) {
       o.width_px = kLessonExportWidthPx;
       o.height_px = kLessonExportHeightPx;
@@ -263,7 +376,19 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   if (o.render && !window_only_seen.empty())
     throw InputError(window_only_seen.front() + " is only for the window, not for --render (see rotlab-gui --help)");
   if (o.render) {
-    if (o.out_path.empty()) throw InputError("--render needs --out FILE.png");
+    if (o.out_path.empty()) throw InputError("--render needs --out FILE.png (or .svg, .pdf, .tex)");
+    o.out_format = outFormatFor(o.out_path);
+    if (o.out_format != OutFormat::Png) {
+      if (o.reference_path || !o.expected_colors.empty())
+        throw InputError(std::string(o.reference_path ? "--reference" : "--expect-color") +
+                         " checks a PNG render; it cannot be combined with a vector --out (" + o.out_path + ")");
+    } else {
+      if (o.figure_width_cm > 0.0)
+        throw InputError("--width with cm, mm or in is for vector figures (.svg, .pdf, .tex); a PNG takes pixels, e.g. --width 600px");
+      if (was_given("--font-size") || was_given("--theme"))
+        throw InputError(std::string(was_given("--font-size") ? "--font-size" : "--theme") +
+                         " is for vector figures (--out .svg, .pdf or .tex)");
+    }
     if (!o.rotation_text && !o.keyframes_path) throw InputError("--render needs --rotation TEXT or --keyframes FILE");
     if (o.threshold >= 0.0 && !o.reference_path) throw InputError("--threshold needs --reference");
   }

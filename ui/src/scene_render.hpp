@@ -22,7 +22,7 @@ struct RenderOptions {
   int width_px = 800;    // size of the picture at scale 1
   int height_px = 600;
   int scale = 1;         // 1, 2 or 4: pixels per pixel (fonts scale with it through the DPI)
-  bool transparent = false;  // background alpha 0 (PNG only)
+  bool transparent = false;  // background alpha 0 (PNG; vector figures take VectorStyle::transparent)
 };
 
 /// Checks sizes (16 ... 8192 px at scale 1, at most 16384 px after scaling) and the scale;
@@ -32,13 +32,17 @@ void validateRenderOptions(const RenderOptions& options);
 /// Renders the scenes (already update()d) into an image of width*scale x height*scale.
 QImage renderScenes(const std::vector<Scene*>& scenes, const RenderOptions& options);
 
+/// Runs `visit` while the scenes are in the off-screen window of renderScenes() (laid out the
+/// same way), after one Render(): pipelines, cameras, lights and text layouts are up to date.
+void withRenderedScenes(const std::vector<Scene*>& scenes, const RenderOptions& options,
+                        const std::function<void(vtkRenderWindow*)>& visit);
+
 /// Writes a QImage as PNG atomically.
 void writePngAtomically(const QImage& image, const QString& path);
 
-enum class VectorFormat { Svg, Pdf };
-/// Vector export through VTK's GL2PS exporter (geometry as vectors, text as text).
-void exportVector(const std::vector<Scene*>& scenes, const RenderOptions& options, VectorFormat format,
-                  const QString& path);
+/// Writes bytes to a temporary file beside `path`, then renames it over `path` (IoError
+/// naming the file when any step fails; nothing is left behind).
+void writeBytesAtomically(const QByteArray& bytes, const QString& path);
 
 enum class AnimationFormat { PngSequence, OggTheora };
 /// Renders `frame_count` frames; before each, `prepare_frame(i)` updates the scenes.

@@ -10,6 +10,7 @@
 #include <rotlab/ui/pane_widget.hpp>
 #include <rotlab/ui/rotation_model.hpp>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QLineEdit>
@@ -185,6 +186,17 @@ TEST_F(ExportTest, DialogDefaultsToThePaneSizeAndKeepsTheExtensionInStep) {
   r = dialog.request();
   EXPECT_EQ(r.format, ExportFormat::OggTheora);
   EXPECT_TRUE(r.path.endsWith(".ogv"));
+  // A vector figure: TikZ writes .tex; the paper colours and transparency apply to it.
+  format->setCurrentIndex(format->findData(static_cast<int>(ExportFormat::Tikz)));
+  for (QCheckBox* box : dialog.findChildren<QCheckBox*>()) {
+    EXPECT_TRUE(box->isEnabled()) << box->text().toStdString();
+    box->setChecked(true);
+  }
+  r = dialog.request();
+  EXPECT_EQ(r.format, ExportFormat::Tikz);
+  EXPECT_TRUE(r.path.endsWith(".tex"));
+  EXPECT_EQ(r.vector_style.theme, FigureTheme::Print);
+  EXPECT_TRUE(r.vector_style.transparent);
   auto* target = dialog.findChildren<QComboBox*>().at(0);
   target->setCurrentIndex(1);  // the sphere pane
   EXPECT_EQ(dialog.request().render.width_px, 300);

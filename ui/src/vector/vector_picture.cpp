@@ -118,14 +118,14 @@ struct Light {
   V3 specular;
 };
 
-// The picture being built for one renderer: its 3D primitives with their depth (eye-space
-// distance, sorted later) and its texts (drawn above them).
+// A 3D primitive with its depth (eye-space distance of its centre), sorted later; ties keep
+// the order of capture (a stable sort).
 struct Sorted {
   double depth;
-  std::size_t order;  // ties keep the order of capture
   VectorPrimitive primitive;
 };
 
+// One renderer's picture: its 3D primitives, sorted back to front, then its texts.
 class RendererCapture {
  public:
   RendererCapture(vtkRenderer* renderer, int window_height, const VectorStyle& style)
@@ -410,7 +410,7 @@ class RendererCapture {
     return true;
   }
 
-  void push(double depth, VectorPrimitive prim) { shapes_.push_back({depth, shapes_.size(), std::move(prim)}); }
+  void push(double depth, VectorPrimitive prim) { shapes_.push_back({depth, std::move(prim)}); }
 
   void captureActor(vtkActor* actor, vtkMatrix4x4* matrix) {
     auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());

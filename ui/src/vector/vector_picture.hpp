@@ -77,6 +77,7 @@ VectorPicture captureVectorPicture(const std::vector<Scene*>& scenes, const Rend
                                    const VectorStyle& style);
 
 /// Paints the picture scaled into `target` (QPainter onto QSvgGenerator, QPdfWriter, QImage...).
+/// Needs a QGuiApplication (the texts' fonts).
 void paintVectorPicture(QPainter& painter, const VectorPicture& picture, const QRectF& target);
 
 }  // namespace rotlab::ui

@@ -45,6 +45,7 @@ constexpr double kCellGapPt = 6.0;       // between the panes of a figure
 constexpr double kTallestPaneAspect = 1.2;  // a pane's width / height at least (the lesson's are about 1.1)
 constexpr double kWidestPaneAspect = 2.0;   // ... and at most (a short figure is narrowed)
 constexpr double kFigureDpi = 100.0;     // the panes' own pixels per inch (their text sizes scale with it)
+constexpr QSizeF kMinPanePx{320.0, 240.0};  // the least pixels a pane is captured at (its labels fit)
 
 // Paper colours: dark ink, one accent for titles, one for the try line.
 const QColor kInk{0x1a, 0x1a, 0x1a};
@@ -327,15 +328,19 @@ void drawStepFigure(QPainter& painter, const std::vector<Scene*>& scenes, const 
   const QPointF origin(target.left() + (target.width() - layout.size.width()) / 2,
                        target.top() + (target.height() - layout.size.height()) / 2);
   const double step_x = layout.cell.width() + kCellGapPt, step_y = layout.cell.height() + kCellGapPt;
-  const auto px = [](double points) { return std::max(16, static_cast<int>(std::lround(points / kPointsPerInch * kFigureDpi))); };
   VectorStyle style;
   style.theme = FigureTheme::Print;
   for (std::size_t i = 0; i < layout.grid.cells.size(); ++i) {
     const PaneGridCell& c = layout.grid.cells[i];
     const QRectF cell(origin.x() + c.column * step_x, origin.y() + c.row * step_y,
                       c.column_span * step_x - kCellGapPt, layout.cell.height());
-    // Each pane captured at its cell's size (its camera fits that aspect), painted as vectors.
-    const VectorPicture picture = captureVectorPicture({scenes[i]}, {px(cell.width()), px(cell.height()), 1, false}, style);
+    // Each pane captured at its cell's aspect (its camera fits it) and at kFigureDpi, but never
+    // smaller than kMinPanePx: a small cell gets smaller text rather than cut labels.
+    const double px_per_pt = std::max({kFigureDpi / kPointsPerInch, kMinPanePx.width() / cell.width(),
+                                       kMinPanePx.height() / cell.height()});
+    const RenderOptions options{static_cast<int>(std::lround(cell.width() * px_per_pt)),
+                                static_cast<int>(std::lround(cell.height() * px_per_pt)), 1, false};
+    const VectorPicture picture = captureVectorPicture({scenes[i]}, options, style);
     painter.save();
     painter.setClipRect(cell);
     paintVectorPicture(painter, picture, cell);

@@ -53,6 +53,7 @@ set(ROTLAB_UI_SOURCES
   src/manipulation/sphere_manipulator.cpp src/manipulation/sphere_manipulator.hpp
   src/manipulation/turn_arrow.cpp src/manipulation/turn_arrow.hpp
   src/matrix_view.cpp src/matrix_view.hpp
+  src/monospace.hpp
   src/model_checks.cpp src/model_checks.hpp
   src/pane_grid.cpp src/pane_grid.hpp
   src/pane_widget.cpp

@@ -1,4 +1,5 @@
 #include "exercise_panel.hpp"
+#include "monospace.hpp"
 
 #include "answer_hiding.hpp"
 #include "exercise_panel_text.hpp"
@@ -48,11 +49,11 @@ QString statementHtml(const exercise::Statement& st) {
     // The matrix between brackets drawn with ⎡ ⎢ ⎣ (kinds 3 and 11).
     support::MatrixTableStyle style;
     style.table_css = "margin-left:16px";
-    style.cell_css = "font-family:monospace;padding:0px 6px";
+    style.cell_css = std::string(kMonospaceCss) + ";padding:0px 6px";
     style.cell_padding_px = 1;
     style.align_right = true;
     style.brackets = support::MatrixBrackets::Glyphs;
-    style.bracket_css = "font-family:monospace";
+    style.bracket_css = kMonospaceCss;
     out += QString::fromStdString(support::matrixTableHtml(st.matrix, style));
   }
   return out;

@@ -1,4 +1,5 @@
 #include "exercise_panel_text.hpp"
+#include "monospace.hpp"
 
 #include <rotlab/error.hpp>
 #include <rotlab/lesson/lesson.hpp>
@@ -82,7 +83,7 @@ QString matrixTable(const std::string& top, const std::string& middle, const std
     rows += QStringLiteral("<tr>");
     if (r == 0)
       rows += QStringLiteral("<td rowspan=\"3\" valign=\"middle\" style=\"white-space:nowrap\">%1</td>").arg(typesetExerciseText(name));
-    rows += QStringLiteral("<td style=\"font-family:monospace;white-space:pre\">%1</td></tr>").arg(escaped(lines[r]));
+    rows += QStringLiteral("<td style=\"%1;white-space:pre\">%2</td></tr>").arg(QLatin1String(kMonospaceCss), escaped(lines[r]));
   }
   return QStringLiteral("<table cellspacing=\"0\" cellpadding=\"0\" style=\"margin-left:16px\">%1</table>").arg(rows);
 }

@@ -1,4 +1,5 @@
 #include "lesson/lesson_handout.hpp"
+#include "monospace.hpp"
 
 #include "lesson/lesson_controller.hpp"
 #include "lesson/lesson_export.hpp"
@@ -65,8 +66,8 @@ LessonView::BoxColors paperColors() { return {kAccent, kDimInk, QColor(0x1b, 0x7
 QString styleSheet(double fit) {
   return QStringLiteral(
              "h1 { font-size: %1pt; color: %4; } h2 { font-size: %2pt; color: %4; } h3 { font-size: %3pt; color: %4; }"
-             "code, pre { font-family: monospace; } table { border-color: %5; } td, th { padding: 2px 6px; }")
-      .arg(pt(20 * fit), pt(15 * fit), pt(12 * fit), css(kAccent), css(kRule));
+             "code, pre { %6; } table { border-color: %5; } td, th { padding: 2px 6px; }")
+      .arg(pt(20 * fit), pt(15 * fit), pt(12 * fit), css(kAccent), css(kRule), QLatin1String(kMonospaceCss));
 }
 
 /// A document laid out in the writer's points at `width`: fonts in points come out at their size on paper.
@@ -289,8 +290,8 @@ std::vector<AnswerPiece> answerPieces(const lesson::Lesson& lesson, const std::v
         QString::fromStdString(exercise::formatSolution(exercise::solveStepByStep(*step.exercise))).split(QLatin1Char('\n'));
     for (qsizetype i = 0; i < lines.size(); ++i) {
       if (i + 1 == lines.size() && lines[i].isEmpty()) break;  // the text's final newline
-      add(QStringLiteral("<p style='margin:0px; font-family:monospace; font-size:8.5pt; white-space:pre-wrap'>%1</p>")
-              .arg(lines[i].isEmpty() ? QStringLiteral("&nbsp;") : lines[i].toHtmlEscaped()),
+      add(QStringLiteral("<p style='margin:0px; %1; font-size:8.5pt; white-space:pre-wrap'>%2</p>")
+              .arg(QLatin1String(kMonospaceCss), lines[i].isEmpty() ? QStringLiteral("&nbsp;") : lines[i].toHtmlEscaped()),
           i == 0 ? 4.0 : 0.0, false);
     }
   }

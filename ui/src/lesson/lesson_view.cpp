@@ -1,4 +1,5 @@
 #include "lesson/lesson_view.hpp"
+#include "monospace.hpp"
 
 #include "lesson/lesson_theme.hpp"
 
@@ -179,7 +180,7 @@ QString LessonView::matrixHtml(const lesson::StudiedMatrix& m, const BoxColors& 
   // The matrix between tall brackets (a bordered table cell each side reads as [ ]), the
   // figures of eq. (1)-(2) under it, each on one line.
   support::MatrixTableStyle style;
-  style.table_css = "font-family:monospace";
+  style.table_css = kMonospaceCss;
   style.cell_css = "padding:0px 10px; white-space:nowrap";
   style.cell_padding_px = 2;
   style.align_right = true;
@@ -197,7 +198,7 @@ QString LessonView::exerciseHtml(const exercise::Exercise& e, const BoxColors& c
                                                                     esc(st.text));
   if (!st.matrix.empty()) {
     support::MatrixTableStyle style;
-    style.table_css = "font-family:monospace; margin-left:20px";
+    style.table_css = std::string(kMonospaceCss) + "; margin-left:20px";
     style.cell_css = "padding:0px 8px";
     style.cell_padding_px = 2;
     style.align_right = true;

@@ -1,6 +1,8 @@
 // rotlab-gui's command line, run as a separate process: bad arguments give a message naming
 // the problem and exit code 2; --render writes a PNG of the requested size; a missing
 // reference fails without being written; --expect-color fails a render without the feature.
+#include "process_run.hpp"
+
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
@@ -11,17 +13,8 @@
 
 namespace {
 
-struct GuiRun {
-  int exit_code;
-  QString err;
-};
-
-GuiRun runGui(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(ROTLAB_GUI_EXE), args);
-  EXPECT_TRUE(p.waitForFinished(60000));
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromLocal8Bit(p.readAllStandardError())};
-}
+using rotlab::test::ProcessRun;
+using rotlab::test::runGui;
 
 TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
   const struct {
@@ -53,7 +46,7 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
       {{"x.json", "--keyframes", "y.json"}, "--keyframes"},
   };
   for (const auto& c : cases) {
-    const GuiRun r = runGui(c.args);
+    const ProcessRun r = runGui(c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
     EXPECT_TRUE(r.err.contains(c.must_mention)) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
     EXPECT_FALSE(r.err.contains("nan", Qt::CaseInsensitive)) << r.err.toStdString();
@@ -63,11 +56,11 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
 TEST(CommandLine, RenderWritesAPngOfTheRequestedSize) {
   QTemporaryDir dir;
   const QString out = dir.filePath("axis.png");
-  const GuiRun r = runGui({"--render", "--pane", "axis", "--rotation", "axis-angle 1,1,1 80", "--size", "300x200",
+  const ProcessRun r = runGui({"--render", "--pane", "axis", "--rotation", "axis-angle 1,1,1 80", "--size", "300x200",
                         "--scale", "2", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   EXPECT_EQ(QImage(out).size(), QSize(600, 400));
-  const GuiRun keys = runGui({"--render", "--pane", "sphere", "--keyframes",
+  const ProcessRun keys = runGui({"--render", "--pane", "sphere", "--keyframes",
                            QStringLiteral(ROTLAB_GUI_TEST_DATA "/demo_keyframes.json"), "--size", "200x150", "--out",
                            dir.filePath("sphere.png")});
   ASSERT_EQ(keys.exit_code, 0) << keys.err.toStdString();
@@ -80,7 +73,7 @@ TEST(CommandLine, MissingReferenceFailsAndIsNotWritten) {
   const QString out = dir.filePath("out.png");
   const QStringList args{"--render", "--pane", "gimbal", "--rotation", "euler ZYX 10,20,30", "--size", "160x120",
                          "--out", out, "--reference", ref};
-  const GuiRun first = runGui(args);
+  const ProcessRun first = runGui(args);
   EXPECT_EQ(first.exit_code, 1);
   EXPECT_TRUE(first.err.contains("missing")) << first.err.toStdString();
   EXPECT_TRUE(first.err.contains(out)) << "the message names the render: " << first.err.toStdString();
@@ -92,7 +85,7 @@ TEST(CommandLine, MissingReferenceFailsAndIsNotWritten) {
   // A different rotation does not match.
   QStringList other = args;
   other[4] = QStringLiteral("euler ZYX 100,60,-30");
-  const GuiRun differs = runGui(other);
+  const ProcessRun differs = runGui(other);
   EXPECT_EQ(differs.exit_code, 1);
   EXPECT_TRUE(differs.err.contains("differs"));
 }
@@ -105,7 +98,7 @@ TEST(CommandLine, ExpectColorFailsARenderWithoutTheFeature) {
                    dir.filePath("axis.png"), "--expect-color", "220,0,220:300"});
   };
   EXPECT_EQ(render_axis(QStringLiteral("axis-angle 1,1,1 80")).exit_code, 0);
-  const GuiRun identity = render_axis(QStringLiteral("identity"));
+  const ProcessRun identity = render_axis(QStringLiteral("identity"));
   EXPECT_EQ(identity.exit_code, 1);
   EXPECT_TRUE(identity.err.contains("220,0,220")) << identity.err.toStdString();
   EXPECT_TRUE(identity.err.contains("missing")) << identity.err.toStdString();

@@ -5,6 +5,7 @@
 // averages); their labels are text; `rotlab-gui --render` picks the format by --out's
 // extension and refuses any other. Tests needing a tool skip without it.
 #include "gui_test_support.hpp"
+#include "process_run.hpp"
 
 #include "image_compare.hpp"
 #include "scene_render.hpp"
@@ -309,23 +310,14 @@ TEST_F(VectorFigure, TikzCompilesAndLooksLikeThePng) {
   }
 }
 
-struct FigureGuiRun {
-  int exit_code;
-  QString err;
-};
-
-FigureGuiRun runFigureGui(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(ROTLAB_GUI_EXE), args);
-  EXPECT_TRUE(p.waitForFinished(60000));
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromLocal8Bit(p.readAllStandardError())};
-}
+using rotlab::test::ProcessRun;
+using rotlab::test::runGui;
 
 TEST_F(VectorFigure, CommandLinePicksTheFormatByExtension) {
   const QStringList base{"--render", "--pane", "gimbal", "--rotation", "euler ZXZ 70,60,-20", "--size", "320x240"};
   for (const char* name : {"g.svg", "g.SVG", "g.pdf", "g.tex", "g.png"}) {
     const QString out = path(QString::fromLatin1(name));
-    const FigureGuiRun r = runFigureGui(base + QStringList{"--out", out});
+    const ProcessRun r = runGui(base + QStringList{"--out", out});
     ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err.toStdString();
     const QByteArray head = readWhole(out).left(64);
     const QString suffix = QFileInfo(out).suffix().toLower();
@@ -337,7 +329,7 @@ TEST_F(VectorFigure, CommandLinePicksTheFormatByExtension) {
     EXPECT_TRUE(right) << name << " starts with " << head.left(16).toStdString();
   }
   // The physical width: 8 cm wide, the height keeping the 4:3 aspect (pdfinfo: points).
-  const FigureGuiRun w = runFigureGui(base + QStringList{"--out", path("w.pdf"), "--width", "8cm", "--theme", "print"});
+  const ProcessRun w = runGui(base + QStringList{"--out", path("w.pdf"), "--width", "8cm", "--theme", "print"});
   ASSERT_EQ(w.exit_code, 0) << w.err.toStdString();
   if (haveFigureTool("pdfinfo")) {
     const ToolRun info = runTool(QStringLiteral("pdfinfo"), {path("w.pdf")});
@@ -348,14 +340,14 @@ TEST_F(VectorFigure, CommandLinePicksTheFormatByExtension) {
     EXPECT_NEAR(m.captured(2).toDouble(), 170.08, 1.0);
   }
   // --transparent: no background (the gradient is the only one); --font-size: every text at that size.
-  const FigureGuiRun t = runFigureGui(base + QStringList{"--out", path("t.svg"), "--transparent", "--font-size", "21"});
+  const ProcessRun t = runGui(base + QStringList{"--out", path("t.svg"), "--transparent", "--font-size", "21"});
   ASSERT_EQ(t.exit_code, 0) << t.err.toStdString();
   const QByteArray t_svg = readWhole(path("t.svg"));
   EXPECT_FALSE(t_svg.contains("<linearGradient"));
   EXPECT_TRUE(readWhole(path("g.svg")).contains("<linearGradient"));
   EXPECT_TRUE(t_svg.contains("font-size=\"21\""));
   // --width in px: the picture's pixels, the height keeping the aspect of --size (320 x 240).
-  const FigureGuiRun px = runFigureGui(base + QStringList{"--out", path("px.svg"), "--width", "400px"});
+  const ProcessRun px = runGui(base + QStringList{"--out", path("px.svg"), "--width", "400px"});
   ASSERT_EQ(px.exit_code, 0) << px.err.toStdString();
   EXPECT_TRUE(readWhole(path("px.svg")).contains("viewBox=\"0 0 400 300\"")) << readWhole(path("px.svg")).left(600).toStdString();
   const QStringList before = QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden);
@@ -373,7 +365,7 @@ TEST_F(VectorFigure, CommandLinePicksTheFormatByExtension) {
       {{"--out", path("x.svg"), "--font-size", "0"}, "--font-size"},
   };
   for (const auto& c : refused) {
-    const FigureGuiRun r = runFigureGui(base + c.args);
+    const ProcessRun r = runGui(base + c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
     EXPECT_TRUE(r.err.contains(QString::fromLatin1(c.must_mention))) << c.args.join(' ').toStdString() << "\n"
                                                                      << r.err.toStdString();
@@ -381,7 +373,7 @@ TEST_F(VectorFigure, CommandLinePicksTheFormatByExtension) {
   EXPECT_EQ(QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden), before) << "a refused run wrote a file";
   // A failed write (the target is a folder) leaves nothing behind, not even a temporary.
   ASSERT_TRUE(QDir(dir_.path()).mkdir("taken.svg"));
-  const FigureGuiRun failed = runFigureGui(base + QStringList{"--out", path("taken.svg")});
+  const ProcessRun failed = runGui(base + QStringList{"--out", path("taken.svg")});
   EXPECT_EQ(failed.exit_code, 1) << failed.err.toStdString();
   EXPECT_TRUE(failed.err.contains("taken.svg")) << failed.err.toStdString();
   EXPECT_EQ(QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden), before);

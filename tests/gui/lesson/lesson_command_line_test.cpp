@@ -2,6 +2,7 @@
 // exactly one PNG per step at the requested size; a malformed lesson or a wrong --step exits
 // with 2 and a message naming the step and key (or --step), before any window.
 #include "gui_test_support.hpp"
+#include "process_run.hpp"
 #include "../../common/sanitized_build.hpp"
 
 #include <rotlab/ui/rotation_model.hpp>
@@ -22,21 +23,9 @@
 
 namespace {
 
-struct ProcessRun {
-  int exit_code;
-  QString out;
-  QString err;
-};
-
-ProcessRun run(const QString& program, const QStringList& args, int timeout_ms = 240000) {
-  QProcess p;
-  p.start(program, args);
-  EXPECT_TRUE(p.waitForFinished(timeout_ms)) << program.toStdString() << " " << args.join(' ').toStdString();
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromLocal8Bit(p.readAllStandardOutput()),
-          QString::fromLocal8Bit(p.readAllStandardError())};
-}
-
-ProcessRun gui(const QStringList& args) { return run(QStringLiteral(ROTLAB_GUI_EXE), args); }
+using rotlab::test::ProcessRun;
+using rotlab::test::runGui;
+using rotlab::test::runProcess;
 
 QString data(const char* name) { return QStringLiteral(ROTLAB_LESSON_TEST_DATA "/") + QString::fromLatin1(name); }
 
@@ -63,7 +52,7 @@ void expectOnePngPerStep(const QString& dir, int steps, const QSize& size) {
 TEST(LessonCommandLine, ExportWritesOnePngPerStepOfTheRequestedSize) {
   QTemporaryDir tmp;
   const QString out = tmp.filePath(QStringLiteral("web/steps"));  // created by the export
-  const ProcessRun r = gui({"--export-lesson", data("small.md"), "--out", out, "--size", "640x360"});
+  const ProcessRun r = runGui({"--export-lesson", data("small.md"), "--out", out, "--size", "640x360"});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   const int steps = static_cast<int>(rotlab::lesson::loadLesson(data("small.md").toStdString()).steps.size());
   expectOnePngPerStep(out, steps, QSize(640, 360));
@@ -88,7 +77,7 @@ TEST(LessonCommandLine, ReExportingAShorterLessonRemovesTheOldStepsOnly) {
     ASSERT_TRUE(f.open(QIODevice::WriteOnly)) << name.toStdString();
     f.write("old");
   }
-  const ProcessRun r = gui({"--export-lesson", data("small.md"), "--out", tmp.path(), "--size", "320x180"});
+  const ProcessRun r = runGui({"--export-lesson", data("small.md"), "--out", tmp.path(), "--size", "320x180"});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   const int steps = static_cast<int>(rotlab::lesson::loadLesson(data("small.md").toStdString()).steps.size());
   ASSERT_LT(steps, 6);
@@ -148,7 +137,7 @@ TEST(LessonCommandLine, TheShippedLectureExportsEveryStep) {
   QTemporaryDir tmp;
   const QSize size(960, 540);
   const QString size_text = QString::number(size.width()) + "x" + QString::number(size.height());
-  const ProcessRun r = gui({"--export-lesson", lecture, "--out", tmp.path(), "--size", size_text});
+  const ProcessRun r = runGui({"--export-lesson", lecture, "--out", tmp.path(), "--size", size_text});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   const int steps = static_cast<int>(rotlab::lesson::loadLesson(lecture.toStdString()).steps.size());
   expectOnePngPerStep(tmp.path(), steps, size);
@@ -172,7 +161,7 @@ TEST(LessonCommandLine, AMalformedLessonExitsWith2NamingTheStepAndKey) {
       {{"--export-lesson", data("small.md"), "--out", tmp.filePath("z"), "--size", "10x10"}, {"10x10"}},
   };
   for (const auto& c : cases) {
-    const ProcessRun r = gui(c.args);
+    const ProcessRun r = runGui(c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
     for (const QString& word : c.must_mention)
       EXPECT_TRUE(r.err.contains(word)) << c.args.join(' ').toStdString() << "\nmissing '" << word.toStdString()
@@ -182,7 +171,7 @@ TEST(LessonCommandLine, AMalformedLessonExitsWith2NamingTheStepAndKey) {
   EXPECT_FALSE(QFile::exists(tmp.filePath("x/step-01.png")));  // nothing rendered for a bad lesson
   // A lesson file that cannot be read is the system's refusal (an IoError): exit 1, the path
   // and the reason named.
-  const ProcessRun missing = gui({QStringLiteral("--lesson"), QStringLiteral("/nonexistent/lesson.md")});
+  const ProcessRun missing = runGui({QStringLiteral("--lesson"), QStringLiteral("/nonexistent/lesson.md")});
   EXPECT_EQ(missing.exit_code, 1) << missing.err.toStdString();
   EXPECT_TRUE(missing.err.contains(QStringLiteral("/nonexistent/lesson.md"))) << missing.err.toStdString();
   EXPECT_TRUE(missing.err.contains(QStringLiteral("No such file"))) << missing.err.toStdString();
@@ -195,7 +184,7 @@ TEST(LessonCommandLine, AnUnwritableFolderIsACleanError) {
     QFile f(file);
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
   }
-  const ProcessRun r = gui({"--export-lesson", data("small.md"), "--out", file + "/steps"});
+  const ProcessRun r = runGui({"--export-lesson", data("small.md"), "--out", file + "/steps"});
   EXPECT_EQ(r.exit_code, 2) << r.err.toStdString();
   EXPECT_TRUE(r.err.contains(file)) << r.err.toStdString();
   const QString read_only = tmp.filePath("read-only");
@@ -204,7 +193,7 @@ TEST(LessonCommandLine, AnUnwritableFolderIsACleanError) {
   if (QFile probe(read_only + "/probe"); probe.open(QIODevice::WriteOnly)) {
     GTEST_SKIP() << "running as a user who may write anywhere (root)";
   }
-  const ProcessRun ro = gui({"--export-lesson", data("small.md"), "--out", read_only});
+  const ProcessRun ro = runGui({"--export-lesson", data("small.md"), "--out", read_only});
   EXPECT_EQ(ro.exit_code, 2) << ro.err.toStdString();
   EXPECT_TRUE(ro.err.contains(read_only)) << ro.err.toStdString();
   EXPECT_TRUE(QDir(read_only).entryList(QDir::Files).isEmpty());
@@ -213,7 +202,7 @@ TEST(LessonCommandLine, AnUnwritableFolderIsACleanError) {
 #ifdef ROTLAB_CLI_EXE
 // `rotlab gui --lesson ...` hands its arguments to rotlab-gui unchanged.
 TEST(LessonCommandLine, RotlabGuiHandsTheLessonOver) {
-  const ProcessRun r = run(QStringLiteral(ROTLAB_CLI_EXE), {"gui", "--lesson", data("malformed.md")});
+  const ProcessRun r = runProcess(QStringLiteral(ROTLAB_CLI_EXE), {"gui", "--lesson", data("malformed.md")});
   EXPECT_EQ(r.exit_code, 2) << r.err.toStdString();
   EXPECT_TRUE(r.err.contains(QStringLiteral("step 2"))) << r.err.toStdString();
   EXPECT_TRUE(r.err.contains(QStringLiteral("colour"))) << r.err.toStdString();
@@ -227,17 +216,17 @@ namespace {
 // --projector-screen and --presenter: a screen number below 1 and either with --render are
 // refused before any window (exit 2, the option named); --help lists both.
 TEST(LessonCommandLine, PresenterOptionsAreCheckedAndDocumented) {
-  ProcessRun r = gui({"--lesson", data("small.md"), "--projector-screen", "0"});
+  ProcessRun r = runGui({"--lesson", data("small.md"), "--projector-screen", "0"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(r.err.contains(QStringLiteral("--projector-screen 0 is out of range"))) << r.err.toStdString();
-  r = gui({"--lesson", data("small.md"), "--projector-screen", "two"});
+  r = runGui({"--lesson", data("small.md"), "--projector-screen", "two"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(r.err.contains(QStringLiteral("--projector-screen"))) << r.err.toStdString();
   QTemporaryDir tmp;
-  r = gui({"--render", "--out", tmp.filePath(QStringLiteral("x.png")), "--presenter"});
+  r = runGui({"--render", "--out", tmp.filePath(QStringLiteral("x.png")), "--presenter"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(r.err.contains(QStringLiteral("--presenter"))) << r.err.toStdString();
-  r = gui({"--help"});
+  r = runGui({"--help"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_TRUE(r.out.contains(QStringLiteral("--projector-screen N")));
   EXPECT_TRUE(r.out.contains(QStringLiteral("--presenter")));

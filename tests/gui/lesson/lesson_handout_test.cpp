@@ -7,6 +7,7 @@
 // file and no temporary, and the lesson file is left as it was.
 #include "lesson/lesson_export.hpp"
 #include "../../common/sanitized_build.hpp"
+#include "process_run.hpp"
 
 #include <rotlab/lesson/lesson.hpp>
 
@@ -31,21 +32,9 @@
 
 namespace {
 
-struct ProcessRun {
-  int exit_code;
-  QString out;
-  QString err;
-};
-
-ProcessRun run(const QString& program, const QStringList& args, int timeout_ms = 240000) {
-  QProcess p;
-  p.start(program, args);
-  EXPECT_TRUE(p.waitForFinished(timeout_ms)) << program.toStdString() << " " << args.join(' ').toStdString();
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-          QString::fromUtf8(p.readAllStandardError())};
-}
-
-ProcessRun gui(const QStringList& args) { return run(QStringLiteral(ROTLAB_GUI_EXE), args); }
+using rotlab::test::ProcessRun;
+using rotlab::test::runGui;
+using rotlab::test::runProcess;
 
 QString data(const char* name) { return QStringLiteral(ROTLAB_LESSON_TEST_DATA "/") + QString::fromLatin1(name); }
 
@@ -56,7 +45,7 @@ QString data(const char* name) { return QStringLiteral(ROTLAB_LESSON_TEST_DATA "
       GTEST_SKIP() << tool << " (poppler-utils) is not installed: the PDF cannot be read back";
 
 int pageCount(const QString& pdf) {
-  const ProcessRun r = run(QStringLiteral("pdfinfo"), {pdf});
+  const ProcessRun r = runProcess(QStringLiteral("pdfinfo"), {pdf});
   const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("^Pages:\\s+(\\d+)"),
                                                        QRegularExpression::MultilineOption).match(r.out);
   EXPECT_TRUE(m.hasMatch()) << r.out.toStdString() << r.err.toStdString();
@@ -66,7 +55,7 @@ int pageCount(const QString& pdf) {
 /// The text of page `page` (1-based) as pdftotext reads it.
 QString pageText(const QString& pdf, int page) {
   const QString n = QString::number(page);
-  return run(QStringLiteral("pdftotext"), {"-f", n, "-l", n, "-enc", "UTF-8", pdf, "-"}).out;
+  return runProcess(QStringLiteral("pdftotext"), {"-f", n, "-l", n, "-enc", "UTF-8", pdf, "-"}).out;
 }
 
 /// Every page's text, each run of white space (a wrapped line) read as one space and
@@ -80,7 +69,7 @@ QStringList pageTexts(const QString& pdf) {
 
 /// The lines of `pdfimages -list` after its two header lines: one per image in the PDF.
 QStringList imagesIn(const QString& pdf) {
-  QStringList lines = run(QStringLiteral("pdfimages"), {"-list", pdf}).out.split('\n', Qt::SkipEmptyParts);
+  QStringList lines = runProcess(QStringLiteral("pdfimages"), {"-list", pdf}).out.split('\n', Qt::SkipEmptyParts);
   return lines.mid(2);
 }
 
@@ -128,7 +117,7 @@ TEST(LessonHandout, OneStepPerPageWithoutNotesOrKeys) {
   REQUIRE_POPPLER();
   QTemporaryDir tmp;
   const QString pdf = tmp.filePath(QStringLiteral("handout.pdf"));
-  const ProcessRun r = gui({"--export-lesson", data("handout.md"), "--pdf", pdf});
+  const ProcessRun r = runGui({"--export-lesson", data("handout.md"), "--pdf", pdf});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   EXPECT_TRUE(r.out.contains(pdf)) << r.out.toStdString();
   EXPECT_EQ(QDir(tmp.path()).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("handout.pdf")});
@@ -157,7 +146,7 @@ TEST(LessonHandout, TwoStepsPerPageWithNotesAndTheKeyAtTheEnd) {
   REQUIRE_POPPLER();
   QTemporaryDir tmp;
   const QString pdf = tmp.filePath(QStringLiteral("handout.pdf"));
-  const ProcessRun r = gui({"--export-lesson", data("handout.md"), "--pdf", pdf, "--per-page", "2", "--notes", "--key",
+  const ProcessRun r = runGui({"--export-lesson", data("handout.md"), "--pdf", pdf, "--per-page", "2", "--notes", "--key",
                             "--title", "Week 3 handout"});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   const QStringList pages = pageTexts(pdf);
@@ -201,15 +190,15 @@ TEST(LessonHandout, RotlabLessonExportWritesPngsAndThePdfAndLeavesTheLesson) {
   const QDateTime modified = QFileInfo(lesson).lastModified();
   const QString pdf = tmp.filePath(QStringLiteral("out/handout.pdf"));
   ASSERT_TRUE(QDir().mkpath(tmp.filePath(QStringLiteral("out"))));
-  const ProcessRun r = run(QStringLiteral(ROTLAB_CLI_EXE), {"lesson", "export", lesson, "--out", tmp.filePath(QStringLiteral("png")),
+  const ProcessRun r = runProcess(QStringLiteral(ROTLAB_CLI_EXE), {"lesson", "export", lesson, "--out", tmp.filePath(QStringLiteral("png")),
                                                            "--size", "320x180", "--pdf", pdf, "--page-size", "letter"});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   EXPECT_EQ(QDir(tmp.filePath(QStringLiteral("png"))).entryList(QDir::Files).size(), 4);
   EXPECT_EQ(pageCount(pdf), 5);
-  EXPECT_TRUE(run(QStringLiteral("pdfinfo"), {pdf}).out.contains(QStringLiteral("612 x 792 pts"))) << "not letter paper";
+  EXPECT_TRUE(runProcess(QStringLiteral("pdfinfo"), {pdf}).out.contains(QStringLiteral("612 x 792 pts"))) << "not letter paper";
   EXPECT_EQ(digest(lesson), before);
   EXPECT_EQ(QFileInfo(lesson).lastModified(), modified);
-  const ProcessRun help = run(QStringLiteral(ROTLAB_CLI_EXE), {"lesson", "export", "--help"});
+  const ProcessRun help = runProcess(QStringLiteral(ROTLAB_CLI_EXE), {"lesson", "export", "--help"});
   for (const char* option : {"--pdf", "--per-page", "--notes", "--key", "--title", "--page-size"})
     EXPECT_TRUE(help.out.contains(QString::fromLatin1(option))) << option << " not in --help";
 #endif
@@ -232,7 +221,7 @@ TEST(LessonHandout, BadOptionsAndFoldersAreRefusedWithNoFile) {
       {{"--lesson", data("handout.md"), "--pdf", tmp.filePath("h.pdf")}, {"--pdf", "--export-lesson"}},
   };
   for (const auto& c : cases) {
-    const ProcessRun r = gui(c.args);
+    const ProcessRun r = runGui(c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
     for (const QString& word : c.must_mention)
       EXPECT_TRUE(r.err.contains(word)) << c.args.join(' ').toStdString() << "\nmissing '" << word.toStdString()
@@ -241,18 +230,18 @@ TEST(LessonHandout, BadOptionsAndFoldersAreRefusedWithNoFile) {
   // --pdf naming the lesson itself: refused, the lesson as it was.
   const QString lesson = tmp.filePath(QStringLiteral("lesson.md"));
   ASSERT_TRUE(QFile::copy(data("small.md"), lesson));
-  const ProcessRun self = gui({"--export-lesson", lesson, "--pdf", lesson});
+  const ProcessRun self = runGui({"--export-lesson", lesson, "--pdf", lesson});
   EXPECT_EQ(self.exit_code, 2) << self.err.toStdString();
   EXPECT_TRUE(self.err.contains(QStringLiteral("lesson file itself"))) << self.err.toStdString();
   QFile copy(lesson), original(data("small.md"));
   ASSERT_TRUE(copy.open(QIODevice::ReadOnly) && original.open(QIODevice::ReadOnly));
   EXPECT_EQ(copy.readAll(), original.readAll());
   QFile::remove(lesson);
-  const ProcessRun help = gui({"--help"});
+  const ProcessRun help = runGui({"--help"});
   for (const char* option : {"--pdf FILE.pdf", "--per-page 1|2", "--notes", "--key", "--title TEXT", "--page-size A4|letter"})
     EXPECT_TRUE(help.out.contains(QString::fromLatin1(option))) << option << " not in rotlab-gui --help";
 #ifdef ROTLAB_CLI_EXE
-  const ProcessRun cli = run(QStringLiteral(ROTLAB_CLI_EXE),
+  const ProcessRun cli = runProcess(QStringLiteral(ROTLAB_CLI_EXE),
                              {"lesson", "export", data("handout.md"), "--pdf", tmp.filePath("h.pdf"), "--per-page", "3"});
   EXPECT_EQ(cli.exit_code, 2) << cli.err.toStdString();
   EXPECT_TRUE(cli.err.contains(QStringLiteral("--per-page"))) << cli.err.toStdString();
@@ -276,7 +265,7 @@ TEST(LessonHandout, AFolderThatTakesNoFilesIsRefused) {
     QFile::setPermissions(read_only, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
     GTEST_SKIP() << "running as a user who may write anywhere (root): the read-only folder is not checked";
   }
-  const ProcessRun ro = gui({"--export-lesson", data("handout.md"), "--pdf", read_only + "/handout.pdf"});
+  const ProcessRun ro = runGui({"--export-lesson", data("handout.md"), "--pdf", read_only + "/handout.pdf"});
   EXPECT_EQ(ro.exit_code, 2) << ro.err.toStdString();
   EXPECT_TRUE(ro.err.contains(read_only)) << ro.err.toStdString();
   EXPECT_EQ(QDir(read_only).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("handout.pdf")});
@@ -335,7 +324,7 @@ TEST(LessonHandout, TheShippedLectureTwoStepsAPageWithItsKeys) {
   const int steps = static_cast<int>(lesson.steps.size());
   QTemporaryDir tmp;
   const QString pdf = tmp.filePath(QStringLiteral("lecture.pdf"));
-  const ProcessRun r = gui({"--export-lesson", path, "--pdf", pdf, "--per-page", "2", "--key"});
+  const ProcessRun r = runGui({"--export-lesson", path, "--pdf", pdf, "--per-page", "2", "--key"});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   const QStringList pages = pageTexts(pdf);
   // Two steps a page, but a step too long for half a page has one of its own.

@@ -244,7 +244,9 @@ class RendererCapture {
     const QRectF r = viewportRect();
     const std::array<std::pair<int, double>, 4> edges = {
         {{0, r.left()}, {1, r.right()}, {2, r.top()}, {3, r.bottom()}}};
-    for (const auto& [kind, limit] : edges) {
+    for (const auto& edge : edges) {
+      const int kind = edge.first;  // named variables: lambdas capture them (clang 14 cannot capture bindings)
+      const double limit = edge.second;
       if (poly.empty()) break;
       auto inside = [&](const QPointF& p) {
         switch (kind) {

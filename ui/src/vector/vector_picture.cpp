@@ -1,6 +1,7 @@
 #include "vector/vector_picture.hpp"
 
 #include <rotlab/error.hpp>
+#include <rotlab/types.hpp>
 
 #include <QFont>
 #include <QFontMetricsF>
@@ -41,6 +42,10 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/vec4.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -52,21 +57,17 @@ namespace rotlab::ui {
 
 namespace {
 
-using V3 = std::array<double, 3>;
-using V4 = std::array<double, 4>;
+using V3 = Vec3;
+using V4 = glm::dvec4;
 
-V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-V3 add(const V3& a, const V3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-V3 mul(const V3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-V3 cross(const V3& a, const V3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
+/// The unit vector along `a`, or zero for a zero vector (glm::normalize would give NaN).
 V3 normalized(const V3& a) {
-  const double n = std::sqrt(dot(a, a));
-  return n > 0.0 ? mul(a, 1.0 / n) : V3{0.0, 0.0, 0.0};
+  const double n = glm::length(a);
+  return n > 0.0 ? a * (1.0 / n) : V3(0.0);
 }
-V3 lerp(const V3& a, const V3& b, double t) { return add(a, mul(sub(b, a), t)); }
+
+/// The point a fraction t of the way from a to b.
+V3 lerp(const V3& a, const V3& b, double t) { return a + (b - a) * t; }
 
 V3 transformPoint(const vtkMatrix4x4* m, const V3& p) {
   V3 out{};
@@ -141,10 +142,10 @@ class RendererCapture {
     view_->DeepCopy(camera->GetViewTransformMatrix());
     projection_->DeepCopy(camera->GetProjectionTransformMatrix(aspect, -1.0, 1.0));
     vtkMatrix4x4::Multiply4x4(projection_, view_, composite_);
-    camera->GetPosition(camera_position_.data());
+    camera->GetPosition(glm::value_ptr(camera_position_));
     V3 focal{};
-    camera->GetFocalPoint(focal.data());
-    view_direction_ = normalized(sub(focal, camera_position_));
+    camera->GetFocalPoint(glm::value_ptr(focal));
+    view_direction_ = normalized(focal - camera_position_);
     parallel_ = camera->GetParallelProjection() != 0;
     two_sided_ = renderer->GetTwoSidedLighting() != 0;
     vtkLightCollection* lights = renderer->GetLights();
@@ -152,12 +153,12 @@ class RendererCapture {
     for (vtkLight* l = lights->GetNextItem(); l != nullptr; l = lights->GetNextItem()) {
       if (l->GetSwitch() == 0) continue;
       V3 pos{}, foc{}, dc{}, sc{};
-      l->GetTransformedPosition(pos.data());
-      l->GetTransformedFocalPoint(foc.data());
-      l->GetDiffuseColor(dc.data());
-      l->GetSpecularColor(sc.data());
+      l->GetTransformedPosition(glm::value_ptr(pos));
+      l->GetTransformedFocalPoint(glm::value_ptr(foc));
+      l->GetDiffuseColor(glm::value_ptr(dc));
+      l->GetSpecularColor(glm::value_ptr(sc));
       const double k = l->GetIntensity();
-      lights_.push_back({normalized(sub(pos, foc)), mul(dc, k), mul(sc, k)});
+      lights_.push_back({normalized(pos - foc), (dc * k), (sc * k)});
     }
   }
 
@@ -274,15 +275,15 @@ class RendererCapture {
   }
 
   QColor shade(const Material& m, const V3& normal_in, const V3& centre) const {
-    if (!m.lighting) return toQColor(add(m.ambient, m.diffuse), m.opacity);
-    const V3 to_eye = parallel_ ? mul(view_direction_, -1.0) : normalized(sub(camera_position_, centre));
+    if (!m.lighting) return toQColor((m.ambient + m.diffuse), m.opacity);
+    const V3 to_eye = parallel_ ? -view_direction_ : normalized(camera_position_ - centre);
     V3 n = normalized(normal_in);
-    if (two_sided_ && dot(n, to_eye) < 0.0) n = mul(n, -1.0);
+    if (two_sided_ && glm::dot(n, to_eye) < 0.0) n = -n;
     V3 c = m.ambient;
     for (const Light& l : lights_) {
-      const double d = std::max(0.0, dot(n, l.towards));
-      const V3 h = normalized(add(l.towards, to_eye));
-      const double s = d > 0.0 ? std::pow(std::max(0.0, dot(n, h)), m.specular_power) : 0.0;
+      const double d = std::max(0.0, glm::dot(n, l.towards));
+      const V3 h = normalized(l.towards + to_eye);
+      const double s = d > 0.0 ? std::pow(std::max(0.0, glm::dot(n, h)), m.specular_power) : 0.0;
       for (std::size_t k = 0; k < 3; ++k) c[k] += d * m.diffuse[k] * l.diffuse[k] + s * m.specular[k] * l.specular[k];
     }
     return toQColor(c, m.opacity);
@@ -340,8 +341,8 @@ class RendererCapture {
     pixels = clipToViewport(std::move(pixels));
     if (pixels.size() < 3) return;
     V3 centre{0.0, 0.0, 0.0};
-    for (const V3& p : world) centre = add(centre, p);
-    centre = mul(centre, 1.0 / static_cast<double>(world.size()));
+    for (const V3& p : world) centre += p;
+    centre *= 1.0 / static_cast<double>(world.size());
     VectorPrimitive prim;
     prim.kind = VectorPrimitive::Kind::Polygon;
     prim.points = std::move(pixels);
@@ -423,12 +424,12 @@ class RendererCapture {
     vtkProperty* prop = actor->GetProperty();
     Material m;
     V3 ac{}, dc{}, sc{};
-    prop->GetAmbientColor(ac.data());
-    prop->GetDiffuseColor(dc.data());
-    prop->GetSpecularColor(sc.data());
-    m.ambient = mul(ac, prop->GetAmbient());
-    m.diffuse = mul(dc, prop->GetDiffuse());
-    m.specular = mul(sc, prop->GetSpecular());
+    prop->GetAmbientColor(glm::value_ptr(ac));
+    prop->GetDiffuseColor(glm::value_ptr(dc));
+    prop->GetSpecularColor(glm::value_ptr(sc));
+    m.ambient = ac * prop->GetAmbient();
+    m.diffuse = dc * prop->GetDiffuse();
+    m.specular = sc * prop->GetSpecular();
     m.specular_power = prop->GetSpecularPower();
     m.opacity = prop->GetOpacity();
     m.lighting = prop->GetLighting();
@@ -452,7 +453,7 @@ class RendererCapture {
     std::vector<V3> world(static_cast<std::size_t>(n_points));
     for (vtkIdType i = 0; i < n_points; ++i) {
       V3 p{};
-      points->GetPoint(i, p.data());
+      points->GetPoint(i, glm::value_ptr(p));
       world[static_cast<std::size_t>(i)] = transformPoint(matrix, p);
     }
     vtkNew<vtkMatrix4x4> inverse;
@@ -483,14 +484,14 @@ class RendererCapture {
         }
       }
       const V3 rgb{c[0], c[1], c[2]};
-      cm.ambient = mul(rgb, prop->GetAmbient());
-      cm.diffuse = mul(rgb, prop->GetDiffuse());
+      cm.ambient = rgb * prop->GetAmbient();
+      cm.diffuse = rgb * prop->GetDiffuse();
       cm.opacity = c[3];
       return cm;
     };
-    auto unlitColor = [](const Material& cm) { return toQColor(add(cm.ambient, cm.diffuse), cm.opacity); };
+    auto unlitColor = [](const Material& cm) { return toQColor((cm.ambient + cm.diffuse), cm.opacity); };
     auto lineColor = [&](const Material& cm) {
-      return cm.lighting ? toQColor(add(cm.ambient, cm.diffuse), cm.opacity) : unlitColor(cm);
+      return cm.lighting ? toQColor((cm.ambient + cm.diffuse), cm.opacity) : unlitColor(cm);
     };
 
     auto face = [&](const vtkIdType* ids, vtkIdType n, vtkIdType cell) {
@@ -501,24 +502,24 @@ class RendererCapture {
       for (vtkIdType i = 0; i < n; ++i) pts.push_back(world[static_cast<std::size_t>(ids[i])]);
       // Newell's normal: the face's own orientation (for culling) and the shading fallback.
       V3 geometric{0.0, 0.0, 0.0};
-      for (std::size_t i = 0; i < pts.size(); ++i) geometric = add(geometric, cross(pts[i], pts[(i + 1) % pts.size()]));
+      for (std::size_t i = 0; i < pts.size(); ++i) geometric += glm::cross(pts[i], pts[(i + 1) % pts.size()]);
       V3 normal = geometric;
       if (cell_normals != nullptr) {
         V3 cn{};
-        cell_normals->GetTuple(cell, cn.data());
+        cell_normals->GetTuple(cell, glm::value_ptr(cn));
         normal = transformVector(normal_matrix, cn);
       } else if (point_normals != nullptr) {
         V3 sum{0.0, 0.0, 0.0};
         for (vtkIdType i = 0; i < n; ++i) {
           V3 pn{};
-          point_normals->GetTuple(ids[i], pn.data());
-          sum = add(sum, normalized(transformVector(normal_matrix, pn)));
+          point_normals->GetTuple(ids[i], glm::value_ptr(pn));
+          sum += normalized(transformVector(normal_matrix, pn));
         }
-        if (dot(sum, sum) > 1e-12) normal = sum;
+        if (glm::dot(sum, sum) > 1e-12) normal = sum;
       }
       if (cull_back || cull_front) {
-        const V3 to_eye = parallel_ ? mul(view_direction_, -1.0) : sub(camera_position_, pts.front());
-        const bool front = dot(geometric, to_eye) > 0.0;
+        const V3 to_eye = parallel_ ? -view_direction_ : (camera_position_ - pts.front());
+        const bool front = glm::dot(geometric, to_eye) > 0.0;
         if ((front && cull_front) || (!front && cull_back)) return;
       }
       if (representation == VTK_WIREFRAME) {
@@ -603,14 +604,14 @@ class RendererCapture {
         const std::size_t n = f.points.size();
         V3 newell{0.0, 0.0, 0.0};
         for (std::size_t i = 0; i < n; ++i) {
-          const V3 a = sub(f.points[i], lo), b = sub(f.points[(i + 1) % n], lo);
-          newell = add(newell, cross(a, b));
+          const V3 a = (f.points[i] - lo), b = (f.points[(i + 1) % n] - lo);
+          newell += glm::cross(a, b);
           const Key ka = key(f.points[i]), kb = key(f.points[(i + 1) % n]);
           if (ka == kb) continue;
           auto& e = ka < kb ? edges[{ka, kb}] : edges[{kb, ka}];
           (ka < kb ? e.first : e.second) += 1;
         }
-        volume6 += dot(newell, sub(f.points[0], lo));
+        volume6 += glm::dot(newell, (f.points[0] - lo));
       }
       const bool closed = std::all_of(edges.begin(), edges.end(), [](const auto& e) {
         return e.second.first == 1 && e.second.second == 1;
@@ -621,9 +622,9 @@ class RendererCapture {
       if (side != 0.0) {
         const std::size_t n = f.points.size();
         V3 newell{0.0, 0.0, 0.0};
-        for (std::size_t i = 0; i < n; ++i) newell = add(newell, cross(f.points[i], f.points[(i + 1) % n]));
-        const V3 to_eye = parallel_ ? mul(view_direction_, -1.0) : normalized(sub(camera_position_, f.points[0]));
-        if (side * dot(normalized(newell), to_eye) < -0.02) continue;
+        for (std::size_t i = 0; i < n; ++i) newell += glm::cross(f.points[i], f.points[(i + 1) % n]);
+        const V3 to_eye = parallel_ ? -view_direction_ : normalized(camera_position_ - f.points[0]);
+        if (side * glm::dot(normalized(newell), to_eye) < -0.02) continue;
       }
       addFace(f.points, f.normal, f.material, nullptr);
     }
@@ -672,7 +673,7 @@ class RendererCapture {
       x = box_x1;
     }
     V3 rgb{};
-    tp->GetColor(rgb.data());
+    tp->GetColor(glm::value_ptr(rgb));
     QColor color = toQColor(rgb, tp->GetOpacity());
     if (style_.theme == FigureTheme::Print) color = forPaper(color);
     const bool shadow = tp->GetShadow() != 0 && style_.theme == FigureTheme::Screen;
@@ -691,7 +692,7 @@ class RendererCapture {
         VectorPrimitive s = prim;
         s.points = {QPointF(x + 1.0, baseline + 1.0)};
         V3 sc{};
-        tp->GetShadowColor(sc.data());
+        tp->GetShadowColor(glm::value_ptr(sc));
         s.color = toQColor(sc, tp->GetOpacity());
         texts_.push_back(std::move(s));
       }
@@ -768,8 +769,8 @@ VectorPicture captureVectorPicture(const std::vector<Scene*>& scenes, const Rend
         RendererCapture rc(r, height, style);
         if (!style.transparent) {
           V3 bottom{}, top{};
-          r->GetBackground(bottom.data());
-          r->GetBackground2(top.data());
+          r->GetBackground(glm::value_ptr(bottom));
+          r->GetBackground2(glm::value_ptr(top));
           if (r->GetGradientBackground() == 0) top = bottom;
           VectorBackground bg{rc.viewportRect(), toQColor(top), toQColor(bottom)};
           if (style.theme == FigureTheme::Print) {

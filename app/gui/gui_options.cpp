@@ -1,6 +1,7 @@
 #include "gui_options.hpp"
 
 #include <rotlab/error.hpp>
+#include <rotlab/support/text.hpp>
 #include <rotlab/views.hpp>
 
 #include <CLI/CLI.hpp>
@@ -56,13 +57,8 @@ const std::set<std::string> kRenderOnly = {"--pane", "--size", "--scale", "--out
                                            "--transparent", "--reference", "--threshold", "--expect-color",
                                            "--width", "--font-size", "--theme"};
 
-std::string lowered(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
 OutFormat outFormatFor(const std::string& path) {
-  const std::string extension = lowered(std::filesystem::path(path).extension().string());
+  const std::string extension = support::toLower(std::filesystem::path(path).extension().string());
   if (extension == ".png") return OutFormat::Png;
   if (extension == ".svg") return OutFormat::Svg;
   if (extension == ".pdf") return OutFormat::Pdf;
@@ -73,7 +69,7 @@ OutFormat outFormatFor(const std::string& path) {
 
 // --width: a number and a unit, cm, mm, in (the figure's physical width) or px (the picture's).
 void parseWidth(const std::string& text, GuiOptions& o) {
-  const std::string t = lowered(text);
+  const std::string t = support::toLower(text);
   std::size_t unit_at = t.size();
   while (unit_at > 0 && std::isalpha(static_cast<unsigned char>(t[unit_at - 1])) != 0) --unit_at;
   const std::string unit = t.substr(unit_at);
@@ -320,8 +316,7 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   if (files.size() > 1) throw InputError("one file at a time: got '" + files[0] + "' and '" + files[1] + "'");
   if (!files.empty()) {
     const std::string& file = files.front();
-    std::string extension = std::filesystem::path(file).extension().string();
-    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string extension = support::toLower(std::filesystem::path(file).extension().string());
     std::optional<std::string>& slot = extension == ".md" ? o.lesson_path : o.keyframes_path;
     if (extension != ".md" && extension != ".json")
       throw InputError("'" + file + "': rotlab-gui opens a lesson (.md) or a keyframe set (.json)");
@@ -353,7 +348,7 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
       o.per_page = per_page == "1" ? 1 : 2;
     }
     if (was_given("--page-size")) {
-      const std::string lower = lowered(page_size);
+      const std::string lower = support::toLower(page_size);
       if (lower != "a4" && lower != "letter") throw InputError("--page-size must be A4 or letter, got '" + page_size + "'");
       o.letter_paper = lower == "letter";
     }

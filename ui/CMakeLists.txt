@@ -66,6 +66,10 @@ set(ROTLAB_UI_SOURCES
   src/scene_render.cpp src/scene_render.hpp
   src/text_input.cpp src/text_input.hpp
   src/vtk_opengl_widget.cpp src/vtk_opengl_widget.hpp
+  src/vector/depth_order.cpp src/vector/depth_order.hpp
+  src/vector/hidden_primitives.cpp src/vector/hidden_primitives.hpp
+  src/vector/picture_geometry.cpp src/vector/picture_geometry.hpp
+  src/vector/renderer_capture.cpp src/vector/renderer_capture.hpp
   src/vector/vector_picture.cpp src/vector/vector_picture.hpp
   src/vector/vector_writers.cpp src/vector/vector_writers.hpp
   src/lesson/blank_screen.cpp src/lesson/blank_screen.hpp

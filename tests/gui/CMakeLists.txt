@@ -30,7 +30,8 @@ add_executable(test_gui_app
   orient_exercise_test.cpp
   layout_fit_test.cpp
   image_compare_test.cpp
-  vector_figure_test.cpp)
+  vector_figure_test.cpp
+  vector_depth_order_test.cpp)
 target_link_libraries(test_gui_app PRIVATE rotlab::ui rotlab::ui_internals GTest::gtest rotlab_warnings)
 find_package(Qt6 REQUIRED COMPONENTS Test)  # the undo and manipulation tests drive the widgets with QTest
 target_link_libraries(test_gui_app PRIVATE Qt6::Test)

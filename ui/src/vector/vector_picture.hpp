@@ -1,18 +1,13 @@
 #pragma once
 // Vector figures of the panes: the visible props of the scenes' renderers captured as flat,
-// depth-sorted 2D primitives (filled polygons, lines, texts) in picture pixels, then painted
+// back-to-front 2D primitives (filled polygons, lines, texts) in picture pixels, then painted
 // with QPainter (onto QSvgGenerator, QPdfWriter, a QImage) or written as TikZ
-// (vector_writers.hpp). The capture projects every triangle, polygon and line with the
-// renderer's active camera, clips them to the near plane and the viewport, flat-shades faces
-// with the renderer's lights as VTK's Phong does (ambient + diffuse + specular with the mean
-// of the face's vertex normals, two-sided), leaves out the far side of opaque closed surfaces,
-// and sorts everything back to front by its mean depth (painter's algorithm). Long faces and
-// lines are split into pieces of at most 32 and 16 px first, so their order against small
-// ones holds; faces are not split where they cross each other, so of two interpenetrating
-// surfaces the one nearer by mean depth is drawn over the other. Texts are drawn above the 3D
-// content of their renderer, as VTK draws 2D actors, in the boxes VTK draws them in. An inset
-// renderer's background covers its main renderer's picture, as in VTK. VTK appears only in
-// the .cpp.
+// (vector_writers.hpp). Each renderer's capture (renderer_capture.hpp) projects every
+// triangle, polygon and line with its active camera, flat-shades faces with its lights, and
+// orders them with a BSP tree (depth_order.hpp), cutting faces and lines where they cross, so
+// the painter's algorithm draws what the screen shows. Texts are drawn above the 3D content of
+// their renderer, as VTK draws 2D actors, in the boxes VTK draws them in. An inset renderer's
+// background covers its main renderer's picture, as in VTK. VTK appears only in the .cpp files.
 
 #include "scene_render.hpp"
 

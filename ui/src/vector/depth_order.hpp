@@ -1,0 +1,48 @@
+#pragma once
+// The painter's order of one renderer's 3D primitives, by a binary space partitioning tree
+// (Fuchs, Kedem and Naylor, 1980): each node is the plane of one face; the faces and lines
+// that cross it are cut in two there; walking the tree from the eye's side gives every piece
+// after everything behind it. So surfaces that cross or interlock are drawn right (an axis
+// through a wing, a line through a translucent disc), which no sort of whole primitives by
+// depth can do. Eye coordinates: the camera at the origin looking along -z. No VTK, no Qt.
+
+#include <rotlab/types.hpp>
+
+#include <glm/vec2.hpp>
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace rotlab::ui::depth {
+
+struct Primitive {
+  enum class Kind { Face, Segment, Marker };
+  Kind kind = Kind::Face;
+  std::vector<Vec3> points;  // Face: a planar polygon (>= 3); Segment: its 2 ends; Marker: 1 point
+  std::size_t look = 0;      // the caller's index of its colour, width...; every piece keeps it
+  double reach_px = 1.0;     // how far beyond its picture it paints (half a line's width, antialiasing)
+};
+
+/// Where an eye-space point lands in the picture (pixels).
+using ToPicture = std::function<glm::dvec2(const Vec3& eye)>;
+
+/// The eye's ray through a point of the picture (eye coordinates; points along it at
+/// growing parameter lie farther away).
+struct Ray {
+  Vec3 origin;
+  Vec3 direction;
+};
+using FromPicture = std::function<Ray(const glm::dvec2& picture)>;
+
+enum class Projection { Perspective, Parallel };
+
+/// The primitives and the pieces they are cut into, in an order in which each one drawn over
+/// the ones before it hides exactly what it hides on screen (back to front). Faces in one
+/// plane keep their given order, and lines and markers in a face's plane come after its faces.
+/// Faces of (nearly) no area are left out: they draw nothing. The same input gives the same
+/// output (the tree's choices are pseudo-random with a fixed seed).
+std::vector<Primitive> backToFront(std::vector<Primitive> primitives, Projection projection,
+                                   const ToPicture& to_picture, const FromPicture& from_picture);
+
+}  // namespace rotlab::ui::depth

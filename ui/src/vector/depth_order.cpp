@@ -257,7 +257,7 @@ class DepthSorter {
           draw = false;
           break;
         }
-        if (!cut(p, q, pending)) return std::nullopt;  // a cycle neither of the two can cut
+        if (!cut(p, q, pending) && !cutTheCycle(p, pending)) return std::nullopt;
         draw = false;
         break;
       }
@@ -326,6 +326,7 @@ class DepthSorter {
     if (b.has_plane && b.eye_side != 0 && allOnSide(a, b, false)) return true;
     if (a.has_plane && a.eye_side != 0 && allOnSide(b, a, true)) return true;
     if (!a.has_plane && !b.has_plane) return true;  // lines and markers: by depth
+    if ((a.has_plane && a.eye_side == 0) || (b.has_plane && b.eye_side == 0)) return true;  // edge-on: no area
     if (!picturesOverlap(a, b)) return true;
     if (a.has_plane && b.has_plane) return !inFrontWhereTheyOverlap(a, b);
     return false;
@@ -401,6 +402,17 @@ class DepthSorter {
       return false;
     };
     return !separates(a, b) && !separates(b, a);
+  }
+
+  // A cycle through p and the ones waiting (each must go before the next): cuts one of them
+  // that crosses another's plane. False when none does.
+  bool cutTheCycle(std::size_t p, std::vector<std::size_t>& pending) {
+    std::vector<std::size_t> cycle{p};
+    for (std::size_t k = pending.size(); k-- > 0 && items_[pending[k]].waiting;) cycle.push_back(pending[k]);
+    for (std::size_t a : cycle)
+      for (std::size_t b : cycle)
+        if (a != b && cut(a, b, pending)) return true;
+    return false;
   }
 
   // Cuts p at q's plane, or q at p's, when one crosses the other's plane; the pieces take its

@@ -108,6 +108,11 @@ void runRender(const GuiOptions& o, int argc, char** argv) {
                                 : o.out_format == OutFormat::Pdf ? VectorFormat::Pdf
                                                                  : VectorFormat::Tikz;
     exportVector(raw, render, format, out, style, o.figure_width_cm);
+    if (format == VectorFormat::Tikz && QFileInfo(out).size() > kTikzBytesForPdflatex)
+      std::fprintf(stderr, "note: %s is %.1f MB of TikZ, more than pdflatex's default memory holds (about %.0f MB): "
+                   "compile it with lualatex, or write a .pdf and \\includegraphics it\n",
+                   out.toLocal8Bit().constData(), static_cast<double>(QFileInfo(out).size()) / 1e6,
+                   static_cast<double>(kTikzBytesForPdflatex) / 1e6);
     return;
   }
   const QImage image = renderScenes(raw, render);

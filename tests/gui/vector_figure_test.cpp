@@ -381,3 +381,25 @@ TEST_F(VectorFigure, CommandLinePicksTheFormatByExtension) {
 
 }  // namespace
 }  // namespace rotlab::ui
+
+// A TikZ picture larger than pdflatex's default memory holds says so in its first lines.
+TEST(VectorFigureTikzSize, ALargePictureSaysItNeedsLualatex) {
+  rotlab::ui::VectorPicture picture;
+  picture.width = 800;
+  picture.height = 600;
+  const auto withTriangles = [&](int count) {
+    picture.primitives.clear();
+    for (int i = 0; i < count; ++i) {
+      rotlab::ui::VectorPrimitive p;
+      p.points = {QPointF(i % 800, i % 600), QPointF(i % 800 + 3.3, i % 600 + 1.7), QPointF(i % 800 + 1.1, i % 600 + 4.9)};
+      p.color = QColor(i % 256, 100, 200);
+      picture.primitives.push_back(p);
+    }
+    return rotlab::ui::tikzPicture(picture);
+  };
+  const QByteArray small = withTriangles(1000), large = withTriangles(60000);
+  ASSERT_LT(small.size(), rotlab::ui::kTikzBytesForPdflatex);
+  ASSERT_GT(large.size(), rotlab::ui::kTikzBytesForPdflatex);
+  EXPECT_FALSE(small.contains("lualatex"));
+  EXPECT_TRUE(large.left(400).contains("compile with lualatex")) << large.left(400).toStdString();
+}

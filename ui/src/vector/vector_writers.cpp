@@ -157,6 +157,10 @@ class TikzWriter {
                .arg(picture_.width)
                .arg(picture_.height)
                .arg(num(unit_cm_ * picture_.width));
+    if (body.size() > kTikzBytesForPdflatex)
+      out += QStringLiteral("% Large (%1 MB): pdflatex's default memory holds about %2 MB of TikZ; compile with lualatex,\n"
+                            "% or use the PDF export with \\includegraphics.\n")
+                 .arg(num(body.size() / 1e6), num(kTikzBytesForPdflatex / 1e6));
     out += QStringLiteral("\\begin{tikzpicture}[x=%1cm, y=%1cm, line cap=round, line join=round]\n").arg(num6(unit_cm_));
     out += QStringLiteral(
         "\\def\\rlM#1#2{\\pgfpathqmoveto{#1pt}{#2pt}}\\def\\rlL#1#2{\\pgfpathqlineto{#1pt}{#2pt}}\n"

@@ -23,6 +23,11 @@ std::optional<VectorFormat> vectorFormatForPath(const QString& path);
 /// The figure's physical width: `width_cm` > 0, or the picture's pixels at 96 per inch.
 double figureWidthCm(const VectorPicture& picture, double width_cm);
 
+/// About the most TikZ a picture can hold for pdflatex's default memory (5,000,000 words: TeX
+/// keeps the page's PDF drawing operators until it ships the page out). A larger picture says
+/// so in its first lines; lualatex, whose memory grows, compiles it.
+constexpr qsizetype kTikzBytesForPdflatex = 2'000'000;
+
 QByteArray svgDocument(const VectorPicture& picture, double width_cm = 0.0);
 QByteArray pdfDocument(const VectorPicture& picture, double width_cm = 0.0);
 QByteArray tikzPicture(const VectorPicture& picture, double width_cm = 0.0);

@@ -329,7 +329,47 @@ class DepthSorter {
     if ((a.has_plane && a.eye_side == 0) || (b.has_plane && b.eye_side == 0)) return true;  // edge-on: no area
     if (!picturesOverlap(a, b)) return true;
     if (a.has_plane && b.has_plane) return !inFrontWhereTheyOverlap(a, b);
+    if (a.has_plane && b.primitive.kind == Kind::Segment) {
+      const Side side = lineAgainstFace(b, a);
+      return side == Side::InFront || side == Side::Apart;
+    }
+    if (b.has_plane && a.primitive.kind == Kind::Segment) {
+      const Side side = lineAgainstFace(a, b);
+      return side == Side::Behind || side == Side::Apart;
+    }
     return false;
+  }
+
+  enum class Side { Apart, InFront, Behind, Across };
+
+  // Where the line's middle line is inside the face's picture (the line clipped to the planes
+  // through the eye and the face's edges): in front of the face's plane, behind it, across it,
+  // or nowhere (apart).
+  Side lineAgainstFace(const Item& line, const Item& face) const {
+    const Vec3 a = line.primitive.points[0], b = line.primitive.points[1];
+    const std::vector<Vec3>& corners = face.primitive.points;
+    Vec3 centre(0.0);
+    for (const Vec3& c : corners) centre += c;
+    centre /= static_cast<double>(corners.size());
+    double t0 = 0.0, t1 = 1.0;
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      const Vec3& p = corners[i];
+      const Vec3& q = corners[(i + 1) % corners.size()];
+      // The plane through the eye and the edge (parallel: through the edge along the view).
+      const Vec3 base = projection_ == Projection::Perspective ? Vec3(0.0) : p;
+      Vec3 normal = projection_ == Projection::Perspective ? glm::cross(p, q) : glm::cross(q - p, Vec3(0.0, 0.0, 1.0));
+      if (glm::dot(normal, centre - base) < 0.0) normal = -normal;
+      const double da = glm::dot(normal, a - base), db = glm::dot(normal, b - base);
+      if (da < 0.0 && db < 0.0) return Side::Apart;
+      if (da < 0.0) t0 = std::max(t0, da / (da - db));
+      else if (db < 0.0) t1 = std::min(t1, da / (da - db));
+      if (t0 >= t1) return Side::Apart;
+    }
+    const double da = face.plane.distance(a + (b - a) * t0) * face.eye_side;
+    const double db = face.plane.distance(a + (b - a) * t1) * face.eye_side;
+    if (da >= -tolerance_ && db >= -tolerance_) return Side::InFront;
+    if (da <= tolerance_ && db <= tolerance_) return Side::Behind;
+    return Side::Across;
   }
 
   // Whether face a is nearer than face b anywhere their pictures overlap: the depths of the two
@@ -412,7 +452,54 @@ class DepthSorter {
     for (std::size_t a : cycle)
       for (std::size_t b : cycle)
         if (a != b && cut(a, b, pending)) return true;
-    return false;
+    // No plane of the cycle cuts another of it: its largest member in the picture is halved
+    // across the view instead, which narrows its overlaps until the cycle opens.
+    std::size_t largest = cycle.front();
+    double largest_px = -1.0;
+    for (std::size_t c : cycle) {
+      const double px = glm::length(items_[c].hi - items_[c].lo);
+      if (px > largest_px) largest_px = px, largest = c;
+    }
+    return halveAcrossTheView(largest, pending);
+  }
+
+  // Cuts a primitive in two by a plane along the view through its middle, across the line
+  // between its two farthest-apart points. False when it is too small to matter.
+  bool halveAcrossTheView(std::size_t victim, std::vector<std::size_t>& pending) {
+    const std::vector<Vec3>& points = items_[victim].primitive.points;
+    if (points.size() < 2 || glm::length(items_[victim].hi - items_[victim].lo) - 2.0 * items_[victim].primitive.reach_px < 0.5)
+      return false;
+    Vec3 u = points[0], v = points[1];
+    for (std::size_t i = 0; i < points.size(); ++i)
+      for (std::size_t j = i + 1; j < points.size(); ++j)
+        if (glm::length(points[i] - points[j]) > glm::length(u - v)) u = points[i], v = points[j];
+    const Vec3 middle = 0.5 * (u + v);
+    Plane plane;
+    if (projection_ == Projection::Perspective) {  // through the eye and the middle
+      plane.normal = (u - v) - middle * (glm::dot(u - v, middle) / glm::dot(middle, middle));
+      plane.offset = 0.0;
+    } else {  // along the view (z) through the middle
+      plane.normal = Vec3((u - v).x, (u - v).y, 0.0);
+      plane.offset = -glm::dot(plane.normal, middle);
+    }
+    const double length = glm::length(plane.normal);
+    if (!(length > 0.0)) return false;
+    plane.normal /= length;
+    plane.offset /= length;
+    std::vector<double> distances;
+    std::vector<int> sides;
+    for (const Vec3& x : points) {
+      distances.push_back(plane.distance(x));
+      sides.push_back(distances.back() > tolerance_ ? 1 : (distances.back() < -tolerance_ ? -1 : 0));
+    }
+    Primitive front, back;
+    cutAt(items_[victim].primitive, distances, sides, front, back);
+    if (front.points.empty() || back.points.empty()) return false;
+    std::vector<Primitive> pieces;
+    pieces.push_back(std::move(front));
+    pieces.push_back(std::move(back));
+    replace(victim, std::move(pieces), pending);
+    return true;
   }
 
   // Cuts p at q's plane, or q at p's, when one crosses the other's plane; the pieces take its
@@ -433,21 +520,27 @@ class DepthSorter {
       if (!(any_front && any_back)) return false;
       Primitive front, back;
       cutAt(items_[victim].primitive, distances, sides, front, back);
-      const auto at = std::find(pending.begin(), pending.end(), victim);
-      if (at != pending.end()) pending.erase(at);
-      for (Primitive* piece : {&front, &back}) {
-        if (piece->points.empty()) continue;
-        piece->reach_px = items_[victim].primitive.reach_px;
-        const std::size_t index = items_.size();
-        items_.push_back(makeItem(std::move(*piece)));
-        // Into the far-depth order (the farthest last), after any that went first.
-        std::size_t k = 0;
-        while (k < pending.size() && items_[pending[k]].far < items_[index].far && !items_[pending[k]].waiting) ++k;
-        pending.insert(pending.begin() + static_cast<std::ptrdiff_t>(k), index);
-      }
+      std::vector<Primitive> pieces;
+      for (Primitive* piece : {&front, &back})
+        if (!piece->points.empty()) pieces.push_back(std::move(*piece));
+      replace(victim, std::move(pieces), pending);
       return true;
     };
     return tryCut(p, q) || tryCut(q, p);
+  }
+
+  // The pieces take the victim's place in `pending`: in the far-depth order (the farthest
+  // last), before the waiting ones.
+  void replace(std::size_t victim, std::vector<Primitive> pieces, std::vector<std::size_t>& pending) {
+    const auto at = std::find(pending.begin(), pending.end(), victim);
+    if (at != pending.end()) pending.erase(at);
+    for (Primitive& piece : pieces) {
+      const std::size_t index = items_.size();
+      items_.push_back(makeItem(std::move(piece)));
+      std::size_t k = 0;
+      while (k < pending.size() && items_[pending[k]].far < items_[index].far && !items_[pending[k]].waiting) ++k;
+      pending.insert(pending.begin() + static_cast<std::ptrdiff_t>(k), index);
+    }
   }
 
   Projection projection_;

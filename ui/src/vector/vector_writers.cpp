@@ -116,6 +116,7 @@ class TikzWriter {
       const VectorPrimitive& p = primitives[i];
       switch (p.kind) {
         case VectorPrimitive::Kind::Polygon: {
+          beginPaths();
           // An opaque face is also outlined in its colour (half a pixel wide): no background
           // shows through the shared edge of antialiased neighbours.
           const bool opaque = p.color.alpha() == 255;
@@ -132,11 +133,13 @@ class TikzWriter {
           break;
         }
         case VectorPrimitive::Kind::Polyline:
+          beginPaths();
           setStroke(p.color, p.line_width_px);
           body += path(p) + QStringLiteral("\\rlS\n");
           break;
         case VectorPrimitive::Kind::Text: {
           if (p.points.empty()) break;
+          endPaths();
           const char* anchor = p.align == VectorPrimitive::Align::Left     ? "base west"
                                : p.align == VectorPrimitive::Align::Center ? "base"
                                                                            : "base east";
@@ -152,6 +155,7 @@ class TikzWriter {
         }
       }
     }
+    endPaths();
     QString out;
     out += QStringLiteral("% rotlab vector figure, %1 x %2 px (%3 cm wide); needs the tikz package only.\n")
                .arg(picture_.width)
@@ -194,6 +198,29 @@ class TikzWriter {
     return s;
   }
 
+  // Faces and lines go in scopes where PGF writes their coordinates as they are, in pt
+  // (\pgf@sys@pt in place of \pgf@sys@bp, which writes each number converted to bp with five
+  // decimals), the scope scaled from pt to bp instead: the same drawing in about half the
+  // characters, and TeX holds a page's drawing in its memory, about three words per character.
+  void beginPaths() {
+    if (in_paths_) return;
+    body_ += QStringLiteral(
+        "\\begin{pgfscope}\\pgflowlevel{\\pgftransformscale{0.99627}}"
+        "\\expandafter\\let\\csname pgf@sys@bp\\expandafter\\endcsname\\csname pgf@sys@pt\\endcsname\n");
+    in_paths_ = true;
+  }
+  // The scope ends before a text (a node at TikZ's own scale) and at the end; the graphic
+  // state it set ends with it.
+  void endPaths() {
+    if (!in_paths_) return;
+    body_ += QStringLiteral("\\end{pgfscope}\n");
+    in_paths_ = false;
+    fill_.clear();
+    stroke_.clear();
+    fill_alpha_ = stroke_alpha_ = 255;
+    width_px_ = -1.0;
+  }
+
   // The graphic state, set only when it changes.
   void setFill(const QColor& c) {
     const QString name = color(c);
@@ -221,6 +248,7 @@ class TikzWriter {
   QString fill_, stroke_;
   int fill_alpha_ = 255, stroke_alpha_ = 255;
   double width_px_ = -1.0;
+  bool in_paths_ = false;
   QString body_;
   QMap<QRgb, QString> names_;
   QString definitions_;

@@ -26,7 +26,7 @@ double figureWidthCm(const VectorPicture& picture, double width_cm);
 /// About the most TikZ a picture can hold for pdflatex's default memory (5,000,000 words: TeX
 /// keeps the page's PDF drawing operators until it ships the page out). A larger picture says
 /// so in its first lines; lualatex, whose memory grows, compiles it.
-constexpr qsizetype kTikzBytesForPdflatex = 2'000'000;
+constexpr qsizetype kTikzBytesForPdflatex = 3'000'000;
 
 QByteArray svgDocument(const VectorPicture& picture, double width_cm = 0.0);
 QByteArray pdfDocument(const VectorPicture& picture, double width_cm = 0.0);

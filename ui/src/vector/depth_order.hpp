@@ -1,10 +1,12 @@
 #pragma once
-// The painter's order of one renderer's 3D primitives, by a binary space partitioning tree
-// (Fuchs, Kedem and Naylor, 1980): each node is the plane of one face; the faces and lines
-// that cross it are cut in two there; walking the tree from the eye's side gives every piece
-// after everything behind it. So surfaces that cross or interlock are drawn right (an axis
-// through a wing, a line through a translucent disc), which no sort of whole primitives by
-// depth can do. Eye coordinates: the camera at the origin looking along -z. No VTK, no Qt.
+// The painter's order of one renderer's 3D primitives, with the cuts it needs: surfaces that
+// cross or interlock (an axis through a wing, a line through a translucent disc, three bars
+// each over the next) are drawn right, which no sort of whole primitives by depth can do.
+// Newell, Newell and Sancha's depth sort (1972) orders them and cuts only where pictures
+// overlap and the order needs it; a binary space partitioning tree (Fuchs, Kedem and Naylor,
+// 1980) is the fallback, always right but with more pieces, for points behind the eye and the
+// rare cycle the sort cannot open. Eye coordinates: the camera at the origin looking along -z.
+// No VTK, no Qt.
 
 #include <rotlab/types.hpp>
 

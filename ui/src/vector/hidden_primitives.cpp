@@ -19,10 +19,10 @@ class ConvexOutline {
   // nor is tested: it is kept).
   bool set(const std::vector<QPointF>& points) {
     edges_.clear();
+    if (!isConvex(points)) return false;
     lo_x_ = lo_y_ = 1e300;
     hi_x_ = hi_y_ = -1e300;
     const std::size_t n = points.size();
-    if (n < 3) return false;
     double area2 = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       const QPointF a = points[i] * kCellsPerPixel, b = points[(i + 1) % n] * kCellsPerPixel;
@@ -30,13 +30,9 @@ class ConvexOutline {
       lo_x_ = std::min(lo_x_, a.x()), hi_x_ = std::max(hi_x_, a.x());
       lo_y_ = std::min(lo_y_, a.y()), hi_y_ = std::max(hi_y_, a.y());
     }
-    if (!(std::abs(area2) > 1e-9)) return false;
     const double orientation = area2 > 0.0 ? 1.0 : -1.0;
     for (std::size_t i = 0; i < n; ++i) {
       const QPointF a = points[i] * kCellsPerPixel, b = points[(i + 1) % n] * kCellsPerPixel;
-      const QPointF c = points[(i + 2) % n] * kCellsPerPixel;
-      const double turn = (b.x() - a.x()) * (c.y() - b.y()) - (b.y() - a.y()) * (c.x() - b.x());
-      if (turn * orientation < -1e-9) return false;  // not convex
       const double length = std::hypot(b.x() - a.x(), b.y() - a.y());
       if (length < 1e-12) continue;
       // distance(p) = nx * px + ny * py + c, positive inside

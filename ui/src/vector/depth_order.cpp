@@ -237,10 +237,14 @@ class DepthSorter {
     std::stable_sort(pending.begin(), pending.end(),
                      [&](std::size_t a, std::size_t b) { return items_[a].far < items_[b].far; });
     const std::size_t step_limit = 40 * items_.size() + 1000;
+    // A pane takes 2-30 million comparisons (tens of ms each million); past this the tree is
+    // quicker.
+    constexpr std::size_t kComparisonBudget = 150'000'000;
+    comparisons_ = 0;
     std::vector<Primitive> out;
     out.reserve(items_.size());
     for (std::size_t steps = 0; !pending.empty(); ++steps) {
-      if (steps > step_limit) return std::nullopt;
+      if (steps > step_limit || comparisons_ > kComparisonBudget) return std::nullopt;
       const std::size_t p = pending.back();
       bool draw = true;
       for (std::size_t j = pending.size() - 1; j-- > 0;) {
@@ -320,6 +324,7 @@ class DepthSorter {
 
   // Whether drawing a, then b over it, shows what the eye sees: a hides nothing of b.
   bool canDrawBefore(const Item& a, const Item& b) const {
+    ++comparisons_;
     constexpr double kTouching = 1e-6;
     if (a.hi.x <= b.lo.x + kTouching || b.hi.x <= a.lo.x + kTouching || a.hi.y <= b.lo.y + kTouching || b.hi.y <= a.lo.y + kTouching)
       return true;
@@ -548,6 +553,7 @@ class DepthSorter {
   const FromPicture& from_picture_;
   double tolerance_;
   std::vector<Item> items_;
+  mutable std::size_t comparisons_ = 0;  // canDrawBefore calls of this sort
 };
 
 }  // namespace

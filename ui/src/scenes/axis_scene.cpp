@@ -165,7 +165,7 @@ class AxisScene final : public Scene {
     std::string text = concat({"Euler's theorem: a turn by alpha = ", formatDeg(aa.angle_rad, hide), " about r\nr = (",
                                formatNumber(r.x, hide, 3), ", ", formatNumber(r.y, hide, 3), ", ",
                                formatNumber(r.z, hide, 3), ")\nbasis (r, s, t), eq. (13)-(15): s zeroes ",
-                               std::string(1, zeroed), ", t = r x s\nwhite: the circle of p = s about r"});
+                               std::string(1, zeroed), ", t = r x s\nthin ring: the circle of p = s about r"});
     if (std::abs(aa.angle_rad - kPi) < 1e-9 && !hide) text += "\nalpha = 180\xC2\xB0: r and -r are the same rotation";
     text += hiddenNoteLine(hide);
     caption_->SetInput(text.c_str());

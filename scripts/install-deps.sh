@@ -29,8 +29,6 @@ packages=(
   # tests/gui/lesson: the exported lesson pictures are read back by OCR to check that no exercise
   # step shows its answer's numbers (tesseract-ocr-eng, the English data, comes with it)
   tesseract-ocr
-  # ui/ vector figures: Qt's SVG generator (QSvgGenerator) for the SVG export
-  qt6-svg-dev
   # tests of the vector figures and the PDF handout: rasterize the SVG (rsvg-convert) and the PDF
   # (pdftoppm), list a PDF's images (pdfimages), read its text and pages (pdftotext, pdfinfo), and
   # compile the TikZ figure with pdflatex (TikZ is in texlive-pictures)

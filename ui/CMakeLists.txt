@@ -5,7 +5,7 @@
 # manipulators keep file-local helpers of the same names, and the PCH parses Qt and VTK once.
 set(CMAKE_UNITY_BUILD OFF)
 find_package(nlohmann_json REQUIRED)  # keyframe files
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Svg)  # Svg: QSvgGenerator (vector figures)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonTransforms CommonColor
   FiltersCore FiltersSources FiltersGeneral FiltersModeling
@@ -109,7 +109,7 @@ target_include_directories(rotlab_ui
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include/rotlab/ui)
 target_link_libraries(rotlab_ui
   PUBLIC rotlab::core rotlab::exercise_io rotlab::lesson Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
-  PRIVATE rotlab::tools Qt6::Svg ${VTK_LIBRARIES} rotlab_warnings nlohmann_json::nlohmann_json)
+  PRIVATE rotlab::tools ${VTK_LIBRARIES} rotlab_warnings nlohmann_json::nlohmann_json)
 target_compile_definitions(rotlab_ui PRIVATE ROTLAB_GUI_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS rotlab_ui MODULES ${VTK_LIBRARIES})
 rotlab_precompile_headers(rotlab_ui ${ROTLAB_PCH_STD} ${ROTLAB_PCH_QT} ${ROTLAB_PCH_VTK})

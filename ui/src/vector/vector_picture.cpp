@@ -102,7 +102,7 @@ void paintVectorPicture(QPainter& painter, const VectorPicture& picture, const Q
       painter.fillRect(bg.rect, gradient);
     }
   }
-  // The pen and brush change only when they differ (QSvgGenerator writes one group per change).
+  // The pen and brush change only when they differ (a PDF writes each change).
   std::optional<QPen> pen;
   std::optional<QBrush> brush;
   const auto use = [&](const QPen& p, const QBrush& b) {

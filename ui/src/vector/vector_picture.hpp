@@ -1,7 +1,7 @@
 #pragma once
 // Vector figures of the panes: the visible props of the scenes' renderers captured as flat,
 // back-to-front 2D primitives (filled polygons, lines, texts) in picture pixels, then painted
-// with QPainter (onto QSvgGenerator, QPdfWriter, a QImage) or written as TikZ
+// with QPainter (onto QPdfWriter or a QImage) or written as SVG and TikZ
 // (vector_writers.hpp). Each renderer's capture (renderer_capture.hpp) projects every
 // triangle, polygon and line with its active camera, flat-shades faces with its lights, and
 // orders them with a BSP tree (depth_order.hpp), cutting faces and lines where they cross, so
@@ -71,7 +71,7 @@ struct VectorPicture {
 VectorPicture captureVectorPicture(const std::vector<Scene*>& scenes, const RenderOptions& options,
                                    const VectorStyle& style);
 
-/// Paints the picture scaled into `target` (QPainter onto QSvgGenerator, QPdfWriter, QImage...).
+/// Paints the picture scaled into `target` (QPainter onto QPdfWriter, a QImage...).
 /// Needs a QGuiApplication (the texts' fonts).
 void paintVectorPicture(QPainter& painter, const VectorPicture& picture, const QRectF& target);
 

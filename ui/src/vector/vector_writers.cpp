@@ -8,8 +8,6 @@
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QRegularExpression>
-#include <QSvgGenerator>
 
 #include <cmath>
 
@@ -254,6 +252,119 @@ class TikzWriter {
   QString definitions_;
 };
 
+
+// The SVG text, written directly: the picture's pixels are the user units (the viewBox), the
+// physical size in cm; the backgrounds as rectangles (a linear gradient each when they have
+// one), then each run of faces of one colour as one <path> (opaque ones also outlined half a
+// pixel wide in their colour, so no background shows through the shared edges of antialiased
+// neighbours), each line as a <path> stroke (runs of opaque lines of one colour and width as
+// one), each text as a <text> anchored at its baseline's start, middle or end.
+class SvgWriter {
+ public:
+  SvgWriter(const VectorPicture& picture, double width_cm) : picture_(picture), width_cm_(figureWidthCm(picture, width_cm)) {}
+
+  QByteArray write() {
+    QString defs, body;
+    for (std::size_t i = 0; i < picture_.backgrounds.size(); ++i) {
+      const VectorBackground& bg = picture_.backgrounds[i];
+      QString fill = colorAttributes(bg.top, "fill");
+      if (bg.top != bg.bottom) {
+        const QString id = QStringLiteral("background%1").arg(i);
+        defs += QStringLiteral(
+                    "<linearGradient id=\"%1\" gradientUnits=\"userSpaceOnUse\" x1=\"0\" y1=\"%2\" x2=\"0\" y2=\"%3\">"
+                    "<stop offset=\"0\" %4/><stop offset=\"1\" %5/></linearGradient>\n")
+                    .arg(id, num(bg.rect.top()), num(bg.rect.bottom()), colorAttributes(bg.top, "stop-color"),
+                         colorAttributes(bg.bottom, "stop-color"));
+        fill = QStringLiteral("fill=\"url(#%1)\"").arg(id);
+      }
+      body += QStringLiteral("<rect x=\"%1\" y=\"%2\" width=\"%3\" height=\"%4\" %5/>\n")
+                  .arg(num(bg.rect.left()), num(bg.rect.top()), num(bg.rect.width()), num(bg.rect.height()), fill);
+    }
+    const std::vector<VectorPrimitive>& primitives = picture_.primitives;
+    for (std::size_t i = 0; i < primitives.size(); ++i) {
+      const VectorPrimitive& p = primitives[i];
+      switch (p.kind) {
+        case VectorPrimitive::Kind::Polygon: {
+          QString d;
+          std::size_t j = i;
+          for (; j < primitives.size() && primitives[j].kind == VectorPrimitive::Kind::Polygon && primitives[j].color == p.color; ++j)
+            d += pathData(primitives[j].points) + QLatin1Char('Z');
+          i = j - 1;
+          const QString fill = colorAttributes(p.color, "fill");
+          body += p.color.alpha() == 255
+                      ? QStringLiteral("<path d=\"%1\" %2 %3 stroke-width=\"0.5\"/>\n").arg(d, fill, colorAttributes(p.color, "stroke"))
+                      : QStringLiteral("<path d=\"%1\" %2/>\n").arg(d, fill);
+          break;
+        }
+        case VectorPrimitive::Kind::Polyline: {
+          QString d = pathData(p.points);
+          std::size_t j = i + 1;
+          for (; p.color.alpha() == 255 && j < primitives.size() && primitives[j].kind == VectorPrimitive::Kind::Polyline &&
+                 primitives[j].color == p.color && primitives[j].line_width_px == p.line_width_px;
+               ++j)
+            d += pathData(primitives[j].points);
+          i = j - 1;
+          body += QStringLiteral("<path d=\"%1\" fill=\"none\" %2 stroke-width=\"%3\"/>\n")
+                      .arg(d, colorAttributes(p.color, "stroke"), num(p.line_width_px));
+          break;
+        }
+        case VectorPrimitive::Kind::Text: {
+          if (p.points.empty()) break;
+          QString attributes = QStringLiteral("x=\"%1\" y=\"%2\" font-size=\"%3\" %4")
+                                   .arg(num(p.points.front().x()), num(p.points.front().y()), num(p.font_size_px),
+                                        colorAttributes(p.color, "fill"));
+          if (p.bold) attributes += QStringLiteral(" font-weight=\"bold\"");
+          if (p.italic) attributes += QStringLiteral(" font-style=\"italic\"");
+          if (p.align == VectorPrimitive::Align::Center) attributes += QStringLiteral(" text-anchor=\"middle\"");
+          if (p.align == VectorPrimitive::Align::Right) attributes += QStringLiteral(" text-anchor=\"end\"");
+          body += QStringLiteral("<text %1>%2</text>\n").arg(attributes, p.text.toHtmlEscaped());
+          break;
+        }
+      }
+    }
+    const double height_cm = width_cm_ * picture_.height / picture_.width;
+    QString out;
+    out += QStringLiteral("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    out += QStringLiteral(
+               "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"%1cm\" height=\"%2cm\" "
+               "viewBox=\"0 0 %3 %4\">\n<title>rotlab figure</title>\n")
+               .arg(QString::number(width_cm_, 'g', 8), QString::number(height_cm, 'g', 8))
+               .arg(picture_.width)
+               .arg(picture_.height);
+    out += QStringLiteral("<defs>\n<clipPath id=\"picture\"><rect width=\"%1\" height=\"%2\"/></clipPath>\n")
+               .arg(picture_.width)
+               .arg(picture_.height);
+    out += defs + QStringLiteral("</defs>\n");
+    out += QStringLiteral(
+        "<g clip-path=\"url(#picture)\" stroke-linecap=\"round\" stroke-linejoin=\"round\" "
+        "font-family=\"Arial, Helvetica, sans-serif\">\n");
+    out += body + QStringLiteral("</g>\n</svg>\n");
+    return out.toUtf8();
+  }
+
+ private:
+  static QString pathData(const std::vector<QPointF>& points) {
+    QString d;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      d += (i == 0 ? QLatin1Char('M') : QLatin1Char('L')) + num(points[i].x()) + QLatin1Char(',') + num(points[i].y());
+    return d;
+  }
+
+  // `fill="#rrggbb"`, with `fill-opacity` when translucent (likewise stroke, stop-color).
+  static QString colorAttributes(const QColor& c, const char* what) {
+    const QString name = QLatin1String(what);
+    QString s = QStringLiteral("%1=\"%2\"").arg(name, c.name(QColor::HexRgb));
+    if (c.alpha() != 255) {
+      const QString opacity = name == QStringLiteral("stop-color") ? QStringLiteral("stop-opacity") : name + QStringLiteral("-opacity");
+      s += QStringLiteral(" %1=\"%2\"").arg(opacity, num(c.alphaF()));
+    }
+    return s;
+  }
+
+  const VectorPicture& picture_;
+  double width_cm_;
+};
+
 }  // namespace
 
 std::optional<VectorFormat> vectorFormatForPath(const QString& path) {
@@ -268,33 +379,7 @@ double figureWidthCm(const VectorPicture& picture, double width_cm) {
   return width_cm > 0.0 ? width_cm : picture.width / kDefaultPixelsPerInch * kCmPerInch;
 }
 
-QByteArray svgDocument(const VectorPicture& picture, double width_cm) {
-  QByteArray bytes;
-  QBuffer buffer(&bytes);
-  buffer.open(QIODevice::WriteOnly);
-  QSvgGenerator svg;
-  svg.setOutputDevice(&buffer);
-  svg.setSize(QSize(picture.width, picture.height));
-  svg.setViewBox(QRectF(0, 0, picture.width, picture.height));
-  // The resolution sets the document's physical width (width and height in mm).
-  svg.setResolution(static_cast<int>(std::lround(picture.width / (figureWidthCm(picture, width_cm) / kCmPerInch))));
-  svg.setTitle(QStringLiteral("rotlab figure"));
-  {
-    QPainter painter;
-    if (!painter.begin(&svg)) throw IoError("cannot start an SVG document");
-    paintVectorPicture(painter, picture, QRectF(0, 0, picture.width, picture.height));
-    painter.end();
-  }
-  // QSvgGenerator repeats an identity transform and the font on every group; each <text>
-  // carries its own font, so the groups' copies go (a quarter of a figure's bytes).
-  static const QRegularExpression redundant(QStringLiteral(
-      R"re( transform="matrix\(1,0,0,1,0,0\)"\s*font-family="[^"]*" font-size="[^"]*" font-weight="[^"]*" font-style="[^"]*"\s*>)re"));
-  // vector-effect="none" is SVG's default.
-  return QString::fromUtf8(bytes)
-      .replace(redundant, QStringLiteral(">"))
-      .replace(QStringLiteral(" vector-effect=\"none\""), QString())
-      .toUtf8();
-}
+QByteArray svgDocument(const VectorPicture& picture, double width_cm) { return SvgWriter(picture, width_cm).write(); }
 
 QByteArray pdfDocument(const VectorPicture& picture, double width_cm) {
   QByteArray bytes;

@@ -1,5 +1,5 @@
 #pragma once
-// Writing a VectorPicture (vector_picture.hpp) as SVG (QSvgGenerator), PDF (QPdfWriter, one
+// Writing a VectorPicture (vector_picture.hpp) as SVG (written directly), PDF (QPdfWriter, one
 // page the figure's size) or TikZ (a tikzpicture of \fill, \draw, \shade and \node, needing no
 // package but tikz, to \input into a LaTeX document). Every file is built in memory and then
 // written atomically (writeBytesAtomically); failures throw IoError naming the file.

@@ -135,7 +135,8 @@ Comparison paintedAgainstZBuffer(const Camera& camera, const std::vector<Primiti
   return result;
 }
 
-// The number of points compared; every one must show the z-buffer's face.
+// The number of points compared (a floor on it keeps a test from passing on nothing: it varies
+// with the compiler's random numbers, ~1000-1600 here); every one must show the z-buffer's face.
 std::size_t expectPaintedAsZBuffer(const Camera& camera, const std::vector<Primitive>& input,
                                    const std::vector<Primitive>& ordered, double half_width_px) {
   const Comparison c = paintedAgainstZBuffer(camera, input, ordered, half_width_px);
@@ -160,7 +161,7 @@ TEST(VectorFigureDepthOrder, CrossingTrianglesPaintAsAZBuffer) {
     const std::vector<Primitive> ordered = backToFront(input, Projection::Perspective, perspective().to_picture,
                                                        perspective().from_picture);
     expectPiecesCoverTheirFaces(input, ordered);
-    EXPECT_GT(expectPaintedAsZBuffer(perspective(), input, ordered, 40.0), 1000u);
+    EXPECT_GT(expectPaintedAsZBuffer(perspective(), input, ordered, 40.0), 400u);
   }
 }
 
@@ -171,7 +172,7 @@ TEST(VectorFigureDepthOrder, CrossingTrianglesUnderAParallelCamera) {
     const std::vector<Primitive> ordered = backToFront(input, Projection::Parallel, parallel().to_picture,
                                                        parallel().from_picture);
     expectPiecesCoverTheirFaces(input, ordered);
-    EXPECT_GT(expectPaintedAsZBuffer(parallel(), input, ordered, 200.0), 500u);
+    EXPECT_GT(expectPaintedAsZBuffer(parallel(), input, ordered, 200.0), 400u);
   }
 }
 
@@ -214,7 +215,7 @@ TEST(VectorFigureDepthOrder, AFacePartlyBehindTheEyeIsOrderedByTheTree) {
   std::vector<Primitive> seen;
   for (const Primitive& p : ordered)
     if (p.look != input.size()) seen.push_back(p);
-  EXPECT_GT(expectPaintedAsZBuffer(perspective(), input, seen, 40.0), 1000u);
+  EXPECT_GT(expectPaintedAsZBuffer(perspective(), input, seen, 40.0), 400u);
 }
 
 // Lines through the faces: each piece of a line comes after the faces behind its middle and

@@ -254,6 +254,29 @@ TEST(VectorFigureDepthOrder, LinesAreCutWhereTheyPassThroughFaces) {
   EXPECT_GT(checked, 20u);
 }
 
+// A line drawn on a tilted face (in its plane) comes after the face, whatever their depths.
+TEST(VectorFigureDepthOrder, ALineOnAFaceComesAfterIt) {
+  const Vec3 a(-1.0, -1.0, -4.0), b(1.0, -1.0, -6.0), c(0.0, 1.0, -5.0);  // tilted: depth 4 to 6
+  const Vec3 n = glm::cross(b - a, c - a);
+  const auto onPlane = [&](double x, double y) {  // the point of the plane at (x, y)
+    return Vec3(x, y, a.z - (n.x * (x - a.x) + n.y * (y - a.y)) / n.z);
+  };
+  const Camera camera = perspective();
+  for (int flip = 0; flip < 2; ++flip) {
+    std::vector<Primitive> input;
+    // The line runs from inside the face to beyond its far corner (so its far end is farther
+    // than any point of the face), or back.
+    const Vec3 from = onPlane(0.0, -0.6), to = onPlane(1.6, -0.9);
+    input.push_back({Kind::Segment, {flip ? to : from, flip ? from : to}, 0, 1.5});
+    input.push_back({Kind::Face, {a, b, c}, 1, 0.0});
+    const std::vector<Primitive> ordered = backToFront(input, camera.projection, camera.to_picture, camera.from_picture);
+    std::vector<std::size_t> looks;
+    for (const Primitive& p : ordered) looks.push_back(p.look);
+    const auto at = [&](std::size_t look) { return std::find(looks.begin(), looks.end(), look) - looks.begin(); };
+    EXPECT_LT(at(1), at(0)) << "the line on the face comes after it";
+  }
+}
+
 TEST(VectorFigureDepthOrder, SameInputSameOutput) {
   std::mt19937 random(3);
   const std::vector<Primitive> input = randomTriangles(random, 40, Vec3(0.0, 0.0, -5.0));

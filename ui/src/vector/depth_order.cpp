@@ -261,7 +261,7 @@ class DepthSorter {
           draw = false;
           break;
         }
-        if (!cut(p, q, pending) && !cutTheCycle(p, pending)) return std::nullopt;
+        if (!cut(p, q, pending) && !cutTheCycle(p, q, pending)) return std::nullopt;
         draw = false;
         break;
       }
@@ -313,6 +313,13 @@ class DepthSorter {
     return item;
   }
 
+  // Whether every point of `a` lies in b's plane.
+  bool inPlane(const Item& a, const Item& b) const {
+    for (const Vec3& q : a.primitive.points)
+      if (std::abs(b.plane.distance(q)) > tolerance_) return false;
+    return true;
+  }
+
   // Whether every point of `a` lies on the eye's side (or the far side) of b's plane.
   bool allOnSide(const Item& a, const Item& b, bool eye_side) const {
     for (const Vec3& q : a.primitive.points) {
@@ -328,6 +335,9 @@ class DepthSorter {
     constexpr double kTouching = 1e-6;
     if (a.hi.x <= b.lo.x + kTouching || b.hi.x <= a.lo.x + kTouching || a.hi.y <= b.lo.y + kTouching || b.hi.y <= a.lo.y + kTouching)
       return true;
+    // Lines and markers in a face's plane come after the face.
+    if (!a.has_plane && b.has_plane && inPlane(a, b)) return false;
+    if (a.has_plane && !b.has_plane && inPlane(b, a)) return true;
     if (b.has_plane && b.eye_side != 0 && allOnSide(a, b, false)) return true;
     if (a.has_plane && a.eye_side != 0 && allOnSide(b, a, true)) return true;
     if (!a.has_plane && !b.has_plane) return true;  // lines and markers: by depth
@@ -413,7 +423,7 @@ class DepthSorter {
       // Pulled a little towards the centre: the corners lie on both outlines.
       const Ray ray = from_picture_(x + (centre - x) * 1e-3);
       const double ta = alongRay(ray, a.plane), tb = alongRay(ray, b.plane);
-      if (ta < tb * (1.0 - 1e-9)) return true;
+      if (ta < tb - 1e-9 * std::max(1.0, std::abs(tb))) return true;
     }
     return false;
   }
@@ -449,10 +459,10 @@ class DepthSorter {
     return !separates(a, b) && !separates(b, a);
   }
 
-  // A cycle through p and the ones waiting (each must go before the next): cuts one of them
+  // A cycle through p, q and the ones waiting (each must go before the next): cuts one of them
   // that crosses another's plane. False when none does.
-  bool cutTheCycle(std::size_t p, std::vector<std::size_t>& pending) {
-    std::vector<std::size_t> cycle{p};
+  bool cutTheCycle(std::size_t p, std::size_t q, std::vector<std::size_t>& pending) {
+    std::vector<std::size_t> cycle{p, q};
     for (std::size_t k = pending.size(); k-- > 0 && items_[pending[k]].waiting;) cycle.push_back(pending[k]);
     for (std::size_t a : cycle)
       for (std::size_t b : cycle)

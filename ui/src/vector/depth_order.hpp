@@ -21,7 +21,8 @@ namespace rotlab::ui::depth {
 struct Primitive {
   enum class Kind { Face, Segment, Marker };
   Kind kind = Kind::Face;
-  std::vector<Vec3> points;  // Face: a planar polygon (>= 3); Segment: its 2 ends; Marker: 1 point
+  std::vector<Vec3> points;  // Face: a convex polygon (>= 3; one not in a plane goes in as a fan
+                             // of triangles); Segment: its 2 ends; Marker: 1 point
   std::size_t look = 0;      // the caller's index of its colour, width...; every piece keeps it
   double reach_px = 1.0;     // how far beyond its picture it paints (half a line's width, antialiasing)
 };
@@ -40,8 +41,9 @@ using FromPicture = std::function<Ray(const glm::dvec2& picture)>;
 enum class Projection { Perspective, Parallel };
 
 /// The primitives and the pieces they are cut into, in an order in which each one drawn over
-/// the ones before it hides exactly what it hides on screen (back to front). Faces in one
-/// plane keep their given order, and lines and markers in a face's plane come after its faces.
+/// the ones before it hides exactly what it hides on screen (back to front). Lines and markers
+/// in a face's plane come after the face; overlapping faces in one plane keep their given order
+/// when the tree orders them (the depth sort orders them by depth, as a z-buffer would tie).
 /// Faces of (nearly) no area are left out: they draw nothing. The same input gives the same
 /// output (the tree's choices are pseudo-random with a fixed seed).
 std::vector<Primitive> backToFront(std::vector<Primitive> primitives, Projection projection,

@@ -66,7 +66,8 @@ set(ROTLAB_UI_SOURCES
   src/scene_render.cpp src/scene_render.hpp
   src/text_input.cpp src/text_input.hpp
   src/vtk_opengl_widget.cpp src/vtk_opengl_widget.hpp
-  src/vector/depth_order.cpp src/vector/depth_order.hpp
+  src/vector/depth_order.cpp src/vector/depth_order.hpp src/vector/depth_planes.hpp
+  src/vector/depth_sort.cpp src/vector/depth_tree.cpp
   src/vector/hidden_primitives.cpp src/vector/hidden_primitives.hpp
   src/vector/picture_geometry.cpp src/vector/picture_geometry.hpp
   src/vector/renderer_capture.cpp src/vector/renderer_capture.hpp

@@ -9,29 +9,6 @@ namespace {
 
 double cross(const QPointF& a, const QPointF& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// Whether an edge line of `edges_of` separates the two outlines (touching counts as apart).
-bool someEdgeSeparates(const std::vector<QPointF>& edges_of, const std::vector<QPointF>& other) {
-  constexpr double kTouching = 1e-6;  // px
-  const std::size_t n = edges_of.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const QPointF a = edges_of[i], b = edges_of[(i + 1) % n];
-    const QPointF axis(-(b.y() - a.y()), b.x() - a.x());
-    const double length = std::hypot(axis.x(), axis.y());
-    if (length < 1e-12) continue;
-    double lo_a = 1e300, hi_a = -1e300, lo_b = 1e300, hi_b = -1e300;
-    for (const QPointF& p : edges_of) {
-      const double d = QPointF::dotProduct(p, axis) / length;
-      lo_a = std::min(lo_a, d), hi_a = std::max(hi_a, d);
-    }
-    for (const QPointF& p : other) {
-      const double d = QPointF::dotProduct(p, axis) / length;
-      lo_b = std::min(lo_b, d), hi_b = std::max(hi_b, d);
-    }
-    if (hi_a <= lo_b + kTouching || hi_b <= lo_a + kTouching) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 std::vector<QPointF> paintedOutline(const VectorPrimitive& primitive) {
@@ -63,16 +40,6 @@ bool isConvex(const std::vector<QPointF>& outline) {
     if (cross(b - a, c - b) * area2 < -1e-9) return false;
   }
   return true;
-}
-
-bool convexInsidesOverlap(const std::vector<QPointF>& a, const std::vector<QPointF>& b) {
-  return !someEdgeSeparates(a, b) && !someEdgeSeparates(b, a);
-}
-
-QRectF boundsOf(const std::vector<QPointF>& points) {
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const QPointF& q : points) x0 = std::min(x0, q.x()), y0 = std::min(y0, q.y()), x1 = std::max(x1, q.x()), y1 = std::max(y1, q.y());
-  return points.empty() ? QRectF() : QRectF(QPointF(x0, y0), QPointF(x1, y1));
 }
 
 }  // namespace rotlab::ui

@@ -1,7 +1,6 @@
 #include "vector/renderer_capture.hpp"
 
 #include "vector/depth_order.hpp"
-#include "vector/picture_geometry.hpp"
 
 #include <rotlab/types.hpp>
 
@@ -74,13 +73,6 @@ V3 normalized(const V3& a) {
   return n > 0.0 ? a * (1.0 / n) : V3(0.0);
 }
 
-V3 transformPoint(const vtkMatrix4x4* m, const V3& p) {
-  V3 out{};
-  for (int r = 0; r < 3; ++r)
-    out[static_cast<std::size_t>(r)] =
-        m->GetElement(r, 0) * p[0] + m->GetElement(r, 1) * p[1] + m->GetElement(r, 2) * p[2] + m->GetElement(r, 3);
-  return out;
-}
 V4 transform4(const vtkMatrix4x4* m, const V3& p) {
   V4 out{};
   for (int r = 0; r < 4; ++r)
@@ -88,6 +80,7 @@ V4 transform4(const vtkMatrix4x4* m, const V3& p) {
         m->GetElement(r, 0) * p[0] + m->GetElement(r, 1) * p[1] + m->GetElement(r, 2) * p[2] + m->GetElement(r, 3);
   return out;
 }
+V3 transformPoint(const vtkMatrix4x4* m, const V3& p) { return V3(transform4(m, p)); }
 V3 transformVector(const double n[3][3], const V3& v) {
   return {n[0][0] * v[0] + n[0][1] * v[1] + n[0][2] * v[2], n[1][0] * v[0] + n[1][1] * v[1] + n[1][2] * v[2],
           n[2][0] * v[0] + n[2][1] * v[1] + n[2][2] * v[2]};
@@ -179,9 +172,6 @@ class RendererCapture {
   // The renderer's 3D primitives, back to front (depth_order.hpp), then its texts.
   void appendTo(std::vector<VectorPrimitive>& out) {
     const depth::Projection projection = parallel_ ? depth::Projection::Parallel : depth::Projection::Perspective;
-    const std::vector<depth::Primitive> originals = shapes_;  // shapes_[k].look == k
-    std::vector<VectorPrimitive> drawn;
-    std::vector<std::size_t> source;  // drawn[i] is (a piece of) originals[source[i]]
     const depth::ToPicture to_picture = [this](const V3& eye) {
       const QPointF at = toPixels(toClip(eye));
       return glm::dvec2(at.x(), at.y());
@@ -198,14 +188,9 @@ class RendererCapture {
       const V3 near = eyeAt(-1.0), far = eyeAt(1.0);
       return depth::Ray{near, far - near};
     };
-    for (const depth::Primitive& p : depth::backToFront(std::move(shapes_), projection, to_picture, from_picture)) {
-      const std::size_t before = drawn.size();
-      drawPiece(p, drawn);
-      if (drawn.size() > before) source.push_back(p.look);
-    }
+    for (const depth::Primitive& p : depth::backToFront(std::move(shapes_), projection, to_picture, from_picture))
+      drawPiece(p, out);
     shapes_.clear();
-    rejoinPieces(originals, drawn, source);
-    for (VectorPrimitive& d : drawn) out.push_back(std::move(d));
     for (VectorPrimitive& t : texts_) out.push_back(std::move(t));
     texts_.clear();
   }
@@ -382,57 +367,6 @@ class RendererCapture {
       case depth::Primitive::Kind::Segment: emitSegment(p.points[0], p.points[1], look, out); break;
       case depth::Primitive::Kind::Marker: emitMarker(p.points[0], look, out); break;
     }
-  }
-
-  // The tree cuts a primitive by every face's plane it crosses, also where that face is
-  // elsewhere in the picture. A primitive whose pieces have nothing drawn between the first
-  // and the last that overlaps them in the picture is drawn whole in the last one's place:
-  // the same picture with fewer shapes. (Of two overlapping primitives, a joined one has all
-  // of the other's pieces before its first or after its last piece, so their order holds.)
-  void rejoinPieces(const std::vector<depth::Primitive>& originals, std::vector<VectorPrimitive>& drawn,
-                    const std::vector<std::size_t>& source) const {
-    const std::size_t n = drawn.size();
-    std::vector<std::vector<QPointF>> outline(n);
-    std::vector<QRectF> box(n);
-    std::vector<bool> convex(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      outline[i] = paintedOutline(drawn[i]);
-      box[i] = boundsOf(outline[i]);
-      convex[i] = isConvex(outline[i]);
-    }
-    const auto overlap = [&](std::size_t i, std::size_t k) {
-      if (!box[i].intersects(box[k])) return false;
-      return !convex[i] || !convex[k] || convexInsidesOverlap(outline[i], outline[k]);
-    };
-    std::vector<std::vector<std::size_t>> pieces_of(originals.size());
-    for (std::size_t i = 0; i < n; ++i) pieces_of[source[i]].push_back(i);
-    constexpr std::size_t kLongestSpan = 16384;  // bounds the work; a longer span stays cut
-    std::vector<bool> gone(n, false);
-    for (std::size_t s = 0; s < originals.size(); ++s) {
-      const std::vector<std::size_t>& at = pieces_of[s];
-      if (at.size() < 2 || at.back() - at.front() > kLongestSpan) continue;
-      QRectF all;
-      for (std::size_t i : at) all = all.united(box[i]);
-      bool alone = true;
-      for (std::size_t k = at.front() + 1; k < at.back() && alone; ++k) {
-        if (source[k] == s || !box[k].intersects(all)) continue;
-        for (std::size_t i : at) alone = alone && !overlap(i, k);
-      }
-      if (!alone) continue;
-      std::vector<VectorPrimitive> whole;
-      drawPiece(originals[s], whole);
-      if (whole.size() != 1) continue;
-      for (std::size_t i : at) gone[i] = true;
-      gone[at.back()] = false;
-      drawn[at.back()] = std::move(whole.front());
-    }
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (gone[i]) continue;
-      if (kept != i) drawn[kept] = std::move(drawn[i]);
-      ++kept;
-    }
-    drawn.resize(kept);
   }
 
   // A point as a square of its size, when it is in front of the camera and in the viewport.

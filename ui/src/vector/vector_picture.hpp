@@ -4,7 +4,7 @@
 // with QPainter (onto QPdfWriter or a QImage) or written as SVG and TikZ
 // (vector_writers.hpp). Each renderer's capture (renderer_capture.hpp) projects every
 // triangle, polygon and line with its active camera, flat-shades faces with its lights, and
-// orders them with a BSP tree (depth_order.hpp), cutting faces and lines where they cross, so
+// orders them back to front (depth_order.hpp), cutting faces and lines where they cross, so
 // the painter's algorithm draws what the screen shows. Texts are drawn above the 3D content of
 // their renderer, as VTK draws 2D actors, in the boxes VTK draws them in. An inset renderer's
 // background covers its main renderer's picture, as in VTK. VTK appears only in the .cpp files.

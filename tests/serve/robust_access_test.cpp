@@ -197,6 +197,16 @@ std::vector<std::string> keyNumbers(const rotlab::exercise::Exercise& e, const s
   return out;
 }
 
+// Whether `body` holds `number` as the start of a number of its own: an occurrence right after a
+// digit or a point is the tail of another number (the milliseconds of a time "10.981Z"), not it.
+bool holdsNumber(const std::string& body, const std::string& number) {
+  for (std::size_t at = body.find(number); at != std::string::npos; at = body.find(number, at + 1)) {
+    const char before = at == 0 ? ' ' : body[at - 1];
+    if (!std::isdigit(static_cast<unsigned char>(before)) && before != '.') return true;
+  }
+  return false;
+}
+
 // A readable wrong answer sharing no number with the key (so that an echo of it or a diagnosis
 // quoting it cannot pass for the key): the first of a few plain ones the engine calls wrong.
 std::string unrelatedWrongAnswer(const rotlab::exercise::Exercise& e) {
@@ -246,7 +256,7 @@ TEST(ServeAccess, TheKeyNeverReachesAStudent) {
     for (const std::string& n : keyNumbers(e, questions)) {
       ++searched;
       for (const auto& [request, body] : seen)
-        EXPECT_EQ(body.find(n), std::string::npos) << "the key of " << e.id << " (" << n << ") in the reply to " << request;
+        EXPECT_FALSE(holdsNumber(body, n)) << "the key of " << e.id << " (" << n << ") in the reply to " << request;
     }
   EXPECT_GT(searched, 20) << "too few key numbers to search for";
   EXPECT_TRUE(rs.healthy());

@@ -4,14 +4,18 @@
 add_compile_options(${ROTLAB_GUI_SANITIZER_OPTIONS})  # -O0 under the sanitizers (top CMakeLists.txt)
 find_program(XVFB_RUN xvfb-run)
 # `xvfb-run -a` takes the first free display from its start number on; tests that start at the
-# same moment (ctest -j) could race for one number, so each test starts from its own (-n).
-set(ROTLAB_GUI_DISPLAY 120)
+# same moment (ctest -j) could race for one number, so every test starts from its own (-n),
+# also across the subdirectories: the next number is a global property, and each test calls
+# rotlab_next_launcher() for its ROTLAB_GUI_TEST_LAUNCHER.
+set_property(GLOBAL PROPERTY ROTLAB_GUI_DISPLAY 120)
 macro(rotlab_next_launcher)
+  get_property(rotlab_display GLOBAL PROPERTY ROTLAB_GUI_DISPLAY)
   set(ROTLAB_GUI_TEST_LAUNCHER "")
   if("$ENV{DISPLAY}" STREQUAL "" AND XVFB_RUN)
-    set(ROTLAB_GUI_TEST_LAUNCHER ${XVFB_RUN} -a -n ${ROTLAB_GUI_DISPLAY} -s "-screen 0 1600x1200x24")
+    set(ROTLAB_GUI_TEST_LAUNCHER ${XVFB_RUN} -a -n ${rotlab_display} -s "-screen 0 1600x1200x24")
   endif()
-  math(EXPR ROTLAB_GUI_DISPLAY "${ROTLAB_GUI_DISPLAY} + 3")
+  math(EXPR rotlab_display "${rotlab_display} + 3")
+  set_property(GLOBAL PROPERTY ROTLAB_GUI_DISPLAY ${rotlab_display})
 endmacro()
 
 # --- widget, model and export tests (one executable, run in groups) ------------------------
@@ -102,13 +106,11 @@ rotlab_render_test(sphere --pane sphere --keyframes ${CMAKE_CURRENT_SOURCE_DIR}/
   --expect-color 153,89,255:600)    # SQUAD
 rotlab_render_test(all --pane all --rotation "axis-angle 1,2,3 60" --expect-color ${ROTLAB_AXIS_RGB}:280)
 
-# The subdirectories use ROTLAB_GUI_TEST_LAUNCHER too: each gets its own display start number.
+# The subdirectories' tests call rotlab_next_launcher() too.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/CMakeLists.txt)
-  rotlab_next_launcher()
   add_subdirectory(scenes)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exercise/CMakeLists.txt)
-  rotlab_next_launcher()
   add_subdirectory(exercise)
   foreach(target test_gui_exercise exercise_screenshot)  # they test ui/src's exercise panel
     if(TARGET ${target})

@@ -11,28 +11,23 @@ target_compile_definitions(test_gui_session PRIVATE
   ROTLAB_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
 add_dependencies(test_gui_session rotlab-gui)
 
-if(COMMAND rotlab_next_launcher)
-  rotlab_next_launcher()
-  set(session_launcher ${ROTLAB_GUI_TEST_LAUNCHER})
-else()
-  set(session_launcher xvfb-run -a -s "-screen 0 1600x1200x24")
-endif()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
 file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
-macro(rotlab_session_test name filter timeout_s)
+macro(rotlab_session_test name filter timeout_s)  # each on its own display start number
+  if(COMMAND rotlab_next_launcher)
+    rotlab_next_launcher()
+    set(session_launcher ${ROTLAB_GUI_TEST_LAUNCHER})
+  else()
+    set(session_launcher xvfb-run -a -s "-screen 0 1600x1200x24")
+  endif()
   rotlab_gtest_group(${name} ${session_launcher} $<TARGET_FILE:test_gui_session> --gtest_filter=${filter})
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
 endmacro()
 rotlab_session_test(gui_session "SessionFile*:Session.*:UnsavedKeyframes*:SessionLock*:SessionSignals*" 600)
 rotlab_session_test(gui_session_write_failure "GuiWriteFailure*" 600)
-# Separate display numbers: the kill loop runs rotlab-gui 30 times. Its timeout only bounds a
-# hang: a loaded machine or a sanitizer build starts rotlab-gui several times more slowly.
-rotlab_next_launcher()
-set(session_launcher ${ROTLAB_GUI_TEST_LAUNCHER})
-if(NOT session_launcher AND NOT COMMAND rotlab_next_launcher)
-  set(session_launcher xvfb-run -a -s "-screen 0 1600x1200x24")
-endif()
+# The kill loop runs rotlab-gui 30 times. Its timeout only bounds a hang: a loaded machine or
+# a sanitizer build starts rotlab-gui several times more slowly.
 rotlab_session_test(gui_session_kill "KillDuringAutosave*" 1500)
 set_tests_properties(gui_session_kill PROPERTIES COST 70)  # seconds: longest first (tests/gui/lesson)
 set_tests_properties(gui_session PROPERTIES COST 40)

@@ -1,4 +1,5 @@
 #include <rotlab/angle.hpp>
+#include <rotlab/support/shortest_double.hpp>
 #include <rotlab/support/text.hpp>
 #include <rotlab/text_form.hpp>
 
@@ -335,10 +336,8 @@ ParsedRotation parseRotation(std::string_view text, const ParseOptions& options)
 }
 std::string formatNumberExact(double value) {
   if (value == 0.0) return "0";
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);
-  if (ec != std::errc()) return "0";
-  return std::string(buf, ptr);
+  char buf[support::kShortestDoubleRoom];
+  return std::string(buf, support::shortestChars(buf, value));
 }
 
 std::string formatNumberFixed(double value, int decimals) {

@@ -7,6 +7,7 @@ add_library(rotlab_support
   src/html.cpp
   src/files.cpp
   src/json_writer.cpp
+  src/shortest_double.cpp
 )
 add_library(rotlab::support ALIAS rotlab_support)
 target_include_directories(rotlab_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -26,6 +26,7 @@ add_executable(rotlab_lib_tests
   test_animation.cpp
   test_arcball.cpp
   test_fast_paths.cpp
+  test_shortest_double.cpp
 )
 target_link_libraries(rotlab_lib_tests PRIVATE rotlab::core GTest::gtest_main Eigen3::Eigen nlohmann_json::nlohmann_json rotlab_warnings)
 rotlab_precompile_headers(rotlab_lib_tests ${ROTLAB_PCH_STD} ${ROTLAB_PCH_GTEST} <Eigen/Geometry> <Eigen/SVD>)

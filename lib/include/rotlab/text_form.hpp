@@ -108,7 +108,7 @@ std::vector<double> parseNumberList(std::string_view text, std::size_t expected_
 /// One finite number; the message names `token` and `what` it should have been.
 double parseNumber(std::string_view token, std::string_view what);
 
-/// Shortest text that reads back as the same double (std::to_chars), with -0 printed as 0.
+/// Shortest text that reads back as the same double (as std::to_chars writes it), -0 as 0.
 std::string formatNumberExact(double value);
 /// Fixed-point with `decimals` decimals; values that round to zero print as 0 (never -0).
 std::string formatNumberFixed(double value, int decimals);

@@ -2,11 +2,14 @@
 // JSON text written as it goes, without building a tree: the CLI's one-line objects (compact)
 // and the class report laid out as nlohmann's dump(2) lays out a tree (indented: two spaces a
 // level, `"key": value`, empty containers as {} and []). Standard C++ only.
-//  - numbers: the shortest text that reads back to the same double (std::to_chars), 0 for -0;
+//  - numbers: the shortest text that reads back to the same double (what std::to_chars writes,
+//    by shortestChars), 0 for -0;
 //    a NaN or an infinity throws std::logic_error (JSON has no such numbers, rotlab prints none);
 //  - strings and keys: escaped as JSON requires (\" \\ \b \f \n \r \t, \u00XX for the other
 //    control characters), UTF-8 kept as it is, each ill-formed part replaced by U+FFFD, so
 //    input lines and names from a spreadsheet can be echoed safely.
+
+#include <rotlab/support/shortest_double.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -61,8 +64,9 @@ class JsonWriter {
   }
 
  private:
-  static constexpr std::size_t kNumberChars = 24;  // the longest shortest-round-trip double
-  // Writes the JSON number of `value` at `p` (at most kNumberChars); returns its end.
+  static constexpr std::size_t kNumberChars = kShortestDoubleChars;  // the longest number text
+  // Writes the JSON number of `value` at `p` (at most kNumberChars, kShortestDoubleRoom of room
+  // needed); returns its end.
   static char* writeNumber(char* p, double value);
   // Before a value or a key: the comma after the previous item of the container (at `p`, for
   // the caller to append with its own text; returns the end) and, indented, the new line and
@@ -144,11 +148,11 @@ inline char* JsonWriter::writeNumber(char* p, double value) {
     *p++ = '0';  // also -0
     return p;
   }
-  return std::to_chars(p, p + kNumberChars, value).ptr;  // shortest round trip
+  return shortestChars(p, value);
 }
 
 inline JsonWriter& JsonWriter::number(double value) {
-  char text[kNumberChars + 1];
+  char text[1 + kShortestDoubleRoom];
   out_.append(text, writeNumber(separate(text), value));
   return *this;
 }
@@ -188,7 +192,7 @@ inline JsonWriter& JsonWriter::numbers(const double* values, std::size_t count) 
     for (std::size_t i = 0; i < count; ++i) number(values[i]);
     return endArray();
   }
-  char text[2 + kBatch * (kNumberChars + 1) + 1];
+  char text[2 + (kBatch - 1) * (kNumberChars + 1) + kShortestDoubleRoom + 1];
   char* p = separate(text);
   *p++ = '[';
   for (std::size_t i = 0; i < count; ++i) {

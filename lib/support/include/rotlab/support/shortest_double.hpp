@@ -1,0 +1,26 @@
+#pragma once
+// The shortest decimal text of a double: what std::to_chars(first, last, value) writes, in a
+// third of libstdc++'s time for the numbers rotlab prints (|value| < 2^53).
+//
+// Digits: Giulietti's Schubfach ("The Schubfach way to render doubles", 2021): of the decimals
+// inside the value's rounding interval (the reals that read back as it), the one with the
+// fewest digits, of those the closest, ties to even. Notation: fixed unless scientific is
+// shorter ("1e+05", "0.0001" -> "1e-04"), as std::to_chars chooses without a format.
+// Standard C++ only.
+
+#include <cstddef>
+
+namespace rotlab::support {
+
+/// The longest text shortestChars writes (sign, 17 digits, point, "e-308").
+inline constexpr std::size_t kShortestDoubleChars = 24;
+/// The room shortestChars needs at `out`: it writes digits in fixed-size blocks, some of them
+/// past the text's end.
+inline constexpr std::size_t kShortestDoubleRoom = 40;
+
+/// Writes the shortest round-trip text of a finite `value` at `out` (kShortestDoubleRoom bytes)
+/// exactly as std::to_chars(out, out + 24, value) does, "-0" for -0; returns the end. Values of 2^53 and more, subnormals and non-finite values are handed to
+/// std::to_chars itself.
+char* shortestChars(char* out, double value);
+
+}  // namespace rotlab::support

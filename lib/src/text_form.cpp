@@ -21,6 +21,7 @@ std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 // "1,,2" or a leading or trailing comma is an empty field - a missing number - and refused.
 std::vector<std::string_view> tokenize(std::string_view text) {
   std::vector<std::string_view> tokens;
+  tokens.reserve(16);  // a matrix: keyword and 9 numbers
   bool after_comma = false;  // a comma seen since the last token
   std::size_t i = 0;
   while (i < text.size()) {
@@ -87,6 +88,23 @@ std::optional<AngleUnit> unitWord(std::string_view lowered, bool answer_spelling
   return std::nullopt;
 }
 
+// The unit a trailing word names; a word longer than "radians" names none (and is not lowered).
+std::optional<AngleUnit> trailingUnit(std::string_view word, bool answer_spellings) {
+  if (word.size() > 7) return std::nullopt;
+  return unitWord(toLower(word), answer_spellings);
+}
+
+// A whole finite number (digits, point, sign and exponent only, so neither "nan" nor "inf"),
+// without building messages; nullopt for anything else, which parseNumber then explains.
+std::optional<double> plainNumber(std::string_view t) {
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  if (t.empty()) return std::nullopt;
+  double value = 0.0;
+  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+  if (ec == std::errc{} && ptr == t.data() + t.size() && std::isfinite(value)) return value;
+  return std::nullopt;
+}
+
 // ---- the plain dialect ----
 
 RotationWords readPlainWords(std::string_view text) {
@@ -103,7 +121,7 @@ RotationWords readPlainWords(std::string_view text) {
   std::size_t first_number = 1;
   // Optional unit word at the end.
   std::size_t end = tokens.size();
-  if (const auto unit = unitWord(toLower(tokens.back()), false); end > 1 && unit) {
+  if (const auto unit = trailingUnit(tokens.back(), false); end > 1 && unit) {
     if (!spec->has_angles)
       throw InputError(quoted(tokens.back()) + ": " + spec->keyword + " has no angles, so no unit may be given");
     words.unit = *unit;
@@ -121,8 +139,11 @@ RotationWords readPlainWords(std::string_view text) {
     if (got > spec->count) msg += "; first extra token " + quoted(tokens[first_number + spec->count]);
     throw InputError(msg);
   }
-  const std::string what = std::string(spec->keyword) + " " + spec->layout;
-  for (std::size_t i = first_number; i < end; ++i) words.numbers.push_back(parseNumber(tokens[i], what));
+  words.numbers.reserve(spec->count);
+  for (std::size_t i = first_number; i < end; ++i) {
+    const std::optional<double> number = plainNumber(tokens[i]);
+    words.numbers.push_back(number ? *number : parseNumber(tokens[i], std::string(spec->keyword) + " " + spec->layout));
+  }
   return words;
 }
 
@@ -226,17 +247,12 @@ double angleRadFromText(double angle, AngleUnit unit) {
 }
 
 double parseNumber(std::string_view token, std::string_view what) {
+  if (const std::optional<double> number = plainNumber(token)) return *number;
   std::string_view t = token;
   if (!t.empty() && t.front() == '+') t.remove_prefix(1);
   double value = 0.0;
   const char* begin = t.data();
   const char* end = t.data() + t.size();
-  if (!t.empty()) {
-    // The common case, without building messages: a whole finite number (digits, point,
-    // sign and exponent only, so neither "nan" nor "inf" is in it).
-    const auto [ptr, ec] = std::from_chars(begin, end, value);
-    if (ec == std::errc{} && ptr == end && std::isfinite(value)) return value;
-  }
   const std::string l = toLower(t);
   const std::string context = what.empty() ? std::string() : " (" + std::string(what) + ")";
   if (l.find("nan") != std::string::npos)

@@ -38,7 +38,7 @@ void convertLine(BatchChunk& chunk, std::string_view line, long long line_number
     ParseOptions parse;
     parse.orthonormalize = options.orthonormalize;
     const ParsedRotation input = parseRotation(text, parse);
-    JsonWriter json(out);
+    JsonWriter json(out, chunk.number_texts);
     json.beginObject().key("line").integer(line_number);
     writeRepresentations(json, input.rotation, selection, options.radians);
     if (input.orthonormalized) writeOrthonormalized(json, *input.orthonormalized);

@@ -7,6 +7,8 @@
 // number of lines per chunk follows the output per line measured so far, so that a chunk's
 // output is about kTargetChunkOutputBytes.
 
+#include <rotlab/support/shortest_double.hpp>
+
 #include <cstddef>
 #include <exception>
 #include <functional>
@@ -23,6 +25,7 @@ struct BatchChunk {
   std::string input;        // whole lines, each ending in '\n' but perhaps the input's last
   long long first_line = 1;  // the 1-based line number of the first line of `input`
   std::string output;
+  support::ShortestCharsCache number_texts;  // the converter's, for the numbers it writes
   long long converted = 0;
   long long failed = 0;
   /// Set by the converter when a line is longer than kMaxLineBytes: that line's number. The

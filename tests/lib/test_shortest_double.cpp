@@ -14,6 +14,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace shortest_double_test {
 
@@ -125,6 +126,37 @@ TEST(ShortestDouble, NotationChangesWhereToCharsChangesIt) {
   EXPECT_EQ(std::string(text, shortestChars(text, -0.00015)), "-0.00015");
   EXPECT_EQ(std::string(text, shortestChars(text, 1.5e-5)), "1.5e-05");
   EXPECT_EQ(std::string(text, shortestChars(text, 6.123233995736766e-17)), "6.123233995736766e-17");
+}
+
+TEST(ShortestDouble, TheCacheWritesWhatShortestCharsWrites) {
+  // Numbers drawn from pools of 40 and of 4000 magnitudes with either sign: repeats are copied
+  // from the cache, and the larger pool makes magnitudes collide in its 256 places.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const int pool_size : {40, 4000}) {
+    std::vector<double> pool;
+    for (int i = 0; i < pool_size; ++i) pool.push_back(i % 7 == 0 ? std::ldexp(unit(rng), -70) : unit(rng) * 360.0);
+    pool.push_back(0.0);
+    pool.push_back(1e300);
+    pool.push_back(5e-324);  // both on std::to_chars's side
+    rotlab::support::ShortestCharsCache cache;
+    long differing = 0;
+    for (int i = 0; i < 200'000; ++i) {
+      const double magnitude = pool[static_cast<std::size_t>(rng() % pool.size())];
+      const double value = rng() % 2 ? -magnitude : magnitude;
+      char cached[kShortestDoubleRoom];
+      char direct[kShortestDoubleRoom];
+      const std::string a(cached, cache.write(cached, value));
+      const std::string b(direct, shortestChars(direct, value));
+      if (a != b && differing++ == 0) ADD_FAILURE() << b << " written from the cache as " << a;
+    }
+    EXPECT_EQ(differing, 0) << "pool of " << pool_size;
+  }
+  rotlab::support::ShortestCharsCache cache;
+  char text[kShortestDoubleRoom];
+  EXPECT_EQ(std::string(text, cache.write(text, std::numeric_limits<double>::infinity())), "inf");
+  EXPECT_EQ(std::string(text, cache.write(text, -0.0)), "-0");
+  EXPECT_EQ(std::string(text, cache.write(text, 0.0)), "0");
 }
 
 }  // namespace shortest_double_test

@@ -227,4 +227,22 @@ char* shortestChars(char* out, double value) {
   return writeDecimal(out, schubfach(c, q, fraction == 0 && biased_exponent > 1));
 }
 
+char* ShortestCharsCache::write(char* out, double value) {
+  const u64 bits = std::bit_cast<u64>(value);
+  const u64 magnitude = bits & ~(u64{1} << 63);
+  if ((magnitude >> 52) == 0x7ff) return shortestChars(out, value);  // not finite: not kept
+  *out = '-';
+  out += bits >> 63;
+  Entry& entry = entries_[static_cast<std::size_t>((magnitude * 0x9e3779b97f4a7c15) >> 56)];  // Fibonacci hashing
+  if (entry.magnitude_bits == magnitude) {
+    std::memcpy(out, entry.text, sizeof entry.text);
+    return out + entry.length;
+  }
+  char* end = shortestChars(out, std::bit_cast<double>(magnitude));
+  std::memcpy(entry.text, out, sizeof entry.text);  // (the bytes after the text are in the room)
+  entry.length = static_cast<std::uint8_t>(end - out);
+  entry.magnitude_bits = magnitude;
+  return end;
+}
+
 }  // namespace rotlab::support

@@ -36,6 +36,9 @@ class JsonWriter {
   enum class Layout { Compact, Indented };
 
   explicit JsonWriter(std::string& out, Layout layout = Layout::Compact) : out_(out), layout_(layout) {}
+  /// Numbers through `numbers_cache` (kept by the caller, for many writers in turn on one
+  /// thread): the same text, repeated numbers copied.
+  JsonWriter(std::string& out, ShortestCharsCache& numbers_cache) : out_(out), layout_(Layout::Compact), cache_(&numbers_cache) {}
 
   JsonWriter& beginObject() { return open('{'); }
   JsonWriter& endObject() { return close('}'); }
@@ -67,12 +70,14 @@ class JsonWriter {
   static constexpr std::size_t kNumberChars = kShortestDoubleChars;  // the longest number text
   // Writes the JSON number of `value` at `p` (at most kNumberChars, kShortestDoubleRoom of room
   // needed); returns its end.
-  static char* writeNumber(char* p, double value);
+  char* writeNumber(char* p, double value);
   // Before a value or a key: the comma after the previous item of the container (at `p`, for
   // the caller to append with its own text; returns the end) and, indented, the new line and
   // the indentation (appended; not right after a key).
   char* separate(char* p);
   JsonWriter& open(char bracket);
+  // Appends [begin, end) (std::string's iterator append would go through its replace).
+  void put(const char* begin, const char* end) { out_.append(begin, static_cast<std::size_t>(end - begin)); }
   JsonWriter& close(char bracket);
 
   std::string& out_;
@@ -80,6 +85,7 @@ class JsonWriter {
   bool need_comma_ = false;  // an item precedes in the open container (so it is not empty)
   bool after_key_ = false;
   std::size_t depth_ = 0;    // open objects and arrays
+  ShortestCharsCache* cache_ = nullptr;
 };
 
 // The writer's own methods are inline: --batch writes millions of numbers and keys.
@@ -105,7 +111,7 @@ inline JsonWriter& JsonWriter::open(char bracket) {
   char text[2];
   char* p = separate(text);
   *p++ = bracket;
-  out_.append(text, p);
+  put(text, p);
   ++depth_;
   need_comma_ = false;
   return *this;
@@ -124,19 +130,21 @@ inline JsonWriter& JsonWriter::close(char bracket) {
 
 inline JsonWriter& JsonWriter::key(std::string_view name) {
   char text[64];  // the writer's own names are short and plain: one append for ,"key":
-  const bool plain = name.size() + 5 <= sizeof text &&
+  const bool plain = name.size() + 6 <= sizeof text &&
                      std::all_of(name.begin(), name.end(), [](char c) { return detail::plainJsonByte(static_cast<unsigned char>(c)); });
   char* p = separate(text);
   if (plain) {
     *p++ = '"';
     p = std::copy(name.begin(), name.end(), p);
     *p++ = '"';
-    out_.append(text, p);
+    *p++ = ':';
+    if (layout_ == Layout::Indented) *p++ = ' ';
+    put(text, p);
   } else {
-    out_.append(text, p);
+    put(text, p);
     appendJsonString(out_, name);
+    out_ += layout_ == Layout::Compact ? ":" : ": ";
   }
-  out_ += layout_ == Layout::Compact ? ":" : ": ";
   need_comma_ = false;  // the value follows without one
   after_key_ = true;
   return *this;
@@ -148,39 +156,39 @@ inline char* JsonWriter::writeNumber(char* p, double value) {
     *p++ = '0';  // also -0
     return p;
   }
-  return shortestChars(p, value);
+  return cache_ != nullptr ? cache_->write(p, value) : shortestChars(p, value);
 }
 
 inline JsonWriter& JsonWriter::number(double value) {
   char text[1 + kShortestDoubleRoom];
-  out_.append(text, writeNumber(separate(text), value));
+  put(text, writeNumber(separate(text), value));
   return *this;
 }
 
 inline JsonWriter& JsonWriter::integer(long long value) {
   char text[24];
   char* p = separate(text);
-  out_.append(text, std::to_chars(p, text + sizeof text, value).ptr);
+  put(text, std::to_chars(p, text + sizeof text, value).ptr);
   return *this;
 }
 
 inline JsonWriter& JsonWriter::boolean(bool value) {
   char text[1];
-  out_.append(text, separate(text));
+  put(text, separate(text));
   out_ += value ? "true" : "false";
   return *this;
 }
 
 inline JsonWriter& JsonWriter::null() {
   char text[1];
-  out_.append(text, separate(text));
+  put(text, separate(text));
   out_ += "null";
   return *this;
 }
 
 inline JsonWriter& JsonWriter::string(std::string_view text) {
   char comma[1];
-  out_.append(comma, separate(comma));
+  put(comma, separate(comma));
   appendJsonString(out_, text);
   return *this;
 }
@@ -200,7 +208,7 @@ inline JsonWriter& JsonWriter::numbers(const double* values, std::size_t count) 
     p = writeNumber(p, values[i]);
   }
   *p++ = ']';
-  out_.append(text, p);
+  put(text, p);
   return *this;
 }
 

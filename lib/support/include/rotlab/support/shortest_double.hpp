@@ -8,7 +8,9 @@
 // shorter ("1e+05", "0.0001" -> "1e-04"), as std::to_chars chooses without a format.
 // Standard C++ only.
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 
 namespace rotlab::support {
 
@@ -22,5 +24,21 @@ inline constexpr std::size_t kShortestDoubleRoom = 40;
 /// exactly as std::to_chars(out, out + 24, value) does, "-0" for -0; returns the end. Values of 2^53 and more, subnormals and non-finite values are handed to
 /// std::to_chars itself.
 char* shortestChars(char* out, double value);
+
+/// shortestChars with a memory of the numbers written lately: a number written again (the same
+/// angle in two Euler sequences, the negated angle of the other solution) is copied instead of
+/// formatted. The same text as shortestChars; one cache per thread.
+class ShortestCharsCache {
+ public:
+  char* write(char* out, double value);
+
+ private:
+  struct Entry {
+    std::uint64_t magnitude_bits = ~std::uint64_t{0};  // of |value|; a NaN, never looked up
+    std::uint8_t length = 0;
+    char text[kShortestDoubleChars - 1];  // of |value|
+  };
+  std::array<Entry, 256> entries_{};
+};
 
 }  // namespace rotlab::support

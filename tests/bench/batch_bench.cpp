@@ -8,13 +8,16 @@
 // process (wait4's ru_maxrss). The limits, measured in this process on the same data:
 //  - write: the same number of bytes written from memory to a file in the same folder, in
 //    1 MiB write(2) calls (the page cache's copy; no fsync, like the batch);
-//  - to_chars: the shortest round-trip std::to_chars of the batch's own numbers (the doubles
-//    of one --to all line, for every line), in ns per double, and that for all the numbers of
-//    the output spread over the cores.
-// The ratio compares the batch's wall time with the larger of the two limits.
+//  - formatting: the batch's own numbers (the doubles of one --to all line, for every line)
+//    written as their shortest round-trip text by libstdc++'s std::to_chars, by rotlab's
+//    shortestChars, and by shortestChars through the batch's cache of texts (a number repeated
+//    in a line is copied): ns per double, and for all the numbers spread over the cores.
+// The ratio compares the batch's wall time with the larger of the write and the formatting
+// the batch does (the cached one).
 // With --rss-lines=M (e.g. 1000000) one more run converts M lines --to all to /dev/null and
 // prints its peak RSS: the memory of the streaming batch does not grow with the input.
 #include <rotlab/rotlab.hpp>
+#include <rotlab/support/shortest_double.hpp>
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -31,6 +34,7 @@
 #include <filesystem>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 extern char** environ;
@@ -118,15 +122,18 @@ double writeSeconds(const std::string& path, std::size_t bytes) {
   return best;
 }
 
-// Seconds of std::to_chars (shortest round trip) for the numbers of --to all on `lines`
-// rotations of `seed`, made again block by block (so this process never holds them all: a
-// child's peak RSS counts its parent's at the spawn); the best of 2 passes.
-double toCharsSeconds(std::uint64_t seed, std::size_t lines, std::size_t& count) {
+enum class Formatter { ToChars, Shortest, ShortestCached };
+
+// Seconds of `formatter` for the numbers of --to all on `lines` rotations of `seed`, made
+// again block by block (so this process never holds them all: a child's peak RSS counts its
+// parent's at the spawn); the best of 2 passes.
+double formatSeconds(Formatter formatter, std::uint64_t seed, std::size_t lines, std::size_t& count) {
   double best = 1e30;
   std::vector<double> block;
   std::vector<char> out;
   for (int pass = 0; pass < 2; ++pass) {
     RandomRotations random(seed);
+    support::ShortestCharsCache cache;
     double seconds = 0;
     count = 0;
     for (std::size_t done = 0; done < lines;) {
@@ -135,12 +142,28 @@ double toCharsSeconds(std::uint64_t seed, std::size_t lines, std::size_t& count)
         const std::vector<double> v = numbersOfLine(Rotation::fromQuaternion(random.next()));
         block.insert(block.end(), v.begin(), v.end());
       }
-      out.resize(block.size() * 25 + 32);
+      out.resize(block.size() * 25 + support::kShortestDoubleRoom);
       const auto start = Clock::now();
       char* p = out.data();
-      for (double x : block) {
-        p = std::to_chars(p, p + 25, x).ptr;
-        *p++ = ',';
+      switch (formatter) {
+        case Formatter::ToChars:
+          for (double x : block) {
+            p = std::to_chars(p, p + 25, x).ptr;
+            *p++ = ',';
+          }
+          break;
+        case Formatter::Shortest:
+          for (double x : block) {
+            p = support::shortestChars(p, x);
+            *p++ = ',';
+          }
+          break;
+        case Formatter::ShortestCached:
+          for (double x : block) {
+            p = cache.write(p, x);
+            *p++ = ',';
+          }
+          break;
       }
       seconds += std::chrono::duration<double>(Clock::now() - start).count();
       count += block.size();
@@ -258,15 +281,19 @@ int main(int argc, char** argv) {
   if (all_bytes > 0) {
     const double write_s = writeSeconds(output, all_bytes);
     std::size_t count = 0;
-    const double to_chars_cpu_s = toCharsSeconds(kSeed, lines, count);
-    const double ns = to_chars_cpu_s * 1e9 / static_cast<double>(count);
-    const double to_chars_s = to_chars_cpu_s / cores;
-    const double limit_s = std::max(write_s, to_chars_s);
-    std::printf("\nphysical limits for --to all (%.1f MB, %zu numbers):\n", static_cast<double>(all_bytes) / 1e6, count);
+    std::printf("\nphysical limits for --to all (%.1f MB):\n", static_cast<double>(all_bytes) / 1e6);
     std::printf("  write from memory to a file: %.3f s (%.0f MB/s)\n", write_s, static_cast<double>(all_bytes) / 1e6 / write_s);
-    std::printf("  std::to_chars: %.1f ns per double, %.3f s for all numbers over %u cores\n", ns, to_chars_s, cores);
-    std::printf("  batch %.3f s = %.1fx the larger limit (%.3f s), %.1fx write + to_chars (%.3f s)\n", all_wall_s,
-                all_wall_s / limit_s, limit_s, all_wall_s / (write_s + to_chars_s), write_s + to_chars_s);
+    double format_s = 0;
+    for (const auto& [formatter, name] : {std::pair{Formatter::ToChars, "std::to_chars"}, std::pair{Formatter::Shortest, "rotlab shortestChars"},
+                                          std::pair{Formatter::ShortestCached, "shortestChars + cache (the batch's)"}}) {
+      const double cpu_s = formatSeconds(formatter, kSeed, lines, count);
+      format_s = cpu_s / cores;  // the last: what the batch does
+      std::printf("  %-36s %5.1f ns per double, %.3f s for the %zu numbers over %u cores\n", name,
+                  cpu_s * 1e9 / static_cast<double>(count), format_s, count, cores);
+    }
+    const double limit_s = std::max(write_s, format_s);
+    std::printf("  batch %.3f s = %.1fx the larger limit (%.3f s), %.1fx write + formatting (%.3f s)\n", all_wall_s,
+                all_wall_s / limit_s, limit_s, all_wall_s / (write_s + format_s), write_s + format_s);
   }
   if (rss_lines > 0) {
     const Run run = spawn({cli, "convert", "--batch", stem + ".rss.txt", "--to", "all", "--json"}, "/dev/null");

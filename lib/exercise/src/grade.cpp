@@ -125,6 +125,7 @@ ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& she
   std::unordered_set<std::string> seen;  // student and exercise id, see answerKey()
   std::vector<std::map<Mistake, int>> per_exercise(report.exercises.size());
   std::map<Mistake, int> overall;
+  report.answers.reserve(sheet.rows.size());
   for (AnswerRow row : sheet.rows) {
     // A roster's ids are unique ignoring case (they name files): "S01" answers as "s01".
     if (personal)
@@ -145,12 +146,13 @@ ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& she
       continue;
     }
     GradedAnswer g;
-    g.row = row;
     g.exercise_index = it->second;
     g.result_index = result_index.at(exercises[it->second].id);
     const Exercise& e = exercises[it->second];
+    student_index.emplace(row.student, 0);
+    g.row = std::move(row);
     try {
-      g.verdict = check(e, keys[it->second], row.answer);
+      g.verdict = check(e, keys[it->second], g.row.answer);
     } catch (const InputError& err) {
       g.readable = false;
       g.read_error = err.what();
@@ -165,7 +167,6 @@ ClassReport grade(const std::vector<Exercise>& exercises, const AnswerSheet& she
       ++per_exercise[g.result_index][g.verdict.diagnosis->mistake];
       ++overall[g.verdict.diagnosis->mistake];
     }
-    student_index.emplace(row.student, 0);
     report.answers.push_back(std::move(g));
   }
   // Students, sorted by name, with their answers in exercise order.

@@ -2,11 +2,14 @@
 // JSON text written as it goes, without building a tree: the CLI's one-line objects (compact)
 // and the class report laid out as nlohmann's dump(2) lays out a tree (indented: two spaces a
 // level, `"key": value`, empty containers as {} and []). Standard C++ only.
-//  - numbers: the shortest text that reads back to the same double (std::to_chars), 0 for -0;
+//  - numbers: the shortest text that reads back to the same double (what std::to_chars writes,
+//    by shortestChars), 0 for -0;
 //    a NaN or an infinity throws std::logic_error (JSON has no such numbers, rotlab prints none);
 //  - strings and keys: escaped as JSON requires (\" \\ \b \f \n \r \t, \u00XX for the other
 //    control characters), UTF-8 kept as it is, each ill-formed part replaced by U+FFFD, so
 //    input lines and names from a spreadsheet can be echoed safely.
+
+#include <rotlab/support/shortest_double.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -33,6 +36,9 @@ class JsonWriter {
   enum class Layout { Compact, Indented };
 
   explicit JsonWriter(std::string& out, Layout layout = Layout::Compact) : out_(out), layout_(layout) {}
+  /// Numbers through `numbers_cache` (kept by the caller, for many writers in turn on one
+  /// thread): the same text, repeated numbers copied.
+  JsonWriter(std::string& out, ShortestCharsCache& numbers_cache) : out_(out), layout_(Layout::Compact), cache_(&numbers_cache) {}
 
   JsonWriter& beginObject() { return open('{'); }
   JsonWriter& endObject() { return close('}'); }
@@ -61,14 +67,17 @@ class JsonWriter {
   }
 
  private:
-  static constexpr std::size_t kNumberChars = 24;  // the longest shortest-round-trip double
-  // Writes the JSON number of `value` at `p` (at most kNumberChars); returns its end.
-  static char* writeNumber(char* p, double value);
+  static constexpr std::size_t kNumberChars = kShortestDoubleChars;  // the longest number text
+  // Writes the JSON number of `value` at `p` (at most kNumberChars, kShortestDoubleRoom of room
+  // needed); returns its end.
+  char* writeNumber(char* p, double value);
   // Before a value or a key: the comma after the previous item of the container (at `p`, for
   // the caller to append with its own text; returns the end) and, indented, the new line and
   // the indentation (appended; not right after a key).
   char* separate(char* p);
   JsonWriter& open(char bracket);
+  // Appends [begin, end) (std::string's iterator append would go through its replace).
+  void put(const char* begin, const char* end) { out_.append(begin, static_cast<std::size_t>(end - begin)); }
   JsonWriter& close(char bracket);
 
   std::string& out_;
@@ -76,6 +85,7 @@ class JsonWriter {
   bool need_comma_ = false;  // an item precedes in the open container (so it is not empty)
   bool after_key_ = false;
   std::size_t depth_ = 0;    // open objects and arrays
+  ShortestCharsCache* cache_ = nullptr;
 };
 
 // The writer's own methods are inline: --batch writes millions of numbers and keys.
@@ -101,7 +111,7 @@ inline JsonWriter& JsonWriter::open(char bracket) {
   char text[2];
   char* p = separate(text);
   *p++ = bracket;
-  out_.append(text, p);
+  put(text, p);
   ++depth_;
   need_comma_ = false;
   return *this;
@@ -120,19 +130,21 @@ inline JsonWriter& JsonWriter::close(char bracket) {
 
 inline JsonWriter& JsonWriter::key(std::string_view name) {
   char text[64];  // the writer's own names are short and plain: one append for ,"key":
-  const bool plain = name.size() + 5 <= sizeof text &&
+  const bool plain = name.size() + 6 <= sizeof text &&
                      std::all_of(name.begin(), name.end(), [](char c) { return detail::plainJsonByte(static_cast<unsigned char>(c)); });
   char* p = separate(text);
   if (plain) {
     *p++ = '"';
     p = std::copy(name.begin(), name.end(), p);
     *p++ = '"';
-    out_.append(text, p);
+    *p++ = ':';
+    if (layout_ == Layout::Indented) *p++ = ' ';
+    put(text, p);
   } else {
-    out_.append(text, p);
+    put(text, p);
     appendJsonString(out_, name);
+    out_ += layout_ == Layout::Compact ? ":" : ": ";
   }
-  out_ += layout_ == Layout::Compact ? ":" : ": ";
   need_comma_ = false;  // the value follows without one
   after_key_ = true;
   return *this;
@@ -144,39 +156,39 @@ inline char* JsonWriter::writeNumber(char* p, double value) {
     *p++ = '0';  // also -0
     return p;
   }
-  return std::to_chars(p, p + kNumberChars, value).ptr;  // shortest round trip
+  return cache_ != nullptr ? cache_->write(p, value) : shortestChars(p, value);
 }
 
 inline JsonWriter& JsonWriter::number(double value) {
-  char text[kNumberChars + 1];
-  out_.append(text, writeNumber(separate(text), value));
+  char text[1 + kShortestDoubleRoom];
+  put(text, writeNumber(separate(text), value));
   return *this;
 }
 
 inline JsonWriter& JsonWriter::integer(long long value) {
   char text[24];
   char* p = separate(text);
-  out_.append(text, std::to_chars(p, text + sizeof text, value).ptr);
+  put(text, std::to_chars(p, text + sizeof text, value).ptr);
   return *this;
 }
 
 inline JsonWriter& JsonWriter::boolean(bool value) {
   char text[1];
-  out_.append(text, separate(text));
+  put(text, separate(text));
   out_ += value ? "true" : "false";
   return *this;
 }
 
 inline JsonWriter& JsonWriter::null() {
   char text[1];
-  out_.append(text, separate(text));
+  put(text, separate(text));
   out_ += "null";
   return *this;
 }
 
 inline JsonWriter& JsonWriter::string(std::string_view text) {
   char comma[1];
-  out_.append(comma, separate(comma));
+  put(comma, separate(comma));
   appendJsonString(out_, text);
   return *this;
 }
@@ -188,7 +200,7 @@ inline JsonWriter& JsonWriter::numbers(const double* values, std::size_t count) 
     for (std::size_t i = 0; i < count; ++i) number(values[i]);
     return endArray();
   }
-  char text[2 + kBatch * (kNumberChars + 1) + 1];
+  char text[2 + (kBatch - 1) * (kNumberChars + 1) + kShortestDoubleRoom + 1];
   char* p = separate(text);
   *p++ = '[';
   for (std::size_t i = 0; i < count; ++i) {
@@ -196,7 +208,7 @@ inline JsonWriter& JsonWriter::numbers(const double* values, std::size_t count) 
     p = writeNumber(p, values[i]);
   }
   *p++ = ']';
-  out_.append(text, p);
+  put(text, p);
   return *this;
 }
 

@@ -46,6 +46,16 @@ SinCos sinCosFirstQuadrant(double x) {
   return {2.0 * sin_h * cos_h, (cos_h - sin_h) * (cos_h + sin_h)};
 }
 
+// 1 / sqrt(n2) for n2 > 0. Near 1, where every unit input lies, by its series
+// 1 - e/2 + 3e^2/8 in e = n2 - 1 (the next term, 5|e|^3/16 < 2^-61, is below the rounding, and
+// the result is rounded once); elsewhere by a square root and a division.
+double inverseSqrt(double n2) {
+  const double e = n2 - 1.0;
+  if (std::abs(e) < 0x1p-20) [[likely]]
+    return 1.0 + e * (-0.5 + 0.375 * e);
+  return 1.0 / std::sqrt(n2);
+}
+
 }  // namespace
 
 Quaternion slerp(const Quaternion& q0_in, const Quaternion& q1_in, double t, ShortestPath shortest) {
@@ -53,24 +63,23 @@ Quaternion slerp(const Quaternion& q0_in, const Quaternion& q1_in, double t, Sho
   const double n0 = q0_in.squaredNorm(), n1 = q1_in.squaredNorm();
   if (!(n0 > 0x1p-900 && n0 < 0x1p900 && n1 > 0x1p-900 && n1 < 0x1p900)) [[unlikely]]
     return slerp(q0_in.normalized(), q1_in.normalized(), t, shortest);  // throws for 0, NaN, inf
-  const Quaternion q0 = q0_in * (1.0 / std::sqrt(n0));
-  Quaternion q1 = q1_in * (1.0 / std::sqrt(n1));
-  double d = dot(q0, q1);
-  if (shortest == ShortestPath::Yes) {
-    const double sign = std::copysign(1.0, d);
-    q1 = sign * q1;
-    d *= sign;
-  }
-  // The arc angle W from the chord |q1 - q0| = 2 sin(W/2), accurate for nearly equal
-  // quaternions where acos(d) is not; beyond pi/2 (only without the shortest path) from
-  // |q1 + q0| = 2 cos(W/2).
-  const bool near = d >= 0.0;
-  const Quaternion chord = near ? q1 - q0 : q1 + q0;
-  const double half_arc = std::asin(0.5 * std::sqrt(chord.squaredNorm()));
-  const double omega = near ? 2.0 * half_arc : kPi - 2.0 * half_arc;
+  const Quaternion q0 = q0_in * inverseSqrt(n0);
+  Quaternion q1 = q1_in * inverseSqrt(n1);
+  const double d = dot(q0, q1);
+  if (shortest == ShortestPath::Yes) q1 = std::copysign(1.0, d) * q1;
+  // The arc angle W from the shorter of the chords |q1 - q0| = 2 sin(W/2) and
+  // |q1 + q0| = 2 cos(W/2), accurate for nearly equal quaternions where acos(d) is not (and
+  // for nearly opposite ones without the shortest path).
+  const Quaternion difference = q1 - q0, sum = q1 + q0;
+  const double difference2 = difference.squaredNorm(), sum2 = sum.squaredNorm();
+  const bool near = difference2 <= sum2;
+  const double half_chord = std::asin(0.5 * std::sqrt(near ? difference2 : sum2));
+  const double omega = near ? 2.0 * half_chord : kPi - 2.0 * half_chord;
   // slerp = cos(tW) q0 + sin(tW) p with p the unit quaternion orthogonal to q0 in the plane of
-  // the arc (one sine and one cosine; unit for every t, extrapolation too). p is the chord minus
-  // its part along q0: the small chord carries no cancellation, unlike q1 - d q0 with d rounded.
+  // the arc (one sine and one cosine; unit for every t, extrapolation too). p is the shorter
+  // chord minus its part along q0: a small chord carries no cancellation, unlike q1 - d q0 with
+  // d rounded.
+  const Quaternion& chord = near ? difference : sum;
   const Quaternion orthogonal = chord - dot(chord, q0) * q0;  // sin W * p
   const double sin_omega = std::sqrt(orthogonal.squaredNorm());
   if (sin_omega < 1e-12) [[unlikely]] {

@@ -130,31 +130,9 @@ Vec3 Quaternion::rotateBySandwich(const Vec3& v) const {
   return {r.x, r.y, r.z};
 }
 
-Quaternion operator+(const Quaternion& q, const Quaternion& p) {
-  return {q.w + p.w, q.x + p.x, q.y + p.y, q.z + p.z};
-}
-Quaternion operator-(const Quaternion& q, const Quaternion& p) {
-  return {q.w - p.w, q.x - p.x, q.y - p.y, q.z - p.z};
-}
-Quaternion operator-(const Quaternion& q) { return {-q.w, -q.x, -q.y, -q.z}; }
-Quaternion operator*(double lambda, const Quaternion& q) {
-  return {lambda * q.w, lambda * q.x, lambda * q.y, lambda * q.z};
-}
-Quaternion operator*(const Quaternion& q, double lambda) { return lambda * q; }
-
-Quaternion operator*(const Quaternion& q, const Quaternion& p) {
-  // eq. (23)-(26), term by term.
-  return {q.w * p.w - q.x * p.x - q.y * p.y - q.z * p.z,
-          q.y * p.z - q.z * p.y + p.w * q.x + q.w * p.x,
-          q.z * p.x - q.x * p.z + p.w * q.y + q.w * p.y,
-          q.x * p.y - q.y * p.x + p.w * q.z + q.w * p.z};
-}
-
 bool operator==(const Quaternion& q, const Quaternion& p) {
   return q.w == p.w && q.x == p.x && q.y == p.y && q.z == p.z;
 }
-
-double dot(const Quaternion& q, const Quaternion& p) { return q.w * p.w + q.x * p.x + q.y * p.y + q.z * p.z; }
 
 double maxAbsDifference(const Quaternion& q, const Quaternion& p) {
   return std::max({std::abs(q.w - p.w), std::abs(q.x - p.x), std::abs(q.y - p.y), std::abs(q.z - p.z)});

@@ -105,6 +105,7 @@ TEST(FastPaths, SlerpAgainstLongDoubleReference) {
   EXPECT_LT(worst_inside, 6e-16);
   EXPECT_LT(worst_outside, 2e-15);
   EXPECT_LT(worst_unit, 6e-16);
+  std::printf("slerp: %.2e in [0, 1], %.2e outside, |q| - 1 up to %.2e\n", worst_inside, worst_outside, worst_unit);
 }
 
 // Below W = 1e-12 slerp is nlerp; around that boundary and at t near 0 and 1 both agree with

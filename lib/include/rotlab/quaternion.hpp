@@ -80,17 +80,30 @@ struct Quaternion {
   Vec3 rotateBySandwich(const Vec3& v) const;
 };
 
-Quaternion operator+(const Quaternion& q, const Quaternion& p);  // eq. (21)
-Quaternion operator-(const Quaternion& q, const Quaternion& p);
-Quaternion operator-(const Quaternion& q);
-Quaternion operator*(double lambda, const Quaternion& q);  // eq. (22)
-Quaternion operator*(const Quaternion& q, double lambda);
+// The arithmetic is inline: it is the inner loop of slerp, the spline and composition.
+inline Quaternion operator+(const Quaternion& q, const Quaternion& p) {  // eq. (21)
+  return {q.w + p.w, q.x + p.x, q.y + p.y, q.z + p.z};
+}
+inline Quaternion operator-(const Quaternion& q, const Quaternion& p) {
+  return {q.w - p.w, q.x - p.x, q.y - p.y, q.z - p.z};
+}
+inline Quaternion operator-(const Quaternion& q) { return {-q.w, -q.x, -q.y, -q.z}; }
+inline Quaternion operator*(double lambda, const Quaternion& q) {  // eq. (22)
+  return {lambda * q.w, lambda * q.x, lambda * q.y, lambda * q.z};
+}
+inline Quaternion operator*(const Quaternion& q, double lambda) { return lambda * q; }
 /// The Hamilton product, eq. (23)-(27).
-Quaternion operator*(const Quaternion& q, const Quaternion& p);
+inline Quaternion operator*(const Quaternion& q, const Quaternion& p) {
+  // eq. (23)-(26), term by term.
+  return {q.w * p.w - q.x * p.x - q.y * p.y - q.z * p.z,
+          q.y * p.z - q.z * p.y + p.w * q.x + q.w * p.x,
+          q.z * p.x - q.x * p.z + p.w * q.y + q.w * p.y,
+          q.x * p.y - q.y * p.x + p.w * q.z + q.w * p.z};
+}
 bool operator==(const Quaternion& q, const Quaternion& p);  // component-wise, exact
 
 /// 4D dot product q . p.
-double dot(const Quaternion& q, const Quaternion& p);
+inline double dot(const Quaternion& q, const Quaternion& p) { return q.w * p.w + q.x * p.x + q.y * p.y + q.z * p.z; }
 /// Largest component-wise difference, exact sign (q and -q differ).
 double maxAbsDifference(const Quaternion& q, const Quaternion& p);
 /// True when q and p are the same rotation within the tolerance, up to sign.

@@ -179,15 +179,10 @@ NearestRotation nearestRotation(const Mat3& m) {
   return result;
 }
 
-Mat3 detail::quaternionToMatrixSlow(const Quaternion& q) {
+Quaternion detail::quaternionForMatrixSlow(const Quaternion& q) {
   if (!q.isFinite()) throw InputError("quaternion has a NaN or infinite component");
-  // s = 2 / n(q)^2 makes the formula right for non-unit quaternions too; at the ends of the
-  // double range (where n^2 over- or underflows) normalize robustly first.
-  const double n2 = q.squaredNorm();
-  const bool in_range = n2 > 0x1p-900 && n2 < 0x1p900;
-  const Quaternion u = in_range ? q : q.normalized();  // throws for the zero quaternion
-  const double s = in_range ? 2.0 / n2 : 2.0;
-  return rotationMatrixOf(u, s);
+  // At the ends of the double range, where n(q)^2 over- or underflows, normalize robustly.
+  return q.normalized();  // throws for the zero quaternion
 }
 
 Quaternion detail::matrixToQuaternionSlow(const Mat3& r_in) {

@@ -69,24 +69,46 @@ namespace detail {
 /// The matrix of eq. (37) for q with s = 2 / n(q)^2 (s = 2 for a unit quaternion).
 inline Mat3 rotationMatrixOf(const Quaternion& q, double s) {
   const double w = q.w, x = q.x, y = q.y, z = q.z;
-  // glm::dmat3's nine-value constructor takes the columns one after the other.
-  return Mat3(1.0 - s * (y * y + z * z), s * (x * y + w * z), s * (x * z - w * y),   // column 1
-              s * (x * y - w * z), 1.0 - s * (x * x + z * z), s * (y * z + w * x),   // column 2
-              s * (x * z + w * y), s * (y * z - w * x), 1.0 - s * (x * x + y * y));  // column 3
+  // Entry by entry into the result (set(m, row, col, v)), not through GLM's nine-value
+  // constructor, whose temporary compilers copy over.
+  Mat3 m;
+  set(m, 0, 0, 1.0 - s * (y * y + z * z));
+  set(m, 1, 0, s * (x * y + w * z));
+  set(m, 2, 0, s * (x * z - w * y));
+  set(m, 0, 1, s * (x * y - w * z));
+  set(m, 1, 1, 1.0 - s * (x * x + z * z));
+  set(m, 2, 1, s * (y * z + w * x));
+  set(m, 0, 2, s * (x * z + w * y));
+  set(m, 1, 2, s * (y * z - w * x));
+  set(m, 2, 2, 1.0 - s * (x * x + y * y));
+  return m;
 }
 /// The cases the inline conversions below hand off: non-finite input (throws), a quaternion
-/// whose n(q)^2 over- or underflows, a matrix with huge entries, a quaternion with w == 0.
-Mat3 quaternionToMatrixSlow(const Quaternion& q);
+/// whose n(q)^2 over- or underflows (returned normalized), a matrix with huge entries, a
+/// quaternion with w == 0.
+Quaternion quaternionForMatrixSlow(const Quaternion& q);
 Quaternion matrixToQuaternionSlow(const Mat3& r);
 }  // namespace detail
 
 /// Unit quaternion -> rotation matrix. A non-unit quaternion is normalized first; throws
-/// InputError for zero or non-finite input. One comparison of n(q)^2 validates the input.
+/// InputError for zero or non-finite input. Comparisons of n(q)^2 validate the input.
 inline Mat3 quaternionToMatrix(const Quaternion& q) {
-  const double n2 = q.squaredNorm();  // NaN fails the comparison
-  if (!(n2 > 0x1p-900 && n2 < 0x1p900)) [[unlikely]]
-    return detail::quaternionToMatrixSlow(q);
-  return detail::rotationMatrixOf(q, 2.0 / n2);
+  const double n2 = q.squaredNorm();
+  // s = 2 / n2 near 1 (every unit quaternion) by its series 2 (1 - e + e^2) in e = n2 - 1,
+  // whose next term 2|e|^3 < 2^-59 is below the rounding; NaN fails every comparison. One
+  // return of one matrix: the result is built in place, not copied from a temporary.
+  const double e = n2 - 1.0;
+  Quaternion u = q;
+  double s = 2.0 + e * (-2.0 + 2.0 * e);
+  if (!(std::abs(e) < 0x1p-20)) [[unlikely]] {
+    if (n2 > 0x1p-900 && n2 < 0x1p900) {
+      s = 2.0 / n2;
+    } else {
+      u = detail::quaternionForMatrixSlow(q);
+      s = 2.0;
+    }
+  }
+  return detail::rotationMatrixOf(u, s);
 }
 
 /// Rotation matrix -> canonical unit quaternion by Shepperd's method: the largest of the four

@@ -159,9 +159,11 @@ namespace {
 // atan2 results lie in [-pi, pi]; the ranges of docs/conventions.md take pi for -pi.
 double halfOpen(double a) { return a == -kPi ? kPi : a; }
 
-// a + pi wrapped into (-pi, pi] for a in (-pi, pi], rounded once and without a branch on a
-// (0 < a < ulp(pi)/2 rounds a - pi to -pi, which halfOpen takes for pi).
-double oppositeAngle(double a) { return halfOpen(a + (kPi - 2.0 * kPi * static_cast<double>(a > 0.0))); }
+// a + pi wrapped into (-pi, pi] for a in (-pi, pi]: a - pi for a > 0, a + pi otherwise, rounded
+// once and without a branch on a (a comparison with 0 becomes one, mispredicted on random
+// angles): a - copysign(pi, a), where +0 gives -pi, and 0 < a < ulp(pi)/2 rounds a - pi to
+// -pi, both of which halfOpen takes for pi.
+double oppositeAngle(double a) { return halfOpen(a - std::copysign(kPi, a)); }
 
 // Finishes an extraction: puts the angles into the ranges of docs/conventions.md, adds the other branch,
 // and the free combination at gimbal lock.

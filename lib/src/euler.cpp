@@ -167,7 +167,7 @@ double oppositeAngle(double a) { return halfOpen(a - std::copysign(kPi, a)); }
 
 // Finishes an extraction: puts the angles into the ranges of docs/conventions.md, adds the other branch,
 // and the free combination at gimbal lock.
-EulerSolution finish(const EulerSequence& seq, EulerAnglesRad a, bool lock, double distance_rad) {
+inline EulerSolution finish(const EulerSequence& seq, EulerAnglesRad a, bool lock, double distance_rad) {
   EulerSolution s{seq, {}, std::nullopt, lock, 0, distance_rad};
   a[0] = halfOpen(a[0]);
   a[2] = halfOpen(a[2]);

@@ -102,6 +102,21 @@ void q2m_eigen(benchmark::State& s) {
   convertAll<Eigen::Matrix3d>(s, [](const Inputs& in, std::size_t i) { return in.eq[i].toRotationMatrix(); });
 }
 
+// Rotation -> matrix: the precondition (unit, canonical) is in the type, so nothing is
+// validated. GLM and Eigen as in q2m, on the same quaternions.
+const std::vector<Rotation>& rotations() {
+  static const std::vector<Rotation> r = [] {
+    std::vector<Rotation> v;
+    for (const Quaternion& q : inputs().q) v.push_back(Rotation::fromQuaternion(q));
+    return v;
+  }();
+  return r;
+}
+void r2m_rotlab(benchmark::State& s) {
+  const std::vector<Rotation>& r = rotations();
+  convertAll<Mat3>(s, [&r](const Inputs&, std::size_t i) { return r[i].matrix(); });
+}
+
 // quaternion -> Euler. GLM: eulerAngles(q) is its only direct one (ZYX); "glm_mat" goes
 // through mat4_cast and extractEulerAngle*, as a GLM user would for any other sequence.
 // Eigen has no quaternion -> Euler: toRotationMatrix().eulerAngles().
@@ -361,6 +376,7 @@ struct Group {
 const Group kGroups[] = {
     {"m2q", "matrix -> quaternion"},
     {"q2m", "quaternion -> matrix"},
+    {"r2m", "Rotation -> matrix (unit by type)"},
     {"q2e_ZYX", "quaternion -> Euler ZYX"},
     {"q2e_ZXZ", "quaternion -> Euler ZXZ"},
     {"m2e_ZYX", "matrix -> Euler ZYX"},
@@ -376,6 +392,7 @@ void registerAll() {
   const std::pair<const char*, Fn> micro[] = {
       {"m2q/rotlab", m2q_rotlab},         {"m2q/glm", m2q_glm},           {"m2q/eigen", m2q_eigen},
       {"q2m/rotlab", q2m_rotlab},         {"q2m/glm", q2m_glm},           {"q2m/eigen", q2m_eigen},
+      {"r2m/rotlab", r2m_rotlab},         {"r2m/glm", q2m_glm},           {"r2m/eigen", q2m_eigen},
       {"q2e_ZYX/rotlab", q2e_ZYX_rotlab}, {"q2e_ZYX/glm", q2e_ZYX_glm},   {"q2e_ZYX/glm_mat", q2e_ZYX_glm_mat},
       {"q2e_ZYX/eigen", q2e_ZYX_eigen},   {"q2e_ZXZ/rotlab", q2e_ZXZ_rotlab}, {"q2e_ZXZ/glm", q2e_ZXZ_glm},
       {"q2e_ZXZ/eigen", q2e_ZXZ_eigen},   {"m2e_ZYX/rotlab", m2e_ZYX_rotlab}, {"m2e_ZYX/glm", m2e_ZYX_glm},

@@ -148,12 +148,12 @@ TEST(FastPaths, MatrixToQuaternionEveryCase) {
 
 }  // namespace
 
-// quaternionToMatrix and slerp take 2 / |q|^2 and 1 / |q| from a series when |q|^2 is within
-// 2^-20 of 1, else by division: quaternions scaled to either side of that bound against the
-// long double matrix of eq. (37) and the long double slerp, both of the normalized quaternion.
+// slerp takes 1 / |q| from a series when |q|^2 is within 2^-20 of 1, else by division:
+// quaternions scaled to either side of that bound against the long double slerp; and
+// quaternionToMatrix of the same quaternions against the long double matrix of eq. (37).
 TEST(FastPaths, SeriesNearUnitNormAgainstLongDouble) {
   TestRng rng(2020);
-  double worst_matrix = 0.0, worst_divided = 0.0, worst_slerp = 0.0;
+  double worst_matrix = 0.0, worst_slerp = 0.0;
   for (int n = 0; n < 20000; ++n) {
     const Quaternion q = rng.unitQuaternion();
     const double delta = (n % 2 ? 1.0 : -1.0) * std::ldexp(1.0, -22) * rng.uniform(0.0, 8.0);  // up to 2^-19
@@ -164,20 +164,15 @@ TEST(FastPaths, SeriesNearUnitNormAgainstLongDouble) {
                                {s * (x * y + w * z), 1 - s * (x * x + z * z), s * (y * z - w * x)},
                                {s * (x * z - w * y), s * (y * z + w * x), 1 - s * (x * x + y * y)}};
     const Mat3 m = rotlab::quaternionToMatrix(scaled);
-    // The same formula with s by a division, for comparison: the series must be no worse.
-    const Mat3 divided = rotlab::detail::rotationMatrixOf(scaled, 2.0 / scaled.squaredNorm());
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) {
+      for (int c = 0; c < 3; ++c)
         worst_matrix = std::max(worst_matrix, static_cast<double>(std::abs(LD(rotlab::at(m, r, c)) - expected[r][c])));
-        worst_divided = std::max(worst_divided, static_cast<double>(std::abs(LD(rotlab::at(divided, r, c)) - expected[r][c])));
-      }
     Quaternion q1 = (1.0 - delta) * rng.unitQuaternion();
     if (rotlab::dot(q1, q) < 0.0) q1 = -q1;  // the reference takes the arc as given
     const double t = rng.uniform(0.0, 1.0);
     worst_slerp = std::max(worst_slerp, distance(rotlab::slerp(scaled, q1, t), slerpReference(scaled, q1, t)));
   }
-  EXPECT_LE(worst_matrix, worst_divided);
   EXPECT_LT(worst_matrix, 8e-16);
   EXPECT_LT(worst_slerp, 8e-16);  // unit inputs: 6e-16 (above); here the inputs' scale adds a rounding
-  std::printf("near-unit series: matrix %.2e (by division %.2e), slerp %.2e\n", worst_matrix, worst_divided, worst_slerp);
+  std::printf("near-unit inputs: matrix %.2e, slerp %.2e\n", worst_matrix, worst_slerp);
 }

@@ -94,19 +94,14 @@ Quaternion matrixToQuaternionSlow(const Mat3& r);
 /// InputError for zero or non-finite input. Comparisons of n(q)^2 validate the input.
 inline Mat3 quaternionToMatrix(const Quaternion& q) {
   const double n2 = q.squaredNorm();
-  // s = 2 / n2 near 1 (every unit quaternion) by its series 2 (1 - e + e^2) in e = n2 - 1,
-  // whose next term 2|e|^3 < 2^-59 is below the rounding; NaN fails every comparison. One
-  // return of one matrix: the result is built in place, not copied from a temporary.
-  const double e = n2 - 1.0;
+  // One return of one matrix: the result is built in place, not copied from a temporary.
+  // s = 2 / n2 by a division, so that every entry is what it has always been (the batch's
+  // output stays byte for byte); NaN fails the comparison.
   Quaternion u = q;
-  double s = 2.0 + e * (-2.0 + 2.0 * e);
-  if (!(std::abs(e) < 0x1p-20)) [[unlikely]] {
-    if (n2 > 0x1p-900 && n2 < 0x1p900) {
-      s = 2.0 / n2;
-    } else {
-      u = detail::quaternionForMatrixSlow(q);
-      s = 2.0;
-    }
+  double s = 2.0 / n2;
+  if (!(n2 > 0x1p-900 && n2 < 0x1p900)) [[unlikely]] {
+    u = detail::quaternionForMatrixSlow(q);
+    s = 2.0;
   }
   return detail::rotationMatrixOf(u, s);
 }

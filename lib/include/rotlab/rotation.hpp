@@ -42,12 +42,8 @@ class Rotation {
   static Rotation fromBasic(Axis axis, double angle_rad);
 
   const Quaternion& quaternion() const { return q_; }  // canonical, unit
-  /// No validation: the quaternion is unit and finite by construction, so |q|^2 - 1 = e is a
-  /// few ulps and s = 2 / |q|^2 is its series 2 (1 - e + e^2), as in quaternionToMatrix.
-  Mat3 matrix() const {
-    const double e = q_.squaredNorm() - 1.0;
-    return detail::rotationMatrixOf(q_, 2.0 + e * (-2.0 + 2.0 * e));
-  }
+  /// No validation: the quaternion is unit and finite by construction.
+  Mat3 matrix() const { return detail::rotationMatrixOf(q_, 2.0 / q_.squaredNorm()); }
   AxisAngle axisAngle() const;
   Vec3 rotationVector() const;
   EulerSolution euler(const EulerSequence& seq, double gimbal_tolerance_rad = kGimbalToleranceRad) const;

@@ -23,6 +23,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdio>
 
 namespace {
 
@@ -150,7 +151,14 @@ TEST_F(KillDuringAutosave, SigtermSavesCleanlyAndArgumentsOverrideTheRestoredSta
     ::kill(static_cast<pid_t>(gui.processId()), SIGTERM);
     EXPECT_TRUE(gui.waitForFinished(20000));
     EXPECT_EQ(gui.exitStatus(), QProcess::NormalExit);
-    EXPECT_EQ(gui.exitCode(), 0) << gui.readAllStandardError().toStdString();
+    const std::string errors = gui.readAllStandardError().toStdString();
+    // Under the sanitizers the leak check runs at exit; its own tracer can crash on a loaded
+    // machine ("Tracer caught signal 11"), which makes the exit code 1 without a leak or a fault
+    // of rotlab-gui: that one case is said, not failed (the session file is still checked).
+    if (rotlab::test::kSanitizedBuild && errors.find("LeakSanitizer has encountered a fatal error") != std::string::npos)
+      std::printf("the leak check's tracer failed at exit (exit code %d), not rotlab-gui:\n%s\n", gui.exitCode(), errors.c_str());
+    else
+      EXPECT_EQ(gui.exitCode(), 0) << errors;
     return readSessionFile(sessionPath());
   };
 

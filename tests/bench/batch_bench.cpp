@@ -144,27 +144,16 @@ double formatSeconds(Formatter formatter, std::uint64_t seed, std::size_t lines,
       }
       out.resize(block.size() * 25 + support::kShortestDoubleRoom);
       const auto start = Clock::now();
-      char* p = out.data();
-      switch (formatter) {
-        case Formatter::ToChars:
-          for (double x : block) {
-            p = std::to_chars(p, p + 25, x).ptr;
-            *p++ = ',';
-          }
-          break;
-        case Formatter::Shortest:
-          for (double x : block) {
-            p = support::shortestChars(p, x);
-            *p++ = ',';
-          }
-          break;
-        case Formatter::ShortestCached:
-          for (double x : block) {
-            p = cache.write(p, x);
-            *p++ = ',';
-          }
-          break;
-      }
+      const auto formatAll = [&](auto write) {  // one loop per formatter, no switch per number
+        char* p = out.data();
+        for (double x : block) {
+          p = write(p, x);
+          *p++ = ',';
+        }
+      };
+      if (formatter == Formatter::ToChars) formatAll([](char* p, double x) { return std::to_chars(p, p + 25, x).ptr; });
+      else if (formatter == Formatter::Shortest) formatAll([](char* p, double x) { return support::shortestChars(p, x); });
+      else formatAll([&cache](char* p, double x) { return cache.write(p, x); });
       seconds += std::chrono::duration<double>(Clock::now() - start).count();
       count += block.size();
     }

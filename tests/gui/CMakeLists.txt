@@ -106,7 +106,7 @@ rotlab_render_test(sphere --pane sphere --keyframes ${CMAKE_CURRENT_SOURCE_DIR}/
   --expect-color 153,89,255:600)    # SQUAD
 rotlab_render_test(all --pane all --rotation "axis-angle 1,2,3 60" --expect-color ${ROTLAB_AXIS_RGB}:280)
 
-# The subdirectories' tests call rotlab_next_launcher() too.
+# The subdirectories (added only from here) call rotlab_next_launcher() for each test too.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/CMakeLists.txt)
   add_subdirectory(scenes)
 endif()

@@ -31,13 +31,8 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
 file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 # `screen`: the Xvfb screen(s) (the layout tests need a 1920x1080 window).
 macro(rotlab_lesson_test_on name filter timeout_s screen)
-  if(COMMAND rotlab_next_launcher)
-    rotlab_next_launcher()
-    set(lesson_launcher ${ROTLAB_GUI_TEST_LAUNCHER})
-    string(REPLACE "-screen 0 1600x1200x24" "${screen}" lesson_launcher "${lesson_launcher}")
-  else()
-    set(lesson_launcher xvfb-run -a -s "${screen}")
-  endif()
+  rotlab_next_launcher()  # this test's own display start number
+  string(REPLACE "-screen 0 1600x1200x24" "${screen}" lesson_launcher "${ROTLAB_GUI_TEST_LAUNCHER}")
   rotlab_gtest_group(${name} ${lesson_launcher} $<TARGET_FILE:test_gui_lesson> --gtest_filter=${filter})
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT ${timeout_s}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")

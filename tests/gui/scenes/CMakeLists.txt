@@ -5,30 +5,22 @@ find_package(VTK REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 IOImage)
 add_executable(test_gui_scenes scenes_test.cpp)
 target_link_libraries(test_gui_scenes PRIVATE rotlab::ui rotlab::ui_internals ${VTK_LIBRARIES} GTest::gtest GTest::gtest_main rotlab_warnings)
 vtk_module_autoinit(TARGETS test_gui_scenes MODULES ${VTK_LIBRARIES})
-# The launcher of tests/gui, one display start number per test (xvfb-run when configured
-# without a display); xvfb-run when this directory is built on its own.
-macro(rotlab_scenes_launcher)
-  if(COMMAND rotlab_next_launcher)
-    rotlab_next_launcher()
-    set(scenes_launcher ${ROTLAB_GUI_TEST_LAUNCHER})
-  else()
-    set(scenes_launcher xvfb-run -a -s "-screen 0 1280x1024x24")
-  endif()
-endmacro()
-rotlab_scenes_launcher()
-rotlab_gtest_group(gui_scenes ${scenes_launcher} $<TARGET_FILE:test_gui_scenes> --gtest_filter=-ScenesGallery.*)
+# tests/gui's launcher (xvfb-run when configured without a display), one display start number
+# per test.
+rotlab_next_launcher()
+rotlab_gtest_group(gui_scenes ${ROTLAB_GUI_TEST_LAUNCHER} $<TARGET_FILE:test_gui_scenes> --gtest_filter=-ScenesGallery.*)
 set_tests_properties(gui_scenes PROPERTIES LABELS gui TIMEOUT 600)
 # The gallery writes pictures for a look when ROTLAB_SCENE_PNG_DIR is set, and is skipped otherwise.
-rotlab_scenes_launcher()
-rotlab_gtest_group(gui_scenes_gallery ${scenes_launcher} $<TARGET_FILE:test_gui_scenes> --gtest_filter=ScenesGallery.*)
+rotlab_next_launcher()
+rotlab_gtest_group(gui_scenes_gallery ${ROTLAB_GUI_TEST_LAUNCHER} $<TARGET_FILE:test_gui_scenes> --gtest_filter=ScenesGallery.*)
 set_tests_properties(gui_scenes_gallery PROPERTIES LABELS gui TIMEOUT 300)
 
 # Texts of the 3D panes never overlap (label placement), and the rings' angle numbering.
 add_executable(test_gui_label_overlap label_overlap_test.cpp)
 target_link_libraries(test_gui_label_overlap PRIVATE rotlab::ui rotlab::ui_internals ${VTK_LIBRARIES} GTest::gtest GTest::gtest_main rotlab_warnings)
 vtk_module_autoinit(TARGETS test_gui_label_overlap MODULES ${VTK_LIBRARIES})
-rotlab_scenes_launcher()
-rotlab_gtest_group(gui_label_overlap ${scenes_launcher} $<TARGET_FILE:test_gui_label_overlap>)
+rotlab_next_launcher()
+rotlab_gtest_group(gui_label_overlap ${ROTLAB_GUI_TEST_LAUNCHER} $<TARGET_FILE:test_gui_label_overlap>)
 set_tests_properties(gui_label_overlap PROPERTIES LABELS gui TIMEOUT 300)
 
 if(COMMAND rotlab_sanitizer_gui_environment)  # sanitizer builds: tests/sanitizer

@@ -1,7 +1,8 @@
 // One session, one window: a second SessionKeeper on the same session.json, in this
 // process or another rotlab-gui with the same XDG_DATA_HOME, neither restores, cleans up the
-// first one's temporaries, nor writes; the lock of a kill -9'd process is taken over; and the
-// keeper gives back the signal handlers it replaced.
+// first one's temporaries, nor writes; the lock of a kill -9'd process is taken over, also
+// when the kill left an unnamed lock or removal lock behind; and the keeper gives back the
+// signal handlers it replaced.
 #include "session_test_support.hpp"
 
 #include <rotlab/ui/main_window.hpp>
@@ -12,18 +13,22 @@
 
 #include <QCoreApplication>
 #include <QDateTime>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QLockFile>
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QStatusBar>
+#include <QSysInfo>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <csignal>
 #include <memory>
+#include <thread>
 
 namespace {
 
@@ -169,18 +174,42 @@ int g_counted_signals = 0;
 extern "C" void countSignal(int) { ++g_counted_signals; }
 
 // QLockFile creates the file, then writes its pid: a holder killed in between leaves an
-// empty lock. A fresh one may be a holder still writing and is respected; an old one is taken.
-TEST(SessionLock, AnEmptyLockIsRespectedWhileFreshAndTakenOverWhenOld) {
+// empty lock. While young it may be a live holder's still being written: the keeper waits
+// until it names someone (and respects a live one) or is a second old (and takes it).
+TEST(SessionLock, AnEmptyLockIsWaitedForAndThenTakenUnlessItNamesALiveHolder) {
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
   const QString path = dir.filePath("session.json");
   const QString lock_path = SessionKeeper::lockPath(path);
+  // A holder that names itself (this process: alive) 200 ms after creating the file.
   ASSERT_TRUE(writeContents(lock_path, ""));
+  const QByteArray live_holder = QByteArray::number(QCoreApplication::applicationPid()) + '\n' +
+                                 QFileInfo(QCoreApplication::applicationFilePath()).fileName().toUtf8() + '\n' +
+                                 QSysInfo::machineHostName().toUtf8() + '\n';
+  std::thread naming([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    writeContents(lock_path, live_holder);
+  });
   {
     RotationModel model;
     SessionKeeper keeper(&model, path);
-    EXPECT_EQ(keeper.restoreModel(), SessionKeeper::anotherInstanceMessage()) << "a fresh empty lock is respected";
+    EXPECT_FALSE(keeper.claimSession()) << "the lock, once named, names a live holder";
   }
+  naming.join();
+  EXPECT_EQ(contentsOf(lock_path), live_holder) << "a live holder's lock is left alone";
+
+  // Empty and staying so: taken once a second old, not before.
+  ASSERT_TRUE(writeContents(lock_path, ""));
+  QElapsedTimer waited;
+  waited.start();
+  {
+    RotationModel model;
+    SessionKeeper keeper(&model, path);
+    EXPECT_TRUE(keeper.claimSession()) << "an empty lock a second old names no one";
+    EXPECT_GE(waited.elapsed(), 500) << "a young empty lock is waited for";
+  }
+  // An old empty lock is taken at once.
+  ASSERT_TRUE(writeContents(lock_path, ""));
   QFile lock(lock_path);
   ASSERT_TRUE(lock.open(QIODevice::ReadWrite));
   ASSERT_TRUE(lock.setFileTime(QDateTime::currentDateTime().addSecs(-60), QFileDevice::FileModificationTime));
@@ -189,6 +218,43 @@ TEST(SessionLock, AnEmptyLockIsRespectedWhileFreshAndTakenOverWhenOld) {
   SessionKeeper keeper(&model, path);
   EXPECT_NE(keeper.restoreModel(), SessionKeeper::anotherInstanceMessage()) << "an old empty lock names no one";
   model.setRotation(Rotation::fromAxisAngle(Vec3(0, 0, 1), 0.5));
+  EXPECT_TRUE(keeper.saveNow()) << keeper.lastError().toStdString();
+  QLockFile probe(lock_path);
+  qint64 pid = 0;
+  QString host;
+  QString app;
+  ASSERT_TRUE(probe.getLockInfo(&pid, &host, &app));
+  EXPECT_EQ(pid, QCoreApplication::applicationPid()) << "the lock now names this process";
+}
+
+// QLockFile takes over a stale lock while holding "<lock>.rmlock", which it creates and then
+// names itself in: a start killed in between leaves an empty .rmlock, which QLockFile respects
+// for 30 s. The lock's holder is dead, so the next start waits a moment (a live taker is done in
+// microseconds) and then takes the session anyway.
+TEST(SessionLock, ADeadHoldersLockIsTakenEvenBehindAnEmptyRemovalLock) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString path = dir.filePath("session.json");
+  const QString lock_path = SessionKeeper::lockPath(path);
+  QProcess gone;  // a pid whose process is gone: the child is killed and reaped
+  gone.start(QStringLiteral("/bin/sleep"), QStringList{QStringLiteral("60")});
+  ASSERT_TRUE(gone.waitForStarted(10000));
+  const qint64 dead_pid = gone.processId();
+  ::kill(static_cast<pid_t>(dead_pid), SIGKILL);
+  ASSERT_TRUE(gone.waitForFinished(10000));
+  ASSERT_NE(::kill(static_cast<pid_t>(dead_pid), 0), 0) << "the pid is not reused yet";
+  ASSERT_TRUE(writeContents(lock_path, QByteArray::number(dead_pid) + "\nrotlab-gui\n" +
+                                           QSysInfo::machineHostName().toUtf8() + "\n"));
+  ASSERT_TRUE(writeContents(lock_path + ".rmlock", ""));
+  {
+    QLockFile qt_alone(lock_path);
+    qt_alone.setStaleLockTime(0);
+    ASSERT_FALSE(qt_alone.tryLock(0)) << "the case this is about: QLockFile alone does not take it";
+  }
+  RotationModel model;
+  SessionKeeper keeper(&model, path);
+  EXPECT_TRUE(keeper.claimSession()) << "the holder is dead: the session is this one's";
+  model.setRotation(Rotation::fromAxisAngle(Vec3(0, 1, 0), 0.5));
   EXPECT_TRUE(keeper.saveNow()) << keeper.lastError().toStdString();
   QLockFile probe(lock_path);
   qint64 pid = 0;

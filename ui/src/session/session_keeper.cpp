@@ -10,11 +10,15 @@
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
 #include <QFileInfo>
 #include <QLockFile>
 #include <QPointer>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QSysInfo>
+#include <QThread>
 
 #include <QSocketNotifier>
 
@@ -36,17 +40,60 @@ constexpr int kStatusTimeoutMs = 15000;
 constexpr int kMinAutosaveMs = 10;
 constexpr int kMaxAutosaveMs = 3600000;
 constexpr int kReportEveryNthFailure = 12;  // a lasting failure (full disk) is repeated, not spammed
-// A live QLockFile names its pid microseconds after creating the file: an unnamed lock older
-// than this was left by a holder killed in between.
-constexpr qint64 kUnnamedLockAgeS = 5;
+// QLockFile creates a lock file and then writes its pid into it, microseconds apart. A lock
+// file still naming no one after this long was left by a holder killed in between: for the
+// lock itself (which no pid check can then call stale) and for the "<lock>.rmlock" QLockFile
+// holds while it takes a stale lock over (which it would respect for 30 s).
+constexpr qint64 kUnnamedLockAgeMs = 1000;
+constexpr unsigned long kLockRetryMs = 20;
 
-bool unreadableAndOld(const QLockFile& lock) {
+bool unnamedLockFile(const QString& lock_path) {
   qint64 pid = 0;
   QString host;
   QString app;
-  if (lock.getLockInfo(&pid, &host, &app)) return false;
-  const QFileInfo info(lock.fileName());
-  return info.exists() && info.lastModified().secsTo(QDateTime::currentDateTime()) >= kUnnamedLockAgeS;
+  return QFileInfo::exists(lock_path) && !QLockFile(lock_path).getLockInfo(&pid, &host, &app);
+}
+
+bool olderThanMs(const QString& file_path, qint64 age_ms) {
+  return QFileInfo(file_path).lastModified().msecsTo(QDateTime::currentDateTime()) >= age_ms;
+}
+
+// The lock names a process of this machine that has ended.
+bool holderIsGone(const QLockFile& lock) {
+  qint64 pid = 0;
+  QString host;
+  QString app;
+  if (!lock.getLockInfo(&pid, &host, &app) || pid <= 0) return false;
+  if (!host.isEmpty() && host != QSysInfo::machineHostName()) return false;
+  return ::kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH;
+}
+
+// Takes `lock` (stale by pid only), removing what a killed holder or taker left unnamed. While
+// an unnamed file is young it may be a live instance's that is just writing its pid: retried
+// until it is named (and decided by its pid) or old enough to be abandoned.
+bool takeLock(QLockFile& lock) {
+  lock.setStaleLockTime(0);
+  const QString removal_path = lock.fileName() + QStringLiteral(".rmlock");
+  QElapsedTimer waited;
+  waited.start();
+  for (;;) {
+    if (lock.tryLock(0)) return true;
+    if (lock.error() != QLockFile::LockFailedError) return false;
+    const bool lock_unnamed = unnamedLockFile(lock.fileName());
+    const bool removal_unnamed = !lock_unnamed && holderIsGone(lock) && unnamedLockFile(removal_path);
+    if (!lock_unnamed && !removal_unnamed) return false;  // a live holder, or a taker naming itself
+    if (lock_unnamed && olderThanMs(lock.fileName(), kUnnamedLockAgeMs)) {
+      lock.removeStaleLockFile();
+      continue;
+    }
+    if (removal_unnamed && olderThanMs(removal_path, kUnnamedLockAgeMs)) {
+      QFile::remove(removal_path);
+      continue;
+    }
+    // Bounded even if a file's time is in the future.
+    if (waited.elapsed() > 2 * kUnnamedLockAgeMs) return false;
+    QThread::msleep(kLockRetryMs);
+  }
 }
 
 QString localTime(const QString& iso_utc) {
@@ -93,15 +140,7 @@ bool SessionKeeper::claimSession() {
   lock_ = std::make_unique<QLockFile>(lockPath(path_));
   // Held for the whole run: never stale by age (QLockFile's default, 30 s, would let a second
   // instance take a live lock); a crashed holder is recognized by its pid instead.
-  lock_->setStaleLockTime(0);
-  bool locked = lock_->tryLock(0);
-  if (!locked && lock_->error() == QLockFile::LockFailedError && unreadableAndOld(*lock_)) {
-    // QLockFile creates the file and then writes its pid: a holder killed in between leaves a
-    // lock naming no one, which no pid check can ever call stale.
-    lock_->removeStaleLockFile();
-    locked = lock_->tryLock(0);
-  }
-  if (locked) {
+  if (takeLock(*lock_)) {
     ownership_ = Ownership::Owner;
     return true;
   }

@@ -1,6 +1,6 @@
 # Install layout and the Debian package (CPack), included once at the end of the top-level
 # CMakeLists.txt. The layout is the one every part agrees on (notes: common brief):
-#   bin/rotlab, bin/rotlab-gui
+#   bin/rotlab, bin/rotlab-serve, bin/rotlab-gui
 #   share/rotlab/lessons/...            (the shipped lesson, found from ../share/rotlab)
 #   share/rotlab/examples/exercises/... (exercise file and class answers of the README)
 #   share/applications/rotlab.desktop, share/icons/hicolor/{scalable,256x256}/apps/rotlab.*

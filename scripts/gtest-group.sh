@@ -14,7 +14,20 @@ trap 'rm -f "$log"' EXIT
 
 "$@" 2>&1 | tee "$log"
 rc=${PIPESTATUS[0]}
-[ "$rc" -eq 0 ] || exit "$rc"
+if [ "$rc" -ne 0 ]; then
+  # Under xvfb-run -e FILE: what the X server said (a lost display shows up there).
+  if [ "$(basename "$1")" = xvfb-run ]; then
+    prev=""
+    for arg in "$@"; do
+      if [ "$prev" = "-e" ] && [ -s "$arg" ]; then
+        echo "gtest-group: the end of Xvfb's log $arg:"
+        tail -n 20 "$arg"
+      fi
+      prev=$arg
+    done
+  fi
+  exit "$rc"
+fi
 
 # GoogleTest's summary: "[==========] 12 tests from 3 test suites ran. (345 ms total)".
 ran=$(sed -n 's/^\[==========\] \([0-9][0-9]*\) tests\{0,1\} from .* ran\..*/\1/p' "$log" | tail -n 1)

@@ -37,12 +37,12 @@ if(TARGET rotlab::lesson)
   target_link_libraries(rotlab PRIVATE rotlab::lesson)
   target_compile_definitions(rotlab PRIVATE ROTLAB_WITH_LESSONS=1)
 endif()
-# rotlab serve (the classroom server, app/serve), when its libraries are there.
-if(TARGET rotlab_serve)
-  target_sources(rotlab PRIVATE serve_command.cpp)
-  target_link_libraries(rotlab PRIVATE rotlab_serve)
+# rotlab serve hands over to rotlab-serve (app/serve), built when its libraries are there.
+if(TARGET rotlab-serve)
   target_compile_definitions(rotlab PRIVATE ROTLAB_WITH_SERVE=1)
+  add_dependencies(rotlab rotlab-serve)  # `rotlab serve` works once rotlab is built
 endif()
-# rotlab-gui is placed in the same folder: `rotlab gui` / `rotlab render` look for it there.
+# rotlab-gui and rotlab-serve are placed in the same folder: `rotlab gui` / `rotlab render` /
+# `rotlab serve` look for them there.
 set_target_properties(rotlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 install(TARGETS rotlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -45,25 +45,6 @@ Exit status: 0 success; 2 bad input or usage (a message on stderr names the prob
 1 the system refused (a file or stream could not be read or written: the message names it
 and the system's reason), or an internal error; `rotlab check`: 1 = a wrong answer.)";
 
-bool looksLikeNegativeNumber(const std::string& arg) {
-  return arg.size() > 1 && arg[0] == '-' && (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.');
-}
-
-// CLI11 takes "-1,0,0,30" for a short option, so "--axis-angle -1,0,0,30" would fail; rotlab
-// has no short options, so a negative number after a long option is joined to it with "=".
-std::vector<std::string> joinNegativeNumbers(const std::vector<std::string>& args) {
-  std::vector<std::string> joined;
-  for (const auto& arg : args) {
-    if (!joined.empty() && looksLikeNegativeNumber(arg) && joined.back().rfind("--", 0) == 0 &&
-        joined.back().find('=') == std::string::npos && joined.back().size() > 2) {
-      joined.back() += "=" + arg;
-    } else {
-      joined.push_back(arg);
-    }
-  }
-  return joined;
-}
-
 }  // namespace
 
 void addOutputOptions(CLI::App& app, bool& json, bool& radians, int& precision, const char* rad_help) {
@@ -88,6 +69,9 @@ std::string seedProblem(const std::string& text) {
 int run(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && (args[0] == "gui" || args[0] == "render")) return handOverToGui(args);
+#ifdef ROTLAB_WITH_SERVE
+  if (!args.empty() && args[0] == "serve") return handOverToServe(args);
+#endif
 
   CLI::App app{"rotlab " ROTLAB_VERSION
                " - learn and teach 3D rotations (lecture \"Rotations in Computer Graphics\")",
@@ -112,10 +96,12 @@ int run(int argc, char** argv) {
 #ifdef ROTLAB_WITH_LESSONS
   for (auto& command : addLessonCommands(app)) commands.push_back(std::move(command));
 #endif
+  // Handed over to rotlab-serve and rotlab-gui before parsing (see above); declared here for
+  // the help.
 #ifdef ROTLAB_WITH_SERVE
-  add("serve", "Serve the exercises to a class in the browser; the teacher sees the class live", addServe);
+  app.add_subcommand("serve", "Serve the exercises to a class in the browser; the teacher sees the class live "
+                              "(runs rotlab-serve ARGS...)");
 #endif
-  // Handed over to rotlab-gui before parsing (see above); declared here for the help.
   app.add_subcommand("gui", "Open the interactive explorer (runs rotlab-gui ARGS...)");
   app.add_subcommand("render", "Render pictures without a window (runs rotlab-gui --render ARGS...)");
   app.footer(kFooter);  // after the subcommands, which would otherwise inherit it
@@ -130,20 +116,19 @@ int run(int argc, char** argv) {
     if (!known) {
       std::string names;
       for (const auto& command : commands) names += command.first->get_name() + ", ";
+#ifdef ROTLAB_WITH_SERVE
+      names += "serve, ";
+#endif
       throw UsageError("unknown subcommand '" + args[0] + "' (expected " + names + "gui or render; see `rotlab --help`)");
     }
   }
-  std::vector<std::string> reversed = joinNegativeNumbers(args);
-  std::reverse(reversed.begin(), reversed.end());  // CLI11 parses a reversed vector
-  try {
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+  const bool to_run = parseArguments(app, args, [&] {
     std::string where = "rotlab";
     for (const auto& [sub, runner] : commands)
       if (sub->parsed()) where += " " + sub->get_name();
-    throw UsageError(std::string(e.what()) + " (see `" + where + " --help`)");
-  }
+    return where;
+  });
+  if (!to_run) return kExitOk;
   for (const auto& [sub, runner] : commands)
     if (sub->parsed()) return runner();
   throw UsageError("no subcommand given (see `rotlab --help`)");

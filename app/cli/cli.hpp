@@ -5,15 +5,12 @@
 // usage of the command line (UsageError, app/common/usage_error.hpp: an unknown option, two
 // inputs, an unknown --to value) are InputErrors, exit status 2; a file or stream the system
 // refused to read or write is an IoError, exit status 1. main() maps every rotlab::Error to
-// its exitCode(); anything else is a bug, reported as an internal error with exit status 1.
+// its exitCode(); anything else is a bug, reported as an internal error with exit status 1
+// (runReportingErrors, app/common/command_line.hpp).
 
-#include "usage_error.hpp"
+#include "command_line.hpp"
 
 namespace rotlab::cli {
-
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitInternal = 1;
-inline constexpr int kExitBadInput = InputError::kExitCode;
 
 /// Parses the arguments and runs the subcommand; returns the exit status. Throws InputError
 /// (UsageError among them) for bad input and IoError when reading or writing fails.

@@ -20,7 +20,6 @@ Runner addAlign(CLI::App& align);      // align.cpp
 Runner addCompose(CLI::App& compose);  // compose.cpp
 Runner addRandom(CLI::App& random);    // random.cpp
 Runner addIdentify(CLI::App& identify);  // identify.cpp
-Runner addServe(CLI::App& serve);        // serve_command.cpp (the server: app/serve)
 
 /// The output options most subcommands share: --json, --rad (described by `rad_help`) and
 /// --precision N (decimals of the readable output, 0..17).
@@ -35,7 +34,8 @@ std::string seedProblem(const std::string& text);  // app.cpp
 /// `rotlab gui ARGS...` and `rotlab render ARGS...`: replaces this process by rotlab-gui from
 /// the folder of this executable (render passes "--render" first). Returns only on failure,
 /// with kExitBadInput after a message on stderr.
-int handOverToGui(const std::vector<std::string>& args_after_rotlab);  // handover.cpp
+int handOverToGui(const std::vector<std::string>& args_after_rotlab);    // handover.cpp
+int handOverToServe(const std::vector<std::string>& args_after_rotlab);  // handover.cpp
 
 /// Options of `rotlab convert`, shared with its --batch mode.
 struct ConvertOptions {

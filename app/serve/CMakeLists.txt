@@ -33,3 +33,12 @@ target_include_directories(rotlab_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotlab_serve
   PUBLIC rotlab_serve_text rotlab::exercise_io nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::HTTPLIB SQLite::SQLite3 OpenSSL::Crypto rotlab_warnings)
+
+# rotlab-serve: `rotlab serve` (rotlab hands the command over to it, so rotlab itself links
+# none of cpp-httplib, SQLite and OpenSSL, and starts in a few ms).
+find_package(CLI11 REQUIRED)
+add_executable(rotlab-serve serve_main.cpp)
+target_include_directories(rotlab-serve PRIVATE ${PROJECT_SOURCE_DIR}/app/common)
+target_link_libraries(rotlab-serve PRIVATE rotlab_serve CLI11::CLI11 rotlab_warnings)
+set_target_properties(rotlab-serve PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+install(TARGETS rotlab-serve RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,7 +12,11 @@ macro(rotlab_next_launcher)
   get_property(rotlab_display GLOBAL PROPERTY ROTLAB_GUI_DISPLAY)
   set(ROTLAB_GUI_TEST_LAUNCHER "")
   if("$ENV{DISPLAY}" STREQUAL "" AND XVFB_RUN)
-    set(ROTLAB_GUI_TEST_LAUNCHER ${XVFB_RUN} -a -n ${rotlab_display} -s "-screen 0 1600x1200x24")
+    # Xvfb's own messages (a crash, a refused client) go to a log that gtest-group.sh shows
+    # when the test fails.
+    file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/Testing/xvfb)
+    set(ROTLAB_GUI_TEST_LAUNCHER ${XVFB_RUN} -a -n ${rotlab_display} -e ${CMAKE_BINARY_DIR}/Testing/xvfb/display-${rotlab_display}.log
+        -s "-screen 0 1600x1200x24")
   endif()
   math(EXPR rotlab_display "${rotlab_display} + 3")
   set_property(GLOBAL PROPERTY ROTLAB_GUI_DISPLAY ${rotlab_display})

@@ -88,6 +88,14 @@ check_programs() {  # $1 = prefix to run from, $2 = what to call it in messages
     *) fail "$where: rotlab lesson list should name $lesson first, printed: $out" ;;
   esac
 
+  # A rotlab built with the server lists `serve` and hands it over to the rotlab-serve beside it.
+  if "$rotlab" --help 2>&1 | grep -qE '^ +serve '; then
+    [ -x "$p/bin/rotlab-serve" ] || fail "$where: rotlab --help lists serve, but $p/bin/rotlab-serve is missing"
+    out=$("$rotlab" serve --help 2>&1) || fail "$where: rotlab serve --help exit $?"
+    printf '%s\n' "$out" | grep -q "Usage: rotlab serve" && pass "$where: rotlab serve --help reaches the installed rotlab-serve" ||
+      fail "$where: rotlab serve --help printed: $out"
+  fi
+
   if [ "$with_gui" = ON ]; then
     local gui=$p/bin/rotlab-gui
     [ -x "$gui" ] || { fail "$where: $gui missing"; return; }

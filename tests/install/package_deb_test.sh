@@ -56,6 +56,7 @@ contents=$(dpkg-deb -c "$deb" | awk '{ print $6 }')
 expect=(./usr/bin/rotlab ./usr/share/rotlab/examples/exercises/lecture.json ./usr/share/rotlab/lessons/lecture.md
         ./usr/share/doc/rotlab/README.md
         ./usr/share/man/man1/rotlab.1)
+[ "$with_serve" = ON ] && expect+=(./usr/bin/rotlab-serve)
 [ "$with_gui" = ON ] && expect+=(./usr/bin/rotlab-gui ./usr/share/applications/rotlab.desktop
                                  ./usr/share/icons/hicolor/scalable/apps/rotlab.svg
                                  ./usr/share/icons/hicolor/256x256/apps/rotlab.png)

@@ -1,0 +1,81 @@
+#pragma once
+// What the command-line programs rotlab and rotlab-serve (`rotlab serve`, handed over) share:
+// the arguments as CLI11 gets them, CLI11's errors as UsageError, and main()'s mapping of
+// errors to messages and exit codes. Header-only; the program includes CLI11 itself.
+
+#include "usage_error.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+namespace rotlab::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInternal = 1;
+inline constexpr int kExitBadInput = InputError::kExitCode;
+
+inline bool looksLikeNegativeNumber(const std::string& arg) {
+  return arg.size() > 1 && arg[0] == '-' && (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.');
+}
+
+/// CLI11 takes "-1,0,0,30" for a short option, so "--axis-angle -1,0,0,30" would fail; rotlab
+/// has no short options, so a negative number after a long option is joined to it with "=".
+inline std::vector<std::string> joinNegativeNumbers(const std::vector<std::string>& args) {
+  std::vector<std::string> joined;
+  for (const auto& arg : args) {
+    if (!joined.empty() && looksLikeNegativeNumber(arg) && joined.back().rfind("--", 0) == 0 &&
+        joined.back().find('=') == std::string::npos && joined.back().size() > 2) {
+      joined.back() += "=" + arg;
+    } else {
+      joined.push_back(arg);
+    }
+  }
+  return joined;
+}
+
+/// Parses `args` (the arguments after the program's name) into `app`. Returns true when the
+/// command is to run; false after --help or --version, which CLI11 has printed. A parse error
+/// is thrown as UsageError naming the problem and `where_for_help()` (the command whose --help
+/// to see).
+template <typename WhereForHelp>
+bool parseArguments(CLI::App& app, const std::vector<std::string>& args, WhereForHelp where_for_help) {
+  std::vector<std::string> reversed = joinNegativeNumbers(args);
+  std::reverse(reversed.begin(), reversed.end());  // CLI11 parses a reversed vector
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) {  // --help, --version
+      app.exit(e);
+      return false;
+    }
+    throw UsageError(std::string(e.what()) + " (see `" + where_for_help() + " --help`)");
+  }
+  return true;
+}
+
+/// main(): runs `body` (returning the exit status) and maps what it throws: every rotlab::Error
+/// to its message ("rotlab: error: ...") and exitCode(); anything else is a bug, an internal
+/// error with exit status 1.
+template <typename Body>
+int runReportingErrors(Body body) {
+  try {
+    return body();
+  } catch (const rotlab::Error& e) {
+    std::fprintf(stderr, "rotlab: error: %s\n", e.what());
+    return e.exitCode();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rotlab: internal error: %s\n", e.what());
+    return kExitInternal;
+  } catch (...) {
+    std::fprintf(stderr, "rotlab: internal error\n");
+    return kExitInternal;
+  }
+}
+
+}  // namespace rotlab::cli

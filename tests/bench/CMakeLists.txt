@@ -39,7 +39,7 @@ target_link_libraries(rotlab_accuracy PRIVATE rotlab_bench_support rotlab_warnin
 # Smoke runs only: each program first checks that the three libraries agree on the inputs
 # (so a convention mix-up fails here) and exits non-zero when nothing ran.
 add_test(NAME bench_smoke
-  COMMAND rotlab_bench --benchmark_min_time=0.01 "--benchmark_filter=^(m2q|q2m|rotate)/")
+  COMMAND rotlab_bench --items=256 --benchmark_min_time=0.01 "--benchmark_filter=^(m2q|q2m|rotate)/")
 add_test(NAME accuracy_smoke COMMAND rotlab_accuracy --samples=2000)
 add_test(NAME batch_bench_smoke COMMAND rotlab_batch_bench --lines=500 --repeat=1 --rss-lines=1000)
 set_tests_properties(bench_smoke accuracy_smoke batch_bench_smoke PROPERTIES LABELS bench TIMEOUT 120)

@@ -1,9 +1,9 @@
 // rotlab_bench: rotlab's conversions side by side with GLM's and Eigen's nearest equivalents,
 // all on the same pre-generated seeded inputs, then a summary of the ratios.
 //
-//   rotlab_bench [--markdown] [--rotlab-cli=PATH] [--batch-lines=N] [Google Benchmark flags]
+//   rotlab_bench [--markdown] [--rotlab-cli=PATH] [--batch-lines=N] [--items=N] [Google Benchmark flags]
 //
-// Each micro benchmark converts the whole input array (kCount items) per iteration into an
+// Each micro benchmark converts the whole input array (g_count items) per iteration into an
 // output array; the input pointer escapes before and the outputs after (DoNotOptimize +
 // ClobberMemory), so nothing is hoisted out of the timing loop or thrown away. Times are CPU
 // time per item; without flags each benchmark is repeated 5 times and the median is used.
@@ -41,13 +41,16 @@ namespace {
 using namespace rotlab;
 using bench::Inputs;
 
-constexpr std::size_t kCount = 1024;  // items per iteration (all arrays stay in L2)
+// Items per iteration: random rotations, so that data-dependent branches (GLM's quat_cast picks
+// one of four formulas) mispredict as they would on a real batch; far more than a branch
+// predictor's history, and one benchmark's arrays (~100 bytes an item) still in a 1 MB L2.
+std::size_t g_count = 8192;
 constexpr std::uint64_t kSeed = 20240607;
 std::size_t g_batch_lines = 100000;
 std::string g_cli_path = ROTLAB_CLI_PATH;
 
 const Inputs& inputs() {
-  static const Inputs in = bench::makeInputs(kCount, kSeed);
+  static const Inputs in = bench::makeInputs(g_count, kSeed);
   return in;
 }
 
@@ -57,14 +60,14 @@ using Angles = std::array<double, 3>;
 template <typename Out, typename F>
 void convertAll(benchmark::State& state, F f) {
   const Inputs& in = inputs();
-  std::vector<Out> out(kCount);
+  std::vector<Out> out(g_count);
   for (auto _ : state) {
     benchmark::DoNotOptimize(in);  // the inputs may change: no hoisting across iterations
-    for (std::size_t i = 0; i < kCount; ++i) out[i] = f(in, i);
+    for (std::size_t i = 0; i < g_count; ++i) out[i] = f(in, i);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();  // the stores to out must happen
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(kCount));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(g_count));
 }
 
 const EulerSequence& seqZYX() {
@@ -419,7 +422,7 @@ bool checkAgreement() {
   double m2q = 0, q2m = 0, e_rot = 0, sl = 0, rot = 0;
   const auto rebuilt = [](const EulerSequence& seq, const Angles& a) { return eulerToQuaternion(seq, a); };
   const auto dist = [](const Quaternion& a, const Quaternion& b) { return angularDistance(a, b); };
-  for (std::size_t i = 0; i < kCount; ++i) {
+  for (std::size_t i = 0; i < g_count; ++i) {
     const Quaternion q = in.q[i];
     m2q = std::max({m2q, dist(q, matrixToQuaternion(in.m[i])), dist(q, Quaternion::fromGlm(glm::quat_cast(in.m[i]))),
                     dist(q, bench::fromEigen(Eigen::Quaterniond(in.em[i])))});
@@ -454,7 +457,7 @@ bool checkAgreement() {
   std::fprintf(ok ? stdout : stderr,
                "%s: rotlab, GLM and Eigen agree on %zu inputs (largest differences: m2q %.1e rad, q2m %.1e, "
                "Euler rebuilt %.1e rad, slerp %.1e rad, rotate %.1e)\n",
-               ok ? "check" : "CHECK FAILED", kCount, m2q, q2m, e_rot, sl, rot);
+               ok ? "check" : "CHECK FAILED", g_count, m2q, q2m, e_rot, sl, rot);
   return ok;
 }
 
@@ -577,20 +580,23 @@ int main(int argc, char** argv) {
       markdown = true;
     } else if (a.rfind("--rotlab-cli=", 0) == 0) {
       g_cli_path = a.substr(13);
-    } else if (a.rfind("--batch-lines=", 0) == 0) {
+    } else if (a.rfind("--batch-lines=", 0) == 0 || a.rfind("--items=", 0) == 0) {
+      const std::size_t equals = a.find('=');
+      const std::string name = a.substr(0, equals), value = a.substr(equals + 1);
       char* end = nullptr;
-      const long n = std::strtol(a.c_str() + 14, &end, 10);
-      if (*end != '\0' || n < 1 || n > 10'000'000) {
-        std::fprintf(stderr, "rotlab_bench: --batch-lines needs a whole number from 1 to 10000000, got '%s'\n", a.c_str() + 14);
+      const long n = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || n < 1 || n > 10'000'000) {
+        std::fprintf(stderr, "rotlab_bench: %s needs a whole number from 1 to 10000000, got '%s'\n", name.c_str(), value.c_str());
         return 2;
       }
-      g_batch_lines = static_cast<std::size_t>(n);
+      (name == "--items" ? g_count : g_batch_lines) = static_cast<std::size_t>(n);
     } else if (a == "--help" || a == "-h") {
       std::printf(
-          "rotlab_bench [--markdown] [--rotlab-cli=PATH] [--batch-lines=N] [Google Benchmark flags]\n"
+          "rotlab_bench [--markdown] [--rotlab-cli=PATH] [--batch-lines=N] [--items=N] [Google Benchmark flags]\n"
           "  --markdown         print the summary of ratios as a Markdown table\n"
           "  --rotlab-cli=PATH  the CLI timed by batch_cli (default %s, or $ROTLAB_CLI)\n"
           "  --batch-lines=N    lines in the batch file (default 100000)\n"
+          "  --items=N          rotations each micro benchmark converts per iteration (default 8192)\n"
           "Defaults: --benchmark_repetitions=5 --benchmark_min_time=0.1\n"
           "          --benchmark_display_aggregates_only=true unless given.\n",
           ROTLAB_CLI_PATH);

@@ -37,6 +37,14 @@ using namespace rotlab::ui;
 using namespace rotlab::ui::session;
 using namespace rotlab::ui::session_test;
 
+// The pid a lock file names; 0 when it names no one (or is not there).
+qint64 lockHolderPid(const QString& lock_path) {
+  qint64 pid = 0;
+  QString host;
+  QString app;
+  return QLockFile(lock_path).getLockInfo(&pid, &host, &app) ? pid : 0;
+}
+
 TEST(SessionLock, ASecondKeeperNeitherRestoresNorCleansUpNorWrites) {
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
@@ -122,10 +130,7 @@ TEST_F(SessionLockProcesses, ASecondRotlabGuiLeavesTheSessionAloneAndAKilledOnes
   // Running: its autosave is there and its lock names its pid (QLockFile creates the file,
   // then writes the pid: a lock read in between names no one).
   const auto autosaved = [&] {
-    qint64 holder_pid = 0;
-    QString host, app;
-    QLockFile lock(SessionKeeper::lockPath(sessionPath()));
-    if (!lock.getLockInfo(&holder_pid, &host, &app) || holder_pid != gui.processId()) return false;
+    if (lockHolderPid(SessionKeeper::lockPath(sessionPath())) != gui.processId()) return false;
     try {
       return !readSessionFile(sessionPath()).clean_exit;
     } catch (const std::exception&) {
@@ -219,12 +224,7 @@ TEST(SessionLock, AnEmptyLockIsWaitedForAndThenTakenUnlessItNamesALiveHolder) {
   EXPECT_NE(keeper.restoreModel(), SessionKeeper::anotherInstanceMessage()) << "an old empty lock names no one";
   model.setRotation(Rotation::fromAxisAngle(Vec3(0, 0, 1), 0.5));
   EXPECT_TRUE(keeper.saveNow()) << keeper.lastError().toStdString();
-  QLockFile probe(lock_path);
-  qint64 pid = 0;
-  QString host;
-  QString app;
-  ASSERT_TRUE(probe.getLockInfo(&pid, &host, &app));
-  EXPECT_EQ(pid, QCoreApplication::applicationPid()) << "the lock now names this process";
+  EXPECT_EQ(lockHolderPid(lock_path), QCoreApplication::applicationPid()) << "the lock now names this process";
 }
 
 // QLockFile takes over a stale lock while holding "<lock>.rmlock", which it creates and then
@@ -256,12 +256,7 @@ TEST(SessionLock, ADeadHoldersLockIsTakenEvenBehindAnEmptyRemovalLock) {
   EXPECT_TRUE(keeper.claimSession()) << "the holder is dead: the session is this one's";
   model.setRotation(Rotation::fromAxisAngle(Vec3(0, 1, 0), 0.5));
   EXPECT_TRUE(keeper.saveNow()) << keeper.lastError().toStdString();
-  QLockFile probe(lock_path);
-  qint64 pid = 0;
-  QString host;
-  QString app;
-  ASSERT_TRUE(probe.getLockInfo(&pid, &host, &app));
-  EXPECT_EQ(pid, QCoreApplication::applicationPid()) << "the lock now names this process";
+  EXPECT_EQ(lockHolderPid(lock_path), QCoreApplication::applicationPid()) << "the lock now names this process";
 }
 
 TEST(SessionSignals, TheDestructorGivesBackThePreviousHandlers) {

@@ -109,10 +109,9 @@ inline Mat3 quaternionToMatrix(const Quaternion& q) {
 /// Rotation matrix -> canonical unit quaternion by Shepperd's method: the largest of the four
 /// squared components 4 q_k^2 (1 + tr, 1 + R11 - R22 - R33, ...) decides which sums and
 /// differences of entries give 4 q_k times each component; stable at every angle including
-/// 180 deg. The choice is made by comparisons feeding table indices, not branches (random
-/// rotations would mispredict them), and the four values are normalized together, which also
-/// spares the square root of 4 q_k^2. The input should be a rotation; that is not checked, but a
-/// NaN or infinite entry throws InputError and any finite matrix gives a finite unit quaternion.
+/// 180 deg. The four values are normalized together, which also spares the square root of
+/// 4 q_k^2. The input should be a rotation; that is not checked, but a NaN or infinite entry
+/// throws InputError and any finite matrix gives a finite unit quaternion.
 inline Quaternion matrixToQuaternion(const Mat3& r) {
   const double r00 = at(r, 0, 0), r11 = at(r, 1, 1), r22 = at(r, 2, 2);
   const double trace = r00 + r11 + r22;
@@ -124,16 +123,36 @@ inline Quaternion matrixToQuaternion(const Mat3& r) {
   k = r11 > largest ? 2 : k;
   largest = std::max(largest, r11);
   k = r22 > largest ? 3 : k;
-  // 4 q_k^2 = 1 + sign . diagonal, with the signs of case k.
-  static constexpr double kDiagonalSign[4][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
-  const double* sign = kDiagonalSign[k];
-  // 4 q_k q_i for every pair: 0 is 4 q_k^2, then 4wx, 4wy, 4wz, 4xy, 4xz, 4yz.
-  const double value[7] = {1.0 + sign[0] * r00 + sign[1] * r11 + sign[2] * r22,
-                           at(r, 2, 1) - at(r, 1, 2), at(r, 0, 2) - at(r, 2, 0), at(r, 1, 0) - at(r, 0, 1),
-                           at(r, 0, 1) + at(r, 1, 0), at(r, 0, 2) + at(r, 2, 0), at(r, 1, 2) + at(r, 2, 1)};
-  static constexpr int kPick[4][4] = {{0, 1, 2, 3}, {1, 0, 4, 5}, {2, 4, 0, 6}, {3, 5, 6, 0}};
-  const int* pick = kPick[k];
-  const double w = value[pick[0]], x = value[pick[1]], y = value[pick[2]], z = value[pick[3]];
+  // 4 q_k^2 = 1 + sign . diagonal with the signs of case k, and 4 q_k q_i for the others.
+  // (A branch per case: on random rotations its mispredictions cost less than selecting the
+  // values through tables.)
+  double w, x, y, z;
+  switch (k) {
+    case 0:
+      w = 1.0 + r00 + r11 + r22;
+      x = at(r, 2, 1) - at(r, 1, 2);
+      y = at(r, 0, 2) - at(r, 2, 0);
+      z = at(r, 1, 0) - at(r, 0, 1);
+      break;
+    case 1:
+      w = at(r, 2, 1) - at(r, 1, 2);
+      x = 1.0 + r00 - r11 - r22;
+      y = at(r, 0, 1) + at(r, 1, 0);
+      z = at(r, 0, 2) + at(r, 2, 0);
+      break;
+    case 2:
+      w = at(r, 0, 2) - at(r, 2, 0);
+      x = at(r, 0, 1) + at(r, 1, 0);
+      y = 1.0 - r00 + r11 - r22;
+      z = at(r, 1, 2) + at(r, 2, 1);
+      break;
+    default:
+      w = at(r, 1, 0) - at(r, 0, 1);
+      x = at(r, 0, 2) + at(r, 2, 0);
+      y = at(r, 1, 2) + at(r, 2, 1);
+      z = 1.0 - r00 - r11 + r22;
+      break;
+  }
   // The four add up to 4 (so 4 q_k^2 >= 1 and n2 >= 1 for every finite matrix); NaN, infinite
   // or overflowing entries fail the comparison, and w == 0 needs the canonical sign rule.
   const double n2 = w * w + x * x + y * y + z * z;

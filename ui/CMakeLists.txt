@@ -71,6 +71,7 @@ set(ROTLAB_UI_SOURCES
   src/vector/hidden_primitives.cpp src/vector/hidden_primitives.hpp
   src/vector/picture_geometry.cpp src/vector/picture_geometry.hpp
   src/vector/renderer_capture.cpp src/vector/renderer_capture.hpp
+  src/vector/text_capture.cpp src/vector/text_capture.hpp
   src/vector/vector_picture.cpp src/vector/vector_picture.hpp
   src/vector/vector_writers.cpp src/vector/vector_writers.hpp
   src/lesson/blank_screen.cpp src/lesson/blank_screen.hpp

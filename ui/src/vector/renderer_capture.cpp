@@ -1,10 +1,10 @@
 #include "vector/renderer_capture.hpp"
 
 #include "vector/depth_order.hpp"
+#include "vector/text_capture.hpp"
 
 #include <rotlab/types.hpp>
 
-#include <QStringList>
 
 #include <vtkActor.h>
 #include <vtkActor2D.h>
@@ -15,7 +15,6 @@
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
-#include <vtkCoordinate.h>
 #include <vtkDataArray.h>
 #include <vtkLight.h>
 #include <vtkLightCollection.h>
@@ -145,7 +144,7 @@ class RendererCapture {
     for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp()) {
       if (p->GetVisibility() == 0) continue;
       if (auto* text = vtkTextActor::SafeDownCast(p)) {
-        captureText(text);
+        appendTextActorLines(text, renderer_, {vx_, vy_, vw_, vh_}, window_height_, style_, texts_);
       } else if (auto* billboard = vtkBillboardTextActor3D::SafeDownCast(p)) {
         captureText3D(billboard->GetInput(), billboard->GetTextProperty(), billboard->GetPosition());
       } else if (auto* text3d = vtkTextActor3D::SafeDownCast(p)) {
@@ -622,84 +621,13 @@ class RendererCapture {
     }
   }
 
-  // Texts: one primitive per line, placed in the box VTK draws the text in.
-  void addTextLines(const char* input, vtkTextProperty* tp, double box_x0, double box_x1, double box_y0, double box_y1) {
-    if (input == nullptr || *input == '\0') return;
-    const QStringList lines = QString::fromUtf8(input).split(QLatin1Char('\n'));
-    const double dpi_scale = renderer_->GetRenderWindow() != nullptr ? renderer_->GetRenderWindow()->GetDPI() / 72.0 : 1.0;
-    const double own_px = tp->GetFontSize() * dpi_scale;
-    const double font_px = style_.font_size_px > 0.0 ? style_.font_size_px : own_px;
-    // Picture coordinates: y down.
-    const double top = window_height_ - box_y1, bottom = window_height_ - box_y0;
-    const double n = static_cast<double>(lines.size());
-    double line_height = style_.font_size_px > 0.0 ? font_px * tp->GetLineSpacing() * 1.15 : (bottom - top) / n;
-    double first_top = top;
-    if (style_.font_size_px > 0.0) {
-      const double total = line_height * n;
-      switch (tp->GetVerticalJustification()) {
-        case VTK_TEXT_TOP: first_top = top; break;
-        case VTK_TEXT_BOTTOM: first_top = bottom - total; break;
-        default: first_top = 0.5 * (top + bottom) - 0.5 * total; break;
-      }
-    }
-    VectorPrimitive::Align align = VectorPrimitive::Align::Left;
-    double x = box_x0;
-    if (tp->GetJustification() == VTK_TEXT_CENTERED) {
-      align = VectorPrimitive::Align::Center;
-      x = 0.5 * (box_x0 + box_x1);
-    } else if (tp->GetJustification() == VTK_TEXT_RIGHT) {
-      align = VectorPrimitive::Align::Right;
-      x = box_x1;
-    }
-    V3 rgb{};
-    tp->GetColor(glm::value_ptr(rgb));
-    QColor color = colorFromRgb(rgb, tp->GetOpacity());
-    if (style_.theme == FigureTheme::Print) color = forPaper(color);
-    const bool shadow = tp->GetShadow() != 0 && style_.theme == FigureTheme::Screen;
-    for (qsizetype i = 0; i < lines.size(); ++i) {
-      if (lines[i].isEmpty()) continue;
-      // The baseline a little below the middle of the line (measured against VTK's FreeType text).
-      const double baseline = first_top + line_height * static_cast<double>(i) + 0.5 * line_height + 0.22 * font_px;
-      VectorPrimitive prim;
-      prim.kind = VectorPrimitive::Kind::Text;
-      prim.text = lines[i];
-      prim.font_size_px = font_px;
-      prim.bold = tp->GetBold() != 0;
-      prim.italic = tp->GetItalic() != 0;
-      prim.align = align;
-      if (shadow) {  // VTK's shadow: one pixel right and down, black or white by the text's lightness
-        VectorPrimitive s = prim;
-        s.points = {QPointF(x + 1.0, baseline + 1.0)};
-        V3 sc{};
-        tp->GetShadowColor(glm::value_ptr(sc));
-        s.color = colorFromRgb(sc, tp->GetOpacity());
-        texts_.push_back(std::move(s));
-      }
-      prim.points = {QPointF(x, baseline)};
-      prim.color = color;
-      texts_.push_back(std::move(prim));
-    }
-  }
-
-  void captureText(vtkTextActor* text) {
-    if (text->GetInput() == nullptr || *text->GetInput() == '\0') return;
-    double relative[4];
-    text->GetBoundingBox(renderer_, relative);
-    const double* at = text->GetActualPositionCoordinate()->GetComputedDoubleDisplayValue(renderer_);
-    const double x0 = at[0] + relative[0], x1 = at[0] + relative[1], y0 = at[1] + relative[2], y1 = at[1] + relative[3];
-    // A label its layout moved out of the viewport is not drawn.
-    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
-    if (cx < vx_ || cx > vx_ + vw_ || cy < vy_ || cy > vy_ + vh_) return;
-    addTextLines(text->GetInput(), text->GetTextProperty(), x0, x1, y0, y1);
-  }
-
   void captureText3D(const char* input, vtkTextProperty* tp, const double* position) {
     if (input == nullptr || tp == nullptr) return;
     const V4 c = transform4(composite_, {position[0], position[1], position[2]});
     if (c[3] <= 0.0 || c[2] + c[3] < 0.0) return;
     const QPointF at = toPixels(c);
     const double y_up = window_height_ - at.y();
-    addTextLines(input, tp, at.x(), at.x(), y_up, y_up);
+    appendTextLines(input, tp, {at.x(), at.x(), y_up, y_up}, dpiOf(renderer_), window_height_, style_, texts_);
   }
 
   vtkRenderer* renderer_;

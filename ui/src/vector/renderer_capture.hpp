@@ -5,7 +5,8 @@
 // VTK's Phong does (ambient + diffuse + specular with the mean of the face's vertex normals,
 // two-sided), the far side of opaque closed surfaces left out, ordered back to front by a BSP
 // tree (depth_order.hpp), then projected and clipped to the near plane and the viewport.
-// Texts follow the 3D content, as VTK draws 2D actors, in the boxes VTK draws them in.
+// Texts follow the 3D content, as VTK draws 2D actors, in the boxes VTK draws them in
+// (text_capture.hpp).
 
 #include "vector/vector_picture.hpp"
 

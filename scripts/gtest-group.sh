@@ -12,19 +12,24 @@ set -uo pipefail
 log=$(mktemp "${TMPDIR:-/tmp}/gtest-group.XXXXXX") || exit 1
 trap 'rm -f "$log"' EXIT
 
+# Under xvfb-run -e FILE: what the X server says (a lost display shows up there), this run's
+# only (xvfb-run appends to FILE).
+xvfb_log=""
+if [ "$(basename "$1")" = xvfb-run ]; then
+  prev=""
+  for arg in "$@"; do
+    [ "$prev" = "-e" ] && xvfb_log=$arg
+    prev=$arg
+  done
+  [ -n "$xvfb_log" ] && : > "$xvfb_log"
+fi
+
 "$@" 2>&1 | tee "$log"
 rc=${PIPESTATUS[0]}
 if [ "$rc" -ne 0 ]; then
-  # Under xvfb-run -e FILE: what the X server said (a lost display shows up there).
-  if [ "$(basename "$1")" = xvfb-run ]; then
-    prev=""
-    for arg in "$@"; do
-      if [ "$prev" = "-e" ] && [ -s "$arg" ]; then
-        echo "gtest-group: the end of Xvfb's log $arg:"
-        tail -n 20 "$arg"
-      fi
-      prev=$arg
-    done
+  if [ -n "$xvfb_log" ] && [ -s "$xvfb_log" ]; then
+    echo "gtest-group: the end of Xvfb's log $xvfb_log:"
+    tail -n 20 "$xvfb_log"
   fi
   exit "$rc"
 fi

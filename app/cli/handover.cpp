@@ -16,7 +16,7 @@ namespace {
 
 // Replaces this process by `program` (beside rotlab) with `program_args`; returns only when
 // that fails, with the message printed.
-int handOver(const std::string& command, const char* program, const char* how_to_build,
+int handOver(const std::string& command, const char* what, const char* program, const char* how_to_build,
              std::vector<std::string> program_args) {
   std::error_code error;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
@@ -27,8 +27,8 @@ int handOver(const std::string& command, const char* program, const char* how_to
   }
   const std::filesystem::path executable = self.parent_path() / program;
   if (::access(executable.c_str(), X_OK) != 0) {
-    std::fprintf(stderr, "rotlab: error: `rotlab %s` needs the program %s, which is not in %s (%s; %s is placed beside rotlab)\n",
-                 command.c_str(), program, self.parent_path().c_str(), how_to_build, program);
+    std::fprintf(stderr, "rotlab: error: `rotlab %s` needs the %s %s, which is not in %s (%s; %s is placed beside rotlab)\n",
+                 command.c_str(), what, program, self.parent_path().c_str(), how_to_build, program);
     return kExitBadInput;
   }
   program_args.insert(program_args.begin(), executable.string());
@@ -48,11 +48,12 @@ int handOverToGui(const std::vector<std::string>& args) {
   std::vector<std::string> gui_args;
   if (verb == "render") gui_args.emplace_back("--render");
   gui_args.insert(gui_args.end(), args.begin() + 1, args.end());
-  return handOver(verb, "rotlab-gui", "build rotlab with -DROTLAB_BUILD_GUI=ON", std::move(gui_args));
+  return handOver(verb, "GUI program", "rotlab-gui", "build rotlab with -DROTLAB_BUILD_GUI=ON", std::move(gui_args));
 }
 
 int handOverToServe(const std::vector<std::string>& args) {
-  return handOver(args.at(0), "rotlab-serve", "it is built when libcpp-httplib-dev, libsqlite3-dev and libssl-dev are installed",
+  return handOver(args.at(0), "classroom server", "rotlab-serve",
+                  "it is built when libcpp-httplib-dev, libsqlite3-dev and libssl-dev are installed",
                   std::vector<std::string>(args.begin() + 1, args.end()));
 }
 

@@ -8,11 +8,9 @@
 
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 
 namespace rotlab::cli {
 namespace {
@@ -303,20 +301,6 @@ void writeOrthonormalized(JsonWriter& json, const NearestRotation& report) {
   json.key("input_orthogonality_error").number(report.input_orthogonality_error);
   json.key("input_determinant").number(report.input_determinant);
   json.endObject();
-}
-
-namespace {
-[[noreturn]] void stdoutFailed(int err) {
-  throw IoError(std::string("cannot write to standard output: ") + std::strerror(err));
-}
-}  // namespace
-
-void writeStdout(std::string_view text) {
-  if (!text.empty() && std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) stdoutFailed(errno);
-}
-
-void flushStdout() {
-  if (std::fflush(stdout) != 0 || std::ferror(stdout)) stdoutFailed(errno);
 }
 
 }  // namespace rotlab::cli

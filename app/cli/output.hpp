@@ -5,6 +5,7 @@
 // double (std::to_chars), -0 as 0. A non-finite number is never printed: JsonWriter throws
 // instead (it would be a bug; the library only produces finite values for valid rotations).
 
+#include "command_line.hpp"  // writeStdout, flushStdout
 #include "input.hpp"
 
 #include <rotlab/euler.hpp>
@@ -64,11 +65,6 @@ void writeRepresentations(JsonWriter& json, const Rotation& rotation, const Sele
 /// "orthonormalized": {"distance_frobenius", "input_orthogonality_error", "input_determinant"}.
 void writeOrthonormalized(JsonWriter& json, const NearestRotation& report);
 
-/// Writes all of `text` to stdout; throws IoError with the system's reason when it cannot
-/// (a full disk behind `> file`, a closed stdout).
-void writeStdout(std::string_view text);
-/// Flushes stdout; throws IoError as writeStdout() does.
-void flushStdout();
 
 /// The free combination at gimbal lock, e.g. "alpha + gamma = 42 deg".
 std::string freeCombination(const EulerSolution& solution, bool radians, int decimals);

@@ -1,7 +1,8 @@
 #pragma once
 // What the command-line programs rotlab and rotlab-serve (`rotlab serve`, handed over) share:
-// the arguments as CLI11 gets them, CLI11's errors as UsageError, and main()'s mapping of
-// errors to messages and exit codes. Header-only; the program includes CLI11 itself.
+// the arguments as CLI11 gets them, CLI11's errors as UsageError, writing to stdout with its
+// failures as IoError, and main()'s mapping of errors to messages and exit codes. Header-only;
+// the program links CLI11.
 
 #include "usage_error.hpp"
 
@@ -9,9 +10,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rotlab::cli {
@@ -57,6 +61,20 @@ bool parseArguments(CLI::App& app, const std::vector<std::string>& args, WhereFo
     throw UsageError(std::string(e.what()) + " (see `" + where_for_help() + " --help`)");
   }
   return true;
+}
+
+/// Writes all of `text` to stdout; throws IoError with the system's reason when it cannot
+/// (a full disk behind `> file`, a closed stdout).
+inline void writeStdout(std::string_view text) {
+  if (!text.empty() && std::fwrite(text.data(), 1, text.size(), stdout) != text.size())
+    throw IoError(std::string("cannot write to standard output: ") + std::strerror(errno));
+}
+
+/// Flushes stdout; throws IoError as writeStdout() does. main() calls it last: a full disk
+/// behind `> file` is an error, not a silent loss.
+inline void flushStdout() {
+  if (std::fflush(stdout) != 0 || std::ferror(stdout))
+    throw IoError(std::string("cannot write to standard output: ") + std::strerror(errno));
 }
 
 /// main(): runs `body` (returning the exit status) and maps what it throws: every rotlab::Error

@@ -43,5 +43,9 @@ int run(int argc, char** argv) {
 }  // namespace rotlab::serve
 
 int main(int argc, char** argv) {
-  return rotlab::cli::runReportingErrors([&] { return rotlab::serve::run(argc, argv); });
+  return rotlab::cli::runReportingErrors([&] {
+    const int status = rotlab::serve::run(argc, argv);
+    rotlab::cli::flushStdout();  // --help or the two lines into a full disk: an error
+    return status;
+  });
 }

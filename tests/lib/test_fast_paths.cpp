@@ -1,7 +1,7 @@
 // The inline fast paths of the conversions against independent long double computations:
 // detail::arctan2 against atan2l, slerp's first-quadrant sine and cosine and its small-angle
 // and extrapolation paths against the lecture's q0 (q0* q1)^t in long double, and the
-// branch-free Shepperd against Eigen on every case of the largest component.
+// inline Shepperd conversion against Eigen on every case of the largest component.
 
 #include "test_support.hpp"
 

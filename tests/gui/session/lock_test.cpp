@@ -30,6 +30,10 @@
 #include <memory>
 #include <thread>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 namespace {
 
 using namespace rotlab;
@@ -225,6 +229,34 @@ TEST(SessionLock, AnEmptyLockIsWaitedForAndThenTakenUnlessItNamesALiveHolder) {
   model.setRotation(Rotation::fromAxisAngle(Vec3(0, 0, 1), 0.5));
   EXPECT_TRUE(keeper.saveNow()) << keeper.lastError().toStdString();
   EXPECT_EQ(lockHolderPid(lock_path), QCoreApplication::applicationPid()) << "the lock now names this process";
+}
+
+// An old empty lock that cannot be removed (here: another open file holds its flock, as a live
+// QLockFile does) ends the claim within seconds, as another instance's: the start never hangs.
+TEST(SessionLock, AnEmptyLockThatCannotBeRemovedGivesUpInsteadOfSpinning) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString path = dir.filePath("session.json");
+  const QString lock_path = SessionKeeper::lockPath(path);
+  ASSERT_TRUE(writeContents(lock_path, ""));
+  {
+    QFile old(lock_path);
+    ASSERT_TRUE(old.open(QIODevice::ReadWrite));
+    ASSERT_TRUE(old.setFileTime(QDateTime::currentDateTime().addSecs(-60), QFileDevice::FileModificationTime));
+  }
+  const int fd = ::open(QFile::encodeName(lock_path).constData(), O_RDWR);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  QElapsedTimer waited;
+  waited.start();
+  {
+    RotationModel model;
+    SessionKeeper keeper(&model, path);
+    EXPECT_FALSE(keeper.claimSession());
+  }
+  EXPECT_LT(waited.elapsed(), 10000) << "the claim gave up";
+  ::close(fd);
+  EXPECT_TRUE(QFileInfo::exists(lock_path)) << "a lock that is held is not removed";
 }
 
 // QLockFile takes over a stale lock while holding "<lock>.rmlock", which it creates and then

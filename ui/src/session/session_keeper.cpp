@@ -58,22 +58,27 @@ bool olderThanMs(const QString& file_path, qint64 age_ms) {
   return QFileInfo(file_path).lastModified().msecsTo(QDateTime::currentDateTime()) >= age_ms;
 }
 
-// The lock names a process of this machine that has ended.
+// The lock names a process of this machine that has ended, or whose pid now belongs to another
+// program (QLockFile's own test: the lock's application name against the pid's executable).
 bool holderIsGone(const QLockFile& lock) {
   qint64 pid = 0;
   QString host;
   QString app;
   if (!lock.getLockInfo(&pid, &host, &app) || pid <= 0) return false;
   if (!host.isEmpty() && host != QSysInfo::machineHostName()) return false;
-  return ::kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH;
+  if (::kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH) return true;
+  const QString executable = QFileInfo(QStringLiteral("/proc/%1/exe").arg(pid)).symLinkTarget();
+  return !executable.isEmpty() && !app.isEmpty() && QFileInfo(executable).fileName() != app;
 }
 
 // Takes `lock` (stale by pid only), removing what a killed holder or taker left unnamed. While
 // an unnamed file is young it may be a live instance's that is just writing its pid: retried
-// until it is named (and decided by its pid) or old enough to be abandoned.
+// until it is named (and decided by its pid) or old enough to be abandoned. Gives up after
+// kGiveUpMs (a file that cannot be removed, a time stamp in the future).
 bool takeLock(QLockFile& lock) {
   lock.setStaleLockTime(0);
   const QString removal_path = lock.fileName() + QStringLiteral(".rmlock");
+  constexpr qint64 kGiveUpMs = 2 * kUnnamedLockAgeMs;
   QElapsedTimer waited;
   waited.start();
   for (;;) {
@@ -82,17 +87,11 @@ bool takeLock(QLockFile& lock) {
     const bool lock_unnamed = unnamedLockFile(lock.fileName());
     const bool removal_unnamed = !lock_unnamed && holderIsGone(lock) && unnamedLockFile(removal_path);
     if (!lock_unnamed && !removal_unnamed) return false;  // a live holder, or a taker naming itself
-    if (lock_unnamed && olderThanMs(lock.fileName(), kUnnamedLockAgeMs)) {
-      lock.removeStaleLockFile();
-      continue;
-    }
-    if (removal_unnamed && olderThanMs(removal_path, kUnnamedLockAgeMs)) {
-      QFile::remove(removal_path);
-      continue;
-    }
-    // Bounded even if a file's time is in the future.
-    if (waited.elapsed() > 2 * kUnnamedLockAgeMs) return false;
-    QThread::msleep(kLockRetryMs);
+    if (waited.elapsed() > kGiveUpMs) return false;
+    bool removed = false;
+    if (lock_unnamed && olderThanMs(lock.fileName(), kUnnamedLockAgeMs)) removed = lock.removeStaleLockFile();
+    if (removal_unnamed && olderThanMs(removal_path, kUnnamedLockAgeMs)) removed = QFile::remove(removal_path);
+    if (!removed) QThread::msleep(kLockRetryMs);
   }
 }
 

@@ -41,6 +41,13 @@ using namespace rotlab::ui;
 using namespace rotlab::ui::session;
 using namespace rotlab::ui::session_test;
 
+// An empty file (a lock naming no one) last modified a minute ago.
+bool writeMinuteOldEmptyFile(const QString& path) {
+  QFile file(path);
+  return file.open(QIODevice::WriteOnly | QIODevice::Truncate) &&
+         file.setFileTime(QDateTime::currentDateTime().addSecs(-60), QFileDevice::FileModificationTime);
+}
+
 // The pid a lock file names; 0 when it names no one (or is not there).
 qint64 lockHolderPid(const QString& lock_path) {
   qint64 pid = 0;
@@ -218,11 +225,7 @@ TEST(SessionLock, AnEmptyLockIsWaitedForAndThenTakenUnlessItNamesALiveHolder) {
     EXPECT_GE(waited.elapsed(), 500) << "a young empty lock is waited for";
   }
   // An old empty lock is taken at once.
-  ASSERT_TRUE(writeContents(lock_path, ""));
-  QFile lock(lock_path);
-  ASSERT_TRUE(lock.open(QIODevice::ReadWrite));
-  ASSERT_TRUE(lock.setFileTime(QDateTime::currentDateTime().addSecs(-60), QFileDevice::FileModificationTime));
-  lock.close();
+  ASSERT_TRUE(writeMinuteOldEmptyFile(lock_path));
   RotationModel model;
   SessionKeeper keeper(&model, path);
   EXPECT_NE(keeper.restoreModel(), SessionKeeper::anotherInstanceMessage()) << "an old empty lock names no one";
@@ -238,12 +241,7 @@ TEST(SessionLock, AnEmptyLockThatCannotBeRemovedGivesUpInsteadOfSpinning) {
   ASSERT_TRUE(dir.isValid());
   const QString path = dir.filePath("session.json");
   const QString lock_path = SessionKeeper::lockPath(path);
-  ASSERT_TRUE(writeContents(lock_path, ""));
-  {
-    QFile old(lock_path);
-    ASSERT_TRUE(old.open(QIODevice::ReadWrite));
-    ASSERT_TRUE(old.setFileTime(QDateTime::currentDateTime().addSecs(-60), QFileDevice::FileModificationTime));
-  }
+  ASSERT_TRUE(writeMinuteOldEmptyFile(lock_path));
   const int fd = ::open(QFile::encodeName(lock_path).constData(), O_RDWR);
   ASSERT_GE(fd, 0);
   ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);

@@ -1,11 +1,11 @@
 # ui/: the Qt6 widgets and the VTK scenes of the explorer. VTK appears only in .cpp files and
 # private headers under src/, and is linked PRIVATE. Debian's VTK Qt module is built for Qt5 and is never linked:
-# src/ carries its own Qt6 bridge widget (QOpenGLWidget + vtkGenericOpenGLRenderWindow).
+# src/ carries its own Qt6 bridge widget (a native child QWindow + vtkGenericOpenGLRenderWindow).
 # One object per source here (no unity batches, top CMakeLists.txt): the panes and
 # manipulators keep file-local helpers of the same names, and the PCH parses Qt and VTK once.
 set(CMAKE_UNITY_BUILD OFF)
 find_package(nlohmann_json REQUIRED)  # keyframe files
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonTransforms CommonColor
   FiltersCore FiltersSources FiltersGeneral FiltersModeling
@@ -110,7 +110,7 @@ target_include_directories(rotlab_ui
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include/rotlab/ui)
 target_link_libraries(rotlab_ui
-  PUBLIC rotlab::core rotlab::exercise_io rotlab::lesson Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PUBLIC rotlab::core rotlab::exercise_io rotlab::lesson Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL
   PRIVATE rotlab::tools ${VTK_LIBRARIES} rotlab_warnings nlohmann_json::nlohmann_json)
 target_compile_definitions(rotlab_ui PRIVATE ROTLAB_GUI_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS rotlab_ui MODULES ${VTK_LIBRARIES})

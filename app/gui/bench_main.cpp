@@ -74,7 +74,7 @@ Figures measure(RotationModel& model, double duration_s, VtkOpenGLWidget* counte
 
 void waitForFirstFrame(VtkOpenGLWidget* view) {
   const long long before = view->framesRendered();
-  view->update();
+  view->requestFrame();
   QElapsedTimer wait;
   wait.start();
   while (view->framesRendered() == before && wait.elapsed() < 30000) {
@@ -226,7 +226,7 @@ int main(int argc, char** argv) {
     pane.show();
     VtkOpenGLWidget* view = pane.view();
     waitForFirstFrame(view);
-    const Figures f = measure(model, seconds, view, [view] { view->repaint(); });
+    const Figures f = measure(model, seconds, view, [view] { view->renderNow(); });
     std::printf("%-10s %5dx%-4d %8lld %8.1f %12.1f\n", keyword(kind).c_str(), view->width(),
                 view->height(), f.frames, f.fps(), f.cpuMsPerFrame());
   }

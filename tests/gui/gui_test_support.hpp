@@ -11,6 +11,7 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QImage>
+#include <QPainter>
 #include <QPointF>
 #include <QSize>
 #include <QThread>
@@ -39,7 +40,7 @@ bool waitUntil(Done done, int timeout_ms = 10000) {
 /// Lets every pending repaint happen (at least one more frame of `view`).
 inline bool waitForFrame(VtkOpenGLWidget* view, int timeout_ms = 10000) {
   const long long before = view->framesRendered();
-  view->update();
+  view->requestFrame();
   return waitUntil([&] { return view->framesRendered() > before; }, timeout_ms);
 }
 
@@ -60,6 +61,18 @@ inline bool waitForEveryPane(const MainWindow& window, int timeout_ms = 10000) {
         return true;
       },
       timeout_ms);
+}
+
+/// The window as it is shown: QWidget::grab() paints the widgets but not the panes (native
+/// child windows), so each visible pane's picture is drawn into it at its place.
+inline QImage grabWindowWithPanes(QWidget* window) {
+  QImage shot = window->grab().toImage();
+  QPainter painter(&shot);
+  for (VtkOpenGLWidget* view : window->findChildren<VtkOpenGLWidget*>()) {
+    if (view->isVisible()) painter.drawImage(QRect(view->mapTo(window, QPoint(0, 0)), view->size()), view->grabStillFramebuffer());
+  }
+  painter.end();
+  return shot;
 }
 
 /// VTK's display coordinates (device pixels from the bottom left) to the widget's logical

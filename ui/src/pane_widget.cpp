@@ -112,7 +112,7 @@ void PaneWidget::repaintIfChanged() {
   const vtkMTimeType picture_mtime = detail::pictureMTime(*scene_);
   if (picture_mtime <= shown_mtime_) return;
   shown_mtime_ = picture_mtime;
-  view_->update();
+  view_->requestFrame();
 }
 
 void PaneWidget::showEvent(QShowEvent* event) {
@@ -122,7 +122,7 @@ void PaneWidget::showEvent(QShowEvent* event) {
 
 void PaneWidget::resetCamera() {
   scene_->resetCamera();
-  view_->update();
+  view_->requestFrame();
 }
 
 // ---- direct manipulation -----------------------------------------------------------------
@@ -209,7 +209,7 @@ bool PaneWidget::routeMouse(QEvent* event) {
         // A manipulator asks only for valid edits; should one be refused, the drag goes on.
         qWarning("rotlab: a drag's edit was refused: %s", error.what());
       }
-      view_->update();  // the drag's feedback changed even when the model did not
+      view_->requestFrame();  // the drag's feedback changed even when the model did not
       return true;
     }
     case QEvent::MouseButtonRelease: {
@@ -231,7 +231,7 @@ void PaneWidget::beginDrag() {
   if (model_->isPlaying()) model_->pause();  // the hand holds the rotation, not the playhead
   model_->beginGesture(QString::fromStdString(manipulator_->gestureLabel()));
   view_->setCursor(Qt::ClosedHandCursor);
-  view_->update();
+  view_->requestFrame();
 }
 
 void PaneWidget::endDrag() {
@@ -239,12 +239,12 @@ void PaneWidget::endDrag() {
   manipulator_->release();
   model_->endGesture();
   view_->setCursor(Qt::OpenHandCursor);
-  view_->update();
+  view_->requestFrame();
 }
 
 void PaneWidget::setHintVisible(bool visible) {
   hint_->setVisible(visible);
-  view_->update();
+  view_->requestFrame();
 }
 
 bool PaneWidget::hintVisible() const { return hint_->isVisible(); }

@@ -1,13 +1,18 @@
 #include "vtk_opengl_widget.hpp"
 
 #include <QElapsedTimer>
+#include <QExposeEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions>
 #include <QSurfaceFormat>
 #include <QTimer>
+#include <QVBoxLayout>
 #include <QWheelEvent>
+#include <QWindow>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -19,20 +24,65 @@
 #include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace rotlab::ui {
 
 struct VtkOpenGLWidget::Impl {
+  explicit Impl(VtkOpenGLWidget* o) : owner(o) {}
+
+  VtkOpenGLWidget* owner;
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   vtkNew<vtkGenericRenderWindowInteractor> interactor;
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   vtkNew<vtkCallbackCommand> render_request;
+  Surface* surface = nullptr;    // owned by the container
+  QWidget* container = nullptr;  // a child of owner, filling it
+  std::unique_ptr<QOpenGLContext> context;  // created at the first frame
+  std::unique_ptr<QOffscreenSurface> offscreen;  // for grabs before the window exists
+  bool context_failed = false;
+  bool vtk_initialized = false;
   long long frames = 0;
-  bool gl_initialized = false;
   QElapsedTimer since_last_frame;
-  QTimer still_timer;       // fires once the motion has stopped: one full-quality frame
+  QTimer still_timer;  // fires once the motion has stopped: one full-quality frame
   bool force_still = false;
+
+  bool makeCurrent();
+  void drawOnScreen();
+  QImage drawIntoImage();
+  void draw(QSize size_px);
+};
+
+// The native child window VTK draws into. It takes no input (the pointer and keys go to the
+// widget under it) and draws when Qt asks: when it is exposed, and once per requestUpdate().
+class VtkOpenGLWidget::Surface : public QWindow {
+ public:
+  explicit Surface(Impl* impl) : impl_(impl) {
+    setSurfaceType(QSurface::OpenGLSurface);
+    QSurfaceFormat format = QSurfaceFormat::defaultFormat();
+    // The panes swap one after another on one thread: waiting for a vertical blank at each
+    // swap would divide the frame rate by the number of panes.
+    format.setSwapInterval(0);
+    setFormat(format);
+    setFlag(Qt::WindowTransparentForInput);
+  }
+
+ protected:
+  bool event(QEvent* event) override {
+    if (event->type() == QEvent::UpdateRequest) {
+      impl_->drawOnScreen();
+      return true;
+    }
+    return QWindow::event(event);
+  }
+  void exposeEvent(QExposeEvent*) override {
+    if (isExposed()) impl_->drawOnScreen();
+  }
+
+ private:
+  Impl* impl_;
 };
 
 void VtkOpenGLWidget::installDefaultSurfaceFormat() {
@@ -50,14 +100,24 @@ void VtkOpenGLWidget::installDefaultSurfaceFormat() {
   QSurfaceFormat::setDefaultFormat(format);
 }
 
-VtkOpenGLWidget::VtkOpenGLWidget(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_unique<Impl>()) {
+VtkOpenGLWidget::VtkOpenGLWidget(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>(this)) {
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);
   setMinimumSize(120, 120);
+  setAttribute(Qt::WA_OpaquePaintEvent);  // the child window covers every pixel
+  setAttribute(Qt::WA_NoSystemBackground);
+
+  impl_->surface = new Surface(impl_.get());
+  impl_->container = QWidget::createWindowContainer(impl_->surface, this);
+  impl_->container->setAttribute(Qt::WA_TransparentForMouseEvents);
+  impl_->container->setFocusPolicy(Qt::NoFocus);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(impl_->container);
 
   auto& w = *impl_->window;
   // Qt owns the GL context and the framebuffer; VTK renders into its own FBO and blits
-  // the result into whatever framebuffer is current (QOpenGLWidget's) at the end of Render().
+  // the result into whatever framebuffer is current at the end of Render().
   w.SetOwnContext(false);
   w.SetFrameBlitModeToBlitToCurrent();
   w.SetReadyForRendering(false);
@@ -65,12 +125,12 @@ VtkOpenGLWidget::VtkOpenGLWidget(QWidget* parent) : QOpenGLWidget(parent), impl_
 
   impl_->interactor->SetRenderWindow(impl_->window);
   impl_->interactor->SetInteractorStyle(impl_->style);
-  // A QOpenGLWidget draws only inside paintGL: instead of rendering right away when the
-  // style asks for a frame, the interactor schedules a repaint.
+  // Frames are drawn when Qt asks for them: instead of rendering right away when the style
+  // asks for a frame, the interactor schedules one.
   impl_->interactor->EnableRenderOff();
   impl_->render_request->SetClientData(this);
   impl_->render_request->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    static_cast<VtkOpenGLWidget*>(client)->update();
+    static_cast<VtkOpenGLWidget*>(client)->requestFrame();
   });
   impl_->interactor->AddObserver(vtkCommand::RenderEvent, impl_->render_request);
 
@@ -78,18 +138,18 @@ VtkOpenGLWidget::VtkOpenGLWidget(QWidget* parent) : QOpenGLWidget(parent), impl_
   impl_->still_timer.setInterval(kStillDelayMs);
   connect(&impl_->still_timer, &QTimer::timeout, this, [this] {
     impl_->force_still = true;
-    update();
+    requestFrame();
   });
 }
 
 VtkOpenGLWidget::~VtkOpenGLWidget() {
-  // Release VTK's GL resources while Qt's context still exists.
-  if (impl_->gl_initialized && context() != nullptr) {
-    makeCurrent();
+  // Release VTK's GL resources while the context still exists, then the window.
+  if (impl_->vtk_initialized && impl_->makeCurrent()) {
     impl_->window->Finalize();
-    doneCurrent();
+    impl_->context->doneCurrent();
   }
   impl_->interactor->RemoveObserver(impl_->render_request);
+  delete impl_->container;  // and the surface with it, before impl_ goes
 }
 
 vtkGenericOpenGLRenderWindow* VtkOpenGLWidget::renderWindow() const { return impl_->window; }
@@ -97,49 +157,104 @@ vtkGenericRenderWindowInteractor* VtkOpenGLWidget::interactor() const { return i
 
 void VtkOpenGLWidget::addRenderer(vtkRenderer* renderer) {
   impl_->window->AddRenderer(renderer);
-  update();
+  requestFrame();
 }
 
 void VtkOpenGLWidget::removeRenderer(vtkRenderer* renderer) {
   impl_->window->RemoveRenderer(renderer);
-  update();
+  requestFrame();
+}
+
+void VtkOpenGLWidget::requestFrame() { impl_->surface->requestUpdate(); }
+
+void VtkOpenGLWidget::renderNow() { impl_->drawOnScreen(); }
+
+void VtkOpenGLWidget::makeCurrent() { impl_->makeCurrent(); }
+
+void VtkOpenGLWidget::doneCurrent() {
+  if (impl_->context) impl_->context->doneCurrent();
 }
 
 long long VtkOpenGLWidget::framesRendered() const { return impl_->frames; }
 
-void VtkOpenGLWidget::initializeGL() {
-  auto& w = *impl_->window;
-  const qreal ratio = devicePixelRatioF();
-  w.SetSize(static_cast<int>(width() * ratio), static_cast<int>(height() * ratio));
-  w.InitializeFromCurrentContext();
-  impl_->interactor->Initialize();
-  impl_->interactor->SetSize(w.GetSize());
-  impl_->gl_initialized = true;
-}
-
-void VtkOpenGLWidget::resizeGL(int width_px, int height_px) {
-  // Qt passes device-independent pixels here; VTK wants device pixels.
-  const qreal ratio = devicePixelRatioF();
-  const int w = static_cast<int>(width_px * ratio);
-  const int h = static_cast<int>(height_px * ratio);
-  impl_->window->SetSize(w, h);
-  impl_->interactor->UpdateSize(w, h);
-}
+QImage VtkOpenGLWidget::grabFramebuffer() { return impl_->drawIntoImage(); }
 
 QImage VtkOpenGLWidget::grabStillFramebuffer() {
   impl_->force_still = true;
-  return grabFramebuffer();
+  return impl_->drawIntoImage();
 }
 
-void VtkOpenGLWidget::paintGL() {
-  auto& w = *impl_->window;
+// The context is current on the window once it exists, else on an offscreen surface (a grab
+// of a pane never shown). VTK takes the context over at its first use.
+bool VtkOpenGLWidget::Impl::makeCurrent() {
+  if (context_failed) return false;
+  if (!context) {
+    context = std::make_unique<QOpenGLContext>();
+    context->setFormat(surface->requestedFormat());
+    if (!context->create()) {
+      context_failed = true;
+      context.reset();
+      qWarning("rotlab: cannot create an OpenGL context for a pane");
+      return false;
+    }
+  }
+  bool current = false;
+  if (surface->handle() != nullptr) {
+    current = context->makeCurrent(surface);
+  } else {
+    if (!offscreen) {
+      offscreen = std::make_unique<QOffscreenSurface>();
+      offscreen->setFormat(context->format());
+      offscreen->create();
+    }
+    current = context->makeCurrent(offscreen.get());
+  }
+  if (!current) return false;
+  if (!vtk_initialized) {
+    window->InitializeFromCurrentContext();
+    interactor->Initialize();
+    vtk_initialized = true;
+  }
+  return true;
+}
+
+void VtkOpenGLWidget::Impl::drawOnScreen() {
+  if (!surface->isExposed() || !makeCurrent()) return;
+  context->functions()->glBindFramebuffer(GL_FRAMEBUFFER, context->defaultFramebufferObject());
+  const qreal ratio = surface->devicePixelRatio();
+  draw(QSize(static_cast<int>(std::lround(surface->width() * ratio)),
+             static_cast<int>(std::lround(surface->height() * ratio))));
+  context->swapBuffers(surface);
+}
+
+QImage VtkOpenGLWidget::Impl::drawIntoImage() {
+  if (!makeCurrent()) return {};
+  const qreal ratio = owner->devicePixelRatioF();
+  const QSize size_px(std::max(1, static_cast<int>(std::lround(owner->width() * ratio))),
+                      std::max(1, static_cast<int>(std::lround(owner->height() * ratio))));
+  QOpenGLFramebufferObject target(size_px, QOpenGLFramebufferObject::CombinedDepthStencil);
+  target.bind();
+  draw(size_px);
+  QImage image = target.toImage();
+  target.release();
+  image.setDevicePixelRatio(ratio);
+  return image;
+}
+
+// One frame into the framebuffer bound now.
+void VtkOpenGLWidget::Impl::draw(QSize size_px) {
+  auto& w = *window;
+  if (w.GetSize()[0] != size_px.width() || w.GetSize()[1] != size_px.height()) {
+    w.SetSize(size_px.width(), size_px.height());
+    interactor->UpdateSize(size_px.width(), size_px.height());
+  }
   // With Mesa's software renderer FXAA's full-pane pass costs about a third of a frame. While
   // frames follow each other quickly (playing, dragging) the eye does not see the jaggies, so
   // those frames skip it; the still picture after the motion is drawn with it again.
-  const bool motion = kMotionFrameMs > 0 && !impl_->force_still && impl_->since_last_frame.isValid() &&
-                      impl_->since_last_frame.elapsed() < kMotionFrameMs;
-  impl_->force_still = false;
-  impl_->since_last_frame.start();
+  const bool motion =
+      kMotionFrameMs > 0 && !force_still && since_last_frame.isValid() && since_last_frame.elapsed() < kMotionFrameMs;
+  force_still = false;
+  since_last_frame.start();
   std::vector<vtkRenderer*> fxaa_skipped;
   if (motion) {
     vtkRendererCollection* renderers = w.GetRenderers();
@@ -156,16 +271,16 @@ void VtkOpenGLWidget::paintGL() {
   w.Render();
   w.SetReadyForRendering(false);
   for (vtkRenderer* r : fxaa_skipped) r->UseFXAAOn();  // the scenes' own setting stays authoritative
-  if (motion) impl_->still_timer.start();
-  else impl_->still_timer.stop();
-  // VTK clears with the renderers' background alpha (0 by default); Qt would composite that
-  // as transparent (and grab() would show it). The pane is opaque: force alpha to 1.
-  QOpenGLFunctions* gl = context()->functions();
+  if (motion) still_timer.start();
+  else still_timer.stop();
+  // VTK clears with the renderers' background alpha (0 by default); a grab would show that as
+  // transparent. The pane is opaque: force alpha to 1.
+  QOpenGLFunctions* gl = context->functions();
   gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
   gl->glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   gl->glClear(GL_COLOR_BUFFER_BIT);
   gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  ++impl_->frames;
+  ++frames;
 }
 
 namespace {
@@ -245,7 +360,7 @@ void VtkOpenGLWidget::keyPressEvent(QKeyEvent* event) {
     event->accept();
     return;
   }
-  QOpenGLWidget::keyPressEvent(event);
+  QWidget::keyPressEvent(event);
 }
 
 void VtkOpenGLWidget::keyReleaseEvent(QKeyEvent* event) {
@@ -258,17 +373,17 @@ void VtkOpenGLWidget::keyReleaseEvent(QKeyEvent* event) {
     event->accept();
     return;
   }
-  QOpenGLWidget::keyReleaseEvent(event);
+  QWidget::keyReleaseEvent(event);
 }
 
 void VtkOpenGLWidget::enterEvent(QEnterEvent* event) {
   impl_->interactor->EnterEvent();
-  QOpenGLWidget::enterEvent(event);
+  QWidget::enterEvent(event);
 }
 
 void VtkOpenGLWidget::leaveEvent(QEvent* event) {
   impl_->interactor->LeaveEvent();
-  QOpenGLWidget::leaveEvent(event);
+  QWidget::leaveEvent(event);
 }
 
 }  // namespace rotlab::ui

@@ -1,16 +1,25 @@
 #pragma once
-// VtkOpenGLWidget: the Qt6 bridge that hosts VTK rendering in a QOpenGLWidget.
+// VtkOpenGLWidget: the Qt6 bridge that hosts VTK rendering in a widget.
 //
 // Debian's VTK 9.1 ships its Qt integration (QVTKOpenGLNativeWidget) for Qt5 only, so rotlab
-// carries this small replacement. The recipe (tested under Xvfb with Mesa): a default
-// QSurfaceFormat of OpenGL 3.2 core, RGBA8, depth 24, stencil 8, installed before the
-// QApplication exists (call installDefaultSurfaceFormat()); a vtkGenericOpenGLRenderWindow
-// that does not own its context and blits its frame into Qt's current framebuffer; events
-// forwarded to a vtkGenericRenderWindowInteractor with a trackball-camera style.
+// carries this small replacement. VTK draws into a native child window (a QWindow with its own
+// OpenGL context, embedded by QWidget::createWindowContainer) that swaps its own buffers: the
+// rest of the main window stays a plain raster window whose widgets flush only their dirty
+// rectangles. (A QOpenGLWidget would turn the whole top-level window into one that Qt composes
+// through OpenGL on every frame: with four panes and Mesa's software renderer that compositing
+// alone held the window near 20 frames a second.)
+//
+// The recipe (tested under Xvfb with Mesa): a default QSurfaceFormat of OpenGL 3.2 core, RGBA8,
+// depth 24, stencil 8, installed before the QApplication exists (installDefaultSurfaceFormat());
+// a vtkGenericOpenGLRenderWindow that does not own its context and blits its frame into the
+// framebuffer current at the end of Render() (the window's, or an offscreen one for a grab).
+// The child window is transparent for input: the pointer and keys reach this widget as they
+// would any other (event filters, cursors, tool tips, QTest), and it forwards them to a
+// vtkGenericRenderWindowInteractor with a trackball-camera style.
 //
 // VTK types are only forward-declared here, so including this header pulls in no VTK.
 
-#include <QOpenGLWidget>
+#include <QWidget>
 
 #include <memory>
 
@@ -20,7 +29,7 @@ class vtkRenderer;
 
 namespace rotlab::ui {
 
-class VtkOpenGLWidget : public QOpenGLWidget {
+class VtkOpenGLWidget : public QWidget {
   Q_OBJECT
 
  public:
@@ -37,9 +46,21 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   void addRenderer(vtkRenderer* renderer);
   void removeRenderer(vtkRenderer* renderer);
 
-  /// Number of frames drawn so far (paintGL calls that rendered); for benchmarks and tests.
+  /// Schedules a frame (frames requested before it is drawn coalesce into one).
+  void requestFrame();
+  /// Draws a frame now when the pane is on screen (benchmarks).
+  void renderNow();
+
+  /// Makes the pane's OpenGL context current (for releasing VTK resources) / releases it.
+  void makeCurrent();
+  void doneCurrent();
+
+  /// Number of frames drawn so far (on screen or grabbed); for benchmarks and tests.
   long long framesRendered() const;
 
+  /// Draws a frame, as the next one on screen would be (a motion frame when it follows the
+  /// previous one quickly), into an image of the pane's size; the screen is not touched.
+  QImage grabFramebuffer();
   /// Draws a full-quality frame now and returns it (an export never gets a motion frame).
   QImage grabStillFramebuffer();
 
@@ -51,10 +72,6 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   static constexpr int kStillDelayMs = 150;
 
  protected:
-  void initializeGL() override;
-  void paintGL() override;
-  void resizeGL(int width_px, int height_px) override;
-
   void mousePressEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
@@ -66,6 +83,7 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   void leaveEvent(QEvent* event) override;
 
  private:
+  class Surface;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

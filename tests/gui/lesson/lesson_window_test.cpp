@@ -35,6 +35,7 @@
 #include <QFontInfo>
 #include <QGuiApplication>
 #include <QLabel>
+#include <QScreen>
 #include <QLineEdit>
 #include <QMouseEvent>
 #include <QScrollBar>
@@ -59,6 +60,7 @@ namespace {
 
 using test::changedFraction;
 using test::distinctColours;
+using test::grabWindowWithPanes;
 using test::waitForFrame;
 using test::waitUntil;
 
@@ -353,6 +355,19 @@ TEST_F(LessonWindowTest, BAndWBlankTheScreenAndAnyKeyBringsTheLessonBack) {
   EXPECT_TRUE(blank->isBlanking());
   EXPECT_EQ(blank->geometry(), window_->rect());
   EXPECT_TRUE(shows_only(Qt::black));
+  // On the screen itself too: the panes are native child windows, stacked below the blank.
+  const auto screen_shows_black_over_the_panes = [this] {
+    const QImage screen = window_->screen()->grabWindow(0).toImage();
+    int panes_seen = 0;
+    for (PaneWidget* p : window_->panes()) {
+      if (!p->isVisible()) continue;
+      const QPoint centre = p->view()->mapToGlobal(p->view()->rect().center()) - window_->screen()->geometry().topLeft();
+      if (screen.pixelColor(centre).rgb() != QColor(Qt::black).rgb()) return false;
+      ++panes_seen;
+    }
+    return panes_seen > 0;
+  };
+  EXPECT_TRUE(waitUntil(screen_shows_black_over_the_panes, 5000));
   press(Qt::Key_Right);  // brings the lesson back and is not also "next"
   EXPECT_FALSE(blank->isBlanking());
   EXPECT_EQ(controller().stepNumber(), 1);
@@ -760,7 +775,7 @@ TEST_F(LessonWindowTest, EveryStepOfTheShippedLectureRenders) {
         ASSERT_TRUE(waitForFrame(p->view()));
       }
     }
-    const QImage shot = window_->grab().toImage();
+    const QImage shot = grabWindowWithPanes(window_.get());
     keep(shot, QStringLiteral("lesson_step_%1").arg(n, 2, 10, QLatin1Char('0')));
     EXPECT_GT(distinctColours(shot), 150u);
     EXPECT_EQ(window_->lessonView()->body()->verticalScrollBar()->maximum(), 0)

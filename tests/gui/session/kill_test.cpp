@@ -5,6 +5,7 @@
 // the command line overrides what is restored (--fresh restores nothing).
 #include "session_test_support.hpp"
 #include "../../common/sanitized_build.hpp"
+#include "../process_run.hpp"
 
 #include "keyframe_file.hpp"
 #include <rotlab/ui/rotation_model.hpp>
@@ -152,10 +153,9 @@ TEST_F(KillDuringAutosave, SigtermSavesCleanlyAndArgumentsOverrideTheRestoredSta
     EXPECT_TRUE(gui.waitForFinished(20000));
     EXPECT_EQ(gui.exitStatus(), QProcess::NormalExit);
     const std::string errors = gui.readAllStandardError().toStdString();
-    // Under the sanitizers the leak check runs at exit; its own tracer can crash on a loaded
-    // machine ("Tracer caught signal 11"), which makes the exit code 1 without a leak or a fault
-    // of rotlab-gui: that one case is said, not failed (the session file is still checked).
-    if (rotlab::test::kSanitizedBuild && errors.find("LeakSanitizer has encountered a fatal error") != std::string::npos)
+    // The leak check's own failure at exit (sanitizers) is said, not failed: a terminated run
+    // cannot be repeated as it was; the session file is still checked.
+    if (rotlab::test::leakCheckFailedItself(QString::fromStdString(errors)))
       std::printf("the leak check's tracer failed at exit (exit code %d), not rotlab-gui:\n%s\n", gui.exitCode(), errors.c_str());
     else
       EXPECT_EQ(gui.exitCode(), 0) << errors;

@@ -10,6 +10,9 @@ BlankScreen::BlankScreen(QWidget* window) : QWidget(window) {
   hide();
   setAttribute(Qt::WA_OpaquePaintEvent);
   setFocusPolicy(Qt::NoFocus);  // the keys stay where they were (LessonKeyFilter sees them)
+  // The VTK panes are native child windows: only a native window can be stacked above them.
+  setAttribute(Qt::WA_DontCreateNativeAncestors);
+  setAttribute(Qt::WA_NativeWindow);
   window->installEventFilter(this);
 }
 
@@ -20,7 +23,7 @@ void BlankScreen::toggle(const QColor& color) {
   }
   color_ = color;
   setGeometry(parentWidget()->rect());
-  raise();  // above the docks and the VTK panes (QOpenGLWidgets, composed like any widget)
+  raise();  // above the docks and the VTK panes
   show();
   update();
 }

@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  VtkOpenGLWidget::installDefaultSurfaceFormat();
+  VtkOpenGLWidget::prepareProcess();
   QApplication app(argc, argv);
   RotationModel model;
   MainWindow window(&model);

@@ -26,8 +26,8 @@ int runWindow(const gui::GuiOptions& options, int argc, char** argv) {
   lesson::Lesson lesson;
   if (options.lesson_path) lesson = gui::loadLessonFor(*options.lesson_path, options.lesson_step);
 
-  // The surface format must be set before the QApplication exists.
-  ui::VtkOpenGLWidget::installDefaultSurfaceFormat();
+  // Before the QApplication exists (the surface format is read then).
+  ui::VtkOpenGLWidget::prepareProcess();
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("rotlab"));
   QApplication::setApplicationName(QStringLiteral("rotlab-gui"));

@@ -42,7 +42,7 @@ echo "Depends: $depends"
 names=$(printf '%s\n' "$depends" | tr ',' '\n' | sed 's/|.*//; s/(.*//; s/[[:space:]]//g' | sed '/^$/d')
 has() { printf '%s\n' "$names" | grep -qx "$1"; }
 required=(libc6 libstdc++6 libgcc-s1)
-[ "$with_gui" = ON ] && required+=(libqt6core6 libqt6gui6 libqt6widgets6 libqt6openglwidgets6 libvtk9.1)
+[ "$with_gui" = ON ] && required+=(libqt6core6 libqt6gui6 libqt6widgets6 libqt6opengl6 libvtk9.1)
 [ "$with_serve" = ON ] && required+=(libsqlite3-0 libssl3)
 for p in "${required[@]}"; do has "$p" && pass "Depends has $p" || fail "Depends lacks $p"; done
 dev=$(printf '%s\n' "$names" | grep -E -- '-dev$' || true)

@@ -24,6 +24,8 @@
 #include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -85,7 +87,17 @@ class VtkOpenGLWidget::Surface : public QWindow {
   Impl* impl_;
 };
 
-void VtkOpenGLWidget::installDefaultSurfaceFormat() {
+void VtkOpenGLWidget::prepareProcess() {
+  // Mesa's software renderer allocates and frees large buffers for every draw. With glibc's
+  // defaults a freed block at the top of the heap goes back to the kernel (and blocks of
+  // 128 KiB or more are mapped and unmapped each time), so the next frame faults its pages in
+  // again: up to half of a pane's frame here. Freed memory stays mapped instead (the process
+  // keeps its peak heap, a few tens of MB).
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  mallopt(M_TOP_PAD, 64 << 20);
+
+
   QSurfaceFormat format;
   format.setRenderableType(QSurfaceFormat::OpenGL);
   format.setVersion(3, 2);

@@ -10,7 +10,7 @@
 // alone held the window near 20 frames a second.)
 //
 // The recipe (tested under Xvfb with Mesa): a default QSurfaceFormat of OpenGL 3.2 core, RGBA8,
-// depth 24, stencil 8, installed before the QApplication exists (installDefaultSurfaceFormat());
+// depth 24, stencil 8, installed before the QApplication exists (prepareProcess());
 // a vtkGenericOpenGLRenderWindow that does not own its context and blits its frame into the
 // framebuffer current at the end of Render() (the window's, or an offscreen one for a grab).
 // The child window is transparent for input: the pointer and keys reach this widget as they
@@ -36,8 +36,9 @@ class VtkOpenGLWidget : public QWidget {
   explicit VtkOpenGLWidget(QWidget* parent = nullptr);
   ~VtkOpenGLWidget() override;
 
-  /// Must run before QApplication is constructed (Qt reads the default format then).
-  static void installDefaultSurfaceFormat();
+  /// Must run before QApplication is constructed: installs the default surface format (Qt
+  /// reads it then) and keeps the memory a frame frees mapped for the next one.
+  static void prepareProcess();
 
   vtkGenericOpenGLRenderWindow* renderWindow() const;
   vtkGenericRenderWindowInteractor* interactor() const;

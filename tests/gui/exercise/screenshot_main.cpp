@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: exercise_screenshot OUT.png [wrong|matrix|practice|posed|correct [DOCK_HEIGHT_PX]]\n");
     return 2;
   }
-  rotlab::ui::VtkOpenGLWidget::installDefaultSurfaceFormat();
+  rotlab::ui::VtkOpenGLWidget::prepareProcess();
   QStandardPaths::setTestModeEnabled(true);
   QApplication app(argc, argv);
   const QString out = QString::fromLocal8Bit(argv[1]);

@@ -9,7 +9,7 @@
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
-  rotlab::ui::VtkOpenGLWidget::installDefaultSurfaceFormat();
+  rotlab::ui::VtkOpenGLWidget::prepareProcess();
   QStandardPaths::setTestModeEnabled(true);
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("rotlab-tests"));

@@ -23,6 +23,7 @@
 #include <QKeyEvent>
 #include <QMessageBox>
 #include <QMouseEvent>
+#include <QScreen>
 #include <QWheelEvent>
 #include <QTemporaryDir>
 
@@ -239,6 +240,30 @@ TEST_F(WindowTest, AClosedPaneCatchesUpWhenShownAgain) {
   copyCamera(window_->pane(Pane::Axis)->scene(), *scene);
   const QImage expected = renderScenes({scene.get()}, {shown.width(), shown.height(), 1, false});
   EXPECT_LE(compareImages(shown, expected).different_fraction, kDefaultMaxDifferentFraction);
+}
+
+// The panes are native child windows: what the screen shows of a pane is what it draws, also
+// once its dock floats as a window of its own and after it is docked again.
+TEST_F(WindowTest, APaneShowsOnTheScreenDockedFloatingAndDockedAgain) {
+  auto* dock = window_->findChild<QDockWidget*>(QStringLiteral("pane_sphere"));
+  ASSERT_NE(dock, nullptr);
+  VtkOpenGLWidget* view = window_->pane(Pane::Sphere)->view();
+  // The screen under the view holds the pane's picture: many colours (an undrawn native
+  // window is one flat colour), and nearly every pixel as the pane draws it.
+  const auto screen_shows_the_pane = [&] {
+    const QImage picture = view->grabStillFramebuffer();
+    const QRect on_screen(view->mapToGlobal(QPoint(0, 0)) - view->screen()->geometry().topLeft(), view->size());
+    const QImage screen = view->screen()->grabWindow(0, on_screen.x(), on_screen.y(), on_screen.width(), on_screen.height()).toImage();
+    return screen.size() == picture.size() && distinctColours(screen) > 50u &&
+           changedFraction(screen.convertToFormat(QImage::Format_RGB32), picture.convertToFormat(QImage::Format_RGB32)) < 0.2;
+  };
+  EXPECT_TRUE(waitUntil(screen_shows_the_pane, 10000)) << "docked";
+  dock->setFloating(true);
+  dock->move(40, 40);
+  ASSERT_TRUE(waitUntil([&] { return dock->isVisible() && view->isVisible(); }));
+  EXPECT_TRUE(waitUntil(screen_shows_the_pane, 10000)) << "floating";
+  dock->setFloating(false);
+  EXPECT_TRUE(waitUntil(screen_shows_the_pane, 10000)) << "docked again";
 }
 
 // The layout is remembered by the session (the SessionKeeper attached to the window), the one

@@ -103,6 +103,18 @@ TEST_F(ExportTest, AllPanesGridAndWholeWindow) {
   pane.path = dir_.filePath("aircraft2x.png");
   exporter().run(pane);
   EXPECT_LT(test::changedFraction(region, QImage(pane.path)), 0.01);
+
+  // At 1x too the panes are in the picture (QWidget::render alone leaves them out).
+  win.render.scale = 1;
+  win.path = dir_.filePath("window1x.png");
+  exporter().run(win);
+  const QImage window_1x(win.path);
+  ASSERT_EQ(window_1x.size(), window_->size());
+  const QImage region_1x = window_1x.copy(QRect(aircraft->view()->mapTo(window_.get(), QPoint(0, 0)), aircraft->view()->size()));
+  pane.render.scale = 1;
+  pane.path = dir_.filePath("aircraft1x.png");
+  exporter().run(pane);
+  EXPECT_LT(test::changedFraction(region_1x, QImage(pane.path)), 0.01);
 }
 
 TEST_F(ExportTest, VectorFormats) {

@@ -69,7 +69,8 @@ inline QImage grabWindowWithPanes(QWidget* window) {
   QImage shot = window->grab().toImage();
   QPainter painter(&shot);
   for (VtkOpenGLWidget* view : window->findChildren<VtkOpenGLWidget*>()) {
-    if (view->isVisible()) painter.drawImage(QRect(view->mapTo(window, QPoint(0, 0)), view->size()), view->grabStillFramebuffer());
+    // A floating pane is a window of its own, not part of this one.
+    if (view->isVisible() && view->window() == window) painter.drawImage(QRect(view->mapTo(window, QPoint(0, 0)), view->size()), view->grabStillFramebuffer());
   }
   painter.end();
   return shot;

@@ -315,8 +315,9 @@ TEST_F(WindowTest, AfterMotionTheStillFrameComesByItselfAndExportsAreStill) {
   // a frame that comes out still is no failure, only a try that did not make motion.
   bool made_motion = false;
   for (int attempt = 0; attempt < 10 && !made_motion; ++attempt) {
-    view->repaint();
-    const QImage motion = view->grabFramebuffer();  // right after another frame
+    view->renderNow();
+    view->renderNow();  // a motion frame on screen: a still one is due after it
+    const QImage motion = view->grabFramebuffer();  // drawn as the next frame on screen would be
     made_motion = changedFraction(still, motion, 8) > 0.0005;
   }
   if (!made_motion) GTEST_SKIP() << "every frame took longer than " << VtkOpenGLWidget::kMotionFrameMs << " ms here: no motion frame to check";
@@ -325,7 +326,7 @@ TEST_F(WindowTest, AfterMotionTheStillFrameComesByItselfAndExportsAreStill) {
   const long long after_motion = view->framesRendered();
   EXPECT_TRUE(waitUntil([&] { return view->framesRendered() > after_motion; }, 60000))
       << "no full-quality frame followed the motion";
-  view->repaint();
+  view->renderNow();
   EXPECT_LT(changedFraction(still, pane->grabImage(), 8), 0.0005) << "an export got a motion frame";
 }
 

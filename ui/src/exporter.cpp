@@ -45,18 +45,18 @@ QStringList Exporter::run(const ExportRequest& request) const {
       window_->render(&painter);
     }
     image.setDevicePixelRatio(1.0);
-    if (s > 1) {
-      // QWidget::render draws the VTK panes at screen resolution, scaled up; draw each visible
-      // pane again, rendered off-screen at the full scale, so the picture is sharp.
+    {
+      // QWidget::render draws the widgets but not the VTK panes (native child windows): each
+      // visible pane is rendered off-screen at the export's scale and drawn at its place.
       const ViewState state = model_->viewState();
       QPainter painter(&image);
       for (const PaneWidget* pane : panes_) {
         const QWidget* view = pane->view();
-        // Floating panes are windows of their own: QWidget::render did not draw them either.
+        // Floating panes are windows of their own, not part of this window's picture.
         if (!view->isVisible() || view->window() != window_ || view->width() < 16 || view->height() < 16) continue;
         const std::unique_ptr<Scene> scene = cloneScene(*pane, state);
-        const QImage sharp = renderScenes({scene.get()}, {view->width(), view->height(), s, false});
-        painter.drawImage(view->mapTo(window_, QPoint(0, 0)) * s, sharp);
+        const QImage pane_image = renderScenes({scene.get()}, {view->width(), view->height(), s, false});
+        painter.drawImage(view->mapTo(window_, QPoint(0, 0)) * s, pane_image);
       }
     }
     writePngAtomically(image, request.path);

@@ -68,12 +68,13 @@ void PaneWidget::showState(const ViewState& state) {
 
 PaneWidget::~PaneWidget() {
   // The window holds references to the scene's renderers; let go before the scene dies, with
-  // the pane's GL context current, since the renderers free their GL resources then.
-  view_->makeCurrent();
+  // the pane's GL context current, since the renderers free their GL resources then (a pane
+  // that never drew has none).
+  const bool current = view_->makeCurrent();
   manipulator_.reset();
   hint_.reset();
   removeSceneFromWindow(*scene_, view_->renderWindow());
-  view_->doneCurrent();
+  if (current) view_->doneCurrent();
 }
 
 QString PaneWidget::title() const { return QString::fromStdString(scene_->title()); }

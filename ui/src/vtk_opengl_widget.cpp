@@ -1,9 +1,11 @@
 #include "vtk_opengl_widget.hpp"
 
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QExposeEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QResizeEvent>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
@@ -42,19 +44,23 @@ struct VtkOpenGLWidget::Impl {
   vtkNew<vtkCallbackCommand> render_request;
   Surface* surface = nullptr;    // owned by the container
   QWidget* container = nullptr;  // a child of owner, filling it
-  std::unique_ptr<QOpenGLContext> context;  // created at the first frame
+  vtkNew<vtkCallbackCommand> make_current;  // VTK asks for its context
+  vtkNew<vtkCallbackCommand> is_current;
+  std::unique_ptr<QOpenGLContext> context;  // created at the first frame or grab
   std::unique_ptr<QOffscreenSurface> offscreen;  // for grabs before the window exists
   bool context_failed = false;
+  bool warned_not_current = false;
   bool vtk_initialized = false;
-  long long frames = 0;
-  QElapsedTimer since_last_frame;
+  long long frames = 0;  // on screen
+  QElapsedTimer since_last_frame;  // on screen
   QTimer still_timer;  // fires once the motion has stopped: one full-quality frame
   bool force_still = false;
 
+  enum class Frame { OnScreen, Grab, StillGrab };
   bool makeCurrent();
   void drawOnScreen();
-  QImage drawIntoImage();
-  void draw(QSize size_px);
+  QImage drawIntoImage(Frame kind);
+  void draw(QSize size_px, Frame kind);
 };
 
 // The native child window VTK draws into. It takes no input (the pointer and keys go to the
@@ -79,6 +85,7 @@ class VtkOpenGLWidget::Surface : public QWindow {
     }
     return QWindow::event(event);
   }
+  void resizeEvent(QResizeEvent*) override { requestUpdate(); }
   void exposeEvent(QExposeEvent*) override {
     if (isExposed()) impl_->drawOnScreen();
   }
@@ -89,13 +96,16 @@ class VtkOpenGLWidget::Surface : public QWindow {
 
 void VtkOpenGLWidget::prepareProcess() {
   // Mesa's software renderer allocates and frees large buffers for every draw. With glibc's
-  // defaults a freed block at the top of the heap goes back to the kernel (and blocks of
-  // 128 KiB or more are mapped and unmapped each time), so the next frame faults its pages in
-  // again: up to half of a pane's frame here. Freed memory stays mapped instead (the process
-  // keeps its peak heap, a few tens of MB).
+  // defaults a freed block at the top of the heap goes back to the kernel and large blocks are
+  // mapped and unmapped, so the next frame faults its pages in again: up to half of a pane's
+  // frame here. Freed memory stays in the heap for reuse instead (up to 512 MiB is kept, e.g.
+  // after a large export).
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   mallopt(M_TOP_PAD, 64 << 20);
+  // The panes' contexts share their objects (as the contexts of QOpenGLWidgets in one window
+  // do): VTK releases buffers and textures by name with whichever context is current.
+  QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
 
 
   QSurfaceFormat format;
@@ -128,12 +138,26 @@ VtkOpenGLWidget::VtkOpenGLWidget(QWidget* parent) : QWidget(parent), impl_(std::
   layout->addWidget(impl_->container);
 
   auto& w = *impl_->window;
-  // Qt owns the GL context and the framebuffer; VTK renders into its own FBO and blits
-  // the result into whatever framebuffer is current at the end of Render().
+  // This widget owns the GL context and binds the framebuffer; VTK renders into its own FBO
+  // and blits the result into whatever framebuffer is bound at the end of Render(). When VTK
+  // needs its context outside a frame (releasing resources), it asks through these events.
   w.SetOwnContext(false);
   w.SetFrameBlitModeToBlitToCurrent();
   w.SetReadyForRendering(false);
   w.SetMultiSamples(0);
+  impl_->make_current->SetClientData(impl_.get());
+  impl_->make_current->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    auto* impl = static_cast<Impl*>(client);
+    // Before the first frame VTK holds no GL resources: nothing to make current for.
+    if (impl->vtk_initialized && QOpenGLContext::currentContext() != impl->context.get()) impl->makeCurrent();
+  });
+  w.AddObserver(vtkCommand::WindowMakeCurrentEvent, impl_->make_current);
+  impl_->is_current->SetClientData(impl_.get());
+  impl_->is_current->SetCallback([](vtkObject*, unsigned long, void* client, void* call_data) {
+    auto* impl = static_cast<Impl*>(client);
+    *static_cast<bool*>(call_data) = impl->context != nullptr && QOpenGLContext::currentContext() == impl->context.get();
+  });
+  w.AddObserver(vtkCommand::WindowIsCurrentEvent, impl_->is_current);
 
   impl_->interactor->SetRenderWindow(impl_->window);
   impl_->interactor->SetInteractorStyle(impl_->style);
@@ -160,6 +184,9 @@ VtkOpenGLWidget::~VtkOpenGLWidget() {
     impl_->window->Finalize();
     impl_->context->doneCurrent();
   }
+  impl_->window->RemoveObserver(impl_->make_current);
+  impl_->window->RemoveObserver(impl_->is_current);
+  impl_->vtk_initialized = false;
   impl_->interactor->RemoveObserver(impl_->render_request);
   delete impl_->container;  // and the surface with it, before impl_ goes
 }
@@ -181,7 +208,9 @@ void VtkOpenGLWidget::requestFrame() { impl_->surface->requestUpdate(); }
 
 void VtkOpenGLWidget::renderNow() { impl_->drawOnScreen(); }
 
-void VtkOpenGLWidget::makeCurrent() { impl_->makeCurrent(); }
+void VtkOpenGLWidget::setCovered(bool covered) { impl_->container->setVisible(!covered); }
+
+bool VtkOpenGLWidget::makeCurrent() { return impl_->vtk_initialized && impl_->makeCurrent(); }
 
 void VtkOpenGLWidget::doneCurrent() {
   if (impl_->context) impl_->context->doneCurrent();
@@ -189,12 +218,9 @@ void VtkOpenGLWidget::doneCurrent() {
 
 long long VtkOpenGLWidget::framesRendered() const { return impl_->frames; }
 
-QImage VtkOpenGLWidget::grabFramebuffer() { return impl_->drawIntoImage(); }
+QImage VtkOpenGLWidget::grabFramebuffer() { return impl_->drawIntoImage(Impl::Frame::Grab); }
 
-QImage VtkOpenGLWidget::grabStillFramebuffer() {
-  impl_->force_still = true;
-  return impl_->drawIntoImage();
-}
+QImage VtkOpenGLWidget::grabStillFramebuffer() { return impl_->drawIntoImage(Impl::Frame::StillGrab); }
 
 // The context is current on the window once it exists, else on an offscreen surface (a grab
 // of a pane never shown). VTK takes the context over at its first use.
@@ -203,6 +229,7 @@ bool VtkOpenGLWidget::Impl::makeCurrent() {
   if (!context) {
     context = std::make_unique<QOpenGLContext>();
     context->setFormat(surface->requestedFormat());
+    context->setShareContext(QOpenGLContext::globalShareContext());
     if (!context->create()) {
       context_failed = true;
       context.reset();
@@ -219,9 +246,13 @@ bool VtkOpenGLWidget::Impl::makeCurrent() {
       offscreen->setFormat(context->format());
       offscreen->create();
     }
-    current = context->makeCurrent(offscreen.get());
+    current = offscreen->isValid() && context->makeCurrent(offscreen.get());
   }
-  if (!current) return false;
+  if (!current) {
+    if (!warned_not_current) qWarning("rotlab: cannot make a pane's OpenGL context current; the pane is not drawn");
+    warned_not_current = true;
+    return false;
+  }
   if (!vtk_initialized) {
     window->InitializeFromCurrentContext();
     interactor->Initialize();
@@ -234,27 +265,33 @@ void VtkOpenGLWidget::Impl::drawOnScreen() {
   if (!surface->isExposed() || !makeCurrent()) return;
   context->functions()->glBindFramebuffer(GL_FRAMEBUFFER, context->defaultFramebufferObject());
   const qreal ratio = surface->devicePixelRatio();
-  draw(QSize(static_cast<int>(std::lround(surface->width() * ratio)),
-             static_cast<int>(std::lround(surface->height() * ratio))));
+  draw(QSize(std::max(1, static_cast<int>(std::lround(surface->width() * ratio))),
+             std::max(1, static_cast<int>(std::lround(surface->height() * ratio)))),
+       Frame::OnScreen);
   context->swapBuffers(surface);
 }
 
-QImage VtkOpenGLWidget::Impl::drawIntoImage() {
+QImage VtkOpenGLWidget::Impl::drawIntoImage(Frame kind) {
   if (!makeCurrent()) return {};
   const qreal ratio = owner->devicePixelRatioF();
   const QSize size_px(std::max(1, static_cast<int>(std::lround(owner->width() * ratio))),
                       std::max(1, static_cast<int>(std::lround(owner->height() * ratio))));
   QOpenGLFramebufferObject target(size_px, QOpenGLFramebufferObject::CombinedDepthStencil);
-  target.bind();
-  draw(size_px);
+  if (!target.isValid() || !target.bind()) {
+    qWarning("rotlab: cannot create a %dx%d framebuffer to grab a pane", size_px.width(), size_px.height());
+    return {};
+  }
+  draw(size_px, kind);
   QImage image = target.toImage();
   target.release();
   image.setDevicePixelRatio(ratio);
   return image;
 }
 
-// One frame into the framebuffer bound now.
-void VtkOpenGLWidget::Impl::draw(QSize size_px) {
+// One frame into the framebuffer bound now. Only frames on screen count and set the pace of
+// motion and still frames; a grab is drawn as the next frame on screen would be (StillGrab:
+// always full quality).
+void VtkOpenGLWidget::Impl::draw(QSize size_px, Frame kind) {
   auto& w = *window;
   if (w.GetSize()[0] != size_px.width() || w.GetSize()[1] != size_px.height()) {
     w.SetSize(size_px.width(), size_px.height());
@@ -263,10 +300,13 @@ void VtkOpenGLWidget::Impl::draw(QSize size_px) {
   // With Mesa's software renderer FXAA's full-pane pass costs about a third of a frame. While
   // frames follow each other quickly (playing, dragging) the eye does not see the jaggies, so
   // those frames skip it; the still picture after the motion is drawn with it again.
-  const bool motion =
-      kMotionFrameMs > 0 && !force_still && since_last_frame.isValid() && since_last_frame.elapsed() < kMotionFrameMs;
-  force_still = false;
-  since_last_frame.start();
+  const bool on_screen = kind == Frame::OnScreen;
+  const bool motion = kMotionFrameMs > 0 && kind != Frame::StillGrab && !force_still && since_last_frame.isValid() &&
+                      since_last_frame.elapsed() < kMotionFrameMs;
+  if (on_screen) {
+    force_still = false;
+    since_last_frame.start();
+  }
   std::vector<vtkRenderer*> fxaa_skipped;
   if (motion) {
     vtkRendererCollection* renderers = w.GetRenderers();
@@ -279,12 +319,13 @@ void VtkOpenGLWidget::Impl::draw(QSize size_px) {
     }
   }
   w.SetReadyForRendering(true);
-  w.SetIsCurrent(true);
   w.Render();
   w.SetReadyForRendering(false);
   for (vtkRenderer* r : fxaa_skipped) r->UseFXAAOn();  // the scenes' own setting stays authoritative
-  if (motion) still_timer.start();
-  else still_timer.stop();
+  if (on_screen) {
+    if (motion) still_timer.start();
+    else still_timer.stop();
+  }
   // VTK clears with the renderers' background alpha (0 by default); a grab would show that as
   // transparent. The pane is opaque: force alpha to 1.
   QOpenGLFunctions* gl = context->functions();
@@ -292,7 +333,7 @@ void VtkOpenGLWidget::Impl::draw(QSize size_px) {
   gl->glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   gl->glClear(GL_COLOR_BUFFER_BIT);
   gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  ++frames;
+  if (on_screen) ++frames;
 }
 
 namespace {

@@ -12,7 +12,7 @@
 // The recipe (tested under Xvfb with Mesa): a default QSurfaceFormat of OpenGL 3.2 core, RGBA8,
 // depth 24, stencil 8, installed before the QApplication exists (prepareProcess());
 // a vtkGenericOpenGLRenderWindow that does not own its context and blits its frame into the
-// framebuffer current at the end of Render() (the window's, or an offscreen one for a grab).
+// framebuffer bound at the end of Render() (the window's, or an offscreen one for a grab).
 // The child window is transparent for input: the pointer and keys reach this widget as they
 // would any other (event filters, cursors, tool tips, QTest), and it forwards them to a
 // vtkGenericRenderWindowInteractor with a trackball-camera style.
@@ -52,11 +52,16 @@ class VtkOpenGLWidget : public QWidget {
   /// Draws a frame now when the pane is on screen (benchmarks).
   void renderNow();
 
-  /// Makes the pane's OpenGL context current (for releasing VTK resources) / releases it.
-  void makeCurrent();
+  /// Makes the pane's OpenGL context current (for releasing VTK resources); false when the
+  /// pane never drew (it holds no GL resources) or the context cannot be made current.
+  bool makeCurrent();
   void doneCurrent();
 
-  /// Number of frames drawn so far (on screen or grabbed); for benchmarks and tests.
+  /// Hides (covered) or shows again the pane's native window: no widget can paint over it, so
+  /// a widget that covers the pane (the lesson's blank screen) covers it this way.
+  void setCovered(bool covered);
+
+  /// Number of frames drawn on screen so far (grabs do not count); for benchmarks and tests.
   long long framesRendered() const;
 
   /// Draws a frame, as the next one on screen would be (a motion frame when it follows the

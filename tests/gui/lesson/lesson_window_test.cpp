@@ -348,13 +348,6 @@ TEST_F(LessonWindowTest, BAndWBlankTheScreenAndAnyKeyBringsTheLessonBack) {
       if (shot.pixelColor(p).rgb() != color.rgb()) return false;
     return true;
   };
-  ASSERT_FALSE(shows_only(Qt::black));
-  press(Qt::Key_B);
-  BlankScreen* blank = window_->blankScreen();
-  ASSERT_NE(blank, nullptr);
-  EXPECT_TRUE(blank->isBlanking());
-  EXPECT_EQ(blank->geometry(), window_->rect());
-  EXPECT_TRUE(shows_only(Qt::black));
   // On the screen itself too: the panes are native child windows, stacked below the blank.
   const auto screen_shows_black_over_the_panes = [this] {
     const QImage screen = window_->screen()->grabWindow(0).toImage();
@@ -362,12 +355,20 @@ TEST_F(LessonWindowTest, BAndWBlankTheScreenAndAnyKeyBringsTheLessonBack) {
     for (PaneWidget* p : window_->panes()) {
       if (!p->isVisible()) continue;
       const QPoint centre = p->view()->mapToGlobal(p->view()->rect().center()) - window_->screen()->geometry().topLeft();
-      if (screen.pixelColor(centre).rgb() != QColor(Qt::black).rgb()) return false;
+      if (!screen.rect().contains(centre) || screen.pixelColor(centre).rgb() != QColor(Qt::black).rgb()) return false;
       ++panes_seen;
     }
     return panes_seen > 0;
   };
-  EXPECT_TRUE(waitUntil(screen_shows_black_over_the_panes, 5000));
+  ASSERT_TRUE(waitUntil([&] { return !screen_shows_black_over_the_panes(); }, 5000)) << "the panes show on the screen";
+  ASSERT_FALSE(shows_only(Qt::black));
+  press(Qt::Key_B);
+  BlankScreen* blank = window_->blankScreen();
+  ASSERT_NE(blank, nullptr);
+  EXPECT_TRUE(blank->isBlanking());
+  EXPECT_EQ(blank->geometry(), window_->rect());
+  EXPECT_TRUE(shows_only(Qt::black));
+  EXPECT_TRUE(waitUntil(screen_shows_black_over_the_panes, 5000)) << "a pane shows through the blank screen";
   press(Qt::Key_Right);  // brings the lesson back and is not also "next"
   EXPECT_FALSE(blank->isBlanking());
   EXPECT_EQ(controller().stepNumber(), 1);

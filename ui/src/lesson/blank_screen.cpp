@@ -1,5 +1,7 @@
 #include "lesson/blank_screen.hpp"
 
+#include "vtk_opengl_widget.hpp"
+
 #include <QEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -10,9 +12,6 @@ BlankScreen::BlankScreen(QWidget* window) : QWidget(window) {
   hide();
   setAttribute(Qt::WA_OpaquePaintEvent);
   setFocusPolicy(Qt::NoFocus);  // the keys stay where they were (LessonKeyFilter sees them)
-  // The VTK panes are native child windows: only a native window can be stacked above them.
-  setAttribute(Qt::WA_DontCreateNativeAncestors);
-  setAttribute(Qt::WA_NativeWindow);
   window->installEventFilter(this);
 }
 
@@ -23,7 +22,7 @@ void BlankScreen::toggle(const QColor& color) {
   }
   color_ = color;
   setGeometry(parentWidget()->rect());
-  raise();  // above the docks and the VTK panes
+  raise();  // above the docks and the panes' widgets
   show();
   update();
 }
@@ -38,13 +37,21 @@ void BlankScreen::mousePressEvent(QMouseEvent* event) {
   hide();
 }
 
+// The VTK panes draw into native child windows, which no widget can paint over: while the
+// screen is blank they are covered (hidden).
+void BlankScreen::coverPanes(bool covered) {
+  for (VtkOpenGLWidget* view : parentWidget()->findChildren<VtkOpenGLWidget*>()) view->setCovered(covered);
+}
+
 void BlankScreen::showEvent(QShowEvent* event) {
   QWidget::showEvent(event);
+  coverPanes(true);
   emit blankingChanged(true);
 }
 
 void BlankScreen::hideEvent(QHideEvent* event) {
   QWidget::hideEvent(event);
+  coverPanes(false);
   emit blankingChanged(false);
 }
 

@@ -34,6 +34,7 @@ class BlankScreen : public QWidget {
   void paintEvent(QPaintEvent* event) override;
 
  private:
+  void coverPanes(bool covered);
   QColor color_ = Qt::black;
 };
 

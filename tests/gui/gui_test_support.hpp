@@ -11,7 +11,6 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QImage>
-#include <QPainter>
 #include <QPointF>
 #include <QSize>
 #include <QThread>
@@ -61,19 +60,6 @@ inline bool waitForEveryPane(const MainWindow& window, int timeout_ms = 10000) {
         return true;
       },
       timeout_ms);
-}
-
-/// The window as it is shown: QWidget::grab() paints the widgets but not the panes (native
-/// child windows), so each visible pane's picture is drawn into it at its place.
-inline QImage grabWindowWithPanes(QWidget* window) {
-  QImage shot = window->grab().toImage();
-  QPainter painter(&shot);
-  for (VtkOpenGLWidget* view : window->findChildren<VtkOpenGLWidget*>()) {
-    // A floating pane is a window of its own, not part of this one.
-    if (view->isVisible() && view->window() == window) painter.drawImage(QRect(view->mapTo(window, QPoint(0, 0)), view->size()), view->grabStillFramebuffer());
-  }
-  painter.end();
-  return shot;
 }
 
 /// VTK's display coordinates (device pixels from the bottom left) to the widget's logical

@@ -30,36 +30,39 @@ std::unique_ptr<Scene> cloneScene(const PaneWidget& pane, const ViewState& state
 Exporter::Exporter(RotationModel* model, std::vector<PaneWidget*> panes, QWidget* window)
     : model_(model), panes_(std::move(panes)), window_(window) {}
 
+QImage Exporter::windowImage(int scale) const {
+  QImage image(window_->size() * scale, QImage::Format_ARGB32_Premultiplied);
+  image.setDevicePixelRatio(scale);
+  image.fill(Qt::white);
+  {
+    QPainter painter(&image);
+    window_->render(&painter);
+  }
+  image.setDevicePixelRatio(1.0);
+  {
+    // QWidget::render draws the widgets but not the VTK panes (native child windows): each
+    // visible pane is rendered off-screen at the export's scale and drawn at its place.
+    const ViewState state = model_->viewState();
+    QPainter painter(&image);
+    for (const PaneWidget* pane : panes_) {
+      const QWidget* view = pane->view();
+      // Floating panes are windows of their own, not part of this window's picture.
+      if (!view->isVisible() || view->window() != window_ || view->width() < 16 || view->height() < 16) continue;
+      const std::unique_ptr<Scene> scene = cloneScene(*pane, state);
+      const QImage pane_image = renderScenes({scene.get()}, {view->width(), view->height(), scale, false});
+      painter.drawImage(view->mapTo(window_, QPoint(0, 0)) * scale, pane_image);
+    }
+  }
+  return image;
+}
+
 QStringList Exporter::run(const ExportRequest& request) const {
   if (request.path.isEmpty()) throw InputError("no output file given");
 
   if (request.whole_window) {
     if (request.format != ExportFormat::Png) throw InputError("the whole window exports as PNG only");
     validateRenderOptions({std::max(16, window_->width()), std::max(16, window_->height()), request.render.scale, false});
-    const int s = request.render.scale;
-    QImage image(window_->size() * s, QImage::Format_ARGB32_Premultiplied);
-    image.setDevicePixelRatio(s);
-    image.fill(Qt::white);
-    {
-      QPainter painter(&image);
-      window_->render(&painter);
-    }
-    image.setDevicePixelRatio(1.0);
-    {
-      // QWidget::render draws the widgets but not the VTK panes (native child windows): each
-      // visible pane is rendered off-screen at the export's scale and drawn at its place.
-      const ViewState state = model_->viewState();
-      QPainter painter(&image);
-      for (const PaneWidget* pane : panes_) {
-        const QWidget* view = pane->view();
-        // Floating panes are windows of their own, not part of this window's picture.
-        if (!view->isVisible() || view->window() != window_ || view->width() < 16 || view->height() < 16) continue;
-        const std::unique_ptr<Scene> scene = cloneScene(*pane, state);
-        const QImage pane_image = renderScenes({scene.get()}, {view->width(), view->height(), s, false});
-        painter.drawImage(view->mapTo(window_, QPoint(0, 0)) * s, pane_image);
-      }
-    }
-    writePngAtomically(image, request.path);
+    writePngAtomically(windowImage(request.render.scale), request.path);
     return {request.path};
   }
 

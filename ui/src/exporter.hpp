@@ -1,8 +1,9 @@
 #pragma once
 // Exporter: File > Export without the dialog - what to export, in which format, at which
 // scale, where. Panes are re-rendered off-screen from the model's state with the pane's own
-// camera (so a 4x export is sharp, not an upscaled screenshot); the whole window is grabbed
-// with QWidget::render (its VTK panes at screen resolution, scaled).
+// camera (so a 4x export is sharp, not an upscaled screenshot); the whole window is drawn
+// with QWidget::render and its panes (native windows, which that leaves out) rendered the same
+// way at their places.
 
 #include "scene_render.hpp"
 #include "vector/vector_picture.hpp"
@@ -39,6 +40,8 @@ class Exporter {
   Exporter(RotationModel* model, std::vector<PaneWidget*> panes, QWidget* window);
   /// Runs the export; returns the files written. Throws std::exception with a message.
   QStringList run(const ExportRequest& request) const;
+  /// The whole window as it looks, at `scale` (validated by run()).
+  QImage windowImage(int scale) const;
 
  private:
   RotationModel* model_;

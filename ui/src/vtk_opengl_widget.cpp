@@ -261,21 +261,27 @@ bool VtkOpenGLWidget::Impl::makeCurrent() {
   return true;
 }
 
+namespace {
+
+// A logical size in device pixels (at least 1 x 1: VTK refuses an empty window).
+QSize devicePixels(QSize logical, qreal ratio) {
+  return {std::max(1, static_cast<int>(std::lround(logical.width() * ratio))),
+          std::max(1, static_cast<int>(std::lround(logical.height() * ratio)))};
+}
+
+}  // namespace
+
 void VtkOpenGLWidget::Impl::drawOnScreen() {
   if (!surface->isExposed() || !makeCurrent()) return;
   context->functions()->glBindFramebuffer(GL_FRAMEBUFFER, context->defaultFramebufferObject());
-  const qreal ratio = surface->devicePixelRatio();
-  draw(QSize(std::max(1, static_cast<int>(std::lround(surface->width() * ratio))),
-             std::max(1, static_cast<int>(std::lround(surface->height() * ratio)))),
-       Frame::OnScreen);
+  draw(devicePixels(surface->size(), surface->devicePixelRatio()), Frame::OnScreen);
   context->swapBuffers(surface);
 }
 
 QImage VtkOpenGLWidget::Impl::drawIntoImage(Frame kind) {
   if (!makeCurrent()) return {};
   const qreal ratio = owner->devicePixelRatioF();
-  const QSize size_px(std::max(1, static_cast<int>(std::lround(owner->width() * ratio))),
-                      std::max(1, static_cast<int>(std::lround(owner->height() * ratio))));
+  const QSize size_px = devicePixels(owner->size(), ratio);
   QOpenGLFramebufferObject target(size_px, QOpenGLFramebufferObject::CombinedDepthStencil);
   if (!target.isValid() || !target.bind()) {
     qWarning("rotlab: cannot create a %dx%d framebuffer to grab a pane", size_px.width(), size_px.height());

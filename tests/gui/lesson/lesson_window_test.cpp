@@ -60,7 +60,6 @@ namespace {
 
 using test::changedFraction;
 using test::distinctColours;
-using test::grabWindowWithPanes;
 using test::waitForFrame;
 using test::waitUntil;
 
@@ -776,7 +775,7 @@ TEST_F(LessonWindowTest, EveryStepOfTheShippedLectureRenders) {
         ASSERT_TRUE(waitForFrame(p->view()));
       }
     }
-    const QImage shot = grabWindowWithPanes(window_.get());
+    const QImage shot = Exporter(&model_, window_->panes(), window_.get()).windowImage(1);
     keep(shot, QStringLiteral("lesson_step_%1").arg(n, 2, 10, QLatin1Char('0')));
     EXPECT_GT(distinctColours(shot), 150u);
     EXPECT_EQ(window_->lessonView()->body()->verticalScrollBar()->maximum(), 0)

@@ -21,11 +21,25 @@ if [ "$(basename "$1")" = xvfb-run ]; then
     [ "$prev" = "-e" ] && xvfb_log=$arg
     prev=$arg
   done
-  [ -n "$xvfb_log" ] && : > "$xvfb_log"
 fi
 
-"$@" 2>&1 | tee "$log"
-rc=${PIPESTATUS[0]}
+run_once() {
+  [ -n "$xvfb_log" ] && : > "$xvfb_log"
+  "$@" 2>&1 | tee "$log"
+  rc=${PIPESTATUS[0]}
+}
+run_once "$@"
+# Under the sanitizers the leak check runs at exit, and LeakSanitizer's own tracer can crash
+# ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal error"): a nonzero exit
+# that is neither a failed test nor a leak. When every test passed and no sanitizer reported
+# anything else, the group runs once more (tests/gui/process_run.hpp has the same rule for the
+# programs a test starts).
+if [ "$rc" -ne 0 ] && grep -q 'LeakSanitizer has encountered a fatal error' "$log" \
+    && grep -q '^\[  PASSED  \] [0-9]' "$log" && ! grep -q '^\[  FAILED  \]' "$log" \
+    && ! grep -q -E '^==[0-9]+==ERROR: |runtime error: ' "$log"; then
+  echo "gtest-group: LeakSanitizer's tracer failed after every test passed; running the group once more"
+  run_once "$@"
+fi
 if [ "$rc" -ne 0 ]; then
   if [ -n "$xvfb_log" ] && [ -s "$xvfb_log" ]; then
     echo "gtest-group: the end of Xvfb's log $xvfb_log:"

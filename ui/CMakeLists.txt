@@ -13,6 +13,7 @@ find_package(VTK REQUIRED COMPONENTS
   InteractionStyle
   IOGeometry IOPLY IOImage IOOggTheora
 )
+find_package(Freetype REQUIRED)  # the library VTK's texts use (src/scenes/vtk_text_cache.cpp)
 
 # include/rotlab/ui: the public headers (the model, the window, the pane widget, the
 # session), free of VTK. src/: everything else; tests and rotlab-gui's own modes reach it
@@ -94,6 +95,8 @@ set(ROTLAB_UI_SOURCES
   src/scenes/sphere_scene.cpp
   src/scenes/gimbal_geometry.hpp src/scenes/sphere_geometry.hpp
   src/scenes/label_layout.cpp src/scenes/label_layout.hpp
+  src/scenes/pane_renderer.cpp src/scenes/pane_renderer.hpp
+  src/scenes/vtk_text_cache.cpp src/scenes/vtk_text_cache.hpp
   src/scenes/vtk_util.cpp src/scenes/vtk_util.hpp
   src/history/edit_menu.cpp src/history/edit_menu.hpp
   src/history/gesture_bracket.cpp src/history/gesture_bracket.hpp
@@ -111,7 +114,7 @@ target_include_directories(rotlab_ui
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include/rotlab/ui)
 target_link_libraries(rotlab_ui
   PUBLIC rotlab::core rotlab::exercise_io rotlab::lesson Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL
-  PRIVATE rotlab::tools ${VTK_LIBRARIES} rotlab_warnings nlohmann_json::nlohmann_json)
+  PRIVATE rotlab::tools ${VTK_LIBRARIES} Freetype::Freetype rotlab_warnings nlohmann_json::nlohmann_json)
 target_compile_definitions(rotlab_ui PRIVATE ROTLAB_GUI_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS rotlab_ui MODULES ${VTK_LIBRARIES})
 rotlab_precompile_headers(rotlab_ui ${ROTLAB_PCH_STD} ${ROTLAB_PCH_QT} ${ROTLAB_PCH_VTK})

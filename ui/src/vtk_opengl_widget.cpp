@@ -1,5 +1,7 @@
 #include "vtk_opengl_widget.hpp"
 
+#include "scenes/vtk_text_cache.hpp"
+
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QExposeEvent>
@@ -106,7 +108,8 @@ void VtkOpenGLWidget::prepareProcess() {
   // The panes' contexts share their objects (as the contexts of QOpenGLWidgets in one window
   // do): VTK releases buffers and textures by name with whichever context is current.
   QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-
+  // Before any text is drawn: VTK's glyph cache must start empty (vtk_text_cache.hpp).
+  detail::prepareVtkTextCache();
 
   QSurfaceFormat format;
   format.setRenderableType(QSurfaceFormat::OpenGL);

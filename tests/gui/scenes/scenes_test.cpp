@@ -6,6 +6,7 @@
 #include <rotlab/ui/scene.hpp>
 
 #include <rotlab/rotlab.hpp>
+#include "scenes/pane_renderer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -490,6 +491,48 @@ TEST(Scenes, UpdatesNeverRebuildTheBigMeshes) {
     }
     EXPECT_EQ(bigMeshes(*scene), before) << scene->title();
   }
+}
+
+// The panes' renderer keeps its gradient's quad between frames; what it draws is VTK's own
+// gradient, pixel for pixel, also after a resize and a change of colour.
+TEST(PaneRenderer, DrawsTheGradientVtkDraws) {
+  auto grab = [](vtkRenderWindow* window) {
+    window->Render();
+    vtkNew<vtkWindowToImageFilter> filter;
+    filter->SetInput(window);
+    filter->SetInputBufferTypeToRGB();
+    filter->ReadFrontBufferOff();
+    filter->Update();
+    auto* scalars = vtkUnsignedCharArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetScalars());
+    return std::vector<unsigned char>(scalars->GetPointer(0), scalars->GetPointer(0) + scalars->GetNumberOfValues());
+  };
+  vtkSmartPointer<vtkRenderer> ours = detail::makePaneRenderer();
+  vtkNew<vtkRenderer> vtks;
+  vtkNew<vtkRenderWindow> our_window, vtk_window;
+  for (auto [renderer, window] : {std::pair<vtkRenderer*, vtkRenderWindow*>{ours, our_window},
+                                  std::pair<vtkRenderer*, vtkRenderWindow*>{vtks, vtk_window}}) {
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(200, 150);
+    window->AddRenderer(renderer);
+    renderer->GradientBackgroundOn();
+    renderer->SetBackground(0.30, 0.34, 0.42);
+    renderer->SetBackground2(0.12, 0.14, 0.20);
+  }
+  const std::vector<unsigned char> first = grab(vtk_window);
+  EXPECT_EQ(grab(our_window), first);
+  EXPECT_NE(first.front(), first.back()) << "no gradient drawn";
+  our_window->SetSize(300, 100);
+  vtk_window->SetSize(300, 100);
+  EXPECT_EQ(grab(our_window), grab(vtk_window)) << "after a resize";
+  ours->SetBackground2(0.9, 0.1, 0.1);
+  vtks->SetBackground2(0.9, 0.1, 0.1);
+  EXPECT_EQ(grab(our_window), grab(vtk_window)) << "after a colour change";
+  ours->GradientBackgroundOff();
+  vtks->GradientBackgroundOff();
+  EXPECT_EQ(grab(our_window), grab(vtk_window)) << "a plain background";
+  our_window->RemoveRenderer(ours);
+  vtk_window->RemoveRenderer(vtks);
 }
 
 TEST(Scenes, EveryKindRendersAndHasATitle) {

@@ -1,5 +1,6 @@
 #include "lesson/camera_scene.hpp"
 
+#include "scenes/pane_renderer.hpp"
 #include "scenes/vtk_util.hpp"
 
 #include <vtkActor.h>
@@ -89,7 +90,7 @@ vtkSmartPointer<vtkPolyData> makeBox(const Vec3& size, const Vec3& centre) {
 }  // namespace
 
 struct CameraScene::Impl {
-  vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkRenderer> renderer = makePaneRenderer();
   // Everything that turns with the camera shares one user matrix.
   std::vector<vtkSmartPointer<vtkActor>> body;
   vtkSmartPointer<vtkActor> frustum_outline;

@@ -1,6 +1,7 @@
 #include "lesson/studied_matrix_scene.hpp"
 
 #include "scenes/aircraft_model.hpp"
+#include "scenes/pane_renderer.hpp"
 #include "scenes/vtk_util.hpp"
 
 #include <vtkActor.h>
@@ -114,7 +115,7 @@ struct Figure {
 }  // namespace
 
 struct StudiedMatrixScene::Impl {
-  vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkRenderer> renderer = makePaneRenderer();
   Figure rotated{renderer, Vec3(-kSeparation, 0.0, 0.0), "R (det +1)"};
   Figure mapped{renderer, Vec3(kSeparation, 0.0, 0.0), "M"};
   vtkSmartPointer<vtkTextActor> caption = makeCaption(Corner::TopLeft, kTextRgb, 15);

@@ -3,6 +3,7 @@
 
 #include "scenes/aircraft_model.hpp"
 #include <rotlab/ui/scene.hpp>
+#include "scenes/pane_renderer.hpp"
 #include "scenes/vtk_util.hpp"
 
 #include <vtkActor.h>
@@ -26,7 +27,7 @@ constexpr double kGroundZ = -0.55;
 }  // namespace
 
 struct AircraftScene::Impl {
-  vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkRenderer> renderer = makePaneRenderer();
   AircraftProp aircraft;
   AircraftProp ghost;
   std::array<vtkSmartPointer<vtkActor>, 3> body_axes;

@@ -5,6 +5,7 @@
 
 #include <rotlab/ui/scene.hpp>
 #include "scenes/scene_factories.hpp"
+#include "scenes/pane_renderer.hpp"
 #include "scenes/vtk_util.hpp"
 
 #include <vtkActor.h>
@@ -172,7 +173,7 @@ class AxisScene final : public Scene {
   }
 
  private:
-  vtkSmartPointer<vtkRenderer> renderer_ = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkRenderer> renderer_ = makePaneRenderer();
   vtkSmartPointer<vtkActor> axis_, s_, t_, plane_, start_, end_;
   vtkSmartPointer<vtkTextActor> r_label_, s_label_, t_label_, alpha_label_, end_label_;
   TubeLine circle_{0.006, {0.75, 0.75, 0.78}, 0.6};

@@ -9,6 +9,7 @@
 #include "scenes/gimbal_geometry.hpp"
 #include <rotlab/ui/scene.hpp>
 #include "scenes/scene_factories.hpp"
+#include "scenes/pane_renderer.hpp"
 #include "scenes/vtk_util.hpp"
 
 #include <vtkActor.h>
@@ -212,7 +213,7 @@ class GimbalScene final : public Scene {
   }
 
  private:
-  vtkSmartPointer<vtkRenderer> renderer_ = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkRenderer> renderer_ = makePaneRenderer();
   AircraftProp aircraft_;
   std::array<vtkSmartPointer<vtkActor>, 3> rings_;
   std::array<vtkSmartPointer<vtkPolyData>, 3> axles_;

@@ -20,6 +20,7 @@
 #include <rotlab/ui/scene.hpp>
 #include "scenes/scene_factories.hpp"
 #include "scenes/sphere_geometry.hpp"
+#include "scenes/pane_renderer.hpp"
 #include "scenes/vtk_util.hpp"
 
 #include <vtkActor.h>
@@ -459,8 +460,8 @@ class SphereScene final : public Scene {
     inset_->ResetCameraClippingRange(-1.3, 1.3, -1.3, 1.3, -1.3, 1.3);
   }
 
-  vtkSmartPointer<vtkRenderer> renderer_ = vtkSmartPointer<vtkRenderer>::New();
-  vtkSmartPointer<vtkRenderer> inset_ = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkRenderer> renderer_ = makePaneRenderer();
+  vtkSmartPointer<vtkRenderer> inset_ = makePaneRenderer();
   std::vector<TubeLine> traces_, chords_, s3_solid_, s3_dashed_;
   std::vector<Dots> marks_, beads_;
   Dots keys_{kKeyMarkRadius, {1.0, 1.0, 1.0}};

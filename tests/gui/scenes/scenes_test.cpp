@@ -7,6 +7,7 @@
 
 #include <rotlab/rotlab.hpp>
 #include "scenes/pane_renderer.hpp"
+#include "scenes/vtk_util.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,7 @@
 #include <vtkAssembly.h>
 #include <vtkCamera.h>
 #include <vtkMapper.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkTubeFilter.h>
 #include <vtkProp3DCollection.h>
@@ -533,6 +535,40 @@ TEST(PaneRenderer, DrawsTheGradientVtkDraws) {
   EXPECT_EQ(grab(our_window), grab(vtk_window)) << "a plain background";
   our_window->RemoveRenderer(ours);
   vtk_window->RemoveRenderer(vtks);
+}
+
+// A pane repaints when its picture's time moves (PaneWidget::repaintIfChanged): a change of
+// what is drawn must move it before any frame has brought the pipeline up to date, also when
+// only data upstream of a filter changed (the sphere's traces feed tube filters).
+TEST(Scenes, ThePictureTimeMovesWithWhatIsDrawn) {
+  for (Pane k : {Pane::Aircraft, Pane::Gimbal, Pane::Axis, Pane::Sphere}) {
+    auto scene = makeScene(k);
+    Renderer renderer(*scene);
+    ViewState s = sphereState({InterpolationMethod::Slerp, InterpolationMethod::Squad});
+    renderer.render(s, "mtime");
+    const vtkMTimeType shown = detail::pictureMTime(*scene);
+    s.rotation = Rotation::fromAxisAngle({1.0, 2.0, -1.0}, degToRad(50.0));
+    s.euler_angles_rad = s.rotation.euler(s.sequence).angles_rad;
+    scene->update(s);
+    EXPECT_GT(detail::pictureMTime(*scene), shown) << scene->title() << ": a new rotation left the picture's time";
+  }
+  // Only the points upstream of a filter change (as a trace's polyline feeds its tube).
+  struct TubeScene final : Scene {
+    vtkSmartPointer<vtkRenderer> renderer_ = vtkSmartPointer<vtkRenderer>::New();
+    detail::TubeLine tube{0.05, {1.0, 0.5, 0.0}};
+    TubeScene() { renderer_->AddActor(tube.actor); }
+    vtkRenderer* renderer() const override { return renderer_; }
+    void update(const ViewState&) override {}
+    std::string title() const override { return "tube"; }
+    void resetCamera() override { renderer_->ResetCamera(); }
+  } tube_scene;
+  detail::setPolylines(tube_scene.tube.line, {{Vec3(0.0), Vec3(1.0, 0.0, 0.0)}});
+  Renderer renderer(tube_scene);
+  renderer.render(ViewState{}, "mtime_tube");
+  const vtkMTimeType shown = detail::pictureMTime(tube_scene);
+  tube_scene.tube.line->GetPoints()->SetPoint(1, 0.0, 1.0, 0.0);
+  tube_scene.tube.line->GetPoints()->Modified();
+  EXPECT_GT(detail::pictureMTime(tube_scene), shown);
 }
 
 TEST(Scenes, EveryKindRendersAndHasATitle) {

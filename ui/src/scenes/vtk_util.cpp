@@ -3,6 +3,7 @@
 #include "scenes/label_layout.hpp"
 
 #include <vtkActor.h>
+#include <vtkAlgorithm.h>
 #include <vtkArrowSource.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -235,6 +236,32 @@ void FontScaler::apply() {
     text->GetTextProperty()->SetFontSize(std::max(6, static_cast<int>(std::lround(base * factor))));
 }
 
+namespace {
+
+// The latest modification of `algorithm` or of anything upstream of it; data given with
+// SetInputData counts through its vtkTrivialProducer, whose time is its data's. Nothing runs.
+vtkMTimeType upstreamMTime(vtkAlgorithm* algorithm) {
+  vtkMTimeType latest = algorithm->GetMTime();
+  for (int port = 0; port < algorithm->GetNumberOfInputPorts(); ++port)
+    for (int i = 0; i < algorithm->GetNumberOfInputConnections(port); ++i)
+      if (vtkAlgorithm* input = algorithm->GetInputAlgorithm(port, i)) latest = std::max(latest, upstreamMTime(input));
+  return latest;
+}
+
+// What vtkActor::GetRedrawMTime tells (the actor with its property, texture and matrix, its
+// mapper, the mapper's input), without bringing the pipeline up to date first: that costs a
+// pass of pipeline requests per actor, and the frame that follows makes the same pass.
+vtkMTimeType redrawMTime(vtkProp* prop) {
+  auto* actor = vtkActor::SafeDownCast(prop);
+  if (actor == nullptr || actor->GetMapper() == nullptr) return prop->GetRedrawMTime();
+  vtkMapper* mapper = actor->GetMapper();
+  vtkMTimeType latest = std::max(actor->GetMTime(), mapper->GetMTime());
+  if (vtkAlgorithm* input = mapper->GetInputAlgorithm()) latest = std::max(latest, upstreamMTime(input));
+  return latest;
+}
+
+}  // namespace
+
 vtkMTimeType pictureMTime(const Scene& scene) {
   std::vector<vtkRenderer*> renderers{scene.renderer()};
   for (vtkRenderer* inset : scene.insetRenderers()) renderers.push_back(inset);
@@ -245,7 +272,7 @@ vtkMTimeType pictureMTime(const Scene& scene) {
     vtkPropCollection* props = r->GetViewProps();
     props->InitTraversal();
     for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp()) {
-      latest = std::max(latest, p->GetRedrawMTime());
+      latest = std::max(latest, redrawMTime(p));
       if (auto* text = vtkTextActor::SafeDownCast(p)) {
         latest = std::max(latest, text->GetTextProperty()->GetMTime());
         if (vtkCoordinate* anchor = labelAnchor(text))

@@ -105,8 +105,9 @@ class FontScaler {
 };
 
 /// The latest modification time of anything that shows in the scene's picture: its
-/// renderers and cameras, every prop (with its properties, matrices and mapper input, the
-/// pipeline brought up to date), texts and label anchors. A picture older than this is stale.
+/// renderers and cameras, every prop (with its properties, matrices, mapper and everything
+/// upstream of the mapper, the pipeline left as it is), texts and label anchors. A picture
+/// older than this is stale.
 vtkMTimeType pictureMTime(const Scene& scene);
 
 /// Gradient background, FXAA and no culler (dropCuller), shared by every pane.

@@ -1,6 +1,7 @@
 #include "conventions_panel.hpp"
 
 #include "editor_support.hpp"
+#include "refresh_throttle.hpp"
 #include "rotation_model.hpp"
 
 #include <rotlab/text_form.hpp>
@@ -81,12 +82,14 @@ ConventionsPanel::ConventionsPanel(RotationModel* model, QWidget* parent) : QWid
   connect(frame_, &QComboBox::currentIndexChanged, this, &ConventionsPanel::refreshSnippet);
   connect(copy_, &QPushButton::clicked, this, &ConventionsPanel::copySnippet);
   connect(angles_, &QLineEdit::returnPressed, this, &ConventionsPanel::identify);
-  // Hidden behind a tab, it waits for showEvent instead of formatting every animation frame.
-  connect(model_, &RotationModel::changed, this, [this] {
-    if (!isVisible()) return;
-    refreshSnippet();
-    if (!angles_->text().trimmed().isEmpty()) identify();
-  });
+  // Hidden behind a tab, it waits for showEvent instead of formatting every animation frame;
+  // shown, it rewrites its numbers at most ~10 times a second while the rotation moves.
+  connect(model_, &RotationModel::changed, throttledRefresh(model_, this, [this] {
+            if (!isVisible()) return;
+            refreshSnippet();
+            if (!angles_->text().trimmed().isEmpty()) identify();
+          }),
+          &RefreshThrottle::request);
   refreshSnippet();
 }
 

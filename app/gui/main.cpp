@@ -5,6 +5,7 @@
 #include "lesson_mode.hpp"
 #include <rotlab/ui/main_window.hpp>
 #include "render_mode.hpp"
+#include "scenes/vtk_text_cache.hpp"
 #include <rotlab/ui/rotation_model.hpp>
 #include <rotlab/ui/session_keeper.hpp>
 #include "vtk_opengl_widget.hpp"
@@ -69,6 +70,8 @@ int run(int argc, char** argv) {
     std::printf("rotlab-gui %s\n", ROTLAB_VERSION);
     return 0;
   }
+  // Every mode draws texts with VTK (the window's panes, --render, --export-lesson).
+  ui::detail::prepareVtkTextCache();
   if (options.render) {
     gui::runRender(options, argc, argv);
     return 0;

@@ -5,6 +5,7 @@
 #include "keyframe_panel.hpp"
 #include "matrix_view.hpp"
 #include "quaternion_editor.hpp"
+#include <rotlab/ui/hidden_answer.hpp>
 #include <rotlab/ui/rotation_model.hpp>
 #include "text_input.hpp"
 
@@ -36,6 +37,26 @@ struct Editors {
 };
 
 double entry(const MatrixView& m, int row, int col) { return m.entryLabel(row, col)->text().toDouble(); }
+
+// While the demo plays the editors refresh at ~10 Hz; a change of what is hidden does not wait
+// for the interval (a lesson step sets the rotation, then hides it: the numbers must not show
+// meanwhile), nor does showing them again.
+TEST(Editors, HidingTheAnswerWhilePlayingTakesEffectAtOnce) {
+  Editors e;
+  e.model.setKeyframes({Rotation(), Rotation::fromAxisAngle({0.0, 0.0, 1.0}, degToRad(90.0))});
+  e.model.play();
+  ASSERT_TRUE(e.model.isPlaying());
+  e.model.advanceSeconds(0.01);  // refreshed at once: the first in the interval
+  e.model.advanceSeconds(0.01);  // waits for the end of the interval
+  const QString hidden = QString::fromLatin1(kHiddenNumber);
+  ASSERT_NE(e.matrix.entryLabel(0, 0)->text(), hidden);
+  e.model.hideAnswer(HiddenAnswer{{RotationForm::Matrix}});
+  EXPECT_EQ(e.matrix.entryLabel(0, 0)->text(), hidden);
+  e.model.advanceSeconds(0.01);
+  e.model.clearHiddenAnswer();
+  EXPECT_NE(e.matrix.entryLabel(0, 0)->text(), hidden);
+  EXPECT_TRUE(e.model.isPlaying());
+}
 
 TEST(Editors, QuaternionEditUpdatesEveryOtherEditor) {
   Editors e;

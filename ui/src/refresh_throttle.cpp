@@ -4,6 +4,7 @@
 
 #include <QGuiApplication>
 
+#include <memory>
 #include <utility>
 
 namespace rotlab::ui {
@@ -33,11 +34,32 @@ void RefreshThrottle::run() {
   refresh_();
 }
 
+namespace {
+
+// Which forms' numbers the model hides now, one bit per RotationForm.
+unsigned hiddenForms(const RotationModel& model) {
+  unsigned bits = 0;
+  for (RotationForm form : {RotationForm::AxisAngle, RotationForm::Quaternion, RotationForm::Euler,
+                            RotationForm::Matrix, RotationForm::RotationVector, RotationForm::Identity})
+    if (model.hidesNumbers(form)) bits |= 1u << static_cast<unsigned>(form);
+  return bits;
+}
+
+}  // namespace
+
 RefreshThrottle* throttledRefresh(const RotationModel* model, QObject* owner, std::function<void()> refresh) {
-  auto in_motion = [model] {
+  // A change of what is hidden never waits: numbers that a posed exercise hides must not stay
+  // on screen for the rest of an interval (a lesson step sets the rotation, then hides it).
+  auto shown_hidden = std::make_shared<unsigned>(hiddenForms(*model));
+  auto in_motion = [model, shown_hidden] {
+    if (hiddenForms(*model) != *shown_hidden) return false;
     return model->isPlaying() || model->isPlayingStages() || QGuiApplication::mouseButtons() != Qt::NoButton;
   };
-  return new RefreshThrottle(std::move(refresh), std::move(in_motion), owner);
+  auto run = [model, shown_hidden, refresh = std::move(refresh)] {
+    *shown_hidden = hiddenForms(*model);
+    refresh();
+  };
+  return new RefreshThrottle(std::move(run), std::move(in_motion), owner);
 }
 
 }  // namespace rotlab::ui

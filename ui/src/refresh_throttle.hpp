@@ -43,7 +43,8 @@ class RefreshThrottle : public QObject {
   QTimer trailing_;
 };
 
-/// A throttle owned by `owner` whose motion is the model's playback or a held mouse button.
+/// A throttle owned by `owner` whose motion is the model's playback or a held mouse button; a
+/// change of which numbers the model hides refreshes at once, in motion too.
 RefreshThrottle* throttledRefresh(const RotationModel* model, QObject* owner, std::function<void()> refresh);
 
 }  // namespace rotlab::ui

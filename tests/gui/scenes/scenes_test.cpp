@@ -523,18 +523,34 @@ TEST(PaneRenderer, DrawsTheGradientVtkDraws) {
   }
   const std::vector<unsigned char> first = grab(vtk_window);
   EXPECT_EQ(grab(our_window), first);
-  EXPECT_NE(first.front(), first.back()) << "no gradient drawn";
+  // The bottom-left and top-right pixels differ: a gradient, not a plain background.
+  ASSERT_GE(first.size(), 6u);
+  EXPECT_FALSE(std::equal(first.begin(), first.begin() + 3, first.end() - 3)) << "no gradient drawn";
   our_window->SetSize(300, 100);
   vtk_window->SetSize(300, 100);
   EXPECT_EQ(grab(our_window), grab(vtk_window)) << "after a resize";
   ours->SetBackground2(0.9, 0.1, 0.1);
   vtks->SetBackground2(0.9, 0.1, 0.1);
   EXPECT_EQ(grab(our_window), grab(vtk_window)) << "after a colour change";
-  ours->GradientBackgroundOff();
-  vtks->GradientBackgroundOff();
-  EXPECT_EQ(grab(our_window), grab(vtk_window)) << "a plain background";
+  // Moved into another window, in a part of it (as an export draws a pane into its cell): the
+  // kept quad is drawn again with that window's context and at the viewport's size.
   our_window->RemoveRenderer(ours);
   vtk_window->RemoveRenderer(vtks);
+  vtkNew<vtkRenderWindow> our_other, vtk_other;
+  for (auto [renderer, window] : {std::pair<vtkRenderer*, vtkRenderWindow*>{ours, our_other},
+                                  std::pair<vtkRenderer*, vtkRenderWindow*>{vtks, vtk_other}}) {
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(320, 240);
+    renderer->SetViewport(0.5, 0.0, 1.0, 0.75);
+    window->AddRenderer(renderer);
+  }
+  EXPECT_EQ(grab(our_other), grab(vtk_other)) << "in another window's viewport";
+  ours->GradientBackgroundOff();
+  vtks->GradientBackgroundOff();
+  EXPECT_EQ(grab(our_other), grab(vtk_other)) << "a plain background";
+  our_other->RemoveRenderer(ours);
+  vtk_other->RemoveRenderer(vtks);
 }
 
 // A pane repaints when its picture's time moves (PaneWidget::repaintIfChanged): a change of

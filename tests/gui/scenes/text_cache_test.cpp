@@ -19,11 +19,10 @@
 #include FT_FREETYPE_H
 
 #include <dlfcn.h>
+#include <malloc.h>
 
 #include <atomic>
 #include <cstdlib>
-#include <cstring>
-#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -40,18 +39,10 @@ extern "C" FT_Error FT_Load_Glyph(FT_Face face, FT_UInt glyph_index, FT_Int32 lo
 
 namespace {
 
-// Leaves freed blocks of every small size filled with a non-zero byte, as a heap that has
-// been used for a while holds old data.
-void soilTheHeap() {
-  std::vector<void*> blocks;
-  for (int round = 0; round < 8; ++round)
-    for (std::size_t size = 16; size <= 2048; size += 16) {
-      void* block = std::malloc(size);
-      std::memset(block, 0xA5, size);
-      blocks.push_back(block);
-    }
-  for (void* block : blocks) std::free(block);
-}
+// Every block malloc hands out is filled with a non-zero byte (glibc's M_PERTURB; calloc
+// still clears), as a heap that has been used for a while holds old data. (AddressSanitizer
+// fills new blocks with 0xbe by itself.)
+void soilTheHeap() { mallopt(M_PERTURB, 0xA5); }
 
 TEST(VtkTextCache, GlyphsAreRasterizedOnceThoughTheHeapHeldOldData) {
   soilTheHeap();

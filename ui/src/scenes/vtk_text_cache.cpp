@@ -2,9 +2,15 @@
 
 #include <vtkFreeTypeTools.h>
 
-#include <ft2build.h>
+#include <vtk_freetype.h>
 #include FT_FREETYPE_H
 #include FT_MODULE_H
+
+// The library made here is handed to VTK: both must be the same FreeType (Debian's VTK uses
+// the system's; a VTK with its own, renamed copy would need that copy's functions instead).
+#if !VTK_MODULE_USE_EXTERNAL_vtkfreetype
+#error "rotlab needs a VTK built with the system FreeType"
+#endif
 
 #include <cstdlib>
 
@@ -20,6 +26,11 @@ void* reallocBlock(FT_Memory, long, long new_size, void* block) {
 }  // namespace
 
 void prepareVtkTextCache() {
+  // Once: replacing the library after VTK made faces or its cache with it would free them
+  // under VTK.
+  static bool done = false;
+  if (done) return;
+  done = true;
   // As FT_Init_FreeType makes a library, with a clearing allocator. The memory record comes
   // from malloc: VTK ends the library with FT_Done_FreeType, which frees it.
   auto* memory = static_cast<FT_Memory>(std::malloc(sizeof(FT_MemoryRec_)));
@@ -35,7 +46,8 @@ void prepareVtkTextCache() {
   }
   FT_Add_Default_Modules(library);
   FT_Set_Default_Properties(library);
-  // VTK's own library has made no face and no cache yet: it is replaced, not leaked.
+  // VTK makes faces and its cache lazily, at the first text: its own library has made none
+  // yet and is replaced, not leaked.
   FT_Library* vtk_library = vtkFreeTypeTools::GetInstance()->GetLibrary();
   if (vtk_library == nullptr) {
     FT_Done_FreeType(library);

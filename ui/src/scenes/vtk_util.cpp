@@ -249,15 +249,14 @@ vtkMTimeType upstreamMTime(vtkAlgorithm* algorithm) {
 }
 
 // What vtkActor::GetRedrawMTime tells (the actor with its property, texture and matrix, its
-// mapper, the mapper's input), without bringing the pipeline up to date first: that costs a
-// pass of pipeline requests per actor, and the frame that follows makes the same pass.
+// mapper, the mapper's inputs), without bringing the pipeline up to date first: that costs a
+// pass of pipeline requests per actor, and the frame that follows makes the same pass. Data
+// edited in place at a filter's output would go unseen (the scenes hand their data over with
+// SetInputData).
 vtkMTimeType redrawMTime(vtkProp* prop) {
   auto* actor = vtkActor::SafeDownCast(prop);
   if (actor == nullptr || actor->GetMapper() == nullptr) return prop->GetRedrawMTime();
-  vtkMapper* mapper = actor->GetMapper();
-  vtkMTimeType latest = std::max(actor->GetMTime(), mapper->GetMTime());
-  if (vtkAlgorithm* input = mapper->GetInputAlgorithm()) latest = std::max(latest, upstreamMTime(input));
-  return latest;
+  return std::max(actor->GetMTime(), upstreamMTime(actor->GetMapper()));
 }
 
 }  // namespace

@@ -105,9 +105,10 @@ class FontScaler {
 };
 
 /// The latest modification time of anything that shows in the scene's picture: its
-/// renderers and cameras, every prop (with its properties, matrices, mapper and everything
-/// upstream of the mapper, the pipeline left as it is), texts and label anchors. A picture
-/// older than this is stale.
+/// renderers and cameras, every actor (with its property, matrix, mapper and everything
+/// upstream of the mapper, the pipeline left as it is), every other prop's own time (an
+/// assembly's parts count with their own times only), texts and label anchors. A picture older
+/// than this is stale.
 vtkMTimeType pictureMTime(const Scene& scene);
 
 /// Gradient background, FXAA and no culler (dropCuller), shared by every pane.

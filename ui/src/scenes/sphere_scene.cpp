@@ -113,8 +113,10 @@ class SphereScene final : public Scene {
   SphereScene() {
     styleRenderer(renderer_);
     useBlendedTranslucency(renderer_);
+    // 32 facets round: at pane size the outline stays within a pixel of a circle, and Mesa's
+    // software renderer pays per triangle.
     auto sphere = makeActor(nullptr, {0.55, 0.62, 0.75}, 0.16, 0.1);
-    sphere->GetMapper()->SetInputConnection(sphereSource(kSphereRadius, 48)->GetOutputPort());
+    sphere->GetMapper()->SetInputConnection(sphereSource(kSphereRadius, 32)->GetOutputPort());
     renderer_->AddActor(sphere);
     // Lat/long grid every 30 deg (the equator brighter).
     std::vector<std::vector<Vec3>> grid, equator;
@@ -200,7 +202,7 @@ class SphereScene final : public Scene {
     dropCuller(inset_);
     inset_->InteractiveOff();  // mouse drags over the inset turn the main view (and so both)
     auto ball = makeActor(nullptr, {0.6, 0.65, 0.8}, 0.12, 0.0);
-    ball->GetMapper()->SetInputConnection(sphereSource(1.0, 40)->GetOutputPort());
+    ball->GetMapper()->SetInputConnection(sphereSource(1.0, 28)->GetOutputPort());
     inset_->AddActor(ball);
     auto ball_rim = makePolylineData();
     std::vector<std::vector<Vec3>> rims(3);

@@ -37,9 +37,11 @@ constexpr const std::array<double, 3>& kRingRadius = kGimbalRingRadius;
 constexpr double kAircraftScale = 0.84;
 
 // A ring of elliptical cross-section (radial half-thickness a, half-width b along the
-// normal) around the local z axis, with analytic normals. Built once per ring.
+// normal) around the local z axis, with analytic normals. Built once per ring. 72 steps round
+// and 10 across keep the outline within a pixel of the true ring at pane size (and within one
+// at an export's 4x), and Mesa's software renderer pays per triangle.
 vtkSmartPointer<vtkPolyData> ringMesh(double radius, double a, double b) {
-  const int nu = 120, nv = 14;
+  const int nu = 72, nv = 10;
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto normals = vtkSmartPointer<vtkFloatArray>::New();
   normals->SetNumberOfComponents(3);

@@ -12,12 +12,19 @@
 #include <vtkPolyDataMapper2D.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindow.h>
-#include <vtk_glew.h>
 
 #include <array>
 
 namespace rotlab::ui::detail {
 namespace {
+
+// The OpenGL enumerants used here (values fixed by the OpenGL specification): vtkOpenGLState
+// takes plain integers, and no GL header is included (the target's precompiled Qt headers
+// bring Qt's own, which VTK's GLEW header refuses to follow).
+constexpr unsigned kGlColorBufferBit = 0x00004000;  // GL_COLOR_BUFFER_BIT
+constexpr unsigned kGlDepthBufferBit = 0x00000100;  // GL_DEPTH_BUFFER_BIT
+constexpr unsigned kGlDepthTest = 0x0B71;           // GL_DEPTH_TEST
+constexpr unsigned char kGlTrue = 1;                // GL_TRUE
 
 // Clears as vtkOpenGLRenderer::Clear does and draws the same gradient (Background at the
 // bottom, Background2 at the top, 8-bit colours truncated as VTK does) from a quad that is
@@ -33,20 +40,20 @@ class PaneRenderer : public vtkOpenGLRenderer {
       return;
     }
     vtkOpenGLState* state = GetState();
-    GLbitfield mask = GL_COLOR_BUFFER_BIT;
-    state->vtkglClearColor(static_cast<GLclampf>(Background[0]), static_cast<GLclampf>(Background[1]),
-                           static_cast<GLclampf>(Background[2]), static_cast<GLclampf>(BackgroundAlpha));
+    unsigned mask = kGlColorBufferBit;
+    state->vtkglClearColor(static_cast<float>(Background[0]), static_cast<float>(Background[1]),
+                           static_cast<float>(Background[2]), static_cast<float>(BackgroundAlpha));
     if (!GetPreserveDepthBuffer()) {
       state->vtkglClearDepth(1.0);
-      mask |= GL_DEPTH_BUFFER_BIT;
-      state->vtkglDepthMask(GL_TRUE);
+      mask |= kGlDepthBufferBit;
+      state->vtkglDepthMask(kGlTrue);
     }
-    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    state->vtkglColorMask(kGlTrue, kGlTrue, kGlTrue, kGlTrue);
     state->vtkglClear(mask);
     updateQuad();
-    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(kGlDepthTest);
     quad_->RenderOverlay(this);
-    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglEnable(kGlDepthTest);
   }
 
   void ReleaseGraphicsResources(vtkWindow* window) override {

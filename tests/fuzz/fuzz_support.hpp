@@ -23,15 +23,18 @@ inline std::string_view asText(const std::uint8_t* data, std::size_t size) {
 }
 
 /// True when `text` contains `word` (case-insensitive) not inside a longer word: "nan", "-nan",
-/// "inf" printed for a number, but not "financial" or "&infin;".
+/// "inf" printed for a number, but not "financial" or "&infin;". The letter of an escape
+/// (JSON's "\n" before "an0.5": a line break, then "an0.5") is no letter of a word.
 inline bool containsWord(std::string_view text, std::string_view word) {
   const auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
+  const auto escape = [&](std::size_t j) { return j > 0 && text[j - 1] == '\\' && letter(text[j]); };
   for (std::size_t i = 0; i + word.size() <= text.size(); ++i) {
+    if (escape(i)) continue;
     bool match = true;
     for (std::size_t k = 0; k < word.size() && match; ++k)
       match = std::tolower(static_cast<unsigned char>(text[i + k])) == word[k];
     if (!match) continue;
-    const bool left_ok = i == 0 || !letter(text[i - 1]);
+    const bool left_ok = i == 0 || !letter(text[i - 1]) || escape(i - 1);
     const bool right_ok = i + word.size() == text.size() || !letter(text[i + word.size()]);
     if (left_ok && right_ok) return true;
   }

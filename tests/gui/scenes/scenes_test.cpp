@@ -508,15 +508,19 @@ TEST(PaneRenderer, DrawsTheGradientVtkDraws) {
     auto* scalars = vtkUnsignedCharArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetScalars());
     return std::vector<unsigned char>(scalars->GetPointer(0), scalars->GetPointer(0) + scalars->GetNumberOfValues());
   };
+  // An offscreen window of `width` x `height` showing `renderer`.
+  auto show = [](vtkRenderer* renderer, vtkRenderWindow* window, int width, int height) {
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(width, height);
+    window->AddRenderer(renderer);
+  };
   vtkSmartPointer<vtkRenderer> ours = detail::makePaneRenderer();
   vtkNew<vtkRenderer> vtks;
   vtkNew<vtkRenderWindow> our_window, vtk_window;
-  for (auto [renderer, window] : {std::pair<vtkRenderer*, vtkRenderWindow*>{ours, our_window},
-                                  std::pair<vtkRenderer*, vtkRenderWindow*>{vtks, vtk_window}}) {
-    window->SetOffScreenRendering(1);
-    window->SetMultiSamples(0);
-    window->SetSize(200, 150);
-    window->AddRenderer(renderer);
+  show(ours, our_window, 200, 150);
+  show(vtks, vtk_window, 200, 150);
+  for (vtkRenderer* renderer : {ours.Get(), vtks.Get()}) {
     renderer->GradientBackgroundOn();
     renderer->SetBackground(0.30, 0.34, 0.42);
     renderer->SetBackground2(0.12, 0.14, 0.20);
@@ -537,14 +541,10 @@ TEST(PaneRenderer, DrawsTheGradientVtkDraws) {
   our_window->RemoveRenderer(ours);
   vtk_window->RemoveRenderer(vtks);
   vtkNew<vtkRenderWindow> our_other, vtk_other;
-  for (auto [renderer, window] : {std::pair<vtkRenderer*, vtkRenderWindow*>{ours, our_other},
-                                  std::pair<vtkRenderer*, vtkRenderWindow*>{vtks, vtk_other}}) {
-    window->SetOffScreenRendering(1);
-    window->SetMultiSamples(0);
-    window->SetSize(320, 240);
-    renderer->SetViewport(0.5, 0.0, 1.0, 0.75);
-    window->AddRenderer(renderer);
-  }
+  ours->SetViewport(0.5, 0.0, 1.0, 0.75);
+  vtks->SetViewport(0.5, 0.0, 1.0, 0.75);
+  show(ours, our_other, 320, 240);
+  show(vtks, vtk_other, 320, 240);
   EXPECT_EQ(grab(our_other), grab(vtk_other)) << "in another window's viewport";
   ours->GradientBackgroundOff();
   vtks->GradientBackgroundOff();

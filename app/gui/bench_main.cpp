@@ -18,8 +18,11 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
-#include <QMouseEvent>
+#include <QEventLoop>
+#include <QTest>
 #include <QThread>
+#include <QTimer>
+#include <QWindow>
 
 #include <sys/resource.h>
 
@@ -35,6 +38,7 @@ using namespace rotlab;
 using namespace rotlab::ui;
 
 constexpr double kAnimationStepS = 1.0 / 60.0;  // the model advances as at 60 Hz per frame
+constexpr int kMouseReportHz = 250;  // a drag's moves: a common mouse's report rate
 
 // CPU time of the whole process (every thread, so also Mesa's rasterizer threads), in s.
 double processCpuSeconds() {
@@ -83,13 +87,25 @@ void waitForFirstFrame(VtkOpenGLWidget* view) {
   }
 }
 
-void sendMouse(QWidget* view, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons) {
-  QMouseEvent event(type, at, view->mapToGlobal(at), button, buttons, Qt::NoModifier);
-  QApplication::sendEvent(view, &event);
+// A mouse event at `at` (in `view`'s coordinates) as the window system delivers one: to the
+// nearest native window, through Qt's window-system queue (QTest's window-level events), so
+// Qt routes it to the widget under it and knows which buttons are held, as in a real drag.
+// Qt then drops moves to the pixel the pointer is already on, and moves the pointer to a
+// release's position before the release.
+void sendMouse(QWidget* view, QEvent::Type type, QPointF at, Qt::MouseButton button) {
+  QWidget* native = view;
+  while (native->windowHandle() == nullptr) native = native->parentWidget();
+  QWindow* top = native->windowHandle();
+  const QPoint in_top = view->mapTo(native, at.toPoint());
+  switch (type) {
+    case QEvent::MouseButtonPress: QTest::mousePress(top, button, Qt::NoModifier, in_top); break;
+    case QEvent::MouseButtonRelease: QTest::mouseRelease(top, button, Qt::NoModifier, in_top); break;
+    default: QTest::mouseMove(top, in_top); break;
+  }
 }
 
-// A left drag in `dragged`'s view for `duration_s`: a press at its centre, then one move per
-// event-loop turn round a circle (a turn every two seconds), then the release. Prints the frames
+// A left drag in `dragged`'s view for `duration_s`: a press at its centre, then moves round a
+// circle (a turn every two seconds) at a mouse's report rate, then the release. Prints the frames
 // per second of every pane meanwhile (each pane repaints when the model changes).
 void measureDrag(const std::vector<PaneWidget*>& panes, PaneWidget* dragged, RotationModel& model, double duration_s) {
   VtkOpenGLWidget* view = dragged->view();
@@ -99,20 +115,34 @@ void measureDrag(const std::vector<PaneWidget*>& panes, PaneWidget* dragged, Rot
   std::map<PaneWidget*, long long> frames_before;
   for (PaneWidget* p : panes) frames_before[p] = p->view()->framesRendered();
   const double cpu_before = processCpuSeconds();
-  sendMouse(view, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(view, QEvent::MouseMove, centre, Qt::NoButton);
+  sendMouse(view, QEvent::MouseButtonPress, centre, Qt::LeftButton);
+  // A mouse reports its position kMouseReportHz times a second; between reports the event
+  // loop waits (draws, timers) as in use.
   QElapsedTimer clock;
   clock.start();
   long long moves = 0;
   double elapsed_s = 0.0;
-  while ((elapsed_s = static_cast<double>(clock.nsecsElapsed()) * 1e-9) < duration_s) {
+  QPointF at = centre;
+  QEventLoop loop;
+  QTimer mouse;
+  mouse.setTimerType(Qt::PreciseTimer);
+  mouse.setInterval(1000 / kMouseReportHz);
+  QObject::connect(&mouse, &QTimer::timeout, &loop, [&] {
+    elapsed_s = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+    if (elapsed_s >= duration_s) {
+      loop.quit();
+      return;
+    }
     const double a = kPi * elapsed_s;  // half a turn per second
-    sendMouse(view, QEvent::MouseMove, centre + QPointF(radius * (std::cos(a) - 1.0), radius * std::sin(a)),
-              Qt::NoButton, Qt::LeftButton);
+    at = centre + QPointF(radius * (std::cos(a) - 1.0), radius * std::sin(a));
+    sendMouse(view, QEvent::MouseMove, at, Qt::NoButton);
     ++moves;
-    QCoreApplication::processEvents();
-  }
+  });
+  mouse.start();
+  loop.exec();
   const double cpu_s = processCpuSeconds() - cpu_before;
-  sendMouse(view, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
+  sendMouse(view, QEvent::MouseButtonRelease, at, Qt::LeftButton);  // where the last move went
   QCoreApplication::processEvents();
   const bool turned = !model.rotation().isApprox(before, 1e-12);
   std::printf("drag in the %s pane (%lld mouse moves, %s)\n", keyword(dragged->kind()).c_str(), moves,

@@ -57,6 +57,7 @@ struct VtkOpenGLWidget::Impl {
   QElapsedTimer since_last_frame;  // on screen
   QTimer still_timer;  // fires once the motion has stopped: one full-quality frame
   bool force_still = false;
+  bool frame_posted = false;  // an UpdateRequest is queued for the surface
 
   enum class Frame { OnScreen, Grab, StillGrab };
   bool makeCurrent();
@@ -66,7 +67,8 @@ struct VtkOpenGLWidget::Impl {
 };
 
 // The native child window VTK draws into. It takes no input (the pointer and keys go to the
-// widget under it) and draws when Qt asks: when it is exposed, and once per requestUpdate().
+// widget under it) and draws when it is exposed and when a posted UpdateRequest arrives
+// (VtkOpenGLWidget::requestFrame).
 class VtkOpenGLWidget::Surface : public QWindow {
  public:
   explicit Surface(Impl* impl) : impl_(impl) {
@@ -82,12 +84,13 @@ class VtkOpenGLWidget::Surface : public QWindow {
  protected:
   bool event(QEvent* event) override {
     if (event->type() == QEvent::UpdateRequest) {
+      impl_->frame_posted = false;
       impl_->drawOnScreen();
       return true;
     }
     return QWindow::event(event);
   }
-  void resizeEvent(QResizeEvent*) override { requestUpdate(); }
+  void resizeEvent(QResizeEvent*) override { impl_->owner->requestFrame(); }
   void exposeEvent(QExposeEvent*) override {
     if (isExposed()) impl_->drawOnScreen();
   }
@@ -207,7 +210,14 @@ void VtkOpenGLWidget::removeRenderer(vtkRenderer* renderer) {
   requestFrame();
 }
 
-void VtkOpenGLWidget::requestFrame() { impl_->surface->requestUpdate(); }
+// Posted, not QWindow::requestUpdate(): that waits 5 ms on X11 before it delivers, which in a
+// drag is a third of a 60 Hz frame. A posted request is handled at the event loop's next turn,
+// after the input already queued, as Qt's widgets schedule their repaints.
+void VtkOpenGLWidget::requestFrame() {
+  if (impl_->frame_posted) return;
+  impl_->frame_posted = true;
+  QCoreApplication::postEvent(impl_->surface, new QEvent(QEvent::UpdateRequest), Qt::LowEventPriority);
+}
 
 void VtkOpenGLWidget::renderNow() { impl_->drawOnScreen(); }
 

@@ -76,6 +76,26 @@ Figures measure(RotationModel& model, double duration_s, VtkOpenGLWidget* counte
   return f;
 }
 
+// Plays the animation as the Play button does for `duration_s`: the model's own clock steps it
+// (about 60 Hz), its editors refresh as in playback (about 10 Hz), and each pane draws when its
+// picture changed, as often as the event loop gets to it.
+Figures measurePlaying(RotationModel& model, double duration_s, VtkOpenGLWidget* counted) {
+  Figures f;
+  const long long before = counted->framesRendered();
+  const double cpu_before = processCpuSeconds();
+  QElapsedTimer clock;
+  clock.start();
+  QEventLoop loop;
+  QTimer::singleShot(static_cast<int>(std::lround(duration_s * 1e3)), Qt::PreciseTimer, &loop, &QEventLoop::quit);
+  model.play();
+  loop.exec();
+  model.pause();
+  f.seconds = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+  f.frames = counted->framesRendered() - before;
+  f.cpu_seconds = processCpuSeconds() - cpu_before;
+  return f;
+}
+
 void waitForFirstFrame(VtkOpenGLWidget* view) {
   const long long before = view->framesRendered();
   view->requestFrame();
@@ -265,11 +285,9 @@ int main(int argc, char** argv) {
   // The whole window: every pane and every editor follow each animation step.
   VtkOpenGLWidget* first = window.panes().front()->view();
   waitForFirstFrame(first);
-  // As in use: the step marks the panes and editors dirty, and Qt's own repaint (posted
-  // UpdateRequest, handled by processEvents) draws them all in one frame.
   if (runs("window")) {
-    const Figures whole = measure(model, seconds, first, [] {});
-    std::printf("%-10s %5dx%-4d %8lld %8.1f %12.1f   (all four panes and the editors per frame)\n", "window",
+    const Figures whole = measurePlaying(model, seconds, first);
+    std::printf("%-10s %5dx%-4d %8lld %8.1f %12.1f   (playing: all four panes and the editors)\n", "window",
                 window.width(), window.height(), whole.frames, whole.fps(), whole.cpuMsPerFrame());
   }
 

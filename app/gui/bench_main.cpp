@@ -1,14 +1,15 @@
 // rotlab-gui-bench: how smooth the explorer is on this machine (for example under Xvfb with
 // Mesa's software renderer). Measures the time from program start to the first frame of every
 // pane, then the frames per second of each pane alone and of the whole window while the demo
-// animation plays (all interpolation methods traced on the sphere), then, during a drag in the
-// aircraft pane (synthetic mouse events: a press at the pane's centre, moves round a circle),
+// animation plays (all interpolation methods traced on the sphere), then, during a drag in each
+// pane (synthetic mouse events: a press on what the pane lets you grab, moves round a circle),
 // the frames per second of the dragged pane and of each other pane following it. Not a test:
 // it prints figures and always exits 0 unless the window cannot be shown.
 //
 //   xvfb-run -a -s "-screen 0 1920x1200x24" rotlab-gui-bench [--seconds S] [--size WxH] [--only PART]
 //
-// --only panes|window|drag runs one of the three measurements (for profiling one scenario).
+// --only panes|window|drag runs one of the three measurements, --only drag:PANE (aircraft,
+// gimbal, axis, sphere) the drag in one pane (for profiling one scenario).
 
 #include "keyframe_panel.hpp"
 #include <rotlab/ui/main_window.hpp>
@@ -19,7 +20,9 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QLineF>
 #include <QTest>
+#include <QUndoStack>
 #include <QThread>
 #include <QTimer>
 #include <QWindow>
@@ -30,6 +33,7 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace {
@@ -124,14 +128,38 @@ void sendMouse(QWidget* view, QEvent::Type type, QPointF at, Qt::MouseButton but
   }
 }
 
-// A left drag in `dragged`'s view for `duration_s`: a press at its centre, then moves round a
-// circle (a turn every two seconds) at a mouse's report rate, then the release. Prints the frames
-// per second of every pane meanwhile (each pane repaints when the model changes).
+// The point nearest the view's centre, on a grid, where a press would grab something: the pane
+// shows the open hand there when the pointer hovers (nullopt: nothing to grab).
+std::optional<QPointF> grabPoint(VtkOpenGLWidget* view) {
+  constexpr int kStepPx = 8;
+  const QPointF centre(0.5 * view->width(), 0.5 * view->height());
+  std::vector<QPointF> grid;
+  for (int y = kStepPx / 2; y < view->height(); y += kStepPx)
+    for (int x = kStepPx / 2; x < view->width(); x += kStepPx) grid.emplace_back(x, y);
+  std::stable_sort(grid.begin(), grid.end(), [&centre](const QPointF& a, const QPointF& b) {
+    return QLineF(a, centre).length() < QLineF(b, centre).length();
+  });
+  for (const QPointF& at : grid) {
+    sendMouse(view, QEvent::MouseMove, at, Qt::NoButton);
+    if (view->cursor().shape() == Qt::OpenHandCursor) return at;
+  }
+  return std::nullopt;
+}
+
+// A left drag in `dragged`'s view for `duration_s`: a press where the pane grabs (nearest its
+// centre), then moves round a circle (a turn every two seconds) at a mouse's report rate, then
+// the release. Prints the frames per second of every pane meanwhile (each pane repaints when the
+// model changes).
 void measureDrag(const std::vector<PaneWidget*>& panes, PaneWidget* dragged, RotationModel& model, double duration_s) {
   VtkOpenGLWidget* view = dragged->view();
-  const QPointF centre(0.5 * view->width(), 0.5 * view->height());
+  const std::optional<QPointF> grab = grabPoint(view);
+  if (!grab) {
+    std::printf("drag in the %s pane: WARNING: nothing to grab in the pane\n", keyword(dragged->kind()).c_str());
+    return;
+  }
+  const QPointF centre = *grab;
   const double radius = 0.15 * std::min(view->width(), view->height());
-  const Rotation before = model.rotation();
+  const int steps_before = model.undoStack()->index();
   std::map<PaneWidget*, long long> frames_before;
   for (PaneWidget* p : panes) frames_before[p] = p->view()->framesRendered();
   const double cpu_before = processCpuSeconds();
@@ -164,9 +192,11 @@ void measureDrag(const std::vector<PaneWidget*>& panes, PaneWidget* dragged, Rot
   const double cpu_s = processCpuSeconds() - cpu_before;
   sendMouse(view, QEvent::MouseButtonRelease, at, Qt::LeftButton);  // where the last move went
   QCoreApplication::processEvents();
-  const bool turned = !model.rotation().isApprox(before, 1e-12);
-  std::printf("drag in the %s pane (%lld mouse moves, %s)\n", keyword(dragged->kind()).c_str(), moves,
-              turned ? "the rotation followed" : "WARNING: the press did not grab, the camera moved instead");
+  // A drag that edited the rotation or a keyframe is one step in the history.
+  const bool edited = model.undoStack()->index() > steps_before;
+  const std::string step = edited ? model.undoStack()->text(model.undoStack()->index() - 1).toStdString() : "";
+  std::printf("drag in the %s pane (%lld mouse moves, %s%s)\n", keyword(dragged->kind()).c_str(), moves,
+              edited ? "one undo step: " : "WARNING: the press did not grab, the camera moved instead", step.c_str());
   std::printf("%-10s %10s %8s %8s %12s\n", "pane", "size", "frames", "fps", "cpu ms/frame");
   for (PaneWidget* p : panes) {
     Figures f;
@@ -202,12 +232,16 @@ int main(int argc, char** argv) {
       }
     } else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
       only = argv[++i];
-      if (only != "panes" && only != "window" && only != "drag") {
-        std::fprintf(stderr, "rotlab-gui-bench: error: --only needs panes, window or drag\n");
+      bool drag_in_pane = false;
+      if (only.rfind("drag:", 0) == 0) {
+        for (Pane kind : kAllPanes) drag_in_pane = drag_in_pane || only == "drag:" + keyword(kind);
+      }
+      if (only != "panes" && only != "window" && only != "drag" && !drag_in_pane) {
+        std::fprintf(stderr, "rotlab-gui-bench: error: --only needs panes, window, drag or drag:PANE\n");
         return 2;
       }
     } else {
-      std::fprintf(stderr, "usage: rotlab-gui-bench [--seconds S] [--size WxH] [--only panes|window|drag]\n");
+      std::fprintf(stderr, "usage: rotlab-gui-bench [--seconds S] [--size WxH] [--only panes|window|drag|drag:PANE]\n");
       return 2;
     }
   }
@@ -291,10 +325,11 @@ int main(int argc, char** argv) {
                 window.width(), window.height(), whole.frames, whole.fps(), whole.cpuMsPerFrame());
   }
 
-  // A drag in the aircraft pane while nothing plays.
+  // A drag in each pane while nothing plays.
   model.pause();
   model.setCompareAll(false);
   QCoreApplication::processEvents();
-  if (runs("drag")) measureDrag(window.panes(), window.pane(Pane::Aircraft), model, seconds);
+  for (Pane kind : kAllPanes)
+    if (runs("drag") || only == "drag:" + keyword(kind)) measureDrag(window.panes(), window.pane(kind), model, seconds);
   return 0;
 }

@@ -319,9 +319,12 @@ void VtkOpenGLWidget::Impl::draw(QSize size_px, Frame kind) {
   // With Mesa's software renderer FXAA's full-pane pass costs about a third of a frame. While
   // frames follow each other quickly (playing, dragging) the eye does not see the jaggies, so
   // those frames skip it; the still picture after the motion is drawn with it again.
+  // The pane's first frame on screen is drawn the same way, so that the window shows its
+  // picture sooner (the antialiasing pass is compiled with the still frame that follows).
   const bool on_screen = kind == Frame::OnScreen;
-  const bool motion = kMotionFrameMs > 0 && kind != Frame::StillGrab && !force_still && since_last_frame.isValid() &&
-                      since_last_frame.elapsed() < kMotionFrameMs;
+  const bool first_on_screen = on_screen && frames == 0;
+  const bool motion = kMotionFrameMs > 0 && kind != Frame::StillGrab && !force_still &&
+                      (first_on_screen || (since_last_frame.isValid() && since_last_frame.elapsed() < kMotionFrameMs));
   if (on_screen) {
     force_still = false;
     since_last_frame.start();

@@ -56,6 +56,9 @@ PaneWidget::PaneWidget(Pane kind, std::unique_ptr<Scene> scene, RotationModel* m
                         .arg(title(), QString::fromStdString(hint).replace(QLatin1Char('\n'), QStringLiteral("; "))));
 
   connect(model_, &RotationModel::changed, this, &PaneWidget::refresh);
+  // Drawing itself touches the scene's times (VTK marks the window and the renderers modified
+  // while rendering, an assembly pokes its parts' matrices): what a frame drew is shown.
+  connect(view_, &VtkOpenGLWidget::frameDrawn, this, [this] { shown_mtime_ = detail::pictureMTime(*scene_); });
   showState(model_->viewState());  // also while still hidden: exports may use the scene
 }
 

@@ -289,6 +289,7 @@ void VtkOpenGLWidget::Impl::drawOnScreen() {
   context->functions()->glBindFramebuffer(GL_FRAMEBUFFER, context->defaultFramebufferObject());
   draw(devicePixels(surface->size(), surface->devicePixelRatio()), Frame::OnScreen);
   context->swapBuffers(surface);
+  emit owner->frameDrawn();
 }
 
 QImage VtkOpenGLWidget::Impl::drawIntoImage(Frame kind) {

@@ -64,6 +64,11 @@ class VtkOpenGLWidget : public QWidget {
   /// Number of frames drawn on screen so far (grabs do not count); for benchmarks and tests.
   long long framesRendered() const;
 
+ signals:
+  /// A frame is on screen (emitted after its swap; grabs do not emit it).
+  void frameDrawn();
+
+ public:
   /// Draws a frame, as the next one on screen would be (a motion frame when it follows the
   /// previous one quickly), into an image of the pane's size; the screen is not touched.
   QImage grabFramebuffer();

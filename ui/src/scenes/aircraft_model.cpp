@@ -304,8 +304,6 @@ void AircraftProp::rebuild(const std::vector<AircraftPart>& parts) {
 
 void AircraftProp::setPose(const Mat3& rotation, double scale, const Vec3& centre) {
   setMatrix(assembly_->GetUserMatrix(), rotation, Vec3(scale), centre);
-  assembly_->GetUserMatrix()->Modified();
-  assembly_->Modified();
 }
 
 void AircraftProp::setGhost(const Rgb& color, double opacity) {

@@ -141,7 +141,6 @@ class AxisScene final : public Scene {
     setLabelPosition(s_label_, 1.17 * s);
     setLabelPosition(t_label_, 1.12 * t - 0.2 * r);
     setMatrix(plane_->GetUserMatrix(), frameWithFirstAxis(r) * kDiskToR);
-    plane_->GetUserMatrix()->Modified();
 
     // The point p = s turns about r by alpha: p' = cos(a) s + sin(a) t (right-hand rule).
     // Its end is drawn where the library's rotation puts it, so a sign error would show.
@@ -154,8 +153,6 @@ class AxisScene final : public Scene {
     end_spoke_.set({{Vec3(0.0), p_end}});
     setMatrix(start_->GetUserMatrix(), Mat3(1.0), Vec3(1.0), p);
     setMatrix(end_->GetUserMatrix(), Mat3(1.0), Vec3(1.0), p_end);
-    start_->GetUserMatrix()->Modified();
-    end_->GetUserMatrix()->Modified();
     setLabelPosition(end_label_, 1.22 * p_end + 0.2 * r);
     const double mid = 0.5 * aa.angle_rad;
     setLabelPosition(alpha_label_, (kArcRadius + 0.16) * (std::cos(mid) * s + std::sin(mid) * t));

@@ -148,7 +148,6 @@ class GimbalScene final : public Scene {
       const Rgb color = highlighted ? kGimbalLockHighlightRgb : ringRgb(axis[k]);
       rings_[k]->GetProperty()->SetColor(color[0], color[1], color[2]);
       setMatrix(rings_[k]->GetUserMatrix(), pose.ringFrame(k));
-      rings_[k]->GetUserMatrix()->Modified();
 
       // The axle: ring k turns about axis[k] of its parent's frame, pivoting on the parent
       // ring (or, for the outer ring, on the fixed stand just outside it).
@@ -160,7 +159,6 @@ class GimbalScene final : public Scene {
       for (std::size_t e = 0; e < 2; ++e) {
         const double sign = e == 0 ? 1.0 : -1.0;
         setMatrix(pivots_[k][e]->GetUserMatrix(), Mat3(1.0), Vec3(1.0), sign * kRingRadius[k] * dir);
-        pivots_[k][e]->GetUserMatrix()->Modified();
       }
       // Label on the ring, a quarter of the way between its axis and its partner.
       const Vec3 local = std::cos(kPi / 5.0) * axisVector(axis[k]) + std::sin(kPi / 5.0) * axisVector(partner[k]);

@@ -93,7 +93,6 @@ struct Dots {
       actor->SetUserMatrix(vtkSmartPointer<vtkMatrix4x4>::New());
     }
     setMatrix(actor->GetUserMatrix(), Mat3(1.0), Vec3(1.0), where);
-    actor->GetUserMatrix()->Modified();
   }
 };
 

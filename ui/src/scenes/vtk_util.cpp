@@ -104,7 +104,6 @@ void setArrow(vtkActor* arrow, const Vec3& origin, const Vec3& direction) {
     m = arrow->GetUserMatrix();
   }
   setMatrix(m, frameWithFirstAxis(direction / length), Vec3(length, 1.0, 1.0), origin);
-  m->Modified();
 }
 
 vtkSmartPointer<vtkTextActor> makeLabel(const std::string& text, const Rgb& color, int font_size, bool bold) {
@@ -173,7 +172,45 @@ vtkSmartPointer<vtkPolyData> makePolylineData() {
   return data;
 }
 
+namespace {
+
+// Whether `data` holds `lines` exactly as setPolylines stores them: one cell of consecutive
+// point ids per line of two or more points, the coordinates in the points' own precision.
+bool holdsPolylines(vtkPolyData* data, const std::vector<std::vector<Vec3>>& lines) {
+  vtkPoints* points = data->GetPoints();
+  vtkCellArray* cells = data->GetLines();
+  if (points == nullptr || cells == nullptr) return false;
+  vtkIdType point_count = 0, cell_count = 0;
+  for (const auto& line : lines) {
+    if (line.size() < 2) continue;
+    point_count += static_cast<vtkIdType>(line.size());
+    ++cell_count;
+  }
+  if (points->GetNumberOfPoints() != point_count || cells->GetNumberOfCells() != cell_count) return false;
+  const bool single = points->GetDataType() == VTK_FLOAT;
+  auto stored_as = [single](double v) { return single ? static_cast<double>(static_cast<float>(v)) : v; };
+  vtkIdType id = 0, cell = 0;
+  for (const auto& line : lines) {
+    if (line.size() < 2) continue;
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    cells->GetCellAtId(cell++, size, ids);
+    if (size != static_cast<vtkIdType>(line.size())) return false;
+    for (std::size_t j = 0; j < line.size(); ++j, ++id) {
+      if (ids[j] != id) return false;
+      double at[3];
+      points->GetPoint(id, at);
+      for (int k = 0; k < 3; ++k)
+        if (at[k] != stored_as(line[j][k])) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 void setPolylines(vtkPolyData* data, const std::vector<std::vector<Vec3>>& lines) {
+  if (holdsPolylines(data, lines)) return;  // the same lines again leave the picture's time alone
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   for (const auto& line : lines) {

@@ -27,6 +27,8 @@ namespace rotlab::ui::detail {
 /// Writes the affine map p -> r * diag(scale) * p + translation into `out`.
 /// rotlab::Mat3 is indexed at(m, row, col) (GLM stores columns); VTK's Element[row][col]
 /// speaks rows first, so entry (row, col) goes to Element[row][col]. Both use column vectors.
+/// Only an entry that changes marks `out` modified (and with it the props it moves): the same
+/// pose again leaves the picture's time alone.
 void setMatrix(vtkMatrix4x4* out, const Mat3& r, const Vec3& scale = Vec3(1.0),
                const Vec3& translation = Vec3(0.0));
 vtkSmartPointer<vtkMatrix4x4> toVtkMatrix(const Mat3& r, const Vec3& scale = Vec3(1.0),
@@ -65,7 +67,7 @@ vtkSmartPointer<vtkTextActor> makeCaption(Corner corner, const Rgb& color, int f
                                           bool bold = false);
 
 /// Replaces the points of `data` by one open polyline through `points` (or several, one per
-/// inner vector).
+/// inner vector). The same lines again leave `data` unmodified.
 void setPolylines(vtkPolyData* data, const std::vector<std::vector<Vec3>>& lines);
 vtkSmartPointer<vtkPolyData> makePolylineData();
 

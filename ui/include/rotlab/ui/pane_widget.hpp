@@ -71,7 +71,7 @@ class PaneWidget : public QWidget {
   void onPaceTick();
   void repaintIfChanged();
   bool paced_pending_ = false;      // a change waits for the next pacing tick
-  unsigned long long shown_mtime_ = 0;  // pictureMTime() of the last repaint scheduled
+  unsigned long long shown_mtime_ = 0;  // pictureMTime() when the last repaint was scheduled or drawn
 };
 
 }  // namespace rotlab::ui

@@ -32,9 +32,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -111,11 +113,11 @@ void waitForFirstFrame(VtkOpenGLWidget* view) {
   }
 }
 
-// A mouse event at `at` (in `view`'s coordinates) as the window system delivers one: to the
-// nearest native window, through Qt's window-system queue (QTest's window-level events), so
-// Qt routes it to the widget under it and knows which buttons are held, as in a real drag.
-// Qt then drops moves to the pixel the pointer is already on, and moves the pointer to a
-// release's position before the release.
+// A mouse event at `at` (in `view`'s coordinates) handed to Qt as the window system hands one
+// over: to the nearest native window, through QGuiApplication's handling of window-system
+// events (QTest's window-level events, delivered at once), so Qt routes it to the widget under
+// it and knows which buttons are held, as in a real drag. Qt drops moves to the pixel the
+// pointer is already on, and moves the pointer to a release's position before the release.
 void sendMouse(QWidget* view, QEvent::Type type, QPointF at, Qt::MouseButton button) {
   QWidget* native = view;
   while (native->windowHandle() == nullptr) native = native->parentWidget();
@@ -165,8 +167,9 @@ void measureDrag(const std::vector<PaneWidget*>& panes, PaneWidget* dragged, Rot
   const double cpu_before = processCpuSeconds();
   sendMouse(view, QEvent::MouseMove, centre, Qt::NoButton);
   sendMouse(view, QEvent::MouseButtonPress, centre, Qt::LeftButton);
-  // A mouse reports its position kMouseReportHz times a second; between reports the event
-  // loop waits (draws, timers) as in use.
+  // A move every 1/kMouseReportHz s, or at the loop's next turn when a frame took longer (a
+  // real mouse's moves would queue up meanwhile and Qt would merge them); between moves the
+  // event loop draws and runs its timers as in use.
   QElapsedTimer clock;
   clock.start();
   long long moves = 0;

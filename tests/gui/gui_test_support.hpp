@@ -62,6 +62,29 @@ inline bool waitForEveryPane(const MainWindow& window, int timeout_ms = 10000) {
       timeout_ms);
 }
 
+/// Waits until no pane of `window` has a frame pending (a posted request, or the still frame
+/// due after motion) and none has drawn for `settle_ms`.
+inline bool waitUntilQuiet(const MainWindow& window, int settle_ms = 300, int timeout_ms = 30000) {
+  long long seen = -1;
+  QElapsedTimer since_change;
+  return waitUntil(
+      [&] {
+        long long drawn = 0;
+        bool pending = false;
+        for (PaneWidget* p : window.panes()) {
+          drawn += p->view()->framesRendered();
+          pending = pending || p->view()->framePending();
+        }
+        if (pending || drawn != seen) {
+          seen = drawn;
+          since_change.start();
+          return false;
+        }
+        return since_change.elapsed() >= settle_ms;
+      },
+      timeout_ms);
+}
+
 /// VTK's display coordinates (device pixels from the bottom left) to the widget's logical
 /// point, and back.
 inline QPointF widgetPointOf(const VtkOpenGLWidget* view, const glm::dvec2& display) {

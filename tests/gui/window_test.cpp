@@ -300,44 +300,21 @@ TEST(WindowLayout, IsRememberedAcrossSessions) {
   EXPECT_EQ(second.width(), 1111);
 }
 
-// Waits until no pane has drawn for `quiet_ms` (the still frames after motion included).
-bool waitUntilQuiet(const MainWindow& window, int quiet_ms) {
-  auto total = [&] {
-    long long n = 0;
-    for (PaneWidget* p : window.panes()) n += p->view()->framesRendered();
-    return n;
-  };
-  long long seen = total();
-  QElapsedTimer since_change, overall;
-  since_change.start();
-  overall.start();
-  while (since_change.elapsed() < quiet_ms) {
-    if (overall.elapsed() > 30000) return false;
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-    QThread::msleep(2);
-    if (total() != seen) {
-      seen = total();
-      since_change.restart();
-    }
-  }
-  return true;
-}
-
 // A pane repaints when its own picture changed, not for a setting only another pane shows
 // (drawing a frame touches VTK's times itself, which must not count as a change).
 TEST_F(WindowTest, OnlyThePanesWhosePictureChangedRepaint) {
-  ASSERT_TRUE(waitUntilQuiet(*window_, 600));
+  ASSERT_TRUE(test::waitUntilQuiet(*window_));
   std::map<Pane, long long> before;
   for (PaneWidget* p : window_->panes()) before[p->kind()] = p->view()->framesRendered();
   model_.setTracedBodyAxis(model_.tracedBodyAxis() == Axis::X ? Axis::Z : Axis::X);  // the sphere's trace
-  ASSERT_TRUE(waitUntilQuiet(*window_, 600));
+  ASSERT_TRUE(test::waitUntilQuiet(*window_));
   EXPECT_GT(window_->pane(Pane::Sphere)->view()->framesRendered(), before[Pane::Sphere]);
   for (Pane kind : {Pane::Aircraft, Pane::Gimbal, Pane::Axis})
     EXPECT_EQ(window_->pane(kind)->view()->framesRendered(), before[kind]) << keyword(kind) << " repainted";
 
   for (PaneWidget* p : window_->panes()) before[p->kind()] = p->view()->framesRendered();
   model_.applyPreset(Preset::Eighty_deg_about_111);  // every pane shows the rotation
-  ASSERT_TRUE(waitUntilQuiet(*window_, 600));
+  ASSERT_TRUE(test::waitUntilQuiet(*window_));
   for (PaneWidget* p : window_->panes())
     EXPECT_GT(p->view()->framesRendered(), before[p->kind()]) << keyword(p->kind()) << " did not repaint";
 }

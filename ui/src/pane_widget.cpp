@@ -253,6 +253,12 @@ void PaneWidget::setHintVisible(bool visible) {
 
 bool PaneWidget::hintVisible() const { return hint_->isVisible(); }
 
-QImage PaneWidget::grabImage() { return view_->grabStillFramebuffer(); }
+QImage PaneWidget::grabImage() {
+  // Drawing touches the scene's times as a frame on screen does; what was shown stays shown.
+  const bool up_to_date = detail::pictureMTime(*scene_) <= shown_mtime_;
+  QImage image = view_->grabStillFramebuffer();
+  if (up_to_date) shown_mtime_ = detail::pictureMTime(*scene_);
+  return image;
+}
 
 }  // namespace rotlab::ui

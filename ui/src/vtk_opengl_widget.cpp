@@ -212,7 +212,8 @@ void VtkOpenGLWidget::removeRenderer(vtkRenderer* renderer) {
 
 // Posted, not QWindow::requestUpdate(): that waits 5 ms on X11 before it delivers, which in a
 // drag is a third of a 60 Hz frame. A posted request is handled at the event loop's next turn,
-// after the input already queued, as Qt's widgets schedule their repaints.
+// as QWidget::update() schedules a repaint. A frame drawn meanwhile (an expose, renderNow)
+// takes the request with it.
 void VtkOpenGLWidget::requestFrame() {
   if (impl_->frame_posted) return;
   impl_->frame_posted = true;
@@ -230,6 +231,8 @@ void VtkOpenGLWidget::doneCurrent() {
 }
 
 long long VtkOpenGLWidget::framesRendered() const { return impl_->frames; }
+
+bool VtkOpenGLWidget::framePending() const { return impl_->frame_posted || impl_->still_timer.isActive(); }
 
 QImage VtkOpenGLWidget::grabFramebuffer() { return impl_->drawIntoImage(Impl::Frame::Grab); }
 
@@ -286,6 +289,10 @@ QSize devicePixels(QSize logical, qreal ratio) {
 
 void VtkOpenGLWidget::Impl::drawOnScreen() {
   if (!surface->isExposed() || !makeCurrent()) return;
+  if (frame_posted) {  // this frame shows what the request asked for
+    QCoreApplication::removePostedEvents(surface, QEvent::UpdateRequest);
+    frame_posted = false;
+  }
   context->functions()->glBindFramebuffer(GL_FRAMEBUFFER, context->defaultFramebufferObject());
   draw(devicePixels(surface->size(), surface->devicePixelRatio()), Frame::OnScreen);
   context->swapBuffers(surface);

@@ -63,6 +63,8 @@ class VtkOpenGLWidget : public QWidget {
 
   /// Number of frames drawn on screen so far (grabs do not count); for benchmarks and tests.
   long long framesRendered() const;
+  /// A frame is asked for and not drawn yet, or the still frame after motion is due.
+  bool framePending() const;
 
  signals:
   /// A frame is on screen (emitted after its swap; grabs do not emit it).

@@ -13,10 +13,12 @@ macro(rotlab_next_launcher)
   set(ROTLAB_GUI_TEST_LAUNCHER "")
   if("$ENV{DISPLAY}" STREQUAL "" AND XVFB_RUN)
     # Xvfb's own messages (a crash, a refused client) go to a log that gtest-group.sh shows
-    # when the test fails.
+    # when the test fails. -noreset: Xvfb would otherwise reset when its last client leaves,
+    # and a test that opens its next X connection during that reset fails to connect (the
+    # scene tests open and close one per render window).
     file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/Testing/xvfb)
     set(ROTLAB_GUI_TEST_LAUNCHER ${XVFB_RUN} -a -n ${rotlab_display} -e ${CMAKE_BINARY_DIR}/Testing/xvfb/display-${rotlab_display}.log
-        -s "-screen 0 1600x1200x24")
+        -s "-screen 0 1600x1200x24 -noreset")
   endif()
   math(EXPR rotlab_display "${rotlab_display} + 3")
   set_property(GLOBAL PROPERTY ROTLAB_GUI_DISPLAY ${rotlab_display})

@@ -118,8 +118,8 @@ void VtkOpenGLWidget::prepareProcess() {
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   mallopt(M_TOP_PAD, 64 << 20);
-  // The panes' contexts share their objects (as the contexts of QOpenGLWidgets in one window
-  // do): VTK releases buffers and textures by name with whichever context is current.
+  // The panes' context shares its objects with Qt's global context, as a QOpenGLWidget's
+  // context would.
   QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   // Before any text is drawn: VTK's glyph cache must start empty (vtk_text_cache.hpp).
   detail::prepareVtkTextCache();

@@ -24,7 +24,6 @@
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
-#include <vtkOpenGLShaderCache.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
@@ -49,7 +48,7 @@ struct VtkOpenGLWidget::Impl {
   QWidget* container = nullptr;  // a child of owner, filling it
   vtkNew<vtkCallbackCommand> make_current;  // VTK asks for its context
   vtkNew<vtkCallbackCommand> is_current;
-  QOpenGLContext* context = nullptr;  // the panes' one context (paneContext()), from the first frame or grab
+  std::unique_ptr<QOpenGLContext> context;  // created at the first frame or grab
   std::unique_ptr<QOffscreenSurface> offscreen;  // for grabs before the window exists
   bool context_failed = false;
   bool warned_not_current = false;
@@ -67,19 +66,6 @@ struct VtkOpenGLWidget::Impl {
   void draw(QSize size_px, Frame kind);
 };
 
-namespace {
-
-// The format of the panes' surfaces and context. The panes swap one after another on one
-// thread: waiting for a vertical blank at each swap would divide the frame rate by the number
-// of panes.
-QSurfaceFormat paneFormat() {
-  QSurfaceFormat format = QSurfaceFormat::defaultFormat();
-  format.setSwapInterval(0);
-  return format;
-}
-
-}  // namespace
-
 // The native child window VTK draws into. It takes no input (the pointer and keys go to the
 // widget under it) and draws when it is exposed and when a posted UpdateRequest arrives
 // (VtkOpenGLWidget::requestFrame).
@@ -87,7 +73,11 @@ class VtkOpenGLWidget::Surface : public QWindow {
  public:
   explicit Surface(Impl* impl) : impl_(impl) {
     setSurfaceType(QSurface::OpenGLSurface);
-    setFormat(paneFormat());
+    QSurfaceFormat format = QSurfaceFormat::defaultFormat();
+    // The panes swap one after another on one thread: waiting for a vertical blank at each
+    // swap would divide the frame rate by the number of panes.
+    format.setSwapInterval(0);
+    setFormat(format);
     setFlag(Qt::WindowTransparentForInput);
   }
 
@@ -118,8 +108,8 @@ void VtkOpenGLWidget::prepareProcess() {
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   mallopt(M_TOP_PAD, 64 << 20);
-  // The panes' context shares its objects with Qt's global context, as a QOpenGLWidget's
-  // context would.
+  // The panes' contexts share their objects (as the contexts of QOpenGLWidgets in one window
+  // do): VTK releases buffers and textures by name with whichever context is current.
   QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   // Before any text is drawn: VTK's glyph cache must start empty (vtk_text_cache.hpp).
   detail::prepareVtkTextCache();
@@ -165,13 +155,13 @@ VtkOpenGLWidget::VtkOpenGLWidget(QWidget* parent) : QWidget(parent), impl_(std::
   impl_->make_current->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
     auto* impl = static_cast<Impl*>(client);
     // Before the first frame VTK holds no GL resources: nothing to make current for.
-    if (impl->vtk_initialized && QOpenGLContext::currentContext() != impl->context) impl->makeCurrent();
+    if (impl->vtk_initialized && QOpenGLContext::currentContext() != impl->context.get()) impl->makeCurrent();
   });
   w.AddObserver(vtkCommand::WindowMakeCurrentEvent, impl_->make_current);
   impl_->is_current->SetClientData(impl_.get());
   impl_->is_current->SetCallback([](vtkObject*, unsigned long, void* client, void* call_data) {
     auto* impl = static_cast<Impl*>(client);
-    *static_cast<bool*>(call_data) = impl->context != nullptr && QOpenGLContext::currentContext() == impl->context;
+    *static_cast<bool*>(call_data) = impl->context != nullptr && QOpenGLContext::currentContext() == impl->context.get();
   });
   w.AddObserver(vtkCommand::WindowIsCurrentEvent, impl_->is_current);
 
@@ -248,45 +238,20 @@ QImage VtkOpenGLWidget::grabFramebuffer() { return impl_->drawIntoImage(Impl::Fr
 
 QImage VtkOpenGLWidget::grabStillFramebuffer() { return impl_->drawIntoImage(Impl::Frame::StillGrab); }
 
-namespace {
-
-// Every pane draws with one OpenGL context, made current on the pane's own surface. With
-// Mesa's software renderer each context costs ~10 ms to create and compiles its own copy of
-// what it draws with (the copy of VTK's frame into the window alone ~35 ms at a pane's first
-// frame). VTK renders each pane from its own cached state; vtkGenericOpenGLRenderWindow
-// reads the context's state back before each frame, and draw() forgets the program the last
-// frame left bound. Freed with the application.
-QOpenGLContext* g_pane_context = nullptr;
-bool g_pane_context_tried = false;
-
-QOpenGLContext* paneContext() {
-  if (g_pane_context_tried) return g_pane_context;
-  g_pane_context_tried = true;
-  auto context = std::make_unique<QOpenGLContext>();
-  context->setFormat(paneFormat());
-  context->setShareContext(QOpenGLContext::globalShareContext());
-  if (!context->create()) {
-    qWarning("rotlab: cannot create an OpenGL context for the panes");
-    return nullptr;
-  }
-  g_pane_context = context.release();
-  qAddPostRoutine([] {
-    delete g_pane_context;
-    g_pane_context = nullptr;
-  });
-  return g_pane_context;
-}
-
-}  // namespace
-
 // The context is current on the window once it exists, else on an offscreen surface (a grab
 // of a pane never shown). VTK takes the context over at its first use.
 bool VtkOpenGLWidget::Impl::makeCurrent() {
   if (context_failed) return false;
-  if (!context) context = paneContext();
   if (!context) {
-    context_failed = true;
-    return false;
+    context = std::make_unique<QOpenGLContext>();
+    context->setFormat(surface->requestedFormat());
+    context->setShareContext(QOpenGLContext::globalShareContext());
+    if (!context->create()) {
+      context_failed = true;
+      context.reset();
+      qWarning("rotlab: cannot create an OpenGL context for a pane");
+      return false;
+    }
   }
   bool current = false;
   if (surface->handle() != nullptr) {
@@ -383,9 +348,6 @@ void VtkOpenGLWidget::Impl::draw(QSize size_px, Frame kind) {
       }
     }
   }
-  // The context is every pane's: the program another pane's frame left bound is not this
-  // window's, whatever its shader cache remembers.
-  w.GetShaderCache()->ReleaseCurrentShader();
   w.SetReadyForRendering(true);
   w.Render();
   w.SetReadyForRendering(false);

@@ -2,9 +2,8 @@
 // VtkOpenGLWidget: the Qt6 bridge that hosts VTK rendering in a widget.
 //
 // Debian's VTK 9.1 ships its Qt integration (QVTKOpenGLNativeWidget) for Qt5 only, so rotlab
-// carries this small replacement. VTK draws into a native child window (a QWindow embedded by
-// QWidget::createWindowContainer; every pane draws with one OpenGL context, made current on
-// its own window) that swaps its own buffers: the
+// carries this small replacement. VTK draws into a native child window (a QWindow with its own
+// OpenGL context, embedded by QWidget::createWindowContainer) that swaps its own buffers: the
 // rest of the main window stays a plain raster window whose widgets flush only their dirty
 // rectangles. (A QOpenGLWidget would turn the whole top-level window into one that Qt composes
 // through OpenGL on every frame: with four panes and Mesa's software renderer that compositing

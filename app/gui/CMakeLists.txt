@@ -13,7 +13,7 @@ install(TARGETS rotlab-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # plays, and the time to the first frame. Not a test; see its --help.
 add_executable(rotlab-gui-bench bench_main.cpp)
 find_package(Qt6 REQUIRED COMPONENTS Test)
-# Qt Test: its window-level mouse events, which pass through Qt's window-system queue as a
-# real mouse's do (the drag scenario).
+# Qt Test: its window-level mouse events, which Qt handles as a real mouse's (the drag
+# scenario).
 target_link_libraries(rotlab-gui-bench PRIVATE rotlab::ui rotlab::ui_internals Qt6::Test rotlab_warnings)
 set_target_properties(rotlab-gui-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

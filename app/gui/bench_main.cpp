@@ -63,43 +63,49 @@ struct Figures {
   double cpuMsPerFrame() const { return frames > 0 ? 1e3 * cpu_seconds / static_cast<double>(frames) : 0.0; }
 };
 
+// Counts the frames of `counted`, the wall time and the process's CPU time from its making
+// until figures().
+class Tally {
+ public:
+  explicit Tally(const VtkOpenGLWidget* counted)
+      : counted_(counted), frames_before_(counted->framesRendered()), cpu_before_(processCpuSeconds()) {
+    clock_.start();
+  }
+  double elapsedSeconds() const { return static_cast<double>(clock_.nsecsElapsed()) * 1e-9; }
+  Figures figures() const {
+    return {counted_->framesRendered() - frames_before_, elapsedSeconds(), processCpuSeconds() - cpu_before_};
+  }
+
+ private:
+  const VtkOpenGLWidget* counted_;
+  long long frames_before_;
+  double cpu_before_;
+  QElapsedTimer clock_;
+};
+
 // Repaints `target` synchronously after each animation step for `duration_s`.
 template <typename Repaint>
 Figures measure(RotationModel& model, double duration_s, VtkOpenGLWidget* counted, Repaint repaint) {
-  Figures f;
-  const long long before = counted->framesRendered();
-  const double cpu_before = processCpuSeconds();
-  QElapsedTimer clock;
-  clock.start();
-  while (static_cast<double>(clock.nsecsElapsed()) * 1e-9 < duration_s) {
+  const Tally tally(counted);
+  while (tally.elapsedSeconds() < duration_s) {
     model.advanceSeconds(kAnimationStepS);
     repaint();
     QCoreApplication::processEvents();
   }
-  f.seconds = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
-  f.frames = counted->framesRendered() - before;
-  f.cpu_seconds = processCpuSeconds() - cpu_before;
-  return f;
+  return tally.figures();
 }
 
 // Plays the animation as the Play button does for `duration_s`: the model's own clock steps it
 // (about 60 Hz), its editors refresh as in playback (about 10 Hz), and each pane draws when its
 // picture changed, as often as the event loop gets to it.
 Figures measurePlaying(RotationModel& model, double duration_s, VtkOpenGLWidget* counted) {
-  Figures f;
-  const long long before = counted->framesRendered();
-  const double cpu_before = processCpuSeconds();
-  QElapsedTimer clock;
-  clock.start();
+  const Tally tally(counted);
   QEventLoop loop;
   QTimer::singleShot(static_cast<int>(std::lround(duration_s * 1e3)), Qt::PreciseTimer, &loop, &QEventLoop::quit);
   model.play();
   loop.exec();
   model.pause();
-  f.seconds = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
-  f.frames = counted->framesRendered() - before;
-  f.cpu_seconds = processCpuSeconds() - cpu_before;
-  return f;
+  return tally.figures();
 }
 
 void waitForFirstFrame(VtkOpenGLWidget* view) {
@@ -162,25 +168,22 @@ void measureDrag(const std::vector<PaneWidget*>& panes, PaneWidget* dragged, Rot
   const QPointF centre = *grab;
   const double radius = 0.15 * std::min(view->width(), view->height());
   const int steps_before = model.undoStack()->index();
-  std::map<PaneWidget*, long long> frames_before;
-  for (PaneWidget* p : panes) frames_before[p] = p->view()->framesRendered();
-  const double cpu_before = processCpuSeconds();
+  std::map<PaneWidget*, Tally> tallies;
+  for (PaneWidget* p : panes) tallies.emplace(p, Tally(p->view()));
   sendMouse(view, QEvent::MouseMove, centre, Qt::NoButton);
   sendMouse(view, QEvent::MouseButtonPress, centre, Qt::LeftButton);
   // A move every 1/kMouseReportHz s, or at the loop's next turn when a frame took longer (a
   // real mouse's moves would queue up meanwhile and Qt would merge them); between moves the
   // event loop draws and runs its timers as in use.
-  QElapsedTimer clock;
-  clock.start();
+  const Tally& clock = tallies.at(dragged);
   long long moves = 0;
-  double elapsed_s = 0.0;
   QPointF at = centre;
   QEventLoop loop;
   QTimer mouse;
   mouse.setTimerType(Qt::PreciseTimer);
   mouse.setInterval(1000 / kMouseReportHz);
   QObject::connect(&mouse, &QTimer::timeout, &loop, [&] {
-    elapsed_s = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+    const double elapsed_s = clock.elapsedSeconds();
     if (elapsed_s >= duration_s) {
       loop.quit();
       return;
@@ -192,7 +195,8 @@ void measureDrag(const std::vector<PaneWidget*>& panes, PaneWidget* dragged, Rot
   });
   mouse.start();
   loop.exec();
-  const double cpu_s = processCpuSeconds() - cpu_before;
+  std::map<PaneWidget*, Figures> figures;
+  for (const auto& [p, tally] : tallies) figures[p] = tally.figures();
   sendMouse(view, QEvent::MouseButtonRelease, at, Qt::LeftButton);  // where the last move went
   QCoreApplication::processEvents();
   // A drag that edited the rotation or a keyframe is one step in the history.
@@ -202,11 +206,8 @@ void measureDrag(const std::vector<PaneWidget*>& panes, PaneWidget* dragged, Rot
               edited ? "one undo step: " : "WARNING: the press did not grab, the camera moved instead", step.c_str());
   std::printf("%-10s %10s %8s %8s %12s\n", "pane", "size", "frames", "fps", "cpu ms/frame");
   for (PaneWidget* p : panes) {
-    Figures f;
-    f.frames = p->view()->framesRendered() - frames_before[p];
-    f.seconds = elapsed_s;
-    if (p == dragged) {
-      f.cpu_seconds = cpu_s;  // the whole process's CPU, per frame of the dragged pane
+    const Figures& f = figures[p];
+    if (p == dragged) {  // the whole process's CPU, per frame of the dragged pane
       std::printf("%-10s %5dx%-4d %8lld %8.1f %12.1f   (dragged)\n", keyword(p->kind()).c_str(), p->view()->width(),
                   p->view()->height(), f.frames, f.fps(), f.cpuMsPerFrame());
     } else {
@@ -224,6 +225,7 @@ int main(int argc, char** argv) {
   double seconds = 3.0;
   int width = 1600, height = 1000;
   std::string only;  // empty: every measurement
+  std::optional<Pane> drag_only;  // --only drag:PANE
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--seconds") == 0 && i + 1 < argc) {
       seconds = std::atof(argv[++i]);
@@ -235,11 +237,13 @@ int main(int argc, char** argv) {
       }
     } else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
       only = argv[++i];
-      bool drag_in_pane = false;
       if (only.rfind("drag:", 0) == 0) {
-        for (Pane kind : kAllPanes) drag_in_pane = drag_in_pane || only == "drag:" + keyword(kind);
+        try {
+          drag_only = parsePane(only.substr(5));
+        } catch (const Error&) {  // named in the message below
+        }
       }
-      if (only != "panes" && only != "window" && only != "drag" && !drag_in_pane) {
+      if (only != "panes" && only != "window" && only != "drag" && !drag_only) {
         std::fprintf(stderr, "rotlab-gui-bench: error: --only needs panes, window, drag or drag:PANE\n");
         return 2;
       }
@@ -333,6 +337,6 @@ int main(int argc, char** argv) {
   model.setCompareAll(false);
   QCoreApplication::processEvents();
   for (Pane kind : kAllPanes)
-    if (runs("drag") || only == "drag:" + keyword(kind)) measureDrag(window.panes(), window.pane(kind), model, seconds);
+    if (runs("drag") || drag_only == kind) measureDrag(window.panes(), window.pane(kind), model, seconds);
   return 0;
 }

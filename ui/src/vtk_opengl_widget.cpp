@@ -84,7 +84,6 @@ class VtkOpenGLWidget::Surface : public QWindow {
  protected:
   bool event(QEvent* event) override {
     if (event->type() == QEvent::UpdateRequest) {
-      impl_->frame_posted = false;
       impl_->drawOnScreen();
       return true;
     }
@@ -288,11 +287,12 @@ QSize devicePixels(QSize logical, qreal ratio) {
 }  // namespace
 
 void VtkOpenGLWidget::Impl::drawOnScreen() {
-  if (!surface->isExposed() || !makeCurrent()) return;
-  if (frame_posted) {  // this frame shows what the request asked for
+  // This frame, or the expose that follows a hidden pane, shows what a pending request asked for.
+  if (frame_posted) {
     QCoreApplication::removePostedEvents(surface, QEvent::UpdateRequest);
     frame_posted = false;
   }
+  if (!surface->isExposed() || !makeCurrent()) return;
   context->functions()->glBindFramebuffer(GL_FRAMEBUFFER, context->defaultFramebufferObject());
   draw(devicePixels(surface->size(), surface->devicePixelRatio()), Frame::OnScreen);
   context->swapBuffers(surface);

@@ -174,35 +174,26 @@ vtkSmartPointer<vtkPolyData> makePolylineData() {
 
 namespace {
 
-// Whether `data` holds `lines` exactly as setPolylines stores them: one cell of consecutive
-// point ids per line of two or more points, the coordinates in the points' own precision.
-bool holdsPolylines(vtkPolyData* data, const std::vector<std::vector<Vec3>>& lines) {
-  vtkPoints* points = data->GetPoints();
-  vtkCellArray* cells = data->GetLines();
-  if (points == nullptr || cells == nullptr) return false;
-  vtkIdType point_count = 0, cell_count = 0;
-  for (const auto& line : lines) {
-    if (line.size() < 2) continue;
-    point_count += static_cast<vtkIdType>(line.size());
-    ++cell_count;
+// Whether two point sets and line cells are the same, point for point and cell for cell.
+bool sameLines(vtkPoints* a_points, vtkCellArray* a_cells, vtkPoints* b_points, vtkCellArray* b_cells) {
+  if (a_points == nullptr || a_cells == nullptr) return false;
+  if (a_points->GetDataType() != b_points->GetDataType() ||
+      a_points->GetNumberOfPoints() != b_points->GetNumberOfPoints() ||
+      a_cells->GetNumberOfCells() != b_cells->GetNumberOfCells() ||
+      a_cells->GetNumberOfConnectivityIds() != b_cells->GetNumberOfConnectivityIds())
+    return false;
+  for (vtkIdType i = 0; i < a_points->GetNumberOfPoints(); ++i) {
+    double a[3], b[3];
+    a_points->GetPoint(i, a);
+    b_points->GetPoint(i, b);
+    if (a[0] != b[0] || a[1] != b[1] || a[2] != b[2]) return false;
   }
-  if (points->GetNumberOfPoints() != point_count || cells->GetNumberOfCells() != cell_count) return false;
-  const bool single = points->GetDataType() == VTK_FLOAT;
-  auto stored_as = [single](double v) { return single ? static_cast<double>(static_cast<float>(v)) : v; };
-  vtkIdType id = 0, cell = 0;
-  for (const auto& line : lines) {
-    if (line.size() < 2) continue;
-    vtkIdType size = 0;
-    const vtkIdType* ids = nullptr;
-    cells->GetCellAtId(cell++, size, ids);
-    if (size != static_cast<vtkIdType>(line.size())) return false;
-    for (std::size_t j = 0; j < line.size(); ++j, ++id) {
-      if (ids[j] != id) return false;
-      double at[3];
-      points->GetPoint(id, at);
-      for (int k = 0; k < 3; ++k)
-        if (at[k] != stored_as(line[j][k])) return false;
-    }
+  for (vtkIdType c = 0; c < a_cells->GetNumberOfCells(); ++c) {
+    vtkIdType a_size = 0, b_size = 0;
+    const vtkIdType *a_ids = nullptr, *b_ids = nullptr;
+    a_cells->GetCellAtId(c, a_size, a_ids);
+    b_cells->GetCellAtId(c, b_size, b_ids);
+    if (a_size != b_size || !std::equal(a_ids, a_ids + a_size, b_ids)) return false;
   }
   return true;
 }
@@ -210,7 +201,6 @@ bool holdsPolylines(vtkPolyData* data, const std::vector<std::vector<Vec3>>& lin
 }  // namespace
 
 void setPolylines(vtkPolyData* data, const std::vector<std::vector<Vec3>>& lines) {
-  if (holdsPolylines(data, lines)) return;  // the same lines again leave the picture's time alone
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   for (const auto& line : lines) {
@@ -218,6 +208,8 @@ void setPolylines(vtkPolyData* data, const std::vector<std::vector<Vec3>>& lines
     cells->InsertNextCell(static_cast<vtkIdType>(line.size()));
     for (const Vec3& p : line) cells->InsertCellPoint(points->InsertNextPoint(p.x, p.y, p.z));
   }
+  // The same lines again leave the data, and the picture's time, alone.
+  if (sameLines(data->GetPoints(), data->GetLines(), points, cells)) return;
   data->SetPoints(points);
   data->SetLines(cells);
   data->Modified();

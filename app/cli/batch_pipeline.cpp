@@ -198,7 +198,10 @@ void runPipeline(const PipelineOptions& options, const std::function<void(BatchC
   const std::size_t max_in_flight = threads == 1 ? 1 : kChunksPerThread * threads;
   // The chunks outlive the workers, which point at them.
   std::vector<std::unique_ptr<BatchChunk>> chunks;
-  for (std::size_t i = 0; i < max_in_flight; ++i) chunks.push_back(std::make_unique<BatchChunk>());
+  for (std::size_t i = 0; i < max_in_flight; ++i) {
+    chunks.push_back(std::make_unique<BatchChunk>());
+    chunks.back()->output.reserve(2 * kTargetChunkOutputBytes);  // (pages are touched only as written)
+  }
   std::unique_ptr<Workers> workers;
   if (threads > 1) workers = std::make_unique<Workers>(threads, convert);
 

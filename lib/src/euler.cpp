@@ -13,8 +13,6 @@ namespace rotlab {
 // ---------------------------------------------------------------------------------------------
 // EulerSequence
 
-EulerSequence::EulerSequence(std::array<Axis, 3> axes, bool intrinsic) : axes_(axes), intrinsic_(intrinsic) {}
-
 EulerSequence EulerSequence::parse(std::string_view name) {
   const auto fail = [&](const std::string& why) -> EulerSequence {
     throw InputError("unknown Euler sequence '" + std::string(name) + "': " + why +
@@ -89,8 +87,6 @@ std::string EulerSequence::description() const {
   }
   return s;
 }
-
-EulerSequence EulerSequence::reversedKind() const { return EulerSequence({axes_[2], axes_[1], axes_[0]}, !intrinsic_); }
 
 std::array<double, 2> EulerSequence::singularMiddleAnglesRad() const {
   if (isProperEuler()) return {0.0, kPi};
@@ -369,6 +365,16 @@ EulerSolution quaternionToEuler(const Quaternion& q_in, const EulerSequence& seq
   }
   EulerAnglesRad angles = seq.isExtrinsic() ? EulerAnglesRad{t1, t2, t3} : EulerAnglesRad{t3, t2, t1};
   return finish(seq, angles, lock, distance);
+}
+
+std::optional<EulerSolution> otherReading(const EulerSolution& s) {
+  if (s.gimbal_lock) return std::nullopt;
+  const auto reversed = [](const EulerAnglesRad& a) { return EulerAnglesRad{a[2], a[1], a[0]}; };
+  EulerSolution other = s;
+  other.sequence = s.sequence.reversedKind();
+  other.angles_rad = reversed(s.angles_rad);
+  if (s.alternative_rad) other.alternative_rad = reversed(*s.alternative_rad);
+  return other;
 }
 
 std::string EulerSolution::freeCombinationText(int digits) const {

@@ -2,6 +2,8 @@
 
 #include "test_support.hpp"
 
+#include <cstring>
+#include <optional>
 #include <set>
 
 namespace {
@@ -289,6 +291,54 @@ TEST(EulerGimbalLock, NearLockAllSequences) {
       }
     }
   }
+}
+
+// otherReading(s) against extracting the other reading itself: bit for bit the same solution
+// away from gimbal lock (random rotations, and middle angles 1e-6..1e-8 from the lock), none at
+// the lock; from quaternions and from matrices.
+TEST(EulerExtract, OtherReadingIsTheOtherExtractionBitForBit) {
+  TestRng rng(41);
+  const auto same = [](const EulerAnglesRad& a, const EulerAnglesRad& b) {
+    return std::memcmp(a.data(), b.data(), sizeof a) == 0;
+  };
+  int compared = 0, locked = 0;
+  for (int n = 0; n < 4000; ++n) {
+    for (const EulerSequence& seq : all24()) {
+      Quaternion q = rng.unitQuaternion();
+      if (n % 4 == 1) {  // near or at the lock of seq
+        const double singular = singularValues(seq)[static_cast<std::size_t>(n / 4 % 2)];
+        const double delta = n % 8 == 1 ? 0.0 : std::pow(10.0, -rng.uniform(6, 8));
+        const double middle = seq.isProperEuler() ? (singular == 0.0 ? delta : kPi - delta)
+                                                  : (singular > 0 ? kPi / 2 - delta : -kPi / 2 + delta);
+        q = fromEigen(eulerReferenceQuat(seq, {rng.uniform(-3, 3), middle, rng.uniform(-3, 3)}));
+      }
+      for (int path = 0; path < 2; ++path) {
+        const EulerSequence other = seq.reversedKind();
+        const EulerSolution s = path == 0 ? rotlab::quaternionToEuler(q, seq) : rotlab::matrixToEuler(rotlab::quaternionToMatrix(q), seq);
+        const EulerSolution direct = path == 0 ? rotlab::quaternionToEuler(q, other) : rotlab::matrixToEuler(rotlab::quaternionToMatrix(q), other);
+        const std::optional<EulerSolution> read = rotlab::otherReading(s);
+        const std::string where = seq.name() + (path == 0 ? " from q " : " from R ") + str(q);
+        if (s.gimbal_lock) {
+          EXPECT_FALSE(read.has_value()) << where;
+          ++locked;
+          continue;
+        }
+        ASSERT_TRUE(read.has_value()) << where;
+        EXPECT_EQ(read->sequence, other) << where;
+        EXPECT_TRUE(same(read->angles_rad, direct.angles_rad)) << where << ": " << str(read->angles_rad) << " vs " << str(direct.angles_rad);
+        ASSERT_EQ(read->alternative_rad.has_value(), direct.alternative_rad.has_value()) << where;
+        if (direct.alternative_rad) {
+          EXPECT_TRUE(same(*read->alternative_rad, *direct.alternative_rad)) << where;
+        }
+        EXPECT_EQ(read->gimbal_lock, direct.gimbal_lock) << where;
+        EXPECT_EQ(read->free_combination_sign, direct.free_combination_sign) << where;
+        EXPECT_EQ(read->distance_from_singularity_rad, direct.distance_from_singularity_rad) << where;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 150000);
+  EXPECT_GT(locked, 2000);
 }
 
 // The free-combination text: "alpha + gamma = 42 deg" style, the number the first angle in

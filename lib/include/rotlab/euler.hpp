@@ -53,7 +53,7 @@ class EulerSequence {
   /// Spelled out: "intrinsic Z-X'-Z''" or "extrinsic z-x-z (fixed axes)".
   std::string description() const;
   /// The same rotation family read the other way: intrinsic ABC <-> extrinsic cba.
-  EulerSequence reversedKind() const;
+  EulerSequence reversedKind() const { return EulerSequence({axes_[2], axes_[1], axes_[0]}, !intrinsic_); }
 
   /// The singular values of the middle angle (where gimbal lock occurs), in radians.
   std::array<double, 2> singularMiddleAnglesRad() const;
@@ -61,7 +61,7 @@ class EulerSequence {
   friend bool operator==(const EulerSequence&, const EulerSequence&) = default;
 
  private:
-  EulerSequence(std::array<Axis, 3> axes, bool intrinsic);
+  EulerSequence(std::array<Axis, 3> axes, bool intrinsic) : axes_(axes), intrinsic_(intrinsic) {}
   std::array<Axis, 3> axes_;
   bool intrinsic_;
 };
@@ -98,5 +98,12 @@ EulerSolution matrixToEuler(const Mat3& r, const EulerSequence& seq,
 /// at the singularity. A non-unit quaternion is normalized first.
 EulerSolution quaternionToEuler(const Quaternion& q, const EulerSequence& seq,
                                 double gimbal_tolerance_rad = kGimbalToleranceRad);
+
+/// The extraction for the other reading of `s.sequence` (intrinsic ABC <-> extrinsic cba, see
+/// reversedKind()) without extracting again: away from gimbal lock both extractions above
+/// compute the same three angles for the two readings and only write them in the opposite
+/// order, so the angles and the other branch are reversed and the rest is kept. At gimbal lock
+/// the two readings zero different angles: std::nullopt (extract that reading itself).
+std::optional<EulerSolution> otherReading(const EulerSolution& s);
 
 }  // namespace rotlab

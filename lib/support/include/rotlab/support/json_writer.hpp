@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -35,10 +36,16 @@ class JsonWriter {
  public:
   enum class Layout { Compact, Indented };
 
+  /// The text goes to `out` in whole top-level values: each value written at the top (an
+  /// object, an array or a scalar) is appended to `out` when it is complete; until then its
+  /// text waits in the writer, which appends it in a few large pieces rather than number by
+  /// number.
   explicit JsonWriter(std::string& out, Layout layout = Layout::Compact) : out_(out), layout_(layout) {}
   /// Numbers through `numbers_cache` (kept by the caller, for many writers in turn on one
   /// thread): the same text, repeated numbers copied.
   JsonWriter(std::string& out, ShortestCharsCache& numbers_cache) : out_(out), layout_(Layout::Compact), cache_(&numbers_cache) {}
+  JsonWriter(const JsonWriter&) = delete;
+  JsonWriter& operator=(const JsonWriter&) = delete;
 
   JsonWriter& beginObject() { return open('{'); }
   JsonWriter& endObject() { return close('}'); }
@@ -50,7 +57,7 @@ class JsonWriter {
   JsonWriter& boolean(bool value);
   JsonWriter& null();
   JsonWriter& string(std::string_view text);
-  /// [v0, v1, ...]: what a loop of number() writes, in one append when compact.
+  /// [v0, v1, ...]: what a loop of number() writes.
   JsonWriter& numbers(const double* values, std::size_t count);
 
   /// value(x): string() for text, boolean() for bool, integer() for integers, number() else.
@@ -68,16 +75,38 @@ class JsonWriter {
 
  private:
   static constexpr std::size_t kNumberChars = kShortestDoubleChars;  // the longest number text
+  static constexpr std::size_t kPendingBytes = 8192;
+  // The most numbers() writes through the pending text in one go.
+  static constexpr std::size_t kNumbersAtOnce = 16;
+  static constexpr std::size_t kNumbersRoom = 3 + (kNumbersAtOnce - 1) * (kNumberChars + 1) + kShortestDoubleRoom;
+  static_assert(kNumbersRoom <= kPendingBytes);
+
+  // Where `bytes` (at most kPendingBytes) may be written next: the end of the pending text,
+  // moved to `out_` first when the room is short. commit() takes the new end.
+  char* room(std::size_t bytes) {
+    if (kPendingBytes - pending_size_ < bytes) flushPending();
+    return pending_ + pending_size_;
+  }
+  void commit(const char* end) { pending_size_ = static_cast<std::size_t>(end - pending_); }
+  void flushPending() {
+    out_.append(pending_, pending_size_);
+    pending_size_ = 0;
+  }
+  // Any length: through the pending text.
+  void put(std::string_view text);
+  // After a value: a complete top-level value goes to out_.
+  JsonWriter& valueDone() {
+    if (depth_ == 0) flushPending();
+    return *this;
+  }
   // Writes the JSON number of `value` at `p` (at most kNumberChars, kShortestDoubleRoom of room
   // needed); returns its end.
   char* writeNumber(char* p, double value);
-  // Before a value or a key: the comma after the previous item of the container (at `p`, for
-  // the caller to append with its own text; returns the end) and, indented, the new line and
-  // the indentation (appended; not right after a key).
-  char* separate(char* p);
+  // Before a value or a key: the comma after the previous item of the container at `p` (room
+  // for 1 byte), returns the end; indented, also the new line and the indentation (put before
+  // the comma's room is taken, so `p` comes from room() after this: see separated()).
+  char* separated(std::size_t room_after);
   JsonWriter& open(char bracket);
-  // Appends [begin, end) (std::string's iterator append would go through its replace).
-  void put(const char* begin, const char* end) { out_.append(begin, static_cast<std::size_t>(end - begin)); }
   JsonWriter& close(char bracket);
 
   std::string& out_;
@@ -86,32 +115,46 @@ class JsonWriter {
   bool after_key_ = false;
   std::size_t depth_ = 0;    // open objects and arrays
   ShortestCharsCache* cache_ = nullptr;
+  std::size_t pending_size_ = 0;
+  char pending_[kPendingBytes];  // text not yet in out_
 };
 
 // The writer's own methods are inline: --batch writes millions of numbers and keys.
 
-inline char* JsonWriter::separate(char* p) {
+inline void JsonWriter::put(std::string_view text) {
+  if (text.size() > kPendingBytes) {
+    flushPending();
+    out_.append(text);
+    return;
+  }
+  char* p = room(text.size());
+  std::memcpy(p, text.data(), text.size());
+  commit(p + text.size());
+}
+
+// Returns where the item's own text goes, with `room_after` bytes of room, after its comma.
+inline char* JsonWriter::separated(std::size_t room_after) {
   const bool comma = need_comma_;
   need_comma_ = true;
   if (layout_ == Layout::Compact) {
+    char* p = room(room_after + 1);
     if (comma) *p++ = ',';
     return p;
   }
-  if (comma) out_ += ',';
+  if (comma) put(",");
   if (after_key_) {
     after_key_ = false;
   } else if (depth_ > 0) {
-    out_ += '\n';
-    out_.append(2 * depth_, ' ');
+    put("\n");
+    for (std::size_t i = 0; i < depth_; ++i) put("  ");
   }
-  return p;
+  return room(room_after);
 }
 
 inline JsonWriter& JsonWriter::open(char bracket) {
-  char text[2];
-  char* p = separate(text);
+  char* p = separated(1);
   *p++ = bracket;
-  put(text, p);
+  commit(p);
   ++depth_;
   need_comma_ = false;
   return *this;
@@ -120,28 +163,33 @@ inline JsonWriter& JsonWriter::open(char bracket) {
 inline JsonWriter& JsonWriter::close(char bracket) {
   --depth_;
   if (layout_ == Layout::Indented && need_comma_) {  // an empty container stays {} / []
-    out_ += '\n';
-    out_.append(2 * depth_, ' ');
+    put("\n");
+    for (std::size_t i = 0; i < depth_; ++i) put("  ");
   }
-  out_ += bracket;
+  char* p = room(1);
+  *p++ = bracket;
+  commit(p);
   need_comma_ = true;
-  return *this;
+  return valueDone();
 }
 
 inline JsonWriter& JsonWriter::key(std::string_view name) {
-  char text[64];  // the writer's own names are short and plain: one append for ,"key":
-  const bool plain = name.size() + 6 <= sizeof text &&
+  // The writer's own names are short and plain: written with quotes and colon in place.
+  constexpr std::size_t kPlainKeyBytes = 64;
+  const bool plain = name.size() <= kPlainKeyBytes &&
                      std::all_of(name.begin(), name.end(), [](char c) { return detail::plainJsonByte(static_cast<unsigned char>(c)); });
-  char* p = separate(text);
   if (plain) {
+    char* p = separated(kPlainKeyBytes + 4);
     *p++ = '"';
-    p = std::copy(name.begin(), name.end(), p);
+    std::memcpy(p, name.data(), name.size());
+    p += name.size();
     *p++ = '"';
     *p++ = ':';
     if (layout_ == Layout::Indented) *p++ = ' ';
-    put(text, p);
+    commit(p);
   } else {
-    put(text, p);
+    commit(separated(0));
+    flushPending();
     appendJsonString(out_, name);
     out_ += layout_ == Layout::Compact ? ":" : ": ";
   }
@@ -160,56 +208,51 @@ inline char* JsonWriter::writeNumber(char* p, double value) {
 }
 
 inline JsonWriter& JsonWriter::number(double value) {
-  char text[1 + kShortestDoubleRoom];
-  put(text, writeNumber(separate(text), value));
-  return *this;
+  char* p = separated(kShortestDoubleRoom);
+  commit(writeNumber(p, value));
+  return valueDone();
 }
 
 inline JsonWriter& JsonWriter::integer(long long value) {
-  char text[24];
-  char* p = separate(text);
-  put(text, std::to_chars(p, text + sizeof text, value).ptr);
-  return *this;
+  constexpr std::size_t kIntegerChars = 20;  // -9223372036854775808
+  char* p = separated(kIntegerChars);
+  commit(std::to_chars(p, p + kIntegerChars, value).ptr);
+  return valueDone();
 }
 
 inline JsonWriter& JsonWriter::boolean(bool value) {
-  char text[1];
-  put(text, separate(text));
-  out_ += value ? "true" : "false";
-  return *this;
+  char* p = separated(5);
+  commit(value ? std::copy_n("true", 4, p) : std::copy_n("false", 5, p));
+  return valueDone();
 }
 
 inline JsonWriter& JsonWriter::null() {
-  char text[1];
-  put(text, separate(text));
-  out_ += "null";
-  return *this;
+  commit(std::copy_n("null", 4, separated(4)));
+  return valueDone();
 }
 
 inline JsonWriter& JsonWriter::string(std::string_view text) {
-  char comma[1];
-  put(comma, separate(comma));
+  commit(separated(0));
+  flushPending();
   appendJsonString(out_, text);
-  return *this;
+  return valueDone();
 }
 
 inline JsonWriter& JsonWriter::numbers(const double* values, std::size_t count) {
-  constexpr std::size_t kBatch = 16;  // [x,y,z] of up to kBatch numbers in one append
-  if (layout_ == Layout::Indented || count > kBatch) {
+  if (layout_ == Layout::Indented || count > kNumbersAtOnce) {
     beginArray();
     for (std::size_t i = 0; i < count; ++i) number(values[i]);
     return endArray();
   }
-  char text[2 + (kBatch - 1) * (kNumberChars + 1) + kShortestDoubleRoom + 1];
-  char* p = separate(text);
+  char* p = separated(kNumbersRoom);
   *p++ = '[';
   for (std::size_t i = 0; i < count; ++i) {
     if (i > 0) *p++ = ',';
     p = writeNumber(p, values[i]);
   }
   *p++ = ']';
-  put(text, p);
-  return *this;
+  commit(p);
+  return valueDone();
 }
 
 }  // namespace rotlab::support

@@ -20,6 +20,9 @@ namespace {
 constexpr std::size_t kReadBytes = std::size_t{1} << 16;
 constexpr std::size_t kMaxChunkInputBytes = std::size_t{1} << 18;
 constexpr std::size_t kTargetChunkOutputBytes = std::size_t{1} << 20;
+// Until this much output is written, chunks aim at a quarter of the target: a short run is cut
+// into enough chunks to keep every worker busy to its end.
+constexpr std::size_t kShortRunOutputBytes = std::size_t{8} << 20;
 constexpr std::size_t kFirstChunkLines = 256;
 constexpr std::size_t kMinChunkLines = 16;
 constexpr std::size_t kMaxChunkLines = std::size_t{1} << 14;
@@ -66,7 +69,10 @@ class ChunkReader {
     }
     chunk.input.assign(pending_, 0, cut);
     chunk.first_line = next_line_;
-    next_line_ += static_cast<long long>(std::count(chunk.input.begin(), chunk.input.end(), '\n'));
+    // The whole lines found above end at line_end_; a cut elsewhere (the end, a line too long)
+    // adds no '\n' after it, as the scan has reached the end of pending_ then.
+    chunk.newlines = lines_;
+    next_line_ += static_cast<long long>(lines_);
     pending_.erase(0, cut);
     scanned_ = 0;
     line_end_ = 0;
@@ -214,7 +220,8 @@ void runPipeline(const PipelineOptions& options, const std::function<void(BatchC
     while (!idle.empty() && !reader.finished()) {
       const std::size_t lines =
           lines_written == 0 ? kFirstChunkLines
-                             : std::clamp(kTargetChunkOutputBytes * lines_written / std::max<std::size_t>(bytes_written, 1),
+                             : std::clamp((bytes_written < kShortRunOutputBytes ? kTargetChunkOutputBytes / 4 : kTargetChunkOutputBytes) *
+                                              lines_written / std::max<std::size_t>(bytes_written, 1),
                                           kMinChunkLines, kMaxChunkLines);
       BatchChunk& chunk = *idle.back();
       if (!reader.next(chunk, lines)) break;
@@ -235,7 +242,7 @@ void runPipeline(const PipelineOptions& options, const std::function<void(BatchC
     if (chunk.problem) std::rethrow_exception(chunk.problem);
     write(chunk);
     if (chunk.too_long_line != 0) return;
-    lines_written += static_cast<std::size_t>(std::count(chunk.input.begin(), chunk.input.end(), '\n')) + 1;
+    lines_written += chunk.newlines + 1;
     bytes_written += chunk.output.size();
     idle.push_back(&chunk);
   }

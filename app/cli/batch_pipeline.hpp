@@ -5,7 +5,8 @@
 // Memory stays bounded whatever the input's size: at most kChunksPerThread chunks per worker
 // are in flight, a chunk holds at most kMaxChunkInputBytes of input (plus one line), and the
 // number of lines per chunk follows the output per line measured so far, so that a chunk's
-// output is about kTargetChunkOutputBytes.
+// output is about kTargetChunkOutputBytes (a quarter of it for the first few MB, so that a
+// short run still has enough chunks for every worker).
 
 #include <rotlab/support/shortest_double.hpp>
 
@@ -24,6 +25,7 @@ inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 16;
 struct BatchChunk {
   std::string input;        // whole lines, each ending in '\n' but perhaps the input's last
   long long first_line = 1;  // the 1-based line number of the first line of `input`
+  std::size_t newlines = 0;  // '\n' in `input`
   std::string output;
   support::ShortestCharsCache number_texts;  // the converter's, for the numbers it writes
   long long converted = 0;

@@ -19,17 +19,30 @@ std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 
 // Splits at spaces and commas. Spaces may repeat; a comma separates exactly two fields, so
 // "1,,2" or a leading or trailing comma is an empty field - a missing number - and refused.
+// What a byte is to tokenize(): part of a token, a space (support::isAsciiSpace) or a comma.
+enum class ByteKind : unsigned char { Token, Space, Comma };
+constexpr std::array<ByteKind, 256> kByteKinds = [] {
+  std::array<ByteKind, 256> kinds{};
+  for (int c = 0; c < 256; ++c) {
+    const char byte = static_cast<char>(c);
+    kinds[static_cast<std::size_t>(c)] = byte == ',' ? ByteKind::Comma : support::isAsciiSpace(byte) ? ByteKind::Space : ByteKind::Token;
+  }
+  return kinds;
+}();
+inline ByteKind kindOf(char c) { return kByteKinds[static_cast<unsigned char>(c)]; }
+
 std::vector<std::string_view> tokenize(std::string_view text) {
   std::vector<std::string_view> tokens;
   tokens.reserve(16);  // a matrix: keyword and 9 numbers
   bool after_comma = false;  // a comma seen since the last token
   std::size_t i = 0;
   while (i < text.size()) {
-    if (support::isAsciiSpace(text[i])) {
+    const ByteKind kind = kindOf(text[i]);
+    if (kind == ByteKind::Space) {
       ++i;
       continue;
     }
-    if (text[i] == ',') {
+    if (kind == ByteKind::Comma) {
       if (after_comma || tokens.empty())
         throw InputError("empty field (a missing number) at position " + std::to_string(i + 1) + " of '" +
                          std::string(text) + "'");
@@ -37,8 +50,8 @@ std::vector<std::string_view> tokenize(std::string_view text) {
       ++i;
       continue;
     }
-    std::size_t j = i;
-    while (j < text.size() && !support::isAsciiSpace(text[j]) && text[j] != ',') ++j;
+    std::size_t j = i + 1;
+    while (j < text.size() && kindOf(text[j]) == ByteKind::Token) ++j;
     tokens.push_back(text.substr(i, j - i));
     after_comma = false;
     i = j;
@@ -65,6 +78,8 @@ constexpr FormSpec kForms[] = {
 };
 
 const FormSpec* findForm(std::string_view keyword, bool answer_spellings) {
+  for (const FormSpec& f : kForms)  // as written most of the time (a batch file's every line)
+    if (keyword == f.keyword) return &f;
   const std::string k = toLower(keyword);
   for (const FormSpec& f : kForms)
     if (k == f.keyword) return &f;

@@ -243,6 +243,9 @@ int main(int argc, char** argv) {
       std::vector<double> wall, cpu;
       long rss_kb = 0;
       for (int k = 0; k < repeat; ++k) {
+        // A new file each run: truncating the previous run's 227 MB (the filesystem freeing its
+        // pages and blocks, ~0.05 s here) is not part of the conversion.
+        std::filesystem::remove(output);
         const Run run = spawn(args, output);
         if (run.exit_code != 0) {
           std::fprintf(stderr, "rotlab_batch_bench: %s exited %d\n", cli.c_str(), run.exit_code);

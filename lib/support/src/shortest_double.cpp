@@ -112,10 +112,14 @@ Decimal schubfach(u64 c, int q, bool lower_boundary_closer) {
   const bool uin = vbl + out <= s << 2;
   const bool win = (t << 2) + out <= vbr;
   const std::int64_t cmp = static_cast<std::int64_t>(vb - ((s + t) << 1));  // 4v 10^-k - (4s + 2)
-  const bool closer_to_s = cmp < 0 || (cmp == 0 && (s & 1) == 0);
-  const u64 shorter = upin ? sp10 : tp10;
-  const u64 longer = uin != win ? (uin ? s : t) : (closer_to_s ? s : t);
-  return {upin != wpin ? shorter : longer, k};  // (s >= 10^15 here, so the shorter one has digits)
+  // By arithmetic on the conditions (& | ^, never && || ?:, which compilers turn into branches).
+  const bool closer_to_s = (cmp < 0) | ((cmp == 0) & ((s & 1) == 0));
+  const bool one_of_s_t_in = uin ^ win;
+  const bool take_s = (one_of_s_t_in & uin) | (!one_of_s_t_in & closer_to_s);
+  const u64 longer = t - static_cast<u64>(take_s);        // s or t
+  const u64 shorter = tp10 - 10 * static_cast<u64>(upin);  // sp10 or tp10
+  const u64 use_shorter = u64{0} - static_cast<u64>(upin ^ wpin);  // all ones or zero
+  return {longer ^ ((longer ^ shorter) & use_shorter), k};  // (s >= 10^15 here, so the shorter one has digits)
 }
 
 constexpr std::array<u64, 20> kPowersOf10 = [] {

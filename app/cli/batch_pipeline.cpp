@@ -19,6 +19,8 @@ namespace {
 
 constexpr std::size_t kReadBytes = std::size_t{1} << 16;
 constexpr std::size_t kMaxChunkInputBytes = std::size_t{1} << 18;
+// The most the reader holds: a chunk's input, one line too long to end and one read more.
+constexpr std::size_t kInputBufferBytes = kMaxChunkInputBytes + kMaxLineBytes + 2 * kReadBytes;
 constexpr std::size_t kTargetChunkOutputBytes = std::size_t{1} << 20;
 // Until this much output is written, chunks aim at a quarter of the target: a short run is cut
 // into enough chunks to keep every worker busy to its end.
@@ -32,7 +34,7 @@ constexpr unsigned kChunksPerThread = 2;
 // one line ahead: a line is never read further than kMaxLineBytes + 1 bytes without a '\n'.
 class ChunkReader {
  public:
-  explicit ChunkReader(const PipelineOptions& options) : options_(options) {}
+  explicit ChunkReader(const PipelineOptions& options) : options_(options) { pending_.reserve(kInputBufferBytes); }
 
   bool finished() const { return finished_; }
   int readErrno() const { return read_errno_; }
@@ -67,13 +69,16 @@ class ChunkReader {
         break;
       }
     }
-    chunk.input.assign(pending_, 0, cut);
+    // The chunk takes pending_'s buffer with the lines (no copy of them), and pending_ keeps the
+    // bytes after the cut, in the chunk's previous buffer.
+    chunk.input.swap(pending_);
+    pending_.assign(chunk.input, cut);
+    chunk.input.resize(cut);
     chunk.first_line = next_line_;
     // The whole lines found above end at line_end_; a cut elsewhere (the end, a line too long)
     // adds no '\n' after it, as the scan has reached the end of pending_ then.
     chunk.newlines = lines_;
     next_line_ += static_cast<long long>(lines_);
-    pending_.erase(0, cut);
     scanned_ = 0;
     line_end_ = 0;
     lines_ = 0;
@@ -206,7 +211,10 @@ void runPipeline(const PipelineOptions& options, const std::function<void(BatchC
   std::vector<std::unique_ptr<BatchChunk>> chunks;
   for (std::size_t i = 0; i < max_in_flight; ++i) {
     chunks.push_back(std::make_unique<BatchChunk>());
-    chunks.back()->output.reserve(2 * kTargetChunkOutputBytes);  // (pages are touched only as written)
+    // Allocated once (pages are touched only as written): the buffers are reused, and the
+    // input buffers change hands with the reader's.
+    chunks.back()->input.reserve(kInputBufferBytes);
+    chunks.back()->output.reserve(2 * kTargetChunkOutputBytes);
   }
   std::unique_ptr<Workers> workers;
   if (threads > 1) workers = std::make_unique<Workers>(threads, convert);

@@ -320,6 +320,7 @@ TEST(EulerExtract, OtherReadingIsTheOtherExtractionBitForBit) {
         const std::string where = seq.name() + (path == 0 ? " from q " : " from R ") + str(q);
         if (s.gimbal_lock) {
           EXPECT_FALSE(read.has_value()) << where;
+          EXPECT_TRUE(direct.gimbal_lock) << where;
           ++locked;
           continue;
         }

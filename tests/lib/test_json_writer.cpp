@@ -188,6 +188,8 @@ TEST(JsonWriter, NonFiniteNumbersNeverReachTheText) {
     EXPECT_THROW(w.number(x), std::logic_error);
     const double values[] = {1.0, x};
     EXPECT_THROW(w.numbers(values, 2), std::logic_error);
+    w.endArray();  // the array is complete: its text is in `out`
+    EXPECT_EQ(out.front(), '[');
     EXPECT_EQ(out.find("nan"), std::string::npos);
     EXPECT_EQ(out.find("inf"), std::string::npos);
   }

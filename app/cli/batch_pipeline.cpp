@@ -22,8 +22,9 @@ constexpr std::size_t kMaxChunkInputBytes = std::size_t{1} << 18;
 // The most the reader holds: a chunk's input, one line too long to end and one read more.
 constexpr std::size_t kInputBufferBytes = kMaxChunkInputBytes + kMaxLineBytes + 2 * kReadBytes;
 constexpr std::size_t kTargetChunkOutputBytes = std::size_t{1} << 20;
-// Until this much output is written, chunks aim at a quarter of the target: a short run is cut
-// into enough chunks to keep every worker busy to its end.
+// Until this much output is written, chunks aim at a sixteenth of the target: a short run is cut
+// into enough chunks to keep every worker busy to its end, and touches fewer new pages of
+// memory (a first touch costs ~14 us on the project's virtual machine).
 constexpr std::size_t kShortRunOutputBytes = std::size_t{8} << 20;
 constexpr std::size_t kFirstChunkLines = 256;
 constexpr std::size_t kMinChunkLines = 16;
@@ -228,7 +229,7 @@ void runPipeline(const PipelineOptions& options, const std::function<void(BatchC
     while (!idle.empty() && !reader.finished()) {
       const std::size_t lines =
           lines_written == 0 ? kFirstChunkLines
-                             : std::clamp((bytes_written < kShortRunOutputBytes ? kTargetChunkOutputBytes / 4 : kTargetChunkOutputBytes) *
+                             : std::clamp((bytes_written < kShortRunOutputBytes ? kTargetChunkOutputBytes / 16 : kTargetChunkOutputBytes) *
                                               lines_written / std::max<std::size_t>(bytes_written, 1),
                                           kMinChunkLines, kMaxChunkLines);
       BatchChunk& chunk = *idle.back();

@@ -5,7 +5,7 @@
 // Memory stays bounded whatever the input's size: at most kChunksPerThread chunks per worker
 // are in flight, a chunk holds at most kMaxChunkInputBytes of input (plus one line), and the
 // number of lines per chunk follows the output per line measured so far, so that a chunk's
-// output is about kTargetChunkOutputBytes (a quarter of it for the first few MB, so that a
+// output is about kTargetChunkOutputBytes (a sixteenth of it for the first few MB, so that a
 // short run still has enough chunks for every worker).
 
 #include <rotlab/support/shortest_double.hpp>

@@ -130,7 +130,7 @@ TEST(ShortestDouble, NotationChangesWhereToCharsChangesIt) {
 
 TEST(ShortestDouble, TheCacheWritesWhatShortestCharsWrites) {
   // Numbers drawn from pools of 40 and of 4000 magnitudes with either sign: repeats are copied
-  // from the cache, and the larger pool makes magnitudes collide in its 256 places.
+  // from the cache, and the larger pool makes magnitudes collide in its 1024 places.
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (const int pool_size : {40, 4000}) {

@@ -237,7 +237,7 @@ char* ShortestCharsCache::write(char* out, double value) {
   if ((magnitude >> 52) == 0x7ff) return shortestChars(out, value);  // not finite: not kept
   *out = '-';
   out += bits >> 63;
-  Entry& entry = entries_[static_cast<std::size_t>((magnitude * 0x9e3779b97f4a7c15) >> 56)];  // Fibonacci hashing
+  Entry& entry = entries_[static_cast<std::size_t>((magnitude * 0x9e3779b97f4a7c15) >> (64 - kPlaceBits))];  // Fibonacci hashing
   if (entry.magnitude_bits == magnitude) {
     std::memcpy(out, entry.text, sizeof entry.text);
     return out + entry.length;

@@ -38,7 +38,10 @@ class ShortestCharsCache {
     std::uint8_t length = 0;
     char text[kShortestDoubleChars - 1];  // of |value|
   };
-  std::array<Entry, 256> entries_{};
+  // 1024 places: a --to all line has ~84 distinct magnitudes, and with 256 places collisions
+  // pushed out a good part of the repeats (--to all measured 5-10 % slower).
+  static constexpr int kPlaceBits = 10;
+  std::array<Entry, std::size_t{1} << kPlaceBits> entries_{};
 };
 
 }  // namespace rotlab::support

@@ -62,9 +62,9 @@ const std::vector<EulerSequence>& EulerSequence::all() {
 }
 
 std::string EulerSequence::name() const {
-  std::string s;
-  for (Axis a : axes_) s += intrinsic_ ? static_cast<char>(axisLetter(a) - 'a' + 'A') : axisLetter(a);
-  return s;
+  const auto letter = [&](Axis a) { return intrinsic_ ? static_cast<char>(axisLetter(a) - 'a' + 'A') : axisLetter(a); };
+  const char letters[3] = {letter(axes_[0]), letter(axes_[1]), letter(axes_[2])};
+  return std::string(letters, 3);
 }
 
 std::string EulerSequence::description() const {

@@ -174,25 +174,33 @@ inline JsonWriter& JsonWriter::close(char bracket) {
 }
 
 inline JsonWriter& JsonWriter::key(std::string_view name) {
-  // The writer's own names are short and plain: written with quotes and colon in place.
   constexpr std::size_t kPlainKeyBytes = 64;
-  const bool plain = name.size() <= kPlainKeyBytes &&
-                     std::all_of(name.begin(), name.end(), [](char c) { return detail::plainJsonByte(static_cast<unsigned char>(c)); });
-  if (plain) {
-    char* p = separated(kPlainKeyBytes + 4);
+  if (layout_ == Layout::Compact && name.size() <= kPlainKeyBytes) {
+    // The writer's own names are short and plain: checked and copied in one pass, with quotes
+    // and colon, in place (a loop that only copies would become a call to memcpy, which costs
+    // more than the copy of a few bytes).
+    const bool comma = need_comma_;
+    char* p = separated(kPlainKeyBytes + 3);
     *p++ = '"';
-    std::memcpy(p, name.data(), name.size());
-    p += name.size();
-    *p++ = '"';
-    *p++ = ':';
-    if (layout_ == Layout::Indented) *p++ = ' ';
-    commit(p);
-  } else {
-    commit(separated(0));
-    flushPending();
-    appendJsonString(out_, name);
-    out_ += layout_ == Layout::Compact ? ":" : ": ";
+    bool plain = true;
+    for (const char c : name) {
+      plain &= detail::plainJsonByte(static_cast<unsigned char>(c));
+      *p++ = c;
+    }
+    if (plain) {
+      *p++ = '"';
+      *p++ = ':';
+      commit(p);
+      need_comma_ = false;  // the value follows without one
+      after_key_ = true;
+      return *this;
+    }
+    need_comma_ = comma;  // nothing committed: written escaped below
   }
+  commit(separated(0));
+  flushPending();
+  appendJsonString(out_, name);
+  out_ += layout_ == Layout::Compact ? ":" : ": ";
   need_comma_ = false;  // the value follows without one
   after_key_ = true;
   return *this;

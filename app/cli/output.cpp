@@ -8,11 +8,9 @@
 
 
 #include <algorithm>
-#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <optional>
 
 namespace rotlab::cli {
 namespace {
@@ -70,8 +68,8 @@ void appendEulerTable(std::string& out, const Rotation& rotation, const std::vec
   rows.reserve(sequences.size());
   std::size_t description_width = std::string("convention").size();
   std::size_t number_width = 1;
-  for (const auto& sequence : sequences) {
-    const EulerSolution solution = rotation.euler(sequence);
+  for (const EulerSolution& solution : rotation.euler(sequences)) {
+    const EulerSequence& sequence = solution.sequence;
     Row row;
     row.name = sequence.name();
     row.description = sequence.description();
@@ -271,22 +269,8 @@ void writeRepresentations(JsonWriter& json, const Rotation& rotation, const Sele
   }
   if (!selection.euler.empty()) {
     json.key("euler").beginObject();
-    // euler:all lists each sequence's other reading too (XYZ and zyx): that one is read off
-    // the first extraction (otherReading) unless it is at gimbal lock.
-    constexpr std::size_t kKept = 24;
-    std::array<std::optional<EulerSolution>, kKept> extracted;
-    std::size_t kept = 0;
-    const auto extract = [&](const EulerSequence& sequence) {
-      const EulerSequence other = sequence.reversedKind();
-      for (std::size_t i = 0; i < kept; ++i)
-        if (extracted[i]->sequence == other)
-          if (std::optional<EulerSolution> read = otherReading(*extracted[i])) return *read;
-      EulerSolution solution = rotation.euler(sequence);
-      if (kept < kKept) extracted[kept++] = solution;
-      return solution;
-    };
-    for (const auto& sequence : selection.euler) {
-      const EulerSolution solution = extract(sequence);
+    for (const EulerSolution& solution : rotation.euler(selection.euler)) {
+      const EulerSequence& sequence = solution.sequence;
       double angles[3];
       for (std::size_t i = 0; i < 3; ++i) angles[i] = angleOut(solution.angles_rad[i], radians);
       json.key(sequence.name()).beginObject().key("angles").numbers(angles, 3);

@@ -2,6 +2,7 @@
 #include <rotlab/rotation.hpp>
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace rotlab {
@@ -54,6 +55,19 @@ AxisAngle Rotation::axisAngle() const { return quaternionToAxisAngle(q_); }
 Vec3 Rotation::rotationVector() const { return quaternionToRotationVector(q_); }
 EulerSolution Rotation::euler(const EulerSequence& seq, double gimbal_tolerance_rad) const {
   return quaternionToEuler(q_, seq, gimbal_tolerance_rad);
+}
+
+std::vector<EulerSolution> Rotation::euler(const std::vector<EulerSequence>& sequences, double gimbal_tolerance_rad) const {
+  std::vector<EulerSolution> solutions;
+  solutions.reserve(sequences.size());
+  for (const EulerSequence& seq : sequences) {
+    const EulerSequence other = seq.reversedKind();
+    std::optional<EulerSolution> read;
+    for (const EulerSolution& earlier : solutions)
+      if (earlier.sequence == other && (read = otherReading(earlier))) break;
+    solutions.push_back(read ? *read : euler(seq, gimbal_tolerance_rad));
+  }
+  return solutions;
 }
 
 Rotation Rotation::inverse() const { return Rotation(q_.conjugate().canonical()); }

@@ -77,12 +77,17 @@ constexpr FormSpec kForms[] = {
     {RotationForm::Identity, "identity", 0, "", false},
 };
 
-const FormSpec* findForm(std::string_view keyword, bool answer_spellings) {
-  for (const FormSpec& f : kForms)  // as written most of the time (a batch file's every line)
-    if (keyword == f.keyword) return &f;
-  const std::string k = toLower(keyword);
+const FormSpec* formWithKeyword(std::string_view keyword) {
   for (const FormSpec& f : kForms)
-    if (k == f.keyword) return &f;
+    if (keyword == f.keyword) return &f;
+  return nullptr;
+}
+
+const FormSpec* findForm(std::string_view keyword, bool answer_spellings) {
+  // As written most of the time (a batch file's every line), so looked up before lowering.
+  if (const FormSpec* f = formWithKeyword(keyword)) return f;
+  const std::string k = toLower(keyword);
+  if (const FormSpec* f = formWithKeyword(k)) return f;
   // A few spellings people use.
   if (k == "quaternion" || k == "q") return &kForms[1];
   if (k == "axisangle" || k == "axis_angle" || k == "aa") return &kForms[0];

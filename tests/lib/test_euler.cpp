@@ -342,6 +342,38 @@ TEST(EulerExtract, OtherReadingIsTheOtherExtractionBitForBit) {
   EXPECT_GT(locked, 2000);
 }
 
+// Rotation::euler(sequences) is euler(seq) for each, bit for bit, whatever the order and with
+// repeats: random rotations and rotations at the lock of some sequences.
+TEST(EulerExtract, AllSequencesAtOnceAreEachSequenceOnItsOwn) {
+  TestRng rng(43);
+  std::vector<EulerSequence> sequences = all24();
+  std::vector<EulerSequence> mixed = {sequences[20], sequences[3], sequences[15], sequences[3], sequences[8], sequences[20]};
+  for (int n = 0; n < 2000; ++n) {
+    const EulerSequence& locked_seq = sequences[static_cast<std::size_t>(n) % sequences.size()];
+    const Quaternion q = n % 2 == 0 ? rng.unitQuaternion()
+                                    : fromEigen(eulerReferenceQuat(locked_seq, {rng.uniform(-3, 3), singularValues(locked_seq)[0],
+                                                                                rng.uniform(-3, 3)}));
+    const rotlab::Rotation r = rotlab::Rotation::fromQuaternion(q);
+    for (const std::vector<EulerSequence>* list : {&sequences, &mixed}) {
+      const std::vector<EulerSolution> all = r.euler(*list);
+      ASSERT_EQ(all.size(), list->size());
+      for (std::size_t i = 0; i < list->size(); ++i) {
+        const EulerSolution one = r.euler((*list)[i]);
+        const std::string where = (*list)[i].name() + " of " + str(q);
+        EXPECT_EQ(all[i].sequence, one.sequence) << where;
+        EXPECT_EQ(std::memcmp(all[i].angles_rad.data(), one.angles_rad.data(), sizeof one.angles_rad), 0) << where;
+        ASSERT_EQ(all[i].alternative_rad.has_value(), one.alternative_rad.has_value()) << where;
+        if (one.alternative_rad) {
+          EXPECT_EQ(std::memcmp(all[i].alternative_rad->data(), one.alternative_rad->data(), sizeof *one.alternative_rad), 0) << where;
+        }
+        EXPECT_EQ(all[i].gimbal_lock, one.gimbal_lock) << where;
+        EXPECT_EQ(all[i].free_combination_sign, one.free_combination_sign) << where;
+        EXPECT_EQ(all[i].distance_from_singularity_rad, one.distance_from_singularity_rad) << where;
+      }
+    }
+  }
+}
+
 // The free-combination text: "alpha + gamma = 42 deg" style, the number the first angle in
 // degrees with the requested decimals.
 TEST(EulerGimbalLock, FreeCombinationText) {

@@ -11,6 +11,8 @@
 #include <rotlab/quaternion.hpp>
 #include <rotlab/types.hpp>
 
+#include <vector>
+
 namespace rotlab {
 
 /// Default tolerance for accepting a matrix as a rotation (classifyMatrix, matrix.hpp).
@@ -47,6 +49,11 @@ class Rotation {
   AxisAngle axisAngle() const;
   Vec3 rotationVector() const;
   EulerSolution euler(const EulerSequence& seq, double gimbal_tolerance_rad = kGimbalToleranceRad) const;
+  /// euler(seq) for each of `sequences`, in their order. A sequence whose other reading (see
+  /// EulerSequence::reversedKind) came earlier is read off that solution (otherReading), not
+  /// extracted again: all 24 conventions cost 12 extractions.
+  std::vector<EulerSolution> euler(const std::vector<EulerSequence>& sequences,
+                                   double gimbal_tolerance_rad = kGimbalToleranceRad) const;
 
   Vec3 apply(const Vec3& v) const { return q_.rotate(v); }
   Rotation inverse() const;

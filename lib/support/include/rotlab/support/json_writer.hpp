@@ -14,8 +14,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <cstddef>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -94,6 +94,11 @@ class JsonWriter {
   }
   // Any length: through the pending text.
   void put(std::string_view text);
+  // Indented: a line break and the indentation of the current depth.
+  void newLine() {
+    put("\n");
+    for (std::size_t i = 0; i < depth_; ++i) put("  ");
+  }
   // After a value: a complete top-level value goes to out_.
   JsonWriter& valueDone() {
     if (depth_ == 0) flushPending();
@@ -145,8 +150,7 @@ inline char* JsonWriter::separated(std::size_t room_after) {
   if (after_key_) {
     after_key_ = false;
   } else if (depth_ > 0) {
-    put("\n");
-    for (std::size_t i = 0; i < depth_; ++i) put("  ");
+    newLine();
   }
   return room(room_after);
 }
@@ -163,8 +167,7 @@ inline JsonWriter& JsonWriter::open(char bracket) {
 inline JsonWriter& JsonWriter::close(char bracket) {
   --depth_;
   if (layout_ == Layout::Indented && need_comma_) {  // an empty container stays {} / []
-    put("\n");
-    for (std::size_t i = 0; i < depth_; ++i) put("  ");
+    newLine();
   }
   char* p = room(1);
   *p++ = bracket;

@@ -27,6 +27,9 @@ target_include_directories(rotlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(rotlab_core PUBLIC glm::glm rotlab::support PRIVATE rotlab_warnings)
 # GLM: radians everywhere, no deprecated implicit conversions.
 target_compile_definitions(rotlab_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_CTOR_INIT)
+# The library never reads errno after a math function: without it std::sqrt is the bare
+# instruction (no compare and call into libm for a negative operand), with the same results.
+target_compile_options(rotlab_core PRIVATE -fno-math-errno)
 
 # The exercise engine: its own targets, built on rotlab::core.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exercise/CMakeLists.txt)

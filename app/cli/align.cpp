@@ -10,8 +10,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <glm/geometric.hpp>
-
 #include <memory>
 
 namespace rotlab::cli {
@@ -44,9 +42,9 @@ int runAlign(const AlignOptions& options) {
   const Selection selection = parseSelection(options.to, Selection::everything());
   const Vec3 from = readVector(options.from_vector, "--from-vector needs 3 numbers X,Y,Z");
   const Vec3 to = readVector(options.to_vector, "--to-vector needs 3 numbers X,Y,Z");
-  const Rotation rotation = Rotation::fromQuaternion(rotationBetween(from, to));  // validates both vectors
-  // The same test as the library's (|a + b| <= 1e-12 for the unit vectors), for the note only.
-  const bool antiparallel = glm::length(glm::normalize(from) + glm::normalize(to)) <= 1e-12;
+  const VectorAlignment alignment = alignVectors(from, to);  // validates both vectors
+  const Rotation rotation = Rotation::fromQuaternion(alignment.rotation);
+  const bool antiparallel = alignment.antiparallel;
 
   std::string out;
   if (options.json) {
@@ -60,10 +58,13 @@ int runAlign(const AlignOptions& options) {
     out += '\n';
   } else {
     const int d = options.precision;
-    out += "Align  " + vectorText(from, d) + " onto " + vectorText(to, d) +
-           ": the minimal rotation (smallest angle, axis perpendicular to both)\n";
-    out += "       check: R from/|from| = " + vectorText(rotation.apply(glm::normalize(from)), d) +
-           ", to/|to| = " + vectorText(glm::normalize(to), d) + "\n";
+    // The vectors as given (shortest exact text: 1e-170 stays 1e-170), their directions fixed.
+    const auto given = [](const Vec3& v) {
+      return "(" + formatNumberExact(v.x) + ", " + formatNumberExact(v.y) + ", " + formatNumberExact(v.z) + ")";
+    };
+    out += "Align  " + given(from) + " onto " + given(to) + ": the minimal rotation (smallest angle, axis perpendicular to both)\n";
+    out += "       check: R from/|from| = " + vectorText(rotation.apply(unitDirection(from, "from")), d) +
+           ", to/|to| = " + vectorText(unitDirection(to, "to"), d) + "\n";
     if (antiparallel) {
       out += "       antiparallel: any axis perpendicular to --from-vector works; rotlab uses s of eq. (13)-(14)\n";
     }

@@ -209,6 +209,28 @@ TEST(Align, AntiparallelIsAHalfTurnAboutAPerpendicularAxis) {
             runRotlab({"align", "--from-vector", "1,1,1", "--to-vector", "-1,-1,-1", "--json"}).out);
 }
 
+// Lengths at the ends of the double range (|v| underflows or overflows): the readable check line
+// still shows the unit directions, the vectors are echoed as given, and no NaN or inf appears.
+TEST(Align, TinyAndHugeVectorsKeepTheirDirections) {
+  for (const auto& [from, to, angle] : {std::tuple{"1e-170,0,0", "0,1e-170,0", 90.0}, std::tuple{"1e-320,0,0", "0,0,2e-320", 90.0},
+                                        std::tuple{"1e308,1e308,0", "0,1,0", 45.0}, std::tuple{"1e-300,0,0", "-1e300,0,0", 180.0}}) {
+    SCOPED_TRACE(std::string(from) + " -> " + to);
+    const Outcome run = runRotlab({"align", "--from-vector", from, "--to-vector", to, "--to", "axis-angle"});
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    for (const char* bad : {"nan", "inf"}) EXPECT_EQ(run.out.find(bad), std::string::npos) << run.out;
+    // Echoed as given: neither rounded to zeros nor written out in hundreds of digits.
+    const std::string echo = run.out.substr(0, run.out.find('\n'));
+    EXPECT_EQ(echo.find("0.000000, 0.000000, 0.000000"), std::string::npos) << echo;
+    EXPECT_EQ(echo.find("0000000000"), std::string::npos) << echo;
+    const std::string check = run.out.substr(run.out.find("check:"), run.out.find('\n', run.out.find("check:")) - run.out.find("check:"));
+    // R from/|from| = to/|to|: the two triples of the check line are the same unit vector.
+    const std::size_t first = check.find('('), second = check.find('(', first + 1);
+    EXPECT_EQ(check.substr(first, check.find(')', first) - first), check.substr(second, check.find(')', second) - second)) << check;
+    EXPECT_NE(check.find("1.000000"), std::string::npos) << check;
+    EXPECT_NEAR(alignJson(from, to)["axis_angle"]["angle"].get<double>(), angle, 1e-12);
+  }
+}
+
 TEST(Align, ZeroOrNonFiniteVectorsAreRefused) {
   for (const auto& [from, to] : {std::pair{"0,0,0", "1,0,0"}, std::pair{"1,0,0", "0,0,0"}, std::pair{"1,nan,0", "1,0,0"},
                                  std::pair{"1,0", "1,0,0"}}) {

@@ -17,4 +17,16 @@ namespace rotlab {
 /// Throws InputError for a zero or non-finite vector.
 Quaternion rotationBetween(const Vec3& from, const Vec3& to);
 
+/// rotationBetween's rotation and which case it took.
+struct VectorAlignment {
+  Quaternion rotation;
+  bool antiparallel = false;  // the 180 deg turn about eq. (13)-(14)'s s (any perpendicular axis works)
+};
+VectorAlignment alignVectors(const Vec3& from, const Vec3& to);
+
+/// The direction of v as a unit vector, also when |v| under- or overflows (components near the
+/// ends of the double range). Throws InputError naming `which` ("from", "to") for a zero or
+/// non-finite vector.
+Vec3 unitDirection(const Vec3& v, const char* which);
+
 }  // namespace rotlab

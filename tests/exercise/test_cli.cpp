@@ -86,6 +86,27 @@ TEST(ExerciseCli, CheckExitCodes) {
   EXPECT_EQ(file.exit_code, 0) << file.out << file.err;
 }
 
+// An exercise named like a file that cannot be read gets the file's problem, not "unknown
+// rotation form"; a mistyped phrase still gets the phrase's.
+TEST(ExerciseCli, AMissingExerciseFileIsNamedAsAFile) {
+  const std::string missing = (scratch() / "nosuch.json").string();
+  for (const std::string& spec : {missing, missing + ":rx-30"}) {
+    for (const std::vector<std::string>& args : {std::vector<std::string>{"check", "--exercise", spec, "--answer", "1,2,3"},
+                                                 std::vector<std::string>{"exercise", "solve", spec}}) {
+      const Result r = run(args);
+      EXPECT_EQ(r.exit_code, 1) << spec << ": " << r.err;
+      EXPECT_NE(r.err.find("cannot read '" + missing + "': No such file or directory"), std::string::npos) << r.err;
+      EXPECT_EQ(r.err.find("unknown rotation form"), std::string::npos) << r.err;
+    }
+  }
+  const Result folder = run({"check", "--exercise", scratch().string(), "--answer", "1,2,3"});
+  EXPECT_EQ(folder.exit_code, 2);
+  EXPECT_NE(folder.err.find("is a folder"), std::string::npos) << folder.err;
+  const Result typo = run({"check", "--exercise", "80 deg abuot (1,1,1)", "--answer", "1,2,3"});
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.err.find("neither an exercise file"), std::string::npos) << typo.err;
+}
+
 TEST(ExerciseCli, SolveTheLectureExerciseStepByStep) {
   const Result r = run({"exercise", "solve", "80 deg about (1,1,1)"});
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -58,6 +58,12 @@ std::vector<Exercise> resolveExercises(const std::string& spec, const std::strin
   try {
     phrase = parseRotationPhrase(spec);
   } catch (const InputError& err) {
+    // Named like a file (a .json name, a path without spaces, an existing folder): the file's
+    // own problem ("cannot read 'x.json': No such file or directory", "'/tmp' is a folder").
+    const std::string file = colon != std::string::npos && colon > 0 && !fs::exists(spec, ec) ? spec.substr(0, colon) : spec;
+    const bool path_like = file.find('/') != std::string::npos && file.find(' ') == std::string::npos;
+    if (support::lowerCaseExtension(file) == ".json" || path_like || fs::exists(file, ec))
+      (void)support::readTextFile(file);
     throw InputError("'" + spec + "' is neither an exercise file (FILE or FILE:ID) nor a rotation: " + err.what());
   }
   Exercise e;

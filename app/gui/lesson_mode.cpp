@@ -45,8 +45,8 @@ void applyPresenterOptions(ui::MainWindow& window, const GuiOptions& o) {
 
 namespace {
 
-// The handout's file: not the lesson itself, in a folder that exists and takes a file (found
-// before any rendering).
+// The handout's file: not the lesson itself (InputError), in a folder that exists and takes a
+// file (IoError, as for every file written), found before any rendering.
 void checkHandoutTarget(const std::string& path, const std::string& lesson_path) {
   const QFileInfo target(QString::fromStdString(path));
   if (target.isDir()) throw InputError("--pdf: '" + path + "' is a folder; give the handout's file name, e.g. handout.pdf");
@@ -54,11 +54,11 @@ void checkHandoutTarget(const std::string& path, const std::string& lesson_path)
     throw InputError("--pdf: '" + path + "' is the lesson file itself; give the handout another name, e.g. handout.pdf");
   const QString folder = target.absolutePath();
   if (!QFileInfo(folder).isDir())
-    throw InputError("--pdf: cannot write '" + path + "': the folder '" + folder.toStdString() + "' does not exist");
+    throw IoError("--pdf: cannot write '" + path + "': the folder '" + folder.toStdString() + "' does not exist");
   QTemporaryFile probe(QDir(folder).filePath(QStringLiteral(".rotlab-write-test-XXXXXX")));
   if (!probe.open())
-    throw InputError("--pdf: cannot write '" + path + "': the folder '" + folder.toStdString() +
-                     "' does not take files: " + probe.errorString().toStdString());
+    throw IoError("--pdf: cannot write '" + path + "': the folder '" + folder.toStdString() +
+                  "' does not take files: " + probe.errorString().toStdString());
 }
 
 }  // namespace

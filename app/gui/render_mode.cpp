@@ -78,8 +78,8 @@ void runRender(const GuiOptions& o, int argc, char** argv) {
   RotationModel model;
   applyOptionsToModel(model, o);
   const QString out = QString::fromStdString(o.out_path);
-  if (!QFileInfo(out).absoluteDir().exists())
-    throw InputError("--out: the folder of '" + o.out_path + "' does not exist");
+  if (!QFileInfo(out).absoluteDir().exists())  // found before any rendering; the system's refusal, as for every file written
+    throw IoError("--out: cannot write '" + o.out_path + "': the folder '" + QFileInfo(out).absolutePath().toStdString() + "' does not exist");
 
   const char* display = std::getenv("DISPLAY");
   if (display == nullptr || *display == '\0')

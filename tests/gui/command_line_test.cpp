@@ -30,10 +30,8 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
       {{"--render", "--rotation", "identity", "--size", "5x5", "--out", "x.png"}, "5x5"},
       {{"--render", "--rotation", "identity", "--scale", "3", "--out", "x.png"}, "--scale"},
       {{"--render", "--rotation", "identity", "--sequence", "ABC", "--out", "x.png"}, "ABC"},
-      {{"--render", "--keyframes", "/nonexistent/keys.json", "--out", "x.png"}, "keys.json"},
       {{"--render", "--rotation", "identity", "--u", "1", "--out", "x.png"}, "--u"},
       {{"--render", "--rotation", "identity", "--method", "cubic", "--out", "x.png"}, "cubic"},
-      {{"--render", "--rotation", "identity", "--out", "/nonexistent/dir/x.png"}, "/nonexistent/dir"},
       {{"--pane", "axis"}, "--render"},
       {{"--render", "--rotation", "identity", "--out", "x.png", "--expect-color", "220,0,220"}, "MIN_PIXELS"},
       {{"--render", "--rotation", "identity", "--out", "x.png", "--expect-color", "999,0,0:5"}, "'999'"},
@@ -42,7 +40,6 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
       {{"notes.txt"}, ".md"},
       {{"a.json", "b.json"}, "one file at a time"},
       {{QStringLiteral(ROTLAB_GUI_TEST_DATA "/../lesson/data/malformed.md")}, "colour"},  // parsed as a lesson
-      {{"/nonexistent/keys.json"}, "keys.json"},                                          // read as keyframes
       {{"x.json", "--keyframes", "y.json"}, "--keyframes"},
   };
   for (const auto& c : cases) {
@@ -50,6 +47,21 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
     EXPECT_EQ(r.exit_code, 2) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
     EXPECT_TRUE(r.err.contains(c.must_mention)) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
     EXPECT_FALSE(r.err.contains("nan", Qt::CaseInsensitive)) << r.err.toStdString();
+  }
+  // A file that cannot be read or a folder that does not exist is the system's refusal
+  // (IoError, exit 1, as in the CLI), named with the path and the reason.
+  const struct {
+    QStringList args;
+    QString must_mention;
+  } refused_by_the_system[] = {
+      {{"--render", "--keyframes", "/nonexistent/keys.json", "--out", "x.png"}, "No such file"},
+      {{"--render", "--rotation", "identity", "--out", "/nonexistent/dir/x.png"}, "the folder '/nonexistent/dir' does not exist"},
+      {{"/nonexistent/keys.json"}, "No such file"},  // read as keyframes
+  };
+  for (const auto& c : refused_by_the_system) {
+    const ProcessRun r = runGui(c.args);
+    EXPECT_EQ(r.exit_code, 1) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(c.must_mention)) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
   }
 }
 

@@ -97,7 +97,7 @@ std::string keyframeJson(const KeyframeSet& set) {
 KeyframeSet loadKeyframeFile(const QString& path) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly))
-    throw InputError("cannot read keyframe file '" + path.toStdString() + "': " + file.errorString().toStdString());
+    throw IoError("cannot read keyframe file '" + path.toStdString() + "': " + file.errorString().toStdString());
   const QByteArray bytes = file.readAll();
   try {
     return parseKeyframeJson(bytes.toStdString());

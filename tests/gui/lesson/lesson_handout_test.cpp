@@ -211,7 +211,6 @@ TEST(LessonHandout, BadOptionsAndFoldersAreRefusedWithNoFile) {
     QStringList args;
     QStringList must_mention;
   } cases[] = {
-      {{"--export-lesson", data("handout.md"), "--pdf", missing}, {"--pdf", missing, "does not exist"}},
       {{"--export-lesson", data("handout.md"), "--pdf", tmp.path()}, {"--pdf", "is a folder"}},
       {{"--export-lesson", data("handout.md"), "--pdf", tmp.filePath("h.pdf"), "--per-page", "3"}, {"--per-page", "3"}},
       {{"--export-lesson", data("handout.md"), "--pdf", tmp.filePath("h.pdf"), "--page-size", "A3"}, {"--page-size", "A3"}},
@@ -227,6 +226,12 @@ TEST(LessonHandout, BadOptionsAndFoldersAreRefusedWithNoFile) {
       EXPECT_TRUE(r.err.contains(word)) << c.args.join(' ').toStdString() << "\nmissing '" << word.toStdString()
                                         << "' in: " << r.err.toStdString();
   }
+  // A folder that does not exist: the system's refusal (IoError, exit 1), found before rendering.
+  const ProcessRun no_folder = runGui({"--export-lesson", data("handout.md"), "--pdf", missing});
+  EXPECT_EQ(no_folder.exit_code, 1) << no_folder.err.toStdString();
+  for (const QString& word : {QStringLiteral("--pdf"), missing, QStringLiteral("does not exist")})
+    EXPECT_TRUE(no_folder.err.contains(word)) << word.toStdString() << " in: " << no_folder.err.toStdString();
+  EXPECT_FALSE(QFileInfo::exists(missing));
   // --pdf naming the lesson itself: refused, the lesson as it was.
   const QString lesson = tmp.filePath(QStringLiteral("lesson.md"));
   ASSERT_TRUE(QFile::copy(data("small.md"), lesson));

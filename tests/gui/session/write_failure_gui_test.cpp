@@ -266,7 +266,7 @@ TEST(GuiWriteFailure, RenderIntoAMissingFolderNamesIt) {
   QTemporaryDir dir;
   const QString out = dir.filePath("no such folder/render.png");
   const RenderRun r = renderTo(out, 0);
-  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.exit_code, 1);  // IoError, as every write the system refuses
   EXPECT_TRUE(r.err.contains(dir.filePath("no such folder"))) << r.err.toStdString();
 }
 

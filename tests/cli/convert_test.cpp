@@ -184,6 +184,17 @@ TEST(ConvertInputs, HugeDegreeAnglesAreReducedExactly) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_LT(maxAbsDiff(jsonMatrix(parseJson(run.out).at("matrix")), expected), 1e-15L);
   }
+  // A huge angle the double does not hold (the double nearest 1e308 is no multiple of a
+  // degree one could name) is refused, as is a rotvec longer than 2^53: no arbitrary turn.
+  for (const std::vector<std::string>& input : {std::vector<std::string>{"--axis-angle", "1,1,1,1e308"}, {"--euler", "ZXZ,1e300,0,0"},
+                                                {"--rotvec", "0,0,1e20"}, {"--text", "axis-angle 1,0,0 1e300 rad"}}) {
+    SCOPED_TRACE(input[0] + " " + input[1]);
+    const Outcome run = runRotlab({"convert", input[0], input[1]});
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_NE(run.err.find(input[0] + ": "), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("2^53"), std::string::npos) << run.err;
+    EXPECT_EQ(run.out, "");
+  }
 }
 
 TEST(ConvertGimbalLock, LockedSequenceReportsTheFreeCombination) {

@@ -618,7 +618,7 @@ TEST(ExerciseDiagnoses, HugeMatrixAnswersAreNamedNotQuestionMarks) {
 TEST(ExerciseChecker, UnreadableAnswersAreErrorsNamingTheProblem) {
   const Exercise e = lectureEulerExercise();
   for (const char* bad : {"", "   ", "70, 63", "70, 63, x", "abc", "70 63 -19 5", "quat 1,0,0,0", "euler ZQZ 1,2,3", "nan, 1, 2",
-                          "1e999, 1, 2"}) {
+                          "1e999, 1, 2", "1e308, 1e308, 1e308", "70, 1e300 rad, 3"}) {
     EXPECT_THROW(check(e, bad), AnswerError) << "'" << bad << "'";
   }
   try {

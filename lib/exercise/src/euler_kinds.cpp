@@ -52,6 +52,11 @@ Verdict checkAngles(const Exercise& e, const Key& key, const ParsedAnswer& a, bo
   const Rotation target = *key.rotation;
   const double tol = e.tolerance.angle_deg;
   const bool answer_rad = a.unit == Unit::Unspecified ? e.radians : a.unit == Unit::Radians;
+  try {  // an angle beyond 2^53 that no double holds: no turn to compare (text_form.hpp)
+    for (double v : a.numbers) checkTextAngle(v, answer_rad ? AngleUnit::Radians : AngleUnit::Degrees, "angle");
+  } catch (const InputError& err) {
+    throw AnswerError(err.what());
+  }
   const auto toRad = [](const std::vector<double>& v, bool rad) {
     return EulerAnglesRad{fromShown(v[0], rad), fromShown(v[1], rad), fromShown(v[2], rad)};
   };

@@ -27,6 +27,7 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSlider>
+#include <QTest>
 #include <QStatusBar>
 #include <QTabBar>
 
@@ -243,6 +244,31 @@ TEST_P(LayoutFitTest, HintFitsOnTheStatusBar) {
   window_->statusBar()->showMessage(QStringLiteral("a message"));
   EXPECT_FALSE(hint->isVisible());
   window_->statusBar()->clearMessage();
+  EXPECT_TRUE(hint->isVisible());
+  // A message that arrives while the bar is hidden (classroom mode hides it; leaving a lesson
+  // shows it again with "Left the lesson at step ...") still covers the hint, not over it.
+  window_->statusBar()->hide();
+  window_->statusBar()->showMessage(QStringLiteral("Left the lesson"));
+  window_->statusBar()->show();
+  QCoreApplication::processEvents();
+  EXPECT_FALSE(hint->isVisible());
+  window_->statusBar()->clearMessage();
+  EXPECT_TRUE(hint->isVisible());
+}
+
+// The session's "Restored your last session" is shown before the window is: once the window
+// appears the message is on the bar alone.
+TEST(LayoutFitBeforeShow, AMessageShownBeforeTheWindowCoversTheHint) {
+  RotationModel model;
+  MainWindow window(&model);
+  window.statusBar()->showMessage(QStringLiteral("Restored your last session"));
+  window.resize(1280, 800);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  auto* hint = window.statusBar()->findChild<QLabel*>(QStringLiteral("statusHint"));
+  ASSERT_NE(hint, nullptr);
+  EXPECT_FALSE(hint->isVisible());
+  window.statusBar()->clearMessage();
   EXPECT_TRUE(hint->isVisible());
 }
 

@@ -221,6 +221,10 @@ void MainWindow::createStatusBar() {
                              "drag the background or Alt-drag to orbit the view; Ctrl+Z undoes."), this);
   hint->setObjectName(QStringLiteral("statusHint"));
   statusBar()->addWidget(hint, 1);
+  // QStatusBar hides its widgets under a message only if they are visible at that moment: a
+  // message shown before the window (the session's "Restored ...") or while the bar is hidden
+  // (classroom mode) would be drawn over the hint once it appears. The hint follows the message.
+  connect(statusBar(), &QStatusBar::messageChanged, hint, [hint](const QString& message) { hint->setVisible(message.isEmpty()); });
 }
 
 void MainWindow::createClassroomMode() {

@@ -81,7 +81,7 @@ TEST(KeyframeFile, SaveIsAtomicAndLoadNamesTheFile) {
   try {
     loadKeyframeFile(dir.filePath("nope.json"));
     FAIL() << "a missing file was accepted";
-  } catch (const InputError& e) {
+  } catch (const IoError& e) {  // the system's refusal; a malformed file below is InputError
     EXPECT_NE(std::string(e.what()).find("nope.json"), std::string::npos);
   }
   QFile bad(dir.filePath("bad.json"));

@@ -134,15 +134,18 @@ TEST(ShippedLesson, EveryExerciseResolvesAndSolves) {
   EXPECT_TRUE(ex.rotation->isApprox(Rotation::fromAxisAngle({1, 1, 1}, degToRad(80)), 1e-12));
 }
 
-TEST(ShippedLesson, ReflectionBesideARotation) {
+// The O(n)/SO(n) step shows a rotation and asks whether an improper matrix is one: no matrix
+// under study there, whose verdict ("improper") would answer the question on the slide.
+TEST(ShippedLesson, TheSOnStepAsksAboutAnImproperMatrixWithoutShowingAVerdict) {
   const Step& step = stepTitled("SO(n)");
-  ASSERT_TRUE(step.matrix.has_value());
-  EXPECT_NEAR(step.matrix->determinant, -1.0, 1e-15);
-  EXPECT_LT(step.matrix->orthogonality_error, 1e-15);
-  EXPECT_TRUE(isOrthogonal(step.matrix->matrix));
-  EXPECT_EQ(step.matrix->matrix_class, MatrixClass::Reflection);
   ASSERT_TRUE(step.rotation.has_value());
   EXPECT_TRUE(isRotation(step.rotation->matrix()));
+  ASSERT_TRUE(step.exercise.has_value());
+  ASSERT_EQ(step.exercise->kind(), exercise::Kind::IsRotation);
+  const Mat3& m = step.exercise->as<exercise::IsRotation>().matrix;
+  EXPECT_TRUE(isOrthogonal(m));
+  EXPECT_NEAR(glm::determinant(m), -1.0, 1e-15);
+  EXPECT_FALSE(step.matrix.has_value());
 }
 
 TEST(ShippedLesson, GimbalLockStepIsAtLock) {

@@ -78,8 +78,11 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   auto* layout = new QVBoxLayout(this);
   layout->setSpacing(4);
 
-  // --- pick or generate -------------------------------------------------------------------
-  auto* pick = new QGridLayout;
+  // --- pick or generate (one widget: a lesson, which poses its own exercises, hides it) ----
+  picker_ = new QWidget(this);
+  picker_->setObjectName(QStringLiteral("exercisePicker"));
+  auto* pick = new QGridLayout(picker_);
+  pick->setContentsMargins(0, 0, 0, 0);
   kind_ = new QComboBox(this);
   kind_->setObjectName(QStringLiteral("exerciseKind"));
   kind_->addItem(tr("Random kind"));
@@ -125,13 +128,14 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   file_exercises_ = new QComboBox(this);
   file_exercises_->setObjectName(QStringLiteral("exerciseFileExercises"));
   file_exercises_->setEnabled(false);
+  file_exercises_->hide();  // until a file is open: an empty box names nothing
   file_exercises_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   file_exercises_->setMinimumContentsLength(5);
   file_exercises_->setToolTip(tr("The exercises of the opened file"));
   pick->addWidget(open_button, 1, 2);
   pick->addWidget(file_exercises_, 1, 3);
   pick->setColumnStretch(0, 1);
-  layout->addLayout(pick);
+  layout->addWidget(picker_);
 
   origin_ = new QLabel(tr("No exercise yet: press New, Lecture exercise or open a file."), this);
   origin_->setObjectName(QStringLiteral("exerciseOrigin"));
@@ -297,6 +301,7 @@ void ExercisePanel::openExerciseFile(const QString& path) {
     file_exercises_->setItemData(file_exercises_->count() - 1, QString::fromStdString(title), Qt::ToolTipRole);
   }
   file_exercises_->setEnabled(true);
+  file_exercises_->show();
   file_exercises_->setCurrentIndex(0);
   pickFileExercise(0);
   emit statusMessage(tr("%1: %2 exercises").arg(file_name_).arg(file_list_.size()));
@@ -464,6 +469,20 @@ void ExercisePanel::skip() {
   session_.skipped();
   refreshScore();
   newExercise();
+}
+
+int ExercisePanel::questionBottomPx() const {
+  const int answer_bottom = answer_->mapTo(this, QPoint(0, answer_->height())).y();
+  const int check_bottom = check_button_->mapTo(this, QPoint(0, check_button_->height())).y();
+  return std::max(answer_bottom, check_bottom) + layout()->contentsMargins().bottom();
+}
+
+void ExercisePanel::setPickerVisible(bool visible) {
+  picker_->setVisible(visible);
+  practice_->setVisible(visible);
+  origin_->setVisible(visible);  // "Lesson step N: ..." repeats the slide's title
+  if (!visible && practice_->isChecked()) practice_->setChecked(false);  // a lesson's exercises are its own
+  refreshScore();
 }
 
 void ExercisePanel::refreshScore() {

@@ -84,6 +84,14 @@ class ExercisePanel : public QWidget {
   bool isAnimating() const;
   /// The running (or last) solution animation turns the Euler angles one at a time (kinds 1-3).
   bool animatesRingByRing() const { return ring_by_ring_; }
+  /// Shows or hides the controls that pick or generate an exercise (kind, seed, New, Lecture
+  /// exercise, Open file), practice mode and the line naming where the exercise comes from: a
+  /// lesson poses its own exercises (its slide names them) and hides them.
+  void setPickerVisible(bool visible);
+  bool pickerVisible() const { return !picker_->isHidden(); }
+  /// The height the panel needs to show everything down to its answer line and Check (the
+  /// question above them included), as laid out now.
+  int questionBottomPx() const;
   /// The score of this panel's exercises (each New, file pick, practice step is one posed).
   const exercise::PracticeSession& session() const { return session_; }
 
@@ -115,6 +123,7 @@ class ExercisePanel : public QWidget {
   bool animation_ours_ = false;
   bool ring_by_ring_ = false;
 
+  QWidget* picker_;
   QComboBox* kind_;
   QSpinBox* seed_;
   QComboBox* sequence_;

@@ -35,6 +35,7 @@
 #include <QFontInfo>
 #include <QGuiApplication>
 #include <QLabel>
+#include <QScrollArea>
 #include <QScreen>
 #include <QLineEdit>
 #include <QMouseEvent>
@@ -276,6 +277,46 @@ TEST_F(LessonWindowTest, TheSlideShowsNoMouseHintsAndLeavingBringsThemBack) {
   EXPECT_FALSE(window_->studiedMatrixPane()->hintVisible());
   window_->leaveLesson();
   for (PaneWidget* p : window_->panes()) EXPECT_TRUE(p->hintVisible()) << p->title().toStdString();
+}
+
+// A step that poses an exercise shows its question, the answer line and Check without
+// scrolling; the panel's own picker (kind, seed, New, Open file) and practice mode are not on
+// the slide, and leaving the lesson brings them back.
+TEST_F(LessonWindowTest, AStepsExerciseShowsItsQuestionAndCheckWithoutScrolling) {
+  ExercisePanel* panel = window_->exercisePanel();
+  EXPECT_TRUE(panel->pickerVisible());
+  start(shippedLesson());
+  int posed = 0;
+  for (int n = 1; n <= static_cast<int>(lesson_.steps.size()); ++n) {
+    if (!step(n).exercise) continue;
+    SCOPED_TRACE("step " + std::to_string(n) + " \"" + step(n).title + "\"");
+    ++posed;
+    controller().goTo(n);
+    QTest::qWait(100);  // the editor's height settles over a few layout rounds
+    model_.pause();
+    EXPECT_FALSE(panel->pickerVisible());
+    const auto* statement = panel->findChild<QLabel*>(QStringLiteral("exerciseStatement"));
+    const auto* check = panel->findChild<QWidget*>(QStringLiteral("exerciseCheck"));
+    const auto* answer = panel->findChild<QWidget*>(QStringLiteral("exerciseAnswer"));
+    ASSERT_TRUE(statement != nullptr && check != nullptr && answer != nullptr);
+    ASSERT_TRUE(statement->isVisible() && check->isVisible() && answer->isVisible());
+    // Within what the dock shows: its scroll area's viewport when it has one.
+    QWidget* viewport = panel->parentWidget();
+    for (QWidget* w = panel; w != nullptr; w = w->parentWidget())
+      if (auto* area = qobject_cast<QScrollArea*>(w)) {
+        viewport = area->viewport();
+        break;
+      }
+    const QRect shown = viewport->rect();
+    for (const QWidget* w : {static_cast<const QWidget*>(statement), check, answer}) {
+      const QRect at(w->mapTo(viewport, QPoint(0, 0)), w->size());
+      EXPECT_TRUE(shown.contains(at)) << w->objectName().toStdString() << " at x " << at.left() << ".." << at.right() << " y " << at.top() << ".." << at.bottom()
+                                      << ", shown 0.." << shown.right() << " x 0.." << shown.bottom();
+    }
+  }
+  EXPECT_GT(posed, 2);
+  window_->leaveLesson();
+  EXPECT_TRUE(panel->pickerVisible());
 }
 
 // The matrix pane shows R beside M (not the aircraft pane's picture): a left drag there

@@ -256,7 +256,10 @@ void ClassroomMode::fitEditorToContent() {
   // kMaxEditorHeightFraction of the window: the lesson text takes the rest of its column. A
   // maximum height, as resizeDocks() is not kept while docks are being shown and hidden.
   constexpr double kMaxEditorHeightFraction = 0.55;
-  for (QDockWidget* d : explorer_.docks->editorDocks()) d->setMaximumHeight(QWIDGETSIZE_MAX);
+  for (QDockWidget* d : explorer_.docks->editorDocks()) {
+    d->setMaximumHeight(QWIDGETSIZE_MAX);
+    d->widget()->setMinimumHeight(0);
+  }
   if (front_editor_ == nullptr || !front_editor_->isVisible()) return;
   int content_h = front_editor_->widget()->sizeHint().height();
   if (const auto* area = qobject_cast<QScrollArea*>(front_editor_->widget()); area != nullptr && area->widget() != nullptr)
@@ -267,18 +270,35 @@ void ClassroomMode::fitEditorToContent() {
   const int separator_px = window_->style()->pixelMetric(QStyle::PM_DockWidgetSeparatorExtent, nullptr, window_);
   const int column_h = window_->height() - window_->menuBar()->height() - separator_px;
   const int text_needed_h = view_->heightNeededAtSmallestType() + (text_dock_->height() - view_->height());
+  // An exercise's question, answer line and Check always show whole: they are the step's
+  // point; the slide's text then gives up room (down to its smallest type, then it scrolls).
+  keepTheQuestionShown();
   const int editor_h = std::min({content_h + chrome_h, static_cast<int>(window_->height() * kMaxEditorHeightFraction),
                                  column_h - text_needed_h});
-  front_editor_->setMaximumHeight(std::max(editor_h, front_editor_->minimumSizeHint().height()));
+  front_editor_->setMaximumHeight(std::max(editor_h, editor_floor_px_));
   // The estimate checked against the laid-out slide: while its text still lacks room, the
   // editor gives it up (a few rounds, once the layout has run).
   QTimer::singleShot(0, this, [this] { giveTheTextRoom(3); });
 }
 
+void ClassroomMode::keepTheQuestionShown() {
+  editor_floor_px_ = front_editor_->minimumSizeHint().height();
+  if (front_editor_ != explorer_.docks->editor(Editor::Exercise) || explorer_.exercise == nullptr) return;
+  int frame_px = 0;
+  if (const auto* area = qobject_cast<QScrollArea*>(front_editor_->widget())) frame_px = 2 * area->frameWidth();
+  const int chrome_h = front_editor_->height() - front_editor_->widget()->height();  // its title bar
+  // As laid out now: the question's lines depend on the column's width, known after a layout.
+  const int question_px = explorer_.exercise->questionBottomPx() + frame_px;
+  front_editor_->widget()->setMinimumHeight(question_px);  // the dock layout gives it that much
+  editor_floor_px_ = std::max(editor_floor_px_, question_px + chrome_h);
+  if (front_editor_->maximumHeight() < editor_floor_px_) front_editor_->setMaximumHeight(editor_floor_px_);
+}
+
 void ClassroomMode::giveTheTextRoom(int rounds) {
   if (!active_ || front_editor_ == nullptr || rounds <= 0) return;
+  keepTheQuestionShown();
   const int missing_px = view_->missingHeightPx();
-  const int floor_px = front_editor_->minimumSizeHint().height();
+  const int floor_px = std::max(editor_floor_px_, front_editor_->minimumSizeHint().height());
   if (missing_px <= 0 || front_editor_->height() <= floor_px) return;
   front_editor_->setMaximumHeight(std::max(floor_px, front_editor_->height() - missing_px - 8));
   QTimer::singleShot(0, this, [this, rounds] { giveTheTextRoom(rounds - 1); });
@@ -315,6 +335,9 @@ void ClassroomMode::start(lesson::Lesson lesson, int step_number, bool full_scre
       d->widget()->setMinimumHeight(0);
     }
     window_->setAnimated(false);  // a step's layout at once (resizeDocks() does not wait for an animation)
+    // The steps pose their exercises: the exercise panel's picker and practice mode give way to
+    // the question, the answer and Check.
+    if (explorer_.exercise != nullptr) explorer_.exercise->setPickerVisible(false);
     explorer_.toolbar->hide();
     window_->statusBar()->hide();
     // In a lesson Space and Home are lesson keys (LessonKeyFilter), not play and rewind.
@@ -391,6 +414,7 @@ void ClassroomMode::leave() {
   notes_action_->setChecked(false);
   explorer_.toolbar->setVisible(explorer_look_.toolbar_visible);
   window_->statusBar()->setVisible(explorer_look_.status_bar_visible);
+  if (explorer_.exercise != nullptr) explorer_.exercise->setPickerVisible(true);
   window_->setWindowTitle(explorer_look_.title);
   window_->setAnimated(explorer_look_.animated);
   for (std::size_t i = 0; i < explorer_look_.editor_heights.size(); ++i) {

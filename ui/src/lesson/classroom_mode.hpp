@@ -113,6 +113,8 @@ class ClassroomMode : public QObject {
   void fitEditorToContent();
   void setPaneHintsVisible(bool visible);  // the panes' hint lines (off on a slide)
   void giveTheTextRoom(int rounds);
+  // An exercise's question, answer line and Check: the front editor's least height.
+  void keepTheQuestionShown();
   void restoreExplorerLayout();
   void showStep(int step_number);
   void applyScale();
@@ -162,6 +164,7 @@ class ClassroomMode : public QObject {
   double scale_ = 0.0;
   ExplorerLook explorer_look_;
   QDockWidget* front_editor_ = nullptr;  // the current step's editor in front
+  int editor_floor_px_ = 0;  // the front editor never below: an exercise's question and Check
 };
 
 }  // namespace rotlab::ui

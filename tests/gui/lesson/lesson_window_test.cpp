@@ -292,7 +292,6 @@ TEST_F(LessonWindowTest, AStepsExerciseShowsItsQuestionAndCheckWithoutScrolling)
     SCOPED_TRACE("step " + std::to_string(n) + " \"" + step(n).title + "\"");
     ++posed;
     controller().goTo(n);
-    QTest::qWait(100);  // the editor's height settles over a few layout rounds
     model_.pause();
     EXPECT_FALSE(panel->pickerVisible());
     const auto* statement = panel->findChild<QLabel*>(QStringLiteral("exerciseStatement"));
@@ -307,6 +306,9 @@ TEST_F(LessonWindowTest, AStepsExerciseShowsItsQuestionAndCheckWithoutScrolling)
         viewport = area->viewport();
         break;
       }
+    const auto inside = [&](const QWidget* w) { return viewport->rect().contains(QRect(w->mapTo(viewport, QPoint(0, 0)), w->size())); };
+    // The editor's height and the question's lines settle over a few layout rounds.
+    test::waitUntil([&] { return inside(statement) && inside(check) && inside(answer); }, 3000);
     const QRect shown = viewport->rect();
     for (const QWidget* w : {static_cast<const QWidget*>(statement), check, answer}) {
       const QRect at(w->mapTo(viewport, QPoint(0, 0)), w->size());

@@ -163,6 +163,15 @@ int runServe(const ServeOptions& options) {
                      "one set to the whole class; grade personal sheets with rotlab grade");
   const std::string hash = sha256Hex(text);
   const std::filesystem::path db = options.db.empty() ? defaultDatabasePath(options.exercises, hash) : std::filesystem::path(options.db);
+  {
+    // rotlab's own folder for the default is made; a --db in a folder that does not exist is
+    // refused, as every file rotlab writes (a typo must not create folders).
+    std::error_code ec;
+    const std::filesystem::path folder = db.has_parent_path() ? db.parent_path() : std::filesystem::path(".");
+    if (options.db.empty()) std::filesystem::create_directories(folder, ec);
+    else if (!std::filesystem::is_directory(folder, ec))
+      throw IoError("--db: cannot write '" + options.db + "': the folder '" + folder.string() + "' does not exist");
+  }
   std::unique_ptr<httplib::Server> server;
   const bool tls = !options.cert.empty();
   if (tls) {

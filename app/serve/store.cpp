@@ -115,7 +115,6 @@ Store::Store(const fs::path& path, SessionRow wanted) {
   std::error_code ec;
   // The file holds the tokens: a new one is readable by its owner only (SQLite gives the -wal
   // file the database's permissions).
-  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
   if (!fs::exists(path, ec)) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
     if (fd >= 0) ::close(fd);

@@ -198,6 +198,19 @@ TEST(ServeRestart, ADbOfAnotherExerciseFileIsRefused) {
   EXPECT_NE(refused.output.find("other.json"), std::string::npos) << refused.output;
 }
 
+// A --db in a folder that does not exist is refused (exit 1, the folder named), and no folder
+// is made: a typo must not create folders. Without --db, rotlab's own folder is made.
+TEST(ServeStart, ADbInAMissingFolderIsRefused) {
+  Session s;
+  const std::filesystem::path missing = s.folder.path / "no such folder";
+  ServeProcess refused({"--exercises", lectureFile(), "--db", (missing / "class.sqlite").string()});
+  EXPECT_FALSE(refused.started);
+  EXPECT_EQ(refused.exit_status, 1);
+  EXPECT_NE(refused.output.find("does not exist"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find(missing.string()), std::string::npos) << refused.output;
+  EXPECT_FALSE(std::filesystem::exists(missing));
+}
+
 // A personal key (every exercise names its student) holds one variant set per student; the
 // server poses one set to the class, so it refuses the file and names it.
 TEST(ServeStart, APersonalKeyIsRefused) {

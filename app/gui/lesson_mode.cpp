@@ -66,12 +66,13 @@ void checkHandoutTarget(const std::string& path, const std::string& lesson_path)
 void runLessonExport(const GuiOptions& o, int argc, char** argv) {
   const lesson::Lesson lesson = loadLessonFor(*o.export_lesson_path, std::nullopt);
   const QString dir = QString::fromStdString(o.out_path);
-  // The targets first: a wrong --out or --pdf is bad input, found before any rendering.
+  // The targets first, found before any rendering: a folder the system does not let rotlab
+  // create or write into is an IoError, as for every file written.
   if (!o.out_path.empty()) {
-    if (!QDir().mkpath(dir)) throw InputError("--out: cannot create the folder '" + o.out_path + "'");
+    if (!QDir().mkpath(dir)) throw IoError("--out: cannot create the folder '" + o.out_path + "'");
     QTemporaryFile probe(QDir(dir).filePath(QStringLiteral(".rotlab-write-test-XXXXXX")));
     if (!probe.open())
-      throw InputError("--out: cannot write to the folder '" + o.out_path + "': " + probe.errorString().toStdString());
+      throw IoError("--out: cannot write to the folder '" + o.out_path + "': " + probe.errorString().toStdString());
   }
   if (!o.pdf_path.empty()) checkHandoutTarget(o.pdf_path, *o.export_lesson_path);
   const char* display = std::getenv("DISPLAY");

@@ -11,8 +11,9 @@ Vec3 unitDirection(const Vec3& v, const char* which) {
     throw InputError(std::string(which) + " vector has a NaN or infinite component");
   const double n = std::hypot(v.x, v.y, v.z);
   if (!(n > 0.0)) throw InputError(std::string(which) + " vector is the zero vector; expected a direction");
-  // |v| overflows for components near the top of the range: its direction does not.
-  if (!std::isfinite(n)) return glm::normalize(v / std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}));
+  // |v| overflows for components near the top of the range, and keeps few bits for subnormal
+  // ones: the direction of v scaled by its largest component does neither.
+  if (!std::isfinite(n) || n < 0x1p-900) return glm::normalize(v / std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}));
   return v / n;
 }
 

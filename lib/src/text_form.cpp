@@ -262,34 +262,12 @@ std::string joinNumbers(const std::vector<double>& values) {
 
 std::string formKeyword(RotationForm form) { return specOf(form).keyword; }
 
-namespace {
-
-// For |value| >= 2^53 (an integer): whether it is exactly the decimal of its shortest text,
-// compared digit by digit with its exact expansion (std::to_chars fixed is exact).
-bool isShortDecimal(double value) {
-  char shortest[32], exact[400];
-  const double magnitude = std::abs(value);
-  const char* shortest_end = std::to_chars(shortest, shortest + sizeof shortest, magnitude, std::chars_format::scientific).ptr;
-  const char* exact_end = std::to_chars(exact, exact + sizeof exact, magnitude, std::chars_format::fixed, 0).ptr;
-  const std::string_view text(shortest, static_cast<std::size_t>(shortest_end - shortest));
-  const std::size_t e = text.find('e');
-  std::string digits;
-  for (char c : text.substr(0, e))
-    if (c != '.') digits += c;
-  const int exponent = std::stoi(std::string(text.substr(e + 1)));  // "+20"
-  const int zeros = exponent - static_cast<int>(digits.size()) + 1;
-  if (zeros < 0) return false;  // a fraction: not the integer value is
-  return std::string_view(exact, static_cast<std::size_t>(exact_end - exact)) == digits + std::string(static_cast<std::size_t>(zeros), '0');
-}
-
-}  // namespace
-
 void checkTextAngle(double angle, AngleUnit unit, std::string_view what) {
-  if (std::abs(angle) < 0x1p53 || isShortDecimal(angle)) return;
+  if (std::abs(angle) <= kLargestTextAngle) return;  // NaN and inf never reach here (parseNumber)
   const bool radians = unit == AngleUnit::Radians;
   throw InputError(std::string(what) + " " + formatNumberExact(angle) + (radians ? " rad" : " deg") +
-                   " is not held exactly by a double (beyond 2^53, about 9.0e15, its rounding spans whole " +
-                   (radians ? "radians" : "degrees") + "), so no turn can be read from it; reduce it by whole turns (" +
+                   " is too large: beyond 2^53 (about 9.0e15) a double does not hold every whole " +
+                   (radians ? "radian" : "degree") + ", so no turn can be read from it; reduce it by whole turns (" +
                    (radians ? "2 pi rad" : "360 deg") + ") first");
 }
 
@@ -391,10 +369,11 @@ ParsedRotation rotationFromWords(const RotationWords& words, const ParseOptions&
       break;
     }
     case RotationForm::RotationVector:
-      if (const double length = std::hypot(v[0], v[1], v[2]); !(length <= kLargestRotationVectorLength))
-        throw InputError("rotvec " + joinNumbers(v) + ": its length " + formatNumberExact(length) +
-                         (out.radians ? " rad" : " deg") + " is beyond 2^53 (about 9.0e15), where a double does not hold " +
-                         "every whole " + (out.radians ? "radian" : "degree") + "; give the axis times an angle within one turn");
+      if (const double length = std::hypot(v[0], v[1], v[2]); !(length <= kLargestTextAngle))
+        throw InputError("rotvec " + joinNumbers(v) + ": its length " +
+                         (std::isfinite(length) ? formatNumberExact(length) + (out.radians ? " rad" : " deg") : std::string("overflows and")) +
+                         " is beyond 2^53 (about 9.0e15), where a double does not hold every whole " +
+                         (out.radians ? "radian" : "degree") + "; give the axis times an angle within one turn");
       out.rotation = Rotation::fromRotationVector(Vec3(component(v[0]), component(v[1]), component(v[2])));
       break;
     case RotationForm::Identity:

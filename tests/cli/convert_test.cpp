@@ -168,14 +168,15 @@ TEST(ConvertInputs, EveryInputFormGivesTheSameRotation) {
 
 TEST(ConvertInputs, HugeDegreeAnglesAreReducedExactly) {
   // 10^n = 280 (mod 360) for n >= 3 (10^3 = 1000 = 2*360 + 280, and 280*10 = 2800 = 7*360 + 280),
-  // so 1e20 deg is exactly -80 deg. Converting 1e20 deg to radians first would give any angle.
+  // so 1e15 deg is exactly -80 deg. Converting 1e15 deg to radians first would be off by ulps of
+  // a 1.7e13 rad number (0.002 rad).
   const M3 expected_y = basic('y', degToRadL(-80));
   const M3 expected_zxz = mul(mul(basic('z', degToRadL(-80)), basic('x', degToRadL(-80))), basic('z', degToRadL(-80)));
   const std::vector<std::pair<std::vector<std::string>, M3>> cases = {
-      {{"--axis-angle", "0,1,0,1e20"}, expected_y},
-      {{"--text", "axis-angle 0,1,0 1e20"}, expected_y},
-      {{"--euler", "ZXZ,1e20,1e20,1e20"}, expected_zxz},
-      {{"--text", "euler ZXZ 1e20,1e20,1e20"}, expected_zxz},
+      {{"--axis-angle", "0,1,0,1e15"}, expected_y},
+      {{"--text", "axis-angle 0,1,0 1e15"}, expected_y},
+      {{"--euler", "ZXZ,1e15,1e15,1e15"}, expected_zxz},
+      {{"--text", "euler ZXZ 1e15,1e15,1e15"}, expected_zxz},
   };
   for (const auto& [input, expected] : cases) {
     SCOPED_TRACE(input[0] + " " + input[1]);
@@ -184,8 +185,8 @@ TEST(ConvertInputs, HugeDegreeAnglesAreReducedExactly) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_LT(maxAbsDiff(jsonMatrix(parseJson(run.out).at("matrix")), expected), 1e-15L);
   }
-  // A huge angle the double does not hold (the double nearest 1e308 is no multiple of a
-  // degree one could name) is refused, as is a rotvec longer than 2^53: no arbitrary turn.
+  // An angle beyond 2^53 (a double does not hold every whole degree there) is refused, as is a
+  // rotvec longer than 2^53: no arbitrary turn.
   for (const std::vector<std::string>& input : {std::vector<std::string>{"--axis-angle", "1,1,1,1e308"}, {"--euler", "ZXZ,1e300,0,0"},
                                                 {"--rotvec", "0,0,1e20"}, {"--text", "axis-angle 1,0,0 1e300 rad"}}) {
     SCOPED_TRACE(input[0] + " " + input[1]);

@@ -632,6 +632,18 @@ TEST(ExerciseChecker, UnreadableAnswersAreErrorsNamingTheProblem) {
   EXPECT_THROW(check(c, "maybe"), AnswerError);
 }
 
+// Angles of an answer are read as every text's angles: degrees reduced modulo 360 exactly. 80 deg
+// about z in intrinsic XYZ is (0, 0, 80); 4503599627370200 = 360 * 12509998964917 + 80 < 2^53 is
+// exactly 80 deg (converted to radians unreduced it would carry a 0.9 deg rounding).
+TEST(ExerciseChecker, HugeExactAnglesInAnAnswerAreReducedLikeAnyText) {
+  Exercise e = lectureEulerExercise();
+  e.parameters = AxisAngleToEuler{rotlab::Vec3(0, 0, 1), rotlab::degToRad(80.0), rotlab::EulerSequence::parse("XYZ")};
+  const Verdict v = check(e, "0, 0, 4503599627370200");
+  EXPECT_TRUE(v.correct) << v.error_text;
+  EXPECT_TRUE(check(e, "0, 0, 80").correct);
+  EXPECT_THROW(check(e, "0, 0, 1e20"), AnswerError);  // beyond 2^53: no turn to read
+}
+
 TEST(ExerciseChecker, TolerancesAreHonoured) {
   Exercise e = lectureEulerExercise();
   const auto a = solve(e).values;

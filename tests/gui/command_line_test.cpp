@@ -62,7 +62,12 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
     const ProcessRun r = runGui(c.args);
     EXPECT_EQ(r.exit_code, 1) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
     EXPECT_TRUE(r.err.contains(c.must_mention)) << c.args.join(' ').toStdString() << "\n" << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("/nonexistent/"))) << r.err.toStdString();  // the path named
   }
+  // A folder given as a keyframe file is the user's value (InputError), as in the CLI.
+  const ProcessRun folder = runGui({"--render", "--keyframes", "/tmp", "--out", "x.png"});
+  EXPECT_EQ(folder.exit_code, 2) << folder.err.toStdString();
+  EXPECT_TRUE(folder.err.contains(QStringLiteral("is a folder"))) << folder.err.toStdString();
 }
 
 TEST(CommandLine, RenderWritesAPngOfTheRequestedSize) {

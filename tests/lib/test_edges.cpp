@@ -646,13 +646,16 @@ TEST(Edges, TextFormWithEdgeNumbers) {
       {"matrix 1e-310,0,0,0,1e-310,0,0,0,1e-310", {"not a rotation"}},
       {"matrix 1e308,0,0,0,1e308,0,0,0,1e308", {"not a rotation"}},
       {"matrix 1.7976931348623157e308,0,0,0,1,0,0,0,1", {"not a rotation"}},
-      // Angles beyond 2^53 that are not the decimal written: no turn can be read from them.
-      {"axis-angle 1,1,1 1e300 rad", {"angle 1e+300 rad", "not held exactly", "2 pi rad"}},
-      {"axis-angle 0,0,1 -1.7976931348623157e308", {"angle -1.7976931348623157e+308 deg", "not held exactly", "360 deg"}},
-      {"euler xyz 1e300,1e-310,-1e300 rad", {"angle 1e+300 rad", "not held exactly"}},
-      {"euler ZXZ 1e308,0,0", {"angle 1e+308 deg", "not held exactly"}},
+      // Angles beyond 2^53, where a double does not hold every whole unit: no turn can be read.
+      {"axis-angle 1,1,1 1e300 rad", {"angle 1e+300 rad", "too large", "2^53", "2 pi rad"}},
+      {"axis-angle 0,0,1 -1.7976931348623157e308", {"angle -1.7976931348623157e+308 deg", "too large", "360 deg"}},
+      {"euler xyz 1e300,1e-310,-1e300 rad", {"angle 1e+300 rad", "too large"}},
+      {"euler ZXZ 1e308,0,0", {"angle 1e+308 deg", "too large"}},
+      {"axis-angle 0,0,1 1e20", {"angle 1e+20 deg", "too large"}},
+      {"axis-angle 0,0,1 9007199254740994", {"angle 9007199254740994 deg", "too large"}},  // 2^53 + 2
       {"rotvec 1e300,1e300,1e300 rad", {"rotvec", "length", "beyond 2^53"}},
       {"rotvec 0,0,1e20", {"rotvec", "length 1e+20 deg", "beyond 2^53"}},
+      {"rotvec 1.7e308,1.7e308,0", {"rotvec", "overflows", "beyond 2^53"}},
   };
   for (const Refusal& r : refusals) {
     SCOPED_TRACE(r.text);
@@ -668,8 +671,8 @@ TEST(Edges, TextFormWithEdgeNumbers) {
   const char* accepted[] = {
       "quat 1e-310,0,0,0",          "quat 4.9e-324,0,0,0",        "quat 0,0,0,-1e-310",
       "quat 1e308,1e308,1e308,1e308", "axis-angle 1e-310,0,0 90",  "axis-angle 1e308,1e308,1e308 90",
-      "axis-angle 1,1,1 1e-310",    "axis-angle 1,1,1 1e12",      "axis-angle 1,1,1 1e20 rad",
-      "axis-angle 0,0,1 -1e22",     "euler ZXZ 1e12,-1e12,1e15",  "euler xyz 1e20,1e-310,-1e21 rad",
+      "axis-angle 1,1,1 1e-310",    "axis-angle 1,1,1 1e12",      "axis-angle 1,1,1 1e15 rad",
+      "axis-angle 0,0,1 -9007199254740992", "euler ZXZ 1e12,-1e12,1e15", "euler xyz 1e15,1e-310,-1e14 rad",
       "euler YXY 1e-310,1e-310,1e-310", "rotvec 1e-310,0,0",      "rotvec 1e12,0,0",
       "rotvec 1e15,1e15,1e15 rad",  "matrix 1,0,0,0,1,0,0,0,1.0000001",
   };
@@ -695,7 +698,7 @@ TEST(Edges, TextFormWithEdgeNumbers) {
 // HugeAnglesInDegreesWrapExactly for the remainders), and the
 // text form must give exactly the rotation of -80 deg (wrapTo180 is exact in degrees), not
 // that of 1e12 * pi/180 rad, whose rounding (ulp 4e-6 rad at 1.7e10 rad) turns the result by
-// microradians - and by anything at all for 1e20 deg.
+// microradians - and by anything at all for 2^52 deg.
 TEST(Edges, TextFormHugeDegreesAreReducedExactly) {
   const struct {
     const char* huge;
@@ -703,10 +706,10 @@ TEST(Edges, TextFormHugeDegreesAreReducedExactly) {
   } cases[] = {
       {"axis-angle 1,1,1 1e12", "axis-angle 1,1,1 -80"},
       {"axis-angle 0,0,1 -1e12", "axis-angle 0,0,1 80"},
-      {"axis-angle 0,1,0 1e20", "axis-angle 0,1,0 -80"},
+      {"axis-angle 0,1,0 1e15", "axis-angle 0,1,0 -80"},
       {"euler ZXZ 1e12,0,1e12", "euler ZXZ -80,0,-80"},
       {"euler xyz 1e15,1e12,-1e12", "euler xyz -80,-80,80"},
-      {"euler YXZ 1e22,0,0", "euler YXZ -80,0,0"},  // 10^22, the largest power of ten a double holds
+      {"euler YXZ 4503599627370496,0,0", "euler YXZ 16,0,0"},  // 2^52 deg = 360 * 12509998964918 + 16
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.huge);

@@ -481,7 +481,15 @@ void ExercisePanel::setPickerVisible(bool visible) {
   picker_->setVisible(visible);
   practice_->setVisible(visible);
   origin_->setVisible(visible);  // "Lesson step N: ..." repeats the slide's title
-  if (!visible && practice_->isChecked()) practice_->setChecked(false);  // a lesson's exercises are its own
+  // A lesson's exercises are its own: practice mode is off while the picker is hidden, and as
+  // it was when the picker shows again.
+  if (!visible && picker_was_practising_ == std::nullopt) {
+    picker_was_practising_ = practice_->isChecked();
+    practice_->setChecked(false);
+  } else if (visible && picker_was_practising_) {
+    practice_->setChecked(*picker_was_practising_);
+    picker_was_practising_.reset();
+  }
   refreshScore();
 }
 

@@ -86,7 +86,8 @@ class ExercisePanel : public QWidget {
   bool animatesRingByRing() const { return ring_by_ring_; }
   /// Shows or hides the controls that pick or generate an exercise (kind, seed, New, Lecture
   /// exercise, Open file), practice mode and the line naming where the exercise comes from: a
-  /// lesson poses its own exercises (its slide names them) and hides them.
+  /// lesson poses its own exercises (its slide names them) and hides them. Practice mode is off
+  /// while they are hidden and comes back as it was.
   void setPickerVisible(bool visible);
   bool pickerVisible() const { return !picker_->isHidden(); }
   /// The height the panel needs to show everything down to its answer line and Check (the
@@ -124,6 +125,7 @@ class ExercisePanel : public QWidget {
   bool ring_by_ring_ = false;
 
   QWidget* picker_;
+  std::optional<bool> picker_was_practising_;  // practice mode when the picker was hidden
   QComboBox* kind_;
   QSpinBox* seed_;
   QComboBox* sequence_;

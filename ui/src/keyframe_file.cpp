@@ -3,6 +3,7 @@
 #include "session/atomic_file.hpp"
 
 #include <QFile>
+#include <QFileInfo>
 
 #include <nlohmann/json.hpp>
 
@@ -95,6 +96,7 @@ std::string keyframeJson(const KeyframeSet& set) {
 }
 
 KeyframeSet loadKeyframeFile(const QString& path) {
+  if (QFileInfo(path).isDir()) throw InputError("keyframe file '" + path.toStdString() + "' is a folder, expected a file");
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly))
     throw IoError("cannot read keyframe file '" + path.toStdString() + "': " + file.errorString().toStdString());

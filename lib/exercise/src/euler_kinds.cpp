@@ -52,13 +52,15 @@ Verdict checkAngles(const Exercise& e, const Key& key, const ParsedAnswer& a, bo
   const Rotation target = *key.rotation;
   const double tol = e.tolerance.angle_deg;
   const bool answer_rad = a.unit == Unit::Unspecified ? e.radians : a.unit == Unit::Radians;
-  try {  // an angle beyond 2^53 that no double holds: no turn to compare (text_form.hpp)
-    for (double v : a.numbers) checkTextAngle(v, answer_rad ? AngleUnit::Radians : AngleUnit::Degrees, "angle");
-  } catch (const InputError& err) {
-    throw AnswerError(err.what());
-  }
+  // As every angle of a text (text_form.hpp): degrees reduced modulo 360 exactly, and beyond
+  // 2^53 refused (no turn can be read from such a number).
   const auto toRad = [](const std::vector<double>& v, bool rad) {
-    return EulerAnglesRad{fromShown(v[0], rad), fromShown(v[1], rad), fromShown(v[2], rad)};
+    try {
+      const AngleUnit unit = rad ? AngleUnit::Radians : AngleUnit::Degrees;
+      return EulerAnglesRad{angleRadFromText(v[0], unit), angleRadFromText(v[1], unit), angleRadFromText(v[2], unit)};
+    } catch (const InputError& err) {
+      throw AnswerError(err.what());
+    }
   };
   const EulerAnglesRad ang = toRad(a.numbers, answer_rad);
   const auto gives = [&](const EulerSequence& s, const EulerAnglesRad& x, const Rotation& r) {
@@ -107,8 +109,8 @@ Verdict checkAngles(const Exercise& e, const Key& key, const ParsedAnswer& a, bo
     } else if (!eachAngleWithin(key.values)) {
       v.notes.push_back("an equivalent form of the key " + join(key.values, 4) + " (angles differ by multiples of 360°)");
     }
-    const double range = radToDeg(kPi) + tol;
-    if (std::any_of(ang.begin(), ang.end(), [&](double x) { return std::abs(radToDeg(x)) > range; }))
+    const double range = (answer_rad ? kPi : 180.0) + (answer_rad ? degToRad(tol) : tol);  // as written
+    if (std::any_of(a.numbers.begin(), a.numbers.end(), [&](double x) { return std::abs(x) > range; }))
       v.notes.push_back("angles wrapped by 360° (the key gives them in (−180°, 180°])");
     if (a.unit == Unit::Radians && !e.radians) v.notes.push_back("read as radians, as your answer says");
     if (a.unit == Unit::Degrees && e.radians) v.notes.push_back("read as degrees, as your answer says");

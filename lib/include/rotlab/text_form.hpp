@@ -54,13 +54,12 @@ enum class AngleUnit { Unspecified, Degrees, Radians };
 /// 1e12 * pi/180 rad would carry the rounding of a 1.7e10 rad number.
 double angleRadFromText(double angle, AngleUnit unit);
 
-/// Beyond 2^53 a double does not hold every whole degree (or radian), so an angle there reads
-/// as a turn only if the double is exactly the decimal its shortest text writes (1e12 and
-/// 1e20 are; the double nearest 1e308 is not, and would read as 64 deg). checkTextAngle
-/// throws InputError naming `what` ("angle") and the value for any other angle beyond 2^53;
-/// angleRadFromText checks every angle with it. A rotvec's length, not reduced, must stay
-/// within 2^53 (kLargestRotationVectorLength) in its unit.
-inline constexpr double kLargestRotationVectorLength = 0x1p53;
+/// The largest magnitude an angle written in a text may have, in its own unit (degrees or
+/// radians; a rotvec's length likewise): 2^53. Beyond it a double does not hold every whole
+/// degree (or radian), so no turn can be read from the number written (the double nearest
+/// 1e308 is no number one wrote). checkTextAngle throws InputError naming `what` ("angle")
+/// and the value beyond it; angleRadFromText checks every angle with it.
+inline constexpr double kLargestTextAngle = 0x1p53;
 void checkTextAngle(double angle, AngleUnit unit, std::string_view what);
 
 struct ParseOptions {

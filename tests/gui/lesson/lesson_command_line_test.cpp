@@ -185,7 +185,7 @@ TEST(LessonCommandLine, AnUnwritableFolderIsACleanError) {
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
   }
   const ProcessRun r = runGui({"--export-lesson", data("small.md"), "--out", file + "/steps"});
-  EXPECT_EQ(r.exit_code, 2) << r.err.toStdString();
+  EXPECT_EQ(r.exit_code, 1) << r.err.toStdString();  // the system refused (IoError)
   EXPECT_TRUE(r.err.contains(file)) << r.err.toStdString();
   const QString read_only = tmp.filePath("read-only");
   ASSERT_TRUE(QDir().mkpath(read_only));
@@ -194,7 +194,7 @@ TEST(LessonCommandLine, AnUnwritableFolderIsACleanError) {
     GTEST_SKIP() << "running as a user who may write anywhere (root)";
   }
   const ProcessRun ro = runGui({"--export-lesson", data("small.md"), "--out", read_only});
-  EXPECT_EQ(ro.exit_code, 2) << ro.err.toStdString();
+  EXPECT_EQ(ro.exit_code, 1) << ro.err.toStdString();
   EXPECT_TRUE(ro.err.contains(read_only)) << ro.err.toStdString();
   EXPECT_TRUE(QDir(read_only).entryList(QDir::Files).isEmpty());
 }

@@ -271,7 +271,7 @@ TEST(LessonHandout, AFolderThatTakesNoFilesIsRefused) {
     GTEST_SKIP() << "running as a user who may write anywhere (root): the read-only folder is not checked";
   }
   const ProcessRun ro = runGui({"--export-lesson", data("handout.md"), "--pdf", read_only + "/handout.pdf"});
-  EXPECT_EQ(ro.exit_code, 2) << ro.err.toStdString();
+  EXPECT_EQ(ro.exit_code, 1) << ro.err.toStdString();  // the system refused (IoError)
   EXPECT_TRUE(ro.err.contains(read_only)) << ro.err.toStdString();
   EXPECT_EQ(QDir(read_only).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("handout.pdf")});
   QFile old(read_only + "/handout.pdf");

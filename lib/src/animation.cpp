@@ -89,7 +89,7 @@ Rotation KeyframePath::evaluate(InterpolationMethod method, double u) const {
   const Rotation& b = keys_[s.i + 1];
   switch (method) {
     case InterpolationMethod::Slerp:
-      return Rotation::fromQuaternion(slerp(a.quaternion(), b.quaternion(), s.t, ShortestPath::Yes));
+      return slerp(a, b, s.t);
     case InterpolationMethod::Nlerp:
       return Rotation::fromQuaternion(nlerp(a.quaternion(), b.quaternion(), s.t, ShortestPath::Yes));
     case InterpolationMethod::EulerLerp:

@@ -1,6 +1,7 @@
 #include <rotlab/angle.hpp>
 #include <rotlab/interpolation.hpp>
 #include <rotlab/matrix.hpp>
+#include <rotlab/rotation.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -58,13 +59,10 @@ double inverseSqrt(double n2) {
 
 }  // namespace
 
-Quaternion slerp(const Quaternion& q0_in, const Quaternion& q1_in, double t, ShortestPath shortest) {
-  checkT(t);
-  const double n0 = q0_in.squaredNorm(), n1 = q1_in.squaredNorm();
-  if (!(n0 > 0x1p-900 && n0 < 0x1p900 && n1 > 0x1p-900 && n1 < 0x1p900)) [[unlikely]]
-    return slerp(q0_in.normalized(), q1_in.normalized(), t, shortest);  // throws for 0, NaN, inf
-  const Quaternion q0 = q0_in * inverseSqrt(n0);
-  Quaternion q1 = q1_in * inverseSqrt(n1);
+namespace {
+
+// slerp of unit q0 and q1: the arc angle, then cos(tW) q0 + sin(tW) p.
+inline Quaternion slerpOfUnit(const Quaternion& q0, Quaternion q1, double t, ShortestPath shortest) {
   const double d = dot(q0, q1);
   if (shortest == ShortestPath::Yes) q1 = std::copysign(1.0, d) * q1;
   // The arc angle W from the shorter of the chords |q1 - q0| = 2 sin(W/2) and
@@ -90,6 +88,26 @@ Quaternion slerp(const Quaternion& q0_in, const Quaternion& q1_in, double t, Sho
   const double phi = t * omega;
   const SinCos sc = phi >= 0.0 && phi <= kPi / 2.0 ? sinCosFirstQuadrant(phi) : SinCos{std::sin(phi), std::cos(phi)};
   return sc.cos * q0 + (sc.sin / sin_omega) * orthogonal;
+}
+
+}  // namespace
+
+Quaternion slerp(const Quaternion& q0_in, const Quaternion& q1_in, double t, ShortestPath shortest) {
+  checkT(t);
+  const double n0 = q0_in.squaredNorm(), n1 = q1_in.squaredNorm();
+  if (!(n0 > 0x1p-900 && n0 < 0x1p900 && n1 > 0x1p-900 && n1 < 0x1p900)) [[unlikely]]
+    return slerp(q0_in.normalized(), q1_in.normalized(), t, shortest);  // throws for 0, NaN, inf
+  return slerpOfUnit(q0_in * inverseSqrt(n0), q1_in * inverseSqrt(n1), t, shortest);
+}
+
+Rotation slerp(const Rotation& r0, const Rotation& r1, double t) {
+  checkT(t);
+  // Both are unit by type: nothing to normalize. The result is unit to a few ulps (cos^2 +
+  // sin^2 of two orthonormal quaternions), within the type's kExactUnitTolerance.
+  const Quaternion q = slerpOfUnit(r0.q_, r1.q_, t, ShortestPath::Yes);
+  // canonical() without a branch on the sign of w, which is random along random arcs.
+  if (q.w == 0.0) [[unlikely]] return Rotation(q.canonical());
+  return Rotation(std::copysign(1.0, q.w) * q);
 }
 
 Quaternion nlerp(const Quaternion& q0_in, const Quaternion& q1_in, double t, ShortestPath shortest) {

@@ -172,6 +172,20 @@ void m2e_ZXZ_eigen(benchmark::State& s) {
 void slerp_rotlab(benchmark::State& s) {
   convertAll<Quaternion>(s, [](const Inputs& in, std::size_t i) { return slerp(in.q[i], in.q_next[i], in.t[i]); });
 }
+// slerp of two Rotations: unit by type, nothing normalized. The peers as in slerp.
+const std::vector<Rotation>& nextRotations() {
+  static const std::vector<Rotation> r = [] {
+    std::vector<Rotation> v;
+    for (const Quaternion& q : inputs().q_next) v.push_back(Rotation::fromQuaternion(q));
+    return v;
+  }();
+  return r;
+}
+void rslerp_rotlab(benchmark::State& s) {
+  const std::vector<Rotation>& r0 = rotations();
+  const std::vector<Rotation>& r1 = nextRotations();
+  convertAll<Rotation>(s, [&r0, &r1](const Inputs& in, std::size_t i) { return slerp(r0[i], r1[i], in.t[i]); });
+}
 void slerp_glm(benchmark::State& s) {
   convertAll<glm::dquat>(s, [](const Inputs& in, std::size_t i) { return glm::slerp(in.gq[i], in.gq_next[i], in.t[i]); });
 }
@@ -385,6 +399,7 @@ const Group kGroups[] = {
     {"m2e_ZYX", "matrix -> Euler ZYX"},
     {"m2e_ZXZ", "matrix -> Euler ZXZ"},
     {"slerp", "slerp"},
+    {"rslerp", "slerp of two Rotations (unit by type)"},
     {"rotate", "rotate a vector"},
     {"batch_inprocess", "parse + all conversions, per line"},
     {"batch_cli", "`rotlab convert --batch`, per line"},
@@ -401,7 +416,8 @@ void registerAll() {
       {"q2e_ZXZ/eigen", q2e_ZXZ_eigen},   {"m2e_ZYX/rotlab", m2e_ZYX_rotlab}, {"m2e_ZYX/glm", m2e_ZYX_glm},
       {"m2e_ZYX/eigen", m2e_ZYX_eigen},   {"m2e_ZXZ/rotlab", m2e_ZXZ_rotlab}, {"m2e_ZXZ/glm", m2e_ZXZ_glm},
       {"m2e_ZXZ/eigen", m2e_ZXZ_eigen},   {"slerp/rotlab", slerp_rotlab}, {"slerp/glm", slerp_glm},
-      {"slerp/eigen", slerp_eigen},       {"rotate/rotlab", rotate_rotlab}, {"rotate/glm", rotate_glm},
+      {"slerp/eigen", slerp_eigen},       {"rslerp/rotlab", rslerp_rotlab}, {"rslerp/glm", slerp_glm},
+      {"rslerp/eigen", slerp_eigen},      {"rotate/rotlab", rotate_rotlab}, {"rotate/glm", rotate_glm},
       {"rotate/eigen", rotate_eigen},
   };
   for (const auto& [name, fn] : micro) benchmark::RegisterBenchmark(name, fn)->Unit(benchmark::kMicrosecond);

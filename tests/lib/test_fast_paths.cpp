@@ -123,6 +123,48 @@ TEST(FastPaths, SlerpSmallArcsAndEndpoints) {
   }
 }
 
+// slerp of two Rotations (no normalization: unit by type) against the same reference, short
+// arcs to half turns, t inside and outside [0, 1]: canonical (w >= 0), unit to rounding, the
+// start itself at t = 0 (beyond nlerp's arcs), and the quaternion overload's rotation.
+TEST(FastPaths, SlerpOfRotations) {
+  TestRng rng(1987);
+  double worst_inside = 0.0, worst_outside = 0.0, worst_unit = 0.0;
+  for (int n = 0; n < 20000; ++n) {
+    const rotlab::Rotation r0 = rotlab::Rotation::fromQuaternion(rng.unitQuaternion());
+    const double arc = std::pow(10.0, rng.uniform(-14.0, std::log10(kPi)));
+    const rotlab::Rotation r1 =
+        rotlab::Rotation::fromQuaternion(rotlab::Quaternion::fromAxisAngle(rng.direction(), arc) * r0.quaternion());
+    const double t = n % 4 == 3 ? rng.uniform(-3.0, 4.0) : rng.uniform(0.0, 1.0);
+    const Quaternion s = rotlab::slerp(r0, r1, t).quaternion();
+    const QL ref = slerpReference(r0.quaternion(), dot(r0.quaternion(), r1.quaternion()) < 0 ? -r1.quaternion() : r1.quaternion(), t);
+    const QL ref_canonical = ref.w < 0 ? QL{-ref.w, -ref.x, -ref.y, -ref.z} : ref;
+    ASSERT_GE(s.w, 0.0);
+    const double err = distance(s, ref_canonical);
+    (t >= 0 && t <= 1 ? worst_inside : worst_outside) = std::max(t >= 0 && t <= 1 ? worst_inside : worst_outside, err);
+    worst_unit = std::max(worst_unit, std::abs(quatNorm(s) - 1.0));
+    EXPECT_LT(maxAbsDiffUpToSign(s, rotlab::slerp(r0.quaternion(), r1.quaternion(), t)), 2e-15);
+    if (arc < 1e-11) continue;  // W < 1e-12 is nlerp, whose normalization may move the start by an ulp
+    const rotlab::Rotation start = rotlab::slerp(r0, r1, 0.0);
+    ASSERT_EQ(start.quaternion().w, r0.quaternion().w);
+    ASSERT_EQ(start.quaternion().x, r0.quaternion().x);
+    ASSERT_EQ(start.quaternion().y, r0.quaternion().y);
+    ASSERT_EQ(start.quaternion().z, r0.quaternion().z);
+  }
+  EXPECT_LT(worst_inside, 6e-16);
+  EXPECT_LT(worst_outside, 2e-15);
+  EXPECT_LT(worst_unit, 6e-16);
+  std::printf("slerp of Rotations: %.2e in [0, 1], %.2e outside, |q| - 1 up to %.2e\n", worst_inside, worst_outside, worst_unit);
+  // A half turn (w = 0 at t = 1) and the same rotation twice stay canonical and unit.
+  const rotlab::Rotation half = rotlab::Rotation::fromAxisAngle({1, 0, 0}, kPi);
+  for (double t : {0.0, 0.5, 1.0, 2.0}) {
+    const Quaternion q = rotlab::slerp(rotlab::Rotation::identity(), half, t).quaternion();
+    EXPECT_EQ(q.canonical(), q) << t;
+    EXPECT_NEAR(quatNorm(q), 1.0, 1e-15);
+    EXPECT_NEAR(rotlab::slerp(half, half, t).quaternion().x, 1.0, 1e-15);
+  }
+  EXPECT_THROW(rotlab::slerp(half, half, std::nan("")), rotlab::InputError);
+}
+
 // Shepperd's four cases (largest of w, x, y, z) and rotations by 180 deg (w = 0, where the
 // canonical sign rule applies) against Eigen's conversion and the canonical form.
 TEST(FastPaths, MatrixToQuaternionEveryCase) {

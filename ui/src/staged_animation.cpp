@@ -48,7 +48,7 @@ StagedAnimation::Pose StagedAnimation::pose() const {
   }
   if (last) return {stages_[i].rotation, std::nullopt};  // exactly the result, not slerp's rounding
   const Rotation from = i == 0 ? Rotation::identity() : stages_[i - 1].rotation;
-  return {Rotation::fromQuaternion(slerp(from.quaternion(), stages_[i].rotation.quaternion(), u)), std::nullopt};
+  return {slerp(from, stages_[i].rotation, u), std::nullopt};
 }
 
 }  // namespace rotlab::ui

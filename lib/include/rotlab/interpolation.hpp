@@ -3,6 +3,7 @@
 
 #include <rotlab/euler.hpp>
 #include <rotlab/quaternion.hpp>
+#include <rotlab/rotation.hpp>
 #include <rotlab/types.hpp>
 
 #include <vector>
@@ -25,6 +26,9 @@ Quaternion slerpLecture(const Quaternion& q1, const Quaternion& q2, double t,
 /// ShortestPath::No (no unique great circle).
 Quaternion slerp(const Quaternion& q0, const Quaternion& q1, double t,
                  ShortestPath shortest = ShortestPath::Yes);
+/// The same slerp between two rotations (the shorter arc; nothing to normalize: a Rotation is
+/// unit). Throws InputError for a NaN or infinite t.
+Rotation slerp(const Rotation& r0, const Rotation& r1, double t);
 
 /// Normalized linear interpolation: fast, on the same arc as slerp, but not at constant speed.
 Quaternion nlerp(const Quaternion& q0, const Quaternion& q1, double t,

@@ -66,6 +66,7 @@ class Rotation {
 
  private:
   explicit Rotation(const Quaternion& canonical_unit) : q_(canonical_unit) {}
+  friend Rotation slerp(const Rotation& r0, const Rotation& r1, double t);  // interpolation.hpp
   Quaternion q_ = Quaternion::identity();
 };
 

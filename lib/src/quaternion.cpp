@@ -101,6 +101,9 @@ Quaternion Quaternion::normalized() const {
 }
 
 Quaternion Quaternion::canonical() const {
+  // Almost always decided by w, whose sign is random for random input: a sign product, not a
+  // branch the CPU mispredicts half the time. NaN fails the comparison and goes the long way.
+  if (std::abs(w) > 0.0) [[likely]] return std::copysign(1.0, w) * *this;
   const double c[4] = {w, x, y, z};
   for (double v : c) {
     if (v > 0.0) return *this;

@@ -263,10 +263,13 @@ std::string joinNumbers(const std::vector<double>& values) {
 std::string formKeyword(RotationForm form) { return specOf(form).keyword; }
 
 void checkTextAngle(double angle, AngleUnit unit, std::string_view what) {
-  if (std::abs(angle) <= kLargestTextAngle) return;  // NaN and inf never reach here (parseNumber)
+  if (std::abs(angle) <= kLargestTextAngle) return;
   const bool radians = unit == AngleUnit::Radians;
-  throw InputError(std::string(what) + " " + formatNumberExact(angle) + (radians ? " rad" : " deg") +
-                   " is too large: beyond 2^53 (about 9.0e15) a double does not hold every whole " +
+  // An angle as written is finite (parseNumber); a length computed from finite numbers (a
+  // rotvec's) may overflow, and is then named so rather than printed as inf.
+  const std::string size = std::isfinite(angle) ? " " + formatNumberExact(angle) + (radians ? " rad" : " deg") + " is too large:"
+                                                : " overflows:";
+  throw InputError(std::string(what) + size + " beyond 2^53 (about 9.0e15) a double does not hold every whole " +
                    (radians ? "radian" : "degree") + ", so no turn can be read from it; reduce it by whole turns (" +
                    (radians ? "2 pi rad" : "360 deg") + ") first");
 }
@@ -369,11 +372,8 @@ ParsedRotation rotationFromWords(const RotationWords& words, const ParseOptions&
       break;
     }
     case RotationForm::RotationVector:
-      if (const double length = std::hypot(v[0], v[1], v[2]); !(length <= kLargestTextAngle))
-        throw InputError("rotvec " + joinNumbers(v) + ": its length " +
-                         (std::isfinite(length) ? formatNumberExact(length) + (out.radians ? " rad" : " deg") : std::string("overflows and")) +
-                         " is beyond 2^53 (about 9.0e15), where a double does not hold every whole " +
-                         (out.radians ? "radian" : "degree") + "; give the axis times an angle within one turn");
+      checkTextAngle(std::hypot(v[0], v[1], v[2]), out.radians ? AngleUnit::Radians : AngleUnit::Degrees,
+                     "rotvec " + joinNumbers(v) + ": its length");
       out.rotation = Rotation::fromRotationVector(Vec3(component(v[0]), component(v[1]), component(v[2])));
       break;
     case RotationForm::Identity:

@@ -272,33 +272,33 @@ void ClassroomMode::fitEditorToContent() {
   const int text_needed_h = view_->heightNeededAtSmallestType() + (text_dock_->height() - view_->height());
   // An exercise's question, answer line and Check always show whole: they are the step's
   // point; the slide's text then gives up room (down to its smallest type, then it scrolls).
-  keepTheQuestionShown();
+  const int floor_px = keepTheQuestionShown();
   const int editor_h = std::min({content_h + chrome_h, static_cast<int>(window_->height() * kMaxEditorHeightFraction),
                                  column_h - text_needed_h});
-  front_editor_->setMaximumHeight(std::max(editor_h, editor_floor_px_));
+  front_editor_->setMaximumHeight(std::max(editor_h, floor_px));
   // The estimate checked against the laid-out slide: while its text still lacks room, the
   // editor gives it up (a few rounds, once the layout has run).
   QTimer::singleShot(0, this, [this] { giveTheTextRoom(3); });
 }
 
-void ClassroomMode::keepTheQuestionShown() {
-  editor_floor_px_ = front_editor_->minimumSizeHint().height();
-  if (front_editor_ != explorer_.docks->editor(Editor::Exercise) || explorer_.exercise == nullptr) return;
+int ClassroomMode::keepTheQuestionShown() {
+  const int least_px = front_editor_->minimumSizeHint().height();
+  if (front_editor_ != explorer_.docks->editor(Editor::Exercise) || explorer_.exercise == nullptr) return least_px;
   int frame_px = 0;
   if (const auto* area = qobject_cast<QScrollArea*>(front_editor_->widget())) frame_px = 2 * area->frameWidth();
   const int chrome_h = front_editor_->height() - front_editor_->widget()->height();  // its title bar
   // As laid out now: the question's lines depend on the column's width, known after a layout.
   const int question_px = explorer_.exercise->questionBottomPx() + frame_px;
   front_editor_->widget()->setMinimumHeight(question_px);  // the dock layout gives it that much
-  editor_floor_px_ = std::max(editor_floor_px_, question_px + chrome_h);
-  if (front_editor_->maximumHeight() < editor_floor_px_) front_editor_->setMaximumHeight(editor_floor_px_);
+  const int floor_px = std::max(least_px, question_px + chrome_h);
+  if (front_editor_->maximumHeight() < floor_px) front_editor_->setMaximumHeight(floor_px);
+  return floor_px;
 }
 
 void ClassroomMode::giveTheTextRoom(int rounds) {
   if (!active_ || front_editor_ == nullptr || rounds <= 0) return;
-  keepTheQuestionShown();
+  const int floor_px = keepTheQuestionShown();
   const int missing_px = view_->missingHeightPx();
-  const int floor_px = std::max(editor_floor_px_, front_editor_->minimumSizeHint().height());
   if (missing_px <= 0 || front_editor_->height() <= floor_px) return;
   front_editor_->setMaximumHeight(std::max(floor_px, front_editor_->height() - missing_px - 8));
   QTimer::singleShot(0, this, [this, rounds] { giveTheTextRoom(rounds - 1); });
@@ -494,7 +494,12 @@ void ClassroomMode::windowResized(const QSize& old_size, const QSize& new_size) 
     return;
   }
   applyScale();
-  if (active_ && old_size.width() != new_size.width()) resizeTextColumn();
+  if (!active_) return;
+  if (old_size.width() != new_size.width()) resizeTextColumn();
+  // The question's lines and the slide's room depend on the size: fitted again once laid out.
+  QTimer::singleShot(0, this, [this] {
+    if (active_) fitEditorToContent();
+  });
 }
 
 void ClassroomMode::setSpeakerNotesVisible(bool visible) {

@@ -113,8 +113,9 @@ class ClassroomMode : public QObject {
   void fitEditorToContent();
   void setPaneHintsVisible(bool visible);  // the panes' hint lines (off on a slide)
   void giveTheTextRoom(int rounds);
-  // An exercise's question, answer line and Check: the front editor's least height.
-  void keepTheQuestionShown();
+  // The front editor's least height, which keeps an exercise's question, answer line and
+  // Check shown (set as its widget's minimum); returned in pixels.
+  int keepTheQuestionShown();
   void restoreExplorerLayout();
   void showStep(int step_number);
   void applyScale();
@@ -164,7 +165,6 @@ class ClassroomMode : public QObject {
   double scale_ = 0.0;
   ExplorerLook explorer_look_;
   QDockWidget* front_editor_ = nullptr;  // the current step's editor in front
-  int editor_floor_px_ = 0;  // the front editor never below: an exercise's question and Check
 };
 
 }  // namespace rotlab::ui

@@ -174,6 +174,26 @@ TEST(Editors, TextInputAppliesValidAndMarksInvalidText) {
   EXPECT_FALSE(e.text.lineEdit()->property("invalid").toBool());
 }
 
+// "Edit current" while the form asked for is the hidden answer leaves the line empty with the
+// hidden note; once the answer is checked (the hiding lifted) the note goes too.
+TEST(Editors, TextInputsHiddenNoteGoesWithTheHiding) {
+  Editors e;
+  e.model.setAxisAngle(Vec3(0, 0, 1), degToRad(30.0));
+  e.model.hideAnswer(HiddenAnswer{{RotationForm::AxisAngle}});
+  QPushButton* edit_current = nullptr;
+  for (QPushButton* b : e.text.findChildren<QPushButton*>())
+    if (b->text() == QStringLiteral("Edit current")) edit_current = b;
+  ASSERT_NE(edit_current, nullptr);
+  edit_current->click();  // the form shown first is axis-angle
+  EXPECT_TRUE(e.text.lineEdit()->text().isEmpty());
+  EXPECT_TRUE(e.text.messageLabel()->text().contains(QStringLiteral("hidden")));
+  e.model.clearHiddenAnswer();
+  EXPECT_TRUE(e.text.messageLabel()->text().isEmpty()) << e.text.messageLabel()->text().toStdString();
+  edit_current->click();
+  EXPECT_TRUE(e.text.lineEdit()->text().startsWith(QStringLiteral("axis-angle 0,0,1 30")))
+      << e.text.lineEdit()->text().toStdString();
+}
+
 TEST(Editors, GimbalLockNoticeFollowsTheMiddleAngle) {
   Editors e;
   e.model.setSequence(EulerSequence::parse("ZYX"));

@@ -273,7 +273,7 @@ void ExercisePanel::newExercise() {
                                                 : std::optional(static_cast<exercise::Kind>(kind_->currentData().toInt()));
   const exercise::Kind kind = exercise::PracticeSession::kindFor(chosen, seed);
   try {
-    setExercise(exercise::generate(kind, seed, std::to_string(seed)),
+    poseInTheExplorer(exercise::generate(kind, seed, std::to_string(seed)),
                 tr("Generated: %1, seed %2").arg(QString::fromStdString(exercise::kindTitle(kind))).arg(seed));
   } catch (const std::exception& e) {
     // Not expected (generators pose valid exercises), but never let it escape a slot.
@@ -284,7 +284,7 @@ void ExercisePanel::newExercise() {
 void ExercisePanel::lectureExercise() {
   const std::string name = sequence_->currentText().toStdString();
   const EulerSequence seq = EulerSequence::parse(name);
-  setExercise(exercise::lectureEulerExercise(seq),
+  poseInTheExplorer(exercise::lectureEulerExercise(seq),
               tr("The lecture's exercise, sequence %1").arg(QString::fromStdString(name)));
 }
 
@@ -323,17 +323,27 @@ void ExercisePanel::openExerciseFileDialog() {
 void ExercisePanel::pickFileExercise(int index) {
   if (index < 0 || index >= static_cast<int>(file_list_.size())) return;
   const auto& e = file_list_[static_cast<std::size_t>(index)];
-  setExercise(e, tr("%1, exercise %2").arg(file_name_, QString::fromStdString(e.id)));
+  poseInTheExplorer(e, tr("%1, exercise %2").arg(file_name_, QString::fromStdString(e.id)));
 }
 
-void ExercisePanel::setExercise(const exercise::Exercise& e, const QString& origin) {
+void ExercisePanel::poseInTheExplorer(const exercise::Exercise& e, const QString& origin) {
+  if (!setExercise(e, origin) || !key_->rotation) return;
+  // The panes show the rotation the question gives (its answer's numbers hidden), unless that
+  // rotation is itself the answer (every form of it hidden).
+  const HiddenAnswer hidden = hiddenAnswerOf(e);
+  const bool rotation_is_answer = hidden.hides(RotationForm::Quaternion) && hidden.hides(RotationForm::Matrix) &&
+                                  hidden.hides(RotationForm::AxisAngle) && hidden.hides(RotationForm::Euler);
+  if (!rotation_is_answer && !isOrientKind(e)) model_.setRotation(*key_->rotation);
+}
+
+bool ExercisePanel::setExercise(const exercise::Exercise& e, const QString& origin) {
   exercise::Key key;
   try {
     key = exercise::solve(e);
   } catch (const std::exception& error) {
     // solve() validates: an exercise that cannot be posed is refused, the current one stays.
     emit statusMessage(tr("Cannot pose this exercise: %1").arg(QString::fromUtf8(error.what())));
-    return;
+    return false;
   }
   stopAnimation();
   exercise_ = e;
@@ -360,6 +370,7 @@ void ExercisePanel::setExercise(const exercise::Exercise& e, const QString& orig
   check_button_->setEnabled(true);
   solution_button_->setEnabled(true);
   answer_->setFocus();
+  return true;
 }
 
 void ExercisePanel::clearExercise() {

@@ -55,8 +55,10 @@ class ExercisePanel : public QWidget {
   /// Loads an exercise file and shows its first exercise. Throws InputError (naming the file
   /// and line) or IoError when it cannot, with nothing changed.
   void openExerciseFile(const QString& path);
-  /// Poses the exercise (solving it once); `origin` says where it came from.
-  void setExercise(const exercise::Exercise& exercise, const QString& origin);
+  /// Poses the exercise (solving it once); `origin` says where it came from. The rotation shown
+  /// stays (a lesson's step sets its own). False, with a status message and the current
+  /// exercise kept, when it cannot be posed.
+  bool setExercise(const exercise::Exercise& exercise, const QString& origin);
   /// Checks the answer line. False when there is no exercise or the answer is unreadable (then
   /// the message is shown next to the field and no attempt is counted). Orient to answer (kind
   /// 13): an empty line checks the aircraft's current orientation (posing it resets the
@@ -100,6 +102,9 @@ class ExercisePanel : public QWidget {
   void statusMessage(const QString& message);
 
  private:
+  // setExercise, then the panes on the rotation the question gives (New, Lecture exercise, a
+  // file's exercise).
+  void poseInTheExplorer(const exercise::Exercise& exercise, const QString& origin);
   void openExerciseFileDialog();
   void pickFileExercise(int index);
   void refreshScore();

@@ -101,6 +101,8 @@ void TextInput::refreshEcho() {
     echo_->setText(QStringLiteral("%1 %2").arg(QString::fromStdString(formKeyword(form)), hiddenNoteText()));
     return;
   }
+  // The note "Edit current" left while the numbers were hidden goes with the hiding.
+  if (message_->text() == hiddenNoteText()) message_->clear();
   echo_->setText(QString::fromStdString(formatRotation(model_->rotation(), form, model_->sequence(), options)));
 }
 

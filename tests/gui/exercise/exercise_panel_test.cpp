@@ -482,3 +482,28 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   return RUN_ALL_TESTS();
 }
+
+// Posed in the explorer, an exercise puts the panes on the rotation its question gives (the
+// answer's numbers hidden): the lecture's exercise on 80 deg about (1,1,1). Where the rotation
+// is itself the answer (composing two rotations) the panes stay where they were; a lesson's
+// setExercise never moves them (its step sets the rotation).
+TEST(ExercisePanel, PosingShowsTheQuestionsRotationUnlessItIsTheAnswer) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  const Rotation elsewhere = Rotation::fromAxisAngle(Vec3{0.0, 1.0, 0.0}, 25.0 * kDegToRad);
+  model.setRotation(elsewhere);
+  panel.lectureExercise();
+  ASSERT_TRUE(panel.hasExercise());
+  EXPECT_LT(distanceRad(model.rotation(), Rotation::fromAxisAngle(Vec3{1.0, 1.0, 1.0}, 80.0 * kDegToRad)), 1e-12);
+  EXPECT_TRUE(model.hidesNumbers(RotationForm::Euler));
+
+  model.setRotation(elsewhere);
+  child<QComboBox>(&panel, "exerciseKind")->setCurrentIndex(kindIndex(panel, Kind::Compose));
+  panel.newExercise();
+  ASSERT_EQ(panel.currentExercise().kind(), Kind::Compose);
+  EXPECT_LT(distanceRad(model.rotation(), elsewhere), 1e-15);
+
+  model.setRotation(elsewhere);
+  panel.setExercise(lectureEulerExercise(EulerSequence::parse("ZXZ")), QStringLiteral("a lesson step"));
+  EXPECT_LT(distanceRad(model.rotation(), elsewhere), 1e-15);
+}

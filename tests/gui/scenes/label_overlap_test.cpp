@@ -6,6 +6,9 @@
 
 #include <rotlab/ui/scene.hpp>
 
+#include "manipulation/pane_hint.hpp"
+#include "scenes/vtk_util.hpp"
+
 #include <rotlab/rotlab.hpp>
 
 #include <gtest/gtest.h>
@@ -16,7 +19,10 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 
+#include <algorithm>
+#include <array>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -29,14 +35,17 @@ constexpr int kSizePx = 400;
 struct TextBox {
   std::string text;
   double x0, x1, y0, y1;  // display pixels
+  int font_size = 0;      // points
+  bool caption = false;   // at a corner, not at a point of the scene
 };
 
 // Every visible, non-empty text of the scene's renderers that lies (partly) inside its viewport,
 // after one render.
-std::vector<TextBox> renderedTextBoxes(Scene& scene, int width_px = kSizePx, int height_px = kSizePx) {
+std::vector<TextBox> renderedTextBoxes(Scene& scene, int width_px = kSizePx, int height_px = kSizePx, int dpi = 72) {
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetSize(width_px, height_px);
+  window->SetDPI(dpi);
   window->SetMultiSamples(0);
   addSceneToWindow(scene, window);
   window->Render();
@@ -55,7 +64,8 @@ std::vector<TextBox> renderedTextBoxes(Scene& scene, int width_px = kSizePx, int
       const double* at = text->GetActualPositionCoordinate()->GetComputedDoubleDisplayValue(r);
       double b[4];
       text->GetBoundingBox(r, b);
-      const TextBox box{text->GetInput(), at[0] + b[0], at[0] + b[1], at[1] + b[2], at[1] + b[3]};
+      const TextBox box{text->GetInput(), at[0] + b[0], at[0] + b[1], at[1] + b[2], at[1] + b[3],
+                        text->GetTextProperty()->GetFontSize(), detail::labelAnchor(text) == nullptr};
       const bool on_screen = box.x1 > origin[0] && box.x0 < origin[0] + size[0] && box.y1 > origin[1] &&
                              box.y0 < origin[1] + size[1];
       if (on_screen) boxes.push_back(box);
@@ -77,6 +87,19 @@ void expectNoOverlap(const std::vector<TextBox>& boxes, const std::string& what)
           << what << ": \"" << boxes[i].text << "\" [" << boxes[i].x0 << ", " << boxes[i].x1 << "] x [" << boxes[i].y0
           << ", " << boxes[i].y1 << "] overlaps \"" << boxes[j].text << "\" [" << boxes[j].x0 << ", " << boxes[j].x1
           << "] x [" << boxes[j].y0 << ", " << boxes[j].y1 << "]";
+}
+
+// Two labels of the scene (texts at points) keep a gap of a fifth of the smaller one's height
+// (LabelLayout: a fifth of the moving label's), less a pixel of rounding.
+void expectLabelsApart(const std::vector<TextBox>& boxes, const std::string& what) {
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+      const TextBox &a = boxes[i], &b = boxes[j];
+      if (a.caption || b.caption) continue;
+      const double gap = std::max(0.2 * std::min(a.y1 - a.y0, b.y1 - b.y0), 2.0) - 1.0;
+      const bool apart = a.x1 + gap <= b.x0 || b.x1 + gap <= a.x0 || a.y1 + gap <= b.y0 || b.y1 + gap <= a.y0;
+      EXPECT_TRUE(apart) << what << ": \"" << a.text << "\" and \"" << b.text << "\" closer than " << gap << " px";
+    }
 }
 
 bool hasText(const std::vector<TextBox>& boxes, const std::string& words) {
@@ -110,7 +133,9 @@ TEST(LabelOverlap, GimbalPaneTextsNeverOverlap) {
       {"zxz", {0.0, 0.0, 0.0}},      // extrinsic at lock
       {"XYZ", {90.0, 45.0, -30.0}},
       {"ZYX", {0.0, 0.0, 0.0}},
-      {"YXY", {120.0, 10.0, 60.0}}};
+      {"YXY", {120.0, 10.0, 60.0}},
+      {"ZXZ", {10.0, 0.0, 20.0}},    // lock: the 1st and 3rd ring labels side by side
+      {"ZYX", {30.0, 0.0, 0.0}}};
   for (const GimbalCase& c : cases) {
     auto scene = makeScene(Pane::Gimbal);
     scene->update(gimbalState(c.sequence, c.angles_deg));
@@ -120,6 +145,46 @@ TEST(LabelOverlap, GimbalPaneTextsNeverOverlap) {
     // All three ring labels stay on screen: moved, not dropped.
     for (const char* ordinal : {"1st ", "2nd ", "3rd "}) EXPECT_TRUE(hasText(boxes, ordinal)) << what << ": " << ordinal;
     expectNoOverlap(boxes, what);
+    expectLabelsApart(boxes, what);
+  }
+}
+
+// At gimbal lock the notice (bottom) and the pane's hint (bottom right, added by the pane
+// after the scene) both show, the notice moved up clear of the hint; at a desk's 1280x720
+// (a pane 420 x 278) and in a lecture's raised text DPI.
+TEST(LabelOverlap, GimbalLockNoticeClearsThePaneHint) {
+  for (const auto& [w, h, dpi] : std::vector<std::array<int, 3>>{{420, 278, 72}, {400, 400, 72}, {380, 330, 156}}) {
+    auto scene = makeScene(Pane::Gimbal);
+    PaneHint hint(*scene, "drag a ring: turn its angle\nbackground, Alt: orbit");
+    ViewState s = gimbalState("ZXZ", {10.0, 0.0, 20.0});
+    s.pane_text_dpi = dpi;
+    scene->update(s);
+    const auto boxes = renderedTextBoxes(*scene, w, h, dpi);
+    const std::string what = std::to_string(w) + "x" + std::to_string(h) + " at " + std::to_string(dpi) + " dpi";
+    EXPECT_TRUE(hasText(boxes, "GIMBAL LOCK")) << what;
+    EXPECT_TRUE(hasText(boxes, "drag a ring")) << what;
+    expectNoOverlap(boxes, what);
+  }
+}
+
+// A desk's small pane (1280x720: 420 x 278) keeps every text at least FontScaler's least size;
+// a narrow pane in a lecture shrinks a caption that would run past its edges until it fits.
+TEST(LabelOverlap, TextsStayReadableAndCaptionsInsideThePane) {
+  for (Pane kind : {Pane::Aircraft, Pane::Gimbal, Pane::Axis, Pane::Sphere}) {
+    auto scene = makeScene(kind);
+    ViewState s = gimbalState("ZXZ", {45.0, 30.0, 20.0});
+    scene->update(s);
+    for (const TextBox& b : renderedTextBoxes(*scene, 420, 278))
+      EXPECT_GE(b.font_size, detail::FontScaler::kSmallestFontPx) << scene->title() << ": \"" << b.text << "\"";
+    s.pane_text_dpi = 156;
+    scene->update(s);
+    for (const int width : {300, 360}) {
+      for (const TextBox& b : renderedTextBoxes(*scene, width, 330, 156)) {
+        if (!b.caption) continue;
+        EXPECT_GE(b.x0, -0.5) << scene->title() << " " << width << ": \"" << b.text << "\"";
+        EXPECT_LE(b.x1, width + 0.5) << scene->title() << " " << width << ": \"" << b.text << "\"";
+      }
+    }
   }
 }
 

@@ -161,6 +161,7 @@ struct CameraScene::Impl {
   }
 
   void update(const ViewState& state) {
+    fonts.follow(state);
     rotation = state.rotation.matrix();
     const auto matrix = toVtkMatrix(rotation);
     for (auto& actor : body) actor->SetUserMatrix(matrix);

@@ -158,6 +158,7 @@ StudiedMatrixScene::~StudiedMatrixScene() = default;
 vtkRenderer* StudiedMatrixScene::renderer() const { return impl_->renderer; }
 void StudiedMatrixScene::resetCamera() { impl_->resetCamera(); }
 void StudiedMatrixScene::update(const ViewState& state) {
+  impl_->fonts.follow(state);
   impl_->m = state.studied_matrix;
   impl_->refresh(state.rotation);
 }

@@ -87,6 +87,7 @@ struct AircraftScene::Impl {
   }
 
   void update(const ViewState& state) {
+    fonts.follow(state);
     const Mat3 r = state.rotation.matrix();
     aircraft.setPose(r, 1.0);
     ghost.setPose(state.start_rotation.matrix(), 1.0);

@@ -118,6 +118,7 @@ class AxisScene final : public Scene {
   }
 
   void update(const ViewState& state) override {
+    fonts_.follow(state);
     const AxisAngle aa = state.rotation.axisAngle();
     const bool identity = !(aa.angle_rad > kIdentityAngleRad);
     for (vtkProp* p : std::initializer_list<vtkProp*>{

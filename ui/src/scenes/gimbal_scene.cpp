@@ -130,6 +130,7 @@ class GimbalScene final : public Scene {
   }
 
   void update(const ViewState& state) override {
+    fonts_.follow(state);
     // The angles as edited (or extracted), the rings' axes and frames (gimbal_geometry.hpp):
     // an extrinsic sequence is drawn as its intrinsic equivalent, a chain of moving axes.
     const GimbalPose pose = gimbalPose(state);

@@ -17,13 +17,16 @@
 namespace rotlab::ui::detail {
 namespace {
 
-constexpr double kGapPx = 2.0;           // free space kept between two texts
+// The free space kept between two texts: a fifth of the moving label's height, at least 2 px
+// (bold labels with shadows read as one line when closer).
+constexpr double kGapPx = 2.0;
+constexpr double kGapOfHeight = 0.2;
 constexpr double kHiddenOffsetPx = -1e5;  // far outside any viewport
 
 struct Box {
   double x0, x1, y0, y1;  // display pixels
-  bool intersects(const Box& o) const {
-    return x0 < o.x1 + kGapPx && o.x0 < x1 + kGapPx && y0 < o.y1 + kGapPx && o.y0 < y1 + kGapPx;
+  bool intersects(const Box& o, double gap_px) const {
+    return x0 < o.x1 + gap_px && o.x0 < x1 + gap_px && y0 < o.y1 + gap_px && o.y0 < y1 + gap_px;
   }
   Box moved(double dx, double dy) const { return {x0 + dx, x1 + dx, y0 + dy, y1 + dy}; }
 };
@@ -106,6 +109,7 @@ void LabelLayout::place() {
 
   std::vector<Box> taken;
   std::vector<Placed> labels;
+  std::vector<vtkTextActor*> captions;
   vtkPropCollection* props = renderer_->GetViewProps();
   props->InitTraversal();
   for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp()) {
@@ -120,8 +124,37 @@ void LabelLayout::place() {
       std::copy_n(renderer_->GetDisplayPoint(), 3, placed.anchor_display);
       labels.push_back(placed);
     } else {
-      taken.push_back(boxAt(text->GetActualPositionCoordinate()->GetComputedDoubleDisplayValue(renderer_), placed.relative));
+      captions.push_back(text);
     }
+  }
+  // The captions at their corners; one that runs into a caption added after it (the pane's
+  // hint comes last) moves away from its edge, up from the bottom or down from the top, and
+  // comes back home once free.
+  for (vtkTextActor* text : captions) {
+    auto home = std::find_if(caption_homes_.begin(), caption_homes_.end(), [text](const auto& h) { return h.first == text; });
+    if (home == caption_homes_.end()) {
+      const double* value = text->GetPositionCoordinate()->GetValue();
+      home = caption_homes_.insert(caption_homes_.end(), {text, {value[0], value[1]}});
+    }
+    // Its box at home: where it is drawn now, moved back by what an earlier placement added
+    // (only ever in y). It is moved once, to where it ends, so that it is re-rasterized only
+    // when its place changes.
+    double relative[4];
+    text->GetBoundingBox(renderer_, relative);
+    const double now_y = text->GetPositionCoordinate()->GetValue()[1];
+    taken.push_back(boxAt(text->GetActualPositionCoordinate()->GetComputedDoubleDisplayValue(renderer_), relative)
+                        .moved(0.0, (home->second[1] - now_y) * size[1]));
+  }
+  for (std::size_t i = captions.size(); i-- > 0;) {
+    const Box home_box = taken[i];
+    for (std::size_t j = i + 1; j < captions.size(); ++j) {
+      if (!taken[i].intersects(taken[j], kGapPx)) continue;
+      const bool from_top = captions[i]->GetTextProperty()->GetVerticalJustification() == VTK_TEXT_TOP;
+      taken[i] = taken[i].moved(0.0, from_top ? taken[j].y0 - kGapPx - 0.5 - taken[i].y1 : taken[j].y1 + kGapPx + 0.5 - taken[i].y0);
+    }
+    const auto home = std::find_if(caption_homes_.begin(), caption_homes_.end(), [&](const auto& h) { return h.first == captions[i]; });
+    const double y = home->second[1] + (taken[i].y0 - home_box.y0) / size[1];  // normalized viewport
+    captions[i]->GetPositionCoordinate()->SetValue(home->second[0], y);  // unchanged values leave it unmodified
   }
   // Nearest first: the label behind is the one that moves.
   std::stable_sort(labels.begin(), labels.end(),
@@ -130,14 +163,15 @@ void LabelLayout::place() {
   for (Placed& label : labels) {
     const Box home = boxAt(label.anchor_display, label.relative);
     const double height = home.y1 - home.y0, width = home.x1 - home.x0;
-    const double reach_y = 2.2 * height + 2.0 * kGapPx, reach_x = width + kGapPx;
+    const double gap_px = std::max(kGapPx, kGapOfHeight * height);
+    const double reach_y = 2.2 * height + 2.0 * gap_px, reach_x = width + gap_px;
     // Candidate shifts: none, or one that puts an edge of the box just past an edge of a
     // box in the way, in x, in y or both.
     std::vector<double> dxs{0.0}, dys{0.0};
     for (const Box& t : taken) {
-      for (double dx : {t.x1 + kGapPx + 0.5 - home.x0, t.x0 - kGapPx - 0.5 - home.x1})
+      for (double dx : {t.x1 + gap_px + 0.5 - home.x0, t.x0 - gap_px - 0.5 - home.x1})
         if (std::abs(dx) <= reach_x) dxs.push_back(dx);
-      for (double dy : {t.y1 + kGapPx + 0.5 - home.y0, t.y0 - kGapPx - 0.5 - home.y1})
+      for (double dy : {t.y1 + gap_px + 0.5 - home.y0, t.y0 - gap_px - 0.5 - home.y1})
         if (std::abs(dy) <= reach_y) dys.push_back(dy);
     }
     bool found = false;
@@ -151,7 +185,7 @@ void LabelLayout::place() {
         const bool shifted = dx != 0.0 || dy != 0.0;
         if (shifted && (box.x0 < viewport.x0 || box.x1 > viewport.x1 || box.y0 < viewport.y0 || box.y1 > viewport.y1))
           continue;
-        if (std::any_of(taken.begin(), taken.end(), [&](const Box& t) { return box.intersects(t); })) continue;
+        if (std::any_of(taken.begin(), taken.end(), [&](const Box& t) { return box.intersects(t, gap_px); })) continue;
         found = true;
         best_cost = cost;
         best_dx = dx;

@@ -14,6 +14,8 @@
 #include <vtkType.h>
 
 #include <array>
+#include <utility>
+#include <vector>
 
 class vtkCoordinate;
 class vtkRenderer;
@@ -27,7 +29,8 @@ vtkCoordinate* labelAnchor(vtkTextActor* label);
 vtkCoordinate* labelOffset(vtkTextActor* label);
 
 /// Keeps the labels of one renderer from overlapping each other and the renderer's other
-/// texts (captions), at the start of every render: the other texts stay where they are, then
+/// texts (captions), at the start of every render: the captions first (one that overlaps a
+/// caption added after it moves off its edge, up or down, just clear of it), then
 /// the labels, nearest to the camera first, each at its anchor if its box is free, otherwise
 /// moved by the smallest shift (at most about two lines up or down and one label width
 /// sideways) that frees it and keeps it inside the viewport. A label with no free place
@@ -56,6 +59,9 @@ class LabelLayout {
   vtkRenderer* renderer_;
   unsigned long tag_ = 0;
   Inputs placed_for_;
+  // Each caption's own position (normalized viewport), where it returns once nothing is in
+  // its way.
+  std::vector<std::pair<vtkSmartPointer<vtkTextActor>, std::array<double, 2>>> caption_homes_;
 };
 
 }  // namespace rotlab::ui::detail

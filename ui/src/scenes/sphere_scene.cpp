@@ -274,6 +274,8 @@ class SphereScene final : public Scene {
   }
 
   void update(const ViewState& state) override {
+    fonts_.follow(state);
+    inset_fonts_.follow(state);
     const bool animated = state.keyframes.size() >= 2;
     std::vector<Rotation> keys = sphereKeyRotations(state);
     std::vector<InterpolationMethod> methods = state.compared_methods;

@@ -250,7 +250,16 @@ void FontScaler::addAll() {
   vtkPropCollection* props = renderer_->GetViewProps();
   props->InitTraversal();
   for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp())
-    if (auto* text = vtkTextActor::SafeDownCast(p)) texts_.emplace_back(text, text->GetTextProperty()->GetFontSize());
+    if (auto* text = vtkTextActor::SafeDownCast(p))
+      texts_.push_back({text, text->GetTextProperty()->GetFontSize(), labelAnchor(text) == nullptr, {}});
+  factor_ = 0.0;  // sized at the next render
+}
+
+void FontScaler::follow(const ViewState& state) {
+  const int least_pt = static_cast<int>(std::lround(kSmallestFontPx * 72.0 / std::max(36, state.pane_text_dpi)));
+  if (least_pt == least_font_pt_) return;
+  least_font_pt_ = least_pt;
+  factor_ = 0.0;  // sized again at the next render
 }
 
 void FontScaler::apply() {
@@ -259,10 +268,34 @@ void FontScaler::apply() {
   const double dpi = window != nullptr && window->GetDPI() > 0 ? window->GetDPI() : 72.0;
   const double logical_height = size[1] * 72.0 / dpi;
   const double factor = std::clamp(logical_height / 420.0, 0.6, 1.3);
-  if (std::abs(factor - factor_) < 0.02) return;
-  factor_ = factor;
-  for (auto& [text, base] : texts_)
-    text->GetTextProperty()->SetFontSize(std::max(6, static_cast<int>(std::lround(base * factor))));
+  const int width_px = renderer_->GetSize()[0];
+  const bool rescale = std::abs(factor - factor_) >= 0.02 || width_px != viewport_width_px_;
+  if (rescale) {
+    factor_ = factor;
+    viewport_width_px_ = width_px;
+  }
+  for (Scaled& s : texts_) {
+    const char* words = s.text->GetInput() != nullptr ? s.text->GetInput() : "";
+    if (!rescale && (!s.caption || s.sized_for_words == words)) continue;
+    vtkTextProperty* property = s.text->GetTextProperty();
+    int font_pt = std::max(static_cast<int>(std::lround(s.base_pt * factor_)), std::min(s.base_pt, least_font_pt_));
+    property->SetFontSize(font_pt);
+    s.sized_for_words = words;
+    if (!s.caption || *words == '\0' || width_px < 2) continue;
+    // The caption's margins (makeCaption: 1.5 % of the width on its side) kept on both sides.
+    const double room_px = 0.97 * width_px;
+    // Widths grow about in proportion to the size (hinting aside): a proportional guess, then
+    // a point less while it still does not fit.
+    // Not below 7 pixels, the least a caption can still be read at.
+    const int smallest_pt = std::max(1, static_cast<int>(std::ceil(7.0 * 72.0 / dpi)));
+    double box[4];
+    s.text->GetBoundingBox(renderer_, box);
+    for (int tries = 0; box[1] - box[0] > room_px && font_pt > smallest_pt && tries < 4; ++tries) {
+      font_pt = tries == 0 ? std::max(smallest_pt, static_cast<int>(std::floor(font_pt * room_px / (box[1] - box[0])))) : font_pt - 1;
+      property->SetFontSize(font_pt);
+      s.text->GetBoundingBox(renderer_, box);
+    }
+  }
 }
 
 namespace {

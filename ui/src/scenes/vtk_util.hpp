@@ -85,10 +85,17 @@ struct TubeLine {
 
 /// Scales every text of a renderer with its viewport: the font sizes given at construction
 /// are for a viewport 420 logical pixels tall (pixels * 72 / window DPI, so a 2x export with
-/// doubled DPI keeps the layout); smaller panes get smaller text, down to 60 %, larger up to
-/// 130 %. Applied when a render starts (vtkCommand::StartEvent), only when the factor changes.
+/// doubled DPI keeps the layout); smaller panes get smaller text, down to 60 % but never below
+/// kSmallestFontPx pixels at the pane's own text DPI (follow(); a text given smaller keeps its
+/// size), larger up to 130 %. A caption (a
+/// text at a corner, not at a point of the scene) is made smaller still where its longest line
+/// would run past the viewport's edges. Applied when a render starts (vtkCommand::StartEvent),
+/// for a text whose factor, viewport width or words changed.
 class FontScaler {
  public:
+  /// The least size a text is scaled down to, in pixels of the pane as shown (not of an
+  /// export at 2x or 4x, which scales it with everything): readable on a laptop at 1280x720.
+  static constexpr int kSmallestFontPx = 11;
   /// Texts of `renderer`, sized by the viewport of `measured` (default: the same renderer).
   explicit FontScaler(vtkRenderer* renderer, vtkRenderer* measured = nullptr);
   ~FontScaler();
@@ -96,14 +103,25 @@ class FontScaler {
   FontScaler& operator=(const FontScaler&) = delete;
   /// Registers every vtkTextActor now in the renderer, with its current size as base.
   void addAll();
+  /// The pane's text DPI (ViewState::pane_text_dpi), which sets the least size in points:
+  /// 11 pt at a desk's 72 DPI; a lecture's raised DPI makes every text large already.
+  void follow(const ViewState& state);
 
  private:
+  struct Scaled {
+    vtkSmartPointer<vtkTextActor> text;
+    int base_pt;
+    bool caption;
+    std::string sized_for_words;  // the words its size was fitted to (captions)
+  };
   void apply();
   vtkRenderer* renderer_;
   vtkRenderer* measured_;
   unsigned long tag_ = 0;
-  std::vector<std::pair<vtkSmartPointer<vtkTextActor>, int>> texts_;
+  std::vector<Scaled> texts_;
   double factor_ = 1.0;
+  int viewport_width_px_ = 0;
+  int least_font_pt_ = kSmallestFontPx;
 };
 
 /// The latest modification time of anything that shows in the scene's picture: its

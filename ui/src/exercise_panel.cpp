@@ -492,14 +492,16 @@ void ExercisePanel::setPickerVisible(bool visible) {
   picker_->setVisible(visible);
   practice_->setVisible(visible);
   origin_->setVisible(visible);  // "Lesson step N: ..." repeats the slide's title
-  // A lesson's exercises are its own: practice mode is off while the picker is hidden, and as
-  // it was when the picker shows again.
-  if (!visible && picker_was_practising_ == std::nullopt) {
-    picker_was_practising_ = practice_->isChecked();
+  // A lesson's exercises are its own: practice mode is off and the score starts at nothing
+  // while the picker is hidden; both are as they were when the picker shows again.
+  if (!visible && explorer_practice_ == std::nullopt) {
+    explorer_practice_ = ExplorerPractice{practice_->isChecked(), session_};
+    session_ = {};
     practice_->setChecked(false);
-  } else if (visible && picker_was_practising_) {
-    practice_->setChecked(*picker_was_practising_);
-    picker_was_practising_.reset();
+  } else if (visible && explorer_practice_) {
+    session_ = explorer_practice_->session;
+    practice_->setChecked(explorer_practice_->practising);
+    explorer_practice_.reset();
   }
   refreshScore();
 }

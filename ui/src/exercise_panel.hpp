@@ -130,7 +130,12 @@ class ExercisePanel : public QWidget {
   bool ring_by_ring_ = false;
 
   QWidget* picker_;
-  std::optional<bool> picker_was_practising_;  // practice mode when the picker was hidden
+  // The explorer's practice mode and score while a lesson (picker hidden) keeps its own.
+  struct ExplorerPractice {
+    bool practising;
+    exercise::PracticeSession session;
+  };
+  std::optional<ExplorerPractice> explorer_practice_;
   QComboBox* kind_;
   QSpinBox* seed_;
   QComboBox* sequence_;

@@ -507,3 +507,34 @@ TEST(ExercisePanel, PosingShowsTheQuestionsRotationUnlessItIsTheAnswer) {
   panel.setExercise(lectureEulerExercise(EulerSequence::parse("ZXZ")), QStringLiteral("a lesson step"));
   EXPECT_LT(distanceRad(model.rotation(), elsewhere), 1e-15);
 }
+
+// A lesson (the picker hidden) keeps its own score: it starts at nothing done, and the
+// explorer's score and practice mode are back when the picker shows again.
+TEST(ExercisePanel, ALessonKeepsItsOwnScore) {
+  RotationModel model;
+  ExercisePanel panel(model);
+  auto* practice = child<QCheckBox>(&panel, "exercisePractice");
+  ASSERT_NE(practice, nullptr);
+  practice->setChecked(true);
+  panel.lectureExercise();
+  typeAndPressEnter(panel, typedAnswer(solve(panel.currentExercise())));
+  ASSERT_EQ(panel.session().doneCount(), 1);
+  ASSERT_EQ(panel.session().correctCount(), 1);
+
+  panel.setPickerVisible(false);
+  EXPECT_EQ(panel.session().doneCount(), 0);
+  EXPECT_FALSE(practice->isChecked());
+  EXPECT_FALSE(child<QLabel>(&panel, "exerciseScore")->isVisibleTo(&panel));
+  panel.setExercise(lectureEulerExercise(EulerSequence::parse("ZXZ")), QStringLiteral("a lesson step"));
+  typeAndPressEnter(panel, "1, 2, 3");  // wrong
+  EXPECT_EQ(panel.session().doneCount(), 0);  // not done until right or shown
+  typeAndPressEnter(panel, typedAnswer(solve(panel.currentExercise())));
+  EXPECT_EQ(panel.session().doneCount(), 1);
+  EXPECT_EQ(panel.session().correctCount(), 0);
+  EXPECT_TRUE(child<QLabel>(&panel, "exerciseScore")->text().contains(QStringLiteral("0 of 1")));
+
+  panel.setPickerVisible(true);
+  EXPECT_EQ(panel.session().doneCount(), 1);
+  EXPECT_EQ(panel.session().correctCount(), 1);
+  EXPECT_TRUE(practice->isChecked());
+}

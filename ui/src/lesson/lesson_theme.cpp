@@ -15,6 +15,8 @@ QString windowStyleSheet(double scale) {
              "QLabel, QCheckBox, QRadioButton, QGroupBox { color: %2; font-size: %4px; }"
              "QLineEdit, QSpinBox, QDoubleSpinBox, QComboBox, QPlainTextEdit, QTextEdit {"
              "  background: #1b2430; color: %2; border: 2px solid #5a6878; font-size: %4px; padding: 4px; }"
+             "QListView, QTableView, QTreeView { background: #1b2430; color: %2; border: 2px solid #5a6878;"
+             "  font-size: %4px; selection-background-color: #324052; selection-color: %3; }"
              "QPushButton, QToolButton { background: #263140; color: %2; border: 2px solid #5a6878;"
              "  font-size: %4px; padding: 6px 12px; }"
              "QPushButton:focus, QLineEdit:focus, QSpinBox:focus, QDoubleSpinBox:focus { border-color: %3; }"

@@ -127,34 +127,55 @@ void LabelLayout::place() {
       captions.push_back(text);
     }
   }
-  // The captions at their corners; one that runs into a caption added after it (the pane's
-  // hint comes last) moves away from its edge, up from the bottom or down from the top, and
-  // comes back home once free.
+  // The captions at their corners, the one nearest its edge (top or bottom) first; one that
+  // runs into a caption placed before it moves away from its edge, down from the top or up
+  // from the bottom, just clear of it (the gimbal-lock notice above the pane's hint, a legend's
+  // rows under each other when the text is large), and comes back home once free. A scene that
+  // sets a caption's position itself sets its home.
+  struct CaptionPlace {
+    vtkTextActor* text;
+    std::size_t home;  // index into caption_homes_
+    Box box;       // at home, then where it goes
+    Box home_box;
+    bool from_top;
+    double edge_distance_px;
+  };
+  std::vector<CaptionPlace> places;
   for (vtkTextActor* text : captions) {
-    auto home = std::find_if(caption_homes_.begin(), caption_homes_.end(), [text](const auto& h) { return h.first == text; });
-    if (home == caption_homes_.end()) {
-      const double* value = text->GetPositionCoordinate()->GetValue();
-      home = caption_homes_.insert(caption_homes_.end(), {text, {value[0], value[1]}});
-    }
+    const double* value = text->GetPositionCoordinate()->GetValue();
+    auto home = std::find_if(caption_homes_.begin(), caption_homes_.end(), [text](const CaptionHome& h) { return h.text == text; });
+    if (home == caption_homes_.end()) home = caption_homes_.insert(caption_homes_.end(), {text, {value[0], value[1]}, value[1]});
+    const auto home_index = static_cast<std::size_t>(home - caption_homes_.begin());
+    if (value[0] != home->position[0] || value[1] != home->placed_y) home->position = {value[0], value[1]};
     // Its box at home: where it is drawn now, moved back by what an earlier placement added
     // (only ever in y). It is moved once, to where it ends, so that it is re-rasterized only
     // when its place changes.
     double relative[4];
     text->GetBoundingBox(renderer_, relative);
-    const double now_y = text->GetPositionCoordinate()->GetValue()[1];
-    taken.push_back(boxAt(text->GetActualPositionCoordinate()->GetComputedDoubleDisplayValue(renderer_), relative)
-                        .moved(0.0, (home->second[1] - now_y) * size[1]));
+    const Box box = boxAt(text->GetActualPositionCoordinate()->GetComputedDoubleDisplayValue(renderer_), relative)
+                        .moved(0.0, (home->position[1] - value[1]) * size[1]);
+    const bool from_top = text->GetTextProperty()->GetVerticalJustification() == VTK_TEXT_TOP;
+    places.push_back({text, home_index, box, box, from_top, from_top ? viewport.y1 - box.y1 : box.y0 - viewport.y0});
   }
-  for (std::size_t i = captions.size(); i-- > 0;) {
-    const Box home_box = taken[i];
-    for (std::size_t j = i + 1; j < captions.size(); ++j) {
-      if (!taken[i].intersects(taken[j], kGapPx)) continue;
-      const bool from_top = captions[i]->GetTextProperty()->GetVerticalJustification() == VTK_TEXT_TOP;
-      taken[i] = taken[i].moved(0.0, from_top ? taken[j].y0 - kGapPx - 0.5 - taken[i].y1 : taken[j].y1 + kGapPx + 0.5 - taken[i].y0);
+  std::stable_sort(places.begin(), places.end(),
+                   [](const CaptionPlace& a, const CaptionPlace& b) { return a.edge_distance_px < b.edge_distance_px; });
+  for (std::size_t i = 0; i < places.size(); ++i) {
+    CaptionPlace& c = places[i];
+    // Moving past one caption may run into another: a few rounds over those placed.
+    for (std::size_t round = 0; round <= i; ++round) {
+      bool moved = false;
+      for (std::size_t j = 0; j < i; ++j) {
+        const Box& placed = places[j].box;
+        if (!c.box.intersects(placed, kGapPx)) continue;
+        c.box = c.box.moved(0.0, c.from_top ? placed.y0 - kGapPx - 0.5 - c.box.y1 : placed.y1 + kGapPx + 0.5 - c.box.y0);
+        moved = true;
+      }
+      if (!moved) break;
     }
-    const auto home = std::find_if(caption_homes_.begin(), caption_homes_.end(), [&](const auto& h) { return h.first == captions[i]; });
-    const double y = home->second[1] + (taken[i].y0 - home_box.y0) / size[1];  // normalized viewport
-    captions[i]->GetPositionCoordinate()->SetValue(home->second[0], y);  // unchanged values leave it unmodified
+    CaptionHome& home = caption_homes_[c.home];
+    home.placed_y = home.position[1] + (c.box.y0 - c.home_box.y0) / size[1];  // normalized viewport
+    c.text->GetPositionCoordinate()->SetValue(home.position[0], home.placed_y);  // unchanged values leave it unmodified
+    taken.push_back(c.box);
   }
   // Nearest first: the label behind is the one that moves.
   std::stable_sort(labels.begin(), labels.end(),

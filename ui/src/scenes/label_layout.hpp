@@ -29,8 +29,9 @@ vtkCoordinate* labelAnchor(vtkTextActor* label);
 vtkCoordinate* labelOffset(vtkTextActor* label);
 
 /// Keeps the labels of one renderer from overlapping each other and the renderer's other
-/// texts (captions), at the start of every render: the captions first (one that overlaps a
-/// caption added after it moves off its edge, up or down, just clear of it), then
+/// texts (captions), at the start of every render: the captions first (nearest its edge
+/// first; one that overlaps a caption placed before it moves away from its edge, up or down,
+/// just clear of it), then
 /// the labels, nearest to the camera first, each at its anchor if its box is free, otherwise
 /// moved by the smallest shift (at most about two lines up or down and one label width
 /// sideways) that frees it and keeps it inside the viewport. A label with no free place
@@ -60,8 +61,13 @@ class LabelLayout {
   unsigned long tag_ = 0;
   Inputs placed_for_;
   // Each caption's own position (normalized viewport), where it returns once nothing is in
-  // its way.
-  std::vector<std::pair<vtkSmartPointer<vtkTextActor>, std::array<double, 2>>> caption_homes_;
+  // its way, and the y it was last given here.
+  struct CaptionHome {
+    vtkSmartPointer<vtkTextActor> text;
+    std::array<double, 2> position;
+    double placed_y;
+  };
+  std::vector<CaptionHome> caption_homes_;
 };
 
 }  // namespace rotlab::ui::detail

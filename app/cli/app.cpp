@@ -51,7 +51,7 @@ void addOutputOptions(CLI::App& app, bool& json, bool& radians, int& precision, 
   app.add_flag("--json", json, "Print JSON instead of the readable text");
   app.add_flag("--rad", radians, rad_help);
   app.add_option("--precision", precision, "Decimals in the readable output (default 6)")
-      ->check(CLI::Range(0, 17))
+      ->check(wholeNumber(0, 17))
       ->type_name("N");
 }
 

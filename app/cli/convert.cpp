@@ -129,7 +129,7 @@ Runner addConvert(CLI::App& convert) {
       ->type_name("same|native");
   convert.add_option("--threads", options->threads,
                      "Worker threads of --batch (default: one per core; 1: convert on the main thread)")
-      ->check(CLI::Range(1, 256))
+      ->check(wholeNumber(1, 256))
       ->type_name("N");
   convert.add_flag("--orthonormalize", options->orthonormalize,
                    "Accept any matrix and use the nearest rotation, reporting how far it moved");

@@ -121,7 +121,7 @@ Runner addIdentify(CLI::App& app) {
   app.add_option("--tolerance", options->tolerance_deg, "Largest error of a fitting reading, degrees (default 0.01)")
       ->type_name("DEG");
   app.add_option("--closest", options->closest, "How many closest readings to list when none fits (default 5)")
-      ->check(CLI::Range(1, 192))
+      ->check(wholeNumber(1, 192))
       ->type_name("N");
   app.add_flag("--json", options->json, "Print JSON instead of the readable text");
   return [options] { return runIdentify(*options); };

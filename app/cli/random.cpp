@@ -35,10 +35,6 @@ Examples:
   rotlab random --seed 1 --count 100000 | rotlab convert --batch - --to euler:ZXZ)";
 
 int runRandom(const RandomOptions& options) {
-  if (options.count < 1 || options.count > kMaxCount) {
-    throw UsageError("--count must be between 1 and " + std::to_string(kMaxCount) + ", got " +
-                     std::to_string(options.count));
-  }
   if (!options.json && !options.to.empty()) {
     throw UsageError("random: --to applies to the --json output; the plain output is the text form \"quat w,x,y,z\"");
   }
@@ -76,7 +72,10 @@ Runner addRandom(CLI::App& app) {
       ->required()
       ->type_name("N")
       ->check([](const std::string& text) { return seedProblem(text); });
-  app.add_option("--count", options->count, "How many rotations")->required()->type_name("K");
+  app.add_option("--count", options->count, "How many rotations")
+      ->required()
+      ->type_name("K")
+      ->check(wholeNumber(1, kMaxCount));
   app.add_option("--to", options->to, "With --json: the representations, as for convert --to (default quat)")
       ->type_name("WHAT");
   app.add_flag("--json", options->json, "One JSON object per line");

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -41,6 +42,23 @@ inline std::vector<std::string> joinNegativeNumbers(const std::vector<std::strin
     }
   }
   return joined;
+}
+
+/// What is wrong with `text` as the value of an integer option taking `lo` ... `hi`, or "" when
+/// it is such a whole number: the value as written and the range, also for "abc", "1e20" and
+/// numbers beyond long long (which CLI11 alone would name vaguely or saturate).
+inline std::string wholeNumberProblem(const std::string& text, long long lo, long long hi) {
+  long long value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (!text.empty() && ec == std::errc{} && ptr == end && value >= lo && value <= hi) return {};
+  return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + text + "'";
+}
+
+/// The validator of every integer option of rotlab's programs: wholeNumberProblem(text, lo, hi).
+/// CLI11 prefixes its message with the option ("--threads: must be a whole number ...").
+inline CLI::Validator wholeNumber(long long lo, long long hi) {
+  return CLI::Validator([lo, hi](std::string& text) { return wholeNumberProblem(text, lo, hi); }, "", "");
 }
 
 /// Parses `args` (the arguments after the program's name) into `app`. Returns true when the

@@ -21,12 +21,12 @@ int run(int argc, char** argv) {
       ->type_name("FILE");
   serve.add_option("--bind", options.bind, "The address to listen on (default 127.0.0.1; 0.0.0.0 for the classroom network)")
       ->type_name("ADDR");
-  serve.add_option("--port", options.port, "The port (default 8080; 0 picks a free one)")->check(CLI::Range(0, 65535))->type_name("N");
+  serve.add_option("--port", options.port, "The port (default 8080; 0 picks a free one)")->check(cli::wholeNumber(0, 65535))->type_name("N");
   serve.add_option("--title", options.title, "The session's title (default: the exercise file's)")->type_name("TEXT");
   serve.add_option("--cert", options.cert, "TLS: the certificate (PEM); with --key the server speaks https")->type_name("FILE");
   serve.add_option("--key", options.key, "TLS: the private key (PEM)")->type_name("FILE");
   serve.add_option("--threads", options.threads, "Worker threads, one per concurrent connection (default 384)")
-      ->check(CLI::Range(1, 4096))
+      ->check(cli::wholeNumber(1, 4096))
       ->type_name("N");
   serve.footer(
       "Prints two lines, then serves until Ctrl+C (SIGINT) or SIGTERM:\n"

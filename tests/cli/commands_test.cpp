@@ -300,6 +300,40 @@ TEST(Random, SeedOutsideTheUnsigned64BitRangeIsRefused) {
   }
 }
 
+// Every integer option is read by one rule: a whole number in the option's range, the value
+// named as it was written (CLI11 alone said "Value abc not in range" or printed a saturated
+// 9223372036854775807 for 99999999999999999999). The ranges are those the --help pages state.
+TEST(IntegerOptions, AreWholeNumbersInTheirRangeNamedAsWritten) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string option, range, value;
+  };
+  const std::vector<Case> cases = {
+      {{"convert", "--batch", "-", "--threads", "abc"}, "--threads", "from 1 to 256", "abc"},
+      {{"convert", "--batch", "-", "--threads", "0"}, "--threads", "from 1 to 256", "0"},
+      {{"convert", "--batch", "-", "--threads", "2.5"}, "--threads", "from 1 to 256", "2.5"},
+      {{"random", "--seed", "1", "--count", "1e20"}, "--count", "from 1 to 100000000", "1e20"},
+      {{"random", "--seed", "1", "--count", "99999999999999999999"}, "--count", "from 1 to 100000000", "99999999999999999999"},
+      {{"random", "--seed", "1", "--count", "0"}, "--count", "from 1 to 100000000", "0"},
+      {{"random", "--seed", "1", "--count", "-5"}, "--count", "from 1 to 100000000", "-5"},
+      {{"convert", "--quat", "1,0,0,0", "--precision", "99"}, "--precision", "from 0 to 17", "99"},
+      {{"identify", "--angles", "1,2,3", "--rotation", "identity", "--closest", "x"}, "--closest", "from 1 to 192", "x"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.option + " " + c.value);
+    const Outcome run = runRotlab(c.args, "identity\n");
+    EXPECT_EQ(run.exit_code, 2) << run.err;
+    EXPECT_TRUE(run.out.empty()) << run.out;
+    EXPECT_NE(run.err.find(c.option + ": must be a whole number " + c.range + ", got '" + c.value + "'"), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find("9223372036854775807"), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find("Value"), std::string::npos) << "not CLI11's wording: " << run.err;
+  }
+  // The ends of the ranges are accepted.
+  EXPECT_EQ(runRotlab({"convert", "--batch", "-", "--threads", "256"}, "identity\n").exit_code, 0);
+  EXPECT_EQ(runRotlab({"random", "--seed", "1", "--count", "1"}).exit_code, 0);
+  EXPECT_EQ(runRotlab({"convert", "--quat", "1,0,0,0", "--precision", "0"}).exit_code, 0);
+}
+
 // ---- gui / render hand-over -----------------------------------------------------------------
 
 TEST(HandOver, MissingGuiIsAClearError) {

@@ -314,7 +314,7 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addExerciseCommands(CLI:
 
   auto sheet_options = std::make_shared<SheetOptions>();
   CLI::App* sheet = exercise->add_subcommand("sheet", "Write an exercise sheet (Markdown or HTML) and its key (JSON)");
-  sheet->add_option("--count", sheet_options->count, "How many exercises (default 10)")->type_name("N");
+  sheet->add_option("--count", sheet_options->count, "How many exercises (default 10)")->type_name("N")->check(wholeNumber(1, 1000));
   sheet->add_option("--kinds", sheet_options->kinds, "Kinds, cycled (default all thirteen)")->delimiter(',')->type_name("K,...");
   sheet->add_option("--seed", sheet_options->seed, "Seed (default 1)")->type_name("S")->check([](const std::string& text) { return seedProblem(text); });
   sheet->add_option("--exercises", sheet_options->exercises, "Use this exercise file instead of generating")->type_name("FILE");

@@ -123,9 +123,12 @@ int run(int argc, char** argv) {
     }
   }
   const bool to_run = parseArguments(app, args, [&] {
+    // The innermost subcommand parsed: `rotlab exercise new`, whose --help has the option.
     std::string where = "rotlab";
-    for (const auto& [sub, runner] : commands)
-      if (sub->parsed()) where += " " + sub->get_name();
+    for (const CLI::App* sub = &app; !sub->get_subcommands().empty();) {
+      sub = sub->get_subcommands().front();
+      where += " " + sub->get_name();
+    }
     return where;
   });
   if (!to_run) return kExitOk;

@@ -52,8 +52,10 @@ void readingJson(JsonWriter& json, const tools::Reading& r) {
 }
 
 int runIdentify(const IdentifyOptions& options) {
-  if (options.rotation.empty() == options.matrix.empty())
+  if (options.rotation.empty() && options.matrix.empty())
     throw UsageError("identify needs the rotation the angles should give: --rotation TEXT or --matrix R11,...,R33");
+  if (!options.rotation.empty() && !options.matrix.empty())
+    throw UsageError("identify takes exactly one rotation the angles should give, got --rotation and --matrix");
   if (!(options.tolerance_deg >= 0.0) || options.tolerance_deg > 180.0)
     throw UsageError("--tolerance " + formatNumberExact(options.tolerance_deg) + " is out of range; expected 0 to 180 degrees");
   const std::vector<double> a = parseNumberList(options.angles, 3, "--angles needs 3 numbers A,B,C");

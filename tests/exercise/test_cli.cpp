@@ -107,6 +107,20 @@ TEST(ExerciseCli, AMissingExerciseFileIsNamedAsAFile) {
   EXPECT_NE(typo.err.find("neither an exercise file"), std::string::npos) << typo.err;
 }
 
+// A usage error points to the --help of the subcommand that has the option, however deep.
+TEST(ExerciseCli, AUsageErrorNamesTheHelpOfItsOwnSubcommand) {
+  const Result seed = run({"exercise", "new", "--kind", "1", "--seed", "-1"});
+  EXPECT_EQ(seed.exit_code, 2);
+  EXPECT_NE(seed.err.find("(see `rotlab exercise new --help`)"), std::string::npos) << seed.err;
+  const Result count = run({"exercise", "sheet", "--count", "0", "--out", (scratch() / "never.md").string()});
+  EXPECT_EQ(count.exit_code, 2);
+  EXPECT_NE(count.err.find("--count: must be a whole number from 1 to 1000, got '0'"), std::string::npos) << count.err;
+  EXPECT_NE(count.err.find("(see `rotlab exercise sheet --help`)"), std::string::npos) << count.err;
+  EXPECT_FALSE(fs::exists(scratch() / "never.md"));
+  const Result check = run({"check", "--answer", "1"});
+  EXPECT_NE(check.err.find("(see `rotlab check --help`)"), std::string::npos) << check.err;
+}
+
 TEST(ExerciseCli, SolveTheLectureExerciseStepByStep) {
   const Result r = run({"exercise", "solve", "80 deg about (1,1,1)"});
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -90,6 +90,14 @@ TEST(Identify, BadInputIsNamed) {
   const auto mirror = runRotlab({"identify", "--angles", "1,2,3", "--matrix", "1,0,0,0,1,0,0,0,-1"});
   EXPECT_EQ(mirror.exit_code, 2);
   EXPECT_NE(mirror.err.find("not a rotation"), std::string::npos) << mirror.err;
+  // Two targets are one too many, said as such (not "needs the rotation").
+  const auto both = runRotlab({"identify", "--angles", "1,2,3", "--rotation", "identity", "--matrix", "1,0,0,0,1,0,0,0,1"});
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_TRUE(both.out.empty()) << both.out;
+  EXPECT_NE(both.err.find("exactly one"), std::string::npos) << both.err;
+  EXPECT_NE(both.err.find("--rotation and --matrix"), std::string::npos) << both.err;
+  const auto neither = runRotlab({"identify", "--angles", "1,2,3"});
+  EXPECT_NE(neither.err.find("needs the rotation"), std::string::npos) << neither.err;
   const auto nan = runRotlab({"identify", "--angles", "nan,2,3", "--rotation", "identity"});
   EXPECT_EQ(nan.exit_code, 2);
   EXPECT_FALSE(rotlab_cli_test::mentionsNonFinite(nan.out));

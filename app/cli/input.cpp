@@ -110,18 +110,7 @@ Vec3 readVector(std::string_view value, std::string_view what) {
 }
 
 std::vector<double> readNumberSequence(std::string_view value, std::string_view what) {
-  std::vector<double> numbers;
-  std::size_t pos = 0;
-  const std::string_view separators = ", \t";
-  while (pos < value.size()) {
-    const auto start = value.find_first_not_of(separators, pos);
-    if (start == std::string_view::npos) break;
-    const auto end = std::min(value.find_first_of(separators, start), value.size());
-    numbers.push_back(parseNumber(value.substr(start, end - start), what));
-    pos = end;
-  }
-  if (numbers.empty()) throw InputError(std::string(what) + ": expected at least one number, got '" + std::string(value) + "'");
-  return numbers;
+  return parseNumberSequence(value, what);
 }
 
 }  // namespace rotlab::cli

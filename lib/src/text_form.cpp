@@ -185,6 +185,15 @@ std::string normalizeAnswerText(std::string_view text) {
   return s;
 }
 
+// std::from_chars reads all of `t` (after one '+') as a double, perhaps NaN, infinite or out
+// of range.
+bool readsWholeAsDouble(std::string_view t) {
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  double value = 0.0;
+  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+  return !t.empty() && ec != std::errc::invalid_argument && ptr == t.data() + t.size();
+}
+
 bool startsNumber(char c) { return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.'; }
 
 std::vector<std::string> answerTokens(std::string_view raw) {
@@ -230,14 +239,14 @@ RotationWords readAnswerWords(std::string_view raw) {
         }
       }
     }
-    if (startsNumber(t[0])) {
-      try {
-        words.numbers.push_back(parseNumber(t, "a number"));
-      } catch (const InputError&) {
-        throw InputError("cannot read '" + tokens[i] + "' in the answer as a number");
-      }
+    // A token std::from_chars reads whole is a number, finite or not ("nan", "-inf", "1e999"):
+    // parseNumber refuses the non-finite ones by name. Other tokens that start like a number
+    // ("1.2.3") cannot be read.
+    if (readsWholeAsDouble(t)) {
+      words.numbers.push_back(parseNumber(std::string_view(tokens[i]).substr(0, t.size()), "in the answer"));
       continue;
     }
+    if (startsNumber(t[0])) throw InputError("cannot read '" + tokens[i] + "' in the answer as a number");
     if (!words.keyword.empty() || !words.numbers.empty())
       throw InputError("cannot read the word '" + tokens[i] + "' in the answer '" + std::string(raw) +
                        "': expected numbers, with at most one leading word (quat, matrix, euler SEQ, axis-angle, rotvec) "
@@ -298,6 +307,20 @@ double parseNumber(std::string_view token, std::string_view what) {
   if (ec == std::errc::result_out_of_range || !std::isfinite(value))
     throw InputError(quoted(token) + " is out of the range of double precision" + context);
   return value;
+}
+
+std::vector<double> parseNumberSequence(std::string_view text, std::string_view what) {
+  std::vector<std::string_view> tokens;
+  try {
+    tokens = tokenize(text);
+  } catch (const InputError& e) {
+    throw InputError(std::string(what) + ": " + e.what());
+  }
+  if (tokens.empty()) throw InputError(std::string(what) + ": expected at least one number, got " + quoted(text));
+  std::vector<double> values;
+  values.reserve(tokens.size());
+  for (auto t : tokens) values.push_back(parseNumber(t, what));
+  return values;
 }
 
 std::vector<double> parseNumberList(std::string_view text, std::size_t expected_count, std::string_view what) {

@@ -151,6 +151,16 @@ TEST(Slerp, BadInput) {
   EXPECT_NE(bad_from.err.find("--from"), std::string::npos) << bad_from.err;
   const auto bad_t = runRotlab({"slerp", "--from", "identity", "--to", "identity", "--t", "0.5,x"});
   EXPECT_NE(bad_t.err.find("'x'"), std::string::npos) << bad_t.err;
+  // An empty field is a missing value, refused as in every other list of numbers.
+  for (const std::string t : {"0,,1", ",0.5", "0.5,", "0, ,1"}) {
+    const auto empty = runRotlab({"slerp", "--from", "identity", "--to", "axis-angle 0,0,1 90", "--t", t});
+    EXPECT_EQ(empty.exit_code, 2) << t;
+    EXPECT_TRUE(empty.out.empty()) << empty.out;
+    EXPECT_EQ(empty.err.rfind("rotlab: error: --t: ", 0), 0u) << empty.err;
+    EXPECT_NE(empty.err.find("'" + t + "'"), std::string::npos) << empty.err;
+    EXPECT_TRUE(empty.err.find("empty field") != std::string::npos || empty.err.find("a number is missing") != std::string::npos)
+        << empty.err;
+  }
 }
 
 // ---- align ------------------------------------------------------------------------------------

@@ -6,6 +6,7 @@
 #include <rotlab/angle.hpp>
 #include <rotlab/exercise/check.hpp>
 #include <rotlab/exercise/exercise.hpp>
+#include <rotlab/text_form.hpp>
 
 #include <gtest/gtest.h>
 
@@ -630,6 +631,33 @@ TEST(ExerciseChecker, UnreadableAnswersAreErrorsNamingTheProblem) {
   EXPECT_THROW(check(q, "1, 2, 3"), AnswerError);
   const Exercise c = generate(Kind::IsRotation, 1);
   EXPECT_THROW(check(c, "maybe"), AnswerError);
+}
+
+// A NaN or an infinity in an answer is refused as parseNumber refuses it in any text (the same
+// words, the token as written), not taken for a leading word such as "quat".
+TEST(ExerciseChecker, NonFiniteNumbersInAnAnswerAreRefusedAsNumbers) {
+  const Exercise e = lectureEulerExercise();
+  for (const std::string token : {"nan", "NaN", "-nan", "inf", "-inf", "+inf", "Infinity", "1e999"}) {
+    for (const std::string& answer : {token + ",1,2", "70.85, " + token + ", -19.15", "1 2 " + token}) {
+      SCOPED_TRACE(answer);
+      std::string library;  // parseNumber's own words for the token, before its context
+      try {
+        (void)rotlab::parseNumber(token, "");
+      } catch (const rotlab::InputError& err) {
+        library = err.what();
+      }
+      ASSERT_FALSE(library.empty());
+      try {
+        (void)check(e, answer);
+        ADD_FAILURE() << "accepted";
+      } catch (const AnswerError& err) {
+        const std::string message = err.what();
+        EXPECT_NE(message.find(library), std::string::npos) << message;
+        EXPECT_NE(message.find("'" + token + "'"), std::string::npos) << message;
+        EXPECT_EQ(message.find("starts with"), std::string::npos) << message;
+      }
+    }
+  }
 }
 
 // Angles of an answer are read as every text's angles: degrees reduced modulo 360 exactly. 80 deg

@@ -79,6 +79,10 @@ TEST(ExerciseCli, CheckExitCodes) {
   const Result bad = run({"check", "--exercise", ex, "--answer", "70, sixty, 3"});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("'sixty'"), std::string::npos) << bad.err;
+  const Result nan = run({"check", "--exercise", ex, "--answer", "nan,1,2"});
+  EXPECT_EQ(nan.exit_code, 2);
+  EXPECT_TRUE(nan.out.empty()) << nan.out;
+  EXPECT_NE(nan.err.find("'nan' is NaN; expected a finite number"), std::string::npos) << nan.err;
   EXPECT_EQ(run({"check", "--exercise", kExamples + "/lecture.json:nope", "--answer", "1"}).exit_code, 2);
   EXPECT_EQ(run({"check", "--exercise", kExamples + "/lecture.json", "--answer", "1"}).exit_code, 2);  // which one?
   EXPECT_EQ(run({"check", "--answer", "1"}).exit_code, 2);

@@ -113,6 +113,10 @@ std::string formatRotation(const Rotation& rotation, RotationForm form,
 /// `what` names the list in messages ("axis-angle needs 4 numbers X,Y,Z,ANGLE ...").
 std::vector<double> parseNumberList(std::string_view text, std::size_t expected_count,
                                     std::string_view what);
+/// Parses a comma and/or space separated list of one or more finite numbers, any count; an
+/// empty field ("0,,1", a leading or trailing comma) is refused as by parseNumberList, the
+/// message starting with `what` ("--t: empty field ...").
+std::vector<double> parseNumberSequence(std::string_view text, std::string_view what);
 /// One finite number; the message names `token` and `what` it should have been.
 double parseNumber(std::string_view token, std::string_view what);
 

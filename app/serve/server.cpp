@@ -151,10 +151,24 @@ std::string printedHost(const std::string& bind) {
   return any6 ? "[::1]" : "127.0.0.1";
 }
 
+std::string bindAddressProblem(const std::string& bind) {
+  std::string address = bind;
+  if (address.size() > 2 && address.front() == '[' && address.back() == ']') address = address.substr(1, address.size() - 2);
+  in6_addr parsed{};
+  if (inet_pton(AF_INET, address.c_str(), &parsed) == 1 || inet_pton(AF_INET6, address.c_str(), &parsed) == 1) return {};
+  // Digits and dots, or a colon, are meant as an IP address; other text is a host name, which
+  // the listening socket resolves.
+  const bool numeric = !address.empty() && address.find_first_not_of("0123456789.") == std::string::npos;
+  if (!numeric && address.find(':') == std::string::npos) return {};
+  return "--bind '" + bind + "' is not a valid IP address to listen on; expected e.g. 127.0.0.1 (this machine only), "
+         "0.0.0.0 (every network of this machine) or ::";
+}
+
 int runServe(const ServeOptions& options) {
   blockStopSignals();  // before any thread starts, so every thread inherits the mask
   if (options.cert.empty() != options.key.empty()) throw InputError("--cert and --key go together (both PEM files)");
   if (options.port < 0 || options.port > 65535) throw InputError("--port " + std::to_string(options.port) + ": expected 0 ... 65535");
+  if (const std::string problem = bindAddressProblem(options.bind); !problem.empty()) throw InputError(problem);
   const std::string text = support::readTextFile(options.exercises);
   exercise::ExerciseFile file = exercise::parseExerciseFile(text, options.exercises);
   if (file.exercises.empty()) throw InputError("'" + options.exercises + "' has no exercises");
@@ -192,7 +206,7 @@ int runServe(const ServeOptions& options) {
   int port = options.port;
   if (port == 0) {
     port = server->bind_to_any_port(options.bind);
-    if (port < 0) throw InputError("cannot listen on " + options.bind + " (no free port)");
+    if (port < 0) throw InputError("cannot listen on " + options.bind + " (not an address of this machine)");
   } else if (!server->bind_to_port(options.bind, port)) {
     throw InputError("cannot listen on " + options.bind + ":" + std::to_string(port) + " (in use, or not an address of this machine)");
   }

@@ -24,6 +24,10 @@ inline constexpr int kDefaultWorkerThreads = 384;
 /// IoError (the db or a file cannot be read or written).
 int runServe(const ServeOptions& options);
 
+/// What is wrong with `bind` as --bind, or "" when it is an IPv4 or IPv6 address ("[::]" too)
+/// or a host name: text of digits and dots, or with a colon, that is not a valid address.
+std::string bindAddressProblem(const std::string& bind);
+
 /// The host to print for a bind address: 0.0.0.0 (or ::) becomes a non-loopback address of
 /// this machine (127.0.0.1 if it has none), anything else stays as given; IPv6 in brackets.
 std::string printedHost(const std::string& bind);

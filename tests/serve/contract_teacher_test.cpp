@@ -211,6 +211,33 @@ TEST(ServeStart, ADbInAMissingFolderIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(missing));
 }
 
+// --bind takes an IP address: text meant as one (digits and dots, or a colon) that is not one
+// is refused by name before anything is opened (it was "no free port" with --port 0); the
+// port is a whole number in 0 ... 65535.
+TEST(ServeStart, ABindThatIsNotAnIpAddressIsRefused) {
+  for (const std::string bind : {"999.1.1.1", "1.2.3", "256.0.0.1", "::zz", "1.2.3.4.5"}) {
+    for (const bool port_zero : {true, false}) {
+      SCOPED_TRACE(bind + (port_zero ? " --port 0" : " --port 8081"));
+      Session s;
+      std::vector<std::string> args = {"--exercises", lectureFile(), "--db", s.db, "--bind", bind};
+      if (!port_zero) args.insert(args.end(), {"--port", "8081"});
+      ServeProcess refused(args, port_zero);
+      EXPECT_FALSE(refused.started);
+      EXPECT_EQ(refused.exit_status, 2);
+      EXPECT_NE(refused.output.find("--bind '" + bind + "' is not a valid IP address"), std::string::npos) << refused.output;
+      EXPECT_EQ(refused.output.find("no free port"), std::string::npos) << refused.output;
+      EXPECT_FALSE(std::filesystem::exists(s.db));
+    }
+  }
+  ServeProcess port({"--exercises", lectureFile(), "--port", "http"}, false);
+  EXPECT_FALSE(port.started);
+  EXPECT_EQ(port.exit_status, 2);
+  EXPECT_NE(port.output.find("--port: must be a whole number from 0 to 65535, got 'http'"), std::string::npos) << port.output;
+  Session s;
+  ServeProcess valid({"--exercises", lectureFile(), "--db", s.db, "--bind", "127.0.0.1"});
+  EXPECT_TRUE(valid.started) << valid.output;
+}
+
 // A personal key (every exercise names its student) holds one variant set per student; the
 // server poses one set to the class, so it refuses the file and names it.
 TEST(ServeStart, APersonalKeyIsRefused) {

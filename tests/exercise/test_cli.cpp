@@ -67,6 +67,8 @@ TEST(ExerciseCli, CheckExitCodes) {
   const Result right = run({"check", "--exercise", ex, "--answer", "70.85, 63.31, -19.15"});
   EXPECT_EQ(right.exit_code, 0) << right.out << right.err;
   EXPECT_EQ(right.out.rfind("correct", 0), 0u) << right.out;
+  ASSERT_EQ(Exercise{}.points, 1.0);  // a text exercise's points: "1 of 1 point", singular
+  EXPECT_NE(right.out.find("(1 of 1 point)"), std::string::npos) << right.out;
   const Result branch = run({"check", "--exercise", ex, "--answer", "-109.15,-63.31,160.85"});
   EXPECT_EQ(branch.exit_code, 0);
   EXPECT_NE(branch.out.find("other branch"), std::string::npos) << branch.out;
@@ -220,6 +222,46 @@ TEST(ExerciseCli, GradeWritesReportsAndNeverTouchesItsInputs) {
   EXPECT_FALSE(fs::exists(dir / "new-report.csv"));
   EXPECT_EQ(run({"grade", "--exercises", (dir / "lecture.json").string(), "--answers", (dir / "missing.csv").string(), "--out",
                  (dir / "r.csv").string()}).exit_code, 1) << "a missing file: the system refuses (IoError)";
+  // A CSV that is not UTF-8 (a Latin-1 name, as a spreadsheet may save it) is refused with its
+  // line, before anything is graded or written; its names would be garbled in every report.
+  std::ofstream(dir / "latin1.csv") << "student,exercise,answer\nalice,euler-80,\"70.85, 63.31, -19.15\"\n"
+                                    << "M\xfcller,euler-80,\"70.85, 63.31, -19.15\"\n";
+  const Result latin1 = run({"grade", "--exercises", (dir / "lecture.json").string(), "--answers", (dir / "latin1.csv").string(), "--out",
+                          (dir / "latin1-report.csv").string()});
+  EXPECT_EQ(latin1.exit_code, 2);
+  EXPECT_NE(latin1.err.find("latin1.csv:3: not valid UTF-8"), std::string::npos) << latin1.err;
+  EXPECT_TRUE(latin1.out.empty()) << latin1.out;
+  EXPECT_FALSE(fs::exists(dir / "latin1-report.csv"));
+  // No answers (an empty file, a header alone, or only malformed rows): nothing to grade is bad
+  // input, as an exercise file without exercises is; no report.
+  std::ofstream(dir / "empty.csv") << "";
+  std::ofstream(dir / "header.csv") << "student,exercise,answer\n";
+  std::ofstream(dir / "malformed.csv") << "student,exercise,answer\nalice,euler-80\n";
+  for (const char* name : {"empty.csv", "header.csv", "malformed.csv"}) {
+    SCOPED_TRACE(name);
+    const Result none = run({"grade", "--exercises", (dir / "lecture.json").string(), "--answers", (dir / name).string(), "--out",
+                          (dir / "none-report.csv").string()});
+    EXPECT_EQ(none.exit_code, 2);
+    EXPECT_TRUE(none.out.empty()) << none.out;
+    EXPECT_TRUE(none.err.find("holds no answers") != std::string::npos || none.err.find("could be graded") != std::string::npos)
+        << none.err;
+    EXPECT_NE(none.err.find(name), std::string::npos) << none.err;
+    EXPECT_FALSE(fs::exists(dir / "none-report.csv"));
+  }
+  const Result malformed = run({"grade", "--exercises", (dir / "lecture.json").string(), "--answers", (dir / "malformed.csv").string(),
+                             "--out", (dir / "none-report.csv").string()});
+  EXPECT_NE(malformed.err.find("malformed.csv:2:"), std::string::npos) << "the row's problem is still named: " << malformed.err;
+  // One student, one answer: the counts are singular.
+  std::ofstream(dir / "one.csv") << "student,exercise,answer\nalice,euler-80,\"70.85, 63.31, -19.15\"\n";
+  const Result one = run({"grade", "--exercises", (dir / "lecture.json").string(), "--answers", (dir / "one.csv").string(), "--out",
+                       (dir / "one-report.html").string()});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_NE(one.out.find("1 student, "), std::string::npos) << one.out;
+  EXPECT_NE(one.out.find("1 answer graded"), std::string::npos) << one.out;
+  EXPECT_EQ(one.out.find("1 students"), std::string::npos) << one.out;
+  const std::string one_html = readTextFile(dir / "one-report.html");
+  EXPECT_NE(one_html.find("1 student, "), std::string::npos);
+  EXPECT_NE(one_html.find("1 answer graded, 0 malformed rows."), std::string::npos);
   // Reports go together: the second one unwritable, the first is not written either.
   const Result half = run({"grade", "--exercises", (dir / "lecture.json").string(), "--answers", (dir / "answers.csv").string(), "--out",
                         (dir / "first.csv").string(), "--out", (dir / "missing" / "second.json").string()});

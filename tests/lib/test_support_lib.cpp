@@ -72,6 +72,15 @@ TEST(SupportText, LowerTrimSpace) {
     EXPECT_EQ(isAsciiSpace(static_cast<char>(c)), c == ' ' || (c >= '\t' && c <= '\r')) << c;
 }
 
+TEST(SupportText, CountedIsSingularForOne) {
+  using rotlab::support::counted;
+  EXPECT_EQ(counted(0, "student"), "0 students");
+  EXPECT_EQ(counted(1, "student"), "1 student");
+  EXPECT_EQ(counted(2, "answer"), "2 answers");
+  EXPECT_EQ(counted(1, "student's variants", "students' variants"), "1 student's variants");
+  EXPECT_EQ(counted(12, "student's variants", "students' variants"), "12 students' variants");
+}
+
 TEST(SupportText, FirstInvalidUtf8Line) {
   EXPECT_EQ(firstInvalidUtf8Line("plain\nascii\n"), 0);
   EXPECT_EQ(firstInvalidUtf8Line("R\xE1\xB5\x80R \xE2\x88\x92 I, \xF0\x9F\x98\x80"), 0);  // ᵀ − 😀

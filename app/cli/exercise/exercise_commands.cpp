@@ -15,6 +15,7 @@
 #include <rotlab/exercise/variants.hpp>
 #include <rotlab/exercise/solution.hpp>
 #include <rotlab/support/files.hpp>
+#include <rotlab/support/text.hpp>
 #include <rotlab/text_form.hpp>
 
 #include <CLI/CLI.hpp>
@@ -40,6 +41,12 @@ std::string numText(double v) {
     if (dot) break;
   }
   return s;
+}
+
+/// "1 point", "2.5 points": numText and the noun.
+std::string pointsText(double points) {
+  const std::string number = numText(points);
+  return number + (number == "1" ? " point" : " points");
 }
 
 /// An exercise named on the command line: FILE, FILE:ID, or a text such as
@@ -182,11 +189,11 @@ int runSheet(const SheetOptions& o) {
       for (const auto& out : o.out) {
         files.emplace_back(personalPath(out, student.id), sheetText(own, out, o.solutions));
         report += "wrote " + files.back().first.string() + " (" + (student.name.empty() ? student.id : student.name) + ", " +
-                  std::to_string(own.exercises.size()) + " exercises)\n";
+                  support::counted(own.exercises.size(), "exercise") + ")\n";
       }
       file.exercises.insert(file.exercises.end(), own.exercises.begin(), own.exercises.end());
     }
-    report += "wrote " + o.key + " (the key of " + std::to_string(roster.size()) + " students' variants; rotlab grade --exercises " + o.key +
+    report += "wrote " + o.key + " (the key of " + support::counted(roster.size(), "student's variants", "students' variants") + "; rotlab grade --exercises " + o.key +
               " grades each answer against its student's own variant)\n";
   } else {
     if (o.allow_gimbal_lock) throw InputError("--allow-gimbal-lock applies to personal sheets (--students) only");
@@ -199,7 +206,7 @@ int runSheet(const SheetOptions& o) {
     if (!o.title.empty()) file.title = o.title;
     for (const auto& out : o.out) {
       files.emplace_back(out, sheetText(file, out, o.solutions));
-      report += "wrote " + out + " (" + std::to_string(file.exercises.size()) + " exercises)\n";
+      report += "wrote " + out + " (" + support::counted(file.exercises.size(), "exercise") + ")\n";
     }
     if (!o.key.empty())
       report += "wrote " + o.key + " (the key; it is also an exercise file: rotlab grade --exercises " + o.key + " ...)\n";
@@ -227,7 +234,7 @@ int runCheck(const CheckOptions& o) {
   const Key key = solve(e);
   const Verdict v = check(e, key, o.answer);  // AnswerError (bad input) propagates: exit 2
   std::string s;
-  s += (v.correct ? "correct" : "wrong") + std::string(" (") + numText(v.points) + " of " + numText(e.points) + " points)\n";
+  s += (v.correct ? "correct" : "wrong") + std::string(" (") + numText(v.points) + " of " + pointsText(e.points) + ")\n";
   for (const auto& n : v.notes) s += "  note: " + n + "\n";
   if (v.diagnosis)
     s += "  mistake: " + std::string(info(v.diagnosis->mistake).title) + "\n  why: " + v.diagnosis->explanation + "\n  lecture: " +
@@ -246,6 +253,11 @@ struct GradeOptions {
 int runGrade(const GradeOptions& o) {
   const ExerciseFile file = loadExerciseFile(o.exercises);
   const std::string csv = support::readTextFile(o.answers);
+  // A file saved in another encoding (Latin-1 from a spreadsheet) would grade and report its
+  // names garbled: refused, the line named, nothing graded.
+  if (const int bad = support::firstInvalidUtf8Line(csv))
+    throw InputError(o.answers + ":" + std::to_string(bad) + ": not valid UTF-8; the answers CSV must be UTF-8 " +
+                     "(a spreadsheet's \"CSV UTF-8\"), nothing was graded");
   std::error_code ec;
   for (const auto& out : o.out) {
     const std::string ext = support::lowerCaseExtension(out);
@@ -256,6 +268,16 @@ int runGrade(const GradeOptions& o) {
         throw InputError("--out '" + out + "' is an input file; inputs are never overwritten");
   }
   const ClassReport report = grade(file.exercises, parseAnswersCsv(csv));
+  const auto reportProblems = [&] {
+    for (const auto& p : report.problems)
+      std::fprintf(stderr, "rotlab grade: %s:%zu: %s (row not graded)\n", o.answers.c_str(), p.line, p.message.c_str());
+  };
+  if (report.answers.empty()) {
+    reportProblems();
+    throw InputError(report.problems.empty()
+                         ? "'" + o.answers + "' holds no answers (expected rows: student, exercise id, answer); no report written"
+                         : "no row of '" + o.answers + "' could be graded (the rows are listed above); no report written");
+  }
   std::vector<std::pair<fs::path, std::string>> contents;
   for (const auto& out : o.out) {
     const std::string ext = support::lowerCaseExtension(out);
@@ -263,12 +285,12 @@ int runGrade(const GradeOptions& o) {
   }
   support::writeFilesAtomically(contents);  // all reports or none
 
-  std::string s = std::to_string(report.students.size()) + " students, " + std::to_string(report.exercises.size()) + " exercises, " +
-                  std::to_string(report.answers.size()) + " answers graded";
+  std::string s = support::counted(report.students.size(), "student") + ", " + support::counted(report.exercises.size(), "exercise") +
+                  ", " + support::counted(report.answers.size(), "answer") + " graded";
   if (!report.students.empty()) {
     double total = 0;
     for (const auto& st : report.students) total += st.points;
-    s += "; mean " + numText(total / static_cast<double>(report.students.size())) + " of " + numText(report.max_points) + " points";
+    s += "; mean " + numText(total / static_cast<double>(report.students.size())) + " of " + pointsText(report.max_points);
   }
   s += "\n";
   if (!report.common_mistakes.empty()) {
@@ -279,8 +301,7 @@ int runGrade(const GradeOptions& o) {
   }
   for (const auto& [path, text] : contents) s += "wrote " + path.string() + "\n";
   writeStdout(s);
-  for (const auto& p : report.problems)
-    std::fprintf(stderr, "rotlab grade: %s:%zu: %s (row not graded)\n", o.answers.c_str(), p.line, p.message.c_str());
+  reportProblems();
   return 0;
 }
 

@@ -5,6 +5,7 @@
 #include <rotlab/exercise/solution.hpp>
 #include <rotlab/support/html.hpp>
 #include <rotlab/support/json_writer.hpp>
+#include <rotlab/support/text.hpp>
 
 #include <cmath>
 #include <string_view>
@@ -274,8 +275,8 @@ std::string reportCsv(const ClassReport& r, const ExerciseFile&) {
 std::string reportHtml(const ClassReport& r, const ExerciseFile& file) {
   std::string s = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Report: " + escapeHtml(fileTitle(file)) +
                   "</title>\n<style>" + kCss + "</style></head><body>\n<h1>Report: " + escapeHtml(fileTitle(file)) + "</h1>\n";
-  s += "<p>" + std::to_string(r.students.size()) + " students, " + std::to_string(r.exercises.size()) + " exercises, " +
-       std::to_string(r.answers.size()) + " answers graded, " + std::to_string(r.problems.size()) + " malformed rows.</p>\n";
+  s += "<p>" + support::counted(r.students.size(), "student") + ", " + support::counted(r.exercises.size(), "exercise") + ", " +
+       support::counted(r.answers.size(), "answer") + " graded, " + support::counted(r.problems.size(), "malformed row") + ".</p>\n";
   s += "<h2>The most common mistakes</h2>\n";
   if (r.common_mistakes.empty()) s += "<p>No diagnosed mistakes.</p>\n";
   else {

@@ -62,6 +62,13 @@ std::string lowerHex(std::string_view bytes) {
   return hex;
 }
 
+std::string counted(std::size_t count, std::string_view singular, std::string_view plural) {
+  std::string text = std::to_string(count) + " ";
+  if (count == 1) return text.append(singular);
+  if (!plural.empty()) return text.append(plural);
+  return text.append(singular).append("s");
+}
+
 int firstInvalidUtf8Line(std::string_view text) {
   int line = 1;
   for (std::size_t i = 0; i < text.size();) {

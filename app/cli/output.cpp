@@ -184,6 +184,9 @@ void appendInputHeader(std::string& out, const InputRotation& input, const Reada
     out += "       orthonormalized (--orthonormalize): moved by ||M - R||_F = " + brief(o.distance_frobenius) +
            " onto the nearest rotation\n       (input: ||M^T M - I||_F = " + brief(o.input_orthogonality_error) +
            ", det M = " + brief(o.input_determinant) + ")\n";
+    if (!o.unique)
+      out += "       note: the nearest rotation is not unique: other rotations are exactly as near (as for every\n"
+             "       reflection, and a matrix of rank 1 or 0); the rotation below is one of them\n";
   }
   out += "Angles in ";
   out += options.radians ? "radians (--rad)\n" : "degrees\n";
@@ -300,6 +303,7 @@ void writeOrthonormalized(JsonWriter& json, const NearestRotation& report) {
   json.key("distance_frobenius").number(report.distance_frobenius);
   json.key("input_orthogonality_error").number(report.input_orthogonality_error);
   json.key("input_determinant").number(report.input_determinant);
+  json.key("unique").boolean(report.unique);
   json.endObject();
 }
 

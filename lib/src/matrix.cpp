@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace rotlab {
@@ -98,9 +99,18 @@ bool isRotation(const Mat3& m, double tolerance) {
 
 namespace {
 
-// Cyclic Jacobi eigen-decomposition of a symmetric 4x4 matrix; returns the eigenvector of the
-// largest eigenvalue. Jacobi is slow-ish but unconditionally stable and accurate to rounding.
-std::array<double, 4> dominantEigenvector(std::array<std::array<double, 4>, 4> a) {
+struct DominantEigen {
+  std::array<double, 4> vector;  // of the largest eigenvalue
+  double largest, second;        // the two largest eigenvalues
+  double norm;                   // the Frobenius norm of the matrix
+};
+
+// Cyclic Jacobi eigen-decomposition of a symmetric 4x4 matrix. Jacobi is slow-ish but
+// unconditionally stable and accurate to rounding.
+DominantEigen dominantEigen(std::array<std::array<double, 4>, 4> a) {
+  double norm2 = 0.0;
+  for (const auto& row : a)
+    for (const double x : row) norm2 += x * x;
   std::array<std::array<double, 4>, 4> v{};
   for (int i = 0; i < 4; ++i) v[i][i] = 1.0;
   for (int sweep = 0; sweep < 50; ++sweep) {
@@ -137,7 +147,10 @@ std::array<double, 4> dominantEigenvector(std::array<std::array<double, 4>, 4> a
   int best = 0;
   for (int i = 1; i < 4; ++i)
     if (a[i][i] > a[best][best]) best = i;
-  return {v[0][best], v[1][best], v[2][best], v[3][best]};
+  double second = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i)
+    if (i != best) second = std::max(second, a[i][i]);
+  return {{v[0][best], v[1][best], v[2][best], v[3][best]}, a[best][best], second, std::sqrt(norm2)};
 }
 
 }  // namespace
@@ -158,7 +171,8 @@ NearestRotation nearestRotation(const Mat3& m) {
       {e(0, 2) - e(2, 0), e(0, 1) + e(1, 0), -e(0, 0) + e(1, 1) - e(2, 2), e(1, 2) + e(2, 1)},
       {e(1, 0) - e(0, 1), e(0, 2) + e(2, 0), e(1, 2) + e(2, 1), -e(0, 0) - e(1, 1) + e(2, 2)},
   }};
-  const auto v = dominantEigenvector(k);
+  const DominantEigen eigen = dominantEigen(k);
+  const auto& v = eigen.vector;
   Quaternion q = Quaternion::fromWxyz(v[0], v[1], v[2], v[3]);
   if (!(q.squaredNorm() > 0.0)) q = Quaternion::identity();  // the zero matrix: every R is nearest
   q = q.normalized().canonical();
@@ -176,6 +190,9 @@ NearestRotation nearestRotation(const Mat3& m) {
   result.distance_frobenius = dscale * std::sqrt(d2);
   result.input_orthogonality_error = orthogonalityError(m);
   result.input_determinant = determinant(m);
+  // The eigenvalues are those of s1 + s2 + s3 and three sign changes of the signed singular
+  // values; the gap of the largest two is 2 (s2 + s3), 0 when the maximum is not unique.
+  result.unique = eigen.largest - eigen.second > 1e-12 * eigen.norm;
   return result;
 }
 

@@ -362,6 +362,27 @@ TEST(ConvertOrthonormalize, AReflectionMovesFar) {
   EXPECT_GT(json["orthonormalized"]["distance_frobenius"].get<double>(), 1.0);
 }
 
+// When other rotations are as near (a reflection: M = diag(1, 1, -1) is as near to Rx(180) as
+// to the identity, ||M - R||_F = 2 for both; the zero matrix is as near to every rotation), the
+// report says so; for a near rotation it does not.
+TEST(ConvertOrthonormalize, ANearestRotationThatIsNotUniqueIsNoted) {
+  for (const std::string m : {"1,0,0,0,1,0,0,0,-1", "0,0,0,0,0,0,0,0,0", "-1,0,0,0,-1,0,0,0,-1"}) {
+    SCOPED_TRACE(m);
+    const Outcome readable = runRotlab({"convert", "--matrix", m, "--orthonormalize", "--to", "quat"});
+    ASSERT_EQ(readable.exit_code, 0) << readable.err;
+    EXPECT_NE(readable.out.find("not unique"), std::string::npos) << readable.out;
+    const Outcome json = runRotlab({"convert", "--matrix", m, "--orthonormalize", "--to", "quat", "--json"});
+    ASSERT_EQ(json.exit_code, 0) << json.err;
+    EXPECT_EQ(parseJson(json.out)["orthonormalized"]["unique"], false) << json.out;
+  }
+  const Outcome near = runRotlab({"convert", "--matrix", "1,0,0,0,1,0,0,0,1.001", "--orthonormalize", "--to", "quat"});
+  ASSERT_EQ(near.exit_code, 0) << near.err;
+  EXPECT_EQ(near.out.find("not unique"), std::string::npos) << near.out;
+  // diag(1, 1, 0) is singular, yet the identity is its one nearest rotation.
+  const Outcome singular = runRotlab({"convert", "--matrix", "1,0,0,0,1,0,0,0,0", "--orthonormalize", "--to", "quat", "--json"});
+  EXPECT_EQ(parseJson(singular.out)["orthonormalized"]["unique"], true) << singular.out;
+}
+
 TEST(ConvertOrthonormalize, HugeEntriesAreBadInputNotACrash) {
   const Outcome run = runRotlab({"convert", "--matrix", "1e308,0,0,0,1,0,0,0,1", "--orthonormalize", "--json"});
   EXPECT_EQ(run.exit_code, 2) << run.err;

@@ -212,6 +212,40 @@ TEST(NearestRotation, ArbitraryMatricesMatchSvdWithDetFix) {
   EXPECT_GT(negative_det, 50);  // the loop did exercise the det fix
 }
 
+// Unique or not, by an independent computation: Eigen's SVD, singular values s1 >= s2 >= s3 and
+// d = det(U V^T); the nearest rotation U diag(1, 1, d) V^T is unique unless s2 + d s3 = 0
+// (every reflection, rank 1 or 0, and U diag(a, b, -b) V^T), random matrices always are.
+TEST(NearestRotation, UniqueUnlessTheTwoSmallestSignedSingularValuesCancel) {
+  const auto svdUnique = [](const Eigen::Matrix3d& m) {
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const auto s = svd.singularValues();
+    const double d = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
+    return s(1) + d * s(2) > 1e-9 * std::max(s(0), 1e-300);
+  };
+  TestRng rng(13);
+  int degenerate = 0;
+  for (int n = 0; n < 200; ++n) {
+    const Eigen::Matrix3d u = toEigen(rng.unitQuaternion()).toRotationMatrix();
+    const Eigen::Matrix3d v = toEigen(rng.unitQuaternion()).toRotationMatrix();
+    const double a = rng.uniform(1, 3), b = rng.uniform(0.1, 1);
+    std::vector<Eigen::Vector3d> diagonals = {{1, 1, -1}, {a, b, -b}, {a, 0, 0}, {0, 0, 0}, {a, b, b}, {a, b, 0}, {a, b, -0.5 * b}};
+    Eigen::Matrix3d random;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) random(i, j) = rng.uniform(-1, 1);
+    std::vector<Eigen::Matrix3d> matrices = {random};
+    for (const auto& diagonal : diagonals) matrices.push_back(u * diagonal.asDiagonal() * v.transpose());
+    for (const Eigen::Matrix3d& m : matrices) {
+      const bool expected = svdUnique(m);
+      degenerate += expected ? 0 : 1;
+      EXPECT_EQ(rotlab::nearestRotation(fromEigen(m)).unique, expected) << m;
+    }
+  }
+  EXPECT_EQ(degenerate, 4 * 200);  // diag(1,1,-1), (a,b,-b), (a,0,0) and 0 in every round
+  EXPECT_FALSE(rotlab::nearestRotation(rotlab::matrixFromRows({1, 0, 0, 0, 1, 0, 0, 0, -1})).unique);
+  EXPECT_FALSE(rotlab::nearestRotation(rotlab::matrixFromRows({0, 0, 0, 0, 0, 0, 0, 0, 0})).unique);
+  EXPECT_TRUE(rotlab::nearestRotation(rotlab::rotationZ(0.3)).unique);
+}
+
 // "Works for any finite matrix": a rotation scaled by 1e300 (or 1e-300) has the rotation as
 // its orthogonal polar factor; the result must be that rotation, finite, not an overflowed
 // 4x4 eigenproblem.

@@ -62,6 +62,11 @@ struct NearestRotation {
   double distance_frobenius;    // ||m - rotation||_F, how far it had to move
   double input_orthogonality_error;
   double input_determinant;
+  // false when other rotations are exactly as near: the two largest eigenvalues of the 4x4
+  // matrix coincide (within rounding), i.e. with m's singular values s1 >= s2 >= s3,
+  // s2 + sign(det m) s3 = 0, as for a reflection such as diag(1,1,-1), a rank-1 or the zero
+  // matrix. `rotation` is then one of them.
+  bool unique = true;
 };
 NearestRotation nearestRotation(const Mat3& m);
 

@@ -52,8 +52,10 @@ void readingJson(JsonWriter& json, const tools::Reading& r) {
 }
 
 int runIdentify(const IdentifyOptions& options) {
-  if (options.rotation.empty() == options.matrix.empty())
+  if (options.rotation.empty() && options.matrix.empty())
     throw UsageError("identify needs the rotation the angles should give: --rotation TEXT or --matrix R11,...,R33");
+  if (!options.rotation.empty() && !options.matrix.empty())
+    throw UsageError("identify takes exactly one rotation the angles should give, got --rotation and --matrix");
   if (!(options.tolerance_deg >= 0.0) || options.tolerance_deg > 180.0)
     throw UsageError("--tolerance " + formatNumberExact(options.tolerance_deg) + " is out of range; expected 0 to 180 degrees");
   const std::vector<double> a = parseNumberList(options.angles, 3, "--angles needs 3 numbers A,B,C");
@@ -121,7 +123,7 @@ Runner addIdentify(CLI::App& app) {
   app.add_option("--tolerance", options->tolerance_deg, "Largest error of a fitting reading, degrees (default 0.01)")
       ->type_name("DEG");
   app.add_option("--closest", options->closest, "How many closest readings to list when none fits (default 5)")
-      ->check(CLI::Range(1, 192))
+      ->check(wholeNumber(1, 192))
       ->type_name("N");
   app.add_flag("--json", options->json, "Print JSON instead of the readable text");
   return [options] { return runIdentify(*options); };

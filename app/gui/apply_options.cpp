@@ -43,7 +43,7 @@ void applyOptionsToModel(ui::RotationModel& model, const GuiOptions& o, const st
   if (o.playhead_u) {
     if (model.keyframes().empty()) throw InputError("--u needs --keyframes");
     if (*o.playhead_u < 0.0 || *o.playhead_u > model.lastU())
-      throw InputError("--u " + std::to_string(*o.playhead_u) + " is outside [0, " + std::to_string(model.lastU()) + "]");
+      throw InputError("--u " + formatNumberExact(*o.playhead_u) + " is outside [0, " + formatNumberExact(model.lastU()) + "]");
     model.setPlayheadU(*o.playhead_u);
   }
 }

@@ -31,6 +31,9 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
       {{"--render", "--rotation", "identity", "--scale", "3", "--out", "x.png"}, "--scale"},
       {{"--render", "--rotation", "identity", "--sequence", "ABC", "--out", "x.png"}, "ABC"},
       {{"--render", "--rotation", "identity", "--u", "1", "--out", "x.png"}, "--u"},
+      // The playhead outside its keys, both numbers as written (not 99.000000).
+      {{"--render", "--keyframes", QStringLiteral(ROTLAB_GUI_TEST_DATA "/demo_keyframes.json"), "--u", "99", "--out", "x.png"},
+       "--u 99 is outside [0, 3]"},
       {{"--render", "--rotation", "identity", "--method", "cubic", "--out", "x.png"}, "cubic"},
       {{"--pane", "axis"}, "--render"},
       {{"--render", "--rotation", "identity", "--out", "x.png", "--expect-color", "220,0,220"}, "MIN_PIXELS"},

@@ -107,12 +107,13 @@ void q2m_eigen(benchmark::State& s) {
 
 // Rotation -> matrix: the precondition (unit, canonical) is in the type, so nothing is
 // validated. GLM and Eigen as in q2m, on the same quaternions.
+std::vector<Rotation> rotationsOf(const std::vector<Quaternion>& quaternions) {
+  std::vector<Rotation> v;
+  for (const Quaternion& q : quaternions) v.push_back(Rotation::fromQuaternion(q));
+  return v;
+}
 const std::vector<Rotation>& rotations() {
-  static const std::vector<Rotation> r = [] {
-    std::vector<Rotation> v;
-    for (const Quaternion& q : inputs().q) v.push_back(Rotation::fromQuaternion(q));
-    return v;
-  }();
+  static const std::vector<Rotation> r = rotationsOf(inputs().q);
   return r;
 }
 void r2m_rotlab(benchmark::State& s) {
@@ -174,11 +175,7 @@ void slerp_rotlab(benchmark::State& s) {
 }
 // slerp of two Rotations: unit by type, nothing normalized. The peers as in slerp.
 const std::vector<Rotation>& nextRotations() {
-  static const std::vector<Rotation> r = [] {
-    std::vector<Rotation> v;
-    for (const Quaternion& q : inputs().q_next) v.push_back(Rotation::fromQuaternion(q));
-    return v;
-  }();
+  static const std::vector<Rotation> r = rotationsOf(inputs().q_next);
   return r;
 }
 void rslerp_rotlab(benchmark::State& s) {

@@ -109,8 +109,4 @@ Vec3 readVector(std::string_view value, std::string_view what) {
   return {v[0], v[1], v[2]};
 }
 
-std::vector<double> readNumberSequence(std::string_view value, std::string_view what) {
-  return parseNumberSequence(value, what);
-}
-
 }  // namespace rotlab::cli

@@ -41,8 +41,6 @@ InputRotation readRotationTextOption(std::string_view option, std::string_view t
 
 /// Three finite numbers X,Y,Z; `what` names them in messages.
 Vec3 readVector(std::string_view value, std::string_view what);
-/// One or more finite numbers separated by commas and/or spaces.
-std::vector<double> readNumberSequence(std::string_view value, std::string_view what);
 
 /// The echo of a text is its trimmed form (support's trim).
 using support::trim;

@@ -54,7 +54,7 @@ int runSlerp(const SlerpOptions& options) {
   const bool lecture = options.form == "lecture";
   const InputRotation from = readRotationTextOption("--from", options.from);
   const InputRotation to = readRotationTextOption("--to", options.to);
-  const std::vector<double> ts = readNumberSequence(options.t, "--t");
+  const std::vector<double> ts = parseNumberSequence(options.t, "--t");
   for (const double t : ts) {
     // Extrapolating far beyond [0, 1] only winds round the same arc, and sin(t W) loses digits.
     if (std::abs(t) > kMaxAbsT) {

@@ -50,15 +50,18 @@ inline std::vector<std::string> joinNegativeNumbers(const std::vector<std::strin
 inline std::string wholeNumberProblem(const std::string& text, long long lo, long long hi) {
   long long value = 0;
   const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (!text.empty() && ec == std::errc{} && ptr == end && value >= lo && value <= hi) return {};
+  const char* digits = !text.empty() && text[0] == '+' ? text.data() + 1 : text.data();  // "+5" is 5
+  const auto [ptr, ec] = std::from_chars(digits, end, value);
+  if (digits != end && ec == std::errc{} && ptr == end && value >= lo && value <= hi) return {};
   return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + text + "'";
 }
 
 /// The validator of every integer option of rotlab's programs: wholeNumberProblem(text, lo, hi).
-/// CLI11 prefixes its message with the option ("--threads: must be a whole number ...").
+/// CLI11 prefixes its message with the option ("--threads: must be a whole number ..."); --help
+/// shows the range after the option's name ("--threads N:INT in [1 - 256]").
 inline CLI::Validator wholeNumber(long long lo, long long hi) {
-  return CLI::Validator([lo, hi](std::string& text) { return wholeNumberProblem(text, lo, hi); }, "", "");
+  return CLI::Validator([lo, hi](std::string& text) { return wholeNumberProblem(text, lo, hi); },
+                        "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]", "");
 }
 
 /// Parses `args` (the arguments after the program's name) into `app`. Returns true when the

@@ -154,6 +154,10 @@ std::string printedHost(const std::string& bind) {
 std::string bindAddressProblem(const std::string& bind) {
   std::string address = bind;
   if (address.size() > 2 && address.front() == '[' && address.back() == ']') address = address.substr(1, address.size() - 2);
+  // An IPv6 link-local address names its interface after a % (fe80::1%eth0): the socket
+  // resolves the zone; the address is the part before it.
+  if (const std::size_t zone = address.find('%'); zone != std::string::npos && address.find(':') != std::string::npos)
+    address.resize(zone);
   in6_addr parsed{};
   if (inet_pton(AF_INET, address.c_str(), &parsed) == 1 || inet_pton(AF_INET6, address.c_str(), &parsed) == 1) return {};
   // Digits and dots, or a colon, are meant as an IP address; other text is a host name, which
@@ -167,7 +171,9 @@ std::string bindAddressProblem(const std::string& bind) {
 int runServe(const ServeOptions& options) {
   blockStopSignals();  // before any thread starts, so every thread inherits the mask
   if (options.cert.empty() != options.key.empty()) throw InputError("--cert and --key go together (both PEM files)");
-  if (options.port < 0 || options.port > 65535) throw InputError("--port " + std::to_string(options.port) + ": expected 0 ... 65535");
+  // rotlab serve's --port validator refuses these first; this guards runServe's other callers.
+  if (options.port < 0 || options.port > 65535)
+    throw InputError("--port: must be a whole number from 0 to 65535, got '" + std::to_string(options.port) + "'");
   if (const std::string problem = bindAddressProblem(options.bind); !problem.empty()) throw InputError(problem);
   const std::string text = support::readTextFile(options.exercises);
   exercise::ExerciseFile file = exercise::parseExerciseFile(text, options.exercises);

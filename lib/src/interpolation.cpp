@@ -68,7 +68,8 @@ inline Quaternion slerpOfUnit(const Quaternion& q0, Quaternion q1, double t, Sho
   // The arc angle W from the shorter of the chords |q1 - q0| = 2 sin(W/2) and
   // |q1 + q0| = 2 cos(W/2), accurate for nearly equal quaternions where acos(d) is not (and
   // for nearly opposite ones without the shortest path).
-  // On the shorter arc (q1 . q0 >= 0 now) the difference is the shorter chord, W <= pi/2.
+  // On the shorter arc (q1 . q0 >= 0 after the sign choice) the difference is the shorter
+  // chord, W <= pi/2.
   const Quaternion difference = q1 - q0;
   const Quaternion sum = shortest == ShortestPath::Yes ? difference : q1 + q0;
   const double difference2 = difference.squaredNorm();

@@ -404,6 +404,8 @@ const Group kGroups[] = {
 
 void registerAll() {
   using Fn = void (*)(benchmark::State&);
+  // r2m and rslerp time GLM's and Eigen's q2m and slerp again, beside rotlab's Rotation rows:
+  // each ratio of the summary is then of one run of the same pair of benchmarks.
   const std::pair<const char*, Fn> micro[] = {
       {"m2q/rotlab", m2q_rotlab},         {"m2q/glm", m2q_glm},           {"m2q/eigen", m2q_eigen},
       {"q2m/rotlab", q2m_rotlab},         {"q2m/glm", q2m_glm},           {"q2m/eigen", q2m_eigen},

@@ -5,6 +5,7 @@
 
 #include <sys/stat.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -310,9 +311,9 @@ TEST(Random, SeedOutsideTheUnsigned64BitRangeIsRefused) {
   }
 }
 
-// Every integer option is read by one rule: a whole number in the option's range, the value
-// named as it was written (CLI11 alone said "Value abc not in range" or printed a saturated
-// 9223372036854775807 for 99999999999999999999). The ranges are those the --help pages state.
+// Every integer option is read by one rule: a whole number in the option's range (a leading +
+// allowed), the value named as it was written, never a saturated 9223372036854775807. The
+// ranges are those the --help pages state.
 TEST(IntegerOptions, AreWholeNumbersInTheirRangeNamedAsWritten) {
   struct Case {
     std::vector<std::string> args;
@@ -338,8 +339,19 @@ TEST(IntegerOptions, AreWholeNumbersInTheirRangeNamedAsWritten) {
     EXPECT_EQ(run.err.find("9223372036854775807"), std::string::npos) << run.err;
     EXPECT_EQ(run.err.find("Value"), std::string::npos) << "not CLI11's wording: " << run.err;
   }
-  // The ends of the ranges are accepted.
+  // The ends of the ranges are accepted, and a leading +.
   EXPECT_EQ(runRotlab({"convert", "--batch", "-", "--threads", "256"}, "identity\n").exit_code, 0);
+  EXPECT_EQ(runRotlab({"convert", "--batch", "-", "--threads", "+2"}, "identity\n").exit_code, 0);
+  // --help states each range.
+  for (const auto& [command, option, range] : std::vector<std::array<std::string, 3>>{
+           {"convert", "--threads", "[1 - 256]"}, {"convert", "--precision", "[0 - 17]"},
+           {"random", "--count", "[1 - 100000000]"}, {"identify", "--closest", "[1 - 192]"}}) {
+    const Outcome help = runRotlab({command, "--help"});
+    const std::size_t at = help.out.find(option);
+    ASSERT_NE(at, std::string::npos) << command << " --help: " << help.out;
+    EXPECT_NE(help.out.substr(at, help.out.find('\n', at) - at).find(range), std::string::npos)
+        << command << " " << option << ": " << help.out.substr(at, 80);
+  }
   EXPECT_EQ(runRotlab({"random", "--seed", "1", "--count", "1"}).exit_code, 0);
   EXPECT_EQ(runRotlab({"convert", "--quat", "1,0,0,0", "--precision", "0"}).exit_code, 0);
 }

@@ -637,7 +637,12 @@ TEST(ExerciseChecker, UnreadableAnswersAreErrorsNamingTheProblem) {
 // words, the token as written), not taken for a leading word such as "quat".
 TEST(ExerciseChecker, NonFiniteNumbersInAnAnswerAreRefusedAsNumbers) {
   const Exercise e = lectureEulerExercise();
-  for (const std::string token : {"nan", "NaN", "-nan", "inf", "-inf", "+inf", "Infinity", "1e999"}) {
+  // What each token is, in words.
+  const std::vector<std::pair<std::string, std::string>> kinds = {
+      {"nan", "is NaN"},          {"NaN", "is NaN"},          {"-nan", "is NaN"},
+      {"inf", "is infinite"},     {"-inf", "is infinite"},    {"+inf", "is infinite"},
+      {"Infinity", "is infinite"}, {"1e999", "is out of the range"}};
+  for (const auto& [token, kind] : kinds) {
     for (const std::string& answer : {token + ",1,2", "70.85, " + token + ", -19.15", "1 2 " + token}) {
       SCOPED_TRACE(answer);
       std::string library;  // parseNumber's own words for the token, before its context
@@ -653,7 +658,7 @@ TEST(ExerciseChecker, NonFiniteNumbersInAnAnswerAreRefusedAsNumbers) {
       } catch (const AnswerError& err) {
         const std::string message = err.what();
         EXPECT_NE(message.find(library), std::string::npos) << message;
-        EXPECT_NE(message.find("'" + token + "'"), std::string::npos) << message;
+        EXPECT_NE(message.find("'" + token + "' " + kind), std::string::npos) << message;
         EXPECT_EQ(message.find("starts with"), std::string::npos) << message;
       }
     }

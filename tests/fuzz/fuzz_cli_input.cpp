@@ -62,7 +62,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       }
       default: {
-        const auto numbers = cli::readNumberSequence(value, "--t");
+        const auto numbers = parseNumberSequence(value, "--t");
         ROTLAB_FUZZ_CHECK(!numbers.empty(), value);
         for (const double n : numbers) ROTLAB_FUZZ_CHECK(std::isfinite(n), value);
         break;

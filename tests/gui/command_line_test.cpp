@@ -31,7 +31,7 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
       {{"--render", "--rotation", "identity", "--scale", "3", "--out", "x.png"}, "--scale"},
       {{"--render", "--rotation", "identity", "--sequence", "ABC", "--out", "x.png"}, "ABC"},
       {{"--render", "--rotation", "identity", "--u", "1", "--out", "x.png"}, "--u"},
-      // The playhead outside its keys, both numbers as written (not 99.000000).
+      // The playhead outside its keys, both numbers in their shortest form.
       {{"--render", "--keyframes", QStringLiteral(ROTLAB_GUI_TEST_DATA "/demo_keyframes.json"), "--u", "99", "--out", "x.png"},
        "--u 99 is outside [0, 3]"},
       {{"--render", "--rotation", "identity", "--method", "cubic", "--out", "x.png"}, "cubic"},

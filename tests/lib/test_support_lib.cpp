@@ -79,6 +79,9 @@ TEST(SupportText, CountedIsSingularForOne) {
   EXPECT_EQ(counted(2, "answer"), "2 answers");
   EXPECT_EQ(counted(1, "student's variants", "students' variants"), "1 student's variants");
   EXPECT_EQ(counted(12, "student's variants", "students' variants"), "12 students' variants");
+  EXPECT_EQ(counted("1", "point"), "1 point");
+  EXPECT_EQ(counted("0.5", "point"), "0.5 points");
+  EXPECT_EQ(counted("1.5", "point"), "1.5 points");
 }
 
 TEST(SupportText, FirstInvalidUtf8Line) {

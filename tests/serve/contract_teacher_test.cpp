@@ -212,10 +212,10 @@ TEST(ServeStart, ADbInAMissingFolderIsRefused) {
 }
 
 // --bind takes an IP address: text meant as one (digits and dots, or a colon) that is not one
-// is refused by name before anything is opened (it was "no free port" with --port 0); the
-// port is a whole number in 0 ... 65535.
+// is refused by name before anything is opened, with --port 0 as with a fixed port; the port
+// is a whole number in 0 ... 65535.
 TEST(ServeStart, ABindThatIsNotAnIpAddressIsRefused) {
-  for (const std::string bind : {"999.1.1.1", "1.2.3", "256.0.0.1", "::zz", "1.2.3.4.5"}) {
+  for (const std::string bind : {"999.1.1.1", "1.2.3", "256.0.0.1", "::zz", "1.2.3.4.5", "fe80::zz%lo"}) {
     for (const bool port_zero : {true, false}) {
       SCOPED_TRACE(bind + (port_zero ? " --port 0" : " --port 8081"));
       Session s;
@@ -228,6 +228,13 @@ TEST(ServeStart, ABindThatIsNotAnIpAddressIsRefused) {
       EXPECT_EQ(refused.output.find("no free port"), std::string::npos) << refused.output;
       EXPECT_FALSE(std::filesystem::exists(s.db));
     }
+  }
+  // An IPv6 address with its interface (zone) after % is an address: not refused as text,
+  // whatever the system then says of binding it.
+  {
+    Session zone;
+    ServeProcess link_local({"--exercises", lectureFile(), "--db", zone.db, "--bind", "fe80::1%lo"});
+    EXPECT_EQ(link_local.output.find("not a valid IP address"), std::string::npos) << link_local.output;
   }
   ServeProcess port({"--exercises", lectureFile(), "--port", "http"}, false);
   EXPECT_FALSE(port.started);

@@ -90,7 +90,7 @@ TEST(Identify, BadInputIsNamed) {
   const auto mirror = runRotlab({"identify", "--angles", "1,2,3", "--matrix", "1,0,0,0,1,0,0,0,-1"});
   EXPECT_EQ(mirror.exit_code, 2);
   EXPECT_NE(mirror.err.find("not a rotation"), std::string::npos) << mirror.err;
-  // Two targets are one too many, said as such (not "needs the rotation").
+  // Two targets are one too many, said as such.
   const auto both = runRotlab({"identify", "--angles", "1,2,3", "--rotation", "identity", "--matrix", "1,0,0,0,1,0,0,0,1"});
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_TRUE(both.out.empty()) << both.out;

@@ -492,16 +492,22 @@ void ExercisePanel::setPickerVisible(bool visible) {
   picker_->setVisible(visible);
   practice_->setVisible(visible);
   origin_->setVisible(visible);  // "Lesson step N: ..." repeats the slide's title
-  // A lesson's exercises are its own: practice mode is off and the score starts at nothing
-  // while the picker is hidden; both are as they were when the picker shows again.
+  // A lesson's exercises are its own: while the picker is hidden the explorer's exercise is
+  // put aside, practice mode is off and the score starts at nothing; when the picker shows
+  // again the lesson's last exercise goes and the explorer's comes back as it was posed, with
+  // its score (its answer line and verdict start afresh).
   if (!visible && explorer_practice_ == std::nullopt) {
-    explorer_practice_ = ExplorerPractice{practice_->isChecked(), session_};
-    session_ = {};
+    explorer_practice_ = ExplorerPractice{practice_->isChecked(), session_, exercise_, origin_->text()};
     practice_->setChecked(false);
+    clearExercise();
+    session_ = {};
   } else if (visible && explorer_practice_) {
-    session_ = explorer_practice_->session;
-    practice_->setChecked(explorer_practice_->practising);
+    ExplorerPractice back = std::move(*explorer_practice_);
     explorer_practice_.reset();
+    clearExercise();
+    if (back.exercise) setExercise(*back.exercise, back.origin);
+    session_ = back.session;  // after setExercise: the explorer's attempt at it goes on
+    practice_->setChecked(back.practising);
   }
   refreshScore();
 }

@@ -130,10 +130,13 @@ class ExercisePanel : public QWidget {
   bool ring_by_ring_ = false;
 
   QWidget* picker_;
-  // The explorer's practice mode and score while a lesson (picker hidden) keeps its own.
+  // The explorer's exercise, practice mode and score while a lesson (picker hidden) poses and
+  // scores its own.
   struct ExplorerPractice {
     bool practising;
     exercise::PracticeSession session;
+    std::optional<exercise::Exercise> exercise;
+    QString origin;
   };
   std::optional<ExplorerPractice> explorer_practice_;
   QComboBox* kind_;

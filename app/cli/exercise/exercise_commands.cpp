@@ -44,10 +44,7 @@ std::string numText(double v) {
 }
 
 /// "1 point", "2.5 points": numText and the noun.
-std::string pointsText(double points) {
-  const std::string number = numText(points);
-  return number + (number == "1" ? " point" : " points");
-}
+std::string pointsText(double points) { return support::counted(numText(points), "point"); }
 
 /// An exercise named on the command line: FILE, FILE:ID, or a text such as
 /// "80 deg about (1,1,1)" / "axis-angle 1,1,1 80" (the lecture's exercise in `sequence`).
@@ -335,7 +332,7 @@ std::vector<std::pair<CLI::App*, std::function<int()>>> addExerciseCommands(CLI:
 
   auto sheet_options = std::make_shared<SheetOptions>();
   CLI::App* sheet = exercise->add_subcommand("sheet", "Write an exercise sheet (Markdown or HTML) and its key (JSON)");
-  sheet->add_option("--count", sheet_options->count, "How many exercises (default 10)")->type_name("N")->check(wholeNumber(1, 1000));
+  sheet->add_option("--count", sheet_options->count, "How many exercises (default 10)")->type_name("N")->check(wholeNumber(1, kMaxSheetExercises));
   sheet->add_option("--kinds", sheet_options->kinds, "Kinds, cycled (default all thirteen)")->delimiter(',')->type_name("K,...");
   sheet->add_option("--seed", sheet_options->seed, "Seed (default 1)")->type_name("S")->check([](const std::string& text) { return seedProblem(text); });
   sheet->add_option("--exercises", sheet_options->exercises, "Use this exercise file instead of generating")->type_name("FILE");

@@ -152,7 +152,8 @@ Exercise generate(Kind kind, std::uint64_t seed, std::string id) {
 }
 
 std::vector<Exercise> generateSheet(const std::vector<Kind>& kinds, int count, std::uint64_t seed) {
-  if (count < 1 || count > 1000) throw InputError("the exercise count must be 1-1000, got " + std::to_string(count));
+  if (count < 1 || count > kMaxSheetExercises)
+    throw InputError("the exercise count must be 1-" + std::to_string(kMaxSheetExercises) + ", got " + std::to_string(count));
   const std::vector<Kind>& use = kinds.empty() ? allKinds() : kinds;
   std::vector<Exercise> out;
   for (int i = 0; i < count; ++i)

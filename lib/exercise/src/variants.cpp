@@ -155,8 +155,8 @@ std::optional<std::string> degeneracy(const Exercise& exercise, bool allow_gimba
 std::uint64_t studentSeed(std::uint64_t seed, std::string_view student_id) { return splitmix64(seed ^ fnv1a64(student_id)); }
 
 std::vector<Exercise> personalExercises(const VariantOptions& options, const std::string& student_id) {
-  if (options.count < 1 || options.count > 1000)
-    throw InputError("the exercise count must be 1-1000, got " + std::to_string(options.count));
+  if (options.count < 1 || options.count > kMaxSheetExercises)
+    throw InputError("the exercise count must be 1-" + std::to_string(kMaxSheetExercises) + ", got " + std::to_string(options.count));
   const std::vector<Kind>& kinds = options.kinds.empty() ? allKinds() : options.kinds;
   const std::uint64_t base = studentSeed(options.seed, student_id);
   std::vector<Exercise> out;

@@ -62,11 +62,15 @@ std::string lowerHex(std::string_view bytes) {
   return hex;
 }
 
-std::string counted(std::size_t count, std::string_view singular, std::string_view plural) {
-  std::string text = std::to_string(count) + " ";
-  if (count == 1) return text.append(singular);
+std::string counted(std::string_view count_text, std::string_view singular, std::string_view plural) {
+  std::string text = std::string(count_text) + " ";
+  if (count_text == "1") return text.append(singular);
   if (!plural.empty()) return text.append(plural);
   return text.append(singular).append("s");
+}
+
+std::string counted(std::size_t count, std::string_view singular, std::string_view plural) {
+  return counted(std::to_string(count), singular, plural);
 }
 
 int firstInvalidUtf8Line(std::string_view text) {

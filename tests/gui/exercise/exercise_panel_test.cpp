@@ -251,9 +251,10 @@ TEST(ExercisePanel, UnreadableAnswerIsRefusedWithoutAnAttempt) {
     EXPECT_FALSE(child<QLabel>(&panel, "exerciseAnswerError")->text().isEmpty()) << bad;
     EXPECT_TRUE(child<QLabel>(&panel, "exerciseAnswerError")->styleSheet().contains(QStringLiteral("#b00020")));
     EXPECT_FALSE(anyLabelMentionsNan(panel)) << bad << ": " << child<QLabel>(&panel, "exerciseAnswerError")->text().toStdString();
-    // The message may quote the offending token ('nan'), never a computed NaN.
+    // The message may quote the offending token and name it ("'nan' is NaN"), never print a
+    // computed NaN.
     QString message = child<QLabel>(&panel, "exerciseAnswerError")->text();
-    message.replace(QStringLiteral("'nan'"), QString());
+    message.replace(QStringLiteral("'nan' is NaN"), QString());
     EXPECT_FALSE(mentionsNan(message)) << bad << ": " << message.toStdString();
     EXPECT_EQ(distanceRad(model.rotation(), before), 0.0) << bad;
     EXPECT_TRUE(std::isfinite(model.rotation().quaternion().w));
@@ -476,13 +477,6 @@ TEST(ExercisePanel, OpensAnExerciseFileAndReportsBadOnes) {
   EXPECT_THROW(panel.openExerciseFile(dir.filePath(QStringLiteral("missing.json"))), IoError);
 }
 
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  QStandardPaths::setTestModeEnabled(true);
-  QApplication app(argc, argv);
-  return RUN_ALL_TESTS();
-}
-
 // Posed in the explorer, an exercise puts the panes on the rotation its question gives (the
 // answer's numbers hidden): the lecture's exercise on 80 deg about (1,1,1). Where the rotation
 // is itself the answer (composing two rotations) the panes stay where they were; a lesson's
@@ -508,8 +502,9 @@ TEST(ExercisePanel, PosingShowsTheQuestionsRotationUnlessItIsTheAnswer) {
   EXPECT_LT(distanceRad(model.rotation(), elsewhere), 1e-15);
 }
 
-// A lesson (the picker hidden) keeps its own score: it starts at nothing done, and the
-// explorer's score and practice mode are back when the picker shows again.
+// A lesson (the picker hidden) keeps its own exercises and score: the explorer's exercise is
+// put aside and the score starts at nothing done; when the picker shows again the lesson's
+// exercise is gone and the explorer's exercise, score and practice mode are back.
 TEST(ExercisePanel, ALessonKeepsItsOwnScore) {
   RotationModel model;
   ExercisePanel panel(model);
@@ -520,8 +515,14 @@ TEST(ExercisePanel, ALessonKeepsItsOwnScore) {
   typeAndPressEnter(panel, typedAnswer(solve(panel.currentExercise())));
   ASSERT_EQ(panel.session().doneCount(), 1);
   ASSERT_EQ(panel.session().correctCount(), 1);
+  child<QComboBox>(&panel, "exerciseKind")->setCurrentIndex(kindIndex(panel, Kind::Compose));
+  panel.newExercise();
+  ASSERT_EQ(panel.currentExercise().kind(), Kind::Compose);
+  const std::string explorer_key = solve(panel.currentExercise()).text;
 
   panel.setPickerVisible(false);
+  EXPECT_FALSE(panel.hasExercise());
+  EXPECT_FALSE(model.answerHidden());
   EXPECT_EQ(panel.session().doneCount(), 0);
   EXPECT_FALSE(practice->isChecked());
   EXPECT_FALSE(child<QLabel>(&panel, "exerciseScore")->isVisibleTo(&panel));
@@ -534,7 +535,22 @@ TEST(ExercisePanel, ALessonKeepsItsOwnScore) {
   EXPECT_TRUE(child<QLabel>(&panel, "exerciseScore")->text().contains(QStringLiteral("0 of 1")));
 
   panel.setPickerVisible(true);
+  ASSERT_TRUE(panel.hasExercise());
+  EXPECT_EQ(panel.currentExercise().kind(), Kind::Compose);
+  EXPECT_EQ(solve(panel.currentExercise()).text, explorer_key);
+  EXPECT_TRUE(model.answerHidden());  // the explorer's exercise hides its answer again
   EXPECT_EQ(panel.session().doneCount(), 1);
   EXPECT_EQ(panel.session().correctCount(), 1);
   EXPECT_TRUE(practice->isChecked());
+  // Its answer still counts in the explorer's score.
+  typeAndPressEnter(panel, typedAnswer(solve(panel.currentExercise())));
+  EXPECT_EQ(panel.session().doneCount(), 2);
+  EXPECT_EQ(panel.session().correctCount(), 2);
+}
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  QStandardPaths::setTestModeEnabled(true);
+  QApplication app(argc, argv);
+  return RUN_ALL_TESTS();
 }

@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -37,12 +38,14 @@ struct TextBox {
   double x0, x1, y0, y1;  // display pixels
   int font_size = 0;      // points
   bool caption = false;   // at a corner, not at a point of the scene
+  double vx0 = 0, vx1 = 0, vy0 = 0, vy1 = 0;  // its renderer's viewport, display pixels
 };
 
 // Every visible, non-empty text of the scene's renderers that lies (partly) inside its viewport,
-// after one render.
+// after one render. One window for all (each new one takes X connections, of which the server
+// has a limited number).
 std::vector<TextBox> renderedTextBoxes(Scene& scene, int width_px = kSizePx, int height_px = kSizePx, int dpi = 72) {
-  vtkNew<vtkRenderWindow> window;
+  static vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetSize(width_px, height_px);
   window->SetDPI(dpi);
@@ -64,8 +67,17 @@ std::vector<TextBox> renderedTextBoxes(Scene& scene, int width_px = kSizePx, int
       const double* at = text->GetActualPositionCoordinate()->GetComputedDoubleDisplayValue(r);
       double b[4];
       text->GetBoundingBox(r, b);
-      const TextBox box{text->GetInput(), at[0] + b[0], at[0] + b[1], at[1] + b[2], at[1] + b[3],
-                        text->GetTextProperty()->GetFontSize(), detail::labelAnchor(text) == nullptr};
+      const TextBox box{text->GetInput(),
+                        at[0] + b[0],
+                        at[0] + b[1],
+                        at[1] + b[2],
+                        at[1] + b[3],
+                        text->GetTextProperty()->GetFontSize(),
+                        detail::labelAnchor(text) == nullptr,
+                        static_cast<double>(origin[0]),
+                        static_cast<double>(origin[0] + size[0]),
+                        static_cast<double>(origin[1]),
+                        static_cast<double>(origin[1] + size[1])};
       const bool on_screen = box.x1 > origin[0] && box.x0 < origin[0] + size[0] && box.y1 > origin[1] &&
                              box.y0 < origin[1] + size[1];
       if (on_screen) boxes.push_back(box);
@@ -168,7 +180,9 @@ TEST(LabelOverlap, GimbalLockNoticeClearsThePaneHint) {
 }
 
 // A desk's small pane (1280x720: 420 x 278) keeps every text at least FontScaler's least size;
-// a narrow pane in a lecture shrinks a caption that would run past its edges until it fits.
+// a narrow pane in a lecture shrinks a caption that would run past its edges until it fits in
+// its own viewport (the sphere's inset too), and a short one keeps every caption inside it
+// (overlapped rather than pushed out).
 TEST(LabelOverlap, TextsStayReadableAndCaptionsInsideThePane) {
   for (Pane kind : {Pane::Aircraft, Pane::Gimbal, Pane::Axis, Pane::Sphere}) {
     auto scene = makeScene(kind);
@@ -178,11 +192,14 @@ TEST(LabelOverlap, TextsStayReadableAndCaptionsInsideThePane) {
       EXPECT_GE(b.font_size, detail::FontScaler::kSmallestFontPx) << scene->title() << ": \"" << b.text << "\"";
     s.pane_text_dpi = 156;
     scene->update(s);
-    for (const int width : {300, 360}) {
-      for (const TextBox& b : renderedTextBoxes(*scene, width, 330, 156)) {
+    for (const auto& [width, height] : std::vector<std::pair<int, int>>{{300, 330}, {360, 330}, {420, 170}}) {
+      for (const TextBox& b : renderedTextBoxes(*scene, width, height, 156)) {
         if (!b.caption) continue;
-        EXPECT_GE(b.x0, -0.5) << scene->title() << " " << width << ": \"" << b.text << "\"";
-        EXPECT_LE(b.x1, width + 0.5) << scene->title() << " " << width << ": \"" << b.text << "\"";
+        const std::string what = scene->title() + " " + std::to_string(width) + "x" + std::to_string(height) + ": \"" + b.text + "\"";
+        EXPECT_GE(b.x0, b.vx0 - 0.5) << what;
+        EXPECT_LE(b.x1, b.vx1 + 0.5) << what;
+        EXPECT_GE(b.y0, b.vy0 - 0.5) << what;
+        EXPECT_LE(b.y1, b.vy1 + 0.5) << what;
       }
     }
   }

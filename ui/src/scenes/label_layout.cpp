@@ -130,8 +130,8 @@ void LabelLayout::place() {
   // The captions at their corners, the one nearest its edge (top or bottom) first; one that
   // runs into a caption placed before it moves away from its edge, down from the top or up
   // from the bottom, just clear of it (the gimbal-lock notice above the pane's hint, a legend's
-  // rows under each other when the text is large), and comes back home once free. A scene that
-  // sets a caption's position itself sets its home.
+  // rows under each other when the text is large), and comes back home once free or when no
+  // place inside the pane is free. A scene that sets a caption's position itself sets its home.
   struct CaptionPlace {
     vtkTextActor* text;
     std::size_t home;  // index into caption_homes_
@@ -172,6 +172,8 @@ void LabelLayout::place() {
       }
       if (!moved) break;
     }
+    // A caption with no free place inside the pane stays at home: overlapped, but shown.
+    if (c.box.y0 < viewport.y0 || c.box.y1 > viewport.y1) c.box = c.home_box;
     CaptionHome& home = caption_homes_[c.home];
     home.placed_y = home.position[1] + (c.box.y0 - c.home_box.y0) / size[1];  // normalized viewport
     c.text->GetPositionCoordinate()->SetValue(home.position[0], home.placed_y);  // unchanged values leave it unmodified

@@ -256,10 +256,14 @@ void FontScaler::addAll() {
 }
 
 void FontScaler::follow(const ViewState& state) {
-  const int least_pt = static_cast<int>(std::lround(kSmallestFontPx * 72.0 / std::max(36, state.pane_text_dpi)));
-  if (least_pt == least_font_pt_) return;
-  least_font_pt_ = least_pt;
+  const int dpi = std::max(36, state.pane_text_dpi);
+  if (dpi == pane_text_dpi_) return;
+  pane_text_dpi_ = dpi;
   factor_ = 0.0;  // sized again at the next render
+}
+
+int FontScaler::pointsFor(double pane_px) const {
+  return std::max(1, static_cast<int>(std::ceil(pane_px * 72.0 / pane_text_dpi_)));
 }
 
 void FontScaler::apply() {
@@ -278,7 +282,7 @@ void FontScaler::apply() {
     const char* words = s.text->GetInput() != nullptr ? s.text->GetInput() : "";
     if (!rescale && (!s.caption || s.sized_for_words == words)) continue;
     vtkTextProperty* property = s.text->GetTextProperty();
-    int font_pt = std::max(static_cast<int>(std::lround(s.base_pt * factor_)), std::min(s.base_pt, least_font_pt_));
+    int font_pt = std::max(static_cast<int>(std::lround(s.base_pt * factor_)), std::min(s.base_pt, pointsFor(kSmallestFontPx)));
     property->SetFontSize(font_pt);
     s.sized_for_words = words;
     if (!s.caption || *words == '\0' || width_px < 2) continue;
@@ -286,8 +290,8 @@ void FontScaler::apply() {
     const double room_px = 0.97 * width_px;
     // Widths grow about in proportion to the size (hinting aside): a proportional guess, then
     // a point less while it still does not fit.
-    // Not below 7 pixels, the least a caption can still be read at.
-    const int smallest_pt = std::max(1, static_cast<int>(std::ceil(7.0 * 72.0 / dpi)));
+    // Not below 7 pixels of the pane, the least a caption can still be read at.
+    const int smallest_pt = pointsFor(7.0);
     double box[4];
     s.text->GetBoundingBox(renderer_, box);
     for (int tries = 0; box[1] - box[0] > room_px && font_pt > smallest_pt && tries < 4; ++tries) {

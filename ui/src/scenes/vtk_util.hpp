@@ -103,8 +103,8 @@ class FontScaler {
   FontScaler& operator=(const FontScaler&) = delete;
   /// Registers every vtkTextActor now in the renderer, with its current size as base.
   void addAll();
-  /// The pane's text DPI (ViewState::pane_text_dpi), which sets the least size in points:
-  /// 11 pt at a desk's 72 DPI; a lecture's raised DPI makes every text large already.
+  /// The pane's text DPI (ViewState::pane_text_dpi), which sets the least sizes in points
+  /// (11 pt at a desk's 72 DPI, 6 pt at a lecture's 156), the same in a 2x or 4x export.
   void follow(const ViewState& state);
 
  private:
@@ -119,9 +119,11 @@ class FontScaler {
   vtkRenderer* measured_;
   unsigned long tag_ = 0;
   std::vector<Scaled> texts_;
+  // Points for `pane_px` pixels of the pane as shown (at its text DPI), rounded up.
+  int pointsFor(double pane_px) const;
   double factor_ = 1.0;
   int viewport_width_px_ = 0;
-  int least_font_pt_ = kSmallestFontPx;
+  int pane_text_dpi_ = kDeskPaneTextDpi;
 };
 
 /// The latest modification time of anything that shows in the scene's picture: its

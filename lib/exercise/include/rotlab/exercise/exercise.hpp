@@ -254,6 +254,9 @@ Key solve(const Exercise& exercise);
 /// as an integer in [10, 350] degrees).
 Exercise generate(Kind kind, std::uint64_t seed, std::string id = "");
 
+/// The most exercises one sheet holds (generateSheet, personal sheets).
+inline constexpr int kMaxSheetExercises = 1000;
+
 /// `count` exercises cycling through `kinds` (all thirteen if empty), ids "1", "2", ...
 std::vector<Exercise> generateSheet(const std::vector<Kind>& kinds, int count, std::uint64_t seed);
 

@@ -33,6 +33,8 @@ Utf8Sequence utf8SequenceAt(std::string_view text, std::size_t i);
 /// `count` and the noun, singular for 1: counted(1, "student") is "1 student", counted(2,
 /// "student") "2 students"; `plural` when the plural is not the singular with "s".
 std::string counted(std::size_t count, std::string_view singular, std::string_view plural = {});
+/// The same for a count already written as text (points such as "0.5"): singular for "1".
+std::string counted(std::string_view count_text, std::string_view singular, std::string_view plural = {});
 
 /// Each byte of `bytes` as two lower-case hex digits ("\x0f\xa0" -> "0fa0").
 std::string lowerHex(std::string_view bytes);

@@ -28,8 +28,14 @@ QString windowStyleSheet(double scale) {
              "QMenuBar::item:selected { background: #324052; }"
              "QMenu { background: #1b2430; color: %2; }"
              "QMenu::item:selected { background: #324052; }"
-             "QToolTip { background: #1b2430; color: %2; border: 1px solid %3; }")
-      .arg(css(kBackground), css(kText), css(kTitle), px(kEditorPx), px(8), px(22), px(8));
+             "QToolTip { background: #1b2430; color: %2; border: 1px solid %3; }"
+             "QScrollBar:vertical { background: #1b2430; width: %8px; margin: 0; }"
+             "QScrollBar:horizontal { background: #1b2430; height: %8px; margin: 0; }"
+             "QScrollBar::handle { background: #3a4656; border-radius: 4px; min-width: %9px; min-height: %9px; }"
+             "QScrollBar::handle:hover { background: #5a6878; }"
+             "QScrollBar::add-line, QScrollBar::sub-line { width: 0; height: 0; }"
+             "QScrollBar::add-page, QScrollBar::sub-page { background: none; }")
+      .arg(css(kBackground), css(kText), css(kTitle), px(kEditorPx), px(8), px(22), px(8), px(12), px(28));
 }
 
 }  // namespace rotlab::ui::lesson_theme

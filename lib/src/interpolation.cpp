@@ -68,14 +68,12 @@ inline Quaternion slerpOfUnit(const Quaternion& q0, Quaternion q1, double t, Sho
   // The arc angle W from the shorter of the chords |q1 - q0| = 2 sin(W/2) and
   // |q1 + q0| = 2 cos(W/2), accurate for nearly equal quaternions where acos(d) is not (and
   // for nearly opposite ones without the shortest path).
-  // On the shorter arc (q1 . q0 >= 0 after the sign choice) the difference is the shorter
-  // chord, W <= pi/2.
-  const Quaternion difference = q1 - q0;
-  const Quaternion sum = shortest == ShortestPath::Yes ? difference : q1 + q0;
+  // On the shorter arc (q1 . q0 >= 0 after the sign choice) the difference is always the
+  // shorter chord, W <= pi/2.
+  const Quaternion difference = q1 - q0, sum = q1 + q0;
   const double difference2 = difference.squaredNorm();
-  const double sum2 = shortest == ShortestPath::Yes ? difference2 : sum.squaredNorm();
-  const bool near = difference2 <= sum2;
-  const double half_chord = std::asin(0.5 * std::sqrt(near ? difference2 : sum2));
+  const bool near = shortest == ShortestPath::Yes || difference2 <= sum.squaredNorm();
+  const double half_chord = std::asin(0.5 * std::sqrt(near ? difference2 : sum.squaredNorm()));
   const double omega = near ? 2.0 * half_chord : kPi - 2.0 * half_chord;
   // slerp = cos(tW) q0 + sin(tW) p with p the unit quaternion orthogonal to q0 in the plane of
   // the arc (one sine and one cosine; unit for every t, extrapolation too). p is the shorter

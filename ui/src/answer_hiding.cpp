@@ -9,6 +9,11 @@ bool HiddenAnswer::hides(RotationForm form) const {
   return std::find(forms.begin(), forms.end(), form) != forms.end();
 }
 
+bool HiddenAnswer::hidesEveryForm() const {
+  return hides(RotationForm::Quaternion) && hides(RotationForm::Matrix) && hides(RotationForm::AxisAngle) &&
+         hides(RotationForm::Euler);
+}
+
 HiddenAnswer hiddenAnswerOf(const exercise::Exercise& e) {
   using exercise::Kind;
   HiddenAnswer answer;

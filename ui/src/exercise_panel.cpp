@@ -1,5 +1,4 @@
 #include "exercise_panel.hpp"
-#include "monospace.hpp"
 
 #include "answer_hiding.hpp"
 #include "exercise_panel_text.hpp"
@@ -7,7 +6,6 @@
 
 #include <rotlab/exercise/io.hpp>
 #include <rotlab/interpolation.hpp>
-#include <rotlab/support/html.hpp>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -41,22 +39,6 @@ constexpr const char* kRed = "#b00020";
 
 QString html(const std::string& text) {
   return QString::fromStdString(text).toHtmlEscaped().replace(QLatin1Char('\n'), QStringLiteral("<br>"));
-}
-
-QString statementHtml(const exercise::Statement& st) {
-  QString out = QStringLiteral("<p><b>%1</b></p><p>%2</p>").arg(html(st.title), typesetExerciseText(st.text));
-  if (!st.matrix.empty()) {
-    // The matrix between brackets drawn with ⎡ ⎢ ⎣ (kinds 3 and 11).
-    support::MatrixTableStyle style;
-    style.table_css = "margin-left:16px";
-    style.cell_css = std::string(kMonospaceCss) + ";padding:0px 6px";
-    style.cell_padding_px = 1;
-    style.align_right = true;
-    style.brackets = support::MatrixBrackets::Glyphs;
-    style.bracket_css = kMonospaceCss;
-    out += QString::fromStdString(support::matrixTableHtml(st.matrix, style));
-  }
-  return out;
 }
 
 void setColoredText(QLabel* label, const QString& text, const char* color, bool bold) {
@@ -329,11 +311,8 @@ void ExercisePanel::pickFileExercise(int index) {
 void ExercisePanel::poseInTheExplorer(const exercise::Exercise& e, const QString& origin) {
   if (!setExercise(e, origin) || !key_->rotation) return;
   // The panes show the rotation the question gives (its answer's numbers hidden), unless that
-  // rotation is itself the answer (every form of it hidden).
-  const HiddenAnswer hidden = hiddenAnswerOf(e);
-  const bool rotation_is_answer = hidden.hides(RotationForm::Quaternion) && hidden.hides(RotationForm::Matrix) &&
-                                  hidden.hides(RotationForm::AxisAngle) && hidden.hides(RotationForm::Euler);
-  if (!rotation_is_answer && !isOrientKind(e)) model_.setRotation(*key_->rotation);
+  // rotation is itself the answer.
+  if (!hiddenAnswerOf(e).hidesEveryForm() && !isOrientKind(e)) model_.setRotation(*key_->rotation);
 }
 
 bool ExercisePanel::setExercise(const exercise::Exercise& e, const QString& origin) {

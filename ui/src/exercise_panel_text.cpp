@@ -3,6 +3,7 @@
 
 #include <rotlab/error.hpp>
 #include <rotlab/lesson/lesson.hpp>
+#include <rotlab/support/html.hpp>
 
 #include <QStringList>
 
@@ -126,6 +127,24 @@ QString solutionHtml(const exercise::Solution& s) {
     if (!lines.isEmpty()) out += QStringLiteral("<p style=\"margin-left:16px\">%1</p>").arg(lines.join(QStringLiteral("<br>")));
   }
   out += QStringLiteral("<p><b>Answer:</b> %1</p>").arg(typesetExerciseText(s.answer));
+  return out;
+}
+
+QString statementHtml(const exercise::Statement& statement) {
+  QString out = QStringLiteral("<p><b>%1</b></p><p>%2</p>")
+                    .arg(QString::fromStdString(statement.title).toHtmlEscaped().replace(QLatin1Char('\n'), QStringLiteral("<br>")),
+                         typesetExerciseText(statement.text));
+  if (!statement.matrix.empty()) {
+    // The matrix between brackets drawn with ⎡ ⎢ ⎣ (kinds 3 and 11).
+    support::MatrixTableStyle style;
+    style.table_css = "margin-left:16px";
+    style.cell_css = std::string(kMonospaceCss) + ";padding:0px 6px";
+    style.cell_padding_px = 1;
+    style.align_right = true;
+    style.brackets = support::MatrixBrackets::Glyphs;
+    style.bracket_css = kMonospaceCss;
+    out += QString::fromStdString(support::matrixTableHtml(statement.matrix, style));
+  }
   return out;
 }
 

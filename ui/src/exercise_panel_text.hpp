@@ -14,6 +14,10 @@
 
 namespace rotlab::ui {
 
+/// An exercise's question as rich-text HTML: its title in bold, its text typeset, the matrix
+/// it gives (kinds 3 and 11) between ⎡ ⎢ ⎣ brackets.
+QString statementHtml(const exercise::Statement& statement);
+
 /// One line or paragraph of engine text as rich-text HTML (no <p>; line breaks become <br>).
 QString typesetExerciseText(const std::string& plain);
 

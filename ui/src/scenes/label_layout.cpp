@@ -109,24 +109,6 @@ void LabelLayout::place() {
 
   std::vector<Box> taken;
   std::vector<Placed> labels;
-  std::vector<vtkTextActor*> captions;
-  vtkPropCollection* props = renderer_->GetViewProps();
-  props->InitTraversal();
-  for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp()) {
-    auto* text = vtkTextActor::SafeDownCast(p);
-    if (text == nullptr || !hasText(text)) continue;
-    Placed placed{text, {}, {}};
-    text->GetBoundingBox(renderer_, placed.relative);
-    if (vtkCoordinate* anchor = labelAnchor(text)) {
-      const double* world = anchor->GetValue();
-      renderer_->SetWorldPoint(world[0], world[1], world[2], 1.0);
-      renderer_->WorldToDisplay();
-      std::copy_n(renderer_->GetDisplayPoint(), 3, placed.anchor_display);
-      labels.push_back(placed);
-    } else {
-      captions.push_back(text);
-    }
-  }
   // The captions at their corners, the one nearest its edge (top or bottom) first; one that
   // runs into a caption placed before it moves away from its edge, down from the top or up
   // from the bottom, just clear of it (the gimbal-lock notice above the pane's hint, a legend's
@@ -141,21 +123,33 @@ void LabelLayout::place() {
     double edge_distance_px;
   };
   std::vector<CaptionPlace> places;
-  for (vtkTextActor* text : captions) {
-    const double* value = text->GetPositionCoordinate()->GetValue();
-    auto home = std::find_if(caption_homes_.begin(), caption_homes_.end(), [text](const CaptionHome& h) { return h.text == text; });
-    if (home == caption_homes_.end()) home = caption_homes_.insert(caption_homes_.end(), {text, {value[0], value[1]}, value[1]});
-    const auto home_index = static_cast<std::size_t>(home - caption_homes_.begin());
-    if (value[0] != home->position[0] || value[1] != home->placed_y) home->position = {value[0], value[1]};
-    // Its box at home: where it is drawn now, moved back by what an earlier placement added
-    // (only ever in y). It is moved once, to where it ends, so that it is re-rasterized only
-    // when its place changes.
-    double relative[4];
-    text->GetBoundingBox(renderer_, relative);
-    const Box box = boxAt(text->GetActualPositionCoordinate()->GetComputedDoubleDisplayValue(renderer_), relative)
-                        .moved(0.0, (home->position[1] - value[1]) * size[1]);
-    const bool from_top = text->GetTextProperty()->GetVerticalJustification() == VTK_TEXT_TOP;
-    places.push_back({text, home_index, box, box, from_top, from_top ? viewport.y1 - box.y1 : box.y0 - viewport.y0});
+  vtkPropCollection* props = renderer_->GetViewProps();
+  props->InitTraversal();
+  for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp()) {
+    auto* text = vtkTextActor::SafeDownCast(p);
+    if (text == nullptr || !hasText(text)) continue;
+    Placed placed{text, {}, {}};
+    text->GetBoundingBox(renderer_, placed.relative);
+    if (vtkCoordinate* anchor = labelAnchor(text)) {
+      const double* world = anchor->GetValue();
+      renderer_->SetWorldPoint(world[0], world[1], world[2], 1.0);
+      renderer_->WorldToDisplay();
+      std::copy_n(renderer_->GetDisplayPoint(), 3, placed.anchor_display);
+      labels.push_back(placed);
+    } else {
+      const double* value = text->GetPositionCoordinate()->GetValue();
+      auto home = std::find_if(caption_homes_.begin(), caption_homes_.end(), [text](const CaptionHome& h) { return h.text == text; });
+      if (home == caption_homes_.end()) home = caption_homes_.insert(caption_homes_.end(), {text, {value[0], value[1]}, value[1]});
+      const auto home_index = static_cast<std::size_t>(home - caption_homes_.begin());
+      if (value[0] != home->position[0] || value[1] != home->placed_y) home->position = {value[0], value[1]};
+      // Its box at home: where it is drawn now, moved back by what an earlier placement added
+      // (only ever in y). It is moved once, to where it ends, so that it is re-rasterized only
+      // when its place changes.
+      const Box box = boxAt(text->GetActualPositionCoordinate()->GetComputedDoubleDisplayValue(renderer_), placed.relative)
+                          .moved(0.0, (home->position[1] - value[1]) * size[1]);
+      const bool from_top = text->GetTextProperty()->GetVerticalJustification() == VTK_TEXT_TOP;
+      places.push_back({text, home_index, box, box, from_top, from_top ? viewport.y1 - box.y1 : box.y0 - viewport.y0});
+    }
   }
   std::stable_sort(places.begin(), places.end(),
                    [](const CaptionPlace& a, const CaptionPlace& b) { return a.edge_distance_px < b.edge_distance_px; });

@@ -286,11 +286,11 @@ void FontScaler::apply() {
     property->SetFontSize(font_pt);
     s.sized_for_words = words;
     if (!s.caption || *words == '\0' || width_px < 2) continue;
-    // The caption's margins (makeCaption: 1.5 % of the width on its side) kept on both sides.
+    // The caption's margins (makeCaption: 1.5 % of the width on its side) kept on both sides,
+    // and not below 7 pixels of the pane, the least a caption can still be read at. Widths
+    // grow about in proportion to the size (hinting aside): a proportional guess, then a point
+    // less while it still does not fit.
     const double room_px = 0.97 * width_px;
-    // Widths grow about in proportion to the size (hinting aside): a proportional guess, then
-    // a point less while it still does not fit.
-    // Not below 7 pixels of the pane, the least a caption can still be read at.
     const int smallest_pt = pointsFor(7.0);
     double box[4];
     s.text->GetBoundingBox(renderer_, box);

@@ -26,6 +26,8 @@ struct HiddenAnswer {
 
   /// Whether a number of `form` belongs to the answer.
   bool hides(RotationForm form) const;
+  /// Whether every form is hidden: the rotation itself is the answer (kinds 8, 9, 10, 13).
+  bool hidesEveryForm() const;
 };
 
 /// Which numbers the panes show as kHiddenNumber (the model fills it in ViewState::hidden).

@@ -26,22 +26,28 @@ Quaternion slerpLecture(const Quaternion& q1_in, const Quaternion& q2_in, double
 
 namespace {
 
+// Two doubles, one SSE2 (or NEON) register: slerp's four-component sums and products and its
+// two polynomials take half the instructions (a loop of slerps is bound by their number).
+using Lanes = double __attribute__((vector_size(16)));
+
 // sin and cos of x in [0, pi/2] without a call into libm: fdlibm's kernels (polynomials of
 // degree 13 and 14, Sun Microsystems 1993, freely redistributable) at h = x / 2 in [0, pi/4],
-// then sin x = 2 sin h cos h and cos x = (cos h - sin h)(cos h + sin h).
+// then sin x = 2 sin h cos h and cos x = (cos h - sin h)(cos h + sin h). The two polynomials
+// in z = h^2 are evaluated side by side by Horner's rule, the sine's in the first lane.
 struct SinCos {
   double sin, cos;
 };
 SinCos sinCosFirstQuadrant(double x) {
   const double h = 0.5 * x, z = h * h, v = z * h;
-  const double rs = 8.33333333332248946124e-03 +
-                    z * (-1.98412698298579493134e-04 + z * (2.75573137070700676789e-06 +
-                                                            z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)));
-  const double sin_h = h + v * (-1.66666666666666324348e-01 + z * rs);
-  const double rc = z * (4.16666666666666019037e-02 +
-                         z * (-1.38888888888741095749e-03 +
-                              z * (2.48015872894767294178e-05 +
-                                   z * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+  const Lanes zz = {z, z};
+  Lanes p = Lanes{1.58969099521155010221e-10, -1.13596475577881948265e-11} * zz +
+            Lanes{-2.50507602534068634195e-08, 2.08757232129817482790e-09};
+  p = p * zz + Lanes{2.75573137070700676789e-06, -2.75573143513906633035e-07};
+  p = p * zz + Lanes{-1.98412698298579493134e-04, 2.48015872894767294178e-05};
+  p = p * zz + Lanes{8.33333333332248946124e-03, -1.38888888888741095749e-03};
+  p = p * zz + Lanes{-1.66666666666666324348e-01, 4.16666666666666019037e-02};
+  const double sin_h = h + v * p[0];
+  const double rc = z * p[1];
   const double half_z = 0.5 * z, one_minus = 1.0 - half_z;
   const double cos_h = one_minus + (((1.0 - one_minus) - half_z) + z * rc);
   return {2.0 * sin_h * cos_h, (cos_h - sin_h) * (cos_h + sin_h)};
@@ -61,8 +67,22 @@ double inverseSqrt(double n2) {
 
 namespace {
 
+// A quaternion as two pairs of lanes, (w, x) and (y, z).
+struct QuaternionLanes {
+  Lanes wx, yz;
+};
+QuaternionLanes lanesOf(const Quaternion& q) { return {Lanes{q.w, q.x}, Lanes{q.y, q.z}}; }
+Quaternion quaternionOf(const QuaternionLanes& q) { return {q.wx[0], q.wx[1], q.yz[0], q.yz[1]}; }
+QuaternionLanes operator+(const QuaternionLanes& a, const QuaternionLanes& b) { return {a.wx + b.wx, a.yz + b.yz}; }
+QuaternionLanes operator-(const QuaternionLanes& a, const QuaternionLanes& b) { return {a.wx - b.wx, a.yz - b.yz}; }
+QuaternionLanes operator*(double k, const QuaternionLanes& a) { return {k * a.wx, k * a.yz}; }
+double dot(const QuaternionLanes& a, const QuaternionLanes& b) {
+  const Lanes products = a.wx * b.wx + a.yz * b.yz;  // (w w' + y y', x x' + z z')
+  return products[0] + products[1];
+}
+
 // slerp of unit q0 and q1: the arc angle, then cos(tW) q0 + sin(tW) p.
-inline Quaternion slerpOfUnit(const Quaternion& q0, Quaternion q1, double t, ShortestPath shortest) {
+inline Quaternion slerpOfUnit(const QuaternionLanes& q0, QuaternionLanes q1, double t, ShortestPath shortest) {
   const double d = dot(q0, q1);
   if (shortest == ShortestPath::Yes) q1 = std::copysign(1.0, d) * q1;
   // The arc angle W from the shorter of the chords |q1 - q0| = 2 sin(W/2) and
@@ -70,43 +90,44 @@ inline Quaternion slerpOfUnit(const Quaternion& q0, Quaternion q1, double t, Sho
   // for nearly opposite ones without the shortest path).
   // On the shorter arc (q1 . q0 >= 0 after the sign choice) the difference is always the
   // shorter chord, W <= pi/2.
-  const Quaternion difference = q1 - q0, sum = q1 + q0;
-  const double difference2 = difference.squaredNorm();
-  const bool near = shortest == ShortestPath::Yes || difference2 <= sum.squaredNorm();
-  const double half_chord = std::asin(0.5 * std::sqrt(near ? difference2 : sum.squaredNorm()));
+  const QuaternionLanes difference = q1 - q0, sum = q1 + q0;
+  const double difference2 = dot(difference, difference);
+  const bool near = shortest == ShortestPath::Yes || difference2 <= dot(sum, sum);
+  const double half_chord = std::asin(0.5 * std::sqrt(near ? difference2 : dot(sum, sum)));
   const double omega = near ? 2.0 * half_chord : kPi - 2.0 * half_chord;
   // slerp = cos(tW) q0 + sin(tW) p with p the unit quaternion orthogonal to q0 in the plane of
   // the arc (one sine and one cosine; unit for every t, extrapolation too). p is the shorter
   // chord minus its part along q0: a small chord carries no cancellation, unlike q1 - d q0 with
   // d rounded.
-  const Quaternion& chord = near ? difference : sum;
-  const Quaternion orthogonal = chord - dot(chord, q0) * q0;  // sin W * p
-  const double sin_omega = std::sqrt(orthogonal.squaredNorm());
+  const QuaternionLanes& chord = near ? difference : sum;
+  const QuaternionLanes orthogonal = chord - dot(chord, q0) * q0;  // sin W * p
+  const double sin_omega = std::sqrt(dot(orthogonal, orthogonal));
   if (sin_omega < 1e-12) [[unlikely]] {
     if (omega > kPi / 2.0) throw InputError("slerp from q to -q without the shortest-path choice has no unique great circle");
     // Nearly identical: nlerp agrees with slerp to rounding for W < 1e-12.
-    return ((1.0 - t) * q0 + t * q1).normalized();
+    return quaternionOf((1.0 - t) * q0 + t * q1).normalized();
   }
   const double phi = t * omega;
   const SinCos sc = phi >= 0.0 && phi <= kPi / 2.0 ? sinCosFirstQuadrant(phi) : SinCos{std::sin(phi), std::cos(phi)};
-  return sc.cos * q0 + (sc.sin / sin_omega) * orthogonal;
+  return quaternionOf(sc.cos * q0 + (sc.sin / sin_omega) * orthogonal);
 }
 
 }  // namespace
 
 Quaternion slerp(const Quaternion& q0_in, const Quaternion& q1_in, double t, ShortestPath shortest) {
   checkT(t);
-  const double n0 = q0_in.squaredNorm(), n1 = q1_in.squaredNorm();
+  const QuaternionLanes q0 = lanesOf(q0_in), q1 = lanesOf(q1_in);
+  const double n0 = dot(q0, q0), n1 = dot(q1, q1);
   if (!(n0 > 0x1p-900 && n0 < 0x1p900 && n1 > 0x1p-900 && n1 < 0x1p900)) [[unlikely]]
     return slerp(q0_in.normalized(), q1_in.normalized(), t, shortest);  // throws for 0, NaN, inf
-  return slerpOfUnit(q0_in * inverseSqrt(n0), q1_in * inverseSqrt(n1), t, shortest);
+  return slerpOfUnit(inverseSqrt(n0) * q0, inverseSqrt(n1) * q1, t, shortest);
 }
 
 Rotation slerp(const Rotation& r0, const Rotation& r1, double t) {
   checkT(t);
   // Both are unit by type: nothing to normalize. The result is unit to a few ulps (cos^2 +
   // sin^2 of two orthonormal quaternions), within the type's kExactUnitTolerance.
-  const Quaternion q = slerpOfUnit(r0.q_, r1.q_, t, ShortestPath::Yes);
+  const Quaternion q = slerpOfUnit(lanesOf(r0.q_), lanesOf(r1.q_), t, ShortestPath::Yes);
   // canonical() without a branch on the sign of w, which is random along random arcs.
   if (q.w == 0.0) [[unlikely]] return Rotation(q.canonical());
   return Rotation(std::copysign(1.0, q.w) * q);

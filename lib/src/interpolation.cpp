@@ -128,9 +128,7 @@ Rotation slerp(const Rotation& r0, const Rotation& r1, double t) {
   // Both are unit by type: nothing to normalize. The result is unit to a few ulps (cos^2 +
   // sin^2 of two orthonormal quaternions), within the type's kExactUnitTolerance.
   const Quaternion q = slerpOfUnit(lanesOf(r0.q_), lanesOf(r1.q_), t, ShortestPath::Yes);
-  // canonical() without a branch on the sign of w, which is random along random arcs.
-  if (q.w == 0.0) [[unlikely]] return Rotation(q.canonical());
-  return Rotation(std::copysign(1.0, q.w) * q);
+  return Rotation(q.canonical());
 }
 
 Quaternion nlerp(const Quaternion& q0_in, const Quaternion& q1_in, double t, ShortestPath shortest) {

@@ -100,16 +100,13 @@ Quaternion Quaternion::normalized() const {
   return {scaled.w / n, scaled.x / n, scaled.y / n, scaled.z / n};
 }
 
-Quaternion Quaternion::canonical() const {
-  // Almost always decided by w, whose sign is random for random input: a sign product, not a
-  // branch the CPU mispredicts half the time. NaN fails the comparison and goes the long way.
-  if (std::abs(w) > 0.0) [[likely]] return std::copysign(1.0, w) * *this;
-  const double c[4] = {w, x, y, z};
+Quaternion detail::canonicalOfZeroScalar(const Quaternion& q) {
+  const double c[4] = {q.w, q.x, q.y, q.z};
   for (double v : c) {
-    if (v > 0.0) return *this;
-    if (v < 0.0) return -*this;
+    if (v > 0.0) return q;
+    if (v < 0.0) return -q;
   }
-  return *this;  // zero (or signed zeros)
+  return q;  // zero (or signed zeros)
 }
 
 Quaternion::Polar Quaternion::polar() const {

@@ -13,6 +13,8 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include <cmath>
+
 namespace rotlab {
 
 struct Quaternion {
@@ -56,7 +58,7 @@ struct Quaternion {
   /// q / n(q). Throws InputError for a zero or non-finite quaternion.
   Quaternion normalized() const;
   /// The representative of {q, -q} with w >= 0 (w == 0: first non-zero component > 0).
-  Quaternion canonical() const;
+  Quaternion canonical() const;  // inline below
 
   /// Polar form of a unit quaternion: phi in [0, pi] and unit u with q = (cos phi, sin phi u).
   /// For a real quaternion u is (1, 0, 0) by definition.
@@ -101,6 +103,16 @@ inline Quaternion operator*(const Quaternion& q, const Quaternion& p) {
           q.x * p.y - q.y * p.x + p.w * q.z + q.w * p.z};
 }
 bool operator==(const Quaternion& q, const Quaternion& p);  // component-wise, exact
+
+namespace detail {
+Quaternion canonicalOfZeroScalar(const Quaternion& q);  // w == +-0 or NaN: the rule's slow part
+}
+inline Quaternion Quaternion::canonical() const {
+  // Almost always decided by w, whose sign is random for random input: a sign product, not a
+  // branch the CPU mispredicts half the time. NaN fails the comparison and goes the long way.
+  if (std::abs(w) > 0.0) [[likely]] return std::copysign(1.0, w) * *this;
+  return detail::canonicalOfZeroScalar(*this);
+}
 
 /// 4D dot product q . p.
 inline double dot(const Quaternion& q, const Quaternion& p) { return q.w * p.w + q.x * p.x + q.y * p.y + q.z * p.z; }

@@ -118,8 +118,11 @@ Decimal schubfach(u64 c, int q, bool lower_boundary_closer) {
   const bool take_s = (one_of_s_t_in & uin) | (!one_of_s_t_in & closer_to_s);
   const u64 longer = t - static_cast<u64>(take_s);        // s or t
   const u64 shorter = tp10 - 10 * static_cast<u64>(upin);  // sp10 or tp10
-  const u64 use_shorter = u64{0} - static_cast<u64>(upin ^ wpin);  // all ones or zero
-  return {longer ^ ((longer ^ shorter) & use_shorter), k};  // (s >= 10^15 here, so the shorter one has digits)
+  const bool take_shorter = upin ^ wpin;
+  const u64 use_shorter = u64{0} - static_cast<u64>(take_shorter);  // all ones or zero
+  // The shorter one is a multiple of 10: its last zero goes here, without the branch of the
+  // loop that strips trailing zeros (s >= 10^15 here, so the shorter one has digits).
+  return {longer ^ ((longer ^ (shorter / 10)) & use_shorter), k + static_cast<int>(take_shorter)};
 }
 
 constexpr std::array<u64, 20> kPowersOf10 = [] {

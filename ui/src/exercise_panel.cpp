@@ -72,7 +72,7 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
     kind_->addItem(QStringLiteral("%1. %2").arg(static_cast<int>(k)).arg(QString::fromStdString(exercise::kindTitle(k))),
                    static_cast<int>(k));
   kind_->setCurrentIndex(1);
-  // As wide as the column allows: the kinds' titles are long, the popup shows them whole.
+  // As wide as the panel: the kinds' titles are long (the popup shows them whole).
   kind_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   kind_->setMinimumContentsLength(12);
   kind_->setToolTip(tr("The kind of exercise New (and practice mode) generates; \"Random kind\" picks one of "
@@ -89,9 +89,12 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   seed_->setMinimumWidth(seed_->fontMetrics().horizontalAdvance(tr("seed 000000")) + 40);
   seed_->setToolTip(tr("Seed of the next generated exercise: the same kind and seed give the same exercise "
                        "(tell a classmate the seed). Advances by one after each New."));
-  pick->addWidget(kind_, 0, 0, 1, 2);
-  pick->addWidget(seed_, 0, 2);
+  // The kind and New on the first row, so that the kind's title shows whole at 1280 x 720; the
+  // seed, the lecture's exercise and a teacher's file under them (the file's exercises on a row
+  // of their own once one is open).
+  pick->addWidget(kind_, 0, 0, 1, 3);
   pick->addWidget(new_button, 0, 3);
+  pick->addWidget(seed_, 1, 0);
 
   auto* lecture_button = new QPushButton(tr("Lecture exercise"), this);
   lecture_button->setToolTip(tr("The lecture's question: the Euler angles of a rotation of 80° about "
@@ -102,8 +105,8 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   sequence_->setCurrentText(QStringLiteral("ZXZ"));
   sequence_->setToolTip(tr("Euler sequence of the lecture exercise: UPPERCASE intrinsic (moving axes, "
                            "Z-X'-Z''), lowercase extrinsic (fixed axes)"));
-  pick->addWidget(lecture_button, 1, 0);
-  pick->addWidget(sequence_, 1, 1);
+  pick->addWidget(lecture_button, 1, 1);
+  pick->addWidget(sequence_, 1, 2);
 
   auto* open_button = new QPushButton(tr("Open file..."), this);
   open_button->setToolTip(tr("Load a teacher's exercise file (JSON) and pick one of its exercises"));
@@ -114,9 +117,9 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
   file_exercises_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   file_exercises_->setMinimumContentsLength(5);
   file_exercises_->setToolTip(tr("The exercises of the opened file"));
-  pick->addWidget(open_button, 1, 2);
-  pick->addWidget(file_exercises_, 1, 3);
-  pick->setColumnStretch(0, 1);
+  pick->addWidget(open_button, 1, 3);
+  pick->addWidget(file_exercises_, 2, 0, 1, 4);
+  pick->setColumnStretch(1, 1);
   layout->addWidget(picker_);
 
   origin_ = new QLabel(tr("No exercise yet: press New, Lecture exercise or open a file."), this);

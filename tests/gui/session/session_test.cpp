@@ -362,6 +362,9 @@ TEST_F(Session, ACorruptOrUnreadableFileIsSetAsideAndTheStartGoesOn) {
   }
   for (const QString& e : entriesOf(folder)) QFile::remove(QDir(folder).filePath(e));
   ASSERT_TRUE(QDir().mkpath(sessionPath()));  // a folder: cannot be read as a file
+  // The system refused, which the error vocabulary calls an IoError (a malformed file is an
+  // InputError).
+  EXPECT_THROW(readSessionFile(sessionPath()), IoError);
   App app(sessionPath());
   const QString message = app.keeper.restoreModel();
   EXPECT_TRUE(message.contains(QStringLiteral("set aside"))) << message.toStdString();

@@ -174,10 +174,10 @@ SessionData parseSessionJson(const std::string& source) {
 SessionData readSessionFile(const QString& path) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly))
-    throw InputError("cannot read '" + path.toStdString() + "': " + file.errorString().toStdString());
+    throw IoError("cannot read '" + path.toStdString() + "': " + file.errorString().toStdString());
   const QByteArray bytes = file.readAll();
   if (file.error() != QFileDevice::NoError)
-    throw InputError("cannot read '" + path.toStdString() + "': " + file.errorString().toStdString());
+    throw IoError("cannot read '" + path.toStdString() + "': " + file.errorString().toStdString());
   try {
     return parseSessionJson(bytes.toStdString());
   } catch (const InputError& e) {

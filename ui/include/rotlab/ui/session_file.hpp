@@ -44,7 +44,8 @@ std::string sessionJson(const SessionData& data);
 /// Parses and checks a session; throws InputError naming the offending field.
 SessionData parseSessionJson(const std::string& text);
 
-/// Reads a file; throws InputError naming the file and the problem.
+/// Reads a file; throws IoError when the system cannot read it and InputError when it is not
+/// a session, either naming the file and the problem.
 SessionData readSessionFile(const QString& path);
 /// Writes atomically (writeFileAtomically of atomic_file.hpp: a temporary file in the same
 /// folder, fsynced, renamed over `path`); on failure the old file is untouched and

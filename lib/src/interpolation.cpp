@@ -27,7 +27,7 @@ Quaternion slerpLecture(const Quaternion& q1_in, const Quaternion& q2_in, double
 namespace {
 
 // Two doubles, one SSE2 (or NEON) register: slerp's four-component sums and products and its
-// two polynomials take half the instructions (a loop of slerps is bound by their number).
+// two polynomials take about half the instructions (a loop of slerps is bound by their number).
 using Lanes = double __attribute__((vector_size(16)));
 
 // sin and cos of x in [0, pi/2] without a call into libm: fdlibm's kernels (polynomials of

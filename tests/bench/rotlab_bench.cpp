@@ -190,6 +190,53 @@ void slerp_eigen(benchmark::State& s) {
   convertAll<Eigen::Quaterniond>(s, [](const Inputs& in, std::size_t i) { return in.eq[i].slerp(in.t[i], in.eq_next[i]); });
 }
 
+// The same slerps in a chain: which pair the next slerp reads depends on the result before it
+// (an offset that is always 0 but computed from w), so each waits for the one before. Next to
+// rslerp this tells latency from throughput: a loop of independent slerps overlaps them.
+template <class Out, class F, class W>
+void chainAll(benchmark::State& state, F f, W w_of) {
+  const Inputs& in = inputs();
+  std::vector<Out> out(g_count);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(in);
+    long offset = 0;
+    for (std::size_t i = 0; i < g_count; ++i) {
+      out[i] = f(in, i, static_cast<std::size_t>(offset));
+      offset = static_cast<long>(w_of(out[i]) * 1e-300);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(g_count));
+}
+void rslerp_chain_rotlab(benchmark::State& s) {
+  const std::vector<Rotation>& r0 = rotations();
+  const std::vector<Rotation>& r1 = nextRotations();
+  chainAll<Rotation>(
+      s, [&r0, &r1](const Inputs& in, std::size_t i, std::size_t offset) { return slerp(r0[i + offset], r1[i], in.t[i]); },
+      [](const Rotation& r) { return r.quaternion().w; });
+}
+void rslerp_chain_glm(benchmark::State& s) {
+  chainAll<glm::dquat>(
+      s, [](const Inputs& in, std::size_t i, std::size_t offset) { return glm::slerp(in.gq[i + offset], in.gq_next[i], in.t[i]); },
+      [](const glm::dquat& q) { return q.w; });
+}
+void rslerp_chain_eigen(benchmark::State& s) {
+  chainAll<Eigen::Quaterniond>(
+      s, [](const Inputs& in, std::size_t i, std::size_t offset) { return in.eq[i + offset].slerp(in.t[i], in.eq_next[i]); },
+      [](const Eigen::Quaterniond& q) { return q.w(); });
+}
+
+// The divider, which matrix -> quaternion needs twice (a square root and a division): a loop
+// of independent square roots and one of divisions of the inputs' w (in [0, 1]), each as fast
+// as the unit accepts new work.
+void divider_sqrt(benchmark::State& s) {
+  convertAll<double>(s, [](const Inputs& in, std::size_t i) { return std::sqrt(in.q[i].w); });
+}
+void divider_division(benchmark::State& s) {
+  convertAll<double>(s, [](const Inputs& in, std::size_t i) { return 1.0 / in.q[i].w; });
+}
+
 // rotating a vector
 void rotate_rotlab(benchmark::State& s) {
   convertAll<Vec3>(s, [](const Inputs& in, std::size_t i) { return in.q[i].rotate(in.v[i]); });
@@ -397,7 +444,10 @@ const Group kGroups[] = {
     {"m2e_ZXZ", "matrix -> Euler ZXZ"},
     {"slerp", "slerp"},
     {"rslerp", "slerp of two Rotations (unit by type)"},
+    {"rslerp_chain", "the same, chained (each waits for the last)"},
     {"rotate", "rotate a vector"},
+    {"sqrt", "a square root (the divider, alone)"},
+    {"division", "a division (the divider, alone)"},
     {"batch_inprocess", "parse + all conversions, per line"},
     {"batch_cli", "`rotlab convert --batch`, per line"},
 };
@@ -417,7 +467,9 @@ void registerAll() {
       {"m2e_ZXZ/eigen", m2e_ZXZ_eigen},   {"slerp/rotlab", slerp_rotlab}, {"slerp/glm", slerp_glm},
       {"slerp/eigen", slerp_eigen},       {"rslerp/rotlab", rslerp_rotlab}, {"rslerp/glm", slerp_glm},
       {"rslerp/eigen", slerp_eigen},      {"rotate/rotlab", rotate_rotlab}, {"rotate/glm", rotate_glm},
-      {"rotate/eigen", rotate_eigen},
+      {"rotate/eigen", rotate_eigen},     {"rslerp_chain/rotlab", rslerp_chain_rotlab},
+      {"rslerp_chain/glm", rslerp_chain_glm}, {"rslerp_chain/eigen", rslerp_chain_eigen},
+      {"sqrt/rotlab", divider_sqrt},      {"division/rotlab", divider_division},
   };
   for (const auto& [name, fn] : micro) benchmark::RegisterBenchmark(name, fn)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("batch_inprocess/rotlab", batch_inprocess_rotlab)->Unit(benchmark::kMillisecond);

@@ -72,13 +72,13 @@ ExercisePanel::ExercisePanel(RotationModel& model, QWidget* parent) : QWidget(pa
     kind_->addItem(QStringLiteral("%1. %2").arg(static_cast<int>(k)).arg(QString::fromStdString(exercise::kindTitle(k))),
                    static_cast<int>(k));
   kind_->setCurrentIndex(1);
-  // As wide as the panel: the kinds' titles are long (the popup shows them whole).
+  // As wide as the row beside New: the kinds' titles are long (the popup shows them whole).
   kind_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   kind_->setMinimumContentsLength(12);
   kind_->setToolTip(tr("The kind of exercise New (and practice mode) generates; \"Random kind\" picks one of "
                        "the thirteen from the seed"));
   auto* new_button = new QPushButton(tr("New"), this);
-  new_button->setToolTip(tr("Generate a new exercise of the chosen kind with the seed on the right"));
+  new_button->setToolTip(tr("Generate a new exercise of the chosen kind with the seed below"));
   seed_ = new QSpinBox(this);
   seed_->setObjectName(QStringLiteral("exerciseSeed"));
   seed_->setRange(0, std::numeric_limits<int>::max());

@@ -77,7 +77,7 @@ inline u64 roundToOdd(const Pow10& g, u64 cp) {
 }
 
 struct Decimal {
-  u64 digits;    // without trailing zeros
+  u64 digits;    // may end in zeros (writeDecimal strips them)
   int exponent;  // the value is digits 10^exponent
 };
 
@@ -117,12 +117,13 @@ Decimal schubfach(u64 c, int q, bool lower_boundary_closer) {
   const bool one_of_s_t_in = uin ^ win;
   const bool take_s = (one_of_s_t_in & uin) | (!one_of_s_t_in & closer_to_s);
   const u64 longer = t - static_cast<u64>(take_s);        // s or t
-  const u64 shorter = tp10 - 10 * static_cast<u64>(upin);  // sp10 or tp10
   const bool take_shorter = upin ^ wpin;
   const u64 use_shorter = u64{0} - static_cast<u64>(take_shorter);  // all ones or zero
-  // The shorter one is a multiple of 10: its last zero goes here, without the branch of the
-  // loop that strips trailing zeros (s >= 10^15 here, so the shorter one has digits).
-  return {longer ^ ((longer ^ (shorter / 10)) & use_shorter), k + static_cast<int>(take_shorter)};
+  // The shorter one, sp10 or tp10, leaves as a tenth of itself with the exponent one up: so the
+  // loop of writeDecimal that strips trailing zeros seldom turns (its branch was mispredicted
+  // whenever the shorter one was chosen). sp10 / 10 = s / 10; s >= 10^15, so it has digits.
+  const u64 shorter_tenth = s / 10 + 1 - static_cast<u64>(upin);
+  return {longer ^ ((longer ^ shorter_tenth) & use_shorter), k + static_cast<int>(take_shorter)};
 }
 
 constexpr std::array<u64, 20> kPowersOf10 = [] {

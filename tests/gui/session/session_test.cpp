@@ -343,6 +343,7 @@ TEST_F(Session, ACorruptOrUnreadableFileIsSetAsideAndTheStartGoesOn) {
   for (const QByteArray& bad : bad_contents) {
     for (const QString& e : entriesOf(folder)) QFile::remove(QDir(folder).filePath(e));
     ASSERT_TRUE(writeContents(sessionPath(), bad));
+    EXPECT_THROW(readSessionFile(sessionPath()), InputError) << "a malformed file, not a refusal of the system";
     App app(sessionPath());
     const QString message = app.keeper.restoreModel();
     EXPECT_TRUE(message.contains(QStringLiteral("set aside"))) << message.toStdString();

@@ -27,11 +27,15 @@ double parseDouble(const std::string& text, const std::string& option) {
   return value;
 }
 
+// A whole number as the CLI reads one ("+5" is 5); the caller checks its option's range, and a
+// number beyond int is named as out of range rather than as no whole number.
 int parseInt(const std::string& text, const std::string& option) {
   int value = 0;
   const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end) throw InputError(option + " needs a whole number, got '" + text + "'");
+  const char* digits = !text.empty() && text[0] == '+' ? text.data() + 1 : text.data();
+  const auto [ptr, ec] = std::from_chars(digits, end, value);
+  if (ec == std::errc::result_out_of_range && ptr == end) throw InputError(option + " " + text + " is out of range");
+  if (digits == end || ec != std::errc() || ptr != end) throw InputError(option + " needs a whole number, got '" + text + "'");
   return value;
 }
 

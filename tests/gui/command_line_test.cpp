@@ -29,6 +29,11 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
       {{"--render", "--rotation", "identity", "--size", "800", "--out", "x.png"}, "WIDTHxHEIGHT"},
       {{"--render", "--rotation", "identity", "--size", "5x5", "--out", "x.png"}, "5x5"},
       {{"--render", "--rotation", "identity", "--scale", "3", "--out", "x.png"}, "--scale"},
+      {{"--render", "--rotation", "identity", "--scale", "x2", "--out", "x.png"}, "--scale needs a whole number, got 'x2'"},
+      {{"--render", "--rotation", "identity", "--scale", "+", "--out", "x.png"}, "--scale needs a whole number, got '+'"},
+      {{"--render", "--rotation", "identity", "--size", "99999999999x600", "--out", "x.png"},
+       "--size (width) 99999999999 is out of range"},
+      {{"--lesson", "lessons/lecture.md", "--step", "99999999999"}, "--step 99999999999 is out of range"},
       {{"--render", "--rotation", "identity", "--sequence", "ABC", "--out", "x.png"}, "ABC"},
       {{"--render", "--rotation", "identity", "--u", "1", "--out", "x.png"}, "--u"},
       // The playhead outside its keys, both numbers in their shortest form.
@@ -76,8 +81,9 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
 TEST(CommandLine, RenderWritesAPngOfTheRequestedSize) {
   QTemporaryDir dir;
   const QString out = dir.filePath("axis.png");
+  // "+2" is 2, as for the CLI's whole numbers.
   const ProcessRun r = runGui({"--render", "--pane", "axis", "--rotation", "axis-angle 1,1,1 80", "--size", "300x200",
-                        "--scale", "2", "--out", out});
+                        "--scale", "+2", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   EXPECT_EQ(QImage(out).size(), QSize(600, 400));
   const ProcessRun keys = runGui({"--render", "--pane", "sphere", "--keyframes",

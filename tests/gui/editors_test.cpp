@@ -176,6 +176,30 @@ TEST(Editors, TextInputAppliesValidAndMarksInvalidText) {
 
 // "Edit current" while the form asked for is the hidden answer leaves the line empty with the
 // hidden note; once the answer is checked (the hiding lifted) the note goes too.
+// A slider's handle reads its angle to a degree or two: while the Euler angles are hidden it
+// rests at 0 and cannot be dragged, in every sequence; revealed, it shows the angle again.
+TEST(Editors, EulerSlidersShowNoHiddenAngle) {
+  Editors e;
+  e.model.setSequence(EulerSequence::parse("XZY"));
+  e.model.setEulerAnglesRad({degToRad(130.0), degToRad(40.0), degToRad(-125.0)});
+  ASSERT_EQ(e.euler.slider(0)->value(), 1300);
+  e.model.hideAnswer(HiddenAnswer{{RotationForm::Euler}});
+  for (const char* sequence : {"XZY", "ZXZ", "zyx"}) {
+    e.model.setSequence(EulerSequence::parse(sequence));
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(e.euler.slider(i)->value(), 0) << sequence << " angle " << i + 1;
+      EXPECT_FALSE(e.euler.slider(i)->isEnabled()) << sequence << " angle " << i + 1;
+    }
+  }
+  // Hiding moved nothing: the rotation is the one set.
+  e.model.setSequence(EulerSequence::parse("XZY"));
+  EXPECT_NEAR(e.model.eulerAnglesRad()[0], degToRad(130.0), 1e-12);
+  e.model.revealAnswer();
+  EXPECT_TRUE(e.euler.slider(0)->isEnabled());
+  EXPECT_EQ(e.euler.slider(0)->value(), 1300);
+  EXPECT_EQ(e.euler.slider(2)->value(), -1250);
+}
+
 TEST(Editors, TextInputsHiddenNoteGoesWithTheHiding) {
   Editors e;
   e.model.setAxisAngle(Vec3(0, 0, 1), degToRad(30.0));

@@ -62,7 +62,6 @@ EulerEditor::EulerEditor(RotationModel* model, QWidget* parent) : QWidget(parent
     sliders_[k]->setRange(-180 * kSliderStepsPerDeg, 180 * kSliderStepsPerDeg);
     sliders_[k]->setSingleStep(kSliderStepsPerDeg);
     sliders_[k]->setPageStep(15 * kSliderStepsPerDeg);
-    sliders_[k]->setToolTip(tr("Drag to turn; the other two angles stay as they are."));
     spins_[k] = makeDegreeSpinBox(-180.0, 180.0, this);
     spins_[k]->setWrapping(true);
     grid->addWidget(names_[k], i, 0);
@@ -101,17 +100,23 @@ void EulerEditor::refresh() {
   for (int i = 0; i < 3; ++i) {
     const auto k = static_cast<std::size_t>(i);
     names_[k]->setText(angleName(seq, i));
-    // The slider shows the angle wrapped into its range; the spin box the exact value.
+    // The slider shows the angle wrapped into its range; the spin box the exact value. While
+    // the answer is hidden the slider is a number too (its handle reads the angle to a degree
+    // or two): it rests at 0 and is disabled; the gimbal pane's rings still turn.
     const double shown_deg = wrapTo180(radToDeg(angles_rad[k]));
     {
       const QSignalBlocker blocker(sliders_[k]);
-      sliders_[k]->setValue(static_cast<int>(std::lround(shown_deg * kSliderStepsPerDeg)));
+      sliders_[k]->setValue(hide ? 0 : static_cast<int>(std::lround(shown_deg * kSliderStepsPerDeg)));
     }
+    sliders_[k]->setEnabled(!hide);
+    sliders_[k]->setToolTip(hide ? tr("Hidden until you check your answer (or Show solution); drag a ring in the "
+                                      "Euler gimbals pane to turn it")
+                                 : tr("Drag to turn; the other two angles stay as they are."));
     setValueHidden(spins_[k], hide);
     if (!spins_[k]->hasFocus() || std::abs(spins_[k]->value() - shown_deg) > 1e-9) setSilently(spins_[k], shown_deg);
   }
   if (hide) {
-    // The sliders still turn the rings (a picture); the lock note would name the free angle.
+    // The lock note would name the free angle.
     lock_label_->setText(tr("Euler angles %1").arg(hiddenNoteText()));
   } else if (model_->gimbalNearLock()) {
     const EulerSolution solution = model_->eulerSolution();

@@ -369,8 +369,18 @@ TEST_F(LessonWindowTest, NavigationKeysMoveEvenWhenASliderHasFocus) {
     QSlider* slider = eulerSlider();
     ASSERT_NE(slider, nullptr);
     ASSERT_TRUE(slider->isVisible());
-    slider->setFocus(Qt::OtherFocusReason);
-    ASSERT_TRUE(waitUntil([&] { return slider->hasFocus(); }, 30000)) << "the slider did not take the focus";
+    // While a step's answer is hidden the Euler sliders are disabled (their handles would read
+    // the angles) and take no focus; any other slider shown then takes it.
+    if (!slider->isEnabled()) {
+      EXPECT_TRUE(model_.hidesNumbers(RotationForm::Euler)) << "a disabled slider with the angles shown";
+      slider = nullptr;
+      for (QSlider* other : window_->findChildren<QSlider*>())
+        if (other->isVisible() && other->isEnabled()) slider = other;
+    }
+    if (slider != nullptr) {
+      slider->setFocus(Qt::OtherFocusReason);
+      ASSERT_TRUE(waitUntil([&] { return slider->hasFocus(); }, 30000)) << "the slider did not take the focus";
+    }
     press(p.key, p.modifiers);
     EXPECT_EQ(controller().stepNumber(), p.expected_step) << "key " << QKeySequence(p.key).toString().toStdString();
   }

@@ -12,9 +12,11 @@
 #include <cctype>
 #include <cerrno>
 #include <charconv>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -47,12 +49,24 @@ inline std::vector<std::string> joinNegativeNumbers(const std::vector<std::strin
 /// What is wrong with `text` as the value of an integer option taking `lo` ... `hi`, or "" when
 /// it is such a whole number: the value as written and the range, also for "abc", "1e20" and
 /// numbers beyond long long (which CLI11 alone would name vaguely or saturate).
-inline std::string wholeNumberProblem(const std::string& text, long long lo, long long hi) {
+/// A whole number as written on a command line of rotlab's programs: one sign at most ('+' or
+/// '-') and decimal digits, nothing else ("+5" is 5; "+-5", " 5" and "5x" are none). A number
+/// beyond long long is saturated to its end, so that a caller's range check refuses it by name.
+inline std::optional<long long> readWholeNumber(std::string_view text) {
+  std::string_view digits = text;
+  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);  // "+5" is 5
+  if (digits.empty() || (digits.front() == '-' && digits.size() != text.size())) return std::nullopt;  // "+-5"
   long long value = 0;
-  const char* end = text.data() + text.size();
-  const char* digits = !text.empty() && text[0] == '+' ? text.data() + 1 : text.data();  // "+5" is 5
-  const auto [ptr, ec] = std::from_chars(digits, end, value);
-  if (digits != end && ec == std::errc{} && ptr == end && value >= lo && value <= hi) return {};
+  const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (ptr != digits.data() + digits.size()) return std::nullopt;
+  if (ec == std::errc::result_out_of_range) return digits.front() == '-' ? LLONG_MIN : LLONG_MAX;
+  if (ec != std::errc{}) return std::nullopt;
+  return value;
+}
+
+inline std::string wholeNumberProblem(const std::string& text, long long lo, long long hi) {
+  const std::optional<long long> value = readWholeNumber(text);
+  if (value && *value >= lo && *value <= hi) return {};
   return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + text + "'";
 }
 

@@ -3,6 +3,7 @@ add_compile_options(${ROTLAB_GUI_SANITIZER_OPTIONS})  # -O0 under the sanitizers
 find_package(CLI11 REQUIRED)
 add_executable(rotlab-gui main.cpp gui_options.cpp apply_options.cpp render_mode.cpp lesson_mode.cpp)
 target_link_libraries(rotlab-gui PRIVATE rotlab::ui rotlab::ui_internals CLI11::CLI11 rotlab_warnings)
+target_include_directories(rotlab-gui PRIVATE ${PROJECT_SOURCE_DIR}/app/common)  # readWholeNumber
 target_compile_definitions(rotlab-gui PRIVATE ROTLAB_VERSION="${PROJECT_VERSION}")
 rotlab_precompile_headers(rotlab-gui ${ROTLAB_PCH_STD} ${ROTLAB_PCH_QT} <CLI/CLI.hpp>)
 # Beside `rotlab`, which hands `rotlab gui` / `rotlab render` over to it.

@@ -1,5 +1,7 @@
 #include "gui_options.hpp"
 
+#include "command_line.hpp"
+
 #include <rotlab/error.hpp>
 #include <rotlab/support/text.hpp>
 #include <rotlab/views.hpp>
@@ -27,26 +29,24 @@ double parseDouble(const std::string& text, const std::string& option) {
   return value;
 }
 
-// A whole number as the CLI reads one ("+5" is 5); the caller checks its option's range, and a
-// number beyond int is named as out of range rather than as no whole number.
-int parseInt(const std::string& text, const std::string& option) {
-  int value = 0;
-  const char* end = text.data() + text.size();
-  const char* digits = !text.empty() && text[0] == '+' ? text.data() + 1 : text.data();
-  const auto [ptr, ec] = std::from_chars(digits, end, value);
-  if (ec == std::errc::result_out_of_range && ptr == end) throw InputError(option + " " + text + " is out of range");
-  if (digits == end || ec != std::errc() || ptr != end) throw InputError(option + " needs a whole number, got '" + text + "'");
-  return value;
+// A whole number as rotlab's command lines read one (readWholeNumber: "+5" is 5; one beyond
+// long long saturates); the caller checks its option's range and names the text as written.
+long long parseWhole(const std::string& text, const std::string& option) {
+  const std::optional<long long> value = cli::readWholeNumber(text);
+  if (!value) throw InputError(option + " needs a whole number, got '" + text + "'");
+  return *value;
 }
 
 void parseSize(const std::string& text, GuiOptions& o) {
   const auto x = text.find_first_of("xX");
   if (x == std::string::npos) throw InputError("--size needs WIDTHxHEIGHT such as 800x600, got '" + text + "'");
-  o.width_px = parseInt(text.substr(0, x), "--size (width)");
-  o.height_px = parseInt(text.substr(x + 1), "--size (height)");
-  o.size_given = true;
-  if (o.width_px < 16 || o.width_px > 8192 || o.height_px < 16 || o.height_px > 8192)
+  const long long width = parseWhole(text.substr(0, x), "--size (width)");
+  const long long height = parseWhole(text.substr(x + 1), "--size (height)");
+  if (width < 16 || width > 8192 || height < 16 || height > 8192)
     throw InputError("--size " + text + " is out of range: each side 16 to 8192 pixels");
+  o.width_px = static_cast<int>(width);
+  o.height_px = static_cast<int>(height);
+  o.size_given = true;
 }
 
 // The options that take a value. The value is the next argument whatever it looks like (a
@@ -81,8 +81,9 @@ void parseWidth(const std::string& text, GuiOptions& o) {
   static const char* kForm = "--width needs a number and a unit (cm, mm, in or px) such as 8cm, 80mm, 3in, 600px";
   if (number.empty() || unit.empty()) throw InputError(std::string(kForm) + ", got '" + text + "'");
   if (unit == "px") {
-    const int px = parseInt(number, "--width");
-    if (px < 16 || px > 8192) throw InputError("--width " + text + " is out of range: 16 to 8192 pixels");
+    const long long width = parseWhole(number, "--width");
+    if (width < 16 || width > 8192) throw InputError("--width " + text + " is out of range: 16 to 8192 pixels");
+    const int px = static_cast<int>(width);
     o.height_px = std::clamp(static_cast<int>(std::lround(static_cast<double>(o.height_px) * px / o.width_px)), 16, 8192);
     o.width_px = px;
     return;
@@ -291,8 +292,9 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
     o.print_theme = theme == "print";
   }
   if (was_given("--scale")) {
-    o.scale = parseInt(scale, "--scale");
-    if (o.scale != 1 && o.scale != 2 && o.scale != 4) throw InputError("--scale must be 1, 2 or 4, got " + scale);
+    const long long factor = parseWhole(scale, "--scale");
+    if (factor != 1 && factor != 2 && factor != 4) throw InputError("--scale must be 1, 2 or 4, got " + scale);
+    o.scale = static_cast<int>(factor);
   }
   for (const std::string& text : expected_colors) {
     try {
@@ -301,9 +303,9 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
       throw InputError(std::string("--expect-color: ") + e.what());
     }
   }
-  if (was_given("--step")) o.lesson_step = parseInt(step, "--step");
+  if (was_given("--step")) o.lesson_step = parseWhole(step, "--step");
   if (was_given("--projector-screen")) {
-    o.projector_screen = parseInt(projector_screen, "--projector-screen");
+    o.projector_screen = parseWhole(projector_screen, "--projector-screen");
     if (*o.projector_screen < 1)
       throw InputError("--projector-screen " + projector_screen + " is out of range: screens are numbered from 1");
   }
@@ -368,7 +370,7 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
     if (o.rotation_text || o.sequence || o.keyframes_path)
       throw InputError("--lesson sets the rotation, sequence and keyframes itself; drop --rotation, --sequence, --keyframes");
     if (o.lesson_step && *o.lesson_step < 1)
-      throw InputError("--step " + std::to_string(*o.lesson_step) + " is out of range: steps are numbered from 1");
+      throw InputError("--step " + step + " is out of range: steps are numbered from 1");
   }
   if (!o.render && !render_only_seen.empty())
     throw InputError(render_only_seen.front() + " is only for --render (see rotlab-gui --help)");

@@ -54,7 +54,7 @@ struct GuiOptions {
 
   // classroom mode
   std::optional<std::string> lesson_path;         // --lesson FILE: start presenting it
-  std::optional<int> lesson_step;                 // --step N (1-based; checked against the lesson later)
+  std::optional<long long> lesson_step;           // --step N (1-based; checked against the lesson later)
   std::optional<std::string> export_lesson_path;  // --export-lesson FILE: every step to --out DIR and/or --pdf FILE
   // the handout of --export-lesson (--pdf FILE.pdf)
   std::string pdf_path;                           // "" : no handout
@@ -63,7 +63,7 @@ struct GuiOptions {
   bool handout_key = false;                       // --key
   std::string handout_title;                      // --title TEXT ("": the lesson's)
   bool letter_paper = false;                      // --page-size letter (default A4)
-  std::optional<int> projector_screen;            // --projector-screen N (1-based; as the presenter view numbers them)
+  std::optional<long long> projector_screen;      // --projector-screen N (1-based; as the presenter view numbers them)
   bool presenter = false;                         // --presenter: the presenter view also with one screen
 };
 

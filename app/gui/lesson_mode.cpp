@@ -21,9 +21,9 @@
 
 namespace rotlab::gui {
 
-lesson::Lesson loadLessonFor(const std::string& path, std::optional<int> step) {
+lesson::Lesson loadLessonFor(const std::string& path, std::optional<long long> step) {
   lesson::Lesson lesson = lesson::loadLesson(path);
-  const int count = static_cast<int>(lesson.steps.size());
+  const auto count = static_cast<long long>(lesson.steps.size());
   if (step && (*step < 1 || *step > count))
     throw InputError("--step " + std::to_string(*step) + " is out of range: " + path + " has steps 1 to " +
                      std::to_string(count));
@@ -36,11 +36,11 @@ void applyPresenterOptions(ui::MainWindow& window, const GuiOptions& o) {
   if (!o.projector_screen) return;
   const auto count = static_cast<int>(QGuiApplication::screens().size());
   if (*o.projector_screen > count) {
-    std::fprintf(stderr, "rotlab-gui: --projector-screen %d: there %s %d screen%s; the projector is the default one\n",
+    std::fprintf(stderr, "rotlab-gui: --projector-screen %lld: there %s %d screen%s; the projector is the default one\n",
                  *o.projector_screen, count == 1 ? "is" : "are", count, count == 1 ? "" : "s");
     return;
   }
-  screens.setProjectorScreen(*o.projector_screen - 1);
+  screens.setProjectorScreen(static_cast<int>(*o.projector_screen - 1));
 }
 
 namespace {

@@ -22,7 +22,7 @@ void applyPresenterOptions(ui::MainWindow& window, const GuiOptions& options);
 
 /// Loads the lesson of --lesson / --export-lesson and checks --step against it. Throws the
 /// parser's InputError (naming the file, step and key) or one naming --step and the range.
-lesson::Lesson loadLessonFor(const std::string& path, std::optional<int> step);
+lesson::Lesson loadLessonFor(const std::string& path, std::optional<long long> step);
 
 /// Writes every step (the PNGs, then the handout). Throws InputError for bad input (the
 /// lesson, DIR not creatable or not writable, the handout's folder missing or not writable),

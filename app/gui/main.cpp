@@ -56,7 +56,7 @@ int runWindow(const gui::GuiOptions& options, int argc, char** argv) {
   model.undoStack()->clear();  // the start (session, arguments) is not an undo step
   window.show();
   gui::applyPresenterOptions(window, options);
-  if (options.lesson_path) window.startLesson(std::move(lesson), options.lesson_step.value_or(1));  // full screen
+  if (options.lesson_path) window.startLesson(std::move(lesson), static_cast<int>(options.lesson_step.value_or(1)));  // full screen
   return QApplication::exec();
 }
 

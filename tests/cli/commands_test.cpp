@@ -328,6 +328,9 @@ TEST(IntegerOptions, AreWholeNumbersInTheirRangeNamedAsWritten) {
       {{"random", "--seed", "1", "--count", "0"}, "--count", "from 1 to 100000000", "0"},
       {{"random", "--seed", "1", "--count", "-5"}, "--count", "from 1 to 100000000", "-5"},
       {{"convert", "--quat", "1,0,0,0", "--precision", "99"}, "--precision", "from 0 to 17", "99"},
+      // One sign at most: "+-0" is no number, although 0 is in the range.
+      {{"convert", "--quat", "1,0,0,0", "--precision", "+-0"}, "--precision", "from 0 to 17", "+-0"},
+      {{"convert", "--quat", "1,0,0,0", "--precision", "+"}, "--precision", "from 0 to 17", "+"},
       {{"identify", "--angles", "1,2,3", "--rotation", "identity", "--closest", "x"}, "--closest", "from 1 to 192", "x"},
   };
   for (const Case& c : cases) {

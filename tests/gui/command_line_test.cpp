@@ -31,9 +31,14 @@ TEST(CommandLine, BadArgumentsExitWith2AndNameTheProblem) {
       {{"--render", "--rotation", "identity", "--scale", "3", "--out", "x.png"}, "--scale"},
       {{"--render", "--rotation", "identity", "--scale", "x2", "--out", "x.png"}, "--scale needs a whole number, got 'x2'"},
       {{"--render", "--rotation", "identity", "--scale", "+", "--out", "x.png"}, "--scale needs a whole number, got '+'"},
+      {{"--render", "--rotation", "identity", "--scale", "+-1", "--out", "x.png"}, "--scale needs a whole number, got '+-1'"},
+      // Beyond int, each option's own range message names the text as written.
       {{"--render", "--rotation", "identity", "--size", "99999999999x600", "--out", "x.png"},
-       "--size (width) 99999999999 is out of range"},
-      {{"--lesson", "lessons/lecture.md", "--step", "99999999999"}, "--step 99999999999 is out of range"},
+       "--size 99999999999x600 is out of range: each side 16 to 8192 pixels"},
+      {{"--render", "--rotation", "identity", "--scale", "99999999999999999999", "--out", "x.png"},
+       "--scale must be 1, 2 or 4, got 99999999999999999999"},
+      {{"--lesson", QStringLiteral(ROTLAB_GUI_TEST_DATA "/../lesson/data/small.md"), "--step", "99999999999"},
+       "--step 99999999999 is out of range"},
       {{"--render", "--rotation", "identity", "--sequence", "ABC", "--out", "x.png"}, "ABC"},
       {{"--render", "--rotation", "identity", "--u", "1", "--out", "x.png"}, "--u"},
       // The playhead outside its keys, both numbers in their shortest form.

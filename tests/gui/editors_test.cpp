@@ -16,6 +16,8 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSlider>
+#include <QTest>
+#include <QUndoStack>
 
 #include <gtest/gtest.h>
 
@@ -174,8 +176,6 @@ TEST(Editors, TextInputAppliesValidAndMarksInvalidText) {
   EXPECT_FALSE(e.text.lineEdit()->property("invalid").toBool());
 }
 
-// "Edit current" while the form asked for is the hidden answer leaves the line empty with the
-// hidden note; once the answer is checked (the hiding lifted) the note goes too.
 // A slider's handle reads its angle to a degree or two: while the Euler angles are hidden it
 // rests at 0 and cannot be dragged, in every sequence; revealed, it shows the angle again.
 TEST(Editors, EulerSlidersShowNoHiddenAngle) {
@@ -191,8 +191,19 @@ TEST(Editors, EulerSlidersShowNoHiddenAngle) {
       EXPECT_FALSE(e.euler.slider(i)->isEnabled()) << sequence << " angle " << i + 1;
     }
   }
-  // Hiding moved nothing: the rotation is the one set.
+  // Keys and the mouse on a disabled slider change nothing, and hiding moved nothing: the
+  // rotation is the one set, with no undo step.
   e.model.setSequence(EulerSequence::parse("XZY"));
+  const Quaternion before = e.model.rotation().quaternion();
+  const int undo_steps = e.model.undoStack()->count();
+  QSlider* first = e.euler.slider(0);
+  QTest::keyClick(first, Qt::Key_Right);
+  QTest::keyClick(first, Qt::Key_PageUp);
+  QTest::mousePress(first, Qt::LeftButton, Qt::NoModifier, QPoint(first->width() / 4, first->height() / 2));
+  QTest::mouseMove(first, QPoint(first->width() - 2, first->height() / 2));
+  QTest::mouseRelease(first, Qt::LeftButton, Qt::NoModifier, QPoint(first->width() - 2, first->height() / 2));
+  EXPECT_EQ(e.model.rotation().quaternion(), before);
+  EXPECT_EQ(e.model.undoStack()->count(), undo_steps);
   EXPECT_NEAR(e.model.eulerAnglesRad()[0], degToRad(130.0), 1e-12);
   e.model.revealAnswer();
   EXPECT_TRUE(e.euler.slider(0)->isEnabled());
@@ -200,6 +211,8 @@ TEST(Editors, EulerSlidersShowNoHiddenAngle) {
   EXPECT_EQ(e.euler.slider(2)->value(), -1250);
 }
 
+// "Edit current" while the form asked for is the hidden answer leaves the line empty with the
+// hidden note; once the answer is checked (the hiding lifted) the note goes too.
 TEST(Editors, TextInputsHiddenNoteGoesWithTheHiding) {
   Editors e;
   e.model.setAxisAngle(Vec3(0, 0, 1), degToRad(30.0));

@@ -109,9 +109,9 @@ void EulerEditor::refresh() {
       sliders_[k]->setValue(hide ? 0 : static_cast<int>(std::lround(shown_deg * kSliderStepsPerDeg)));
     }
     sliders_[k]->setEnabled(!hide);
-    sliders_[k]->setToolTip(hide ? tr("Hidden until you check your answer (or Show solution); drag a ring in the "
-                                      "Euler gimbals pane to turn it")
-                                 : tr("Drag to turn; the other two angles stay as they are."));
+    const QString tip = hide ? tr("The angle is %1; drag a ring in the Euler gimbals pane to turn it").arg(QLatin1String(kHiddenNote))
+                             : tr("Drag to turn; the other two angles stay as they are.");
+    if (sliders_[k]->toolTip() != tip) sliders_[k]->setToolTip(tip);
     setValueHidden(spins_[k], hide);
     if (!spins_[k]->hasFocus() || std::abs(spins_[k]->value() - shown_deg) > 1e-9) setSilently(spins_[k], shown_deg);
   }

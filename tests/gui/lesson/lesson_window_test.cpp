@@ -40,6 +40,7 @@
 #include <QLineEdit>
 #include <QMouseEvent>
 #include <QScrollBar>
+#include <QDoubleSpinBox>
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
@@ -365,25 +366,26 @@ TEST_F(LessonWindowTest, NavigationKeysMoveEvenWhenASliderHasFocus) {
       {Qt::Key_Space, Qt::NoModifier, 2},    {Qt::Key_Space, Qt::ShiftModifier, 1},
       {Qt::Key_PageUp, Qt::NoModifier, 1},  // at the first step: stays
   };
+  int hidden_steps_pressed_from = 0;
   for (const auto& p : presses) {
     QSlider* slider = eulerSlider();
     ASSERT_NE(slider, nullptr);
     ASSERT_TRUE(slider->isVisible());
     // While a step's answer is hidden the Euler sliders are disabled (their handles would read
-    // the angles) and take no focus; any other slider shown then takes it.
+    // the angles) and take no focus: the keys must then pass the read-only "?" box of the first
+    // angle, which would take the arrows and Home and End as well.
+    QWidget* focused = slider;
     if (!slider->isEnabled()) {
       EXPECT_TRUE(model_.hidesNumbers(RotationForm::Euler)) << "a disabled slider with the angles shown";
-      slider = nullptr;
-      for (QSlider* other : window_->findChildren<QSlider*>())
-        if (other->isVisible() && other->isEnabled()) slider = other;
+      focused = window_->eulerEditor()->spinBox(0);
+      ++hidden_steps_pressed_from;
     }
-    if (slider != nullptr) {
-      slider->setFocus(Qt::OtherFocusReason);
-      ASSERT_TRUE(waitUntil([&] { return slider->hasFocus(); }, 30000)) << "the slider did not take the focus";
-    }
+    focused->setFocus(Qt::OtherFocusReason);
+    ASSERT_TRUE(waitUntil([&] { return focused->hasFocus(); }, 30000)) << "the slider or box did not take the focus";
     press(p.key, p.modifiers);
     EXPECT_EQ(controller().stepNumber(), p.expected_step) << "key " << QKeySequence(p.key).toString().toStdString();
   }
+  EXPECT_GT(hidden_steps_pressed_from, 0) << "no key pressed from a step whose answer is hidden";
   // End from any step, then PageDown at the last step stays.
   press(Qt::Key_End);
   press(Qt::Key_PageDown);

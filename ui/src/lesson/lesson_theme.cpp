@@ -22,6 +22,9 @@ QString windowStyleSheet(double scale) {
              "QPushButton:focus, QLineEdit:focus, QSpinBox:focus, QDoubleSpinBox:focus { border-color: %3; }"
              "QSlider::groove:horizontal { height: %5px; background: #3a4656; border-radius: 3px; }"
              "QSlider::handle:horizontal { width: %6px; margin: -%7px 0; background: %3; border-radius: 4px; }"
+             // A disabled slider (a hidden answer's) must not look like one set to its value.
+             "QSlider::groove:horizontal:disabled { background: #2a3440; }"
+             "QSlider::handle:horizontal:disabled { background: #3a4656; }"
              "QTabBar::tab { background: #1b2430; color: %2; font-size: %4px; padding: 6px 14px; }"
              "QTabBar::tab:selected { background: #324052; color: %3; }"
              "QMenuBar { background: #1b2430; color: %2; }"

@@ -92,8 +92,9 @@ inline Quaternion slerpOfUnit(const QuaternionLanes& q0, QuaternionLanes q1, dou
   // shorter chord, W <= pi/2.
   const QuaternionLanes difference = q1 - q0, sum = q1 + q0;
   const double difference2 = dot(difference, difference);
-  const bool near = shortest == ShortestPath::Yes || difference2 <= dot(sum, sum);
-  const double half_chord = std::asin(0.5 * std::sqrt(near ? difference2 : dot(sum, sum)));
+  const double sum2 = shortest == ShortestPath::Yes ? difference2 : dot(sum, sum);
+  const bool near = difference2 <= sum2;
+  const double half_chord = std::asin(0.5 * std::sqrt(near ? difference2 : sum2));
   const double omega = near ? 2.0 * half_chord : kPi - 2.0 * half_chord;
   // slerp = cos(tW) q0 + sin(tW) p with p the unit quaternion orthogonal to q0 in the plane of
   // the arc (one sine and one cosine; unit for every t, extrapolation too). p is the shorter

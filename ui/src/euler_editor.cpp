@@ -97,6 +97,8 @@ void EulerEditor::refresh() {
   }
   const EulerAnglesRad& angles_rad = model_->eulerAnglesRad();
   const bool hide = model_->hidesNumbers(RotationForm::Euler);
+  const QString slider_tip = hide ? tr("The angle is %1; drag a ring in the Euler gimbals pane to turn it").arg(QLatin1String(kHiddenNote))
+                                  : tr("Drag to turn; the other two angles stay as they are.");
   for (int i = 0; i < 3; ++i) {
     const auto k = static_cast<std::size_t>(i);
     names_[k]->setText(angleName(seq, i));
@@ -109,9 +111,7 @@ void EulerEditor::refresh() {
       sliders_[k]->setValue(hide ? 0 : static_cast<int>(std::lround(shown_deg * kSliderStepsPerDeg)));
     }
     sliders_[k]->setEnabled(!hide);
-    const QString tip = hide ? tr("The angle is %1; drag a ring in the Euler gimbals pane to turn it").arg(QLatin1String(kHiddenNote))
-                             : tr("Drag to turn; the other two angles stay as they are.");
-    if (sliders_[k]->toolTip() != tip) sliders_[k]->setToolTip(tip);
+    if (sliders_[k]->toolTip() != slider_tip) sliders_[k]->setToolTip(slider_tip);
     setValueHidden(spins_[k], hide);
     if (!spins_[k]->hasFocus() || std::abs(spins_[k]->value() - shown_deg) > 1e-9) setSilently(spins_[k], shown_deg);
   }

@@ -37,10 +37,6 @@ constexpr int kRandomKindIndex = 0;  // first entry of the kind box
 constexpr const char* kGreen = "#1b7a1b";
 constexpr const char* kRed = "#b00020";
 
-QString html(const std::string& text) {
-  return QString::fromStdString(text).toHtmlEscaped().replace(QLatin1Char('\n'), QStringLiteral("<br>"));
-}
-
 void setColoredText(QLabel* label, const QString& text, const char* color, bool bold) {
   label->setText(text);
   label->setStyleSheet(QStringLiteral("color:%1;%2").arg(QLatin1String(color),
@@ -424,7 +420,7 @@ bool ExercisePanel::checkAnswer() {
 
   QStringList parts;
   for (const auto& note : v.notes)
-    parts << QStringLiteral("<span style='color:%1'>%2</span>").arg(QLatin1String(kGreen), html(note));
+    parts << QStringLiteral("<span style='color:%1'>%2</span>").arg(QLatin1String(kGreen), plainTextHtml(note));
   if (v.diagnosis) {
     const auto& d = *v.diagnosis;
     // The verdict line above already names the mistake; repeat the title only if it does not.
@@ -436,7 +432,7 @@ bool ExercisePanel::checkAnswer() {
     const QString explanation = typesetExerciseText(plain);
     parts << QStringLiteral("%1%2<br><i>%3</i>").arg(lead, explanation, typesetExerciseText(d.equation));
   }
-  if (!v.correct && !v.error_text.empty()) parts << html(v.error_text);
+  if (!v.correct && !v.error_text.empty()) parts << plainTextHtml(v.error_text);
   if (!v.correct && !v.hint.empty()) parts << QStringLiteral("Hint: %1").arg(typesetExerciseText(v.hint));
   details_->setText(parts.join(QStringLiteral("<br>")));
   details_->setVisible(!parts.isEmpty());

@@ -51,16 +51,12 @@ std::string protectBrackets(const std::string& text) {
   return out;
 }
 
-QString escaped(const std::string& plain) {
-  return QString::fromStdString(plain).toHtmlEscaped().replace(QLatin1Char('\n'), QStringLiteral("<br>"));
-}
-
 /// The lesson's rendering of one formula token; its plain text if the renderer refuses it.
 QString typesetToken(const std::string& tex, const std::string& plain) {
   try {
     return QString::fromStdString(lesson::mathToHtml(tex));
   } catch (const InputError&) {
-    return escaped(plain);
+    return plainTextHtml(plain);
   }
 }
 
@@ -84,12 +80,16 @@ QString matrixTable(const std::string& top, const std::string& middle, const std
     rows += QStringLiteral("<tr>");
     if (r == 0)
       rows += QStringLiteral("<td rowspan=\"3\" valign=\"middle\" style=\"white-space:nowrap\">%1</td>").arg(typesetExerciseText(name));
-    rows += QStringLiteral("<td style=\"%1;white-space:pre\">%2</td></tr>").arg(QLatin1String(kMonospaceCss), escaped(lines[r]));
+    rows += QStringLiteral("<td style=\"%1;white-space:pre\">%2</td></tr>").arg(QLatin1String(kMonospaceCss), plainTextHtml(lines[r]));
   }
   return QStringLiteral("<table cellspacing=\"0\" cellpadding=\"0\" style=\"margin-left:16px\">%1</table>").arg(rows);
 }
 
 }  // namespace
+
+QString plainTextHtml(const std::string& plain) {
+  return QString::fromStdString(plain).toHtmlEscaped().replace(QLatin1Char('\n'), QStringLiteral("<br>"));
+}
 
 QString typesetExerciseText(const std::string& plain) {
   // A subscripted one-letter name (R_z, q_A, d_x) or a matrix entry R11..R33.
@@ -99,17 +99,17 @@ QString typesetExerciseText(const std::string& plain) {
   auto from = text.cbegin();
   for (std::sregex_iterator it(text.begin(), text.end(), token), end; it != end; ++it) {
     const std::smatch& m = *it;
-    out += escaped(std::string(from, m[0].first));
+    out += plainTextHtml(std::string(from, m[0].first));
     const std::string tex = m[1].matched ? m[1].str() + "_{" + m[2].str() + "}" : "R_{" + m[3].str() + "}";
     out += typesetToken(tex, m[0].str());
     from = m[0].second;
   }
-  out += escaped(std::string(from, text.cend()));
+  out += plainTextHtml(std::string(from, text.cend()));
   return out;
 }
 
 QString solutionHtml(const exercise::Solution& s) {
-  QString out = QStringLiteral("<p><b>%1</b><br>%2</p>").arg(escaped(s.title), typesetExerciseText(s.question));
+  QString out = QStringLiteral("<p><b>%1</b><br>%2</p>").arg(plainTextHtml(s.title), typesetExerciseText(s.question));
   for (const auto& step : s.steps) {
     out += QStringLiteral("<p><b>%1</b></p>").arg(typesetExerciseText(step.heading));
     QStringList lines;
@@ -132,8 +132,7 @@ QString solutionHtml(const exercise::Solution& s) {
 
 QString statementHtml(const exercise::Statement& statement) {
   QString out = QStringLiteral("<p><b>%1</b></p><p>%2</p>")
-                    .arg(QString::fromStdString(statement.title).toHtmlEscaped().replace(QLatin1Char('\n'), QStringLiteral("<br>")),
-                         typesetExerciseText(statement.text));
+                    .arg(plainTextHtml(statement.title), typesetExerciseText(statement.text));
   if (!statement.matrix.empty()) {
     // The matrix between brackets drawn with ⎡ ⎢ ⎣ (kinds 3 and 11).
     support::MatrixTableStyle style;

@@ -18,6 +18,9 @@ namespace rotlab::ui {
 /// it gives (kinds 3 and 11) between ⎡ ⎢ ⎣ brackets.
 QString statementHtml(const exercise::Statement& statement);
 
+/// Plain text as rich-text HTML: escaped, line breaks as <br> (no typesetting).
+QString plainTextHtml(const std::string& plain);
+
 /// One line or paragraph of engine text as rich-text HTML (no <p>; line breaks become <br>).
 QString typesetExerciseText(const std::string& plain);
 

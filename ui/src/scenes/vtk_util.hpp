@@ -88,8 +88,9 @@ struct TubeLine {
 /// doubled DPI keeps the layout); smaller panes get smaller text, down to 60 % but never below
 /// kSmallestFontPx pixels at the pane's own text DPI (follow(); a text given smaller keeps its
 /// size), larger up to 130 %. A caption (a text at a corner, not at a point of the scene) is
-/// made smaller still where its longest line would run past the viewport's edges. Applied when a render starts (vtkCommand::StartEvent),
-/// for a text whose factor, viewport width or words changed.
+/// made smaller still where its longest line would run past the viewport's edges. Applied when
+/// a render starts (vtkCommand::StartEvent), for a text whose factor, viewport width or words
+/// changed.
 class FontScaler {
  public:
   /// The least size a text is scaled down to, in pixels of the pane as shown (not of an
